@@ -1,0 +1,101 @@
+"""The ``petriplan`` command line: a thin layer over the library.
+
+Each sub-command lives in its own module of this package and exposes
+``add_parser(subparsers)``, which registers an :mod:`argparse` parser whose ``func`` default is a
+handler ``(args) -> int``.  Handlers print; the library never does.  This module is the only place
+that maps exceptions to exit codes:
+
+====  =========================================================================
+code  meaning
+====  =========================================================================
+0     success (plan found / plan meets the mission / command done)
+1     internal error (a bug: the message says so)
+2     invalid input (file, field and what is wrong are named)
+3     mission infeasible (``verify``: the plan does not meet the mission)
+4     solver limit reached without a plan
+130   interrupted (Ctrl-C)
+====  =========================================================================
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from petriplan.errors import InputError, OptionalDependencyError, PetriplanError
+
+EXIT_OK = 0
+EXIT_INTERNAL = 1
+EXIT_INPUT = 2
+EXIT_INFEASIBLE = 3
+EXIT_LIMIT = 4
+EXIT_INTERRUPTED = 130
+
+#: Sub-command modules, in the order ``--help`` lists them.  A module that fails to import is
+#: a bug, so it is not hidden.
+COMMAND_MODULES = (
+    "petriplan.cli.plan",
+    "petriplan.cli.verify",
+)
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse exits with 2 on bad arguments already; keep its message short and clear."""
+
+    def error(self, message: str) -> None:  # pragma: no cover - exercised through main()
+        self.print_usage(sys.stderr)
+        self.exit(EXIT_INPUT, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from petriplan import __version__
+
+    parser = _Parser(
+        prog="petriplan",
+        description="Plan missions for robot teams on Petri-net models.",
+    )
+    parser.add_argument("--version", action="version", version=f"petriplan {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+    for name in COMMAND_MODULES:
+        importlib.import_module(name).add_parser(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except InputError as exc:
+        print(f"petriplan: error: {exc}", file=sys.stderr)
+        return EXIT_INPUT
+    except OptionalDependencyError as exc:
+        print(f"petriplan: error: {exc}", file=sys.stderr)
+        return EXIT_INPUT
+    except KeyboardInterrupt:
+        print("petriplan: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except BrokenPipeError:
+        return EXIT_OK
+    except PetriplanError as exc:
+        print(f"petriplan: internal error: {exc}", file=sys.stderr)
+        return EXIT_INTERNAL
+    except Exception as exc:  # a bug: say so, with a traceback on request only
+        import os
+        import traceback
+
+        print(
+            f"petriplan: internal error ({type(exc).__name__}): {exc}\n"
+            "This is a bug in petriplan; set PETRIPLAN_DEBUG=1 to see the traceback.",
+            file=sys.stderr,
+        )
+        if os.environ.get("PETRIPLAN_DEBUG"):
+            traceback.print_exc()
+        return EXIT_INTERNAL
+
+
+def run() -> None:  # console-script entry point
+    sys.exit(main())

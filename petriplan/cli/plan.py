@@ -1,0 +1,156 @@
+"""``petriplan plan``: plan a Boolean mission, write the plan and a picture."""
+
+from __future__ import annotations
+
+import argparse
+
+from petriplan.cli.common import (
+    Printer,
+    check_output_path,
+    nonnegative_float,
+    positive_float,
+    positive_int,
+)
+
+PLOT_SUFFIXES = (".png", ".svg", ".pdf")
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "plan",
+        help="plan a mission for a robot team",
+        description="Plan a Boolean mission on the team's Petri net (MILP on HiGHS), verify the "
+        "plan on the geometry, and write it.  Exit codes: 0 plan found, 2 invalid input, "
+        "3 mission infeasible, 4 solver limit reached without a plan, 1 internal error.",
+    )
+    p.add_argument("scenario", help="scenario file (.yaml, .yml or .json)")
+    p.add_argument("--spec", help="Boolean mission, overriding the scenario's 'spec'")
+    p.add_argument("--out", metavar="PLAN.json", help="write the plan here ('-' for stdout)")
+    p.add_argument("--plot", metavar="FILE", help="write a picture (.png, .svg or .pdf)")
+    p.add_argument(
+        "--decomposition",
+        choices=("triangular", "rectangular"),
+        help="cell decomposition (default: the scenario's, else triangular)",
+    )
+    p.add_argument(
+        "--cell-size", type=positive_float, metavar="L", help="rectangular: largest cell side"
+    )
+    p.add_argument("--k", type=positive_int, help="fix the number of steps (default: automatic)")
+    p.add_argument("--k-max", type=positive_int, help="cap for the automatic choice of k")
+    p.add_argument(
+        "--time-limit",
+        type=positive_float,
+        metavar="S",
+        help="solver time limit in seconds, over the whole search",
+    )
+    p.add_argument("--mip-gap", type=nonnegative_float, metavar="G", help="relative MIP gap")
+    p.add_argument("--threads", type=positive_int, help="solver threads")
+    p.add_argument(
+        "--lambda",
+        dest="lam",
+        type=nonnegative_float,
+        default=1.0,
+        help="weight of the travelled distance (default 1)",
+    )
+    p.add_argument(
+        "--mu",
+        type=nonnegative_float,
+        default=1000.0,
+        help="weight of the congestion b (default 1000)",
+    )
+    p.add_argument(
+        "--formulation",
+        choices=("entries", "seed"),
+        default="entries",
+        help="trajectory rows: 'entries' (tighter, default) or the seed's 'seed'",
+    )
+    p.add_argument(
+        "--solver",
+        choices=("highs", "scipy"),
+        default="highs",
+        help="MILP back-end (default highs)",
+    )
+    p.add_argument("--quiet", "-q", action="store_true", help="no summary")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
+    from petriplan.io.plan_json import plan_document, write_plan
+    from petriplan.pipeline import plan_mission
+    from petriplan.planners.boolean import BooleanOptions
+    from petriplan.planners.plan import PlanStatus
+    from petriplan.scenario import load_scenario
+    from petriplan.solve.milp import SolveOptions
+
+    check_output_path(args.out, "--out", (".json",))
+    check_output_path(args.plot, "--plot", PLOT_SUFFIXES)
+    say = Printer(to_stderr=args.out == "-", quiet=args.quiet)
+    scenario = load_scenario(args.scenario)
+    for w in scenario.warnings:
+        say.warn(w)
+    solver = SolveOptions(
+        time_limit_s=args.time_limit,
+        mip_rel_gap=args.mip_gap,
+        threads=args.threads,
+        backend=args.solver,
+    )
+    options = BooleanOptions(
+        k=args.k,
+        k_max=args.k_max,
+        lam=args.lam,
+        mu=args.mu,
+        solver=solver,
+        formulation=args.formulation,
+    )
+    result = plan_mission(
+        scenario,
+        args.spec,
+        decomposition=args.decomposition,
+        cell_size=args.cell_size,
+        options=options,
+    )
+    plan = result.plan
+    doc = plan_document(result)
+    if args.out:
+        write_plan(args.out, doc)
+    if args.plot:
+        from petriplan.viz.plot2d import plot_plan
+
+        title = f"{scenario.name}: {result.spec_text}"
+        plot_plan(args.plot, scenario, result.decomposition, result.paths, title=title)
+    st = plan.stats
+    d = result.decomposition
+    say(
+        f"scenario  {scenario.name} ({scenario.n_robots} robots, "
+        f"{len(scenario.region_names)} regions)",
+        f"cells     {d.n_cells} {d.method} cells, {result.model.n_transitions} transitions",
+        f"mission   {result.spec_text}",
+    )
+    if "variables" in st:
+        say(
+            f"MILP      k = {st['k']}: {st['variables']} variables ({st['integer_variables']} "
+            f"integer, {st['binary_variables']} binary), {st['equalities']} equalities, "
+            f"{st['inequalities']} inequalities"
+        )
+    if plan.status.has_plan:
+        say(
+            f"solved    {st['solve_seconds']:.3f} s by {st['solved_by']}; objective "
+            f"{st['objective']:.4g} (distance {st['distance']:.4g}, congestion {st['congestion']})",
+            f"status    {plan.status.value}: {plan.message}",
+            f"verified  {result.verdict.summary()}",
+        )
+        for rv in result.verdict.robots:
+            say(
+                f"  robot {rv.index}: length {rv.length:.3g}, visits "
+                f"{', '.join(rv.visited) or '-'}; ends in {', '.join(rv.final) or '-'}"
+            )
+    else:
+        say(f"status    {plan.status.value}: {plan.message}")
+    if args.out and args.out != "-":
+        say(f"wrote     {args.out}")
+    if args.plot:
+        say(f"wrote     {args.plot}")
+    if plan.status.has_plan:
+        return EXIT_OK
+    return EXIT_INFEASIBLE if plan.status == PlanStatus.INFEASIBLE else EXIT_LIMIT

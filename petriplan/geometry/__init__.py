@@ -1,0 +1,45 @@
+"""Cell decompositions of the free space (2D).  Knows nothing of Petri nets or solvers."""
+
+from __future__ import annotations
+
+from petriplan.geometry.cells import Decomposition, build_decomposition, is_convex
+
+__all__ = ["Decomposition", "build_decomposition", "decompose", "is_convex", "METHODS"]
+
+METHODS = ("triangular", "rectangular")
+
+
+def decompose(
+    scenario, method: str | None = None, *, cell_size: float | None = None
+) -> Decomposition:
+    """Split ``scenario``'s free space into labelled convex cells.
+
+    ``method`` and ``cell_size`` default to the scenario's ``decomposition`` entry, then to
+    ``"triangular"``.  Raises :class:`~petriplan.errors.InputError` for an unknown method.
+    """
+    from petriplan.errors import InputError
+    from petriplan.geometry.rectangular import rectangular_cells
+    from petriplan.geometry.triangular import triangular_cells
+
+    opts = scenario.decomposition
+    if method is None:
+        method = opts.method if opts is not None else "triangular"
+    if cell_size is None and opts is not None and method == opts.method:
+        cell_size = opts.cell_size
+    if method not in METHODS:
+        raise InputError(
+            f"unknown decomposition '{method}' (choose one of {', '.join(METHODS)})",
+            field="decomposition",
+        )
+    if cell_size is not None and not cell_size > 0:
+        raise InputError(f"cell size must be positive, not {cell_size}", field="cell_size")
+    args = (scenario.workspace, scenario.obstacles, scenario.region_polygons, scenario.free_space)
+    if method == "triangular":
+        cells = triangular_cells(*args)
+        params = {}
+    else:
+        cells = rectangular_cells(*args, cell_size=cell_size)
+        params = {"cell_size": cell_size}
+    return build_decomposition(
+        cells, scenario.region_names, scenario.region_polygons, method=method, parameters=params
+    )

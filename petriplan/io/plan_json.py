@@ -1,0 +1,209 @@
+"""Plan files (``petriplan-plan/1``): writing them atomically and reading them back, validated.
+
+::
+
+    {"format": "petriplan-plan/1", "status": "optimal", "spec": "...", "scenario": "seed",
+     "decomposition": {"method": "triangular", "cells": 48},
+     "robots": [{"start": [0.5, 0.5], "cells": [3, 7, 7], "path": [[0.5, 0.5], [1.2, 0.9]]}],
+     "stats": {"places": 48, "transitions": 140, "k": 10, "variables": 1891, ...},
+     "message": "..."}
+
+``cells`` is the robot's synchronised run (k+1 cell numbers, one per marking of the plan) and
+``path`` its continuous trajectory.  A plan without a solution (infeasible, solver limit) keeps
+the same format with an empty ``robots`` list, so scripts can read its status and statistics.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from petriplan.errors import PlanFileError
+from petriplan.io.atomic import write_text
+
+__all__ = [
+    "FORMAT",
+    "PlanDocument",
+    "RobotEntry",
+    "plan_document",
+    "write_plan",
+    "read_plan",
+    "to_json",
+]
+
+FORMAT = "petriplan-plan/1"
+
+
+def jsonable(value: Any) -> Any:
+    """Plain JSON types from numpy scalars/arrays, tuples and enums."""
+    if isinstance(value, Mapping):
+        return {str(k): jsonable(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return jsonable(value.tolist())
+    if isinstance(value, np.bool_ | bool):
+        return bool(value)
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.floating | float):
+        v = float(value)
+        return v if math.isfinite(v) else None
+    if hasattr(value, "value") and hasattr(value, "name"):  # enum
+        return value.value
+    return value
+
+
+def plan_document(result) -> dict[str, Any]:
+    """The plan file content for a :class:`~petriplan.pipeline.MissionResult`."""
+    plan = result.plan
+    scenario = result.scenario
+    robots = []
+    if plan.has_plan and result.paths is not None:
+        for r in range(scenario.n_robots):
+            robots.append(
+                {
+                    "start": [float(v) for v in scenario.robots[r]],
+                    "cells": [int(c) for c in plan.runs[r]],
+                    "path": [[float(x), float(y)] for x, y in result.paths[r]],
+                }
+            )
+    stats = dict(plan.stats)
+    stats.update(result.timings)
+    doc = {
+        "format": FORMAT,
+        "status": plan.status.value,
+        "spec": result.spec_text,
+        "scenario": scenario.name,
+        "decomposition": {
+            "method": result.decomposition.method,
+            "cells": result.decomposition.n_cells,
+            **result.decomposition.parameters,
+        },
+        "robots": robots,
+        "stats": stats,
+        "message": plan.message,
+    }
+    if result.verdict is not None:
+        doc["verified"] = bool(result.verdict.ok)
+    return jsonable(doc)
+
+
+def to_json(doc: Mapping[str, Any]) -> str:
+    return json.dumps(doc, indent=1, allow_nan=False) + "\n"
+
+
+def write_plan(target: str, doc: Mapping[str, Any]) -> None:
+    """Write ``doc`` to ``target`` atomically (``-`` writes to standard output)."""
+    text = to_json(doc)
+    if target == "-":
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    else:
+        write_text(target, text)
+
+
+@dataclass(frozen=True)
+class RobotEntry:
+    start: tuple[float, ...] | None
+    cells: tuple[int, ...] | None
+    path: np.ndarray
+
+
+@dataclass(frozen=True)
+class PlanDocument:
+    status: str
+    spec: str | None
+    robots: tuple[RobotEntry, ...]
+    stats: dict[str, Any]
+    raw: dict[str, Any]
+
+
+def _points(value: Any, source: str, field: str) -> np.ndarray:
+    if not isinstance(value, list) or not value:
+        raise PlanFileError(
+            "expected a non-empty list of points [x, y]", source=source, field=field
+        )
+    dim = None
+    for i, p in enumerate(value):
+        if not isinstance(p, list) or len(p) not in (2, 3):
+            raise PlanFileError("expected a point [x, y]", source=source, field=f"{field}[{i}]")
+        for j, v in enumerate(p):
+            if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+                raise PlanFileError(
+                    f"expected a finite number, found {v!r}",
+                    source=source,
+                    field=f"{field}[{i}][{j}]",
+                )
+        if dim is None:
+            dim = len(p)
+        elif len(p) != dim:
+            raise PlanFileError(
+                "points of different dimensions", source=source, field=f"{field}[{i}]"
+            )
+    return np.asarray(value, dtype=float)
+
+
+def read_plan(path: str) -> PlanDocument:
+    """Read and validate a plan file; raises :class:`PlanFileError` naming the bad field."""
+    source = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise PlanFileError("file not found", source=source) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise PlanFileError(f"cannot read the file: {exc}", source=source) from None
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise PlanFileError(
+            f"malformed JSON: {exc.msg} (column {exc.colno})", source=source, line=exc.lineno
+        ) from None
+    if not isinstance(data, dict):
+        raise PlanFileError("the top level must be a JSON object", source=source)
+    fmt = data.get("format")
+    if fmt != FORMAT:
+        raise PlanFileError(
+            f"expected format '{FORMAT}', found {fmt!r}", source=source, field="format"
+        )
+    status = data.get("status")
+    if not isinstance(status, str):
+        raise PlanFileError("missing or non-text status", source=source, field="status")
+    spec = data.get("spec")
+    if spec is not None and not isinstance(spec, str):
+        raise PlanFileError("the spec must be text", source=source, field="spec")
+    robots_raw = data.get("robots")
+    if not isinstance(robots_raw, list):
+        raise PlanFileError("expected a list of robots", source=source, field="robots")
+    robots = []
+    for i, r in enumerate(robots_raw):
+        fld = f"robots[{i}]"
+        if not isinstance(r, dict):
+            raise PlanFileError("expected an object with 'path'", source=source, field=fld)
+        if "path" not in r:
+            raise PlanFileError("missing 'path'", source=source, field=f"{fld}.path")
+        pts = _points(r["path"], source, f"{fld}.path")
+        start = r.get("start")
+        if start is not None:
+            start = tuple(_points([start], source, f"{fld}.start")[0])
+        cells = r.get("cells")
+        if cells is not None:
+            if not isinstance(cells, list) or not all(
+                isinstance(c, int) and not isinstance(c, bool) and c >= 0 for c in cells
+            ):
+                raise PlanFileError(
+                    "expected a list of cell numbers", source=source, field=f"{fld}.cells"
+                )
+            cells = tuple(cells)
+        robots.append(RobotEntry(start, cells, pts))
+    stats = data.get("stats") or {}
+    if not isinstance(stats, dict):
+        raise PlanFileError("expected an object", source=source, field="stats")
+    return PlanDocument(status, spec, tuple(robots), stats, data)

@@ -1,0 +1,84 @@
+"""The whole road for a Boolean mission: scenario -> cells -> net -> MILP -> runs -> paths -> check.
+
+:func:`plan_mission` is what the command line calls.  A plan is reported as found only after the
+independent verifier (:mod:`petriplan.verify`) has accepted its continuous paths.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+from petriplan.errors import InternalError
+from petriplan.geometry import Decomposition, decompose
+from petriplan.paths.trajectories import midpoint_paths
+from petriplan.petri.team import TeamModel, team_model
+from petriplan.planners.boolean import BooleanOptions, plan_boolean
+from petriplan.planners.plan import Plan
+from petriplan.scenario import Scenario
+from petriplan.spec.boolean import Formula, format_formula
+from petriplan.verify import Verdict, verify_paths
+
+__all__ = ["MissionResult", "plan_mission", "resolve_spec"]
+
+
+@dataclass(frozen=True, eq=False)
+class MissionResult:
+    scenario: Scenario
+    decomposition: Decomposition
+    model: TeamModel
+    spec: Formula
+    plan: Plan
+    paths: tuple | None
+    verdict: Verdict | None
+    timings: dict
+
+    @property
+    def spec_text(self) -> str:
+        return format_formula(self.spec)
+
+
+def resolve_spec(scenario: Scenario, spec: str | Formula | None, source: str = "--spec") -> Formula:
+    """The mission to plan: ``spec`` if given (text is parsed against the scenario's regions),
+    otherwise the scenario's own."""
+    if spec is None:
+        return scenario.parse_spec()
+    if isinstance(spec, Formula):
+        return spec
+    return scenario.parse_spec(spec, source=source)
+
+
+def plan_mission(
+    scenario: Scenario,
+    spec: str | Formula | None = None,
+    *,
+    decomposition: str | None = None,
+    cell_size: float | None = None,
+    options: BooleanOptions | None = None,
+) -> MissionResult:
+    """Plan ``scenario`` for ``spec`` and verify the plan on the geometry."""
+    formula = resolve_spec(scenario, spec)
+    t0 = time.perf_counter()
+    dec = decompose(scenario, decomposition, cell_size=cell_size)
+    t1 = time.perf_counter()
+    model = team_model(dec, scenario.robots, source=scenario.source)
+    t2 = time.perf_counter()
+    plan = plan_boolean(model, formula, options)
+    t3 = time.perf_counter()
+    paths = verdict = None
+    if plan.has_plan:
+        paths = midpoint_paths(dec, plan.runs, scenario.robots)
+        verdict = verify_paths(scenario, formula, paths)
+        if not verdict.ok:
+            raise InternalError(
+                "the planner produced a plan that fails verification: "
+                + "; ".join(verdict.problems)
+            )
+    t4 = time.perf_counter()
+    timings = {
+        "decompose_seconds": t1 - t0,
+        "model_seconds": t2 - t1,
+        "plan_seconds": t3 - t2,
+        "verify_seconds": t4 - t3,
+    }
+    return MissionResult(scenario, dec, model, formula, plan, paths, verdict, timings)

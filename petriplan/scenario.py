@@ -1,0 +1,471 @@
+"""Scenarios: the workspace, obstacles, named regions of interest, robot starts and a mission.
+
+A scenario file is YAML or JSON with one structure (2D form)::
+
+    name: example
+    workspace: [0, 0, 10, 10]     # [xmin, ymin, xmax, ymax], or a polygon [[x, y], ...]
+    obstacles:                    # optional: polygons, or {box: [xmin, ymin, xmax, ymax]}
+      - [[4, 4], [6, 4], [6, 6], [4, 6]]
+    regions:                      # named regions of interest; they may overlap each other
+      Y1: [[1, 7], [3, 7], [3, 9], [1, 9]]
+    robots:                       # start positions, one per robot
+      - [0.5, 0.5]
+    spec: "Y1 & !Y2 & final(Y3)"  # optional Boolean mission
+    decomposition:                # optional default decomposition
+      method: triangular          # triangular | rectangular
+      cell_size: 1.0              # rectangular: largest cell side (grid refinement)
+
+Everything is validated on load; a problem raises :class:`~petriplan.errors.ScenarioError`
+naming the file, the line (YAML), the field and what is wrong.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+import math
+import os
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import shapely
+from shapely.geometry import LinearRing, Polygon, box
+
+from petriplan.errors import ScenarioError, SpecError
+from petriplan.spec.boolean import KEYWORDS, NAME_PATTERN, Formula, parse
+
+__all__ = [
+    "Scenario",
+    "DecompositionOptions",
+    "load_scenario",
+    "scenario_from_dict",
+    "DECOMPOSITION_METHODS",
+]
+
+DECOMPOSITION_METHODS = ("triangular", "rectangular")
+_TOP_KEYS = ("name", "workspace", "obstacles", "regions", "robots", "spec", "decomposition")
+_DECOMP_KEYS = ("method", "cell_size")
+
+
+@dataclass(frozen=True)
+class DecompositionOptions:
+    """How to split the free space into convex cells."""
+
+    method: str = "triangular"
+    #: rectangular only: no cell side longer than this (``None``: only the boundaries' grid).
+    cell_size: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.method not in DECOMPOSITION_METHODS:
+            raise ScenarioError(
+                f"unknown decomposition method '{self.method}' "
+                f"(choose one of {', '.join(DECOMPOSITION_METHODS)})",
+                field="decomposition.method",
+            )
+        if self.cell_size is not None and not (
+            math.isfinite(self.cell_size) and self.cell_size > 0
+        ):
+            raise ScenarioError(
+                f"cell_size must be a positive number, not {self.cell_size}",
+                field="decomposition.cell_size",
+            )
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated 2D planning problem.  Geometry is held as shapely polygons."""
+
+    name: str
+    workspace: Polygon
+    obstacles: tuple[Polygon, ...]
+    region_names: tuple[str, ...]
+    region_polygons: tuple[Polygon, ...]
+    robots: np.ndarray  # (N, 2), read-only
+    spec: str | None = None
+    decomposition: DecompositionOptions | None = None
+    source: str = "<scenario>"
+    warnings: tuple[str, ...] = field(default=())
+
+    dim = 2
+
+    @property
+    def n_robots(self) -> int:
+        return int(self.robots.shape[0])
+
+    @property
+    def regions(self) -> dict[str, Polygon]:
+        return dict(zip(self.region_names, self.region_polygons, strict=True))
+
+    @cached_property
+    def obstacle_union(self):
+        if not self.obstacles:
+            return Polygon()
+        return shapely.union_all(self.obstacles)
+
+    @cached_property
+    def free_space(self):
+        """Workspace minus obstacles: a (Multi)Polygon, closed (obstacle boundaries are free)."""
+        if not self.obstacles:
+            return self.workspace
+        return self.workspace.difference(self.obstacle_union)
+
+    @cached_property
+    def scale(self) -> float:
+        """The workspace diameter: the length unit that tolerances are relative to."""
+        xmin, ymin, xmax, ymax = self.workspace.bounds
+        return float(math.hypot(xmax - xmin, ymax - ymin))
+
+    def parse_spec(self, text: str | None = None, *, source: str | None = None) -> Formula:
+        """Parse ``text`` (default: the scenario's own spec) against this scenario's regions."""
+        if text is None:
+            if self.spec is None:
+                raise ScenarioError(
+                    "the scenario has no 'spec' and none was given (use --spec)",
+                    source=self.source,
+                    field="spec",
+                )
+            return parse(self.spec, self.region_names, source=self.source, field="spec")
+        return parse(text, self.region_names, source=source or "--spec")
+
+
+# --------------------------------------------------------------------------------------------
+# Loading
+
+
+class _Lines:
+    """Maps dotted field paths to line numbers of a YAML document (empty for JSON)."""
+
+    def __init__(self, node=None):
+        self.lines: dict[str, int] = {}
+        if node is not None:
+            self._walk(node, "")
+
+    def _walk(self, node, path: str) -> None:
+        import yaml
+
+        self.lines[path] = node.start_mark.line + 1
+        if isinstance(node, yaml.MappingNode):
+            for k, v in node.value:
+                key = str(k.value)
+                sub = f"{path}.{key}" if path else key
+                self.lines[sub] = k.start_mark.line + 1
+                self._walk(v, sub)
+                self.lines[sub] = k.start_mark.line + 1
+        elif isinstance(node, yaml.SequenceNode):
+            for i, v in enumerate(node.value):
+                self._walk(v, f"{path}[{i}]")
+
+    def get(self, path: str) -> int | None:
+        while path:
+            if path in self.lines:
+                return self.lines[path]
+            cut = max(path.rfind("."), path.rfind("["))
+            if cut <= 0:
+                path = ""
+                break
+            path = path[:cut]
+        return self.lines.get(path)
+
+
+def load_scenario(path: str | os.PathLike[str]) -> Scenario:
+    """Load and validate a scenario file (``.yaml``/``.yml``/``.json``)."""
+    p = Path(path)
+    source = str(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ScenarioError("file not found", source=source) from None
+    except IsADirectoryError:
+        raise ScenarioError("is a folder, not a scenario file", source=source) from None
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(f"not a UTF-8 text file ({exc.reason})", source=source) from None
+    except OSError as exc:
+        raise ScenarioError(f"cannot read the file: {exc.strerror}", source=source) from None
+
+    lines = _Lines()
+    if p.suffix.lower() == ".json":
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise ScenarioError(
+                f"malformed JSON: {exc.msg} (column {exc.colno})", source=source, line=exc.lineno
+            ) from None
+    else:
+        data, lines = _load_yaml(text, source)
+    return scenario_from_dict(data, source=source, _lines=lines, default_name=p.stem)
+
+
+def _load_yaml(text: str, source: str):
+    import yaml
+
+    loader = yaml.SafeLoader(text)
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            raise ScenarioError("the file is empty", source=source)
+        data = loader.construct_document(node)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line = mark.line + 1 if mark else None
+        col = f" (column {mark.column + 1})" if mark else ""
+        what = exc.problem or exc.context or "syntax error"
+        raise ScenarioError(f"malformed YAML: {what}{col}", source=source, line=line) from None
+    except yaml.YAMLError as exc:
+        raise ScenarioError(f"malformed YAML: {exc}", source=source) from None
+    finally:
+        loader.dispose()
+    return data, _Lines(node)
+
+
+class _Checker:
+    """Validation helpers that know the file name and the line of every field."""
+
+    def __init__(self, source: str, lines: _Lines):
+        self.source = source
+        self.lines = lines
+
+    def error(self, field: str, message: str) -> ScenarioError:
+        return ScenarioError(message, source=self.source, field=field, line=self.lines.get(field))
+
+    def number(self, value: Any, field: str) -> float:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise self.error(field, f"expected a number, found {_describe(value)}")
+        v = float(value)
+        if not math.isfinite(v):
+            raise self.error(field, f"expected a finite number, found {value}")
+        return v
+
+    def point(self, value: Any, field: str, dim: int = 2) -> tuple[float, ...]:
+        if not isinstance(value, list | tuple) or len(value) != dim:
+            raise self.error(field, f"expected a point [x, y], found {_describe(value)}")
+        return tuple(self.number(v, f"{field}[{i}]") for i, v in enumerate(value))
+
+    def polygon(self, value: Any, field: str) -> Polygon:
+        """A simple, non-degenerate polygon from ``[[x, y], ...]`` or ``{box: [...]}``."""
+        if isinstance(value, Mapping):
+            keys = set(value)
+            if keys == {"box"}:
+                return self.box(value["box"], f"{field}.box")
+            if keys == {"polygon"}:
+                return self.polygon(value["polygon"], f"{field}.polygon")
+            raise self.error(
+                field,
+                "expected a polygon [[x, y], ...], {box: [xmin, ymin, xmax, ymax]} or "
+                f"{{polygon: [...]}}, found keys {sorted(map(str, keys))}",
+            )
+        if not isinstance(value, list | tuple):
+            raise self.error(field, f"expected a polygon [[x, y], ...], found {_describe(value)}")
+        pts = [self.point(v, f"{field}[{i}]") for i, v in enumerate(value)]
+        if len(pts) > 1 and pts[0] == pts[-1]:
+            pts = pts[:-1]
+        dedup = [q for i, q in enumerate(pts) if i == 0 or q != pts[i - 1]]
+        if len(dedup) < 3:
+            raise self.error(
+                field, f"a polygon needs at least 3 distinct vertices, found {len(dedup)}"
+            )
+        ring = LinearRing(dedup)
+        if not ring.is_simple:
+            raise self.error(field, "the polygon is not simple: its edges cross or touch")
+        poly = Polygon(ring)
+        xmin, ymin, xmax, ymax = poly.bounds
+        extent = max(xmax - xmin, ymax - ymin)
+        if poly.area <= 1e-12 * max(extent, 1e-300) ** 2 or not poly.is_valid:
+            raise self.error(field, "the polygon is degenerate (zero area)")
+        return shapely.normalize(poly)
+
+    def box(self, value: Any, field: str) -> Polygon:
+        if not isinstance(value, list | tuple) or len(value) != 4:
+            raise self.error(field, f"expected [xmin, ymin, xmax, ymax], found {_describe(value)}")
+        xmin, ymin, xmax, ymax = (self.number(v, f"{field}[{i}]") for i, v in enumerate(value))
+        if not (xmin < xmax and ymin < ymax):
+            raise self.error(
+                field, f"empty box: need xmin < xmax and ymin < ymax, found {list(value)}"
+            )
+        return box(xmin, ymin, xmax, ymax)
+
+    def keys(self, value: Mapping, allowed: Sequence[str], field: str) -> None:
+        for k in value:
+            if k not in allowed:
+                where = f"{field}.{k}" if field else str(k)
+                close = difflib.get_close_matches(str(k), allowed, n=1)
+                hint = f" (did you mean '{close[0]}'?)" if close else ""
+                raise self.error(
+                    where, f"unknown key '{k}'{hint}; allowed keys: {', '.join(allowed)}"
+                )
+
+
+def _describe(value: Any) -> str:
+    if value is None:
+        return "nothing (null)"
+    if isinstance(value, bool):
+        return f"a boolean ({str(value).lower()})"
+    if isinstance(value, str):
+        return f"the text {value!r}"
+    if isinstance(value, Mapping):
+        return "a mapping"
+    if isinstance(value, list | tuple):
+        return f"a list of {len(value)} item{'s' if len(value) != 1 else ''}"
+    return repr(value)
+
+
+def scenario_from_dict(
+    data: Any,
+    *,
+    source: str = "<scenario>",
+    default_name: str = "scenario",
+    _lines: _Lines | None = None,
+) -> Scenario:
+    """Validate a parsed scenario document and build a :class:`Scenario`."""
+    chk = _Checker(source, _lines or _Lines())
+    if not isinstance(data, Mapping):
+        raise ScenarioError(
+            f"the top level must be a mapping of keys ({', '.join(_TOP_KEYS)}), "
+            f"found {_describe(data)}",
+            source=source,
+        )
+    chk.keys(data, _TOP_KEYS, "")
+    for required in ("workspace", "robots"):
+        if required not in data:
+            raise ScenarioError(f"missing required key '{required}'", source=source, field=required)
+
+    name = data.get("name", default_name)
+    if not isinstance(name, str) or not name.strip():
+        raise chk.error("name", f"expected a non-empty text, found {_describe(name)}")
+
+    # Workspace
+    ws_raw = data["workspace"]
+    if (
+        isinstance(ws_raw, list | tuple)
+        and len(ws_raw) == 6
+        and all(not isinstance(v, list | tuple | Mapping) for v in ws_raw)
+    ):
+        raise chk.error(
+            "workspace",
+            "3D workspaces ([xmin, ymin, zmin, xmax, ymax, zmax]) are not supported yet",
+        )
+    if (
+        isinstance(ws_raw, list | tuple)
+        and len(ws_raw) == 4
+        and all(not isinstance(v, list | tuple | Mapping) for v in ws_raw)
+    ):
+        workspace = chk.box(ws_raw, "workspace")
+    else:
+        workspace = chk.polygon(ws_raw, "workspace")
+    scale = float(np.hypot(*np.subtract(workspace.bounds[2:], workspace.bounds[:2])))
+    tol = 1e-9 * scale
+    ws_grown = workspace.buffer(tol, join_style="mitre")
+
+    # Obstacles
+    obs_raw = data.get("obstacles") or []
+    if not isinstance(obs_raw, list | tuple):
+        raise chk.error("obstacles", f"expected a list of polygons, found {_describe(obs_raw)}")
+    obstacles = []
+    for i, o in enumerate(obs_raw):
+        poly = chk.polygon(o, f"obstacles[{i}]")
+        if not ws_grown.covers(poly):
+            raise chk.error(f"obstacles[{i}]", "the obstacle is not inside the workspace")
+        obstacles.append(poly)
+
+    # Regions
+    reg_raw = data.get("regions") or {}
+    if not isinstance(reg_raw, Mapping):
+        raise chk.error(
+            "regions", f"expected a mapping of region names to polygons, found {_describe(reg_raw)}"
+        )
+    names: list[str] = []
+    polys: list[Polygon] = []
+    for key, value in reg_raw.items():
+        rname = str(key)
+        fld = f"regions.{rname}"
+        if not isinstance(key, str) or not NAME_PATTERN.match(rname) or rname in KEYWORDS:
+            raise chk.error(
+                fld,
+                f"invalid region name {rname!r}: use letters, digits and '_', not starting "
+                "with a digit, and not 'true', 'false' or 'final'",
+            )
+        poly = chk.polygon(value, fld)
+        if not ws_grown.covers(poly):
+            raise chk.error(fld, "the region is not inside the workspace")
+        names.append(rname)
+        polys.append(poly)
+
+    warnings: list[str] = []
+    free = workspace.difference(shapely.union_all(obstacles)) if obstacles else workspace
+    if free.area <= 1e-12 * scale**2:
+        raise chk.error("obstacles", "the obstacles cover the whole workspace: no free space")
+    for rname, poly in zip(names, polys, strict=True):
+        if poly.intersection(free).area <= 1e-12 * scale**2:
+            warnings.append(f"region {rname} lies inside obstacles: no robot can ever visit it")
+
+    # Robots
+    rob_raw = data["robots"]
+    if not isinstance(rob_raw, list | tuple):
+        raise chk.error(
+            "robots", f"expected a list of start points [x, y], found {_describe(rob_raw)}"
+        )
+    if len(rob_raw) == 0:
+        raise chk.error("robots", "the team is empty: give at least one robot start [x, y]")
+    robots = np.array([chk.point(r, f"robots[{i}]") for i, r in enumerate(rob_raw)], dtype=float)
+    free_grown = free.buffer(tol, join_style="mitre")
+    inside = shapely.covers(free_grown, shapely.points(robots))
+    for i in np.flatnonzero(~inside):
+        x, y = robots[i]
+        what = (
+            "inside an obstacle"
+            if workspace.covers(shapely.Point(x, y))
+            else "outside the workspace"
+        )
+        raise chk.error(f"robots[{i}]", f"the start ({x:g}, {y:g}) is {what}")
+    robots.setflags(write=False)
+
+    # Decomposition options
+    dec_raw = data.get("decomposition")
+    decomposition = None
+    if dec_raw is not None:
+        if isinstance(dec_raw, str):
+            dec_raw = {"method": dec_raw}
+        if not isinstance(dec_raw, Mapping):
+            raise chk.error(
+                "decomposition", f"expected a method name or a mapping, found {_describe(dec_raw)}"
+            )
+        chk.keys(dec_raw, _DECOMP_KEYS, "decomposition")
+        method = dec_raw.get("method", "triangular")
+        if not isinstance(method, str) or method not in DECOMPOSITION_METHODS:
+            raise chk.error(
+                "decomposition.method",
+                f"unknown method {method!r} (choose one of {', '.join(DECOMPOSITION_METHODS)})",
+            )
+        cell = dec_raw.get("cell_size")
+        if cell is not None:
+            cell = chk.number(cell, "decomposition.cell_size")
+            if cell <= 0:
+                raise chk.error("decomposition.cell_size", f"must be positive, found {cell:g}")
+        decomposition = DecompositionOptions(method=method, cell_size=cell)
+
+    # Spec
+    spec = data.get("spec")
+    if spec is not None:
+        if not isinstance(spec, str):
+            raise chk.error("spec", f"expected a formula as text, found {_describe(spec)}")
+        try:
+            parse(spec, names, source=source, field="spec")
+        except SpecError as exc:
+            exc.line = chk.lines.get("spec")
+            raise
+
+    return Scenario(
+        name=name,
+        workspace=workspace,
+        obstacles=tuple(obstacles),
+        region_names=tuple(names),
+        region_polygons=tuple(polys),
+        robots=robots,
+        spec=spec,
+        decomposition=decomposition,
+        source=source,
+        warnings=tuple(warnings),
+    )

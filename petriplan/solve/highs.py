@@ -1,0 +1,148 @@
+"""HiGHS backend (highspy): the model is passed in one go as column-wise sparse arrays.
+
+The first ``highspy.Highs()`` of a process prints a banner on the C-level stdout before any option
+can silence it; it is swallowed here so that JSON written to stdout stays clean.  With
+``verbose`` the solver log goes to stderr.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+import threading
+import time
+
+import numpy as np
+
+from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions
+
+__all__ = ["solve_highs", "new_highs"]
+
+_banner_lock = threading.Lock()
+_banner_done = False
+
+
+@contextlib.contextmanager
+def _stdout_to_devnull():
+    """Redirect file descriptor 1 (C-level stdout) to /dev/null for the duration."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):  # no real stdout (captured): nothing to guard
+        yield
+        return
+    sys.stdout.flush()
+    saved = os.dup(fd)
+    try:
+        with open(os.devnull, "w") as devnull:
+            os.dup2(devnull.fileno(), fd)
+            try:
+                yield
+            finally:
+                os.dup2(saved, fd)
+    finally:
+        os.close(saved)
+
+
+def new_highs():
+    """A silent ``highspy.Highs`` instance."""
+    import highspy
+
+    global _banner_done
+    with _banner_lock:
+        if not _banner_done:
+            with _stdout_to_devnull():
+                h = highspy.Highs()
+            _banner_done = True
+        else:
+            h = highspy.Highs()
+    h.setOptionValue("output_flag", False)
+    return h
+
+
+_STATUS = {
+    "kOptimal": MilpStatus.OPTIMAL,
+    "kInfeasible": MilpStatus.INFEASIBLE,
+    "kUnbounded": MilpStatus.UNBOUNDED,
+    "kUnboundedOrInfeasible": MilpStatus.INFEASIBLE,
+    "kTimeLimit": MilpStatus.LIMIT,
+    "kIterationLimit": MilpStatus.LIMIT,
+    "kSolutionLimit": MilpStatus.LIMIT,
+    "kInterrupt": MilpStatus.LIMIT,
+    "kMemoryLimit": MilpStatus.LIMIT,
+    "kObjectiveBound": MilpStatus.LIMIT,
+    "kObjectiveTarget": MilpStatus.LIMIT,
+}
+
+
+def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
+    import highspy
+
+    h = new_highs()
+    if options.verbose:
+        h.setOptionValue("output_flag", True)
+        h.setOptionValue("log_to_console", False)
+        # HiGHS has no stderr switch: write its log through a callback-free file on stderr
+        h.setOptionValue("log_file", "/dev/stderr")
+    if options.time_limit_s is not None:
+        h.setOptionValue("time_limit", float(options.time_limit_s))
+    if options.mip_rel_gap is not None:
+        h.setOptionValue("mip_rel_gap", float(options.mip_rel_gap))
+    if options.threads is not None:
+        h.setOptionValue("threads", int(options.threads))
+
+    A = problem.A.tocsc()
+    A.sort_indices()
+    lp = highspy.HighsLp()
+    lp.num_col_ = problem.n_vars
+    lp.num_row_ = problem.n_rows
+    inf = highspy.kHighsInf
+    lp.col_cost_ = np.asarray(problem.c, dtype=np.float64)
+    lp.offset_ = float(problem.offset)
+    lp.col_lower_ = np.where(np.isfinite(problem.col_lower), problem.col_lower, -inf)
+    lp.col_upper_ = np.where(np.isfinite(problem.col_upper), problem.col_upper, inf)
+    lp.row_lower_ = np.where(np.isfinite(problem.row_lower), problem.row_lower, -inf)
+    lp.row_upper_ = np.where(np.isfinite(problem.row_upper), problem.row_upper, inf)
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    lp.a_matrix_.start_ = A.indptr.astype(np.int32)
+    lp.a_matrix_.index_ = A.indices.astype(np.int32)
+    lp.a_matrix_.value_ = A.data.astype(np.float64)
+    lp.a_matrix_.num_col_ = problem.n_vars
+    lp.a_matrix_.num_row_ = problem.n_rows
+    is_mip = bool(np.any(problem.integrality))
+    if is_mip:
+        lp.integrality_ = [
+            highspy.HighsVarType.kInteger if v else highspy.HighsVarType.kContinuous
+            for v in problem.integrality
+        ]
+    t0 = time.perf_counter()
+    h.passModel(lp)
+    h.run()
+    seconds = time.perf_counter() - t0
+
+    model_status = h.getModelStatus()
+    name = str(model_status).split(".")[-1]
+    status = _STATUS.get(name, MilpStatus.ERROR)
+    info = h.getInfo()
+    has_primal = int(info.primal_solution_status) == 2  # kSolutionStatusFeasible
+    x = None
+    objective = None
+    if has_primal:
+        x = np.asarray(h.getSolution().col_value, dtype=float)
+        objective = float(info.objective_function_value)
+        if status == MilpStatus.LIMIT:
+            status = MilpStatus.FEASIBLE
+    elif status == MilpStatus.OPTIMAL:  # pragma: no cover - optimal always has a primal
+        status = MilpStatus.ERROR
+    mip_gap = float(info.mip_gap) if is_mip and has_primal else None
+    nodes = int(info.mip_node_count) if is_mip else None
+    return MilpResult(
+        status=status,
+        x=x,
+        objective=objective,
+        solve_seconds=seconds,
+        message=h.modelStatusToString(model_status),
+        mip_gap=mip_gap,
+        nodes=nodes,
+        backend="highs",
+    )
