@@ -268,13 +268,18 @@ class _Checker:
                 field, f"a polygon needs at least 3 distinct vertices, found {len(dedup)}"
             )
         ring = LinearRing(dedup)
+        xmin, ymin, xmax, ymax = ring.bounds
+        extent = max(xmax - xmin, ymax - ymin)
+        centred = np.asarray(dedup) - np.asarray(dedup[0])
+        if np.linalg.matrix_rank(centred, tol=1e-12 * max(extent, 1e-300)) < 2:
+            raise self.error(field, "the polygon is degenerate (all its vertices on one line)")
         if not ring.is_simple:
             raise self.error(field, "the polygon is not simple: its edges cross or touch")
         poly = Polygon(ring)
-        xmin, ymin, xmax, ymax = poly.bounds
-        extent = max(xmax - xmin, ymax - ymin)
-        if poly.area <= 1e-12 * max(extent, 1e-300) ** 2 or not poly.is_valid:
+        if poly.area <= 1e-12 * extent**2:
             raise self.error(field, "the polygon is degenerate (zero area)")
+        if not poly.is_valid:
+            raise self.error(field, "the polygon is not valid: " + shapely.is_valid_reason(poly))
         return shapely.normalize(poly)
 
     def box(self, value: Any, field: str) -> Polygon:

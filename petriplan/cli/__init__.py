@@ -38,6 +38,7 @@ EXIT_INTERRUPTED = 130
 COMMAND_MODULES = (
     "petriplan.cli.plan",
     "petriplan.cli.verify",
+    "petriplan.cli.drone",
 )
 
 
@@ -66,7 +67,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help, --version, or a bad option (argparse printed why)
+        return exc.code if isinstance(exc.code, int) else EXIT_INPUT
     try:
         return int(args.func(args))
     except InputError as exc:
@@ -97,5 +101,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_INTERNAL
 
 
-def run() -> None:  # console-script entry point
+def run() -> None:
+    """Entry point of ``python -m petriplan``."""
     sys.exit(main())

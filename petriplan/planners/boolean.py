@@ -56,6 +56,8 @@ __all__ = [
 ]
 
 METHOD = "boolean-milp"
+#: time for the horizon-free relaxation (a lower bound and a fast infeasibility proof)
+AGGREGATE_BUDGET_S = 3.0
 FORMULATIONS = ("entries", "seed")
 
 
@@ -72,8 +74,10 @@ class BooleanOptions:
     refine: bool = True
     #: "entries" (default, tighter LP) or "seed" (the printed rows); see build_boolean_milp
     formulation: str = "entries"
-    #: time for each refinement solve (default: max(0.25 s, 5 x the first plan's solve time))
+    #: time for each refinement solve (default: 2 x the first plan's, within 0.25 .. 30 s)
     refine_budget_s: float | None = None
+    #: the automatic search never builds a MILP larger than this (memory guard)
+    max_variables: int = 3_000_000
 
     def __post_init__(self) -> None:
         for name in ("k", "k_max"):
@@ -412,7 +416,8 @@ def _completion(model: TeamModel, cf: ClauseForm, L: BooleanLayout):
     return complete
 
 
-def _run_k(model, cf, k, options, forbidden, deadline, budget=None):
+def solve_at_horizon(model, cf, k, options, forbidden=None, deadline=None, budget=None):
+    """Build and solve the MILP for one horizon ``k``: ``(problem, layout, result)``."""
     problem, layout = build_boolean_milp(
         model,
         cf,
@@ -493,7 +498,12 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
             forbidden_places=forbidden,
             aggregate=True,
         )
-        agg_res = solve(agg, options.solver)
+        # a bound for the refinement only: never let it cost more than a few seconds
+        agg_opts = replace(
+            options.solver,
+            time_limit_s=min(AGGREGATE_BUDGET_S, options.solver.time_limit_s or AGGREGATE_BUDGET_S),
+        )
+        agg_res = solve(agg, agg_opts)
         attempts.append(
             Attempt(
                 0, f"relaxation-{agg_res.status.value}", agg_res.solve_seconds, agg_res.objective
@@ -516,16 +526,26 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
                 stats=stats,
                 attempts=tuple(attempts),
             )
-        if agg_res.status == MilpStatus.OPTIMAL:
-            lower_bound = agg_res.objective
+        if agg_res.bound is not None:
+            lower_bound = agg_res.bound
     refine_stopped = False
+    size_capped = False
+    per_step = model.n_places + model.n_transitions
     while True:
+        if (
+            not schedule_fixed
+            and k * per_step > options.max_variables
+            and attempts
+            and best is None
+        ):
+            size_capped = True
+            break
         budget = None
         if best is not None:  # refining: an optional improvement gets a bounded time budget
             budget = options.refine_budget_s
             if budget is None:
-                budget = max(0.25, 5 * best[3].solve_seconds)
-        problem, layout, res = _run_k(model, cf, k, options, forbidden, deadline, budget)
+                budget = min(max(0.25, 2 * best[3].solve_seconds), 30.0)
+        problem, layout, res = solve_at_horizon(model, cf, k, options, forbidden, deadline, budget)
         attempts.append(Attempt(k, res.status.value, res.solve_seconds, res.objective))
         if best is not None and res.status != MilpStatus.OPTIMAL:
             refine_stopped = True  # the refinement hit its budget: keep the proven plan
@@ -567,6 +587,15 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         "total_seconds": total,
         "attempts": [a.__dict__ for a in attempts],
     }
+    if best is None and size_capped:
+        stats = {**base_stats, "search": search}
+        tried = [a.k for a in attempts if a.k > 0]
+        what = f"no plan up to k = {tried[-1]}; a larger" if tried else "the first"
+        msg = (
+            f"{what} horizon would exceed the model size cap of {options.max_variables} "
+            f"variables (the proven bound is k* = {k_star}); fix --k or raise the cap"
+        )
+        return Plan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=tuple(attempts))
     if best is None:
         last = attempts[-1]
         stats = {

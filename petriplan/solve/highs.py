@@ -136,6 +136,12 @@ def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
         status = MilpStatus.ERROR
     mip_gap = float(info.mip_gap) if is_mip and has_primal else None
     nodes = int(info.mip_node_count) if is_mip else None
+    bound = None
+    if is_mip:
+        db = float(info.mip_dual_bound)
+        bound = db if np.isfinite(db) else None
+    elif status == MilpStatus.OPTIMAL:
+        bound = objective
     return MilpResult(
         status=status,
         x=x,
@@ -145,4 +151,5 @@ def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
         mip_gap=mip_gap,
         nodes=nodes,
         backend="highs",
+        bound=bound,
     )

@@ -154,6 +154,8 @@ class MilpResult:
     #: "lp" when the LP relaxation settled it (integral or infeasible), else "milp"
     method: str = "milp"
     lp_seconds: float | None = None
+    #: a proven lower bound on the optimum (minimisation), when the solver has one
+    bound: float | None = None
 
 
 def _backend(options: SolveOptions):

@@ -54,4 +54,5 @@ def solve_scipy(problem: MilpProblem, options: SolveOptions) -> MilpResult:
         mip_gap=getattr(res, "mip_gap", None),
         nodes=getattr(res, "mip_node_count", None),
         backend="scipy",
+        bound=getattr(res, "mip_dual_bound", None),
     )

@@ -93,7 +93,9 @@ def draw_plan(
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     if title:
-        ax.set_title(title, fontsize=10)
+        import textwrap
+
+        ax.set_title(textwrap.fill(title, 110), fontsize=9)
 
 
 def plot_plan(

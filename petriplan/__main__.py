@@ -1,0 +1,5 @@
+"""``python -m petriplan``: the command line."""
+
+from petriplan.cli import run
+
+run()

@@ -1,0 +1,473 @@
+"""Firmware-like cascaded PID control of the Crazyflie, vectorised over drones.
+
+This re-expresses, in numpy, what the firmware's ``controller_pid`` does (files
+``controller_pid.c``, ``position_controller_pid.c``, ``attitude_pid_controller.c``,
+``pid.c``, ``filter.c`` and ``power_distribution_quadrotor.c`` of bitcraze/crazyflie-firmware,
+read at commit 2a18fc2; no code is copied).  One firmware tick is 1 ms:
+
+* every 10th tick (100 Hz) the position PID (m -> m/s, yaw-aligned body axes for x/y) and
+  the velocity PID (m/s -> roll/pitch [deg] and thrust) run: ``pitch = -PID(vx_body)``,
+  ``roll = -PID(vy_body)``, ``thrust = 1000 PID(vz) + thrustBase``, at least ``thrustMin``;
+  roll/pitch are clipped to ``rLimit``/``pLimit``;
+* every 2nd tick (500 Hz) the yaw setpoint is integrated (yaw-rate modes), the attitude PID
+  (deg -> deg/s) and the rate PID (deg/s -> int16 actuator units, saturated to +-32767) run;
+* every tick the legacy mixer turns thrust, roll, pitch, yaw into four PWM ratios
+  (``m1 = T - r + p + y``, ``m2 = T - r - p - y``, ``m3 = T + r - p + y``,
+  ``m4 = T + r + p - y`` with ``r = roll/2``, ``p = pitch/2``); if a motor exceeds 65535 all
+  four are lowered by the excess, and none goes below 0.
+
+Conventions are the firmware's: angles in degrees, the attitude fed to the controller has the
+*legacy inverted pitch* (``pitch_legacy = -pitch_ENU``, positive = nose up), the rate loop
+sees the gyro as ``(gx, -gy, gz)``, the yaw output is negated before mixing, and a
+controller thrust of 0 turns the motors off and re-initialises every PID.  A change of the
+setpoint's mode set also re-initialises the PIDs ("to prevent control bump").
+
+Every tunable number is a per-drone run-time parameter keyed by its firmware name (see
+:data:`PARAMETERS`); the kernels read them from an array of shape ``(n_params, N)`` so the
+step stays vectorised.  Not modelled: the firmware's battery-voltage thrust compensation
+(off by default), the optional attitude/rate low-pass filters (off by default), the
+supervisor, the thrust lock and watchdogs of the commander (the CRTP layer's job).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from petriplan.drone.model import any_true, jitable, select
+from petriplan.drone.params import ATTITUDE_RATE_HZ, POSITION_RATE_HZ, PWM_MAX, ControllerGains
+from petriplan.drone.setpoints import (
+    MODE_ABS,
+    MODE_DISABLE,
+    MODE_VELOCITY,
+    S_MODE_PITCH,
+    S_MODE_QUAT,
+    S_MODE_ROLL,
+    S_MODE_X,
+    S_MODE_Y,
+    S_MODE_YAW,
+    S_MODE_Z,
+    S_PITCH,
+    S_POS_X,
+    S_POS_Y,
+    S_POS_Z,
+    S_RATE_PITCH,
+    S_RATE_ROLL,
+    S_RATE_YAW,
+    S_ROLL,
+    S_SIGNATURE,
+    S_THRUST,
+    S_VEL_BODY,
+    S_VEL_X,
+    S_VEL_Y,
+    S_VEL_Z,
+    S_YAW,
+)
+from petriplan.errors import InputError
+
+__all__ = [
+    "ParamSpec",
+    "PARAMETERS",
+    "param_spec",
+    "UnknownParamError",
+    "ReadOnlyParamError",
+]
+
+
+# ---------------------------------------------------------------------------------------
+# Parameter registry (firmware param TOC subset).
+
+_C_TYPE_RANGES = {
+    "uint8": (0, 2**8 - 1), "uint16": (0, 2**16 - 1), "uint32": (0, 2**32 - 1),
+    "int8": (-(2**7), 2**7 - 1), "int16": (-(2**15), 2**15 - 1), "int32": (-(2**31), 2**31 - 1),
+}
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """One run-time parameter: firmware group and name, C storage type, access, meaning."""
+
+    group: str
+    name: str
+    c_type: str
+    read_only: bool
+    doc: str
+
+    def __post_init__(self) -> None:
+        if self.c_type not in (*_C_TYPE_RANGES, "float"):
+            raise ValueError(f"unknown c_type {self.c_type!r}")
+
+    @property
+    def full_name(self) -> str:
+        return f"{self.group}.{self.name}"
+
+    def coerce(self, value: float) -> float:
+        """``value`` as the firmware would store it (float32 or an in-range integer).
+
+        Raises :class:`InputError` (field = the full name) if it does not fit the type.
+        """
+        if isinstance(value, (bool, np.bool_)):
+            value = int(value)
+        if not isinstance(value, (int, float, np.integer, np.floating)) or not math.isfinite(value):
+            raise InputError(f"must be a finite number, got {value!r}", field=self.full_name)
+        if self.c_type == "float":
+            return float(np.float32(value))
+        lo, hi = _C_TYPE_RANGES[self.c_type]
+        if value != int(value) or not lo <= value <= hi:
+            raise InputError(f"must be an integer in {lo}..{hi} ({self.c_type}), got {value!r}",
+                             field=self.full_name)
+        return float(int(value))
+
+
+class UnknownParamError(InputError, KeyError):
+    """A parameter name that is not in :data:`PARAMETERS`."""
+
+
+class ReadOnlyParamError(InputError):
+    """A write to a read-only parameter."""
+
+
+def _gain_specs() -> list[ParamSpec]:
+    specs: list[ParamSpec] = []
+    for axis in ("roll", "pitch", "yaw"):
+        for term, what in (("kp", "proportional"), ("ki", "integral"), ("kd", "derivative"),
+                           ("kff", "feed-forward")):
+            specs.append(ParamSpec("pid_attitude", f"{axis}_{term}", "float", False,
+                                   f"{what} gain of the {axis} attitude PID (deg -> deg/s)"))
+    specs.append(ParamSpec("pid_attitude", "yawMaxDelta", "float", False,
+                           "max lead of the yaw setpoint over the measured yaw in yaw-rate "
+                           "modes [deg], 0 = off"))
+    for axis in ("roll", "pitch", "yaw"):
+        for term, what in (("kp", "proportional"), ("ki", "integral"), ("kd", "derivative"),
+                           ("kff", "feed-forward")):
+            specs.append(ParamSpec("pid_rate", f"{axis}_{term}", "float", False,
+                                   f"{what} gain of the {axis} rate PID (deg/s -> int16 units)"))
+    for axis in ("x", "y", "z"):
+        for term, what in (("Kp", "proportional"), ("Ki", "integral"), ("Kd", "derivative"),
+                           ("Kff", "feed-forward")):
+            specs.append(ParamSpec("posCtlPid", f"{axis}{term}", "float", False,
+                                   f"{what} gain of the {axis} position PID (m -> m/s)"))
+    specs += [
+        ParamSpec("posCtlPid", "thrustBase", "uint16", False, "approximate hover thrust [PWM]"),
+        ParamSpec("posCtlPid", "thrustMin", "uint16", False, "minimum thrust output [PWM]"),
+        ParamSpec("posCtlPid", "rLimit", "float", False, "roll limit of the velocity PID [deg]"),
+        ParamSpec("posCtlPid", "pLimit", "float", False, "pitch limit of the velocity PID [deg]"),
+        ParamSpec("posCtlPid", "xVelMax", "float", False, "max body-x velocity setpoint [m/s]"),
+        ParamSpec("posCtlPid", "yVelMax", "float", False, "max body-y velocity setpoint [m/s]"),
+        ParamSpec("posCtlPid", "zVelMax", "float", False, "max z velocity setpoint [m/s]"),
+    ]
+    for axis in ("x", "y", "z"):
+        for term, what in (("Kp", "proportional"), ("Ki", "integral"), ("Kd", "derivative"),
+                           ("KFF", "feed-forward")):
+            out = "deg" if axis != "z" else "thrust/1000"
+            specs.append(ParamSpec("velCtlPid", f"v{axis}{term}", "float", False,
+                                   f"{what} gain of the v{axis} velocity PID (m/s -> {out})"))
+    return specs
+
+
+#: Other parameters the CRTP layer needs.  Values are stored; they have no effect on the
+#: simulation (the simulator has one estimator and one controller), except that
+#: ``kalman.resetEstimation`` reads back 0 after the next step, like the firmware's flag.
+_OTHER_SPECS = [
+    ParamSpec("stabilizer", "estimator", "uint8", False,
+              "estimator: 0 auto, 1 complementary, 2 kalman (no effect: the sim's estimate is "
+              "the true state, delayed and noised)"),
+    ParamSpec("stabilizer", "controller", "uint8", False,
+              "controller: 0 auto, 1 PID, 2 Mellinger... (no effect: always PID)"),
+    ParamSpec("kalman", "resetEstimation", "uint8", False,
+              "write 1 to reset the estimator; self-clears (no other effect)"),
+    ParamSpec("commander", "enHighLevel", "uint8", False,
+              "legacy switch, no effect (as in the firmware)"),
+    ParamSpec("firmware", "revision0", "uint32", True, "bytes 0-7 of the firmware revision"),
+    ParamSpec("firmware", "revision1", "uint16", True, "bytes 8-11 of the firmware revision"),
+    ParamSpec("firmware", "modified", "uint8", True, "nonzero: firmware has local changes"),
+    ParamSpec("deck", "bcFlow2", "uint8", True, "Flow deck v2 attached (0: none simulated)"),
+]
+
+#: Ordered registry of every run-time parameter (a firmware param-TOC subset).
+PARAMETERS: tuple[ParamSpec, ...] = tuple(_gain_specs() + _OTHER_SPECS)
+PARAM_INDEX: dict[str, int] = {s.full_name: i for i, s in enumerate(PARAMETERS)}
+
+_OTHER_DEFAULTS = {
+    "stabilizer.estimator": 0, "stabilizer.controller": 0, "kalman.resetEstimation": 0,
+    "commander.enHighLevel": 0,
+    # The revision of the firmware tree this controller was written from (2a18fc299d7b).
+    "firmware.revision0": 0x2A18FC29, "firmware.revision1": 0x9D7B, "firmware.modified": 1,
+    "deck.bcFlow2": 0,
+}
+
+# Hidden per-drone columns after the registry: the build-time integration limits.
+_HIDDEN = ("pid_attitude.roll_ilimit", "pid_attitude.pitch_ilimit", "pid_attitude.yaw_ilimit",
+           "pid_rate.roll_ilimit", "pid_rate.pitch_ilimit", "pid_rate.yaw_ilimit")
+N_PARAM_ROWS = len(PARAMETERS) + len(_HIDDEN)
+
+
+def param_spec(full_name: str) -> ParamSpec:
+    """The :class:`ParamSpec` of ``"group.name"``; :class:`UnknownParamError` if none."""
+    try:
+        return PARAMETERS[PARAM_INDEX[full_name]]
+    except (KeyError, TypeError):
+        raise UnknownParamError(f"unknown parameter {full_name!r}", field=str(full_name)) from None
+
+
+def param_table(gains: ControllerGains, n_drones: int) -> np.ndarray:
+    """The ``(N_PARAM_ROWS, n_drones)`` per-drone parameter array for ``gains``."""
+    col = np.empty(N_PARAM_ROWS)
+    for i, spec in enumerate(PARAMETERS):
+        value = _OTHER_DEFAULTS.get(spec.full_name)
+        if value is None:
+            value = gains.value(spec.full_name)
+        col[i] = spec.coerce(value)
+    for j, name in enumerate(_HIDDEN):
+        col[len(PARAMETERS) + j] = gains.value(name)
+    return np.repeat(col[:, None], n_drones, axis=1)
+
+
+def _p(name: str) -> int:
+    return PARAM_INDEX[name] if name in PARAM_INDEX else len(PARAMETERS) + _HIDDEN.index(name)
+
+
+# Column indices the kernel uses (module constants are frozen into compiled code).
+P_ATT = _p("pid_attitude.roll_kp")  # roll kp, ki, kd, kff, pitch ..., yaw ... (4 per axis)
+P_YAW_MAX_DELTA = _p("pid_attitude.yawMaxDelta")
+P_RATE = _p("pid_rate.roll_kp")
+P_POS = _p("posCtlPid.xKp")  # xKp, xKi, xKd, xKff, y..., z...
+P_THRUST_BASE = _p("posCtlPid.thrustBase")
+P_THRUST_MIN = _p("posCtlPid.thrustMin")
+P_R_LIMIT = _p("posCtlPid.rLimit")
+P_P_LIMIT = _p("posCtlPid.pLimit")
+P_X_VEL_MAX = _p("posCtlPid.xVelMax")
+P_Y_VEL_MAX = _p("posCtlPid.yVelMax")
+P_Z_VEL_MAX = _p("posCtlPid.zVelMax")
+P_VEL = _p("velCtlPid.vxKp")
+P_ATT_ILIM = _p("pid_attitude.roll_ilimit")
+P_RATE_ILIM = _p("pid_rate.roll_ilimit")
+P_RESET_ESTIMATION = _p("kalman.resetEstimation")
+
+# ---------------------------------------------------------------------------------------
+# Controller memory: one column per drone.  Position-stage PIDs (x, y, z, vx, vy, vz) keep
+# integral, previous measurement and two low-pass delay elements; attitude and rate PIDs
+# keep integral and previous measurement.
+
+C_POSPID = 0  # 6 PIDs x 4
+C_ATTPID = 24  # 3 PIDs x 2
+C_RATEPID = 30  # 3 PIDs x 2
+C_ATT_DES_ROLL, C_ATT_DES_PITCH, C_ATT_DES_YAW = 36, 37, 38
+C_RATE_DES_ROLL, C_RATE_DES_PITCH, C_RATE_DES_YAW = 39, 40, 41
+C_ACT_THRUST = 42
+C_OUT_ROLL, C_OUT_PITCH, C_OUT_YAW = 43, 44, 45
+C_CTRL_THRUST = 46
+C_PREV_SIGNATURE = 47
+C_EST = 48  # last estimate fed to the position stage: x, y, z, vx, vy, vz (for logging)
+N_CONTROL = 54
+
+POS_DT_S = 1.0 / POSITION_RATE_HZ
+ATT_DT_S = 1.0 / ATTITUDE_RATE_HZ
+_POS_PID_ILIMIT = 5000.0  # pid.h DEFAULT_PID_INTEGRATION_LIMIT
+_RP_LIMIT_OVERHEAD = 1.10
+_VEL_MAX_OVERHEAD = 1.10
+_VZ_OUTPUT_LIMIT = (PWM_MAX // 2) / 1000.0
+
+
+def lowpass_coefficients(sample_hz: float = POSITION_RATE_HZ,
+                         cutoff_hz: float = 20.0) -> np.ndarray:
+    """Second-order Butterworth low-pass ``[b0, b1, b2, a1, a2]`` as ``filter.c`` builds it
+    (the position and velocity PIDs filter their D term at 20 Hz by default)."""
+    ohm = math.tan(math.pi * cutoff_hz / sample_hz)
+    c = 1.0 + 2.0 * math.cos(math.pi / 4.0) * ohm + ohm * ohm
+    b0 = ohm * ohm / c
+    return np.array([b0, 2.0 * b0, b0, 2.0 * (ohm * ohm - 1.0) / c,
+                     (1.0 - 2.0 * math.cos(math.pi / 4.0) * ohm + ohm * ohm) / c])
+
+
+def initial_control_memory(n_drones: int) -> np.ndarray:
+    mem = np.zeros((N_CONTROL, n_drones))
+    mem[C_PREV_SIGNATURE] = -1.0  # forces a PID reset on the first tick
+    return mem
+
+
+@jitable
+def cap_angle(a):
+    """Wrap degrees to [-180, 180)."""
+    return a - 360.0 * np.floor((a + 180.0) / 360.0)
+
+
+@jitable
+def _clip(x, lim):
+    return np.minimum(np.maximum(x, -lim), lim)
+
+
+@jitable
+def _pid_pos(desired, measured, mem, base, prm, pbase, olimit, active, fc):
+    """One ``pidUpdate`` of a position-stage PID with its D-term low-pass; the state in
+    ``mem[base:base+4]`` only advances where ``active`` (the firmware skips the call)."""
+    error = desired - measured
+    raw = (mem[base + 1] - measured) / POS_DT_S
+    d0 = raw - mem[base + 2] * fc[3] - mem[base + 3] * fc[4]
+    deriv = d0 * fc[0] + mem[base + 2] * fc[1] + mem[base + 3] * fc[2]
+    integ = _clip(mem[base] + error * POS_DT_S, _POS_PID_ILIMIT)
+    out = prm[pbase] * error + prm[pbase + 2] * deriv + prm[pbase + 1] * integ
+    out = out + prm[pbase + 3] * desired
+    out = select(olimit != 0.0, _clip(out, olimit), out)
+    mem[base + 3] = select(active, mem[base + 2], mem[base + 3])
+    mem[base + 2] = select(active, d0, mem[base + 2])
+    mem[base + 1] = select(active, measured, mem[base + 1])
+    mem[base] = select(active, integ, mem[base])
+    return out
+
+
+@jitable
+def _pid_att(desired, measured, mem, base, prm, pbase, ilimit, dt, is_yaw):
+    """One ``pidUpdate`` without filter (attitude and rate PIDs) and no output limit."""
+    error = desired - measured
+    delta = mem[base + 1] - measured
+    if is_yaw:
+        error = select(error > 180.0, error - 360.0, select(error < -180.0, error + 360.0, error))
+        delta = select(delta > 180.0, delta - 360.0, select(delta < -180.0, delta + 360.0, delta))
+    integ = mem[base] + error * dt
+    integ = select(ilimit != 0.0, _clip(integ, ilimit), integ)
+    out = prm[pbase] * error + prm[pbase + 2] * delta / dt + prm[pbase + 1] * integ
+    out = out + prm[pbase + 3] * desired
+    mem[base] = integ
+    mem[base + 1] = measured
+    return out
+
+
+@jitable
+def _saturate_int16(x):
+    return np.trunc(np.minimum(np.maximum(x, -32767.0), 32767.0))
+
+
+@jitable
+def _reinitialize(mask, mem, px, py, pz, roll, pitch, yaw):
+    """``controllerPidReinitialize`` where ``mask``: PIDs and filters reset, attitude
+    setpoint roll/pitch set to the measured attitude."""
+    if not any_true(mask):
+        return
+    for j in range(6):
+        b = C_POSPID + 4 * j
+        mem[b] = select(mask, 0.0, mem[b])
+        mem[b + 2] = select(mask, 0.0, mem[b + 2])
+        mem[b + 3] = select(mask, 0.0, mem[b + 3])
+    mem[C_POSPID + 1] = select(mask, px, mem[C_POSPID + 1])
+    mem[C_POSPID + 5] = select(mask, py, mem[C_POSPID + 5])
+    mem[C_POSPID + 9] = select(mask, pz, mem[C_POSPID + 9])
+    for j in range(3, 6):
+        mem[C_POSPID + 4 * j + 1] = select(mask, 0.0, mem[C_POSPID + 4 * j + 1])
+    for j in range(3):
+        mem[C_ATTPID + 2 * j] = select(mask, 0.0, mem[C_ATTPID + 2 * j])
+        mem[C_RATEPID + 2 * j] = select(mask, 0.0, mem[C_RATEPID + 2 * j])
+        mem[C_RATEPID + 2 * j + 1] = select(mask, 0.0, mem[C_RATEPID + 2 * j + 1])
+    mem[C_ATTPID + 1] = select(mask, roll, mem[C_ATTPID + 1])
+    mem[C_ATTPID + 3] = select(mask, pitch, mem[C_ATTPID + 3])
+    mem[C_ATTPID + 5] = select(mask, yaw, mem[C_ATTPID + 5])
+    mem[C_ATT_DES_ROLL] = select(mask, roll, mem[C_ATT_DES_ROLL])
+    mem[C_ATT_DES_PITCH] = select(mask, pitch, mem[C_ATT_DES_PITCH])
+
+
+@jitable
+def controller_kernel(tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz, mem, prm, sp, fc):
+    """One 1 kHz firmware tick of ``controllerPid`` for the estimate given.
+
+    Position [m] and velocity [m/s] are world-frame estimates, ``roll``/``yaw`` [deg] ENU,
+    ``pitch`` [deg] in the legacy frame (nose up positive), ``gx, gy, gz`` the gyro [deg/s]
+    in body axes.  Updates ``mem`` (controller memory) in place.
+    """
+    sig = sp[S_SIGNATURE]
+    _reinitialize(sig != mem[C_PREV_SIGNATURE], mem, px, py, pz, roll, pitch, yaw)
+    mem[C_PREV_SIGNATURE] = sig
+    att_tick = tick % 2 == 0
+
+    if att_tick:
+        yaw_vel = sp[S_MODE_YAW] == MODE_VELOCITY
+        yaw_abs = (sp[S_MODE_YAW] == MODE_ABS) | (sp[S_MODE_QUAT] == MODE_ABS)
+        yd = cap_angle(mem[C_ATT_DES_YAW] + sp[S_RATE_YAW] * ATT_DT_S)
+        ymd = prm[P_YAW_MAX_DELTA]
+        delta = cap_angle(yd - yaw)
+        yd = select((ymd != 0.0) & (delta > ymd), yaw + ymd, yd)
+        yd = select((ymd != 0.0) & (delta < -ymd), yaw - ymd, yd)
+        yd = select(yaw_vel, yd, select(yaw_abs, sp[S_YAW], mem[C_ATT_DES_YAW]))
+        mem[C_ATT_DES_YAW] = cap_angle(yd)
+
+    if tick % 10 == 0:
+        cy = np.cos(np.radians(yaw))
+        sy = np.sin(np.radians(yaw))
+        x_abs = sp[S_MODE_X] == MODE_ABS
+        y_abs = sp[S_MODE_Y] == MODE_ABS
+        z_abs = sp[S_MODE_Z] == MODE_ABS
+        body = sp[S_VEL_BODY] != 0.0
+        out_x = _pid_pos(sp[S_POS_X] * cy + sp[S_POS_Y] * sy, px * cy + py * sy, mem, C_POSPID,
+                         prm, P_POS, prm[P_X_VEL_MAX] * _VEL_MAX_OVERHEAD, x_abs, fc)
+        out_y = _pid_pos(-sp[S_POS_X] * sy + sp[S_POS_Y] * cy, -px * sy + py * cy, mem,
+                         C_POSPID + 4, prm, P_POS + 4, prm[P_Y_VEL_MAX] * _VEL_MAX_OVERHEAD,
+                         y_abs, fc)
+        out_z = _pid_pos(sp[S_POS_Z], pz, mem, C_POSPID + 8, prm, P_POS + 8,
+                         np.maximum(prm[P_Z_VEL_MAX], 0.5) * _VEL_MAX_OVERHEAD, z_abs, fc)
+        gvx = sp[S_VEL_X]
+        gvy = sp[S_VEL_Y]
+        svx = select(x_abs, out_x, select(body, gvx, gvx * cy + gvy * sy))
+        svy = select(y_abs, out_y, select(body, gvy, gvy * cy - gvx * sy))
+        svz = select(z_abs, out_z, sp[S_VEL_Z])
+        # velocity controller
+        pitch_des = -_pid_pos(svx, vx * cy + vy * sy, mem, C_POSPID + 12, prm, P_VEL,
+                              prm[P_P_LIMIT] * _RP_LIMIT_OVERHEAD, True, fc)
+        roll_des = -_pid_pos(svy, -vx * sy + vy * cy, mem, C_POSPID + 16, prm, P_VEL + 4,
+                             prm[P_R_LIMIT] * _RP_LIMIT_OVERHEAD, True, fc)
+        mem[C_ATT_DES_ROLL] = _clip(roll_des, prm[P_R_LIMIT])
+        mem[C_ATT_DES_PITCH] = _clip(pitch_des, prm[P_P_LIMIT])
+        raw = _pid_pos(svz, vz, mem, C_POSPID + 20, prm, P_VEL + 8, _VZ_OUTPUT_LIMIT, True, fc)
+        thrust = np.maximum(raw * 1000.0 + prm[P_THRUST_BASE], prm[P_THRUST_MIN])
+        mem[C_ACT_THRUST] = np.minimum(np.maximum(thrust, 0.0), float(PWM_MAX))
+
+    if att_tick:
+        mem[C_ACT_THRUST] = select(sp[S_MODE_Z] == MODE_DISABLE, sp[S_THRUST], mem[C_ACT_THRUST])
+        manual_xy = (sp[S_MODE_X] == MODE_DISABLE) | (sp[S_MODE_Y] == MODE_DISABLE)
+        mem[C_ATT_DES_ROLL] = select(manual_xy, sp[S_ROLL], mem[C_ATT_DES_ROLL])
+        mem[C_ATT_DES_PITCH] = select(manual_xy, sp[S_PITCH], mem[C_ATT_DES_PITCH])
+        rr = _pid_att(mem[C_ATT_DES_ROLL], roll, mem, C_ATTPID, prm, P_ATT,
+                      prm[P_ATT_ILIM], ATT_DT_S, False)
+        pr = _pid_att(mem[C_ATT_DES_PITCH], pitch, mem, C_ATTPID + 2, prm, P_ATT + 4,
+                      prm[P_ATT_ILIM + 1], ATT_DT_S, False)
+        yr = _pid_att(mem[C_ATT_DES_YAW], yaw, mem, C_ATTPID + 4, prm, P_ATT + 8,
+                      prm[P_ATT_ILIM + 2], ATT_DT_S, True)
+        rr = select(sp[S_MODE_ROLL] == MODE_VELOCITY, sp[S_RATE_ROLL], rr)
+        pr = select(sp[S_MODE_PITCH] == MODE_VELOCITY, sp[S_RATE_PITCH], pr)
+        mem[C_RATE_DES_ROLL] = rr
+        mem[C_RATE_DES_PITCH] = pr
+        mem[C_RATE_DES_YAW] = yr
+        mem[C_OUT_ROLL] = _saturate_int16(
+            _pid_att(rr, gx, mem, C_RATEPID, prm, P_RATE, prm[P_RATE_ILIM], ATT_DT_S, False))
+        mem[C_OUT_PITCH] = _saturate_int16(
+            _pid_att(pr, -gy, mem, C_RATEPID + 2, prm, P_RATE + 4, prm[P_RATE_ILIM + 1],
+                     ATT_DT_S, False))
+        mem[C_OUT_YAW] = -_saturate_int16(
+            _pid_att(yr, gz, mem, C_RATEPID + 4, prm, P_RATE + 8, prm[P_RATE_ILIM + 2],
+                     ATT_DT_S, False))
+
+    thrust = mem[C_ACT_THRUST]
+    off = thrust == 0.0
+    mem[C_CTRL_THRUST] = thrust
+    mem[C_OUT_ROLL] = select(off, 0.0, mem[C_OUT_ROLL])
+    mem[C_OUT_PITCH] = select(off, 0.0, mem[C_OUT_PITCH])
+    mem[C_OUT_YAW] = select(off, 0.0, mem[C_OUT_YAW])
+    _reinitialize(off, mem, px, py, pz, roll, pitch, yaw)
+    mem[C_ATT_DES_YAW] = select(off, yaw, mem[C_ATT_DES_YAW])
+
+
+@jitable
+def mixer_kernel(mem):
+    """Legacy quadrotor mixer and the PWM cap; returns the four PWM ratios (m1..m4)."""
+    t = mem[C_CTRL_THRUST]
+    r = np.trunc(mem[C_OUT_ROLL] / 2.0)
+    p = np.trunc(mem[C_OUT_PITCH] / 2.0)
+    y = mem[C_OUT_YAW]
+    m1 = np.trunc(t - r + p + y)
+    m2 = np.trunc(t - r - p - y)
+    m3 = np.trunc(t + r - p + y)
+    m4 = np.trunc(t + r + p - y)
+    top = np.maximum(np.maximum(np.maximum(m1, m2), np.maximum(m3, m4)), 0.0)
+    cut = np.maximum(top - PWM_MAX, 0.0)
+    return (np.maximum(m1 - cut, 0.0), np.maximum(m2 - cut, 0.0),
+            np.maximum(m3 - cut, 0.0), np.maximum(m4 - cut, 0.0))

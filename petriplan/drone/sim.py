@@ -1,0 +1,602 @@
+"""Vectorised simulator of N Crazyflies: physics, motors, estimate, firmware-like control.
+
+One call of :meth:`Simulator.advance` runs whole firmware ticks of 1 ms.  In each tick, for
+every drone at once:
+
+1. the true position and world velocity enter a delay line (``feedback_delay_s``, rounded
+   to whole ticks); the estimate fed to the position and velocity loops is the delayed value
+   plus optional Gaussian noise.  Attitude is taken undelayed (an on-board IMU estimate);
+   the gyro gets optional noise;
+2. the controller of :mod:`petriplan.drone.control` runs (position/velocity at 100 Hz,
+   attitude/rate at 500 Hz) and the legacy mixer sets four PWM ratios;
+3. the physics advances ``1 ms / dt_physics_s`` RK4 steps of :mod:`petriplan.drone.model`
+   with first-order motors (``tau_up`` speeding up, ``tau_down`` slowing down; the motor
+   speed is integrated exactly at the RK4 stage times);
+4. ground contact: a drone that would go below z = 0 is put on the floor, levelled and
+   stopped (no bounce, no sliding), so a drone with motors off rests on the floor and lifts
+   off as soon as its thrust exceeds its weight.
+
+The per-tick kernel is written once; it runs on numpy arrays (all drones per operation) or,
+when numba is installed, compiled and looped per drone (``backend="auto"``/``"numba"``).
+Both give the same numbers to rounding (see the tests).  Randomness comes only from the
+``rng`` given (a ``numpy.random.Generator`` or a seed; default seed 0).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from petriplan.drone import control as ctl
+from petriplan.drone.control import (
+    C_CTRL_THRUST,
+    C_EST,
+    C_OUT_PITCH,
+    C_OUT_ROLL,
+    C_OUT_YAW,
+    ReadOnlyParamError,
+    cap_angle,
+    controller_kernel,
+    mixer_kernel,
+    param_spec,
+)
+from petriplan.drone.model import (
+    HAVE_NUMBA,
+    any_true,
+    derivative_kernel,
+    inputs_kernel,
+    jitable,
+    numba,
+    physics_constants,
+    pwm_rpm_kernel,
+    select,
+    state_derivative,
+)
+from petriplan.drone.params import (
+    MAIN_LOOP_RATE_HZ,
+    ControllerGains,
+    CrazyflieParams,
+)
+from petriplan.drone.setpoints import Setpoint, StopSetpoint
+from petriplan.errors import InputError, OptionalDependencyError
+
+__all__ = ["Simulator", "Recording", "LOG_VARIABLES", "rk4_step", "TICK_S"]
+
+#: Length of one firmware tick (the main loop runs at 1 kHz).
+TICK_S = 1.0 / MAIN_LOOP_RATE_HZ
+
+#: Log variables of :meth:`Simulator.log_variables`, with the firmware's log types.
+LOG_VARIABLES: tuple[tuple[str, str], ...] = (
+    *((f"stateEstimate.{n}", "float") for n in ("x", "y", "z", "vx", "vy", "vz", "roll",
+                                                "pitch", "yaw", "qx", "qy", "qz", "qw")),
+    *((f"stabilizer.{n}", "float") for n in ("roll", "pitch", "yaw", "thrust")),
+    *((f"controller.{n}", "float") for n in ("roll", "pitch", "yaw", "rollRate", "pitchRate",
+                                             "yawRate", "actuatorThrust", "cmd_thrust",
+                                             "cmd_roll", "cmd_pitch", "cmd_yaw")),
+    *((f"motor.m{i}", "uint16") for i in range(1, 5)),
+    ("pm.vbat", "float"),
+    *((f"kalman.varP{a}", "float") for a in ("X", "Y", "Z")),
+)
+
+# Simulation-constant vector indices.
+SK_DT, SK_EUP_H, SK_EUP_F, SK_EDN_H, SK_EDN_F, SK_SIG_POS, SK_SIG_VEL, SK_SIG_GYRO = range(8)
+
+
+@jitable
+def _motor_stage(cmd, rpm, sk):
+    """Rotor speed at half and full substep for a constant command (exact first order)."""
+    up = cmd > rpm
+    eh = select(up, sk[SK_EUP_H], sk[SK_EDN_H])
+    ef = select(up, sk[SK_EUP_F], sk[SK_EDN_F])
+    return cmd + (rpm - cmd) * eh, cmd + (rpm - cmd) * ef
+
+
+@jitable
+def _eval(b, d, h, ua, k):
+    return derivative_kernel(b[3] + h * d[3], b[4] + h * d[4], b[5] + h * d[5],
+                             b[6] + h * d[6], b[7] + h * d[7], b[8] + h * d[8],
+                             b[9] + h * d[9], b[10] + h * d[10], b[11] + h * d[11],
+                             ua[0], ua[1], ua[2], ua[3], k)
+
+
+@jitable
+def _physics_substep(x, rpm, c1, c2, c3, c4, k, sk):
+    """One RK4 step of the rigid body with the motors, then ground contact (in place)."""
+    h = sk[SK_DT]
+    a1, e1 = _motor_stage(c1, rpm[0], sk)
+    a2, e2 = _motor_stage(c2, rpm[1], sk)
+    a3, e3 = _motor_stage(c3, rpm[2], sk)
+    a4, e4 = _motor_stage(c4, rpm[3], sk)
+    u0 = inputs_kernel(rpm[0], rpm[1], rpm[2], rpm[3], k)
+    uh = inputs_kernel(a1, a2, a3, a4, k)
+    ue = inputs_kernel(e1, e2, e3, e4, k)
+    b = (x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9], x[10], x[11])
+    d1 = derivative_kernel(b[3], b[4], b[5], b[6], b[7], b[8], b[9], b[10], b[11],
+                           u0[0], u0[1], u0[2], u0[3], k)
+    d2 = _eval(b, d1, 0.5 * h, uh, k)
+    d3 = _eval(b, d2, 0.5 * h, uh, k)
+    d4 = _eval(b, d3, h, ue, k)
+    new = (b[0] + h / 6.0 * (d1[0] + 2.0 * d2[0] + 2.0 * d3[0] + d4[0]),
+           b[1] + h / 6.0 * (d1[1] + 2.0 * d2[1] + 2.0 * d3[1] + d4[1]),
+           b[2] + h / 6.0 * (d1[2] + 2.0 * d2[2] + 2.0 * d3[2] + d4[2]),
+           b[3] + h / 6.0 * (d1[3] + 2.0 * d2[3] + 2.0 * d3[3] + d4[3]),
+           b[4] + h / 6.0 * (d1[4] + 2.0 * d2[4] + 2.0 * d3[4] + d4[4]),
+           b[5] + h / 6.0 * (d1[5] + 2.0 * d2[5] + 2.0 * d3[5] + d4[5]),
+           b[6] + h / 6.0 * (d1[6] + 2.0 * d2[6] + 2.0 * d3[6] + d4[6]),
+           b[7] + h / 6.0 * (d1[7] + 2.0 * d2[7] + 2.0 * d3[7] + d4[7]),
+           b[8] + h / 6.0 * (d1[8] + 2.0 * d2[8] + 2.0 * d3[8] + d4[8]),
+           b[9] + h / 6.0 * (d1[9] + 2.0 * d2[9] + 2.0 * d3[9] + d4[9]),
+           b[10] + h / 6.0 * (d1[10] + 2.0 * d2[10] + 2.0 * d3[10] + d4[10]),
+           b[11] + h / 6.0 * (d1[11] + 2.0 * d2[11] + 2.0 * d3[11] + d4[11]))
+    for i in range(12):
+        x[i] = new[i]
+    grounded = new[2] < 0.0
+    if any_true(grounded):
+        x[2] = select(grounded, 0.0, new[2])
+        for i in range(3, 12):
+            if i != 8:
+                x[i] = select(grounded, 0.0, new[i])
+    rpm[0] = e1
+    rpm[1] = e2
+    rpm[2] = e3
+    rpm[3] = e4
+
+
+@jitable
+def _world_velocity(x):
+    sf, cf = np.sin(x[6]), np.cos(x[6])
+    st, ct = np.sin(x[7]), np.cos(x[7])
+    sp, cp = np.sin(x[8]), np.cos(x[8])
+    u, v, w = x[3], x[4], x[5]
+    return (cp * ct * u + (cp * st * sf - sp * cf) * v + (cp * st * cf + sp * sf) * w,
+            sp * ct * u + (sp * st * sf + cp * cf) * v + (sp * st * cf - cp * sf) * w,
+            -st * u + ct * sf * v + ct * cf * w)
+
+
+@jitable
+def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, delay, nsub, k, sk, fc):
+    """One 1 ms firmware tick for one drone (scalars) or all drones (numpy rows)."""
+    vwx, vwy, vwz = _world_velocity(x)
+    slots = delay + 1
+    ws = tick % slots
+    hist[ws, 0] = x[0]
+    hist[ws, 1] = x[1]
+    hist[ws, 2] = x[2]
+    hist[ws, 3] = vwx
+    hist[ws, 4] = vwy
+    hist[ws, 5] = vwz
+    rs = (tick + 1) % slots
+    ex = hist[rs, 0] + sk[SK_SIG_POS] * nz[0]
+    ey = hist[rs, 1] + sk[SK_SIG_POS] * nz[1]
+    ez = hist[rs, 2] + sk[SK_SIG_POS] * nz[2]
+    evx = hist[rs, 3] + sk[SK_SIG_VEL] * nz[3]
+    evy = hist[rs, 4] + sk[SK_SIG_VEL] * nz[4]
+    evz = hist[rs, 5] + sk[SK_SIG_VEL] * nz[5]
+    mem[C_EST] = ex
+    mem[C_EST + 1] = ey
+    mem[C_EST + 2] = ez
+    mem[C_EST + 3] = evx
+    mem[C_EST + 4] = evy
+    mem[C_EST + 5] = evz
+    gx = np.degrees(x[9]) + sk[SK_SIG_GYRO] * nz[6]
+    gy = np.degrees(x[10]) + sk[SK_SIG_GYRO] * nz[7]
+    gz = np.degrees(x[11]) + sk[SK_SIG_GYRO] * nz[8]
+    controller_kernel(tick, ex, ey, ez, evx, evy, evz, np.degrees(x[6]), -np.degrees(x[7]),
+                      cap_angle(np.degrees(x[8])), gx, gy, gz, mem, prm, sp, fc)
+    m1, m2, m3, m4 = mixer_kernel(mem)
+    pwm[0] = m1
+    pwm[1] = m2
+    pwm[2] = m3
+    pwm[3] = m4
+    c1 = pwm_rpm_kernel(m1, k)
+    c2 = pwm_rpm_kernel(m2, k)
+    c3 = pwm_rpm_kernel(m3, k)
+    c4 = pwm_rpm_kernel(m4, k)
+    for _ in range(nsub):
+        _physics_substep(x, rpm, c1, c2, c3, c4, k, sk)
+
+
+def _advance_python(n, tick0, x, rpm, pwm, mem, prm, sp, hist, noise, use_noise, delay, nsub,
+                    k, sk, fc):
+    for j in range(n):
+        tick_kernel(tick0 + j, x, rpm, pwm, mem, prm, sp, hist, noise[j * use_noise], delay,
+                    nsub, k, sk, fc)
+
+
+def _kernel_digest() -> int:
+    """A hash of the kernel's source files.  numba's on-disk cache only watches the file
+    of the compiled function; closing over this digest puts the other files into the cache
+    key, so an edited ``control.py`` or ``model.py`` is never served from a stale cache."""
+    from petriplan.drone import control, model, params, setpoints
+
+    h = hashlib.sha256()
+    for mod in (params, model, setpoints, control, sys.modules[__name__]):
+        try:
+            h.update(Path(mod.__file__).read_bytes())
+        except (OSError, TypeError):  # pragma: no cover - sources not on disk
+            h.update(mod.__name__.encode())
+    return int(h.hexdigest()[:15], 16)
+
+
+def _compile_numba(digest: int):  # pragma: no cover - compiled
+    def advance(n, tick0, x, rpm, pwm, mem, prm, sp, hist, noise, use_noise, delay, nsub,
+                k, sk, fc):
+        if digest < 0:  # never true; makes the digest part of numba's cache key
+            return
+        for j in range(n):
+            for i in range(x.shape[1]):
+                tick_kernel(tick0 + j, x[:, i], rpm[:, i], pwm[:, i], mem[:, i], prm[:, i],
+                            sp[:, i], hist[:, :, i], noise[j * use_noise, :, i], delay, nsub,
+                            k, sk, fc)
+
+    return numba.njit(cache=True)(advance)
+
+
+_advance_numba = _compile_numba(_kernel_digest()) if HAVE_NUMBA else None
+
+
+def rk4_step(state, motor_rpm, params: CrazyflieParams | None = None, dt_s: float = TICK_S):
+    """One open-loop RK4 step of ``(N, 12)`` states at constant ``(N, 4)`` rotor speeds
+    (no motor dynamics, no ground); a pure function for model checks."""
+    s = np.asarray(state, dtype=float)
+    k1 = state_derivative(s, motor_rpm, params)
+    k2 = state_derivative(s + 0.5 * dt_s * k1, motor_rpm, params)
+    k3 = state_derivative(s + 0.5 * dt_s * k2, motor_rpm, params)
+    k4 = state_derivative(s + dt_s * k3, motor_rpm, params)
+    return s + dt_s / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
+@dataclass(frozen=True)
+class Recording:
+    """Sampled trajectories: ``t_s (T,)``, ``position_m``/``velocity_mps``/``euler_deg``
+    ``(T, N, 3)`` (world frame; ENU ZYX angles, positive pitch = nose down) and
+    ``motor_pwm (T, N, 4)``."""
+
+    t_s: np.ndarray
+    position_m: np.ndarray
+    velocity_mps: np.ndarray
+    euler_deg: np.ndarray
+    motor_pwm: np.ndarray
+
+
+def _check_number(value, field: str, *, minimum: float = 0.0, strict: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise InputError(f"must be a number, got {value!r}", field=field)
+    value = float(value)
+    if not math.isfinite(value) or value < minimum or (strict and value == minimum):
+        op = ">" if strict else ">="
+        raise InputError(f"must be finite and {op} {minimum}, got {value}", field=field)
+    return value
+
+
+class Simulator:
+    """N Crazyflies with the firmware's PID controller, stepped together.
+
+    Parameters
+    ----------
+    n_drones: number of drones N.
+    params: airframe constants (shared by all drones).
+    gains: initial controller parameters (copied per drone, then changeable with
+        :meth:`set_param`).
+    dt_physics_s: RK4 step; must divide the 1 ms tick (0.001, 0.0005, ...).
+    feedback_delay_s: delay of the position/velocity estimate (rounded to whole ms).
+    position_noise_std_m, velocity_noise_std_mps, gyro_noise_std_dps: white Gaussian noise
+        added to the estimate fed to the controller (drawn every tick).
+    rng: ``numpy.random.Generator`` or seed for the noise (default: seed 0).
+    initial_positions: ``(N, 3)`` start positions [m]; default a 0.5 m grid line on the
+        floor along x.  ``initial_yaw_deg``: ``(N,)`` start yaw.
+    backend: ``"auto"`` (numba if installed), ``"numba"`` or ``"numpy"``.
+    record: keep a :class:`Recording` sampled every ``record_every_s`` (whole ms).
+
+    Raises :class:`~petriplan.errors.InputError` for bad arguments.
+    """
+
+    def __init__(
+        self,
+        n_drones: int = 1,
+        params: CrazyflieParams | None = None,
+        gains: ControllerGains | None = None,
+        *,
+        dt_physics_s: float = TICK_S,
+        feedback_delay_s: float = 0.0,
+        position_noise_std_m: float = 0.0,
+        velocity_noise_std_mps: float = 0.0,
+        gyro_noise_std_dps: float = 0.0,
+        rng: np.random.Generator | int | None = None,
+        initial_positions=None,
+        initial_yaw_deg=None,
+        backend: str = "auto",
+        record: bool = False,
+        record_every_s: float = 0.01,
+    ) -> None:
+        if (isinstance(n_drones, bool) or not isinstance(n_drones, (int, np.integer))
+                or n_drones < 1):
+            raise InputError(f"must be a positive integer, got {n_drones!r}", field="n_drones")
+        self._n = int(n_drones)
+        self._params = params or CrazyflieParams()
+        self._gains = gains or ControllerGains()
+        dt = _check_number(dt_physics_s, "dt_physics_s", strict=True)
+        nsub = round(TICK_S / dt)
+        if nsub < 1 or abs(nsub * dt - TICK_S) > 1e-12:
+            raise InputError(f"must divide the 1 ms tick, got {dt}", field="dt_physics_s")
+        self._nsub = nsub
+        self._delay_s = _check_number(feedback_delay_s, "feedback_delay_s")
+        self._delay_ticks = round(self._delay_s / TICK_S)
+        sig_p = _check_number(position_noise_std_m, "position_noise_std_m")
+        sig_v = _check_number(velocity_noise_std_mps, "velocity_noise_std_mps")
+        sig_g = _check_number(gyro_noise_std_dps, "gyro_noise_std_dps")
+        self._noisy = (sig_p + sig_v + sig_g) > 0.0
+        if rng is None or isinstance(rng, (int, np.integer)):
+            rng = np.random.default_rng(0 if rng is None else int(rng))
+        elif not isinstance(rng, np.random.Generator):
+            raise InputError("must be a numpy.random.Generator or an integer seed", field="rng")
+        self._rng = rng
+        if backend not in ("auto", "numba", "numpy"):
+            raise InputError(f"must be 'auto', 'numba' or 'numpy', got {backend!r}",
+                             field="backend")
+        if backend == "numba" and not HAVE_NUMBA:
+            raise OptionalDependencyError("numba", "the compiled simulator backend")
+        use_numba = backend == "numba" or (backend == "auto" and HAVE_NUMBA)
+        self._backend = "numba" if use_numba else "numpy"
+
+        n = self._n
+        if initial_positions is None:
+            pos = np.zeros((n, 3))
+            pos[:, 0] = 0.5 * np.arange(n)
+        else:
+            pos = np.asarray(initial_positions, dtype=float)
+            if pos.shape != (n, 3) or not np.all(np.isfinite(pos)):
+                raise InputError(f"must be a finite ({n}, 3) array", field="initial_positions")
+            pos = np.maximum(pos, [-np.inf, -np.inf, 0.0])
+        yaw = np.zeros(n) if initial_yaw_deg is None else np.asarray(initial_yaw_deg, dtype=float)
+        if yaw.shape != (n,) or not np.all(np.isfinite(yaw)):
+            raise InputError(f"must be a finite ({n},) array", field="initial_yaw_deg")
+
+        self._x = np.zeros((12, n))
+        self._x[0:3] = pos.T
+        self._x[8] = np.radians(yaw)
+        self._rpm = np.zeros((4, n))
+        self._pwm = np.zeros((4, n))
+        self._mem = ctl.initial_control_memory(n)
+        self._prm = ctl.param_table(self._gains, n)
+        self._sp = np.repeat(StopSetpoint().encode()[:, None], n, axis=1)
+        self._setpoints: list[Setpoint] = [StopSetpoint()] * n
+        self._hist = np.zeros((self._delay_ticks + 1, 6, n))
+        self._hist[:, 0:3, :] = pos.T[None]
+        self._k = physics_constants(self._params)
+        p = self._params
+        self._sk = np.array([
+            dt,
+            math.exp(-0.5 * dt / p.motor_tau_up_s), math.exp(-dt / p.motor_tau_up_s),
+            math.exp(-0.5 * dt / p.motor_tau_down_s), math.exp(-dt / p.motor_tau_down_s),
+            sig_p, sig_v, sig_g,
+        ])
+        self._fc = ctl.lowpass_coefficients()
+        self._zero_noise = np.zeros((1, 9, n))
+        self._tick = 0
+        self._pending_reset_clear = np.zeros(n, dtype=bool)
+
+        self._record_every = 0
+        self._rec: dict[str, list[np.ndarray]] | None = None
+        if record:
+            every = _check_number(record_every_s, "record_every_s", strict=True)
+            self._record_every = round(every / TICK_S)
+            if self._record_every < 1 or abs(self._record_every * TICK_S - every) > 1e-9:
+                raise InputError(f"must be a whole number of ms, got {every}",
+                                 field="record_every_s")
+            self._rec = {"t": [], "pos": [], "vel": [], "eul": [], "pwm": []}
+            self._record_sample()
+
+    # -- read-only views --------------------------------------------------------------
+    @property
+    def n_drones(self) -> int:
+        return self._n
+
+    @property
+    def params(self) -> CrazyflieParams:
+        return self._params
+
+    @property
+    def backend(self) -> str:
+        """``"numba"`` or ``"numpy"``: the kernel in use."""
+        return self._backend
+
+    @property
+    def time_s(self) -> float:
+        return self._tick * TICK_S
+
+    @property
+    def tick(self) -> int:
+        """Firmware ticks (ms) run so far."""
+        return self._tick
+
+    @property
+    def feedback_delay_s(self) -> float:
+        """The delay actually applied (whole ticks)."""
+        return self._delay_ticks * TICK_S
+
+    @property
+    def state(self) -> np.ndarray:
+        """A copy of the ``(N, 12)`` true states (see :mod:`petriplan.drone.model`)."""
+        return self._x.T.copy()
+
+    @property
+    def positions_m(self) -> np.ndarray:
+        return self._x[0:3].T.copy()
+
+    @property
+    def motor_pwm(self) -> np.ndarray:
+        """``(N, 4)`` PWM ratios m1..m4 of the last tick."""
+        return self._pwm.T.copy()
+
+    @property
+    def motor_rpm(self) -> np.ndarray:
+        """``(N, 4)`` rotor speeds [RPM]."""
+        return self._rpm.T.copy()
+
+    # -- commands ---------------------------------------------------------------------
+    def _indices(self, drones) -> np.ndarray:
+        if drones is None:
+            return np.arange(self._n)
+        try:
+            idx = np.arange(self._n)[drones]
+        except (IndexError, TypeError, ValueError):
+            raise InputError(f"not a drone index, slice or mask for {self._n} drones: {drones!r}",
+                             field="drone") from None
+        idx = np.atleast_1d(idx)
+        if isinstance(drones, (int, np.integer)) and not -self._n <= drones < self._n:
+            raise InputError(f"drone index {drones} out of range", field="drone")
+        return idx
+
+    def set_setpoint(self, drones, setpoint: Setpoint) -> None:
+        """Give ``setpoint`` to the drones selected by ``drones`` (index, slice, sequence,
+        boolean mask, or ``None`` for all).  It holds until replaced."""
+        if not isinstance(setpoint, Setpoint):
+            raise InputError(f"not a setpoint: {setpoint!r}", field="setpoint")
+        idx = self._indices(drones)
+        self._sp[:, idx] = setpoint.encode()[:, None]
+        for i in idx:
+            self._setpoints[int(i)] = setpoint
+
+    def setpoint(self, drone: int) -> Setpoint:
+        return self._setpoints[int(self._indices(drone)[0])]
+
+    def set_state(self, drones, state) -> None:
+        """Teleport drones to ``(12,)`` or ``(len(drones), 12)`` states; the delay line is
+        refilled with the new position and velocity (the controller memory is kept)."""
+        idx = self._indices(drones)
+        s = np.broadcast_to(np.asarray(state, dtype=float), (len(idx), 12))
+        if not np.all(np.isfinite(s)):
+            raise InputError("state must be finite", field="state")
+        self._x[:, idx] = s.T
+        vel = np.asarray(_world_velocity(self._x[:, idx]))
+        self._hist[:, 0:3, idx] = s[:, 0:3].T[None]
+        self._hist[:, 3:6, idx] = vel[None]
+
+    # -- parameters -------------------------------------------------------------------
+    def get_param(self, drone: int, full_name: str) -> float | int:
+        """Current value of ``"group.name"`` on one drone (int for integer types)."""
+        spec = param_spec(full_name)
+        i = int(self._indices(drone)[0])
+        value = self._prm[ctl.PARAM_INDEX[full_name], i]
+        return float(value) if spec.c_type == "float" else int(value)
+
+    def set_param(self, drones, full_name: str, value: float) -> float | int:
+        """Set ``"group.name"`` on the selected drones; takes effect at the next tick.
+
+        Returns the value as stored (float32-rounded, or an integer).  Raises
+        :class:`~petriplan.drone.control.UnknownParamError` (a ``KeyError``) for an unknown
+        name, :class:`~petriplan.drone.control.ReadOnlyParamError` for a read-only one and
+        :class:`~petriplan.errors.InputError` for a value the C type cannot hold.
+        """
+        spec = param_spec(full_name)
+        if spec.read_only:
+            raise ReadOnlyParamError("parameter is read-only", field=full_name)
+        stored = spec.coerce(value)
+        idx = self._indices(drones)
+        row = ctl.PARAM_INDEX[full_name]
+        self._prm[row, idx] = stored
+        if row == ctl.P_RESET_ESTIMATION:
+            self._pending_reset_clear[idx] = stored != 0
+        return stored if spec.c_type == "float" else int(stored)
+
+    # -- time -------------------------------------------------------------------------
+    def step(self, duration_s: float) -> None:
+        """Advance by ``duration_s`` (rounded to whole 1 ms ticks)."""
+        self.advance(round(_check_number(duration_s, "duration_s") / TICK_S))
+
+    def advance(self, n_ticks: int) -> None:
+        """Run ``n_ticks`` firmware ticks of 1 ms (each ``1 ms / dt_physics_s`` RK4 steps)."""
+        if isinstance(n_ticks, bool) or not isinstance(n_ticks, (int, np.integer)) or n_ticks < 0:
+            raise InputError(f"must be a non-negative integer, got {n_ticks!r}", field="n_ticks")
+        remaining = int(n_ticks)
+        while remaining > 0:
+            chunk = remaining
+            if self._rec is not None:
+                chunk = min(chunk, self._record_every - self._tick % self._record_every)
+            self._run(chunk)
+            remaining -= chunk
+            if self._rec is not None and self._tick % self._record_every == 0:
+                self._record_sample()
+        if n_ticks and self._pending_reset_clear.any():
+            self._prm[ctl.P_RESET_ESTIMATION, self._pending_reset_clear] = 0.0
+            self._pending_reset_clear[:] = False
+
+    def _run(self, n: int) -> None:
+        if self._noisy:
+            noise = self._rng.standard_normal((n, 9, self._n))
+            use = 1
+        else:
+            noise, use = self._zero_noise, 0
+        run = _advance_numba if self._backend == "numba" else _advance_python
+        run(n, self._tick, self._x, self._rpm, self._pwm, self._mem, self._prm, self._sp,
+            self._hist, noise, use, self._delay_ticks, self._nsub, self._k, self._sk, self._fc)
+        self._tick += n
+
+    # -- outputs ----------------------------------------------------------------------
+    def _record_sample(self) -> None:
+        assert self._rec is not None
+        self._rec["t"].append(np.array(self.time_s))
+        self._rec["pos"].append(self._x[0:3].T.copy())
+        self._rec["vel"].append(np.stack(_world_velocity(self._x), axis=1))
+        self._rec["eul"].append(np.degrees(self._x[6:9].T))
+        self._rec["pwm"].append(self._pwm.T.copy())
+
+    def recording(self) -> Recording:
+        """The samples so far (raises :class:`InputError` if ``record`` was not set)."""
+        if self._rec is None:
+            raise InputError("the simulator was created with record=False", field="record")
+        r = self._rec
+        return Recording(np.array(r["t"]), np.array(r["pos"]), np.array(r["vel"]),
+                         np.array(r["eul"]), np.array(r["pwm"]))
+
+    def log_variables(self, drone: int) -> dict[str, float]:
+        """Firmware log variables of one drone (names in :data:`LOG_VARIABLES`).
+
+        Angles in degrees with the firmware's legacy pitch (positive = nose up);
+        ``stateEstimate`` position/velocity are the (delayed, noisy) estimate the controller
+        last used; ``pm.vbat`` is ``battery_full_v`` minus a sag linear in mean PWM;
+        ``kalman.varP*`` is the position-noise variance plus 1e-6 m^2.
+        """
+        i = int(self._indices(drone)[0])
+        x = self._x[:, i]
+        m = self._mem[:, i]
+        roll, pitch = math.degrees(x[6]), -math.degrees(x[7])
+        yaw = float(cap_angle(math.degrees(x[8])))
+        cr, sr = math.cos(x[6] / 2), math.sin(x[6] / 2)
+        cp, sp = math.cos(x[7] / 2), math.sin(x[7] / 2)
+        cy, sy = math.cos(x[8] / 2), math.sin(x[8] / 2)
+        out = {
+            "stateEstimate.x": m[C_EST], "stateEstimate.y": m[C_EST + 1],
+            "stateEstimate.z": m[C_EST + 2], "stateEstimate.vx": m[C_EST + 3],
+            "stateEstimate.vy": m[C_EST + 4], "stateEstimate.vz": m[C_EST + 5],
+            "stateEstimate.roll": roll, "stateEstimate.pitch": pitch, "stateEstimate.yaw": yaw,
+            "stateEstimate.qx": sr * cp * cy - cr * sp * sy,
+            "stateEstimate.qy": cr * sp * cy + sr * cp * sy,
+            "stateEstimate.qz": cr * cp * sy - sr * sp * cy,
+            "stateEstimate.qw": cr * cp * cy + sr * sp * sy,
+            "stabilizer.roll": roll, "stabilizer.pitch": pitch, "stabilizer.yaw": yaw,
+            "stabilizer.thrust": m[C_CTRL_THRUST],
+            "controller.roll": m[ctl.C_ATT_DES_ROLL], "controller.pitch": m[ctl.C_ATT_DES_PITCH],
+            "controller.yaw": m[ctl.C_ATT_DES_YAW], "controller.rollRate": m[ctl.C_RATE_DES_ROLL],
+            "controller.pitchRate": m[ctl.C_RATE_DES_PITCH],
+            "controller.yawRate": m[ctl.C_RATE_DES_YAW],
+            "controller.actuatorThrust": m[ctl.C_ACT_THRUST],
+            "controller.cmd_thrust": m[C_CTRL_THRUST], "controller.cmd_roll": m[C_OUT_ROLL],
+            "controller.cmd_pitch": m[C_OUT_PITCH], "controller.cmd_yaw": m[C_OUT_YAW],
+        }
+        for j in range(4):
+            out[f"motor.m{j + 1}"] = int(self._pwm[j, i])
+        p = self._params
+        out["pm.vbat"] = p.battery_full_v - p.battery_sag_v_at_full_pwm * float(
+            self._pwm[:, i].mean()) / 65535.0
+        var = self._sk[SK_SIG_POS] ** 2 + 1e-6
+        for a in ("X", "Y", "Z"):
+            out[f"kalman.varP{a}"] = var
+        return {key: (v if isinstance(v, int) else float(v)) for key, v in out.items()}
+

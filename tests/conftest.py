@@ -1,0 +1,31 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLES = ROOT / "examples"
+
+
+@pytest.fixture(scope="session")
+def seed_scenario():
+    from petriplan.scenario import load_scenario
+
+    return load_scenario(EXAMPLES / "seed.yaml")
+
+
+@pytest.fixture(scope="session")
+def grid_scenario():
+    from petriplan.scenario import load_scenario
+
+    return load_scenario(EXAMPLES / "rmtool_grid.yaml")
+
+
+@pytest.fixture(scope="session")
+def seed_model(seed_scenario):
+    from petriplan.geometry import decompose
+    from petriplan.petri import team_model
+
+    d = decompose(seed_scenario)
+    return d, team_model(d, seed_scenario.robots)

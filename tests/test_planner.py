@@ -1,0 +1,160 @@
+"""The Boolean planner end to end on the library API."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from petriplan.generate import random_scenario
+from petriplan.petri import markings_of_runs
+from petriplan.pipeline import plan_mission
+from petriplan.planners import BooleanOptions, PlanStatus, plan_boolean
+from petriplan.spec import evaluate, parse
+
+SEED_SPEC = "!Y2 & Y1 & !final(Y1) & final(Y3) & final(Y4) & final(Y5)"
+
+
+def visits_of_runs(d, runs):
+    """Team-level visited and final regions according to the cell runs."""
+    names = d.region_names
+    visited = {names[g] for g in np.flatnonzero(d.labels[np.unique(runs)].any(axis=0))}
+    final = {names[g] for g in np.flatnonzero(d.labels[runs[:, -1]].any(axis=0))}
+    return visited, final
+
+
+@pytest.mark.parametrize("k", [None, 10])
+def test_seed_example_plan(seed_scenario, seed_model, k):
+    d, m = seed_model
+    spec = parse(SEED_SPEC)
+    plan = plan_boolean(m, spec, BooleanOptions(k=k))
+    assert plan.status == PlanStatus.OPTIMAL
+    assert plan.runs.shape == (seed_scenario.n_robots, plan.k + 1)
+    assert np.array_equal(markings_of_runs(plan.runs, m.n_places), plan.markings)
+    visited, final = visits_of_runs(d, plan.runs)
+    assert evaluate(spec, visited, final)
+    st = plan.stats
+    assert st["places"] == m.n_places and st["transitions"] == m.n_transitions
+    assert st["objective"] == pytest.approx(plan.objective)
+    assert st["distance"] == pytest.approx(float(m.w @ plan.firings.sum(axis=0)))
+    # congestion = the largest number of entries into one cell
+    assert st["congestion"] == int((m.post @ plan.firings.sum(axis=0)).max())
+
+
+def test_automatic_k_is_no_worse_than_a_fixed_one(seed_model):
+    _, m = seed_model
+    spec = parse(SEED_SPEC)
+    auto = plan_boolean(m, spec)
+    for k in (10, 20):
+        fixed = plan_boolean(m, spec, BooleanOptions(k=k))
+        assert auto.objective <= fixed.objective + 1e-6
+
+
+def test_formulations_give_the_same_optimum(seed_model):
+    _, m = seed_model
+    spec = parse(SEED_SPEC)
+    a = plan_boolean(m, spec, BooleanOptions(k=12, formulation="entries"))
+    b = plan_boolean(m, spec, BooleanOptions(k=12, formulation="seed"))
+    assert a.objective == pytest.approx(b.objective, rel=1e-9)
+
+
+def test_too_small_fixed_k_is_infeasible(seed_model):
+    _, m = seed_model
+    plan = plan_boolean(m, parse(SEED_SPEC), BooleanOptions(k=2))
+    assert plan.status == PlanStatus.INFEASIBLE
+    assert "k = 2" in plan.message
+    assert plan.runs is None
+
+
+@pytest.mark.parametrize(
+    "text, needle",
+    [
+        ("false", "contradiction"),
+        ("Y1 & !Y1", "both requires and forbids"),
+        ("final(Y1) & !Y1", "forbids visiting every cell"),
+        ("final(Y1) & final(Y2) & final(Y3) & final(Y4)", "any horizon"),  # 3 robots, 4 places
+        ("(Y1 | Y3) & !Y1 & !Y3", "both requires and forbids|any horizon|infeasible"),
+    ],
+)
+def test_unsatisfiable_missions_are_infeasible(seed_model, text, needle):
+    import re
+
+    _, m = seed_model
+    plan = plan_boolean(m, parse(text))
+    assert plan.status == PlanStatus.INFEASIBLE
+    assert re.search(needle, plan.message)
+
+
+def test_unreachable_region_is_infeasible():
+    from petriplan.scenario import scenario_from_dict
+
+    s = scenario_from_dict(
+        {
+            "workspace": [0, 0, 10, 4],
+            "obstacles": [[[4, 0], [6, 0], [6, 4], [4, 4]]],
+            "regions": {"L": {"box": [0, 0, 2, 2]}, "R": {"box": [8, 0, 10, 2]}},
+            "robots": [[1, 3]],
+        }
+    )
+    res = plan_mission(s, "final(R)")
+    assert res.plan.status == PlanStatus.INFEASIBLE
+    assert "no robot can reach it" in res.plan.message
+    assert plan_mission(s, "L & !R").plan.status == PlanStatus.OPTIMAL
+
+
+def test_non_cnf_mission_is_planned_and_verified(seed_scenario):
+    text = "(Y1 & final(Y5)) | (final(Y3) <-> Y4)"
+    res = plan_mission(seed_scenario, text)
+    assert res.plan.status == PlanStatus.OPTIMAL
+    assert res.plan.stats["auxiliary_variables"] > 0
+    assert res.verdict.ok
+
+
+def test_stopping_where_you_start_counts():
+    from petriplan.scenario import scenario_from_dict
+
+    s = scenario_from_dict(
+        {
+            "workspace": [0, 0, 4, 4],
+            "regions": {"A": {"box": [0, 0, 2, 2]}},
+            "robots": [[1, 1]],
+        }
+    )
+    res = plan_mission(s, "A & final(A)")
+    assert res.plan.status == PlanStatus.OPTIMAL
+    assert res.plan.stats["moves"] == 0
+    assert res.verdict.ok
+
+
+def test_time_limit_gives_a_status_not_a_crash(grid_scenario):
+    from petriplan.solve import SolveOptions
+
+    opts = BooleanOptions(k=60, solver=SolveOptions(time_limit_s=0.01, lp_first=False))
+    res = plan_mission(grid_scenario, options=opts)
+    assert res.plan.status in (PlanStatus.LIMIT, PlanStatus.FEASIBLE)
+    if res.plan.status == PlanStatus.LIMIT:
+        assert res.paths is None and "solver stopped" in res.plan.message
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_random_missions_are_verified(seed):
+    s = random_scenario(seed, n_obstacles=5, n_regions=4, n_robots=3)
+    names = s.region_names
+    text = f"{names[0]} & !{names[1]} & final({names[2]}) & (final({names[3]}) | {names[0]})"
+    res = plan_mission(s, text)
+    assert res.plan.status == PlanStatus.OPTIMAL
+    assert res.verdict.ok
+    visited, final = visits_of_runs(res.decomposition, res.plan.runs)
+    assert set(res.verdict.visited) == visited and set(res.verdict.final) == final
+
+
+def test_grid_example_plan(grid_scenario):
+    res = plan_mission(grid_scenario)
+    assert res.plan.status == PlanStatus.OPTIMAL
+    assert res.verdict.ok
+    ends = sorted(tuple(p[-1]) for p in res.paths)
+    assert ends == [(19.5, j + 0.5) for j in range(10)]
+    # every robot crossed the wall through its one gap, the cell [9, 10] x [4, 5]
+    d = res.decomposition
+    gap = d.locate(np.array([[9.5, 4.5]]))[0]
+    assert (res.plan.runs == gap).any(axis=1).all()
+    assert res.plan.stats["congestion"] >= 10
