@@ -292,6 +292,51 @@ class _Checker:
             )
         return box(xmin, ymin, xmax, ymax)
 
+    def region_name(self, key: Any) -> str:
+        rname = str(key)
+        if not isinstance(key, str) or not NAME_PATTERN.match(rname) or rname in KEYWORDS:
+            raise self.error(
+                f"regions.{rname}",
+                f"invalid region name {rname!r}: use letters, digits and '_', not starting "
+                "with a digit, and not 'true', 'false' or 'final'",
+            )
+        return rname
+
+    def decomposition_options(self, dec_raw: Any) -> DecompositionOptions | None:
+        if dec_raw is None:
+            return None
+        if isinstance(dec_raw, str):
+            dec_raw = {"method": dec_raw}
+        if not isinstance(dec_raw, Mapping):
+            raise self.error(
+                "decomposition", f"expected a method name or a mapping, found {_describe(dec_raw)}"
+            )
+        self.keys(dec_raw, _DECOMP_KEYS, "decomposition")
+        method = dec_raw.get("method", "triangular")
+        if not isinstance(method, str) or method not in DECOMPOSITION_METHODS:
+            raise self.error(
+                "decomposition.method",
+                f"unknown method {method!r} (choose one of {', '.join(DECOMPOSITION_METHODS)})",
+            )
+        cell = dec_raw.get("cell_size")
+        if cell is not None:
+            cell = self.number(cell, "decomposition.cell_size")
+            if cell <= 0:
+                raise self.error("decomposition.cell_size", f"must be positive, found {cell:g}")
+        return DecompositionOptions(method=method, cell_size=cell)
+
+    def spec(self, spec: Any, names: Sequence[str]) -> str | None:
+        if spec is None:
+            return None
+        if not isinstance(spec, str):
+            raise self.error("spec", f"expected a formula as text, found {_describe(spec)}")
+        try:
+            parse(spec, names, source=self.source, field="spec")
+        except SpecError as exc:
+            exc.line = self.lines.get("spec")
+            raise
+        return spec
+
     def keys(self, value: Mapping, allowed: Sequence[str], field: str) -> None:
         for k in value:
             if k not in allowed:
@@ -301,6 +346,14 @@ class _Checker:
                 raise self.error(
                     where, f"unknown key '{k}'{hint}; allowed keys: {', '.join(allowed)}"
                 )
+
+
+def _is_flat_numbers(value: Any, n: int) -> bool:
+    return (
+        isinstance(value, list | tuple)
+        and len(value) == n
+        and all(not isinstance(v, list | tuple | Mapping) for v in value)
+    )
 
 
 def _describe(value: Any) -> str:
@@ -332,7 +385,6 @@ def scenario_from_dict(
             f"found {_describe(data)}",
             source=source,
         )
-    chk.keys(data, _TOP_KEYS, "")
     for required in ("workspace", "robots"):
         if required not in data:
             raise ScenarioError(f"missing required key '{required}'", source=source, field=required)
@@ -343,20 +395,12 @@ def scenario_from_dict(
 
     # Workspace
     ws_raw = data["workspace"]
-    if (
-        isinstance(ws_raw, list | tuple)
-        and len(ws_raw) == 6
-        and all(not isinstance(v, list | tuple | Mapping) for v in ws_raw)
-    ):
-        raise chk.error(
-            "workspace",
-            "3D workspaces ([xmin, ymin, zmin, xmax, ymax, zmax]) are not supported yet",
-        )
-    if (
-        isinstance(ws_raw, list | tuple)
-        and len(ws_raw) == 4
-        and all(not isinstance(v, list | tuple | Mapping) for v in ws_raw)
-    ):
+    if _is_flat_numbers(ws_raw, 6):
+        from petriplan.scenario3d import scenario3d_from_dict
+
+        return scenario3d_from_dict(data, chk, name)
+    chk.keys(data, _TOP_KEYS, "")
+    if _is_flat_numbers(ws_raw, 4):
         workspace = chk.box(ws_raw, "workspace")
     else:
         workspace = chk.polygon(ws_raw, "workspace")
@@ -384,14 +428,8 @@ def scenario_from_dict(
     names: list[str] = []
     polys: list[Polygon] = []
     for key, value in reg_raw.items():
-        rname = str(key)
+        rname = chk.region_name(key)
         fld = f"regions.{rname}"
-        if not isinstance(key, str) or not NAME_PATTERN.match(rname) or rname in KEYWORDS:
-            raise chk.error(
-                fld,
-                f"invalid region name {rname!r}: use letters, digits and '_', not starting "
-                "with a digit, and not 'true', 'false' or 'final'",
-            )
         poly = chk.polygon(value, fld)
         if not ws_grown.covers(poly):
             raise chk.error(fld, "the region is not inside the workspace")
@@ -427,40 +465,8 @@ def scenario_from_dict(
         raise chk.error(f"robots[{i}]", f"the start ({x:g}, {y:g}) is {what}")
     robots.setflags(write=False)
 
-    # Decomposition options
-    dec_raw = data.get("decomposition")
-    decomposition = None
-    if dec_raw is not None:
-        if isinstance(dec_raw, str):
-            dec_raw = {"method": dec_raw}
-        if not isinstance(dec_raw, Mapping):
-            raise chk.error(
-                "decomposition", f"expected a method name or a mapping, found {_describe(dec_raw)}"
-            )
-        chk.keys(dec_raw, _DECOMP_KEYS, "decomposition")
-        method = dec_raw.get("method", "triangular")
-        if not isinstance(method, str) or method not in DECOMPOSITION_METHODS:
-            raise chk.error(
-                "decomposition.method",
-                f"unknown method {method!r} (choose one of {', '.join(DECOMPOSITION_METHODS)})",
-            )
-        cell = dec_raw.get("cell_size")
-        if cell is not None:
-            cell = chk.number(cell, "decomposition.cell_size")
-            if cell <= 0:
-                raise chk.error("decomposition.cell_size", f"must be positive, found {cell:g}")
-        decomposition = DecompositionOptions(method=method, cell_size=cell)
-
-    # Spec
-    spec = data.get("spec")
-    if spec is not None:
-        if not isinstance(spec, str):
-            raise chk.error("spec", f"expected a formula as text, found {_describe(spec)}")
-        try:
-            parse(spec, names, source=source, field="spec")
-        except SpecError as exc:
-            exc.line = chk.lines.get("spec")
-            raise
+    decomposition = chk.decomposition_options(data.get("decomposition"))
+    spec = chk.spec(data.get("spec"), names)
 
     return Scenario(
         name=name,

@@ -67,16 +67,85 @@ def _geom(path: np.ndarray):
     return Point(path[0]) if len(path) == 1 else LineString(path)
 
 
+def _fmt(p) -> str:
+    return "(" + ", ".join(f"{v:g}" for v in p) + ")"
+
+
+class _Geometry2D:
+    """Free space, region interiors and the checks of one 2D scenario."""
+
+    def __init__(self, scenario, tol: float):
+        self.tol = tol
+        self.workspace = scenario.workspace.buffer(tol, join_style="mitre")
+        self.free = scenario.free_space.buffer(tol, join_style="mitre")
+        shapely.prepare(self.free)
+        self.interiors = []
+        for poly in scenario.region_polygons:
+            inner = poly.buffer(-tol, join_style="mitre")
+            shapely.prepare(inner)
+            self.interiors.append(inner)
+
+    def collision(self, path: np.ndarray) -> tuple[int, str] | None:
+        if self.free.covers(_geom(path)):
+            return None
+        for i in range(max(len(path) - 1, 1)):
+            seg = _geom(path[i : i + 2])
+            if not self.free.covers(seg):
+                inside = self.workspace.covers(seg)
+                return i, "crosses an obstacle" if inside else "leaves the workspace"
+        return None  # pragma: no cover - the whole path was not covered, so a segment is not
+
+    def visits(self, path: np.ndarray) -> list[bool]:
+        geom = _geom(path)
+        return [inner.intersects(geom) for inner in self.interiors]
+
+    def ends(self, path: np.ndarray) -> list[bool]:
+        end = Point(path[-1])
+        return [inner.intersects(end) for inner in self.interiors]
+
+
+class _Geometry3D:
+    """The same for a 3D scenario: a drone of ``robot_radius`` must not touch anything."""
+
+    def __init__(self, scenario, tol: float):
+        from petriplan.shapes3d import point_inside, segment_enters
+
+        self.tol = tol
+        self.enters, self.inside = segment_enters, point_inside
+        self.workspace, self.obstacles = scenario.inflated(scenario.robot_radius)
+        self.regions = scenario.region_prisms
+
+    def _segments(self, path: np.ndarray):
+        if len(path) == 1:
+            return [(path[0], path[0])]
+        return list(zip(path[:-1], path[1:], strict=True))
+
+    def collision(self, path: np.ndarray) -> tuple[int, str] | None:
+        for i, (a, b) in enumerate(self._segments(path)):
+            if not self.workspace.covers_points(np.array([a, b]), self.tol).all():
+                return i, "comes too close to a wall (within robot_radius) or leaves the workspace"
+            if any(self.enters(a, b, o, self.tol) for o in self.obstacles):
+                return i, "comes within robot_radius of an obstacle"
+        return None
+
+    def visits(self, path: np.ndarray) -> list[bool]:
+        segs = self._segments(path)
+        return [
+            self.inside(path[0], r, self.tol)
+            or any(self.enters(a, b, r, self.tol) for a, b in segs)
+            for r in self.regions
+        ]
+
+    def ends(self, path: np.ndarray) -> list[bool]:
+        return [self.inside(path[-1], r, self.tol) for r in self.regions]
+
+
 def verify_paths(scenario, spec: Formula, paths: Sequence[Sequence[Sequence[float]]]) -> Verdict:
-    """Judge ``paths`` (one polyline per robot, in robot order) against ``spec`` on ``scenario``."""
+    """Judge ``paths`` (one polyline per robot, in robot order) against ``spec`` on ``scenario``
+    (2D: points [x, y]; 3D: points [x, y, z], checked with the drones' ``robot_radius``)."""
     tol = REL_TOL * scenario.scale
-    free = scenario.free_space.buffer(tol, join_style="mitre")
-    shapely.prepare(free)
-    interiors = []
-    for poly in scenario.region_polygons:
-        inner = poly.buffer(-tol, join_style="mitre")
-        shapely.prepare(inner)
-        interiors.append(inner)
+    dim = getattr(scenario, "dim", 2)
+    geo = _Geometry3D(scenario, tol) if dim == 3 else _Geometry2D(scenario, tol)
     names = scenario.region_names
     problems: list[str] = []
     if len(paths) != scenario.n_robots:
@@ -86,11 +155,12 @@ def verify_paths(scenario, spec: Formula, paths: Sequence[Sequence[Sequence[floa
     robots: list[RobotVerdict] = []
     who_visits: dict[str, list[int]] = {n: [] for n in names}
     who_ends: dict[str, list[int]] = {n: [] for n in names}
+    point = "[x, y, z]" if dim == 3 else "[x, y]"
     for r, raw in enumerate(paths):
         mine: list[str] = []
         path = np.asarray(raw, dtype=float)
-        if path.ndim != 2 or path.shape[0] == 0 or path.shape[1] != 2:
-            problems.append(f"robot {r}: the path is not a list of [x, y] points")
+        if path.ndim != 2 or path.shape[0] == 0 or path.shape[1] != dim:
+            problems.append(f"robot {r}: the path is not a list of {point} points")
             robots.append(RobotVerdict(r, (), (), tuple(mine), 0.0))
             continue
         if not np.isfinite(path).all():
@@ -101,28 +171,16 @@ def verify_paths(scenario, spec: Formula, paths: Sequence[Sequence[Sequence[floa
             start = scenario.robots[r]
             if np.linalg.norm(path[0] - start) > 1e3 * tol:
                 mine.append(
-                    f"robot {r}: the path starts at ({path[0][0]:g}, {path[0][1]:g}), "
-                    f"not at the robot's start ({start[0]:g}, {start[1]:g})"
+                    f"robot {r}: the path starts at {_fmt(path[0])}, "
+                    f"not at the robot's start {_fmt(start)}"
                 )
-        geom = _geom(path)
-        if not free.covers(geom):
-            for i in range(max(len(path) - 1, 1)):
-                seg = _geom(path[i : i + 2])
-                if not free.covers(seg):
-                    a, b = path[i], path[min(i + 1, len(path) - 1)]
-                    what = "leaves the workspace"
-                    if scenario.workspace.buffer(tol, join_style="mitre").covers(seg):
-                        what = "crosses an obstacle"
-                    mine.append(
-                        f"robot {r}: segment {i} from ({a[0]:g}, {a[1]:g}) to "
-                        f"({b[0]:g}, {b[1]:g}) {what}"
-                    )
-                    break
-        end = Point(path[-1])
-        visited = tuple(
-            n for n, inner in zip(names, interiors, strict=True) if inner.intersects(geom)
-        )
-        final = tuple(n for n, inner in zip(names, interiors, strict=True) if inner.intersects(end))
+        hit = geo.collision(path)
+        if hit is not None:
+            i, what = hit
+            b = path[min(i + 1, len(path) - 1)]
+            mine.append(f"robot {r}: segment {i} from {_fmt(path[i])} to {_fmt(b)} {what}")
+        visited = tuple(n for n, ok in zip(names, geo.visits(path), strict=True) if ok)
+        final = tuple(n for n, ok in zip(names, geo.ends(path), strict=True) if ok)
         for n in visited:
             who_visits[n].append(r)
         for n in final:

@@ -12,7 +12,7 @@ from petriplan.spec import parse, to_clauses
 SEED_SPEC = "!Y2 & Y1 & !final(Y1) & final(Y3) & final(Y4) & final(Y5)"
 
 
-@pytest.mark.parametrize("formulation", ["entries", "seed"])
+@pytest.mark.parametrize("formulation", ["crossings", "entries", "seed"])
 @pytest.mark.parametrize("k", [1, 4, 10])
 def test_sizes_follow_the_formula(seed_model, formulation, k):
     _, m = seed_model
@@ -65,7 +65,7 @@ def test_non_cnf_adds_auxiliary_binaries(seed_model):
     assert layout.n_vars == st["variables"]
 
 
-@pytest.mark.parametrize("formulation", ["entries", "seed"])
+@pytest.mark.parametrize("formulation", ["crossings", "entries", "seed"])
 def test_backends_and_lp_first_agree(seed_model, formulation):
     _, m = seed_model
     cf = to_clauses(parse(SEED_SPEC))

@@ -107,3 +107,43 @@ def test_inconsistent_firings_are_caught(seed_model):
     mk = np.array([m.m0, m.m0 + m.C @ s[0]])
     with pytest.raises(InternalError, match="more transitions than tokens"):
         token_runs(m, mk, s)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_flow_decomposition_realises_total_firings(seed_scenario, seed_model, seed):
+    from petriplan.petri.flows import decompose_flow, empty_cycles, runs_from_walks
+
+    d, m = seed_model
+    rng = np.random.default_rng(seed)
+    team = team_model(d, np.repeat(seed_scenario.robots, 2, axis=0))
+    marks, firings = _random_firings(team, 10, rng)
+    total = firings.sum(axis=0)
+    walks = decompose_flow(team, total)
+    assert walks is not None and empty_cycles(team, total) == []
+    # every walk starts at its robot's start, moves between adjacent cells, ends where the
+    # tokens end, and together the walks use every firing exactly once
+    used = np.zeros(team.n_transitions, dtype=np.int64)
+    for r, w in enumerate(walks):
+        assert w[0] == team.robot_places[r]
+        for a, b in zip(w[:-1], w[1:], strict=True):
+            used[team.transition(a, b)] += 1
+    assert np.array_equal(used, total)
+    runs = runs_from_walks(walks)
+    assert np.array_equal(markings_of_runs(runs, team.n_places)[-1], marks[-1])
+
+
+def test_flow_decomposition_finds_empty_cycles(seed_model):
+    from petriplan.petri.flows import decompose_flow, empty_cycles
+
+    d, m = seed_model
+    # a 2-cycle between two adjacent cells that hold no robot
+    occupied = set(m.robot_places.tolist())
+    t = next(
+        t for t in range(m.n_transitions) if m.src[t] not in occupied and m.dst[t] not in occupied
+    )
+    back = m.transition(int(m.dst[t]), int(m.src[t]))
+    sigma = np.zeros(m.n_transitions, dtype=np.int64)
+    sigma[[t, back]] = 1
+    assert decompose_flow(m, sigma) is None
+    comps = empty_cycles(m, sigma)
+    assert len(comps) == 1 and set(comps[0].tolist()) == {int(m.src[t]), int(m.dst[t])}

@@ -49,12 +49,16 @@ def test_automatic_k_is_no_worse_than_a_fixed_one(seed_model):
         assert auto.objective <= fixed.objective + 1e-6
 
 
-def test_formulations_give_the_same_optimum(seed_model):
+@pytest.mark.parametrize("flow_first", [True, False])
+def test_formulations_give_the_same_optimum(seed_model, flow_first):
     _, m = seed_model
     spec = parse(SEED_SPEC)
-    a = plan_boolean(m, spec, BooleanOptions(k=12, formulation="entries"))
-    b = plan_boolean(m, spec, BooleanOptions(k=12, formulation="seed"))
-    assert a.objective == pytest.approx(b.objective, rel=1e-9)
+    objs = [
+        plan_boolean(m, spec, BooleanOptions(k=12, formulation=f, flow_first=flow_first)).objective
+        for f in ("crossings", "entries", "seed")
+    ]
+    assert objs[0] == pytest.approx(objs[1], rel=1e-9)
+    assert objs[0] == pytest.approx(objs[2], rel=1e-9)
 
 
 def test_too_small_fixed_k_is_infeasible(seed_model):
@@ -158,3 +162,28 @@ def test_grid_example_plan(grid_scenario):
     gap = d.locate(np.array([[9.5, 4.5]]))[0]
     assert (res.plan.runs == gap).any(axis=1).all()
     assert res.plan.stats["congestion"] >= 10
+
+
+@pytest.mark.parametrize("text", [SEED_SPEC, "final(Y4) | (Y1 & !final(Y3))", "Y3 & final(Y1)"])
+def test_flow_plan_is_optimal_for_every_k(seed_model, text):
+    """A plan realised from the horizon-free relaxation costs no more than the k-step MILP's
+    optimum at any horizon (it meets their common lower bound)."""
+    _, m = seed_model
+    spec = parse(text)
+    fast = plan_boolean(m, spec)
+    assert fast.status == PlanStatus.OPTIMAL
+    assert fast.stats["solved_by"] == "horizon-free relaxation + flow decomposition"
+    assert np.array_equal(markings_of_runs(fast.runs, m.n_places), fast.markings)
+    for k in (fast.k, fast.k + 3):
+        slow = plan_boolean(m, spec, BooleanOptions(flow_first=False, k=k))
+        assert slow.status == PlanStatus.OPTIMAL
+        assert fast.objective <= slow.objective * (1 + 1e-6) + 1e-9
+    at_k = plan_boolean(m, spec, BooleanOptions(flow_first=False, k=fast.k))
+    assert fast.objective == pytest.approx(at_k.objective, rel=1e-6)
+
+
+def test_flow_plan_with_fixed_k_is_padded(seed_model):
+    _, m = seed_model
+    plan = plan_boolean(m, parse(SEED_SPEC), BooleanOptions(k=30))
+    assert plan.k == 30 and plan.runs.shape[1] == 31
+    assert plan.stats["variables"] == 30 * (m.n_places + m.n_transitions) + 2 * m.n_regions + 1

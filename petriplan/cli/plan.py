@@ -60,9 +60,9 @@ def add_parser(sub) -> None:
     )
     p.add_argument(
         "--formulation",
-        choices=("entries", "seed"),
-        default="entries",
-        help="trajectory rows: 'entries' (tighter, default) or the seed's 'seed'",
+        choices=("crossings", "entries", "seed"),
+        default="crossings",
+        help="trajectory rows: 'crossings' (tightest, default), 'entries', or the seed's 'seed'",
     )
     p.add_argument(
         "--solver",
@@ -115,10 +115,15 @@ def run(args: argparse.Namespace) -> int:
     if args.out:
         write_plan(args.out, doc)
     if args.plot:
-        from petriplan.viz.plot2d import plot_plan
-
         title = f"{scenario.name}: {result.spec_text}"
-        plot_plan(args.plot, scenario, result.decomposition, result.paths, title=title)
+        if scenario.dim == 3:
+            from petriplan.viz.plot3d import plot_plan_3d
+
+            plot_plan_3d(args.plot, scenario, result.paths, title=title)
+        else:
+            from petriplan.viz.plot2d import plot_plan
+
+            plot_plan(args.plot, scenario, result.decomposition, result.paths, title=title)
     st = plan.stats
     d = result.decomposition
     say(

@@ -5,6 +5,7 @@ from __future__ import annotations
 from petriplan.geometry.cells import Decomposition, build_decomposition, is_convex
 
 __all__ = ["Decomposition", "build_decomposition", "decompose", "is_convex", "METHODS"]
+# the 3D decomposition lives in petriplan.geometry.prisms (Decomposition3D)
 
 METHODS = ("triangular", "rectangular")
 
@@ -12,7 +13,7 @@ METHODS = ("triangular", "rectangular")
 def decompose(
     scenario, method: str | None = None, *, cell_size: float | None = None
 ) -> Decomposition:
-    """Split ``scenario``'s free space into labelled convex cells.
+    """Split ``scenario``'s free space into labelled convex cells (prisms for 3D scenarios).
 
     ``method`` and ``cell_size`` default to the scenario's ``decomposition`` entry, then to
     ``"triangular"``.  Raises :class:`~petriplan.errors.InputError` for an unknown method.
@@ -33,6 +34,10 @@ def decompose(
         )
     if cell_size is not None and not cell_size > 0:
         raise InputError(f"cell size must be positive, not {cell_size}", field="cell_size")
+    if getattr(scenario, "dim", 2) == 3:
+        from petriplan.geometry.prisms import prism_decomposition
+
+        return prism_decomposition(scenario, method, cell_size)
     args = (scenario.workspace, scenario.obstacles, scenario.region_polygons, scenario.free_space)
     if method == "triangular":
         cells = triangular_cells(*args)

@@ -18,11 +18,39 @@ import scipy.sparse as sp
 import shapely
 from shapely.geometry import Polygon
 
-__all__ = ["Decomposition", "build_decomposition", "is_convex"]
+__all__ = ["CellGraph", "Decomposition", "build_decomposition", "is_convex", "shared_edges"]
+
+
+class CellGraph:
+    """Adjacency helpers shared by the 2D and 3D decompositions (needs ``edges``, ``n_cells``)."""
+
+    edges: np.ndarray
+
+    @property
+    def n_edges(self) -> int:
+        return int(self.edges.shape[0])
+
+    @cached_property
+    def adjacency(self) -> sp.csr_matrix:
+        """Symmetric cell adjacency, entry = 1 + index of the shared edge (face in 3D)."""
+        n = self.n_cells
+        i, j = self.edges[:, 0], self.edges[:, 1]
+        e = np.arange(self.n_edges) + 1
+        return sp.csr_matrix(
+            (np.concatenate([e, e]), (np.concatenate([i, j]), np.concatenate([j, i]))),
+            shape=(n, n),
+        )
+
+    def edge_index(self, a: int, b: int) -> int:
+        """Index of the shared edge of adjacent cells ``a`` and ``b`` (KeyError otherwise)."""
+        k = int(self.adjacency[a, b])
+        if k == 0:
+            raise KeyError(f"cells {a} and {b} are not adjacent")
+        return k - 1
 
 
 @dataclass(frozen=True, eq=False)
-class Decomposition:
+class Decomposition(CellGraph):
     """Convex cells covering the free space, each wholly inside or outside every region.
 
     Attributes
@@ -55,35 +83,24 @@ class Decomposition:
     method: str
     parameters: dict[str, Any] = field(default_factory=dict)
 
+    dim = 2
+
     @property
     def n_cells(self) -> int:
         return len(self.cells)
 
     @property
-    def n_edges(self) -> int:
-        return int(self.edges.shape[0])
+    def measures(self) -> np.ndarray:
+        """Cell areas (the 3D decomposition gives volumes)."""
+        return self.areas
 
     @cached_property
     def _tree(self) -> shapely.STRtree:
         return shapely.STRtree(list(self.cells))
 
-    @cached_property
-    def adjacency(self) -> sp.csr_matrix:
-        """Symmetric cell adjacency, entry = 1 + index of the shared edge."""
-        n = self.n_cells
-        i, j = self.edges[:, 0], self.edges[:, 1]
-        e = np.arange(self.n_edges) + 1
-        return sp.csr_matrix(
-            (np.concatenate([e, e]), (np.concatenate([i, j]), np.concatenate([j, i]))),
-            shape=(n, n),
-        )
-
-    def edge_index(self, a: int, b: int) -> int:
-        """Index of the shared edge of adjacent cells ``a`` and ``b`` (KeyError otherwise)."""
-        k = int(self.adjacency[a, b])
-        if k == 0:
-            raise KeyError(f"cells {a} and {b} are not adjacent")
-        return k - 1
+    def boundary_distance(self, cell: int, point) -> float:
+        """Distance from ``point`` (inside ``cell``) to the cell's boundary."""
+        return float(self.cells[cell].exterior.distance(shapely.Point(point)))
 
     def locate(self, points: np.ndarray) -> np.ndarray:
         """The cell containing each point (the lowest index on shared boundaries), -1 if none."""
@@ -148,7 +165,7 @@ def build_decomposition(
 
     b = shapely.total_bounds(cell_arr)
     scale = float(math.hypot(b[2] - b[0], b[3] - b[1]))
-    edges, segments = _adjacency(cell_arr, scale)
+    edges, segments = shared_edges(cell_arr, scale)
     midpoints = segments.mean(axis=1) if len(segments) else np.zeros((0, 2))
     for arr in (centroids, areas, labels, edges, segments, midpoints):
         arr.setflags(write=False)
@@ -166,7 +183,7 @@ def build_decomposition(
     )
 
 
-def _adjacency(cells: np.ndarray, scale: float) -> tuple[np.ndarray, np.ndarray]:
+def shared_edges(cells: np.ndarray, scale: float) -> tuple[np.ndarray, np.ndarray]:
     """Pairs of cells whose boundaries share a segment of positive length, and that segment."""
     tree = shapely.STRtree(cells)
     a, b = tree.query(cells, predicate="intersects")

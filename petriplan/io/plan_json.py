@@ -72,7 +72,7 @@ def plan_document(result) -> dict[str, Any]:
                 {
                     "start": [float(v) for v in scenario.robots[r]],
                     "cells": [int(c) for c in plan.runs[r]],
-                    "path": [[float(x), float(y)] for x, y in result.paths[r]],
+                    "path": [[float(v) for v in p] for p in result.paths[r]],
                 }
             )
     stats = dict(plan.stats)

@@ -13,16 +13,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-import shapely
 
 from petriplan.geometry.cells import Decomposition
 
 __all__ = ["midpoint_paths", "path_length"]
-
-
-def _on_boundary(cell, a: np.ndarray, b: np.ndarray, tol: float) -> bool:
-    mid = shapely.Point((a + b) / 2.0)
-    return cell.exterior.distance(mid) <= tol
 
 
 def midpoint_paths(
@@ -43,7 +37,7 @@ def midpoint_paths(
             if nxt == cell:
                 continue
             mid = d.edge_midpoints[d.edge_index(cell, nxt)]
-            if _on_boundary(d.cells[cell], pts[-1], mid, tol):
+            if d.boundary_distance(cell, (pts[-1] + mid) / 2.0) <= tol:
                 pts.append(d.centroids[cell])
             pts.append(mid)
             cell = nxt

@@ -58,7 +58,7 @@ __all__ = [
 METHOD = "boolean-milp"
 #: time for the horizon-free relaxation (a lower bound and a fast infeasibility proof)
 AGGREGATE_BUDGET_S = 3.0
-FORMULATIONS = ("entries", "seed")
+FORMULATIONS = ("crossings", "entries", "seed")
 
 
 @dataclass(frozen=True)
@@ -72,12 +72,16 @@ class BooleanOptions:
     solver: SolveOptions = field(default_factory=SolveOptions)
     #: with automatic k, keep growing k while the optimum improves
     refine: bool = True
-    #: "entries" (default, tighter LP) or "seed" (the printed rows); see build_boolean_milp
-    formulation: str = "entries"
+    #: "crossings" (default, tightest LP), "entries" or "seed" (the printed rows); see
+    #: build_boolean_milp
+    formulation: str = "crossings"
     #: time for each refinement solve (default: 2 x the first plan's, within 0.25 .. 30 s)
     refine_budget_s: float | None = None
     #: the automatic search never builds a MILP larger than this (memory guard)
     max_variables: int = 3_000_000
+    #: first try to realise the horizon-free relaxation's optimum as robot walks (exact when it
+    #: works: see plan_boolean); False always solves the k-step MILP
+    flow_first: bool = True
 
     def __post_init__(self) -> None:
         for name in ("k", "k_max"):
@@ -149,18 +153,20 @@ def build_boolean_milp(
     lam: float = 1.0,
     mu: float = 1000.0,
     forbidden_places: np.ndarray | None = None,
-    formulation: str = "entries",
+    formulation: str = "crossings",
     aggregate: bool = False,
 ) -> tuple[MilpProblem, BooleanLayout]:
     """The seed's MILP for horizon ``k`` (rows in the order of the module docstring).
 
     ``formulation="seed"`` writes the upper trajectory row as printed,
-    ``x_g <= V_g sum_{i=0..k} m_i``.  The default ``"entries"`` writes it as
+    ``x_g <= V_g sum_{i=0..k} m_i``.  ``"entries"`` writes it as
     ``x_g <= V_g m_0 + V_g Post sum_i sigma_i`` (a robot that is in a region at some marking
-    started there or entered it).  Both have the same integer solutions and the same size, but
-    the second has a much tighter LP relaxation: a fraction of a token that lingers in a region
-    for several steps no longer counts as a whole visit, and in practice the relaxation's optimum
-    is integral, so HiGHS solves an LP instead of branching.
+    started there or entered one of its cells), and the default ``"crossings"`` as
+    ``x_g <= V_g m_0 + X_g sum_i sigma_i`` with ``X_g[t] = 1`` when transition t moves from a
+    cell outside region g to a cell inside it (a robot in g started there or crossed into it).
+    All three have the same integer solutions and the same size; the later ones have much
+    tighter LP relaxations: a fraction of a token lingering in a region, or shuttling between
+    two of its cells, no longer counts as a whole visit.
 
     ``aggregate=True`` (with ``k=1``) builds a relaxation valid for *every* horizon: sigma is the
     total firing count of a whole plan, the enabling rows and the lower trajectory rows are
@@ -235,7 +241,13 @@ def build_boolean_milp(
     if formulation == "seed" and not aggregate:
         A_tr_hi = hcat([(L.x_traj, IG), (L.m, Vsum)], G)
     else:  # xT - V Post sum_i sigma_i <= V m0: count entries into the region, not presence
-        entries = sp.kron(np.ones((1, k)), -(V @ post))
+        if formulation == "crossings":  # only moves into a region from outside it count
+            crossing = V @ post - V @ pre
+            crossing.data = np.maximum(crossing.data, 0)
+            crossing.eliminate_zeros()
+            entries = sp.kron(np.ones((1, k)), -crossing)
+        else:
+            entries = sp.kron(np.ones((1, k)), -(V @ post))
         A_tr_hi = hcat([(L.x_traj, IG), (L.sigma, entries)], G)
     rows.append((A_tr_hi, np.full(G, -inf), Vm0))
     # (6) congestion: Post sum_i sigma_i - b <= 0
@@ -442,6 +454,226 @@ def _grow(k: int) -> int:
     return max(k + 1, math.ceil(1.5 * k))
 
 
+def _firings_of_runs(model: TeamModel, runs: np.ndarray) -> np.ndarray:
+    k = runs.shape[1] - 1
+    firings = np.zeros((k, model.n_transitions), dtype=np.int64)
+    for i in range(k):
+        moved = runs[:, i] != runs[:, i + 1]
+        for a, b in zip(runs[moved, i], runs[moved, i + 1], strict=True):
+            firings[i, model.transition(int(a), int(b))] += 1
+    return firings
+
+
+def _walk_plan(model, spec, sigma, k_fixed):
+    """Robot walks that make every firing of ``sigma`` some robot can make (firings on empty
+    cycles are dropped: they only cost), as ``(runs, markings, firings, faked)``; ``faked`` are
+    the regions whose visit the dropped firings were needed for (the mission fails without
+    them).  ``None`` when the walks do not fit in ``k_fixed`` steps."""
+    from petriplan.petri.flows import robot_walks, runs_from_walks
+    from petriplan.petri.runs import markings_of_runs
+
+    walks, empty = robot_walks(model, sigma)
+    longest = max(len(w) - 1 for w in walks)
+    if k_fixed is not None and longest > k_fixed:
+        return None
+    runs = runs_from_walks(walks, k_fixed)
+    markings = markings_of_runs(runs, model.n_places)
+    firings = _firings_of_runs(model, runs)
+    V = model.V.toarray().astype(bool)
+    names = model.region_names
+    visited = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
+    ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
+    faked: list[int] = []
+    if not evaluate(spec, visited, ended):
+        touched = np.zeros(model.n_places, dtype=bool)
+        for comp in empty:
+            touched[comp] = True
+        faked = [
+            g for g in range(model.n_regions) if names[g] not in visited and (V[g] & touched).any()
+        ]
+        if not faked:  # pragma: no cover - the relaxation's x agree with its real visits
+            faked = [-1]
+    return runs, markings, firings, faked, empty
+
+
+def _with_reachability(
+    model: TeamModel, cf: ClauseForm, problem: MilpProblem, layout, forbidden: np.ndarray
+) -> MilpProblem:
+    """Add to the horizon-free relaxation, for every region g whose visit the formula names
+    (and where no robot starts), a unit of flow ``f^g`` from the robots' start places to the
+    cells of g along fired transitions only (``f^g_t <= sigma_t``), with at least ``x_g`` of it
+    arriving.  A visit then needs fired transitions that connect a start to g, so cycles that
+    no robot reaches cannot fake it; every plan satisfies these rows (the robot that visits g
+    walks such a path)."""
+    gidx = {g: i for i, g in enumerate(model.region_names)}
+    V = model.V.toarray().astype(bool)
+    regions = sorted({gidx[a.region] for a in cf.atoms if isinstance(a, Visit)})
+    allowed = np.ones(model.n_places, dtype=bool)
+    allowed[np.asarray(forbidden, dtype=np.int64)] = False
+    # no flow needed where a robot starts inside, nor where the mission forbids every cell
+    regions = [g for g in regions if not (V[g] & (model.m0 > 0)).any() and (V[g] & allowed).any()]
+    if not regions:
+        return problem
+    P, T = model.n_places, model.n_transitions
+    starts = np.flatnonzero(model.m0 > 0)
+    n0 = problem.n_vars
+    blocks_r, blocks_c, blocks_v = [], [], []
+    row_lo, row_hi = [], []
+    col_count = 0
+    n_rows = problem.n_rows
+    extra_rows = 0
+    for g in regions:
+        cells = np.flatnonzero(V[g])
+        f0 = n0 + col_count  # f^g_t
+        s0 = f0 + T  # supply at start places
+        d0 = s0 + len(starts)  # demand at the cells of g
+        col_count += T + len(starts) + len(cells)
+        # conservation at every place: in - out + supply - demand = 0
+        r = n_rows + extra_rows
+        blocks_r += [r + model.dst, r + model.src]
+        blocks_c += [f0 + np.arange(T), f0 + np.arange(T)]
+        blocks_v += [np.ones(T), -np.ones(T)]
+        blocks_r += [r + starts, r + cells]
+        blocks_c += [s0 + np.arange(len(starts)), d0 + np.arange(len(cells))]
+        blocks_v += [np.ones(len(starts)), -np.ones(len(cells))]
+        row_lo.append(np.zeros(P))
+        row_hi.append(np.zeros(P))
+        extra_rows += P
+        # capacity: f^g_t - sigma_t <= 0
+        r = n_rows + extra_rows
+        blocks_r += [r + np.arange(T), r + np.arange(T)]
+        blocks_c += [f0 + np.arange(T), layout.sigma + np.arange(T)]
+        blocks_v += [np.ones(T), -np.ones(T)]
+        row_lo.append(np.full(T, -np.inf))
+        row_hi.append(np.zeros(T))
+        extra_rows += T
+        # arrival: sum demand - x_g >= 0
+        r = n_rows + extra_rows
+        blocks_r += [np.full(len(cells), r), np.array([r])]
+        blocks_c += [d0 + np.arange(len(cells)), np.array([layout.x_traj + g])]
+        blocks_v += [np.ones(len(cells)), -np.ones(1)]
+        row_lo.append(np.zeros(1))
+        row_hi.append(np.full(1, np.inf))
+        extra_rows += 1
+    n = n0 + col_count
+    extra = sp.csr_matrix(
+        (np.concatenate(blocks_v), (np.concatenate(blocks_r) - n_rows, np.concatenate(blocks_c))),
+        shape=(extra_rows, n),
+    )
+    A = sp.vstack([sp.hstack([problem.A, sp.csr_matrix((n_rows, col_count))]), extra], format="csr")
+    return MilpProblem(
+        np.concatenate([problem.c, np.zeros(col_count)]),
+        A,
+        np.concatenate([problem.row_lower, *row_lo]),
+        np.concatenate([problem.row_upper, *row_hi]),
+        np.concatenate([problem.col_lower, np.zeros(col_count)]),
+        np.concatenate([problem.col_upper, np.ones(col_count)]),
+        np.concatenate([problem.integrality, np.zeros(col_count, dtype=bool)]),
+        {**problem.blocks, "reach": (n0, n)},
+    )
+
+
+def _solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, forbidden):
+    """Solve the horizon-free relaxation (with the reachability flows) and, with ``realise``,
+    try to turn its optimum into robot walks; firings on cycles that no robot reaches only cost
+    and are dropped.  Returns ``(result, problem, walk plan or None)``."""
+    t0 = time.perf_counter()
+    problem = _with_reachability(model, cf, problem, layout, forbidden)
+    res = solve(problem, opts)
+    plan = None
+    if realise and res.status == MilpStatus.OPTIMAL:
+        sig = res.x[layout.sigma : layout.x_traj]
+        s = np.rint(sig)
+        if np.abs(sig - s).max(initial=0.0) <= 1e-7:
+            attempt = _walk_plan(model, spec, s.astype(np.int64), k_fixed)
+            if attempt is not None and not attempt[3]:
+                plan = attempt[:3]
+    res = replace(res, solve_seconds=time.perf_counter() - t0)
+    return res, problem, plan
+
+
+def _finish_flow(
+    model,
+    cf,
+    spec_text,
+    options,
+    fast,
+    *,
+    agg,
+    agg_res,
+    base_stats,
+    attempts,
+    k_lower,
+    k_star,
+    t_start,
+    schedule_fixed,
+    forbidden,
+):
+    runs, markings, firings = fast
+    k = runs.shape[1] - 1
+    total_firings = firings.sum(axis=0)
+    distance = float(model.w @ total_firings)
+    congestion = int((model.post @ total_firings).max(initial=0))
+    objective = options.lam * distance + options.mu * congestion
+    sized, _ = build_boolean_milp(
+        model,
+        cf,
+        k,
+        lam=options.lam,
+        mu=options.mu,
+        forbidden_places=forbidden,
+        formulation=options.formulation,
+    )
+    search = {
+        "k_lower": k_lower,
+        "k_star": k_star,
+        "lower_bound": agg_res.bound,
+        "optimal_for_every_k": True,
+        "total_seconds": time.perf_counter() - t_start,
+        "attempts": [a.__dict__ for a in attempts],
+        "relaxation": agg.statistics(),
+    }
+    stats = {
+        **base_stats,
+        **sized.statistics(),
+        "k": k,
+        "solve_seconds": agg_res.solve_seconds,
+        "objective": objective,
+        "congestion": congestion,
+        "distance": distance,
+        "moves": int(total_firings.sum()),
+        "mip_gap": (
+            None
+            if agg_res.bound is None
+            else max(0.0, objective - agg_res.bound) / max(1.0, abs(objective))
+        ),
+        "nodes": agg_res.nodes,
+        "solved_by": "horizon-free relaxation + flow decomposition",
+        "lp_seconds": agg_res.lp_seconds,
+        "lambda": options.lam,
+        "mu": options.mu,
+        "formulation": options.formulation,
+        "search": search,
+    }
+    how = "fixed" if schedule_fixed else "automatic: the longest walk"
+    msg = (
+        f"optimal plan for '{spec_text}' with k = {k} ({how}); it meets the horizon-free "
+        "lower bound, so no horizon can do better"
+    )
+    return Plan(
+        PlanStatus.OPTIMAL,
+        msg,
+        METHOD,
+        k=k,
+        markings=markings,
+        firings=firings,
+        runs=runs,
+        objective=objective,
+        stats=stats,
+        attempts=tuple(attempts),
+    )
+
+
 def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None = None) -> Plan:
     """Plan the team for a Boolean ``spec``; the status tells whether a plan was found."""
     options = options or BooleanOptions()
@@ -488,46 +720,65 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
     best: tuple[int, MilpProblem, BooleanLayout, MilpResult] | None = None
     lower_bound = None
     all_k_optimal = False
-    if not schedule_fixed:
-        agg, _ = build_boolean_milp(
+    agg, agg_layout = build_boolean_milp(
+        model, cf, 1, lam=options.lam, mu=options.mu, forbidden_places=forbidden, aggregate=True
+    )
+    # the horizon-free relaxation: a bound, an infeasibility proof and, often, the plan itself;
+    # it never gets more than a few seconds
+    agg_opts = replace(
+        options.solver,
+        time_limit_s=min(AGGREGATE_BUDGET_S, options.solver.time_limit_s or AGGREGATE_BUDGET_S),
+    )
+    agg_res, agg, fast = _solve_relaxation(
+        model,
+        cf,
+        spec,
+        agg,
+        agg_layout,
+        agg_opts,
+        options.flow_first,
+        int(options.k) if schedule_fixed else None,
+        forbidden,
+    )
+    attempts.append(
+        Attempt(0, f"relaxation-{agg_res.status.value}", agg_res.solve_seconds, agg_res.objective)
+    )
+    if agg_res.status == MilpStatus.INFEASIBLE:
+        stats = {
+            **base_stats,
+            "search": {
+                "k_lower": k_lower,
+                "k_star": k_star,
+                "attempts": [a.__dict__ for a in attempts],
+            },
+        }
+        return Plan(
+            PlanStatus.INFEASIBLE,
+            "no plan satisfies the mission at any horizon: even the relaxation that "
+            "ignores time steps is infeasible",
+            METHOD,
+            stats=stats,
+            attempts=tuple(attempts),
+        )
+    if agg_res.bound is not None:
+        lower_bound = agg_res.bound
+    if fast is not None:
+        return _finish_flow(
             model,
             cf,
-            1,
-            lam=options.lam,
-            mu=options.mu,
-            forbidden_places=forbidden,
-            aggregate=True,
+            spec_text,
+            options,
+            fast,
+            agg=agg,
+            agg_res=agg_res,
+            base_stats=base_stats,
+            attempts=attempts,
+            k_lower=k_lower,
+            k_star=k_star,
+            t_start=t_start,
+            schedule_fixed=schedule_fixed,
+            forbidden=forbidden,
         )
-        # a bound for the refinement only: never let it cost more than a few seconds
-        agg_opts = replace(
-            options.solver,
-            time_limit_s=min(AGGREGATE_BUDGET_S, options.solver.time_limit_s or AGGREGATE_BUDGET_S),
-        )
-        agg_res = solve(agg, agg_opts)
-        attempts.append(
-            Attempt(
-                0, f"relaxation-{agg_res.status.value}", agg_res.solve_seconds, agg_res.objective
-            )
-        )
-        if agg_res.status == MilpStatus.INFEASIBLE:
-            stats = {
-                **base_stats,
-                "search": {
-                    "k_lower": k_lower,
-                    "k_star": k_star,
-                    "attempts": [a.__dict__ for a in attempts],
-                },
-            }
-            return Plan(
-                PlanStatus.INFEASIBLE,
-                "no plan satisfies the mission at any horizon: even the relaxation that "
-                "ignores time steps is infeasible",
-                METHOD,
-                stats=stats,
-                attempts=tuple(attempts),
-            )
-        if agg_res.bound is not None:
-            lower_bound = agg_res.bound
     refine_stopped = False
     size_capped = False
     per_step = model.n_places + model.n_transitions

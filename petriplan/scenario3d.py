@@ -1,0 +1,250 @@
+"""3D scenarios: a box workspace, prism/box obstacles and regions, drone starts.
+
+::
+
+    workspace: [0, 0, 0, 4, 2.5, 2.8]            # [xmin, ymin, zmin, xmax, ymax, zmax]
+    obstacles:
+      - {box: [1.5, 0, 0, 2.0, 1.5, 2.8]}
+      - {polygon: [[3, 0], [3.5, 0], [3.2, 0.6]], z: [0, 1.2]}   # a vertical prism
+    regions:
+      A: {box: [0.2, 0.2, 0.8, 0.8, 0.8, 1.4]}
+      B: {polygon: [[3, 1.5], [3.8, 1.5], [3.8, 2.3], [3, 2.3]], z: [0.5, 1.5]}
+    robots:                                      # drone start positions (hovering there)
+      - [0.3, 2.2, 0.3]
+    spec: "A & final(B)"
+    robot_radius: 0.07                           # m; default: a Crazyflie 2.0 (props included)
+    margin: 0.05                                 # m; planning keeps this much more clearance
+
+Planning uses obstacles inflated (and the workspace shrunk) by ``robot_radius + margin``;
+verification uses ``robot_radius`` only, so a flown trajectory may deviate from the plan by up
+to the margin and still be judged collision-free.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+
+from petriplan.errors import ScenarioError
+from petriplan.scenario import DecompositionOptions, _describe
+from petriplan.shapes3d import Prism, diameter, prism_box
+from petriplan.spec.boolean import Formula, parse
+
+__all__ = ["Scenario3D", "scenario3d_from_dict", "CRAZYFLIE_RADIUS_M", "DEFAULT_MARGIN_M"]
+
+#: half the motor-to-motor diagonal (92 mm) plus a propeller radius (22.5 mm), rounded up
+CRAZYFLIE_RADIUS_M = 0.07
+DEFAULT_MARGIN_M = 0.05
+_TOP_KEYS_3D = (
+    "name",
+    "workspace",
+    "obstacles",
+    "regions",
+    "robots",
+    "spec",
+    "decomposition",
+    "robot_radius",
+    "margin",
+)
+
+
+@dataclass(frozen=True, eq=False)
+class Scenario3D:
+    name: str
+    workspace: Prism
+    obstacles: tuple[Prism, ...]
+    region_names: tuple[str, ...]
+    region_prisms: tuple[Prism, ...]
+    robots: np.ndarray  # (N, 3)
+    spec: str | None = None
+    decomposition: DecompositionOptions | None = None
+    source: str = "<scenario>"
+    warnings: tuple[str, ...] = field(default=())
+    robot_radius: float = CRAZYFLIE_RADIUS_M
+    margin: float = DEFAULT_MARGIN_M
+
+    dim = 3
+
+    @property
+    def n_robots(self) -> int:
+        return int(self.robots.shape[0])
+
+    @cached_property
+    def scale(self) -> float:
+        return diameter(self.workspace.bounds)
+
+    @property
+    def clearance(self) -> float:
+        """What planning keeps between a drone's centre and any obstacle or wall."""
+        return self.robot_radius + self.margin
+
+    def inflated(self, clearance: float) -> tuple[Prism, tuple[Prism, ...]]:
+        """(workspace shrunk by ``clearance``, obstacles grown by it)."""
+        ws = self.workspace.grown(-clearance)
+        return ws, tuple(o.grown(clearance) for o in self.obstacles)
+
+    def parse_spec(self, text: str | None = None, *, source: str | None = None) -> Formula:
+        if text is None:
+            if self.spec is None:
+                raise ScenarioError(
+                    "the scenario has no 'spec' and none was given (use --spec)",
+                    source=self.source,
+                    field="spec",
+                )
+            return parse(self.spec, self.region_names, source=self.source, field="spec")
+        return parse(text, self.region_names, source=source or "--spec")
+
+    def in_free_space(self, points: np.ndarray, clearance: float, tol: float = 0.0) -> np.ndarray:
+        """Which points (n, 3) keep ``clearance`` from every wall and obstacle."""
+        ws, obs = self.inflated(clearance)
+        pts = np.asarray(points, dtype=float).reshape(-1, 3)
+        ok = ws.covers_points(pts, tol) if not ws.is_empty else np.zeros(len(pts), dtype=bool)
+        for o in obs:
+            ok &= ~o.contains_points(pts, tol)
+        return ok
+
+
+def _prism(chk, value: Any, fld: str) -> Prism:
+    if not isinstance(value, Mapping):
+        raise chk.error(
+            fld,
+            "expected {box: [xmin, ymin, zmin, xmax, ymax, zmax]} or "
+            f"{{polygon: [[x, y], ...], z: [zmin, zmax]}}, found {_describe(value)}",
+        )
+    keys = set(map(str, value))
+    if keys == {"box"}:
+        b = value["box"]
+        if not isinstance(b, list | tuple) or len(b) != 6:
+            raise chk.error(f"{fld}.box", f"expected 6 numbers, found {_describe(b)}")
+        nums = [chk.number(v, f"{fld}.box[{i}]") for i, v in enumerate(b)]
+        if not (nums[0] < nums[3] and nums[1] < nums[4] and nums[2] < nums[5]):
+            raise chk.error(f"{fld}.box", f"empty box: need min < max on every axis, found {nums}")
+        return prism_box(nums)
+    if keys == {"polygon", "z"}:
+        fp = chk.polygon(value["polygon"], f"{fld}.polygon")
+        z = value["z"]
+        if not isinstance(z, list | tuple) or len(z) != 2:
+            raise chk.error(f"{fld}.z", f"expected [zmin, zmax], found {_describe(z)}")
+        z0, z1 = (chk.number(v, f"{fld}.z[{i}]") for i, v in enumerate(z))
+        if not z0 < z1:
+            raise chk.error(f"{fld}.z", f"need zmin < zmax, found [{z0:g}, {z1:g}]")
+        return Prism(fp, z0, z1)
+    raise chk.error(
+        fld,
+        f"expected keys 'box', or 'polygon' and 'z'; found {', '.join(sorted(keys)) or 'none'}",
+    )
+
+
+def _inside(inner: Prism, outer: Prism, tol: float) -> bool:
+    return (
+        outer.footprint.buffer(tol, join_style="mitre").covers(inner.footprint)
+        and inner.zmin >= outer.zmin - tol
+        and inner.zmax <= outer.zmax + tol
+    )
+
+
+def scenario3d_from_dict(data: Mapping, chk, name: str) -> Scenario3D:
+    """Validate the 3D form (called by :func:`petriplan.scenario.scenario_from_dict`)."""
+    chk.keys(data, _TOP_KEYS_3D, "")
+    raw = data["workspace"]
+    nums = [chk.number(v, f"workspace[{i}]") for i, v in enumerate(raw)]
+    if not (nums[0] < nums[3] and nums[1] < nums[4] and nums[2] < nums[5]):
+        raise chk.error("workspace", f"empty box: need min < max on every axis, found {nums}")
+    workspace = prism_box(nums)
+    tol = 1e-9 * diameter(workspace.bounds)
+
+    radius = CRAZYFLIE_RADIUS_M
+    if "robot_radius" in data:
+        radius = chk.number(data["robot_radius"], "robot_radius")
+        if radius < 0:
+            raise chk.error("robot_radius", f"must be >= 0, found {radius:g}")
+    margin = DEFAULT_MARGIN_M
+    if "margin" in data:
+        margin = chk.number(data["margin"], "margin")
+        if margin < 0:
+            raise chk.error("margin", f"must be >= 0, found {margin:g}")
+
+    obs_raw = data.get("obstacles") or []
+    if not isinstance(obs_raw, list | tuple):
+        raise chk.error("obstacles", f"expected a list, found {_describe(obs_raw)}")
+    obstacles = []
+    for i, o in enumerate(obs_raw):
+        pr = _prism(chk, o, f"obstacles[{i}]")
+        if not _inside(pr, workspace, tol):
+            raise chk.error(f"obstacles[{i}]", "the obstacle is not inside the workspace")
+        obstacles.append(pr)
+
+    reg_raw = data.get("regions") or {}
+    if not isinstance(reg_raw, Mapping):
+        raise chk.error(
+            "regions", f"expected a mapping of names to shapes, found {_describe(reg_raw)}"
+        )
+    names, prisms = [], []
+    for key, value in reg_raw.items():
+        rname = chk.region_name(key)
+        pr = _prism(chk, value, f"regions.{rname}")
+        if not _inside(pr, workspace, tol):
+            raise chk.error(f"regions.{rname}", "the region is not inside the workspace")
+        names.append(rname)
+        prisms.append(pr)
+
+    rob_raw = data["robots"]
+    if not isinstance(rob_raw, list | tuple):
+        raise chk.error(
+            "robots", f"expected a list of start points [x, y, z], found {_describe(rob_raw)}"
+        )
+    if len(rob_raw) == 0:
+        raise chk.error("robots", "the team is empty: give at least one start [x, y, z]")
+    robots = np.array([chk.point(r, f"robots[{i}]", dim=3) for i, r in enumerate(rob_raw)])
+    robots.setflags(write=False)
+
+    scen = Scenario3D(
+        name=name,
+        workspace=workspace,
+        obstacles=tuple(obstacles),
+        region_names=tuple(names),
+        region_prisms=tuple(prisms),
+        robots=robots,
+        spec=None,
+        decomposition=chk.decomposition_options(data.get("decomposition")),
+        source=chk.source,
+        robot_radius=radius,
+        margin=margin,
+    )
+    inside_ws = workspace.covers_points(robots, tol)
+    clear = scen.in_free_space(robots, scen.clearance, tol)
+    for i in np.flatnonzero(~clear):
+        x, y, z = robots[i]
+        if not inside_ws[i]:
+            what = "is outside the workspace"
+        elif not scen.in_free_space(robots[i : i + 1], 0.0, tol)[0]:
+            what = "is inside an obstacle"
+        else:
+            what = (
+                f"is closer than robot_radius + margin = {scen.clearance:g} m to a wall "
+                "or an obstacle"
+            )
+        raise chk.error(f"robots[{i}]", f"the start ({x:g}, {y:g}, {z:g}) {what}")
+    warnings = []
+    ws_plan, _ = scen.inflated(scen.clearance)
+    if ws_plan.is_empty:  # pragma: no cover - a start inside it was checked above
+        raise chk.error("robot_radius", "robot_radius + margin leaves no room in the workspace")
+    spec = chk.spec(data.get("spec"), names)
+    return Scenario3D(
+        name=scen.name,
+        workspace=workspace,
+        obstacles=scen.obstacles,
+        region_names=scen.region_names,
+        region_prisms=scen.region_prisms,
+        robots=robots,
+        spec=spec,
+        decomposition=scen.decomposition,
+        source=scen.source,
+        warnings=tuple(warnings),
+        robot_radius=radius,
+        margin=margin,
+    )
