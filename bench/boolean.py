@@ -1,10 +1,9 @@
 """Boolean-mission benchmark: model sizes and solve times on the shipped examples and on random
 environments from 50 to 5000 cells with 1 to 50 robots.
 
-For every instance, in one run: the LP relaxation's time (the floor), petriplan's default solve
-(the 'entries' formulation, LP relaxation first), and the baseline it beats, the seed's
-formulation solved directly as a MILP.  All at the same horizon k, chosen automatically by
-petriplan (the examples are also run at the k their sources use).
+For every instance, in one run: petriplan's planner (automatic k unless the source fixes one),
+the baseline it beats (the seed's formulation solved directly as one MILP at the same k), and
+the LP relaxation of that MILP (the floor).
 
     python bench/boolean.py [--quick] [--time-limit S] [--no-write]
 """
@@ -21,13 +20,7 @@ from _results import machine, table, update_section
 from petriplan.generate import random_scenario
 from petriplan.geometry import decompose
 from petriplan.petri import team_model
-from petriplan.planners.boolean import (
-    BooleanOptions,
-    build_boolean_milp,
-    horizon_bounds,
-    plan_boolean,
-    solve_at_horizon,
-)
+from petriplan.planners.boolean import BooleanOptions, build_boolean_milp, plan_boolean
 from petriplan.scenario import DecompositionOptions, load_scenario
 from petriplan.solve import SolveOptions, solve
 from petriplan.spec import parse, to_clauses
@@ -46,50 +39,34 @@ def run_instance(label, scenario, spec_text, k, time_limit):
     cf = to_clauses(spec)
     solver = SolveOptions(time_limit_s=time_limit)
     t0 = time.perf_counter()
-    auto = plan_boolean(m, spec, BooleanOptions(k=k, solver=solver))
+    plan = plan_boolean(m, spec, BooleanOptions(k=k, solver=solver))
     wall = time.perf_counter() - t0
-    if not auto.status.has_plan:
-        return [
-            label,
-            m.n_places,
-            m.n_transitions,
-            m.n_robots,
-            "-",
-            "-",
-            "-",
-            "-",
-            "-",
-            auto.status.value,
-            "-",
-            "-",
-        ]
-    kk = auto.k
-    _, _, forb, _ = horizon_bounds(m, cf)
-    ours, _, mine = solve_at_horizon(m, cf, kk, BooleanOptions(solver=solver), forb)
-    lp = solve(ours.relaxed(), solver)
+    solve_s = sum(a.seconds for a in plan.attempts)
+    row = [label, m.n_places, m.n_transitions, m.n_robots]
+    if not plan.status.has_plan:
+        return row + ["-", "-", "-", fmt_s(solve_s), "-", plan.status.value, "-", fmt_s(wall)]
+    kk = plan.k
     seed, _ = build_boolean_milp(m, cf, kk, formulation="seed")
+    lp = solve(seed.relaxed(), solver)
     base = solve(seed, SolveOptions(time_limit_s=time_limit, lp_first=False))
-    st = ours.statistics()
-    same = (
-        base.objective is not None
-        and mine.objective is not None
-        and abs(base.objective - mine.objective) <= 1e-6 * max(1, abs(mine.objective))
-    )
-    base_txt = fmt_s(base.solve_seconds) + (
-        "" if base.status.value == "optimal" else f" ({base.status.value})"
-    )
-    return [
-        label,
-        m.n_places,
-        m.n_transitions,
-        m.n_robots,
+    st = plan.stats
+    if base.objective is None:
+        same = "baseline found none"
+    elif abs(base.objective - plan.objective) <= 1e-6 * max(1, abs(plan.objective)):
+        same = "yes"
+    else:
+        same = "petriplan better" if plan.objective < base.objective else "no"
+    base_txt = fmt_s(base.solve_seconds)
+    if base.status.value != "optimal":
+        base_txt += f" ({base.status.value})"
+    return row + [
         kk,
         st["variables"],
         fmt_s(lp.solve_seconds),
-        fmt_s(mine.solve_seconds),
+        fmt_s(solve_s),
         base_txt,
-        mine.method.upper() if mine.method == "lp" else "MILP",
-        "yes" if same else "no",
+        st["solved_by"],
+        same,
         fmt_s(wall),
     ]
 
@@ -134,11 +111,13 @@ def main():
 
     seed = load_scenario(ROOT / "examples" / "seed.yaml")
     grid = load_scenario(ROOT / "examples" / "rmtool_grid.yaml")
+    lab = load_scenario(ROOT / "examples" / "lab3d.yaml")
     instances = [
         ("seed-like, k=10 (seed's k)", seed, seed.spec, 10),
         ("seed-like, automatic k", seed, seed.spec, None),
         ("RMTool grid, k=40 (RMTool's k)", grid, grid.spec, 40),
         ("RMTool grid, automatic k", grid, grid.spec, None),
+        ("3D lab (prisms), automatic k", lab, lab.spec, None),
         *random_instances(args.quick),
     ]
     headers = [
@@ -149,11 +128,11 @@ def main():
         "k",
         "variables",
         "LP floor s",
-        "petriplan s",
+        "petriplan solver s",
         "seed MILP s",
-        "settled by",
+        "petriplan settled by",
         "same optimum",
-        "plan wall s",
+        "petriplan wall s",
     ]
     rows = []
     for label, s, spec, k in instances:
@@ -164,11 +143,12 @@ def main():
         [
             "## Boolean missions (`bench/boolean.py`)",
             "",
-            f"Machine: {machine()}.  Solver times are HiGHS run times at the same k.",
-            "*LP floor*: the LP relaxation alone.  *petriplan*: the default solve (the "
-            "'entries' trajectory rows, LP relaxation first, MILP only if it is fractional).  "
-            "*seed MILP*: the seed's printed formulation solved directly as a MILP, the "
-            "baseline.  *plan wall*: the whole automatic planner (horizon search included).",
+            f"Machine: {machine()}.",
+            "*petriplan solver*: HiGHS time of every solve petriplan made (the horizon-free "
+            "relaxation, then k-step MILPs only if it could not be realised); *petriplan wall*: "
+            "the whole planner.  *seed MILP*: the seed's printed formulation at petriplan's k, "
+            "solved directly as one MILP (the baseline); *LP floor*: its LP relaxation.  *same "
+            "optimum*: both objectives agree.",
             "",
             table(headers, rows),
         ]

@@ -1,7 +1,7 @@
 # A 3D mission in the seed's flight lab (a 4 x 2.5 x 2.8 m area) for three Crazyflie 2.0
 # drones: a wall with an opening, a table-like block and a hanging box; four regions of
-# interest.  Mission: someone inspects A and passes through B, nobody enters the no-fly
-# zone N, and the drones end up at C and D.
+# interest.  Mission: someone passes through B, nobody enters the no-fly
+# zone N, and the drones end up at A, C and D.
 name: lab3d
 workspace: [0, 0, 0, 4, 2.5, 2.8]
 obstacles:
@@ -19,4 +19,4 @@ robots:
   - [0.3, 0.3, 0.3]
   - [0.3, 1.2, 0.3]
   - [0.6, 2.2, 0.3]
-spec: "A & B & !N & final(C) & final(D)"
+spec: "B & !N & final(A) & final(C) & final(D)"

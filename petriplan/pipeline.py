@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from petriplan.errors import InternalError
 from petriplan.geometry import Decomposition, decompose
-from petriplan.paths.trajectories import midpoint_paths
+from petriplan.paths.trajectories import Trajectory, midpoint_trajectories
 from petriplan.petri.team import TeamModel, team_model
 from petriplan.planners.boolean import BooleanOptions, plan_boolean
 from petriplan.planners.plan import Plan
@@ -32,6 +32,8 @@ class MissionResult:
     paths: tuple | None
     verdict: Verdict | None
     timings: dict
+    #: the paths with the plan step of every waypoint (for time laws)
+    trajectories: tuple[Trajectory, ...] | None = None
 
     @property
     def spec_text(self) -> str:
@@ -65,9 +67,10 @@ def plan_mission(
     t2 = time.perf_counter()
     plan = plan_boolean(model, formula, options)
     t3 = time.perf_counter()
-    paths = verdict = None
+    paths = verdict = trajectories = None
     if plan.has_plan:
-        paths = midpoint_paths(dec, plan.runs, scenario.robots)
+        trajectories = midpoint_trajectories(dec, plan.runs, scenario.robots)
+        paths = tuple(t.points for t in trajectories)
         verdict = verify_paths(scenario, formula, paths)
         if not verdict.ok:
             raise InternalError(
@@ -81,4 +84,4 @@ def plan_mission(
         "plan_seconds": t3 - t2,
         "verify_seconds": t4 - t3,
     }
-    return MissionResult(scenario, dec, model, formula, plan, paths, verdict, timings)
+    return MissionResult(scenario, dec, model, formula, plan, paths, verdict, timings, trajectories)

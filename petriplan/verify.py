@@ -140,9 +140,18 @@ class _Geometry3D:
         return [self.inside(path[-1], r, self.tol) for r in self.regions]
 
 
-def verify_paths(scenario, spec: Formula, paths: Sequence[Sequence[Sequence[float]]]) -> Verdict:
+def verify_paths(
+    scenario,
+    spec: Formula,
+    paths: Sequence[Sequence[Sequence[float]]],
+    *,
+    start_tolerance: float | None = None,
+) -> Verdict:
     """Judge ``paths`` (one polyline per robot, in robot order) against ``spec`` on ``scenario``
-    (2D: points [x, y]; 3D: points [x, y, z], checked with the drones' ``robot_radius``)."""
+    (2D: points [x, y]; 3D: points [x, y, z], checked with the drones' ``robot_radius``).
+
+    A path must start within ``start_tolerance`` of its robot's start (default: a millionth of
+    the workspace diameter; a flown trajectory is allowed its tracking error)."""
     tol = REL_TOL * scenario.scale
     dim = getattr(scenario, "dim", 2)
     geo = _Geometry3D(scenario, tol) if dim == 3 else _Geometry2D(scenario, tol)
@@ -169,7 +178,8 @@ def verify_paths(scenario, spec: Formula, paths: Sequence[Sequence[Sequence[floa
             continue
         if r < scenario.n_robots:
             start = scenario.robots[r]
-            if np.linalg.norm(path[0] - start) > 1e3 * tol:
+            allowed = 1e3 * tol if start_tolerance is None else start_tolerance
+            if np.linalg.norm(path[0] - start) > allowed:
                 mine.append(
                     f"robot {r}: the path starts at {_fmt(path[0])}, "
                     f"not at the robot's start {_fmt(start)}"

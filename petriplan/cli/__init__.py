@@ -38,6 +38,7 @@ EXIT_INTERRUPTED = 130
 COMMAND_MODULES = (
     "petriplan.cli.plan",
     "petriplan.cli.verify",
+    "petriplan.cli.fly",
     "petriplan.cli.drone",
 )
 

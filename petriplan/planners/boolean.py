@@ -75,7 +75,7 @@ class BooleanOptions:
     #: "crossings" (default, tightest LP), "entries" or "seed" (the printed rows); see
     #: build_boolean_milp
     formulation: str = "crossings"
-    #: time for each refinement solve (default: 2 x the first plan's, within 0.25 .. 30 s)
+    #: time for each refinement solve (default: the first plan's solve time, 0.25 .. 10 s)
     refine_budget_s: float | None = None
     #: the automatic search never builds a MILP larger than this (memory guard)
     max_variables: int = 3_000_000
@@ -497,21 +497,16 @@ def _walk_plan(model, spec, sigma, k_fixed):
 
 
 def _with_reachability(
-    model: TeamModel, cf: ClauseForm, problem: MilpProblem, layout, forbidden: np.ndarray
+    model: TeamModel, problem: MilpProblem, layout, regions_wanted
 ) -> MilpProblem:
-    """Add to the horizon-free relaxation, for every region g whose visit the formula names
-    (and where no robot starts), a unit of flow ``f^g`` from the robots' start places to the
+    """Add to the horizon-free relaxation, for every region g of ``regions_wanted`` (where no
+    robot starts), a unit of flow ``f^g`` from the robots' start places to the
     cells of g along fired transitions only (``f^g_t <= sigma_t``), with at least ``x_g`` of it
     arriving.  A visit then needs fired transitions that connect a start to g, so cycles that
     no robot reaches cannot fake it; every plan satisfies these rows (the robot that visits g
     walks such a path)."""
-    gidx = {g: i for i, g in enumerate(model.region_names)}
     V = model.V.toarray().astype(bool)
-    regions = sorted({gidx[a.region] for a in cf.atoms if isinstance(a, Visit)})
-    allowed = np.ones(model.n_places, dtype=bool)
-    allowed[np.asarray(forbidden, dtype=np.int64)] = False
-    # no flow needed where a robot starts inside, nor where the mission forbids every cell
-    regions = [g for g in regions if not (V[g] & (model.m0 > 0)).any() and (V[g] & allowed).any()]
+    regions = [g for g in sorted(regions_wanted) if not (V[g] & (model.m0 > 0)).any()]
     if not regions:
         return problem
     P, T = model.n_places, model.n_transitions
@@ -574,20 +569,38 @@ def _with_reachability(
 
 
 def _solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, forbidden):
-    """Solve the horizon-free relaxation (with the reachability flows) and, with ``realise``,
-    try to turn its optimum into robot walks; firings on cycles that no robot reaches only cost
-    and are dropped.  Returns ``(result, problem, walk plan or None)``."""
+    """Solve the horizon-free relaxation and, with ``realise``, try to turn its optimum into
+    robot walks.  Firings on cycles that no robot reaches only cost and are dropped; when the
+    mission then fails, those cycles faked the visit of some regions, and the relaxation is
+    solved again with reachability flows for them (:func:`_with_reachability`), until the walks
+    carry the mission or no new region is faked.  Returns ``(result, problem, plan or None)``."""
     t0 = time.perf_counter()
-    problem = _with_reachability(model, cf, problem, layout, forbidden)
+    budget = opts.time_limit_s
+    base = problem
     res = solve(problem, opts)
     plan = None
-    if realise and res.status == MilpStatus.OPTIMAL:
+    flows: set[int] = set()
+    while realise and res.status == MilpStatus.OPTIMAL:
         sig = res.x[layout.sigma : layout.x_traj]
         s = np.rint(sig)
-        if np.abs(sig - s).max(initial=0.0) <= 1e-7:
-            attempt = _walk_plan(model, spec, s.astype(np.int64), k_fixed)
-            if attempt is not None and not attempt[3]:
-                plan = attempt[:3]
+        if np.abs(sig - s).max(initial=0.0) > 1e-7:
+            break
+        attempt = _walk_plan(model, spec, s.astype(np.int64), k_fixed)
+        if attempt is None:
+            break
+        runs, markings, firings, faked, _empty = attempt
+        if not faked:
+            plan = (runs, markings, firings)
+            break
+        new = {g for g in faked if g >= 0} - flows
+        if not new:
+            break
+        flows |= new
+        problem = _with_reachability(model, base, layout, flows)
+        left = None if budget is None else budget - (time.perf_counter() - t0)
+        if left is not None and left <= 0:
+            break
+        res = solve(problem, replace(opts, time_limit_s=left))
     res = replace(res, solve_seconds=time.perf_counter() - t0)
     return res, problem, plan
 
@@ -795,7 +808,7 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         if best is not None:  # refining: an optional improvement gets a bounded time budget
             budget = options.refine_budget_s
             if budget is None:
-                budget = min(max(0.25, 2 * best[3].solve_seconds), 30.0)
+                budget = min(max(0.25, best[3].solve_seconds), 10.0)
         problem, layout, res = solve_at_horizon(model, cf, k, options, forbidden, deadline, budget)
         attempts.append(Attempt(k, res.status.value, res.solve_seconds, res.objective))
         if best is not None and res.status != MilpStatus.OPTIMAL:

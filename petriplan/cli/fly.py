@@ -1,0 +1,135 @@
+"""``petriplan fly``: plan a 3D mission and fly it on simulated Crazyflie 2.0 drones."""
+
+from __future__ import annotations
+
+import argparse
+
+from petriplan.cli.common import (
+    Printer,
+    check_output_path,
+    nonnegative_float,
+    positive_float,
+    positive_int,
+)
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "fly",
+        help="plan a 3D mission and fly it in the drone simulator",
+        description="Plan a Boolean mission on a 3D scenario, turn every drone's waypoints into "
+        "a reference synchronised at every marking of the plan, fly all drones together with "
+        "the firmware-like cascaded PID controller, and judge the flown trajectories with the "
+        "verifier.  Exit codes: 0 flown and verified, 3 mission infeasible or the flight does "
+        "not meet it, 2 invalid input, 4 solver limit.",
+    )
+    p.add_argument("scenario", help="3D scenario file")
+    p.add_argument("--spec", help="Boolean mission, overriding the scenario's")
+    p.add_argument(
+        "--speed",
+        type=positive_float,
+        default=0.3,
+        metavar="V",
+        help="peak speed on every leg, m/s (default 0.3)",
+    )
+    p.add_argument("--out", metavar="FLIGHT.json", help="write the flight here ('-': stdout)")
+    p.add_argument("--plot", metavar="FILE", help="write a 3D picture (.png, .svg, .pdf)")
+    p.add_argument("--decomposition", choices=("triangular", "rectangular"))
+    p.add_argument("--k", type=positive_int, help="fix the number of steps")
+    p.add_argument("--time-limit", type=positive_float, metavar="S", help="planner time limit")
+    p.add_argument(
+        "--settle",
+        type=nonnegative_float,
+        default=3.0,
+        metavar="S",
+        help="hover at the end for this long, s (default 3)",
+    )
+    p.add_argument(
+        "--delay",
+        type=nonnegative_float,
+        default=0.0,
+        metavar="S",
+        help="position feedback delay, s (default 0)",
+    )
+    p.add_argument(
+        "--noise",
+        type=nonnegative_float,
+        default=0.0,
+        metavar="M",
+        help="position feedback noise (std), m (default 0)",
+    )
+    p.add_argument("--seed", type=int, default=0, help="noise seed")
+    p.add_argument(
+        "--no-lead", action="store_true", help="send the reference as it is (no v/Kp lead)"
+    )
+    p.add_argument("--quiet", "-q", action="store_true")
+    p.set_defaults(func=run)
+
+
+def _m(value) -> str:
+    return "-" if value is None else f"{value:.3f} m"
+
+
+def run(args: argparse.Namespace) -> int:
+    from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
+    from petriplan.flight import FlightOptions, FlightResult, fly_mission
+    from petriplan.io.flight_json import flight_document, write_flight
+    from petriplan.planners.boolean import BooleanOptions
+    from petriplan.planners.plan import PlanStatus
+    from petriplan.scenario import load_scenario
+    from petriplan.solve.milp import SolveOptions
+
+    check_output_path(args.out, "--out", (".json",))
+    check_output_path(args.plot, "--plot", (".png", ".svg", ".pdf"))
+    say = Printer(to_stderr=args.out == "-", quiet=args.quiet)
+    scenario = load_scenario(args.scenario)
+    options = FlightOptions(
+        speed_mps=args.speed,
+        settle_s=args.settle,
+        feedback_delay_s=args.delay,
+        position_noise_std_m=args.noise,
+        seed=args.seed,
+        lead=not args.no_lead,
+    )
+    plan_options = BooleanOptions(k=args.k, solver=SolveOptions(time_limit_s=args.time_limit))
+    result = fly_mission(
+        scenario,
+        args.spec,
+        options=options,
+        plan_options=plan_options,
+        decomposition=args.decomposition,
+    )
+    if not isinstance(result, FlightResult):
+        say(f"status    {result.plan.status.value}: {result.plan.message}")
+        return EXIT_INFEASIBLE if result.plan.status == PlanStatus.INFEASIBLE else EXIT_LIMIT
+    if args.out:
+        write_flight(args.out, flight_document(result))
+    if args.plot:
+        from petriplan.viz.plot3d import plot_plan_3d
+
+        plot_plan_3d(
+            args.plot,
+            scenario,
+            result.mission.paths,
+            title=f"{scenario.name}: {result.mission.spec_text} (flown)",
+            flown=list(result.flown),
+        )
+    st = result.stats
+    say(
+        f"plan      {result.mission.plan.message}",
+        f"flight    {st['duration']:.1f} s at {args.speed:g} m/s peak; tracking error RMS "
+        f"{100 * st['rms_error']:.1f} cm, max {100 * st['max_error']:.1f} cm",
+        f"clearance min separation {_m(st['min_separation'])}, "
+        f"min distance to an obstacle {_m(st['min_obstacle_distance'])}",
+    )
+    for i, ds in enumerate(result.drone_stats):
+        say(
+            f"  drone {i}: RMS {100 * ds['rms_error']:.1f} cm, max {100 * ds['max_error']:.1f} cm, "
+            f"flight time {ds['flight_time']:.1f} s"
+        )
+    say(f"verified  {result.verdict.summary()}")
+    if args.out and args.out != "-":
+        say(f"wrote     {args.out}")
+    if args.plot:
+        say(f"wrote     {args.plot}")
+    return EXIT_OK if result.verified else EXIT_INFEASIBLE

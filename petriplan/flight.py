@@ -1,0 +1,220 @@
+"""Flying a planned 3D mission on simulated Crazyflie 2.0 drones, and judging the flight.
+
+plan (Boolean MILP on the prism decomposition) -> per-drone waypoints synchronised at every
+marking -> a smooth time-parametrised reference -> position setpoints at 100 Hz to the
+firmware-like cascaded PID controller of every drone, all drones simulated together -> the
+flown trajectories judged by the verifier (with the drones' ``robot_radius``).
+
+The reference goes through the same waypoints as the plan, phase by phase: in phase i every
+drone flies the legs it reaches during the plan's step i, each leg with a minimum-jerk profile
+(at rest at every waypoint, peak speed ``speed_mps``); a phase starts when the slowest drone has
+finished the previous one.  Stopping at waypoints keeps the drones on the straight legs between
+cell faces (no corner cutting).  Because the firmware's PID position loop is a proportional
+velocity command (a constant-speed reference would lag by ``v / Kp``), the setpoint leads the
+reference by ``v_ref / Kp`` on each axis.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import shapely
+
+from petriplan.errors import InputError
+from petriplan.paths.trajectories import Trajectory
+from petriplan.pipeline import MissionResult, plan_mission
+from petriplan.planners.boolean import BooleanOptions
+from petriplan.verify import Verdict, verify_paths
+
+__all__ = ["FlightOptions", "FlightResult", "fly_mission", "reference_trajectories"]
+
+
+@dataclass(frozen=True)
+class FlightOptions:
+    speed_mps: float = 0.3
+    sample_period_s: float = 0.01  # setpoint rate and recording period
+    preroll_s: float = 3.0  # hover at the starts before the mission clock starts
+    settle_s: float = 3.0  # hold the final points after the last phase
+    lead: bool = True  # lead the setpoint by v_ref / Kp (see the module docstring)
+    feedback_delay_s: float = 0.0
+    position_noise_std_m: float = 0.0
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        for name in ("speed_mps", "sample_period_s"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0):
+                raise InputError(f"{name} must be a positive number, not {v}", field=name)
+        for name in ("preroll_s", "settle_s", "feedback_delay_s", "position_noise_std_m"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v >= 0):
+                raise InputError(f"{name} must be a number >= 0, not {v}", field=name)
+        ticks = self.sample_period_s / 0.001
+        if abs(ticks - round(ticks)) > 1e-9:
+            raise InputError(
+                "sample_period_s must be a whole number of milliseconds", field="sample_period_s"
+            )
+
+
+@dataclass(frozen=True, eq=False)
+class FlightResult:
+    mission: MissionResult
+    options: FlightOptions
+    t: np.ndarray  # (T,)
+    flown: np.ndarray  # (N, T, 3)
+    reference: np.ndarray  # (N, T, 3)
+    verdict: Verdict
+    drone_stats: tuple[dict, ...]
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def verified(self) -> bool:
+        return self.verdict.ok
+
+
+def _min_jerk(tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Position and velocity scalings of the minimum-jerk profile on [0, 1]."""
+    tau = np.clip(tau, 0.0, 1.0)
+    s = tau**3 * (10 - 15 * tau + 6 * tau**2)
+    ds = 30 * tau**2 * (1 - tau) ** 2
+    return s, ds
+
+
+def reference_trajectories(
+    trajectories: list[Trajectory] | tuple[Trajectory, ...], speed_mps: float, t: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, float, list[float]]:
+    """Reference positions and velocities (N, len(t), d) of the team at times ``t``, the end of
+    the last phase, and each drone's own end of motion."""
+    peak = 1.875  # minimum-jerk peak speed / mean speed
+    legs = []  # per drone: (phase, length)
+    n_phases = max(int(tr.steps.max()) for tr in trajectories)
+    durations = np.zeros(n_phases + 1)
+    for tr in trajectories:
+        seg = np.linalg.norm(np.diff(tr.points, axis=0), axis=1)
+        dur = peak * seg / speed_mps
+        per = np.bincount(tr.steps[1:], weights=dur, minlength=n_phases + 1)
+        durations = np.maximum(durations, per)
+        legs.append(dur)
+    bounds = np.concatenate([[0.0], np.cumsum(durations[1:])])
+    N, T, dim = len(trajectories), len(t), trajectories[0].points.shape[1]
+    pos = np.empty((N, T, dim))
+    vel = np.zeros((N, T, dim))
+    ends = []
+    for r, (tr, dur) in enumerate(zip(trajectories, legs, strict=True)):
+        p = tr.points
+        pos[r] = p[0]
+        clock = 0.0
+        for j in range(1, len(p)):
+            clock = max(clock, bounds[int(tr.steps[j]) - 1])
+            t0, t1 = clock, clock + dur[j - 1]
+            inside = (t >= t0) & (t < t1)
+            if t1 > t0:
+                s, ds = _min_jerk((t[inside] - t0) / (t1 - t0))
+                pos[r, inside] = p[j - 1] + s[:, None] * (p[j] - p[j - 1])
+                vel[r, inside] = ds[:, None] * (p[j] - p[j - 1]) / (t1 - t0)
+            pos[r, t >= t1] = p[j]
+            clock = t1
+        ends.append(clock)
+    return pos, vel, float(bounds[-1]), ends
+
+
+def _distance_to_prism(points: np.ndarray, prism) -> np.ndarray:
+    """Euclidean distance from points (n, 3) to a prism (0 inside)."""
+    d_xy = shapely.distance(prism.footprint, shapely.points(points[:, :2]))
+    d_z = np.maximum(0.0, np.maximum(prism.zmin - points[:, 2], points[:, 2] - prism.zmax))
+    return np.hypot(d_xy, d_z)
+
+
+def fly_mission(
+    scenario,
+    spec=None,
+    *,
+    options: FlightOptions | None = None,
+    plan_options: BooleanOptions | None = None,
+    decomposition: str | None = None,
+) -> FlightResult | MissionResult:
+    """Plan ``scenario`` (3D) and fly the plan.  Returns the :class:`MissionResult` alone when
+    there is no plan to fly (its status says why)."""
+    from petriplan.drone import PositionSetpoint, Simulator
+    from petriplan.drone.model import hover_state
+
+    options = options or FlightOptions()
+    if getattr(scenario, "dim", 2) != 3:
+        raise InputError(
+            "flying needs a 3D scenario (workspace [xmin, ymin, zmin, xmax, ymax, zmax])",
+            source=scenario.source,
+            field="workspace",
+        )
+    mission = plan_mission(scenario, spec, decomposition=decomposition, options=plan_options)
+    if not mission.plan.has_plan:
+        return mission
+    trajs = list(mission.trajectories)
+    dt = options.sample_period_s
+    # the length of the flight: the reference, then settle_s of hovering at the end
+    probe = np.array([0.0])
+    _, _, t_end, _ = reference_trajectories(trajs, options.speed_mps, probe)
+    n_samples = int(math.ceil((t_end + options.settle_s) / dt)) + 1
+    t = np.arange(n_samples) * dt
+    ref, vref, _, ends = reference_trajectories(trajs, options.speed_mps, t)
+
+    N = scenario.n_robots
+    sim = Simulator(
+        N,
+        initial_positions=scenario.robots,
+        feedback_delay_s=options.feedback_delay_s,
+        position_noise_std_m=options.position_noise_std_m,
+        rng=options.seed,
+    )
+    for i in range(N):
+        sim.set_state(i, hover_state(scenario.robots[i]))
+        sim.set_setpoint(i, PositionSetpoint(*map(float, scenario.robots[i]), 0.0))
+    sim.step(options.preroll_s)
+    kp = np.array([[sim.get_param(i, f"posCtlPid.{a}Kp") for a in "xyz"] for i in range(N)])
+    flown = np.empty((N, n_samples, 3))
+    ticks = round(dt / 0.001)
+    for j in range(n_samples):
+        flown[:, j] = sim.state[:, 0:3]
+        cmd = ref[:, j] + (vref[:, j] / kp if options.lead else 0.0)
+        for i in range(N):
+            sim.set_setpoint(
+                i, PositionSetpoint(float(cmd[i, 0]), float(cmd[i, 1]), float(cmd[i, 2]), 0.0)
+            )
+        sim.advance(ticks)
+
+    spec_f = mission.spec
+    verdict = verify_paths(
+        scenario, spec_f, [flown[i] for i in range(N)], start_tolerance=scenario.margin
+    )
+    err = np.linalg.norm(flown - ref, axis=2)  # (N, T)
+    drone_stats = []
+    for i in range(N):
+        d_obs = [_distance_to_prism(flown[i], o).min() for o in scenario.obstacles]
+        drone_stats.append(
+            {
+                "rms_error": float(np.sqrt(np.mean(err[i] ** 2))),
+                "max_error": float(err[i].max()),
+                "flight_time": float(ends[i]),
+                "final_error": float(err[i, -1]),
+                "min_obstacle_distance": float(min(d_obs)) if d_obs else None,
+            }
+        )
+    sep = np.inf
+    for a in range(N):
+        for b in range(a + 1, N):
+            sep = min(sep, float(np.linalg.norm(flown[a] - flown[b], axis=1).min()))
+    obstacle_d = [
+        s["min_obstacle_distance"] for s in drone_stats if s["min_obstacle_distance"] is not None
+    ]
+    stats = {
+        "rms_error": float(np.sqrt(np.mean(err**2))),
+        "max_error": float(err.max()),
+        "min_separation": None if not np.isfinite(sep) else sep,
+        "min_obstacle_distance": min(obstacle_d) if obstacle_d else None,
+        "duration": float(t_end),
+        "speed_mps": options.speed_mps,
+        "robot_radius": scenario.robot_radius,
+        "margin": scenario.margin,
+    }
+    return FlightResult(mission, options, t, flown, ref, verdict, tuple(drone_stats), stats)
