@@ -40,6 +40,7 @@ COMMAND_MODULES = (
     "petriplan.cli.verify",
     "petriplan.cli.fly",
     "petriplan.cli.drone",
+    "petriplan.cli.crazyflie",
 )
 
 

@@ -1,0 +1,478 @@
+"""Fly planned waypoints on Crazyflies (simulated or real) through the unmodified cflib.
+
+This is the only module of :mod:`petriplan.crtp` that uses cflib, and it imports it lazily,
+inside the functions: the server side never needs it.  Every wait is bounded: cflib's
+``SyncCrazyflie.open_link`` waits forever for a silent peer, so :func:`sync_crazyflie`
+returns a ``SyncCrazyflie`` subclass whose ``open_link``, ``wait_for_params`` and
+``close_link`` give up after a timeout with
+:class:`~petriplan.crtp.errors.LinkTimeoutError`.
+
+:func:`fly_waypoints` is the mission executor::
+
+    from petriplan.crtp.client import fly_waypoints
+
+    result = fly_waypoints(["udp://127.0.0.1:19850", "udp://127.0.0.1:19851"],
+                           [[(0, 0, 0.8), (1, 0, 0.8)], [(0.5, 0, 0.8), (0.5, 1, 0.8)]],
+                           speed_mps=0.5)
+    result.trajectories[0].position_m      # (T, 3) logged through CRTP logging
+
+Sequence: connect all drones in parallel (cflib ``Swarm`` with a bounded factory, optional
+TOC cache), start a log block of ``stateEstimate.x/y/z`` per drone, send
+notify-setpoint-stop (so the high-level commander is in charge even after low-level
+setpoints), take off straight up to the first waypoint's height, then fly the waypoints
+with the high-level commander's ``go_to``: waypoint k of every drone is segment k, and with
+``synchronize=True`` all drones of a segment share its duration (the longest distance over
+``speed_mps``), so time-synchronised plans stay synchronised; after each segment wait until
+every drone is within ``tolerance_m`` (bounded by ``settle_timeout_s``), then land and stop.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from petriplan.crtp.errors import FlightError, LinkTimeoutError
+from petriplan.errors import InputError, OptionalDependencyError
+
+__all__ = [
+    "FlightOptions",
+    "DroneTrajectory",
+    "FlightResult",
+    "fly_waypoints",
+    "sync_crazyflie",
+    "minimum_separation_m",
+]
+
+_LOG_VARIABLES = ("stateEstimate.x", "stateEstimate.y", "stateEstimate.z")
+
+
+def _import_cflib():
+    try:
+        import cflib.crtp
+        from cflib.crazyflie import Crazyflie
+        from cflib.crazyflie.log import LogConfig
+        from cflib.crazyflie.swarm import Swarm
+        from cflib.crazyflie.syncCrazyflie import SyncCrazyflie
+    except ImportError as exc:
+        raise OptionalDependencyError("cflib", "flying Crazyflies through CRTP",
+                                      extra="crazyflie") from exc
+    return cflib.crtp, Crazyflie, LogConfig, Swarm, SyncCrazyflie
+
+
+def _bounded_class(SyncCrazyflie):
+    """A ``SyncCrazyflie`` whose waits all have timeouts (own events and callbacks; it
+    relies on the base class only for ``cf``, so ``SyncLogger``, ``MotionCommander`` and
+    ``Swarm`` accept it)."""
+
+    class BoundedSyncCrazyflie(SyncCrazyflie):
+        def __init__(self, link_uri: str, cf, *, connect_timeout_s: float,
+                     params_timeout_s: float, close_timeout_s: float = 5.0) -> None:
+            super().__init__(link_uri, cf=cf)
+            self._uri = link_uri
+            self._connect_timeout_s = connect_timeout_s
+            self._params_timeout_s = params_timeout_s
+            self._close_timeout_s = close_timeout_s
+            self._connected_ev = threading.Event()
+            self._failed_ev = threading.Event()
+            self._params_ev = threading.Event()
+            self._closed_ev = threading.Event()
+            self._open = False
+            self._failure = ""
+            self.lost = threading.Event()
+            cf.connected.add_callback(self._on_connected)
+            cf.connection_failed.add_callback(self._on_failed)
+            cf.fully_connected.add_callback(self._on_params)
+            cf.disconnected.add_callback(self._on_disconnected)
+            cf.connection_lost.add_callback(self._on_lost)
+
+        def _on_connected(self, uri):
+            self._open = True
+            self._connected_ev.set()
+
+        def _on_failed(self, uri, msg):
+            self._failure = str(msg)
+            self._failed_ev.set()
+            self._connected_ev.set()
+
+        def _on_params(self, uri):
+            self._params_ev.set()
+
+        def _on_disconnected(self, uri):
+            self._open = False
+            self._closed_ev.set()
+
+        def _on_lost(self, uri, msg):
+            self._failure = str(msg)
+            self.lost.set()
+
+        def open_link(self) -> None:
+            if self._open:
+                raise FlightError(f"{self._uri}: link already open")
+            for ev in (self._connected_ev, self._failed_ev, self._params_ev, self._closed_ev,
+                       self.lost):
+                ev.clear()
+            self.cf.open_link(self._uri)
+            if not self._connected_ev.wait(self._connect_timeout_s):
+                self.cf.close_link()
+                raise LinkTimeoutError(f"{self._uri}: no connection within "
+                                       f"{self._connect_timeout_s:g} s")
+            if self._failed_ev.is_set() and not self._open:
+                self.cf.close_link()
+                raise FlightError(f"{self._uri}: connection failed: {self._failure}")
+
+        def wait_for_params(self, timeout_s: float | None = None) -> None:
+            t = self._params_timeout_s if timeout_s is None else timeout_s
+            if not self._params_ev.wait(t):
+                raise LinkTimeoutError(f"{self._uri}: parameter values not received within "
+                                       f"{t:g} s")
+
+        def is_link_open(self) -> bool:
+            return self._open
+
+        def is_params_updated(self) -> bool:
+            return self._params_ev.is_set()
+
+        def close_link(self) -> None:
+            if self._open:
+                self._closed_ev.clear()
+                self.cf.close_link()
+                self._closed_ev.wait(self._close_timeout_s)
+            self._open = False
+
+    return BoundedSyncCrazyflie
+
+
+def sync_crazyflie(uri: str, *, cache_dir: str | None = None, connect_timeout_s: float = 10.0,
+                   params_timeout_s: float = 10.0):
+    """A cflib ``SyncCrazyflie`` for ``uri`` with bounded waits (use it as a context
+    manager; ``open_link`` raises :class:`LinkTimeoutError` instead of hanging).  With
+    ``cache_dir`` the TOCs are cached there (cflib's ``rw_cache``)."""
+    crtp, Crazyflie, _, _, SyncCrazyflie = _import_cflib()
+    crtp.init_drivers()
+    cls = _bounded_class(SyncCrazyflie)
+    return cls(uri, Crazyflie(rw_cache=cache_dir), connect_timeout_s=connect_timeout_s,
+               params_timeout_s=params_timeout_s)
+
+
+@dataclass(frozen=True)
+class FlightOptions:
+    """How :func:`fly_waypoints` flies.
+
+    ``takeoff_height_m``: None takes off to each drone's first waypoint height.
+    ``min_segment_s``: shortest go-to.  ``settle_s``: pause after take-off and after each
+    segment.  ``tolerance_m``: a waypoint counts as reached within this distance.
+    ``settle_timeout_s``: longest wait for the drones to reach a waypoint after its segment
+    time.  ``land_duration_s``: landing time; ``landed_timeout_s``: longest wait, after it,
+    for the supervisors to stop reporting "flying" before the links close.
+    ``log_period_ms``: position log period (10..2540, a multiple of 10).  The two timeouts
+    bound the connection and the parameter download.
+    """
+
+    takeoff_height_m: float | None = None
+    takeoff_speed_mps: float = 0.4
+    min_segment_s: float = 1.0
+    settle_s: float = 0.5
+    tolerance_m: float = 0.1
+    settle_timeout_s: float = 4.0
+    synchronize: bool = True
+    land: bool = True
+    land_duration_s: float = 2.0
+    landed_timeout_s: float = 5.0
+    log_period_ms: int = 20
+    connect_timeout_s: float = 10.0
+    params_timeout_s: float = 10.0
+    cache_dir: str | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("takeoff_speed_mps", "min_segment_s", "tolerance_m", "land_duration_s",
+                     "connect_timeout_s", "params_timeout_s"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (
+                    math.isfinite(v) and v > 0):
+                raise InputError(f"must be a positive number, got {v!r}", field=name)
+        for name in ("settle_s", "settle_timeout_s", "landed_timeout_s"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (
+                    math.isfinite(v) and v >= 0):
+                raise InputError(f"must be a number >= 0, got {v!r}", field=name)
+        h = self.takeoff_height_m
+        if h is not None and (isinstance(h, bool) or not isinstance(h, (int, float))
+                              or not (math.isfinite(h) and h > 0)):
+            raise InputError(f"must be a positive height, got {h!r}", field="takeoff_height_m")
+        p = self.log_period_ms
+        if isinstance(p, bool) or not isinstance(p, int) or not (10 <= p <= 2540 and p % 10 == 0):
+            raise InputError(f"must be a multiple of 10 in 10..2540, got {p!r}",
+                             field="log_period_ms")
+
+
+@dataclass(frozen=True)
+class DroneTrajectory:
+    """What one drone's log block recorded: ``t_s (T,)`` firmware time [s] (ms ticks),
+    ``host_t_s (T,)`` the receiving host's ``time.monotonic``, ``position_m (T, 3)``."""
+
+    uri: str
+    t_s: np.ndarray
+    host_t_s: np.ndarray
+    position_m: np.ndarray
+
+
+@dataclass(frozen=True)
+class FlightResult:
+    """``trajectories`` per drone; ``reached[i][k]``: drone i was within the tolerance of
+    waypoint k after segment k; ``final_error_m[i]``: distance from drone i's last logged
+    position (before landing) to its last waypoint; ``segment_durations_s``: the go-to
+    durations; ``min_separation_m``: the smallest distance between two drones over the
+    flight (host clock, 50 ms grid; ``inf`` for one drone)."""
+
+    trajectories: tuple[DroneTrajectory, ...]
+    reached: tuple[tuple[bool, ...], ...]
+    final_error_m: tuple[float, ...]
+    segment_durations_s: tuple[float, ...]
+    min_separation_m: float
+
+
+def minimum_separation_m(trajectories: Sequence[DroneTrajectory], step_s: float = 0.05) -> float:
+    """Smallest pairwise distance of the drones' positions, interpolated on a common grid of
+    the host clock over the interval all of them logged."""
+    if len(trajectories) < 2:
+        return math.inf
+    if any(len(t.host_t_s) < 2 for t in trajectories):
+        return math.nan
+    t0 = max(float(t.host_t_s[0]) for t in trajectories)
+    t1 = min(float(t.host_t_s[-1]) for t in trajectories)
+    if t1 <= t0:
+        return math.nan
+    grid = np.arange(t0, t1, step_s)
+    pos = np.stack([np.stack([np.interp(grid, t.host_t_s, t.position_m[:, k]) for k in range(3)],
+                             axis=1) for t in trajectories])  # (N, G, 3)
+    best = math.inf
+    for i in range(len(trajectories)):
+        for j in range(i + 1, len(trajectories)):
+            best = min(best, float(np.min(np.linalg.norm(pos[i] - pos[j], axis=1))))
+    return best
+
+
+def _check_waypoints(uris: Sequence[str], waypoints_per_drone) -> list[np.ndarray]:
+    if isinstance(uris, str) or len(uris) == 0:
+        raise InputError("give a non-empty list of URIs", field="uris")
+    if len(set(uris)) != len(uris):
+        raise InputError("URIs must be distinct", field="uris")
+    if len(waypoints_per_drone) != len(uris):
+        raise InputError(f"{len(waypoints_per_drone)} waypoint lists for {len(uris)} drones",
+                         field="waypoints_per_drone")
+    out = []
+    for i, wps in enumerate(waypoints_per_drone):
+        a = np.asarray(wps, dtype=float)
+        if a.ndim != 2 or a.shape[1] != 3 or len(a) == 0 or not np.all(np.isfinite(a)):
+            raise InputError("must be a non-empty list of finite (x, y, z) points",
+                             field=f"waypoints_per_drone[{i}]")
+        if np.any(a[:, 2] <= 0):
+            raise InputError("waypoint heights must be above the floor (z > 0)",
+                             field=f"waypoints_per_drone[{i}]")
+        out.append(a)
+    return out
+
+
+class _PositionLog:
+    """Thread-safe accumulator of one drone's log samples."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._rows: list[tuple[float, float, float, float, float]] = []
+
+    def add(self, timestamp_ms, data, _block) -> None:
+        row = (timestamp_ms / 1000.0, time.monotonic(), data[_LOG_VARIABLES[0]],
+               data[_LOG_VARIABLES[1]], data[_LOG_VARIABLES[2]])
+        with self._lock:
+            self._rows.append(row)
+
+    def latest(self) -> np.ndarray | None:
+        with self._lock:
+            return None if not self._rows else np.array(self._rows[-1][2:])
+
+    def trajectory(self, uri: str) -> DroneTrajectory:
+        with self._lock:
+            a = np.array(self._rows, dtype=float).reshape(-1, 5)
+        return DroneTrajectory(uri, a[:, 0], a[:, 1], a[:, 2:5])
+
+
+def _sleep_bounded(duration_s: float, lost: Sequence[threading.Event]) -> None:
+    """Sleep ``duration_s``, waking early (and raising) if a link is lost."""
+    end = time.monotonic() + duration_s
+    while True:
+        if any(ev.is_set() for ev in lost):
+            raise FlightError("a Crazyflie link was lost during the flight")
+        left = end - time.monotonic()
+        if left <= 0:
+            return
+        time.sleep(min(left, 0.05))
+
+
+def _wait_reached(logs, targets, tolerance_m, timeout_s, lost) -> list[bool]:
+    end = time.monotonic() + timeout_s
+    while True:
+        ok = []
+        for log, target in zip(logs, targets, strict=True):
+            p = log.latest()
+            ok.append(p is not None and float(np.linalg.norm(p - target)) <= tolerance_m)
+        if all(ok) or time.monotonic() >= end:
+            return ok
+        _sleep_bounded(min(0.05, max(0.0, end - time.monotonic())), lost)
+
+
+def _wait_landed(scfs, lost, timeout_s: float) -> None:
+    """Wait until no supervisor reports "flying" (motors idle for its 2 s hysteresis).
+
+    Closing a cflib link sends a zero setpoint at the low-level priority, after which no
+    setpoint arrives; a supervisor that still counts the drone as flying would then level out
+    and, 2 s later, lock the drone (as the firmware does).  Waiting here avoids that."""
+    end = time.monotonic() + timeout_s
+    for scf in scfs:
+        supervisor = getattr(scf.cf, "supervisor", None)
+        while time.monotonic() < end:
+            if supervisor is None:
+                _sleep_bounded(max(0.0, min(2.5, end - time.monotonic())), lost)
+                break
+            if not (supervisor.read_bitfield() >> 4) & 1:
+                break
+            _sleep_bounded(0.1, lost)
+
+
+def fly_waypoints(uris: Sequence[str], waypoints_per_drone, speed_mps: float = 0.5, *,
+                  options: FlightOptions | None = None, **option_overrides) -> FlightResult:
+    """Fly each drone of ``uris`` through its waypoints (``(K_i, 3)`` [m], world frame) at
+    about ``speed_mps`` with the high-level commander, logging positions through CRTP.
+
+    Options: a :class:`FlightOptions` or its fields as keywords (``log_period_ms=...``).
+    Raises :class:`~petriplan.errors.InputError` for bad arguments,
+    :class:`~petriplan.crtp.errors.LinkTimeoutError` if a drone does not connect in time,
+    :class:`~petriplan.crtp.errors.FlightError` if a link fails or is lost (the other drones
+    are told to land first), and :class:`~petriplan.errors.OptionalDependencyError` without
+    cflib.  Drones must start where the plan starts (take-off is straight up).
+    """
+    if options is None:
+        options = FlightOptions(**option_overrides)
+    elif option_overrides:
+        import dataclasses
+
+        options = dataclasses.replace(options, **option_overrides)
+    if isinstance(speed_mps, bool) or not isinstance(speed_mps, (int, float)) or not (
+            math.isfinite(speed_mps) and speed_mps > 0):
+        raise InputError(f"must be a positive speed, got {speed_mps!r}", field="speed_mps")
+    waypoints = _check_waypoints(uris, waypoints_per_drone)
+    uris = list(uris)
+    crtp, Crazyflie, LogConfig, Swarm, SyncCrazyflie = _import_cflib()
+    crtp.init_drivers()
+    bounded = _bounded_class(SyncCrazyflie)
+
+    made: dict[str, object] = {}
+
+    class _Factory:
+        def construct(self, uri):
+            made[uri] = scf = bounded(uri, Crazyflie(rw_cache=options.cache_dir),
+                                      connect_timeout_s=options.connect_timeout_s,
+                                      params_timeout_s=options.params_timeout_s)
+            return scf
+
+    swarm = Swarm(uris, factory=_Factory())
+    scfs = [made[u] for u in uris]
+    try:
+        swarm.open_links()
+    except Exception as exc:  # Swarm wraps the first thread's error in a bare Exception
+        cause = exc.__cause__ or exc
+        if isinstance(cause, (LinkTimeoutError, FlightError)):
+            raise cause from None
+        raise FlightError(f"could not connect: {cause}") from exc
+    logs = [_PositionLog() for _ in uris]
+    lost = [scf.lost for scf in scfs]
+    configs = []
+    try:
+        for scf in scfs:
+            scf.wait_for_params()
+        for uri, scf in zip(uris, scfs, strict=True):
+            supervisor = getattr(scf.cf, "supervisor", None)
+            if supervisor is not None and supervisor.is_locked:
+                raise FlightError(f"{uri} is locked by its supervisor (it needs a reboot)")
+        for scf, log in zip(scfs, logs, strict=True):
+            lc = LogConfig(name="petriplan-position", period_in_ms=options.log_period_ms)
+            for name in _LOG_VARIABLES:
+                lc.add_variable(name, "float")
+            scf.cf.log.add_config(lc)
+            lc.data_received_cb.add_callback(log.add)
+            lc.start()
+            configs.append(lc)
+        reached, final_error, durations = _fly(scfs, logs, lost, waypoints, float(speed_mps),
+                                               options)
+    except BaseException:
+        landing = [scf for scf in scfs if scf.is_link_open() and not scf.lost.is_set()]
+        for scf in landing:  # best effort: bring every reachable drone down
+            scf.cf.high_level_commander.land(0.0, options.land_duration_s)
+        if landing:  # closing sends a zero setpoint (motors off): let them land first
+            time.sleep(options.land_duration_s)
+        raise
+    finally:
+        for lc in configs:
+            if lc.cf is not None and lc.cf.link is not None:
+                lc.stop()
+        swarm.close_links()
+    trajectories = tuple(log.trajectory(u) for log, u in zip(logs, uris, strict=True))
+    return FlightResult(trajectories, reached, final_error, durations,
+                        minimum_separation_m(trajectories))
+
+
+def _fly(scfs, logs, lost, waypoints, speed_mps, options: FlightOptions):
+    n = len(scfs)
+    for scf in scfs:
+        scf.cf.commander.send_notify_setpoint_stop()
+    end = time.monotonic() + options.params_timeout_s
+    while any(log.latest() is None for log in logs):
+        if time.monotonic() > end:
+            raise FlightError("no position received from a drone's log block within "
+                              f"{options.params_timeout_s:g} s")
+        _sleep_bounded(0.02, lost)
+    _sleep_bounded(0.1, lost)  # the high-level commander takes over at its next step
+    starts = [log.latest() for log in logs]
+    heights = [options.takeoff_height_m if options.takeoff_height_m is not None
+               else float(w[0, 2]) for w in waypoints]
+    durations = [max(1.0, (h - s[2]) / options.takeoff_speed_mps)
+                 for h, s in zip(heights, starts, strict=True)]
+    takeoff_s = max(durations)
+    for scf, h in zip(scfs, heights, strict=True):
+        scf.cf.high_level_commander.takeoff(h, takeoff_s)
+    _sleep_bounded(takeoff_s + options.settle_s, lost)
+    prev = [np.array([s[0], s[1], h]) for s, h in zip(starts, heights, strict=True)]
+    k_max = max(len(w) for w in waypoints)
+    reached: list[list[bool]] = [[] for _ in range(n)]
+    seg_durations = []
+    for k in range(k_max):
+        targets = [w[min(k, len(w) - 1)] for w in waypoints]
+        dist = [float(np.linalg.norm(t - p)) for t, p in zip(targets, prev, strict=True)]
+        per = [max(options.min_segment_s, d / speed_mps) for d in dist]
+        if options.synchronize:
+            per = [max(per)] * n
+        for scf, t, d in zip(scfs, targets, per, strict=True):
+            scf.cf.high_level_commander.go_to(float(t[0]), float(t[1]), float(t[2]), 0.0, d)
+        _sleep_bounded(max(per) + options.settle_s, lost)
+        ok = _wait_reached(logs, targets, options.tolerance_m, options.settle_timeout_s, lost)
+        for i in range(n):
+            if k < len(waypoints[i]):
+                reached[i].append(ok[i])
+        seg_durations.append(max(per))
+        prev = targets
+    final_error = []
+    for log, w in zip(logs, waypoints, strict=True):
+        p = log.latest()
+        final_error.append(math.nan if p is None else float(np.linalg.norm(p - w[-1])))
+    if options.land:
+        for scf in scfs:
+            scf.cf.high_level_commander.land(0.0, options.land_duration_s)
+        _sleep_bounded(options.land_duration_s + options.settle_s, lost)
+        for scf in scfs:
+            scf.cf.high_level_commander.stop()
+        _wait_landed(scfs, lost, options.landed_timeout_s)
+    return (tuple(tuple(r) for r in reached), tuple(final_error), tuple(seg_durations))

@@ -1,0 +1,112 @@
+"""CRTP services: one module per port, each a packet handler of one simulated drone.
+
+A service receives packets through :meth:`Service.handle` and answers only through the
+``send`` callable it was given; it never sees a socket.  It acts on the drone through the
+firmware object (:class:`~petriplan.crtp.firmware.VirtualCrazyflie`).  :class:`Router`
+dispatches packets by port and forwards the per-connection reset and the 100 Hz tick.
+
+=====  ======================================  ===========================================
+port   module                                  what
+=====  ======================================  ===========================================
+0      (none)                                  console: nothing is printed, input dropped
+2      :mod:`.param`                           parameter TOC v2, read, write, misc
+3      :mod:`.commander`                       roll/pitch/yaw-rate/thrust setpoints
+4      :mod:`.memory`                          memory list (empty)
+5      :mod:`.log`                             log TOC v2, blocks, periodic data
+6      :mod:`.localization`                    legacy emergency stop (generic channel)
+7      :mod:`.generic_commander`               generic setpoints, notify-setpoint-stop
+8      :mod:`.high_level`                      high-level commander
+9      :mod:`.supervisor`                      state bitfield, arming, emergency stop
+13     :mod:`.platform`                        protocol/firmware version, platform commands
+15     :mod:`.link`                            echo, source string, sink
+=====  ======================================  ===========================================
+"""
+
+from __future__ import annotations
+
+import logging
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Iterable
+from typing import ClassVar
+
+from petriplan.crtp.firmware import VirtualCrazyflie
+from petriplan.crtp.packet import CRTPPacket, Port
+
+__all__ = ["Service", "Router", "SendFn", "default_services"]
+
+logger = logging.getLogger(__name__)
+
+SendFn = Callable[[CRTPPacket], object]
+
+
+class Service(ABC):
+    """Handler of one CRTP port for one drone."""
+
+    port: ClassVar[Port]
+
+    def __init__(self, vehicle: VirtualCrazyflie, send: SendFn) -> None:
+        self.vehicle = vehicle
+        self._send = send
+
+    def send(self, packet: CRTPPacket) -> None:
+        self._send(packet)
+
+    @abstractmethod
+    def handle(self, packet: CRTPPacket) -> None:
+        """Process one packet addressed to this port."""
+
+    def on_new_connection(self) -> None:  # noqa: B027 - optional hook, empty by default
+        """A new client took over the link (reset per-connection state)."""
+
+    def on_step(self) -> None:  # noqa: B027 - optional hook, empty by default
+        """Called after each 10 ms control step (periodic output)."""
+
+
+class Router:
+    """Dispatches packets to services by port; unknown ports are dropped."""
+
+    def __init__(self, services: Iterable[Service]) -> None:
+        self._services: dict[int, Service] = {}
+        for s in services:
+            if int(s.port) in self._services:
+                raise ValueError(f"two services for port {int(s.port)}")
+            self._services[int(s.port)] = s
+
+    def service(self, port: int) -> Service | None:
+        return self._services.get(int(port))
+
+    def dispatch(self, packet: CRTPPacket) -> None:
+        if packet.is_null:
+            return
+        service = self._services.get(packet.port)
+        if service is None:
+            logger.debug("no service on port %d; dropped %r", packet.port, packet)
+            return
+        service.handle(packet)
+
+    def new_connection(self) -> None:
+        for s in self._services.values():
+            s.on_new_connection()
+
+    def step(self) -> None:
+        for s in self._services.values():
+            s.on_step()
+
+
+def default_services(vehicle: VirtualCrazyflie, send: SendFn) -> list[Service]:
+    """Every service of the simulated Crazyflie, for ``vehicle``, answering through ``send``."""
+    from petriplan.crtp.services.commander import CommanderService
+    from petriplan.crtp.services.generic_commander import GenericCommanderService
+    from petriplan.crtp.services.high_level import HighLevelService
+    from petriplan.crtp.services.link import LinkService
+    from petriplan.crtp.services.localization import LocalizationService
+    from petriplan.crtp.services.log import LogService
+    from petriplan.crtp.services.memory import MemoryService
+    from petriplan.crtp.services.param import ParamService
+    from petriplan.crtp.services.platform import PlatformService
+    from petriplan.crtp.services.supervisor import SupervisorService
+
+    classes = (LinkService, PlatformService, MemoryService, ParamService, LogService,
+               CommanderService, GenericCommanderService, HighLevelService, SupervisorService,
+               LocalizationService)
+    return [cls(vehicle, send) for cls in classes]
