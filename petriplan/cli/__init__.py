@@ -41,6 +41,7 @@ COMMAND_MODULES = (
     "petriplan.cli.fly",
     "petriplan.cli.drone",
     "petriplan.cli.crazyflie",
+    "petriplan.cli.mission",
 )
 
 

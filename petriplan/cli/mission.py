@@ -1,0 +1,127 @@
+"""``petriplan mission``: plan a 3D mission and fly it through CRTP with the real cflib."""
+
+from __future__ import annotations
+
+import argparse
+
+from petriplan.cli.common import Printer, check_output_path, positive_float, positive_int
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "mission",
+        help="plan a 3D mission and fly it over CRTP with cflib (planner -> PC -> CRTP -> drones)",
+        description="Plan a Boolean mission on a 3D scenario, serve one simulated Crazyflie per "
+        "drone on 127.0.0.1 (or use drones already served, --uri), connect to all of them with "
+        "Bitcraze's cflib, fly every drone through its waypoints with the high-level commander, "
+        "log the positions over CRTP and judge the logged trajectories with the verifier.  "
+        "Exit codes: 0 flown and verified, 3 infeasible or not met, 2 invalid input, 4 limit.",
+    )
+    p.add_argument("scenario", help="3D scenario file")
+    p.add_argument("--spec", help="Boolean mission, overriding the scenario's")
+    p.add_argument(
+        "--speed",
+        type=positive_float,
+        default=0.4,
+        metavar="V",
+        help="go-to speed, m/s (default 0.4)",
+    )
+    p.add_argument(
+        "--uri",
+        action="append",
+        default=None,
+        metavar="URI",
+        help="fly an already served drone (repeat once per drone, in robot order), "
+        "e.g. udp://127.0.0.1:19850; default: serve them here",
+    )
+    p.add_argument(
+        "--port",
+        type=int,
+        default=0,
+        help="first UDP port when serving here (default 0: free ports)",
+    )
+    p.add_argument("--k", type=positive_int, help="fix the number of plan steps")
+    p.add_argument(
+        "--log-period",
+        type=positive_int,
+        default=20,
+        metavar="MS",
+        help="position log period, ms (multiple of 10, default 20)",
+    )
+    p.add_argument("--out", metavar="FILE.json", help="write the logged flight ('-': stdout)")
+    p.add_argument("--plot", metavar="FILE", help="write a 3D picture (.png, .svg, .pdf)")
+    p.add_argument("--quiet", "-q", action="store_true")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
+    from petriplan.errors import InputError
+    from petriplan.io.plan_json import jsonable, write_plan
+    from petriplan.mission import CrtpMission, run_mission
+    from petriplan.planners.boolean import BooleanOptions
+    from petriplan.planners.plan import PlanStatus
+    from petriplan.scenario import load_scenario
+
+    check_output_path(args.out, "--out", (".json",))
+    check_output_path(args.plot, "--plot", (".png", ".svg", ".pdf"))
+    if not 0 <= args.port <= 65535:
+        raise InputError(f"not a UDP port: {args.port}", field="--port")
+    say = Printer(to_stderr=args.out == "-", quiet=args.quiet)
+    scenario = load_scenario(args.scenario)
+    result = run_mission(
+        scenario,
+        args.spec,
+        speed_mps=args.speed,
+        uris=args.uri,
+        base_port=args.port,
+        plan_options=BooleanOptions(k=args.k),
+        log_period_ms=args.log_period,
+    )
+    if not isinstance(result, CrtpMission):
+        say(f"status    {result.plan.status.value}: {result.plan.message}")
+        return EXIT_INFEASIBLE if result.plan.status == PlanStatus.INFEASIBLE else EXIT_LIMIT
+    if args.out:
+        doc = {
+            "format": "petriplan-flight/1",
+            "source": "crtp",
+            "spec": result.mission.spec_text,
+            "scenario": scenario.name,
+            "uris": list(result.uris),
+            "verified": result.verified,
+            "problems": list(result.verdict.problems),
+            "drones": [
+                {
+                    "t": [round(float(v), 4) for v in lg[:, 0]],
+                    "xyz": [[round(float(v), 4) for v in row] for row in lg[:, 1:]],
+                    "waypoints": wp.tolist(),
+                }
+                for lg, wp in zip(result.logged, result.waypoints, strict=True)
+            ],
+            "stats": result.stats,
+        }
+        write_plan(args.out, jsonable(doc))
+    if args.plot:
+        from petriplan.viz.plot3d import plot_plan_3d
+
+        plot_plan_3d(
+            args.plot,
+            scenario,
+            result.mission.paths,
+            title=f"{scenario.name}: {result.mission.spec_text} (flown over CRTP)",
+            flown=[lg[:, 1:] for lg in result.logged],
+        )
+    st = result.stats
+    say(
+        f"plan      {result.mission.plan.message}",
+        f"drones    {', '.join(result.uris)}",
+        f"flight    {st['segments']} synchronised go-tos, {st['flight_seconds']:.1f} s; "
+        f"min separation {st['min_separation_m']:.3f} m; final errors "
+        + ", ".join(f"{100 * e:.1f} cm" for e in st["final_error_m"]),
+        f"verified  {result.verdict.summary()}",
+    )
+    if args.out and args.out != "-":
+        say(f"wrote     {args.out}")
+    if args.plot:
+        say(f"wrote     {args.plot}")
+    return EXIT_OK if result.verified else EXIT_INFEASIBLE

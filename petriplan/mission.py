@@ -1,0 +1,173 @@
+"""The seed's whole architecture in one call: planner -> client PC -> CRTP -> drones.
+
+:func:`run_mission` plans a 3D scenario with the Boolean planner, serves one simulated Crazyflie
+per robot over CRTP/UDP on loopback (or uses drones already served elsewhere), connects to all of
+them with Bitcraze's own ``cflib`` (``Swarm``), flies every drone through its planned waypoints
+with the high-level commander, logs the positions through CRTP logging, and judges the logged
+trajectories with the verifier.
+
+Drones start on the floor below their planned starts and take off straight up to them; landing
+comes after the mission.  The part of each logged trajectory that is judged runs from the moment
+the drone reaches its start to the moment it reaches its final waypoint (take-off and landing
+are not part of the plan).  The drones are synchronised plan step by plan step: every drone's
+waypoints are grouped by the step of the plan they belong to and padded with waits so that the
+``k``-th go-to of every drone belongs to the same step.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from petriplan.errors import InputError
+from petriplan.paths.trajectories import Trajectory
+from petriplan.pipeline import MissionResult, plan_mission
+from petriplan.planners.boolean import BooleanOptions
+from petriplan.verify import Verdict, verify_paths
+
+__all__ = ["CrtpMission", "run_mission", "step_aligned_waypoints", "judged_segment"]
+
+
+@dataclass(frozen=True, eq=False)
+class CrtpMission:
+    mission: MissionResult
+    uris: tuple[str, ...]
+    waypoints: tuple[np.ndarray, ...]  # what each drone was sent (step-aligned)
+    logged: tuple[np.ndarray, ...]  # (T_i, 4): t [s], x, y, z for each drone, whole flight
+    judged: tuple[np.ndarray, ...]  # the judged part of each logged trajectory (T'_i, 3)
+    verdict: Verdict
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def verified(self) -> bool:
+        return self.verdict.ok
+
+
+def step_aligned_waypoints(
+    trajectories: list[Trajectory] | tuple[Trajectory, ...],
+) -> list[np.ndarray]:
+    """Waypoints (without the start) grouped by plan step, every group padded to the longest
+    group of that step with repeats of its last point (a wait), so that index k means the same
+    step for every drone."""
+    n_steps = max(int(t.steps.max()) for t in trajectories)
+    out: list[list[np.ndarray]] = [[] for _ in trajectories]
+    for step in range(1, n_steps + 1):
+        groups = [tr.points[tr.steps == step] for tr in trajectories]
+        width = max(len(g) for g in groups)
+        for i, (tr, g) in enumerate(zip(trajectories, groups, strict=True)):
+            last = out[i][-1] if out[i] else tr.points[0]
+            padded = list(g) + [g[-1] if len(g) else last] * (width - len(g))
+            out[i].extend(padded)
+    return [np.array(w, dtype=float).reshape(-1, 3) for w in out]
+
+
+def judged_segment(
+    positions: np.ndarray, start: np.ndarray, end: np.ndarray, tol: float
+) -> np.ndarray:
+    """The part of a logged trajectory from its first sample within ``tol`` of ``start`` to its
+    last sample within ``tol`` of ``end`` (after that first sample)."""
+    p = np.asarray(positions, dtype=float)
+    near_start = np.flatnonzero(np.linalg.norm(p - start, axis=1) <= tol)
+    if not len(near_start):
+        return p[:0]
+    a = int(near_start[0])
+    near_end = np.flatnonzero(np.linalg.norm(p[a:] - end, axis=1) <= tol)
+    if not len(near_end):
+        return p[a:]
+    return p[a : a + int(near_end[-1]) + 1]
+
+
+def run_mission(
+    scenario,
+    spec=None,
+    *,
+    speed_mps: float = 0.4,
+    uris: list[str] | None = None,
+    base_port: int = 0,
+    plan_options: BooleanOptions | None = None,
+    decomposition: str | None = None,
+    log_period_ms: int = 20,
+    tolerance_m: float = 0.1,
+) -> CrtpMission | MissionResult:
+    """Plan and fly ``scenario`` through CRTP.  With ``uris``, fly the drones served there (one
+    per robot, already at their starts' footprints on the floor); otherwise serve them here on
+    127.0.0.1 (``base_port=0``: free ports).  Returns the :class:`MissionResult` alone when there
+    is no plan to fly."""
+    from petriplan.crtp.client import FlightOptions, fly_waypoints
+
+    if getattr(scenario, "dim", 2) != 3:
+        raise InputError(
+            "a CRTP mission needs a 3D scenario", source=scenario.source, field="workspace"
+        )
+    if uris is not None and len(uris) != scenario.n_robots:
+        raise InputError(f"{len(uris)} URI(s) for {scenario.n_robots} drones", field="--uri")
+    mission = plan_mission(scenario, spec, decomposition=decomposition, options=plan_options)
+    if not mission.plan.has_plan:
+        return mission
+    trajs = list(mission.trajectories)
+    waypoints = step_aligned_waypoints(trajs)
+    floor = np.array(scenario.robots, dtype=float)
+    floor[:, 2] = 0.0
+    import tempfile
+
+    cache = tempfile.TemporaryDirectory(prefix="petriplan-toc-")  # cflib's TOC cache
+    options = FlightOptions(
+        log_period_ms=log_period_ms, tolerance_m=tolerance_m, cache_dir=cache.name
+    )
+    server = None
+    if uris is None:
+        from petriplan.crtp.server import CrazyflieServer, ServerConfig
+
+        config = ServerConfig(
+            n_drones=scenario.n_robots,
+            base_port=base_port,
+            initial_positions_m=tuple(map(tuple, floor)),
+        )
+        server = CrazyflieServer(config).start()
+        uris = list(server.uris)
+    try:
+        # take off to each start, then fly the step-aligned waypoints
+        flight = fly_waypoints(
+            uris,
+            [np.vstack([tr.points[:1], w]) for tr, w in zip(trajs, waypoints, strict=True)],
+            speed_mps,
+            options=options,
+        )
+    finally:
+        if server is not None:
+            server.stop()
+        cache.cleanup()
+    logged, judged = [], []
+    for tr, dt in zip(trajs, flight.trajectories, strict=True):
+        arr = np.c_[dt.t_s, dt.position_m]
+        logged.append(arr)
+        judged.append(judged_segment(dt.position_m, tr.points[0], tr.points[-1], tolerance_m))
+    problems_extra = [
+        f"drone {i}: the log never came within {tolerance_m} m of its start"
+        for i, j in enumerate(judged)
+        if len(j) == 0
+    ]
+    paths = [j if len(j) else tr.points[:1] for j, tr in zip(judged, trajs, strict=True)]
+    verdict = verify_paths(scenario, mission.spec, paths, start_tolerance=tolerance_m)
+    if problems_extra:
+        verdict = Verdict(
+            False,
+            verdict.spec,
+            verdict.satisfied,
+            verdict.visited,
+            verdict.final,
+            verdict.robots,
+            verdict.problems + tuple(problems_extra),
+        )
+    stats = {
+        "reached_all_waypoints": bool(all(all(r) for r in flight.reached)),
+        "final_error_m": [float(e) for e in flight.final_error_m],
+        "min_separation_m": float(flight.min_separation_m),
+        "segments": len(flight.segment_durations_s),
+        "flight_seconds": float(sum(flight.segment_durations_s)),
+        "samples": [int(len(lg)) for lg in logged],
+    }
+    return CrtpMission(
+        mission, tuple(uris), tuple(waypoints), tuple(logged), tuple(judged), verdict, stats
+    )

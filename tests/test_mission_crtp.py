@@ -1,0 +1,61 @@
+"""The whole architecture: planner -> cflib on the PC -> CRTP over UDP -> simulated drones."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("cflib", reason="the CRTP mission needs Bitcraze's cflib")
+
+from petriplan.cli import main  # noqa: E402
+from petriplan.mission import judged_segment, step_aligned_waypoints  # noqa: E402
+from petriplan.paths.trajectories import Trajectory  # noqa: E402
+
+pytestmark = pytest.mark.timeout(240)
+
+SMALL = Path(__file__).resolve().parent.parent / "examples" / "small3d.yaml"
+
+
+def test_step_aligned_waypoints_wait_for_each_other():
+    a = Trajectory(np.array([[0.0, 0, 1], [1, 0, 1], [1, 1, 1], [2, 1, 1]]), np.array([0, 1, 1, 3]))
+    b = Trajectory(np.array([[0.0, 5, 1], [3, 5, 1], [3, 6, 1]]), np.array([0, 2, 3]))
+    wa, wb = step_aligned_waypoints([a, b])
+    assert len(wa) == len(wb)
+    # step 1: a makes two moves while b waits twice at its start; step 2: a waits, b moves
+    assert np.allclose(wb[:2], [[0, 5, 1], [0, 5, 1]])
+    assert np.allclose(wa[2], wa[1]) and np.allclose(wb[2], [3, 5, 1])
+    assert np.allclose(wa[-1], [2, 1, 1]) and np.allclose(wb[-1], [3, 6, 1])
+
+
+def test_judged_segment_cuts_take_off_and_landing():
+    z = np.r_[np.linspace(0, 0.5, 6), np.full(5, 0.5), np.linspace(0.5, 0, 6)]
+    x = np.r_[np.zeros(6), np.linspace(0, 1, 5), np.ones(6)]
+    p = np.c_[x, np.zeros_like(x), z]
+    seg = judged_segment(p, np.array([0, 0, 0.5]), np.array([1, 0, 0.5]), 0.01)
+    assert np.allclose(seg[0], [0, 0, 0.5]) and np.allclose(seg[-1], [1, 0, 0.5])
+    assert len(seg) == 7
+
+
+def test_three_drones_fly_a_planned_mission_over_crtp(tmp_path, capsys):
+    out = tmp_path / "mission.json"
+    code = main(["mission", str(SMALL), "--out", str(out)])
+    printed = capsys.readouterr()
+    assert code == 0, printed.out + printed.err
+    doc = json.loads(out.read_text())
+    assert doc["verified"] is True and doc["problems"] == []
+    assert len(doc["drones"]) == 3
+    for d in doc["drones"]:
+        t = np.array(d["t"])
+        assert len(t) > 50 and (np.diff(t) > 0).all()  # logged over CRTP, in firmware time
+    assert doc["stats"]["reached_all_waypoints"] is True
+    assert doc["stats"]["min_separation_m"] > 0.14
+    assert "meets the mission" in printed.out
+
+
+def test_mission_needs_a_3d_scenario(capsys):
+    seed = Path(__file__).resolve().parent.parent / "examples" / "seed.yaml"
+    assert main(["mission", str(seed)]) == 2
+    assert "3D scenario" in capsys.readouterr().err
