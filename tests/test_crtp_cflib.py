@@ -161,10 +161,9 @@ def test_scan_connect_and_cached_reconnect(servers, tmp_path):
     found = [uri for uri, _ in run_bounded(cflib.crtp.scan_interfaces, 20.0, "scan")]
     assert set(srv.uris) <= set(found)
 
-    t0 = time.monotonic()
+    # wait_for_params() must return within 2 s (the bound makes the test fail otherwise);
+    # how fast connecting is, is measured by bench/crtp.py, not here
     with connected(srv.uris[0], cache_dir=str(tmp_path), params_timeout_s=2.0) as scf:
-        connect_s = time.monotonic() - t0
-        assert connect_s < 2.0
         assert scf.cf.param.get_value("pid_attitude.roll_kp") == "6.0"
     n_param, n_log = srv.toc_item_requests(0)
     assert n_param == len(srv.vehicle(0).param_specs)
