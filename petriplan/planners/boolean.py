@@ -428,9 +428,11 @@ def _completion(model: TeamModel, cf: ClauseForm, L: BooleanLayout):
     return complete
 
 
-def solve_at_horizon(model, cf, k, options, forbidden=None, deadline=None, budget=None):
-    """Build and solve the MILP for one horizon ``k``: ``(problem, layout, result)``."""
-    problem, layout = build_boolean_milp(
+def _milp_for(
+    model, cf, k, options: BooleanOptions, forbidden
+) -> tuple[MilpProblem, BooleanLayout]:
+    """The k-step MILP with the options' weights and formulation."""
+    return build_boolean_milp(
         model,
         cf,
         k,
@@ -439,6 +441,11 @@ def solve_at_horizon(model, cf, k, options, forbidden=None, deadline=None, budge
         forbidden_places=forbidden,
         formulation=options.formulation,
     )
+
+
+def solve_at_horizon(model, cf, k, options, forbidden=None, deadline=None, budget=None):
+    """Build and solve the MILP for one horizon ``k``: ``(problem, layout, result)``."""
+    problem, layout = _milp_for(model, cf, k, options, forbidden)
     solver = options.solver
     limits = [
         x
@@ -628,15 +635,7 @@ def _finish_flow(
     distance = float(model.w @ total_firings)
     congestion = int((model.post @ total_firings).max(initial=0))
     objective = options.lam * distance + options.mu * congestion
-    sized, _ = build_boolean_milp(
-        model,
-        cf,
-        k,
-        lam=options.lam,
-        mu=options.mu,
-        forbidden_places=forbidden,
-        formulation=options.formulation,
-    )
+    sized, _ = _milp_for(model, cf, k, options, forbidden)
     search = {
         "k_lower": k_lower,
         "k_star": k_star,
