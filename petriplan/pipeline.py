@@ -6,12 +6,14 @@ independent verifier (:mod:`petriplan.verify`) has accepted its continuous paths
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 
 from petriplan.errors import InternalError
 from petriplan.geometry import Decomposition, decompose
-from petriplan.paths.trajectories import Trajectory, midpoint_trajectories
+from petriplan.paths.optimize import check_objective, smooth_trajectories
+from petriplan.paths.trajectories import Trajectory
 from petriplan.petri.team import TeamModel, team_model
 from petriplan.planners.boolean import BooleanOptions, plan_boolean
 from petriplan.planners.plan import Plan
@@ -57,19 +59,43 @@ def plan_mission(
     decomposition: str | None = None,
     cell_size: float | None = None,
     options: BooleanOptions | None = None,
+    smooth: str = "midpoint",
+    radius: float | None = None,
 ) -> MissionResult:
-    """Plan ``scenario`` for ``spec`` and verify the plan on the geometry."""
+    """Plan ``scenario`` for ``spec`` and verify the plan on the geometry.
+
+    ``radius`` (default: the scenario's ``robot_radius``) grows the obstacles and shrinks the
+    workspace for planning (2D; in 3D it replaces the drones' ``robot_radius``), and keeps the
+    waypoints that far from the ends of the edges (faces) they cross.  ``smooth`` is the
+    waypoint objective (:mod:`petriplan.paths.optimize`: ``midpoint``, ``l1``, ``l2sq``,
+    ``linf`` or ``euclid``), applied before verification; every waypoint keeps its plan step.
+    """
+    check_objective(smooth)
     formula = resolve_spec(scenario, spec)
     t0 = time.perf_counter()
-    dec = decompose(scenario, decomposition, cell_size=cell_size)
+    if scenario.dim == 3:
+        if radius is not None:
+            scenario = dataclasses.replace(scenario, robot_radius=float(radius))
+        planning, margin = scenario, scenario.robot_radius
+    else:
+        planning = scenario.for_planning(radius)
+        margin = scenario.robot_radius if radius is None else float(radius)
+    dec = decompose(planning, decomposition, cell_size=cell_size)
+    if margin > 0 and scenario.dim == 2:
+        dec = dataclasses.replace(dec, parameters={**dec.parameters, "robot_radius": margin})
     t1 = time.perf_counter()
     model = team_model(dec, scenario.robots, source=scenario.source)
     t2 = time.perf_counter()
     plan = plan_boolean(model, formula, options)
     t3 = time.perf_counter()
     paths = verdict = trajectories = None
+    smooth_seconds = 0.0
     if plan.has_plan:
-        trajectories = midpoint_trajectories(dec, plan.runs, scenario.robots)
+        ts = time.perf_counter()
+        trajectories = smooth_trajectories(
+            dec, plan.runs, scenario.robots, smooth, margin=margin
+        )
+        smooth_seconds = time.perf_counter() - ts
         paths = tuple(t.points for t in trajectories)
         verdict = verify_paths(scenario, formula, paths)
         if not verdict.ok:
@@ -82,6 +108,7 @@ def plan_mission(
         "decompose_seconds": t1 - t0,
         "model_seconds": t2 - t1,
         "plan_seconds": t3 - t2,
-        "verify_seconds": t4 - t3,
+        "smooth_seconds": smooth_seconds,
+        "verify_seconds": t4 - t3 - smooth_seconds,
     }
     return MissionResult(scenario, dec, model, formula, plan, paths, verdict, timings, trajectories)

@@ -12,8 +12,10 @@ A scenario file is YAML or JSON with one structure (2D form)::
       - [0.5, 0.5]
     spec: "Y1 & !Y2 & final(Y3)"  # optional Boolean mission
     decomposition:                # optional default decomposition
-      method: triangular          # triangular | rectangular
-      cell_size: 1.0              # rectangular: largest cell side (grid refinement)
+      method: triangular          # triangular | rectangular | trapezoidal | polytopal | grid
+      cell_size: 1.0              # rectangular: largest cell side; grid: the squares' side
+    robot_radius: 0.2             # optional, default 0: planning keeps the robots' centres this
+                                  # far from obstacles and walls (obstacles grown, workspace shrunk)
 
 Everything is validated on load; a problem raises :class:`~petriplan.errors.ScenarioError`
 naming the file, the line (YAML), the field and what is wrong.
@@ -21,6 +23,7 @@ naming the file, the line (YAML), the field and what is wrong.
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import json
 import math
@@ -40,14 +43,24 @@ from petriplan.spec.boolean import KEYWORDS, NAME_PATTERN, Formula, parse
 
 __all__ = [
     "Scenario",
+    "ScenarioBase",
     "DecompositionOptions",
     "load_scenario",
     "scenario_from_dict",
     "DECOMPOSITION_METHODS",
 ]
 
-DECOMPOSITION_METHODS = ("triangular", "rectangular")
-_TOP_KEYS = ("name", "workspace", "obstacles", "regions", "robots", "spec", "decomposition")
+DECOMPOSITION_METHODS = ("triangular", "rectangular", "trapezoidal", "polytopal", "grid")
+_TOP_KEYS = (
+    "name",
+    "workspace",
+    "obstacles",
+    "regions",
+    "robots",
+    "spec",
+    "decomposition",
+    "robot_radius",
+)
 _DECOMP_KEYS = ("method", "cell_size")
 
 
@@ -75,8 +88,34 @@ class DecompositionOptions:
             )
 
 
+class ScenarioBase:
+    """What 2D and 3D scenarios share: the team size and parsing missions against the
+    scenario's region names."""
+
+    robots: np.ndarray
+    spec: str | None
+    source: str
+    region_names: tuple[str, ...]
+
+    @property
+    def n_robots(self) -> int:
+        return int(self.robots.shape[0])
+
+    def parse_spec(self, text: str | None = None, *, source: str | None = None) -> Formula:
+        """Parse ``text`` (default: the scenario's own spec) against this scenario's regions."""
+        if text is None:
+            if self.spec is None:
+                raise ScenarioError(
+                    "the scenario has no 'spec' and none was given (use --spec)",
+                    source=self.source,
+                    field="spec",
+                )
+            return parse(self.spec, self.region_names, source=self.source, field="spec")
+        return parse(text, self.region_names, source=source or "--spec")
+
+
 @dataclass(frozen=True)
-class Scenario:
+class Scenario(ScenarioBase):
     """A validated 2D planning problem.  Geometry is held as shapely polygons."""
 
     name: str
@@ -89,12 +128,10 @@ class Scenario:
     decomposition: DecompositionOptions | None = None
     source: str = "<scenario>"
     warnings: tuple[str, ...] = field(default=())
+    #: the robots' radius: planning keeps their centres this far from obstacles and walls
+    robot_radius: float = 0.0
 
     dim = 2
-
-    @property
-    def n_robots(self) -> int:
-        return int(self.robots.shape[0])
 
     @property
     def regions(self) -> dict[str, Polygon]:
@@ -119,17 +156,66 @@ class Scenario:
         xmin, ymin, xmax, ymax = self.workspace.bounds
         return float(math.hypot(xmax - xmin, ymax - ymin))
 
-    def parse_spec(self, text: str | None = None, *, source: str | None = None) -> Formula:
-        """Parse ``text`` (default: the scenario's own spec) against this scenario's regions."""
-        if text is None:
-            if self.spec is None:
-                raise ScenarioError(
-                    "the scenario has no 'spec' and none was given (use --spec)",
-                    source=self.source,
-                    field="spec",
-                )
-            return parse(self.spec, self.region_names, source=self.source, field="spec")
-        return parse(text, self.region_names, source=source or "--spec")
+    def inflated(self, clearance: float):
+        """(the workspace shrunk by ``clearance``, the obstacles grown by it): mitred, so boxes
+        stay boxes; grown obstacles that overlap are merged.  The workspace may come apart
+        (a (Multi)Polygon) or vanish (empty)."""
+        if clearance == 0:
+            return self.workspace, self.obstacles
+        ws = self.workspace.buffer(-clearance, join_style="mitre", mitre_limit=10.0)
+        if ws.is_empty or not self.obstacles:
+            return ws, ()
+        grown = shapely.union_all(
+            [o.buffer(clearance, join_style="mitre", mitre_limit=10.0) for o in self.obstacles]
+        )
+        parts = shapely.get_parts(shapely.intersection(grown, ws))
+        return ws, tuple(
+            shapely.normalize(p) for p in parts if p.geom_type == "Polygon" and p.area > 0
+        )
+
+    def for_planning(self, radius: float | None = None) -> Scenario:
+        """The scenario that planning decomposes: obstacles grown and the workspace shrunk by
+        ``radius`` (default: ``robot_radius``), with ``robot_radius`` 0.  Radius 0 gives the
+        scenario itself.  Raises :class:`ScenarioError` when a start is closer than the radius
+        to an obstacle or a wall, or nothing is left of the free space."""
+        r = self.robot_radius if radius is None else float(radius)
+        if not (math.isfinite(r) and r >= 0):
+            raise ScenarioError(f"the robot radius must be >= 0, not {r}", field="robot_radius")
+        if r == 0:
+            return self
+        ws, obstacles = self.inflated(r)
+        free = ws.difference(shapely.union_all(obstacles)) if obstacles else ws
+        if free.is_empty or free.area <= 1e-12 * self.scale**2:
+            raise ScenarioError(
+                f"a robot radius of {r:g} leaves no free space",
+                source=self.source,
+                field="robot_radius",
+            )
+        tol = 1e-9 * self.scale
+        ok = shapely.covers(
+            free.buffer(tol, join_style="mitre"), shapely.points(np.asarray(self.robots))
+        )
+        for i in np.flatnonzero(~ok):
+            x, y = self.robots[i]
+            raise ScenarioError(
+                f"the start ({x:g}, {y:g}) is closer than the robot radius {r:g} to an "
+                "obstacle or the workspace boundary",
+                source=self.source,
+                field=f"robots[{i}]",
+            )
+        return Scenario(
+            name=self.name,
+            workspace=ws,
+            obstacles=obstacles,
+            region_names=self.region_names,
+            region_polygons=self.region_polygons,
+            robots=self.robots,
+            spec=self.spec,
+            decomposition=self.decomposition,
+            source=self.source,
+            warnings=self.warnings,
+            robot_radius=0.0,
+        )
 
 
 # --------------------------------------------------------------------------------------------
@@ -465,10 +551,16 @@ def scenario_from_dict(
         raise chk.error(f"robots[{i}]", f"the start ({x:g}, {y:g}) is {what}")
     robots.setflags(write=False)
 
+    radius = 0.0
+    if "robot_radius" in data:
+        radius = chk.number(data["robot_radius"], "robot_radius")
+        if radius < 0:
+            raise chk.error("robot_radius", f"must be >= 0, found {radius:g}")
+
     decomposition = chk.decomposition_options(data.get("decomposition"))
     spec = chk.spec(data.get("spec"), names)
 
-    return Scenario(
+    scenario = Scenario(
         name=name,
         workspace=workspace,
         obstacles=tuple(obstacles),
@@ -479,4 +571,20 @@ def scenario_from_dict(
         decomposition=decomposition,
         source=source,
         warnings=tuple(warnings),
+        robot_radius=radius,
     )
+    if radius > 0:
+        try:
+            planning = scenario.for_planning()
+        except ScenarioError as exc:
+            fld = exc.field or "robot_radius"
+            raise chk.error(fld, exc.message) from None
+        for rname, poly in zip(names, polys, strict=True):
+            if poly.intersection(planning.free_space).area <= 1e-12 * scale**2:
+                warnings.append(
+                    f"region {rname} lies within robot_radius of obstacles or walls: no robot "
+                    "can ever visit it"
+                )
+        if warnings != list(scenario.warnings):
+            scenario = dataclasses.replace(scenario, warnings=tuple(warnings))
+    return scenario

@@ -29,10 +29,8 @@ from typing import Any
 
 import numpy as np
 
-from petriplan.errors import ScenarioError
-from petriplan.scenario import DecompositionOptions, _describe
+from petriplan.scenario import DecompositionOptions, ScenarioBase, _describe
 from petriplan.shapes3d import Prism, diameter, prism_box
-from petriplan.spec.boolean import Formula, parse
 
 __all__ = ["Scenario3D", "scenario3d_from_dict", "CRAZYFLIE_RADIUS_M", "DEFAULT_MARGIN_M"]
 
@@ -53,7 +51,7 @@ _TOP_KEYS_3D = (
 
 
 @dataclass(frozen=True, eq=False)
-class Scenario3D:
+class Scenario3D(ScenarioBase):
     name: str
     workspace: Prism
     obstacles: tuple[Prism, ...]
@@ -69,10 +67,6 @@ class Scenario3D:
 
     dim = 3
 
-    @property
-    def n_robots(self) -> int:
-        return int(self.robots.shape[0])
-
     @cached_property
     def scale(self) -> float:
         return diameter(self.workspace.bounds)
@@ -86,17 +80,6 @@ class Scenario3D:
         """(workspace shrunk by ``clearance``, obstacles grown by it)."""
         ws = self.workspace.grown(-clearance)
         return ws, tuple(o.grown(clearance) for o in self.obstacles)
-
-    def parse_spec(self, text: str | None = None, *, source: str | None = None) -> Formula:
-        if text is None:
-            if self.spec is None:
-                raise ScenarioError(
-                    "the scenario has no 'spec' and none was given (use --spec)",
-                    source=self.source,
-                    field="spec",
-                )
-            return parse(self.spec, self.region_names, source=self.source, field="spec")
-        return parse(text, self.region_names, source=source or "--spec")
 
     def in_free_space(self, points: np.ndarray, clearance: float, tol: float = 0.0) -> np.ndarray:
         """Which points (n, 3) keep ``clearance`` from every wall and obstacle."""

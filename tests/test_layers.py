@@ -53,7 +53,7 @@ FORBIDDEN = {
         "petriplan.cli",
     ],
     "petriplan.planners": ["petriplan.paths", "petriplan.viz", "petriplan.cli", "matplotlib"],
-    "petriplan.paths": ["petriplan.planners", "petriplan.solve", "petriplan.viz", "petriplan.cli"],
+    "petriplan.paths": ["petriplan.planners", "petriplan.viz", "petriplan.cli"],
     "petriplan.verify": [
         "petriplan.geometry",
         "petriplan.petri",

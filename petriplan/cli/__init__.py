@@ -42,6 +42,8 @@ COMMAND_MODULES = (
     "petriplan.cli.drone",
     "petriplan.cli.crazyflie",
     "petriplan.cli.mission",
+    "petriplan.cli.route",
+    "petriplan.cli.animate",
 )
 
 

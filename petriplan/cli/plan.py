@@ -11,6 +11,8 @@ from petriplan.cli.common import (
     positive_float,
     positive_int,
 )
+from petriplan.geometry import METHODS
+from petriplan.paths.optimize import OBJECTIVES
 
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
 
@@ -29,11 +31,29 @@ def add_parser(sub) -> None:
     p.add_argument("--plot", metavar="FILE", help="write a picture (.png, .svg or .pdf)")
     p.add_argument(
         "--decomposition",
-        choices=("triangular", "rectangular"),
+        choices=METHODS,
         help="cell decomposition (default: the scenario's, else triangular)",
     )
     p.add_argument(
-        "--cell-size", type=positive_float, metavar="L", help="rectangular: largest cell side"
+        "--cell-size",
+        type=positive_float,
+        metavar="L",
+        help="rectangular: largest cell side; grid: the squares' side",
+    )
+    p.add_argument(
+        "--smooth",
+        choices=OBJECTIVES,
+        default="midpoint",
+        help="waypoint optimisation: slide each crossing along its shared edge to minimise "
+        "the L1 (LP), squared L2 (QP), L-infinity (LP) or true Euclidean length "
+        "(default midpoint: no optimisation)",
+    )
+    p.add_argument(
+        "--radius",
+        type=nonnegative_float,
+        metavar="R",
+        help="robot radius: obstacles grown and walls moved in by R for planning, crossings "
+        "kept R from the edges' ends (default: the scenario's robot_radius, else 0)",
     )
     p.add_argument("--k", type=positive_int, help="fix the number of steps (default: automatic)")
     p.add_argument("--k-max", type=positive_int, help="cap for the automatic choice of k")
@@ -109,6 +129,8 @@ def run(args: argparse.Namespace) -> int:
         decomposition=args.decomposition,
         cell_size=args.cell_size,
         options=options,
+        smooth=args.smooth,
+        radius=args.radius,
     )
     plan = result.plan
     doc = plan_document(result)

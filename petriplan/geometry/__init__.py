@@ -4,10 +4,19 @@ from __future__ import annotations
 
 from petriplan.geometry.cells import Decomposition, build_decomposition, is_convex
 
-__all__ = ["Decomposition", "build_decomposition", "decompose", "is_convex", "METHODS"]
+__all__ = [
+    "Decomposition",
+    "build_decomposition",
+    "decompose",
+    "is_convex",
+    "METHODS",
+    "METHODS_3D",
+]
 # the 3D decomposition lives in petriplan.geometry.prisms (Decomposition3D)
 
-METHODS = ("triangular", "rectangular")
+METHODS = ("triangular", "rectangular", "trapezoidal", "polytopal", "grid")
+#: the footprint decompositions that 3D (prism) decompositions support
+METHODS_3D = ("triangular", "rectangular")
 
 
 def decompose(
@@ -37,13 +46,34 @@ def decompose(
     if getattr(scenario, "dim", 2) == 3:
         from petriplan.geometry.prisms import prism_decomposition
 
+        if method not in METHODS_3D:
+            raise InputError(
+                f"3D scenarios support the decompositions {', '.join(METHODS_3D)}, "
+                f"not '{method}'",
+                field="decomposition",
+            )
         return prism_decomposition(scenario, method, cell_size)
     args = (scenario.workspace, scenario.obstacles, scenario.region_polygons, scenario.free_space)
+    params: dict = {}
     if method == "triangular":
         cells = triangular_cells(*args)
-        params = {}
-    else:
+    elif method == "rectangular":
         cells = rectangular_cells(*args, cell_size=cell_size)
+        params = {"cell_size": cell_size}
+    elif method == "trapezoidal":
+        from petriplan.geometry.trapezoidal import trapezoidal_cells
+
+        cells = trapezoidal_cells(*args)
+    elif method == "polytopal":
+        from petriplan.geometry.polytopal import polytopal_cells
+
+        cells = polytopal_cells(*args)
+    else:
+        from petriplan.geometry.grid import default_cell_size, grid_cells
+
+        if cell_size is None:
+            cell_size = default_cell_size(scenario.workspace)
+        cells = grid_cells(*args, cell_size=cell_size)
         params = {"cell_size": cell_size}
     return build_decomposition(
         cells, scenario.region_names, scenario.region_polygons, method=method, parameters=params

@@ -1,0 +1,157 @@
+"""``petriplan animate``: a GIF of a plan's team moving along its paths, with a step counter."""
+
+from __future__ import annotations
+
+import argparse
+
+from petriplan.cli.common import Printer, check_output_path, positive_float, positive_int
+from petriplan.paths.robots import TIME_LAWS
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "animate",
+        help="draw a plan's team moving (GIF)",
+        description="Animate a plan file on its scenario: every robot at constant speed, the "
+        "team synchronised at every marking of the plan (or unsynchronised where the plan "
+        "proves it safe: no two robots share a cell), with a step counter.  Exit codes: "
+        "0 written, 2 invalid input, 1 internal error.",
+    )
+    p.add_argument("scenario", help="scenario file (2D)")
+    p.add_argument("plan", help="plan file (petriplan-plan/1 JSON)")
+    p.add_argument("--out", metavar="FILE.gif", required=True, help="the animation to write")
+    p.add_argument(
+        "--speed",
+        type=positive_float,
+        default=1.0,
+        metavar="V",
+        help="robot speed, length units a second (default 1)",
+    )
+    p.add_argument(
+        "--law",
+        choices=TIME_LAWS,
+        default="synchronised",
+        help="time law (default synchronised; auto: unsynchronised when safe)",
+    )
+    p.add_argument("--fps", type=positive_float, default=10.0, help="frames a second (10)")
+    p.add_argument(
+        "--frames",
+        type=positive_int,
+        default=150,
+        help="at most this many frames (150); long plans play faster",
+    )
+    p.add_argument("--quiet", "-q", action="store_true")
+    p.set_defaults(func=run)
+
+
+def _steps(scenario, doc, robots, source):
+    """Each robot's waypoint steps: from the plan file when it has them, else recovered from
+    the robot's cells on the decomposition the plan names (rebuilt)."""
+    import numpy as np
+
+    from petriplan.errors import InputError
+
+    raw = doc.raw.get("robots", [])
+    out = [None] * len(robots)
+    missing = []
+    for i, r in enumerate(robots):
+        steps = raw[i].get("steps") if i < len(raw) and isinstance(raw[i], dict) else None
+        if (
+            isinstance(steps, list)
+            and len(steps) == len(r.path)
+            and all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in steps)
+            and all(a <= b for a, b in zip(steps[:-1], steps[1:], strict=True))
+        ):
+            out[i] = np.array(steps, dtype=np.int64)
+        else:
+            missing.append(i)
+    if not missing:
+        return out
+    from petriplan.geometry import decompose
+    from petriplan.paths.optimize import steps_from_run
+
+    dec_raw = doc.raw.get("decomposition") or {}
+    method = dec_raw.get("method")
+    radius = dec_raw.get("robot_radius") or 0.0
+    try:
+        planning = scenario.for_planning(float(radius))
+        d = decompose(planning, method, cell_size=dec_raw.get("cell_size"))
+    except InputError as exc:
+        raise InputError(
+            f"cannot rebuild the plan's decomposition: {exc.message}",
+            source=source,
+            field="decomposition",
+        ) from None
+    if dec_raw.get("cells") not in (None, d.n_cells):
+        raise InputError(
+            f"the plan was made on {dec_raw.get('cells')} cells, the scenario gives {d.n_cells}: "
+            "not this scenario's plan?",
+            source=source,
+            field="decomposition.cells",
+        )
+    for i in missing:
+        cells = robots[i].cells
+        steps = None
+        if cells:
+            steps = steps_from_run(d, cells, robots[i].path)
+        if steps is None:
+            raise InputError(
+                "the path does not cross the edges of its cells in order (no steps to animate)",
+                source=source,
+                field=f"robots[{i}]",
+            )
+        out[i] = steps
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from petriplan.cli import EXIT_OK
+    from petriplan.errors import InputError
+    from petriplan.io.plan_json import read_plan
+    from petriplan.paths.robots import time_law
+    from petriplan.paths.trajectories import Trajectory
+    from petriplan.scenario import load_scenario
+    from petriplan.viz.animate import animate_plan
+
+    check_output_path(args.out, "--out", (".gif",))
+    say = Printer(quiet=args.quiet)
+    scenario = load_scenario(args.scenario)
+    if scenario.dim != 2:
+        raise InputError("animations are drawn for 2D scenarios", source=args.scenario)
+    doc = read_plan(args.plan)
+    robots = doc.robots
+    if not robots:
+        raise InputError(
+            f"the plan has no paths (status {doc.status})", source=args.plan, field="robots"
+        )
+    for i, r in enumerate(robots):
+        if r.path.shape[1] != 2:
+            raise InputError(
+                "expected 2D points [x, y]", source=args.plan, field=f"robots[{i}].path"
+            )
+    steps = _steps(scenario, doc, robots, args.plan)
+    trajectories = [Trajectory(r.path, s) for r, s in zip(robots, steps, strict=True)]
+    runs = None
+    if all(r.cells for r in robots) and len({len(r.cells) for r in robots}) == 1:
+        runs = np.array([r.cells for r in robots])
+    k = len(robots[0].cells) - 1 if robots[0].cells else None
+    law = time_law(trajectories, args.speed, args.law, runs=runs)
+    radius = float((doc.raw.get("decomposition") or {}).get("robot_radius") or 0.0)
+    frames = animate_plan(
+        args.out,
+        scenario,
+        law,
+        k=k,
+        radius=radius,
+        fps=args.fps,
+        max_frames=args.frames,
+        title=f"{scenario.name}: {doc.spec or ''}",
+    )
+    say(
+        f"animated  {len(robots)} robot(s), {law.law} time law, {law.duration:.2f} s of motion "
+        f"at speed {args.speed:g} in {frames} frames",
+        f"wrote     {args.out}",
+    )
+    return EXIT_OK

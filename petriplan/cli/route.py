@@ -1,0 +1,225 @@
+"""``petriplan route``: take one robot from a point to a point through the cells (Dijkstra)."""
+
+from __future__ import annotations
+
+import argparse
+
+from petriplan.cli.common import Printer, check_output_path, nonnegative_float, positive_float
+from petriplan.geometry import METHODS
+from petriplan.paths.optimize import OBJECTIVES
+from petriplan.paths.route import ROUTE_COSTS
+
+PLOT_SUFFIXES = (".png", ".svg", ".pdf")
+
+
+def _point(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, found {text!r}") from None
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "route",
+        help="route one robot from a point to a point",
+        description="Single-robot navigation: decompose the free space, find the cheapest cell "
+        "sequence from --from to --to (Dijkstra), optimise the crossings, check the path on the "
+        "geometry and write it as a one-robot plan file.  Exit codes: 0 route found, 2 invalid "
+        "input, 3 the goal cannot be reached, 1 internal error.",
+    )
+    p.add_argument("scenario", help="scenario file (.yaml, .yml or .json)")
+    p.add_argument(
+        "--from",
+        dest="start",
+        nargs=2,
+        type=_point,
+        metavar=("X", "Y"),
+        help="start point (default: the scenario's first robot)",
+    )
+    p.add_argument(
+        "--to",
+        dest="goal",
+        nargs=2,
+        type=_point,
+        metavar=("X", "Y"),
+        required=True,
+        help="goal point",
+    )
+    p.add_argument(
+        "--decomposition",
+        choices=METHODS,
+        help="cell decomposition (default: the scenario's, else triangular)",
+    )
+    p.add_argument(
+        "--cell-size",
+        type=positive_float,
+        metavar="L",
+        help="rectangular: largest cell side; grid: the squares' side",
+    )
+    p.add_argument(
+        "--cost",
+        choices=ROUTE_COSTS,
+        default="portals",
+        help="graph cost: hops, centroid distance, centroid -> edge midpoint -> centroid, or "
+        "distances between points on the shared edges (default portals)",
+    )
+    p.add_argument(
+        "--smooth",
+        choices=OBJECTIVES,
+        default="midpoint",
+        help="waypoint optimisation (default midpoint: none)",
+    )
+    p.add_argument(
+        "--radius",
+        type=nonnegative_float,
+        metavar="R",
+        help="robot radius (default: the scenario's robot_radius, else 0)",
+    )
+    p.add_argument("--out", metavar="PLAN.json", help="write the route as a plan ('-': stdout)")
+    p.add_argument("--plot", metavar="FILE", help="write a picture (.png, .svg or .pdf)")
+    p.add_argument(
+        "--robot",
+        choices=("unicycle", "car"),
+        help="also drive a robot model along the path with pure pursuit",
+    )
+    p.add_argument(
+        "--robot-plot", metavar="FILE", help="picture of the robot model's motion against the path"
+    )
+    p.add_argument(
+        "--speed",
+        type=positive_float,
+        default=1.0,
+        metavar="V",
+        help="robot model: top speed in m/s (default 1)",
+    )
+    p.add_argument("--quiet", "-q", action="store_true", help="no summary")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    import numpy as np
+
+    from petriplan.cli import EXIT_INFEASIBLE, EXIT_OK
+    from petriplan.errors import InputError, InternalError
+    from petriplan.io.plan_json import FORMAT, jsonable, write_plan
+    from petriplan.paths.route import route_scenario
+    from petriplan.scenario import load_scenario
+    from petriplan.spec.boolean import Const
+    from petriplan.verify import verify_paths
+
+    check_output_path(args.out, "--out", (".json",))
+    check_output_path(args.plot, "--plot", PLOT_SUFFIXES)
+    check_output_path(args.robot_plot, "--robot-plot", PLOT_SUFFIXES)
+    if args.robot_plot and not args.robot:
+        raise InputError("--robot-plot needs --robot unicycle|car", field="--robot-plot")
+    say = Printer(to_stderr=args.out == "-", quiet=args.quiet)
+    scenario = load_scenario(args.scenario)
+    if scenario.dim != 2:
+        raise InputError("routes are planned in 2D scenarios", source=args.scenario)
+    for w in scenario.warnings:
+        say.warn(w)
+    start = np.array(args.start if args.start is not None else scenario.robots[0], dtype=float)
+    goal = np.array(args.goal, dtype=float)
+    result = route_scenario(
+        scenario,
+        start,
+        goal,
+        decomposition=args.decomposition,
+        cell_size=args.cell_size,
+        cost=args.cost,
+        smooth=args.smooth,
+        radius=args.radius,
+    )
+    d = result.decomposition
+    robots = []
+    verdict = None
+    if result.found:
+        one = dataclasses.replace(scenario, robots=start[None, :])
+        verdict = verify_paths(one, Const(True), [result.trajectory.points])
+        if not verdict.ok:
+            raise InternalError("the route fails verification: " + "; ".join(verdict.problems))
+        robots.append(
+            {
+                "start": start,
+                "cells": result.cells,
+                "path": result.trajectory.points,
+                "steps": result.trajectory.steps,
+            }
+        )
+    status = result.status.value
+    message = f"route from ({start[0]:g}, {start[1]:g}) to ({goal[0]:g}, {goal[1]:g}): " + (
+        f"{len(result.cells)} cells, length {result.length:.4g}"
+        if result.found
+        else "the goal lies in another connected part of the free space"
+    )
+    doc = {
+        "format": FORMAT,
+        "status": status,
+        "spec": "true",
+        "scenario": scenario.name,
+        "decomposition": {"method": d.method, "cells": d.n_cells, **d.parameters},
+        "robots": robots,
+        "stats": {
+            "route_cost": args.cost,
+            "graph_cost": result.graph_cost if result.found else None,
+            "smooth": args.smooth,
+            "length": result.length if result.found else None,
+            "smooth_seconds": result.smoothing.seconds if result.found else None,
+        },
+        "message": message,
+    }
+    if verdict is not None:
+        doc["verified"] = bool(verdict.ok)
+    doc = jsonable(doc)
+    if args.out:
+        write_plan(args.out, doc)
+    tracking = None
+    if result.found and args.robot:
+        from petriplan.paths.robots import CarLike, Unicycle, track
+
+        model = (
+            Unicycle(max_speed_mps=args.speed)
+            if args.robot == "unicycle"
+            else CarLike(max_speed_mps=args.speed)
+        )
+        tracking = track(result.trajectory.points, model)
+    if args.plot and result.found:
+        from petriplan.viz.plot2d import plot_plan
+
+        plot_plan(
+            args.plot, scenario, d, [result.trajectory.points], title=f"{scenario.name}: {message}"
+        )
+    if args.robot_plot and tracking is not None:
+        from petriplan.viz.robots import plot_tracking
+
+        plot_tracking(
+            args.robot_plot,
+            scenario,
+            [tracking],
+            decomposition=d,
+            title=f"{scenario.name}: {tracking.model.name} following the route",
+        )
+    say(
+        f"scenario  {scenario.name}",
+        f"cells     {d.n_cells} {d.method} cells; cost {args.cost}, smoothing {args.smooth}",
+        f"status    {status}: {message}",
+    )
+    if verdict is not None:
+        say("verified  the path stays in free space")
+    if tracking is not None:
+        say(
+            f"robot     {tracking.model.name}: {tracking.status.value} in "
+            f"{tracking.t_s[-1]:.2f} s, largest distance to the path "
+            f"{tracking.max_deviation_m:.3g}, final error {tracking.final_error_m:.3g}"
+        )
+    for name, target in (
+        ("--out", args.out),
+        ("--plot", args.plot),
+        ("--robot-plot", args.robot_plot),
+    ):
+        if target and target != "-" and (result.found or name == "--out"):
+            say(f"wrote     {target}")
+    return EXIT_OK if result.found else EXIT_INFEASIBLE

@@ -1,0 +1,65 @@
+"""Grid decomposition: uniform square cells, with the squares that boundaries cross split.
+
+Squares of side ``cell_size`` are laid from the workspace's lower-left corner of its bounding
+box.  A square that no boundary crosses is a cell as it is.  A square crossed by a boundary
+(workspace, obstacle or region) is cut along the boundary arrangement into its free,
+region-homogeneous pieces (:func:`~petriplan.geometry.arrangement.free_faces`); a piece that is
+not convex (an obstacle corner inside the square, an obstacle wholly inside it) is split further
+by the vertical chords through its reflex vertices (:func:`~petriplan.geometry.trapezoidal.
+vertical_split`), which gives the fewest vertical cuts that make it convex.
+
+The default side is a "nice" number (1, 2, 2.5 or 5 times a power of ten) close to a twentieth
+of the workspace's longer side: 1 for a 20 x 10 workspace (RMTool's unit grid).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+from shapely.geometry import Polygon
+
+from petriplan.geometry.arrangement import free_faces
+from petriplan.geometry.cells import is_convex
+from petriplan.geometry.trapezoidal import vertical_split
+
+__all__ = ["grid_cells", "default_cell_size"]
+
+
+def default_cell_size(workspace) -> float:
+    """A nice number near ``max(width, height) / 20``."""
+    xmin, ymin, xmax, ymax = workspace.bounds
+    target = max(xmax - xmin, ymax - ymin) / 20.0
+    p = 10.0 ** math.floor(math.log10(target))
+    nice = [m * p for m in (1.0, 2.0, 2.5, 5.0, 10.0)]
+    return min(nice, key=lambda v: abs(math.log(v / target)))
+
+
+def grid_cells(workspace, obstacles, regions, free_space=None, cell_size=None) -> list[Polygon]:
+    faces = free_faces(workspace, obstacles, regions, free_space)
+    if not faces:
+        return []
+    size = float(cell_size) if cell_size is not None else default_cell_size(workspace)
+    xmin, ymin, xmax, ymax = workspace.bounds
+    nx = max(1, int(math.ceil((xmax - xmin) / size - 1e-9)))
+    ny = max(1, int(math.ceil((ymax - ymin) / size - 1e-9)))
+    ix, iy = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
+    x0 = xmin + size * ix.ravel()
+    y0 = ymin + size * iy.ravel()
+    squares = shapely.box(x0, y0, x0 + size, y0 + size)
+    face_arr = np.array(faces, dtype=object)
+    si, fi = shapely.STRtree(face_arr).query(squares, predicate="intersects")
+    pieces = shapely.intersection(squares[si], face_arr[fi])
+    area_tol = 1e-14 * workspace.area
+    tol = 1e-9 * max(xmax - xmin, ymax - ymin)
+    cells: list[Polygon] = []
+    for piece in pieces:
+        for part in shapely.get_parts(piece):
+            if part.geom_type != "Polygon" or part.area <= area_tol:
+                continue
+            if is_convex(part):
+                cells.append(part)
+            else:
+                cells.extend(vertical_split(part, reflex_only=True, tol=tol))
+    return cells

@@ -1,0 +1,1030 @@
+"""Waypoint optimisation: slide every crossing along its shared edge (face, in 3D) to shorten a
+robot's path through the cells of its run.
+
+A run's path is the start, one waypoint per cell change, and the end (the final cell's
+centroid).  Each waypoint lives in a convex *waypoint set* (a :class:`WaypointSet`):
+
+* a crossing of a shared edge slides along that edge, kept ``margin`` (the robot's radius) away
+  from the edge's ends; in 3D it moves inside the shared face shrunk by ``margin``.  An edge
+  shorter than twice the margin leaves the crossing at its midpoint;
+* where the midpoint path puts the cell's centroid between two points on one side of a cell
+  (:func:`~petriplan.paths.trajectories.midpoint_trajectories`), a free waypoint inside the
+  cell takes its place: anywhere in the closed cell, or, when the cell lies in a region, at
+  least a small depth inside it (so the visit stays a visit);
+* the start and the end are fixed.
+
+Consecutive waypoints lie in one convex cell, so every segment of every objective's path stays
+in the cells of the run, and the plan step of every waypoint is kept for the time laws.
+
+Objectives (all over the same waypoint sets, so they can be compared):
+
+============  =====================================================  ==========================
+``midpoint``  no optimisation: the edge midpoints (the seed's paths)  exactly the midpoint path
+``l1``        sum of L1 lengths of the segments                        LP (HiGHS)
+``l2sq``      sum of squared Euclidean lengths                         QP (HiGHS)
+``linf``      sum of L-infinity lengths                                LP (HiGHS)
+``euclid``    the true (Euclidean) length                              second-order cone program
+============  =====================================================  ==========================
+
+``euclid`` is solved by a barrier method on the chain-structured cone program (the cones'
+epigraph variables are eliminated in closed form, so every Newton step is one banded Cholesky
+solve, refined on its residual), then polished (waypoints meeting at a vertex several sets share
+are put exactly on it).  It comes with a certificate: multipliers whose weak-duality value is a
+lower bound on the length of *every* path through the waypoint sets
+(``SmoothingResult.lower_bound``).  The method stops at a relative gap of ``1e-10``, or where
+round-off stops the barrier (a few ``1e-9`` where several crossings meet at one vertex), so no
+other objective's path is shorter than the ``euclid`` path by more than that certified gap.  The
+midpoint positions are feasible, so every objective is at least as good as the midpoint path on
+its own norm.
+
+Visits survive.  A robot visits the regions of every cell of its run on the midpoint path.  After
+sliding, the segment through a cell that lies in some region is kept at least ``VISIT_DEPTH``
+(relative to the decomposition's size) inside it: the two waypoint sets around it are shrunk
+toward their midpoints, as little as needed (a bisection; only the ends of an edge that take
+part in a shallow pair, when that suffices), until every admissible segment's midpoint is that
+deep (the depth below a convex cell's boundary is concave, so checking the sets' corner pairs
+proves it for all their points).  The verifier's tolerance is a tenth of this depth.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+import scipy.linalg
+import scipy.sparse as sp
+import shapely
+from shapely.geometry import Polygon
+from shapely.geometry.polygon import orient
+
+from petriplan.errors import InputError, InternalError
+from petriplan.paths.trajectories import Trajectory
+
+__all__ = [
+    "OBJECTIVES",
+    "VISIT_DEPTH",
+    "WaypointSet",
+    "Corridor",
+    "SmoothingResult",
+    "waypoint_corridor",
+    "optimize_waypoints",
+    "smooth_trajectories",
+    "smooth_run",
+    "objective_value",
+    "steps_from_run",
+]
+
+OBJECTIVES = ("midpoint", "l1", "l2sq", "linf", "euclid")
+#: how deep (relative to the decomposition's diameter) a path stays inside a region's cell
+VISIT_DEPTH = 1e-8
+#: the midpoint path's test for "two points on one side of a cell" (see trajectories.py)
+_SIDE_TOL = 1e-7
+_CELL_DEPTH = 1e-6  # a free waypoint in a region's cell stays this deep (relative)
+_GAP = 1e-10  # euclid: relative duality gap at which the barrier method stops
+
+
+def check_objective(objective: str) -> str:
+    if objective not in OBJECTIVES:
+        raise InputError(
+            f"unknown smoothing objective '{objective}' (choose one of {', '.join(OBJECTIVES)})",
+            field="smooth",
+        )
+    return objective
+
+
+def _check_margin(margin: float) -> float:
+    if not (np.isfinite(margin) and margin >= 0):
+        raise InputError(f"the margin must be a number >= 0, not {margin}", field="radius")
+    return float(margin)
+
+
+# --------------------------------------------------------------------------------------------
+# Waypoint sets
+
+
+@dataclass(frozen=True, eq=False)
+class WaypointSet:
+    """The convex set a waypoint may take: ``origin + basis @ y`` with ``G @ y <= h``.
+
+    ``origin`` is the midpoint path's position (``y = 0``, strictly inside: ``h > 0``);
+    ``vertices`` (v, k) are the set's extreme points in ``y``.  ``k = 0`` is a fixed point.
+    """
+
+    origin: np.ndarray  # (d,)
+    basis: np.ndarray  # (d, k)
+    G: np.ndarray  # (m, k)
+    h: np.ndarray  # (m,)
+    vertices: np.ndarray  # (v, k)
+    step: int
+    kind: str  # "start" | "end" | "edge" | "face" | "cell" | "fixed"
+    index: int = -1  # edge (face) index for crossings, cell index for free waypoints
+
+    @property
+    def k(self) -> int:
+        return int(self.basis.shape[1])
+
+    def points(self, y: np.ndarray) -> np.ndarray:
+        return self.origin + self.basis @ np.asarray(y, dtype=float)
+
+    def corners(self) -> np.ndarray:
+        """The extreme points (v, d) in space."""
+        if self.k == 0:
+            return self.origin[None, :]
+        return self.origin + self.vertices @ self.basis.T
+
+    def shrunk(self, factor: float) -> WaypointSet:
+        """The set scaled by ``factor`` about its midpoint position."""
+        if self.k == 0:
+            return self
+        return replace(self, h=self.h * factor, vertices=self.vertices * factor)
+
+    def contains(self, point: np.ndarray, tol: float) -> bool:
+        """Whether ``point`` lies in the set (within ``tol``)."""
+        p = np.asarray(point, dtype=float) - self.origin
+        if self.k == 0:
+            return bool(np.linalg.norm(p) <= tol)
+        y, *_ = np.linalg.lstsq(self.basis, p, rcond=None)
+        off_plane = np.linalg.norm(self.basis @ y - p)
+        return bool(off_plane <= tol and np.all(self.G @ y <= self.h + tol))
+
+
+def _fixed(point, step: int, kind: str) -> WaypointSet:
+    p = np.asarray(point, dtype=float)
+    d = len(p)
+    z = np.zeros((0, 0))
+    return WaypointSet(p, np.zeros((d, 0)), z, np.zeros(0), z, step, kind)
+
+
+def _segment_set(a, b, margin: float, step: int, index: int, tiny: float) -> WaypointSet:
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    mid = 0.5 * (a + b)
+    half = 0.5 * float(np.linalg.norm(b - a))
+    room = half - margin
+    if room <= tiny:
+        return replace(_fixed(mid, step, "edge"), index=index)
+    u = ((b - a) / (2 * half))[:, None]
+    G = np.array([[1.0], [-1.0]])
+    h = np.array([room, room])
+    return WaypointSet(mid, u, G, h, np.array([[room], [-room]]), step, "edge", index)
+
+
+def _halfplanes(poly: Polygon, centre: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(G, h, vertices)`` of a convex polygon relative to ``centre``: ``G y <= h``."""
+    poly = orient(shapely.simplify(poly, 0.0), sign=1.0)
+    xy = np.asarray(poly.exterior.coords)[:-1] - centre
+    e = np.roll(xy, -1, axis=0) - xy
+    length = np.linalg.norm(e, axis=1)
+    keep = length > 0
+    xy, e, length = xy[keep], e[keep], length[keep]
+    n = np.c_[e[:, 1], -e[:, 0]] / length[:, None]  # outward for a counter-clockwise ring
+    return n, np.einsum("ij,ij->i", n, xy), xy
+
+
+def _polygon_set(
+    poly: Polygon, centre, shrink: float, step: int, kind: str, index: int, tiny: float
+) -> WaypointSet | None:
+    """A convex polygon (2D), shrunk by ``shrink``; ``None`` if ``centre`` is not strictly
+    inside the shrunk polygon."""
+    centre = np.asarray(centre, dtype=float)
+    inner = poly.buffer(-shrink, join_style="mitre") if shrink > 0 else poly
+    if inner.is_empty or inner.geom_type != "Polygon":
+        return None
+    G, h, verts = _halfplanes(inner, centre)
+    if len(h) < 3 or h.min() <= tiny:
+        return None
+    return WaypointSet(centre, np.eye(2), G, h, verts, step, kind, index)
+
+
+# --------------------------------------------------------------------------------------------
+# The corridor of a run
+
+
+@dataclass(frozen=True, eq=False)
+class Corridor:
+    """The waypoint sets of one run, in order, and the cell each segment between two
+    consecutive waypoints lies in (``cells[j]`` for the segment from set j to set j + 1)."""
+
+    sets: tuple[WaypointSet, ...]
+    cells: tuple[int, ...]
+    scale: float
+
+    @property
+    def dim(self) -> int:
+        return int(self.sets[0].origin.shape[0])
+
+    @property
+    def reference(self) -> np.ndarray:
+        """The midpoint path (n, d)."""
+        return np.array([s.origin for s in self.sets])
+
+    @property
+    def steps(self) -> np.ndarray:
+        return np.array([s.step for s in self.sets], dtype=np.int64)
+
+
+class _Cells:
+    """Cell geometry of a 2D or 3D decomposition: halfplanes, depth below the boundary, faces."""
+
+    def __init__(self, d):
+        self.d = d
+        self.dim = getattr(d, "dim", 2)
+        self._hp: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+    def footprint(self, c: int) -> Polygon:
+        cell = self.d.cells[c]
+        return cell.footprint if self.dim == 3 else cell
+
+    def depth(self, c: int, points: np.ndarray) -> np.ndarray:
+        """Distance of points (n, d) inside cell ``c`` to its boundary (negative outside)."""
+        if c not in self._hp:
+            G, h, _ = _halfplanes(self.footprint(c), np.zeros(2))
+            self._hp[c] = (G, h)
+        G, h = self._hp[c]
+        pts = np.atleast_2d(points)
+        dep = (h[None, :] - pts[:, :2] @ G.T).min(axis=1)
+        if self.dim == 3:
+            pr = self.d.cells[c]
+            dep = np.minimum(dep, np.minimum(pts[:, 2] - pr.zmin, pr.zmax - pts[:, 2]))
+        return dep
+
+    def labelled(self, c: int) -> bool:
+        return bool(self.d.labels[c].any())
+
+    def free_set(self, c: int, step: int, tiny: float) -> WaypointSet:
+        """A free waypoint in cell ``c``: the closed cell, or (a region's cell) the cell shrunk
+        so that the waypoint is well inside; ``origin`` is the centroid."""
+        centre = np.asarray(self.d.centroids[c], dtype=float)
+        deep = float(self.depth(c, centre[None, :])[0])
+        shrink = min(_CELL_DEPTH * self.d.scale, 0.5 * deep) if self.labelled(c) else 0.0
+        if self.dim == 2:
+            s = _polygon_set(self.d.cells[c], centre, shrink, step, "cell", c, tiny)
+            return s if s is not None else replace(_fixed(centre, step, "fixed"), index=c)
+        pr = self.d.cells[c]
+        s2 = _polygon_set(pr.footprint, centre[:2], shrink, step, "cell", c, tiny)
+        lo, hi = pr.zmin + shrink - centre[2], pr.zmax - shrink - centre[2]
+        if s2 is None or lo >= -tiny or hi <= tiny:
+            return replace(_fixed(centre, step, "fixed"), index=c)
+        m2 = len(s2.h)
+        G = np.zeros((m2 + 2, 3))
+        G[:m2, :2] = s2.G
+        G[m2, 2], G[m2 + 1, 2] = 1.0, -1.0
+        h = np.r_[s2.h, hi, -lo]
+        v2 = s2.vertices
+        verts = np.r_[np.c_[v2, np.full(len(v2), lo)], np.c_[v2, np.full(len(v2), hi)]]
+        return WaypointSet(centre, np.eye(3), G, h, verts, step, "cell", c)
+
+    def crossing_set(self, a: int, b: int, margin: float, step: int, tiny: float) -> WaypointSet:
+        """The waypoint set of the crossing from cell ``a`` to cell ``b``."""
+        d = self.d
+        e = d.edge_index(a, b)
+        if self.dim == 2:
+            seg = d.edge_segments[e]
+            return _segment_set(seg[0], seg[1], margin, step, e, tiny)
+        centre = np.asarray(d.edge_midpoints[e], dtype=float)
+        if d.face_vertical[e]:
+            over = d.cells[a].footprint.intersection(d.cells[b].footprint)
+            s2 = _polygon_set(over, centre[:2], margin, step, "face", e, tiny)
+            if s2 is None:
+                return replace(_fixed(centre, step, "face"), index=e)
+            basis = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])
+            return replace(s2, origin=centre, basis=basis)
+        # a lateral face: the footprints' shared edge times the layer's height
+        layer = int(d.layer_of[a])
+        off = int(d.layer_offsets[layer])
+        dec2 = d.layer_cells[layer]
+        seg = dec2.edge_segments[dec2.edge_index(a - off, b - off)]
+        half_w = 0.5 * float(np.linalg.norm(seg[1] - seg[0]))
+        half_h = 0.5 * float(d.layers[layer + 1] - d.layers[layer])
+        rw, rh = half_w - margin, half_h - margin
+        if rw <= tiny or rh <= tiny:
+            return replace(_fixed(centre, step, "face"), index=e)
+        u = np.r_[(seg[1] - seg[0]) / (2 * half_w), 0.0]
+        basis = np.stack([u, [0.0, 0.0, 1.0]], axis=1)
+        G = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
+        h = np.array([rw, rw, rh, rh])
+        verts = np.array([[rw, rh], [-rw, rh], [-rw, -rh], [rw, -rh]])
+        return WaypointSet(centre, basis, G, h, verts, step, "face", e)
+
+
+def waypoint_corridor(
+    decomposition,
+    run: Sequence[int],
+    start,
+    end=None,
+    *,
+    margin: float = 0.0,
+    visit_depth: float = VISIT_DEPTH,
+) -> Corridor:
+    """The waypoint sets of a robot's run of cells (k + 1 cells, one per marking) from
+    ``start``; the path ends at ``end`` (default: the final cell's centroid).  Segments through
+    region cells are kept ``visit_depth`` (relative to the decomposition's diameter) inside
+    them; 0 switches that guard off.
+
+    The reference positions (``Corridor.reference``) and the steps are exactly those of
+    :func:`~petriplan.paths.trajectories.midpoint_trajectories` (with a custom ``end``, the
+    centroid rule is also applied to the last segment).
+    """
+    d = decomposition
+    margin = _check_margin(margin)
+    geo = _Cells(d)
+    side_tol = _SIDE_TOL * d.scale
+    tiny = 1e-12 * d.scale
+    run = [int(c) for c in run]
+    k = len(run) - 1
+    start = np.asarray(start, dtype=float)
+    sets: list[WaypointSet] = [_fixed(start, 0, "start")]
+    after: list[int] = [run[0]]
+    cell = run[0]
+
+    def needs_free(c: int, target: np.ndarray) -> bool:
+        return d.boundary_distance(c, (sets[-1].origin + target) / 2.0) <= side_tol
+
+    for i, nxt in enumerate(run[1:], start=1):
+        if nxt == cell:
+            continue
+        crossing = geo.crossing_set(cell, nxt, margin, i, tiny)
+        if needs_free(cell, crossing.origin):
+            sets.append(geo.free_set(cell, i, tiny))
+            after.append(cell)
+        sets.append(crossing)
+        after.append(nxt)
+        cell = nxt
+    if end is None:
+        last = _fixed(d.centroids[cell], k + 1, "end")
+    else:
+        last = _fixed(end, k + 1, "end")
+        if needs_free(cell, last.origin):
+            sets.append(geo.free_set(cell, k + 1, tiny))
+            after.append(cell)
+    sets.append(last)
+    after.append(cell)
+    # drop a waypoint that repeats the previous one (as the midpoint path does)
+    keep_sets, keep_after = [sets[0]], [after[0]]
+    for s, a in zip(sets[1:], after[1:], strict=True):
+        if np.linalg.norm(s.origin - keep_sets[-1].origin) <= tiny:
+            if s.kind == "end":  # keep the fixed end (same position), with the earlier step
+                keep_sets[-1] = replace(s, step=keep_sets[-1].step)
+            keep_after[-1] = a
+            continue
+        keep_sets.append(s)
+        keep_after.append(a)
+    sets, after = keep_sets, keep_after
+    if visit_depth > 0:
+        sets = _guard_visits(geo, sets, after, visit_depth * d.scale)
+    # a set shrunk to (next to) nothing on some side leaves its midpoint alone: the solvers
+    # need the midpoint strictly inside
+    sets = [
+        replace(_fixed(ws.origin, ws.step, ws.kind), index=ws.index)
+        if ws.k and ws.h.min() <= tiny
+        else ws
+        for ws in sets
+    ]
+    return Corridor(tuple(sets), tuple(after[:-1]), float(d.scale))
+
+
+def _shrink(ws: WaypointSet, factor: float, ends=None) -> WaypointSet:
+    """``ws`` scaled about its midpoint by ``factor``; for a segment (k = 1), only the ends
+    listed in ``ends`` (0: the ``+h[0]`` end, 1: the ``-h[1]`` end), if given."""
+    if ws.k != 1 or ends is None:
+        return ws.shrunk(factor)
+    scale = np.ones(2)
+    scale[list(ends)] = factor
+    return replace(ws, h=ws.h * scale, vertices=ws.vertices * scale[:, None])
+
+
+def _guard_visits(geo: _Cells, sets, after, depth: float) -> list[WaypointSet]:
+    """Shrink the waypoint sets around every region cell, as little as needed, until each
+    admissible segment through it reaches ``depth`` inside (checked at the midpoints of the
+    sets' corner pairs: the depth is concave, so its minimum over the sets is at a pair of
+    corners, and it grows as the sets shrink toward their midpoints).  Only the ends of an
+    edge that take part in a shallow pair are pulled in, if that suffices."""
+    sets = list(sets)
+
+    def shallow(a: WaypointSet, b: WaypointSet, c: int) -> np.ndarray:
+        ca, cb = a.corners(), b.corners()
+        mids = 0.5 * (ca[:, None, :] + cb[None, :, :]).reshape(-1, ca.shape[1])
+        return (geo.depth(c, mids) < depth).reshape(len(ca), len(cb))
+
+    for j in range(len(sets) - 1):
+        c = after[j]
+        if not geo.labelled(c):
+            continue
+        a, b = sets[j], sets[j + 1]
+        if (a.kind == "cell" and a.index == c) or (b.kind == "cell" and b.index == c):
+            continue
+        bad = shallow(a, b, c)
+        if not bad.any():
+            continue
+        ends_a = np.flatnonzero(bad.any(axis=1)).tolist()
+        ends_b = np.flatnonzero(bad.any(axis=0)).tolist()
+        chosen = None
+        for ea, eb in ((ends_a, ends_b), (None, None)):  # the shallow ends, else everything
+
+            def ok(f, ea=ea, eb=eb, a=a, b=b, c=c):
+                return not shallow(_shrink(a, f, ea), _shrink(b, f, eb), c).any()
+
+            if not ok(0.0):
+                continue
+            # the smallest relative shrink mu in [1e-15, 1] that works, by bisection on log(mu)
+            lo, hi = -15.0, 0.0
+            for _ in range(50):
+                mid = 0.5 * (lo + hi)
+                if ok(1.0 - 10.0**mid):
+                    hi = mid
+                else:
+                    lo = mid
+            f = 1.0 - 10.0**hi
+            chosen = (_shrink(a, f, ea), _shrink(b, f, eb))
+            break
+        if chosen is not None:
+            sets[j], sets[j + 1] = chosen
+    return sets
+
+
+# --------------------------------------------------------------------------------------------
+# Solving
+
+
+@dataclass(frozen=True, eq=False)
+class SmoothingResult:
+    """One optimised path: the trajectory, its objective value (on the objective's own norm) and
+    Euclidean length; for ``euclid`` a proven lower bound on the length of every path through
+    the corridor's waypoint sets."""
+
+    trajectory: Trajectory
+    objective: str
+    value: float
+    length: float
+    lower_bound: float | None
+    seconds: float
+    iterations: int = 0
+
+
+def objective_value(points: np.ndarray, objective: str) -> float:
+    """The objective's own measure of a polyline: ``l1``/``linf``/``euclid`` sum the segments'
+    norms, ``l2sq`` their squared Euclidean norms (``midpoint``: the Euclidean length)."""
+    z = np.diff(np.asarray(points, dtype=float), axis=0)
+    if objective == "l1":
+        return float(np.abs(z).sum())
+    if objective == "linf":
+        return float(np.abs(z).max(axis=1).sum()) if len(z) else 0.0
+    if objective == "l2sq":
+        return float((z**2).sum())
+    return float(np.linalg.norm(z, axis=1).sum())
+
+
+class _Chain:
+    """The corridor in normalised coordinates (origin at the start, unit = the scale), with every
+    set padded to ``b`` variables (padding variables are pinned to 0)."""
+
+    def __init__(self, corridor: Corridor):
+        sets = corridor.sets
+        self.n = n = len(sets)
+        self.d = d = corridor.dim
+        self.shift = sets[0].origin.copy()
+        self.unit = corridor.scale if corridor.scale > 0 else 1.0
+        self.k = np.array([s.k for s in sets])
+        self.b = b = max(1, int(self.k.max()))
+        mmax = max(1, max(len(s.h) for s in sets))
+        self.O = np.array([(s.origin - self.shift) / self.unit for s in sets])
+        self.U = np.zeros((n, d, b))
+        self.G = np.zeros((n, mmax, b))
+        self.H = np.ones((n, mmax))
+        self.real_rows = np.zeros((n, mmax), dtype=bool)
+        self.vertices = []
+        for j, s in enumerate(sets):
+            kj, mj = s.k, len(s.h)
+            self.U[j, :, :kj] = s.basis
+            self.G[j, :mj, :kj] = s.G
+            self.H[j, :mj] = s.h / self.unit
+            self.real_rows[j, :mj] = True
+            v = np.zeros((max(len(s.vertices), 1), b))
+            if kj:
+                v[:, :kj] = s.vertices / self.unit
+            self.vertices.append(v)
+        self.pad = np.zeros((n, b), dtype=bool)
+        for j in range(n):
+            self.pad[j, self.k[j] :] = True
+        self.m_linear = int(self.real_rows.sum())
+
+    def points(self, Y: np.ndarray) -> np.ndarray:
+        return self.O + np.einsum("jdb,jb->jd", self.U, Y)
+
+    def denormalise(self, X: np.ndarray) -> np.ndarray:
+        return X * self.unit + self.shift
+
+    def clip(self, Y: np.ndarray) -> np.ndarray:
+        """Pull every waypoint toward its midpoint until it satisfies its set's rows."""
+        Y = np.where(self.pad, 0.0, Y)
+        Gy = np.einsum("jmb,jb->jm", self.G, Y)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.where(Gy > self.H, self.H / Gy, 1.0)
+        lam = np.clip(ratio.min(axis=1), 0.0, 1.0)
+        return Y * lam[:, None]
+
+    # -- the sparse linear map y -> z (segment vectors) for the LP/QP objectives ----------
+    def variables(self) -> tuple[np.ndarray, int]:
+        """Column of every real variable (n, b), -1 for padding; and their number."""
+        col = -np.ones((self.n, self.b), dtype=np.int64)
+        real = ~self.pad
+        col[real] = np.arange(int(real.sum()))
+        return col, int(real.sum())
+
+    def segment_map(self) -> tuple[sp.csr_matrix, np.ndarray]:
+        """``z = w + Z y``: the segment vectors ((n - 1) d) as an affine map of the variables."""
+        col, nv = self.variables()
+        rows, cols, vals = [], [], []
+        for j in range(self.n - 1):
+            for side, sign in ((j + 1, 1.0), (j, -1.0)):
+                for p in range(self.k[side]):
+                    for c in range(self.d):
+                        if self.U[side, c, p] != 0.0:
+                            rows.append(j * self.d + c)
+                            cols.append(col[side, p])
+                            vals.append(sign * self.U[side, c, p])
+        Z = sp.csr_matrix((vals, (rows, cols)), shape=((self.n - 1) * self.d, nv))
+        w = (self.O[1:] - self.O[:-1]).ravel()
+        return Z, w
+
+    def set_rows(self) -> tuple[sp.csr_matrix, np.ndarray]:
+        """``A y <= u``: every set's rows."""
+        col, nv = self.variables()
+        rows, cols, vals, rhs = [], [], [], []
+        r = 0
+        for j in range(self.n):
+            for i in np.flatnonzero(self.real_rows[j]):
+                for p in range(self.k[j]):
+                    if self.G[j, i, p] != 0.0:
+                        rows.append(r)
+                        cols.append(col[j, p])
+                        vals.append(self.G[j, i, p])
+                rhs.append(self.H[j, i])
+                r += 1
+        return sp.csr_matrix((vals, (rows, cols)), shape=(r, nv)), np.asarray(rhs, dtype=float)
+
+    def unpack(self, x: np.ndarray) -> np.ndarray:
+        col, _ = self.variables()
+        Y = np.zeros((self.n, self.b))
+        real = col >= 0
+        Y[real] = x[col[real]]
+        return Y
+
+
+def _dual_bound(chain: _Chain, u: np.ndarray) -> float:
+    """The certificate: for multipliers ``u`` (n - 1, d) with norms at most 1, every path
+    through the sets is at least ``sum_j min_{x in S_j} x . (u_{j-1} - u_j)`` long (weak
+    duality: ``|z| >= u . z``, summed by parts, each point minimised over its set's corners)."""
+    norms = np.linalg.norm(u, axis=1)
+    u = u / np.maximum(norms, 1.0)[:, None]
+    g = np.zeros((chain.n, chain.d))
+    g[:-1] -= u
+    g[1:] += u
+    bound = float(np.einsum("jd,jd->", chain.O, g))
+    for j in range(chain.n):
+        if chain.k[j]:
+            bound += float((chain.vertices[j] @ (chain.U[j].T @ g[j])).min())
+    return bound
+
+
+def _refine_dual(chain: _Chain, X: np.ndarray, u0: np.ndarray) -> float:
+    """A tighter certificate at the (polished) path ``X``: ``u = z/|z|`` on its segments, and
+    on every run of zero-length segments (the path bending at a vertex several sets share)
+    the multipliers that maximise the bound, found by SLSQP on the small concave problem
+    (the barrier's multipliers elsewhere, or ``z/|z|``, whichever bound is higher)."""
+    z = np.diff(X, axis=0)
+    rho = np.linalg.norm(z, axis=1)
+    short = rho <= 1e-7
+    return max(
+        _cluster_dual(chain, short, u0),
+        _cluster_dual(
+            chain, short, np.where(short[:, None], u0, z / np.maximum(rho, 1e-300)[:, None])
+        ),
+    )
+
+
+def _cluster_dual(chain: _Chain, short: np.ndarray, u: np.ndarray) -> float:
+    """The bound with the multipliers of every run of ``short`` segments optimised."""
+    u = u.copy()
+    j = 0
+    while j < len(u):
+        if not short[j]:
+            j += 1
+            continue
+        b = j
+        while b + 1 < len(u) and short[b + 1]:
+            b += 1
+        u = _optimise_run(chain, u, j, b)
+        j = b + 1
+    return _dual_bound(chain, u)
+
+
+def _optimise_run(chain: _Chain, u: np.ndarray, first: int, last: int) -> np.ndarray:
+    """Multipliers of segments ``first..last`` that maximise the bound (points ``first`` to
+    ``last + 1`` see them): ``max sum_p w_p`` s.t. ``w_p <= x . g_p`` at every corner x of
+    point p's set, ``|u_i| <= 1``; SLSQP on the variables ``(u_first..u_last, w)``."""
+    from scipy.optimize import minimize
+
+    d = chain.d
+    free = np.arange(first, last + 1)
+    points = np.arange(first, last + 2)
+    nf = len(free)
+    corners = [
+        np.atleast_2d(chain.O[p] + (chain.vertices[p] @ chain.U[p].T if chain.k[p] else 0.0))
+        for p in points
+    ]
+
+    def multipliers(v: np.ndarray) -> np.ndarray:
+        uu = u.copy()
+        uu[free] = v[: nf * d].reshape(nf, d)
+        return uu
+
+    def g(uu: np.ndarray, p: int) -> np.ndarray:
+        return (uu[p - 1] if p > 0 else 0.0) - (uu[p] if p < len(uu) else 0.0)
+
+    def bounds_ok(v: np.ndarray) -> np.ndarray:
+        uu = multipliers(v)
+        rows = [
+            cs @ g(uu, p) - v[nf * d + i]
+            for i, (p, cs) in enumerate(zip(points, corners, strict=True))
+        ]
+        return np.concatenate(rows)
+
+    def in_ball(v: np.ndarray) -> np.ndarray:
+        w = v[: nf * d].reshape(nf, d)
+        return 1.0 - np.einsum("ij,ij->i", w, w)
+
+    v0 = np.r_[u[free].ravel(), np.zeros(len(points))]
+    uu = multipliers(v0)
+    v0[nf * d :] = [float((cs @ g(uu, p)).min()) for p, cs in zip(points, corners, strict=True)]
+    res = minimize(
+        lambda v: -float(v[nf * d :].sum()),
+        v0,
+        method="SLSQP",
+        constraints=[{"type": "ineq", "fun": bounds_ok}, {"type": "ineq", "fun": in_ball}],
+        options={"maxiter": 200, "ftol": 1e-15},
+    )
+    return multipliers(res.x) if np.all(np.isfinite(res.x)) else u
+
+
+def _solve_linear(chain: _Chain, objective: str) -> np.ndarray:
+    """``l1`` or ``linf`` (LP) and ``l2sq`` (QP) on HiGHS; returns Y."""
+    from petriplan.solve.milp import MilpProblem, MilpStatus, SolveOptions, solve
+
+    Z, w = chain.segment_map()
+    A_set, u_set = chain.set_rows()
+    nv = Z.shape[1]
+    nz = Z.shape[0]
+    m = A_set.shape[0]
+    if objective == "l2sq":
+        from petriplan.solve.qp import solve_qp
+
+        problem = MilpProblem(
+            c=2.0 * (Z.T @ w),
+            A=A_set,
+            row_lower=np.full(m, -np.inf),
+            row_upper=u_set,
+            col_lower=np.full(nv, -np.inf),
+            col_upper=np.full(nv, np.inf),
+            integrality=np.zeros(nv, dtype=bool),
+            offset=float(w @ w),
+        )
+        res = solve_qp(problem, 2.0 * (Z.T @ Z))
+    else:
+        if objective == "l1":
+            na = nz
+            W = sp.identity(nz, format="csr")
+        else:  # linf: one bound per segment
+            na = chain.n - 1
+            W = sp.csr_matrix(
+                (np.ones(nz), (np.arange(nz), np.repeat(np.arange(na), chain.d))), shape=(nz, na)
+            )
+        # z - W a <= 0 and -z - W a <= 0, i.e.  Z y - W a <= -w,  -Z y - W a <= w
+        A = sp.vstack(
+            [
+                sp.hstack([Z, -W]),
+                sp.hstack([-Z, -W]),
+                sp.hstack([A_set, sp.csr_matrix((m, na))]),
+            ],
+            format="csr",
+        )
+        rows = A.shape[0]
+        problem = MilpProblem(
+            c=np.r_[np.zeros(nv), np.ones(na)],
+            A=A,
+            row_lower=np.full(rows, -np.inf),
+            row_upper=np.r_[-w, w, u_set],
+            col_lower=np.r_[np.full(nv, -np.inf), np.zeros(na)],
+            col_upper=np.full(nv + na, np.inf),
+            integrality=np.zeros(nv + na, dtype=bool),
+        )
+        res = solve(problem, SolveOptions(lp_first=False))
+    if res.status != MilpStatus.OPTIMAL or res.x is None:
+        raise InternalError(f"the {objective} waypoint problem was not solved: {res.message}")
+    return chain.clip(chain.unpack(res.x[:nv]))
+
+
+def _barrier_terms(z: np.ndarray, t: float):
+    """The cone barrier with its epigraph variable minimised out: value (up to a constant),
+    gradient ``t z / r`` and Hessian ``t/r I - t^2/(r^2 S) z z'`` of every segment."""
+    rho2 = np.einsum("ij,ij->i", z, z)
+    S = np.sqrt(1.0 + t * t * rho2)
+    r = (1.0 + S) / t
+    value = (1.0 + S) - np.log1p(S)
+    grad = (t / r)[:, None] * z
+    d = z.shape[1]
+    M = (t / r)[:, None, None] * np.eye(d)[None] - (t * t / (r * r * S))[:, None, None] * (
+        z[:, :, None] * z[:, None, :]
+    )
+    return value, grad, M, r
+
+
+def _barrier_change(z, dz, s, ds, real, t: float) -> float:
+    """F(Y + step) - F(Y) for segment vectors ``z`` changing by ``dz`` and slacks ``s`` by
+    ``-ds``, computed from the changes (no cancellation between two large values)."""
+    rho2 = np.einsum("ij,ij->i", z, z)
+    S = np.sqrt(1.0 + t * t * rho2)
+    d_rho2 = np.einsum("ij,ij->i", dz, 2.0 * z + dz)
+    S_new = np.sqrt(np.maximum(1.0 + t * t * (rho2 + d_rho2), 1.0))
+    dS = t * t * d_rho2 / (S_new + S)
+    cone = dS - np.log1p(dS / (1.0 + S))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        frac = np.where(real, -ds / np.where(real, s, 1.0), 0.0)
+    if np.any(frac <= -1.0):
+        return np.inf
+    return float(cone.sum() - np.log1p(frac).sum())
+
+
+class _Banded:
+    """Assembles the block-tridiagonal Newton matrix into LAPACK's upper banded form."""
+
+    def __init__(self, n: int, b: int):
+        self.n, self.b = n, b
+        self.N = n * b
+        self.u = 2 * b - 1
+        ii, jj = [], []
+        for p in range(b):
+            for q in range(p, b):
+                ii.append(p)
+                jj.append(q)
+        self.dp, self.dq = np.array(ii), np.array(jj)
+        ep, eq = np.meshgrid(np.arange(b), np.arange(b), indexing="ij")
+        self.ep, self.eq = ep.ravel(), eq.ravel()
+        blocks = np.arange(n)[:, None] * b
+        self.d_rows = (blocks + self.dp).ravel()
+        self.d_cols = (blocks + self.dq).ravel()
+        blocks1 = np.arange(n - 1)[:, None] * b
+        self.e_rows = (blocks1 + self.ep).ravel()
+        self.e_cols = (blocks1 + b + self.eq).ravel()
+
+    def solve(self, D: np.ndarray, E: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """Solve the system (D diagonal blocks, E the blocks above them) by a Cholesky
+        factorisation of its Jacobi-scaled banded form, refined twice on the residual."""
+        ab = np.zeros((self.u + 1, self.N))
+        ab[self.u + self.d_rows - self.d_cols, self.d_cols] = D[:, self.dp, self.dq].ravel()
+        if self.n > 1:
+            ab[self.u + self.e_rows - self.e_cols, self.e_cols] = E[:, self.ep, self.eq].ravel()
+        diag = ab[self.u].copy()
+        sc = 1.0 / np.sqrt(np.maximum(diag, 1e-300))
+        # symmetric Jacobi scaling: A -> S A S (keeps the barrier's huge entries in check)
+        for off in range(self.u + 1):
+            shift = self.u - off
+            ab[off, shift:] *= sc[shift:] * sc[: self.N - shift]
+        factor = scipy.linalg.cholesky_banded(ab, check_finite=False)
+        b = rhs.ravel()
+        x = np.zeros(self.N)
+        for _ in range(3):
+            resid = b - self._multiply(D, E, x)
+            x = x + sc * scipy.linalg.cho_solve_banded(
+                (factor, False), resid * sc, check_finite=False
+            )
+        return x.reshape(self.n, self.b)
+
+    def _multiply(self, D: np.ndarray, E: np.ndarray, x: np.ndarray) -> np.ndarray:
+        X = x.reshape(self.n, self.b)
+        out = np.einsum("jpq,jq->jp", D, X)
+        if self.n > 1:
+            out[:-1] += np.einsum("jpq,jq->jp", E, X[1:])
+            out[1:] += np.einsum("jqp,jq->jp", E, X[:-1])
+        return out.ravel()
+
+
+def _solve_euclid(chain: _Chain):
+    """The barrier method for ``min sum ||z_j||``; returns Y, a lower bound (normalised
+    units), the multipliers behind it and the number of Newton steps."""
+    n, b = chain.n, chain.b
+    U, G, H, pad = chain.U, chain.G, chain.H, chain.pad
+    real = chain.real_rows
+    m_total = 2 * (n - 1) + chain.m_linear
+    band = _Banded(n, b)
+    Y = np.zeros((n, b))
+    X = chain.points(Y)
+    length0 = float(np.linalg.norm(np.diff(X, axis=0), axis=1).sum())
+    t = m_total / max(length0, 1e-12)
+    newton = 0
+    best_Y, best_bound, best_len = Y.copy(), -np.inf, np.inf
+    best_u = np.zeros((n - 1, chain.d))
+
+    stalled = False
+    for _outer in range(40):
+        for _inner in range(80):
+            X = chain.points(Y)
+            z = np.diff(X, axis=0)
+            _, gz, M, _ = _barrier_terms(z, t)
+            s = H - np.einsum("jmb,jb->jm", G, Y)
+            if np.any(s[real] <= 0):  # round-off: the slacks are below what doubles resolve
+                stalled = True
+                break
+            inv = np.where(real, 1.0 / np.where(real, s, 1.0), 0.0)
+            grad = np.einsum("jmb,jm->jb", G, inv)
+            grad[1:] += np.einsum("jdb,jd->jb", U[1:], gz)
+            grad[:-1] -= np.einsum("jdb,jd->jb", U[:-1], gz)
+            D = np.einsum("jmp,jm,jmq->jpq", G, inv * inv, G)
+            D[1:] += np.einsum("jdp,jde,jeq->jpq", U[1:], M, U[1:])
+            D[:-1] += np.einsum("jdp,jde,jeq->jpq", U[:-1], M, U[:-1])
+            E = -np.einsum("jdp,jde,jeq->jpq", U[:-1], M, U[1:])
+            grad[pad] = 0.0
+            idx = np.nonzero(pad)
+            D[idx[0], idx[1], idx[1]] = 1.0
+            try:
+                step = band.solve(D, E, -grad)
+            except np.linalg.LinAlgError:
+                break
+            step[pad] = 0.0
+            dec = -float((grad * step).sum())
+            newton += 1
+            if not np.isfinite(dec) or dec <= 1e-9:
+                break
+            # backtracking from the full step (kept strictly feasible), judged on the change of
+            # the barrier computed without cancellation (its values are ~t * length, and
+            # round-off would swamp their difference at large t)
+            Gd = np.einsum("jmb,jb->jm", G, step)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                lim = np.where(real & (Gd > 0), s / Gd, np.inf)
+            alpha = min(1.0, 0.99 * float(lim.min()))
+            dz = np.diff(np.einsum("jdb,jb->jd", U, step), axis=0)
+            while alpha > 1e-14:
+                if _barrier_change(z, alpha * dz, s, alpha * Gd, real, t) <= -0.25 * alpha * dec:
+                    break
+                alpha *= 0.5
+            else:
+                break
+            Y = Y + alpha * step
+        # certificate: u_j = z_j / r_j has norm < 1 (see _dual_bound)
+        X = chain.points(Y)
+        z = np.diff(X, axis=0)
+        _, _, _, r = _barrier_terms(z, t)
+        u = z / r[:, None]
+        bound = _dual_bound(chain, u)
+        length = float(np.linalg.norm(z, axis=1).sum())
+        if length - bound < best_len - best_bound:
+            best_Y, best_bound, best_len, best_u = Y.copy(), bound, length, u
+        if length - bound <= _GAP * max(length, 1e-12) or m_total / t < 1e-14 or stalled:
+            break
+        t *= 100.0
+    return best_Y, best_bound, best_u, newton
+
+
+def _snap_clusters(corridor: Corridor, points: np.ndarray) -> np.ndarray:
+    """Polish a barrier solution: consecutive waypoints that (nearly) coincide -- a path
+    bending at a vertex that several crossings share -- are put on one common point of all
+    their sets (one of their positions, or a corner of their sets), if that is shorter.
+    The barrier leaves such clusters a little apart (their segments' cones are degenerate)."""
+    pts = np.array(points, dtype=float)
+    tol = 1e-6 * corridor.scale
+    exact = 1e-12 * corridor.scale
+    n = len(pts)
+    j = 0
+    while j < n - 1:
+        l = j
+        while l + 1 < n and np.linalg.norm(pts[l + 1] - pts[l]) <= tol:
+            l += 1
+        if l > j:
+            members = range(j, l + 1)
+            best = pts.copy()
+            best_len = objective_value(best, "euclid")
+            near = [pts[j : l + 1]]
+            for i in members:  # the sets' corners close to the cluster (a shared vertex)
+                corners = corridor.sets[i].corners()
+                near.append(corners[np.linalg.norm(corners - pts[i], axis=1) <= 2 * tol])
+            for q in np.concatenate(near):
+                if all(corridor.sets[i].contains(q, exact) for i in members):
+                    trial = pts.copy()
+                    trial[j : l + 1] = q
+                    length = objective_value(trial, "euclid")
+                    if length < best_len:
+                        best, best_len = trial, length
+            pts = best
+        j = l + 1
+    return pts
+
+
+def optimize_waypoints(corridor: Corridor, objective: str = "euclid") -> SmoothingResult:
+    """Optimise the waypoints of ``corridor`` for ``objective`` (see the module's table)."""
+    check_objective(objective)
+    t0 = time.perf_counter()
+    bound = None
+    iterations = 0
+    chain = _Chain(corridor)
+    if objective == "midpoint" or int(chain.k.sum()) == 0:
+        points = corridor.reference
+        if objective == "euclid":
+            bound = objective_value(points, "euclid")
+    elif objective == "euclid":
+        Y, lb, u, iterations = _solve_euclid(chain)
+        Y = chain.clip(Y)  # (a no-op unless round-off nudged a waypoint out of its set)
+        points = _snap_clusters(corridor, chain.denormalise(chain.points(Y)))
+        length = objective_value(points, "euclid")
+        if length - lb * chain.unit > _GAP * length:
+            X = (points - chain.shift) / chain.unit
+            lb = max(lb, _refine_dual(chain, X, u))
+        bound = lb * chain.unit
+    else:
+        Y = _solve_linear(chain, objective)
+        points = chain.denormalise(chain.points(Y))
+    seconds = time.perf_counter() - t0
+    # the fixed points are exact (no round-off from the normalisation)
+    for j, s in enumerate(corridor.sets):
+        if s.k == 0:
+            points[j] = s.origin
+    points = np.array(points)
+    points.setflags(write=False)
+    steps = corridor.steps
+    steps.setflags(write=False)
+    return SmoothingResult(
+        trajectory=Trajectory(points, steps),
+        objective=objective,
+        value=objective_value(points, objective),
+        length=objective_value(points, "euclid"),
+        lower_bound=bound,
+        seconds=seconds,
+        iterations=iterations,
+    )
+
+
+def smooth_run(
+    decomposition, run, start, objective: str = "euclid", *, margin: float = 0.0, end=None
+) -> SmoothingResult:
+    """Build the corridor of one run and optimise it."""
+    check_objective(objective)
+    corridor = waypoint_corridor(decomposition, run, start, end, margin=margin)
+    return optimize_waypoints(corridor, objective)
+
+
+def smooth_trajectories(
+    decomposition,
+    runs: np.ndarray,
+    starts: np.ndarray,
+    objective: str = "midpoint",
+    *,
+    margin: float = 0.0,
+) -> tuple[Trajectory, ...]:
+    """One optimised :class:`~petriplan.paths.trajectories.Trajectory` per robot run (N, k+1);
+    ``objective="midpoint"`` gives exactly
+    :func:`~petriplan.paths.trajectories.midpoint_trajectories`."""
+    check_objective(objective)
+    _check_margin(margin)
+    runs = np.asarray(runs)
+    return tuple(
+        smooth_run(decomposition, runs[r], starts[r], objective, margin=margin).trajectory
+        for r in range(runs.shape[0])
+    )
+
+
+def steps_from_run(decomposition, run: Sequence[int], points, tol: float | None = None):
+    """The plan step of every waypoint of a 2D path that follows ``run`` (as plan files store
+    them: the cells and the points, without steps): the first point on each crossed edge, and
+    the points before it, belong to the step of that crossing; the points after the last
+    crossing to the final leg (k + 1).  ``None`` when the path does not cross the run's edges
+    in order."""
+    d = decomposition
+    pts = np.asarray(points, dtype=float)
+    run = [int(c) for c in run]
+    k = len(run) - 1
+    if tol is None:
+        tol = 1e-7 * d.scale
+    steps = np.full(len(pts), k + 1, dtype=np.int64)
+    steps[0] = 0
+    j = 1
+    for i in range(1, len(run)):
+        a, b = run[i - 1], run[i]
+        if a == b:
+            continue
+        try:
+            seg = d.edge_segments[d.edge_index(a, b)]
+        except KeyError:
+            return None
+        ab = seg[1] - seg[0]
+        lo = j - 1  # the previous point too: a start on the first edge may be that crossing
+        u = np.clip((pts[lo:] - seg[0]) @ ab / float(ab @ ab), 0.0, 1.0)
+        dist = np.linalg.norm(pts[lo:] - (seg[0] + u[:, None] * ab), axis=1)
+        hit = np.flatnonzero(dist[1:] <= tol)
+        if len(hit) == 0:
+            if j == 1 and dist[0] <= tol:
+                continue
+            return None
+        q = j + int(hit[0])
+        steps[j : q + 1] = i
+        j = q + 1
+    return steps

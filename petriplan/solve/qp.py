@@ -1,0 +1,101 @@
+"""Convex quadratic programs on HiGHS (highspy): a :class:`~petriplan.solve.milp.MilpProblem`
+with a quadratic term.
+
+    min  c' x + 1/2 x' H x + offset   s.t.  row_lower <= A x <= row_upper,
+                                            col_lower <= x <= col_upper
+
+``H`` is symmetric positive semidefinite; the variables are continuous (HiGHS has no MIQP).  The
+result is the shared :class:`~petriplan.solve.milp.MilpResult`: a failure is a status.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import scipy.sparse as sp
+
+from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions
+
+__all__ = ["solve_qp"]
+
+
+def solve_qp(
+    problem: MilpProblem, hessian: sp.spmatrix, options: SolveOptions | None = None
+) -> MilpResult:
+    """Solve the QP ``problem`` + ``1/2 x' hessian x`` with HiGHS.
+
+    Raises :class:`ValueError` for a Hessian of the wrong shape or integer variables.
+    """
+    import highspy
+
+    from petriplan.solve.highs import _STATUS, new_highs
+
+    options = options or SolveOptions()
+    n = problem.n_vars
+    H = sp.csc_matrix(hessian)
+    if H.shape != (n, n):
+        raise ValueError(f"the Hessian has shape {H.shape}, expected ({n}, {n})")
+    if np.any(problem.integrality):
+        raise ValueError("HiGHS solves QPs with continuous variables only")
+    h = new_highs()
+    if options.time_limit_s is not None:
+        h.setOptionValue("time_limit", float(options.time_limit_s))
+    if options.threads is not None:
+        h.setOptionValue("threads", int(options.threads))
+    inf = highspy.kHighsInf
+    A = problem.A.tocsc()
+    A.sort_indices()
+    lp = highspy.HighsLp()
+    lp.num_col_ = n
+    lp.num_row_ = problem.n_rows
+    lp.col_cost_ = np.asarray(problem.c, dtype=np.float64)
+    lp.offset_ = float(problem.offset)
+    lp.col_lower_ = np.where(np.isfinite(problem.col_lower), problem.col_lower, -inf)
+    lp.col_upper_ = np.where(np.isfinite(problem.col_upper), problem.col_upper, inf)
+    lp.row_lower_ = np.where(np.isfinite(problem.row_lower), problem.row_lower, -inf)
+    lp.row_upper_ = np.where(np.isfinite(problem.row_upper), problem.row_upper, inf)
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    lp.a_matrix_.start_ = A.indptr.astype(np.int32)
+    lp.a_matrix_.index_ = A.indices.astype(np.int32)
+    lp.a_matrix_.value_ = A.data.astype(np.float64)
+    lp.a_matrix_.num_col_ = n
+    lp.a_matrix_.num_row_ = problem.n_rows
+    # HiGHS takes the lower triangle, column-wise
+    lower = sp.tril(H, format="csc")
+    lower.sum_duplicates()
+    lower.sort_indices()
+    hess = highspy.HighsHessian()
+    hess.dim_ = n
+    hess.format_ = highspy.HessianFormat.kTriangular
+    hess.start_ = lower.indptr.astype(np.int32)
+    hess.index_ = lower.indices.astype(np.int32)
+    hess.value_ = lower.data.astype(np.float64)
+    model = highspy.HighsModel()
+    model.lp_ = lp
+    model.hessian_ = hess
+    t0 = time.perf_counter()
+    h.passModel(model)
+    h.run()
+    seconds = time.perf_counter() - t0
+    model_status = h.getModelStatus()
+    status = _STATUS.get(str(model_status).split(".")[-1], MilpStatus.ERROR)
+    info = h.getInfo()
+    x = objective = None
+    if int(info.primal_solution_status) == 2:
+        x = np.asarray(h.getSolution().col_value, dtype=float)
+        objective = float(info.objective_function_value)
+        if status == MilpStatus.LIMIT:
+            status = MilpStatus.FEASIBLE
+    elif status == MilpStatus.OPTIMAL:  # pragma: no cover - optimal always has a primal
+        status = MilpStatus.ERROR
+    return MilpResult(
+        status=status,
+        x=x,
+        objective=objective,
+        solve_seconds=seconds,
+        message=h.modelStatusToString(model_status),
+        backend="highs",
+        method="qp",
+        bound=objective if status == MilpStatus.OPTIMAL else None,
+    )
