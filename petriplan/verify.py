@@ -3,7 +3,8 @@
 It uses neither the decomposition nor the Petri net: only the workspace, the obstacles, the
 regions and the robots' paths (polylines).
 
-* every path starts at its robot's start and stays in free space (obstacle boundaries are free);
+* every path starts at its robot's start and stays in free space (obstacle boundaries are free;
+  with a ``robot_radius``, the centre keeps that distance from every obstacle and wall);
 * a robot *visits* a region when its path enters the region's interior (a start inside counts);
 * a robot *ends* in a region when its last point lies in the region's interior;
 * the Boolean mission is evaluated on the team's visited and final regions.
@@ -76,8 +77,18 @@ class _Geometry2D:
 
     def __init__(self, scenario, tol: float):
         self.tol = tol
-        self.workspace = scenario.workspace.buffer(tol, join_style="mitre")
-        self.free = scenario.free_space.buffer(tol, join_style="mitre")
+        radius = float(getattr(scenario, "robot_radius", 0.0) or 0.0)
+        if radius > 0:  # the robot's centre keeps its radius from every obstacle and wall
+            ws, obstacles = scenario.inflated(radius)
+            free = ws.difference(shapely.union_all(obstacles)) if obstacles else ws
+            self.what_obstacle = "comes within robot_radius of an obstacle"
+            self.what_wall = "comes within robot_radius of a wall or leaves the workspace"
+        else:
+            ws, free = scenario.workspace, scenario.free_space
+            self.what_obstacle = "crosses an obstacle"
+            self.what_wall = "leaves the workspace"
+        self.workspace = ws.buffer(tol, join_style="mitre")
+        self.free = free.buffer(tol, join_style="mitre")
         shapely.prepare(self.free)
         self.interiors = []
         for poly in scenario.region_polygons:
@@ -92,7 +103,7 @@ class _Geometry2D:
             seg = _geom(path[i : i + 2])
             if not self.free.covers(seg):
                 inside = self.workspace.covers(seg)
-                return i, "crosses an obstacle" if inside else "leaves the workspace"
+                return i, self.what_obstacle if inside else self.what_wall
         return None  # pragma: no cover - the whole path was not covered, so a segment is not
 
     def visits(self, path: np.ndarray) -> list[bool]:

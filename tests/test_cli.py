@@ -227,6 +227,11 @@ def test_bad_options_exit_2(capsys, args, needle):
             "robots[0].path[0][1]",
         ),
         ('{"format": "petriplan-plan/1", "status": "optimal", "robots": {}}', "list of robots"),
+        (
+            '{"format": "petriplan-plan/1", "status": "optimal", '
+            '"robots": [{"path": [[1, 1], [2, 2]], "steps": [1, 0]}]}',
+            "robots[0].steps",
+        ),
     ],
 )
 def test_verify_rejects_bad_plan_files(tmp_path, capsys, plan_text, needle):
@@ -240,6 +245,7 @@ def test_verify_tampered_plan_exits_3(tmp_path, capsys):
     assert run_cli(["plan", SEED, "--out", out_json], capsys)[0] == 0
     doc = json.loads(out_json.read_text())
     doc["robots"][0]["path"].insert(1, [6.0, 5.0])  # through the obstacle
+    doc["robots"][0]["steps"].insert(1, doc["robots"][0]["steps"][1])
     out_json.write_text(json.dumps(doc))
     code, out, _ = run_cli(["verify", SEED, out_json], capsys)
     assert code == 3 and "crosses an obstacle" in out

@@ -101,3 +101,21 @@ def test_sliding_along_a_region_boundary_is_not_a_visit():
     assert not verify_paths(s, parse("A"), along).ok
     through = [np.array([[1, 4], [5, 5], [9, 4]], dtype=float)]
     assert verify_paths(s, parse("A & !final(A)"), through).ok
+
+
+def test_robot_radius_is_checked_in_2d():
+    from petriplan.scenario import scenario_from_dict
+
+    data = {
+        "workspace": [0, 0, 10, 10],
+        "obstacles": [{"box": [4, 4, 6, 6]}],
+        "regions": {"A": {"box": [8, 8, 9.5, 9.5]}},
+        "robots": [[1, 5]],
+    }
+    near = [np.array([[1, 5], [3.8, 5.0], [3.8, 7], [8.5, 8.5]], dtype=float)]  # 0.2 from it
+    assert verify_paths(scenario_from_dict(data), parse("final(A)"), near).ok
+    wide = scenario_from_dict({**data, "robot_radius": 0.5})
+    v = verify_paths(wide, parse("final(A)"), near)
+    assert any("within robot_radius of an obstacle" in p for p in v.problems)
+    clear = [np.array([[1, 5], [3.0, 5.0], [3.0, 7], [8.5, 8.5]], dtype=float)]
+    assert verify_paths(wide, parse("final(A)"), clear).ok

@@ -51,18 +51,11 @@ def _steps(scenario, doc, robots, source):
 
     from petriplan.errors import InputError
 
-    raw = doc.raw.get("robots", [])
     out = [None] * len(robots)
     missing = []
     for i, r in enumerate(robots):
-        steps = raw[i].get("steps") if i < len(raw) and isinstance(raw[i], dict) else None
-        if (
-            isinstance(steps, list)
-            and len(steps) == len(r.path)
-            and all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in steps)
-            and all(a <= b for a, b in zip(steps[:-1], steps[1:], strict=True))
-        ):
-            out[i] = np.array(steps, dtype=np.int64)
+        if r.steps is not None:  # validated by read_plan
+            out[i] = np.array(r.steps, dtype=np.int64)
         else:
             missing.append(i)
     if not missing:
@@ -131,6 +124,15 @@ def run(args: argparse.Namespace) -> int:
             raise InputError(
                 "expected 2D points [x, y]", source=args.plan, field=f"robots[{i}].path"
             )
+    if len(robots) != scenario.n_robots or any(
+        np.linalg.norm(r.path[0] - scenario.robots[i]) > 1e-6 * scenario.scale
+        for i, r in enumerate(robots)
+    ):
+        raise InputError(
+            "not this scenario's plan: its robots do not start at the scenario's starts",
+            source=args.plan,
+            field="robots",
+        )
     steps = _steps(scenario, doc, robots, args.plan)
     trajectories = [Trajectory(r.path, s) for r, s in zip(robots, steps, strict=True)]
     runs = None

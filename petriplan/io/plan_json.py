@@ -8,8 +8,10 @@
      "stats": {"places": 48, "transitions": 140, "k": 10, "variables": 1891, ...},
      "message": "..."}
 
-``cells`` is the robot's synchronised run (k+1 cell numbers, one per marking of the plan) and
-``path`` its continuous trajectory.  A plan without a solution (infeasible, solver limit) keeps
+``cells`` is the robot's synchronised run (k+1 cell numbers, one per marking of the plan),
+``path`` its continuous trajectory and ``steps`` the plan step of every path point (0 for the
+start, i for the points reached while step i fires, k + 1 for the final centroid).  A plan
+without a solution (infeasible, solver limit) keeps
 the same format with an empty ``robots`` list, so scripts can read its status and statistics.
 """
 
@@ -67,14 +69,16 @@ def plan_document(result) -> dict[str, Any]:
     scenario = result.scenario
     robots = []
     if plan.has_plan and result.paths is not None:
+        trajs = getattr(result, "trajectories", None)
         for r in range(scenario.n_robots):
-            robots.append(
-                {
-                    "start": [float(v) for v in scenario.robots[r]],
-                    "cells": [int(c) for c in plan.runs[r]],
-                    "path": [[float(v) for v in p] for p in result.paths[r]],
-                }
-            )
+            entry = {
+                "start": [float(v) for v in scenario.robots[r]],
+                "cells": [int(c) for c in plan.runs[r]],
+                "path": [[float(v) for v in p] for p in result.paths[r]],
+            }
+            if trajs is not None:
+                entry["steps"] = [int(v) for v in trajs[r].steps]
+            robots.append(entry)
     stats = dict(plan.stats)
     stats.update(result.timings)
     doc = {
@@ -115,6 +119,7 @@ class RobotEntry:
     start: tuple[float, ...] | None
     cells: tuple[int, ...] | None
     path: np.ndarray
+    steps: tuple[int, ...] | None = None
 
 
 @dataclass(frozen=True)
@@ -202,7 +207,21 @@ def read_plan(path: str) -> PlanDocument:
                     "expected a list of cell numbers", source=source, field=f"{fld}.cells"
                 )
             cells = tuple(cells)
-        robots.append(RobotEntry(start, cells, pts))
+        steps = r.get("steps")
+        if steps is not None:
+            if (
+                not isinstance(steps, list)
+                or len(steps) != len(pts)
+                or not all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in steps)
+                or any(b < a for a, b in zip(steps, steps[1:], strict=False))
+            ):
+                raise PlanFileError(
+                    "expected one non-decreasing step number per path point",
+                    source=source,
+                    field=f"{fld}.steps",
+                )
+            steps = tuple(steps)
+        robots.append(RobotEntry(start, cells, pts, steps))
     stats = data.get("stats") or {}
     if not isinstance(stats, dict):
         raise PlanFileError("expected an object", source=source, field="stats")
