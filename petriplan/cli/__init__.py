@@ -44,6 +44,7 @@ COMMAND_MODULES = (
     "petriplan.cli.mission",
     "petriplan.cli.route",
     "petriplan.cli.animate",
+    "petriplan.cli.movingai",
 )
 
 

@@ -1,0 +1,233 @@
+"""``petriplan movingai``: plan a MovingAI benchmark (``.map`` + ``.scen``) for a large team."""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from petriplan.cli.common import Printer, check_output_path, positive_float, positive_int
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "movingai",
+        help="plan a MovingAI grid benchmark for a large team (unit-capacity cells)",
+        description="Plan N robots from the starts of a MovingAI .scen file to its goals "
+        "(anonymous: any robot may take any goal) on the .map's 4-neighbour grid of unit cells, "
+        "with hard collision avoidance by default (at most one robot a cell, no swaps), and "
+        "check the plan.  The plan file has one point per synchronised step for every robot, "
+        "at cell centres (column + 0.5, row + 0.5; rows counted from the map's first line).  "
+        "Exit codes: 0 plan found and checked, 2 invalid input, 3 infeasible, 4 limit reached "
+        "without a plan, 1 internal error.",
+    )
+    p.add_argument("map", help="MovingAI .map file")
+    p.add_argument("scen", help="MovingAI .scen file")
+    p.add_argument("--agents", type=positive_int, metavar="N", help="number of robots")
+    pick = p.add_mutually_exclusive_group()
+    pick.add_argument(
+        "--first", type=positive_int, nargs="?", const=0, metavar="N",
+        help="take the first N agents of the file (the default; N defaults to --agents)",
+    )
+    pick.add_argument(
+        "--seed", type=int, metavar="S",
+        help="draw N distinct starts and N distinct goals from the file's at random (seeded), "
+        "continuing among the map's free cells when the file has fewer",
+    )
+    p.add_argument(
+        "--clauses", metavar="FILE.json",
+        help="Boolean goals instead of the file's: a JSON list of clauses, each a list of [x, y] "
+        "cells, some robot ending in each clause (the scenario gives only the starts)",
+    )
+    p.add_argument("--out", metavar="PLAN.json", help="write the plan here ('-' for stdout)")
+    p.add_argument("--time-limit", type=positive_float, metavar="S",
+                   help="wall-clock limit of the planner in seconds")
+    p.add_argument("--collisions", choices=("hard", "soft"), default="hard",
+                   help="hard (default): one robot a cell, no swaps; soft: the seed's MILP, "
+                   "whose congestion term only discourages sharing cells")
+    p.add_argument("--method", choices=("stages", "time-expanded"), default="stages",
+                   help="hard mode: stage-expanded flow (default; fewest synchronisations) or "
+                   "time-expanded flow (shortest makespan, larger)")
+    p.add_argument("--solver", choices=("network", "highs"), default="network",
+                   help="stage flow solver: min-cost flow (default) or HiGHS on the Petri-net LP")
+    p.add_argument("--no-retime", action="store_true",
+                   help="keep the stage-by-stage schedule (robots synchronise only between "
+                   "stages) instead of moving every step as early as possible")
+    p.add_argument("--quiet", "-q", action="store_true", help="no summary")
+    p.set_defaults(func=run)
+
+
+def _count(args) -> int:
+    from petriplan.errors import InputError
+
+    n = args.agents
+    if args.first:
+        if n is not None and n != args.first:
+            raise InputError(f"--first {args.first} and --agents {n} disagree", field="--first")
+        n = args.first
+    if n is None:
+        raise InputError("give the number of robots with --agents N", field="--agents")
+    return n
+
+
+def _read_clauses(path: str, grid):
+    """Goal clauses from a JSON file: ``[[[x, y], ...], ...]`` -> lists of cell numbers."""
+    import json
+    from pathlib import Path
+
+    import numpy as np
+
+    from petriplan.errors import InputError
+
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError("file not found", source=path) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read the file: {exc}", source=path) from None
+    except json.JSONDecodeError as exc:
+        raise InputError(f"malformed JSON: {exc.msg} (column {exc.colno})", source=path,
+                         line=exc.lineno) from None
+    if not isinstance(data, list) or not data:
+        raise InputError("expected a non-empty list of clauses", source=path)
+    clauses = []
+    for j, clause in enumerate(data):
+        if not isinstance(clause, list) or not clause:
+            raise InputError("expected a non-empty list of [x, y] cells", source=path,
+                             field=f"[{j}]")
+        cells = []
+        for i, xy in enumerate(clause):
+            ok = (isinstance(xy, list) and len(xy) == 2
+                  and all(isinstance(v, int) and not isinstance(v, bool) for v in xy))
+            if not ok:
+                raise InputError(f"expected [x, y] whole numbers, found {xy!r}", source=path,
+                                 field=f"[{j}][{i}]")
+            c = int(grid.cells_at(np.array([xy]))[0])
+            if c < 0:
+                raise InputError(f"(x={xy[0]}, y={xy[1]}) is not a free cell of {grid.name}",
+                                 source=path, field=f"[{j}][{i}]")
+            cells.append(c)
+        clauses.append(np.unique(np.array(cells, dtype=np.int64)))
+    return clauses
+
+
+def _soft_plan(grid, starts, goals, time_limit):
+    """The seed's soft MILP on the grid: one region a goal, the mission 'every goal holds a
+    robot at the end'; runs may share cells."""
+    from petriplan.planners.boolean import BooleanOptions, plan_boolean
+    from petriplan.solve.milp import SolveOptions
+    from petriplan.spec.boolean import And, Final
+
+    regions = {f"G{i}": [int(c)] for i, c in enumerate(goals)}
+    model = grid.team_model(starts, regions)
+    spec = And(tuple(Final(name) for name in regions)) if len(regions) > 1 else Final("G0")
+    options = BooleanOptions(solver=SolveOptions(time_limit_s=time_limit))
+    return plan_boolean(model, spec, options)
+
+
+def run(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from petriplan.cli import EXIT_INFEASIBLE, EXIT_INTERNAL, EXIT_LIMIT, EXIT_OK
+    from petriplan.io.movingai import read_map, read_scen, select_agents
+    from petriplan.io.plan_json import FORMAT, jsonable, write_plan
+    from petriplan.petri.conflicts import check_grid_paths
+    from petriplan.planners.hard import peak_memory_mb
+    from petriplan.planners.plan import PlanStatus
+    from petriplan.planners.tapf import TapfOptions, plan_tapf
+
+    check_output_path(args.out, "--out", (".json",))
+    say = Printer(to_stderr=args.out == "-", quiet=args.quiet)
+    n = _count(args)
+    grid = read_map(args.map)
+    scen = read_scen(args.scen, grid)
+    starts, goals = select_agents(scen, grid, n, seed=args.seed)
+    clauses = None if args.clauses is None else _read_clauses(args.clauses, grid)
+    if clauses is not None and args.collisions == "soft":
+        from petriplan.errors import InputError
+
+        raise InputError("--clauses plans with hard collision avoidance only",
+                         field="--collisions")
+    t0 = time.perf_counter()
+    if args.collisions == "soft":
+        plan = _soft_plan(grid, starts, goals, args.time_limit)
+        plan.stats.setdefault("makespan", plan.k)
+        plan.stats.setdefault("seconds", time.perf_counter() - t0)
+        plan.stats.setdefault("peak_memory_mb", peak_memory_mb())
+    else:
+        options = TapfOptions(method=args.method, solver=args.solver,
+                              time_limit_s=args.time_limit, compress=not args.no_retime)
+        if clauses is None:
+            plan = plan_tapf(grid.team_model(starts), goals, options=options)
+        else:
+            plan = plan_tapf(grid.team_model(starts), clauses=clauses, options=options)
+    centres = grid.centres
+    robots = []
+    verdict = None
+    if plan.has_plan:
+        paths = centres[plan.runs]  # (N, k+1, 2)
+        rc = grid.rows_cols
+
+        def xy(cells):
+            return np.stack([rc[cells, 1], rc[cells, 0]], axis=1)
+
+        verdict = check_grid_paths(
+            grid.free, paths, starts_xy=xy(starts),
+            goals_xy=None if clauses is not None else xy(goals),
+            goal_clauses_xy=None if clauses is None else [xy(c) for c in clauses],
+        )
+        for r in range(n):
+            robots.append({
+                "start": centres[starts[r]].tolist(),
+                "goal": centres[plan.runs[r, -1]].tolist(),
+                "cells": plan.runs[r].tolist(),
+                "path": paths[r].tolist(),
+            })
+    stats = dict(plan.stats)
+    if verdict is not None:
+        stats["conflict_check"] = {"ok": verdict.ok, "counts": verdict.counts,
+                                   "summary": verdict.summary()}
+    doc = {
+        "format": FORMAT,
+        "status": plan.status.value,
+        "spec": None,
+        "goals": "anonymous" if clauses is None else "clauses",
+        "scenario": scen.source,
+        "method": plan.method,
+        "collisions": args.collisions,
+        "decomposition": {"method": "movingai-grid", "map": grid.name, "cells": grid.n_cells,
+                          "width": grid.width, "height": grid.height, "neighbourhood": 4},
+        "agents": {"count": n, "selection": "first" if args.seed is None else "seeded draw",
+                   "seed": args.seed},
+        "robots": robots,
+        "stats": stats,
+        "message": plan.message,
+    }
+    if verdict is not None:
+        doc["verified"] = bool(verdict.ok)
+    if args.out:
+        write_plan(args.out, jsonable(doc))
+    say(f"map       {grid.name}: {grid.width} x {grid.height}, {grid.n_cells} free cells",
+        f"agents    {n} ({doc['agents']['selection']}) from {scen.source}",
+        f"status    {plan.status.value} ({plan.method}): {plan.message}")
+    if plan.has_plan:
+        st = plan.stats
+        if "stages" in st:
+            say(f"stages    {st['stages']} ({st.get('synchronisations', st['stages'])} "
+                "synchronisations when executed stage by stage)")
+        say(f"plan      {int(st.get('makespan', plan.k))} steps, "
+            f"{int(st.get('moves', 0))} moves; {st.get('seconds', 0.0):.2f} s, peak memory "
+            f"{st.get('peak_memory_mb', 0.0):.0f} MiB",
+            f"check     {verdict.summary()}")
+    if args.out and args.out != "-":
+        say(f"wrote     {args.out}")
+    if plan.status == PlanStatus.INFEASIBLE:
+        return EXIT_INFEASIBLE
+    if not plan.has_plan:
+        return EXIT_LIMIT
+    if not verdict.ok:
+        if args.collisions == "soft":
+            say.warn("soft collisions: the seed's congestion term does not forbid shared "
+                     f"cells or swaps ({verdict.summary(3)})")
+            return EXIT_OK
+        return EXIT_INTERNAL
+    return EXIT_OK

@@ -1,0 +1,590 @@
+"""Hard collision avoidance for Boolean missions: at most one robot a cell, no swaps.
+
+**Stages.**  A plan is a sequence of *stages* (RMTool's hard mode, arXiv 2506.04881's Stage II).
+In stage ``i`` the firing vector ``sigma_i`` moves robots along paths, with::
+
+    m_i = m_{i-1} + C sigma_i,      m_{i-1} + Post sigma_i <= 1
+
+so a cell is entered at most once in a stage, and only if it was empty when the stage began.
+Every cell is then touched by at most one robot in a stage: the stage's moves are vertex-disjoint
+simple paths (plus, possibly, cycles through empty cells that no robot can make; they only cost,
+and are dropped).  Within a stage the robots may move at any speed without meeting; they
+synchronise between stages, so a plan of ``s`` stages needs ``s`` synchronisations.
+:func:`expand_stages` turns stages into unit steps (every robot makes one move a step along its
+path, then waits for the stage to end); :func:`retime` then lets every move happen as soon as the
+robots before it in each cell have left (the action-dependency graph of Hoenig et al., 2016),
+which keeps the plan conflict-free and shortens the makespan.
+
+**Boolean missions** (:func:`plan_boolean_hard`).  On top of the stage rows, with binary
+``x^T``/``x^F`` per region and the mission's clause rows (as in the seed)::
+
+    x^F_g <= V_g m_s,  min(|g|, N) x^F_g >= V_g m_s                            final
+    x^T_g <= sum_{i=0..s} V_g m_i,  (V_g m_0 + s|g|) x^T_g >= V_g m_0 + V_g Post sum_i sigma_i
+                                                                              trajectory
+
+A visit counts only when a robot stops in the region at a stage end (sound: it is a real robot
+position), while *any* entry makes ``x^T_g = 1`` (exact: a forbidden region is never crossed).
+The objective is the travelled distance, with a tie-break of ``1e-3`` per stage index that moves
+robots as early as possible.  The number of stages is automatic: a horizon-free relaxation
+(every hard plan satisfies it; final markings of at most one robot a cell) proves infeasibility
+for every number of stages when it is infeasible; otherwise ``s = 1, 2, 3, 4, 6, 9, ...`` until the
+MILP is feasible, then the stages between the last infeasible and the first feasible ``s`` are
+tried so that the plan has the fewest synchronisations that this search proves necessary.
+"""
+
+from __future__ import annotations
+
+import math
+import resource
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+import scipy.sparse as sp
+
+from petriplan.errors import InputError, InternalError
+from petriplan.petri.conflicts import check_runs
+from petriplan.petri.runs import check_firings, markings_of_runs
+from petriplan.petri.team import TeamModel
+from petriplan.planners.boolean import (
+    BooleanLayout,
+    _clause_columns,
+    build_boolean_milp,
+    horizon_bounds,
+)
+from petriplan.planners.plan import Attempt, Plan, PlanStatus
+from petriplan.solve.milp import MilpProblem, MilpStatus, SolveOptions, solve
+from petriplan.spec.boolean import Const, Formula, atoms, evaluate, format_formula
+from petriplan.spec.clauses import ClauseForm, simplify, to_clauses
+
+__all__ = [
+    "HardOptions",
+    "StageRuns",
+    "plan_boolean_hard",
+    "build_hard_milp",
+    "expand_stages",
+    "retime",
+    "peak_memory_mb",
+]
+
+METHOD = "boolean-hard-stages"
+#: tie-break per stage index (a move in stage i costs w (1 + EARLY (i - 1)))
+EARLY = 1e-3
+
+
+def peak_memory_mb() -> float:
+    """Peak resident memory of this process (MiB): Linux's ``VmHWM`` (which a benchmark may
+    reset between instances through ``/proc/self/clear_refs``), else ``getrusage``."""
+    try:
+        with open("/proc/self/status") as fh:
+            for line in fh:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024.0
+    except OSError:  # pragma: no cover - not Linux
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # pragma: no cover
+
+
+@dataclass(frozen=True)
+class HardOptions:
+    #: fixed number of stages; ``None`` chooses it automatically (see the module docstring)
+    stages: int | None = None
+    #: cap for the automatic choice (default: N + 1, the bound up to which arXiv 2506.04881
+    #: states its stage search complete; it is not used as a proof here)
+    max_stages: int | None = None
+    solver: SolveOptions = field(default_factory=SolveOptions)
+    #: retime the stage plan so that moves happen as early as the cell orders allow
+    compress: bool = True
+    #: let the retimed plan move a robot into a cell in the step its occupant leaves it
+    following: bool = True
+    #: never build a stage MILP larger than this (memory guard)
+    max_variables: int = 3_000_000
+    #: time for the horizon-free relaxation
+    relaxation_budget_s: float = 3.0
+
+    def __post_init__(self) -> None:
+        for name in ("stages", "max_stages"):
+            v = getattr(self, name)
+            if v is not None and (int(v) != v or v < 1):
+                raise InputError(f"{name} must be a whole number >= 1, not {v}", field=name)
+
+
+# --------------------------------------------------------------------------------------------
+# From stages to synchronised unit steps
+
+
+@dataclass(frozen=True, eq=False)
+class StageRuns:
+    #: (N, k+1) the cell of every robot at every unit step
+    runs: np.ndarray
+    #: the unit step at which every stage ends (``stage_ends[-1] == k``)
+    stage_ends: tuple[int, ...]
+    #: moves (firings made by robots) in every stage
+    stage_moves: tuple[int, ...]
+    #: firings on cycles through empty cells, which no robot can make (dropped)
+    dropped_firings: int
+
+
+def expand_stages(
+    src: np.ndarray,
+    dst: np.ndarray,
+    n_places: int,
+    robot_places: np.ndarray,
+    stage_fired: Sequence[np.ndarray],
+) -> StageRuns:
+    """Unit-step runs of a stage plan: ``stage_fired[i]`` are the transitions fired (once each)
+    in stage ``i``.  Every robot follows the fired transitions out of its cell, one a step, until
+    it reaches a cell with none; the stage lasts as long as its longest path.  Raises
+    :class:`InternalError` when a cell has two fired exits in a stage (the stage rows forbid it).
+    """
+    src = np.asarray(src, dtype=np.int64)
+    dst = np.asarray(dst, dtype=np.int64)
+    cur = np.asarray(robot_places, dtype=np.int64).copy()
+    columns = [cur.copy()]
+    ends: list[int] = []
+    moves: list[int] = []
+    dropped = 0
+    succ = np.full(n_places, -1, dtype=np.int64)
+    for i, fired in enumerate(stage_fired):
+        fired = np.asarray(fired, dtype=np.int64)
+        if len(fired):
+            exits = src[fired]
+            if len(np.unique(exits)) != len(exits):
+                raise InternalError(f"stage {i + 1} fires two transitions out of one cell")
+            succ[exits] = dst[fired]
+        made = 0
+        for _ in range(n_places + 1):
+            nxt = succ[cur]
+            moving = nxt >= 0
+            if not moving.any():
+                break
+            succ[cur[moving]] = -1  # every exit is taken once
+            cur = np.where(moving, nxt, cur)
+            made += int(moving.sum())
+            columns.append(cur.copy())
+        else:  # pragma: no cover - a path longer than the number of cells
+            raise InternalError(f"stage {i + 1} does not end")
+        if len(fired):
+            dropped += len(fired) - made
+            succ[src[fired]] = -1
+        ends.append(len(columns) - 1)
+        moves.append(made)
+    runs = np.stack(columns, axis=1)
+    return StageRuns(runs, tuple(ends), tuple(moves), dropped)
+
+
+def retime(runs: np.ndarray, *, following: bool = True) -> np.ndarray:
+    """Move every step as early as the order of robots in each cell allows.
+
+    Keeps each robot's sequence of cells and, in every cell, the order in which robots occupy
+    it; a robot enters a cell no earlier than the step its previous occupant leaves it (one
+    step later without ``following``).  A conflict-free plan stays conflict-free (a swap or a
+    shared cell would need two robots to pass each other in some cell's order) and no step gets
+    later, so the makespan can only shrink.  Raises :class:`InternalError` on a plan whose cell
+    orders are cyclic (a rotation without ``following``).
+    """
+    runs = np.asarray(runs, dtype=np.int64)
+    n, k1 = runs.shape
+    if k1 == 1:
+        return runs.copy()
+    gap = 0 if following else 1
+    last = np.zeros(n, dtype=np.int64)
+    n_cells = int(runs.max()) + 1
+    left_at = np.full(n_cells, -(1 << 40), dtype=np.int64)  # retimed step of the last exit
+    ev_r, ev_t, ev_c = [], [], []
+    for t in range(1, k1):
+        movers = np.flatnonzero(runs[:, t] != runs[:, t - 1])
+        if not len(movers):
+            continue
+        u, v = runs[movers, t - 1], runs[movers, t]
+        new = np.maximum(last[movers] + 1, left_at[v] + gap)
+        # a robot entering a cell that another robot leaves in this very step waits for it
+        leaving = np.full(n_cells, -1, dtype=np.int64)
+        leaving[u] = np.arange(len(movers))
+        dep = leaving[v]
+        chained = dep >= 0
+        for _ in range(len(movers) + 1):
+            if not chained.any():
+                break
+            want = np.where(chained, np.maximum(new, new[np.maximum(dep, 0)] + gap), new)
+            if np.array_equal(want, new):
+                break
+            new = want
+        else:
+            raise InternalError("the plan's cell orders are cyclic (a rotation): cannot retime")
+        last[movers] = new
+        left_at[u] = new
+        ev_r.append(movers)
+        ev_t.append(new)
+        ev_c.append(v)
+    if not ev_r:
+        return runs[:, :1].copy()
+    er, et, ec = np.concatenate(ev_r), np.concatenate(ev_t), np.concatenate(ev_c)
+    k = int(et.max())
+    order = np.lexsort((et, er))
+    er, et, ec = er[order], et[order], ec[order]
+    prev = runs[er, 0].copy()
+    same = np.r_[False, er[1:] == er[:-1]]
+    prev[same] = ec[np.flatnonzero(same) - 1]
+    delta = np.zeros((n, k + 2), dtype=np.int64)
+    np.add.at(delta, (er, et), ec - prev)
+    return runs[:, :1] + np.cumsum(delta[:, : k + 1], axis=1)
+
+
+def firings_of_runs(model: TeamModel, runs: np.ndarray) -> np.ndarray:
+    """The firing vectors (k, T) that the unit-step runs make."""
+    runs = np.asarray(runs, dtype=np.int64)
+    k = runs.shape[1] - 1
+    firings = np.zeros((k, model.n_transitions), dtype=np.int64)
+    r, t = np.nonzero(runs[:, 1:] != runs[:, :-1])
+    if len(r):
+        a, b = runs[r, t], runs[r, t + 1]
+        tr = np.asarray(model.adjacency[a, b]).ravel().astype(np.int64) - 1
+        if (tr < 0).any():
+            raise InternalError("a run moves between cells that are not adjacent")
+        np.add.at(firings, (t, tr), 1)
+    return firings
+
+
+# --------------------------------------------------------------------------------------------
+# The stage MILP of a Boolean mission
+
+
+def build_hard_milp(
+    model: TeamModel,
+    clauses: ClauseForm,
+    s: int,
+    *,
+    lam: float = 1.0,
+    forbidden_places: np.ndarray | None = None,
+) -> tuple[MilpProblem, BooleanLayout]:
+    """The ``s``-stage MILP of the module docstring.  Columns follow
+    :class:`~petriplan.planners.boolean.BooleanLayout` with ``k = s``: ``m_1..m_s``,
+    ``sigma_1..sigma_s``, ``x^T``, ``x^F``, an unused column (the soft planner's ``b``, fixed
+    at 0) and the Tseitin auxiliaries."""
+    P, T, G, N = model.n_places, model.n_transitions, model.n_regions, model.n_robots
+    L = BooleanLayout(s, P, T, G, clauses.n_aux)
+    n = L.n_vars
+    m0 = model.m0.astype(float)
+    Is = sp.identity(s, format="csr")
+    Ss = sp.eye(s, s, -1, format="csr")
+    IP = sp.identity(P, format="csr")
+    IG = sp.identity(G, format="csr")
+    C, post, V = model.C, model.post, model.V
+    inf = np.inf
+
+    def place(blocks, nrows):
+        parts = [sp.coo_matrix(M) for _, M in blocks]
+        r = np.concatenate([p.row for p in parts])
+        c = np.concatenate([p.col + off for (off, _), p in zip(blocks, parts, strict=True)])
+        d = np.concatenate([p.data for p in parts])
+        return sp.csr_matrix((d, (r, c)), shape=(nrows, n))
+
+    first = np.zeros(s * P)
+    first[:P] = m0
+    rows = []
+    # state equation m_i - m_{i-1} - C sigma_i = [m0; 0...]
+    rows.append((place([(L.m, sp.kron(Is - Ss, IP)), (L.sigma, -sp.kron(Is, C))], s * P),
+                 first, first))
+    # unit capacity m_{i-1} + Post sigma_i <= 1
+    cap = np.ones(s * P)
+    cap[:P] -= m0
+    rows.append((place([(L.m, sp.kron(Ss, IP)), (L.sigma, sp.kron(Is, post))], s * P),
+                 np.full(s * P, -inf), cap))
+    # clauses
+    cols = _clause_columns(model, clauses, L)
+    cr, cc, cd, clo = [], [], [], []
+    for j, clause in enumerate(clauses.clauses):
+        for lit in clause:
+            cr.append(j)
+            cc.append(cols[abs(lit)])
+            cd.append(1.0 if lit > 0 else -1.0)
+        clo.append(1.0 - sum(lit < 0 for lit in clause))
+    nc = len(clauses.clauses)
+    rows.append((sp.csr_matrix((cd, (cr, cc)), shape=(nc, n)), np.asarray(clo, dtype=float),
+                 np.full(nc, inf)))
+    size = np.asarray(V.sum(axis=1)).ravel()
+    # final: xF - V m_s <= 0 ; min(|g|, N) xF - V m_s >= 0
+    last = (L.m + (s - 1) * P, -V)
+    rows.append((place([(L.x_final, IG), last], G), np.full(G, -inf), np.zeros(G)))
+    rows.append((place([(L.x_final, sp.diags(np.minimum(size, N))), last], G), np.zeros(G),
+                 np.full(G, inf)))
+    # trajectory: xT - V sum_i m_i <= V m0 ; (V m0 + s|g|) xT - V Post sum_i sigma_i >= V m0
+    Vm0 = V @ m0
+    rows.append((place([(L.x_traj, IG), (L.m, sp.kron(np.ones((1, s)), -V))], G),
+                 np.full(G, -inf), Vm0))
+    big = sp.diags(Vm0 + s * size)
+    rows.append((place([(L.x_traj, big), (L.sigma, sp.kron(np.ones((1, s)), -(V @ post)))], G),
+                 Vm0, np.full(G, inf)))
+    A = sp.vstack([r[0] for r in rows], format="csr")
+    row_lower = np.concatenate([r[1] for r in rows])
+    row_upper = np.concatenate([r[2] for r in rows])
+    col_lower = np.zeros(n)
+    col_upper = np.ones(n)
+    col_upper[L.b] = 0
+    if forbidden_places is not None and len(forbidden_places):
+        fp = np.asarray(forbidden_places, dtype=np.int64)
+        into = np.flatnonzero(np.isin(model.dst, fp))
+        for i in range(s):
+            col_upper[L.m + i * P + fp] = 0
+            col_upper[L.sigma + i * T + into] = 0
+    integrality = np.ones(n, dtype=bool)
+    integrality[L.m : L.sigma] = False  # integral once sigma is
+    integrality[L.b] = False
+    c = np.zeros(n)
+    c[L.sigma : L.x_traj] = lam * np.concatenate(
+        [model.w * (1.0 + EARLY * i) for i in range(s)]
+    )
+    blocks = {
+        "m": (L.m, L.sigma),
+        "sigma": (L.sigma, L.x_traj),
+        "x_traj": (L.x_traj, L.x_final),
+        "x_final": (L.x_final, L.b),
+        "aux": (L.aux, L.n_vars),
+    }
+    return MilpProblem(c, A, row_lower, row_upper, col_lower, col_upper, integrality, blocks), L
+
+
+def _completion(model: TeamModel, cf: ClauseForm, L: BooleanLayout):
+    """Complete an LP point whose firings are integral (markings, indicators and auxiliaries
+    follow from them); :func:`~petriplan.solve.milp.solve` keeps it only if it is feasible."""
+    P, T, s = L.n_places, L.n_transitions, L.k
+    V = model.V
+    cols = _clause_columns(model, cf, L)
+
+    def complete(x: np.ndarray) -> np.ndarray | None:
+        sig = x[L.sigma : L.x_traj].reshape(s, T)
+        r = np.rint(sig)
+        if np.abs(sig - r).max(initial=0.0) > 1e-7:
+            return None
+        y = x.copy()
+        y[L.sigma : L.x_traj] = r.ravel()
+        m = model.m0.astype(float)
+        witness = V @ m
+        entries = V @ m
+        for i in range(s):
+            m = m + model.C @ r[i]
+            y[L.m + i * P : L.m + (i + 1) * P] = m
+            witness = witness + V @ m
+            entries = entries + V @ (model.post @ r[i])
+        if ((entries > 0.5) & (witness < 0.5)).any():
+            return None  # an entry without a stop: no consistent x^T
+        final = V @ m
+        y[L.x_traj : L.x_final] = witness > 0.5
+        y[L.x_final : L.b] = final > 0.5
+        y[L.b] = 0.0
+        if cf.n_aux:
+            names = model.region_names
+            visited = {names[g] for g in np.flatnonzero(witness > 0.5)}
+            ended = {names[g] for g in np.flatnonzero(final > 0.5)}
+            for a, f in enumerate(cf.aux_formulas):
+                y[cols[len(cf.atoms) + 1 + a]] = evaluate(f, visited, ended)
+        return y
+
+    return complete
+
+
+def _schedule(first: int, cap: int) -> list[int]:
+    out = []
+    s = first
+    while s < cap:
+        out.append(s)
+        s = s + 1 if s < 4 else max(s + 1, math.ceil(1.5 * s))
+    out.append(cap)
+    return sorted(set(out))
+
+
+def _hard_relaxation(model, cf, forbidden, options: HardOptions):
+    """The horizon-free relaxation with a unit-capacity final marking: infeasible => no hard
+    plan at any number of stages; its optimum bounds the distance of every hard plan."""
+    problem, _ = build_boolean_milp(
+        model, cf, 1, lam=1.0, mu=0.0, forbidden_places=forbidden, aggregate=True
+    )
+    upper = problem.col_upper.copy()
+    lo, hi = problem.blocks["m"]
+    upper[lo:hi] = np.minimum(upper[lo:hi], 1.0)
+    problem = replace(problem, col_upper=upper)
+    budget = options.relaxation_budget_s
+    if options.solver.time_limit_s is not None:
+        budget = min(budget, options.solver.time_limit_s)
+    return solve(problem, replace(options.solver, time_limit_s=budget))
+
+
+def plan_boolean_hard(
+    model: TeamModel, spec: Formula, options: HardOptions | None = None
+) -> Plan:
+    """Plan a Boolean ``spec`` with hard collision avoidance; returns the same
+    :class:`~petriplan.planners.plan.Plan` as :func:`~petriplan.planners.boolean.plan_boolean`.
+
+    ``plan.runs`` (N, k+1) are synchronised unit steps (one move at most a step); ``markings``
+    and ``firings`` follow them.  ``stats`` hold ``stages`` (synchronisations when executed
+    stage by stage), ``makespan`` (unit steps), ``moves``, ``distance``, ``stage_ends`` (when not
+    retimed), the search attempts and ``peak_memory_mb``.  Raises :class:`InputError` when two
+    robots start in one cell or the mission names unknown regions.
+    """
+    options = options or HardOptions()
+    t_start = time.perf_counter()
+    spec_text = format_formula(spec)
+    unknown = {a.region for a in atoms(spec)} - set(model.region_names)
+    if unknown:
+        raise InputError(f"unknown region(s) in the mission: {', '.join(sorted(unknown))}")
+    if (model.m0 > 1).any():
+        p = int(np.flatnonzero(model.m0 > 1)[0])
+        who = np.flatnonzero(model.robot_places == p)
+        raise InputError(
+            f"robots {who[0]} and {who[1]} start in the same cell {p}: hard collision avoidance "
+            "needs one robot a cell (use smaller cells)",
+            field="robots",
+        )
+    cf = to_clauses(spec)
+    base = {
+        "places": model.n_places,
+        "transitions": model.n_transitions,
+        "regions": model.n_regions,
+        "robots": model.n_robots,
+        "clauses": len(cf.clauses),
+        "collisions": "hard",
+    }
+    simple = simplify(spec)
+    if (isinstance(simple, Const) and not simple.value) or cf.trivially_false:
+        return Plan(PlanStatus.INFEASIBLE, "the mission is a contradiction (always false)",
+                    METHOD, stats=base)
+    _, _, forbidden, reasons = horizon_bounds(model, cf)
+    if reasons:
+        return Plan(PlanStatus.INFEASIBLE, "; ".join(reasons), METHOD, stats=base)
+    deadline = None
+    if options.solver.time_limit_s is not None:
+        deadline = t_start + options.solver.time_limit_s
+
+    attempts: list[Attempt] = []
+    relax = _hard_relaxation(model, cf, forbidden, options)
+    attempts.append(Attempt(0, f"relaxation-{relax.status.value}", relax.solve_seconds,
+                            relax.objective))
+    if relax.status == MilpStatus.INFEASIBLE:
+        return Plan(
+            PlanStatus.INFEASIBLE,
+            "no collision-free plan satisfies the mission with any number of stages: even the "
+            "relaxation that ignores stages (final cells holding one robot each) is infeasible",
+            METHOD, stats={**base, "attempts": [a.__dict__ for a in attempts]},
+            attempts=tuple(attempts),
+        )
+    per_stage = model.n_places + model.n_transitions
+    if options.stages is not None:
+        schedule = [int(options.stages)]
+        cap = schedule[0]
+    else:
+        cap = options.max_stages or model.n_robots + 1
+        cap = max(1, min(cap, options.max_variables // per_stage))
+        schedule = _schedule(1, cap)
+
+    best = None
+    lo = 0  # every s <= lo is proven infeasible
+    last = None
+
+    def attempt(s: int):
+        problem, layout = build_hard_milp(model, cf, s, forbidden_places=forbidden)
+        solver = options.solver
+        if deadline is not None:
+            solver = replace(solver, time_limit_s=max(deadline - time.perf_counter(), 1e-3))
+        res = solve(problem, solver, _completion(model, cf, layout))
+        attempts.append(Attempt(s, res.status.value, res.solve_seconds, res.objective))
+        return problem, layout, res
+
+    def out_of_time() -> bool:
+        return deadline is not None and time.perf_counter() >= deadline
+
+    for s in schedule:  # grow until feasible
+        if out_of_time():
+            break
+        problem, layout, last = attempt(s)
+        if last.status.has_solution:
+            best = (s, problem, layout, last)
+            break
+        if last.status != MilpStatus.INFEASIBLE:
+            break  # a limit or an error: stop searching
+        lo = s
+    hi = best[0] if best else None
+    while best is not None and hi - lo > 1 and not out_of_time():  # fewest stages
+        mid = (lo + hi) // 2
+        problem, layout, res = attempt(mid)
+        if res.status.has_solution:
+            best, hi = (mid, problem, layout, res), mid
+        elif res.status == MilpStatus.INFEASIBLE:
+            lo = mid
+        else:
+            break
+    infeasible_below = lo
+
+    search = {"attempts": [a.__dict__ for a in attempts], "stage_cap": cap,
+              "relaxation_bound": relax.bound, "total_seconds": time.perf_counter() - t_start}
+    if best is None:
+        stats = {**base, "search": search, "peak_memory_mb": peak_memory_mb()}
+        if last is not None and last.status == MilpStatus.INFEASIBLE and options.stages:
+            msg = (f"no collision-free plan within {options.stages} stages "
+                   "(try more stages)")
+            return Plan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats, attempts=tuple(attempts))
+        if last is not None and last.status == MilpStatus.INFEASIBLE:
+            msg = (f"no collision-free plan within {cap} stages (the cap of the stage search; "
+                   "raise max_stages)")
+        elif last is None:
+            msg = "the time limit ran out before the first stage MILP"
+        else:
+            msg = (f"the solver stopped ({last.message}) at {attempts[-1].k} stages before "
+                   "finding a plan; raise the time limit")
+        return Plan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=tuple(attempts))
+
+    s, problem, layout, res = best
+    P, T = model.n_places, model.n_transitions
+    sig = np.rint(res.x[layout.sigma : layout.x_traj]).reshape(s, T)
+    fired = [np.flatnonzero(sig[i] > 0.5) for i in range(s)]
+    staged = expand_stages(model.src, model.dst, P, model.robot_places, fired)
+    runs = staged.runs
+    if options.compress:
+        runs = retime(runs, following=options.following)
+    markings = markings_of_runs(runs, P)
+    firings = firings_of_runs(model, runs)
+    check_firings(model, markings, firings)
+    verdict = check_runs(runs, n_cells=P, src=model.src, dst=model.dst,
+                         starts=model.robot_places)
+    if not verdict.ok:
+        raise InternalError(f"the hard plan has conflicts: {verdict.summary()}")
+    V = model.V
+    names = model.region_names
+    touched = np.zeros(P, dtype=bool)
+    touched[runs.ravel()] = True
+    visited = {names[g] for g in np.flatnonzero(V @ touched > 0)}
+    ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
+    if not evaluate(spec, visited, ended):
+        raise InternalError("the hard plan's runs do not satisfy the mission")
+    total = firings.sum(axis=0)
+    stats = {
+        **base,
+        **problem.statistics(),
+        "stages": s,
+        "synchronisations": int(sum(1 for mv in staged.stage_moves if mv)),
+        "stages_minimal": infeasible_below == s - 1,
+        "makespan": int(runs.shape[1] - 1),
+        "makespan_by_stages": int(staged.runs.shape[1] - 1),
+        "retimed": options.compress,
+        "following": options.following if options.compress else False,
+        "moves": int(total.sum()),
+        "distance": float(model.w @ total),
+        "dropped_firings": staged.dropped_firings,
+        "objective": res.objective,
+        "mip_gap": res.mip_gap,
+        "solve_seconds": sum(a.seconds for a in attempts),
+        "solved_by": "LP relaxation (integral)" if res.method == "lp" else "MILP",
+        "search": search,
+        "peak_memory_mb": peak_memory_mb(),
+    }
+    if not options.compress:
+        stats["stage_ends"] = list(staged.stage_ends)
+    status = PlanStatus.OPTIMAL if res.status == MilpStatus.OPTIMAL else PlanStatus.FEASIBLE
+    msg = (f"{status.value} collision-free plan for '{spec_text}' in {s} stage(s) "
+           f"({stats['synchronisations']} synchronisations), {stats['makespan']} steps")
+    if status == PlanStatus.FEASIBLE:
+        msg += f"; a limit stopped the optimality proof (gap {res.mip_gap:.3g})"
+    return Plan(status, msg, METHOD, k=int(runs.shape[1] - 1), markings=markings,
+                firings=firings, runs=runs, objective=res.objective, stats=stats,
+                attempts=tuple(attempts))

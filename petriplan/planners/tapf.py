@@ -1,0 +1,867 @@
+"""Large teams with hard collision avoidance: anonymous goals and Boolean goal clauses.
+
+The problem of arXiv 2506.04881 (Hustiu, Abolpour, Kloetzer, Mahulea): N identical robots on a
+graph of unit-capacity cells (a MovingAI grid, or any :class:`~petriplan.petri.team.TeamModel`)
+must end on a set of goals (any robot may take any goal), or so that every goal *clause* (a set
+of cells) holds a robot at the end.  The planner follows the paper's two stages, and exploits
+that both are network flows:
+
+**Stage I (congestion).**  ``min 1'sigma + M s`` subject to ``m_f = m_0 + C sigma`` and
+``Post sigma + m_0 <= s 1``: the fewest robots that must pass through one cell if all moved at
+once.  With ``s`` fixed the matrix ``[C; Post]`` is totally unimodular (the paper's Theorem 3),
+so the smallest integer ``s`` with a feasible (integral) flow is ``ceil(s*)``; it is found here by
+maximum flows on the single-stage network with node capacity ``s`` (bisection), and it is a lower
+bound on the number of stages.
+
+**Stage II (stages).**  With ``s`` stages, ``m_i = m_{i-1} + C sigma_i`` and
+``m_{i-1} + Post sigma_i <= 1`` (see :mod:`petriplan.planners.hard`) is a flow on the
+*stage-expanded network*: per stage and cell a node pair ``in -> out`` of capacity 1 (the tokens
+present at the stage start plus those entering), move arcs ``u_out -> v_in`` within a stage and
+stop arcs ``v_out -> v_in`` of the next stage.  It is a network matrix (the paper's Theorem 4),
+so its LP optimum is integral.  The number of stages starts at Stage I's bound and grows until
+a maximum flow carries every robot (by the secant of the robots carried so far, at most doubling
+the distance from the bound, each flow carried over into the next network; then bisection: the
+fewest stages for which a plan exists), and the min-cost flow at that number is solved by
+:func:`~petriplan.planners.mincost.min_cost_flow` (``solver="network"``) or as the Petri-net LP
+by HiGHS (``solver="highs"``: the paper's formulation, integrality checked).  A move in stage
+``i`` (0-based) costs ``4 w + floor(4 i / s)``: travelled distance first, then early stages.
+
+**Goal clauses.**  Clauses with pairwise disjoint cell sets keep the network structure: every
+clause becomes a node with one unit of capacity to the sink, the robots not needed by any clause
+end on any cell (total unit-capacity ends), and a flow carrying every robot satisfies every
+clause.  Overlapping clauses break total unimodularity; then the final cells are chosen first, by
+``min w'sigma`` over ``m_f = m_0 + C sigma`` with the clause rows on ``m_f`` and ``m_f <= 1``
+(HiGHS: the LP relaxation first, integer final markings only when the LP's are fractional; the
+paper's Stage I adds the congestion term ``M s``, whose LP is fractional on these instances and
+whose MILP took minutes on one warehouse draw), and Stage II routes the robots to them as
+anonymous goals.  Should that MILP exceed its budget, a disjoint restriction of the clauses
+(clauses containing another dropped, every remaining clause given cells of its own by a bipartite
+matching) is solved as a network instead, and the plan is reported as feasible.
+
+**Time-expanded alternative** (``method="time-expanded"``): one node pair per cell and unit
+step, moves to neighbours and waits, goals at the horizon T; the smallest feasible T (maximum
+flows, growing from the distance lower bound) gives a makespan-optimal plan (following allowed,
+Yu & LaValle 2013), and the min-cost flow at T the fewest moves for it.  A swap costs two moves
+where waiting costs none, so optimal flows have no swaps (any left by a non-optimal flow are
+replaced by waits: robots are anonymous).  Exact, but its network is T/s times larger.
+
+Every plan is retimed (:func:`~petriplan.planners.hard.retime`) unless asked not to, and checked
+by :func:`~petriplan.petri.conflicts.check_runs` before it is returned.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+import scipy.sparse as sp
+
+from petriplan.errors import InputError, InternalError
+from petriplan.petri.conflicts import check_runs
+from petriplan.petri.team import TeamModel
+from petriplan.planners.hard import expand_stages, peak_memory_mb, retime
+from petriplan.planners.mincost import (
+    Network,
+    check_optimality,
+    max_flow,
+    max_flow_from,
+    min_cost_flow,
+)
+from petriplan.planners.plan import Plan, PlanStatus
+from petriplan.solve.milp import MilpProblem, MilpStatus, SolveOptions, solve
+
+__all__ = ["TapfOptions", "plan_tapf", "stage_network", "stage_lp", "METHODS", "SOLVERS"]
+
+METHODS = ("stages", "time-expanded")
+SOLVERS = ("network", "highs")
+
+
+@dataclass(frozen=True)
+class TapfOptions:
+    #: "stages" (default) or "time-expanded" (see the module docstring)
+    method: str = "stages"
+    #: Stage II solver: "network" (min-cost flow) or "highs" (the Petri-net LP on HiGHS)
+    solver: str = "network"
+    #: wall-clock limit of the whole planner (s); on expiry the last feasible flow is used
+    time_limit_s: float | None = None
+    #: cap of the stage search (default N + 1) / of the horizon search (default 4 |P|)
+    max_stages: int | None = None
+    #: retime the plan so that every move happens as early as the cell orders allow
+    compress: bool = True
+    #: the retimed plan may move a robot into a cell in the step its occupant leaves it
+    following: bool = True
+    #: HiGHS threads and options for the MILP of overlapping clauses / solver="highs"
+    highs: SolveOptions = field(default_factory=SolveOptions)
+    #: never build a network with more arcs than this (memory guard)
+    max_arcs: int = 40_000_000
+    #: time for choosing the final cells of overlapping clauses (the MILP when its LP is
+    #: fractional); past it (or with 0) a disjoint restriction of the clauses is solved instead
+    stage_one_budget_s: float = 30.0
+
+    def __post_init__(self) -> None:
+        if self.method not in METHODS:
+            raise InputError(f"unknown method '{self.method}' (choose {' or '.join(METHODS)})",
+                             field="method")
+        if self.solver not in SOLVERS:
+            raise InputError(f"unknown solver '{self.solver}' (choose {' or '.join(SOLVERS)})",
+                             field="solver")
+        if self.time_limit_s is not None and not self.time_limit_s > 0:
+            raise InputError(f"the time limit must be positive, not {self.time_limit_s}",
+                             field="time_limit")
+        if self.max_stages is not None and (int(self.max_stages) != self.max_stages
+                                            or self.max_stages < 1):
+            raise InputError(f"max_stages must be a whole number >= 1, not {self.max_stages}",
+                             field="max_stages")
+
+
+# --------------------------------------------------------------------------------------------
+# Goal side of the networks
+
+
+@dataclass(frozen=True, eq=False)
+class _Goals:
+    """Where the flow may end: ``cells`` each taking at most one robot, grouped: group ``j`` of
+    ``group_of`` (cells in no clause: -1) must receive exactly ``need[j]`` robots, and at most
+    ``n_free`` robots end outside the groups' quota."""
+
+    cells: np.ndarray
+    group_of: np.ndarray
+    need: np.ndarray
+    n_free: int
+    anonymous: bool
+
+
+def _anonymous(goals: np.ndarray) -> _Goals:
+    g = np.asarray(goals, dtype=np.int64)
+    return _Goals(g, np.arange(len(g)), np.ones(len(g), dtype=np.int64), 0, True)
+
+
+def _grouped(clauses: Sequence[np.ndarray], n_places: int, n_robots: int) -> _Goals:
+    group = np.full(n_places, -1, dtype=np.int64)
+    for j, c in enumerate(clauses):
+        group[np.asarray(c, dtype=np.int64)] = j
+    return _Goals(np.arange(n_places), group, np.ones(len(clauses), dtype=np.int64),
+                  n_robots - len(clauses), False)
+
+
+def _sink_arcs(goals: _Goals, last_out: np.ndarray, first_extra: int):
+    """Arcs from the last layer's out-nodes to the sink (through group nodes): returns
+    ``(n_extra_nodes, sink, tails, heads, caps)``."""
+    n_groups = 0 if goals.anonymous else len(goals.need)
+    free_node = first_extra + n_groups
+    sink = free_node + 1
+    if goals.anonymous:
+        tails = last_out[goals.cells]
+        return 1, first_extra, tails, np.full(len(tails), first_extra), np.ones(len(tails))
+    cells = goals.cells
+    g = goals.group_of[cells]
+    t = [last_out[cells[g >= 0]], last_out[cells], first_extra + np.arange(n_groups),
+         np.array([free_node])]
+    h = [first_extra + g[g >= 0], np.full(len(cells), free_node), np.full(n_groups, sink),
+         np.array([sink])]
+    c = [np.ones(int((g >= 0).sum())), np.ones(len(cells)), goals.need, np.array([goals.n_free])]
+    return n_groups + 2, sink, np.concatenate(t), np.concatenate(h), np.concatenate(c)
+
+
+# --------------------------------------------------------------------------------------------
+# Stage-expanded network
+
+
+@dataclass(frozen=True, eq=False)
+class StageLayout:
+    stages: int
+    source: int
+    sink: int
+    #: first arc of each stage's move block (T arcs, in transition order)
+    move_offsets: np.ndarray
+
+
+def _integer_costs(w: np.ndarray) -> np.ndarray:
+    """Integer move costs: 1 when all moves cost the same (grids), else w scaled so the
+    median move costs 100 (rounded)."""
+    w = np.asarray(w, dtype=float)
+    if np.allclose(w, w[0]):
+        return np.ones(len(w), dtype=np.int64)
+    return np.maximum(1, np.rint(100.0 * w / np.median(w))).astype(np.int64)
+
+
+def _stage_costs(wi: np.ndarray, s: int, i: int) -> np.ndarray:
+    """Integer cost of the moves of stage ``i`` (0-based) of ``s``: ``4 w + floor(4 i / s)``.
+    An extra move costs at least 4 and moving one later at most 3 more, so the flow minimises
+    the travelled distance first and then prefers early stages (which shortens the retimed
+    plan)."""
+    return 4 * wi + (4 * i) // s
+
+
+def stage_network(
+    model: TeamModel, s: int, goals: _Goals, *, node_capacity: int = 1, tie_break: bool = True
+) -> tuple[Network, StageLayout]:
+    """The stage-expanded network with ``s`` stages (``node_capacity`` > 1 with ``s = 1`` is
+    Stage I's network with cell capacity ``node_capacity``)."""
+    P, T, N = model.n_places, model.n_transitions, model.n_robots
+    wi = _integer_costs(model.w)
+    tails, heads, caps, costs = [], [], [], []
+    offsets = np.empty(s, dtype=np.int64)
+    n_arcs = 0
+    cells = np.arange(P, dtype=np.int64)
+    move_cap = 1 if node_capacity == 1 else N
+    for i in range(s):
+        base = 2 * P * i
+        tails += [base + cells, base + P + model.src]
+        heads += [base + P + cells, base + model.dst]
+        caps += [np.full(P, node_capacity), np.full(T, move_cap)]
+        costs += [np.zeros(P, dtype=np.int64), _stage_costs(wi, s, i) if tie_break else wi]
+        offsets[i] = n_arcs + P
+        n_arcs += P + T
+        if i < s - 1:
+            tails.append(base + P + cells)
+            heads.append(base + 2 * P + cells)
+            caps.append(np.ones(P))
+            costs.append(np.zeros(P, dtype=np.int64))
+            n_arcs += P
+    source = 2 * P * s
+    starts = np.asarray(model.robot_places, dtype=np.int64)
+    tails.append(np.full(N, source))
+    heads.append(starts)
+    caps.append(np.ones(N))
+    costs.append(np.zeros(N, dtype=np.int64))
+    n_extra, sink, st, sh, sc = _sink_arcs(goals, 2 * P * (s - 1) + P + cells, source + 1)
+    tails.append(st)
+    heads.append(sh)
+    caps.append(sc)
+    costs.append(np.zeros(len(st), dtype=np.int64))
+    net = Network(
+        source + 1 + n_extra,
+        np.concatenate(tails).astype(np.int64),
+        np.concatenate(heads).astype(np.int64),
+        np.concatenate(caps).astype(np.int64),
+        np.concatenate(costs).astype(np.int64),
+    )
+    return net, StageLayout(s, source, sink, offsets)
+
+
+def _stage_fired(model: TeamModel, flow: np.ndarray, layout: StageLayout) -> list[np.ndarray]:
+    T = model.n_transitions
+    out = []
+    for off in layout.move_offsets:
+        f = flow[off : off + T]
+        if (f > 1).any():
+            raise InternalError("a transition fires twice in one stage")
+        out.append(np.flatnonzero(f > 0))
+    return out
+
+
+def _check_stage_rows(model: TeamModel, fired: list[np.ndarray], goals: _Goals) -> None:
+    """Check the Petri-net rows of Stage II on the solution: ``m_i = m_{i-1} + C sigma_i >= 0``,
+    ``m_{i-1} + Post sigma_i <= 1`` and the goal rows (independently of the solver)."""
+    m = model.m0.astype(np.int64)
+    C, post, T = model.C, model.post, model.n_transitions
+    for i, f in enumerate(fired):
+        sigma = np.zeros(T)
+        sigma[f] = 1
+        if ((m + post @ sigma) > 1 + 1e-9).any():
+            raise InternalError(f"stage {i + 1} violates m_(i-1) + Post sigma_i <= 1")
+        m = m + np.rint(C @ sigma).astype(np.int64)
+        if (m < 0).any():
+            raise InternalError(f"stage {i + 1} leaves a negative marking")
+    if goals.anonymous:
+        want = np.zeros(model.n_places, dtype=np.int64)
+        want[goals.cells] = 1
+        if not np.array_equal(m, want):
+            raise InternalError("the last marking is not the goal marking")
+    else:
+        got = np.bincount(goals.group_of[m > 0][goals.group_of[m > 0] >= 0],
+                          minlength=len(goals.need))
+        if (got < goals.need).any():
+            raise InternalError("a goal clause holds no robot at the end")
+
+
+def stage_lp(model: TeamModel, s: int, goals: _Goals) -> tuple[MilpProblem, int]:
+    """The paper's Stage II in Petri-net form, as an LP (no integrality: TU): columns
+    ``m_1..m_s`` then ``sigma_1..sigma_s``; rows state equation and unit capacity; anonymous
+    goals fix ``m_s``, clauses add ``sum_{v in G_j} m_s[v] >= 1``.  Same costs as the network.
+    Returns ``(problem, sigma offset)``."""
+    P, T = model.n_places, model.n_transitions
+    wi = _integer_costs(model.w)
+    Is = sp.identity(s, format="csr")
+    Ss = sp.eye(s, s, -1, format="csr")
+    IP = sp.identity(P, format="csr")
+    m0 = model.m0.astype(float)
+    A_eq = sp.hstack([sp.kron(Is - Ss, IP), -sp.kron(Is, model.C)])
+    A_cap = sp.hstack([sp.kron(Ss, IP), sp.kron(Is, model.post)])
+    rhs = np.zeros(s * P)
+    rhs[:P] = m0
+    cap = np.ones(s * P)
+    cap[:P] -= m0
+    blocks = [A_eq, A_cap]
+    lo = [rhs, np.full(s * P, -np.inf)]
+    hi = [rhs, cap]
+    n = s * (P + T)
+    col_lo, col_hi = np.zeros(n), np.ones(n)
+    last = slice((s - 1) * P, s * P)
+    if goals.anonymous:
+        g = np.zeros(P)
+        g[goals.cells] = 1
+        col_lo[last], col_hi[last] = g, g
+    else:
+        rows = goals.group_of[goals.cells]
+        keep = rows >= 0
+        G = sp.csr_matrix((np.ones(int(keep.sum())), (rows[keep], goals.cells[keep])),
+                          shape=(len(goals.need), P))
+        blocks.append(sp.hstack([sp.csr_matrix((len(goals.need), (s - 1) * P)), G,
+                                 sp.csr_matrix((len(goals.need), s * T))]))
+        lo.append(goals.need.astype(float))
+        hi.append(np.full(len(goals.need), np.inf))
+    c = np.zeros(n)
+    c[s * P :] = np.concatenate([_stage_costs(wi, s, i) for i in range(s)]).astype(float)
+    A = sp.vstack(blocks, format="csr")
+    prob = MilpProblem(c, A, np.concatenate(lo), np.concatenate(hi), col_lo, col_hi,
+                       np.zeros(n, dtype=bool))
+    return prob, s * P
+
+
+# --------------------------------------------------------------------------------------------
+# Stage I for overlapping clauses: choose the final marking
+
+
+def _final_cells_milp(model: TeamModel, clauses: Sequence[np.ndarray], options: TapfOptions,
+                      deadline: float | None):
+    """Choose the final cells for overlapping clauses: ``min w'sigma`` with
+    ``m_f = m_0 + C sigma``, ``sum_{v in G_j} m_f[v] >= 1`` and ``m_f`` in {0, 1}; the LP
+    relaxation first, integer ``m_f`` only if the LP's is fractional (within the Stage I
+    budget).  Returns ``(result, problem)``."""
+    P, T = model.n_places, model.n_transitions
+    m0 = model.m0.astype(float)
+    nc = len(clauses)
+    rr = np.concatenate([np.full(len(c), j) for j, c in enumerate(clauses)])
+    cc = np.concatenate([np.asarray(c, dtype=np.int64) for c in clauses])
+    G = sp.csr_matrix((np.ones(len(rr)), (rr, cc)), shape=(nc, P))
+    A = sp.vstack([sp.hstack([-model.C, sp.identity(P)]),
+                   sp.hstack([sp.csr_matrix((nc, T)), G])], format="csr")
+    lo = np.concatenate([m0, np.ones(nc)])
+    hi = np.concatenate([m0, np.full(nc, np.inf)])
+    c = np.concatenate([model.w, np.zeros(P)])
+    col_hi = np.concatenate([np.full(T, float(model.n_robots)), np.ones(P)])
+    integrality = np.zeros(T + P, dtype=bool)
+    integrality[T:] = True
+    prob = MilpProblem(c, A, lo, hi, np.zeros(T + P), col_hi, integrality)
+    budget = options.stage_one_budget_s
+    if deadline is not None:
+        budget = min(budget, max(deadline - time.perf_counter(), 1e-3))
+    res = solve(prob, replace(options.highs, lp_first=True, time_limit_s=budget))
+    return res, prob
+
+
+def _disjoint_restriction(clauses: Sequence[np.ndarray], n_places: int):
+    """Disjoint clauses that imply the given ones: drop clauses that contain another one, give
+    every remaining clause a cell of its own (a maximum bipartite matching), and every other
+    shared cell to one of its clauses.  ``None`` when some clauses share too few cells for a
+    cell each."""
+    from scipy.sparse.csgraph import maximum_bipartite_matching
+
+    sets = [frozenset(int(v) for v in c) for c in clauses]
+    order = sorted(range(len(sets)), key=lambda j: len(sets[j]))
+    kept: list[frozenset] = []
+    for j in order:
+        if not any(k <= sets[j] for k in kept):
+            kept.append(sets[j])
+    rows = np.concatenate([np.full(len(k), j) for j, k in enumerate(kept)])
+    cols = np.concatenate([np.fromiter(k, dtype=np.int64) for k in kept])
+    B = sp.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(len(kept), n_places))
+    match = maximum_bipartite_matching(B, perm_type="column")
+    if (match < 0).any():
+        return None
+    owner = np.full(n_places, -1, dtype=np.int64)
+    owner[match] = np.arange(len(kept))
+    for j, k in enumerate(kept):
+        for v in k:
+            if owner[v] < 0:
+                owner[v] = j
+    return [np.flatnonzero(owner == j) for j in range(len(kept))]
+
+
+# --------------------------------------------------------------------------------------------
+# The planner
+
+
+def _validate(model: TeamModel, goals, clauses) -> None:
+    P, N = model.n_places, model.n_robots
+    if N == 0:
+        raise InputError("the team has no robot", field="robots")
+    if (model.m0 > 1).any():
+        p = int(np.flatnonzero(model.m0 > 1)[0])
+        who = np.flatnonzero(model.robot_places == p)[:2]
+        raise InputError(f"robots {who[0]} and {who[1]} start in the same cell {p}: unit "
+                         "capacity needs one robot a cell", field="starts")
+    if (goals is None) == (clauses is None):
+        raise InputError("give either anonymous goals or goal clauses", field="goals")
+    if goals is not None:
+        g = np.asarray(goals)
+        if g.ndim != 1 or len(g) != N:
+            raise InputError(f"{len(g)} goals for {N} robots: anonymous goals need one a robot",
+                             field="goals")
+        if not np.issubdtype(g.dtype, np.integer) or g.min() < 0 or g.max() >= P:
+            raise InputError(f"goals must be cell numbers 0..{P - 1}", field="goals")
+        u, cnt = np.unique(g, return_counts=True)
+        if (cnt > 1).any():
+            raise InputError(f"the cell {u[cnt > 1][0]} is given twice as a goal", field="goals")
+    else:
+        if not len(clauses):
+            raise InputError("no goal clause", field="clauses")
+        for j, c in enumerate(clauses):
+            c = np.asarray(c)
+            if c.ndim != 1 or not len(c):
+                raise InputError(f"goal clause {j} has no cell", field=f"clauses[{j}]")
+            if not np.issubdtype(c.dtype, np.integer) or c.min() < 0 or c.max() >= P:
+                raise InputError(f"goal clause {j} names a cell outside 0..{P - 1}",
+                                 field=f"clauses[{j}]")
+
+
+def _disjoint(clauses: Sequence[np.ndarray], n_places: int) -> bool:
+    seen = np.zeros(n_places, dtype=np.int64)
+    for c in clauses:
+        seen[np.unique(np.asarray(c, dtype=np.int64))] += 1
+    return bool(seen.max() <= 1)
+
+
+def _max_flow_value(model, s, goals, node_capacity=1, warm=None):
+    """Maximum flow through ``s`` stages; ``warm = (flow, s_old)`` with ``s_old < s`` starts
+    from a smaller network's flow carried over (:func:`_extend_flow`)."""
+    net, lay = stage_network(model, s, goals, node_capacity=node_capacity, tie_break=False)
+    if warm is None:
+        value, flow = max_flow(net, lay.source, lay.sink)
+    else:
+        start = _extend_flow(model, warm[0], warm[1], s, goals)
+        value, flow = max_flow_from(net, lay.source, lay.sink, start, model.n_robots)
+    return value, flow, net, lay
+
+
+def _extend_flow(model: TeamModel, flow: np.ndarray, s_old: int, s_new: int,
+                 goals: _Goals) -> np.ndarray:
+    """An ``s_old``-stage flow as an ``s_new``-stage flow (``s_new > s_old``): the robots that
+    reached the goal side wait in their cells through the added stages."""
+    P, T, N = model.n_places, model.n_transitions, model.n_robots
+    body_old = s_old * (2 * P + T) - P  # arcs of the stages (no stop arcs after the last)
+    out = np.zeros(s_new * (2 * P + T) - P + (len(flow) - body_old), dtype=np.int64)
+    out[:body_old] = flow[:body_old]
+    tail = flow[body_old:]  # source arcs, then the goal side
+    src_arcs, goal_side = tail[:N], tail[N:]
+    # flow leaving the last old stage's out-node of every cell towards the goal side
+    ending = np.zeros(P, dtype=np.int64)
+    if goals.anonymous:
+        np.add.at(ending, goals.cells, goal_side[: len(goals.cells)])
+    else:
+        g = goals.group_of[goals.cells]
+        in_group = goals.cells[g >= 0]
+        k = len(in_group)
+        np.add.at(ending, in_group, goal_side[:k])
+        np.add.at(ending, goals.cells, goal_side[k : k + len(goals.cells)])
+    per = 2 * P + T
+    for i in range(s_old - 1, s_new - 1):  # stop arcs after stage i, then stage i + 1 through
+        base = i * per
+        out[base + P + T : base + 2 * P + T] = ending
+        out[(i + 1) * per : (i + 1) * per + P] = ending
+    body_new = s_new * per - P
+    out[body_new : body_new + N] = src_arcs
+    out[body_new + N :] = goal_side
+    return out
+
+
+def _congestion_bound(model: TeamModel, goals: _Goals) -> tuple[int | None, int]:
+    """Stage I: the smallest integer cell capacity ``c`` for which all robots reach the goals in
+    one stage (``ceil(s*)``), or ``None`` when no capacity suffices; and the max-flow count."""
+    N = model.n_robots
+    hi = N
+    value, *_ = _max_flow_value(model, 1, goals, hi)
+    calls = 1
+    if value < N:
+        return None, calls
+    lo = 0
+    cap = 1
+    while cap < hi:  # gallop from 1, then bisect
+        value, *_ = _max_flow_value(model, 1, goals, cap)
+        calls += 1
+        if value == N:
+            hi = cap
+            break
+        lo = cap
+        cap *= 2
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        value, *_ = _max_flow_value(model, 1, goals, mid)
+        calls += 1
+        if value == N:
+            hi = mid
+        else:
+            lo = mid
+    return hi, calls
+
+
+def _finish(model, runs, goals, options, stats, method, status, message, t_start):
+    staged_makespan = int(runs.shape[1] - 1)
+    if options.compress:
+        runs = retime(runs, following=options.following)
+    t0 = time.perf_counter()
+    verdict = check_runs(
+        runs, n_cells=model.n_places, src=model.src, dst=model.dst,
+        starts=model.robot_places,
+        goals=goals.cells if goals.anonymous else None,
+        goal_clauses=None if goals.anonymous else [
+            goals.cells[goals.group_of[goals.cells] == j] for j in range(len(goals.need))
+        ],
+    )
+    if not verdict.ok:
+        raise InternalError(f"the plan has conflicts: {verdict.summary()}")
+    moves = int((runs[:, 1:] != runs[:, :-1]).sum())
+    stats.update({
+        "moves": moves,
+        "makespan": int(runs.shape[1] - 1),
+        "makespan_before_retiming": staged_makespan,
+        "retimed": options.compress,
+        "following": bool(options.compress and options.following),
+        "check_seconds": time.perf_counter() - t0,
+        "seconds": time.perf_counter() - t_start,
+        "peak_memory_mb": peak_memory_mb(),
+        "verified": True,
+    })
+    return Plan(status, message, method, k=int(runs.shape[1] - 1), runs=runs,
+                objective=float(stats.get("cost", moves)), stats=stats)
+
+
+def plan_tapf(
+    model: TeamModel,
+    goals: np.ndarray | None = None,
+    *,
+    clauses: Sequence[np.ndarray] | None = None,
+    options: TapfOptions | None = None,
+) -> Plan:
+    """Plan the team of ``model`` to anonymous ``goals`` (one distinct cell a robot), or so that
+    every goal clause (a cell set) holds a robot at the end, with hard collision avoidance.
+
+    Returns a :class:`~petriplan.planners.plan.Plan` whose ``runs`` (N, k+1) are synchronised
+    unit steps (``markings`` and ``firings`` are left out: at thousands of robots they would be
+    large and dense); ``method`` says what produced it and ``stats`` give the stages, the stage
+    search, the solver, the moves, the makespan, the timings and the peak memory.  Raises
+    :class:`InputError` for bad input (shared starts or goals, wrong counts).
+    """
+    options = options or TapfOptions()
+    t_start = time.perf_counter()
+    deadline = None if options.time_limit_s is None else t_start + options.time_limit_s
+    _validate(model, goals, clauses)
+    P, T, N = model.n_places, model.n_transitions, model.n_robots
+    stats: dict = {"places": P, "transitions": T, "robots": N, "collisions": "hard"}
+    stage_one_exact = True
+    if goals is not None:
+        g = _anonymous(goals)
+        stats["goals"] = "anonymous"
+    else:
+        stats["goals"] = "clauses"
+        stats["clauses"] = len(clauses)
+        if _disjoint(clauses, P):
+            if len(clauses) > N:
+                return Plan(PlanStatus.INFEASIBLE,
+                            f"{len(clauses)} disjoint goal clauses need {len(clauses)} robots, "
+                            f"the team has {N}", "tapf", stats=stats)
+            g = _grouped(clauses, P, N)
+            stats["clause_structure"] = "disjoint (network, totally unimodular)"
+        else:
+            stats["clause_structure"] = "overlapping (final cells chosen first)"
+            mf = None
+            why = "no time was given to it"
+            if options.stage_one_budget_s > 0:
+                res, prob = _final_cells_milp(model, clauses, options, deadline)
+                stats["stage_one_milp"] = {
+                    "status": res.status.value, "seconds": res.solve_seconds,
+                    "settled_by": "LP relaxation (integral final marking)" if res.method == "lp"
+                    else "MILP (integer final marking)", **prob.statistics(),
+                }
+                if res.status == MilpStatus.INFEASIBLE:
+                    return Plan(PlanStatus.INFEASIBLE, "no final marking with one robot a cell "
+                                "satisfies every goal clause", "tapf", stats=stats)
+                why = res.message
+                if res.status.has_solution:
+                    x = res.x[T:]
+                    if np.abs(x - np.rint(x)).max(initial=0.0) <= 1e-6:
+                        mf = np.rint(x).astype(np.int64)
+                        stage_one_exact = res.status == MilpStatus.OPTIMAL
+            if mf is not None:
+                g = _anonymous(np.flatnonzero(mf > 0))
+            else:  # the MILP ran out of its budget: solve a disjoint restriction instead
+                parts = _disjoint_restriction(clauses, P)
+                if parts is None or len(parts) > N:
+                    return Plan(PlanStatus.LIMIT, f"choosing the final cells stopped ({why}) "
+                                "and the clauses have no disjoint restriction that the team "
+                                "can cover", "tapf", stats=stats)
+                stats["clause_structure"] += f"; MILP stopped ({why}): disjoint restriction"
+                g = _grouped(parts, P, N)
+                stage_one_exact = False
+    if options.method == "time-expanded":
+        plan = _plan_time_expanded(model, g, options, stats, t_start, deadline)
+    else:
+        plan = _plan_stages(model, g, options, stats, t_start, deadline)
+    if not stage_one_exact and plan.status == PlanStatus.OPTIMAL:
+        plan = replace(plan, status=PlanStatus.FEASIBLE,
+                       message=plan.message + "; the final cells are not proven the best choice")
+    if clauses is not None and plan.has_plan:  # the goal side used may be a restriction
+        ends = np.zeros(P, dtype=bool)
+        ends[plan.runs[:, -1]] = True
+        if not all(ends[np.asarray(c, dtype=np.int64)].any() for c in clauses):
+            raise InternalError("a goal clause holds no robot at the end")
+    return plan
+
+
+def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
+    P, T, N = model.n_places, model.n_transitions, model.n_robots
+    t0 = time.perf_counter()
+    bound, calls = _congestion_bound(model, g)
+    stats["stage_one"] = {"congestion_bound": bound, "max_flows": calls,
+                          "seconds": time.perf_counter() - t0}
+    if bound is None:
+        return Plan(PlanStatus.INFEASIBLE, "no plan at any number of stages: even moving all "
+                    "robots at once with unlimited cell capacity cannot reach the goals "
+                    "(a part of the graph holds more robots than goals)", "tapf-stages",
+                    stats=stats)
+    per_stage = 2 * P + T
+    cap = options.max_stages or N + 1
+    cap = max(1, min(cap, options.max_arcs // per_stage))
+    t0 = time.perf_counter()
+    search = []
+    lo, hi = bound - 1, None  # lo: proven infeasible
+    found = None
+    s = min(bound, cap)
+    warm = None  # the flow at lo, carried into larger networks
+    while hi is None:  # grow: secant on the robots carried, at most doubling the distance
+        value, flow, net, lay = _max_flow_value(model, s, g, warm=warm)
+        search.append({"stages": s, "robots_through": value})
+        if value == N:
+            hi, found = s, (flow, net, lay)
+            break
+        lo, warm = s, (flow, s)
+        if s >= cap or (deadline is not None and time.perf_counter() > deadline):
+            break
+        step = 1
+        if len(search) >= 2:
+            before = search[-2]
+            gain = (value - before["robots_through"]) / (s - before["stages"])
+            if gain > 0:
+                step = int(np.ceil((N - value) / gain))
+        step = max(1, min(step, 2 * (s - bound + 1)))
+        s = min(cap, s + step)
+    while hi is not None and hi - lo > 1:
+        if deadline is not None and time.perf_counter() > deadline:
+            break
+        mid = (lo + hi) // 2
+        value, flow, net, lay = _max_flow_value(model, mid, g, warm=warm)
+        search.append({"stages": mid, "robots_through": value})
+        if value == N:
+            hi, found = mid, (flow, net, lay)
+        else:
+            lo, warm = mid, (flow, mid)
+    stats["stage_search"] = {"steps": search, "seconds": time.perf_counter() - t0,
+                             "cap": cap, "fewest_stages_proven": hi is not None and hi - lo == 1}
+    if found is None:
+        why = ("the time limit" if deadline is not None and time.perf_counter() > deadline
+               else f"the cap of {cap} stages")
+        return Plan(PlanStatus.LIMIT, f"no plan found before {why} "
+                    f"({search[-1]['robots_through']} of {N} robots through at "
+                    f"{search[-1]['stages']} stages)", "tapf-stages", stats=stats)
+    s = hi
+    stats["stages"] = s
+    maxflow, _, _ = found
+    t0 = time.perf_counter()
+    net, lay = stage_network(model, s, g)
+    stats["network"] = {"nodes": net.n_nodes, "arcs": net.n_arcs}
+    status = PlanStatus.OPTIMAL
+    if options.solver == "highs":
+        prob, off = stage_lp(model, s, g)
+        opts = options.highs
+        if deadline is not None:
+            opts = replace(opts, time_limit_s=max(deadline - time.perf_counter(), 1e-3))
+        res = solve(prob, opts)
+        stats["stage_two"] = {"solver": "HiGHS LP (Petri-net form)", "status": res.status.value,
+                              "seconds": time.perf_counter() - t0, **prob.statistics()}
+        if res.status == MilpStatus.OPTIMAL:
+            sig = res.x[off:].reshape(s, T)
+            frac = float(np.abs(sig - np.rint(sig)).max(initial=0.0))
+            stats["stage_two"]["max_fractionality"] = frac
+            stats["lp_integral"] = frac <= 1e-7
+            if frac > 1e-7:  # pragma: no cover - excluded by total unimodularity
+                raise InternalError(f"the Stage II LP optimum is fractional ({frac:.3g})")
+            fired = [np.flatnonzero(np.rint(sig[i]) > 0) for i in range(s)]
+            stats["cost"] = float(res.objective)
+            method = "tapf-stages/highs-lp"
+        else:
+            fired = _stage_fired(model, maxflow, lay)
+            status = PlanStatus.FEASIBLE
+            method = "tapf-stages/max-flow"
+    else:
+        res = min_cost_flow(net, lay.source, lay.sink, N, deadline=deadline)
+        certified = res.finished and check_optimality(net, res)
+        stats["stage_two"] = {"solver": "min-cost flow (primal-dual, network)",
+                              "phases": res.phases, "seconds": res.seconds,
+                              "complete": res.finished, "optimality_certified": certified}
+        if res.finished and res.value == N:
+            fired = _stage_fired(model, res.flow, lay)
+            stats["cost"] = float(res.cost)
+            stats["lp_integral"] = True  # an integral flow meeting the LP's certificate
+            method = "tapf-stages/min-cost-flow"
+        else:  # the deadline stopped it: the maximum flow is a plan, not a cheapest one
+            fired = _stage_fired(model, maxflow, lay)
+            status = PlanStatus.FEASIBLE
+            method = "tapf-stages/max-flow"
+    _check_stage_rows(model, fired, g)
+    staged = expand_stages(model.src, model.dst, P, model.robot_places, fired)
+    stats["synchronisations"] = int(sum(1 for m in staged.stage_moves if m))
+    stats["dropped_firings"] = staged.dropped_firings
+    stats["solve_seconds"] = time.perf_counter() - t_start
+    if not options.compress:
+        stats["stage_ends"] = list(staged.stage_ends)
+    how = "cheapest" if status == PlanStatus.OPTIMAL else "feasible (not proven cheapest)"
+    msg = (f"{how} collision-free plan for {N} robots in {s} stage(s)"
+           f"{' (the fewest possible)' if stats['stage_search']['fewest_stages_proven'] else ''}")
+    return _finish(model, staged.runs, g, options, stats, method, status, msg, t_start)
+
+
+# --------------------------------------------------------------------------------------------
+# Time-expanded network
+
+
+def time_network(model: TeamModel, horizon: int, goals: _Goals) -> tuple[Network, int, int]:
+    """Node pair per cell and step 0..horizon; waits and moves between consecutive steps.
+    Returns ``(network, source, sink)``.  Arcs per step t: through (P), then for t < horizon
+    waits (P) and moves (T, in transition order), so step t's moves start at (2P + T) t + 2P."""
+    P, T, N = model.n_places, model.n_transitions, model.n_robots
+    wi = _integer_costs(model.w)
+    cells = np.arange(P, dtype=np.int64)
+    tails, heads, caps, costs = [], [], [], []
+    for t in range(horizon + 1):
+        base = 2 * P * t
+        tails.append(base + cells)
+        heads.append(base + P + cells)
+        caps.append(np.ones(P))
+        costs.append(np.zeros(P, dtype=np.int64))
+        if t < horizon:
+            nxt = base + 2 * P
+            tails += [base + P + cells, base + P + model.src]
+            heads += [nxt + cells, nxt + model.dst]
+            caps += [np.ones(P), np.ones(T)]
+            costs += [np.zeros(P, dtype=np.int64), wi]
+    source = 2 * P * (horizon + 1)
+    tails.append(np.full(N, source))
+    heads.append(np.asarray(model.robot_places, dtype=np.int64))
+    caps.append(np.ones(N))
+    costs.append(np.zeros(N, dtype=np.int64))
+    n_extra, sink, st, sh, sc = _sink_arcs(goals, 2 * P * horizon + P + cells, source + 1)
+    tails.append(st)
+    heads.append(sh)
+    caps.append(sc)
+    costs.append(np.zeros(len(st), dtype=np.int64))
+    net = Network(source + 1 + n_extra, np.concatenate(tails).astype(np.int64),
+                  np.concatenate(heads).astype(np.int64), np.concatenate(caps).astype(np.int64),
+                  np.concatenate(costs).astype(np.int64))
+    return net, source, sink
+
+
+def _time_runs(model: TeamModel, flow: np.ndarray, horizon: int) -> np.ndarray:
+    """Runs from a time-expanded flow; swaps (u -> v and v -> u in one step) become waits."""
+    P, T = model.n_places, model.n_transitions
+    per = 2 * P + T
+    cur = np.asarray(model.robot_places, dtype=np.int64).copy()
+    cols = [cur.copy()]
+    key_base = np.int64(P)
+    for t in range(horizon):
+        off = per * t + 2 * P
+        f = np.flatnonzero(flow[off : off + T] > 0)
+        a, b = model.src[f], model.dst[f]
+        k, rk = a * key_base + b, b * key_base + a
+        swapped = np.isin(k, rk)
+        a, b = a[~swapped], b[~swapped]
+        succ = np.full(P, -1, dtype=np.int64)
+        succ[a] = b
+        nxt = succ[cur]
+        cur = np.where(nxt >= 0, nxt, cur)
+        cols.append(cur.copy())
+    return np.stack(cols, axis=1)
+
+
+def _distance_bound(model: TeamModel, goals: _Goals) -> int:
+    """Every robot needs at least its distance to the nearest goal, and every goal the
+    distance to its nearest robot (unit steps)."""
+    from scipy.sparse.csgraph import dijkstra
+
+    P = model.n_places
+    adj = sp.csr_matrix((np.ones(model.n_transitions), (model.src, model.dst)), shape=(P, P))
+    starts = np.asarray(model.robot_places, dtype=np.int64)
+    d1 = dijkstra(adj, unweighted=True, indices=starts, min_only=True)
+    bound = 0
+    if goals.anonymous:
+        d2 = dijkstra(adj, unweighted=True, indices=goals.cells, min_only=True)
+        vals = np.concatenate([d1[goals.cells], d2[starts]])
+    else:
+        vals = np.array([d1[goals.cells[goals.group_of[goals.cells] == j]].min()
+                         for j in range(len(goals.need))])
+    vals = vals[np.isfinite(vals)]
+    if len(vals):
+        bound = int(vals.max())
+    return max(bound, 1)
+
+
+def _plan_time_expanded(model, g, options, stats, t_start, deadline) -> Plan:
+    P, T, N = model.n_places, model.n_transitions, model.n_robots
+    t0 = time.perf_counter()
+    low = _distance_bound(model, g)
+    per_step = 2 * P + T
+    cap = options.max_stages or 4 * P
+    cap = max(low, min(cap, options.max_arcs // per_step - 1))
+    search = []
+    lo, hi, found = low - 1, None, None
+    h = low
+    while hi is None:
+        net, src, snk = time_network(model, h, g)
+        value, flow = max_flow(net, src, snk)
+        search.append({"horizon": h, "robots_through": value})
+        if value == N:
+            hi, found = h, flow
+            break
+        lo = h
+        if h >= cap or (deadline is not None and time.perf_counter() > deadline):
+            break
+        h = min(cap, max(h + 1, int(np.ceil(1.25 * h))))
+    while hi is not None and hi - lo > 1:
+        if deadline is not None and time.perf_counter() > deadline:
+            break
+        mid = (lo + hi) // 2
+        net, src, snk = time_network(model, mid, g)
+        value, flow = max_flow(net, src, snk)
+        search.append({"horizon": mid, "robots_through": value})
+        if value == N:
+            hi, found = mid, flow
+        else:
+            lo = mid
+    stats["horizon_search"] = {"distance_bound": low, "steps": search, "cap": cap,
+                               "seconds": time.perf_counter() - t0,
+                               "makespan_optimal": hi is not None and hi - lo == 1}
+    if found is None:
+        return Plan(PlanStatus.LIMIT, f"no plan within a horizon of {search[-1]['horizon']} "
+                    "steps before the limit", "tapf-time-expanded", stats=stats)
+    net, src, snk = time_network(model, hi, g)
+    stats["network"] = {"nodes": net.n_nodes, "arcs": net.n_arcs}
+    res = min_cost_flow(net, src, snk, N, deadline=deadline)
+    certified = res.finished and check_optimality(net, res)
+    stats["flow"] = {"solver": "min-cost flow (primal-dual, network)", "phases": res.phases,
+                     "seconds": res.seconds, "complete": res.finished,
+                     "optimality_certified": certified}
+    stats["horizon"] = hi
+    if res.finished and res.value == N:
+        flow, status, method = res.flow, PlanStatus.OPTIMAL, "tapf-time-expanded/min-cost-flow"
+        stats["cost"] = float(res.cost)
+    else:
+        flow, status, method = found, PlanStatus.FEASIBLE, "tapf-time-expanded/max-flow"
+    runs = _time_runs(model, flow, hi)
+    stats["solve_seconds"] = time.perf_counter() - t_start
+    opt = stats["horizon_search"]["makespan_optimal"]
+    msg = (f"{'cheapest ' if status == PlanStatus.OPTIMAL else ''}collision-free plan for {N} "
+           f"robots in {hi} steps{' (the shortest possible)' if opt else ''}")
+    return _finish(model, runs, g, options, stats, method, status, msg, t_start)
