@@ -10,7 +10,7 @@ import dataclasses
 import time
 from dataclasses import dataclass
 
-from petriplan.errors import InternalError
+from petriplan.errors import InputError, InternalError
 from petriplan.geometry import Decomposition, decompose
 from petriplan.paths.optimize import check_objective, smooth_trajectories
 from petriplan.paths.trajectories import Trajectory
@@ -61,6 +61,8 @@ def plan_mission(
     options: BooleanOptions | None = None,
     smooth: str = "midpoint",
     radius: float | None = None,
+    collisions: str = "soft",
+    hard_options=None,
 ) -> MissionResult:
     """Plan ``scenario`` for ``spec`` and verify the plan on the geometry.
 
@@ -69,8 +71,15 @@ def plan_mission(
     waypoints that far from the ends of the edges (faces) they cross.  ``smooth`` is the
     waypoint objective (:mod:`petriplan.paths.optimize`: ``midpoint``, ``l1``, ``l2sq``,
     ``linf`` or ``euclid``), applied before verification; every waypoint keeps its plan step.
+    ``collisions="hard"`` plans with at most one robot per cell at every step and no swaps
+    (:func:`petriplan.planners.hard.plan_boolean_hard`, options ``hard_options``); ``"soft"``
+    is the seed's congestion term (``options``).
     """
     check_objective(smooth)
+    if collisions not in ("soft", "hard"):
+        raise InputError(
+            f"collisions must be 'soft' or 'hard', not {collisions!r}", field="collisions"
+        )
     formula = resolve_spec(scenario, spec)
     t0 = time.perf_counter()
     if scenario.dim == 3:
@@ -86,15 +95,21 @@ def plan_mission(
     t1 = time.perf_counter()
     model = team_model(dec, scenario.robots, source=scenario.source)
     t2 = time.perf_counter()
-    plan = plan_boolean(model, formula, options)
+    if collisions == "hard":
+        from petriplan.planners.hard import HardOptions, plan_boolean_hard
+
+        if hard_options is None:
+            solver = options.solver if options is not None else None
+            hard_options = HardOptions() if solver is None else HardOptions(solver=solver)
+        plan = plan_boolean_hard(model, formula, hard_options)
+    else:
+        plan = plan_boolean(model, formula, options)
     t3 = time.perf_counter()
     paths = verdict = trajectories = None
     smooth_seconds = 0.0
     if plan.has_plan:
         ts = time.perf_counter()
-        trajectories = smooth_trajectories(
-            dec, plan.runs, scenario.robots, smooth, margin=margin
-        )
+        trajectories = smooth_trajectories(dec, plan.runs, scenario.robots, smooth, margin=margin)
         smooth_seconds = time.perf_counter() - ts
         paths = tuple(t.points for t in trajectories)
         verdict = verify_paths(scenario, formula, paths)

@@ -262,3 +262,36 @@ def test_console_script_exit_codes(tmp_path):
     )
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr and "inside an obstacle" in proc.stderr
+
+
+@pytest.mark.parametrize("scenario", [SEED, GRID, str(ROOT / "examples" / "lab3d.yaml")])
+def test_hard_collisions_from_the_command_line(tmp_path, capsys, scenario):
+    """`plan --collisions hard`: a verified plan whose synchronised runs have no vertex or
+    swap conflict (judged by the independent conflict checker)."""
+    import numpy as np
+
+    from petriplan.geometry import decompose
+    from petriplan.petri import team_model
+    from petriplan.petri.conflicts import check_runs
+    from petriplan.scenario import load_scenario
+
+    out = tmp_path / "hard.json"
+    code, text, err = run_cli(["plan", scenario, "--collisions", "hard", "--out", out], capsys)
+    assert code == 0, err
+    doc = json.loads(out.read_text())
+    assert doc["verified"] is True and doc["stats"]["collisions"] == "hard"
+    s = load_scenario(scenario)
+    m = team_model(decompose(s), s.robots)
+    runs = np.array([r["cells"] for r in doc["robots"]])
+    verdict = check_runs(runs, n_cells=m.n_places, src=m.src, dst=m.dst, starts=m.robot_places)
+    assert verdict.ok, verdict.problems
+    assert "synchronisations" in text
+    assert run_cli(["verify", scenario, out], capsys)[0] == 0
+
+
+def test_hard_collisions_need_distinct_start_cells(tmp_path, capsys):
+    path = write(tmp_path, GOOD.replace("- [0.5, 0.5]", "- [0.5, 0.5]\n  - [0.6, 0.6]"))
+    code, _, err = run_cli(["plan", path, "--collisions", "hard"], capsys)
+    assert code == 2 and "start in the same cell" in err
+    code, _, err = run_cli(["plan", SEED, "--stages", "3"], capsys)
+    assert code == 2 and "--collisions hard" in err

@@ -90,12 +90,21 @@ def add_parser(sub) -> None:
         default="highs",
         help="MILP back-end (default highs)",
     )
+    p.add_argument(
+        "--collisions",
+        choices=("soft", "hard"),
+        default="soft",
+        help="soft: the seed's congestion term (default); hard: at most one robot per cell at "
+        "every step and no swaps (robots must start in different cells)",
+    )
+    p.add_argument("--stages", type=positive_int, help="hard collisions: fix the number of stages")
     p.add_argument("--quiet", "-q", action="store_true", help="no summary")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
+    from petriplan.errors import InputError
     from petriplan.io.plan_json import plan_document, write_plan
     from petriplan.pipeline import plan_mission
     from petriplan.planners.boolean import BooleanOptions
@@ -123,6 +132,13 @@ def run(args: argparse.Namespace) -> int:
         solver=solver,
         formulation=args.formulation,
     )
+    hard = None
+    if args.collisions == "hard":
+        from petriplan.planners.hard import HardOptions
+
+        hard = HardOptions(stages=args.stages, solver=solver)
+    elif args.stages is not None:
+        raise InputError("--stages applies to --collisions hard", field="--stages")
     result = plan_mission(
         scenario,
         args.spec,
@@ -131,6 +147,8 @@ def run(args: argparse.Namespace) -> int:
         options=options,
         smooth=args.smooth,
         radius=args.radius,
+        collisions=args.collisions,
+        hard_options=hard,
     )
     plan = result.plan
     doc = plan_document(result)
@@ -155,15 +173,24 @@ def run(args: argparse.Namespace) -> int:
         f"mission   {result.spec_text}",
     )
     if "variables" in st:
+        horizon = f"k = {st['k']}" if "k" in st else f"{st.get('stages', '?')} stage(s)"
         say(
-            f"MILP      k = {st['k']}: {st['variables']} variables ({st['integer_variables']} "
+            f"MILP      {horizon}: {st['variables']} variables ({st['integer_variables']} "
             f"integer, {st['binary_variables']} binary), {st['equalities']} equalities, "
             f"{st['inequalities']} inequalities"
         )
     if plan.status.has_plan:
+        extra = []
+        if "distance" in st:
+            extra.append(f"distance {st['distance']:.4g}")
+        if "congestion" in st:
+            extra.append(f"congestion {st['congestion']}")
+        if "synchronisations" in st:
+            extra.append(f"{st['synchronisations']} synchronisations, makespan {st['makespan']}")
         say(
-            f"solved    {st['solve_seconds']:.3f} s by {st['solved_by']}; objective "
-            f"{st['objective']:.4g} (distance {st['distance']:.4g}, congestion {st['congestion']})",
+            f"solved    {st.get('solve_seconds', 0.0):.3f} s by "
+            f"{st.get('solved_by', plan.method)}; objective "
+            f"{st.get('objective', float('nan')):.4g} ({', '.join(extra)})",
             f"status    {plan.status.value}: {plan.message}",
             f"verified  {result.verdict.summary()}",
         )
