@@ -58,6 +58,8 @@ __all__ = [
 METHOD = "boolean-milp"
 #: time for the horizon-free relaxation (a lower bound and a fast infeasibility proof)
 AGGREGATE_BUDGET_S = 3.0
+#: relative MIP gap of the horizon-free relaxation (HiGHS's default is 1e-4)
+AGGREGATE_GAP = 1e-6
 FORMULATIONS = ("crossings", "entries", "seed")
 
 
@@ -670,7 +672,7 @@ def _finish_flow(
     how = "fixed" if schedule_fixed else "automatic: the longest walk"
     msg = (
         f"optimal plan for '{spec_text}' with k = {k} ({how}); it meets the horizon-free "
-        "lower bound, so no horizon can do better"
+        "lower bound, so no horizon can do better (within the MIP gap)"
     )
     return Plan(
         PlanStatus.OPTIMAL,
@@ -740,6 +742,10 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
     agg_opts = replace(
         options.solver,
         time_limit_s=min(AGGREGATE_BUDGET_S, options.solver.time_limit_s or AGGREGATE_BUDGET_S),
+        # its plan is claimed optimal for every horizon: solve it to a tight gap
+        mip_rel_gap=AGGREGATE_GAP
+        if options.solver.mip_rel_gap is None
+        else options.solver.mip_rel_gap,
     )
     agg_res, agg, fast = _solve_relaxation(
         model,
@@ -911,7 +917,10 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
     how = "fixed" if schedule_fixed else "automatic"
     msg = f"{status.value} plan for '{spec_text}' with k = {k} ({how})"
     if all_k_optimal:
-        msg += "; no longer horizon can do better (it meets the horizon-free lower bound)"
+        msg += (
+            "; no longer horizon can do better (it meets the horizon-free lower bound, "
+            "within the MIP gap)"
+        )
     if status == PlanStatus.FEASIBLE:
         msg += f"; a limit stopped the optimality proof (gap {res.mip_gap:.3g})"
     return Plan(
