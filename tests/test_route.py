@@ -10,6 +10,7 @@ import networkx as nx
 import numpy as np
 import pytest
 import shapely
+import yaml
 
 from petriplan.cli import main
 from petriplan.errors import InputError, ScenarioError
@@ -199,10 +200,10 @@ def test_cli_route_writes_a_one_robot_plan(tmp_path, capsys):
     assert png.stat().st_size > 0
     # the route plan is a plan: the verifier accepts it on a one-robot scenario starting there
     one = tmp_path / "one.yaml"
-    text = (EXAMPLES / "seed.yaml").read_text()
-    text = text.replace("  - [2.5, 4]\n  - [4, 1.5]\n", "")
-    assert "[2.5, 4]" not in text
-    one.write_text(text)
+    doc_in = yaml.safe_load((EXAMPLES / "seed.yaml").read_text())
+    assert doc_in["robots"][0] == [1, 1] and len(doc_in["robots"]) > 1
+    doc_in["robots"] = doc_in["robots"][:1]
+    one.write_text(yaml.safe_dump(doc_in))
     assert main(["verify", str(one), str(out), "-q"]) == 0
     assert main(["verify", SEED, str(out), "-q"]) == 3  # three robots, one path
 
