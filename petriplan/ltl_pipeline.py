@@ -1,0 +1,480 @@
+"""The whole road for a temporal mission: scenario -> cells -> net -> automaton -> planner ->
+runs -> timed trajectories -> temporal verification.
+
+:func:`plan_ltl_mission` is what the command line calls for ``--ltl``, ``--regex`` and
+``--buchi``.  Like :func:`petriplan.pipeline.plan_mission`, a plan is reported only after the
+independent verifier (:mod:`petriplan.verify_ltl`) has accepted the team's word read off the
+continuous, timed trajectories.
+
+Trajectories of temporal plans go from cell centroid to cell centroid through the midpoint of
+the shared edge (face, in 3D), on the synchronised time law of :mod:`petriplan.paths.timing`:
+at every marking of the plan every robot is at the centroid of its cell, inside it, so the
+team's observation there is exactly the marking's letter, and in each step the one robot that
+changes its letter shows the crossing letter on the shared edge (the word of
+:mod:`petriplan.planners.ltl_common`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from petriplan.errors import InputError, InternalError, ScenarioError, SpecError
+from petriplan.geometry import Decomposition, decompose
+from petriplan.paths.timing import timed_waypoints
+from petriplan.paths.trajectories import Trajectory
+from petriplan.petri.team import TeamModel, team_model
+from petriplan.planners.ltl_common import LtlPlan, team_letters
+from petriplan.planners.ltl_petri import LtlPetriOptions, plan_ltl_petri
+from petriplan.planners.product import ProductOptions, plan_product
+from petriplan.spec.automata import Automaton, letter_names, read_hoa, to_hoa
+from petriplan.verify_ltl import TemporalVerdict, observed_regions, verify_timed
+
+__all__ = [
+    "KINDS",
+    "PLANNERS",
+    "LtlMissionResult",
+    "parse_mission",
+    "plan_ltl_mission",
+    "plan_temporal",
+    "summary_lines",
+    "centroid_trajectories",
+    "ltl_plan_document",
+    "verify_plan_document",
+]
+
+KINDS = ("ltl", "regex", "hoa")
+PLANNERS = ("petri", "product")
+
+
+@dataclass(frozen=True, eq=False)
+class LtlMissionResult:
+    scenario: Any
+    decomposition: Decomposition
+    model: TeamModel
+    #: "ltl", "regex" or "hoa"
+    kind: str
+    #: the parsed mission: LtlFormula, RegularMission or Automaton (hoa)
+    spec: Any
+    automaton: Automaton
+    planner: str
+    plan: LtlPlan
+    #: per robot, the waypoints of the prefix (None without a plan)
+    paths: tuple | None
+    trajectories: tuple[Trajectory, ...] | None
+    #: per robot, rows [t, x, y(, z)] on the team's clock (None without a plan)
+    timed: tuple[np.ndarray, ...] | None
+    #: for a plan with a suffix cycle: per robot, one period (times continue the prefix's)
+    cycle_paths: tuple | None
+    timed_cycle: tuple[np.ndarray, ...] | None
+    verdict: TemporalVerdict | None
+    timings: dict
+    speed: float
+
+    @property
+    def spec_text(self) -> str:
+        if isinstance(self.spec, Automaton):
+            return f"Büchi automaton {self.spec.source}"
+        return str(self.spec)
+
+    @property
+    def classification(self) -> dict:
+        """What kind of mission it is and what the planners guarantee for it."""
+        from petriplan.spec.ltl import LtlFormula, guarantee_text
+
+        if isinstance(self.spec, LtlFormula):
+            return {
+                "class": self.spec.mp_class,
+                "cosafe": self.spec.cosafe,
+                "stutter_invariant": self.spec.stutter_invariant,
+                "guarantee": guarantee_text(self.spec),
+            }
+        cosafe = self.automaton.cosafe
+        what = "a regular expression" if self.kind == "regex" else "a Büchi automaton"
+        if cosafe:
+            text = (
+                f"{what} with a co-safe language: a finite plan; the robots stop at its end and "
+                "a prefix of the team's word is accepted"
+            )
+        else:
+            text = (
+                f"{what}: the plan ends with the robots stopped (the last observation repeated "
+                "forever) or in a suffix cycle repeated forever"
+            )
+        return {
+            "class": "guarantee" if cosafe else "unknown",
+            "cosafe": cosafe,
+            "stutter_invariant": self.automaton.stutter_invariant,
+            "guarantee": text,
+        }
+
+
+def parse_mission(scenario, spec, kind: str = "ltl", *, source: str | None = None):
+    """``(mission, automaton)`` for ``spec`` (text, or an :class:`Automaton` for ``hoa``),
+    checked against the scenario's regions.  Raises :class:`SpecError` for bad input and
+    :class:`~petriplan.errors.OptionalDependencyError` when LTL needs Spot and it is missing."""
+    names = scenario.region_names
+    if kind == "ltl":
+        from petriplan.spec.ltl import ltl_automaton, parse_ltl
+
+        f = parse_ltl(spec, names, source=source or "--ltl")
+        return f, ltl_automaton(f)
+    if kind == "regex":
+        from petriplan.spec.regex import parse_regex, regex_automaton
+
+        r = parse_regex(spec, names, source=source or "--regex")
+        return r, regex_automaton(r)
+    if kind == "hoa":
+        aut = spec if isinstance(spec, Automaton) else read_hoa(spec, source=source or "<hoa>")
+        unknown = [p for p in aut.propositions if p not in names]
+        if unknown:
+            raise SpecError(
+                f"the automaton's proposition(s) {', '.join(repr(u) for u in unknown)} are not "
+                f"regions of the scenario (its regions: {', '.join(names) or 'none'})",
+                source=source,
+                field="AP",
+            )
+        return aut, aut
+    raise InputError(f"unknown mission kind '{kind}' (choose ltl, regex or hoa)", field="kind")
+
+
+def centroid_trajectories(
+    decomposition, runs: np.ndarray, starts: np.ndarray, *, from_centroids: bool = False
+) -> tuple[Trajectory, ...]:
+    """Per robot: its start, the centroid of its first cell, then for every move the midpoint
+    of the shared edge and the centroid of the next cell, all reached in the step of the move
+    (the start-to-centroid leg in step 1).  ``from_centroids``: the robots start at the
+    centroids of their first cells (a suffix cycle)."""
+    d = decomposition
+    out = []
+    for r in range(runs.shape[0]):
+        run = runs[r]
+        c0 = int(run[0])
+        if from_centroids:
+            pts, steps = [d.centroids[c0]], [0]
+        else:
+            pts, steps = [np.asarray(starts[r], dtype=float)], [0]
+            if np.linalg.norm(pts[0] - d.centroids[c0]) > 1e-12 * d.scale:
+                pts.append(d.centroids[c0])
+                steps.append(1)
+        cell = c0
+        for i in range(1, runs.shape[1]):
+            nxt = int(run[i])
+            if nxt == cell:
+                continue
+            pts.append(d.edge_midpoints[d.edge_index(cell, nxt)])
+            steps.append(i)
+            pts.append(d.centroids[nxt])
+            steps.append(i)
+            cell = nxt
+        arr = np.array(pts, dtype=float)
+        st = np.array(steps, dtype=np.int64)
+        arr.setflags(write=False)
+        st.setflags(write=False)
+        out.append(Trajectory(arr, st))
+    return tuple(out)
+
+
+def _check_starts(scenario, model: TeamModel, aut: Automaton) -> None:
+    """The robots' starts must show the letters of their cells (a start on the boundary of a
+    region the mission names would observe something the plan does not know)."""
+    tl = team_letters(model, aut)
+    obs = observed_regions(scenario, np.asarray(scenario.robots, dtype=float))
+    names = list(scenario.region_names)
+    for r, p in enumerate(model.robot_places):
+        cell_regions = set(letter_names(int(tl.cell[p]), tl.propositions))
+        here = {names[g] for g in np.flatnonzero(obs[r]) if names[g] in tl.propositions}
+        if here != cell_regions:
+            bad = sorted(here ^ cell_regions)
+            raise ScenarioError(
+                f"robot {r} starts on the boundary of region {bad[0]}, which the mission names; "
+                "move the start inside the region or away from it",
+                source=getattr(scenario, "source", None),
+                field=f"robots[{r}]",
+            )
+
+
+def plan_ltl_mission(
+    scenario,
+    spec,
+    *,
+    kind: str = "ltl",
+    planner: str = "petri",
+    decomposition: str | None = None,
+    cell_size: float | None = None,
+    petri: LtlPetriOptions | None = None,
+    product: ProductOptions | None = None,
+    speed: float = 1.0,
+    radius: float | None = None,
+    source: str | None = None,
+) -> LtlMissionResult:
+    """Plan ``scenario`` for a temporal mission and verify the plan on the timed trajectories.
+
+    ``spec`` is LTL (``kind="ltl"``, Spot syntax, needs Spot), a regular expression
+    (``"regex"``, :mod:`petriplan.spec.regex`) or a Büchi automaton in HOA format
+    (``"hoa"``: its text, or an :class:`Automaton`).  ``planner`` is ``"petri"`` (the
+    Petri-net planner, :mod:`petriplan.planners.ltl_petri`, options ``petri``) or
+    ``"product"`` (the transition-system baseline, :mod:`petriplan.planners.product`, options
+    ``product``).  ``speed`` (units per second) sets the time law of the ``timed``
+    trajectories.  ``radius`` (default: the scenario's ``robot_radius``) grows the obstacles
+    for planning, as in :func:`petriplan.pipeline.plan_mission`.  Raises :class:`InputError`
+    for bad input; an infeasible mission or a limit is the plan's status."""
+    if planner not in PLANNERS:
+        raise InputError(f"unknown planner '{planner}' (choose petri or product)", field="planner")
+    if not (np.isfinite(speed) and speed > 0):
+        raise InputError(f"the speed must be a positive number, not {speed}", field="speed")
+    t0 = time.perf_counter()
+    mission, aut = parse_mission(scenario, spec, kind, source=source)
+    t1 = time.perf_counter()
+    if getattr(scenario, "dim", 2) == 3:
+        if radius is not None:
+            scenario = dataclasses.replace(scenario, robot_radius=float(radius))
+        planning = scenario
+    else:
+        planning = scenario.for_planning(radius)
+    dec = decompose(planning, decomposition, cell_size=cell_size)
+    model = team_model(dec, scenario.robots, source=getattr(scenario, "source", None))
+    _check_starts(scenario, model, aut)
+    t2 = time.perf_counter()
+    if planner == "petri":
+        plan = plan_ltl_petri(model, aut, petri)
+    else:
+        plan = plan_product(model, aut, product)
+    t3 = time.perf_counter()
+    paths = trajs = timed = cyc_paths = timed_cyc = verdict = None
+    if plan.has_plan:
+        trajs = centroid_trajectories(dec, plan.runs, scenario.robots)
+        paths = tuple(t.points for t in trajs)
+        timed = tuple(timed_waypoints(trajs, speed))
+        if plan.is_lasso:
+            ctr = centroid_trajectories(dec, plan.cycle_runs, None, from_centroids=True)
+            cyc_paths = tuple(t.points for t in ctr)
+            t_end = max(float(t[-1, 0]) for t in timed)
+            timed_cyc = []
+            for t in timed_waypoints(ctr, speed):
+                t = t.copy()
+                t[:, 0] += t_end
+                timed_cyc.append(t)
+            timed_cyc = tuple(timed_cyc)
+        verdict = verify_timed(scenario, mission, timed, cycle=timed_cyc)
+        if not verdict.ok:
+            raise InternalError(
+                "the planner produced a plan that fails temporal verification: "
+                + "; ".join(verdict.problems)
+            )
+    t4 = time.perf_counter()
+    timings = {
+        "automaton_seconds": t1 - t0,
+        "decompose_seconds": t2 - t1,
+        "plan_seconds": t3 - t2,
+        "verify_seconds": t4 - t3,
+    }
+    return LtlMissionResult(
+        scenario,
+        dec,
+        model,
+        kind,
+        mission,
+        aut,
+        planner,
+        plan,
+        paths,
+        trajs,
+        timed,
+        cyc_paths,
+        timed_cyc,
+        verdict,
+        timings,
+        float(speed),
+    )
+
+
+def _rows(a) -> list[list[float]]:
+    return [[float(v) for v in row] for row in np.asarray(a)]
+
+
+def ltl_plan_document(result: LtlMissionResult) -> dict:
+    """The plan file (``petriplan-plan/1``) of a temporal mission: the Boolean planner's
+    document (:func:`petriplan.io.plan_json.plan_document`) plus, per robot, ``timed`` (and for
+    a lasso ``cycle_cells``, ``cycle_path``, ``timed_cycle``), and a top-level ``temporal``
+    entry (see docs/ltl.md)."""
+    from petriplan.io.plan_json import jsonable, plan_document
+
+    doc = plan_document(result, speed=result.speed)
+    plan = result.plan
+    if plan.has_plan and result.timed is not None:
+        for r, entry in enumerate(doc["robots"]):
+            entry["timed"] = _rows(result.timed[r])
+            if plan.is_lasso:
+                entry["cycle_cells"] = [int(c) for c in plan.cycle_runs[r]]
+                entry["cycle_path"] = _rows(result.cycle_paths[r])
+                entry["timed_cycle"] = _rows(result.timed_cycle[r])
+    temporal = {
+        "kind": result.kind,
+        "mission": result.spec_text if result.kind != "hoa" else to_hoa(result.spec),
+        **result.classification,
+        "planner": result.planner,
+        "automaton_states": result.automaton.n_states,
+        "propositions": list(result.automaton.propositions),
+        "lasso": bool(plan.has_plan and plan.is_lasso),
+        "speed": result.speed,
+    }
+    if result.verdict is not None:
+        temporal["word"] = [list(x) for x in result.verdict.word]
+        temporal["word_times"] = list(result.verdict.times)
+        temporal["cycle_word"] = [list(x) for x in result.verdict.cycle]
+    doc["temporal"] = jsonable(temporal)
+    return doc
+
+
+def plan_temporal(
+    scenario,
+    *,
+    ltl: str | None = None,
+    regex: str | None = None,
+    buchi: str | None = None,
+    planner: str = "petri",
+    collisions: str = "soft",
+    k: int | None = None,
+    k_max: int | None = None,
+    time_limit_s: float | None = None,
+    lam: float = 1.0,
+    mu: float = 1000.0,
+    solver=None,
+    suffix: str = "auto",
+    method: str = "auto",
+    decomposition: str | None = None,
+    cell_size: float | None = None,
+    radius: float | None = None,
+    speed: float = 1.0,
+) -> LtlMissionResult:
+    """The command line's entry point: exactly one of ``ltl`` (a formula), ``regex`` (an
+    expression) or ``buchi`` (the path of a HOA file); the options of ``petriplan plan``
+    (``collisions`` "soft"/"hard", ``k``, ``k_max``, ``time_limit_s`` over the whole planner,
+    ``lam``, ``mu``, ``solver`` a :class:`~petriplan.solve.milp.SolveOptions`) are passed to the
+    chosen planner.  Raises :class:`InputError` for bad input."""
+    from pathlib import Path
+
+    from petriplan.solve.milp import SolveOptions
+
+    given = [(n, v) for n, v in (("--ltl", ltl), ("--regex", regex), ("--buchi", buchi)) if v]
+    if len(given) != 1:
+        raise InputError("give exactly one of --ltl, --regex and --buchi", field="mission")
+    option, value = given[0]
+    if collisions not in ("soft", "hard"):
+        raise InputError(f"unknown collision mode '{collisions}'", field="--collisions")
+    solver = solver or SolveOptions()
+    kind = {"--ltl": "ltl", "--regex": "regex", "--buchi": "hoa"}[option]
+    source = option
+    if kind == "hoa":
+        path = Path(value)
+        try:
+            value = path.read_text(encoding="utf-8")
+        except FileNotFoundError:
+            raise InputError("file not found", source=str(path), field="--buchi") from None
+        except (OSError, UnicodeDecodeError) as exc:
+            raise InputError(f"cannot read the file: {exc}", source=str(path)) from None
+        source = str(path)
+    petri = product = None
+    if planner == "petri":
+        petri = LtlPetriOptions(
+            k=k,
+            k_max=k_max,
+            lam=lam,
+            mu=mu,
+            collisions=collisions,
+            suffix=suffix,
+            method=method,
+            solver=solver,
+            time_limit_s=time_limit_s if time_limit_s is not None else 300.0,
+        )
+    elif planner == "product":
+        if k is not None or k_max is not None:
+            raise InputError("--k and --k-max apply to the Petri-net planner", field="--k")
+        product = ProductOptions(
+            collisions="avoid" if collisions == "hard" else "ignore",
+            time_limit_s=time_limit_s if time_limit_s is not None else 300.0,
+            lasso={"auto": None, "never": False, "always": True}.get(suffix),
+        )
+    return plan_ltl_mission(
+        scenario,
+        value,
+        kind=kind,
+        planner=planner,
+        decomposition=decomposition,
+        cell_size=cell_size,
+        petri=petri,
+        product=product,
+        speed=speed,
+        radius=radius,
+        source=source,
+    )
+
+
+def summary_lines(result: LtlMissionResult) -> list[str]:
+    """Human-readable lines about a temporal plan (the command line prints them)."""
+    c = result.classification
+    plan = result.plan
+    st = plan.stats
+    lines = [
+        f"mission   {result.kind}: {result.spec_text}",
+        f"class     {c['class']}{' (co-safe)' if c['cosafe'] else ''}; {c['guarantee']}",
+        f"automaton {result.automaton.n_states} states, {result.automaton.n_edges} edges",
+        f"planner   {result.planner} ({plan.method}); status {plan.status.value}: {plan.message}",
+    ]
+    if "product_states" in st:
+        lines.append(
+            f"product   {st.get('team_states', 0):,} team states, {st['product_states']:,} "
+            f"product states, {st.get('product_edges', 0):,} edges, "
+            f"{st.get('memory_mb_estimated', 0):.1f} MB"
+        )
+    if plan.has_plan:
+        dist = st.get("distance", 0.0)
+        cyc = st.get("cycle_distance")
+        tail = f" + a cycle of {cyc:.4g} repeated forever" if cyc is not None else ""
+        lines.append(f"plan      k = {plan.k} steps, distance {dist:.4g}{tail}")
+        if result.verdict is not None:
+            lines.append(f"verified  {result.verdict.summary()}")
+            word = " ".join("{" + ",".join(x) + "}" for x in result.verdict.word[:16])
+            more = " ..." if len(result.verdict.word) > 16 else ""
+            lines.append(f"word      {word}{more}")
+            if result.verdict.cycle:
+                lines.append(
+                    "cycle     " + " ".join("{" + ",".join(x) + "}" for x in result.verdict.cycle)
+                )
+    return lines
+
+
+def verify_plan_document(scenario, raw: dict) -> TemporalVerdict:
+    """Judge a temporal plan file (the ``raw`` JSON of :func:`ltl_plan_document`) on the
+    scenario: its ``timed`` (and ``timed_cycle``) trajectories against its ``temporal``
+    mission.  Raises :class:`InputError` (a :class:`~petriplan.errors.PlanFileError`) for a
+    file without them."""
+    from petriplan.errors import PlanFileError
+
+    temporal = raw.get("temporal")
+    if not isinstance(temporal, dict) or temporal.get("kind") not in KINDS:
+        raise PlanFileError(
+            "not a temporal plan: missing 'temporal' with a 'kind'", field="temporal"
+        )
+    mission = temporal.get("mission")
+    if not isinstance(mission, str):
+        raise PlanFileError("missing the mission text", field="temporal.mission")
+    spec, _aut = parse_mission(scenario, mission, temporal["kind"], source="plan file")
+    robots = raw.get("robots") or []
+    try:
+        timed = [np.asarray(r["timed"], dtype=float) for r in robots]
+        cycle = None
+        if robots and all("timed_cycle" in r for r in robots):
+            cycle = [np.asarray(r["timed_cycle"], dtype=float) for r in robots]
+    except (KeyError, TypeError, ValueError) as exc:
+        raise PlanFileError(
+            f"robots need 'timed' rows [t, x, y(, z)]: {exc}", field="robots"
+        ) from None
+    if not timed:
+        raise PlanFileError("the plan has no robots (no plan was found)", field="robots")
+    return verify_timed(scenario, spec, timed, cycle=cycle)

@@ -1,0 +1,492 @@
+"""Following accepting runs of the automaton with horizon-free stage MILPs on the team net (the
+"following runs in Büchi" line of Kloetzer & Mahulea, DEDS 2020): the fast path of the
+Petri-net LTL planner.
+
+A *stage plan* is a path of the automaton, ``s_0 -e_1-> s_1 -e_2-> ... -e_J-> s_J``, and
+markings ``M_0 = m0, M_1 .. M_J``.  In stage j the team moves from ``M_{j-1}`` to ``M_j``
+(``M_j = M_{j-1} + C sigma_j``, any number of hops, no time steps), the automaton waits in
+``s_{j-1}`` and takes ``e_j`` on the stage's last letter.  How it waits is the stage's *mode*:
+
+* a **cube** ``h1 & ... & !g1 & ...`` of ``s_{j-1}``'s self-loop: for every negative region
+  g, no robot is in it when the stage starts, no robot leaves one of its cells and at most one
+  robot enters one, last; for every positive region h, some robot that is in h when the stage
+  starts never leaves it (``sum of firings leaving h <= V_h M_{j-1} - 1``).  Every letter
+  before the last one then satisfies the cube;
+* **none** (for any state): every move keeps its robot's letter, except at most one move
+  between cells whose letters are nested (then the step shows only the letters before and
+  after it, no third one).
+
+The stage's last marking satisfies a cube of ``e_j``'s guard (``V_g M_j >= 1`` for its
+positive regions, ``V_g M_j = 0`` for its negative ones); the last state accepts ``M_J``'s
+letter repeated forever (a cube of :func:`~petriplan.spec.automata.stay_guards`), or the plan
+ends in a cycle of stages back to the marking and automaton state where the cycle began,
+through an accepting state.  For an automaton that is not stutter-invariant every stage must
+also change the team's letter.
+
+Each stage's motion is a flow on the state machine (firings decompose into robot walks,
+:mod:`petriplan.petri.flows`); the robots then walk it with at most one letter change per step
+and the entering robot of a cube stage last, so every letter before the stage's last one keeps
+the automaton waiting.  The plan's word is therefore accepted: the method is **sound**.  It is
+not complete (the modes are sufficient conditions, paths are simple and their number capped)
+and not optimal over all plans (the cheapest over the paths tried); the composed k-step MILP
+(:mod:`petriplan.planners.ltl_petri`) is the complete fallback.  Collisions are soft only.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, replace
+
+import numpy as np
+import scipy.sparse as sp
+
+from petriplan.errors import InternalError
+from petriplan.petri.flows import robot_walks
+from petriplan.petri.runs import markings_of_runs
+from petriplan.petri.team import TeamModel
+from petriplan.planners.ltl_common import (
+    LtlPlan,
+    TeamLetters,
+    check_plan,
+    close_cycle,
+    firings_of_runs,
+)
+from petriplan.planners.plan import Attempt, PlanStatus
+from petriplan.solve.milp import MilpProblem, SolveOptions, solve
+
+__all__ = ["plan_stages", "StageBudget", "METHOD"]
+
+METHOD = "ltl-petri-stages"
+
+
+@dataclass(frozen=True)
+class StageBudget:
+    #: stage MILPs to solve at most
+    max_candidates: int = 60
+    #: wall-clock budget of the whole stage search
+    time_limit_s: float = 20.0
+    #: longest automaton path (stages)
+    max_stages: int = 12
+    #: after the first plan, also try paths this many stages longer (they may be cheaper)
+    extra_stages: int = 2
+
+
+@dataclass(frozen=True)
+class _Stage:
+    src: int
+    dst: int
+    pos: int  # edge cube
+    neg: int
+    mode: tuple[int, int] | None  # (pos, neg) of a waiting cube, or None for mode "none"
+
+
+def _modes(aut, s: int, every: bool) -> list[tuple[int, int] | None]:
+    """How the automaton may wait in ``s``: the cubes ``(pos, neg)`` of its self-loop, fewest
+    literals first, and "none" (None); with ``every=False`` "none" only when there is no cube."""
+    out: set[tuple[int, int]] = set()
+    for e in aut.edges:
+        if e.src == s and e.dst == s:
+            out.update(e.guard.cubes)
+    ordered: list[tuple[int, int] | None] = sorted(
+        out, key=lambda c: (bin(c[0]).count("1") + bin(c[1]).count("1"), c)
+    )
+    return ordered + [None] if every or not ordered else ordered
+
+
+def _candidates(aut, S0, stay, lasso: bool, max_stages: int, every: bool, cap: int = 20000):
+    """Automaton paths, fewest stages first (generated level by level, at most ``cap``
+    partial paths kept): ``(stages, end)`` where ``end`` is a stay cube ``(pos, neg)`` of the
+    last state or, for a lasso, the stage index where the cycle starts."""
+    S = aut.n_states
+    arcs: list[list[tuple[int, int, int]]] = [[] for _ in range(S)]
+    for e in aut.edges:
+        for p, n in e.guard.cubes:
+            arcs[e.src].append((e.dst, p, n))
+    modes = [_modes(aut, s, every) for s in range(S)]
+    acc = aut.accepting
+    level = [((s0,), ()) for s0 in S0]
+    for length in range(max_stages + 1):
+        nxt = []
+        for states, stages in level:
+            s = states[-1]
+            if not lasso:
+                for cube in stay[s].cubes:
+                    yield stages, cube
+            if length == max_stages:
+                continue
+            for dst, p, n in arcs[s]:
+                for mode in modes[s]:
+                    st = _Stage(s, dst, p, n, mode)
+                    if dst in states:
+                        if lasso:
+                            start = states.index(dst)
+                            if any(q in acc for q in states[start:]):
+                                yield (*stages, st), start
+                        continue
+                    if len(nxt) < cap:
+                        nxt.append(((*states, dst), (*stages, st)))
+        if lasso:
+            # a cycle may also close on the state it leaves (a self-loop stage)
+            pass
+        level = nxt
+        if not level:
+            return
+
+
+class _StageNet:
+    """Per-model pieces of the stage MILPs, built once."""
+
+    def __init__(self, model: TeamModel, tl: TeamLetters):
+        P, T = model.n_places, model.n_transitions
+        self.P, self.T, self.N = P, T, model.n_robots
+        a = sp.hstack([sp.identity(P), -model.C], format="coo")
+        self.eq_r, self.eq_c, self.eq_v = a.row, a.col, a.data.astype(float)
+        post = model.post.tocoo()
+        self.post_r, self.post_c = post.row, post.col
+        self.cell = tl.cell
+        self.G = len(tl.propositions)
+        self.region = [np.flatnonzero((tl.cell >> g) & 1) for g in range(self.G)]
+        ls, ld = tl.cell[model.src], tl.cell[model.dst]
+        self.changes = tl.changes
+        self.nested = ((ls & ld) == ls) | ((ls & ld) == ld)
+        self.src, self.dst = model.src, model.dst
+        self.m0 = model.m0.astype(float)
+        self.y0 = tl.marking(model.m0)
+        self.w = model.w
+
+
+def _stage_milp(net: _StageNet, stages, end, lasso, lam, mu, exact):
+    """The joint MILP of one candidate path (None when a stage can never start)."""
+    P, T, N, G = net.P, net.T, net.N, net.G
+    J = len(stages)
+    cell = net.cell
+    n_sig, n_m = J * T, J * P
+    ny = nd = (J * G) if exact else 0
+    n = n_sig + n_m + ny + nd + 1
+    OS, OM, OY, OD, OB = 0, n_sig, n_sig + n_m, n_sig + n_m + ny, n - 1
+    R, Cc, V = [], [], []
+    lo: list[np.ndarray] = []
+    hi: list[np.ndarray] = []
+    nrows = 0
+
+    def block(r, c, v, lower, upper, count):
+        nonlocal nrows
+        R.append(np.asarray(r, dtype=np.int64) + nrows)
+        Cc.append(np.asarray(c, dtype=np.int64))
+        V.append(np.asarray(v, dtype=float))
+        lo.append(np.broadcast_to(np.asarray(lower, dtype=float), (count,)))
+        hi.append(np.broadcast_to(np.asarray(upper, dtype=float), (count,)))
+        nrows += count
+
+    def row(c, v, lower, upper):
+        c = np.asarray(c, dtype=np.int64).reshape(-1)
+        block(
+            np.zeros(len(c)),
+            c,
+            np.broadcast_to(np.asarray(v, dtype=float), c.shape),
+            lower,
+            upper,
+            1,
+        )
+
+    col_upper = np.full(n, float(N))
+    col_upper[OY:OB] = 1.0
+    col_upper[OB] = np.inf
+    for j, st in enumerate(stages, start=1):
+        sig = OS + (j - 1) * T
+        mj = OM + (j - 1) * P
+        # M_j - M_{j-1} - C sigma_j = 0
+        cols = np.where(net.eq_c < P, mj + net.eq_c, sig + net.eq_c - P)
+        if j == 1:
+            block(net.eq_r, cols, net.eq_v, net.m0, net.m0, P)
+        else:
+            prev = OM + (j - 2) * P
+            r = np.r_[net.eq_r, np.arange(P)]
+            block(r, np.r_[cols, prev + np.arange(P)], np.r_[net.eq_v, -np.ones(P)], 0.0, 0.0, P)
+        if st.mode is not None:
+            hold, avoid = st.mode
+            bad = (cell & avoid) != 0  # cells of the regions the stage must not show
+            if j == 1:
+                if (net.m0[bad] > 0).any():
+                    return None
+            elif bad.any():
+                row(OM + (j - 2) * P + np.flatnonzero(bad), 1.0, 0.0, 0.0)
+            out_bad = bad[net.src]
+            col_upper[sig + np.flatnonzero(out_bad)] = 0.0
+            into = np.flatnonzero(bad[net.dst] & ~out_bad)
+            if len(into):
+                row(sig + into, 1.0, -np.inf, 1.0)
+            for g in range(G):  # a robot stays in every region the cube needs
+                if not hold >> g & 1:
+                    continue
+                in_g = (cell >> g) & 1 == 1
+                leave = np.flatnonzero(in_g[net.src] & ~in_g[net.dst])
+                if j == 1:
+                    have = float(net.m0[in_g].sum())
+                    if have < 1:
+                        return None
+                    if len(leave):
+                        row(sig + leave, 1.0, -np.inf, have - 1.0)
+                else:
+                    prev_g = OM + (j - 2) * P + np.flatnonzero(in_g)
+                    row(
+                        np.r_[sig + leave, prev_g],
+                        np.r_[np.ones(len(leave)), -np.ones(len(prev_g))],
+                        -np.inf,
+                        -1.0,
+                    )
+        else:
+            col_upper[sig + np.flatnonzero(net.changes & ~net.nested)] = 0.0
+            ok = np.flatnonzero(net.changes & net.nested)
+            if len(ok):
+                row(sig + ok, 1.0, -np.inf, 1.0)
+        _cube_rows(row, net, mj, st.pos, st.neg)
+        if exact:
+            yj, dj = OY + (j - 1) * G, OD + (j - 1) * G
+            for g in range(G):
+                cg = net.region[g]
+                row(np.r_[yj + g, mj + cg], np.r_[1.0, -np.ones(len(cg))], -np.inf, 0.0)
+                row(np.r_[mj + cg, yj + g], np.r_[np.ones(len(cg)), -float(N)], -np.inf, 0.0)
+                if j == 1:
+                    bit = float((net.y0 >> g) & 1)
+                    row([dj + g, yj + g], [1.0, -1.0], -np.inf, bit)
+                    row([dj + g, yj + g], [1.0, 1.0], -np.inf, 2.0 - bit)
+                else:
+                    yp = OY + (j - 2) * G
+                    row([dj + g, yj + g, yp + g], [1.0, -1.0, -1.0], -np.inf, 0.0)
+                    row([dj + g, yj + g, yp + g], [1.0, 1.0, 1.0], -np.inf, 2.0)
+            row(dj + np.arange(G), 1.0, 1.0, np.inf)
+    last = OM + (J - 1) * P
+    if lasso:
+        if end == 0:
+            block(np.arange(P), last + np.arange(P), np.ones(P), net.m0, net.m0, P)
+        else:
+            first = OM + (end - 1) * P
+            block(
+                np.r_[np.arange(P), np.arange(P)],
+                np.r_[last + np.arange(P), first + np.arange(P)],
+                np.r_[np.ones(P), -np.ones(P)],
+                0.0,
+                0.0,
+                P,
+            )
+    else:
+        _cube_rows(row, net, last, end[0], end[1])
+    # congestion: Post sum_j sigma_j - b <= 0
+    r = np.concatenate([net.post_r for _ in range(J)] + [np.arange(P)])
+    c = np.concatenate([OS + j * T + net.post_c for j in range(J)] + [np.full(P, OB)])
+    v = np.r_[np.ones(J * len(net.post_r)), -np.ones(P)]
+    block(r, c, v, -np.inf, 0.0, P)
+    A = sp.csr_matrix(
+        (np.concatenate(V), (np.concatenate(R), np.concatenate(Cc))), shape=(nrows, n)
+    )
+    cost = np.zeros(n)
+    cost[OS : OS + n_sig] = lam * np.tile(net.w, J)
+    cost[OB] = mu
+    integrality = np.zeros(n, dtype=bool)
+    integrality[OS : OS + n_sig] = True
+    integrality[OY : OY + ny] = True
+    return MilpProblem(
+        cost,
+        A,
+        np.concatenate(lo),
+        np.concatenate(hi),
+        np.zeros(n),
+        col_upper,
+        integrality,
+        {"sigma": (OS, OS + n_sig), "m": (OM, OM + n_m)},
+    )
+
+
+def _cube_rows(row, net: _StageNet, mcol0, pos, neg):
+    for g in range(net.G):
+        cg = net.region[g]
+        if pos >> g & 1:
+            row(mcol0 + cg, 1.0, 1.0, np.inf)
+        if neg >> g & 1 and len(cg):
+            row(mcol0 + cg, 1.0, 0.0, 0.0)
+
+
+def _schedule(model: TeamModel, tl: TeamLetters, here: np.ndarray, sigma: np.ndarray, mode):
+    """Robot runs (N, s+1) walking the firings ``sigma`` of one stage from the robots' cells
+    ``here``: at most one letter change a step, and the robot that enters a region of the
+    waiting cube ``mode`` last."""
+    sub = model.with_robots(here)
+    walks, empty = robot_walks(sub, sigma)
+    n = len(walks)
+    special = None
+    if mode is not None:
+        avoid = mode[1]
+        for r, w in enumerate(walks):
+            if len(w) > 1 and tl.cell[w[-1]] & avoid and not tl.cell[w[-2]] & avoid:
+                if special is not None:
+                    raise InternalError("two robots enter a forbidden region in one stage")
+                special = r
+    pos = [0] * n
+    runs = [np.asarray(here, dtype=np.int64).copy()]
+    cur = runs[0].copy()
+
+    def remaining(r):
+        left = len(walks[r]) - 1 - pos[r]
+        return left - 1 if r == special else left
+
+    while any(remaining(r) > 0 for r in range(n)):
+        changed = False
+        nxt = cur.copy()
+        for r in range(n):
+            if remaining(r) <= 0:
+                continue
+            a, b = walks[r][pos[r]], walks[r][pos[r] + 1]
+            if tl.cell[a] != tl.cell[b]:
+                if changed:
+                    continue
+                changed = True
+            nxt[r] = b
+            pos[r] += 1
+        cur = nxt
+        runs.append(cur.copy())
+    if special is not None:
+        w = walks[special]
+        while pos[special] < len(w) - 1:
+            pos[special] += 1
+            cur = cur.copy()
+            cur[special] = w[pos[special]]
+            runs.append(cur.copy())
+    return np.stack(runs, axis=1), empty
+
+
+def plan_stages(
+    model: TeamModel,
+    prep,
+    *,
+    lasso: bool,
+    lam: float,
+    mu: float,
+    solver: SolveOptions,
+    budget: StageBudget,
+    attempts: list,
+    base_stats: dict,
+) -> LtlPlan | None:
+    """The cheapest stage plan over the automaton paths tried, or None when none works."""
+    aut, tl = prep.aut, prep.tl
+    t0 = time.perf_counter()
+    exact = not aut.stutter_invariant
+    net = _StageNet(model, tl)
+    best = None
+    best_len = None
+    tried = 0
+    for every in (False, True):
+        for stages, end in _candidates(aut, prep.S0, prep.stay, lasso, budget.max_stages, every):
+            if best_len is not None and len(stages) > best_len + budget.extra_stages:
+                break
+            if tried >= budget.max_candidates or time.perf_counter() - t0 > budget.time_limit_s:
+                break
+            if not stages:  # the robots need not move at all
+                pos, neg = end
+                if prep.y0 & pos == pos and not prep.y0 & neg:
+                    best = ((), end, None, None)
+                    best_len = 0
+                continue
+            if every and all(st.mode is not None for st in stages):
+                continue  # tried in the first pass
+            problem = _stage_milp(net, stages, end, lasso, lam, mu, exact)
+            if problem is None:
+                continue
+            tried += 1
+            left = budget.time_limit_s - (time.perf_counter() - t0)
+            lim = min(left, solver.time_limit_s) if solver.time_limit_s else left
+            res = solve(problem, replace(solver, time_limit_s=max(lim, 1e-3)))
+            if not res.status.has_solution:
+                continue
+            if best is None or (best[2] is not None and res.objective < best[2].objective - 1e-9):
+                best = (stages, end, res, problem)
+                best_len = len(stages) if best_len is None else best_len
+        if best is not None:
+            break
+    seconds = time.perf_counter() - t0
+    attempts.append(
+        Attempt(
+            0,
+            f"stages-{'found' if best else 'none'}",
+            seconds,
+            (best[2].objective if best[2] is not None else 0.0) if best else None,
+        )
+    )
+    if best is None:
+        return None
+    stages, end, res, problem = best
+    J = len(stages)
+    objective = res.objective if res is not None else 0.0
+    T, P = model.n_transitions, model.n_places
+    sig = np.rint(res.x[: J * T].reshape(J, T)).astype(np.int64) if J else np.zeros((0, T), int)
+    here = np.asarray(model.robot_places, dtype=np.int64)
+    parts = [here[:, None]]
+    cycle_from = None
+    for j, st in enumerate(stages):
+        if lasso and j == end:
+            cycle_from = sum(p.shape[1] for p in parts) - 1
+        runs_j, _ = _schedule(model, tl, here, sig[j], st.mode)
+        parts.append(runs_j[:, 1:])
+        here = runs_j[:, -1]
+    runs_all = np.concatenate(parts, axis=1)
+    cycle_runs = None
+    kw = {}
+    stats = dict(base_stats)
+    if lasso:
+        if cycle_from is None:  # pragma: no cover - a lasso has a cycle
+            raise InternalError("a lasso stage plan without its cycle")
+        runs = runs_all[:, : cycle_from + 1]
+        first = runs_all[:, cycle_from:]
+        cycle_runs = close_cycle(model, first[:, 0], firings_of_runs(model, first))
+        cf = firings_of_runs(model, cycle_runs)
+        kw = dict(
+            cycle_runs=cycle_runs,
+            cycle_markings=markings_of_runs(cycle_runs, P),
+            cycle_firings=cf,
+        )
+        stats["cycle_steps"] = int(cycle_runs.shape[1] - 1)
+        stats["cycle_distance"] = float(model.w @ cf.sum(axis=0))
+    else:
+        runs = runs_all
+    if runs.shape[1] < 2:  # the robots need not move: one idle step keeps shapes regular
+        runs = np.concatenate([runs, runs], axis=1)
+    word, cyc = check_plan(aut, tl, runs, cycle_runs)
+    firings = firings_of_runs(model, runs)
+    total = firings.sum(axis=0) + (kw["cycle_firings"].sum(axis=0) if kw else 0)
+    k = runs.shape[1] - 1
+    if problem is not None:
+        stats.update(problem.statistics())
+    stats.update(
+        k=k,
+        stages=J,
+        stage_path=[[s.src, s.dst] for s in stages],
+        candidates_tried=tried,
+        solve_seconds=seconds,
+        objective=objective,
+        distance=float(model.w @ firings.sum(axis=0)),
+        congestion=int((model.post @ total).max(initial=0)),
+        moves=int(firings.sum()),
+        solved_by="stage MILPs along automaton runs",
+        lam=lam,
+        mu=mu,
+    )
+    shape = "a suffix cycle" if lasso else "the robots stopping"
+    msg = (
+        f"feasible plan ending with {shape}, k = {k}: {J} stage(s) along an accepting run of "
+        f"the automaton, the cheapest of {tried} run(s) tried (sound, not proven optimal)"
+    )
+    return LtlPlan(
+        PlanStatus.FEASIBLE,
+        msg,
+        METHOD,
+        k=k,
+        markings=markings_of_runs(runs, P),
+        firings=firings,
+        runs=runs,
+        objective=objective,
+        stats=stats,
+        propositions=tl.propositions,
+        word=tuple(word),
+        cycle_word=tuple(cyc),
+        **kw,
+    )

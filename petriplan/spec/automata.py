@@ -1,0 +1,885 @@
+"""Automata over region letters, independent of Spot: the common currency of LTL, regular and
+HOA missions.
+
+A *letter* is the set of regions the team observes (occupied by at least one robot), written as
+a bit mask over the automaton's ``propositions``: bit ``g`` set when region
+``propositions[g]`` is observed.  An :class:`Automaton` is a state-based Büchi automaton: one
+initial state, accepting states, and edges ``src -> dst`` whose :class:`Guard` is a Boolean
+function of the letter, kept in disjunctive normal form (a tuple of cubes ``(pos, neg)``: the
+letter holds every region of ``pos`` and none of ``neg``).  The initial state reads the first
+letter of the word (the team's observation at its start).  A word is accepted when some run
+visits accepting states infinitely often.
+
+Sources: :func:`from_spot` (an automaton Spot translated from LTL; needs Spot),
+:func:`read_hoa` (a Büchi automaton in the HOA format, read here, without Spot), and
+:mod:`petriplan.spec.regex`.
+
+Besides the type, this module answers the questions every planner and the verifier ask:
+:func:`step` (successor states on a letter), :func:`stay_states` (from which states the word
+``letter^omega`` is accepted: the team stops and stays), :func:`accepts_lasso` (is
+``prefix . cycle^omega`` accepted) and :func:`stay_guards` (the same as Boolean functions, for a
+MILP).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import breadth_first_order, connected_components
+
+from petriplan.errors import SpecError
+
+__all__ = [
+    "Guard",
+    "Edge",
+    "Automaton",
+    "letter_mask",
+    "letter_names",
+    "step",
+    "stay_states",
+    "accepts_lasso",
+    "stay_guards",
+    "read_hoa",
+    "to_hoa",
+    "from_spot",
+    "MAX_CUBES",
+]
+
+#: a guard whose DNF would need more cubes than this is refused (it would swamp a MILP)
+MAX_CUBES = 4096
+#: truth tables over more propositions than this are not built (see stay_guards)
+MAX_TABLE_PROPS = 16
+
+Cube = tuple[int, int]  # (pos mask, neg mask)
+
+
+@dataclass(frozen=True)
+class Guard:
+    """A Boolean function of a letter, in DNF: true when some cube ``(pos, neg)`` has
+    ``letter & pos == pos`` and ``letter & neg == 0``.  No cubes: false; the cube ``(0, 0)``:
+    true."""
+
+    cubes: tuple[Cube, ...]
+
+    @staticmethod
+    def of(cubes: Iterable[Cube]) -> Guard:
+        return Guard(_simplify_cubes(cubes))
+
+    @property
+    def is_true(self) -> bool:
+        return (0, 0) in self.cubes
+
+    @property
+    def is_false(self) -> bool:
+        return not self.cubes
+
+    def holds(self, letter: int) -> bool:
+        return any(letter & p == p and not letter & n for p, n in self.cubes)
+
+    def holds_many(self, letters: np.ndarray) -> np.ndarray:
+        """Vectorised :meth:`holds` over an int64 array of letters."""
+        letters = np.asarray(letters, dtype=np.int64)
+        out = np.zeros(letters.shape, dtype=bool)
+        for p, n in self.cubes:
+            out |= ((letters & p) == p) & ((letters & n) == 0)
+        return out
+
+    def format(self, props: Sequence[str]) -> str:
+        if self.is_false:
+            return "false"
+        if self.is_true:
+            return "true"
+        terms = []
+        for p, n in self.cubes:
+            lits = [props[g] for g in _bits(p)] + ["!" + props[g] for g in _bits(n)]
+            terms.append(" & ".join(lits))
+        if len(terms) == 1:
+            return terms[0]
+        return " | ".join(f"({t})" if " & " in t else t for t in terms)
+
+
+def _bits(mask: int) -> list[int]:
+    out, g = [], 0
+    while mask:
+        if mask & 1:
+            out.append(g)
+        mask >>= 1
+        g += 1
+    return out
+
+
+def _simplify_cubes(cubes: Iterable[Cube]) -> tuple[Cube, ...]:
+    """Drop contradictory cubes and cubes absorbed by a more general one; sorted, unique."""
+    cs = {(int(p), int(n)) for p, n in cubes if not (int(p) & int(n))}
+    if (0, 0) in cs:
+        return ((0, 0),)
+    # c absorbs d when c's literals are a subset of d's
+    out = [
+        d for d in cs if not any(c != d and c[0] & d[0] == c[0] and c[1] & d[1] == c[1] for c in cs)
+    ]
+    return tuple(sorted(out))
+
+
+@dataclass(frozen=True)
+class Edge:
+    src: int
+    dst: int
+    guard: Guard
+
+
+@dataclass(frozen=True, eq=False)
+class Automaton:
+    """A state-based Büchi automaton over region letters (see the module docstring)."""
+
+    propositions: tuple[str, ...]
+    n_states: int
+    initial: int
+    accepting: frozenset[int]
+    edges: tuple[Edge, ...]
+    #: where it came from: "ltl", "regex" or "hoa"
+    kind: str
+    #: the formula, the expression or the file it was made from
+    source: str
+    #: the language does not change when a letter is repeated: planners may read a letter more
+    #: than once (False is always safe: planners then read the word without repetitions)
+    stutter_invariant: bool = False
+    #: a guarantee (co-safe) language: every accepted word has a finite prefix after which
+    #: anything is accepted, so a finite plan is all there is to find
+    cosafe: bool = False
+
+    def __post_init__(self) -> None:
+        if not 0 <= self.initial < self.n_states:
+            raise ValueError("the initial state is not a state")
+        for e in self.edges:
+            if not (0 <= e.src < self.n_states and 0 <= e.dst < self.n_states):
+                raise ValueError(f"edge {e.src} -> {e.dst} leaves the states")
+
+    @property
+    def n_edges(self) -> int:
+        return len(self.edges)
+
+    @cached_property
+    def accepting_mask(self) -> np.ndarray:
+        m = np.zeros(self.n_states, dtype=bool)
+        m[list(self.accepting)] = True
+        return m
+
+    @cached_property
+    def out_edges(self) -> tuple[tuple[int, ...], ...]:
+        out: list[list[int]] = [[] for _ in range(self.n_states)]
+        for i, e in enumerate(self.edges):
+            out[e.src].append(i)
+        return tuple(tuple(o) for o in out)
+
+    def enabled(self, letters: np.ndarray) -> np.ndarray:
+        """(len(letters), n_edges) bool: which edges each letter enables."""
+        letters = np.asarray(letters, dtype=np.int64).reshape(-1)
+        out = np.zeros((len(letters), self.n_edges), dtype=bool)
+        for i, e in enumerate(self.edges):
+            out[:, i] = e.guard.holds_many(letters)
+        return out
+
+    def transition_matrix(self, letter: int) -> np.ndarray:
+        """(S, S) bool: ``M[s, t]`` when reading ``letter`` in ``s`` may lead to ``t``."""
+        m = np.zeros((self.n_states, self.n_states), dtype=bool)
+        for e in self.edges:
+            if e.guard.holds(letter):
+                m[e.src, e.dst] = True
+        return m
+
+    @cached_property
+    def is_terminal(self) -> bool:
+        """Every accepting state has a ``true`` self-loop (then the language is co-safe)."""
+        loops = {e.src for e in self.edges if e.src == e.dst and e.guard.is_true}
+        return bool(self.accepting) and self.accepting <= loops
+
+    def describe(self) -> str:
+        lines = [
+            f"{self.n_states} states, initial {self.initial}, accepting "
+            f"{sorted(self.accepting) or 'none'}; propositions {', '.join(self.propositions)}"
+        ]
+        for e in self.edges:
+            lines.append(f"  {e.src} -> {e.dst}: {e.guard.format(self.propositions)}")
+        return "\n".join(lines)
+
+    def restricted_to(self, names: Sequence[str]) -> Automaton:
+        """The same automaton with ``names`` as its propositions (a superset of the current
+        ones, in any order): guards are re-indexed."""
+        missing = set(self.propositions) - set(names)
+        if missing:
+            raise ValueError(f"propositions {sorted(missing)} are not in the new list")
+        where = [list(names).index(p) for p in self.propositions]
+
+        def remap(mask: int) -> int:
+            out = 0
+            for g in _bits(mask):
+                out |= 1 << where[g]
+            return out
+
+        edges = tuple(
+            Edge(e.src, e.dst, Guard.of((remap(p), remap(n)) for p, n in e.guard.cubes))
+            for e in self.edges
+        )
+        return Automaton(
+            tuple(names),
+            self.n_states,
+            self.initial,
+            self.accepting,
+            edges,
+            self.kind,
+            self.source,
+            self.stutter_invariant,
+            self.cosafe,
+        )
+
+
+def suggest(name: str, names: Sequence[str]) -> str:
+    """ " (did you mean 'X'?)" for the closest of ``names`` (case first), or ""."""
+    import difflib
+
+    same = [n for n in names if n.lower() == name.lower()]
+    close = same or difflib.get_close_matches(name, list(names), n=1)
+    return f" (did you mean '{close[0]}'?)" if close else ""
+
+
+def letter_mask(regions: Iterable[str], props: Sequence[str]) -> int:
+    """The letter of a set of region names (names outside ``props`` are ignored)."""
+    index = {p: g for g, p in enumerate(props)}
+    mask = 0
+    for r in regions:
+        g = index.get(r)
+        if g is not None:
+            mask |= 1 << g
+    return mask
+
+
+def letter_names(mask: int, props: Sequence[str]) -> tuple[str, ...]:
+    return tuple(props[g] for g in _bits(int(mask)))
+
+
+def step(aut: Automaton, states: Iterable[int], letter: int) -> frozenset[int]:
+    """The states reachable from ``states`` by reading ``letter``."""
+    out = set()
+    for s in states:
+        for i in aut.out_edges[s]:
+            e = aut.edges[i]
+            if e.guard.holds(letter):
+                out.add(e.dst)
+    return frozenset(out)
+
+
+def _closure(adj: np.ndarray) -> np.ndarray:
+    """Reflexive-transitive closure of a small boolean graph (repeated squaring)."""
+    r = adj | np.eye(adj.shape[0], dtype=bool)
+    while True:
+        nxt = (r.astype(np.int32) @ r.astype(np.int32)) > 0
+        if np.array_equal(nxt, r):
+            return r
+        r = nxt
+
+
+def _lasso_states(adj: np.ndarray, accepting: np.ndarray) -> np.ndarray:
+    """States of the graph ``adj`` (S, S) from which a cycle through an accepting state is
+    reachable."""
+    S = adj.shape[0]
+    if S <= 256:
+        star = _closure(adj)
+        plus = (adj.astype(np.int32) @ star.astype(np.int32)) > 0
+        good = accepting & np.diag(plus)
+        return star[:, good].any(axis=1)
+    g = sp.csr_matrix(adj.astype(np.int8))
+    n, comp = connected_components(g, directed=True, connection="strong")
+    size = np.bincount(comp, minlength=n)
+    loop = np.zeros(n, dtype=bool)
+    loop[comp[np.flatnonzero(np.diag(adj))]] = True
+    cyclic = (size > 1) | loop
+    good_comp = np.zeros(n, dtype=bool)
+    good_comp[comp[accepting]] = True
+    good = cyclic[comp] & good_comp[comp]
+    reach = good.copy()
+    rev = adj.T
+    frontier = reach.copy()
+    while frontier.any():
+        new = rev[frontier].any(axis=0) & ~reach
+        reach |= new
+        frontier = new
+    return reach[:S]
+
+
+def stay_states(aut: Automaton, letter: int) -> np.ndarray:
+    """(S,) bool: the states from which ``letter`` repeated forever is accepted."""
+    return _lasso_states(aut.transition_matrix(letter), aut.accepting_mask)
+
+
+def accepts_lasso(aut: Automaton, prefix: Sequence[int], cycle: Sequence[int] = ()) -> bool:
+    """Is the word ``prefix . cycle^omega`` accepted?  ``cycle`` empty means the last letter of
+    ``prefix`` repeated forever (``prefix`` must then not be empty)."""
+    prefix, cycle = list(prefix), list(cycle)
+    if not cycle:
+        if not prefix:
+            raise ValueError("an empty word")
+        cycle = [prefix.pop()]
+    word = prefix + cycle
+    n, loop = len(word), len(prefix)
+    S = aut.n_states
+    # node (i, s): about to read word[i] in state s
+    rows, cols = [], []
+    for i in range(n):
+        j = i + 1 if i + 1 < n else loop
+        for e in aut.edges:
+            if e.guard.holds(word[i]):
+                rows.append(i * S + e.src)
+                cols.append(j * S + e.dst)
+    N = n * S
+    if N <= 256:
+        adj = np.zeros((N, N), dtype=bool)
+        adj[rows, cols] = True
+        star = _closure(adj)
+        plus = (adj.astype(np.int32) @ star.astype(np.int32)) > 0
+        acc = np.tile(aut.accepting_mask, n)
+        return bool((star[aut.initial] & acc & np.diag(plus)).any())
+    g = sp.csr_matrix((np.ones(len(rows), dtype=np.int8), (rows, cols)), shape=(N, N))
+    reach = np.zeros(N, dtype=bool)
+    order = breadth_first_order(g, aut.initial, directed=True, return_predecessors=False)
+    reach[order] = True
+    sub = g[reach][:, reach]
+    acc = np.tile(aut.accepting_mask, n)[reach]
+    ncomp, comp = connected_components(sub, directed=True, connection="strong")
+    size = np.bincount(comp, minlength=ncomp)
+    on_cycle = (size[comp] > 1) | (sub.diagonal() > 0)
+    return bool((on_cycle & acc).any())
+
+
+def _table_dnf(table: np.ndarray, care: np.ndarray, nvars: int) -> tuple[Cube, ...]:
+    """A DNF of the Boolean function ``table`` (length 2**nvars, index = letter) that agrees
+    with it wherever ``care`` is set (Shannon expansion on the highest variable, merging equal
+    cofactors)."""
+
+    def rec(tab: np.ndarray, car: np.ndarray, var: int) -> list[Cube]:
+        on = tab & car
+        if not on.any():
+            return []
+        if not (car & ~tab).any():
+            return [(0, 0)]
+        half = len(tab) // 2
+        lo_t, hi_t, lo_c, hi_c = tab[:half], tab[half:], car[:half], car[half:]
+        bit = 1 << (var - 1)
+        both = lo_c & hi_c
+        if not ((lo_t != hi_t) & both).any():  # the variable does not matter where both care
+            return rec(np.where(lo_c, lo_t, hi_t), lo_c | hi_c, var - 1)
+        out = [(p, n | bit) for p, n in rec(lo_t, lo_c, var - 1)]
+        out += [(p | bit, n) for p, n in rec(hi_t, hi_c, var - 1)]
+        return out
+
+    return _simplify_cubes(rec(table, care, nvars))
+
+
+def stay_guards(aut: Automaton, care: np.ndarray | None = None) -> tuple[Guard, ...]:
+    """For every state s, the letters whose infinite repetition is accepted from s, as a
+    :class:`Guard`.  ``care`` (length 2**n_props, bool) marks the letters that can occur; the
+    guards may be anything on the others (which keeps them short).  Needs at most
+    ``MAX_TABLE_PROPS`` propositions (raises :class:`SpecError` otherwise)."""
+    G = len(aut.propositions)
+    if G > MAX_TABLE_PROPS:
+        raise SpecError(
+            f"the automaton has {G} propositions; planning with the Petri net supports at most "
+            f"{MAX_TABLE_PROPS} (use --planner product, or name fewer regions)"
+        )
+    letters = np.arange(1 << G, dtype=np.int64)
+    if care is None:
+        care = np.ones(len(letters), dtype=bool)
+    en = aut.enabled(letters)  # (2^G, E)
+    sig, inv = np.unique(en, axis=0, return_inverse=True)
+    inv = np.asarray(inv).reshape(-1)
+    S = aut.n_states
+    per_sig = np.zeros((len(sig), S), dtype=bool)
+    src = np.array([e.src for e in aut.edges], dtype=np.int64)
+    dst = np.array([e.dst for e in aut.edges], dtype=np.int64)
+    for k, row in enumerate(sig):
+        adj = np.zeros((S, S), dtype=bool)
+        adj[src[row], dst[row]] = True
+        per_sig[k] = _lasso_states(adj, aut.accepting_mask)
+    table = per_sig[inv]  # (2^G, S)
+    return tuple(Guard(_table_dnf(table[:, s], care, G)) for s in range(S))
+
+
+# --------------------------------------------------------------------------------------------
+# Boolean expressions -> DNF (for HOA labels and regular-expression predicates)
+
+
+def expr_dnf(expr, source: str | None = None) -> tuple[Cube, ...]:
+    """DNF of a small Boolean expression tree: ``("var", g)``, ``("const", bool)``,
+    ``("not", e)``, ``("and", e1, e2, ...)``, ``("or", e1, ...)``."""
+
+    def rec(e, neg: bool) -> list[Cube]:
+        op = e[0]
+        if op == "const":
+            return [(0, 0)] if e[1] != neg else []
+        if op == "var":
+            bit = 1 << e[1]
+            return [(0, bit)] if neg else [(bit, 0)]
+        if op == "not":
+            return rec(e[1], not neg)
+        conj = (op == "and") != neg
+        parts = [rec(a, neg) for a in e[1:]]
+        if not conj:
+            return [c for p in parts for c in p]
+        acc: list[Cube] = [(0, 0)]
+        for p in parts:
+            acc = [
+                (a[0] | b[0], a[1] | b[1])
+                for a in acc
+                for b in p
+                if not (a[0] | b[0]) & (a[1] | b[1])
+            ]
+            if len(acc) > MAX_CUBES:
+                raise SpecError(
+                    f"a guard needs more than {MAX_CUBES} cubes in disjunctive normal form",
+                    source=source,
+                )
+            acc = list(_simplify_cubes(acc))
+        return acc
+
+    return _simplify_cubes(rec(expr, False))
+
+
+# --------------------------------------------------------------------------------------------
+# Spot -> Automaton
+
+
+def _spot_guard(f, index: dict[str, int]) -> tuple[Cube, ...]:
+    import spot
+
+    def expr(g):
+        k = g.kind()
+        if k == spot.op_tt:
+            return ("const", True)
+        if k == spot.op_ff:
+            return ("const", False)
+        if k == spot.op_ap:
+            return ("var", index[g.ap_name()])
+        if k == spot.op_Not:
+            return ("not", expr(g[0]))
+        if k == spot.op_And:
+            return ("and", *[expr(c) for c in g])
+        if k == spot.op_Or:
+            return ("or", *[expr(c) for c in g])
+        raise ValueError(f"unexpected guard operator {g.kindstr()}")  # pragma: no cover
+
+    return expr_dnf(expr(f))
+
+
+def from_spot(
+    aut, props: Sequence[str], *, kind: str, source: str, stutter_invariant: bool, cosafe: bool
+) -> Automaton:
+    """Convert a state-based Büchi automaton of Spot (``spot.translate(..., 'BA', 'sbacc')``)."""
+    import spot
+
+    index = {p: g for g, p in enumerate(props)}
+    d = aut.get_dict()
+    edges = []
+    for s in range(aut.num_states()):
+        for e in aut.out(s):
+            cubes = _spot_guard(spot.bdd_to_formula(e.cond, d), index)
+            if cubes:
+                edges.append(Edge(s, int(e.dst), Guard(cubes)))
+    accepting = frozenset(s for s in range(aut.num_states()) if aut.state_is_accepting(s))
+    return Automaton(
+        tuple(props),
+        aut.num_states(),
+        int(aut.get_init_state_number()),
+        accepting,
+        tuple(edges),
+        kind,
+        source,
+        stutter_invariant,
+        cosafe,
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# HOA reader (Büchi and generalised Büchi; labels on edges or states)
+
+_HOA_TOKEN = re.compile(
+    r"""\s*(?:(?P<comment>/\*.*?\*/)|(?P<string>"(?:[^"\\]|\\.)*")|(?P<header>[A-Za-z_][A-Za-z0-9_-]*:)
+        |(?P<body>--BODY--|--END--|--ABORT--)|(?P<int>\d+)|(?P<ident>@?[A-Za-z_][A-Za-z0-9_-]*)
+        |(?P<punct>[\[\]{}()&|!]))""",
+    re.S | re.X,
+)
+
+
+@dataclass(frozen=True)
+class _HTok:
+    kind: str
+    text: str
+    line: int
+
+
+def _hoa_tokens(text: str, source: str) -> list[_HTok]:
+    out: list[_HTok] = []
+    pos = 0
+    line = 1
+    while pos < len(text):
+        m = _HOA_TOKEN.match(text, pos)
+        if not m or m.end() == pos:
+            rest = text[pos:]
+            if not rest.strip():
+                break
+            skipped = len(rest) - len(rest.lstrip())
+            line += text[pos : pos + skipped].count("\n")
+            raise SpecError(
+                f"unexpected character {rest.lstrip()[0]!r} in the HOA automaton",
+                source=source,
+                line=line,
+            )
+        line += text[pos : m.start(m.lastgroup)].count("\n")
+        kind = m.lastgroup
+        tok = m.group(kind)
+        if kind != "comment":
+            out.append(_HTok(kind, tok, line))
+        line += tok.count("\n")
+        pos = m.end()
+    return out
+
+
+class _HoaParser:
+    def __init__(self, text: str, source: str):
+        self.toks = _hoa_tokens(text, source)
+        self.i = 0
+        self.source = source
+
+    def error(self, msg: str, tok: _HTok | None = None) -> SpecError:
+        tok = tok or self.peek()
+        return SpecError(msg, source=self.source, line=tok.line if tok else None)
+
+    def peek(self) -> _HTok | None:
+        return self.toks[self.i] if self.i < len(self.toks) else None
+
+    def next(self) -> _HTok:
+        t = self.peek()
+        if t is None:
+            last = self.toks[-1] if self.toks else None
+            raise self.error("unexpected end of the HOA automaton", last)
+        self.i += 1
+        return t
+
+    def expect_int(self, what: str) -> int:
+        t = self.next()
+        if t.kind != "int":
+            raise self.error(f"expected {what} (a number), found {t.text!r}", t)
+        return int(t.text)
+
+    # label expressions: or := and ("|" and)*; and := not ("&" not)*; not := "!" not | atom
+    def label(self, aliases: dict, n_ap: int):
+        t = self.next()
+        if t.text != "[":
+            raise self.error(f"expected '[' to open a label, found {t.text!r}", t)
+        e = self._or(aliases, n_ap)
+        t = self.next()
+        if t.text != "]":
+            raise self.error(f"expected ']' to close the label, found {t.text!r}", t)
+        return e
+
+    def _or(self, aliases, n_ap):
+        args = [self._and(aliases, n_ap)]
+        while self.peek() is not None and self.peek().text == "|":
+            self.next()
+            args.append(self._and(aliases, n_ap))
+        return args[0] if len(args) == 1 else ("or", *args)
+
+    def _and(self, aliases, n_ap):
+        args = [self._not(aliases, n_ap)]
+        while self.peek() is not None and self.peek().text == "&":
+            self.next()
+            args.append(self._not(aliases, n_ap))
+        return args[0] if len(args) == 1 else ("and", *args)
+
+    def _not(self, aliases, n_ap):
+        t = self.next()
+        if t.text == "!":
+            return ("not", self._not(aliases, n_ap))
+        if t.text == "(":
+            e = self._or(aliases, n_ap)
+            c = self.next()
+            if c.text != ")":
+                raise self.error(f"expected ')', found {c.text!r}", c)
+            return e
+        if t.kind == "int":
+            g = int(t.text)
+            if g >= n_ap:
+                raise self.error(f"proposition {g} is not declared (AP: has {n_ap})", t)
+            return ("var", g)
+        if t.text == "t":
+            return ("const", True)
+        if t.text == "f":
+            return ("const", False)
+        if t.text.startswith("@"):
+            if t.text not in aliases:
+                raise self.error(f"undefined alias {t.text}", t)
+            return aliases[t.text]
+        raise self.error(f"unexpected {t.text!r} in a label", t)
+
+    def marks(self) -> set[int]:
+        out: set[int] = set()
+        if self.peek() is not None and self.peek().text == "{":
+            self.next()
+            while True:
+                t = self.next()
+                if t.text == "}":
+                    break
+                if t.kind != "int":
+                    raise self.error(f"expected an acceptance set number, found {t.text!r}", t)
+                out.add(int(t.text))
+        return out
+
+
+def _parse_acceptance(tokens: list[_HTok], n_sets: int, p: _HoaParser) -> int | None:
+    """Number k of Inf sets of a generalised Büchi condition ``Inf(0)&...&Inf(k-1)``
+    (in any order), or None for ``t`` (every run is accepting)."""
+    text = " ".join(t.text for t in tokens)
+    compact = text.replace(" ", "")
+    if compact == "t":
+        return None
+    sets = re.findall(r"Inf\((\d+)\)", compact)
+    if sets and re.fullmatch(r"Inf\(\d+\)(&Inf\(\d+\))*", compact):
+        ids = sorted(int(s) for s in sets)
+        if ids == list(range(n_sets)):
+            return n_sets
+    line = tokens[0].line if tokens else None
+    raise SpecError(
+        f"unsupported acceptance condition '{compact}': only Büchi (Inf(0)), generalised Büchi "
+        "(Inf(0)&Inf(1)&...) and t are supported",
+        source=p.source,
+        line=line,
+    )
+
+
+def read_hoa(text: str, *, source: str = "<hoa>") -> Automaton:
+    """Read one automaton in the HOA format (v1): Büchi or generalised Büchi acceptance with
+    marks on states or on edges, labels on edges (``[0 & !1]``) or on states, aliases, several
+    start states.  Generalised and edge-based acceptance is turned into a state-based Büchi
+    automaton (degeneralisation).  Raises :class:`SpecError` naming the line of a problem."""
+    p = _HoaParser(text, source)
+    headers: dict[str, list[_HTok]] = {}
+    aliases: dict[str, tuple] = {}
+    starts: list[int] = []
+    ap: list[str] = []
+    n_states = None
+    first = p.peek()
+    if first is None or first.text != "HOA:":
+        raise p.error("not an HOA automaton (it must begin with 'HOA: v1')", first)
+    while True:
+        t = p.next()
+        if t.kind == "body" and t.text == "--BODY--":
+            break
+        if t.kind != "header":
+            raise p.error(f"expected a header item or --BODY--, found {t.text!r}", t)
+        name = t.text[:-1]
+        vals: list[_HTok] = []
+        while p.peek() is not None and p.peek().kind not in ("header", "body"):
+            vals.append(p.next())
+        if name == "Start":
+            if any(v.text == "&" for v in vals):
+                raise p.error(
+                    "alternating automata (a conjunction of start states) are not supported", t
+                )
+            starts.extend(int(v.text) for v in vals if v.kind == "int")
+        elif name == "States":
+            n_states = int(vals[0].text) if vals and vals[0].kind == "int" else None
+        elif name == "AP":
+            if not vals or vals[0].kind != "int":
+                raise p.error("AP: needs a count and the names", t)
+            ap = [v.text[1:-1].encode().decode("unicode_escape") for v in vals[1:]]
+            if len(ap) != int(vals[0].text):
+                raise p.error(f"AP: announces {vals[0].text} propositions and names {len(ap)}", t)
+        elif name == "Alias":
+            sub = _HoaParser("", source)
+            sub.toks = [_HTok("punct", "[", t.line), *vals[1:], _HTok("punct", "]", t.line)]
+            aliases[vals[0].text] = sub.label(aliases, len(ap) if ap else 10**9)
+        headers[name] = vals
+    if "Acceptance" not in headers:
+        raise p.error("missing 'Acceptance:' header", first)
+    acc_vals = headers["Acceptance"]
+    n_sets = int(acc_vals[0].text) if acc_vals and acc_vals[0].kind == "int" else 0
+    k_sets = _parse_acceptance(acc_vals[1:], n_sets, p)
+    # body
+    state_edges: dict[int, list[tuple[tuple, int, set[int]]]] = {}
+    state_marks: dict[int, set[int]] = {}
+    while True:
+        t = p.next()
+        if t.kind == "body" and t.text == "--END--":
+            break
+        if t.kind == "body" and t.text == "--ABORT--":
+            raise p.error("the automaton was aborted (--ABORT--)", t)
+        if t.text != "State:":
+            raise p.error(f"expected 'State:' or --END--, found {t.text!r}", t)
+        slabel = None
+        if p.peek() is not None and p.peek().text == "[":
+            slabel = p.label(aliases, len(ap))
+        s = p.expect_int("a state number")
+        if p.peek() is not None and p.peek().kind == "string":
+            p.next()
+        state_marks[s] = p.marks()
+        lst = state_edges.setdefault(s, [])
+        while p.peek() is not None and p.peek().text not in ("State:",) and p.peek().kind != "body":
+            lab = slabel
+            if p.peek().text == "[":
+                if slabel is not None:
+                    raise p.error("labels on both a state and its edges")
+                lab = p.label(aliases, len(ap))
+            elif slabel is None:
+                raise p.error("implicit (unlabelled) edges are not supported; label every edge")
+            dst = p.expect_int("a destination state")
+            if p.peek() is not None and p.peek().text == "&":
+                raise p.error("alternating automata (universal edges) are not supported")
+            lst.append((lab, dst, p.marks()))
+    n = n_states if n_states is not None else (max(list(state_edges) + [-1]) + 1)
+    for s, edges in state_edges.items():
+        if s >= n:
+            raise SpecError(f"state {s} is beyond 'States: {n}'", source=source)
+        for _, d, _ in edges:
+            if d >= n:
+                raise SpecError(f"edge {s} -> {d} leads beyond 'States: {n}'", source=source)
+    if not starts:
+        raise SpecError(
+            "missing 'Start:' header (the automaton has no initial state)", source=source
+        )
+    for s0 in starts:
+        if s0 >= n:
+            raise SpecError(f"start state {s0} is beyond 'States: {n}'", source=source)
+    raw = []  # (src, dst, cubes, marks)
+    for s, edges in state_edges.items():
+        for lab, d, marks in edges:
+            cubes = expr_dnf(lab, source)
+            if cubes:
+                raw.append((s, d, cubes, marks | state_marks.get(s, set())))
+    props = tuple(ap)
+    stutter = "stutter-invariant" in {v.text for v in headers.get("properties", [])}
+    return _build_buchi(n, starts, raw, k_sets, state_marks, props, source, stutter)
+
+
+def _build_buchi(n, starts, raw, k_sets, state_marks, props, source, stutter) -> Automaton:
+    """State-based Büchi automaton from edges with acceptance marks (degeneralising)."""
+    state_based = k_sets == 1 and all(not (m - state_marks.get(s, set())) for s, _, _, m in raw)
+    if k_sets is None or state_based:
+        if k_sets is None:
+            accepting = frozenset(range(n))
+        else:
+            accepting = frozenset(s for s in range(n) if 0 in state_marks.get(s, set()))
+        edges = [Edge(s, d, Guard(c)) for s, d, c, _ in raw]
+        nodes = n
+        init = starts[0]
+    else:
+        # (state, level) for level 0..k; level k is accepting and resets
+        k = k_sets
+
+        def nid(s, j):
+            return s * (k + 1) + j
+
+        edges = []
+        for s, d, c, marks in raw:
+            for j in range(k + 1):
+                jj = 0 if j == k else j
+                while jj < k and jj in marks:
+                    jj += 1
+                edges.append(Edge(nid(s, j), nid(d, jj), Guard(c)))
+        nodes = n * (k + 1)
+        accepting = frozenset(nid(s, k) for s in range(n))
+        init = nid(starts[0], 0)
+        starts = [nid(s, 0) for s in starts]
+    if len(starts) > 1:  # a fresh initial state with the edges of every start state
+        fresh = nodes
+        nodes += 1
+        edges += [Edge(fresh, e.dst, e.guard) for e in list(edges) if e.src in starts]
+        init = fresh
+    aut = Automaton(props, nodes, init, accepting, tuple(edges), "hoa", source, stutter, False)
+    aut = trim(aut)
+    return Automaton(
+        aut.propositions,
+        aut.n_states,
+        aut.initial,
+        aut.accepting,
+        aut.edges,
+        aut.kind,
+        aut.source,
+        aut.stutter_invariant,
+        aut.is_terminal,
+    )
+
+
+def trim(aut: Automaton) -> Automaton:
+    """Keep the states reachable from the initial state that can still reach an accepting
+    cycle (the others can never be part of an accepting run); renumbers the states."""
+    S = aut.n_states
+    adj = np.zeros((S, S), dtype=bool)
+    for e in aut.edges:
+        adj[e.src, e.dst] = True
+    useful = _lasso_states(adj, aut.accepting_mask)
+    reach = np.zeros(S, dtype=bool)
+    reach[aut.initial] = True
+    frontier = reach.copy()
+    while frontier.any():
+        new = adj[frontier].any(axis=0) & ~reach
+        reach |= new
+        frontier = new
+    keep = reach & useful
+    keep[aut.initial] = True
+    new_id = np.cumsum(keep) - 1
+    edges = tuple(
+        Edge(int(new_id[e.src]), int(new_id[e.dst]), e.guard)
+        for e in aut.edges
+        if keep[e.src] and keep[e.dst]
+    )
+    accepting = frozenset(int(new_id[s]) for s in aut.accepting if keep[s])
+    return Automaton(
+        aut.propositions,
+        int(keep.sum()),
+        int(new_id[aut.initial]),
+        accepting,
+        edges,
+        aut.kind,
+        aut.source,
+        aut.stutter_invariant,
+        aut.cosafe,
+    )
+
+
+def to_hoa(aut: Automaton, name: str | None = None) -> str:
+    """The automaton in the HOA format (state-based Büchi; :func:`read_hoa` reads it back)."""
+    props = aut.propositions
+
+    def label(g: Guard) -> str:
+        if g.is_true:
+            return "t"
+        terms = []
+        for p, n in g.cubes:
+            lits = [str(i) for i in _bits(p)] + [f"!{i}" for i in _bits(n)]
+            terms.append("&".join(lits) if lits else "t")
+        return " | ".join(terms) if terms else "f"
+
+    quoted = " ".join('"' + p.replace("\\", "\\\\").replace('"', '\\"') + '"' for p in props)
+    lines = ["HOA: v1"]
+    if name:
+        lines.append('name: "' + name.replace('"', "'") + '"')
+    lines += [
+        f"States: {aut.n_states}",
+        f"Start: {aut.initial}",
+        f"AP: {len(props)} {quoted}".rstrip(),
+        "acc-name: Buchi",
+        "Acceptance: 1 Inf(0)",
+        "properties: trans-labels explicit-labels state-acc"
+        + (" stutter-invariant" if aut.stutter_invariant else ""),
+        "--BODY--",
+    ]
+    for s in range(aut.n_states):
+        lines.append(f"State: {s}" + (" {0}" if s in aut.accepting else ""))
+        for i in aut.out_edges[s]:
+            e = aut.edges[i]
+            lines.append(f"[{label(e.guard)}] {e.dst}")
+    lines.append("--END--")
+    return "\n".join(lines) + "\n"

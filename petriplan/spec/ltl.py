@@ -1,0 +1,351 @@
+"""LTL missions over regions: parsing and classification through Spot, and an evaluator of
+formulas on lasso words that needs no Spot (the verifier's).
+
+Syntax: Spot's (``F``, ``G``, ``X``, ``U``, ``R``, ``W``, ``M``, ``!``, ``&``, ``|``, ``xor``,
+``->``, ``<->``, ``true``, ``false``, parentheses).  Atomic propositions are region names: ``A``
+holds at a letter when some robot is in region A.  A region whose name Spot reads as an operator
+(``F``, ``G``, ``X``...) is written in double quotes, ``"G"``.  PSL/SERE operators are refused
+(regular missions have their own syntax, :mod:`petriplan.spec.regex`).
+
+Words are the team's words (:mod:`petriplan.verify_ltl`): the sequence of observed region sets,
+each kept once while it lasts, and the last one repeated forever, or a lasso ``u v^omega`` when
+the plan ends in a cycle.  ``X`` therefore means "at the next change of the observed set".
+
+Every formula is classified with Spot's Manna-Pnueli hierarchy; a formula in the *guarantee*
+class is co-safe: a finite plan is all the planners look for.  See :func:`guarantee_text`.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from petriplan.errors import OptionalDependencyError, SpecError
+from petriplan.spec.automata import suggest
+
+__all__ = [
+    "Ltl",
+    "LtlFormula",
+    "parse_ltl",
+    "ltl_automaton",
+    "evaluate_lasso",
+    "format_ltl",
+    "guarantee_text",
+    "require_spot",
+]
+
+_UNARY = ("not", "X", "F", "G")
+_BINARY = ("U", "R", "W", "M", "->", "<->", "xor")
+_NARY = ("and", "or")
+
+
+@dataclass(frozen=True)
+class Ltl:
+    """A node of an LTL syntax tree: ``op`` is ``"ap"`` (``name`` set), ``"true"``,
+    ``"false"``, one of ``not X F G``, ``U R W M -> <-> xor`` (two arguments) or
+    ``and or``."""
+
+    op: str
+    args: tuple[Ltl, ...] = ()
+    name: str | None = None
+
+    def __str__(self) -> str:
+        return format_ltl(self)
+
+
+@dataclass(frozen=True)
+class LtlFormula:
+    """A parsed LTL mission."""
+
+    text: str
+    tree: Ltl
+    #: region names used, in order of first appearance
+    propositions: tuple[str, ...]
+    #: Spot's Manna-Pnueli class ("guarantee", "safety", "obligation", "persistence",
+    #: "recurrence", "reactivity"; "guarantee safety" for formulas in both)
+    mp_class: str
+    #: co-safe: in the guarantee class
+    cosafe: bool
+    stutter_invariant: bool
+    #: Spot's rendering of the formula
+    normalized: str = field(default="")
+
+    def __str__(self) -> str:
+        return self.normalized or self.text
+
+
+def require_spot():
+    """Import Spot, or raise :class:`OptionalDependencyError` saying how to install it."""
+    try:
+        import spot  # noqa: F401
+    except ImportError:
+        raise OptionalDependencyError("spottl", "LTL missions", extra="ltl") from None
+    import spot
+
+    return spot
+
+
+def _spot_error(text: str, message: str, source: str | None, fld: str | None) -> SpecError:
+    """The first error of Spot's report, with its column."""
+    lines = message.split("\n")
+    column, what = None, "syntax error"
+    for i, line in enumerate(lines):
+        if line.startswith(">>> ") and i + 1 < len(lines) and "^" in lines[i + 1]:
+            column = lines[i + 1].index("^") - 4 + 1
+            rest = [x for x in lines[i + 2 :] if x.strip()]
+            if rest:
+                what = rest[0].strip()
+            break
+    if column is not None:
+        column = max(1, min(column, len(text) + 1))
+    return SpecError(
+        f"LTL syntax error: {what}", text=text, column=column, source=source, field=fld
+    )
+
+
+def _convert(f, spot) -> Ltl:
+    k = f.kind()
+    if k == spot.op_tt:
+        return Ltl("true")
+    if k == spot.op_ff:
+        return Ltl("false")
+    if k == spot.op_ap:
+        return Ltl("ap", name=f.ap_name())
+    simple = {
+        spot.op_Not: "not",
+        spot.op_X: "X",
+        spot.op_F: "F",
+        spot.op_G: "G",
+        spot.op_U: "U",
+        spot.op_R: "R",
+        spot.op_W: "W",
+        spot.op_M: "M",
+        spot.op_Implies: "->",
+        spot.op_Equiv: "<->",
+        spot.op_Xor: "xor",
+        spot.op_And: "and",
+        spot.op_Or: "or",
+    }
+    op = simple.get(k)
+    if op is None:
+        raise ValueError(f.kindstr())
+    return Ltl(op, tuple(_convert(c, spot) for c in f))
+
+
+def _walk_aps(t: Ltl, out: list[str]) -> None:
+    if t.op == "ap" and t.name not in out:
+        out.append(t.name)
+    for a in t.args:
+        _walk_aps(a, out)
+
+
+def _column_of(text: str, name: str) -> int | None:
+    m = re.search(rf'(?<![A-Za-z0-9_"]){re.escape(name)}(?![A-Za-z0-9_"])', text)
+    if m is None:
+        m = re.search(rf'"{re.escape(name)}"', text)
+    return m.start() + 1 if m else None
+
+
+def parse_ltl(
+    text: str,
+    region_names: Sequence[str] | None = None,
+    *,
+    source: str | None = "--ltl",
+    field: str | None = None,
+) -> LtlFormula:
+    """Parse ``text`` with Spot, check its propositions against ``region_names`` (when given)
+    and classify it.  Raises :class:`SpecError` (with the column) for a syntax error or an
+    unknown region, :class:`OptionalDependencyError` when Spot is missing."""
+    if not isinstance(text, str) or not text.strip():
+        raise SpecError("the LTL formula is empty", text=text or "", source=source, field=field)
+    spot = require_spot()
+    parsed = spot.parse_infix_psl(text)
+    os = spot.ostringstream()
+    if parsed.format_errors(os):
+        raise _spot_error(text, os.str(), source, field)
+    f = parsed.f
+    if not f.is_ltl_formula():
+        raise SpecError(
+            "this is a PSL formula (it uses SERE operators such as {..}, ;, [*] or []->); "
+            "write the mission in LTL, or as a regular expression (--regex)",
+            text=text,
+            source=source,
+            field=field,
+        )
+    try:
+        tree = _convert(f, spot)
+    except ValueError as exc:  # pragma: no cover - every LTL operator is converted
+        raise SpecError(f"unsupported operator {exc}", text=text, source=source) from None
+    props: list[str] = []
+    _walk_aps(tree, props)
+    if region_names is not None:
+        known = set(region_names)
+        for p in props:
+            if p not in known:
+                hint = suggest(p, region_names)
+                listing = ", ".join(region_names) or "none"
+                raise SpecError(
+                    f"unknown region '{p}'{hint}; the scenario's regions are: {listing}",
+                    text=text,
+                    column=_column_of(text, p),
+                    source=source,
+                    field=field,
+                )
+    cls = str(spot.mp_class(f, "v"))
+    cosafe = "guarantee" in cls.split()
+    stutter = bool(f.is_syntactic_stutter_invariant() or spot.is_stutter_invariant(f))
+    return LtlFormula(text, tree, tuple(props), cls, cosafe, stutter, str(f))
+
+
+def ltl_automaton(formula: LtlFormula):
+    """The state-based Büchi automaton of ``formula`` (Spot's ``translate(f, 'BA', 'sbacc')``)
+    as a :class:`~petriplan.spec.automata.Automaton` over ``formula.propositions``."""
+    from petriplan.spec.automata import from_spot
+
+    spot = require_spot()
+    f = spot.formula(formula.normalized or formula.text)
+    aut = spot.translate(f, "BA", "sbacc")
+    return from_spot(
+        aut,
+        formula.propositions,
+        kind="ltl",
+        source=str(formula),
+        stutter_invariant=formula.stutter_invariant,
+        cosafe=formula.cosafe,
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# Evaluation on lasso words (no Spot needed)
+
+
+def evaluate_lasso(
+    tree: Ltl,
+    prefix: Sequence[Iterable[str]],
+    cycle: Sequence[Iterable[str]] = (),
+) -> bool:
+    """Does the word ``prefix . cycle^omega`` satisfy ``tree``?  Letters are sets of region
+    names; an empty ``cycle`` repeats the last letter of ``prefix`` forever."""
+    pre = [frozenset(x) for x in prefix]
+    cyc = [frozenset(x) for x in cycle]
+    if not cyc:
+        if not pre:
+            raise ValueError("an empty word")
+        cyc = [pre.pop()]
+    word = pre + cyc
+    n, loop = len(word), len(pre)
+    succ = np.r_[np.arange(1, n), loop]
+    memo: dict[Ltl, np.ndarray] = {}
+
+    def fix(phi: np.ndarray | None, psi: np.ndarray, until: bool, least: bool) -> np.ndarray:
+        # until: res = psi | (phi & X res);  release: res = psi & (phi | X res)
+        res = np.zeros(n, dtype=bool) if least else np.ones(n, dtype=bool)
+        for _ in range(n + 2):
+            nxt = res[succ]
+            if until:
+                new = psi | ((phi if phi is not None else True) & nxt)
+            else:
+                new = psi & ((phi if phi is not None else False) | nxt)
+            if np.array_equal(new, res):
+                break
+            res = new
+        return res
+
+    def ev(t: Ltl) -> np.ndarray:
+        got = memo.get(t)
+        if got is not None:
+            return got
+        op = t.op
+        if op == "true":
+            r = np.ones(n, dtype=bool)
+        elif op == "false":
+            r = np.zeros(n, dtype=bool)
+        elif op == "ap":
+            r = np.array([t.name in w for w in word], dtype=bool)
+        elif op == "not":
+            r = ~ev(t.args[0])
+        elif op == "and":
+            r = np.logical_and.reduce([ev(a) for a in t.args])
+        elif op == "or":
+            r = np.logical_or.reduce([ev(a) for a in t.args])
+        elif op == "->":
+            r = ~ev(t.args[0]) | ev(t.args[1])
+        elif op == "<->":
+            r = ev(t.args[0]) == ev(t.args[1])
+        elif op == "xor":
+            r = ev(t.args[0]) != ev(t.args[1])
+        elif op == "X":
+            r = ev(t.args[0])[succ]
+        elif op == "F":
+            r = fix(None, ev(t.args[0]), until=True, least=True)
+        elif op == "G":
+            r = fix(None, ev(t.args[0]), until=False, least=False)
+        elif op == "U":
+            r = fix(ev(t.args[0]), ev(t.args[1]), until=True, least=True)
+        elif op == "W":
+            r = fix(ev(t.args[0]), ev(t.args[1]), until=True, least=False)
+        elif op == "R":
+            r = fix(ev(t.args[0]), ev(t.args[1]), until=False, least=False)
+        elif op == "M":
+            r = fix(ev(t.args[0]), ev(t.args[1]), until=False, least=True)
+        else:  # pragma: no cover - the tree is built by _convert
+            raise ValueError(f"unknown LTL operator {op}")
+        memo[t] = r
+        return r
+
+    return bool(ev(tree)[0])
+
+
+_PREC = {"<->": 1, "xor": 1, "->": 2, "or": 3, "and": 4, "U": 5, "R": 5, "W": 5, "M": 5}
+
+
+def format_ltl(t: Ltl, parent: int = 0) -> str:
+    """Spot-compatible text of a tree (fully parenthesised where precedence needs it)."""
+    op = t.op
+    if op == "ap":
+        name = t.name or ""
+        return (
+            name
+            if re.fullmatch(r"[a-zA-Z_][A-Za-z0-9_]*", name)
+            and name
+            not in (
+                "F",
+                "G",
+                "X",
+                "U",
+                "R",
+                "W",
+                "M",
+                "true",
+                "false",
+            )
+            else f'"{name}"'
+        )
+    if op in ("true", "false"):
+        return op
+    if op in _UNARY:
+        sym = "!" if op == "not" else op
+        inner = format_ltl(t.args[0], 6)
+        return f"{sym}{inner}" if op == "not" else f"{sym} {inner}"
+    prec = _PREC[op]
+    sym = {"and": " & ", "or": " | "}.get(op, f" {op} ")
+    text = sym.join(format_ltl(a, prec + (1 if op in _BINARY else 0)) for a in t.args)
+    return f"({text})" if prec <= parent else text
+
+
+def guarantee_text(formula: LtlFormula) -> str:
+    """What the planners guarantee for ``formula`` (one sentence, for messages and plans)."""
+    if formula.cosafe:
+        return (
+            f"'{formula}' is co-safe ({formula.mp_class}): a finite plan suffices; the robots "
+            "stop at its end and the formula holds on the team's word (its last observation "
+            "repeated forever); no suffix cycle is ever needed"
+        )
+    return (
+        f"'{formula}' is not co-safe ({formula.mp_class}): a plan either ends with the robots "
+        "stopped, the formula holding on the word with the last observation repeated forever "
+        "(as in the seed), or ends in a suffix cycle the team repeats forever (a lasso word)"
+    )

@@ -1,0 +1,484 @@
+"""Regular missions: regular expressions over the team's observations (the seed's first class,
+"visit y1, then y2"), compiled to an automaton here (Thompson's construction), without Spot.
+
+Grammar (``;`` is concatenation, ``|`` union; postfix operators bind tightest)::
+
+    regex   := union
+    union   := concat ( "|" concat )*
+    concat  := repeat ( ";" repeat )*
+    repeat  := primary ( "*" | "+" | "?" | "{" n "}" | "{" n "," "}" | "{" n "," m "}" )*
+    primary := "(" regex ")" | "[" pred "]" | "." | "true" | "false" | "!"? REGION
+    pred    := a Boolean formula over regions: ! & | -> <-> ( ) true false
+
+Each *letter* of the team's word is the set of regions occupied by at least one robot, kept once
+while it lasts (the word of :mod:`petriplan.verify_ltl`).  A predicate ``[...]`` matches one
+letter: ``A`` holds when region A is in it.  ``.`` matches any letter, ``A`` is short for
+``[A]`` and ``!A`` for ``[!A]``.  The mission holds when a *prefix* of the team's word matches
+the expression; the first letter is the team's observation at its start.  So:
+
+* "visit y1, then y2": ``.* ; y1 ; .* ; y2``
+* "from y1 go to y2, then y3, avoiding y4 and y5": ``y1 ; [!y4 & !y5]* ; y2 ; [!y4 & !y5]* ; y3``
+  (with ``[!y3 & ...]`` in the first star if y3 must not come before y2)
+* "reach A and B at the same time, never passing C": ``[!C]* ; [A & B & !C]``
+
+Regular missions are co-safe by construction: the planners look for a finite plan.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+from petriplan.errors import SpecError
+from petriplan.spec.automata import (
+    Automaton,
+    Edge,
+    Guard,
+    expr_dnf,
+    letter_mask,
+    suggest,
+    trim,
+)
+
+__all__ = ["RegularMission", "parse_regex", "regex_automaton", "regex_matches", "MAX_NFA_STATES"]
+
+#: bounded repetitions are unrolled; the NFA may not grow beyond this
+MAX_NFA_STATES = 5000
+
+_TOKEN = re.compile(
+    r"\s*(?:(?P<iff><->)|(?P<imp>->)|(?P<num>\d+)|(?P<name>[A-Za-z_][A-Za-z0-9_]*)"
+    r"|(?P<op>[!&|()\[\];*+?.{},]))"
+)
+
+
+@dataclass(frozen=True)
+class _Tok:
+    kind: str
+    text: str
+    col: int
+
+
+@dataclass(frozen=True)
+class RegularMission:
+    """A parsed regular mission: the text, its syntax tree and the regions it names."""
+
+    text: str
+    tree: tuple
+    propositions: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return self.text
+
+
+def _tokens(text: str, source, fld) -> list[_Tok]:
+    toks: list[_Tok] = []
+    pos = 0
+    while pos < len(text):
+        if text[pos].isspace():
+            pos += 1
+            continue
+        m = _TOKEN.match(text, pos)
+        if not m or m.end() == pos:
+            raise SpecError(
+                f"unexpected character {text[pos]!r} in the regular expression",
+                text=text,
+                column=pos + 1,
+                source=source,
+                field=fld,
+            )
+        kind = m.lastgroup
+        tok = m.group(kind)
+        col = m.start(kind) + 1
+        toks.append(_Tok("op" if kind in ("iff", "imp") else kind, tok, col))
+        pos = m.end()
+    toks.append(_Tok("end", "", len(text) + 1))
+    return toks
+
+
+class _Parser:
+    """Regex trees: ("pred", boolexpr), ("cat", a, b), ("alt", a, b), ("star", a),
+    ("plus", a), ("opt", a), ("rep", a, n, m|None).  Boolean expressions over names:
+    ("name", str, col), ("const", bool), ("not", e), ("and", ...), ("or", ...)."""
+
+    def __init__(self, text, source, fld, names):
+        self.text, self.source, self.fld = text, source, fld
+        self.toks = _tokens(text, source, fld)
+        self.i = 0
+        self.names = names
+        self.used: list[str] = []
+
+    def peek(self) -> _Tok:
+        return self.toks[self.i]
+
+    def take(self) -> _Tok:
+        t = self.toks[self.i]
+        self.i += 1
+        return t
+
+    def error(self, msg: str, tok: _Tok | None = None) -> SpecError:
+        tok = tok or self.peek()
+        return SpecError(msg, text=self.text, column=tok.col, source=self.source, field=self.fld)
+
+    def expect(self, text: str, what: str) -> _Tok:
+        t = self.take()
+        if t.text != text:
+            found = "the end" if t.kind == "end" else repr(t.text)
+            raise self.error(f"expected {what}, found {found}", t)
+        return t
+
+    def parse(self):
+        if self.peek().kind == "end":
+            raise self.error("the regular expression is empty")
+        tree = self.union()
+        t = self.peek()
+        if t.kind != "end":
+            hint = (
+                " (write a predicate on one letter in brackets: [A & B])"
+                if t.text
+                in (
+                    "&",
+                    "->",
+                    "<->",
+                )
+                else ""
+            )
+            raise self.error(f"unexpected {t.text!r} (expected ';', '|' or the end){hint}", t)
+        return tree
+
+    def union(self):
+        left = self.concat()
+        while self.peek().text == "|":
+            self.take()
+            left = ("alt", left, self.concat())
+        return left
+
+    def concat(self):
+        left = self.repeat()
+        while self.peek().text == ";":
+            self.take()
+            left = ("cat", left, self.repeat())
+        return left
+
+    def repeat(self):
+        node = self.primary()
+        while True:
+            t = self.peek()
+            if t.text == "*":
+                self.take()
+                node = ("star", node)
+            elif t.text == "+":
+                self.take()
+                node = ("plus", node)
+            elif t.text == "?":
+                self.take()
+                node = ("opt", node)
+            elif t.text == "{":
+                self.take()
+                n_tok = self.take()
+                if n_tok.kind != "num":
+                    raise self.error("expected a repetition count", n_tok)
+                n, m = int(n_tok.text), int(n_tok.text)
+                if self.peek().text == ",":
+                    self.take()
+                    m = int(self.take().text) if self.peek().kind == "num" else None
+                close = self.expect("}", "'}' to close the repetition")
+                if m is not None and m < n:
+                    raise self.error(f"the repetition {{{n},{m}}} has max < min", close)
+                node = ("rep", node, n, m)
+            else:
+                return node
+
+    def primary(self):
+        t = self.peek()
+        if t.text == "(":
+            self.take()
+            node = self.union()
+            self.expect(")", "')'")
+            return node
+        if t.text == "[":
+            self.take()
+            e = self.p_iff()
+            self.expect("]", "']' to close the predicate")
+            return ("pred", e)
+        if t.text == ".":
+            self.take()
+            return ("pred", ("const", True))
+        if t.text == "!" or t.kind == "name":
+            return ("pred", self.p_unary())
+        found = "the end" if t.kind == "end" else repr(t.text)
+        raise self.error(f"expected a letter ([pred], '.', a region or '('), found {found}", t)
+
+    # predicates
+    def p_iff(self):
+        left = self.p_imp()
+        while self.peek().text == "<->":
+            self.take()
+            right = self.p_imp()
+            left = ("or", ("and", left, right), ("and", ("not", left), ("not", right)))
+        return left
+
+    def p_imp(self):
+        left = self.p_or()
+        if self.peek().text == "->":
+            self.take()
+            return ("or", ("not", left), self.p_imp())
+        return left
+
+    def p_or(self):
+        args = [self.p_and()]
+        while self.peek().text == "|":
+            self.take()
+            args.append(self.p_and())
+        return args[0] if len(args) == 1 else ("or", *args)
+
+    def p_and(self):
+        args = [self.p_unary()]
+        while self.peek().text == "&":
+            self.take()
+            args.append(self.p_unary())
+        return args[0] if len(args) == 1 else ("and", *args)
+
+    def p_unary(self):
+        t = self.take()
+        if t.text == "!":
+            return ("not", self.p_unary())
+        if t.text == "(":
+            e = self.p_iff()
+            self.expect(")", "')'")
+            return e
+        if t.text == "[":
+            e = self.p_iff()
+            self.expect("]", "']'")
+            return e
+        if t.kind == "name":
+            if t.text in ("true", "false"):
+                return ("const", t.text == "true")
+            if self.names is not None and t.text not in self.names:
+                hint = suggest(t.text, self.names)
+                raise self.error(
+                    f"unknown region '{t.text}'{hint}; the scenario's regions are: "
+                    f"{', '.join(self.names) or 'none'}",
+                    t,
+                )
+            if t.text not in self.used:
+                self.used.append(t.text)
+            return ("name", t.text)
+        found = "the end" if t.kind == "end" else repr(t.text)
+        raise self.error(f"expected a region, '!', 'true', 'false' or '(', found {found}", t)
+
+
+def parse_regex(
+    text: str,
+    region_names: Sequence[str] | None = None,
+    *,
+    source: str | None = "--regex",
+    field: str | None = None,
+) -> RegularMission:
+    """Parse a regular mission (grammar in the module docstring); raises :class:`SpecError`
+    with the column of a syntax error or an unknown region."""
+    if not isinstance(text, str):
+        raise SpecError("the regular expression must be text", source=source, field=field)
+    p = _Parser(text, source, field, None if region_names is None else tuple(region_names))
+    tree = p.parse()
+    return RegularMission(text, tree, tuple(p.used))
+
+
+# --------------------------------------------------------------------------------------------
+# Thompson construction
+
+
+class _Nfa:
+    def __init__(self, text: str):
+        self.eps: list[list[int]] = []
+        self.sym: list[list[tuple[tuple, int]]] = []  # (boolexpr, dst)
+        self.text = text
+
+    def new(self) -> int:
+        if len(self.eps) >= MAX_NFA_STATES:
+            raise SpecError(
+                f"the regular expression needs more than {MAX_NFA_STATES} automaton states "
+                "(bounded repetitions are unrolled)",
+                text=self.text,
+            )
+        self.eps.append([])
+        self.sym.append([])
+        return len(self.eps) - 1
+
+    def build(self, node) -> tuple[int, int]:
+        op = node[0]
+        if op == "pred":
+            s, e = self.new(), self.new()
+            self.sym[s].append((node[1], e))
+            return s, e
+        if op == "cat":
+            a = self.build(node[1])
+            b = self.build(node[2])
+            self.eps[a[1]].append(b[0])
+            return a[0], b[1]
+        if op == "alt":
+            s, e = self.new(), self.new()
+            for sub in node[1:]:
+                a = self.build(sub)
+                self.eps[s].append(a[0])
+                self.eps[a[1]].append(e)
+            return s, e
+        if op in ("star", "plus", "opt"):
+            s, e = self.new(), self.new()
+            a = self.build(node[1])
+            self.eps[s].append(a[0])
+            self.eps[a[1]].append(e)
+            if op in ("star", "opt"):
+                self.eps[s].append(e)
+            if op in ("star", "plus"):
+                self.eps[a[1]].append(a[0])
+            return s, e
+        if op == "rep":
+            _, sub, n, m = node
+            s = e = self.new()
+            for _ in range(n):
+                a = self.build(sub)
+                self.eps[e].append(a[0])
+                e = a[1]
+            if m is None:
+                a = self.build(("star", sub))
+                self.eps[e].append(a[0])
+                e = a[1]
+            else:
+                end = self.new()
+                self.eps[e].append(end)
+                for _ in range(m - n):
+                    a = self.build(sub)
+                    self.eps[e].append(a[0])
+                    self.eps[a[1]].append(end)
+                    e = a[1]
+                e = end
+            return s, e
+        raise ValueError(op)  # pragma: no cover
+
+    def closure(self, states: Iterable[int]) -> frozenset[int]:
+        seen = set(states)
+        stack = list(seen)
+        while stack:
+            s = stack.pop()
+            for t in self.eps[s]:
+                if t not in seen:
+                    seen.add(t)
+                    stack.append(t)
+        return frozenset(seen)
+
+
+def _index_expr(e, index: dict[str, int]):
+    op = e[0]
+    if op == "name":
+        return ("var", index[e[1]])
+    if op == "const":
+        return e
+    return (op, *[_index_expr(a, index) for a in e[1:]])
+
+
+def _holds(e, letter: frozenset[str]) -> bool:
+    op = e[0]
+    if op == "name":
+        return e[1] in letter
+    if op == "const":
+        return bool(e[1])
+    if op == "not":
+        return not _holds(e[1], letter)
+    if op == "and":
+        return all(_holds(a, letter) for a in e[1:])
+    return any(_holds(a, letter) for a in e[1:])
+
+
+def regex_automaton(mission: RegularMission) -> Automaton:
+    """The Büchi automaton of "some prefix of the word matches": the expression's NFA (Thompson,
+    then epsilon-closure) whose final states are accepting with a ``true`` self-loop."""
+    nfa = _Nfa(mission.text)
+    start, end = nfa.build(mission.tree)
+    props = mission.propositions
+    index = {p: g for g, p in enumerate(props)}
+    # states of the epsilon-free automaton: the start and every target of a letter edge
+    keep = [start] + sorted({d for lst in nfa.sym for _, d in lst} - {start})
+    new_id = {s: i for i, s in enumerate(keep)}
+    edges: list[Edge] = []
+    accepting = set()
+    cache: dict[int, tuple] = {}
+    for q in keep:
+        cl = nfa.closure([q])
+        if end in cl:
+            accepting.add(new_id[q])
+        for r in sorted(cl):
+            for expr, dst in nfa.sym[r]:
+                key = id(expr)
+                if key not in cache:
+                    cache[key] = expr_dnf(_index_expr(expr, index), mission.text)
+                cubes = cache[key]
+                if cubes:
+                    edges.append(Edge(new_id[q], new_id[dst], Guard(cubes)))
+    for a in sorted(accepting):
+        edges.append(Edge(a, a, Guard(((0, 0),))))
+    # merge parallel edges (same src, dst) into one guard
+    merged: dict[tuple[int, int], list] = {}
+    for e in edges:
+        merged.setdefault((e.src, e.dst), []).extend(e.guard.cubes)
+    edges = [Edge(s, d, Guard.of(c)) for (s, d), c in sorted(merged.items())]
+    aut = Automaton(
+        props,
+        len(keep),
+        0,
+        frozenset(accepting),
+        tuple(edges),
+        "regex",
+        mission.text,
+        stutter_invariant=False,
+        cosafe=True,
+    )
+    return trim(aut)
+
+
+def regex_matches(
+    mission: RegularMission,
+    prefix: Sequence[Iterable[str]],
+    cycle: Sequence[Iterable[str]] = (),
+) -> bool:
+    """Does some prefix of ``prefix . cycle^omega`` match?  (An empty ``cycle`` repeats the
+    last letter of ``prefix``.)  Simulates the Thompson automaton directly: independent of
+    :func:`regex_automaton`, for the verifier."""
+    nfa = _Nfa(mission.text)
+    start, end = nfa.build(mission.tree)
+    pre = [frozenset(x) for x in prefix]
+    cyc = [frozenset(x) for x in cycle] or ([pre[-1]] if pre else [])
+    current = nfa.closure([start])
+    if end in current:
+        return True
+    seen: set[tuple[int, frozenset[int]]] = set()
+
+    def advance(states: frozenset[int], letter: frozenset[str]) -> frozenset[int]:
+        nxt = [d for s in states for expr, d in nfa.sym[s] if _holds(expr, letter)]
+        return nfa.closure(nxt)
+
+    for letter in pre:
+        current = advance(current, letter)
+        if end in current:
+            return True
+        if not current:
+            return False
+    if not cyc:
+        return False
+    i = 0
+    while True:
+        key = (i, current)
+        if key in seen:
+            return False
+        seen.add(key)
+        current = advance(current, cyc[i])
+        if end in current:
+            return True
+        if not current:
+            return False
+        i = (i + 1) % len(cyc)
+
+
+def letters_of(mission: RegularMission, regions: Iterable[Iterable[str]]) -> list[int]:
+    """Letters (bit masks over ``mission.propositions``) of region-name sets."""
+    return [letter_mask(r, mission.propositions) for r in regions]

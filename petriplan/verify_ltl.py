@@ -1,0 +1,324 @@
+"""Temporal verification: the team's word read off timed trajectories, judged against an LTL
+formula, a regular mission or a Büchi automaton.
+
+Like :mod:`petriplan.verify` it uses only the scenario's geometry and the trajectories, with the
+same predicates (a region is *observed* while some robot is in its interior shrunk by
+``1e-9`` x the workspace diameter; 3D: the drones' prisms, :mod:`petriplan.shapes3d`).
+
+**The team's word.**  Each robot's trajectory is piecewise linear between its timed points
+``[t, x, y(, z)]`` and the robot stays at its last point.  The instants where some robot
+crosses the boundary of some region's interior are computed exactly (segment against
+boundary); between two consecutive instants the observed set is constant, and the trajectories
+are sampled there (at the midpoint).  The word is the sequence of observed sets, each kept once
+while it lasts (consecutive repetitions removed), starting with the observation at time 0.  A
+plan that stops extends it forever with its last letter (the robots stay), as in the seed; a
+plan with a suffix cycle (the trajectories of one period, starting where the prefix ends) gives
+the lasso ``prefix . cycle^omega``.  Instants alone (a robot touching a boundary) are no
+letters.  ``X`` is therefore "at the next change of the observed set".
+
+The checks: every trajectory starts at its robot's start, its times never decrease, it stays
+in free space; a cycle starts and ends where the prefix ends; the word satisfies the mission.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString
+
+from petriplan.paths.timing import sample
+from petriplan.verify import REL_TOL, _Geometry2D, _Geometry3D
+
+__all__ = ["TemporalVerdict", "team_word", "verify_timed", "mission_holds", "observed_regions"]
+
+
+@dataclass(frozen=True)
+class TemporalVerdict:
+    ok: bool
+    spec: str
+    satisfied: bool
+    #: the word's letters (region names), from time 0
+    word: tuple[tuple[str, ...], ...]
+    #: the time each letter of ``word`` begins
+    times: tuple[float, ...]
+    #: one period of the suffix cycle (empty: the last letter repeats forever)
+    cycle: tuple[tuple[str, ...], ...]
+    problems: tuple[str, ...]
+
+    def summary(self) -> str:
+        if self.ok:
+            tail = " (then the cycle forever)" if self.cycle else " (the last one forever)"
+            return (
+                f"the plan meets the mission '{self.spec}' on the team's word of "
+                f"{len(self.word)} letter(s){tail}"
+            )
+        return "the plan does not meet the mission:\n  - " + "\n  - ".join(self.problems)
+
+
+def format_letter(letter: Sequence[str]) -> str:
+    return "{" + ", ".join(letter) + "}"
+
+
+class _Regions2D:
+    def __init__(self, scenario, tol):
+        self.geo = _Geometry2D(scenario, tol)
+        self.bounds = [inner.boundary for inner in self.geo.interiors]
+
+    def crossings(self, a: np.ndarray, b: np.ndarray) -> list[float]:
+        d = b - a
+        dd = float(d @ d)
+        if dd <= 0:
+            return []
+        seg = LineString([a, b])
+        out: list[float] = []
+        for bd in self.bounds:
+            hit = shapely.intersection(seg, bd)
+            if hit.is_empty:
+                continue
+            pts = shapely.get_coordinates(hit)
+            out.extend(float(((p - a) @ d) / dd) for p in pts)
+        return out
+
+    def observed(self, pts: np.ndarray) -> np.ndarray:
+        """(len(pts), n_regions) bool."""
+        return (
+            np.stack(
+                [
+                    shapely.intersects_xy(inner, pts[:, 0], pts[:, 1])
+                    for inner in self.geo.interiors
+                ],
+                axis=1,
+            )
+            if self.geo.interiors
+            else np.zeros((len(pts), 0), dtype=bool)
+        )
+
+
+class _Regions3D:
+    def __init__(self, scenario, tol):
+        self.geo = _Geometry3D(scenario, tol)
+        self.tol = tol
+        self.fps = []
+        for r in self.geo.regions:
+            inner = r.footprint.buffer(-tol, join_style="mitre") if tol > 0 else r.footprint
+            self.fps.append((inner, inner.boundary, r.zmin + tol, r.zmax - tol))
+
+    def crossings(self, a: np.ndarray, b: np.ndarray) -> list[float]:
+        d = b - a
+        out: list[float] = []
+        for _inner, bd, zlo, zhi in self.fps:
+            if abs(d[2]) > 0:
+                for z in (zlo, zhi):
+                    out.append(float((z - a[2]) / d[2]))
+            dxy = d[:2]
+            dd = float(dxy @ dxy)
+            if dd > 0 and not bd.is_empty:
+                hit = shapely.intersection(LineString([a[:2], b[:2]]), bd)
+                if not hit.is_empty:
+                    for p in shapely.get_coordinates(hit):
+                        out.append(float(((p - a[:2]) @ dxy) / dd))
+        return out
+
+    def observed(self, pts: np.ndarray) -> np.ndarray:
+        return (
+            np.stack([r.contains_points(pts, self.tol) for r in self.geo.regions], axis=1)
+            if self.geo.regions
+            else np.zeros((len(pts), 0), dtype=bool)
+        )
+
+
+def _regions(scenario):
+    tol = REL_TOL * scenario.scale
+    if getattr(scenario, "dim", 2) == 3:
+        return _Regions3D(scenario, tol)
+    return _Regions2D(scenario, tol)
+
+
+def observed_regions(scenario, points: np.ndarray) -> np.ndarray:
+    """(n, n_regions) bool: which region interiors contain each point (the verifier's
+    predicate)."""
+    return _regions(scenario).observed(np.asarray(points, dtype=float))
+
+
+def _event_times(reg, timed: Sequence[np.ndarray]) -> np.ndarray:
+    ev = []
+    for tr in timed:
+        t, p = tr[:, 0], tr[:, 1:]
+        for j in range(len(tr) - 1):
+            if t[j + 1] <= t[j] or np.array_equal(p[j], p[j + 1]):
+                continue
+            for u in reg.crossings(p[j], p[j + 1]):
+                if 0.0 <= u <= 1.0:
+                    ev.append(t[j] + u * (t[j + 1] - t[j]))
+        ev.extend([float(t[0]), float(t[-1])])
+    return np.unique(np.asarray(ev, dtype=float))
+
+
+def team_word(
+    scenario, timed: Sequence[np.ndarray], *, t_begin: float | None = None
+) -> tuple[list[tuple[str, ...]], list[float]]:
+    """The reduced word of timed trajectories (one ``[[t, x, y(, z)], ...]`` array per robot)
+    and the time each letter begins.  ``t_begin`` (default: the earliest time) is where the
+    word starts."""
+    tol = REL_TOL * scenario.scale
+    reg = (
+        _Regions3D(scenario, tol) if getattr(scenario, "dim", 2) == 3 else _Regions2D(scenario, tol)
+    )
+    arrs = [np.asarray(t, dtype=float) for t in timed]
+    events = _event_times(reg, arrs)
+    t0 = float(min(a[0, 0] for a in arrs)) if t_begin is None else float(t_begin)
+    events = events[events >= t0]
+    t_end = float(max(a[-1, 0] for a in arrs))
+    # keep distinct instants (merge round-off)
+    span = max(t_end - t0, 1.0)
+    keep = np.r_[True, np.diff(events) > 1e-12 * span] if len(events) else np.zeros(0, bool)
+    events = events[keep]
+    samples = [t0]
+    starts = [t0]
+    for a, b in zip(events[:-1], events[1:], strict=True):
+        if b > t0:
+            samples.append(0.5 * (max(a, t0) + b))
+            starts.append(max(a, t0))
+    samples.append(t_end + 1.0)
+    starts.append(t_end)
+    ts = np.asarray(samples)
+    obs = np.zeros((len(ts), len(scenario.region_names)), dtype=bool)
+    for a in arrs:
+        obs |= reg.observed(sample(a, ts))
+    names = scenario.region_names
+    word: list[tuple[str, ...]] = []
+    times: list[float] = []
+    for row, s in zip(obs, starts, strict=True):
+        letter = tuple(n for n, on in zip(names, row, strict=True) if on)
+        if not word or word[-1] != letter:
+            word.append(letter)
+            times.append(float(s))
+    return word, times
+
+
+def mission_holds(spec, prefix, cycle=()) -> bool:
+    """Evaluate a mission (an :class:`~petriplan.spec.ltl.LtlFormula`, a
+    :class:`~petriplan.spec.regex.RegularMission` or an
+    :class:`~petriplan.spec.automata.Automaton`) on ``prefix . cycle^omega`` (letters are
+    region-name sets)."""
+    from petriplan.spec.automata import Automaton, accepts_lasso, letter_mask
+    from petriplan.spec.ltl import LtlFormula, evaluate_lasso
+    from petriplan.spec.regex import RegularMission, regex_matches
+
+    if isinstance(spec, LtlFormula):
+        return evaluate_lasso(spec.tree, prefix, cycle)
+    if isinstance(spec, RegularMission):
+        return regex_matches(spec, prefix, cycle)
+    if isinstance(spec, Automaton):
+        props = spec.propositions
+        return accepts_lasso(
+            spec, [letter_mask(x, props) for x in prefix], [letter_mask(x, props) for x in cycle]
+        )
+    raise TypeError(f"not a temporal mission: {type(spec).__name__}")
+
+
+def _explain(spec, prefix, cycle) -> list[str]:
+    from petriplan.spec.ltl import LtlFormula, evaluate_lasso, format_ltl
+
+    shown = ", ".join(format_letter(x) for x in prefix[:12]) + (", ..." if len(prefix) > 12 else "")
+    tail = (
+        " then repeating " + ", ".join(format_letter(x) for x in cycle)
+        if cycle
+        else " (the last letter forever)"
+    )
+    out = []
+    if isinstance(spec, LtlFormula) and spec.tree.op == "and":
+        for c in spec.tree.args:
+            if not evaluate_lasso(c, prefix, cycle):
+                out.append(f"'{format_ltl(c)}' is false on the team's word")
+    out.append(f"the team's word is {shown}{tail}")
+    return out
+
+
+def verify_timed(
+    scenario,
+    spec,
+    timed: Sequence[Sequence[Sequence[float]]],
+    *,
+    cycle: Sequence[Sequence[Sequence[float]]] | None = None,
+    start_tolerance: float | None = None,
+) -> TemporalVerdict:
+    """Judge timed trajectories (one per robot; ``cycle``: one period of a suffix cycle per
+    robot) against the temporal mission ``spec`` (see :func:`mission_holds`)."""
+    tol = REL_TOL * scenario.scale
+    dim = getattr(scenario, "dim", 2)
+    geo = _Geometry3D(scenario, tol) if dim == 3 else _Geometry2D(scenario, tol)
+    problems: list[str] = []
+    text = str(getattr(spec, "text", None) or getattr(spec, "source", None) or spec)
+    if hasattr(spec, "normalized") and spec.normalized:
+        text = spec.normalized
+
+    def check(trs, what) -> list[np.ndarray] | None:
+        if len(trs) != scenario.n_robots:
+            problems.append(
+                f"the {what} has {len(trs)} trajectory(ies), the scenario {scenario.n_robots} "
+                "robot(s)"
+            )
+            return None
+        out = []
+        for r, raw in enumerate(trs):
+            a = np.asarray(raw, dtype=float)
+            if a.ndim != 2 or a.shape[0] == 0 or a.shape[1] != dim + 1:
+                row = "[t, x, y, z]" if dim == 3 else "[t, x, y]"
+                problems.append(f"robot {r}: the {what} is not a list of {row} rows")
+                return None
+            if not np.isfinite(a).all():
+                problems.append(f"robot {r}: the {what} has non-finite values")
+                return None
+            if (np.diff(a[:, 0]) < 0).any():
+                problems.append(f"robot {r}: the {what}'s times decrease")
+            hit = geo.collision(a[:, 1:])
+            if hit is not None:
+                i, why = hit
+                problems.append(f"robot {r}: {what} segment {i} {why}")
+            out.append(a)
+        return out
+
+    pre = check(timed, "trajectory")
+    cyc = check(cycle, "cycle") if cycle is not None else None
+    if pre is None or (cycle is not None and cyc is None):
+        return TemporalVerdict(False, text, False, (), (), (), tuple(problems))
+    allowed = 1e3 * tol if start_tolerance is None else start_tolerance
+    for r, a in enumerate(pre):
+        if np.linalg.norm(a[0, 1:] - scenario.robots[r]) > allowed:
+            problems.append(f"robot {r}: the trajectory does not start at the robot's start")
+    word, times = team_word(scenario, pre)
+    cyc_word: list[tuple[str, ...]] = []
+    if cyc is not None:
+        t_end = max(a[-1, 0] for a in pre)
+        for r, (a, c) in enumerate(zip(pre, cyc, strict=True)):
+            if (
+                np.linalg.norm(c[0, 1:] - a[-1, 1:]) > allowed
+                or np.linalg.norm(c[-1, 1:] - c[0, 1:]) > allowed
+            ):
+                problems.append(
+                    f"robot {r}: the cycle does not start and end where the prefix ends"
+                )
+            if c[0, 0] < t_end - 1e-9 * max(1.0, t_end):
+                problems.append(f"robot {r}: the cycle begins before the prefix ends")
+        letters, _ = team_word(scenario, cyc)
+        for x in letters:
+            if (cyc_word[-1] if cyc_word else word[-1]) != x:
+                cyc_word.append(x)
+        if cyc_word and cyc_word[-1] != word[-1]:
+            problems.append("the cycle does not come back to the observation it began with")
+    satisfied = mission_holds(spec, word, cyc_word)
+    if not satisfied:
+        problems.extend(_explain(spec, word, cyc_word))
+    return TemporalVerdict(
+        ok=not problems,
+        spec=text,
+        satisfied=satisfied,
+        word=tuple(word),
+        times=tuple(times),
+        cycle=tuple(cyc_word),
+        problems=tuple(problems),
+    )
