@@ -1,4 +1,4 @@
-"""``petriplan plan``: plan a Boolean mission, write the plan and a picture."""
+"""``petriplan plan``: plan a Boolean or temporal mission, write the plan and a picture."""
 
 from __future__ import annotations
 
@@ -21,12 +21,39 @@ def add_parser(sub) -> None:
     p = sub.add_parser(
         "plan",
         help="plan a mission for a robot team",
-        description="Plan a Boolean mission on the team's Petri net (MILP on HiGHS), verify the "
-        "plan on the geometry, and write it.  Exit codes: 0 plan found, 2 invalid input, "
-        "3 mission infeasible, 4 solver limit reached without a plan, 1 internal error.",
+        description="Plan a Boolean mission (--spec, or the scenario's) or a temporal one "
+        "(--ltl, --regex, --buchi; see docs/ltl.md) on the team's Petri net (MILP on HiGHS), "
+        "verify the plan on the geometry, and write it.  Exit codes: 0 plan found, 2 invalid "
+        "input, 3 mission infeasible, 4 solver limit reached without a plan, 1 internal error.",
     )
     p.add_argument("scenario", help="scenario file (.yaml, .yml or .json)")
-    p.add_argument("--spec", help="Boolean mission, overriding the scenario's 'spec'")
+    mission = p.add_mutually_exclusive_group()
+    mission.add_argument("--spec", help="Boolean mission, overriding the scenario's 'spec'")
+    mission.add_argument(
+        "--ltl",
+        metavar="FORMULA",
+        help="LTL mission in Spot syntax, e.g. 'F (A & F B) & G !C' (needs petriplan[ltl])",
+    )
+    mission.add_argument(
+        "--regex",
+        metavar="EXPR",
+        help="regular expression over regions, e.g. '.* ; A ; [!C]* ; B' (docs/ltl.md)",
+    )
+    mission.add_argument("--buchi", metavar="FILE.hoa", help="Büchi automaton in HOA format")
+    p.add_argument(
+        "--planner",
+        choices=("petri", "product"),
+        default="petri",
+        help="temporal missions: the Petri-net planner (default) or the transition-system "
+        "x Büchi product baseline",
+    )
+    p.add_argument(
+        "--speed",
+        type=positive_float,
+        default=1.0,
+        metavar="V",
+        help="robot speed for the plan's 'timed' trajectories (units per second, default 1)",
+    )
     p.add_argument("--out", metavar="PLAN.json", help="write the plan here ('-' for stdout)")
     p.add_argument("--plot", metavar="FILE", help="write a picture (.png, .svg or .pdf)")
     p.add_argument(
@@ -103,12 +130,10 @@ def add_parser(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
     from petriplan.errors import InputError
     from petriplan.io.plan_json import plan_document, write_plan
     from petriplan.pipeline import plan_mission
     from petriplan.planners.boolean import BooleanOptions
-    from petriplan.planners.plan import PlanStatus
     from petriplan.scenario import load_scenario
     from petriplan.solve.milp import SolveOptions
 
@@ -124,6 +149,12 @@ def run(args: argparse.Namespace) -> int:
         threads=args.threads,
         backend=args.solver,
     )
+    if args.ltl is not None or args.regex is not None or args.buchi is not None:
+        return _run_temporal(args, scenario, solver, say)
+    if args.planner != "petri":
+        raise InputError(
+            "--planner applies to temporal missions (--ltl, --regex, --buchi)", field="--planner"
+        )
     options = BooleanOptions(
         k=args.k,
         k_max=args.k_max,
@@ -151,19 +182,11 @@ def run(args: argparse.Namespace) -> int:
         hard_options=hard,
     )
     plan = result.plan
-    doc = plan_document(result)
+    doc = plan_document(result, speed=args.speed)
     if args.out:
         write_plan(args.out, doc)
     if args.plot:
-        title = f"{scenario.name}: {result.spec_text}"
-        if scenario.dim == 3:
-            from petriplan.viz.plot3d import plot_plan_3d
-
-            plot_plan_3d(args.plot, scenario, result.paths, title=title)
-        else:
-            from petriplan.viz.plot2d import plot_plan
-
-            plot_plan(args.plot, scenario, result.decomposition, result.paths, title=title)
+        _plot(args.plot, scenario, result.decomposition, result.paths, result.spec_text)
     st = plan.stats
     d = result.decomposition
     say(
@@ -201,6 +224,14 @@ def run(args: argparse.Namespace) -> int:
             )
     else:
         say(f"status    {plan.status.value}: {plan.message}")
+    return _finish(args, plan, say)
+
+
+def _finish(args: argparse.Namespace, plan, say) -> int:
+    """Name the files written; the exit code of the plan's status."""
+    from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
+    from petriplan.planners.plan import PlanStatus
+
     if args.out and args.out != "-":
         say(f"wrote     {args.out}")
     if args.plot:
@@ -208,3 +239,66 @@ def run(args: argparse.Namespace) -> int:
     if plan.status.has_plan:
         return EXIT_OK
     return EXIT_INFEASIBLE if plan.status == PlanStatus.INFEASIBLE else EXIT_LIMIT
+
+
+def _plot(target, scenario, decomposition, paths, mission: str) -> None:
+    title = f"{scenario.name}: {mission}"
+    if scenario.dim == 3:
+        from petriplan.viz.plot3d import plot_plan_3d
+
+        plot_plan_3d(target, scenario, paths, title=title)
+    else:
+        from petriplan.viz.plot2d import plot_plan
+
+        plot_plan(target, scenario, decomposition, paths, title=title)
+
+
+def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
+    """``--ltl``, ``--regex`` or ``--buchi``: plan, verify on the timed trajectories, write."""
+    from petriplan.errors import InputError
+    from petriplan.io.plan_json import write_plan
+    from petriplan.ltl_pipeline import ltl_plan_document, plan_temporal, summary_lines
+
+    for name, value in (("--stages", args.stages), ("--smooth", args.smooth != "midpoint")):
+        if value:
+            raise InputError(f"{name} applies to Boolean missions", field=name)
+    if args.formulation != "crossings":
+        raise InputError("--formulation applies to Boolean missions", field="--formulation")
+    result = plan_temporal(
+        scenario,
+        ltl=args.ltl,
+        regex=args.regex,
+        buchi=args.buchi,
+        planner=args.planner,
+        collisions=args.collisions,
+        k=args.k,
+        k_max=args.k_max,
+        time_limit_s=args.time_limit,
+        lam=args.lam,
+        mu=args.mu,
+        solver=solver,
+        decomposition=args.decomposition,
+        cell_size=args.cell_size,
+        radius=args.radius,
+        speed=args.speed,
+    )
+    plan = result.plan
+    if args.out:
+        write_plan(args.out, ltl_plan_document(result))
+    if args.plot:
+        paths = result.paths
+        if paths is not None and result.cycle_paths is not None:  # prefix, then one period
+            import numpy as np
+
+            paths = tuple(
+                np.vstack([a, b[1:]]) for a, b in zip(paths, result.cycle_paths, strict=True)
+            )
+        _plot(args.plot, scenario, result.decomposition, paths, result.spec_text)
+    d = result.decomposition
+    say(
+        f"scenario  {scenario.name} ({scenario.n_robots} robots, "
+        f"{len(scenario.region_names)} regions)",
+        f"cells     {d.n_cells} {d.method} cells, {result.model.n_transitions} transitions",
+        *summary_lines(result),
+    )
+    return _finish(args, plan, say)

@@ -10,8 +10,9 @@ def add_parser(sub) -> None:
         "verify",
         help="check that a plan meets the mission",
         description="Judge a plan's continuous paths on the scenario's geometry: free space, "
-        "visited and final regions, the mission.  Exit codes: 0 the plan meets the mission, "
-        "3 it does not, 2 invalid input.",
+        "visited and final regions, the mission.  A temporal plan (written for --ltl, --regex "
+        "or --buchi) is judged on its timed trajectories: the team's word against its mission. "
+        " Exit codes: 0 the plan meets the mission, 3 it does not, 2 invalid input.",
     )
     p.add_argument("scenario", help="scenario file")
     p.add_argument("plan", help="plan file (petriplan-plan/1 JSON)")
@@ -30,6 +31,19 @@ def run(args: argparse.Namespace) -> int:
     say = Printer(quiet=args.quiet)
     scenario = load_scenario(args.scenario)
     doc = read_plan(args.plan)
+    if "temporal" in doc.raw:
+        from petriplan.errors import InputError
+        from petriplan.ltl_pipeline import verify_plan_document
+        from petriplan.verify_ltl import format_letter
+
+        if args.spec is not None:
+            raise InputError("--spec does not apply to a temporal plan", field="--spec")
+        tv = verify_plan_document(scenario, doc.raw)
+        say("word: " + " ".join(format_letter(x) for x in tv.word))
+        if tv.cycle:
+            say("cycle: " + " ".join(format_letter(x) for x in tv.cycle))
+        say(tv.summary())
+        return EXIT_OK if tv.ok else EXIT_INFEASIBLE
     if args.spec is not None:
         spec = scenario.parse_spec(args.spec, source="--spec")
     elif doc.spec is not None:

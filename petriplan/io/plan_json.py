@@ -63,13 +63,25 @@ def jsonable(value: Any) -> Any:
     return value
 
 
-def plan_document(result) -> dict[str, Any]:
-    """The plan file content for a :class:`~petriplan.pipeline.MissionResult`."""
+def plan_document(result, *, speed: float = 1.0) -> dict[str, Any]:
+    """The plan file content for a :class:`~petriplan.pipeline.MissionResult`.
+
+    With the paths' plan steps known, every robot also gets ``timed``: rows ``[t, x, y(, z)]``
+    on one clock shared by the team (the synchronised time law of
+    :func:`petriplan.paths.timing.timed_waypoints` at ``speed``), and the document a ``timing``
+    entry naming the law and the speed."""
     plan = result.plan
     scenario = result.scenario
     robots = []
+    timing = None
     if plan.has_plan and result.paths is not None:
         trajs = getattr(result, "trajectories", None)
+        timed = None
+        if trajs is not None:
+            from petriplan.paths.timing import timed_waypoints
+
+            timed = timed_waypoints(trajs, speed)
+            timing = {"law": "synchronised", "speed": float(speed)}
         for r in range(scenario.n_robots):
             entry = {
                 "start": [float(v) for v in scenario.robots[r]],
@@ -78,6 +90,7 @@ def plan_document(result) -> dict[str, Any]:
             }
             if trajs is not None:
                 entry["steps"] = [int(v) for v in trajs[r].steps]
+                entry["timed"] = [[float(v) for v in row] for row in timed[r]]
             robots.append(entry)
     stats = dict(plan.stats)
     stats.update(result.timings)
@@ -95,6 +108,8 @@ def plan_document(result) -> dict[str, Any]:
         "stats": stats,
         "message": plan.message,
     }
+    if timing is not None:
+        doc["timing"] = timing
     if result.verdict is not None:
         doc["verified"] = bool(result.verdict.ok)
     return jsonable(doc)
@@ -120,6 +135,8 @@ class RobotEntry:
     cells: tuple[int, ...] | None
     path: np.ndarray
     steps: tuple[int, ...] | None = None
+    #: rows [t, x, y(, z)] on the team's clock, times non-decreasing
+    timed: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -131,15 +148,16 @@ class PlanDocument:
     raw: dict[str, Any]
 
 
-def _points(value: Any, source: str, field: str) -> np.ndarray:
+def _points(value: Any, source: str, field: str, dims: tuple[int, ...] = (2, 3)) -> np.ndarray:
+    what = "[x, y]" if dims == (2, 3) else "[t, x, y]"
     if not isinstance(value, list) or not value:
         raise PlanFileError(
-            "expected a non-empty list of points [x, y]", source=source, field=field
+            f"expected a non-empty list of points {what}", source=source, field=field
         )
     dim = None
     for i, p in enumerate(value):
-        if not isinstance(p, list) or len(p) not in (2, 3):
-            raise PlanFileError("expected a point [x, y]", source=source, field=f"{field}[{i}]")
+        if not isinstance(p, list) or len(p) not in dims:
+            raise PlanFileError(f"expected a point {what}", source=source, field=f"{field}[{i}]")
         for j, v in enumerate(p):
             if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
                 raise PlanFileError(
@@ -221,7 +239,17 @@ def read_plan(path: str) -> PlanDocument:
                     field=f"{fld}.steps",
                 )
             steps = tuple(steps)
-        robots.append(RobotEntry(start, cells, pts, steps))
+        timed = r.get("timed")
+        if timed is not None:
+            timed = _points(timed, source, f"{fld}.timed", dims=(3, 4))
+            if timed.shape[1] != pts.shape[1] + 1 or np.any(np.diff(timed[:, 0]) < 0):
+                raise PlanFileError(
+                    f"expected rows [t, {', '.join('xyz'[: pts.shape[1]])}] with "
+                    "non-decreasing times",
+                    source=source,
+                    field=f"{fld}.timed",
+                )
+        robots.append(RobotEntry(start, cells, pts, steps, timed))
     stats = data.get("stats") or {}
     if not isinstance(stats, dict):
         raise PlanFileError("expected an object", source=source, field="stats")
