@@ -101,6 +101,9 @@ def _scenario(spec: dict):
     )
 
 
+PETRI_REPEATS = 5
+
+
 def worker(spec: dict) -> dict:
     from petriplan.geometry import decompose
     from petriplan.petri import team_model
@@ -143,10 +146,20 @@ def worker(spec: dict) -> dict:
                 max_states=spec["max_states"],
             ),
         )
+        seconds = time.perf_counter() - t0
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     else:
         plan = plan_ltl_petri(model, aut, LtlPetriOptions())
-    seconds = time.perf_counter() - t0
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        # milliseconds: the median of PETRI_REPEATS runs, each on a freshly built team model
+        # (the first run also pays the process's one-time lazy imports)
+        times = [time.perf_counter() - t0]
+        for _ in range(PETRI_REPEATS - 1):
+            fresh = team_model(dec, sc.robots)
+            t1 = time.perf_counter()
+            plan_ltl_petri(fresh, aut, LtlPetriOptions())
+            times.append(time.perf_counter() - t1)
+        seconds = float(np.median(times))
     st = plan.stats
     return {
         "cells": model.n_places,
@@ -344,7 +357,9 @@ def main() -> None:
         "## LTL missions (`bench/ltl.py`)\n\n"
         f"Machine: {machine()}; Spot {_spot_version()}.  Each planner runs alone in a fresh "
         "process; *s* is the planner's wall-clock time (automaton translated and HiGHS warmed "
-        "up before), *MB* the growth of the process's peak RSS while it ran.  Baseline caps: "
+        f"up before; the Petri net's: the median of {PETRI_REPEATS} runs on freshly built team "
+        "models, the baseline's: one run), *MB* the growth of the process's peak RSS while it "
+        "ran.  Baseline caps: "
         f"{args.baseline_states:,} product states, {args.baseline_memory:g} MB (estimated "
         f"arrays), {args.baseline_time:g} s.  *symmetric*: team states are multisets (sound for "
         "identical robots); *labelled*: the classical synchronous product of every robot's "
