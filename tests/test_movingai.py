@@ -183,6 +183,16 @@ def test_cli_writes_a_checked_plan(tmp_path, capsys):
     # every robot passes the one-cell gap at (x=2, y=3): one stage each
     assert doc["stats"]["stages"] == 3
     assert read_plan(str(out)).status == "optimal"
+    # timed rows: sampled at every integer step they give the path back (unit steps)
+    assert doc["timing"] == {"law": "unit steps", "speed": 1.0}
+    for r in doc["robots"]:
+        timed = np.asarray(r["timed"])
+        path = np.asarray(r["path"])
+        assert timed[0, 0] == 0 and timed[-1, 0] == len(path) - 1
+        steps = np.arange(len(path))
+        back = np.stack([np.interp(steps, timed[:, 0], timed[:, c]) for c in (1, 2)], axis=1)
+        assert np.allclose(back, path)
+        assert len(timed) <= len(path)
 
 
 def test_cli_first_and_seed_options(tmp_path, capsys):

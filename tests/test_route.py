@@ -197,6 +197,9 @@ def test_cli_route_writes_a_one_robot_plan(tmp_path, capsys):
     assert raw["decomposition"]["robot_radius"] == 0.2
     steps = raw["robots"][0]["steps"]
     assert steps[0] == 0 and steps == sorted(steps) and len(steps) == len(rob.path)
+    timed = np.asarray(raw["robots"][0]["timed"])  # one robot at speed 1: t is arc length
+    assert np.allclose(timed[:, 1:], rob.path)
+    assert np.allclose(np.diff(timed[:, 0]), np.linalg.norm(np.diff(rob.path, axis=0), axis=1))
     assert png.stat().st_size > 0
     # the route plan is a plan: the verifier accepts it on a one-robot scenario starting there
     one = tmp_path / "one.yaml"

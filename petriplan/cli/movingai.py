@@ -124,6 +124,24 @@ def _soft_plan(grid, starts, goals, time_limit):
     return plan_boolean(model, spec, options)
 
 
+def _unit_step_timed(path) -> list[list[float]]:
+    """Rows ``[t, x, y]`` of a grid path with one point per unit step (one cell side a time
+    unit): the rows where the robot starts, stops or sets off again, and the last one; the
+    trajectory is piecewise linear between them and the robot waits where two rows share a
+    point."""
+    import numpy as np
+
+    p = np.asarray(path, dtype=float)
+    k = len(p) - 1
+    moved = np.any(p[1:] != p[:-1], axis=1)  # step i -> i+1 moves
+    keep = np.zeros(k + 1, dtype=bool)
+    keep[0] = keep[k] = True
+    keep[1:] |= moved  # arrivals
+    keep[:-1] |= moved  # departures
+    idx = np.flatnonzero(keep)
+    return [[float(i), float(p[i, 0]), float(p[i, 1])] for i in idx]
+
+
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
@@ -181,6 +199,7 @@ def run(args: argparse.Namespace) -> int:
                 "goal": centres[plan.runs[r, -1]].tolist(),
                 "cells": plan.runs[r].tolist(),
                 "path": paths[r].tolist(),
+                "timed": _unit_step_timed(paths[r]),
             })
     stats = dict(plan.stats)
     if verdict is not None:
@@ -202,6 +221,8 @@ def run(args: argparse.Namespace) -> int:
         "stats": stats,
         "message": plan.message,
     }
+    if plan.has_plan:
+        doc["timing"] = {"law": "unit steps", "speed": 1.0}
     if verdict is not None:
         doc["verified"] = bool(verdict.ok)
     if args.out:

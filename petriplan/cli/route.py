@@ -141,12 +141,15 @@ def run(args: argparse.Namespace) -> int:
         verdict = verify_paths(one, Const(True), [result.trajectory.points])
         if not verdict.ok:
             raise InternalError("the route fails verification: " + "; ".join(verdict.problems))
+        from petriplan.paths.timing import timed_waypoints
+
         robots.append(
             {
                 "start": start,
                 "cells": result.cells,
                 "path": result.trajectory.points,
                 "steps": result.trajectory.steps,
+                "timed": timed_waypoints([result.trajectory], 1.0)[0],
             }
         )
     status = result.status.value
@@ -171,6 +174,8 @@ def run(args: argparse.Namespace) -> int:
         },
         "message": message,
     }
+    if result.found:
+        doc["timing"] = {"law": "synchronised", "speed": 1.0}
     if verdict is not None:
         doc["verified"] = bool(verdict.ok)
     doc = jsonable(doc)
