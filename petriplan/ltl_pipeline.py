@@ -361,7 +361,11 @@ def plan_temporal(
 
     from petriplan.solve.milp import SolveOptions
 
-    given = [(n, v) for n, v in (("--ltl", ltl), ("--regex", regex), ("--buchi", buchi)) if v]
+    given = [
+        (n, v)
+        for n, v in (("--ltl", ltl), ("--regex", regex), ("--buchi", buchi))
+        if v is not None
+    ]
     if len(given) != 1:
         raise InputError("give exactly one of --ltl, --regex and --buchi", field="mission")
     option, value = given[0]
@@ -371,6 +375,8 @@ def plan_temporal(
     kind = {"--ltl": "ltl", "--regex": "regex", "--buchi": "hoa"}[option]
     source = option
     if kind == "hoa":
+        if not str(value).strip():
+            raise InputError("give the path of a HOA file", field="--buchi")
         path = Path(value)
         try:
             value = path.read_text(encoding="utf-8")

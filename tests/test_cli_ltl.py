@@ -90,6 +90,8 @@ def test_bad_temporal_command_lines_are_input_errors(tmp_path, capsys):
         (["--regex", ".* ; Y1", "--smooth", "l1"], "--smooth"),
         (["--regex", ".* ; Y1", "--planner", "product", "--k", "3"], "Petri-net planner"),
         (["--planner", "product"], "temporal missions"),
+        (["--regex", ""], "empty"),
+        (["--buchi", ""], "path of a HOA file"),
     ]
     for args, fragment in cases:
         code, out = _plan(tmp_path, *args)

@@ -125,9 +125,8 @@ def _candidates(aut, S0, stay, lasso: bool, max_stages: int, every: bool, cap: i
                         continue
                     if len(nxt) < cap:
                         nxt.append(((*states, dst), (*stages, st)))
-        if lasso:
-            # a cycle may also close on the state it leaves (a self-loop stage)
-            pass
+        # (cycles that close on a self-loop of the state they leave are not enumerated here;
+        # the quotient check and the composed MILP cover them)
         level = nxt
         if not level:
             return
