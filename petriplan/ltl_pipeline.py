@@ -8,10 +8,12 @@ continuous, timed trajectories.
 
 Trajectories of temporal plans go from cell centroid to cell centroid through the midpoint of
 the shared edge (face, in 3D), on the synchronised time law of :mod:`petriplan.paths.timing`:
-at every marking of the plan every robot is at the centroid of its cell, inside it, so the
-team's observation there is exactly the marking's letter, and in each step the one robot that
-changes its letter shows the crossing letter on the shared edge (the word of
-:mod:`petriplan.planners.ltl_common`).
+at every marking of the plan every robot is inside its cell (at its centroid, or still at its
+start before its first move; a robot that never moves stays at its start), so the team's
+observation there is exactly the marking's letter, and in each step the one robot that changes
+its letter shows the crossing letter on the shared edge (the word of
+:mod:`petriplan.planners.ltl_common`).  A lasso plan's robots go to their first centroid
+first, since its cycle starts and ends at the centroids.
 """
 
 from __future__ import annotations
@@ -143,12 +145,19 @@ def parse_mission(scenario, spec, kind: str = "ltl", *, source: str | None = Non
 
 
 def centroid_trajectories(
-    decomposition, runs: np.ndarray, starts: np.ndarray, *, from_centroids: bool = False
+    decomposition,
+    runs: np.ndarray,
+    starts: np.ndarray,
+    *,
+    from_centroids: bool = False,
+    direct_start: bool = False,
 ) -> tuple[Trajectory, ...]:
     """Per robot: its start, the centroid of its first cell, then for every move the midpoint
     of the shared edge and the centroid of the next cell, all reached in the step of the move
     (the start-to-centroid leg in step 1).  ``from_centroids``: the robots start at the
-    centroids of their first cells (a suffix cycle)."""
+    centroids of their first cells (a suffix cycle).  ``direct_start``: a robot goes from its
+    start straight to the midpoint of its first crossing (its cell is convex and shows one
+    letter, so the word is the same) and a robot that never moves stays at its start."""
     d = decomposition
     out = []
     for r in range(runs.shape[0]):
@@ -158,7 +167,10 @@ def centroid_trajectories(
             pts, steps = [d.centroids[c0]], [0]
         else:
             pts, steps = [np.asarray(starts[r], dtype=float)], [0]
-            if np.linalg.norm(pts[0] - d.centroids[c0]) > 1e-12 * d.scale:
+            if (
+                not direct_start
+                and np.linalg.norm(pts[0] - d.centroids[c0]) > 1e-12 * d.scale
+            ):
                 pts.append(d.centroids[c0])
                 steps.append(1)
         cell = c0
@@ -247,7 +259,10 @@ def plan_ltl_mission(
     t3 = time.perf_counter()
     paths = trajs = timed = cyc_paths = timed_cyc = verdict = None
     if plan.has_plan:
-        trajs = centroid_trajectories(dec, plan.runs, scenario.robots)
+        # a lasso's cycle starts at the centroids, so its prefix must end there
+        trajs = centroid_trajectories(
+            dec, plan.runs, scenario.robots, direct_start=not plan.is_lasso
+        )
         paths = tuple(t.points for t in trajs)
         timed = tuple(timed_waypoints(trajs, speed))
         if plan.is_lasso:

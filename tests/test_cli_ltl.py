@@ -42,6 +42,12 @@ def test_ltl_plan_written_timed_and_verified_again(tmp_path, capsys, planner):
         assert np.allclose(timed[-1, 1:], r["path"][-1])
         ends.add(round(float(timed[-1, 0]), 9))
     assert len(ends) == 1  # one clock: every robot's last row is at the team's final time
+    # a robot whose run never leaves its cell stays at its start (no detour to the centroid)
+    still = [r for r in raw["robots"] if len(set(r["cells"])) == 1]
+    for r in still:
+        assert np.allclose(np.asarray(r["timed"])[:, 1:], r["start"])
+    if planner == "petri":
+        assert still  # one robot does the whole mission
     doc = read_plan(str(out))
     assert all(rob.timed is not None for rob in doc.robots)
     capsys.readouterr()

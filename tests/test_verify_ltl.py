@@ -275,7 +275,7 @@ def test_plan_files_are_verified_again(tmp_path, seed_scenario, kind, text):
     doc = json.loads(to_json(ltl_plan_document(r)))
     assert verify_plan_document(seed_scenario, doc).ok
     rows = doc["robots"][0]["timed"]
-    rows.insert(1, [rows[0][0], 10.0, 3.0])  # robot 0 jumps away and back through an obstacle
+    rows.insert(1, [rows[0][0], 6.0, 5.0])  # robot 0 jumps into an obstacle and back
     v = verify_plan_document(seed_scenario, doc)
     assert not v.ok and any("crosses an obstacle" in p for p in v.problems)
     for entry in doc["robots"]:  # nobody moves: the word is the start's letter forever
