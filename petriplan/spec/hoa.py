@@ -1,0 +1,373 @@
+"""The HOA format (Hanoi Omega-Automata, v1) for :class:`~petriplan.spec.automata.Automaton`,
+without Spot.
+
+:func:`read_hoa` reads one automaton: Büchi or generalised Büchi acceptance (``Inf(0)``,
+``Inf(0)&Inf(1)&...``, or ``t``), acceptance marks on states or on edges, labels on edges or on
+states, aliases and several start states.  Generalised and edge-based acceptance is turned into
+a state-based Büchi automaton (degeneralisation), and the result is trimmed
+(:func:`~petriplan.spec.automata.trim`).  Problems raise :class:`~petriplan.errors.SpecError`
+naming their line.  :func:`to_hoa` writes a state-based Büchi automaton that :func:`read_hoa`
+reads back.
+
+Both are also importable from :mod:`petriplan.spec.automata`.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from petriplan.errors import SpecError
+from petriplan.spec.automata import Automaton, Edge, Guard, _bits, expr_dnf, trim
+
+__all__ = ["read_hoa", "to_hoa"]
+
+
+# --------------------------------------------------------------------------------------------
+# HOA reader (Büchi and generalised Büchi; labels on edges or states)
+
+_HOA_TOKEN = re.compile(
+    r"""\s*(?:(?P<comment>/\*.*?\*/)|(?P<string>"(?:[^"\\]|\\.)*")|(?P<header>[A-Za-z_][A-Za-z0-9_-]*:)
+        |(?P<body>--BODY--|--END--|--ABORT--)|(?P<int>\d+)|(?P<ident>@?[A-Za-z_][A-Za-z0-9_-]*)
+        |(?P<punct>[\[\]{}()&|!]))""",
+    re.S | re.X,
+)
+
+
+@dataclass(frozen=True)
+class _HTok:
+    kind: str
+    text: str
+    line: int
+
+
+def _hoa_tokens(text: str, source: str) -> list[_HTok]:
+    out: list[_HTok] = []
+    pos = 0
+    line = 1
+    while pos < len(text):
+        m = _HOA_TOKEN.match(text, pos)
+        if not m or m.end() == pos:
+            rest = text[pos:]
+            if not rest.strip():
+                break
+            skipped = len(rest) - len(rest.lstrip())
+            line += text[pos : pos + skipped].count("\n")
+            raise SpecError(
+                f"unexpected character {rest.lstrip()[0]!r} in the HOA automaton",
+                source=source,
+                line=line,
+            )
+        line += text[pos : m.start(m.lastgroup)].count("\n")
+        kind = m.lastgroup
+        tok = m.group(kind)
+        if kind != "comment":
+            out.append(_HTok(kind, tok, line))
+        line += tok.count("\n")
+        pos = m.end()
+    return out
+
+
+class _HoaParser:
+    def __init__(self, text: str, source: str):
+        self.toks = _hoa_tokens(text, source)
+        self.i = 0
+        self.source = source
+
+    def error(self, msg: str, tok: _HTok | None = None) -> SpecError:
+        tok = tok or self.peek()
+        return SpecError(msg, source=self.source, line=tok.line if tok else None)
+
+    def peek(self) -> _HTok | None:
+        return self.toks[self.i] if self.i < len(self.toks) else None
+
+    def next(self) -> _HTok:
+        t = self.peek()
+        if t is None:
+            last = self.toks[-1] if self.toks else None
+            raise self.error("unexpected end of the HOA automaton", last)
+        self.i += 1
+        return t
+
+    def expect_int(self, what: str) -> int:
+        t = self.next()
+        if t.kind != "int":
+            raise self.error(f"expected {what} (a number), found {t.text!r}", t)
+        return int(t.text)
+
+    # label expressions: or := and ("|" and)*; and := not ("&" not)*; not := "!" not | atom
+    def label(self, aliases: dict, n_ap: int):
+        t = self.next()
+        if t.text != "[":
+            raise self.error(f"expected '[' to open a label, found {t.text!r}", t)
+        e = self._or(aliases, n_ap)
+        t = self.next()
+        if t.text != "]":
+            raise self.error(f"expected ']' to close the label, found {t.text!r}", t)
+        return e
+
+    def _or(self, aliases, n_ap):
+        args = [self._and(aliases, n_ap)]
+        while self.peek() is not None and self.peek().text == "|":
+            self.next()
+            args.append(self._and(aliases, n_ap))
+        return args[0] if len(args) == 1 else ("or", *args)
+
+    def _and(self, aliases, n_ap):
+        args = [self._not(aliases, n_ap)]
+        while self.peek() is not None and self.peek().text == "&":
+            self.next()
+            args.append(self._not(aliases, n_ap))
+        return args[0] if len(args) == 1 else ("and", *args)
+
+    def _not(self, aliases, n_ap):
+        t = self.next()
+        if t.text == "!":
+            return ("not", self._not(aliases, n_ap))
+        if t.text == "(":
+            e = self._or(aliases, n_ap)
+            c = self.next()
+            if c.text != ")":
+                raise self.error(f"expected ')', found {c.text!r}", c)
+            return e
+        if t.kind == "int":
+            g = int(t.text)
+            if g >= n_ap:
+                raise self.error(f"proposition {g} is not declared (AP: has {n_ap})", t)
+            return ("var", g)
+        if t.text == "t":
+            return ("const", True)
+        if t.text == "f":
+            return ("const", False)
+        if t.text.startswith("@"):
+            if t.text not in aliases:
+                raise self.error(f"undefined alias {t.text}", t)
+            return aliases[t.text]
+        raise self.error(f"unexpected {t.text!r} in a label", t)
+
+    def marks(self) -> set[int]:
+        out: set[int] = set()
+        if self.peek() is not None and self.peek().text == "{":
+            self.next()
+            while True:
+                t = self.next()
+                if t.text == "}":
+                    break
+                if t.kind != "int":
+                    raise self.error(f"expected an acceptance set number, found {t.text!r}", t)
+                out.add(int(t.text))
+        return out
+
+
+def _parse_acceptance(tokens: list[_HTok], n_sets: int, p: _HoaParser) -> int | None:
+    """Number k of Inf sets of a generalised Büchi condition ``Inf(0)&...&Inf(k-1)``
+    (in any order), or None for ``t`` (every run is accepting)."""
+    text = " ".join(t.text for t in tokens)
+    compact = text.replace(" ", "")
+    if compact == "t":
+        return None
+    sets = re.findall(r"Inf\((\d+)\)", compact)
+    if sets and re.fullmatch(r"Inf\(\d+\)(&Inf\(\d+\))*", compact):
+        ids = sorted(int(s) for s in sets)
+        if ids == list(range(n_sets)):
+            return n_sets
+    line = tokens[0].line if tokens else None
+    raise SpecError(
+        f"unsupported acceptance condition '{compact}': only Büchi (Inf(0)), generalised Büchi "
+        "(Inf(0)&Inf(1)&...) and t are supported",
+        source=p.source,
+        line=line,
+    )
+
+
+def read_hoa(text: str, *, source: str = "<hoa>") -> Automaton:
+    """Read one automaton in the HOA format (v1): Büchi or generalised Büchi acceptance with
+    marks on states or on edges, labels on edges (``[0 & !1]``) or on states, aliases, several
+    start states.  Generalised and edge-based acceptance is turned into a state-based Büchi
+    automaton (degeneralisation).  Raises :class:`SpecError` naming the line of a problem."""
+    p = _HoaParser(text, source)
+    headers: dict[str, list[_HTok]] = {}
+    aliases: dict[str, tuple] = {}
+    starts: list[int] = []
+    ap: list[str] = []
+    n_states = None
+    first = p.peek()
+    if first is None or first.text != "HOA:":
+        raise p.error("not an HOA automaton (it must begin with 'HOA: v1')", first)
+    while True:
+        t = p.next()
+        if t.kind == "body" and t.text == "--BODY--":
+            break
+        if t.kind != "header":
+            raise p.error(f"expected a header item or --BODY--, found {t.text!r}", t)
+        name = t.text[:-1]
+        vals: list[_HTok] = []
+        while p.peek() is not None and p.peek().kind not in ("header", "body"):
+            vals.append(p.next())
+        if name == "Start":
+            if any(v.text == "&" for v in vals):
+                raise p.error(
+                    "alternating automata (a conjunction of start states) are not supported", t
+                )
+            starts.extend(int(v.text) for v in vals if v.kind == "int")
+        elif name == "States":
+            n_states = int(vals[0].text) if vals and vals[0].kind == "int" else None
+        elif name == "AP":
+            if not vals or vals[0].kind != "int":
+                raise p.error("AP: needs a count and the names", t)
+            ap = [v.text[1:-1].encode().decode("unicode_escape") for v in vals[1:]]
+            if len(ap) != int(vals[0].text):
+                raise p.error(f"AP: announces {vals[0].text} propositions and names {len(ap)}", t)
+        elif name == "Alias":
+            sub = _HoaParser("", source)
+            sub.toks = [_HTok("punct", "[", t.line), *vals[1:], _HTok("punct", "]", t.line)]
+            aliases[vals[0].text] = sub.label(aliases, len(ap) if ap else 10**9)
+        headers[name] = vals
+    if "Acceptance" not in headers:
+        raise p.error("missing 'Acceptance:' header", first)
+    acc_vals = headers["Acceptance"]
+    n_sets = int(acc_vals[0].text) if acc_vals and acc_vals[0].kind == "int" else 0
+    k_sets = _parse_acceptance(acc_vals[1:], n_sets, p)
+    # body
+    state_edges: dict[int, list[tuple[tuple, int, set[int]]]] = {}
+    state_marks: dict[int, set[int]] = {}
+    while True:
+        t = p.next()
+        if t.kind == "body" and t.text == "--END--":
+            break
+        if t.kind == "body" and t.text == "--ABORT--":
+            raise p.error("the automaton was aborted (--ABORT--)", t)
+        if t.text != "State:":
+            raise p.error(f"expected 'State:' or --END--, found {t.text!r}", t)
+        slabel = None
+        if p.peek() is not None and p.peek().text == "[":
+            slabel = p.label(aliases, len(ap))
+        s = p.expect_int("a state number")
+        if p.peek() is not None and p.peek().kind == "string":
+            p.next()
+        state_marks[s] = p.marks()
+        lst = state_edges.setdefault(s, [])
+        while p.peek() is not None and p.peek().text not in ("State:",) and p.peek().kind != "body":
+            lab = slabel
+            if p.peek().text == "[":
+                if slabel is not None:
+                    raise p.error("labels on both a state and its edges")
+                lab = p.label(aliases, len(ap))
+            elif slabel is None:
+                raise p.error("implicit (unlabelled) edges are not supported; label every edge")
+            dst = p.expect_int("a destination state")
+            if p.peek() is not None and p.peek().text == "&":
+                raise p.error("alternating automata (universal edges) are not supported")
+            lst.append((lab, dst, p.marks()))
+    n = n_states if n_states is not None else (max(list(state_edges) + [-1]) + 1)
+    for s, edges in state_edges.items():
+        if s >= n:
+            raise SpecError(f"state {s} is beyond 'States: {n}'", source=source)
+        for _, d, _ in edges:
+            if d >= n:
+                raise SpecError(f"edge {s} -> {d} leads beyond 'States: {n}'", source=source)
+    if not starts:
+        raise SpecError(
+            "missing 'Start:' header (the automaton has no initial state)", source=source
+        )
+    for s0 in starts:
+        if s0 >= n:
+            raise SpecError(f"start state {s0} is beyond 'States: {n}'", source=source)
+    raw = []  # (src, dst, cubes, marks)
+    for s, edges in state_edges.items():
+        for lab, d, marks in edges:
+            cubes = expr_dnf(lab, source)
+            if cubes:
+                raw.append((s, d, cubes, marks | state_marks.get(s, set())))
+    props = tuple(ap)
+    stutter = "stutter-invariant" in {v.text for v in headers.get("properties", [])}
+    return _build_buchi(n, starts, raw, k_sets, state_marks, props, source, stutter)
+
+
+def _build_buchi(n, starts, raw, k_sets, state_marks, props, source, stutter) -> Automaton:
+    """State-based Büchi automaton from edges with acceptance marks (degeneralising)."""
+    state_based = k_sets == 1 and all(not (m - state_marks.get(s, set())) for s, _, _, m in raw)
+    if k_sets is None or state_based:
+        if k_sets is None:
+            accepting = frozenset(range(n))
+        else:
+            accepting = frozenset(s for s in range(n) if 0 in state_marks.get(s, set()))
+        edges = [Edge(s, d, Guard(c)) for s, d, c, _ in raw]
+        nodes = n
+        init = starts[0]
+    else:
+        # (state, level) for level 0..k; level k is accepting and resets
+        k = k_sets
+
+        def nid(s, j):
+            return s * (k + 1) + j
+
+        edges = []
+        for s, d, c, marks in raw:
+            for j in range(k + 1):
+                jj = 0 if j == k else j
+                while jj < k and jj in marks:
+                    jj += 1
+                edges.append(Edge(nid(s, j), nid(d, jj), Guard(c)))
+        nodes = n * (k + 1)
+        accepting = frozenset(nid(s, k) for s in range(n))
+        init = nid(starts[0], 0)
+        starts = [nid(s, 0) for s in starts]
+    if len(starts) > 1:  # a fresh initial state with the edges of every start state
+        fresh = nodes
+        nodes += 1
+        edges += [Edge(fresh, e.dst, e.guard) for e in list(edges) if e.src in starts]
+        init = fresh
+    aut = Automaton(props, nodes, init, accepting, tuple(edges), "hoa", source, stutter, False)
+    aut = trim(aut)
+    return Automaton(
+        aut.propositions,
+        aut.n_states,
+        aut.initial,
+        aut.accepting,
+        aut.edges,
+        aut.kind,
+        aut.source,
+        aut.stutter_invariant,
+        aut.is_terminal,
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# HOA writer
+
+
+def to_hoa(aut: Automaton, name: str | None = None) -> str:
+    """The automaton in the HOA format (state-based Büchi; :func:`read_hoa` reads it back)."""
+    props = aut.propositions
+
+    def label(g: Guard) -> str:
+        if g.is_true:
+            return "t"
+        terms = []
+        for p, n in g.cubes:
+            lits = [str(i) for i in _bits(p)] + [f"!{i}" for i in _bits(n)]
+            terms.append("&".join(lits) if lits else "t")
+        return " | ".join(terms) if terms else "f"
+
+    quoted = " ".join('"' + p.replace("\\", "\\\\").replace('"', '\\"') + '"' for p in props)
+    lines = ["HOA: v1"]
+    if name:
+        lines.append('name: "' + name.replace('"', "'") + '"')
+    lines += [
+        f"States: {aut.n_states}",
+        f"Start: {aut.initial}",
+        f"AP: {len(props)} {quoted}".rstrip(),
+        "acc-name: Buchi",
+        "Acceptance: 1 Inf(0)",
+        "properties: trans-labels explicit-labels state-acc"
+        + (" stutter-invariant" if aut.stutter_invariant else ""),
+        "--BODY--",
+    ]
+    for s in range(aut.n_states):
+        lines.append(f"State: {s}" + (" {0}" if s in aut.accepting else ""))
+        for i in aut.out_edges[s]:
+            e = aut.edges[i]
+            lines.append(f"[{label(e.guard)}] {e.dst}")
+    lines.append("--END--")
+    return "\n".join(lines) + "\n"
