@@ -1,0 +1,295 @@
+"""The k-step MILP of Boolean-specification planning (the seed's formulation (2)).
+
+::
+
+    min  lambda * w' * sum_i sigma_i + mu * b
+    s.t. m_i = m_{i-1} + C sigma_i,  m_{i-1} - Pre sigma_i >= 0             i = 1..k
+         one row per clause: sum_g alpha_j(g) x_g >= 1 + sum_g min(alpha_j(g), 0)
+         N x_g >= V_g m_k,  x_g <= V_g m_k                                 final propositions
+         N (k+1) x_g >= V_g sum_{i=0..k} m_i,  x_g <= V_g sum_{i=0..k} m_i  trajectory propositions
+         Post sum_i sigma_i <= b 1                                          congestion
+         sigma_i integer >= 0, m_i >= 0, x binary, b >= 0
+
+Columns: ``m_1..m_k`` (k|P|), ``sigma_1..sigma_k`` (k|T|), trajectory ``x^T`` (|Pi|), final
+``x^F`` (|Pi|), ``b``, then the Tseitin auxiliaries of a non-CNF formula.  A CNF formula gives
+k(|P|+|T|) + 2|Pi| + 1 variables, k|T| integer, 2|Pi| binary, k|P| equalities and
+k|P| + clauses + 4|Pi| + |P| inequalities.
+
+:class:`BooleanLayout` holds the column offsets of these blocks and :func:`build_boolean_milp`
+writes the rows (with ``aggregate=True`` also the horizon-free relaxation that
+:mod:`petriplan.planners.boolean_relax` solves).  :func:`_extract` reads an optimum back as
+markings and firing counts, and :func:`_completion` completes an LP point whose firing counts
+are integral into a full MILP solution.  Choosing the horizon k is
+:mod:`petriplan.planners.boolean`'s job.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from petriplan.errors import InputError
+from petriplan.petri.team import TeamModel
+from petriplan.solve.milp import MilpProblem
+from petriplan.spec.boolean import Visit, evaluate
+from petriplan.spec.clauses import ClauseForm
+
+__all__ = ["FORMULATIONS", "BooleanLayout", "build_boolean_milp"]
+
+FORMULATIONS = ("crossings", "entries", "seed")
+
+
+@dataclass(frozen=True)
+class BooleanLayout:
+    """Column offsets of the MILP blocks."""
+
+    k: int
+    n_places: int
+    n_transitions: int
+    n_regions: int
+    n_aux: int
+
+    @property
+    def m(self) -> int:
+        return 0
+
+    @property
+    def sigma(self) -> int:
+        return self.k * self.n_places
+
+    @property
+    def x_traj(self) -> int:
+        return self.sigma + self.k * self.n_transitions
+
+    @property
+    def x_final(self) -> int:
+        return self.x_traj + self.n_regions
+
+    @property
+    def b(self) -> int:
+        return self.x_final + self.n_regions
+
+    @property
+    def aux(self) -> int:
+        return self.b + 1
+
+    @property
+    def n_vars(self) -> int:
+        return self.aux + self.n_aux
+
+
+def _clause_columns(model: TeamModel, cf: ClauseForm, layout: BooleanLayout) -> np.ndarray:
+    """Column of every clause variable (index 1.. of ``cf``; entry 0 unused)."""
+    cols = np.zeros(cf.n_vars + 1, dtype=np.int64)
+    gidx = {g: i for i, g in enumerate(model.region_names)}
+    for v, atom in enumerate(cf.atoms, start=1):
+        g = gidx[atom.region]  # type: ignore[attr-defined]
+        cols[v] = (layout.x_traj if isinstance(atom, Visit) else layout.x_final) + g
+    for a in range(cf.n_aux):
+        cols[len(cf.atoms) + 1 + a] = layout.aux + a
+    return cols
+
+
+def build_boolean_milp(
+    model: TeamModel,
+    clauses: ClauseForm,
+    k: int,
+    *,
+    lam: float = 1.0,
+    mu: float = 1000.0,
+    forbidden_places: np.ndarray | None = None,
+    formulation: str = "crossings",
+    aggregate: bool = False,
+) -> tuple[MilpProblem, BooleanLayout]:
+    """The seed's MILP for horizon ``k`` (rows in the order of the module docstring).
+
+    ``formulation="seed"`` writes the upper trajectory row as printed,
+    ``x_g <= V_g sum_{i=0..k} m_i``.  ``"entries"`` writes it as
+    ``x_g <= V_g m_0 + V_g Post sum_i sigma_i`` (a robot that is in a region at some marking
+    started there or entered one of its cells), and the default ``"crossings"`` as
+    ``x_g <= V_g m_0 + X_g sum_i sigma_i`` with ``X_g[t] = 1`` when transition t moves from a
+    cell outside region g to a cell inside it (a robot in g started there or crossed into it).
+    All three have the same integer solutions and the same size; the later ones have much
+    tighter LP relaxations: a fraction of a token lingering in a region, or shuttling between
+    two of its cells, no longer counts as a whole visit.
+
+    ``aggregate=True`` (with ``k=1``) builds a relaxation valid for *every* horizon: sigma is the
+    total firing count of a whole plan, the enabling rows and the lower trajectory rows are
+    dropped and visits are counted by entries.  Its optimum is a lower bound on the cost of any
+    plan, whatever k: when a plan reaches it, no larger horizon can do better.
+    """
+    if aggregate and k != 1:
+        raise ValueError("the aggregate relaxation has one step")
+    if formulation not in FORMULATIONS:
+        raise InputError(
+            f"unknown formulation '{formulation}' (choose one of {', '.join(FORMULATIONS)})",
+            field="formulation",
+        )
+    P, T, G, N = model.n_places, model.n_transitions, model.n_regions, model.n_robots
+    L = BooleanLayout(k, P, T, G, clauses.n_aux)
+    n = L.n_vars
+    m0 = model.m0.astype(float)
+    Ik = sp.identity(k, format="csr")
+    Sk = sp.eye(k, k, -1, format="csr")  # sub-diagonal: step i refers to m_{i-1}
+    IP = sp.identity(P, format="csr")
+    C, pre, post, V = model.C, model.pre, model.post, model.V
+
+    def hcat(blocks: list[tuple[int, sp.spmatrix]], rows: int) -> sp.csr_matrix:
+        """Place column blocks (offset, matrix) into a rows x n matrix."""
+        parts = []
+        for off, M in blocks:
+            M = sp.coo_matrix(M)
+            parts.append((M.row, M.col + off, M.data))
+        r = np.concatenate([p[0] for p in parts])
+        c = np.concatenate([p[1] for p in parts])
+        d = np.concatenate([p[2] for p in parts])
+        return sp.csr_matrix((d, (r, c)), shape=(rows, n))
+
+    inf = np.inf
+    first_step = np.zeros(k * P)
+    first_step[:P] = m0
+    rows: list[tuple[sp.csr_matrix, np.ndarray, np.ndarray]] = []
+    # (1) state equation: m_i - m_{i-1} - C sigma_i = [m0; 0; ...]
+    A_eq = hcat([(L.m, sp.kron(Ik - Sk, IP)), (L.sigma, -sp.kron(Ik, C))], k * P)
+    rows.append((A_eq, first_step, first_step))
+    # (2) enabling: Pre sigma_i - m_{i-1} <= [m0; 0; ...]
+    if not aggregate:
+        A_en = hcat([(L.m, -sp.kron(Sk, IP)), (L.sigma, sp.kron(Ik, pre))], k * P)
+        rows.append((A_en, np.full(k * P, -inf), first_step))
+
+    # (3) clauses: sum_pos x - sum_neg x >= 1 - #neg
+    cols = _clause_columns(model, clauses, L)
+    cr, cc, cd, clo = [], [], [], []
+    for j, clause in enumerate(clauses.clauses):
+        neg = 0
+        for lit in clause:
+            cr.append(j)
+            cc.append(cols[abs(lit)])
+            cd.append(1.0 if lit > 0 else -1.0)
+            neg += lit < 0
+        clo.append(1.0 - neg)
+    nc = len(clauses.clauses)
+    A_cl = sp.csr_matrix((cd, (cr, cc)), shape=(nc, n))
+    rows.append((A_cl, np.asarray(clo, dtype=float), np.full(nc, inf)))
+
+    # (4) final propositions: N xF - V m_k >= 0 ; xF - V m_k <= 0
+    IG = sp.identity(G, format="csr")
+    last = (L.m + (k - 1) * P, -V)
+    rows.append((hcat([(L.x_final, N * IG), last], G), np.zeros(G), np.full(G, inf)))
+    rows.append((hcat([(L.x_final, IG), last], G), np.full(G, -inf), np.zeros(G)))
+    # (5) trajectory: N(k+1) xT - V sum_{i>=1} m_i >= V m0 ; xT - V sum m_i <= V m0
+    Vm0 = V @ m0
+    Vsum = sp.kron(np.ones((1, k)), -V)
+    if not aggregate:
+        A_tr_lo = hcat([(L.x_traj, N * (k + 1) * IG), (L.m, Vsum)], G)
+        rows.append((A_tr_lo, Vm0, np.full(G, inf)))
+    if formulation == "seed" and not aggregate:
+        A_tr_hi = hcat([(L.x_traj, IG), (L.m, Vsum)], G)
+    else:  # xT - V Post sum_i sigma_i <= V m0: count entries into the region, not presence
+        if formulation == "crossings":  # only moves into a region from outside it count
+            crossing = V @ post - V @ pre
+            crossing.data = np.maximum(crossing.data, 0)
+            crossing.eliminate_zeros()
+            entries = sp.kron(np.ones((1, k)), -crossing)
+        else:
+            entries = sp.kron(np.ones((1, k)), -(V @ post))
+        A_tr_hi = hcat([(L.x_traj, IG), (L.sigma, entries)], G)
+    rows.append((A_tr_hi, np.full(G, -inf), Vm0))
+    # (6) congestion: Post sum_i sigma_i - b <= 0
+    A_cg = hcat([(L.sigma, sp.kron(np.ones((1, k)), post)), (L.b, -np.ones((P, 1)))], P)
+    rows.append((A_cg, np.full(P, -inf), np.zeros(P)))
+
+    A = sp.vstack([r[0] for r in rows], format="csr")
+    row_lower = np.concatenate([r[1] for r in rows])
+    row_upper = np.concatenate([r[2] for r in rows])
+
+    col_lower = np.zeros(n)
+    col_upper = np.empty(n)
+    col_upper[: L.sigma] = N
+    col_upper[L.sigma : L.x_traj] = inf if aggregate else N
+    col_upper[L.x_traj : L.b] = 1
+    col_upper[L.b] = inf
+    col_upper[L.aux :] = 1
+    if forbidden_places is not None and len(forbidden_places):
+        fp = np.asarray(forbidden_places, dtype=np.int64)
+        for i in range(k):
+            col_upper[L.m + i * P + fp] = 0
+        into = np.flatnonzero(np.isin(model.dst, fp))
+        for i in range(k):
+            col_upper[L.sigma + i * T + into] = 0
+    integrality = np.zeros(n, dtype=bool)
+    integrality[L.sigma :] = True
+    integrality[L.b] = False
+
+    c = np.zeros(n)
+    c[L.sigma : L.x_traj] = lam * np.tile(model.w, k)
+    c[L.b] = mu
+    blocks = {
+        "m": (L.m, L.sigma),
+        "sigma": (L.sigma, L.x_traj),
+        "x_traj": (L.x_traj, L.x_final),
+        "x_final": (L.x_final, L.b),
+        "b": (L.b, L.b + 1),
+        "aux": (L.aux, L.n_vars),
+    }
+    problem = MilpProblem(c, A, row_lower, row_upper, col_lower, col_upper, integrality, blocks)
+    return problem, L
+
+
+# --------------------------------------------------------------------------------------------
+# Reading solutions back
+
+
+def _extract(model: TeamModel, L: BooleanLayout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    P, T, k = L.n_places, L.n_transitions, L.k
+    sig = x[L.sigma : L.x_traj].reshape(k, T)
+    s = np.rint(sig)
+    if np.abs(sig - s).max(initial=0.0) > 1e-6:
+        raise AssertionError("the solver returned fractional firing counts")
+    s = np.maximum(s, 0).astype(np.int64)
+    markings = np.empty((k + 1, P), dtype=np.int64)
+    markings[0] = model.m0
+    C = model.C
+    for i in range(k):
+        markings[i + 1] = markings[i] + (C @ s[i]).astype(np.int64)
+    m_solver = np.rint(x[L.m : L.sigma].reshape(k, P))
+    if not np.array_equal(m_solver.astype(np.int64), markings[1:]):
+        raise AssertionError("the solver's markings disagree with its firing counts")
+    return markings, s
+
+
+def _completion(model: TeamModel, cf: ClauseForm, L: BooleanLayout):
+    """Complete an LP point whose firing counts are integral: markings follow from them, and the
+    indicator, congestion and auxiliary variables follow from the markings."""
+    P, T, k = L.n_places, L.n_transitions, L.k
+    V = model.V
+    cols = _clause_columns(model, cf, L)
+
+    def complete(x: np.ndarray) -> np.ndarray | None:
+        sig = x[L.sigma : L.x_traj].reshape(k, T)
+        s = np.rint(sig)
+        if np.abs(sig - s).max(initial=0.0) > 1e-7:
+            return None
+        y = x.copy()
+        y[L.sigma : L.x_traj] = s.ravel()
+        m = model.m0.astype(float)
+        total = V @ m
+        for i in range(k):
+            m = m + model.C @ s[i]
+            y[L.m + i * P : L.m + (i + 1) * P] = m
+            total = total + V @ m
+        final = V @ m
+        y[L.x_traj : L.x_final] = total > 0.5
+        y[L.x_final : L.b] = final > 0.5
+        y[L.b] = (model.post @ s.sum(axis=0)).max(initial=0.0)
+        if cf.n_aux:
+            names = model.region_names
+            visited = {names[g] for g in np.flatnonzero(total > 0.5)}
+            ended = {names[g] for g in np.flatnonzero(final > 0.5)}
+            for a, f in enumerate(cf.aux_formulas):
+                y[cols[len(cf.atoms) + 1 + a]] = evaluate(f, visited, ended)
+        return y
+
+    return complete
