@@ -71,34 +71,40 @@ def run_instance(label, scenario, spec_text, k, time_limit):
     ]
 
 
+def random_instance(cells: int, robots: int, rng):
+    """A W x H world on a unit grid (about ``cells`` free cells) with box obstacles, six
+    regions and ``robots`` robots, and its mission."""
+    h = max(5, int(round(np.sqrt(cells / 2))))
+    w = int(round(cells / h / 0.9))
+    s = random_scenario(
+        rng,
+        width=w,
+        height=h,
+        n_obstacles=max(1, cells // 60),
+        n_regions=6,
+        n_robots=robots,
+        obstacle_size=(1.0, max(1.5, h / 6)),
+        region_radius=max(1.0, h / 10),
+        axis_aligned=True,
+        snap=1.0,
+        decomposition=DecompositionOptions("rectangular", 1.0),
+    )
+    n = s.region_names
+    if robots == 1:
+        spec = f"{n[0]} & !{n[1]} & final({n[2]})"
+    else:
+        spec = f"{n[0]} & !{n[1]} & final({n[2]}) & final({n[3]}) & ({n[4]} | final({n[5]}))"
+    return s, spec, f"random {w}x{h}"
+
+
 def random_instances(quick):
     sizes = [(50, 1), (200, 10), (1000, 10), (1000, 50), (5000, 10), (5000, 50)]
     if quick:
         sizes = sizes[:3]
     out = []
     for cells, robots in sizes:
-        # a W x H world on a unit grid (about `cells` free cells) with box obstacles
-        h = max(5, int(round(np.sqrt(cells / 2))))
-        w = int(round(cells / h / 0.9))
-        s = random_scenario(
-            cells + robots,
-            width=w,
-            height=h,
-            n_obstacles=max(1, cells // 60),
-            n_regions=6,
-            n_robots=robots,
-            obstacle_size=(1.0, max(1.5, h / 6)),
-            region_radius=max(1.0, h / 10),
-            axis_aligned=True,
-            snap=1.0,
-            decomposition=DecompositionOptions("rectangular", 1.0),
-        )
-        n = s.region_names
-        if robots == 1:
-            spec = f"{n[0]} & !{n[1]} & final({n[2]})"
-        else:
-            spec = f"{n[0]} & !{n[1]} & final({n[2]}) & final({n[3]}) & ({n[4]} | final({n[5]}))"
-        out.append((f"random {w}x{h}", s, spec, None))
+        s, spec, label = random_instance(cells, robots, cells + robots)
+        out.append((label, s, spec, None))
     return out
 
 

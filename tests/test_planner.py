@@ -187,3 +187,34 @@ def test_flow_plan_with_fixed_k_is_padded(seed_model):
     plan = plan_boolean(m, parse(SEED_SPEC), BooleanOptions(k=30))
     assert plan.k == 30 and plan.runs.shape[1] == 31
     assert plan.stats["variables"] == 30 * (m.n_places + m.n_transitions) + 2 * m.n_regions + 1
+
+
+def test_walk_bound_only_with_symmetric_costs(seed_scenario):
+    """The horizon-free relaxation bounds every firing count by N (each robot fires each
+    transition at most once in an optimal plan) only when costs are symmetric, and never for
+    the hard-collision relaxation (a robot may have to make way and come back)."""
+    from petriplan.geometry import decompose
+    from petriplan.petri.team import TeamModel, team_model
+    from petriplan.planners.boolean_milp import build_boolean_milp, symmetric_costs
+    from petriplan.spec.clauses import to_clauses
+
+    model = team_model(decompose(seed_scenario), seed_scenario.robots)
+    cf = to_clauses(seed_scenario.parse_spec())
+    assert symmetric_costs(model)
+    prob, lay = build_boolean_milp(model, cf, 1, aggregate=True)
+    sig = prob.col_upper[lay.sigma : lay.x_traj]
+    assert np.all(sig == model.n_robots)
+    free, _ = build_boolean_milp(model, cf, 1, aggregate=True, walk_bound=False)
+    assert np.all(np.isinf(free.col_upper[lay.sigma : lay.x_traj]))
+    w = np.array(model.w, dtype=float)
+    w[0] += 1.0  # one transition now costs more than its reverse
+    skew = TeamModel(
+        model.n_places, model.src, model.dst, model.edge, w, model.m0, model.robot_places,
+        model.V, model.region_names,
+    )
+    assert not symmetric_costs(skew)
+    prob2, _ = build_boolean_milp(skew, cf, 1, aggregate=True)
+    assert np.all(np.isinf(prob2.col_upper[lay.sigma : lay.x_traj]))
+    # a k-step model is always bounded by N (at most N tokens fire in a step)
+    kstep, lk = build_boolean_milp(skew, cf, 3)
+    assert np.all(kstep.col_upper[lk.sigma : lk.x_traj] == model.n_robots)

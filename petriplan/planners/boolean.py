@@ -89,6 +89,9 @@ class BooleanOptions:
     #: first try to realise the horizon-free relaxation's optimum as robot walks (exact when it
     #: works: see plan_boolean); False always solves the k-step MILP
     flow_first: bool = True
+    #: bound the relaxation's firing counts by the team size (valid for symmetric costs: see
+    #: build_boolean_milp); False leaves them unbounded (for comparison, bench/relaxation.py)
+    walk_bound: bool = True
 
     def __post_init__(self) -> None:
         for name in ("k", "k_max"):
@@ -339,7 +342,14 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
     lower_bound = None
     all_k_optimal = False
     agg, agg_layout = build_boolean_milp(
-        model, cf, 1, lam=options.lam, mu=options.mu, forbidden_places=forbidden, aggregate=True
+        model,
+        cf,
+        1,
+        lam=options.lam,
+        mu=options.mu,
+        forbidden_places=forbidden,
+        aggregate=True,
+        walk_bound=options.walk_bound,
     )
     # the horizon-free relaxation: a bound, an infeasibility proof and, often, the plan itself;
     # it never gets more than a few seconds

@@ -92,6 +92,27 @@ def _clause_columns(model: TeamModel, cf: ClauseForm, layout: BooleanLayout) -> 
     return cols
 
 
+def symmetric_costs(model: TeamModel) -> bool:
+    """Every transition has a reverse transition of the same cost."""
+    P = int(model.n_places)
+    src = np.asarray(model.src, dtype=np.int64)
+    dst = np.asarray(model.dst, dtype=np.int64)
+    w = np.asarray(model.w, dtype=float)
+    if len(w) == 0:
+        return True
+    key = src * P + dst
+    order = np.argsort(key, kind="stable")
+    sk = key[order]
+    if np.any(sk[1:] == sk[:-1]):
+        return False  # parallel transitions: keep it simple, no bound
+    back = dst * P + src
+    pos = np.minimum(np.searchsorted(sk, back), len(sk) - 1)
+    found = sk[pos] == back
+    if not found.all():
+        return False
+    return bool(np.all(np.abs(w[order[pos]] - w) <= 1e-12 * np.maximum(1.0, np.abs(w))))
+
+
 def build_boolean_milp(
     model: TeamModel,
     clauses: ClauseForm,
@@ -102,6 +123,7 @@ def build_boolean_milp(
     forbidden_places: np.ndarray | None = None,
     formulation: str = "crossings",
     aggregate: bool = False,
+    walk_bound: bool = True,
 ) -> tuple[MilpProblem, BooleanLayout]:
     """The seed's MILP for horizon ``k`` (rows in the order of the module docstring).
 
@@ -118,7 +140,10 @@ def build_boolean_milp(
     ``aggregate=True`` (with ``k=1``) builds a relaxation valid for *every* horizon: sigma is the
     total firing count of a whole plan, the enabling rows and the lower trajectory rows are
     dropped and visits are counted by entries.  Its optimum is a lower bound on the cost of any
-    plan, whatever k: when a plan reaches it, no larger horizon can do better.
+    plan, whatever k: when a plan reaches it, no larger horizon can do better.  With
+    ``walk_bound`` (and symmetric costs, every transition with a reverse of the same cost) its
+    firing counts are bounded by N, which holds for every optimal plan of the seed's objective
+    (see below) but not for plans under other rules (hard collisions: pass ``False``).
     """
     if aggregate and k != 1:
         raise ValueError("the aggregate relaxation has one step")
@@ -208,7 +233,15 @@ def build_boolean_milp(
     col_lower = np.zeros(n)
     col_upper = np.empty(n)
     col_upper[: L.sigma] = N
-    col_upper[L.sigma : L.x_traj] = inf if aggregate else N
+    # sigma <= N: in a step at most N tokens fire.  Horizon-free (aggregate), sigma counts the
+    # firings of the whole plan, and N is still a valid bound: a robot that fires u -> v twice
+    # walks P1 (u -> v) P2 (u -> v) P3 with P2 from v back to u; P1 reverse(P2) P3 visits the
+    # same cells, ends in the same cell, enters no cell more often and is 2 w(u, v) shorter
+    # (costs are symmetric), so in every optimal plan each robot fires each transition at most
+    # once.  The bound keeps the relaxation a lower bound, and finite bounds spare HiGHS's
+    # root reduced-cost fixing a walk over unbounded integer domains (0.2 s on tiny models).
+    bounded = not aggregate or (walk_bound and symmetric_costs(model))
+    col_upper[L.sigma : L.x_traj] = N if bounded else inf
     col_upper[L.x_traj : L.b] = 1
     col_upper[L.b] = inf
     col_upper[L.aux :] = 1

@@ -399,7 +399,14 @@ def _hard_relaxation(model, cf, forbidden, options: HardOptions):
     """The horizon-free relaxation with a unit-capacity final marking: infeasible => no hard
     plan at any number of stages; its optimum bounds the distance of every hard plan."""
     problem, _ = build_boolean_milp(
-        model, cf, 1, lam=1.0, mu=0.0, forbidden_places=forbidden, aggregate=True
+        model,
+        cf,
+        1,
+        lam=1.0,
+        mu=0.0,
+        forbidden_places=forbidden,
+        aggregate=True,
+        walk_bound=False,  # a hard plan may fire a transition twice (to make way)
     )
     upper = problem.col_upper.copy()
     lo, hi = problem.blocks["m"]
