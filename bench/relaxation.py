@@ -5,8 +5,11 @@ In every optimal plan each robot fires each transition at most once (costs are s
 see petriplan.planners.boolean_milp), so the relaxation may bound its integer firing counts by
 the team size N without losing its lower-bound property.  Unbounded integer domains cost HiGHS
 about 0.2 s in root reduced-cost fixing even on tiny models, and the bounded relaxation is
-tighter.  This script plans the same missions both ways (petriplan's whole planner, automatic
-k) and reports the wall time, the objective and what settled the plan.
+tighter.  (When HiGHS misses the relaxation's budget on the bounded model, the planner tries
+the unbounded one once: its search sometimes gets lucky where the bounded one does not.)
+This script plans the same missions both ways (petriplan's whole planner, automatic k; the
+unbounded column never uses the bound) and reports the wall time, the objective and what
+settled the plan.
 
     python bench/relaxation.py [--quick] [--no-write]
 """

@@ -41,6 +41,7 @@ from petriplan.planners.boolean_milp import (  # noqa: F401 - re-exported
     _completion,
     _extract,
     build_boolean_milp,
+    symmetric_costs,
 )
 from petriplan.planners.boolean_relax import (  # noqa: F401 - re-exported
     _firings_of_runs,
@@ -341,16 +342,30 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
     best: tuple[int, MilpProblem, BooleanLayout, MilpResult] | None = None
     lower_bound = None
     all_k_optimal = False
-    agg, agg_layout = build_boolean_milp(
-        model,
-        cf,
-        1,
-        lam=options.lam,
-        mu=options.mu,
-        forbidden_places=forbidden,
-        aggregate=True,
-        walk_bound=options.walk_bound,
-    )
+    def relaxation(walk_bound: bool, opts):
+        """Build and solve the horizon-free relaxation: ``(result, problem, plan or None)``."""
+        problem, layout = build_boolean_milp(
+            model,
+            cf,
+            1,
+            lam=options.lam,
+            mu=options.mu,
+            forbidden_places=forbidden,
+            aggregate=True,
+            walk_bound=walk_bound,
+        )
+        return _solve_relaxation(
+            model,
+            cf,
+            spec,
+            problem,
+            layout,
+            opts,
+            options.flow_first,
+            int(options.k) if schedule_fixed else None,
+            forbidden,
+        )
+
     # the horizon-free relaxation: a bound, an infeasibility proof and, often, the plan itself;
     # it never gets more than a few seconds
     agg_opts = replace(
@@ -361,20 +376,35 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         if options.solver.mip_rel_gap is None
         else options.solver.mip_rel_gap,
     )
-    agg_res, agg, fast = _solve_relaxation(
-        model,
-        cf,
-        spec,
-        agg,
-        agg_layout,
-        agg_opts,
-        options.flow_first,
-        int(options.k) if schedule_fixed else None,
-        forbidden,
-    )
+    agg_res, agg, fast = relaxation(options.walk_bound, agg_opts)
     attempts.append(
         Attempt(0, f"relaxation-{agg_res.status.value}", agg_res.solve_seconds, agg_res.objective)
     )
+    bounds = [agg_res.bound] if agg_res.bound is not None else []
+    if (
+        fast is None
+        and agg_res.status not in (MilpStatus.OPTIMAL, MilpStatus.INFEASIBLE)
+        and options.walk_bound
+        and symmetric_costs(model)
+        and (deadline is None or deadline - time.perf_counter() > 0.5)
+    ):
+        # HiGHS's search on the bounded relaxation missed its budget; the unbounded one is a
+        # different (weaker, but sometimes luckier) model: try it once, keep the better bound
+        free_opts = agg_opts
+        if deadline is not None:
+            left = max(0.1, deadline - time.perf_counter())
+            free_opts = replace(agg_opts, time_limit_s=min(agg_opts.time_limit_s, left))
+        res2, free, fast2 = relaxation(False, free_opts)
+        attempts.append(
+            Attempt(
+                0, f"relaxation-unbounded-{res2.status.value}", res2.solve_seconds, res2.objective
+            )
+        )
+        if res2.bound is not None:
+            bounds.append(res2.bound)
+        if fast2 is not None or res2.status == MilpStatus.INFEASIBLE:
+            total = agg_res.solve_seconds + res2.solve_seconds
+            agg_res, agg, fast = replace(res2, solve_seconds=total), free, fast2
     if agg_res.status == MilpStatus.INFEASIBLE:
         stats = {
             **base_stats,
@@ -392,8 +422,8 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
             stats=stats,
             attempts=tuple(attempts),
         )
-    if agg_res.bound is not None:
-        lower_bound = agg_res.bound
+    if bounds:
+        lower_bound = max(bounds)  # both relaxations bound every plan from below
     if fast is not None:
         return _finish_flow(
             model,
