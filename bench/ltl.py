@@ -365,7 +365,11 @@ def main() -> None:
         "identical robots); *labelled*: the classical synchronous product of every robot's "
         "transition system.  *cost*: travelled distance (prefix plus one period of the cycle "
         "for a lasso); the baseline's is the optimum over all plans, the Petri net's is "
-        "sound, not proven optimal (stages: the cheapest over the automaton runs tried).  "
+        "sound, not proven optimal (stages: the cheapest over the automaton runs tried)."
+        "  The Petri net minimises the seed's objective, distance + 1000 x congestion (the most "
+        "entries into one cell), the baseline distance alone: where the Petri net's distance is "
+        "longer (random 10x5) its plan enters no cell twice, and with mu = 0 it finds the "
+        "baseline's distance.  "
         "*agree*: both say feasible, or both infeasible.\n\n" + table(HEADERS, rows)
     )
     lines = []
