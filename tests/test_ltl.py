@@ -31,7 +31,7 @@ def test_missing_spot_gives_a_clear_message(monkeypatch):
     with pytest.raises(OptionalDependencyError) as err:
         parse_ltl("F A", REGIONS)
     msg = str(err.value)
-    assert "LTL missions" in msg and "spottl" in msg and "petriplan[ltl]" in msg
+    assert "planning an LTL mission needs" in msg and "spottl" in msg and "petriplan[ltl]" in msg
     assert isinstance(err.value, ImportError)
 
 

@@ -82,7 +82,7 @@ def require_spot():
     try:
         import spot  # noqa: F401
     except ImportError:
-        raise OptionalDependencyError("spottl", "LTL missions", extra="ltl") from None
+        raise OptionalDependencyError("spottl", "planning an LTL mission", extra="ltl") from None
     import spot
 
     return spot
