@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from petriplan.errors import InputError
 from petriplan.generate import random_scenario
 from petriplan.petri import markings_of_runs
 from petriplan.pipeline import plan_mission
@@ -218,3 +219,23 @@ def test_walk_bound_only_with_symmetric_costs(seed_scenario):
     # a k-step model is always bounded by N (at most N tokens fire in a step)
     kstep, lk = build_boolean_milp(skew, cf, 3)
     assert np.all(kstep.col_upper[lk.sigma : lk.x_traj] == model.n_robots)
+
+
+def test_relaxation_missing_its_budget_is_retried_unbounded_then_the_search_goes_on():
+    """A relaxation budget far too small for HiGHS: the bounded relaxation stops at its limit,
+    the unbounded one is tried once, and the k-step search still returns a verified optimum."""
+    from pathlib import Path
+
+    from petriplan.scenario import load_scenario
+
+    grid = load_scenario(Path(__file__).resolve().parent.parent / "examples" / "rmtool_grid.yaml")
+    opts = BooleanOptions(relaxation_budget_s=1e-4)
+    result = plan_mission(grid, options=opts)
+    tried = [a.status for a in result.plan.attempts]
+    assert tried[0] in ("relaxation-limit", "relaxation-feasible")
+    assert tried[1].startswith("relaxation-unbounded-")
+    assert result.plan.status.has_plan and result.verdict.ok
+    reference = plan_mission(grid)  # the default budget settles it by the relaxation
+    assert result.plan.objective == pytest.approx(reference.plan.objective)
+    with pytest.raises(InputError):
+        BooleanOptions(relaxation_budget_s=0)

@@ -93,12 +93,19 @@ class BooleanOptions:
     #: bound the relaxation's firing counts by the team size (valid for symmetric costs: see
     #: build_boolean_milp); False leaves them unbounded (for comparison, bench/relaxation.py)
     walk_bound: bool = True
+    #: time for the horizon-free relaxation (each of its solves), seconds
+    relaxation_budget_s: float = AGGREGATE_BUDGET_S
 
     def __post_init__(self) -> None:
         for name in ("k", "k_max"):
             v = getattr(self, name)
             if v is not None and (int(v) != v or v < 1):
                 raise InputError(f"{name} must be a whole number >= 1, not {v}", field=name)
+        if not (math.isfinite(self.relaxation_budget_s) and self.relaxation_budget_s > 0):
+            raise InputError(
+                f"relaxation_budget_s must be a positive number, not {self.relaxation_budget_s}",
+                field="relaxation_budget_s",
+            )
         for name in ("lam", "mu"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v >= 0):
@@ -370,7 +377,9 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
     # it never gets more than a few seconds
     agg_opts = replace(
         options.solver,
-        time_limit_s=min(AGGREGATE_BUDGET_S, options.solver.time_limit_s or AGGREGATE_BUDGET_S),
+        time_limit_s=min(
+            options.relaxation_budget_s, options.solver.time_limit_s or options.relaxation_budget_s
+        ),
         # its plan is claimed optimal for every horizon: solve it to a tight gap
         mip_rel_gap=AGGREGATE_GAP
         if options.solver.mip_rel_gap is None
