@@ -65,6 +65,22 @@ def test_runs_are_deterministic_for_a_seed_and_depend_on_it():
     np.testing.assert_array_equal(a, g)
 
 
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_warm_up_changes_nothing(backend):
+    """warm_up() compiles the kernel (servers call it before answering) and leaves the clock,
+    the state and the noise stream as they were."""
+    def run(warm):
+        sim = Simulator(2, position_noise_std_m=0.01, rng=5, backend=backend)
+        if warm:
+            sim.warm_up()
+            assert sim.time_s == 0.0
+        sim.set_setpoint(None, PositionSetpoint(0.0, 0.0, 1.0))
+        sim.step(0.2)
+        return sim.state
+
+    np.testing.assert_array_equal(run(True), run(False))
+
+
 def test_stepping_in_pieces_equals_stepping_at_once():
     np.testing.assert_array_equal(_noisy_run(3, (1.0,)), _noisy_run(3, (0.25, 0.5, 0.25)))
 

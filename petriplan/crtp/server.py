@@ -205,6 +205,9 @@ class CrazyflieServer:
             for t in transports:
                 t.close()
             raise
+        # compile the physics kernel before the first client can ask anything: a first
+        # compilation inside the serving thread would stall every answer for seconds
+        self.simulator.warm_up()
         self._endpoints = [_Endpoint(self.simulator, i, t, cfg.watchdog)
                            for i, t in enumerate(transports)]
         for ep in self._endpoints:

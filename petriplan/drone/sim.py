@@ -527,6 +527,12 @@ class Simulator:
             self._prm[ctl.P_RESET_ESTIMATION, self._pending_reset_clear] = 0.0
             self._pending_reset_clear[:] = False
 
+    def warm_up(self) -> None:
+        """Compile (or load from numba's cache) the kernel now, without moving the clock, so
+        the first real step is not seconds late (a server calls this before it answers)."""
+        if self._backend == "numba":
+            self._run(0)
+
     def _run(self, n: int) -> None:
         if self._noisy:
             noise = self._rng.standard_normal((n, 9, self._n))
