@@ -484,29 +484,19 @@ def plan_product(model: TeamModel, aut: Automaton, options: ProductOptions | Non
     stats.update(k=k, distance=distance, objective=best, moves=int(firings.sum()))
     shape = "a prefix and a suffix cycle" if cycle_runs is not None else "robots stop at the end"
     if lasso_stopped is not None:
+        status = PlanStatus.FEASIBLE
         msg = (
             f"feasible plan ({shape}) of cost {best:.6g}: the cheapest that stops; the search "
             f"for a cheaper suffix cycle stopped at {lasso_stopped}"
         )
-        return LtlPlan(
-            PlanStatus.FEASIBLE,
-            msg,
-            METHOD,
-            k=k,
-            markings=markings,
-            firings=firings,
-            runs=runs,
-            objective=best,
-            stats=stats,
-            propositions=tl.propositions,
-            word=tuple(word),
+    else:
+        status = PlanStatus.OPTIMAL
+        msg = (
+            f"optimal plan ({shape}) of cost {best:.6g} over all plans: an exact search of "
+            f"{stats['product_states']} product states"
         )
-    msg = (
-        f"optimal plan ({shape}) of cost {best:.6g} over all plans: an exact search of "
-        f"{stats['product_states']} product states"
-    )
     return LtlPlan(
-        PlanStatus.OPTIMAL,
+        status,
         msg,
         METHOD,
         k=k,
