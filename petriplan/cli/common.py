@@ -42,6 +42,23 @@ def positive_int(text: str) -> int:
     return v
 
 
+def add_decomposition_options(p) -> None:
+    """``--decomposition`` and ``--cell-size``, as ``plan`` and ``route`` take them."""
+    from petriplan.geometry import METHODS
+
+    p.add_argument(
+        "--decomposition",
+        choices=METHODS,
+        help="cell decomposition (default: the scenario's, else triangular)",
+    )
+    p.add_argument(
+        "--cell-size",
+        type=positive_float,
+        metavar="L",
+        help="rectangular: largest cell side; grid: the squares' side",
+    )
+
+
 def check_output_path(
     path: str | None, option: str, suffixes: tuple[str, ...] | None = None
 ) -> None:

@@ -6,12 +6,12 @@ import argparse
 
 from petriplan.cli.common import (
     Printer,
+    add_decomposition_options,
     check_output_path,
     nonnegative_float,
     positive_float,
     positive_int,
 )
-from petriplan.geometry import METHODS
 from petriplan.paths.optimize import OBJECTIVES
 
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
@@ -56,17 +56,7 @@ def add_parser(sub) -> None:
     )
     p.add_argument("--out", metavar="PLAN.json", help="write the plan here ('-' for stdout)")
     p.add_argument("--plot", metavar="FILE", help="write a picture (.png, .svg or .pdf)")
-    p.add_argument(
-        "--decomposition",
-        choices=METHODS,
-        help="cell decomposition (default: the scenario's, else triangular)",
-    )
-    p.add_argument(
-        "--cell-size",
-        type=positive_float,
-        metavar="L",
-        help="rectangular: largest cell side; grid: the squares' side",
-    )
+    add_decomposition_options(p)
     p.add_argument(
         "--smooth",
         choices=OBJECTIVES,

@@ -4,8 +4,13 @@ from __future__ import annotations
 
 import argparse
 
-from petriplan.cli.common import Printer, check_output_path, nonnegative_float, positive_float
-from petriplan.geometry import METHODS
+from petriplan.cli.common import (
+    Printer,
+    add_decomposition_options,
+    check_output_path,
+    nonnegative_float,
+    positive_float,
+)
 from petriplan.paths.optimize import OBJECTIVES
 from petriplan.paths.route import ROUTE_COSTS
 
@@ -46,17 +51,7 @@ def add_parser(sub) -> None:
         required=True,
         help="goal point",
     )
-    p.add_argument(
-        "--decomposition",
-        choices=METHODS,
-        help="cell decomposition (default: the scenario's, else triangular)",
-    )
-    p.add_argument(
-        "--cell-size",
-        type=positive_float,
-        metavar="L",
-        help="rectangular: largest cell side; grid: the squares' side",
-    )
+    add_decomposition_options(p)
     p.add_argument(
         "--cost",
         choices=ROUTE_COSTS,
