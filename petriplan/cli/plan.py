@@ -178,13 +178,7 @@ def run(args: argparse.Namespace) -> int:
     if args.plot:
         _plot(args.plot, scenario, result.decomposition, result.paths, result.spec_text)
     st = plan.stats
-    d = result.decomposition
-    say(
-        f"scenario  {scenario.name} ({scenario.n_robots} robots, "
-        f"{len(scenario.region_names)} regions)",
-        f"cells     {d.n_cells} {d.method} cells, {result.model.n_transitions} transitions",
-        f"mission   {result.spec_text}",
-    )
+    say(*_model_lines(scenario, result), f"mission   {result.spec_text}")
     if "variables" in st:
         horizon = f"k = {st['k']}" if "k" in st else f"{st.get('stages', '?')} stage(s)"
         say(
@@ -215,6 +209,16 @@ def run(args: argparse.Namespace) -> int:
     else:
         say(f"status    {plan.status.value}: {plan.message}")
     return _finish(args, plan, say)
+
+
+def _model_lines(scenario, result) -> tuple[str, str]:
+    """The summary's first lines: the scenario and its cells."""
+    d = result.decomposition
+    return (
+        f"scenario  {scenario.name} ({scenario.n_robots} robots, "
+        f"{len(scenario.region_names)} regions)",
+        f"cells     {d.n_cells} {d.method} cells, {result.model.n_transitions} transitions",
+    )
 
 
 def _finish(args: argparse.Namespace, plan, say) -> int:
@@ -284,11 +288,5 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
                 np.vstack([a, b[1:]]) for a, b in zip(paths, result.cycle_paths, strict=True)
             )
         _plot(args.plot, scenario, result.decomposition, paths, result.spec_text)
-    d = result.decomposition
-    say(
-        f"scenario  {scenario.name} ({scenario.n_robots} robots, "
-        f"{len(scenario.region_names)} regions)",
-        f"cells     {d.n_cells} {d.method} cells, {result.model.n_transitions} transitions",
-        *summary_lines(result),
-    )
+    say(*_model_lines(scenario, result), *summary_lines(result))
     return _finish(args, plan, say)
