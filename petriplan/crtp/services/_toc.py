@@ -19,7 +19,14 @@ import struct
 import zlib
 from collections.abc import Sequence
 
-__all__ = ["CMD_TOC_ITEM_V2", "CMD_TOC_INFO_V2", "MAX_NAME_BYTES", "toc_crc", "item_reply"]
+__all__ = [
+    "CMD_TOC_ITEM_V2",
+    "CMD_TOC_INFO_V2",
+    "MAX_NAME_BYTES",
+    "toc_crc",
+    "item_reply",
+    "item_answer",
+]
 
 CMD_TOC_ITEM_V2 = 2
 CMD_TOC_INFO_V2 = 3
@@ -45,3 +52,12 @@ def toc_crc(kind: bytes, entries: Sequence[tuple[int, str, str]]) -> int:
 def item_reply(ident: int, type_byte: int, group: str, name: str) -> bytes:
     return (struct.pack("<BHB", CMD_TOC_ITEM_V2, ident, type_byte) + group.encode() + b"\0"
             + name.encode() + b"\0")
+
+
+def item_answer(data: bytes, entries: Sequence[tuple[int, str, str]]) -> bytes:
+    """The reply payload to an item request ``data`` ([0x02, id u16]): the item, or [0x02] for
+    an id out of range."""
+    (ident,) = struct.unpack_from("<H", data, 1)
+    if ident < len(entries):
+        return item_reply(ident, *entries[ident])
+    return bytes((CMD_TOC_ITEM_V2,))

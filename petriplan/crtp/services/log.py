@@ -47,7 +47,7 @@ from petriplan.crtp.services._toc import (
     CMD_TOC_INFO_V2,
     CMD_TOC_ITEM_V2,
     check_names,
-    item_reply,
+    item_answer,
     toc_crc,
 )
 
@@ -134,11 +134,7 @@ class LogService(Service):
                                                    self.crc, MAX_BLOCKS, MAX_OPS)))
             elif data[0] == CMD_TOC_ITEM_V2 and len(data) >= 3:
                 self.item_requests += 1
-                (ident,) = struct.unpack_from("<H", data, 1)
-                if ident < len(self._entries):
-                    self.send(packet.reply(item_reply(ident, *self._entries[ident])))
-                else:
-                    self.send(packet.reply(bytes((CMD_TOC_ITEM_V2,))))
+                self.send(packet.reply(item_answer(data, self._entries)))
         elif packet.channel == CH_CONTROL:
             cmd = data[0]
             block_id = data[1] if len(data) > 1 else 0

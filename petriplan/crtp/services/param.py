@@ -44,7 +44,7 @@ from petriplan.crtp.services._toc import (
     CMD_TOC_INFO_V2,
     CMD_TOC_ITEM_V2,
     check_names,
-    item_reply,
+    item_answer,
     toc_crc,
 )
 from petriplan.drone import ParamSpec
@@ -139,11 +139,7 @@ class ParamService(Service):
                                                self.crc)))
         elif data[0] == CMD_TOC_ITEM_V2 and len(data) >= 3:
             self.item_requests += 1
-            (ident,) = struct.unpack_from("<H", data, 1)
-            if ident < len(self._entries):
-                self.send(packet.reply(item_reply(ident, *self._entries[ident])))
-            else:
-                self.send(packet.reply(bytes((CMD_TOC_ITEM_V2,))))
+            self.send(packet.reply(item_answer(data, self._entries)))
 
     def _misc(self, packet: CRTPPacket) -> None:
         data = packet.data
