@@ -124,17 +124,17 @@ class HighLevelCommander:
 
     def takeoff(self, group_mask: int, height_m: float, yaw_rad: float, use_current_yaw: bool,
                 duration_s: float, t_s: float) -> int:
-        if self.blocked:
-            return errno.EBUSY
-        if not _finite(height_m, yaw_rad, duration_s) or duration_s <= 0.0:
-            return errno.EINVAL
-        if not self.in_group(group_mask):
-            return 0
-        hover_yaw = self._yaw if use_current_yaw else yaw_rad
-        return self.planner.takeoff(self._pos, self._yaw, height_m, hover_yaw, duration_s, t_s)
+        return self._vertical(self.planner.takeoff, group_mask, height_m, yaw_rad,
+                              use_current_yaw, duration_s, t_s)
 
     def land(self, group_mask: int, height_m: float, yaw_rad: float, use_current_yaw: bool,
              duration_s: float, t_s: float) -> int:
+        return self._vertical(self.planner.land, group_mask, height_m, yaw_rad,
+                              use_current_yaw, duration_s, t_s)
+
+    def _vertical(self, plan, group_mask: int, height_m: float, yaw_rad: float,
+                  use_current_yaw: bool, duration_s: float, t_s: float) -> int:
+        """Take-off and landing: the same checks, then the planner's ``plan``."""
         if self.blocked:
             return errno.EBUSY
         if not _finite(height_m, yaw_rad, duration_s) or duration_s <= 0.0:
@@ -142,7 +142,7 @@ class HighLevelCommander:
         if not self.in_group(group_mask):
             return 0
         hover_yaw = self._yaw if use_current_yaw else yaw_rad
-        return self.planner.land(self._pos, self._yaw, height_m, hover_yaw, duration_s, t_s)
+        return plan(self._pos, self._yaw, height_m, hover_yaw, duration_s, t_s)
 
     def takeoff_with_velocity(self, group_mask: int, height_m: float, relative: bool,
                               yaw_rad: float, use_current_yaw: bool, velocity_mps: float,
