@@ -18,7 +18,6 @@ first, since its cycle starts and ends at the centroids.
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from dataclasses import dataclass
 from typing import Any
@@ -30,6 +29,7 @@ from petriplan.geometry import Decomposition, decompose
 from petriplan.paths.timing import timed_waypoints
 from petriplan.paths.trajectories import Trajectory
 from petriplan.petri.team import TeamModel, team_model
+from petriplan.pipeline import planning_scenario
 from petriplan.planners.ltl_common import LtlPlan, team_letters
 from petriplan.planners.ltl_petri import LtlPetriOptions, plan_ltl_petri
 from petriplan.planners.product import ProductOptions, plan_product
@@ -242,12 +242,7 @@ def plan_ltl_mission(
     t0 = time.perf_counter()
     mission, aut = parse_mission(scenario, spec, kind, source=source)
     t1 = time.perf_counter()
-    if getattr(scenario, "dim", 2) == 3:
-        if radius is not None:
-            scenario = dataclasses.replace(scenario, robot_radius=float(radius))
-        planning = scenario
-    else:
-        planning = scenario.for_planning(radius)
+    scenario, planning, _margin = planning_scenario(scenario, radius)
     dec = decompose(planning, decomposition, cell_size=cell_size)
     model = team_model(dec, scenario.robots, source=getattr(scenario, "source", None))
     _check_starts(scenario, model, aut)

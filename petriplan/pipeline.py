@@ -21,7 +21,7 @@ from petriplan.scenario import Scenario
 from petriplan.spec.boolean import Formula, format_formula
 from petriplan.verify import Verdict, verify_paths
 
-__all__ = ["MissionResult", "plan_mission", "resolve_spec"]
+__all__ = ["MissionResult", "plan_mission", "planning_scenario", "resolve_spec"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -50,6 +50,20 @@ def resolve_spec(scenario: Scenario, spec: str | Formula | None, source: str = "
     if isinstance(spec, Formula):
         return spec
     return scenario.parse_spec(spec, source=source)
+
+
+def planning_scenario(scenario, radius: float | None = None):
+    """``(scenario, planning, margin)``: the scenario (in 3D with ``robot_radius`` replaced by
+    ``radius`` when given), the scenario to decompose (2D: obstacles grown and walls moved in by
+    the radius, :meth:`~petriplan.scenario.Scenario.for_planning`; 3D: the scenario, whose
+    decomposition keeps the drones' radius itself) and the radius that waypoints keep from the
+    ends of the edges they cross."""
+    if scenario.dim == 3:
+        if radius is not None:
+            scenario = dataclasses.replace(scenario, robot_radius=float(radius))
+        return scenario, scenario, scenario.robot_radius
+    margin = scenario.robot_radius if radius is None else float(radius)
+    return scenario, scenario.for_planning(radius), margin
 
 
 def plan_mission(
@@ -82,13 +96,7 @@ def plan_mission(
         )
     formula = resolve_spec(scenario, spec)
     t0 = time.perf_counter()
-    if scenario.dim == 3:
-        if radius is not None:
-            scenario = dataclasses.replace(scenario, robot_radius=float(radius))
-        planning, margin = scenario, scenario.robot_radius
-    else:
-        planning = scenario.for_planning(radius)
-        margin = scenario.robot_radius if radius is None else float(radius)
+    scenario, planning, margin = planning_scenario(scenario, radius)
     dec = decompose(planning, decomposition, cell_size=cell_size)
     if margin > 0 and scenario.dim == 2:
         dec = dataclasses.replace(dec, parameters={**dec.parameters, "robot_radius": margin})
