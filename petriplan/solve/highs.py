@@ -75,21 +75,10 @@ _STATUS = {
 }
 
 
-def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
+def highs_lp(problem: MilpProblem):
+    """The ``highspy.HighsLp`` of ``problem``'s costs, bounds and rows (CSC; infinities as
+    HiGHS's), without integrality."""
     import highspy
-
-    h = new_highs()
-    if options.verbose:
-        h.setOptionValue("output_flag", True)
-        h.setOptionValue("log_to_console", False)
-        # HiGHS has no stderr switch: write its log through a callback-free file on stderr
-        h.setOptionValue("log_file", "/dev/stderr")
-    if options.time_limit_s is not None:
-        h.setOptionValue("time_limit", float(options.time_limit_s))
-    if options.mip_rel_gap is not None:
-        h.setOptionValue("mip_rel_gap", float(options.mip_rel_gap))
-    if options.threads is not None:
-        h.setOptionValue("threads", int(options.threads))
 
     A = problem.A.tocsc()
     A.sort_indices()
@@ -109,6 +98,26 @@ def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
     lp.a_matrix_.value_ = A.data.astype(np.float64)
     lp.a_matrix_.num_col_ = problem.n_vars
     lp.a_matrix_.num_row_ = problem.n_rows
+    return lp
+
+
+def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
+    import highspy
+
+    h = new_highs()
+    if options.verbose:
+        h.setOptionValue("output_flag", True)
+        h.setOptionValue("log_to_console", False)
+        # HiGHS has no stderr switch: write its log through a callback-free file on stderr
+        h.setOptionValue("log_file", "/dev/stderr")
+    if options.time_limit_s is not None:
+        h.setOptionValue("time_limit", float(options.time_limit_s))
+    if options.mip_rel_gap is not None:
+        h.setOptionValue("mip_rel_gap", float(options.mip_rel_gap))
+    if options.threads is not None:
+        h.setOptionValue("threads", int(options.threads))
+
+    lp = highs_lp(problem)
     is_mip = bool(np.any(problem.integrality))
     if is_mip:
         lp.integrality_ = [

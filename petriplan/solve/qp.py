@@ -29,7 +29,7 @@ def solve_qp(
     """
     import highspy
 
-    from petriplan.solve.highs import _STATUS, new_highs
+    from petriplan.solve.highs import _STATUS, highs_lp, new_highs
 
     options = options or SolveOptions()
     n = problem.n_vars
@@ -43,24 +43,7 @@ def solve_qp(
         h.setOptionValue("time_limit", float(options.time_limit_s))
     if options.threads is not None:
         h.setOptionValue("threads", int(options.threads))
-    inf = highspy.kHighsInf
-    A = problem.A.tocsc()
-    A.sort_indices()
-    lp = highspy.HighsLp()
-    lp.num_col_ = n
-    lp.num_row_ = problem.n_rows
-    lp.col_cost_ = np.asarray(problem.c, dtype=np.float64)
-    lp.offset_ = float(problem.offset)
-    lp.col_lower_ = np.where(np.isfinite(problem.col_lower), problem.col_lower, -inf)
-    lp.col_upper_ = np.where(np.isfinite(problem.col_upper), problem.col_upper, inf)
-    lp.row_lower_ = np.where(np.isfinite(problem.row_lower), problem.row_lower, -inf)
-    lp.row_upper_ = np.where(np.isfinite(problem.row_upper), problem.row_upper, inf)
-    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
-    lp.a_matrix_.start_ = A.indptr.astype(np.int32)
-    lp.a_matrix_.index_ = A.indices.astype(np.int32)
-    lp.a_matrix_.value_ = A.data.astype(np.float64)
-    lp.a_matrix_.num_col_ = n
-    lp.a_matrix_.num_row_ = problem.n_rows
+    lp = highs_lp(problem)
     # HiGHS takes the lower triangle, column-wise
     lower = sp.tril(H, format="csc")
     lower.sum_duplicates()
