@@ -14,9 +14,9 @@ import shapely
 
 from petriplan.io.atomic import atomic_path
 
-__all__ = ["plot_plan", "draw_plan"]
+__all__ = ["plot_plan", "draw_plan", "save_figure", "REGION_COLOURS"]
 
-_REGION_COLOURS = [
+REGION_COLOURS = [
     "#4e79a7",
     "#f28e2b",
     "#59a14f",
@@ -57,7 +57,7 @@ def draw_plan(
     for i, (name, poly) in enumerate(
         zip(scenario.region_names, scenario.region_polygons, strict=True)
     ):
-        colour = _REGION_COLOURS[i % len(_REGION_COLOURS)]
+        colour = REGION_COLOURS[i % len(REGION_COLOURS)]
         _polygon_patches(ax, poly, facecolor=colour, alpha=0.25, edgecolor=colour, lw=1.0, zorder=2)
         p = poly.representative_point()
         ax.text(
@@ -111,14 +111,23 @@ def plot_plan(
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
-    xmin, ymin, xmax, ymax = scenario.workspace.bounds
-    aspect = (ymax - ymin) / max(xmax - xmin, 1e-12)
-    width = 9.0
-    fig, ax = plt.subplots(figsize=(width, max(3.0, min(9.0, width * aspect * 0.85 + 0.8))))
+    fig, ax = plt.subplots(figsize=figure_size(scenario, 9.0, 0.85))
     try:
         draw_plan(ax, scenario, decomposition, paths, title)
         fig.tight_layout()
-        with atomic_path(target) as tmp:
-            fig.savefig(tmp, dpi=130, format=str(target).rsplit(".", 1)[-1].lower())
+        save_figure(fig, target, 130)
     finally:
         plt.close(fig)
+
+
+def figure_size(scenario, width: float, scale: float) -> tuple[float, float]:
+    """A figure ``width`` inches wide whose height follows the workspace's aspect."""
+    xmin, ymin, xmax, ymax = scenario.workspace.bounds
+    aspect = (ymax - ymin) / max(xmax - xmin, 1e-12)
+    return width, max(3.0, min(9.0, width * aspect * scale + 0.8))
+
+
+def save_figure(fig, target, dpi: int) -> None:
+    """Write ``fig`` to ``target`` atomically, in the format its extension names."""
+    with atomic_path(target) as tmp:
+        fig.savefig(tmp, dpi=dpi, format=str(target).rsplit(".", 1)[-1].lower())

@@ -7,22 +7,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from petriplan.io.atomic import atomic_path
+from petriplan.viz.plot2d import REGION_COLOURS, save_figure
 
 __all__ = ["plot_plan_3d", "draw_prism"]
-
-_REGION_COLOURS = [
-    "#4e79a7",
-    "#f28e2b",
-    "#59a14f",
-    "#e15759",
-    "#b07aa1",
-    "#76b7b2",
-    "#edc948",
-    "#ff9da7",
-    "#9c755f",
-    "#bab0ac",
-]
 
 
 def draw_prism(ax, prism, colour, alpha, edge=None, lw=0.5):
@@ -65,7 +52,7 @@ def plot_plan_3d(
         for i, (name, reg) in enumerate(
             zip(scenario.region_names, scenario.region_prisms, strict=True)
         ):
-            colour = _REGION_COLOURS[i % len(_REGION_COLOURS)]
+            colour = REGION_COLOURS[i % len(REGION_COLOURS)]
             draw_prism(ax, reg, colour, 0.18)
             c = reg.centroid
             ax.text(c[0], c[1], reg.zmax, name, color=colour, fontsize=10, fontweight="bold")
@@ -94,7 +81,6 @@ def plot_plan_3d(
             import textwrap
 
             ax.set_title(textwrap.fill(title, 90), fontsize=9)
-        with atomic_path(target) as tmp:
-            fig.savefig(tmp, dpi=120, format=str(target).rsplit(".", 1)[-1].lower())
+        save_figure(fig, target, 120)
     finally:
         plt.close(fig)

@@ -11,8 +11,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from petriplan.io.atomic import atomic_path
-from petriplan.viz.plot2d import draw_plan
+from petriplan.viz.plot2d import draw_plan, figure_size, save_figure
 
 __all__ = ["draw_tracking", "plot_tracking"]
 
@@ -77,14 +76,10 @@ def plot_tracking(
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
-    xmin, ymin, xmax, ymax = scenario.workspace.bounds
-    aspect = (ymax - ymin) / max(xmax - xmin, 1e-12)
-    width = 10.0
-    fig, ax = plt.subplots(figsize=(width, max(3.0, min(9.0, width * aspect * 0.75 + 0.8))))
+    fig, ax = plt.subplots(figsize=figure_size(scenario, 10.0, 0.75))
     try:
         draw_tracking(ax, scenario, trackings, decomposition, title)
         fig.tight_layout()
-        with atomic_path(target) as tmp:
-            fig.savefig(tmp, dpi=130, format=str(target).rsplit(".", 1)[-1].lower())
+        save_figure(fig, target, 130)
     finally:
         plt.close(fig)
