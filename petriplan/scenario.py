@@ -325,6 +325,15 @@ class _Checker:
             raise self.error(field, f"expected a finite number, found {value}")
         return v
 
+    def optional_nonnegative(self, data: Mapping[str, Any], field: str, default: float) -> float:
+        """``data[field]`` as a number >= 0, or ``default`` when the key is absent."""
+        if field not in data:
+            return default
+        v = self.number(data[field], field)
+        if v < 0:
+            raise self.error(field, f"must be >= 0, found {v:g}")
+        return v
+
     def point(self, value: Any, field: str, dim: int = 2) -> tuple[float, ...]:
         if not isinstance(value, list | tuple) or len(value) != dim:
             raise self.error(field, f"expected a point [x, y], found {_describe(value)}")
@@ -551,11 +560,7 @@ def scenario_from_dict(
         raise chk.error(f"robots[{i}]", f"the start ({x:g}, {y:g}) is {what}")
     robots.setflags(write=False)
 
-    radius = 0.0
-    if "robot_radius" in data:
-        radius = chk.number(data["robot_radius"], "robot_radius")
-        if radius < 0:
-            raise chk.error("robot_radius", f"must be >= 0, found {radius:g}")
+    radius = chk.optional_nonnegative(data, "robot_radius", 0.0)
 
     decomposition = chk.decomposition_options(data.get("decomposition"))
     spec = chk.spec(data.get("spec"), names)

@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from petriplan.scenario import DecompositionOptions, ScenarioBase, _describe
+from petriplan.scenario import _TOP_KEYS, DecompositionOptions, ScenarioBase, _describe
 from petriplan.shapes3d import Prism, diameter, prism_box
 
 __all__ = ["Scenario3D", "scenario3d_from_dict", "CRAZYFLIE_RADIUS_M", "DEFAULT_MARGIN_M"]
@@ -37,17 +37,7 @@ __all__ = ["Scenario3D", "scenario3d_from_dict", "CRAZYFLIE_RADIUS_M", "DEFAULT_
 #: half the motor-to-motor diagonal (92 mm) plus a propeller radius (22.5 mm), rounded up
 CRAZYFLIE_RADIUS_M = 0.07
 DEFAULT_MARGIN_M = 0.05
-_TOP_KEYS_3D = (
-    "name",
-    "workspace",
-    "obstacles",
-    "regions",
-    "robots",
-    "spec",
-    "decomposition",
-    "robot_radius",
-    "margin",
-)
+_TOP_KEYS_3D = (*_TOP_KEYS, "margin")
 
 
 @dataclass(frozen=True, eq=False)
@@ -140,16 +130,8 @@ def scenario3d_from_dict(data: Mapping, chk, name: str) -> Scenario3D:
     workspace = prism_box(nums)
     tol = 1e-9 * diameter(workspace.bounds)
 
-    radius = CRAZYFLIE_RADIUS_M
-    if "robot_radius" in data:
-        radius = chk.number(data["robot_radius"], "robot_radius")
-        if radius < 0:
-            raise chk.error("robot_radius", f"must be >= 0, found {radius:g}")
-    margin = DEFAULT_MARGIN_M
-    if "margin" in data:
-        margin = chk.number(data["margin"], "margin")
-        if margin < 0:
-            raise chk.error("margin", f"must be >= 0, found {margin:g}")
+    radius = chk.optional_nonnegative(data, "robot_radius", CRAZYFLIE_RADIUS_M)
+    margin = chk.optional_nonnegative(data, "margin", DEFAULT_MARGIN_M)
 
     obs_raw = data.get("obstacles") or []
     if not isinstance(obs_raw, list | tuple):
