@@ -15,8 +15,7 @@ import shapely
 from shapely.geometry import Polygon
 
 from petriplan.geometry.arrangement import free_faces
-from petriplan.geometry.cells import is_convex
-from petriplan.geometry.triangular import triangulate_faces
+from petriplan.geometry.triangular import convex_pieces
 
 __all__ = ["polytopal_cells", "supporting_lines"]
 
@@ -87,13 +86,4 @@ def polytopal_cells(workspace, obstacles, regions, free_space=None) -> list[Poly
         return []
     shapely.prepare(free)
     inside = shapely.contains(free, shapely.point_on_surface(cells))
-    area_tol = 1e-14 * workspace.area
-    out: list[Polygon] = []
-    for cell, ok in zip(cells, inside, strict=True):
-        if not ok or cell.area <= area_tol:
-            continue
-        if is_convex(cell):
-            out.append(cell)
-        else:  # pragma: no cover - arrangement faces are convex up to round-off
-            out.extend(triangulate_faces([cell], area_tol))
-    return out
+    return convex_pieces(cells, inside, 1e-14 * workspace.area)

@@ -22,7 +22,7 @@ from shapely.geometry.polygon import orient
 
 from petriplan.geometry.arrangement import free_faces
 from petriplan.geometry.cells import is_convex
-from petriplan.geometry.triangular import triangulate_faces
+from petriplan.geometry.triangular import convex_pieces, triangulate_faces
 
 __all__ = ["trapezoidal_cells", "vertical_split"]
 
@@ -102,16 +102,7 @@ def vertical_split(poly: Polygon, *, reflex_only: bool = False, tol: float | Non
     if len(faces) == 0:  # pragma: no cover - polygonize of a valid polygon's boundary
         return triangulate_faces([poly], 1e-14 * poly.area)
     inside = shapely.contains(poly, shapely.point_on_surface(faces))
-    area_tol = 1e-12 * poly.area
-    out: list[Polygon] = []
-    for face, ok in zip(faces, inside, strict=True):
-        if not ok or face.area <= area_tol:
-            continue
-        if is_convex(face):
-            out.append(face)
-        else:  # round-off left a piece not quite convex: triangles for that piece only
-            out.extend(triangulate_faces([face], area_tol))
-    return out
+    return convex_pieces(faces, inside, 1e-12 * poly.area)
 
 
 def trapezoidal_cells(workspace, obstacles, regions, free_space=None) -> list[Polygon]:

@@ -12,8 +12,9 @@ import shapely
 from shapely.geometry import Polygon
 
 from petriplan.geometry.arrangement import free_faces
+from petriplan.geometry.cells import is_convex
 
-__all__ = ["triangulate_faces", "triangular_cells"]
+__all__ = ["triangulate_faces", "convex_pieces", "triangular_cells"]
 
 
 def triangulate_faces(faces: list[Polygon], area_tol: float) -> list[Polygon]:
@@ -22,6 +23,20 @@ def triangulate_faces(faces: list[Polygon], area_tol: float) -> list[Polygon]:
         tris = shapely.get_parts(shapely.constrained_delaunay_triangles(face))
         cells.extend(t for t in tris if t.area > area_tol)
     return cells
+
+
+def convex_pieces(faces, inside, area_tol: float) -> list[Polygon]:
+    """The ``faces`` flagged ``inside`` and larger than ``area_tol``, each kept when convex and
+    triangulated otherwise (round-off can leave an arrangement face not quite convex)."""
+    out: list[Polygon] = []
+    for face, ok in zip(faces, inside, strict=True):
+        if not ok or face.area <= area_tol:
+            continue
+        if is_convex(face):
+            out.append(face)
+        else:
+            out.extend(triangulate_faces([face], area_tol))
+    return out
 
 
 def triangular_cells(workspace, obstacles, regions, free_space=None) -> list[Polygon]:
