@@ -367,7 +367,6 @@ def plan_temporal(
     (``collisions`` "soft"/"hard", ``k``, ``k_max``, ``time_limit_s`` over the whole planner,
     ``lam``, ``mu``, ``solver`` a :class:`~petriplan.solve.milp.SolveOptions`) are passed to the
     chosen planner.  Raises :class:`InputError` for bad input."""
-    from pathlib import Path
 
     from petriplan.solve.milp import SolveOptions
 
@@ -387,14 +386,10 @@ def plan_temporal(
     if kind == "hoa":
         if not str(value).strip():
             raise InputError("give the path of a HOA file", field="--buchi")
-        path = Path(value)
-        try:
-            value = path.read_text(encoding="utf-8")
-        except FileNotFoundError:
-            raise InputError("file not found", source=str(path), field="--buchi") from None
-        except (OSError, UnicodeDecodeError) as exc:
-            raise InputError(f"cannot read the file: {exc}", source=str(path)) from None
-        source = str(path)
+        from petriplan.io.text import read_text
+
+        source = str(value)
+        value = read_text(value, field="--buchi")
     petri = product = None
     if planner == "petri":
         petri = LtlPetriOptions(

@@ -39,6 +39,7 @@ import shapely
 from shapely.geometry import LinearRing, Polygon, box
 
 from petriplan.errors import ScenarioError, SpecError
+from petriplan.io.text import read_text
 from petriplan.spec.boolean import KEYWORDS, NAME_PATTERN, Formula, parse
 
 __all__ = [
@@ -261,16 +262,7 @@ def load_scenario(path: str | os.PathLike[str]) -> Scenario:
     """Load and validate a scenario file (``.yaml``/``.yml``/``.json``)."""
     p = Path(path)
     source = str(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ScenarioError("file not found", source=source) from None
-    except IsADirectoryError:
-        raise ScenarioError("is a folder, not a scenario file", source=source) from None
-    except UnicodeDecodeError as exc:
-        raise ScenarioError(f"not a UTF-8 text file ({exc.reason})", source=source) from None
-    except OSError as exc:
-        raise ScenarioError(f"cannot read the file: {exc.strerror}", source=source) from None
+    text = read_text(path, ScenarioError)
 
     lines = _Lines()
     if p.suffix.lower() == ".json":

@@ -72,18 +72,14 @@ def _count(args) -> int:
 def _read_clauses(path: str, grid):
     """Goal clauses from a JSON file: ``[[[x, y], ...], ...]`` -> lists of cell numbers."""
     import json
-    from pathlib import Path
 
     import numpy as np
 
     from petriplan.errors import InputError
+    from petriplan.io.text import read_text
 
     try:
-        data = json.loads(Path(path).read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError("file not found", source=path) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read the file: {exc}", source=path) from None
+        data = json.loads(read_text(path))
     except json.JSONDecodeError as exc:
         raise InputError(f"malformed JSON: {exc.msg} (column {exc.colno})", source=path,
                          line=exc.lineno) from None

@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from petriplan.errors import InputError, ScenarioError
+from petriplan.io.text import read_text
 
 __all__ = [
     "FREE_CHARS",
@@ -237,17 +238,7 @@ def parse_map(text: str, source: str | None = None, name: str | None = None) -> 
 
 def read_map(path: str | Path) -> GridMap:
     """Read a ``.map`` file; raises :class:`ScenarioError` naming the file and the line."""
-    source = str(path)
-    try:
-        text = Path(path).read_text(encoding="ascii")
-    except FileNotFoundError:
-        raise ScenarioError("file not found", source=source) from None
-    except UnicodeDecodeError as exc:
-        raise ScenarioError(f"not a text map (byte {exc.start} is not ASCII)",
-                            source=source) from None
-    except OSError as exc:
-        raise ScenarioError(f"cannot read the file: {exc.strerror or exc}", source=source) from None
-    return parse_map(text, source)
+    return parse_map(read_text(path, ScenarioError, encoding="ascii"), str(path))
 
 
 def parse_scen(
@@ -322,16 +313,7 @@ def check_scen(scen: MovingAIScenario, grid: GridMap) -> None:
 
 def read_scen(path: str | Path, grid: GridMap | None = None) -> MovingAIScenario:
     """Read a ``.scen`` file (see :func:`parse_scen`)."""
-    source = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ScenarioError("file not found", source=source) from None
-    except UnicodeDecodeError as exc:
-        raise ScenarioError(f"not a text file (byte {exc.start})", source=source) from None
-    except OSError as exc:
-        raise ScenarioError(f"cannot read the file: {exc.strerror or exc}", source=source) from None
-    return parse_scen(text, source, grid)
+    return parse_scen(read_text(path, ScenarioError), str(path), grid)
 
 
 def _first_duplicate(cells: np.ndarray) -> tuple[int, int] | None:

@@ -22,13 +22,13 @@ import math
 import sys
 from collections.abc import Mapping
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from petriplan.errors import PlanFileError
 from petriplan.io.atomic import write_text
+from petriplan.io.text import read_text
 
 __all__ = [
     "FORMAT",
@@ -177,12 +177,7 @@ def _points(value: Any, source: str, field: str, dims: tuple[int, ...] = (2, 3))
 def read_plan(path: str) -> PlanDocument:
     """Read and validate a plan file; raises :class:`PlanFileError` naming the bad field."""
     source = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise PlanFileError("file not found", source=source) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise PlanFileError(f"cannot read the file: {exc}", source=source) from None
+    text = read_text(path, PlanFileError)
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
