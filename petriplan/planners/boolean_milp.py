@@ -293,9 +293,12 @@ def _extract(model: TeamModel, L: BooleanLayout, x: np.ndarray) -> tuple[np.ndar
     return markings, s
 
 
-def _completion(model: TeamModel, cf: ClauseForm, L: BooleanLayout):
+def _completion(model: TeamModel, cf: ClauseForm, L: BooleanLayout, *, hard: bool = False):
     """Complete an LP point whose firing counts are integral: markings follow from them, and the
-    indicator, congestion and auxiliary variables follow from the markings."""
+    indicator, congestion and auxiliary variables follow from the markings;
+    :func:`~petriplan.solve.milp.solve` keeps it only if it is feasible.  ``hard``: the stage
+    model of :mod:`petriplan.planners.hard` (no congestion variable; a point where a robot enters
+    a region it never stops in has no consistent indicator and is refused)."""
     P, T, k = L.n_places, L.n_transitions, L.k
     V = model.V
     cols = _clause_columns(model, cf, L)
@@ -309,14 +312,19 @@ def _completion(model: TeamModel, cf: ClauseForm, L: BooleanLayout):
         y[L.sigma : L.x_traj] = s.ravel()
         m = model.m0.astype(float)
         total = V @ m
+        entries = V @ m
         for i in range(k):
             m = m + model.C @ s[i]
             y[L.m + i * P : L.m + (i + 1) * P] = m
             total = total + V @ m
+            if hard:
+                entries = entries + V @ (model.post @ s[i])
+        if hard and ((entries > 0.5) & (total < 0.5)).any():
+            return None  # an entry without a stop: no consistent x^T
         final = V @ m
         y[L.x_traj : L.x_final] = total > 0.5
         y[L.x_final : L.b] = final > 0.5
-        y[L.b] = (model.post @ s.sum(axis=0)).max(initial=0.0)
+        y[L.b] = 0.0 if hard else (model.post @ s.sum(axis=0)).max(initial=0.0)
         if cf.n_aux:
             names = model.region_names
             visited = {names[g] for g in np.flatnonzero(total > 0.5)}

@@ -50,6 +50,7 @@ from petriplan.petri.team import TeamModel
 from petriplan.planners.boolean import (
     BooleanLayout,
     _clause_columns,
+    _completion,
     build_boolean_milp,
     horizon_bounds,
 )
@@ -346,45 +347,6 @@ def build_hard_milp(
     return MilpProblem(c, A, row_lower, row_upper, col_lower, col_upper, integrality, blocks), L
 
 
-def _completion(model: TeamModel, cf: ClauseForm, L: BooleanLayout):
-    """Complete an LP point whose firings are integral (markings, indicators and auxiliaries
-    follow from them); :func:`~petriplan.solve.milp.solve` keeps it only if it is feasible."""
-    P, T, s = L.n_places, L.n_transitions, L.k
-    V = model.V
-    cols = _clause_columns(model, cf, L)
-
-    def complete(x: np.ndarray) -> np.ndarray | None:
-        sig = x[L.sigma : L.x_traj].reshape(s, T)
-        r = np.rint(sig)
-        if np.abs(sig - r).max(initial=0.0) > 1e-7:
-            return None
-        y = x.copy()
-        y[L.sigma : L.x_traj] = r.ravel()
-        m = model.m0.astype(float)
-        witness = V @ m
-        entries = V @ m
-        for i in range(s):
-            m = m + model.C @ r[i]
-            y[L.m + i * P : L.m + (i + 1) * P] = m
-            witness = witness + V @ m
-            entries = entries + V @ (model.post @ r[i])
-        if ((entries > 0.5) & (witness < 0.5)).any():
-            return None  # an entry without a stop: no consistent x^T
-        final = V @ m
-        y[L.x_traj : L.x_final] = witness > 0.5
-        y[L.x_final : L.b] = final > 0.5
-        y[L.b] = 0.0
-        if cf.n_aux:
-            names = model.region_names
-            visited = {names[g] for g in np.flatnonzero(witness > 0.5)}
-            ended = {names[g] for g in np.flatnonzero(final > 0.5)}
-            for a, f in enumerate(cf.aux_formulas):
-                y[cols[len(cf.atoms) + 1 + a]] = evaluate(f, visited, ended)
-        return y
-
-    return complete
-
-
 def _schedule(first: int, cap: int) -> list[int]:
     out = []
     s = first
@@ -494,7 +456,7 @@ def plan_boolean_hard(
         solver = options.solver
         if deadline is not None:
             solver = replace(solver, time_limit_s=max(deadline - time.perf_counter(), 1e-3))
-        res = solve(problem, solver, _completion(model, cf, layout))
+        res = solve(problem, solver, _completion(model, cf, layout, hard=True))
         attempts.append(Attempt(s, res.status.value, res.solve_seconds, res.objective))
         return problem, layout, res
 
