@@ -37,6 +37,7 @@ __all__ = [
     "check_plan",
     "close_cycle",
     "firings_of_runs",
+    "cycle_fields",
     "Quotient",
     "quotient",
     "realise_quotient",
@@ -168,6 +169,21 @@ def firings_of_runs(model: TeamModel, runs: np.ndarray) -> np.ndarray:
         for r in moved:
             out[i, model.transition(int(runs[r, i]), int(runs[r, i + 1]))] += 1
     return out
+
+
+def cycle_fields(model: TeamModel, cycle_runs: np.ndarray, stats: dict) -> dict:
+    """The :class:`LtlPlan` fields of a suffix cycle (``cycle_runs``, ``cycle_markings``,
+    ``cycle_firings``); records its steps and distance in ``stats``."""
+    from petriplan.petri.runs import markings_of_runs
+
+    cf = firings_of_runs(model, cycle_runs)
+    stats["cycle_steps"] = int(cycle_runs.shape[1] - 1)
+    stats["cycle_distance"] = float(model.w @ cf.sum(axis=0))
+    return dict(
+        cycle_runs=cycle_runs,
+        cycle_markings=markings_of_runs(cycle_runs, model.n_places),
+        cycle_firings=cf,
+    )
 
 
 def close_cycle(model: TeamModel, start: np.ndarray, cycle_firings: np.ndarray) -> np.ndarray:

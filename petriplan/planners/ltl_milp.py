@@ -48,9 +48,14 @@ import numpy as np
 import scipy.sparse as sp
 
 from petriplan.errors import InternalError
-from petriplan.petri.runs import markings_of_runs, token_runs
+from petriplan.petri.runs import token_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.ltl_common import LtlPlan, check_plan, close_cycle, firings_of_runs
+from petriplan.planners.ltl_common import (
+    LtlPlan,
+    check_plan,
+    close_cycle,
+    cycle_fields,
+)
 from petriplan.planners.ltl_prepare import Prepared
 from petriplan.planners.plan import Attempt, PlanStatus
 from petriplan.solve.milp import MilpProblem, MilpStatus, solve
@@ -509,14 +514,7 @@ def plan_composed(model, prep, options, lasso, hard, attempts, deadline, base, t
     cycle_runs = None
     if lasso:
         cycle_runs = close_cycle(model, runs[:, -1], firings[kp:])
-        cf = firings_of_runs(model, cycle_runs)
-        cycle_kw = dict(
-            cycle_runs=cycle_runs,
-            cycle_markings=markings_of_runs(cycle_runs, model.n_places),
-            cycle_firings=cf,
-        )
-        stats["cycle_steps"] = int(cycle_runs.shape[1] - 1)
-        stats["cycle_distance"] = float(model.w @ cf.sum(axis=0))
+        cycle_kw = cycle_fields(model, cycle_runs, stats)
     word, cyc = check_plan(prep.aut, prep.tl, runs, cycle_runs)
     pf = firings[:kp]
     total = firings.sum(axis=0)

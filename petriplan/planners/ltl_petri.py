@@ -43,6 +43,7 @@ from petriplan.petri.team import TeamModel
 from petriplan.planners.ltl_common import (
     LtlPlan,
     check_plan,
+    cycle_fields,
     firings_of_runs,
     quotient,
     realise_quotient,
@@ -278,15 +279,8 @@ def _realised(model, prep, q, qplan, options, base) -> LtlPlan:
     stats = dict(base)
     total = firings.sum(axis=0)
     if cycle_runs is not None:
-        cf = firings_of_runs(model, cycle_runs)
-        total = total + cf.sum(axis=0)
-        kw = dict(
-            cycle_runs=cycle_runs,
-            cycle_markings=markings_of_runs(cycle_runs, model.n_places),
-            cycle_firings=cf,
-        )
-        stats["cycle_steps"] = int(cycle_runs.shape[1] - 1)
-        stats["cycle_distance"] = float(model.w @ cf.sum(axis=0))
+        kw = cycle_fields(model, cycle_runs, stats)
+        total = total + kw["cycle_firings"].sum(axis=0)
     distance = float(model.w @ firings.sum(axis=0))
     congestion = int((model.post @ total).max(initial=0))
     objective = options.lam * float(model.w @ total) + options.mu * congestion

@@ -49,6 +49,7 @@ from petriplan.planners.ltl_common import (
     TeamLetters,
     check_plan,
     close_cycle,
+    cycle_fields,
     firings_of_runs,
 )
 from petriplan.planners.plan import Attempt, PlanStatus
@@ -437,14 +438,7 @@ def plan_stages(
         runs = runs_all[:, : cycle_from + 1]
         first = runs_all[:, cycle_from:]
         cycle_runs = close_cycle(model, first[:, 0], firings_of_runs(model, first))
-        cf = firings_of_runs(model, cycle_runs)
-        kw = dict(
-            cycle_runs=cycle_runs,
-            cycle_markings=markings_of_runs(cycle_runs, P),
-            cycle_firings=cf,
-        )
-        stats["cycle_steps"] = int(cycle_runs.shape[1] - 1)
-        stats["cycle_distance"] = float(model.w @ cf.sum(axis=0))
+        kw = cycle_fields(model, cycle_runs, stats)
     else:
         runs = runs_all
     if runs.shape[1] < 2:  # the robots need not move: one idle step keeps shapes regular

@@ -47,6 +47,7 @@ from petriplan.planners.ltl_common import (
     LtlPlan,
     TeamLetters,
     check_plan,
+    cycle_fields,
     firings_of_runs,
     team_letters,
 )
@@ -472,14 +473,7 @@ def plan_product(model: TeamModel, aut: Automaton, options: ProductOptions | Non
     distance = float(model.w @ firings.sum(axis=0))
     kw = {}
     if cycle_runs is not None:
-        cf = firings_of_runs(model, cycle_runs)
-        kw = dict(
-            cycle_runs=cycle_runs,
-            cycle_markings=markings_of_runs(cycle_runs, model.n_places),
-            cycle_firings=cf,
-        )
-        stats["cycle_distance"] = float(model.w @ cf.sum(axis=0))
-        stats["cycle_steps"] = int(cycle_runs.shape[1] - 1)
+        kw = cycle_fields(model, cycle_runs, stats)
     k = runs.shape[1] - 1
     stats.update(k=k, distance=distance, objective=best, moves=int(firings.sum()))
     shape = "a prefix and a suffix cycle" if cycle_runs is not None else "robots stop at the end"
