@@ -316,13 +316,11 @@ def ltl_plan_document(result: LtlMissionResult) -> dict:
 
     doc = plan_document(result, speed=result.speed)
     plan = result.plan
-    if plan.has_plan and result.timed is not None:
+    if plan.has_plan and plan.is_lasso:  # "timed" is the Boolean document's, on the same clock
         for r, entry in enumerate(doc["robots"]):
-            entry["timed"] = _rows(result.timed[r])
-            if plan.is_lasso:
-                entry["cycle_cells"] = [int(c) for c in plan.cycle_runs[r]]
-                entry["cycle_path"] = _rows(result.cycle_paths[r])
-                entry["timed_cycle"] = _rows(result.timed_cycle[r])
+            entry["cycle_cells"] = [int(c) for c in plan.cycle_runs[r]]
+            entry["cycle_path"] = _rows(result.cycle_paths[r])
+            entry["timed_cycle"] = _rows(result.timed_cycle[r])
     temporal = {
         "kind": result.kind,
         "mission": result.spec_text if result.kind != "hoa" else to_hoa(result.spec),

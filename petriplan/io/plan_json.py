@@ -76,11 +76,12 @@ def plan_document(result, *, speed: float = 1.0) -> dict[str, Any]:
     timing = None
     if plan.has_plan and result.paths is not None:
         trajs = getattr(result, "trajectories", None)
-        timed = None
+        timed = getattr(result, "timed", None)  # a temporal mission's, already computed
         if trajs is not None:
-            from petriplan.paths.timing import timed_waypoints
+            if timed is None:
+                from petriplan.paths.timing import timed_waypoints
 
-            timed = timed_waypoints(trajs, speed)
+                timed = timed_waypoints(trajs, speed)
             timing = {"law": "synchronised", "speed": float(speed)}
         for r in range(scenario.n_robots):
             entry = {
