@@ -15,6 +15,7 @@ __all__ = [
     "SpecError",
     "PlanFileError",
     "OptionalDependencyError",
+    "EnvironmentFault",
     "InternalError",
 ]
 
@@ -99,6 +100,11 @@ class OptionalDependencyError(PetriplanError, ImportError):
         self.feature = feature
         hint = f"pip install 'petriplan[{extra}]'" if extra else f"pip install {package}"
         super().__init__(f"{feature} needs the optional package '{package}' ({hint})")
+
+
+class EnvironmentFault(PetriplanError, OSError):
+    """The environment failed, not the input and not petriplan: a port already in use, a link
+    that nobody answers, a device that went away.  The command line exits with code 5."""
 
 
 class InternalError(PetriplanError, RuntimeError):

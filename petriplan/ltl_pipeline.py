@@ -218,6 +218,7 @@ def plan_ltl_mission(
     planner: str = "petri",
     decomposition: str | None = None,
     cell_size: float | None = None,
+    max_cells: int | None = None,
     petri: LtlPetriOptions | None = None,
     product: ProductOptions | None = None,
     speed: float = 1.0,
@@ -243,7 +244,7 @@ def plan_ltl_mission(
     mission, aut = parse_mission(scenario, spec, kind, source=source)
     t1 = time.perf_counter()
     scenario, planning, _margin = planning_scenario(scenario, radius)
-    dec = decompose(planning, decomposition, cell_size=cell_size)
+    dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
     model = team_model(dec, scenario.robots, source=getattr(scenario, "source", None))
     _check_starts(scenario, model, aut)
     t2 = time.perf_counter()
@@ -357,6 +358,7 @@ def plan_temporal(
     method: str = "auto",
     decomposition: str | None = None,
     cell_size: float | None = None,
+    max_cells: int | None = None,
     radius: float | None = None,
     speed: float = 1.0,
 ) -> LtlMissionResult:
@@ -416,6 +418,7 @@ def plan_temporal(
         planner=planner,
         decomposition=decomposition,
         cell_size=cell_size,
+        max_cells=max_cells,
         petri=petri,
         product=product,
         speed=speed,

@@ -72,6 +72,7 @@ def plan_mission(
     *,
     decomposition: str | None = None,
     cell_size: float | None = None,
+    max_cells: int | None = None,
     options: BooleanOptions | None = None,
     smooth: str = "midpoint",
     radius: float | None = None,
@@ -97,7 +98,7 @@ def plan_mission(
     formula = resolve_spec(scenario, spec)
     t0 = time.perf_counter()
     scenario, planning, margin = planning_scenario(scenario, radius)
-    dec = decompose(planning, decomposition, cell_size=cell_size)
+    dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
     if margin > 0 and scenario.dim == 2:
         dec = dataclasses.replace(dec, parameters={**dec.parameters, "robot_radius": margin})
     t1 = time.perf_counter()

@@ -410,6 +410,11 @@ class _Checker:
             cell = self.number(cell, "decomposition.cell_size")
             if cell <= 0:
                 raise self.error("decomposition.cell_size", f"must be positive, found {cell:g}")
+            if method not in ("rectangular", "grid"):
+                raise self.error(
+                    "decomposition.cell_size",
+                    f"the {method} decomposition takes no cell size (rectangular and grid do)",
+                )
         return DecompositionOptions(method=method, cell_size=cell)
 
     def spec(self, spec: Any, names: Sequence[str]) -> str | None:

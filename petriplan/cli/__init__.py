@@ -13,25 +13,54 @@ code  meaning
 2     invalid input (file, field and what is wrong are named)
 3     mission infeasible (``verify``: the plan does not meet the mission)
 4     solver limit reached without a plan
-130   interrupted (Ctrl-C)
+5     the environment failed (a port in use, a link that nobody answers)
+130   interrupted (Ctrl-C, SIGINT)
+143   terminated (SIGTERM)
 ====  =========================================================================
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
+import signal
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
-from petriplan.errors import InputError, OptionalDependencyError, PetriplanError
+from petriplan.errors import EnvironmentFault, InputError, OptionalDependencyError, PetriplanError
 
 EXIT_OK = 0
 EXIT_INTERNAL = 1
 EXIT_INPUT = 2
 EXIT_INFEASIBLE = 3
 EXIT_LIMIT = 4
+EXIT_ENVIRONMENT = 5
 EXIT_INTERRUPTED = 130
+EXIT_TERMINATED = 143
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised in the main thread like Ctrl-C so that every interruptible wait (a HiGHS
+    solve, a simulation, a server loop) stops the same way and nothing is left half-written."""
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt() -> Iterator[None]:
+    """Turn SIGTERM into :class:`Terminated` for the duration (main thread only)."""
+
+    def handler(signum, frame):  # noqa: ARG001 - the signal module's signature
+        raise Terminated()
+
+    try:
+        previous = signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread (an embedding application): leave signals alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 #: Sub-command modules, in the order ``--help`` lists them.  A module that fails to import is
 #: a bug, so it is not hidden.
@@ -78,13 +107,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SystemExit as exc:  # --help, --version, or a bad option (argparse printed why)
         return exc.code if isinstance(exc.code, int) else EXIT_INPUT
     try:
-        return int(args.func(args))
+        with _sigterm_as_interrupt():
+            return int(args.func(args))
     except InputError as exc:
         print(f"petriplan: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except OptionalDependencyError as exc:
         print(f"petriplan: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
+    except EnvironmentFault as exc:
+        print(f"petriplan: error: {exc}", file=sys.stderr)
+        return EXIT_ENVIRONMENT
+    except Terminated:
+        print("petriplan: terminated", file=sys.stderr)
+        return EXIT_TERMINATED
     except KeyboardInterrupt:
         print("petriplan: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED

@@ -55,7 +55,15 @@ def add_decomposition_options(p) -> None:
         "--cell-size",
         type=positive_float,
         metavar="L",
-        help="rectangular: largest cell side; grid: the squares' side",
+        help="rectangular: largest cell side; grid: the squares' side (refused by the others)",
+    )
+    from petriplan.geometry import DEFAULT_MAX_CELLS
+
+    p.add_argument(
+        "--max-cells",
+        type=positive_int,
+        metavar="N",
+        help=f"refuse decompositions of more than N cells (default {DEFAULT_MAX_CELLS:,})",
     )
 
 

@@ -165,6 +165,7 @@ def run(args: argparse.Namespace) -> int:
         args.spec,
         decomposition=args.decomposition,
         cell_size=args.cell_size,
+        max_cells=args.max_cells,
         options=options,
         smooth=args.smooth,
         radius=args.radius,
@@ -273,6 +274,7 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
         solver=solver,
         decomposition=args.decomposition,
         cell_size=args.cell_size,
+        max_cells=args.max_cells,
         radius=args.radius,
         speed=args.speed,
     )

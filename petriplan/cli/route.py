@@ -124,6 +124,7 @@ def run(args: argparse.Namespace) -> int:
         goal,
         decomposition=args.decomposition,
         cell_size=args.cell_size,
+        max_cells=args.max_cells,
         cost=args.cost,
         smooth=args.smooth,
         radius=args.radius,

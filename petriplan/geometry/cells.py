@@ -18,7 +18,36 @@ import scipy.sparse as sp
 import shapely
 from shapely.geometry import Polygon
 
-__all__ = ["CellGraph", "Decomposition", "build_decomposition", "is_convex", "shared_edges"]
+__all__ = [
+    "CellGraph",
+    "Decomposition",
+    "build_decomposition",
+    "is_convex",
+    "shared_edges",
+    "check_cell_count",
+    "DEFAULT_MAX_CELLS",
+]
+
+#: The largest decomposition made unless the caller raises ``max_cells``: a grid of 200,000
+#: squares takes about 10 s and 1 GB to decompose and model; a mistyped cell size (1e-9) would
+#: otherwise ask for billions of cells and hundreds of GB.
+DEFAULT_MAX_CELLS = 200_000
+
+
+def check_cell_count(method: str, n: int, max_cells: int | None, cell_size=None) -> None:
+    """Raise :class:`~petriplan.errors.InputError` when ``n`` cells exceed ``max_cells``
+    (``None``: :data:`DEFAULT_MAX_CELLS`)."""
+    from petriplan.errors import InputError
+
+    limit = DEFAULT_MAX_CELLS if max_cells is None else int(max_cells)
+    if n > limit:
+        size = f" of side {cell_size:g}" if cell_size is not None else ""
+        raise InputError(
+            f"the {method} decomposition{size} would make about {n:,} cells; the limit is "
+            f"{limit:,} (raise it with max_cells, on the command line --max-cells, or use "
+            "larger cells)",
+            field="max_cells",
+        )
 
 
 class CellGraph:
@@ -186,12 +215,14 @@ def build_decomposition(
 def shared_edges(cells: np.ndarray, scale: float) -> tuple[np.ndarray, np.ndarray]:
     """Pairs of cells whose boundaries share a segment of positive length, and that segment."""
     tree = shapely.STRtree(cells)
-    a, b = tree.query(cells, predicate="intersects")
+    grid = 1e-10 * scale
+    # candidates within round-off of each other: two cells whose common side was computed in
+    # two ways may be 1e-16 apart and still share it
+    a, b = tree.query(cells, predicate="dwithin", distance=grid)
     keep = a < b
     a, b = a[keep], b[keep]
     if len(a) == 0:
         return np.zeros((0, 2), dtype=np.int64), np.zeros((0, 2, 2))
-    grid = 1e-10 * scale
     boundaries = shapely.boundary(cells)
     shared = shapely.intersection(boundaries[a], boundaries[b], grid_size=grid)
     length = shapely.length(shared)

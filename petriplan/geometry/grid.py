@@ -21,7 +21,7 @@ import shapely
 from shapely.geometry import Polygon
 
 from petriplan.geometry.arrangement import free_faces
-from petriplan.geometry.cells import is_convex
+from petriplan.geometry.cells import check_cell_count, is_convex
 from petriplan.geometry.trapezoidal import vertical_split
 
 __all__ = ["grid_cells", "default_cell_size"]
@@ -36,18 +36,27 @@ def default_cell_size(workspace) -> float:
     return min(nice, key=lambda v: abs(math.log(v / target)))
 
 
-def grid_cells(workspace, obstacles, regions, free_space=None, cell_size=None) -> list[Polygon]:
+def grid_cells(
+    workspace, obstacles, regions, free_space=None, cell_size=None, max_cells=None
+) -> list[Polygon]:
+    """The grid's cells; raises :class:`~petriplan.errors.InputError` before any work when the
+    squares would number more than ``max_cells``."""
+    size = float(cell_size) if cell_size is not None else default_cell_size(workspace)
+    xmin, ymin, xmax, ymax = workspace.bounds
+    nx = max(1, math.ceil((xmax - xmin) / size - 1e-9))
+    ny = max(1, math.ceil((ymax - ymin) / size - 1e-9))
+    check_cell_count("grid", nx * ny, max_cells, size)
     faces = free_faces(workspace, obstacles, regions, free_space)
     if not faces:
         return []
-    size = float(cell_size) if cell_size is not None else default_cell_size(workspace)
-    xmin, ymin, xmax, ymax = workspace.bounds
-    nx = max(1, int(math.ceil((xmax - xmin) / size - 1e-9)))
-    ny = max(1, int(math.ceil((ymax - ymin) / size - 1e-9)))
+    # Every grid line is computed once, so neighbouring squares share their side bit for bit
+    # (``x0 + size`` and ``xmin + size * (i + 1)`` differ in the last bit, and a gap of 1e-16
+    # between two squares is no shared edge).
+    xs = xmin + size * np.arange(nx + 1)
+    ys = ymin + size * np.arange(ny + 1)
     ix, iy = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
-    x0 = xmin + size * ix.ravel()
-    y0 = ymin + size * iy.ravel()
-    squares = shapely.box(x0, y0, x0 + size, y0 + size)
+    ix, iy = ix.ravel(), iy.ravel()
+    squares = shapely.box(xs[ix], ys[iy], xs[ix + 1], ys[iy + 1])
     face_arr = np.array(faces, dtype=object)
     si, fi = shapely.STRtree(face_arr).query(squares, predicate="intersects")
     pieces = shapely.intersection(squares[si], face_arr[fi])

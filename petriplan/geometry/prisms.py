@@ -22,7 +22,8 @@ import numpy as np
 import shapely
 from shapely.geometry import Point, Polygon
 
-from petriplan.geometry.cells import CellGraph, Decomposition, build_decomposition
+from petriplan.geometry.cells import CellGraph, Decomposition, build_decomposition, check_cell_count
+from petriplan.geometry.connectivity import check_connected, free_components_layers
 from petriplan.geometry.rectangular import rectangular_cells
 from petriplan.geometry.triangular import triangular_cells
 from petriplan.shapes3d import Prism
@@ -102,7 +103,11 @@ def _cuts(values: list[float], lo: float, hi: float, tol: float) -> np.ndarray:
 
 
 def prism_decomposition(
-    scenario, method: str = "triangular", cell_size: float | None = None
+    scenario,
+    method: str = "triangular",
+    cell_size: float | None = None,
+    *,
+    max_cells: int | None = None,
 ) -> Decomposition3D:
     """Decompose a :class:`~petriplan.scenario3d.Scenario3D` for planning (obstacles inflated by
     ``robot_radius + margin``, the workspace shrunk by it).
@@ -128,6 +133,7 @@ def prism_decomposition(
     cells: list[Prism] = []
     centroids, volumes, labels = [], [], []
     layer_decs: list[Decomposition | None] = []
+    footprints: list = []  # each layer's free footprint, for the connectivity check
     offsets = [0]
     pairs, mids, areas, vertical = [], [], [], []
     for j in range(L):
@@ -141,14 +147,18 @@ def prism_decomposition(
             for r, a in zip(regs, active, strict=True)
         ]
         if free.is_empty or free.area <= 1e-14 * ws_fp.area:
+            footprints.append(None)
             layer_decs.append(None)
             offsets.append(offsets[-1])
             continue
+        footprints.append(free)
         used = [f for f in fps if not f.is_empty]
         if method == "triangular":
             c2 = triangular_cells(ws_fp, active_o, used, free)
         elif method == "rectangular":
-            c2 = rectangular_cells(ws_fp, active_o, used, free, cell_size=cell_size)
+            c2 = rectangular_cells(
+                ws_fp, active_o, used, free, cell_size=cell_size, max_cells=max_cells
+            )
         else:
             raise ValueError(f"unknown footprint decomposition {method!r}")
         dec = build_decomposition(
@@ -156,6 +166,7 @@ def prism_decomposition(
         )
         layer_decs.append(dec)
         base = offsets[-1]
+        check_cell_count(f"prism-{method}", base + dec.n_cells, max_cells, cell_size)
         for c in range(dec.n_cells):
             cells.append(Prism(dec.cells[c], z0, z1))
             centroids.append([*dec.centroids[c], zm])
@@ -206,6 +217,9 @@ def prism_decomposition(
     )
     for arr in arrays.values():
         arr.setflags(write=False)
+    check_connected(
+        f"prism-{method}", n, edges, free_components_layers(footprints, 1e-12 * ws_fp.area)
+    )
     return Decomposition3D(
         cells=tuple(cells),
         region_names=names,

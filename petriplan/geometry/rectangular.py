@@ -9,12 +9,14 @@ grid rectangles; a slanted boundary leaves trapezoids or triangles along it.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import shapely
 from shapely.geometry import Polygon
 
 from petriplan.geometry.arrangement import free_faces, vertex_coordinates
-from petriplan.geometry.cells import is_convex
+from petriplan.geometry.cells import check_cell_count, is_convex
 from petriplan.geometry.triangular import triangulate_faces
 
 __all__ = ["rectangular_cells", "grid_lines"]
@@ -33,15 +35,22 @@ def grid_lines(vertices: np.ndarray, lo: float, hi: float, cell_size: float | No
 
 
 def rectangular_cells(
-    workspace, obstacles, regions, free_space=None, cell_size=None
+    workspace, obstacles, regions, free_space=None, cell_size=None, max_cells=None
 ) -> list[Polygon]:
+    """The rectangles' pieces; raises :class:`~petriplan.errors.InputError` before any work when
+    the grid would have more than ``max_cells`` rectangles."""
+    xmin, ymin, xmax, ymax = workspace.bounds
+    if cell_size is not None:  # the refinement alone, before the vertices are even looked at
+        nx = math.ceil((xmax - xmin) / cell_size - 1e-9)
+        n = nx * math.ceil((ymax - ymin) / cell_size - 1e-9)
+        check_cell_count("rectangular", n, max_cells, cell_size)
     faces = free_faces(workspace, obstacles, regions, free_space)
     if not faces:
         return []
-    xmin, ymin, xmax, ymax = workspace.bounds
     vx, vy = vertex_coordinates(faces)
     xs = grid_lines(vx, xmin, xmax, cell_size)
     ys = grid_lines(vy, ymin, ymax, cell_size)
+    check_cell_count("rectangular", (len(xs) - 1) * (len(ys) - 1), max_cells, cell_size)
     x0, y0 = np.meshgrid(xs[:-1], ys[:-1], indexing="ij")
     x1, y1 = np.meshgrid(xs[1:], ys[1:], indexing="ij")
     rects = shapely.box(x0.ravel(), y0.ravel(), x1.ravel(), y1.ravel())

@@ -241,6 +241,7 @@ def route_scenario(
     *,
     decomposition: str | None = None,
     cell_size: float | None = None,
+    max_cells: int | None = None,
     cost: str = "portals",
     smooth: str = "midpoint",
     radius: float | None = None,
@@ -264,7 +265,7 @@ def route_scenario(
                 "obstacle or the workspace boundary",
                 field="--from" if name == "start" else "--to",
             )
-    d = decompose(planning, decomposition, cell_size=cell_size)
+    d = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
     if r > 0:
         from dataclasses import replace
 
