@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
-import json
 import math
 import os
 from collections.abc import Mapping, Sequence
@@ -39,7 +38,8 @@ import shapely
 from shapely.geometry import LinearRing, Polygon, box
 
 from petriplan.errors import ScenarioError, SpecError
-from petriplan.io.text import read_text
+from petriplan.io.documents import Lines as _Lines
+from petriplan.io.documents import load_document, read_document
 from petriplan.spec.boolean import KEYWORDS, NAME_PATTERN, Formula, parse
 
 __all__ = [
@@ -49,6 +49,7 @@ __all__ = [
     "load_scenario",
     "scenario_from_dict",
     "DECOMPOSITION_METHODS",
+    "MAX_COORDINATE",
 ]
 
 DECOMPOSITION_METHODS = ("triangular", "rectangular", "trapezoidal", "polytopal", "grid")
@@ -63,6 +64,12 @@ _TOP_KEYS = (
     "robot_radius",
 )
 _DECOMP_KEYS = ("method", "cell_size")
+#: the largest magnitude of a number in a scenario (coordinates, sizes, radii).  Geometry is in
+#: double precision with tolerances relative to the workspace size: at 1e9 a coordinate still
+#: resolves 1e-7 (a tenth of a micrometre in metres), areas (1e18) and the products of the
+#: decompositions and the MILP's costs stay far from overflow (1e308), which is what a number
+#: near 1e308 hits; no workspace of ground or aerial robots comes near a million kilometres.
+MAX_COORDINATE = 1e9
 
 
 @dataclass(frozen=True)
@@ -223,80 +230,17 @@ class Scenario(ScenarioBase):
 # Loading
 
 
-class _Lines:
-    """Maps dotted field paths to line numbers of a YAML document (empty for JSON)."""
-
-    def __init__(self, node=None):
-        self.lines: dict[str, int] = {}
-        if node is not None:
-            self._walk(node, "")
-
-    def _walk(self, node, path: str) -> None:
-        import yaml
-
-        self.lines[path] = node.start_mark.line + 1
-        if isinstance(node, yaml.MappingNode):
-            for k, v in node.value:
-                key = str(k.value)
-                sub = f"{path}.{key}" if path else key
-                self.lines[sub] = k.start_mark.line + 1
-                self._walk(v, sub)
-                self.lines[sub] = k.start_mark.line + 1
-        elif isinstance(node, yaml.SequenceNode):
-            for i, v in enumerate(node.value):
-                self._walk(v, f"{path}[{i}]")
-
-    def get(self, path: str) -> int | None:
-        while path:
-            if path in self.lines:
-                return self.lines[path]
-            cut = max(path.rfind("."), path.rfind("["))
-            if cut <= 0:
-                path = ""
-                break
-            path = path[:cut]
-        return self.lines.get(path)
-
-
 def load_scenario(path: str | os.PathLike[str]) -> Scenario:
-    """Load and validate a scenario file (``.yaml``/``.yml``/``.json``)."""
-    p = Path(path)
-    source = str(path)
-    text = read_text(path, ScenarioError)
-
-    lines = _Lines()
-    if p.suffix.lower() == ".json":
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise ScenarioError(
-                f"malformed JSON: {exc.msg} (column {exc.colno})", source=source, line=exc.lineno
-            ) from None
-    else:
-        data, lines = _load_yaml(text, source)
-    return scenario_from_dict(data, source=source, _lines=lines, default_name=p.stem)
+    """Load and validate a scenario file (``.yaml``/``.yml``/``.json``) through the bounded
+    reader :func:`petriplan.io.documents.read_document` (size, depth, aliases, duplicate
+    keys)."""
+    data, lines = read_document(path, error=ScenarioError)
+    return scenario_from_dict(data, source=str(path), _lines=lines, default_name=Path(path).stem)
 
 
 def _load_yaml(text: str, source: str):
-    import yaml
-
-    loader = yaml.SafeLoader(text)
-    try:
-        node = loader.get_single_node()
-        if node is None:
-            raise ScenarioError("the file is empty", source=source)
-        data = loader.construct_document(node)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line = mark.line + 1 if mark else None
-        col = f" (column {mark.column + 1})" if mark else ""
-        what = exc.problem or exc.context or "syntax error"
-        raise ScenarioError(f"malformed YAML: {what}{col}", source=source, line=line) from None
-    except yaml.YAMLError as exc:
-        raise ScenarioError(f"malformed YAML: {exc}", source=source) from None
-    finally:
-        loader.dispose()
-    return data, _Lines(node)
+    """``(data, lines)`` of a YAML scenario text (bounded; raises :class:`ScenarioError`)."""
+    return load_document(text, source, kind="yaml", error=ScenarioError)
 
 
 class _Checker:
@@ -310,12 +254,23 @@ class _Checker:
         return ScenarioError(message, source=self.source, field=field, line=self.lines.get(field))
 
     def number(self, value: Any, field: str) -> float:
+        """A finite number of magnitude at most :data:`MAX_COORDINATE`."""
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise self.error(field, f"expected a number, found {_describe(value)}")
-        v = float(value)
-        if not math.isfinite(v):
+        if isinstance(value, float) and not math.isfinite(value):
             raise self.error(field, f"expected a finite number, found {value}")
-        return v
+        if abs(value) > MAX_COORDINATE:
+            shown = (
+                f"{value:.6g}"
+                if isinstance(value, float)
+                else f"a {len(str(abs(value)))}-digit number"
+            )
+            raise self.error(
+                field,
+                f"{shown} is out of range: numbers in a scenario lie within "
+                f"+-{_short(MAX_COORDINATE)} (petriplan's coordinate bound)",
+            )
+        return float(value)
 
     def optional_nonnegative(self, data: Mapping[str, Any], field: str, default: float) -> float:
         """``data[field]`` as a number >= 0, or ``default`` when the key is absent."""
@@ -590,3 +545,8 @@ def scenario_from_dict(
         if warnings != list(scenario.warnings):
             scenario = dataclasses.replace(scenario, warnings=tuple(warnings))
     return scenario
+
+
+def _short(x: float) -> str:
+    """``1e+09`` written ``1e9``."""
+    return f"{x:g}".replace("e+0", "e").replace("e+", "e")

@@ -71,18 +71,12 @@ def _count(args) -> int:
 
 def _read_clauses(path: str, grid):
     """Goal clauses from a JSON file: ``[[[x, y], ...], ...]`` -> lists of cell numbers."""
-    import json
-
     import numpy as np
 
     from petriplan.errors import InputError
-    from petriplan.io.text import read_text
+    from petriplan.io.documents import read_document
 
-    try:
-        data = json.loads(read_text(path))
-    except json.JSONDecodeError as exc:
-        raise InputError(f"malformed JSON: {exc.msg} (column {exc.colno})", source=path,
-                         line=exc.lineno) from None
+    data, _ = read_document(path, kind="json")
     if not isinstance(data, list) or not data:
         raise InputError("expected a non-empty list of clauses", source=path)
     clauses = []

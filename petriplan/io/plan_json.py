@@ -28,7 +28,7 @@ import numpy as np
 
 from petriplan.errors import PlanFileError
 from petriplan.io.atomic import write_text
-from petriplan.io.text import read_text
+from petriplan.io.documents import read_document
 
 __all__ = [
     "FORMAT",
@@ -178,13 +178,7 @@ def _points(value: Any, source: str, field: str, dims: tuple[int, ...] = (2, 3))
 def read_plan(path: str) -> PlanDocument:
     """Read and validate a plan file; raises :class:`PlanFileError` naming the bad field."""
     source = str(path)
-    text = read_text(path, PlanFileError)
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise PlanFileError(
-            f"malformed JSON: {exc.msg} (column {exc.colno})", source=source, line=exc.lineno
-        ) from None
+    data, _ = read_document(path, kind="json", error=PlanFileError)
     if not isinstance(data, dict):
         raise PlanFileError("the top level must be a JSON object", source=source)
     fmt = data.get("format")
