@@ -10,18 +10,29 @@ import dataclasses
 import time
 from dataclasses import dataclass
 
-from petriplan.errors import InputError, InternalError
+import numpy as np
+import shapely
+
+from petriplan.errors import InputError, InternalError, ScenarioError
 from petriplan.geometry import Decomposition, decompose
+from petriplan.paths.ends import clear_sets, end_points, is_idle
 from petriplan.paths.optimize import check_objective, smooth_trajectories
 from petriplan.paths.trajectories import Trajectory
 from petriplan.petri.team import TeamModel, team_model
 from petriplan.planners.boolean import BooleanOptions, plan_boolean
 from petriplan.planners.plan import Plan
 from petriplan.scenario import Scenario
-from petriplan.spec.boolean import Formula, format_formula
+from petriplan.spec.boolean import Formula, Not, format_formula
 from petriplan.verify import Verdict, verify_paths
 
-__all__ = ["MissionResult", "plan_mission", "planning_scenario", "resolve_spec"]
+__all__ = [
+    "MissionResult",
+    "plan_mission",
+    "planning_scenario",
+    "resolve_spec",
+    "path_statistics",
+    "body_constraints",
+]
 
 
 @dataclass(frozen=True, eq=False)
@@ -36,6 +47,8 @@ class MissionResult:
     timings: dict
     #: the paths with the plan step of every waypoint (for time laws)
     trajectories: tuple[Trajectory, ...] | None = None
+    #: the paths' lengths against the plan's distance (:func:`path_statistics`)
+    path_stats: dict | None = None
 
     @property
     def spec_text(self) -> str:
@@ -64,6 +77,104 @@ def planning_scenario(scenario, radius: float | None = None):
         return scenario, scenario, scenario.robot_radius
     margin = scenario.robot_radius if radius is None else float(radius)
     return scenario, scenario.for_planning(radius), margin
+
+
+def body_constraints(scenario, decomposition, runs: np.ndarray, radius: float):
+    """``(ends, clear)`` for :func:`~petriplan.paths.optimize.smooth_trajectories`: every
+    robot's end point (:func:`~petriplan.paths.ends.end_points`; the bodies of the robots that
+    end keep ``radius`` from the regions no robot ends in) and, in 2D with a radius, the clear
+    parts of the cells (:func:`~petriplan.paths.ends.clear_sets`) that keep every body out of
+    the regions the plan does not enter."""
+    d = decomposition
+    runs = np.asarray(runs)
+    avoid_path = avoid_end = None
+    if radius > 0 and scenario.dim == 2:
+        entered = d.labels[np.unique(runs)].any(axis=0)
+        final = d.labels[runs[:, -1]].any(axis=0)
+        polys = scenario.region_polygons
+        avoid_path = shapely.union_all([p for p, e in zip(polys, entered, strict=True) if not e])
+        avoid_end = shapely.union_all([p for p, e in zip(polys, final, strict=True) if not e])
+    ends = end_points(d, runs, scenario.robots, radius=radius, avoid=avoid_end)
+    clear = clear_sets(d, runs, avoid_path, radius) if avoid_path is not None else {}
+    return ends, clear
+
+
+def path_statistics(decomposition, runs: np.ndarray, trajectories) -> dict:
+    """The paths' total length against the plan's distance.
+
+    The plan's distance (the transitions' costs ``w``) counts, for every move, centroid ->
+    shared-edge midpoint (face centroid) -> centroid; a path runs start -> crossings -> end
+    point.  For the ``midpoint`` path (with no clearance cut) each robot's length is at most its
+    distance plus ``|start - first centroid| + |end - last centroid|`` (the triangle
+    inequality), summed in ``start_end_offset``; the ``euclid`` path is never longer than the
+    ``midpoint`` one.  A robot that never changes cell has distance, offset and length 0."""
+    d = decomposition
+    runs = np.asarray(runs)
+    distance = offset = 0.0
+    moving = 0
+    for r, tr in enumerate(trajectories):
+        run = runs[r]
+        if is_idle(run):
+            continue
+        moving += 1
+        for a, b in zip(run[:-1], run[1:], strict=True):
+            if a == b:
+                continue
+            m = d.edge_midpoints[d.edge_index(int(a), int(b))]
+            leg = np.linalg.norm(d.centroids[a] - m) + np.linalg.norm(m - d.centroids[b])
+            distance += float(leg)
+        offset += float(np.linalg.norm(tr.points[0] - d.centroids[run[0]]))
+        offset += float(np.linalg.norm(tr.points[-1] - d.centroids[run[-1]]))
+    length = float(sum(tr.length for tr in trajectories))
+    return {
+        "path_length": length,
+        "plan_distance": distance,
+        "start_end_offset": offset,
+        "moving_robots": moving,
+        "idle_robots": int(runs.shape[0]) - moving,
+    }
+
+
+def _check_start_bodies(scenario, formula: Formula, radius: float) -> None:
+    """A robot whose body (a disc of ``radius``) already touches, at its start, a region the
+    mission negates cannot keep out of it: bad input, said before planning (2D)."""
+    if radius <= 0 or scenario.dim != 2:
+        return
+    negated: set[str] = set()
+    stack = [formula]
+    while stack:
+        g = stack.pop()
+        if isinstance(g, Not):
+            negated |= {a.region for a in _atoms(g.arg)}
+        stack.extend(_children(g))
+    tol = 1e-9 * scenario.scale
+    for name, poly in zip(scenario.region_names, scenario.region_polygons, strict=True):
+        if name not in negated:
+            continue
+        for r, p in enumerate(scenario.robots):
+            pt = shapely.Point(p)
+            dist = poly.distance(pt)
+            if 0 < dist < radius - tol or (dist == 0 and not poly.buffer(-tol).intersects(pt)):
+                raise ScenarioError(
+                    f"robot {r} starts {dist:.3g} from region {name}, within its radius "
+                    f"{radius:g}, and the mission negates {name}: its body touches the region "
+                    "before it moves; move the start or lower the radius",
+                    source=scenario.source,
+                    field=f"robots[{r}]",
+                )
+
+
+def _children(g):
+    for name in ("arg", "left", "right"):
+        if hasattr(g, name):
+            yield getattr(g, name)
+    yield from getattr(g, "args", ())
+
+
+def _atoms(g):
+    from petriplan.spec.boolean import atoms
+
+    return atoms(g)
 
 
 def plan_mission(
@@ -98,6 +209,7 @@ def plan_mission(
     formula = resolve_spec(scenario, spec)
     t0 = time.perf_counter()
     scenario, planning, margin = planning_scenario(scenario, radius)
+    _check_start_bodies(scenario, formula, margin)
     dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
     if margin > 0 and scenario.dim == 2:
         dec = dataclasses.replace(dec, parameters={**dec.parameters, "robot_radius": margin})
@@ -114,14 +226,18 @@ def plan_mission(
     else:
         plan = plan_boolean(model, formula, options)
     t3 = time.perf_counter()
-    paths = verdict = trajectories = None
+    paths = verdict = trajectories = path_stats = None
     smooth_seconds = 0.0
     if plan.has_plan:
         ts = time.perf_counter()
-        trajectories = smooth_trajectories(dec, plan.runs, scenario.robots, smooth, margin=margin)
+        ends, clear = body_constraints(scenario, dec, plan.runs, margin)
+        trajectories = smooth_trajectories(
+            dec, plan.runs, scenario.robots, smooth, margin=margin, ends=ends, clear=clear
+        )
         smooth_seconds = time.perf_counter() - ts
         paths = tuple(t.points for t in trajectories)
-        verdict = verify_paths(scenario, formula, paths)
+        path_stats = path_statistics(dec, plan.runs, trajectories)
+        verdict = verify_paths(scenario, formula, paths, radius=margin)
         if not verdict.ok:
             raise InternalError(
                 "the planner produced a plan that fails verification: "
@@ -135,4 +251,6 @@ def plan_mission(
         "smooth_seconds": smooth_seconds,
         "verify_seconds": t4 - t3 - smooth_seconds,
     }
-    return MissionResult(scenario, dec, model, formula, plan, paths, verdict, timings, trajectories)
+    return MissionResult(
+        scenario, dec, model, formula, plan, paths, verdict, timings, trajectories, path_stats
+    )

@@ -4,10 +4,19 @@ It uses neither the decomposition nor the Petri net: only the workspace, the obs
 regions and the robots' paths (polylines).
 
 * every path starts at its robot's start and stays in free space (obstacle boundaries are free;
-  with a ``robot_radius``, the centre keeps that distance from every obstacle and wall);
-* a robot *visits* a region when its path enters the region's interior (a start inside counts);
-* a robot *ends* in a region when its last point lies in the region's interior;
-* the Boolean mission is evaluated on the team's visited and final regions.
+  with a radius -- ``radius``, default the scenario's ``robot_radius`` -- the centre keeps that
+  distance from every obstacle and wall);
+* a robot *visits* a region when its path (its centre) enters the region's interior (a start
+  inside counts); it *touches* a region when its body, a disc (3D: a ball) of the radius around
+  the centre, meets the region's interior somewhere along the path;
+* a robot *ends* in a region when its last point lies in the region's interior, and its body
+  touches the region at the end when the disc around its last point meets that interior;
+* the Boolean mission must hold whatever counts between the two readings: a region the team
+  visits (ends in) is true, one it does not even touch is false, one it touches without
+  visiting is undecided, and the mission is evaluated in Kleene's three-valued logic, which
+  must give true.  So a region under a negation (``!Y2``, ``!final(Y1)``) must not be touched
+  by any robot's body, and a region to visit must be entered by a robot's centre.  With radius
+  0 the robots are points: both readings agree, and a path may touch a boundary.
 
 "Interior" is taken with a tolerance of ``1e-9`` times the workspace diameter, so round-off on a
 region's boundary decides nothing: touching or sliding along a boundary is neither a visit nor an
@@ -28,13 +37,16 @@ from petriplan.spec.boolean import (
     Const,
     Final,
     Formula,
+    Iff,
+    Implies,
     Not,
+    Or,
     Visit,
     evaluate,
     format_formula,
 )
 
-__all__ = ["Verdict", "RobotVerdict", "verify_paths", "REL_TOL"]
+__all__ = ["Verdict", "RobotVerdict", "verify_paths", "robustly_true", "REL_TOL"]
 
 REL_TOL = 1e-9
 
@@ -46,6 +58,9 @@ class RobotVerdict:
     final: tuple[str, ...]
     problems: tuple[str, ...]
     length: float
+    #: regions the robot's body touches along its path / at its end (see the module)
+    touched: tuple[str, ...] = ()
+    touched_final: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -57,6 +72,8 @@ class Verdict:
     final: tuple[str, ...]
     robots: tuple[RobotVerdict, ...]
     problems: tuple[str, ...]
+    touched: tuple[str, ...] = ()
+    touched_final: tuple[str, ...] = ()
 
     def summary(self) -> str:
         if self.ok:
@@ -75,9 +92,11 @@ def _fmt(p) -> str:
 class _Geometry2D:
     """Free space, region interiors and the checks of one 2D scenario."""
 
-    def __init__(self, scenario, tol: float):
+    def __init__(self, scenario, tol: float, radius: float | None = None):
         self.tol = tol
-        radius = float(getattr(scenario, "robot_radius", 0.0) or 0.0)
+        if radius is None:
+            radius = float(getattr(scenario, "robot_radius", 0.0) or 0.0)
+        self.radius = radius
         if radius > 0:  # the robot's centre keeps its radius from every obstacle and wall
             ws, obstacles = scenario.inflated(radius)
             free = ws.difference(shapely.union_all(obstacles)) if obstacles else ws
@@ -95,6 +114,7 @@ class _Geometry2D:
             inner = poly.buffer(-tol, join_style="mitre")
             shapely.prepare(inner)
             self.interiors.append(inner)
+        self.regions = list(scenario.region_polygons)
 
     def collision(self, path: np.ndarray) -> tuple[int, str] | None:
         if self.free.covers(_geom(path)):
@@ -114,41 +134,123 @@ class _Geometry2D:
         end = Point(path[-1])
         return [inner.intersects(end) for inner in self.interiors]
 
+    def _touch(self, geom) -> list[bool]:
+        reach = self.radius - self.tol
+        return [bool(shapely.distance(geom, poly) < reach) for poly in self.regions]
+
+    def touches(self, path: np.ndarray) -> list[bool]:
+        """Which regions' interiors the disc meets along the path (the visits, radius 0)."""
+        if self.radius <= self.tol:
+            return self.visits(path)
+        return self._touch(_geom(path))
+
+    def touches_at_end(self, path: np.ndarray) -> list[bool]:
+        if self.radius <= self.tol:
+            return self.ends(path)
+        return self._touch(Point(path[-1]))
+
+
+class _Prisms:
+    """Vectorised predicates of one prism, shrunk by ``tol`` (the same as
+    :func:`~petriplan.shapes3d.segment_enters` and :func:`~petriplan.shapes3d.point_inside`,
+    for many segments at once, with the shrunk footprint built once)."""
+
+    def __init__(self, prism, tol: float):
+        fp = prism.footprint
+        self.inner = fp.buffer(-tol, join_style="mitre") if tol > 0 else fp
+        self.empty = self.inner.is_empty
+        if not self.empty:
+            shapely.prepare(self.inner)
+        self.zlo, self.zhi = prism.zmin + tol, prism.zmax - tol
+
+    def inside(self, pts: np.ndarray) -> np.ndarray:
+        if self.empty:
+            return np.zeros(len(pts), dtype=bool)
+        z_ok = (pts[:, 2] > self.zlo) & (pts[:, 2] < self.zhi)
+        return z_ok & shapely.contains_xy(self.inner, pts[:, 0], pts[:, 1])
+
+    def enters(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """(n,) whether each segment a[i]-b[i] meets the shrunk interior."""
+        n = len(a)
+        out = np.zeros(n, dtype=bool)
+        if self.empty or n == 0:
+            return out
+        dz = b[:, 2] - a[:, 2]
+        flat = np.abs(dz) < 1e-15
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t_lo = (self.zlo - a[:, 2]) / dz
+            t_hi = (self.zhi - a[:, 2]) / dz
+        t0 = np.maximum(0.0, np.minimum(t_lo, t_hi))
+        t1 = np.minimum(1.0, np.maximum(t_lo, t_hi))
+        in_z = (self.zlo < a[:, 2]) & (a[:, 2] < self.zhi)
+        t0 = np.where(flat, 0.0, t0)
+        t1 = np.where(flat, 1.0, t1)
+        alive = np.where(flat, in_z, t1 > t0)
+        idx = np.flatnonzero(alive)
+        if len(idx) == 0:
+            return out
+        d = b[idx] - a[idx]
+        p = a[idx, :2] + t0[idx, None] * d[:, :2]
+        q = a[idx, :2] + t1[idx, None] * d[:, :2]
+        start_in = shapely.contains_xy(self.inner, p[:, 0], p[:, 1])
+        point_like = np.all(np.abs(p - q) <= 1e-15, axis=1)
+        hit = start_in.copy()
+        rest = np.flatnonzero(~start_in & ~point_like)
+        if len(rest):
+            segs = shapely.linestrings(np.stack([p[rest], q[rest]], axis=1))
+            cand = shapely.intersects(segs, self.inner)
+            sub = rest[cand]
+            if len(sub):
+                hit[sub] = shapely.relate_pattern(segs[cand], self.inner, "T********")
+        out[idx] = hit
+        return out
+
 
 class _Geometry3D:
-    """The same for a 3D scenario: a drone of ``robot_radius`` must not touch anything."""
+    """The same for a 3D scenario: a drone of ``robot_radius`` must not touch anything.
+    Regions are judged on the drone's centre (the ball is not yet judged against regions)."""
 
-    def __init__(self, scenario, tol: float):
-        from petriplan.shapes3d import point_inside, segment_enters
-
+    def __init__(self, scenario, tol: float, radius: float | None = None):
         self.tol = tol
-        self.enters, self.inside = segment_enters, point_inside
-        self.workspace, self.obstacles = scenario.inflated(scenario.robot_radius)
+        self.radius = scenario.robot_radius if radius is None else float(radius)
+        self.workspace, obstacles = scenario.inflated(self.radius)
+        self.obstacles = [_Prisms(o, tol) for o in obstacles]
         self.regions = scenario.region_prisms
+        self._regions = [_Prisms(r, tol) for r in self.regions]
 
-    def _segments(self, path: np.ndarray):
+    @staticmethod
+    def _ends(path: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         if len(path) == 1:
-            return [(path[0], path[0])]
-        return list(zip(path[:-1], path[1:], strict=True))
+            return path, path
+        return path[:-1], path[1:]
 
     def collision(self, path: np.ndarray) -> tuple[int, str] | None:
-        for i, (a, b) in enumerate(self._segments(path)):
-            if not self.workspace.covers_points(np.array([a, b]), self.tol).all():
-                return i, "comes too close to a wall (within robot_radius) or leaves the workspace"
-            if any(self.enters(a, b, o, self.tol) for o in self.obstacles):
-                return i, "comes within robot_radius of an obstacle"
-        return None
+        a, b = self._ends(path)
+        covered = self.workspace.covers_points(np.r_[a, b], self.tol)
+        bad_ws = ~(covered[: len(a)] & covered[len(a) :])
+        bad_obs = np.zeros(len(a), dtype=bool)
+        for o in self.obstacles:
+            bad_obs |= o.enters(a, b)
+        bad = bad_ws | bad_obs
+        if not bad.any():
+            return None
+        i = int(np.argmax(bad))
+        if bad_ws[i]:
+            return i, "comes too close to a wall (within robot_radius) or leaves the workspace"
+        return i, "comes within robot_radius of an obstacle"
 
     def visits(self, path: np.ndarray) -> list[bool]:
-        segs = self._segments(path)
-        return [
-            self.inside(path[0], r, self.tol)
-            or any(self.enters(a, b, r, self.tol) for a, b in segs)
-            for r in self.regions
-        ]
+        a, b = self._ends(path)
+        return [bool(r.inside(path[:1])[0] or r.enters(a, b).any()) for r in self._regions]
 
     def ends(self, path: np.ndarray) -> list[bool]:
-        return [self.inside(path[-1], r, self.tol) for r in self.regions]
+        return [bool(r.inside(path[-1:])[0]) for r in self._regions]
+
+    def touches(self, path: np.ndarray) -> list[bool]:
+        return self.visits(path)
+
+    def touches_at_end(self, path: np.ndarray) -> list[bool]:
+        return self.ends(path)
 
 
 def verify_paths(
@@ -157,15 +259,17 @@ def verify_paths(
     paths: Sequence[Sequence[Sequence[float]]],
     *,
     start_tolerance: float | None = None,
+    radius: float | None = None,
 ) -> Verdict:
     """Judge ``paths`` (one polyline per robot, in robot order) against ``spec`` on ``scenario``
-    (2D: points [x, y]; 3D: points [x, y, z], checked with the drones' ``robot_radius``).
+    (2D: points [x, y]; 3D: points [x, y, z]) for robots of ``radius`` (default: the
+    scenario's ``robot_radius``; see the module for what a body touching a region means).
 
     A path must start within ``start_tolerance`` of its robot's start (default: a millionth of
     the workspace diameter; a flown trajectory is allowed its tracking error)."""
     tol = REL_TOL * scenario.scale
     dim = getattr(scenario, "dim", 2)
-    geo = _Geometry3D(scenario, tol) if dim == 3 else _Geometry2D(scenario, tol)
+    geo = _Geometry3D(scenario, tol, radius) if dim == 3 else _Geometry2D(scenario, tol, radius)
     names = scenario.region_names
     problems: list[str] = []
     if len(paths) != scenario.n_robots:
@@ -175,6 +279,8 @@ def verify_paths(
     robots: list[RobotVerdict] = []
     who_visits: dict[str, list[int]] = {n: [] for n in names}
     who_ends: dict[str, list[int]] = {n: [] for n in names}
+    who_touches: dict[str, list[int]] = {n: [] for n in names}
+    who_touches_end: dict[str, list[int]] = {n: [] for n in names}
     point = "[x, y, z]" if dim == 3 else "[x, y]"
     for r, raw in enumerate(paths):
         mine: list[str] = []
@@ -202,21 +308,41 @@ def verify_paths(
             mine.append(f"robot {r}: segment {i} from {_fmt(path[i])} to {_fmt(b)} {what}")
         visited = tuple(n for n, ok in zip(names, geo.visits(path), strict=True) if ok)
         final = tuple(n for n, ok in zip(names, geo.ends(path), strict=True) if ok)
+        touched = tuple(
+            n for n, ok in zip(names, geo.touches(path), strict=True) if ok or n in visited
+        )
+        touched_end = tuple(
+            n for n, ok in zip(names, geo.touches_at_end(path), strict=True) if ok or n in final
+        )
         for n in visited:
             who_visits[n].append(r)
         for n in final:
             who_ends[n].append(r)
+        for n in touched:
+            who_touches[n].append(r)
+        for n in touched_end:
+            who_touches_end[n].append(r)
         problems.extend(mine)
         length = (
             float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum()) if len(path) > 1 else 0.0
         )
-        robots.append(RobotVerdict(r, visited, final, tuple(mine), length))
+        robots.append(
+            RobotVerdict(r, visited, final, tuple(mine), length, touched, touched_end)
+        )
 
     team_visited = tuple(n for n in names if who_visits[n])
     team_final = tuple(n for n in names if who_ends[n])
+    team_touched = tuple(n for n in names if who_touches[n])
+    team_touched_end = tuple(n for n in names if who_touches_end[n])
     satisfied = evaluate(spec, team_visited, team_final)
+    robust = satisfied and robustly_true(
+        spec, team_visited, team_touched, team_final, team_touched_end
+    )
     if not satisfied:
         problems.extend(_explain(spec, who_visits, who_ends))
+    elif not robust:
+        problems.extend(_explain_bodies(spec, who_visits, who_ends, who_touches, who_touches_end))
+        satisfied = False
     return Verdict(
         ok=not problems,
         spec=format_formula(spec),
@@ -225,7 +351,55 @@ def verify_paths(
         final=team_final,
         robots=tuple(robots),
         problems=tuple(problems),
+        touched=team_touched,
+        touched_final=team_touched_end,
     )
+
+
+def robustly_true(spec: Formula, visited, touched, final, touched_final) -> bool:
+    """Kleene's three-valued value of ``spec`` is true: an atom is true when the team's centres
+    visit (end in) the region, false when no body touches it (at the end), else unknown."""
+    vis, tch, fin, tfin = set(visited), set(touched) | set(visited), set(final), set(touched_final)
+    tfin |= fin
+
+    def ev(g: Formula):
+        if isinstance(g, Const):
+            return g.value
+        if isinstance(g, Visit):
+            return True if g.region in vis else (None if g.region in tch else False)
+        if isinstance(g, Final):
+            return True if g.region in fin else (None if g.region in tfin else False)
+        if isinstance(g, Not):
+            v = ev(g.arg)
+            return None if v is None else not v
+        if isinstance(g, And | Or):
+            vals = [ev(a) for a in g.args]
+            stop = isinstance(g, Or)  # Or: any True wins; And: any False wins
+            if any(v is stop for v in vals):
+                return stop
+            return None if any(v is None for v in vals) else not stop
+        if isinstance(g, Implies):
+            return ev(Or((Not(g.left), g.right)))
+        if isinstance(g, Iff):
+            a, b = ev(g.left), ev(g.right)
+            return None if a is None or b is None else a == b
+        raise TypeError(f"not a formula node: {g!r}")
+
+    return ev(spec) is True
+
+
+def _explain_bodies(spec: Formula, who_visits, who_ends, who_touches, who_touches_end):
+    """Why ``spec`` holds on the centres but not for the bodies: the regions touched (at the
+    end) and not visited (ended in)."""
+    out = []
+    for n, ids in who_touches.items():
+        if ids and not who_visits[n]:
+            out.append(f"the body of {_robots(ids)} touches {n} (the centre never enters it)")
+    for n, ids in who_touches_end.items():
+        if ids and not who_ends[n]:
+            out.append(f"the body of {_robots(ids)} touches {n} at the end")
+    out.append(f"so '{format_formula(spec)}' does not hold for the robots' bodies")
+    return out
 
 
 def _robots(ids: list[int]) -> str:

@@ -314,11 +314,16 @@ def waypoint_corridor(
     *,
     margin: float = 0.0,
     visit_depth: float = VISIT_DEPTH,
+    clear: dict | None = None,
 ) -> Corridor:
     """The waypoint sets of a robot's run of cells (k + 1 cells, one per marking) from
     ``start``; the path ends at ``end`` (default: the final cell's centroid).  Segments through
     region cells are kept ``visit_depth`` (relative to the decomposition's diameter) inside
-    them; 0 switches that guard off.
+    them; 0 switches that guard off.  ``clear`` (2D): per cell, the convex part of it where the
+    robot's body keeps clear of the regions it must not touch
+    (:func:`~petriplan.paths.ends.clear_sets`); every waypoint is kept in the clear parts of the
+    cells on both of its sides, where they meet its set.  A run that never changes cell, with no
+    ``end`` (or ``end`` at the start), is its start alone.
 
     The reference positions (``Corridor.reference``) and the steps are exactly those of
     :func:`~petriplan.paths.trajectories.midpoint_trajectories` (with a custom ``end``, the
@@ -349,6 +354,8 @@ def waypoint_corridor(
         sets.append(crossing)
         after.append(nxt)
         cell = nxt
+    if len(sets) == 1 and (end is None or np.linalg.norm(np.asarray(end) - start) <= tiny):
+        return Corridor((sets[0],), (), float(d.scale))  # the robot stays at its start
     if end is None:
         last = _fixed(d.centroids[cell], k + 1, "end")
     else:
@@ -358,6 +365,13 @@ def waypoint_corridor(
             after.append(cell)
     sets.append(last)
     after.append(cell)
+    if clear:
+        sets = [
+            _clear_waypoint(ws, [after[j - 1]] if j else [], after[j], clear, tiny)
+            if j < len(sets) - 1
+            else ws
+            for j, ws in enumerate(sets)
+        ]
     # drop a waypoint that repeats the previous one (as the midpoint path does)
     keep_sets, keep_after = [sets[0]], [after[0]]
     for s, a in zip(sets[1:], after[1:], strict=True):
@@ -380,6 +394,50 @@ def waypoint_corridor(
         for ws in sets
     ]
     return Corridor(tuple(sets), tuple(after[:-1]), float(d.scale))
+
+
+def _clear_waypoint(ws: WaypointSet, before: list, cell: int, clear: dict, tiny: float):
+    """``ws`` cut to the clear parts (``clear``) of the cells of its two segments (2D); ``ws``
+    itself when they miss it (the verifier then judges the path)."""
+    if ws.k == 0 or len(ws.origin) != 2:
+        return ws
+    cuts = [clear[c] for c in {*before, cell} if c in clear]
+    if not cuts:
+        return ws
+    if ws.k == 1:
+        # the segment origin + u t, -h[1] <= t <= h[0], against every cut's halfplanes (the
+        # edge lies on a side of both cells: a side parallel to it constrains nothing)
+        u = ws.basis[:, 0]
+        lo, hi = -float(ws.h[1]), float(ws.h[0])
+        for poly in cuts:
+            G, h, _ = _halfplanes(poly, ws.origin)
+            h = h + 100 * tiny  # the cuts' vertices carry round-off
+            gu = G @ u
+            if (h[np.abs(gu) <= 1e-14] < 0).any():
+                return ws
+            pos, neg = gu > 1e-14, gu < -1e-14
+            if pos.any():
+                hi = min(hi, float((h[pos] / gu[pos]).min()))
+            if neg.any():
+                lo = max(lo, float((h[neg] / gu[neg]).max()))
+        if hi < lo:
+            return ws
+        mid = ws.origin + u * (0.5 * (lo + hi))
+        room = 0.5 * (hi - lo)
+        if room <= tiny:
+            return replace(_fixed(mid, ws.step, ws.kind), index=ws.index)
+        G = np.array([[1.0], [-1.0]])
+        h = np.array([room, room])
+        verts = np.array([[room], [-room]])
+        return WaypointSet(mid, ws.basis, G, h, verts, ws.step, ws.kind, ws.index)
+    poly = Polygon(ws.corners())
+    for cut in cuts:
+        poly = poly.intersection(cut)
+    if poly.is_empty or poly.geom_type != "Polygon" or poly.area <= tiny * tiny:
+        return ws
+    centre = np.asarray(poly.centroid.coords[0])
+    s = _polygon_set(poly, centre, 0.0, ws.step, ws.kind, ws.index, tiny)
+    return s if s is not None else replace(_fixed(centre, ws.step, "fixed"), index=ws.index)
 
 
 def _shrink(ws: WaypointSet, factor: float, ends=None) -> WaypointSet:
@@ -513,8 +571,8 @@ def optimize_waypoints(corridor: Corridor, objective: str = "euclid") -> Smoothi
     t0 = time.perf_counter()
     bound = None
     iterations = 0
-    chain = _Chain(corridor)
-    if objective == "midpoint" or int(chain.k.sum()) == 0:
+    chain = _Chain(corridor) if len(corridor.sets) > 1 else None
+    if chain is None or objective == "midpoint" or int(chain.k.sum()) == 0:
         points = corridor.reference
         if objective == "euclid":
             bound = objective_value(points, "euclid")
@@ -551,11 +609,18 @@ def optimize_waypoints(corridor: Corridor, objective: str = "euclid") -> Smoothi
 
 
 def smooth_run(
-    decomposition, run, start, objective: str = "euclid", *, margin: float = 0.0, end=None
+    decomposition,
+    run,
+    start,
+    objective: str = "euclid",
+    *,
+    margin: float = 0.0,
+    end=None,
+    clear: dict | None = None,
 ) -> SmoothingResult:
     """Build the corridor of one run and optimise it."""
     check_objective(objective)
-    corridor = waypoint_corridor(decomposition, run, start, end, margin=margin)
+    corridor = waypoint_corridor(decomposition, run, start, end, margin=margin, clear=clear)
     return optimize_waypoints(corridor, objective)
 
 
@@ -566,15 +631,26 @@ def smooth_trajectories(
     objective: str = "midpoint",
     *,
     margin: float = 0.0,
+    ends: np.ndarray | None = None,
+    clear: dict | None = None,
 ) -> tuple[Trajectory, ...]:
-    """One optimised :class:`~petriplan.paths.trajectories.Trajectory` per robot run (N, k+1);
-    ``objective="midpoint"`` gives exactly
-    :func:`~petriplan.paths.trajectories.midpoint_trajectories`."""
+    """One optimised :class:`~petriplan.paths.trajectories.Trajectory` per robot run (N, k+1),
+    ending at ``ends`` (N, d) (default: the final cells' centroids; a robot that never changes
+    cell stays at its start); ``objective="midpoint"`` without ``clear`` gives exactly
+    :func:`~petriplan.paths.trajectories.midpoint_trajectories` (same ``ends``)."""
     check_objective(objective)
     _check_margin(margin)
     runs = np.asarray(runs)
     return tuple(
-        smooth_run(decomposition, runs[r], starts[r], objective, margin=margin).trajectory
+        smooth_run(
+            decomposition,
+            runs[r],
+            starts[r],
+            objective,
+            margin=margin,
+            end=None if ends is None else ends[r],
+            clear=clear,
+        ).trajectory
         for r in range(runs.shape[0])
     )
 

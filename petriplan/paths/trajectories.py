@@ -1,15 +1,17 @@
 """Continuous trajectories through the cells of a run.
 
 A robot's path is its start point, the midpoint of every shared edge (the centroid of every
-shared face, in 3D) it crosses, and the centroid of its final cell.  Consecutive points lie in
-one convex cell, so each segment stays in that cell.  When two consecutive points lie on the
-same side of the cell (a cell entered and left through two collinear edges, or a start on the
-cell's boundary) the cell's centroid is put between them, so the path runs through the cell's
-interior rather than along its boundary: a visit of the cell is then a visit of its regions also
-on the geometry.
+shared face, in 3D) it crosses, and its end point: the centroid of its final cell, or the point
+given (:func:`petriplan.paths.ends.end_points` spreads the robots that end in one cell).  A
+robot whose run never changes cell stays at its start: its path is the start alone.
+Consecutive points lie in one convex cell, so each segment stays in that cell.  When two
+consecutive points lie on the same side of the cell (a cell entered and left through two
+collinear edges, or a start on the cell's boundary) the cell's centroid is put between them,
+so the path runs through the cell's interior rather than along its boundary: a visit of the
+cell is then a visit of its regions also on the geometry.
 
 Every waypoint remembers the step of the plan it belongs to (:class:`Trajectory`): 0 for the
-start, i for the points reached while the plan's step i fires, k + 1 for the final centroid.
+start, i for the points reached while the plan's step i fires, k + 1 for the end point.
 The time law (:mod:`petriplan.paths.timing`) synchronises the robots on these steps.
 """
 
@@ -34,9 +36,10 @@ class Trajectory:
 
 
 def midpoint_trajectories(
-    decomposition, runs: np.ndarray, starts: np.ndarray
+    decomposition, runs: np.ndarray, starts: np.ndarray, ends: np.ndarray | None = None
 ) -> tuple[Trajectory, ...]:
-    """One :class:`Trajectory` per robot from its run of cells (N, k+1)."""
+    """One :class:`Trajectory` per robot from its run of cells (N, k+1), ending at ``ends``
+    (N, d; default: the final cells' centroids)."""
     d = decomposition
     tol = 1e-7 * d.scale
     out = []
@@ -57,7 +60,17 @@ def midpoint_trajectories(
             pts.append(mid)
             steps.append(i)
             cell = nxt
-        pts.append(d.centroids[cell])
+        if len(pts) == 1 and (ends is None or np.linalg.norm(ends[r] - pts[0]) <= 0):
+            arr, st = np.array(pts), np.zeros(1, dtype=np.int64)  # the robot stays put
+            arr.setflags(write=False)
+            st.setflags(write=False)
+            out.append(Trajectory(arr, st))
+            continue
+        end = d.centroids[cell] if ends is None else np.asarray(ends[r], dtype=float)
+        if ends is not None and d.boundary_distance(cell, (pts[-1] + end) / 2.0) <= tol:
+            pts.append(d.centroids[cell])
+            steps.append(k + 1)
+        pts.append(end)
         steps.append(k + 1)
         arr = np.array(pts)
         st = np.array(steps, dtype=np.int64)
@@ -69,9 +82,11 @@ def midpoint_trajectories(
     return tuple(out)
 
 
-def midpoint_paths(decomposition, runs: np.ndarray, starts: np.ndarray) -> tuple[np.ndarray, ...]:
+def midpoint_paths(
+    decomposition, runs: np.ndarray, starts: np.ndarray, ends: np.ndarray | None = None
+) -> tuple[np.ndarray, ...]:
     """One (n_i, d) array of waypoints per robot (the points of :func:`midpoint_trajectories`)."""
-    return tuple(t.points for t in midpoint_trajectories(decomposition, runs, starts))
+    return tuple(t.points for t in midpoint_trajectories(decomposition, runs, starts, ends))
 
 
 def path_length(path: Sequence[Sequence[float]]) -> float:
