@@ -246,7 +246,8 @@ def clear_sets(decomposition, runs: np.ndarray, avoid, radius: float) -> dict[in
         cell = d.cells[int(c)]
         if cell.distance(avoid) >= radius:
             continue
-        s = clear_set(cell, avoid, radius)
+        # a hair more than the radius: the corridor's cuts allow their round-off (1e-10)
+        s = clear_set(cell, avoid, radius + 1e-8 * d.scale)
         if s is not None:
             out[int(c)] = s
     return out
