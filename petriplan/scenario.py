@@ -191,8 +191,11 @@ class Scenario(ScenarioBase):
             raise ScenarioError(f"the robot radius must be >= 0, not {r}", field="robot_radius")
         if r == 0:
             return self
-        ws, obstacles = self.inflated(r)
-        free = ws.difference(shapely.union_all(obstacles)) if obstacles else ws
+        if r >= self.scale:  # no room at all; spares shapely a buffer that overflows near 1e308
+            free = Polygon()
+        else:
+            ws, obstacles = self.inflated(r)
+            free = ws.difference(shapely.union_all(obstacles)) if obstacles else ws
         if free.is_empty or free.area <= 1e-12 * self.scale**2:
             raise ScenarioError(
                 f"a robot radius of {r:g} leaves no free space",

@@ -189,7 +189,7 @@ def test_cli_route_writes_a_one_robot_plan(tmp_path, capsys):
     text = capsys.readouterr().out
     assert "verified" in text and "grid" in text
     doc = read_plan(str(out))
-    assert doc.status == "optimal" and len(doc.robots) == 1
+    assert doc.status == "feasible" and len(doc.robots) == 1
     rob = doc.robots[0]
     assert np.allclose(rob.path[0], [1, 1]) and np.allclose(rob.path[-1], [18, 9])
     raw = json.loads(out.read_text())

@@ -15,6 +15,19 @@ from petriplan.cli.common import (
 from petriplan.paths.optimize import OBJECTIVES
 
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
+DEFAULT_LAMBDA = 1.0
+DEFAULT_MU = 1000.0
+DEFAULT_FORMULATION = "crossings"
+
+
+def refuse(args: argparse.Namespace, flags: dict[str, str], reason: str) -> None:
+    """Exit 2 (InputError) when one of ``flags`` (attribute -> flag) was given: ``reason`` says
+    where it applies.  An option that would be ignored is refused, never dropped silently."""
+    from petriplan.errors import InputError
+
+    for attr, flag in flags.items():
+        if getattr(args, attr, None) is not None:
+            raise InputError(f"{flag} {reason}", field=flag)
 
 
 def add_parser(sub) -> None:
@@ -82,23 +95,22 @@ def add_parser(sub) -> None:
     )
     p.add_argument("--mip-gap", type=nonnegative_float, metavar="G", help="relative MIP gap")
     p.add_argument("--threads", type=positive_int, help="solver threads")
+    # the defaults of these three are filled in by run(), so that a flag given where it does
+    # nothing (--collisions hard, --planner product) is refused instead of ignored
     p.add_argument(
         "--lambda",
         dest="lam",
         type=nonnegative_float,
-        default=1.0,
-        help="weight of the travelled distance (default 1)",
+        help=f"weight of the travelled distance (default {DEFAULT_LAMBDA:g})",
     )
     p.add_argument(
         "--mu",
         type=nonnegative_float,
-        default=1000.0,
-        help="weight of the congestion b (default 1000)",
+        help=f"weight of the congestion b (default {DEFAULT_MU:g})",
     )
     p.add_argument(
         "--formulation",
         choices=("crossings", "entries", "seed"),
-        default="crossings",
         help="trajectory rows: 'crossings' (tightest, default), 'entries', or the seed's 'seed'",
     )
     p.add_argument(
@@ -128,11 +140,18 @@ def run(args: argparse.Namespace) -> int:
     from petriplan.solve.milp import SolveOptions
 
     check_output_path(args.out, "--out", (".json",))
+    if args.plot == "-":
+        raise InputError(
+            f"--plot writes a file, not stdout: give a path ending in {', '.join(PLOT_SUFFIXES)}",
+            field="--plot",
+        )
     check_output_path(args.plot, "--plot", PLOT_SUFFIXES)
     say = Printer(to_stderr=args.out == "-", quiet=args.quiet)
     scenario = load_scenario(args.scenario)
     for w in scenario.warnings:
         say.warn(w)
+    if args.solver == "scipy":
+        refuse(args, {"threads": "--threads"}, "applies to --solver highs (scipy's milp is serial)")
     solver = SolveOptions(
         time_limit_s=args.time_limit,
         mip_rel_gap=args.mip_gap,
@@ -145,21 +164,28 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(
             "--planner applies to temporal missions (--ltl, --regex, --buchi)", field="--planner"
         )
-    options = BooleanOptions(
-        k=args.k,
-        k_max=args.k_max,
-        lam=args.lam,
-        mu=args.mu,
-        solver=solver,
-        formulation=args.formulation,
-    )
     hard = None
     if args.collisions == "hard":
         from petriplan.planners.hard import HardOptions
 
+        refuse(
+            args,
+            {"k": "--k", "k_max": "--k-max", "lam": "--lambda", "mu": "--mu"},
+            "applies to --collisions soft: hard-collision plans are made of stages (--stages) "
+            "and minimise the travelled distance alone",
+        )
+        refuse(args, {"formulation": "--formulation"}, "applies to --collisions soft")
         hard = HardOptions(stages=args.stages, solver=solver)
-    elif args.stages is not None:
-        raise InputError("--stages applies to --collisions hard", field="--stages")
+    else:
+        refuse(args, {"stages": "--stages"}, "applies to --collisions hard")
+    options = BooleanOptions(
+        k=args.k,
+        k_max=args.k_max,
+        lam=DEFAULT_LAMBDA if args.lam is None else args.lam,
+        mu=DEFAULT_MU if args.mu is None else args.mu,
+        solver=solver,
+        formulation=args.formulation or DEFAULT_FORMULATION,
+    )
     result = plan_mission(
         scenario,
         args.spec,
@@ -254,11 +280,24 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
     from petriplan.io.plan_json import write_plan
     from petriplan.ltl_pipeline import ltl_plan_document, plan_temporal, summary_lines
 
-    for name, value in (("--stages", args.stages), ("--smooth", args.smooth != "midpoint")):
-        if value:
-            raise InputError(f"{name} applies to Boolean missions", field=name)
-    if args.formulation != "crossings":
-        raise InputError("--formulation applies to Boolean missions", field="--formulation")
+    refuse(
+        args, {"stages": "--stages", "formulation": "--formulation"}, "applies to Boolean missions"
+    )
+    if args.smooth != "midpoint":
+        raise InputError(
+            "--smooth applies to Boolean missions (temporal plans follow the cells' centroids "
+            "and the shared edges' midpoints)",
+            field="--smooth",
+        )
+    if args.planner == "product":
+        refuse(
+            args,
+            {"lam": "--lambda", "mu": "--mu", "mip_gap": "--mip-gap", "threads": "--threads"},
+            "applies to the Petri-net planner (the product planner is a shortest-path search "
+            "on the travelled distance, with no MILP)",
+        )
+        if args.solver != "highs":
+            raise InputError("--solver applies to the Petri-net planner", field="--solver")
     result = plan_temporal(
         scenario,
         ltl=args.ltl,
@@ -269,8 +308,8 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
         k=args.k,
         k_max=args.k_max,
         time_limit_s=args.time_limit,
-        lam=args.lam,
-        mu=args.mu,
+        lam=DEFAULT_LAMBDA if args.lam is None else args.lam,
+        mu=DEFAULT_MU if args.mu is None else args.mu,
         solver=solver,
         decomposition=args.decomposition,
         cell_size=args.cell_size,

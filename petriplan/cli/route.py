@@ -16,6 +16,14 @@ from petriplan.paths.route import ROUTE_COSTS
 
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
 
+#: what each route cost minimises, as the route's message says it
+COST_MEANING = {
+    "hops": "number of cells",
+    "centroid": "centroid-to-centroid length",
+    "edge-midpoint": "length through the shared edges' midpoints",
+    "portals": "length through points sampled on the shared edges",
+}
+
 
 def _point(text: str) -> float:
     try:
@@ -150,7 +158,8 @@ def run(args: argparse.Namespace) -> int:
         )
     status = result.status.value
     message = f"route from ({start[0]:g}, {start[1]:g}) to ({goal[0]:g}, {goal[1]:g}): " + (
-        f"{len(result.cells)} cells, length {result.length:.4g}"
+        f"{len(result.cells)} cells, length {result.length:.4g} (the cheapest cell sequence "
+        f"by {COST_MEANING[args.cost]}, smoothed by {args.smooth}; not proven the shortest path)"
         if result.found
         else "the goal lies in another connected part of the free space"
     )

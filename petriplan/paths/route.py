@@ -47,7 +47,9 @@ PORTAL_SPACING = 0.01  # wanted spacing of the points, relative to the diameter
 
 
 class RouteStatus(enum.Enum):
-    FOUND = "optimal"  # a shortest path of the graph (in its cost)
+    #: the cheapest cell sequence in the route's cost over the cell graph, then smoothed: a
+    #: plan, not a proven shortest path (``hops`` minimises the number of cells, not the length)
+    FOUND = "feasible"
     UNREACHABLE = "infeasible"  # the goal lies in another connected part of the free space
 
 

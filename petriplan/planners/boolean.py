@@ -225,6 +225,14 @@ def solve_at_horizon(model, cf, k, options, forbidden=None, deadline=None, budge
     return problem, layout, solve(problem, solver, _completion(model, cf, layout))
 
 
+def _walks_objective(model, options, walks) -> float:
+    """The objective (lambda distance + mu congestion) of robot walks ``(runs, markings,
+    firings)``, as the k-step MILP counts it."""
+    total = walks[2].sum(axis=0)
+    congestion = int((model.post @ total).max(initial=0))
+    return options.lam * float(model.w @ total) + options.mu * congestion
+
+
 def _grow(k: int) -> int:
     return max(k + 1, math.ceil(1.5 * k))
 
@@ -245,19 +253,26 @@ def _finish_flow(
     t_start,
     schedule_fixed,
     forbidden,
+    lower_bound=None,
+    search_extra=None,
 ):
+    """The Plan of the relaxation's walks ``fast``: optimal for every horizon when the relaxation
+    was solved to optimality, else a feasible plan with its gap to ``lower_bound``."""
     runs, markings, firings = fast
     k = runs.shape[1] - 1
     total_firings = firings.sum(axis=0)
     distance = float(model.w @ total_firings)
     congestion = int((model.post @ total_firings).max(initial=0))
     objective = options.lam * distance + options.mu * congestion
+    proven = agg_res.status == MilpStatus.OPTIMAL
+    bound = agg_res.bound if proven else lower_bound
     sized, _ = _milp_for(model, cf, k, options, forbidden)
     search = {
         "k_lower": k_lower,
         "k_star": k_star,
-        "lower_bound": agg_res.bound,
-        "optimal_for_every_k": True,
+        "lower_bound": bound,
+        "optimal_for_every_k": proven,
+        **(search_extra or {}),
         "total_seconds": time.perf_counter() - t_start,
         "attempts": [a.__dict__ for a in attempts],
         "relaxation": agg.statistics(),
@@ -272,9 +287,7 @@ def _finish_flow(
         "distance": distance,
         "moves": int(total_firings.sum()),
         "mip_gap": (
-            None
-            if agg_res.bound is None
-            else max(0.0, objective - agg_res.bound) / max(1.0, abs(objective))
+            None if bound is None else max(0.0, objective - bound) / max(1.0, abs(objective))
         ),
         "nodes": agg_res.nodes,
         "solved_by": "horizon-free relaxation + flow decomposition",
@@ -285,12 +298,23 @@ def _finish_flow(
         "search": search,
     }
     how = "fixed" if schedule_fixed else "automatic: the longest walk"
-    msg = (
-        f"optimal plan for '{spec_text}' with k = {k} ({how}); it meets the horizon-free "
-        "lower bound, so no horizon can do better (within the MIP gap)"
-    )
+    if proven:
+        status = PlanStatus.OPTIMAL
+        msg = (
+            f"optimal plan for '{spec_text}' with k = {k} ({how}); it meets the horizon-free "
+            "lower bound, so no horizon can do better (within the MIP gap)"
+        )
+    else:
+        status = PlanStatus.FEASIBLE
+        gap = stats["mip_gap"]
+        msg = (
+            f"feasible plan for '{spec_text}' with k = {k} ({how}), the best found: the "
+            "horizon-free relaxation's incumbent realised as robot walks; a limit stopped the "
+            "search before optimality was proven"
+            + (f" (gap {gap:.3g} to the lower bound {bound:.6g})" if gap is not None else "")
+        )
     return Plan(
-        PlanStatus.OPTIMAL,
+        status,
         msg,
         METHOD,
         k=k,
@@ -433,23 +457,30 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         )
     if bounds:
         lower_bound = max(bounds)  # both relaxations bound every plan from below
+    if fast is not None and fast[0].shape[1] - 1 > k_cap:
+        # the relaxation's walks need more steps than the cap k_max allows: the k-step search
+        # below looks for the best plan within the cap instead
+        attempts.append(Attempt(0, "relaxation-walks-exceed-k-max", 0.0, None))
+        fast = None
+    incumbent = None
+    if fast is not None and agg_res.status != MilpStatus.OPTIMAL:
+        # walks of a relaxation that a limit stopped: a plan, not a proven one; the k-step
+        # search below may do better, and this one is kept if it does not
+        incumbent, fast = fast, None
+    flow_args = dict(
+        agg=agg,
+        agg_res=agg_res,
+        base_stats=base_stats,
+        attempts=attempts,
+        k_lower=k_lower,
+        k_star=k_star,
+        t_start=t_start,
+        schedule_fixed=schedule_fixed,
+        forbidden=forbidden,
+        lower_bound=lower_bound,
+    )
     if fast is not None:
-        return _finish_flow(
-            model,
-            cf,
-            spec_text,
-            options,
-            fast,
-            agg=agg,
-            agg_res=agg_res,
-            base_stats=base_stats,
-            attempts=attempts,
-            k_lower=k_lower,
-            k_star=k_star,
-            t_start=t_start,
-            schedule_fixed=schedule_fixed,
-            forbidden=forbidden,
-        )
+        return _finish_flow(model, cf, spec_text, options, fast, **flow_args)
     refine_stopped = False
     size_capped = False
     per_step = model.n_places + model.n_transitions
@@ -498,6 +529,13 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
             break
         k = min(_grow(k), k_cap)
 
+    if incumbent is not None and (
+        best is None or best[3].objective > _walks_objective(model, options, incumbent) + 1e-9
+    ):
+        extra = {"k_cap": k_cap, "refinement_stopped_by_budget": refine_stopped}
+        return _finish_flow(
+            model, cf, spec_text, options, incumbent, **flow_args, search_extra=extra
+        )
     total = time.perf_counter() - t_start
     search = {
         "k_lower": k_lower,
@@ -573,6 +611,11 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         msg += (
             "; no longer horizon can do better (it meets the horizon-free lower bound, "
             "within the MIP gap)"
+        )
+    elif status == PlanStatus.OPTIMAL:
+        msg += (
+            f": the best plan of {k} steps in lambda x distance + mu x congestion; a longer "
+            "horizon was not proven unable to do better"
         )
     if status == PlanStatus.FEASIBLE:
         msg += f"; a limit stopped the optimality proof (gap {res.mip_gap:.3g})"

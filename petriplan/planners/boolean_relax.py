@@ -151,7 +151,9 @@ def _solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, 
     res = solve(problem, opts)
     plan = None
     flows: set[int] = set()
-    while realise and res.status == MilpStatus.OPTIMAL:
+    # an optimal relaxation realised is a plan optimal for every horizon; a feasible one (a limit
+    # stopped HiGHS) realised is still a plan, kept by plan_boolean as its incumbent
+    while realise and res.status in (MilpStatus.OPTIMAL, MilpStatus.FEASIBLE):
         sig = res.x[layout.sigma : layout.x_traj]
         s = np.rint(sig)
         if np.abs(sig - s).max(initial=0.0) > 1e-7:

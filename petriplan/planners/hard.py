@@ -474,7 +474,8 @@ def plan_boolean_hard(
             break  # a limit or an error: stop searching
         lo = s
     hi = best[0] if best else None
-    while best is not None and hi - lo > 1 and not out_of_time():  # fewest stages
+    # the fewest stages, unless the caller fixed them
+    while options.stages is None and best is not None and hi - lo > 1 and not out_of_time():
         mid = (lo + hi) // 2
         problem, layout, res = attempt(mid)
         if res.status.has_solution:
@@ -532,6 +533,7 @@ def plan_boolean_hard(
         **problem.statistics(),
         "stages": s,
         "synchronisations": int(sum(1 for mv in staged.stage_moves if mv)),
+        # proven only when s - 1 stages were shown infeasible (never with fixed stages > 1)
         "stages_minimal": infeasible_below == s - 1,
         "makespan": int(runs.shape[1] - 1),
         "makespan_by_stages": int(staged.runs.shape[1] - 1),

@@ -534,9 +534,15 @@ def plan_composed(model, prep, options, lasso, hard, attempts, deadline, base, t
     )
     status = PlanStatus.OPTIMAL if res.status == MilpStatus.OPTIMAL else PlanStatus.FEASIBLE
     how = "fixed" if fixed else "automatic"
+    best = (
+        "the best"
+        if status == PlanStatus.OPTIMAL
+        else f"within gap {res.mip_gap:.3g} of the best"
+    )
     msg = (
-        f"{status.value} plan ending with {shape} for k = {kp} ({how}; optimal for this "
-        "horizon" + (")" if status == PlanStatus.OPTIMAL else f", gap {res.mip_gap:.3g})")
+        f"{status.value} plan ending with {shape} for k = {kp} ({how}): {best} of the plans "
+        f"of {kp} steps in lambda x distance + mu x congestion; not compared with other "
+        "horizons (a longer one may be shorter)"
     )
     return LtlPlan(
         status,
