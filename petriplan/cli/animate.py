@@ -14,7 +14,9 @@ def add_parser(sub) -> None:
         help="draw a plan's team moving (GIF)",
         description="Animate a plan file on its scenario: every robot at constant speed, the "
         "team synchronised at every marking of the plan (or unsynchronised where the plan "
-        "proves it safe: no two robots share a cell), with a step counter.  Exit codes: "
+        "proves it safe: no two robots share a cell), with a step counter.  A temporal "
+        "plan with a suffix cycle (a lasso) plays its prefix, then its cycle --periods times "
+        "(the cycle always under the synchronised law).  Exit codes: "
         "0 written, 2 invalid input, 1 internal error.",
     )
     p.add_argument("scenario", help="scenario file (2D)")
@@ -39,6 +41,13 @@ def add_parser(sub) -> None:
         type=positive_int,
         default=150,
         help="at most this many frames (150); long plans play faster",
+    )
+    p.add_argument(
+        "--periods",
+        type=positive_int,
+        default=2,
+        metavar="N",
+        help="a lasso plan: play its suffix cycle N times after the prefix (default 2)",
     )
     p.add_argument("--quiet", "-q", action="store_true")
     p.set_defaults(func=run)
@@ -97,6 +106,86 @@ def _steps(scenario, doc, robots, source):
     return out
 
 
+def _cycle_steps(cells: list[int]) -> list[int]:
+    """The plan steps of a cycle's waypoints as the temporal pipeline writes them
+    (:func:`petriplan.ltl_pipeline.centroid_trajectories` from the centroids): the first
+    centroid at step 0, then for every move the shared edge's midpoint and the next centroid,
+    both at the step of the move."""
+    steps = [0]
+    for i in range(1, len(cells)):
+        if cells[i] != cells[i - 1]:
+            steps += [i, i]
+    return steps
+
+
+def _cycles(doc, robots, source):
+    """A lasso plan's cycle: per robot a Trajectory of one period and the cycle's runs, or
+    None when the plan has no cycle."""
+    import math
+
+    import numpy as np
+
+    from petriplan.errors import InputError
+    from petriplan.paths.trajectories import Trajectory
+
+    raw = doc.raw.get("robots") or []
+    has = [isinstance(r, dict) and "cycle_path" in r for r in raw]
+    if not any(has):
+        return None
+    out, runs = [], []
+    for i, r in enumerate(raw):
+        fld = f"robots[{i}]"
+        cells, path = r.get("cycle_cells"), r.get("cycle_path")
+        if (
+            not isinstance(cells, list)
+            or not cells
+            or not all(isinstance(c, int) and not isinstance(c, bool) and c >= 0 for c in cells)
+        ):
+            raise InputError(
+                "a lasso plan needs every robot's cycle_cells (a list of cell numbers)",
+                source=source,
+                field=f"{fld}.cycle_cells",
+            )
+        if (
+            not isinstance(path, list)
+            or not path
+            or not all(
+                isinstance(p, list)
+                and len(p) == 2
+                and all(
+                    isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+                    for v in p
+                )
+                for p in path
+            )
+        ):
+            raise InputError(
+                "expected a non-empty list of points [x, y]",
+                source=source,
+                field=f"{fld}.cycle_path",
+            )
+        steps = _cycle_steps(cells)
+        if len(steps) != len(path):
+            raise InputError(
+                f"{len(path)} cycle points for the {len(steps)} the cycle's cells need",
+                source=source,
+                field=f"{fld}.cycle_path",
+            )
+        pts = np.asarray(path, dtype=float)
+        end = robots[i].path[-1]
+        if np.linalg.norm(pts[0] - end) > 1e-6 * max(1.0, float(np.abs(end).max())):
+            raise InputError(
+                "the cycle does not start where the robot's path ends",
+                source=source,
+                field=f"{fld}.cycle_path",
+            )
+        out.append(Trajectory(pts, np.array(steps, dtype=np.int64)))
+        runs.append(cells)
+    if len({len(c) for c in runs}) != 1:
+        raise InputError("the robots' cycle_cells differ in length", source=source, field="robots")
+    return out, np.array(runs)
+
+
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
@@ -140,6 +229,11 @@ def run(args: argparse.Namespace) -> int:
         runs = np.array([r.cells for r in robots])
     k = len(robots[0].cells) - 1 if robots[0].cells else None
     law = time_law(trajectories, args.speed, args.law, runs=runs)
+    cycle = _cycles(doc, robots, args.plan)
+    cycle_law = cycle_k = None
+    if cycle is not None:
+        cycle_law = time_law(cycle[0], args.speed, "synchronised")
+        cycle_k = cycle[1].shape[1] - 1
     radius = float((doc.raw.get("decomposition") or {}).get("robot_radius") or 0.0)
     frames = animate_plan(
         args.out,
@@ -150,9 +244,18 @@ def run(args: argparse.Namespace) -> int:
         fps=args.fps,
         max_frames=args.frames,
         title=f"{scenario.name}: {doc.spec or ''}",
+        cycle=cycle_law,
+        cycle_k=cycle_k,
+        periods=args.periods,
     )
+    motion = f"{law.duration:.2f} s of motion"
+    if cycle_law is not None:
+        motion = (
+            f"{law.duration:.2f} s of prefix and {args.periods} x {cycle_law.duration:.2f} s "
+            "of cycle"
+        )
     say(
-        f"animated  {len(robots)} robot(s), {law.law} time law, {law.duration:.2f} s of motion "
+        f"animated  {len(robots)} robot(s), {law.law} time law, {motion} "
         f"at speed {args.speed:g} in {frames} frames",
         f"wrote     {args.out}",
     )

@@ -1,12 +1,23 @@
 """Pictures of 2D scenarios and plans (matplotlib, Agg; written atomically).
 
 As in the seed's Figure 1: the workspace, obstacles, regions with their names, the cell edges in
-a light line, and each robot's path with its start marked ``o`` and its end ``x``.
+a light line, and each robot's path with its start marked ``o`` and its end ``x``.  Beyond it:
+
+* a legend names the markers (start, end, cycle) beside the axes, never over the plan;
+* region names sit where no marker is (and over the paths, with a white halo);
+* robots that start or end at the same point get their markers spread on a small ring (more
+  than :data:`RING_MAX` at one point: one marker and the count);
+* up to 10 robots get tab10's colours, up to 20 tab20's, more a colour map with a colour bar
+  of robot ids (:func:`robot_colours`);
+* without paths (an infeasible mission) the robots' starts are still drawn;
+* a lasso plan's suffix cycle (``cycles=``, one array per robot) is dashed, with arrows.
 """
 
 from __future__ import annotations
 
+import math
 import os
+import textwrap
 from collections.abc import Sequence
 
 import numpy as np
@@ -14,7 +25,20 @@ import shapely
 
 from petriplan.io.atomic import atomic_path
 
-__all__ = ["plot_plan", "draw_plan", "save_figure", "REGION_COLOURS"]
+__all__ = [
+    "plot_plan",
+    "figure_plan",
+    "draw_plan",
+    "draw_markers",
+    "marker_legend",
+    "place_labels",
+    "robot_colours",
+    "save_figure",
+    "figure_size",
+    "REGION_COLOURS",
+    "RING_MAX",
+    "halo",
+]
 
 REGION_COLOURS = [
     "#4e79a7",
@@ -28,6 +52,38 @@ REGION_COLOURS = [
     "#9c755f",
     "#bab0ac",
 ]
+
+#: at most this many coincident markers are spread on a ring; more get one marker and a count
+RING_MAX = 8
+#: robots named one by one in the legend up to this many; more get a colour bar of robot ids
+LEGEND_ROBOTS = 12
+
+
+def halo(width: float = 3.0):
+    from matplotlib import patheffects
+
+    return [patheffects.withStroke(linewidth=width, foreground="white")]
+
+
+def robot_colours(n: int) -> list[tuple[float, float, float, float]]:
+    """``n`` distinct RGBA colours: tab10 up to 10 robots, tab20 up to 20, else ``turbo``
+    sampled at ``n`` points (ordered by robot id, so a colour bar can name them).  Beyond a
+    few dozen robots neighbouring ids look alike: the colour bar, not the eye, tells them."""
+    from matplotlib import colormaps
+
+    if n <= 10:
+        cmap = colormaps["tab10"]
+        return [tuple(cmap(i)) for i in range(n)]
+    if n <= 20:
+        cmap = colormaps["tab20"]
+        # the dark shade of every pair first, then the light ones
+        order = [*range(0, 20, 2), *range(1, 20, 2)]
+        return [tuple(cmap(order[i])) for i in range(n)]
+    lut = colormaps["turbo"](np.linspace(0.0, 1.0, 256))
+    # interpolated between the map's 256 entries: distinct for any n
+    at = np.linspace(0.04, 0.96, n) * 255
+    rgb = np.stack([np.interp(at, np.arange(256), lut[:, c]) for c in range(3)], axis=1)
+    return [(float(r), float(g), float(b), 1.0) for r, g, b in rgb]
 
 
 def _polygon_patches(ax, geom, **kw):
@@ -45,46 +101,276 @@ def _polygon_patches(ax, geom, **kw):
         ax.add_patch(PathPatch(MplPath(verts, codes), **kw))
 
 
+def _groups(points: np.ndarray, tol: float) -> list[list[int]]:
+    """Indices of points that lie within ``tol`` of a group's first point (greedy)."""
+    groups: list[list[int]] = []
+    heads: list[np.ndarray] = []
+    for i, p in enumerate(points):
+        for g, h in zip(groups, heads, strict=True):
+            if np.linalg.norm(p - h) <= tol:
+                g.append(i)
+                break
+        else:
+            groups.append([i])
+            heads.append(p)
+    return groups
+
+
+def draw_markers(ax, points, colours, marker: str, tol: float, zorder: float = 5, **style):
+    """Draw one ``marker`` per point; points within ``tol`` of each other are spread on a ring
+    of 6 pt around their first point (up to :data:`RING_MAX`), or drawn once in black with
+    the number of robots beside it.  Returns the Line2D artists."""
+    from matplotlib.transforms import ScaledTranslation
+
+    pts = np.asarray(points, dtype=float).reshape(-1, 2)
+    out = []
+    for g in _groups(pts, tol):
+        p = pts[g[0]]
+        if len(g) > RING_MAX:
+            (a,) = ax.plot(p[0], p[1], marker, color="black", zorder=zorder, **style)
+            out.append(a)
+            ax.annotate(
+                f"{len(g)} robots",
+                p,
+                xytext=(7, 5),
+                textcoords="offset points",
+                fontsize=7,
+                zorder=zorder + 0.1,
+                path_effects=halo(2.5),
+            )
+            continue
+        for j, i in enumerate(g):
+            tr = ax.transData
+            if len(g) > 1:
+                ang = 2 * math.pi * j / len(g) + math.pi / 2
+                shift = ScaledTranslation(
+                    6 * math.cos(ang) / 72, 6 * math.sin(ang) / 72, ax.figure.dpi_scale_trans
+                )
+                tr = ax.transData + shift
+            (a,) = ax.plot(
+                p[0], p[1], marker, color=colours[i], zorder=zorder, transform=tr, **style
+            )
+            out.append(a)
+    return out
+
+
+def _arrows(ax, path: np.ndarray, colour, zorder: float, count: int = 3) -> None:
+    """Arrowheads along ``path`` at ``count`` evenly spaced arc lengths."""
+    from matplotlib.patches import FancyArrowPatch
+
+    seg = np.linalg.norm(np.diff(path, axis=0), axis=1)
+    total = float(seg.sum())
+    if total <= 0:
+        return
+    cum = np.r_[0.0, np.cumsum(seg)]
+    for s in (np.arange(count) + 0.5) * total / count:
+        j = int(np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(seg) - 1))
+        while seg[j] <= 0:
+            j -= 1
+        u = (path[j + 1] - path[j]) / seg[j]
+        at = path[j] + u * (s - cum[j])
+        eps = 1e-3 * total
+        ax.add_patch(
+            FancyArrowPatch(
+                tuple(at - u * eps),
+                tuple(at + u * eps),
+                arrowstyle="-|>",
+                mutation_scale=13,
+                color=colour,
+                lw=0,
+                zorder=zorder,
+            )
+        )
+
+
+def place_labels(polygons, avoid_points, avoid_lines, scale: float, blocked=None) -> list:
+    """One label point per polygon: inside it (away from its border), as far as possible from
+    ``avoid_points`` (markers, most important) and ``avoid_lines`` (paths), near its middle."""
+    pts = np.asarray(avoid_points, dtype=float).reshape(-1, 2)
+    lines = [np.asarray(p) for p in avoid_lines if len(p) >= 2]
+    mls = shapely.MultiLineString(lines) if lines else None
+    r_mark, r_line = 0.045 * scale, 0.02 * scale
+    out = []
+    for poly in polygons:
+        rep = poly.representative_point()
+        x0, y0, x1, y1 = poly.bounds
+        size = max(x1 - x0, y1 - y0, 1e-12)
+        inner = poly.buffer(-0.12 * min(x1 - x0, y1 - y0))
+        if blocked is not None:
+            inner = inner.difference(blocked)
+        if inner.is_empty:
+            inner = poly
+        gx, gy = np.meshgrid(np.linspace(x0, x1, 15), np.linspace(y0, y1, 15))
+        cand = np.c_[gx.ravel(), gy.ravel()]
+        cand = cand[shapely.contains_xy(inner, cand[:, 0], cand[:, 1])]
+        cand = np.vstack([[rep.x, rep.y], cand])
+        score = -0.6 * np.linalg.norm(cand - [rep.x, rep.y], axis=1) / size
+        if len(pts):
+            d = np.min(np.linalg.norm(cand[:, None, :] - pts[None, :, :], axis=2), axis=1)
+            score += 3.0 * np.minimum(d, r_mark) / r_mark
+        if mls is not None:
+            d = shapely.distance(shapely.points(cand), mls)
+            score += np.minimum(d, r_line) / r_line
+        out.append(cand[int(np.argmax(score))])
+    return out
+
+
+def marker_legend(ax, robot_handles, *, ends: bool, cycles: bool, starts_only: bool = False):
+    """The legend beside the axes: robots (when named) and what the markers mean."""
+    from matplotlib.lines import Line2D
+
+    handles = list(robot_handles)
+    grey = "#333333"
+    handles.append(
+        Line2D([], [], ls="none", marker="o", mfc="none", mew=2, ms=7, color=grey, label="start")
+    )
+    if ends:
+        handles.append(
+            Line2D([], [], ls="none", marker="x", mew=2.2, ms=8, color=grey, label="end (stops)")
+        )
+    if cycles:
+        handles.append(Line2D([], [], ls="--", lw=1.6, color=grey, label="cycle (repeats)"))
+        handles.append(
+            Line2D(
+                [],
+                [],
+                ls="none",
+                marker="D",
+                mfc="none",
+                mew=1.6,
+                ms=6,
+                color=grey,
+                label="cycle start",
+            )
+        )
+    if starts_only:
+        handles.append(Line2D([], [], ls="none", label="no plan: starts only"))
+    return ax.legend(
+        handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False
+    )
+
+
+def _colour_bar(ax, colours) -> None:
+    from matplotlib.cm import ScalarMappable
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+
+    n = len(colours)
+    norm = BoundaryNorm(np.arange(n + 1) - 0.5, n)
+    cax = ax.inset_axes([1.03, 0.0, 0.035, 0.45])
+    bar = ax.figure.colorbar(ScalarMappable(norm=norm, cmap=ListedColormap(colours)), cax=cax)
+    step = max(1, int(math.ceil(n / 8)))
+    bar.set_ticks(list(range(0, n, step)))
+    bar.set_label("robot id", fontsize=8)
+    bar.ax.tick_params(labelsize=7)
+
+
 def draw_plan(
-    ax, scenario, decomposition=None, paths: Sequence[np.ndarray] | None = None, title=None
+    ax,
+    scenario,
+    decomposition=None,
+    paths: Sequence[np.ndarray] | None = None,
+    title=None,
+    *,
+    cycles: Sequence[np.ndarray] | None = None,
+    starts: bool = False,
+    legend: bool = True,
+    wrap: int = 110,
 ):
-    """Draw on a matplotlib ``ax``."""
+    """Draw on a matplotlib ``ax``: the scenario, and ``paths`` (one array per robot) with
+    their markers.  ``cycles``: a lasso plan's suffix cycle per robot (one period, starting
+    where its path ends).  ``starts``: without paths, mark the scenario's starts.
+    ``legend``: the marker legend (and robot names or colour bar) beside the axes."""
     _polygon_patches(ax, scenario.workspace, facecolor="white", edgecolor="black", lw=1.2, zorder=0)
     if decomposition is not None:
         for cell in decomposition.cells:
             xy = np.asarray(cell.exterior.coords)
             ax.plot(xy[:, 0], xy[:, 1], color="#c8c8c8", lw=0.5, zorder=1)
-    for i, (name, poly) in enumerate(
-        zip(scenario.region_names, scenario.region_polygons, strict=True)
-    ):
+    for i, poly in enumerate(scenario.region_polygons):
         colour = REGION_COLOURS[i % len(REGION_COLOURS)]
         _polygon_patches(ax, poly, facecolor=colour, alpha=0.25, edgecolor=colour, lw=1.0, zorder=2)
-        p = poly.representative_point()
+    for obs in scenario.obstacles:
+        _polygon_patches(ax, obs, facecolor="#505050", edgecolor="black", lw=0.8, zorder=3)
+    scale = float(scenario.scale)
+    tol = 0.012 * scale
+    marks: list[np.ndarray] = []
+    lines: list[np.ndarray] = []
+    if paths is not None:
+        paths = [np.asarray(p, dtype=float) for p in paths]
+        if cycles is not None:
+            cycles = [np.asarray(c, dtype=float) for c in cycles]
+            if len(cycles) != len(paths):
+                raise ValueError(f"{len(cycles)} cycles for {len(paths)} paths")
+        colours = robot_colours(len(paths))
+        handles = []
+        for r, p in enumerate(paths):
+            (h,) = ax.plot(
+                p[:, 0], p[:, 1], "-", color=colours[r], lw=1.8, zorder=4, label=f"robot {r}"
+            )
+            handles.append(h)
+            lines.append(p)
+            if cycles is not None and len(cycles[r]) >= 2:
+                c = cycles[r]
+                ax.plot(c[:, 0], c[:, 1], ls=(0, (4, 2)), color=colours[r], lw=1.6, zorder=4)
+                _arrows(ax, c, colours[r], 4.5)
+                lines.append(c)
+        first = np.array([p[0] for p in paths])
+        draw_markers(ax, first, colours, "o", tol, ms=7, mfc="none", mew=2)
+        marks.extend(first)
+        if cycles is None:
+            last = np.array([p[-1] for p in paths])
+            draw_markers(ax, last, colours, "x", tol, ms=8, mew=2.2)
+        else:
+            last = np.array([c[0] for c in cycles])
+            draw_markers(ax, last, colours, "D", tol, ms=6, mfc="none", mew=1.6)
+        marks.extend(last)
+        if legend:
+            many = len(paths) > LEGEND_ROBOTS
+            marker_legend(
+                ax, [] if many else handles, ends=cycles is None, cycles=cycles is not None
+            )
+            if many:
+                _colour_bar(ax, colours)
+    elif starts and scenario.n_robots:
+        first = np.asarray(scenario.robots, dtype=float)
+        colours = robot_colours(len(first))
+        draw_markers(ax, first, colours, "o", tol, ms=7, mfc="none", mew=2)
+        marks.extend(first)
+        if legend:
+            from matplotlib.lines import Line2D
+
+            named = [
+                Line2D(
+                    [],
+                    [],
+                    ls="none",
+                    marker="o",
+                    mfc="none",
+                    mew=2,
+                    ms=7,
+                    color=c,
+                    label=f"robot {r}",
+                )
+                for r, c in enumerate(colours)
+            ]
+            many = len(first) > LEGEND_ROBOTS
+            marker_legend(ax, [] if many else named, ends=False, cycles=False, starts_only=True)
+            if many:
+                _colour_bar(ax, colours)
+    blocked = shapely.union_all(list(scenario.obstacles)) if len(scenario.obstacles) else None
+    spots = place_labels(scenario.region_polygons, marks, lines, scale, blocked)
+    for i, (name, at) in enumerate(zip(scenario.region_names, spots, strict=True)):
         ax.text(
-            p.x,
-            p.y,
+            at[0],
+            at[1],
             name,
             ha="center",
             va="center",
             fontsize=9,
             fontweight="bold",
-            color=colour,
-            zorder=6,
+            color=REGION_COLOURS[i % len(REGION_COLOURS)],
+            zorder=8,
+            path_effects=halo(),
         )
-    for obs in scenario.obstacles:
-        _polygon_patches(ax, obs, facecolor="#505050", edgecolor="black", lw=0.8, zorder=3)
-    if paths is not None:
-        import matplotlib.pyplot as plt
-
-        cmap = plt.get_cmap("tab10")
-        for r, path in enumerate(paths):
-            p = np.asarray(path)
-            colour = cmap(r % 10)
-            ax.plot(p[:, 0], p[:, 1], "-", color=colour, lw=1.8, zorder=4, label=f"robot {r}")
-            ax.plot(p[0, 0], p[0, 1], "o", color=colour, ms=7, mfc="none", mew=2, zorder=5)
-            ax.plot(p[-1, 0], p[-1, 1], "x", color=colour, ms=8, mew=2.2, zorder=5)
-        if len(paths) <= 12:
-            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     xmin, ymin, xmax, ymax = scenario.workspace.bounds
     pad = 0.02 * max(xmax - xmin, ymax - ymin)
     ax.set_xlim(xmin - pad, xmax + pad)
@@ -93,9 +379,25 @@ def draw_plan(
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     if title:
-        import textwrap
+        ax.set_title(textwrap.fill(title, wrap), fontsize=9)
 
-        ax.set_title(textwrap.fill(title, 110), fontsize=9)
+
+def figure_plan(
+    scenario,
+    decomposition=None,
+    paths: Sequence[np.ndarray] | None = None,
+    title: str | None = None,
+    *,
+    cycles: Sequence[np.ndarray] | None = None,
+):
+    """The figure :func:`plot_plan` writes (a :class:`matplotlib.figure.Figure`, no pyplot)."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=figure_size(scenario, 9.0, 0.85))
+    ax = fig.add_subplot()
+    draw_plan(ax, scenario, decomposition, paths, title, cycles=cycles, starts=True)
+    fig.tight_layout()
+    return fig
 
 
 def plot_plan(
@@ -104,20 +406,13 @@ def plot_plan(
     decomposition=None,
     paths: Sequence[np.ndarray] | None = None,
     title: str | None = None,
+    *,
+    cycles: Sequence[np.ndarray] | None = None,
 ) -> None:
-    """Write a picture (``.png``, ``.svg`` or ``.pdf``, by the file's extension)."""
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=figure_size(scenario, 9.0, 0.85))
-    try:
-        draw_plan(ax, scenario, decomposition, paths, title)
-        fig.tight_layout()
-        save_figure(fig, target, 130)
-    finally:
-        plt.close(fig)
+    """Write a picture (``.png``, ``.svg`` or ``.pdf``, by the file's extension).  ``paths``
+    ``None`` (no plan): the scenario and the robots' starts.  ``cycles``: a lasso plan's suffix
+    cycle per robot, drawn dashed with arrows after its prefix ``paths``."""
+    save_figure(figure_plan(scenario, decomposition, paths, title, cycles=cycles), target, 130)
 
 
 def figure_size(scenario, width: float, scale: float) -> tuple[float, float]:

@@ -1,15 +1,30 @@
-"""Pictures of 3D scenarios, plans and flights (matplotlib's mplot3d, Agg; written atomically)."""
+"""Pictures of 3D scenarios, plans and flights (matplotlib's mplot3d, Agg; written atomically).
+
+Three views side by side: the 3D axes, a top view (x-y) and a side view (x-z), each with the
+obstacles (grey), the regions (coloured, named), the planned paths (start ``o``, end ``x``; a
+lasso's cycle dashed from its start ``D``), the flown trajectories (thin) and, without paths,
+the robots' starts.  One legend beneath the views names the robots and the markers.
+"""
 
 from __future__ import annotations
 
 import os
+import textwrap
 from collections.abc import Sequence
 
 import numpy as np
 
-from petriplan.viz.plot2d import REGION_COLOURS, save_figure
+from petriplan.viz.plot2d import (
+    LEGEND_ROBOTS,
+    REGION_COLOURS,
+    draw_markers,
+    halo,
+    place_labels,
+    robot_colours,
+    save_figure,
+)
 
-__all__ = ["plot_plan_3d", "draw_prism"]
+__all__ = ["plot_plan_3d", "figure_plan_3d", "draw_prism"]
 
 
 def draw_prism(ax, prism, colour, alpha, edge=None, lw=0.5):
@@ -30,57 +45,211 @@ def draw_prism(ax, prism, colour, alpha, edge=None, lw=0.5):
     )
 
 
+def _flat(ax, scenario, axes: tuple[int, int], paths, cycles, flown, starts, colours) -> None:
+    """A projection of the scene on coordinates ``axes`` ((0, 1): top view, (0, 2): side)."""
+    from matplotlib.patches import Polygon as MplPolygon
+    from matplotlib.patches import Rectangle
+
+    i, j = axes
+    top = axes == (0, 1)
+    lo, hi = np.array(scenario.workspace.bounds[:3]), np.array(scenario.workspace.bounds[3:])
+
+    def shape(prism, **kw):
+        if top:
+            ax.add_patch(MplPolygon(np.asarray(prism.footprint.exterior.coords), **kw))
+        else:
+            b = prism.bounds
+            ax.add_patch(Rectangle((b[i], b[j]), b[i + 3] - b[i], b[j + 3] - b[j], **kw))
+
+    ax.add_patch(
+        Rectangle((lo[i], lo[j]), hi[i] - lo[i], hi[j] - lo[j], fill=False, ec="black", lw=1.0)
+    )
+    for obs in scenario.obstacles:
+        shape(obs, facecolor="#707070", alpha=0.45, edgecolor="#404040", lw=0.6, zorder=2)
+    for r, reg in enumerate(scenario.region_prisms):
+        c = REGION_COLOURS[r % len(REGION_COLOURS)]
+        shape(reg, facecolor=c, alpha=0.22, edgecolor=c, lw=1.0, zorder=1)
+    marks, lines = [], []
+    tol = 0.012 * float(np.max(hi - lo))
+    if paths is not None:
+        for r, p in enumerate(paths):
+            ax.plot(p[:, i], p[:, j], "-", color=colours[r], lw=1.6, zorder=4)
+            lines.append(p[:, [i, j]])
+            if cycles is not None and len(cycles[r]) >= 2:
+                c = cycles[r]
+                ax.plot(c[:, i], c[:, j], ls=(0, (4, 2)), color=colours[r], lw=1.4, zorder=4)
+                lines.append(c[:, [i, j]])
+        first = np.array([p[0, [i, j]] for p in paths])
+        draw_markers(ax, first, colours, "o", tol, ms=6, mfc="none", mew=1.6)
+        if cycles is None:
+            last = np.array([p[-1, [i, j]] for p in paths])
+            draw_markers(ax, last, colours, "x", tol, ms=7, mew=1.8)
+        else:
+            last = np.array([c[0, [i, j]] for c in cycles])
+            draw_markers(ax, last, colours, "D", tol, ms=5, mfc="none", mew=1.4)
+        marks = [*first, *last]
+    elif starts is not None:
+        first = starts[:, [i, j]]
+        draw_markers(ax, first, colours, "o", tol, ms=6, mfc="none", mew=1.6)
+        marks = list(first)
+    for r, traj in enumerate(flown or ()):
+        q = np.asarray(traj)
+        ax.plot(q[:, i], q[:, j], "-", color=colours[r % len(colours)], lw=0.7, alpha=0.8, zorder=3)
+    if top:
+        import shapely
+
+        blocked = shapely.union_all([o.footprint for o in scenario.obstacles])
+        spots = place_labels(
+            [reg.footprint for reg in scenario.region_prisms],
+            marks,
+            lines,
+            float(np.max(hi[:2] - lo[:2])),
+            blocked if not blocked.is_empty else None,
+        )
+    else:  # above the box, at its middle
+        spots = [
+            ((reg.bounds[i] + reg.bounds[i + 3]) / 2, reg.zmax) for reg in scenario.region_prisms
+        ]
+    for r, (name, at) in enumerate(zip(scenario.region_names, spots, strict=True)):
+        ax.text(
+            at[0],
+            at[1],
+            name,
+            ha="center",
+            va="center" if top else "bottom",
+            fontsize=8,
+            fontweight="bold",
+            color=REGION_COLOURS[r % len(REGION_COLOURS)],
+            zorder=8,
+            path_effects=halo(2.5),
+        )
+    pad = 0.02 * float(np.max(hi - lo))
+    ax.set_xlim(lo[i] - pad, hi[i] + pad)
+    ax.set_ylim(lo[j] - pad, hi[j] + pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]", fontsize=8)
+    ax.set_ylabel("y [m]" if top else "z [m]", fontsize=8)
+    ax.tick_params(labelsize=7)
+    ax.set_title("top view (x-y)" if top else "side view (x-z)", fontsize=9)
+
+
+def figure_plan_3d(
+    scenario,
+    paths: Sequence[np.ndarray] | None = None,
+    title: str | None = None,
+    flown: Sequence[np.ndarray] | None = None,
+    *,
+    cycles: Sequence[np.ndarray] | None = None,
+):
+    """The figure :func:`plot_plan_3d` writes: the 3D axes, a top and a side view."""
+    from matplotlib.figure import Figure
+    from matplotlib.gridspec import GridSpec
+    from matplotlib.lines import Line2D
+
+    if paths is not None:
+        paths = [np.asarray(p, dtype=float) for p in paths]
+        if cycles is not None:
+            cycles = [np.asarray(c, dtype=float) for c in cycles]
+            if len(cycles) != len(paths):
+                raise ValueError(f"{len(cycles)} cycles for {len(paths)} paths")
+    else:
+        cycles = None
+    starts = np.asarray(scenario.robots, dtype=float).reshape(-1, 3) if paths is None else None
+    n = len(paths) if paths is not None else len(starts)
+    colours = robot_colours(max(n, len(flown or ())))
+    fig = Figure(figsize=(14.0, 7.2))
+    gs = GridSpec(2, 2, figure=fig, width_ratios=(1.45, 1.0), height_ratios=(1.0, 1.0))
+    ax = fig.add_subplot(gs[:, 0], projection="3d")
+    for obs in scenario.obstacles:
+        draw_prism(ax, obs, "#707070", 0.25, edge="#404040")
+    for i, (name, reg) in enumerate(
+        zip(scenario.region_names, scenario.region_prisms, strict=True)
+    ):
+        colour = REGION_COLOURS[i % len(REGION_COLOURS)]
+        draw_prism(ax, reg, colour, 0.18)
+        c = reg.centroid
+        ax.text(
+            c[0],
+            c[1],
+            reg.zmax,
+            name,
+            color=colour,
+            fontsize=10,
+            fontweight="bold",
+            path_effects=halo(2.5),
+        )
+    for r, p in enumerate(paths or ()):
+        ax.plot(p[:, 0], p[:, 1], p[:, 2], "-", color=colours[r], lw=1.8)
+        ax.scatter(*p[0], marker="o", s=40, facecolors="none", edgecolors=[colours[r]])
+        if cycles is None:
+            ax.scatter(*p[-1], marker="x", s=50, color=colours[r])
+        elif len(cycles[r]) >= 2:
+            c = cycles[r]
+            ax.plot(c[:, 0], c[:, 1], c[:, 2], ls=(0, (4, 2)), color=colours[r], lw=1.5)
+            ax.scatter(*c[0], marker="D", s=30, facecolors="none", edgecolors=[colours[r]])
+    if starts is not None and len(starts):
+        ax.scatter(
+            starts[:, 0],
+            starts[:, 1],
+            starts[:, 2],
+            marker="o",
+            s=40,
+            facecolors="none",
+            edgecolors=colours[: len(starts)],
+        )
+    for r, traj in enumerate(flown or ()):
+        q = np.asarray(traj)
+        ax.plot(q[:, 0], q[:, 1], q[:, 2], "-", color=colours[r], lw=0.7, alpha=0.8)
+    x0, y0, z0, x1, y1, z1 = scenario.workspace.bounds
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_zlim(z0, z1)
+    ax.set_box_aspect((x1 - x0, y1 - y0, z1 - z0))
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    ax.view_init(elev=28, azim=-60)
+    _flat(fig.add_subplot(gs[0, 1]), scenario, (0, 1), paths, cycles, flown, starts, colours)
+    _flat(fig.add_subplot(gs[1, 1]), scenario, (0, 2), paths, cycles, flown, starts, colours)
+    grey = "#333333"
+    handles = []
+    if n <= LEGEND_ROBOTS:
+        handles = [Line2D([], [], color=colours[r], lw=1.8, label=f"drone {r}") for r in range(n)]
+    handles.append(
+        Line2D([], [], ls="none", marker="o", mfc="none", mew=1.6, color=grey, label="start")
+    )
+    if paths is not None and cycles is None:
+        handles.append(
+            Line2D([], [], ls="none", marker="x", mew=1.8, color=grey, label="end (stops)")
+        )
+    if cycles is not None:
+        handles.append(Line2D([], [], ls="--", color=grey, label="cycle (repeats)"))
+        handles.append(
+            Line2D([], [], ls="none", marker="D", mfc="none", color=grey, label="cycle start")
+        )
+    if flown:
+        handles.append(Line2D([], [], color=grey, lw=0.7, label="flown"))
+    if paths is None:
+        handles.append(Line2D([], [], ls="none", label="no plan: starts only"))
+    fig.legend(
+        handles=handles, loc="lower center", ncol=min(len(handles), 8), fontsize=8, frameon=False
+    )
+    if title:
+        fig.suptitle(textwrap.fill(title, 150), fontsize=10)
+    fig.subplots_adjust(left=0.02, right=0.98, bottom=0.1, top=0.92, wspace=0.12, hspace=0.3)
+    return fig
+
+
 def plot_plan_3d(
     target: str | os.PathLike[str],
     scenario,
     paths: Sequence[np.ndarray] | None = None,
     title: str | None = None,
     flown: Sequence[np.ndarray] | None = None,
+    *,
+    cycles: Sequence[np.ndarray] | None = None,
 ) -> None:
-    """Workspace, obstacles (grey), regions (coloured, named), planned paths (start 'o', end
-    'x') and, when given, flown trajectories (thin lines)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig = plt.figure(figsize=(9, 7))
-    ax = fig.add_subplot(projection="3d")
-    try:
-        for obs in scenario.obstacles:
-            draw_prism(ax, obs, "#707070", 0.25, edge="#404040")
-        for i, (name, reg) in enumerate(
-            zip(scenario.region_names, scenario.region_prisms, strict=True)
-        ):
-            colour = REGION_COLOURS[i % len(REGION_COLOURS)]
-            draw_prism(ax, reg, colour, 0.18)
-            c = reg.centroid
-            ax.text(c[0], c[1], reg.zmax, name, color=colour, fontsize=10, fontweight="bold")
-        cmap = plt.get_cmap("tab10")
-        for r, path in enumerate(paths or ()):
-            p = np.asarray(path)
-            colour = cmap(r % 10)
-            ax.plot(p[:, 0], p[:, 1], p[:, 2], "-", color=colour, lw=1.8, label=f"drone {r}")
-            ax.scatter(*p[0], marker="o", s=40, facecolors="none", edgecolors=[colour])
-            ax.scatter(*p[-1], marker="x", s=50, color=colour)
-        for r, traj in enumerate(flown or ()):
-            q = np.asarray(traj)
-            ax.plot(q[:, 0], q[:, 1], q[:, 2], "-", color=cmap(r % 10), lw=0.7, alpha=0.8)
-        x0, y0, z0, x1, y1, z1 = scenario.workspace.bounds
-        ax.set_xlim(x0, x1)
-        ax.set_ylim(y0, y1)
-        ax.set_zlim(z0, z1)
-        ax.set_box_aspect((x1 - x0, y1 - y0, z1 - z0))
-        ax.set_xlabel("x [m]")
-        ax.set_ylabel("y [m]")
-        ax.set_zlabel("z [m]")
-        ax.view_init(elev=28, azim=-60)
-        if paths:
-            ax.legend(loc="upper left", fontsize=8, frameon=False)
-        if title:
-            import textwrap
-
-            ax.set_title(textwrap.fill(title, 90), fontsize=9)
-        save_figure(fig, target, 120)
-    finally:
-        plt.close(fig)
+    """Write the 3D, top and side views of the workspace, obstacles (grey), regions
+    (coloured, named), planned paths (start 'o', end 'x'), a lasso's ``cycles`` (dashed)
+    and, when given, flown trajectories (thin lines).  ``paths`` ``None``: the starts."""
+    save_figure(figure_plan_3d(scenario, paths, title, flown, cycles=cycles), target, 120)

@@ -11,20 +11,18 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from petriplan.viz.plot2d import draw_plan, figure_size, save_figure
+from petriplan.viz.plot2d import draw_plan, figure_size, robot_colours, save_figure
 
 __all__ = ["draw_tracking", "plot_tracking"]
 
 
 def draw_tracking(ax, scenario, trackings: Sequence, decomposition=None, title=None, poses=12):
-    import matplotlib.pyplot as plt
-
-    draw_plan(ax, scenario, decomposition, None, title)
-    cmap = plt.get_cmap("tab10")
+    draw_plan(ax, scenario, decomposition, None, title, legend=False)
+    colours = robot_colours(len(trackings))
     xmin, ymin, xmax, ymax = scenario.workspace.bounds
     arrow = 0.025 * max(xmax - xmin, ymax - ymin)
     for r, tr in enumerate(trackings):
-        colour = cmap(r % 10)
+        colour = colours[r]
         ref = np.asarray(tr.reference)
         ax.plot(
             ref[:, 0],
