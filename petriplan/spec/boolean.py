@@ -20,6 +20,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from petriplan.errors import SpecError
 
@@ -34,6 +35,7 @@ __all__ = [
     "Implies",
     "Iff",
     "KEYWORDS",
+    "MAX_DEPTH",
     "NAME_PATTERN",
     "parse",
     "evaluate",
@@ -43,6 +45,10 @@ __all__ = [
 ]
 
 KEYWORDS = frozenset({"true", "false", "final"})
+#: how deeply a formula may nest: the height of its syntax tree, and the number of parentheses
+#: open at once.  Far above any mission written by hand; keeps every recursive pass over the
+#: tree (printing, evaluation, clause forms) well inside Python's recursion limit.
+MAX_DEPTH = 100
 NAME_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 
 
@@ -103,12 +109,14 @@ class Iff(Formula):
 # Tokenizer and parser
 
 _TOKEN = re.compile(
-    r"\s*(?:(?P<iff><->)|(?P<imp>->)|(?P<op>[!&|()])|(?P<name>[A-Za-z_][A-Za-z0-9_]*))"
+    r"(?P<ws>\s+)|(?P<iff><->)|(?P<imp>->)|(?P<op>[!&|()])|(?P<name>[A-Za-z_][A-Za-z0-9_]*)"
+    r"|(?P<bad>.)",
+    re.S,
 )
+_KINDS = {"iff": "<->", "imp": "->"}
 
 
-@dataclass(frozen=True)
-class _Tok:
+class _Tok(NamedTuple):
     kind: str  # "name", "!", "&", "|", "(", ")", "->", "<->", "end"
     text: str
     col: int  # 1-based
@@ -116,42 +124,30 @@ class _Tok:
 
 def _tokenize(text: str, source: str | None, field: str | None) -> list[_Tok]:
     toks: list[_Tok] = []
-    pos = 0
-    while pos < len(text):
-        if text[pos].isspace():
-            pos += 1
+    append = toks.append
+    for m in _TOKEN.finditer(text):
+        kind = m.lastgroup
+        if kind == "ws":
             continue
-        m = _TOKEN.match(text, pos)
-        if not m or m.end() == pos:
-            ch = text[pos]
-            hint = ""
-            if ch == "~":
-                hint = " (use '!' for negation)"
-            elif ch == "=":
-                hint = " (use '->' or '<->')"
-            elif ch == "<":
-                hint = " (did you mean '<->'?)"
-            elif ch == "-":
-                hint = " (did you mean '->'?)"
+        value = m.group()
+        if kind == "bad":
+            hint = {
+                "~": " (use '!' for negation)",
+                "=": " (use '->' or '<->')",
+                "<": " (did you mean '<->'?)",
+                "-": " (did you mean '->'?)",
+            }.get(value, "")
             raise SpecError(
-                f"unexpected character {ch!r}{hint}",
+                f"unexpected character {value!r}{hint}",
                 text=text,
-                column=pos + 1,
+                column=m.start() + 1,
                 source=source,
                 field=field,
             )
-        kind = m.lastgroup
-        value = m.group(kind)
-        col = m.start(kind) + 1
-        if kind == "iff":
-            toks.append(_Tok("<->", value, col))
-        elif kind == "imp":
-            toks.append(_Tok("->", value, col))
-        elif kind == "op":
-            toks.append(_Tok(value, value, col))
+        if kind == "op":
+            append(_Tok(value, value, m.start() + 1))
         else:
-            toks.append(_Tok("name", value, col))
-        pos = m.end()
+            append(_Tok(_KINDS.get(kind, "name"), value, m.start() + 1))
     toks.append(_Tok("end", "", len(text) + 1))
     return toks
 
@@ -164,6 +160,9 @@ class _Parser:
         self.field = field
         self.toks = _tokenize(text, source, field)
         self.i = 0
+        self.parens = 0
+        #: id of each inner node -> its height (leaves: 1)
+        self.heights: dict[int, int] = {}
 
     def error(self, message: str, tok: _Tok) -> SpecError:
         return SpecError(
@@ -202,39 +201,69 @@ class _Parser:
             )
         return f
 
+    def too_deep(self, tok: _Tok) -> SpecError:
+        return self.error(
+            f"the formula nests more than {MAX_DEPTH} levels deep (each '(', '!', '&', '|', "
+            "'->' and '<->' inside another adds one); write it flatter",
+            tok,
+        )
+
+    def node(self, f: Formula, children: Iterable[Formula], tok: _Tok) -> Formula:
+        """``f`` with its height recorded; refused beyond MAX_DEPTH (at ``tok``)."""
+        h = 1 + max(self.heights.get(id(c), 1) for c in children)
+        if h > MAX_DEPTH:
+            raise self.too_deep(tok)
+        self.heights[id(f)] = h
+        return f
+
     def parse_iff(self) -> Formula:
         left = self.parse_implies()
         while self.tok.kind == "<->":
-            self.take()
-            left = Iff(left, self.parse_implies())
+            tok = self.take()
+            right = self.parse_implies()
+            left = self.node(Iff(left, right), (left, right), tok)
         return left
 
     def parse_implies(self) -> Formula:
-        left = self.parse_or()
-        if self.tok.kind == "->":
-            self.take()
-            return Implies(left, self.parse_implies())
-        return left
+        parts = [self.parse_or()]
+        toks = []
+        while self.tok.kind == "->":
+            toks.append(self.take())
+            if len(toks) >= MAX_DEPTH:
+                raise self.too_deep(toks[-1])
+            parts.append(self.parse_or())
+        f = parts.pop()
+        while parts:  # right-associative
+            left = parts.pop()
+            f = self.node(Implies(left, f), (left, f), toks.pop())
+        return f
 
     def parse_or(self) -> Formula:
+        tok = self.tok
         args = [self.parse_and()]
         while self.tok.kind == "|":
             self.take()
             args.append(self.parse_and())
-        return args[0] if len(args) == 1 else Or(tuple(args))
+        return args[0] if len(args) == 1 else self.node(Or(tuple(args)), args, tok)
 
     def parse_and(self) -> Formula:
+        tok = self.tok
         args = [self.parse_unary()]
         while self.tok.kind == "&":
             self.take()
             args.append(self.parse_unary())
-        return args[0] if len(args) == 1 else And(tuple(args))
+        return args[0] if len(args) == 1 else self.node(And(tuple(args)), args, tok)
 
     def parse_unary(self) -> Formula:
-        if self.tok.kind == "!":
-            self.take()
-            return Not(self.parse_unary())
-        return self.parse_atom()
+        nots = []
+        while self.tok.kind == "!":
+            nots.append(self.take())
+            if len(nots) >= MAX_DEPTH:
+                raise self.too_deep(nots[-1])
+        f = self.parse_atom()
+        while nots:
+            f = self.node(Not(f), (f,), nots.pop())
+        return f
 
     def region(self, tok: _Tok) -> str:
         name = tok.text
@@ -249,7 +278,11 @@ class _Parser:
         tok = self.tok
         if tok.kind == "(":
             self.take()
+            self.parens += 1
+            if self.parens > MAX_DEPTH:  # the parser recurses once a '('
+                raise self.too_deep(tok)
             f = self.parse_iff()
+            self.parens -= 1
             if self.tok.kind != ")":
                 raise self.error(
                     f"expected ')' to close the '(' at column {tok.col}, "

@@ -15,12 +15,17 @@ Both are also importable from :mod:`petriplan.spec.automata`.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from petriplan.errors import SpecError
 from petriplan.spec.automata import Automaton, Edge, Guard, _bits, expr_dnf, trim
 
-__all__ = ["read_hoa", "to_hoa"]
+__all__ = ["read_hoa", "to_hoa", "MAX_LABEL_DEPTH", "MAX_LABEL_NODES"]
+
+#: brackets open at once in a label, and the height of a label's tree
+MAX_LABEL_DEPTH = 100
+#: nodes of all the labels of an automaton together, aliases expanded
+MAX_LABEL_NODES = 250_000
 
 
 # --------------------------------------------------------------------------------------------
@@ -34,8 +39,7 @@ _HOA_TOKEN = re.compile(
 )
 
 
-@dataclass(frozen=True)
-class _HTok:
+class _HTok(NamedTuple):
     kind: str
     text: str
     line: int
@@ -73,6 +77,10 @@ class _HoaParser:
         self.toks = _hoa_tokens(text, source)
         self.i = 0
         self.source = source
+        self.parens = 0
+        self.measure: dict[int, tuple[int, int]] = {}  # id of a label node -> (height, nodes)
+        self.counted: set[int] = set()
+        self.label_nodes = 0
 
     def error(self, msg: str, tok: _HTok | None = None) -> SpecError:
         tok = tok or self.peek()
@@ -95,7 +103,25 @@ class _HoaParser:
             raise self.error(f"expected {what} (a number), found {t.text!r}", t)
         return int(t.text)
 
-    # label expressions: or := and ("|" and)*; and := not ("&" not)*; not := "!" not | atom
+    # label expressions: or := and ("|" and)*; and := not ("&" not)*; not := "!" not | atom.
+    # Bounded: MAX_LABEL_DEPTH brackets and tree levels, MAX_LABEL_NODES nodes in all labels
+    # together (aliases expanded: an alias may use earlier aliases, doubling each time).
+    def mk(self, tok: _HTok, node: tuple, children) -> tuple:
+        height, size = 1, 1
+        for c in children:
+            h, n = self.measure.get(id(c), (1, 1))
+            height = max(height, h + 1)
+            size += n
+        if height > MAX_LABEL_DEPTH:
+            raise self.error(f"a label nests more than {MAX_LABEL_DEPTH} levels deep", tok)
+        if size > MAX_LABEL_NODES:
+            raise self.error(
+                f"a label has more than {MAX_LABEL_NODES:,} parts once its aliases are expanded",
+                tok,
+            )
+        self.measure[id(node)] = (height, size)
+        return node
+
     def label(self, aliases: dict, n_ap: int):
         t = self.next()
         if t.text != "[":
@@ -104,28 +130,52 @@ class _HoaParser:
         t = self.next()
         if t.text != "]":
             raise self.error(f"expected ']' to close the label, found {t.text!r}", t)
+        if id(e) not in self.counted:
+            self.counted.add(id(e))
+            self.label_nodes += self.measure.get(id(e), (1, 1))[1]
+            if self.label_nodes > MAX_LABEL_NODES:
+                raise self.error(
+                    f"the labels have more than {MAX_LABEL_NODES:,} parts in all once their "
+                    "aliases are expanded",
+                    t,
+                )
         return e
 
     def _or(self, aliases, n_ap):
+        tok = self.peek()
         args = [self._and(aliases, n_ap)]
         while self.peek() is not None and self.peek().text == "|":
             self.next()
             args.append(self._and(aliases, n_ap))
-        return args[0] if len(args) == 1 else ("or", *args)
+        return args[0] if len(args) == 1 else self.mk(tok, ("or", *args), args)
 
     def _and(self, aliases, n_ap):
+        tok = self.peek()
         args = [self._not(aliases, n_ap)]
         while self.peek() is not None and self.peek().text == "&":
             self.next()
             args.append(self._not(aliases, n_ap))
-        return args[0] if len(args) == 1 else ("and", *args)
+        return args[0] if len(args) == 1 else self.mk(tok, ("and", *args), args)
 
     def _not(self, aliases, n_ap):
+        nots = []
+        while self.peek() is not None and self.peek().text == "!":
+            nots.append(self.next())
+            if len(nots) >= MAX_LABEL_DEPTH:
+                raise self.error(f"a label nests more than {MAX_LABEL_DEPTH} levels deep")
+        e = self._atom(aliases, n_ap)
+        while nots:
+            e = self.mk(nots.pop(), ("not", e), (e,))
+        return e
+
+    def _atom(self, aliases, n_ap):
         t = self.next()
-        if t.text == "!":
-            return ("not", self._not(aliases, n_ap))
         if t.text == "(":
+            self.parens += 1
+            if self.parens > MAX_LABEL_DEPTH:
+                raise self.error(f"a label nests more than {MAX_LABEL_DEPTH} levels deep", t)
             e = self._or(aliases, n_ap)
+            self.parens -= 1
             c = self.next()
             if c.text != ")":
                 raise self.error(f"expected ')', found {c.text!r}", c)
@@ -220,6 +270,7 @@ def read_hoa(text: str, *, source: str = "<hoa>") -> Automaton:
                 raise p.error(f"AP: announces {vals[0].text} propositions and names {len(ap)}", t)
         elif name == "Alias":
             sub = _HoaParser("", source)
+            sub.measure = p.measure  # aliases keep their size when used in later labels
             sub.toks = [_HTok("punct", "[", t.line), *vals[1:], _HTok("punct", "]", t.line)]
             aliases[vals[0].text] = sub.label(aliases, len(ap) if ap else 10**9)
         headers[name] = vals
@@ -274,9 +325,12 @@ def read_hoa(text: str, *, source: str = "<hoa>") -> Automaton:
         if s0 >= n:
             raise SpecError(f"start state {s0} is beyond 'States: {n}'", source=source)
     raw = []  # (src, dst, cubes, marks)
+    dnf: dict[int, tuple] = {}  # a label shared by several edges (an alias) is expanded once
     for s, edges in state_edges.items():
         for lab, d, marks in edges:
-            cubes = expr_dnf(lab, source)
+            cubes = dnf.get(id(lab))
+            if cubes is None:
+                cubes = dnf[id(lab)] = expr_dnf(lab, source)
             if cubes:
                 raw.append((s, d, cubes, marks | state_marks.get(s, set())))
     props = tuple(ap)

@@ -35,11 +35,28 @@ __all__ = [
     "format_ltl",
     "guarantee_text",
     "require_spot",
+    "needs_quotes",
+    "MAX_DEPTH",
 ]
 
 _UNARY = ("not", "X", "F", "G")
 _BINARY = ("U", "R", "W", "M", "->", "<->", "xor")
 _NARY = ("and", "or")
+
+#: how deeply an LTL formula may nest: brackets open at once (checked before Spot reads the
+#: text), and the height of the formula Spot reads (checked before it is converted): keeps the
+#: recursive passes over the tree (conversion, printing, evaluation) inside Python's limit
+MAX_DEPTH = 100
+#: names Spot reads as operators or constants, besides those that begin with F, G or X and do
+#: not continue with a digit (Spot reads ``Goal`` as ``G oal``): such regions are quoted, "G"
+_SPOT_WORDS = frozenset(
+    {"U", "R", "W", "M", "V", "xor", "true", "false", "TRUE", "True", "first_match"}
+)
+_IDENT = re.compile(r"[a-zA-Z_][A-Za-z0-9_]*")
+_LEX = re.compile(
+    r'(?P<q>"(?:[^"\\]|\\.)*")|(?P<id>[A-Za-z_][A-Za-z0-9_]*)|(?P<open>[(\[{])'
+    r"|(?P<close>[)\]}])|(?P<bin><->|<=>|->|=>|\^)|(?P<nary>&&|\|\||[&|])|(?P<un>[!~])|\S",
+)
 
 
 @dataclass(frozen=True)
@@ -149,6 +166,108 @@ def _column_of(text: str, name: str) -> int | None:
     return m.start() + 1 if m else None
 
 
+def needs_quotes(name: str) -> bool:
+    """Must region ``name`` be written in double quotes in an LTL formula?  (Spot reads it as
+    operators: ``G``, ``U``, ``Goal`` = ``G oal``, ``TRUE``; names such as ``G1`` are safe.)
+    Needs no Spot; quoting a name that does not need it is harmless."""
+    if not _IDENT.fullmatch(name) or name in _SPOT_WORDS:
+        return True
+    return name[0] in "FGX" and not (len(name) > 1 and name[1].isdigit())
+
+
+def _check_brackets(text: str, source, fld) -> None:
+    """Refuse more than MAX_DEPTH brackets open at once (before Spot's parser sees them)."""
+    depth = 0
+    for m in _LEX.finditer(text):
+        if m.lastgroup == "open":
+            depth += 1
+            if depth > MAX_DEPTH:
+                raise SpecError(
+                    f"the formula nests more than {MAX_DEPTH} brackets deep; write it flatter",
+                    text=text,
+                    column=m.start() + 1,
+                    source=source,
+                    field=fld,
+                )
+        elif m.lastgroup == "close":
+            depth = max(0, depth - 1)
+
+
+def _too_deep(f) -> bool:
+    """Is a Spot formula (a shared DAG) more than MAX_DEPTH levels high?  Without recursion,
+    and stopping at the first path that is too long."""
+    height: dict[int, int] = {}  # id -> height, for the nodes done
+    stack = [(f, 1, False)]
+    while stack:
+        g, depth, done = stack.pop()
+        key = g.id()
+        if key in height:
+            if depth + height[key] - 1 > MAX_DEPTH:
+                return True
+            continue
+        kids = list(g)
+        if done or not kids:
+            height[key] = 1 + max((height[c.id()] for c in kids), default=0)
+            continue
+        if depth + 1 > MAX_DEPTH:
+            return True
+        stack.append((g, depth, True))
+        stack.extend((c, depth + 1, False) for c in kids)
+    return False
+
+
+def _deep_column(text: str) -> int:
+    """Where the formula gets deepest, by a lexical estimate (brackets, and operators in the
+    same bracket): the column of the first place beyond MAX_DEPTH, else of the deepest."""
+    levels = [[0, False]]  # per open bracket: operators seen, an '&' or '|' seen
+    best, best_col = -1, 1
+    for m in _LEX.finditer(text):
+        kind = m.lastgroup
+        if kind == "open":
+            levels.append([0, False])
+        elif kind == "close":
+            if len(levels) > 1:
+                levels.pop()
+            continue
+        elif kind in ("bin", "un") or (kind == "id" and needs_quotes(m.group())):
+            levels[-1][0] += 1
+        elif kind == "nary":
+            levels[-1][1] = True
+        else:
+            continue
+        est = len(levels) - 1 + sum(n + flag for n, flag in levels)
+        if est > MAX_DEPTH:
+            return m.start() + 1
+        if est > best:
+            best, best_col = est, m.start() + 1
+    return best_col
+
+
+def _quote_hint(text: str, region_names: Sequence[str] | None) -> str:
+    """A hint for region names that Spot reads as operators, when the text has them unquoted."""
+    if not region_names:
+        return ""
+    found = [
+        n
+        for n in region_names
+        if needs_quotes(n)
+        and re.search(rf'(?<![A-Za-z0-9_"]){re.escape(n)}(?![A-Za-z0-9_"])', text)
+    ]
+    if not found:
+        return ""
+    names = ", ".join(found)
+    quoted = ", ".join(f'"{n}"' for n in found)
+    if len(found) == 1:
+        return (
+            f"; note: Spot reads the region name {names} as LTL operators: write it in double "
+            f"quotes, {quoted}"
+        )
+    return (
+        f"; note: Spot reads the region names {names} as LTL operators: write them in double "
+        f"quotes, {quoted}"
+    )
+
+
 def parse_ltl(
     text: str,
     region_names: Sequence[str] | None = None,
@@ -161,12 +280,24 @@ def parse_ltl(
     unknown region, :class:`OptionalDependencyError` when Spot is missing."""
     if not isinstance(text, str) or not text.strip():
         raise SpecError("the LTL formula is empty", text=text or "", source=source, field=field)
+    _check_brackets(text, source, field)
     spot = require_spot()
     parsed = spot.parse_infix_psl(text)
     os = spot.ostringstream()
     if parsed.format_errors(os):
-        raise _spot_error(text, os.str(), source, field)
+        exc = _spot_error(text, os.str(), source, field)
+        exc.message += _quote_hint(text, region_names)
+        raise exc
     f = parsed.f
+    if _too_deep(f):
+        raise SpecError(
+            f"the formula nests more than {MAX_DEPTH} levels deep (operators inside "
+            "operators); write it flatter",
+            text=text,
+            column=_deep_column(text),
+            source=source,
+            field=field,
+        )
     if not f.is_ltl_formula():
         raise SpecError(
             "this is a PSL formula (it uses SERE operators such as {..}, ;, [*] or []->); "
@@ -188,7 +319,8 @@ def parse_ltl(
                 hint = suggest(p, region_names)
                 listing = ", ".join(region_names) or "none"
                 raise SpecError(
-                    f"unknown region '{p}'{hint}; the scenario's regions are: {listing}",
+                    f"unknown region '{p}'{hint}; the scenario's regions are: {listing}"
+                    + _quote_hint(text, region_names),
                     text=text,
                     column=_column_of(text, p),
                     source=source,
@@ -307,23 +439,9 @@ def format_ltl(t: Ltl, parent: int = 0) -> str:
     op = t.op
     if op == "ap":
         name = t.name or ""
-        return (
-            name
-            if re.fullmatch(r"[a-zA-Z_][A-Za-z0-9_]*", name)
-            and name
-            not in (
-                "F",
-                "G",
-                "X",
-                "U",
-                "R",
-                "W",
-                "M",
-                "true",
-                "false",
-            )
-            else f'"{name}"'
-        )
+        if not needs_quotes(name):
+            return name
+        return '"' + name.replace("\\", "\\\\").replace('"', '\\"') + '"'
     if op in ("true", "false"):
         return op
     if op in _UNARY:

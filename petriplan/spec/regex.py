@@ -41,10 +41,22 @@ from petriplan.spec.automata import (
     trim,
 )
 
-__all__ = ["RegularMission", "parse_regex", "regex_automaton", "regex_matches", "MAX_NFA_STATES"]
+__all__ = [
+    "RegularMission",
+    "parse_regex",
+    "regex_automaton",
+    "regex_matches",
+    "MAX_NFA_STATES",
+    "MAX_DEPTH",
+    "MAX_TREE_NODES",
+]
 
 #: bounded repetitions are unrolled; the NFA may not grow beyond this
 MAX_NFA_STATES = 5000
+#: brackets open at once, and the height of the syntax tree (as in the Boolean missions)
+MAX_DEPTH = 100
+#: nodes of a syntax tree once '<->' is expanded (it repeats both of its sides)
+MAX_TREE_NODES = 250_000
 
 _TOKEN = re.compile(
     r"\s*(?:(?P<iff><->)|(?P<imp>->)|(?P<num>\d+)|(?P<name>[A-Za-z_][A-Za-z0-9_]*)"
@@ -97,7 +109,7 @@ def _tokens(text: str, source, fld) -> list[_Tok]:
 
 
 class _Parser:
-    """Regex trees: ("pred", boolexpr), ("cat", a, b), ("alt", a, b), ("star", a),
+    """Regex trees: ("pred", boolexpr), ("cat", a, b, ...), ("alt", a, b, ...), ("star", a),
     ("plus", a), ("opt", a), ("rep", a, n, m|None).  Boolean expressions over names:
     ("name", str, col), ("const", bool), ("not", e), ("and", ...), ("or", ...)."""
 
@@ -107,6 +119,8 @@ class _Parser:
         self.i = 0
         self.names = names
         self.used: list[str] = []
+        self.brackets = 0
+        self.measure: dict[int, tuple[int, int]] = {}  # id of a node -> (height, nodes)
 
     def peek(self) -> _Tok:
         return self.toks[self.i]
@@ -146,19 +160,48 @@ class _Parser:
             raise self.error(f"unexpected {t.text!r} (expected ';', '|' or the end){hint}", t)
         return tree
 
+    # bounds: the parser recurses once per open bracket; every tree keeps within MAX_DEPTH
+    # levels and MAX_TREE_NODES nodes (a '<->' repeats both its sides)
+    def too_big(self, tok: _Tok, what: str) -> SpecError:
+        return self.error(f"the regular expression {what}; write it flatter or split it", tok)
+
+    def mk(self, tok: _Tok, node: tuple, children) -> tuple:
+        height, size = 1, 1
+        for c in children:
+            h, n = self.measure.get(id(c), (1, 1))
+            height = max(height, h + 1)
+            size += n
+        if height > MAX_DEPTH:
+            raise self.too_big(tok, f"nests more than {MAX_DEPTH} levels deep")
+        if size > MAX_TREE_NODES:
+            raise self.too_big(tok, f"has more than {MAX_TREE_NODES:,} parts once expanded")
+        self.measure[id(node)] = (height, size)
+        return node
+
+    def open(self, tok: _Tok) -> None:
+        self.brackets += 1
+        if self.brackets > MAX_DEPTH:
+            raise self.too_big(tok, f"nests more than {MAX_DEPTH} brackets deep")
+
+    def close(self, text: str, what: str) -> _Tok:
+        self.brackets -= 1
+        return self.expect(text, what)
+
     def union(self):
-        left = self.concat()
+        tok = self.peek()
+        parts = [self.concat()]
         while self.peek().text == "|":
             self.take()
-            left = ("alt", left, self.concat())
-        return left
+            parts.append(self.concat())
+        return parts[0] if len(parts) == 1 else self.mk(tok, ("alt", *parts), parts)
 
     def concat(self):
-        left = self.repeat()
+        tok = self.peek()
+        parts = [self.repeat()]
         while self.peek().text == ";":
             self.take()
-            left = ("cat", left, self.repeat())
-        return left
+            parts.append(self.repeat())
+        return parts[0] if len(parts) == 1 else self.mk(tok, ("cat", *parts), parts)
 
     def repeat(self):
         node = self.primary()
@@ -166,13 +209,13 @@ class _Parser:
             t = self.peek()
             if t.text == "*":
                 self.take()
-                node = ("star", node)
+                node = self.mk(t, ("star", node), (node,))
             elif t.text == "+":
                 self.take()
-                node = ("plus", node)
+                node = self.mk(t, ("plus", node), (node,))
             elif t.text == "?":
                 self.take()
-                node = ("opt", node)
+                node = self.mk(t, ("opt", node), (node,))
             elif t.text == "{":
                 self.take()
                 n_tok = self.take()
@@ -185,27 +228,28 @@ class _Parser:
                 close = self.expect("}", "'}' to close the repetition")
                 if m is not None and m < n:
                     raise self.error(f"the repetition {{{n},{m}}} has max < min", close)
-                node = ("rep", node, n, m)
+                node = self.mk(t, ("rep", node, n, m), (node,))
             else:
                 return node
 
     def primary(self):
         t = self.peek()
         if t.text == "(":
-            self.take()
+            self.open(self.take())
             node = self.union()
-            self.expect(")", "')'")
+            self.close(")", "')'")
             return node
         if t.text == "[":
-            self.take()
+            self.open(self.take())
             e = self.p_iff()
-            self.expect("]", "']' to close the predicate")
-            return ("pred", e)
+            self.close("]", "']' to close the predicate")
+            return self.mk(t, ("pred", e), (e,))
         if t.text == ".":
             self.take()
             return ("pred", ("const", True))
         if t.text == "!" or t.kind == "name":
-            return ("pred", self.p_unary())
+            e = self.p_unary()
+            return self.mk(t, ("pred", e), (e,))
         found = "the end" if t.kind == "end" else repr(t.text)
         raise self.error(f"expected a letter ([pred], '.', a region or '('), found {found}", t)
 
@@ -213,43 +257,62 @@ class _Parser:
     def p_iff(self):
         left = self.p_imp()
         while self.peek().text == "<->":
-            self.take()
+            t = self.take()
             right = self.p_imp()
-            left = ("or", ("and", left, right), ("and", ("not", left), ("not", right)))
+            both = self.mk(t, ("and", left, right), (left, right))
+            nl, nr = self.mk(t, ("not", left), (left,)), self.mk(t, ("not", right), (right,))
+            neither = self.mk(t, ("and", nl, nr), (nl, nr))
+            left = self.mk(t, ("or", both, neither), (both, neither))
         return left
 
     def p_imp(self):
-        left = self.p_or()
-        if self.peek().text == "->":
-            self.take()
-            return ("or", ("not", left), self.p_imp())
-        return left
+        parts = [self.p_or()]
+        toks = []
+        while self.peek().text == "->":
+            toks.append(self.take())
+            if len(toks) >= MAX_DEPTH:
+                raise self.too_big(toks[-1], f"nests more than {MAX_DEPTH} levels deep")
+            parts.append(self.p_or())
+        e = parts.pop()
+        while parts:  # right-associative
+            t, left = toks.pop(), parts.pop()
+            nl = self.mk(t, ("not", left), (left,))
+            e = self.mk(t, ("or", nl, e), (nl, e))
+        return e
 
     def p_or(self):
+        tok = self.peek()
         args = [self.p_and()]
         while self.peek().text == "|":
             self.take()
             args.append(self.p_and())
-        return args[0] if len(args) == 1 else ("or", *args)
+        return args[0] if len(args) == 1 else self.mk(tok, ("or", *args), args)
 
     def p_and(self):
+        tok = self.peek()
         args = [self.p_unary()]
         while self.peek().text == "&":
             self.take()
             args.append(self.p_unary())
-        return args[0] if len(args) == 1 else ("and", *args)
+        return args[0] if len(args) == 1 else self.mk(tok, ("and", *args), args)
 
     def p_unary(self):
+        nots = []
+        while self.peek().text == "!":
+            nots.append(self.take())
+            if len(nots) >= MAX_DEPTH:
+                raise self.too_big(nots[-1], f"nests more than {MAX_DEPTH} levels deep")
+        e = self.p_atom()
+        while nots:
+            e = self.mk(nots.pop(), ("not", e), (e,))
+        return e
+
+    def p_atom(self):
         t = self.take()
-        if t.text == "!":
-            return ("not", self.p_unary())
-        if t.text == "(":
+        if t.text in ("(", "["):
+            self.open(t)
             e = self.p_iff()
-            self.expect(")", "')'")
-            return e
-        if t.text == "[":
-            e = self.p_iff()
-            self.expect("]", "']'")
+            self.close(")" if t.text == "(" else "]", "')'" if t.text == "(" else "']'")
             return e
         if t.kind == "name":
             if t.text in ("true", "false"):
@@ -312,10 +375,10 @@ class _Nfa:
             self.sym[s].append((node[1], e))
             return s, e
         if op == "cat":
-            a = self.build(node[1])
-            b = self.build(node[2])
-            self.eps[a[1]].append(b[0])
-            return a[0], b[1]
+            parts = [self.build(sub) for sub in node[1:]]
+            for a, b in zip(parts, parts[1:], strict=False):
+                self.eps[a[1]].append(b[0])
+            return parts[0][0], parts[-1][1]
         if op == "alt":
             s, e = self.new(), self.new()
             for sub in node[1:]:
