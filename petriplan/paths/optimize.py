@@ -11,7 +11,17 @@ centroid).  Each waypoint lives in a convex *waypoint set* (a :class:`WaypointSe
   (:func:`~petriplan.paths.trajectories.midpoint_trajectories`), a free waypoint inside the
   cell takes its place: anywhere in the closed cell, or, when the cell lies in a region, at
   least a small depth inside it (so the visit stays a visit);
-* the start and the end are fixed.
+* the start and the end are fixed (the end: :func:`petriplan.paths.ends.end_points`; a run
+  that never changes cell is its start alone);
+* with a radius, every waypoint is also kept in the *clear* parts of the cells on both of its
+  sides (``clear``, :func:`petriplan.paths.ends.clear_sets`: a cell cut by halfplanes so that a
+  disc of the radius around any of its points misses the regions the plan does not enter), so
+  the robot's body keeps out of them along every segment (the crossings are shrunk near those
+  regions as near the edges' ends).  Where a cut misses a waypoint's set it is left alone and
+  the verifier judges the path.  Radius 0 means point robots: a shortest path touches obstacle
+  and region corners, and no margin is added -- any margin would be an arbitrary radius, and
+  the verifier's tolerance (1e-9 of the diameter, 10^7 times the waypoints' round-off) keeps a
+  touch from counting as a visit or a collision.  A robot with a body must say its radius.
 
 Consecutive waypoints lie in one convex cell, so every segment of every objective's path stays
 in the cells of the run, and the plan step of every waypoint is kept for the time laws.
