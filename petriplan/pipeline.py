@@ -32,6 +32,7 @@ __all__ = [
     "resolve_spec",
     "path_statistics",
     "body_constraints",
+    "body_planning",
 ]
 
 
@@ -89,8 +90,9 @@ def body_constraints(scenario, decomposition, runs: np.ndarray, radius: float):
     runs = np.asarray(runs)
     avoid_path = avoid_end = None
     if radius > 0 and scenario.dim == 2:
-        entered = d.labels[np.unique(runs)].any(axis=0)
-        final = d.labels[runs[:, -1]].any(axis=0)
+        cols = [list(d.region_names).index(n) for n in scenario.region_names]
+        entered = d.labels[np.unique(runs)][:, cols].any(axis=0)
+        final = d.labels[runs[:, -1]][:, cols].any(axis=0)
         polys = scenario.region_polygons
         avoid_path = shapely.union_all([p for p, e in zip(polys, entered, strict=True) if not e])
         avoid_end = shapely.union_all([p for p, e in zip(polys, final, strict=True) if not e])
@@ -135,40 +137,87 @@ def path_statistics(decomposition, runs: np.ndarray, trajectories) -> dict:
     }
 
 
-def _check_start_bodies(scenario, formula: Formula, radius: float) -> None:
-    """A robot whose body (a disc of ``radius``) already touches, at its start, a region the
-    mission negates cannot keep out of it: bad input, said before planning (2D)."""
+_BODY = "~body"  # suffix of the planning regions that grow a negated region by the radius
+
+
+def _grown(poly, radius: float):
+    """``poly`` grown by a little more than ``radius`` (the buffer's polygon circumscribes the
+    rounded one, so a point outside keeps at least ``radius``)."""
+    return poly.buffer(radius / np.cos(np.pi / 16) * (1 + 1e-9), quad_segs=4)
+
+
+def _polar(f: Formula, negated: set[str], positive: bool = True) -> Formula:
+    """``f`` with every atom under an odd number of negations renamed to its body region
+    (``Y`` -> ``Y~body``) when ``Y`` is in ``negated``; ``->`` and ``<->`` are expanded."""
+    from petriplan.spec.boolean import And, Final, Iff, Implies, Or, Visit
+
+    if isinstance(f, Visit | Final):
+        if not positive and f.region in negated:
+            return type(f)(f.region + _BODY)
+        return f
+    if isinstance(f, Not):
+        return Not(_polar(f.arg, negated, not positive))
+    if isinstance(f, And | Or):
+        return type(f)(tuple(_polar(a, negated, positive) for a in f.args))
+    if isinstance(f, Implies):
+        return _polar(Or((Not(f.left), f.right)), negated, positive)
+    if isinstance(f, Iff):
+        both = And((Or((Not(f.left), f.right)), Or((Not(f.right), f.left))))
+        return _polar(both, negated, positive)
+    return f
+
+
+def _negated_regions(f: Formula, positive: bool = True) -> set[str]:
+    from petriplan.spec.boolean import And, Final, Iff, Implies, Or, Visit
+
+    if isinstance(f, Visit | Final):
+        return set() if positive else {f.region}
+    if isinstance(f, Not):
+        return _negated_regions(f.arg, not positive)
+    if isinstance(f, And | Or):
+        return set().union(*(_negated_regions(a, positive) for a in f.args))
+    if isinstance(f, Implies):
+        return _negated_regions(f.left, not positive) | _negated_regions(f.right, positive)
+    if isinstance(f, Iff):
+        return {a.region for a in _atoms(f)}
+    return set()
+
+
+def body_planning(scenario, planning, formula: Formula, radius: float):
+    """``(planning, formula)`` for robots with a body (2D, ``radius`` > 0): every region the
+    mission negates gets a planning region ``Y~body``, the region grown by the radius, and its
+    negated occurrences (``!Y``, ``!final(Y)``) read it instead, so the planner keeps every
+    robot's body out of ``Y`` while a visit still needs the centre inside ``Y``.  Raises
+    :class:`ScenarioError` when a start's body already touches such a region (it cannot keep
+    out of it)."""
     if radius <= 0 or scenario.dim != 2:
-        return
-    negated: set[str] = set()
-    stack = [formula]
-    while stack:
-        g = stack.pop()
-        if isinstance(g, Not):
-            negated |= {a.region for a in _atoms(g.arg)}
-        stack.extend(_children(g))
+        return planning, formula
+    negated = _negated_regions(formula) & set(scenario.region_names)
+    if not negated:
+        return planning, formula
+    names, polys = list(planning.region_names), list(planning.region_polygons)
     tol = 1e-9 * scenario.scale
     for name, poly in zip(scenario.region_names, scenario.region_polygons, strict=True):
         if name not in negated:
             continue
+        body = _grown(poly, radius).intersection(planning.workspace)
+        inner = poly.buffer(-tol)
         for r, p in enumerate(scenario.robots):
             pt = shapely.Point(p)
-            dist = poly.distance(pt)
-            if 0 < dist < radius - tol or (dist == 0 and not poly.buffer(-tol).intersects(pt)):
+            if body.intersects(pt) and not inner.intersects(pt):
                 raise ScenarioError(
-                    f"robot {r} starts {dist:.3g} from region {name}, within its radius "
-                    f"{radius:g}, and the mission negates {name}: its body touches the region "
-                    "before it moves; move the start or lower the radius",
+                    f"robot {r} starts {poly.distance(pt):.3g} from region {name}, within its "
+                    f"radius {radius:g}, and the mission negates {name}: its body touches the "
+                    "region before it moves; move the start or lower the radius",
                     source=scenario.source,
                     field=f"robots[{r}]",
                 )
-
-
-def _children(g):
-    for name in ("arg", "left", "right"):
-        if hasattr(g, name):
-            yield getattr(g, name)
-    yield from getattr(g, "args", ())
+        names.append(name + _BODY)
+        polys.append(body)
+    planning = dataclasses.replace(
+        planning, region_names=tuple(names), region_polygons=tuple(polys)
+    )
+    return planning, _polar(formula, negated)
 
 
 def _atoms(g):
@@ -209,7 +258,7 @@ def plan_mission(
     formula = resolve_spec(scenario, spec)
     t0 = time.perf_counter()
     scenario, planning, margin = planning_scenario(scenario, radius)
-    _check_start_bodies(scenario, formula, margin)
+    planning, plan_formula = body_planning(scenario, planning, formula, margin)
     dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
     if margin > 0 and scenario.dim == 2:
         dec = dataclasses.replace(dec, parameters={**dec.parameters, "robot_radius": margin})
@@ -222,9 +271,9 @@ def plan_mission(
         if hard_options is None:
             solver = options.solver if options is not None else None
             hard_options = HardOptions() if solver is None else HardOptions(solver=solver)
-        plan = plan_boolean_hard(model, formula, hard_options)
+        plan = plan_boolean_hard(model, plan_formula, hard_options)
     else:
-        plan = plan_boolean(model, formula, options)
+        plan = plan_boolean(model, plan_formula, options)
     t3 = time.perf_counter()
     paths = verdict = trajectories = path_stats = None
     smooth_seconds = 0.0

@@ -220,3 +220,29 @@ def test_3d_plan_still_verifies(lab3d):
     assert res.path_stats["path_length"] <= (
         res.path_stats["plan_distance"] + res.path_stats["start_end_offset"] + 1e-9
     )
+
+
+@pytest.mark.parametrize("smooth", ["midpoint", "euclid"])
+def test_the_planner_keeps_bodies_out_of_negated_regions(smooth):
+    # ten forbidden squares between the robots and their goals: the plan itself must route the
+    # bodies around them (the corridor alone could not), and the verifier agrees
+    s = load_scenario(EXAMPLES / "rmtool_grid.yaml")
+    res = plan_mission(s, smooth=smooth, radius=0.1)
+    assert res.verdict.ok
+    forbidden = [p for n, p in s.regions.items() if f"!{n} " in f"{s.spec} " or f"!{n}&" in s.spec]
+    assert len(forbidden) == 10
+    for p in res.paths:
+        assert min(LineString(p).distance(f) for f in forbidden) >= 0.1 - 1e-9
+
+
+def test_a_start_whose_body_touches_a_negated_region_is_bad_input(seed):
+    import dataclasses
+
+    from petriplan.errors import ScenarioError
+
+    robots = np.array(seed.robots, dtype=float)
+    robots[2] = [8.8, 3.0]  # 0.2 from Y2
+    s = dataclasses.replace(seed, robots=robots)
+    with pytest.raises(ScenarioError, match="Y2"):
+        plan_mission(s, radius=0.3)
+    assert plan_mission(s, radius=0.1).verdict.ok
