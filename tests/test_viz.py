@@ -146,24 +146,52 @@ def test_many_robots_ending_together_are_counted():
     assert any(t.get_text() == f"{s.n_robots} robots" for t in fig.axes[0].texts)
 
 
-def test_region_labels_stay_clear_of_end_markers(seed_scenario):
-    s = seed_scenario
-    # every robot ends on the point where a label would go by default
-    ends = [np.array(s.region_polygons[i].representative_point().coords[0]) for i in (0, 2, 4)]
-    fig = figure_plan(s, None, _straight_paths(s, ends))
-    ax = fig.axes[0]
-    marks = np.array([*s.robots, *ends])
-    labels = {t.get_text(): t for t in ax.texts if t.get_text() in s.region_names}
-    assert set(labels) == set(s.region_names)
-    end_z = max(a.get_zorder() for a in _lines(fig, "x"))
-    for name, poly in zip(s.region_names, s.region_polygons, strict=True):
-        t = labels[name]
-        at = np.array(t.get_position())
-        import shapely
+def test_region_labels_stay_clear_of_end_markers(seed_scenario, grid_scenario):
+    import shapely
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-        assert poly.contains(shapely.Point(at)), name
-        assert np.linalg.norm(marks - at, axis=1).min() > 0.03 * s.scale, name
-        assert t.get_zorder() > end_z and t.get_path_effects(), name  # above, with a halo
+    for s, picks in ((seed_scenario, (0, 2, 4)), (grid_scenario, tuple(range(10, 20)))):
+        # robots end on the points where the labels would go by default
+        ends = [np.array(s.region_polygons[i].representative_point().coords[0]) for i in picks]
+        starts = s.robots[: len(ends)]
+        paths = [np.array([a, b]) for a, b in zip(starts, ends, strict=True)]
+        sub = scenario_from_dict(
+            {
+                "workspace": np.asarray(s.workspace.exterior.coords)[:-1].tolist(),
+                "obstacles": [np.asarray(o.exterior.coords)[:-1].tolist() for o in s.obstacles],
+                "regions": {
+                    n: np.asarray(p.exterior.coords)[:-1].tolist()
+                    for n, p in zip(s.region_names, s.region_polygons, strict=True)
+                },
+                "robots": np.asarray(starts).tolist(),
+            }
+        )
+        fig = figure_plan(sub, None, paths)
+        FigureCanvasAgg(fig).draw()
+        r = fig.canvas.get_renderer()
+        ax = fig.axes[0]
+        marks = _display_points([*_lines(fig, "x"), *_lines(fig, "o")])
+        labels = {t.get_text(): t for t in ax.texts if t.get_text() in sub.region_names}
+        assert set(labels) == set(sub.region_names)
+        end_z = max(a.get_zorder() for a in _lines(fig, "x"))
+        boxes = {}
+        for name, poly in zip(sub.region_names, sub.region_polygons, strict=True):
+            t = labels[name]
+            assert poly.contains(shapely.Point(t.get_position())), name
+            bb = t.get_window_extent(r)
+            boxes[name] = bb
+            inside = (
+                (marks[:, 0] > bb.x0 - 2)
+                & (marks[:, 0] < bb.x1 + 2)
+                & (marks[:, 1] > bb.y0 - 2)
+                & (marks[:, 1] < bb.y1 + 2)
+            )
+            assert not inside.any(), (s.name, name)  # no marker centre under the label
+            assert t.get_zorder() > end_z and t.get_path_effects(), name  # above, with a halo
+        names = list(boxes)
+        for i, a in enumerate(names):  # and the labels do not cover each other
+            for b in names[i + 1 :]:
+                assert not boxes[a].overlaps(boxes[b]), (s.name, a, b)
 
 
 def test_3d_plot_has_a_top_and_a_side_view(tmp_path):

@@ -32,6 +32,7 @@ __all__ = [
     "draw_markers",
     "marker_legend",
     "place_labels",
+    "data_per_point",
     "robot_colours",
     "save_figure",
     "figure_size",
@@ -116,7 +117,7 @@ def _groups(points: np.ndarray, tol: float) -> list[list[int]]:
     return groups
 
 
-def draw_markers(ax, points, colours, marker: str, tol: float, zorder: float = 5, **style):
+def draw_markers(ax, points, colours, marker: str, tol: float, zorder: float = 4.5, **style):
     """Draw one ``marker`` per point; points within ``tol`` of each other are spread on a ring
     of 6 pt around their first point (up to :data:`RING_MAX`), or drawn once in black with
     the number of robots beside it.  Returns the Line2D artists."""
@@ -183,35 +184,62 @@ def _arrows(ax, path: np.ndarray, colour, zorder: float, count: int = 3) -> None
         )
 
 
-def place_labels(polygons, avoid_points, avoid_lines, scale: float, blocked=None) -> list:
-    """One label point per polygon: inside it (away from its border), as far as possible from
-    ``avoid_points`` (markers, most important) and ``avoid_lines`` (paths), near its middle."""
+def data_per_point(ax) -> float:
+    """Data units a typographic point spans on ``ax`` (equal aspect; from its current limits
+    and size, so call it after setting them)."""
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    pos = ax.get_position()
+    w_in, h_in = ax.figure.get_size_inches()
+    return max(abs(x1 - x0) / (pos.width * w_in * 72), abs(y1 - y0) / (pos.height * h_in * 72))
+
+
+def place_labels(
+    polygons,
+    names,
+    avoid_points,
+    avoid_lines,
+    unit: float,
+    blocked=None,
+    fontsize: float = 9.0,
+) -> list:
+    """One label point per polygon, for a label ``names[i]`` of ``fontsize`` points (``unit``:
+    data units a point): its box inside the polygon (out of ``blocked``) if it can be, clear
+    of ``avoid_points`` (markers, the most important) and ``avoid_lines`` (paths), near the
+    polygon's middle."""
     pts = np.asarray(avoid_points, dtype=float).reshape(-1, 2)
     lines = [np.asarray(p) for p in avoid_lines if len(p) >= 2]
     mls = shapely.MultiLineString(lines) if lines else None
-    r_mark, r_line = 0.045 * scale, 0.02 * scale
-    out = []
-    for poly in polygons:
+    r_mark, r_line = 8.0 * unit, 3.0 * unit  # a marker's reach (ring offsets included), a line's
+    out, placed = [], []  # the labels placed so far are avoided too
+    for poly, name in zip(polygons, names, strict=True):
+        hx = 0.5 * max(1, len(name)) * 0.62 * fontsize * unit + 1.5 * unit
+        hy = 0.5 * 1.15 * fontsize * unit + 1.0 * unit
         rep = poly.representative_point()
         x0, y0, x1, y1 = poly.bounds
         size = max(x1 - x0, y1 - y0, 1e-12)
-        inner = poly.buffer(-0.12 * min(x1 - x0, y1 - y0))
-        if blocked is not None:
-            inner = inner.difference(blocked)
-        if inner.is_empty:
-            inner = poly
-        gx, gy = np.meshgrid(np.linspace(x0, x1, 15), np.linspace(y0, y1, 15))
+        gx, gy = np.meshgrid(np.linspace(x0, x1, 17), np.linspace(y0, y1, 17))
         cand = np.c_[gx.ravel(), gy.ravel()]
-        cand = cand[shapely.contains_xy(inner, cand[:, 0], cand[:, 1])]
+        cand = cand[shapely.contains_xy(poly, cand[:, 0], cand[:, 1])]
         cand = np.vstack([[rep.x, rep.y], cand])
-        score = -0.6 * np.linalg.norm(cand - [rep.x, rep.y], axis=1) / size
+        boxes = shapely.box(cand[:, 0] - hx, cand[:, 1] - hy, cand[:, 0] + hx, cand[:, 1] + hy)
+        room = poly if blocked is None else poly.difference(blocked)
+        inside = shapely.area(shapely.intersection(boxes, room)) / (4 * hx * hy)
+        score = 2.0 * inside - 0.6 * np.linalg.norm(cand - [rep.x, rep.y], axis=1) / size
         if len(pts):
-            d = np.min(np.linalg.norm(cand[:, None, :] - pts[None, :, :], axis=2), axis=1)
+            dx = np.maximum(np.abs(pts[None, :, 0] - cand[:, None, 0]) - hx, 0.0)
+            dy = np.maximum(np.abs(pts[None, :, 1] - cand[:, None, 1]) - hy, 0.0)
+            d = np.min(np.hypot(dx, dy), axis=1)
             score += 3.0 * np.minimum(d, r_mark) / r_mark
         if mls is not None:
-            d = shapely.distance(shapely.points(cand), mls)
+            d = shapely.distance(boxes, mls)
             score += np.minimum(d, r_line) / r_line
-        out.append(cand[int(np.argmax(score))])
+        if placed:
+            taken = shapely.union_all(placed)
+            score -= 4.0 * shapely.area(shapely.intersection(boxes, taken)) / (4 * hx * hy)
+        best = int(np.argmax(score))
+        placed.append(boxes[best])
+        out.append(cand[best])
     return out
 
 
@@ -275,11 +303,13 @@ def draw_plan(
     starts: bool = False,
     legend: bool = True,
     wrap: int = 110,
+    avoid: tuple[Sequence, Sequence] | None = None,
 ):
     """Draw on a matplotlib ``ax``: the scenario, and ``paths`` (one array per robot) with
     their markers.  ``cycles``: a lasso plan's suffix cycle per robot (one period, starting
     where its path ends).  ``starts``: without paths, mark the scenario's starts.
-    ``legend``: the marker legend (and robot names or colour bar) beside the axes."""
+    ``legend``: the marker legend (and robot names or colour bar) beside the axes.
+    ``avoid``: (points, polylines) the caller draws itself, kept clear of the region names."""
     _polygon_patches(ax, scenario.workspace, facecolor="white", edgecolor="black", lw=1.2, zorder=0)
     if decomposition is not None:
         for cell in decomposition.cells:
@@ -311,7 +341,7 @@ def draw_plan(
             if cycles is not None and len(cycles[r]) >= 2:
                 c = cycles[r]
                 ax.plot(c[:, 0], c[:, 1], ls=(0, (4, 2)), color=colours[r], lw=1.6, zorder=4)
-                _arrows(ax, c, colours[r], 4.5)
+                _arrows(ax, c, colours[r], 4.3)
                 lines.append(c)
         first = np.array([p[0] for p in paths])
         draw_markers(ax, first, colours, "o", tol, ms=7, mfc="none", mew=2)
@@ -356,8 +386,18 @@ def draw_plan(
             marker_legend(ax, [] if many else named, ends=False, cycles=False, starts_only=True)
             if many:
                 _colour_bar(ax, colours)
+    if avoid is not None:
+        marks.extend(np.asarray(p, dtype=float) for p in avoid[0])
+        lines.extend(np.asarray(q, dtype=float) for q in avoid[1])
     blocked = shapely.union_all(list(scenario.obstacles)) if len(scenario.obstacles) else None
-    spots = place_labels(scenario.region_polygons, marks, lines, scale, blocked)
+    xmin, ymin, xmax, ymax = scenario.workspace.bounds
+    pad = 0.02 * max(xmax - xmin, ymax - ymin)
+    ax.set_xlim(xmin - pad, xmax + pad)
+    ax.set_ylim(ymin - pad, ymax + pad)
+    ax.set_aspect("equal")
+    spots = place_labels(
+        scenario.region_polygons, scenario.region_names, marks, lines, data_per_point(ax), blocked
+    )
     for i, (name, at) in enumerate(zip(scenario.region_names, spots, strict=True)):
         ax.text(
             at[0],
@@ -368,14 +408,9 @@ def draw_plan(
             fontsize=9,
             fontweight="bold",
             color=REGION_COLOURS[i % len(REGION_COLOURS)],
-            zorder=8,
+            zorder=4.8,  # over paths and markers, under any legend (5)
             path_effects=halo(),
         )
-    xmin, ymin, xmax, ymax = scenario.workspace.bounds
-    pad = 0.02 * max(xmax - xmin, ymax - ymin)
-    ax.set_xlim(xmin - pad, xmax + pad)
-    ax.set_ylim(ymin - pad, ymax + pad)
-    ax.set_aspect("equal")
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     if title:

@@ -17,6 +17,7 @@ import numpy as np
 from petriplan.viz.plot2d import (
     LEGEND_ROBOTS,
     REGION_COLOURS,
+    data_per_point,
     draw_markers,
     halo,
     place_labels,
@@ -95,16 +96,22 @@ def _flat(ax, scenario, axes: tuple[int, int], paths, cycles, flown, starts, col
     for r, traj in enumerate(flown or ()):
         q = np.asarray(traj)
         ax.plot(q[:, i], q[:, j], "-", color=colours[r % len(colours)], lw=0.7, alpha=0.8, zorder=3)
+    pad = 0.02 * float(np.max(hi - lo))
+    ax.set_xlim(lo[i] - pad, hi[i] + pad)
+    ax.set_ylim(lo[j] - pad, hi[j] + pad)
+    ax.set_aspect("equal")
     if top:
         import shapely
 
         blocked = shapely.union_all([o.footprint for o in scenario.obstacles])
         spots = place_labels(
             [reg.footprint for reg in scenario.region_prisms],
+            scenario.region_names,
             marks,
             lines,
-            float(np.max(hi[:2] - lo[:2])),
+            data_per_point(ax),
             blocked if not blocked.is_empty else None,
+            fontsize=8,
         )
     else:  # above the box, at its middle
         spots = [
@@ -123,10 +130,6 @@ def _flat(ax, scenario, axes: tuple[int, int], paths, cycles, flown, starts, col
             zorder=8,
             path_effects=halo(2.5),
         )
-    pad = 0.02 * float(np.max(hi - lo))
-    ax.set_xlim(lo[i] - pad, hi[i] + pad)
-    ax.set_ylim(lo[j] - pad, hi[j] + pad)
-    ax.set_aspect("equal")
     ax.set_xlabel("x [m]", fontsize=8)
     ax.set_ylabel("y [m]" if top else "z [m]", fontsize=8)
     ax.tick_params(labelsize=7)

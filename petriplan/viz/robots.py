@@ -11,13 +11,16 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from petriplan.viz.plot2d import draw_plan, figure_size, robot_colours, save_figure
+from petriplan.viz.plot2d import draw_plan, figure_size, marker_legend, robot_colours, save_figure
 
 __all__ = ["draw_tracking", "plot_tracking"]
 
 
 def draw_tracking(ax, scenario, trackings: Sequence, decomposition=None, title=None, poses=12):
-    draw_plan(ax, scenario, decomposition, None, title, legend=False)
+    refs = [np.asarray(tr.reference) for tr in trackings]
+    ends = [p for ref in refs for p in (ref[0], ref[-1])]
+    lines = [*refs, *(np.asarray(tr.state)[:, :2] for tr in trackings)]
+    draw_plan(ax, scenario, decomposition, None, title, legend=False, avoid=(ends, lines))
     colours = robot_colours(len(trackings))
     xmin, ymin, xmax, ymax = scenario.workspace.bounds
     arrow = 0.025 * max(xmax - xmin, ymax - ymin)
@@ -58,7 +61,8 @@ def draw_tracking(ax, scenario, trackings: Sequence, decomposition=None, title=N
         )
         ax.plot(ref[0, 0], ref[0, 1], "o", color=colour, ms=7, mfc="none", mew=2, zorder=6)
         ax.plot(ref[-1, 0], ref[-1, 1], "x", color=colour, ms=8, mew=2.2, zorder=6)
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
+    handles, _ = ax.get_legend_handles_labels()
+    marker_legend(ax, handles, ends=True, cycles=False)
 
 
 def plot_tracking(
