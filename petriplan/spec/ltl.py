@@ -3,8 +3,11 @@ formulas on lasso words that needs no Spot (the verifier's).
 
 Syntax: Spot's (``F``, ``G``, ``X``, ``U``, ``R``, ``W``, ``M``, ``!``, ``&``, ``|``, ``xor``,
 ``->``, ``<->``, ``true``, ``false``, parentheses).  Atomic propositions are region names: ``A``
-holds at a letter when some robot is in region A.  A region whose name Spot reads as an operator
-(``F``, ``G``, ``X``...) is written in double quotes, ``"G"``.  PSL/SERE operators are refused
+holds at a letter when some robot is in region A.  A region whose name Spot reads as operators
+is written in double quotes: ``"G"``, ``"U"``, ``"TRUE"``, and every name that begins with F, G
+or X not followed by a digit (Spot reads ``Goal`` as ``G oal``; ``G1`` is fine), see
+:func:`needs_quotes`.  Formulas nest at most :data:`MAX_DEPTH` levels.
+PSL/SERE operators are refused
 (regular missions have their own syntax, :mod:`petriplan.spec.regex`).
 
 Words are the team's words (:mod:`petriplan.verify_ltl`): the sequence of observed region sets,
