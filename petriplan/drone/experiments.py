@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -22,8 +23,13 @@ import numpy as np
 from petriplan.drone.model import hover_state, state_derivative
 from petriplan.drone.params import ControllerGains, CrazyflieParams
 from petriplan.drone.setpoints import PositionSetpoint
-from petriplan.drone.sim import Recording, Simulator, rk4_step
+from petriplan.drone.sim import TICK_S, Recording, Simulator, rk4_step
 from petriplan.errors import InputError
+
+#: ``progress(done_s, total_s)``: simulated seconds done so far, of the whole run.
+Progress = Callable[[float, float], None]
+
+_PROGRESS_TICKS = 1000  # report after every simulated second
 
 __all__ = [
     "HoverAnalysis",
@@ -249,8 +255,10 @@ def step_metrics(t_s, y, start: float, target: float, band: float = 0.02) -> Ste
 def climb(height_m: float = 1.9, duration_s: float = 20.0, *, feedback_delay_s: float = 0.0,
           position_noise_std_m: float = 0.0, seed: int = 0,
           params: CrazyflieParams | None = None, gains: ControllerGains | None = None,
-          backend: str = "auto") -> ClimbResult:
-    """Take off from the floor with a position setpoint at ``height_m`` (seed Figure 6)."""
+          backend: str = "auto", progress: Progress | None = None) -> ClimbResult:
+    """Take off from the floor with a position setpoint at ``height_m`` (seed Figure 6).
+
+    ``progress(done_s, total_s)`` is called after every simulated second."""
     if not (isinstance(height_m, (int, float)) and math.isfinite(height_m) and height_m > 0):
         raise InputError(f"must be a positive number, got {height_m!r}", field="height_m")
     if not (isinstance(duration_s, (int, float)) and math.isfinite(duration_s) and duration_s > 0):
@@ -259,7 +267,7 @@ def climb(height_m: float = 1.9, duration_s: float = 20.0, *, feedback_delay_s: 
                     position_noise_std_m=position_noise_std_m, rng=seed,
                     initial_positions=[[0.0, 0.0, 0.0]], backend=backend, record=True)
     sim.set_setpoint(0, PositionSetpoint(0.0, 0.0, height_m))
-    sim.step(duration_s)
+    _step_reporting(sim, duration_s, progress, 0.0, duration_s)
     rec = sim.recording()
     z = rec.position_m[:, 0, 2]
     last = rec.t_s >= rec.t_s[-1] - 1.0
@@ -268,6 +276,20 @@ def climb(height_m: float = 1.9, duration_s: float = 20.0, *, feedback_delay_s: 
         metrics=step_metrics(rec.t_s, z, 0.0, height_m),
         hover_pwm_measured=float(rec.motor_pwm[last, 0, :].mean()), recording=rec,
     )
+
+
+def _step_reporting(sim: Simulator, duration_s: float, progress: Progress | None,
+                    done_before_s: float, total_s: float) -> None:
+    """``sim.step(duration_s)`` one simulated second at a time, calling ``progress`` (with
+    the simulated time done of ``total_s``) after each second."""
+    ticks = round(duration_s / TICK_S)
+    if progress is None:
+        sim.advance(ticks)
+        return
+    start = sim.tick
+    while sim.tick - start < ticks:
+        sim.advance(min(_PROGRESS_TICKS, ticks - (sim.tick - start)))
+        progress(done_before_s + (sim.tick - start) * TICK_S, total_s)
 
 
 def gain_factors_to_gains(pos_factor: float, vel_factor: float,
@@ -287,8 +309,15 @@ class _Protocol:
     step_m: float = 1.0
 
 
+    @property
+    def duration_s(self) -> float:
+        return self.takeoff_s + self.hold_s + self.step_s
+
+
 def _run_protocol(delay_s: float, factors: list[tuple[float, float]], noise_m: float,
-                  seed: int, proto: _Protocol, params, base_gains, backend) -> list[dict]:
+                  seed: int, proto: _Protocol, params, base_gains, backend,
+                  progress: Progress | None = None, done_before_s: float = 0.0,
+                  total_s: float = 0.0) -> list[dict]:
     """Fly the hold-then-step protocol for one delay, one drone per gain-factor pair."""
     n = len(factors)
     sim = Simulator(n, params, base_gains, feedback_delay_s=delay_s,
@@ -301,9 +330,10 @@ def _run_protocol(delay_s: float, factors: list[tuple[float, float]], noise_m: f
     hold_target = np.array([0.0, 0.0, proto.height_m])
     step_target = hold_target + [proto.step_m, 0.0, 0.0]
     sim.set_setpoint(None, PositionSetpoint(*hold_target))
-    sim.step(proto.takeoff_s + proto.hold_s)
+    _step_reporting(sim, proto.takeoff_s + proto.hold_s, progress, done_before_s, total_s)
     sim.set_setpoint(None, PositionSetpoint(*step_target))
-    sim.step(proto.step_s)
+    _step_reporting(sim, proto.step_s, progress, done_before_s + proto.takeoff_s + proto.hold_s,
+                    total_s)
     rec = sim.recording()
     t = rec.t_s
     t_step = proto.takeoff_s + proto.hold_s
@@ -334,14 +364,15 @@ def search_delay_tolerant_gains(
     vel_factors: tuple[float, ...] = (1.0, 0.6, 0.4, 0.25, 0.15),
     *, position_noise_std_m: float = 0.002, seed: int = 0,
     params: CrazyflieParams | None = None, gains: ControllerGains | None = None,
-    backend: str = "auto",
+    backend: str = "auto", progress: Progress | None = None,
 ) -> tuple[GainCandidate, ...]:
     """Scale the position and velocity loops' Kp/Ki on a grid (one drone per grid point, in
     one vectorised run) and report each point; sorted best first: settled ones, then by 2 %
-    settling time of the 1 m step."""
+    settling time of the 1 m step.  ``progress(done_s, total_s)``: as in :func:`climb`."""
     grid = list(itertools.product(pos_factors, vel_factors))
-    runs = _run_protocol(feedback_delay_s, grid, position_noise_std_m, seed, _Protocol(),
-                         params, gains, backend)
+    proto = _Protocol()
+    runs = _run_protocol(feedback_delay_s, grid, position_noise_std_m, seed, proto,
+                         params, gains, backend, progress, 0.0, proto.duration_s)
     cands = [
         GainCandidate(fp, fv, r["settled"], r["metrics"].settling_time_s,
                       r["metrics"].overshoot_pct, r["hold_rms"])
@@ -357,7 +388,8 @@ def search_delay_tolerant_gains(
 
 def delay_study(delays_s: tuple[float, ...] = (0.01, 0.15), *, position_noise_std_m: float = 0.002,
                 seed: int = 0, params: CrazyflieParams | None = None,
-                gains: ControllerGains | None = None, backend: str = "auto") -> DelayStudy:
+                gains: ControllerGains | None = None, backend: str = "auto",
+                progress: Progress | None = None) -> DelayStudy:
     """Hold at 1 m then a 1 m step in x, for each delay with the firmware gains and with
     the gains that :func:`search_delay_tolerant_gains` finds for the longest delay.
 
@@ -365,21 +397,27 @@ def delay_study(delays_s: tuple[float, ...] = (0.01, 0.15), *, position_noise_st
     for 10 s, then step to (1, 0, 1) m and measure 15 s.  Errors are 3-D distances from the
     setpoint.  Position noise (default 2 mm) comes from the same seed for every delay, so a
     gain set sees the same noise sequence at each delay and the delay is the only difference.
+    ``progress(done_s, total_s)`` counts the simulated seconds of every run (the search, then
+    one run per delay).
     """
     for d in delays_s:
         if not (isinstance(d, (int, float)) and math.isfinite(d) and d >= 0):
             raise InputError(f"delays must be >= 0, got {d!r}", field="delays_s")
     proto = _Protocol()
     longest = max(delays_s)
+    total_s = proto.duration_s * (1 + len(delays_s))
+    search_progress = None if progress is None else (lambda d, _t: progress(d, total_s))
     cands = search_delay_tolerant_gains(longest, position_noise_std_m=position_noise_std_m,
-                                        seed=seed, params=params, gains=gains, backend=backend)
+                                        seed=seed, params=params, gains=gains, backend=backend,
+                                        progress=search_progress)
     best = cands[0]
     tuned_label = f"pos x{best.pos_factor:g} vel x{best.vel_factor:g}"
     sets = [(1.0, 1.0, "firmware gains"), (best.pos_factor, best.vel_factor, tuned_label)]
     cases = []
-    for d in delays_s:
+    for j, d in enumerate(delays_s):
         runs = _run_protocol(d, [(fp, fv) for fp, fv, _ in sets], position_noise_std_m, seed,
-                             proto, params, gains, backend)
+                             proto, params, gains, backend, progress,
+                             (1 + j) * proto.duration_s, total_s)
         for (fp, fv, gains_label), r in zip(sets, runs, strict=True):
             cases.append(DelayCase(
                 label=f"{d * 1000:.0f} ms, {gains_label}", gains_label=gains_label,

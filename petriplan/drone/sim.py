@@ -70,6 +70,10 @@ __all__ = ["Simulator", "Recording", "LOG_VARIABLES", "rk4_step", "TICK_S"]
 #: Length of one firmware tick (the main loop runs at 1 kHz).
 TICK_S = 1.0 / MAIN_LOOP_RATE_HZ
 
+#: Longest run of ticks inside one compiled call (1 s simulated): :meth:`Simulator.advance`
+#: returns to the interpreter between runs, where signal handlers (Ctrl-C) get their turn.
+MAX_TICKS_PER_CALL = 1000
+
 #: Log variables of :meth:`Simulator.log_variables`, with the firmware's log types.
 LOG_VARIABLES: tuple[tuple[str, str], ...] = (
     *((f"stateEstimate.{n}", "float") for n in ("x", "y", "z", "vx", "vy", "vz", "roll",
@@ -516,7 +520,9 @@ class Simulator:
             raise InputError(f"must be a non-negative integer, got {n_ticks!r}", field="n_ticks")
         remaining = int(n_ticks)
         while remaining > 0:
-            chunk = remaining
+            # the compiled loop does not see signals: come back to Python at least every
+            # simulated second, so Ctrl-C / SIGTERM stop a long run within a few milliseconds
+            chunk = min(remaining, MAX_TICKS_PER_CALL)
             if self._rec is not None:
                 chunk = min(chunk, self._record_every - self._tick % self._record_every)
             self._run(chunk)
