@@ -26,7 +26,13 @@ from petriplan.pipeline import MissionResult, plan_mission
 from petriplan.planners.boolean import BooleanOptions
 from petriplan.verify import Verdict, verify_paths
 
-__all__ = ["CrtpMission", "run_mission", "step_aligned_waypoints", "judged_segment"]
+__all__ = [
+    "CrtpMission",
+    "run_mission",
+    "step_aligned_waypoints",
+    "judged_segment",
+    "check_link_uri",
+]
 
 
 @dataclass(frozen=True, eq=False)
@@ -78,6 +84,33 @@ def judged_segment(
     return p[a : a + int(near_end[-1]) + 1]
 
 
+#: URI schemes of cflib's link drivers.
+LINK_SCHEMES = ("udp", "radio", "usb", "serial", "tcp", "prrt")
+
+
+def check_link_uri(uri: str, field: str = "--uri") -> str:
+    """``uri`` if it names a cflib link (``udp://HOST:PORT``, ``radio://0/80/2M``, ...);
+    :class:`InputError` otherwise (before anything connects)."""
+    from urllib.parse import urlsplit
+
+    if not isinstance(uri, str) or "://" not in uri:
+        raise InputError(f"not a link URI: {uri!r} (for example udp://127.0.0.1:19850)",
+                         field=field)
+    parts = urlsplit(uri)
+    if parts.scheme not in LINK_SCHEMES:
+        raise InputError(f"unknown link type '{parts.scheme}' in {uri} "
+                         f"(one of {', '.join(LINK_SCHEMES)})", field=field)
+    if parts.scheme in ("udp", "tcp"):
+        try:
+            port = parts.port
+        except ValueError:
+            port = -1
+        if not parts.hostname or port is None or not 1 <= port <= 65535:
+            raise InputError(f"{uri}: expected {parts.scheme}://HOST:PORT with a port in "
+                             "1..65535", field=field)
+    return uri
+
+
 def run_mission(
     scenario,
     spec=None,
@@ -102,6 +135,8 @@ def run_mission(
         )
     if uris is not None and len(uris) != scenario.n_robots:
         raise InputError(f"{len(uris)} URI(s) for {scenario.n_robots} drones", field="--uri")
+    for uri in uris or ():
+        check_link_uri(uri)
     mission = plan_mission(scenario, spec, decomposition=decomposition, options=plan_options)
     if not mission.plan.has_plan:
         return mission
@@ -112,8 +147,12 @@ def run_mission(
     import tempfile
 
     cache = tempfile.TemporaryDirectory(prefix="petriplan-toc-")  # cflib's TOC cache
+    # drones served here are simulated and stop with the servers: Ctrl-C need not land them
     options = FlightOptions(
-        log_period_ms=log_period_ms, tolerance_m=tolerance_m, cache_dir=cache.name
+        log_period_ms=log_period_ms,
+        tolerance_m=tolerance_m,
+        cache_dir=cache.name,
+        land_on_interrupt=uris is not None,
     )
     server = None
     if uris is None:
@@ -124,7 +163,11 @@ def run_mission(
             base_port=base_port,
             initial_positions_m=tuple(map(tuple, floor)),
         )
-        server = CrazyflieServer(config).start()
+        try:
+            server = CrazyflieServer(config).start()
+        except BaseException:
+            cache.cleanup()
+            raise
         uris = list(server.uris)
     try:
         # take off to each start, then fly the step-aligned waypoints

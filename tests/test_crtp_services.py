@@ -560,7 +560,8 @@ def test_cli_serve_scenario_starts_and_ctrl_c(monkeypatch, capsys):
         raise KeyboardInterrupt
 
     monkeypatch.setattr(crazyflie.time, "sleep", interrupted)
-    assert _cli(["serve", "--port", "0", "--scenario", str(EXAMPLES / "seed.yaml")]) == 0
+    with pytest.raises(KeyboardInterrupt):  # the top-level main turns it into exit code 130
+        _cli(["serve", "--port", "0", "--scenario", str(EXAMPLES / "seed.yaml")])
     out = capsys.readouterr().out
     assert f"serving {len(robots)} simulated" in out and out.rstrip().endswith("stopping")
     assert calls == [1.0]
@@ -583,11 +584,15 @@ def test_cli_bad_values_name_the_option(argv, field):
     assert info.value.field == field
 
 
-def test_cli_port_in_use_is_an_input_error():
-    with CrazyflieServer(ServerConfig(base_port=0, realtime=False)) as taken:
-        with pytest.raises(InputError) as info:
+def test_cli_port_in_use_is_an_environment_fault():
+    from petriplan.errors import EnvironmentFault
+
+    taken = CrazyflieServer(ServerConfig(base_port=0, realtime=False)).start()
+    try:
+        with pytest.raises(EnvironmentFault, match=f"--port {taken.ports[0]}: cannot bind"):
             _cli(["serve", "--port", str(taken.ports[0]), "--duration", "0.1"])
-        assert info.value.field == "--port"
+    finally:
+        taken.stop()
 
 
 def test_cli_main_maps_bad_input_to_exit_code_2(capsys):

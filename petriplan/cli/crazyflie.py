@@ -9,15 +9,17 @@ Sub-commands:
     ``--port 0`` lets the system pick free ports, printed at start).  The
     drones start at the scenario's robot positions (2-D starts get z = 0) or at the
     ``--start`` points (one option per drone), else on a 0.5 m line along x.  The simulation
-    runs in real time while a client is connected.  Until Ctrl-C (exit 0), or for
-    ``--duration`` seconds, a status line per drone is printed to **stdout** every
-    ``--status-period`` seconds (default 1), for example (one line)::
+    runs in real time while a client is connected.  For ``--duration`` seconds (exit 0), or
+    until Ctrl-C (exit 130) or SIGTERM (exit 143), which close every socket at once, a status
+    line per drone is printed to **stdout** every ``--status-period`` seconds (default 1),
+    for example (one line)::
 
         [  12.3 s] cf0 udp://127.0.0.1:19850 client 127.0.0.1:53211 FLYING
         x=+0.00 y=+0.00 z=+1.00 m pwm 38754
 
 Bad option values raise :class:`~petriplan.errors.InputError` naming the option (exit code 2
-and one line from the top-level ``main``); a port already in use is reported on ``--port``.
+and one line from the top-level ``main``); a port already in use (or an address that cannot be
+bound) is an :class:`~petriplan.errors.EnvironmentFault` naming ``--port`` (exit code 5).
 """
 
 from __future__ import annotations
@@ -29,7 +31,7 @@ import time
 
 import numpy as np
 
-from petriplan.errors import InputError
+from petriplan.errors import EnvironmentFault, InputError
 
 __all__ = ["add_parser", "run_serve", "parse_point"]
 
@@ -141,8 +143,8 @@ def run_serve(args) -> int:
     try:
         server.start()
     except TransportError as exc:
-        raise InputError(f"{exc.strerror or exc} (is another server running?)",
-                         field="--port") from None
+        raise EnvironmentFault(f"--port {args.port}: {exc} (is another server running?)"
+                               ) from None
     out = sys.stdout
     try:
         print(f"serving {n} simulated Crazyflie(s): {', '.join(server.uris)}"
@@ -157,8 +159,9 @@ def run_serve(args) -> int:
                 for st in server.status():
                     print(_status_line(server.time_s, st), file=out)
                 out.flush()
-    except KeyboardInterrupt:
+    except KeyboardInterrupt:  # Ctrl-C or SIGTERM: close the sockets, then exit 130 / 143
         print("stopping", file=out, flush=True)
+        raise
     finally:
         server.stop()
     return 0

@@ -15,7 +15,9 @@ def add_parser(sub) -> None:
         "drone on 127.0.0.1 (or use drones already served, --uri), connect to all of them with "
         "Bitcraze's cflib, fly every drone through its waypoints with the high-level commander, "
         "log the positions over CRTP and judge the logged trajectories with the verifier.  "
-        "Exit codes: 0 flown and verified, 3 infeasible or not met, 2 invalid input, 4 limit.",
+        "Exit codes: 0 flown and verified, 3 infeasible or not met, 2 invalid input, 4 limit, "
+        "5 a link failed (a drone nobody serves, a port in use), 130/143 interrupted "
+        "(Ctrl-C/SIGTERM: servers closed at once; drones given with --uri are landed first).",
     )
     p.add_argument("scenario", help="3D scenario file")
     p.add_argument("--spec", help="Boolean mission, overriding the scenario's")
@@ -54,11 +56,28 @@ def add_parser(sub) -> None:
     p.set_defaults(func=run)
 
 
+def _run_quietly(**kwargs):
+    """``run_mission`` with cflib's own log output and thread tracebacks kept off stderr (the
+    failure reaches the user as one error line; ``PETRIPLAN_DEBUG=1`` shows what cflib said)."""
+    import os
+    import sys
+
+    from petriplan.crtp.client import cflib_output_captured
+    from petriplan.mission import run_mission
+
+    with cflib_output_captured() as said:
+        try:
+            return run_mission(**kwargs)
+        finally:
+            if said and os.environ.get("PETRIPLAN_DEBUG"):
+                print("\n".join(f"cflib: {line}" for line in said), file=sys.stderr)
+
+
 def run(args: argparse.Namespace) -> int:
     from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
     from petriplan.errors import InputError
     from petriplan.io.plan_json import jsonable, write_plan
-    from petriplan.mission import CrtpMission, run_mission
+    from petriplan.mission import CrtpMission
     from petriplan.planners.boolean import BooleanOptions
     from petriplan.planners.plan import PlanStatus
     from petriplan.scenario import load_scenario
@@ -69,9 +88,9 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"not a UDP port: {args.port}", field="--port")
     say = Printer(to_stderr=args.out == "-", quiet=args.quiet)
     scenario = load_scenario(args.scenario)
-    result = run_mission(
-        scenario,
-        args.spec,
+    result = _run_quietly(
+        scenario=scenario,
+        spec=args.spec,
         speed_mps=args.speed,
         uris=args.uri,
         base_port=args.port,

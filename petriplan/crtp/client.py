@@ -28,10 +28,13 @@ every drone is within ``tolerance_m`` (bounded by ``settle_timeout_s``), then la
 
 from __future__ import annotations
 
+import contextlib
+import logging
 import math
+import sys
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,6 +49,7 @@ __all__ = [
     "fly_waypoints",
     "sync_crazyflie",
     "minimum_separation_m",
+    "cflib_output_captured",
 ]
 
 _LOG_VARIABLES = ("stateEstimate.x", "stateEstimate.y", "stateEstimate.z")
@@ -62,6 +66,54 @@ def _import_cflib():
         raise OptionalDependencyError("cflib", "flying Crazyflies through CRTP",
                                       extra="crazyflie") from exc
     return cflib.crtp, Crazyflie, LogConfig, Swarm, SyncCrazyflie
+
+
+def link_failure_reason(message: str) -> str:
+    """The one line that says why in a cflib link-error message (cflib appends the receive
+    thread's whole traceback): ``"[Errno 111] Connection refused"``."""
+    lines = [ln.strip() for ln in str(message).splitlines() if ln.strip()]
+    for ln in lines:
+        if ln.startswith("Exception:"):
+            return ln[len("Exception:"):].strip() or lines[0]
+    return lines[0] if lines else "unknown error"
+
+
+@contextlib.contextmanager
+def cflib_output_captured() -> Iterator[list[str]]:
+    """Keep cflib's own output off the terminal for the duration, and yield the list that
+    collects it instead (one string per message).
+
+    cflib reports a refused or lost link as a ``logging`` warning carrying the receive
+    thread's traceback, which Python's last-resort handler prints to stderr; petriplan turns
+    the same event into one :class:`~petriplan.crtp.errors.FlightError`.  Inside this block
+    the ``cflib`` logger does not propagate (its records are collected), and exceptions that
+    escape a thread (``threading.excepthook``) are collected rather than printed.  Both are
+    restored on exit.  Meant for a command-line run, which owns the process.
+    """
+    captured: list[str] = []
+
+    class _Collect(logging.Handler):
+        def emit(self, record: logging.LogRecord) -> None:
+            with contextlib.suppress(Exception):
+                captured.append(f"{record.name}: {record.levelname}: {record.getMessage()}")
+
+    def _thread_hook(hook_args) -> None:
+        name = getattr(hook_args.thread, "name", "?")
+        captured.append(f"thread {name}: {hook_args.exc_type.__name__}: {hook_args.exc_value}")
+
+    cflib_logger = logging.getLogger("cflib")
+    handler = _Collect()
+    old_propagate = cflib_logger.propagate
+    old_hook = threading.excepthook
+    cflib_logger.addHandler(handler)
+    cflib_logger.propagate = False
+    threading.excepthook = _thread_hook
+    try:
+        yield captured
+    finally:
+        threading.excepthook = old_hook
+        cflib_logger.propagate = old_propagate
+        cflib_logger.removeHandler(handler)
 
 
 def _bounded_class(SyncCrazyflie):
@@ -83,6 +135,7 @@ def _bounded_class(SyncCrazyflie):
             self._closed_ev = threading.Event()
             self._open = False
             self._failure = ""
+            self._cancelled = False
             self.lost = threading.Event()
             cf.connected.add_callback(self._on_connected)
             cf.connection_failed.add_callback(self._on_failed)
@@ -95,7 +148,7 @@ def _bounded_class(SyncCrazyflie):
             self._connected_ev.set()
 
         def _on_failed(self, uri, msg):
-            self._failure = str(msg)
+            self._failure = link_failure_reason(msg)
             self._failed_ev.set()
             self._connected_ev.set()
 
@@ -107,8 +160,15 @@ def _bounded_class(SyncCrazyflie):
             self._closed_ev.set()
 
         def _on_lost(self, uri, msg):
-            self._failure = str(msg)
+            self._failure = link_failure_reason(msg)
             self.lost.set()
+
+        def cancel(self) -> None:
+            """Wake a waiting :meth:`open_link` or :meth:`wait_for_params` in another thread
+            (Ctrl-C in the main thread): it closes the link and raises at once."""
+            self._cancelled = True
+            self._connected_ev.set()
+            self._params_ev.set()
 
         def open_link(self) -> None:
             if self._open:
@@ -116,20 +176,29 @@ def _bounded_class(SyncCrazyflie):
             for ev in (self._connected_ev, self._failed_ev, self._params_ev, self._closed_ev,
                        self.lost):
                 ev.clear()
+            self._cancelled = False
             self.cf.open_link(self._uri)
             if not self._connected_ev.wait(self._connect_timeout_s):
                 self.cf.close_link()
                 raise LinkTimeoutError(f"{self._uri}: no connection within "
-                                       f"{self._connect_timeout_s:g} s")
+                                       f"{self._connect_timeout_s:g} s (is a drone served "
+                                       "there?)")
+            if self._cancelled:
+                self.cf.close_link()
+                self._open = False
+                raise FlightError(f"{self._uri}: connection cancelled")
             if self._failed_ev.is_set() and not self._open:
                 self.cf.close_link()
-                raise FlightError(f"{self._uri}: connection failed: {self._failure}")
+                raise FlightError(f"{self._uri}: connection failed: {self._failure} "
+                                  "(is a drone served there?)")
 
         def wait_for_params(self, timeout_s: float | None = None) -> None:
             t = self._params_timeout_s if timeout_s is None else timeout_s
             if not self._params_ev.wait(t):
                 raise LinkTimeoutError(f"{self._uri}: parameter values not received within "
                                        f"{t:g} s")
+            if self._cancelled:
+                raise FlightError(f"{self._uri}: cancelled")
 
         def is_link_open(self) -> bool:
             return self._open
@@ -170,7 +239,10 @@ class FlightOptions:
     time.  ``land_duration_s``: landing time; ``landed_timeout_s``: longest wait, after it,
     for the supervisors to stop reporting "flying" before the links close.
     ``log_period_ms``: position log period (10..2540, a multiple of 10).  The two timeouts
-    bound the connection and the parameter download.
+    bound the connection and the parameter download.  ``land_on_interrupt``: on Ctrl-C
+    (``KeyboardInterrupt``) in flight, land the drones (``land_duration_s``) before the links
+    close; False closes them at once (closing stops the motors: for simulated drones that the
+    caller shuts down anyway).
     """
 
     takeoff_height_m: float | None = None
@@ -187,6 +259,7 @@ class FlightOptions:
     connect_timeout_s: float = 10.0
     params_timeout_s: float = 10.0
     cache_dir: str | None = None
+    land_on_interrupt: bool = True
 
     def __post_init__(self) -> None:
         for name in ("takeoff_speed_mps", "min_segment_s", "tolerance_m", "land_duration_s",
@@ -343,6 +416,29 @@ def _wait_landed(scfs, lost, timeout_s: float) -> None:
             _sleep_bounded(0.1, lost)
 
 
+#: How long an interrupted run waits for the links to close (cflib's UDP receive threads stop
+#: within their 1 s socket timeout; they are daemon threads, so the process need not wait).
+_INTERRUPT_CLOSE_S = 0.3
+_CLOSE_S = 6.0  # otherwise: each link's own close timeout (5 s), all links at once
+
+
+def _close_all(scfs, timeout_s: float) -> None:
+    """Close every link at once and wait at most ``timeout_s`` in all.  cflib's
+    ``Swarm.close_links`` closes one link after the other, each waiting up to a second for
+    its receive thread."""
+    def close(scf) -> None:
+        with contextlib.suppress(Exception):  # a link that is already gone
+            scf.close_link()
+
+    threads = [threading.Thread(target=close, args=(scf,), daemon=True,
+                                name=f"petriplan-close-{i}") for i, scf in enumerate(scfs)]
+    for t in threads:
+        t.start()
+    end = time.monotonic() + timeout_s
+    for t in threads:
+        t.join(max(0.0, end - time.monotonic()))
+
+
 def fly_waypoints(uris: Sequence[str], waypoints_per_drone, speed_mps: float = 0.5, *,
                   options: FlightOptions | None = None, **option_overrides) -> FlightResult:
     """Fly each drone of ``uris`` through its waypoints (``(K_i, 3)`` [m], world frame) at
@@ -388,6 +484,11 @@ def fly_waypoints(uris: Sequence[str], waypoints_per_drone, speed_mps: float = 0
         if isinstance(cause, (LinkTimeoutError, FlightError)):
             raise cause from None
         raise FlightError(f"could not connect: {cause}") from exc
+    except BaseException:  # Ctrl-C while connecting: wake the connecting threads, close
+        for scf in scfs:
+            scf.cancel()
+        _close_all(scfs, _INTERRUPT_CLOSE_S)
+        raise
     logs = [_PositionLog() for _ in uris]
     lost = [scf.lost for scf in scfs]
     configs = []
@@ -408,18 +509,26 @@ def fly_waypoints(uris: Sequence[str], waypoints_per_drone, speed_mps: float = 0
             configs.append(lc)
         reached, final_error, durations = _fly(scfs, logs, lost, waypoints, float(speed_mps),
                                                options)
-    except BaseException:
-        landing = [scf for scf in scfs if scf.is_link_open() and not scf.lost.is_set()]
-        for scf in landing:  # best effort: bring every reachable drone down
-            scf.cf.high_level_commander.land(0.0, options.land_duration_s)
-        if landing:  # closing sends a zero setpoint (motors off): let them land first
-            time.sleep(options.land_duration_s)
+    except BaseException as exc:
+        interrupted = isinstance(exc, KeyboardInterrupt)
+        if interrupted:
+            for scf in scfs:
+                scf.cancel()
+        if options.land_on_interrupt or not interrupted:
+            landing = [scf for scf in scfs if scf.is_link_open() and not scf.lost.is_set()]
+            for scf in landing:  # best effort: bring every reachable drone down
+                with contextlib.suppress(Exception):
+                    scf.cf.high_level_commander.land(0.0, options.land_duration_s)
+            if landing:  # closing sends a zero setpoint (motors off): let them land first
+                time.sleep(options.land_duration_s)
         raise
     finally:
+        interrupted = isinstance(sys.exc_info()[1], KeyboardInterrupt)
         for lc in configs:
             if lc.cf is not None and lc.cf.link is not None:
-                lc.stop()
-        swarm.close_links()
+                with contextlib.suppress(Exception):
+                    lc.stop()
+        _close_all(scfs, _INTERRUPT_CLOSE_S if interrupted else _CLOSE_S)
     trajectories = tuple(log.trajectory(u) for log, u in zip(logs, uris, strict=True))
     return FlightResult(trajectories, reached, final_error, durations,
                         minimum_separation_m(trajectories))

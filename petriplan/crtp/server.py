@@ -207,7 +207,12 @@ class CrazyflieServer:
             raise
         # compile the physics kernel before the first client can ask anything: a first
         # compilation inside the serving thread would stall every answer for seconds
-        self.simulator.warm_up()
+        try:
+            self.simulator.warm_up()
+        except BaseException:  # Ctrl-C while compiling: leave no socket open
+            for t in transports:
+                t.close()
+            raise
         self._endpoints = [_Endpoint(self.simulator, i, t, cfg.watchdog)
                            for i, t in enumerate(transports)]
         for ep in self._endpoints:
