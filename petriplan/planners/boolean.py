@@ -309,8 +309,8 @@ def _finish_flow(
         gap = stats["mip_gap"]
         msg = (
             f"feasible plan for '{spec_text}' with k = {k} ({how}), the best found: the "
-            "horizon-free relaxation's incumbent realised as robot walks; a limit stopped the "
-            "search before optimality was proven"
+            "horizon-free relaxation's solution realised as robot walks (with detours where "
+            "its visits needed them); optimality was not proven"
             + (f" (gap {gap:.3g} to the lower bound {bound:.6g})" if gap is not None else "")
         )
     return Plan(

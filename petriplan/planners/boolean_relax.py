@@ -64,7 +64,61 @@ def _walk_plan(model, spec, sigma, k_fixed):
         ]
         if not faked:  # pragma: no cover - the relaxation's x agree with its real visits
             faked = [-1]
-    return runs, markings, firings, faked, empty
+    return runs, markings, firings, faked, walks
+
+
+def _detour_plan(model, spec, walks, faked, forbidden, k_fixed):
+    """Walks repaired with detours: for every region of ``faked`` (whose visit only dropped
+    cycles made), the robot whose walk passes nearest to one of its cells (through cells the
+    mission does not forbid) goes there and comes back, so that no end changes.  Returns
+    ``(runs, markings, firings)`` when the mission then holds, else ``None``.  A plan, not an
+    optimal one: plan_boolean keeps it as its incumbent."""
+    from scipy.sparse.csgraph import dijkstra
+
+    from petriplan.petri.flows import runs_from_walks
+    from petriplan.petri.runs import markings_of_runs
+
+    if not faked or min(faked) < 0:
+        return None
+    allowed = np.ones(model.n_places, dtype=bool)
+    if forbidden is not None:
+        allowed[np.asarray(forbidden, dtype=np.int64)] = False  # the forbidden places' indices
+    keep = allowed[model.src] & allowed[model.dst]
+    graph = sp.csr_matrix(
+        (np.maximum(model.w[keep], 1e-12), (model.src[keep], model.dst[keep])),
+        shape=(model.n_places, model.n_places),
+    )
+    V = model.V.toarray().astype(bool)
+    walks = [list(w) for w in walks]
+    for g in faked:
+        targets = np.flatnonzero(V[g] & allowed)
+        if len(targets) == 0:
+            return None
+        # the net has both directions of every move: a path target -> c read backwards is c ->
+        # target
+        dist, pred = dijkstra(graph, indices=targets, min_only=True, return_predecessors=True)[:2]
+        best = min(
+            ((dist[c], r, t) for r, w in enumerate(walks) for t, c in enumerate(w)),
+            default=(np.inf, -1, -1),
+        )
+        if not np.isfinite(best[0]):
+            return None
+        _, r, t = best
+        go = [walks[r][t]]
+        while pred[go[-1]] >= 0:
+            go.append(int(pred[go[-1]]))
+        walks[r] = walks[r][:t] + go + go[-2::-1] + walks[r][t + 1 :]
+    longest = max(len(w) - 1 for w in walks)
+    if k_fixed is not None and longest > k_fixed:
+        return None
+    runs = runs_from_walks(walks, k_fixed)
+    markings = markings_of_runs(runs, model.n_places)
+    names = model.region_names
+    visited = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
+    ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
+    if not evaluate(spec, visited, ended):
+        return None
+    return runs, markings, _firings_of_runs(model, runs)
 
 
 def _with_reachability(
@@ -151,6 +205,7 @@ def _solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, 
     res = solve(problem, opts)
     plan = None
     flows: set[int] = set()
+    repair = None  # the last walks whose visits dropped cycles faked, to repair with detours
     # an optimal relaxation realised is a plan optimal for every horizon; a feasible one (a limit
     # stopped HiGHS) realised is still a plan, kept by plan_boolean as its incumbent
     while realise and res.status in (MilpStatus.OPTIMAL, MilpStatus.FEASIBLE):
@@ -161,10 +216,12 @@ def _solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, 
         attempt = _walk_plan(model, spec, s.astype(np.int64), k_fixed)
         if attempt is None:
             break
-        runs, markings, firings, faked, _empty = attempt
+        runs, markings, firings, faked, walks = attempt
         if not faked:
             plan = (runs, markings, firings)
+            repair = None
             break
+        repair = (walks, faked)
         new = {g for g in faked if g >= 0} - flows
         if not new:
             break
@@ -174,5 +231,9 @@ def _solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, 
         if left is not None and left <= 0:
             break
         res = solve(problem, replace(opts, time_limit_s=left))
+    if plan is None and repair is not None:
+        plan = _detour_plan(model, spec, *repair, forbidden, k_fixed)
+        if plan is not None and res.status == MilpStatus.OPTIMAL:
+            res = replace(res, status=MilpStatus.FEASIBLE)  # a plan, no longer the optimum
     res = replace(res, solve_seconds=time.perf_counter() - t0)
     return res, problem, plan

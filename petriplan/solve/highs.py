@@ -17,7 +17,10 @@ import numpy as np
 
 from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions
 
-__all__ = ["solve_highs", "new_highs"]
+__all__ = ["solve_highs", "new_highs", "run_interruptible"]
+
+#: how long a cancelled solve may take to stop before the interrupt is raised anyway
+CANCEL_WAIT_S = 0.5
 
 _banner_lock = threading.Lock()
 _banner_done = False
@@ -58,6 +61,56 @@ def new_highs():
             h = highspy.Highs()
     h.setOptionValue("output_flag", False)
     return h
+
+
+def _finite(v) -> float | None:
+    v = float(v)
+    return v if np.isfinite(v) and abs(v) < 1e300 else None
+
+
+def run_interruptible(h, progress=None, interval_s: float = 2.0) -> None:
+    """``h.run()``, interruptible: HiGHS solves in its own thread while the main thread waits
+    in short slices, so Ctrl-C (or SIGTERM, which the command line turns into a
+    KeyboardInterrupt) cancels the solve through HiGHS's interrupt callbacks within a fraction
+    of a second and is then raised.  ``progress`` is called with a
+    :class:`~petriplan.solve.milp.SolveProgress` at most every ``interval_s`` of a MILP solve.
+    Outside the main thread (no signals arrive there) the solve simply runs."""
+    from petriplan.solve.milp import SolveProgress
+
+    if threading.current_thread() is not threading.main_thread():
+        h.run()
+        return
+    h.HandleUserInterrupt = True
+    last = [0.0]
+
+    def report(event) -> None:
+        d = event.data_out
+        t = float(d.running_time)
+        if t - last[0] < interval_s:
+            return
+        last[0] = t
+        gap = _finite(d.mip_gap)
+        progress(
+            SolveProgress(t, _finite(d.mip_primal_bound), _finite(d.mip_dual_bound), gap)
+        )
+
+    if progress is not None:
+        h.cbMipInterrupt += report
+    try:
+        h.startSolve()
+        try:
+            while not h.wait(0.05)[0]:
+                pass
+        except KeyboardInterrupt:
+            h.cancelSolve()
+            stop = time.perf_counter() + CANCEL_WAIT_S
+            while time.perf_counter() < stop and not h.wait(0.05)[0]:
+                pass
+            raise
+    finally:
+        if progress is not None:
+            h.cbMipInterrupt -= report
+        h.HandleUserInterrupt = False
 
 
 _STATUS = {
@@ -126,7 +179,7 @@ def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
         ]
     t0 = time.perf_counter()
     h.passModel(lp)
-    h.run()
+    run_interruptible(h, options.progress if is_mip else None, options.progress_interval_s)
     seconds = time.perf_counter() - t0
 
     model_status = h.getModelStatus()

@@ -24,6 +24,7 @@ __all__ = [
     "SolveOptions",
     "MilpResult",
     "MilpStatus",
+    "SolveProgress",
     "solve",
     "integral_solution",
     "BACKENDS",
@@ -97,6 +98,17 @@ class MilpProblem:
 
 
 @dataclass(frozen=True)
+class SolveProgress:
+    """Where a running MILP solve stands: seconds so far, the best objective found (``None``
+    before the first), the proven bound and the relative gap."""
+
+    seconds: float
+    incumbent: float | None
+    bound: float | None
+    gap: float | None
+
+
+@dataclass(frozen=True)
 class SolveOptions:
     time_limit_s: float | None = None
     mip_rel_gap: float | None = None
@@ -107,6 +119,10 @@ class SolveOptions:
     #: solve the LP relaxation first; when its optimum is integral it is the MILP optimum,
     #: and when it is infeasible so is the MILP (both are common for these Petri-net models)
     lp_first: bool = True
+    #: called with a :class:`SolveProgress` every ``progress_interval_s`` of a long MILP solve
+    #: (HiGHS only; from HiGHS's thread: keep it short).  The command line prints it on stderr.
+    progress: Callable[[SolveProgress], None] | None = field(default=None, compare=False)
+    progress_interval_s: float = 2.0
 
     def __post_init__(self) -> None:
         if self.time_limit_s is not None and not self.time_limit_s > 0:

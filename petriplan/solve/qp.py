@@ -29,7 +29,7 @@ def solve_qp(
     """
     import highspy
 
-    from petriplan.solve.highs import _STATUS, highs_lp, new_highs
+    from petriplan.solve.highs import _STATUS, highs_lp, new_highs, run_interruptible
 
     options = options or SolveOptions()
     n = problem.n_vars
@@ -59,7 +59,7 @@ def solve_qp(
     model.hessian_ = hess
     t0 = time.perf_counter()
     h.passModel(model)
-    h.run()
+    run_interruptible(h)
     seconds = time.perf_counter() - t0
     model_status = h.getModelStatus()
     status = _STATUS.get(str(model_status).split(".")[-1], MilpStatus.ERROR)
