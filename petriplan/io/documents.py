@@ -265,8 +265,9 @@ def _load_yaml(text: str, source: str, error: type[InputError]) -> tuple[Any, Li
     global _LOADER
     if _LOADER is None:
         _LOADER = _loader_class()
-    loader = _LOADER(text, source, error)
+    loader = None
     try:
+        loader = _LOADER(text, source, error)  # the reader refuses control characters here
         node = loader.get_single_node()
         if node is None:
             raise error("the file is empty", source=source)
@@ -279,6 +280,16 @@ def _load_yaml(text: str, source: str, error: type[InputError]) -> tuple[Any, Li
         col = f" (column {mark.column + 1})" if mark else ""
         what = exc.problem or exc.context or "syntax error"
         raise error(f"malformed YAML: {what}{col}", source=source, line=line) from None
+    except yaml.reader.ReaderError as exc:  # a control character, before any parsing
+        char = exc.character if isinstance(exc.character, int) else ord(exc.character)
+        line = text.count("\n", 0, exc.position) + 1
+        col = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
+        raise error(
+            f"malformed YAML: the control character U+{char:04X} is not allowed "
+            f"(column {col})",
+            source=source,
+            line=line,
+        ) from None
     except yaml.YAMLError as exc:
         raise error(f"malformed YAML: {exc}", source=source) from None
     except InputError:
@@ -286,7 +297,8 @@ def _load_yaml(text: str, source: str, error: type[InputError]) -> tuple[Any, Li
     except ValueError:  # Python refuses integers of more than 4,300 digits
         raise error(_LONG_INT, source=source) from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
     return data, lines
 
 
