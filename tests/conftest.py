@@ -29,3 +29,10 @@ def seed_model(seed_scenario):
 
     d = decompose(seed_scenario)
     return d, team_model(d, seed_scenario.robots)
+
+
+def pytest_configure(config):
+    """Register the ``slow`` marker (tests of more than about 5 s) unless a config file does."""
+    registered = config.getini("markers")
+    if not any(line.split(":")[0].strip() == "slow" for line in registered):
+        config.addinivalue_line("markers", "slow: takes more than about 5 s")

@@ -42,7 +42,7 @@ def add_parser(sub) -> None:
         type=nonnegative_float,
         default=3.0,
         metavar="S",
-        help="hover at the end for this long, s (default 3)",
+        help="hover at the end for this long, s (default 3, at most 3600)",
     )
     p.add_argument(
         "--delay",
@@ -72,6 +72,8 @@ def _m(value) -> str:
 
 def run(args: argparse.Namespace) -> int:
     from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
+    from petriplan.cli.drone import MAX_DURATION_S
+    from petriplan.errors import InputError
     from petriplan.flight import FlightOptions, FlightResult, fly_mission
     from petriplan.io.flight_json import flight_document, write_flight
     from petriplan.planners.boolean import BooleanOptions
@@ -79,6 +81,11 @@ def run(args: argparse.Namespace) -> int:
     from petriplan.scenario import load_scenario
     from petriplan.solve.milp import SolveOptions
 
+    if args.settle > MAX_DURATION_S:  # the flight is simulated: bound what it may add
+        raise InputError(
+            f"{args.settle:g} s of hovering exceeds the {MAX_DURATION_S:g} s simulation bound",
+            field="--settle",
+        )
     check_output_path(args.out, "--out", (".json",))
     check_output_path(args.plot, "--plot", (".png", ".svg", ".pdf"))
     say = Printer(to_stderr=args.out == "-", quiet=args.quiet)

@@ -183,9 +183,10 @@ def _bounded_class(SyncCrazyflie):
                 raise LinkTimeoutError(f"{self._uri}: no connection within "
                                        f"{self._connect_timeout_s:g} s (is a drone served "
                                        "there?)")
-            if self._cancelled:
-                self.cf.close_link()
+            if self._cancelled:  # close in the background: cflib's close waits up to 1 s
                 self._open = False
+                threading.Thread(target=self.cf.close_link, daemon=True,
+                                 name="petriplan-cancel-link").start()
                 raise FlightError(f"{self._uri}: connection cancelled")
             if self._failed_ev.is_set() and not self._open:
                 self.cf.close_link()
