@@ -14,7 +14,9 @@ while it lasts (consecutive repetitions removed), starting with the observation 
 plan that stops extends it forever with its last letter (the robots stay), as in the seed; a
 plan with a suffix cycle (the trajectories of one period, starting where the prefix ends) gives
 the lasso ``prefix . cycle^omega``.  Instants alone (a robot touching a boundary) are no
-letters.  ``X`` is therefore "at the next change of the observed set".
+letters.  The mission reads this word restricted to the regions it names (repetitions removed
+again, :func:`mission_word`), as the planners do: ``X`` is therefore "at the next change of
+the observed set of the mission's regions"; the verdict's ``word`` keeps every region.
 
 The checks: every trajectory starts at its robot's start, its times never decrease, it stays
 in free space; a cycle starts and ends where the prefix ends; the word satisfies the mission.
@@ -199,6 +201,30 @@ def team_word(
     return word, times
 
 
+def mission_word(
+    spec, prefix: Sequence[tuple[str, ...]], cycle: Sequence[tuple[str, ...]] = ()
+) -> tuple[list[tuple[str, ...]], list[tuple[str, ...]]]:
+    """The word a mission reads: each letter restricted to the mission's propositions, then
+    repetitions removed again (in the cycle, also against the letter before it).  A region the
+    mission does not name is invisible to it, as in the planners' word; without this a robot
+    passing such a region would add a letter and shift every ``X``."""
+    props = getattr(spec, "propositions", None)
+    if props is None:
+        return list(prefix), list(cycle)
+    keep = frozenset(props)
+    seen: list[tuple[str, ...]] = []
+    for x in prefix:
+        y = tuple(n for n in x if n in keep)
+        if not seen or seen[-1] != y:
+            seen.append(y)
+    seen_cycle: list[tuple[str, ...]] = []
+    for x in cycle:
+        y = tuple(n for n in x if n in keep)
+        if (seen_cycle[-1] if seen_cycle else seen[-1] if seen else None) != y:
+            seen_cycle.append(y)
+    return seen, seen_cycle
+
+
 def mission_holds(spec, prefix, cycle=()) -> bool:
     """Evaluate a mission (an :class:`~petriplan.spec.ltl.LtlFormula`, a
     :class:`~petriplan.spec.regex.RegularMission` or an
@@ -310,9 +336,10 @@ def verify_timed(
                 cyc_word.append(x)
         if cyc_word and cyc_word[-1] != word[-1]:
             problems.append("the cycle does not come back to the observation it began with")
-    satisfied = mission_holds(spec, word, cyc_word)
+    seen, seen_cycle = mission_word(spec, word, cyc_word)
+    satisfied = mission_holds(spec, seen, seen_cycle)
     if not satisfied:
-        problems.extend(_explain(spec, word, cyc_word))
+        problems.extend(_explain(spec, seen, seen_cycle))
     return TemporalVerdict(
         ok=not problems,
         spec=text,

@@ -7,9 +7,12 @@ does not parse, and end within its time bound (a ``setitimer`` watchdog in the m
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
-from tests.fuzz_strategies import Case, run_case
+import pytest
+
+from tests.fuzz_strategies import EXAMPLES, Case, run_case
 
 SMALL = """\
 workspace: [0, 0, 10, 10]
@@ -37,3 +40,23 @@ def test_yaml_control_character_is_bad_input(tmp_path):
     out = check(case, tmp_path)
     assert out.code == 2
     assert "scenario.yaml:5" in out.stderr and "U+0000" in out.stderr
+
+
+def test_next_reads_only_the_missions_regions(tmp_path):
+    # the planners' word has the mission's regions only; the verifier read every region, so a
+    # robot crossing Y2 on its way added a letter and 'X Y3' was "fails temporal verification"
+    # (exit 1) although the plan meets it
+    pytest.importorskip("spot")
+    seed = (EXAMPLES / "seed.yaml").read_text(encoding="utf-8")
+    for planner in ("petri", "product"):
+        args = ("--ltl", "X Y3", "--planner", planner, "--out", "@OUT/plan.json", "-q")
+        out = check(Case("plan", "clean", "yaml", seed, args), tmp_path / planner)
+        assert out.code == 0
+        plan = json.loads((tmp_path / planner / "out" / "plan.json").read_text())
+        # the word shows Y2; the mission's word does not, and X Y3 holds on it
+        assert ["Y2"] in plan["temporal"]["word"]
+        again = check(
+            Case("verify", "clean", "yaml", seed, (str(tmp_path / planner / "out" / "plan.json"),)),
+            tmp_path / f"v{planner}",
+        )
+        assert again.code == 0
