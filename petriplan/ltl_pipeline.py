@@ -191,6 +191,18 @@ def centroid_trajectories(
     return tuple(out)
 
 
+def _stay_at_starts(trajectories, idle, starts) -> tuple[Trajectory, ...]:
+    """``trajectories`` with the robots of ``idle`` standing at their starts."""
+    out = list(trajectories)
+    for r in idle:
+        pts = np.asarray(starts[r], dtype=float).reshape(1, -1)
+        st = np.zeros(1, dtype=np.int64)
+        pts.setflags(write=False)
+        st.setflags(write=False)
+        out[r] = Trajectory(pts, st)
+    return tuple(out)
+
+
 def _check_starts(scenario, model: TeamModel, aut: Automaton) -> None:
     """The robots' starts must show the letters of their cells (a start on the boundary of a
     region the mission names would observe something the plan does not know)."""
@@ -263,6 +275,18 @@ def plan_ltl_mission(
         timed = tuple(timed_waypoints(trajs, speed))
         if plan.is_lasso:
             ctr = centroid_trajectories(dec, plan.cycle_runs, None, from_centroids=True)
+            # a robot that moves neither in the prefix nor in the cycle stays at its start
+            idle = [
+                r
+                for r in range(scenario.n_robots)
+                if (plan.runs[r] == plan.runs[r, 0]).all()
+                and (plan.cycle_runs[r] == plan.runs[r, 0]).all()
+            ]
+            trajs, ctr = _stay_at_starts(trajs, idle, scenario.robots), _stay_at_starts(
+                ctr, idle, scenario.robots
+            )
+            paths = tuple(t.points for t in trajs)
+            timed = tuple(timed_waypoints(trajs, speed))
             cyc_paths = tuple(t.points for t in ctr)
             t_end = max(float(t[-1, 0]) for t in timed)
             timed_cyc = []

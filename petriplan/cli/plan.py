@@ -18,6 +18,8 @@ PLOT_SUFFIXES = (".png", ".svg", ".pdf")
 DEFAULT_LAMBDA = 1.0
 DEFAULT_MU = 1000.0
 DEFAULT_FORMULATION = "crossings"
+#: the summary has one line per robot up to this team size, then a line for the whole team
+ROBOT_LINES = 20
 
 
 def refuse(args: argparse.Namespace, flags: dict[str, str], reason: str) -> None:
@@ -157,6 +159,7 @@ def run(args: argparse.Namespace) -> int:
         mip_rel_gap=args.mip_gap,
         threads=args.threads,
         backend=args.solver,
+        progress=None if args.quiet else _progress_printer(),
     )
     if args.ltl is not None or args.regex is not None or args.buchi is not None:
         return _run_temporal(args, scenario, solver, say)
@@ -203,7 +206,7 @@ def run(args: argparse.Namespace) -> int:
     if args.out:
         write_plan(args.out, doc)
     if args.plot:
-        _plot(args.plot, scenario, result.decomposition, result.paths, result.spec_text)
+        _plot(args.plot, scenario, result.decomposition, result.paths, _plot_title(result, plan))
     st = plan.stats
     say(*_model_lines(scenario, result), f"mission   {result.spec_text}")
     if "variables" in st:
@@ -228,14 +231,67 @@ def run(args: argparse.Namespace) -> int:
             f"status    {plan.status.value}: {plan.message}",
             f"verified  {result.verdict.summary()}",
         )
-        for rv in result.verdict.robots:
-            say(
-                f"  robot {rv.index}: length {rv.length:.3g}, visits "
-                f"{', '.join(rv.visited) or '-'}; ends in {', '.join(rv.final) or '-'}"
-            )
+        if result.path_stats is not None:
+            say(_paths_line(result.path_stats))
+        say(*_robot_lines(result.verdict.robots))
     else:
         say(f"status    {plan.status.value}: {plan.message}")
     return _finish(args, plan, say)
+
+
+def _progress_printer():
+    """A :class:`~petriplan.solve.milp.SolveOptions` progress callback: one line on stderr for
+    each report of a long solve (HiGHS reports every 2 s, so short solves print nothing)."""
+    import sys
+
+    def show(p) -> None:
+        parts = [f"{p.seconds:.0f} s"]
+        if p.incumbent is not None:
+            parts.append(f"best {p.incumbent:.6g}")
+        if p.bound is not None:
+            parts.append(f"bound {p.bound:.6g}")
+        if p.gap is not None and p.incumbent is not None:
+            parts.append(f"gap {100 * p.gap:.2f}%")
+        what = f" {p.label}" if p.label else ""
+        print(f"solving  {what}: {', '.join(parts)}", file=sys.stderr, flush=True)
+
+    return show
+
+
+def _paths_line(ps: dict) -> str:
+    """The paths' length against the plan's distance, and who stays put."""
+    return (
+        f"paths     total length {ps['path_length']:.4g}; the plan's distance "
+        f"{ps['plan_distance']:.4g} runs centroid -> edge midpoint -> centroid, the paths "
+        f"start -> crossings -> end ({ps['start_end_offset']:.3g} between starts/ends and "
+        f"centroids); {ps['moving_robots']} robot(s) move, {ps['idle_robots']} stay put"
+    )
+
+
+def _robot_lines(robots) -> list[str]:
+    """One line per robot for small teams; counts by final region for large ones."""
+    if len(robots) <= ROBOT_LINES:
+        return [
+            f"  robot {rv.index}: length {rv.length:.3g}, visits "
+            f"{', '.join(rv.visited) or '-'}; ends in {', '.join(rv.final) or '-'}"
+            for rv in robots
+        ]
+    from collections import Counter
+
+    ends = Counter(", ".join(rv.final) or "-" for rv in robots)
+    lengths = [rv.length for rv in robots]
+    where = "; ".join(f"{n} in {name}" for name, n in sorted(ends.items()))
+    return [
+        f"  {len(robots)} robots: length {min(lengths):.3g} to {max(lengths):.3g} "
+        f"(total {sum(lengths):.4g}); they end {where} (the plan file has every robot)"
+    ]
+
+
+def _plot_title(result, plan) -> str:
+    """The picture's title: the mission, and the status when there is no plan."""
+    if plan.status.has_plan:
+        return result.spec_text
+    return f"{result.spec_text} ({plan.status.value}: no plan, starts only)"
 
 
 def _model_lines(scenario, result) -> tuple[str, str]:
@@ -262,16 +318,17 @@ def _finish(args: argparse.Namespace, plan, say) -> int:
     return EXIT_INFEASIBLE if plan.status == PlanStatus.INFEASIBLE else EXIT_LIMIT
 
 
-def _plot(target, scenario, decomposition, paths, mission: str) -> None:
+def _plot(target, scenario, decomposition, paths, mission: str, cycles=None) -> None:
+    """Draw the plan (``paths`` ``None``: the starts only; ``cycles``: a lasso's suffix)."""
     title = f"{scenario.name}: {mission}"
     if scenario.dim == 3:
         from petriplan.viz.plot3d import plot_plan_3d
 
-        plot_plan_3d(target, scenario, paths, title=title)
+        plot_plan_3d(target, scenario, paths, title=title, cycles=cycles)
     else:
         from petriplan.viz.plot2d import plot_plan
 
-        plot_plan(target, scenario, decomposition, paths, title=title)
+        plot_plan(target, scenario, decomposition, paths, title=title, cycles=cycles)
 
 
 def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
@@ -321,13 +378,13 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
     if args.out:
         write_plan(args.out, ltl_plan_document(result))
     if args.plot:
-        paths = result.paths
-        if paths is not None and result.cycle_paths is not None:  # prefix, then one period
-            import numpy as np
-
-            paths = tuple(
-                np.vstack([a, b[1:]]) for a, b in zip(paths, result.cycle_paths, strict=True)
-            )
-        _plot(args.plot, scenario, result.decomposition, paths, result.spec_text)
+        _plot(
+            args.plot,
+            scenario,
+            result.decomposition,
+            result.paths,
+            _plot_title(result, plan),
+            cycles=result.cycle_paths,
+        )
     say(*_model_lines(scenario, result), *summary_lines(result))
     return _finish(args, plan, say)

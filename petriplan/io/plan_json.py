@@ -95,6 +95,8 @@ def plan_document(result, *, speed: float = 1.0) -> dict[str, Any]:
             robots.append(entry)
     stats = dict(plan.stats)
     stats.update(result.timings)
+    if getattr(result, "path_stats", None) is not None:
+        stats["paths"] = dict(result.path_stats)
     doc = {
         "format": FORMAT,
         "status": plan.status.value,

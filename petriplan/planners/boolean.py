@@ -214,7 +214,7 @@ def _milp_for(
 def solve_at_horizon(model, cf, k, options, forbidden=None, deadline=None, budget=None):
     """Build and solve the MILP for one horizon ``k``: ``(problem, layout, result)``."""
     problem, layout = _milp_for(model, cf, k, options, forbidden)
-    solver = options.solver
+    solver = replace(options.solver, label=f"k = {k}")
     limits = [
         x
         for x in (budget, None if deadline is None else deadline - time.perf_counter())
@@ -401,6 +401,7 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
     # it never gets more than a few seconds
     agg_opts = replace(
         options.solver,
+        label="horizon-free relaxation",
         time_limit_s=min(
             options.relaxation_budget_s, options.solver.time_limit_s or options.relaxation_budget_s
         ),

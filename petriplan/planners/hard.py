@@ -453,7 +453,7 @@ def plan_boolean_hard(
 
     def attempt(s: int):
         problem, layout = build_hard_milp(model, cf, s, forbidden_places=forbidden)
-        solver = options.solver
+        solver = replace(options.solver, label=f"{s} stage(s)")
         if deadline is not None:
             solver = replace(solver, time_limit_s=max(deadline - time.perf_counter(), 1e-3))
         res = solve(problem, solver, _completion(model, cf, layout, hard=True))

@@ -68,7 +68,7 @@ def _finite(v) -> float | None:
     return v if np.isfinite(v) and abs(v) < 1e300 else None
 
 
-def run_interruptible(h, progress=None, interval_s: float = 2.0) -> None:
+def run_interruptible(h, progress=None, interval_s: float = 2.0, label: str = "") -> None:
     """``h.run()``, interruptible: HiGHS solves in its own thread while the main thread waits
     in short slices, so Ctrl-C (or SIGTERM, which the command line turns into a
     KeyboardInterrupt) cancels the solve through HiGHS's interrupt callbacks within a fraction
@@ -91,7 +91,9 @@ def run_interruptible(h, progress=None, interval_s: float = 2.0) -> None:
         last[0] = t
         gap = _finite(d.mip_gap)
         progress(
-            SolveProgress(t, _finite(d.mip_primal_bound), _finite(d.mip_dual_bound), gap)
+            SolveProgress(
+                t, _finite(d.mip_primal_bound), _finite(d.mip_dual_bound), gap, label
+            )
         )
 
     if progress is not None:
@@ -179,7 +181,9 @@ def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
         ]
     t0 = time.perf_counter()
     h.passModel(lp)
-    run_interruptible(h, options.progress if is_mip else None, options.progress_interval_s)
+    run_interruptible(
+        h, options.progress if is_mip else None, options.progress_interval_s, options.label
+    )
     seconds = time.perf_counter() - t0
 
     model_status = h.getModelStatus()

@@ -106,6 +106,8 @@ class SolveProgress:
     incumbent: float | None
     bound: float | None
     gap: float | None
+    #: what is being solved, as the planner named it (``SolveOptions.label``)
+    label: str = ""
 
 
 @dataclass(frozen=True)
@@ -123,6 +125,8 @@ class SolveOptions:
     #: (HiGHS only; from HiGHS's thread: keep it short).  The command line prints it on stderr.
     progress: Callable[[SolveProgress], None] | None = field(default=None, compare=False)
     progress_interval_s: float = 2.0
+    #: what the solve is, for progress reports ("k = 12", "horizon-free relaxation", ...)
+    label: str = ""
 
     def __post_init__(self) -> None:
         if self.time_limit_s is not None and not self.time_limit_s > 0:
