@@ -50,6 +50,7 @@ __all__ = [
     "scenario_from_dict",
     "DECOMPOSITION_METHODS",
     "MAX_COORDINATE",
+    "START_EDGE_BAND",
 ]
 
 DECOMPOSITION_METHODS = ("triangular", "rectangular", "trapezoidal", "polytopal", "grid")
@@ -70,6 +71,10 @@ _DECOMP_KEYS = ("method", "cell_size")
 #: decompositions and the MILP's costs stay far from overflow (1e308), which is what a number
 #: near 1e308 hits; no workspace of ground or aerial robots comes near a million kilometres.
 MAX_COORDINATE = 1e9
+#: a start closer than this (x the workspace's diameter) to a region's boundary is refused: the
+#: verifier observes a region in its interior shrunk by 1e-9 x the diameter, while the planner
+#: puts the robot in a cell on one side, so the two would read the start differently
+START_EDGE_BAND = 1e-7
 
 
 @dataclass(frozen=True)
@@ -513,6 +518,11 @@ def scenario_from_dict(
             else "outside the workspace"
         )
         raise chk.error(f"robots[{i}]", f"the start ({x:g}, {y:g}) is {what}")
+    pts = shapely.points(robots)
+    for rname, poly in zip(names, polys, strict=True):
+        on_edge = shapely.dwithin(poly.boundary, pts, START_EDGE_BAND * scale)
+        for i in np.flatnonzero(on_edge):
+            raise chk.error(f"robots[{i}]", _on_boundary(robots[i], rname))
     robots.setflags(write=False)
 
     radius = chk.optional_nonnegative(data, "robot_radius", 0.0)
@@ -548,6 +558,15 @@ def scenario_from_dict(
         if warnings != list(scenario.warnings):
             scenario = dataclasses.replace(scenario, warnings=tuple(warnings))
     return scenario
+
+
+def _on_boundary(point, region: str) -> str:
+    where = ", ".join(f"{v:g}" for v in point)
+    return (
+        f"the start ({where}) lies on the boundary of region {region}: whether the robot is in "
+        f"{region} is ambiguous (the planner's cell and the verifier could disagree); move the "
+        "start inside or outside the region"
+    )
 
 
 def _short(x: float) -> str:

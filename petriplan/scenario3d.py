@@ -29,7 +29,14 @@ from typing import Any
 
 import numpy as np
 
-from petriplan.scenario import _TOP_KEYS, DecompositionOptions, ScenarioBase, _describe
+from petriplan.scenario import (
+    _TOP_KEYS,
+    START_EDGE_BAND,
+    DecompositionOptions,
+    ScenarioBase,
+    _describe,
+    _on_boundary,
+)
 from petriplan.shapes3d import Prism, diameter, prism_box
 
 __all__ = ["Scenario3D", "scenario3d_from_dict", "CRAZYFLIE_RADIUS_M", "DEFAULT_MARGIN_M"]
@@ -194,6 +201,11 @@ def scenario3d_from_dict(data: Mapping, chk, name: str) -> Scenario3D:
                 "or an obstacle"
             )
         raise chk.error(f"robots[{i}]", f"the start ({x:g}, {y:g}, {z:g}) {what}")
+    band = START_EDGE_BAND * diameter(workspace.bounds)
+    for rname, pr in zip(names, prisms, strict=True):
+        on_edge = pr.covers_points(robots, band) & ~pr.contains_points(robots, band)
+        for i in np.flatnonzero(on_edge):
+            raise chk.error(f"robots[{i}]", _on_boundary(robots[i], rname))
     warnings = []
     ws_plan, _ = scen.inflated(scen.clearance)
     if ws_plan.is_empty:  # pragma: no cover - a start inside it was checked above
