@@ -29,6 +29,7 @@ import io
 import json
 import math
 import os
+import shutil
 import signal
 import time
 import warnings
@@ -103,12 +104,15 @@ def random_scenario(draw) -> dict:
     def box2():
         x0, x1 = sorted([draw(coord) * w, draw(coord) * w])
         y0, y1 = sorted([draw(coord) * h, draw(coord) * h])
+        x1, y1 = max(x1, x0 + 0.01 * w), max(y1, y0 + 0.01 * h)
         return [round(x0, 3), round(y0, 3), round(x1, 3), round(y1, 3)]
 
     def shape2():
         if draw(st.booleans()):
             return {"box": box2()}
-        return [point2() for _ in range(draw(st.integers(3, 5)))]
+        pts = [point2() for _ in range(draw(st.integers(3, 5)))]
+        cx, cy = sum(p[0] for p in pts) / len(pts), sum(p[1] for p in pts) / len(pts)
+        return sorted(pts, key=lambda p: math.atan2(p[1] - cy, p[0] - cx))  # star-shaped
 
     doc: dict[str, Any] = {"name": "random"}
     if dim == 2:
@@ -412,8 +416,8 @@ def _names_for(doc: Any) -> list[str]:
     return names or ["A"]
 
 
-def _junk_or(draw, names: list[str]) -> str:
-    if draw(st.integers(0, 5)) == 0:
+def _junk_or(draw, names: list[str], junk: bool) -> str:
+    if junk and draw(st.integers(0, 5)) == 0:
         return draw(st.sampled_from(JUNK_NAMES))
     return draw(st.sampled_from(names))
 
@@ -424,69 +428,69 @@ def _spaced(draw, *parts: str) -> str:
 
 
 @st.composite
-def boolean_formula(draw, names: list[str], depth: int = 3) -> str:
+def boolean_formula(draw, names: list[str], depth: int = 3, junk: bool = True) -> str:
     """A Boolean mission: ``! & | -> <->``, ``final(...)``, constants, parentheses."""
     if depth <= 0 or draw(st.integers(0, 2)) == 0:
         kind = draw(st.sampled_from(("name", "name", "final", "const")))
         if kind == "const":
             return draw(st.sampled_from(("true", "false")))
-        n = _junk_or(draw, names)
+        n = _junk_or(draw, names, junk)
         return f"final({n})" if kind == "final" else n
     op = draw(st.sampled_from(("!", "&", "|", "->", "<->", "()")))
     if op == "!":
-        return "!" + draw(boolean_formula(names, depth - 1))
+        return "!" + draw(boolean_formula(names, depth - 1, junk))
     if op == "()":
-        return "(" + draw(boolean_formula(names, depth - 1)) + ")"
-    left = draw(boolean_formula(names, depth - 1))
-    right = draw(boolean_formula(names, depth - 1))
+        return "(" + draw(boolean_formula(names, depth - 1, junk)) + ")"
+    left = draw(boolean_formula(names, depth - 1, junk))
+    right = draw(boolean_formula(names, depth - 1, junk))
     return _spaced(draw, left, op, right)
 
 
 @st.composite
-def ltl_formula(draw, names: list[str], depth: int = 3) -> str:
+def ltl_formula(draw, names: list[str], depth: int = 3, junk: bool = True) -> str:
     """An LTL mission in Spot's syntax; region names sometimes quoted."""
     if depth <= 0 or draw(st.integers(0, 2)) == 0:
         if draw(st.integers(0, 6)) == 0:
             return draw(st.sampled_from(("true", "false", "1", "0")))
-        n = _junk_or(draw, names)
+        n = _junk_or(draw, names, junk)
         return f'"{n}"' if draw(st.integers(0, 3)) == 0 else n
     op = draw(
         st.sampled_from(("!", "G", "F", "X", "()", "&", "|", "->", "<->", "U", "R", "W", "M"))
     )
     if op in ("!", "G", "F", "X"):
-        return f"{op} " + draw(ltl_formula(names, depth - 1))
+        return f"{op} " + draw(ltl_formula(names, depth - 1, junk))
     if op == "()":
-        return "(" + draw(ltl_formula(names, depth - 1)) + ")"
-    left = draw(ltl_formula(names, depth - 1))
-    right = draw(ltl_formula(names, depth - 1))
+        return "(" + draw(ltl_formula(names, depth - 1, junk)) + ")"
+    left = draw(ltl_formula(names, depth - 1, junk))
+    right = draw(ltl_formula(names, depth - 1, junk))
     return f"({left}) {op} ({right})" if draw(st.booleans()) else _spaced(draw, left, op, right)
 
 
 @st.composite
-def regex_formula(draw, names: list[str], depth: int = 3) -> str:
+def regex_formula(draw, names: list[str], depth: int = 3, junk: bool = True) -> str:
     """A regular mission: ``;`` ``|`` postfix ``* + ? {n} {n,} {n,m}``, ``[pred]``, ``.``."""
     if depth <= 0 or draw(st.integers(0, 2)) == 0:
         kind = draw(st.sampled_from(("name", "not", "pred", "dot", "const")))
         if kind == "name":
-            return _junk_or(draw, names)
+            return _junk_or(draw, names, junk)
         if kind == "not":
-            return "!" + _junk_or(draw, names)
+            return "!" + _junk_or(draw, names, junk)
         if kind == "pred":
-            return "[" + draw(boolean_formula(names, 1)).replace("final", "F") + "]"
+            return "[" + draw(boolean_formula(names, 1, junk)).replace("final(", "(") + "]"
         if kind == "dot":
             return "."
         return draw(st.sampled_from(("true", "false")))
     op = draw(st.sampled_from((";", ";", "|", "post", "()")))
     if op == "post":
-        inner = draw(regex_formula(names, depth - 1))
-        n = draw(st.sampled_from((0, 1, 2, 3, 10, 6000)))
+        inner = draw(regex_formula(names, depth - 1, junk))
+        n = draw(st.sampled_from((0, 1, 2, 3, 10, 6000) if junk else (0, 1, 2, 3)))
         m = draw(st.sampled_from((1, 2, 5, 4)))
         post = draw(st.sampled_from(("*", "+", "?", f"{{{n}}}", f"{{{n},}}", f"{{{n},{m}}}")))
         return f"({inner}){post}"
     if op == "()":
-        return "(" + draw(regex_formula(names, depth - 1)) + ")"
-    left = draw(regex_formula(names, depth - 1))
-    right = draw(regex_formula(names, depth - 1))
+        return "(" + draw(regex_formula(names, depth - 1, junk)) + ")"
+    left = draw(regex_formula(names, depth - 1, junk))
+    right = draw(regex_formula(names, depth - 1, junk))
     return _spaced(draw, left, op, right)
 
 
@@ -514,7 +518,7 @@ def formula_text_mutation(draw, text: str) -> str:
 
 
 @st.composite
-def hoa_text(draw, names: list[str]) -> str:
+def hoa_text(draw, names: list[str], hostile: bool = True) -> str:
     """A Büchi automaton in HOA, from Spot's translation of a random LTL mission, sometimes
     damaged; without Spot a small hand-written automaton."""
     try:
@@ -523,7 +527,7 @@ def hoa_text(draw, names: list[str]) -> str:
         spot = None
     text = None
     if spot is not None:
-        f = draw(ltl_formula([n for n in names if n.isidentifier()] or ["A"], 2))
+        f = draw(ltl_formula([n for n in names if n.isidentifier()] or ["A"], 2, hostile))
         with contextlib.suppress(Exception):
             text = spot.translate(f, "BA", "sbacc").to_str("hoa")
     if text is None:
@@ -533,7 +537,9 @@ def hoa_text(draw, names: list[str]) -> str:
             "Acceptance: 1 Inf(0)\n--BODY--\nState: 0\n[!0] 0\n[0] 1\n"
             "State: 1 {0}\n[t] 1\n--END--\n"
         )
-    kind = draw(st.sampled_from(("none", "none", "truncate", "junk-ap", "states")))
+    kind = "none"
+    if hostile:
+        kind = draw(st.sampled_from(("none", "truncate", "junk-ap", "states")))
     if kind == "truncate":
         return text[: draw(st.integers(0, len(text)))]
     if kind == "junk-ap":
@@ -548,93 +554,129 @@ def hoa_text(draw, names: list[str]) -> str:
 
 OUT = "@OUT"  # stands for the case's output folder
 HOA = "@HOA"  # stands for the case's automaton file
+PLAN = "@PLAN"  # verify: the plan file (written by the case's plan step, perhaps damaged)
 
-_SIZES = ("0.5", "1", "2", "3.7", "0", "-1", "1e-9", "nan", "inf", "1e308", "abc")
-_RADII = ("0", "0.05", "0.3", "5", "1e9", "nan", "-1")
-
-
-def _maybe(draw, flag: str, values, p: int = 4) -> list[str]:
-    """``[flag, value]`` once in ``p`` draws."""
-    if draw(st.integers(0, p - 1)) != 0:
-        return []
-    return [flag, str(draw(st.sampled_from(values)))]
+#: option values: (values a careful user gives, hostile ones)
+_SIZES = (("0.5", "1", "2", "3.7"), ("0", "-1", "1e-9", "nan", "inf", "1e308", "abc"))
+_MAX_CELLS = (("3000", "20000"), ("1", "50", "600", "0", "-5", "1e12"))
+_RADII = (("0", "0.05", "0.2"), ("5", "1e9", "nan", "-1"))
+_SMOOTH = (("midpoint", "l1", "l2sq", "linf", "euclid"), ("L1", ""))
 
 
-def _decomposition_args(draw) -> list[str]:
-    args = _maybe(
-        draw,
-        "--decomposition",
-        ("triangular", "rectangular", "trapezoidal", "polytopal", "grid", "hex"),
-        2,
-    )
-    if draw(st.integers(0, 2)) == 0:
-        args += ["--cell-size", draw(st.sampled_from(_SIZES))]
-    # a small cell bound keeps fine grids quick; sometimes the default (200,000) is left
-    args += _maybe(
-        draw,
-        "--max-cells",
-        ("1", "50", "600", "3000", "3000", "0", "-5"),
-        1 if draw(st.integers(0, 9)) else 100,
-    )
-    return args
+class _Options:
+    """Draws options for one case: in a clean case only values and combinations the command
+    accepts (so that most reach the planner), in a hostile one anything."""
+
+    def __init__(self, draw, hostile: bool):
+        self.draw, self.hostile = draw, hostile
+        #: hostile values left to give: one or two a case, so that the others still matter
+        self.budget = draw(st.integers(1, 2)) if hostile else 0
+
+    def value(self, values: tuple[tuple, tuple]) -> str:
+        good, bad = values
+        if self.budget and bad and self.draw(st.integers(0, 3)) == 0:
+            self.budget -= 1
+            return str(self.draw(st.sampled_from(bad)))
+        return str(self.draw(st.sampled_from(good)))
+
+    def maybe(self, flag: str, values: tuple[tuple, tuple], p: int = 4, allowed=True) -> list[str]:
+        """``[flag, value]`` once in ``p`` draws (in a clean case only where ``allowed``)."""
+        if not allowed:  # a combination the command refuses: hostile cases only
+            if not (self.budget and self.draw(st.integers(0, 3)) == 0):
+                return []
+            self.budget -= 1
+        elif self.draw(st.integers(0, p - 1)) != 0:
+            return []
+        return [flag, self.value(values)]
+
+    def decomposition(self) -> list[str]:
+        methods = (("triangular", "rectangular", "trapezoidal", "polytopal", "grid"), ("hex",))
+        args = self.maybe("--decomposition", methods, 2)
+        gridded = len(args) == 2 and args[1] in ("rectangular", "grid")
+        args += self.maybe("--cell-size", _SIZES, 2, allowed=gridded)
+        # a small cell bound keeps fine grids quick; now and then the default (200,000)
+        args += self.maybe("--max-cells", _MAX_CELLS, 1 if self.draw(st.integers(0, 9)) else 100)
+        return args
 
 
 @st.composite
-def plan_args(draw, names: list[str]) -> tuple[list[str], str | None]:
-    """Options of ``plan`` (the mission first) and the automaton text of ``--buchi``."""
+def plan_args(
+    draw, names: list[str], hostile: bool, bad_formula: bool = False, has_spec: bool = True
+) -> tuple[list[str], str | None]:
+    """Options of ``plan`` (the mission first) and the automaton text of ``--buchi``;
+    ``hostile``: one or two bad options, ``bad_formula``: junk names and damaged text."""
+    o = _Options(draw, hostile)
     args: list[str] = []
     hoa = None
     mission = draw(st.sampled_from(("scenario", "spec", "spec", "ltl", "regex", "buchi")))
+    if mission == "scenario" and not (has_spec or hostile):
+        mission = "spec"
+    damage = formula_text_mutation if bad_formula else st.just
     if mission == "spec":
-        args += ["--spec", draw(boolean_formula(names).flatmap(formula_text_mutation))]
+        args += ["--spec", draw(boolean_formula(names, junk=bad_formula).flatmap(damage))]
     elif mission == "ltl":
-        args += ["--ltl", draw(ltl_formula(names).flatmap(formula_text_mutation))]
+        args += ["--ltl", draw(ltl_formula(names, junk=bad_formula).flatmap(damage))]
     elif mission == "regex":
-        args += ["--regex", draw(regex_formula(names).flatmap(formula_text_mutation))]
+        args += ["--regex", draw(regex_formula(names, junk=bad_formula).flatmap(damage))]
     elif mission == "buchi":
-        hoa = draw(hoa_text(names))
+        hoa = draw(hoa_text(names, bad_formula))
         args += ["--buchi", HOA]
-    args += _maybe(
-        draw, "--planner", ("petri", "product"), 3 if mission in ("ltl", "regex", "buchi") else 12
-    )
-    args += _decomposition_args(draw)
-    args += _maybe(draw, "--smooth", ("midpoint", "l1", "l2sq", "linf", "euclid"))
-    args += _maybe(draw, "--radius", _RADII, 6)
-    args += _maybe(draw, "--speed", ("1", "0.5", "0", "-1", "1e308", "nan"), 8)
-    args += _maybe(draw, "--k", ("1", "2", "5", "40", "0"), 5)
-    args += _maybe(draw, "--k-max", ("1", "3", "10"), 6)
-    args += ["--time-limit", draw(st.sampled_from((TIME_LIMIT,) * 5 + ("0.5", "0", "nan")))]
-    args += _maybe(draw, "--mip-gap", ("0", "0.1", "1", "5", "nan"), 8)
-    args += _maybe(draw, "--threads", ("1", "0"), 8)
-    args += _maybe(draw, "--lambda", ("0", "1", "1e9", "-1"), 8)
-    args += _maybe(draw, "--mu", ("0", "1000", "1e12"), 8)
-    args += _maybe(draw, "--formulation", ("crossings", "entries", "seed"), 6)
-    args += _maybe(draw, "--solver", ("highs", "scipy"), 6)
-    args += _maybe(draw, "--collisions", ("soft", "hard"), 4)
-    args += _maybe(draw, "--stages", ("1", "2", "3"), 6)
-    out = draw(st.sampled_from(("plan.json",) * 6 + ("-", "plan.txt", "none", "sub/plan.json", "")))
+    temporal = mission in ("ltl", "regex", "buchi")
+    args += o.maybe("--planner", (("petri", "product"), ()), 3, allowed=temporal)
+    product = "product" in args
+    hard = not temporal and draw(st.integers(0, 3)) == 0
+    if hard or hostile:
+        args += o.maybe("--collisions", (("hard",), ("soft",)), 1 if hard else 6)
+    args += o.decomposition()
+    args += o.maybe("--smooth", _SMOOTH, 3, allowed=not temporal)
+    args += o.maybe("--radius", _RADII, 6)
+    args += o.maybe("--speed", (("1", "0.5"), ("0", "-1", "1e308", "nan")), 8)
+    soft = not temporal and not hard
+    args += o.maybe("--k", (("1", "2", "5", "40"), ("0", "1.5")), 5, allowed=soft or temporal)
+    args += o.maybe("--k-max", (("1", "3", "10"), ("0",)), 6, allowed=soft or temporal)
+    args += ["--time-limit", o.value(((TIME_LIMIT,), ("0.5", "0", "nan", "-2")))]
+    milp = not product
+    args += o.maybe("--mip-gap", (("0", "0.1", "0.5"), ("1", "5", "nan")), 8, allowed=milp)
+    args += o.maybe("--lambda", (("0", "1", "1e3"), ("-1", "1e9")), 8, allowed=milp and not hard)
+    args += o.maybe("--mu", (("0", "1000"), ("1e12",)), 8, allowed=milp and not hard)
+    args += o.maybe("--formulation", (("crossings", "entries", "seed"), ()), 6, allowed=soft)
+    solver = o.maybe("--solver", (("highs", "scipy"), ()), 6, allowed=milp)
+    args += solver
+    args += o.maybe("--threads", (("1",), ("0", "64")), 8, allowed=milp and "scipy" not in solver)
+    args += o.maybe("--stages", (("1", "2", "3"), ("0",)), 4, allowed=hard)
+    outs = (("plan.json",) * 6 + ("-", "none"), ("plan.txt", "sub/plan.json", ""))
+    out = o.value(outs)
     if out != "none":
         args += ["--out", out if out in ("-", "") else f"{OUT}/{out}"]
     if draw(st.integers(0, 14)) == 0:
-        args += ["--plot", draw(st.sampled_from((f"{OUT}/p.svg", f"{OUT}/p.gif", "-")))]
+        args += ["--plot", o.value(((f"{OUT}/p.svg",), (f"{OUT}/p.gif", "-")))]
     if draw(st.integers(0, 3)):
         args.append("-q")
     return args, hoa
 
 
-@st.composite
-def route_args(draw, doc: Any) -> list[str]:
-    """Options of ``route``: points inside, outside, in obstacles, not numbers."""
+def _extent(doc: Any) -> tuple[float, float]:
+    """A 2D workspace's width and height (10 x 10 when the document does not say)."""
     ws = doc.get("workspace") if isinstance(doc, dict) else None
     try:
-        w, h = float(ws[-2] if len(ws) == 4 else ws[3]), float(ws[-1] if len(ws) == 4 else ws[4])
+        w, h = float(ws[2]) - float(ws[0]), float(ws[3]) - float(ws[1])
     except (TypeError, ValueError, IndexError, KeyError):
-        w, h = 10.0, 10.0
-    if not (math.isfinite(w) and math.isfinite(h)) or max(abs(w), abs(h)) > 1e9:
-        w, h = 10.0, 10.0
+        return 10.0, 10.0
+    if not (math.isfinite(w) and math.isfinite(h)) or not (0 < w < 1e9 and 0 < h < 1e9):
+        return 10.0, 10.0
+    return w, h
+
+
+@st.composite
+def route_args(draw, doc: Any, hostile: bool) -> list[str]:
+    """Options of ``route``: points inside (or, hostile, outside, at a corner, not numbers)."""
+    o = _Options(draw, hostile)
+    w, h = _extent(doc)
 
     def point() -> list[str]:
-        kind = draw(st.sampled_from(("in", "in", "in", "out", "nan", "edge")))
+        kind = draw(
+            st.sampled_from(("in", "in", "in", "out", "nan", "edge") if hostile else ("in",))
+        )
         if kind == "out":
             return [str(w * 3), str(-h)]
         if kind == "nan":
@@ -648,14 +690,14 @@ def route_args(draw, doc: Any) -> list[str]:
     if draw(st.integers(0, 2)):
         args += ["--from", *point()]
     args += ["--to", *point()]
-    args += _decomposition_args(draw)
-    args += _maybe(draw, "--cost", ("hops", "centroid", "edge-midpoint", "portals"), 2)
-    args += _maybe(draw, "--smooth", ("midpoint", "l1", "l2sq", "linf", "euclid"), 3)
-    args += _maybe(draw, "--radius", _RADII, 5)
+    args += o.decomposition()
+    args += o.maybe("--cost", (("hops", "centroid", "edge-midpoint", "portals"), ()), 2)
+    args += o.maybe("--smooth", _SMOOTH, 3)
+    args += o.maybe("--radius", _RADII, 5)
     if draw(st.integers(0, 4)) == 0:
-        args += ["--robot", draw(st.sampled_from(("unicycle", "car")))]
-        args += _maybe(draw, "--speed", ("1", "0.3", "0", "1e9"), 3)
-    out = draw(st.sampled_from(("route.json", "route.json", "-", "none")))
+        args += ["--robot", o.value((("unicycle", "car"), ("bike",)))]
+        args += o.maybe("--speed", (("1", "0.3"), ("0", "1e9")), 3)
+    out = o.value((("route.json", "route.json", "-", "none"), ("route.yaml",)))
     if out != "none":
         args += ["--out", out if out == "-" else f"{OUT}/{out}"]
     if draw(st.integers(0, 3)):
@@ -663,16 +705,10 @@ def route_args(draw, doc: Any) -> list[str]:
     return args
 
 
+HOSTILE_TARGETS = ("document", "text", "options", "formula")
+
 #: how ``verify`` gets its plan file: written by ``plan`` first (then perhaps damaged)
-PLAN_MUTATIONS = (
-    "none",
-    "none",
-    "drop-key",
-    "swap-type",
-    "extreme-number",
-    "truncate",
-    "other-scenario",
-)
+PLAN_MUTATIONS = ("drop-key", "swap-type", "extreme-number", "truncate", "other-scenario")
 
 
 @dataclass(frozen=True)
@@ -681,7 +717,9 @@ class Case:
     (``@OUT``, ``@HOA`` are filled in by :func:`run_case`)."""
 
     command: str
-    kind: str  # the document's mutation, then its text's: "extreme-number/none"
+    #: what is hostile: "clean", a document mutation ("extreme-number"), a text mutation
+    #: ("truncate"), "options", "formula", or two of these joined by "+"
+    kind: str
     fmt: str  # "yaml" or "json"
     document: str
     args: tuple[str, ...]
@@ -691,24 +729,34 @@ class Case:
     plan_mutation: str = "none"
     plan_seed: int = 0
 
-    def argv(self, scenario: str, out: str, hoa: str) -> list[str]:
-        fill = [a.replace(OUT, out).replace(HOA, hoa) for a in self.args]
+    def argv(self, scenario: str, out: str, hoa: str, plan: str = "") -> list[str]:
+        fill = [a.replace(OUT, out).replace(HOA, hoa).replace(PLAN, plan) for a in self.args]
         return [self.command, scenario, *fill]
 
     def describe(self) -> str:
-        return f"{self.command} [{self.kind}] {' '.join(self.args)}"
+        plan = f" (plan {' '.join(self.plan_args)}; {self.plan_mutation})" if self.plan_args else ""
+        return f"{self.command} [{self.kind}] {' '.join(self.args)}{plan}"
 
 
 @st.composite
 def cases(draw, commands=("plan", "plan", "plan", "route", "verify")) -> Case:
-    """A whole case: a base document (an example or a random one), mutated, as text, with
-    arguments for one command."""
-    base = draw(st.sampled_from(BASE_NAMES + ("random", "random", "random")))
+    """A whole case: a base document (an example or a random one), for half of the cases
+    mutated (its data, then its text), with options for one command."""
+    base = draw(st.sampled_from(BASE_NAMES + ("random",) * 4))
     doc = draw(random_scenario()) if base == "random" else EXAMPLE_DOCS[base]
-    kind = draw(st.sampled_from(MUTATIONS + ("none",) * 4))
+    # half of the cases are clean; the others hostile in one place (two, now and then)
+    target = draw(st.sampled_from(("clean",) * 5 + ("document", "text", "options", "formula")))
+    hostile = {target} | (
+        {draw(st.sampled_from(HOSTILE_TARGETS))}
+        if target != "clean" and draw(st.integers(0, 4)) == 0
+        else set()
+    )
+    kind = "none"
+    if "document" in hostile:
+        kind = draw(st.sampled_from(MUTATIONS[1:]))
     doc = draw(mutated_document(doc, kind))
     fmt = draw(st.sampled_from(("yaml", "yaml", "json")))
-    tkind = draw(st.sampled_from(TEXT_MUTATIONS + ("none",) * 10))
+    tkind = draw(st.sampled_from(TEXT_MUTATIONS[1:])) if "text" in hostile else "none"
     if tkind in ("python-tag", "anchor-merge", "alias-many", "tabs") and fmt == "json":
         fmt = "yaml"
     text = draw(mutated_text(to_text(doc, fmt), tkind, fmt))
@@ -718,23 +766,31 @@ def cases(draw, commands=("plan", "plan", "plan", "route", "verify")) -> Case:
     plan_argv: tuple[str, ...] = ()
     pmut = "none"
     if command == "plan":
-        args, hoa = draw(plan_args(names))
+        has_spec = isinstance(doc, dict) and "spec" in doc
+        args, hoa = draw(plan_args(names, "options" in hostile, "formula" in hostile, has_spec))
     elif command == "route":
-        args = draw(route_args(doc))
+        args = draw(route_args(doc, "options" in hostile))
     else:
         temporal = draw(st.integers(0, 3)) == 0
+        has_spec = isinstance(doc, dict) and "spec" in doc
         if temporal:
-            plan_argv = ("--ltl", draw(ltl_formula(names, 2)))
+            plan_argv = ("--ltl", draw(ltl_formula(names, 2, junk=False)))
+        elif draw(st.integers(0, 2)) == 0 or not has_spec:
+            plan_argv = ("--spec", draw(boolean_formula(names, 2, junk=False)))
         plan_argv += ("--time-limit", TIME_LIMIT, "-q", "--out", f"{OUT}/plan.json")
-        pmut = draw(st.sampled_from(PLAN_MUTATIONS))
-        args = [f"{OUT}/plan.json"]
-        if draw(st.integers(0, 2)) == 0:
-            args += ["--spec", draw(boolean_formula(names, 2).flatmap(formula_text_mutation))]
+        if "options" in hostile:
+            pmut = draw(st.sampled_from(PLAN_MUTATIONS))
+        args = [PLAN]
+        bad = "formula" in hostile
+        if draw(st.integers(0, 2)) == 0 and (bad or not temporal):
+            damage = formula_text_mutation if bad else st.just
+            args += ["--spec", draw(boolean_formula(names, 2, bad).flatmap(damage))]
         if draw(st.booleans()):
             args.append("-q")
+    labels = [kind if t == "document" else tkind if t == "text" else t for t in sorted(hostile)]
     return Case(
         command=command,
-        kind=f"{kind}/{tkind}",
+        kind="+".join(labels) or "clean",
         fmt=fmt,
         document=text,
         args=tuple(args),
@@ -787,7 +843,7 @@ def watchdog(bound_s: float):
         signal.signal(signal.SIGALRM, previous)
 
 
-def _mutate_plan(path: Path, kind: str, seed: int, other: str | None) -> None:
+def _mutate_plan(path: Path, kind: str, seed: int) -> None:
     """Damage the plan file written by the case's ``plan`` step (deterministic in ``seed``)."""
     import random
 
@@ -879,8 +935,11 @@ def run_case(case: Case, folder: Path, bound_s: float = 30.0) -> Outcome:
         code, so, se, fired, raw, seconds = _call(["plan", str(src), *pre], bound_s)
         if fired or code not in ALLOWED_CODES:
             problems.append(f"the plan step ended with {code}: {se.strip()[-300:]}")
-        _mutate_plan(out / "plan.json", case.plan_mutation, case.plan_seed, None)
-    argv = case.argv(str(scenario), str(out), str(hoa))
+        written = out / "plan.json"
+        if written.exists():  # the damaged copy goes with the inputs
+            shutil.move(written, inputs / "plan.json")
+        _mutate_plan(inputs / "plan.json", case.plan_mutation, case.plan_seed)
+    argv = case.argv(str(scenario), str(out), str(hoa), str(inputs / "plan.json"))
     code, so, se, fired, raw2, sec = _call(argv, bound_s)
     seconds += sec
     raw += raw2
