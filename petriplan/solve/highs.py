@@ -73,7 +73,9 @@ def run_interruptible(h, progress=None, interval_s: float = 2.0, label: str = ""
     in short slices, so Ctrl-C (or SIGTERM, which the command line turns into a
     KeyboardInterrupt) cancels the solve through HiGHS's interrupt callbacks within a fraction
     of a second and is then raised.  ``progress`` is called with a
-    :class:`~petriplan.solve.milp.SolveProgress` at most every ``interval_s`` of a MILP solve.
+    :class:`~petriplan.solve.milp.SolveProgress` after ``interval_s`` of a solve, then at
+    intervals growing by half each time (30 s at most): branch and bound reports its incumbent,
+    bound and gap, an LP its time.
     Outside the main thread (no signals arrive there) the solve simply runs."""
     from petriplan.solve.milp import SolveProgress
 
@@ -81,14 +83,22 @@ def run_interruptible(h, progress=None, interval_s: float = 2.0, label: str = ""
         h.run()
         return
     h.HandleUserInterrupt = True
+    start = time.perf_counter()  # HiGHS's running_time is not set in every callback
     last = [0.0]
+    gaps = [interval_s]  # the wait between reports grows by half each time, to 30 s at most
 
-    def report(event) -> None:
-        d = event.data_out
-        t = float(d.running_time)
-        if t - last[0] < interval_s:
-            return
+    def due(t: float) -> bool:
+        if t - last[0] < gaps[0]:
+            return False
         last[0] = t
+        gaps[0] = min(1.5 * gaps[0], max(30.0, interval_s))
+        return True
+
+    def report(event) -> None:  # branch and bound: incumbent, bound and gap
+        d = event.data_out
+        t = time.perf_counter() - start
+        if not due(t):
+            return
         gap = _finite(d.mip_gap)
         progress(
             SolveProgress(
@@ -96,8 +106,18 @@ def run_interruptible(h, progress=None, interval_s: float = 2.0, label: str = ""
             )
         )
 
+    def report_lp(event) -> None:  # an LP (alone, or a MILP's root): no incumbent yet
+        t = time.perf_counter() - start
+        if not due(t):
+            return
+        progress(SolveProgress(t, None, None, None, f"{label} (LP)" if label else "LP"))
+
+    lp_events = (h.cbSimplexInterrupt, h.cbIpmInterrupt)
     if progress is not None:
         h.cbMipInterrupt += report
+        h.cbMipLogging += report
+        for cb in lp_events:
+            cb += report_lp
     try:
         h.startSolve()
         try:
@@ -112,6 +132,9 @@ def run_interruptible(h, progress=None, interval_s: float = 2.0, label: str = ""
     finally:
         if progress is not None:
             h.cbMipInterrupt -= report
+            h.cbMipLogging -= report
+            for cb in lp_events:
+                cb -= report_lp
         h.HandleUserInterrupt = False
 
 
@@ -181,9 +204,7 @@ def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
         ]
     t0 = time.perf_counter()
     h.passModel(lp)
-    run_interruptible(
-        h, options.progress if is_mip else None, options.progress_interval_s, options.label
-    )
+    run_interruptible(h, options.progress, options.progress_interval_s, options.label)
     seconds = time.perf_counter() - t0
 
     model_status = h.getModelStatus()
