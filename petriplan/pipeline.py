@@ -274,6 +274,13 @@ def plan_mission(
         plan = plan_boolean_hard(model, plan_formula, hard_options)
     else:
         plan = plan_boolean(model, plan_formula, options)
+    if plan_formula is not formula:  # say the user's mission, and what the radius did to it
+        grown = sorted(
+            {a.region[: -len(_BODY)] for a in _atoms(plan_formula) if a.region.endswith(_BODY)}
+        )
+        message = plan.message.replace(format_formula(plan_formula), format_formula(formula))
+        message += f"; bodies of radius {margin:g} kept off {', '.join(grown)} where forbidden"
+        plan = dataclasses.replace(plan, message=message)
     t3 = time.perf_counter()
     paths = verdict = trajectories = path_stats = None
     smooth_seconds = 0.0
