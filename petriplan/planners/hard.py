@@ -403,7 +403,8 @@ def plan_boolean_hard(
         who = np.flatnonzero(model.robot_places == p)
         raise InputError(
             f"robots {who[0]} and {who[1]} start in the same cell {p}: hard collision avoidance "
-            "needs one robot a cell (use smaller cells)",
+            "needs one robot a cell: use smaller cells, e.g. the rectangular or grid "
+            "decomposition with a small cell size (--decomposition grid --cell-size L)",
             field="robots",
         )
     cf = to_clauses(spec)
