@@ -94,16 +94,23 @@ EXTREME_NUMBERS = (
 def random_scenario(draw) -> dict:
     """A small, mostly valid 2D or 3D scenario: boxes and triangles in a box workspace."""
     dim = draw(st.sampled_from((2, 2, 2, 3)))
-    w = draw(st.sampled_from((1.0, 4.0, 10.0, 20.0)))
-    h = draw(st.sampled_from((1.0, 4.0, 10.0)))
+    w = draw(st.sampled_from((1.0, 4.0, 10.0, 20.0) if dim == 2 else (2.0, 4.0)))
+    h = draw(st.sampled_from((1.0, 4.0, 10.0) if dim == 2 else (2.0, 4.0)))
     coord = st.floats(0, 1, allow_nan=False).map(lambda t: round(t, 3))
+
+    # starts off the 1e-3 lattice of the shapes' corners, so rarely on an edge
+    start = st.floats(0.01, 0.99, allow_nan=False).map(lambda t: round(t, 3) + 0.00037)
 
     def point2():
         return [round(draw(coord) * w, 3), round(draw(coord) * h, 3)]
 
+    def start2():
+        return [round(draw(start) * w, 5), round(draw(start) * h, 5)]
+
     def box2():
         x0, x1 = sorted([draw(coord) * w, draw(coord) * w])
         y0, y1 = sorted([draw(coord) * h, draw(coord) * h])
+        x0, y0 = min(x0, 0.99 * w), min(y0, 0.99 * h)
         x1, y1 = max(x1, x0 + 0.01 * w), max(y1, y0 + 0.01 * h)
         return [round(x0, 3), round(y0, 3), round(x1, 3), round(y1, 3)]
 
@@ -118,31 +125,52 @@ def random_scenario(draw) -> dict:
     if dim == 2:
         doc["workspace"] = [0, 0, w, h]
         doc["obstacles"] = [shape2() for _ in range(draw(st.integers(0, 2)))]
-        names = draw(st.lists(st.sampled_from(("A", "B", "C", "D", "y1")), max_size=4, unique=True))
+        names = draw(
+            st.lists(
+                st.sampled_from(("A", "B", "C", "D", "y1")), min_size=1, max_size=4, unique=True
+            )
+        )
         doc["regions"] = {n: shape2() for n in names}
-        doc["robots"] = [point2() for _ in range(draw(st.integers(1, 3)))]
+        doc["robots"] = [start2() for _ in range(draw(st.integers(1, 3)))]
     else:
         d = draw(st.sampled_from((1.0, 2.0)))
+        # drones keep their radius and a margin from the walls: starts well inside
+        inner = st.floats(0.2, 0.8).map(lambda t: round(t, 3) + 0.00037)
 
         def box3():
             b = box2()
             z0, z1 = sorted([draw(coord) * d, draw(coord) * d])
+            z0 = min(z0, 0.99 * d)
+            z1 = max(z1, z0 + 0.01 * d)
             return {"box": [b[0], b[1], round(z0, 3), b[2], b[3], round(z1, 3)]}
 
         doc["workspace"] = [0, 0, 0, w, h, d]
         doc["obstacles"] = [box3() for _ in range(draw(st.integers(0, 1)))]
-        names = draw(st.lists(st.sampled_from(("A", "B", "C")), max_size=3, unique=True))
+        names = draw(
+            st.lists(st.sampled_from(("A", "B", "C")), min_size=1, max_size=3, unique=True)
+        )
         doc["regions"] = {n: box3() for n in names}
         doc["robots"] = [
-            point2() + [round(draw(coord) * d, 3)] for _ in range(draw(st.integers(1, 3)))
+            [round(draw(inner) * w, 5), round(draw(inner) * h, 5), round(draw(inner) * d, 5)]
+            for _ in range(draw(st.integers(1, 3)))
         ]
+    if dim == 2 and doc["obstacles"]:  # starts in free space (a mutation may move them)
+        from shapely.geometry import Point, Polygon, box
+
+        polys = [box(*o["box"]) if isinstance(o, dict) else Polygon(o) for o in doc["obstacles"]]
+        free = [r for r in doc["robots"] if not any(p.buffer(1e-6).covers(Point(r)) for p in polys)]
+        doc["robots"] = free or [[0.0, 0.0]]
+        if not free:
+            doc["obstacles"] = []
     if doc["regions"] and draw(st.booleans()):
         doc["spec"] = " & ".join(f"final({n})" for n in list(doc["regions"])[:2])
     if draw(st.integers(0, 3)) == 0:
-        doc["decomposition"] = {
-            "method": draw(st.sampled_from(("rectangular", "grid", "trapezoidal", "polytopal"))),
-            "cell_size": draw(st.sampled_from((w / 4, w / 2, 1.0))),
-        }
+        method = draw(st.sampled_from(("rectangular", "grid", "trapezoidal", "polytopal")))
+        if dim == 3 and method != "rectangular":
+            method = "triangular"
+        doc["decomposition"] = {"method": method}
+        if method in ("rectangular", "grid"):
+            doc["decomposition"]["cell_size"] = draw(st.sampled_from((w / 4, w / 2, 1.0)))
     if draw(st.integers(0, 4)) == 0:
         doc["robot_radius"] = draw(st.sampled_from((0.0, 0.05, 0.2)))
     return doc
@@ -589,9 +617,15 @@ class _Options:
             return []
         return [flag, self.value(values)]
 
-    def decomposition(self) -> list[str]:
-        methods = (("triangular", "rectangular", "trapezoidal", "polytopal", "grid"), ("hex",))
-        args = self.maybe("--decomposition", methods, 2)
+    def decomposition(self, doc: Any = None) -> list[str]:
+        """``--decomposition``, ``--cell-size``, ``--max-cells``; in a clean case only what the
+        document allows (3D: triangular or rectangular; a document's cell size: gridded)."""
+        good = ("triangular", "rectangular", "trapezoidal", "polytopal", "grid")
+        if _dim(doc) == 3:
+            good = ("triangular", "rectangular")
+        if _has_cell_size(doc):
+            good = tuple(m for m in good if m in ("rectangular", "grid"))
+        args = self.maybe("--decomposition", (good, ("hex", "grid", "polytopal")), 2)
         gridded = len(args) == 2 and args[1] in ("rectangular", "grid")
         args += self.maybe("--cell-size", _SIZES, 2, allowed=gridded)
         # a small cell bound keeps fine grids quick; now and then the default (200,000)
@@ -601,11 +635,13 @@ class _Options:
 
 @st.composite
 def plan_args(
-    draw, names: list[str], hostile: bool, bad_formula: bool = False, has_spec: bool = True
+    draw, doc: Any, hostile: bool, bad_formula: bool = False
 ) -> tuple[list[str], str | None]:
     """Options of ``plan`` (the mission first) and the automaton text of ``--buchi``;
     ``hostile``: one or two bad options, ``bad_formula``: junk names and damaged text."""
     o = _Options(draw, hostile)
+    names = _names_for(doc)
+    has_spec = isinstance(doc, dict) and "spec" in doc
     args: list[str] = []
     hoa = None
     mission = draw(st.sampled_from(("scenario", "spec", "spec", "ltl", "regex", "buchi")))
@@ -627,13 +663,14 @@ def plan_args(
     hard = not temporal and draw(st.integers(0, 3)) == 0
     if hard or hostile:
         args += o.maybe("--collisions", (("hard",), ("soft",)), 1 if hard else 6)
-    args += o.decomposition()
+    args += o.decomposition(doc)
     args += o.maybe("--smooth", _SMOOTH, 3, allowed=not temporal)
     args += o.maybe("--radius", _RADII, 6)
     args += o.maybe("--speed", (("1", "0.5"), ("0", "-1", "1e308", "nan")), 8)
     soft = not temporal and not hard
-    args += o.maybe("--k", (("1", "2", "5", "40"), ("0", "1.5")), 5, allowed=soft or temporal)
-    args += o.maybe("--k-max", (("1", "3", "10"), ("0",)), 6, allowed=soft or temporal)
+    petri = soft or (temporal and not product)
+    args += o.maybe("--k", (("1", "2", "5", "40"), ("0", "1.5")), 5, allowed=petri)
+    args += o.maybe("--k-max", (("1", "3", "10"), ("0",)), 6, allowed=petri)
     args += ["--time-limit", o.value(((TIME_LIMIT,), ("0.5", "0", "nan", "-2")))]
     milp = not product
     args += o.maybe("--mip-gap", (("0", "0.1", "0.5"), ("1", "5", "nan")), 8, allowed=milp)
@@ -653,6 +690,16 @@ def plan_args(
     if draw(st.integers(0, 3)):
         args.append("-q")
     return args, hoa
+
+
+def _dim(doc: Any) -> int:
+    ws = doc.get("workspace") if isinstance(doc, dict) else None
+    return 3 if isinstance(ws, list) and len(ws) == 6 else 2
+
+
+def _has_cell_size(doc: Any) -> bool:
+    dec = doc.get("decomposition") if isinstance(doc, dict) else None
+    return isinstance(dec, dict) and "cell_size" in dec
 
 
 def _extent(doc: Any) -> tuple[float, float]:
@@ -690,7 +737,7 @@ def route_args(draw, doc: Any, hostile: bool) -> list[str]:
     if draw(st.integers(0, 2)):
         args += ["--from", *point()]
     args += ["--to", *point()]
-    args += o.decomposition()
+    args += o.decomposition(doc)
     args += o.maybe("--cost", (("hops", "centroid", "edge-midpoint", "portals"), ()), 2)
     args += o.maybe("--smooth", _SMOOTH, 3)
     args += o.maybe("--radius", _RADII, 5)
@@ -762,12 +809,13 @@ def cases(draw, commands=("plan", "plan", "plan", "route", "verify")) -> Case:
     text = draw(mutated_text(to_text(doc, fmt), tkind, fmt))
     names = _names_for(doc)
     command = draw(st.sampled_from(commands))
+    if command == "route" and _dim(doc) == 3 and not hostile:
+        command = "plan" if "plan" in commands else command  # routes are 2D only
     hoa = None
     plan_argv: tuple[str, ...] = ()
     pmut = "none"
     if command == "plan":
-        has_spec = isinstance(doc, dict) and "spec" in doc
-        args, hoa = draw(plan_args(names, "options" in hostile, "formula" in hostile, has_spec))
+        args, hoa = draw(plan_args(doc, "options" in hostile, "formula" in hostile))
     elif command == "route":
         args = draw(route_args(doc, "options" in hostile))
     else:

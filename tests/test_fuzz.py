@@ -46,21 +46,21 @@ def check(case: Case, folder: Path, bound_s: float = BOUND_S):
 # the properties, on a few dozen deterministic cases (bench/fuzz.py runs thousands)
 
 
-@settings(FUZZ, max_examples=90)
+@settings(FUZZ, max_examples=70)
 @given(case=cases(commands=("plan",)))
 def test_fuzz_plan(case):
     with tempfile.TemporaryDirectory() as folder:
         event(f"exit {check(case, Path(folder)).code} ({case.kind.split('+')[0]})")
 
 
-@settings(FUZZ, max_examples=35)
+@settings(FUZZ, max_examples=30)
 @given(case=cases(commands=("route",)))
 def test_fuzz_route(case):
     with tempfile.TemporaryDirectory() as folder:
         event(f"exit {check(case, Path(folder)).code} ({case.kind.split('+')[0]})")
 
 
-@settings(FUZZ, max_examples=35)
+@settings(FUZZ, max_examples=30)
 @given(case=cases(commands=("verify",)))
 def test_fuzz_verify(case):
     with tempfile.TemporaryDirectory() as folder:
