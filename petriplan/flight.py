@@ -17,6 +17,7 @@ reference by ``v_ref / Kp`` on each axis.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -41,9 +42,14 @@ class FlightOptions:
     feedback_delay_s: float = 0.0
     position_noise_std_m: float = 0.0
     seed: int = 0
+    #: bound on the flight's simulated length (reference + ``settle_s``), checked before the
+    #: flight's arrays are allocated; raise it for longer flights
+    max_duration_s: float = 3600.0
+    #: ``progress(simulated_s, total_s)``, called about every simulated second of the flight
+    progress: Callable[[float, float], None] | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
-        for name in ("speed_mps", "sample_period_s"):
+        for name in ("speed_mps", "sample_period_s", "max_duration_s"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
                 raise InputError(f"{name} must be a positive number, not {v}", field=name)
@@ -136,7 +142,11 @@ def fly_mission(
     decomposition: str | None = None,
 ) -> FlightResult | MissionResult:
     """Plan ``scenario`` (3D) and fly the plan.  Returns the :class:`MissionResult` alone when
-    there is no plan to fly (its status says why)."""
+    there is no plan to fly (its status says why).
+
+    Raises :class:`~petriplan.errors.InputError` (field ``max_duration_s``) before any of the
+    flight's arrays is allocated when the flight (reference + ``settle_s``) would last longer
+    than ``options.max_duration_s`` of simulated time."""
     from petriplan.drone import PositionSetpoint, Simulator
     from petriplan.drone.model import hover_state
 
@@ -155,7 +165,14 @@ def fly_mission(
     # the length of the flight: the reference, then settle_s of hovering at the end
     probe = np.array([0.0])
     _, _, t_end, _ = reference_trajectories(trajs, options.speed_mps, probe)
-    n_samples = int(math.ceil((t_end + options.settle_s) / dt)) + 1
+    total_s = t_end + options.settle_s
+    if not total_s <= options.max_duration_s:  # also catches an overflow to inf
+        raise InputError(
+            f"the flight lasts {total_s:.0f} s of simulated time; the limit is "
+            f"{options.max_duration_s:g} s (max_duration_s, on the command line --max-duration)",
+            field="max_duration_s",
+        )
+    n_samples = int(math.ceil(total_s / dt)) + 1
     t = np.arange(n_samples) * dt
     ref, vref, _, ends = reference_trajectories(trajs, options.speed_mps, t)
 
@@ -174,7 +191,13 @@ def fly_mission(
     kp = np.array([[sim.get_param(i, f"posCtlPid.{a}Kp") for a in "xyz"] for i in range(N)])
     flown = np.empty((N, n_samples, 3))
     ticks = round(dt / 0.001)
+    # every sample returns to Python (sim.advance runs at most dt of simulated time), so
+    # Ctrl-C / SIGTERM stop the loop at once; progress about every simulated second
+    report_every = max(1, round(1.0 / dt))
+    progress = options.progress
     for j in range(n_samples):
+        if progress is not None and j % report_every == 0:
+            progress(j * dt, total_s)
         flown[:, j] = sim.state[:, 0:3]
         cmd = ref[:, j] + (vref[:, j] / kp if options.lead else 0.0)
         for i in range(N):
@@ -182,6 +205,8 @@ def fly_mission(
                 i, PositionSetpoint(float(cmd[i, 0]), float(cmd[i, 1]), float(cmd[i, 2]), 0.0)
             )
         sim.advance(ticks)
+    if progress is not None:
+        progress(total_s, total_s)
 
     spec_f = mission.spec
     verdict = verify_paths(

@@ -423,3 +423,96 @@ def test_mission_stops_in_flight_and_leaves_nothing(command, tmp_path, sig, code
     assert "Traceback" not in c.stderr
     assert not out.exists() and _leftovers(tmp_path) == []
     assert list(scratch.iterdir()) == []  # the TOC cache is removed
+
+
+# -- 5. fly: a bounded flight, with progress, that stops on a signal -------------------------
+LAB3D = str(ROOT / "examples" / "lab3d.yaml")
+
+
+def test_fly_at_a_crawl_exits_2_before_allocating(tmp_path):
+    # 1e-9 m/s: about 1e10 s of flight, a (drones x 1e12 x 3) array before the bound
+    r = subprocess.run(
+        [*PETRIPLAN, "fly", LAB3D, "--speed", "1e-9"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+    )
+    assert r.returncode == 2, r.stderr
+    line = _one_error_line(r.stderr)
+    assert "of simulated time; the limit is 3600 s" in line and "--max-duration" in line
+    assert r.stdout == ""
+
+
+def test_fly_max_duration_moves_the_bound(capsys):
+    # small3d flies 30.5 s + 3 s of settling
+    assert main(["fly", SMALL3D, "--max-duration", "5", "-q"]) == 2
+    line = _one_error_line(capsys.readouterr().err)
+    assert "the flight lasts 34 s of simulated time; the limit is 5 s" in line
+    assert "--max-duration" in line
+    assert main(["fly", SMALL3D, "-q"]) == 0
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err == ""
+
+
+def test_fly_settle_beyond_a_lowered_bound_is_refused_before_planning(capsys):
+    assert main(["fly", SMALL3D, "--settle", "10", "--max-duration", "5"]) == 2
+    line = _one_error_line(capsys.readouterr().err)
+    assert "--settle" in line and "5 s simulation bound" in line and "--max-duration" in line
+
+
+def test_flight_options_bound_is_a_positive_number():
+    from petriplan.errors import InputError
+    from petriplan.flight import FlightOptions
+
+    for bad in (0.0, -1.0, float("inf"), float("nan")):
+        with pytest.raises(InputError, match="max_duration_s"):
+            FlightOptions(max_duration_s=bad)
+    assert FlightOptions(progress=print) == FlightOptions()  # the callback is not compared
+
+
+def test_fly_mission_reports_every_simulated_second():
+    from petriplan.flight import FlightOptions, FlightResult, fly_mission
+    from petriplan.scenario import load_scenario
+
+    calls: list[tuple[float, float]] = []
+    options = FlightOptions(settle_s=1.0, progress=lambda d, t: calls.append((d, t)))
+    result = fly_mission(load_scenario(SMALL3D), options=options)
+    assert isinstance(result, FlightResult)
+    total = result.stats["duration"] + 1.0
+    assert {t for _, t in calls} == {total}
+    done = [d for d, _ in calls]
+    assert done[0] == 0.0 and done[-1] == total
+    steps = [round(b - a, 9) for a, b in zip(done, done[1:-1], strict=False)]
+    assert set(steps) == {1.0}  # a call every simulated second, then the end
+    assert len(calls) == int(total) + 2
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("sig", "code", "word"),
+    [(signal.SIGINT, 130, "interrupted"), (signal.SIGTERM, 143, "terminated")],
+)
+def test_long_fly_shows_progress_and_stops_on_a_signal(command, tmp_path, sig, code, word):
+    out = tmp_path / "flight.json"
+    c = command(["fly", SMALL3D, "--settle", "3000", "--out", str(out)])
+    c.wait_for(lambda: "petriplan: simulated" in c.stderr, 120, "progress line")
+    assert c.signal_and_wait(sig) == code
+    err = c.stderr
+    assert "Traceback" not in err and err.strip().splitlines()[-1] == f"petriplan: {word}"
+    assert re.search(r"petriplan: simulated [\d,]+ of 3,03\d s \(\d+ %\), \d+ s elapsed", err)
+    assert not out.exists() and _leftovers(tmp_path) == []
+
+
+@pytest.mark.slow
+def test_quiet_fly_prints_no_progress(tmp_path):
+    # about 230 s of simulated flight: several seconds of simulating, progress due without -q
+    r = subprocess.run(
+        [*PETRIPLAN, "fly", SMALL3D, "--settle", "200", "-q"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=tmp_path,
+    )
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == "" and r.stderr == ""

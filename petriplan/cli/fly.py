@@ -42,7 +42,15 @@ def add_parser(sub) -> None:
         type=nonnegative_float,
         default=3.0,
         metavar="S",
-        help="hover at the end for this long, s (default 3, at most 3600)",
+        help="hover at the end for this long, s (default 3)",
+    )
+    p.add_argument(
+        "--max-duration",
+        type=positive_float,
+        default=3600.0,
+        metavar="S",
+        help="refuse flights longer than this in simulated time (reference + settle), s "
+        "(default 3600)",
     )
     p.add_argument(
         "--delay",
@@ -62,8 +70,22 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--no-lead", action="store_true", help="send the reference as it is (no v/Kp lead)"
     )
-    p.add_argument("--quiet", "-q", action="store_true")
+    p.add_argument("--quiet", "-q", action="store_true", help="no progress, no summary")
     p.set_defaults(func=run)
+
+
+class _LazyProgress:
+    """The flight's ``progress(simulated_s, total_s)``: its clock starts with the flight, not
+    with the planning before it (so only flights longer than 2 s of wall clock report)."""
+
+    def __init__(self, say: Printer) -> None:
+        self.say = say
+        self.report = None
+
+    def __call__(self, done: float, total: float) -> None:
+        if self.report is None:
+            self.report = self.say.progress("simulated")
+        self.report(done, total)
 
 
 def _m(value) -> str:
@@ -72,7 +94,6 @@ def _m(value) -> str:
 
 def run(args: argparse.Namespace) -> int:
     from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
-    from petriplan.cli.drone import MAX_DURATION_S
     from petriplan.errors import InputError
     from petriplan.flight import FlightOptions, FlightResult, fly_mission
     from petriplan.io.flight_json import flight_document, write_flight
@@ -81,9 +102,10 @@ def run(args: argparse.Namespace) -> int:
     from petriplan.scenario import load_scenario
     from petriplan.solve.milp import SolveOptions
 
-    if args.settle > MAX_DURATION_S:  # the flight is simulated: bound what it may add
+    if args.settle > args.max_duration:  # refused before planning: no flight can fit
         raise InputError(
-            f"{args.settle:g} s of hovering exceeds the {MAX_DURATION_S:g} s simulation bound",
+            f"{args.settle:g} s of hovering exceeds the {args.max_duration:g} s simulation bound "
+            "(raise it with --max-duration)",
             field="--settle",
         )
     check_output_path(args.out, "--out", (".json",))
@@ -97,6 +119,8 @@ def run(args: argparse.Namespace) -> int:
         position_noise_std_m=args.noise,
         seed=args.seed,
         lead=not args.no_lead,
+        max_duration_s=args.max_duration,
+        progress=_LazyProgress(say),
     )
     plan_options = BooleanOptions(k=args.k, solver=SolveOptions(time_limit_s=args.time_limit))
     result = fly_mission(
