@@ -191,6 +191,20 @@ def centroid_trajectories(
     return tuple(out)
 
 
+def _ending_at(trajectories, ends: np.ndarray) -> tuple[Trajectory, ...]:
+    """``trajectories`` whose last point (the final cell's centroid) is replaced by ``ends``
+    (points of the same convex cell: the word does not change)."""
+    out = []
+    for tr, end in zip(trajectories, ends, strict=True):
+        if len(tr.points) > 1:
+            pts = np.array(tr.points, dtype=float)
+            pts[-1] = end
+            pts.setflags(write=False)
+            tr = Trajectory(pts, tr.steps)
+        out.append(tr)
+    return tuple(out)
+
+
 def _stay_at_starts(trajectories, idle, starts) -> tuple[Trajectory, ...]:
     """``trajectories`` with the robots of ``idle`` standing at their starts."""
     out = list(trajectories)
@@ -271,6 +285,11 @@ def plan_ltl_mission(
         trajs = centroid_trajectories(
             dec, plan.runs, scenario.robots, direct_start=not plan.is_lasso
         )
+        if not plan.is_lasso:  # robots that end in one cell end at distinct points of it
+            from petriplan.paths.ends import end_points
+
+            ends = end_points(dec, plan.runs, scenario.robots, radius=_margin)
+            trajs = _ending_at(trajs, ends)
         paths = tuple(t.points for t in trajs)
         timed = tuple(timed_waypoints(trajs, speed))
         if plan.is_lasso:

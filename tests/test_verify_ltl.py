@@ -226,12 +226,11 @@ def test_3d_mission():
 
 
 def test_start_on_a_region_boundary_is_refused():
+    """Refused when the scenario is read (for every mission kind), naming robot and region."""
     from petriplan.errors import ScenarioError
-    from petriplan.ltl_pipeline import plan_ltl_mission
 
-    sc = scenario_from_dict({**STRIP, "robots": [[2, 0.5], [9, 0.5]]})  # on A's boundary
-    with pytest.raises(ScenarioError, match="robot 0 starts on the boundary of region A"):
-        plan_ltl_mission(sc, ".* ; A", kind="regex")
+    with pytest.raises(ScenarioError, match=r"robots\[0\].*boundary of region A"):
+        scenario_from_dict({**STRIP, "robots": [[2, 0.5], [9, 0.5]]})  # on A's boundary
 
 
 def test_command_line_entry_point(tmp_path, seed_scenario):
