@@ -402,6 +402,8 @@ def plan_temporal(
     decomposition: str | None = None,
     cell_size: float | None = None,
     max_cells: int | None = None,
+    max_variables: int | None = None,
+    max_states: int | None = None,
     radius: float | None = None,
     speed: float = 1.0,
 ) -> LtlMissionResult:
@@ -445,6 +447,7 @@ def plan_temporal(
             method=method,
             solver=solver,
             time_limit_s=time_limit_s if time_limit_s is not None else 300.0,
+            **({} if max_variables is None else {"max_variables": max_variables}),
         )
     elif planner == "product":
         if k is not None or k_max is not None:
@@ -452,6 +455,7 @@ def plan_temporal(
         product = ProductOptions(
             collisions="avoid" if collisions == "hard" else "ignore",
             time_limit_s=time_limit_s if time_limit_s is not None else 300.0,
+            **({} if max_states is None else {"max_states": max_states}),
             lasso={"auto": None, "never": False, "always": True}.get(suffix),
         )
     return plan_ltl_mission(

@@ -129,6 +129,19 @@ def add_parser(sub) -> None:
         "every step and no swaps (robots must start in different cells)",
     )
     p.add_argument("--stages", type=positive_int, help="hard collisions: fix the number of stages")
+    p.add_argument(
+        "--max-variables",
+        type=positive_int,
+        metavar="N",
+        help="never build a MILP of more than N variables (default 3,000,000; temporal "
+        "missions 2,000,000): a larger horizon is a limit (exit 4), not an out-of-memory",
+    )
+    p.add_argument(
+        "--max-states",
+        type=positive_int,
+        metavar="N",
+        help="--planner product: stop at N product states (default 5,000,000)",
+    )
     p.add_argument("--quiet", "-q", action="store_true", help="no summary")
     p.set_defaults(func=run)
 
@@ -167,6 +180,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(
             "--planner applies to temporal missions (--ltl, --regex, --buchi)", field="--planner"
         )
+    refuse(args, {"max_states": "--max-states"}, "applies to --planner product")
     hard = None
     if args.collisions == "hard":
         from petriplan.planners.hard import HardOptions
@@ -178,7 +192,7 @@ def run(args: argparse.Namespace) -> int:
             "and minimise the travelled distance alone",
         )
         refuse(args, {"formulation": "--formulation"}, "applies to --collisions soft")
-        hard = HardOptions(stages=args.stages, solver=solver)
+        hard = HardOptions(stages=args.stages, solver=solver, **_size_cap(args))
     else:
         refuse(args, {"stages": "--stages"}, "applies to --collisions hard")
     options = BooleanOptions(
@@ -188,6 +202,7 @@ def run(args: argparse.Namespace) -> int:
         mu=DEFAULT_MU if args.mu is None else args.mu,
         solver=solver,
         formulation=args.formulation or DEFAULT_FORMULATION,
+        **_size_cap(args),
     )
     result = plan_mission(
         scenario,
@@ -237,6 +252,11 @@ def run(args: argparse.Namespace) -> int:
     else:
         say(f"status    {plan.status.value}: {plan.message}")
     return _finish(args, plan, say)
+
+
+def _size_cap(args: argparse.Namespace) -> dict:
+    """``max_variables`` for the planner's options when ``--max-variables`` was given."""
+    return {} if args.max_variables is None else {"max_variables": args.max_variables}
 
 
 def _progress_printer():
@@ -340,6 +360,10 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
     refuse(
         args, {"stages": "--stages", "formulation": "--formulation"}, "applies to Boolean missions"
     )
+    if args.planner == "product":
+        refuse(args, {"max_variables": "--max-variables"}, "applies to the Petri-net planner")
+    else:
+        refuse(args, {"max_states": "--max-states"}, "applies to --planner product")
     if args.smooth != "midpoint":
         raise InputError(
             "--smooth applies to Boolean missions (temporal plans follow the cells' centroids "
@@ -371,6 +395,8 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
         decomposition=args.decomposition,
         cell_size=args.cell_size,
         max_cells=args.max_cells,
+        max_variables=args.max_variables,
+        max_states=args.max_states,
         radius=args.radius,
         speed=args.speed,
     )
