@@ -180,6 +180,9 @@ def test_fixed_stages_are_kept(tmp_path, capsys):
         ["--regex", ".* ; Y1", "--planner", "product", "--lambda", "2"],
         ["--regex", ".* ; Y1", "--planner", "product", "--mip-gap", "0.1"],
         ["--plot", "-"],
+        ["--max-states", "10"],
+        ["--regex", ".* ; Y1", "--max-states", "10"],
+        ["--regex", ".* ; Y1", "--planner", "product", "--max-variables", "10"],
     ],
 )
 def test_ignored_options_are_refused(extra, capsys):
