@@ -308,3 +308,45 @@ def test_large_team_summary_is_one_line(tmp_path, capsys):
     out = capsys.readouterr().out
     assert rc == 0
     assert "30 robots: length" in out and "  robot 0:" not in out
+
+
+# --------------------------------------------------------------------------------------------
+# walks built on the cell graph when HiGHS finds nothing in its time
+
+
+def test_greedy_walks_meet_a_conjunction_of_literals(seed_model):
+    from petriplan.planners.boolean import horizon_bounds
+    from petriplan.planners.boolean_greedy import greedy_walks
+    from petriplan.spec.boolean import evaluate, parse
+    from petriplan.spec.clauses import to_clauses
+
+    d, model = seed_model
+    names = list(model.region_names)
+    spec = parse("!Y2 & Y1 & !final(Y1) & final(Y3) & final(Y4) & final(Y5)", names)
+    cf = to_clauses(spec)
+    _, _, forbidden, _ = horizon_bounds(model, cf)
+    runs, markings, firings = greedy_walks(model, spec, cf, forbidden)
+    V = model.V.toarray().astype(bool)
+    visited = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
+    ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
+    assert evaluate(spec, visited, ended) and "Y2" not in visited
+    C = (model.post - model.pre).toarray()
+    for i in range(firings.shape[0]):
+        assert (markings[i + 1] == markings[i] + C @ firings[i]).all()
+    # not a conjunction of literals: no construction
+    other = parse("Y1 | final(Y3)", names)
+    assert greedy_walks(model, other, to_clauses(other), forbidden) is None
+
+
+def test_a_limit_with_no_solver_plan_returns_the_built_walks(grid_scenario):
+    """1 ms for every solve: HiGHS finds nothing, the built walks are the verified plan."""
+    from petriplan.pipeline import plan_mission
+    from petriplan.planners.boolean import BooleanOptions
+    from petriplan.solve.milp import SolveOptions
+
+    opts = BooleanOptions(solver=SolveOptions(time_limit_s=1e-3), relaxation_budget_s=1e-3)
+    result = plan_mission(grid_scenario, None, options=opts)
+    plan = result.plan
+    assert plan.status.value == "feasible", plan.message
+    assert "walks built on the cell graph" in plan.message
+    assert result.verdict.ok

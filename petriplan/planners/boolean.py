@@ -255,16 +255,18 @@ def _finish_flow(
     forbidden,
     lower_bound=None,
     search_extra=None,
+    origin=None,
 ):
-    """The Plan of the relaxation's walks ``fast``: optimal for every horizon when the relaxation
-    was solved to optimality, else a feasible plan with its gap to ``lower_bound``."""
+    """The Plan of the walks ``fast``: the relaxation's, optimal for every horizon when the
+    relaxation was solved to optimality; else (or when ``origin`` names another source of
+    walks) a feasible plan with its gap to ``lower_bound``."""
     runs, markings, firings = fast
     k = runs.shape[1] - 1
     total_firings = firings.sum(axis=0)
     distance = float(model.w @ total_firings)
     congestion = int((model.post @ total_firings).max(initial=0))
     objective = options.lam * distance + options.mu * congestion
-    proven = agg_res.status == MilpStatus.OPTIMAL
+    proven = origin is None and agg_res.status == MilpStatus.OPTIMAL
     bound = agg_res.bound if proven else lower_bound
     sized, _ = _milp_for(model, cf, k, options, forbidden)
     search = {
@@ -290,7 +292,9 @@ def _finish_flow(
             None if bound is None else max(0.0, objective - bound) / max(1.0, abs(objective))
         ),
         "nodes": agg_res.nodes,
-        "solved_by": "horizon-free relaxation + flow decomposition",
+        "solved_by": "horizon-free relaxation + flow decomposition"
+        if origin is None
+        else "walks built on the cell graph",
         "lp_seconds": agg_res.lp_seconds,
         "lambda": options.lam,
         "mu": options.mu,
@@ -307,10 +311,13 @@ def _finish_flow(
     else:
         status = PlanStatus.FEASIBLE
         gap = stats["mip_gap"]
+        source = origin or (
+            "the horizon-free relaxation's solution realised as robot walks (with detours "
+            "where its visits needed them)"
+        )
         msg = (
-            f"feasible plan for '{spec_text}' with k = {k} ({how}), the best found: the "
-            "horizon-free relaxation's solution realised as robot walks (with detours where "
-            "its visits needed them); optimality was not proven"
+            f"feasible plan for '{spec_text}' with k = {k} ({how}), the best found: "
+            f"{source}; optimality was not proven"
             + (f" (gap {gap:.3g} to the lower bound {bound:.6g})" if gap is not None else "")
         )
     return Plan(
@@ -482,6 +489,19 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
     )
     if fast is not None:
         return _finish_flow(model, cf, spec_text, options, fast, **flow_args)
+    origin = None
+    if incumbent is None:  # walks built directly, kept in case HiGHS finds nothing in time
+        from petriplan.planners.boolean_greedy import greedy_walks
+
+        built = greedy_walks(model, spec, cf, forbidden, int(options.k) if schedule_fixed else None)
+        if built is not None and built[0].shape[1] - 1 <= k_cap:
+            incumbent = built
+            origin = (
+                "walks built on the cell graph (robots assigned to the final regions, detours "
+                "for the visits)"
+            )
+            objective = _walks_objective(model, options, built)
+            attempts.append(Attempt(0, "greedy-walks", 0.0, objective))
     refine_stopped = False
     size_capped = False
     per_step = model.n_places + model.n_transitions
@@ -535,7 +555,7 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
     ):
         extra = {"k_cap": k_cap, "refinement_stopped_by_budget": refine_stopped}
         return _finish_flow(
-            model, cf, spec_text, options, incumbent, **flow_args, search_extra=extra
+            model, cf, spec_text, options, incumbent, **flow_args, search_extra=extra, origin=origin
         )
     total = time.perf_counter() - t_start
     search = {
