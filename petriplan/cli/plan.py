@@ -298,7 +298,7 @@ def _robot_lines(robots) -> list[str]:
         ]
     from collections import Counter
 
-    ends = Counter(", ".join(rv.final) or "-" for rv in robots)
+    ends = Counter(", ".join(rv.final) or "no region" for rv in robots)
     lengths = [rv.length for rv in robots]
     where = "; ".join(f"{n} in {name}" for name, n in sorted(ends.items()))
     return [
