@@ -145,3 +145,14 @@ def test_start_on_a_region_face_is_refused_in_3d(tmp_path):
         moved = doc.replace("[0.5, 1, 1]", f"[{x}, 1, 1]")
         ok = check(Case("plan", "clean", "yaml", moved, args), tmp_path / x)
         assert ok.code == 0
+
+
+def test_pure_pursuit_at_the_end_of_the_path(tmp_path):
+    # the tracker's progress reached the path's end (the closest-point search started at its
+    # total length): the search indexed one segment past the last, IndexError (exit 1)
+    doc = (EXAMPLES / "ltl_rmtool_exemplu2.yaml").read_text(encoding="utf-8")
+    args = ("--from", "9.273", "8.280", "--to", "16.560", "9.505", "--decomposition", "grid")
+    args += ("--cell-size", "0.5", "--robot", "unicycle", "--out", "-", "-q")
+    out = check(Case("route", "clean", "yaml", doc, args), tmp_path)
+    assert out.code == 0
+    assert json.loads(out.stdout)["robots"]

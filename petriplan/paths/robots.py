@@ -332,7 +332,8 @@ class _Polyline:
         """Arc length of the point of the path between ``s_lo`` and ``s_hi`` closest to q."""
         if len(self.len) == 0:
             return 0.0
-        i0 = max(int(np.searchsorted(self.cum, s_lo, side="right")) - 1, 0)
+        # s_lo at (or past) the end lies on the last segment, not after it
+        i0 = min(max(int(np.searchsorted(self.cum, s_lo, side="right")) - 1, 0), len(self.len) - 1)
         i1 = min(int(np.searchsorted(self.cum, s_hi, side="right")), len(self.len))
         idx = np.arange(i0, max(i1, i0 + 1))
         a, d, ln = self.p[idx], self.seg[idx], self.len[idx]
