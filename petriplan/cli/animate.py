@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from petriplan.cli.choices import TIME_LAWS
 from petriplan.cli.common import Printer, check_output_path, positive_float, positive_int
-from petriplan.paths.robots import TIME_LAWS
 
 
 def add_parser(sub) -> None:

@@ -48,7 +48,7 @@ def positive_int(text: str) -> int:
 
 def add_decomposition_options(p) -> None:
     """``--decomposition`` and ``--cell-size``, as ``plan`` and ``route`` take them."""
-    from petriplan.geometry import METHODS
+    from petriplan.cli.choices import DECOMPOSITION_METHODS as METHODS
 
     p.add_argument(
         "--decomposition",
@@ -61,7 +61,7 @@ def add_decomposition_options(p) -> None:
         metavar="L",
         help="rectangular: largest cell side; grid: the squares' side (refused by the others)",
     )
-    from petriplan.geometry import DEFAULT_MAX_CELLS
+    from petriplan.cli.choices import DEFAULT_MAX_CELLS
 
     p.add_argument(
         "--max-cells",

@@ -28,10 +28,12 @@ import argparse
 import math
 import sys
 import time
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from petriplan.errors import EnvironmentFault, InputError
+
+if TYPE_CHECKING:
+    import numpy as np
 
 __all__ = ["add_parser", "run_serve", "parse_point"]
 
@@ -88,6 +90,8 @@ def parse_point(text: str, option: str) -> tuple[float, float, float]:
 
 
 def _start_positions(args) -> np.ndarray | None:
+    import numpy as np
+
     if args.scenario and args.start:
         raise InputError("give either --scenario or --start, not both", field="--start")
     if args.scenario:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from petriplan.cli.choices import OBJECTIVES
 from petriplan.cli.common import (
     Printer,
     add_decomposition_options,
@@ -12,7 +13,6 @@ from petriplan.cli.common import (
     positive_float,
     positive_int,
 )
-from petriplan.paths.optimize import OBJECTIVES
 
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
 DEFAULT_LAMBDA = 1.0

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from petriplan.cli.choices import OBJECTIVES, ROUTE_COSTS
 from petriplan.cli.common import (
     Printer,
     add_decomposition_options,
@@ -11,8 +12,6 @@ from petriplan.cli.common import (
     nonnegative_float,
     positive_float,
 )
-from petriplan.paths.optimize import OBJECTIVES
-from petriplan.paths.route import ROUTE_COSTS
 
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
 

@@ -1,0 +1,20 @@
+"""The choices and defaults the command line offers, as plain literals.
+
+Building the parser must not import numpy, scipy, shapely, ... (``petriplan --version`` and
+``--help`` stay fast), so the option choices are spelled here rather than imported from the
+library modules that implement them.  ``tests/test_startup.py`` checks that every tuple here
+equals the library's own, so the two cannot drift apart.
+"""
+
+from __future__ import annotations
+
+#: petriplan.paths.optimize.OBJECTIVES: waypoint smoothing objectives
+OBJECTIVES = ("midpoint", "l1", "l2sq", "linf", "euclid")
+#: petriplan.paths.route.ROUTE_COSTS: what a single-robot route minimises
+ROUTE_COSTS = ("hops", "centroid", "edge-midpoint", "portals")
+#: petriplan.paths.robots.TIME_LAWS: how robots' motions are timed in an animation
+TIME_LAWS = ("synchronised", "unsynchronised", "auto")
+#: petriplan.geometry.METHODS: the 2D cell decompositions
+DECOMPOSITION_METHODS = ("triangular", "rectangular", "trapezoidal", "polytopal", "grid")
+#: petriplan.geometry.DEFAULT_MAX_CELLS: the default bound on a decomposition's cells
+DEFAULT_MAX_CELLS = 200_000
