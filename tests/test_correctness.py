@@ -350,3 +350,14 @@ def test_a_limit_with_no_solver_plan_returns_the_built_walks(grid_scenario):
     assert plan.status.value == "feasible", plan.message
     assert "walks built on the cell graph" in plan.message
     assert result.verdict.ok
+
+
+def test_hard_temporal_plan_whose_team_cannot_move(capsys):
+    """Found by the fuzzer: the product's team system over a chunk with no move at all indexed
+    an empty array with a one-element mask (exit 1)."""
+    rc = main(
+        ["plan", str(EXAMPLES / "ltl_rmtool_env_test.yaml"), "--regex", "true"]
+        + ["--collisions", "hard", "--cell-size", "0.5", "--time-limit", "5", "-q"]
+    )
+    err = capsys.readouterr().err
+    assert rc in (0, 4) and "internal error" not in err, err

@@ -63,7 +63,8 @@ def _many_robots(n: int):
         for y in np.arange(0.5, 10, 0.9)
         for x in np.arange(0.5, 20, 0.9)
         if free.contains(shapely.Point(x, y))
-        and not any(r.contains(shapely.Point(x, y)) for r in seed.region_polygons)
+        # clear of the regions: a start on a region's boundary is refused by the scenario
+        and not any(r.buffer(0.05).contains(shapely.Point(x, y)) for r in seed.region_polygons)
     ]
     data["robots"] = [[float(x), float(y)] for x, y in pts[:n]]
     assert len(data["robots"]) == n

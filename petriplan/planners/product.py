@@ -297,7 +297,8 @@ def _team_system(model, tl, options, budget):
             # one edge per (src, dst, crossing letter), the cheapest
             order = np.lexsort((cost, x, keys, src))
             src, keys, cost, x, succ = src[order], keys[order], cost[order], x[order], succ[order]
-            first = np.r_[True, (np.diff(src) != 0) | (np.diff(keys) != 0) | (np.diff(x) != 0)]
+            first = np.ones(len(src), dtype=bool)  # (a chunk with no move at all: empty)
+            first[1:] = (np.diff(src) != 0) | (np.diff(keys) != 0) | (np.diff(x) != 0)
             src, keys, cost, x, succ = src[first], keys[first], cost[first], x[first], succ[first]
             e_src.append(frontier_ids[lo : lo + batch][src])
             e_dstkey.append(keys)
