@@ -19,6 +19,7 @@ from typing import NamedTuple
 
 from petriplan.errors import SpecError
 from petriplan.spec.automata import Automaton, Edge, Guard, _bits, expr_dnf, trim
+from petriplan.spec.measure import TreeMeasure
 
 __all__ = ["read_hoa", "to_hoa", "MAX_LABEL_DEPTH", "MAX_LABEL_NODES"]
 
@@ -78,7 +79,7 @@ class _HoaParser:
         self.i = 0
         self.source = source
         self.parens = 0
-        self.measure: dict[int, tuple[int, int]] = {}  # id of a label node -> (height, nodes)
+        self.measure = TreeMeasure()  # of the label nodes
         self.counted: set[int] = set()
         self.label_nodes = 0
 
@@ -107,11 +108,7 @@ class _HoaParser:
     # Bounded: MAX_LABEL_DEPTH brackets and tree levels, MAX_LABEL_NODES nodes in all labels
     # together (aliases expanded: an alias may use earlier aliases, doubling each time).
     def mk(self, tok: _HTok, node: tuple, children) -> tuple:
-        height, size = 1, 1
-        for c in children:
-            h, n = self.measure.get(id(c), (1, 1))
-            height = max(height, h + 1)
-            size += n
+        height, size = self.measure.add(node, children)
         if height > MAX_LABEL_DEPTH:
             raise self.error(f"a label nests more than {MAX_LABEL_DEPTH} levels deep", tok)
         if size > MAX_LABEL_NODES:
@@ -119,7 +116,6 @@ class _HoaParser:
                 f"a label has more than {MAX_LABEL_NODES:,} parts once its aliases are expanded",
                 tok,
             )
-        self.measure[id(node)] = (height, size)
         return node
 
     def label(self, aliases: dict, n_ap: int):
@@ -132,7 +128,7 @@ class _HoaParser:
             raise self.error(f"expected ']' to close the label, found {t.text!r}", t)
         if id(e) not in self.counted:
             self.counted.add(id(e))
-            self.label_nodes += self.measure.get(id(e), (1, 1))[1]
+            self.label_nodes += self.measure.of(e)[1]
             if self.label_nodes > MAX_LABEL_NODES:
                 raise self.error(
                     f"the labels have more than {MAX_LABEL_NODES:,} parts in all once their "

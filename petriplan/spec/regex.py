@@ -40,6 +40,7 @@ from petriplan.spec.automata import (
     suggest,
     trim,
 )
+from petriplan.spec.measure import TreeMeasure
 
 __all__ = [
     "RegularMission",
@@ -120,7 +121,7 @@ class _Parser:
         self.names = names
         self.used: list[str] = []
         self.brackets = 0
-        self.measure: dict[int, tuple[int, int]] = {}  # id of a node -> (height, nodes)
+        self.measure = TreeMeasure()
 
     def peek(self) -> _Tok:
         return self.toks[self.i]
@@ -166,16 +167,11 @@ class _Parser:
         return self.error(f"the regular expression {what}; write it flatter or split it", tok)
 
     def mk(self, tok: _Tok, node: tuple, children) -> tuple:
-        height, size = 1, 1
-        for c in children:
-            h, n = self.measure.get(id(c), (1, 1))
-            height = max(height, h + 1)
-            size += n
+        height, size = self.measure.add(node, children)
         if height > MAX_DEPTH:
             raise self.too_big(tok, f"nests more than {MAX_DEPTH} levels deep")
         if size > MAX_TREE_NODES:
             raise self.too_big(tok, f"has more than {MAX_TREE_NODES:,} parts once expanded")
-        self.measure[id(node)] = (height, size)
         return node
 
     def open(self, tok: _Tok) -> None:
