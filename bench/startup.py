@@ -10,15 +10,14 @@ counted) and cached in the temporary folder, as an installed package has it.
 
     python bench/startup.py [-n N] [--base REV] [--no-write]
 
-Prints a table and replaces the section between ``<!-- STARTUP-BEGIN -->`` and
-``<!-- STARTUP-END -->`` of ``bench/RESULTS.md``.
+Prints a table and replaces the ``startup`` section of ``bench/RESULTS.md``
+(``bench/_results.update_section``).
 """
 
 from __future__ import annotations
 
 import argparse
 import os
-import re
 import statistics
 import subprocess
 import sys
@@ -28,12 +27,9 @@ import time
 from io import BytesIO
 from pathlib import Path
 
-from _results import RESULTS, machine, table  # noqa: E402  (puts the repo on the path)
-
-from petriplan.io.atomic import write_text
+from _results import machine, table, update_section  # noqa: E402  (puts the repo on the path)
 
 ROOT = Path(__file__).resolve().parent.parent
-BEGIN, END = "<!-- STARTUP-BEGIN -->", "<!-- STARTUP-END -->"
 #: the last commit before the command line imported lazily
 DEFAULT_BASE = "6a8db64"
 HEAVY = ("numpy", "scipy", "shapely", "matplotlib", "numba", "cflib", "highspy", "networkx", "yaml")
@@ -188,14 +184,7 @@ def main() -> None:
         + tab
         + "\n"
     )
-    text = RESULTS.read_text() if RESULTS.exists() else "# Benchmark results\n"
-    block = f"{BEGIN}\n{body.rstrip()}\n{END}"
-    pattern = re.compile(re.escape(BEGIN) + r".*?" + re.escape(END), re.S)
-    if pattern.search(text):
-        text = pattern.sub(lambda _m: block, text)
-    else:
-        text = text.rstrip() + "\n\n" + block + "\n"
-    write_text(RESULTS, text)
+    update_section("startup", body)
 
 
 if __name__ == "__main__":
