@@ -37,8 +37,10 @@ from petriplan.crtp.client import sync_crazyflie
 
 def _connect_all(uris: list[str], cache_dir: str | None) -> tuple[float, list]:
     """Open every link in parallel; wall seconds until all have their parameter values."""
-    scfs = [sync_crazyflie(u, cache_dir=cache_dir, connect_timeout_s=30.0,
-                           params_timeout_s=30.0) for u in uris]
+    scfs = [
+        sync_crazyflie(u, cache_dir=cache_dir, connect_timeout_s=30.0, params_timeout_s=30.0)
+        for u in uris
+    ]
     errors: list[BaseException] = []
 
     def one(scf):
@@ -72,8 +74,10 @@ def bench_connect(n: int, repeat: int) -> tuple[float, float]:
     """Median uncached and cached connect seconds for ``n`` drones."""
     uncached, cached = [], []
     for _ in range(repeat):
-        with CrazyflieServer(ServerConfig(n_drones=n, base_port=0)) as srv, \
-                tempfile.TemporaryDirectory() as cache:
+        with (
+            CrazyflieServer(ServerConfig(n_drones=n, base_port=0)) as srv,
+            tempfile.TemporaryDirectory() as cache,
+        ):
             t, scfs = _connect_all(srv.uris, cache)
             uncached.append(t)
             _close_all(scfs)
@@ -87,8 +91,14 @@ def bench_log(n_blocks: int, seconds: float = 2.0) -> float:
     """Log samples per second received by cflib with ``n_blocks`` blocks at 10 ms."""
     from cflib.crazyflie.log import LogConfig
 
-    names = ["stateEstimate.x", "stateEstimate.y", "stateEstimate.z", "stateEstimate.vx",
-             "stateEstimate.vy", "stateEstimate.vz"]
+    names = [
+        "stateEstimate.x",
+        "stateEstimate.y",
+        "stateEstimate.z",
+        "stateEstimate.vx",
+        "stateEstimate.vy",
+        "stateEstimate.vz",
+    ]
     with CrazyflieServer(ServerConfig(base_port=0)) as srv:
         (_, scfs) = _connect_all(srv.uris, None)
         cf = scfs[0].cf
@@ -142,8 +152,9 @@ def bench_param_rtt(n_raw: int = 2000, n_cflib: int = 200) -> tuple[float, float
         (_, scfs) = _connect_all(srv.uris, None)
         param = scfs[0].cf.param
         done = threading.Event()
-        param.add_update_callback(group="pid_attitude", name="roll_kp",
-                                  cb=lambda _n, _v: done.set())
+        param.add_update_callback(
+            group="pid_attitude", name="roll_kp", cb=lambda _n, _v: done.set()
+        )
         cf_times = []
         for _ in range(n_cflib):
             done.clear()
@@ -177,30 +188,35 @@ def main(argv: list[str] | None = None) -> int:
         print(f"connect {n}: uncached {unc:.3f} s, cached {cac:.3f} s", file=sys.stderr)
     for blocks in (1, 4, 16):
         rate = bench_log(blocks)
-        rows.append([f"log throughput, {blocks} block(s) x 6 floats at 10 ms",
-                     f"{rate:,.0f} samples/s ({rate / blocks:.0f} per block)"])
+        rows.append(
+            [
+                f"log throughput, {blocks} block(s) x 6 floats at 10 ms",
+                f"{rate:,.0f} samples/s ({rate / blocks:.0f} per block)",
+            ]
+        )
         print(f"log {blocks}: {rate:.0f}/s", file=sys.stderr)
     with CrazyflieServer(ServerConfig(base_port=0, realtime=False)) as probe:
         n_params = len(probe.vehicle(0).param_specs)
         n_logs = len(probe.vehicle(0).log_entries)
     med, p99, cf_med = bench_param_rtt()
     rows.append(["param read round trip, raw UDP (median / p99)", f"{med:.3f} / {p99:.3f} ms"])
-    rows.append(["param read round trip, cflib request to callback (median)",
-                 f"{cf_med:.2f} ms"])
-    body = "\n".join([
-        "## Simulated Crazyflies over CRTP/UDP (`python bench/crtp.py`)",
-        "",
-        f"{machine()}, cflib {version('cflib')}; loopback, server and cflib clients in one "
-        f"process; connect times are medians of {args.repeat} runs.",
-        "A connect is `open_link` + `wait_for_params`: log TOC, parameter TOC "
-        f"({n_params} parameters, {n_logs} log variables) and every parameter value.",
-        "",
-        table(["measurement", "result"], rows),
-        "",
-        "For comparison, a real Crazyflie over the radio takes seconds per drone to fetch its "
-        "TOCs (about 5 s per drone reported in crazyflie-lib-python #466; crazyswarm2 #560: "
-        "150 s for a swarm, 52 s with the TOC cache, parameter values are never cached).",
-    ])
+    rows.append(["param read round trip, cflib request to callback (median)", f"{cf_med:.2f} ms"])
+    body = "\n".join(
+        [
+            "## Simulated Crazyflies over CRTP/UDP (`python bench/crtp.py`)",
+            "",
+            f"{machine()}, cflib {version('cflib')}; loopback, server and cflib clients in one "
+            f"process; connect times are medians of {args.repeat} runs.",
+            "A connect is `open_link` + `wait_for_params`: log TOC, parameter TOC "
+            f"({n_params} parameters, {n_logs} log variables) and every parameter value.",
+            "",
+            table(["measurement", "result"], rows),
+            "",
+            "For comparison, a real Crazyflie over the radio takes seconds per drone to fetch its "
+            "TOCs (about 5 s per drone reported in crazyflie-lib-python #466; crazyswarm2 #560: "
+            "150 s for a swarm, 52 s with the TOC cache, parameter values are never cached).",
+        ]
+    )
     print(body)
     if not args.no_write:
         update_section("crtp", body)

@@ -78,8 +78,10 @@ def main(argv: list[str] | None = None) -> int:
             rtf[b] = args.duration / wall
         rows.append((n, rtf))
 
-    header = (f"Crazyflie simulator, hover-and-step workload, {args.duration:g} s simulated "
-              f"per run; {machine_info()}")
+    header = (
+        f"Crazyflie simulator, hover-and-step workload, {args.duration:g} s simulated "
+        f"per run; {machine_info()}"
+    )
     cols = ["drones"] + [f"{b} real-time factor" for b in backends]
     body = []
     for n, rtf in rows:
@@ -91,18 +93,24 @@ def main(argv: list[str] | None = None) -> int:
         cols.append("numba / numpy")
     text = table(cols, body)
     print(header)
-    print("(real-time factor = simulated seconds per wall-clock second; "
-          "1 kHz RK4 physics, 500/100 Hz control)")
+    print(
+        "(real-time factor = simulated seconds per wall-clock second; "
+        "1 kHz RK4 physics, 500/100 Hz control)"
+    )
     print(text)
 
     if not args.no_write:
-        update_section("drone", (
-            "## Drone simulator (`python bench/drone.py`)\n\n"
-            f"{header}.\n"
-            "Real-time factor = simulated seconds per wall-clock second (1 kHz RK4 physics, "
-            "500 Hz attitude/rate and 100 Hz position control; numba timed after its cache is "
-            "loaded, best of the repeats).\n\n"
-            f"{text}\n"))
+        update_section(
+            "drone",
+            (
+                "## Drone simulator (`python bench/drone.py`)\n\n"
+                f"{header}.\n"
+                "Real-time factor = simulated seconds per wall-clock second (1 kHz RK4 physics, "
+                "500 Hz attitude/rate and 100 Hz position control; numba timed after its cache is "
+                "loaded, best of the repeats).\n\n"
+                f"{text}\n"
+            ),
+        )
         print(f"updated {RESULTS}")
     return 0
 

@@ -137,31 +137,41 @@ def lower_bounds(model, goals):
     g = tapf._anonymous(goals)
     net, lay = tapf.stage_network(model, 1, g, node_capacity=model.n_robots, tie_break=False)
     return min_cost_flow(net, lay.source, lay.sink, model.n_robots).cost, tapf._distance_bound(
-        model, g)
+        model, g
+    )
 
 
 def run(grid, starts, goals=None, clauses=None, bounds=False, **opts):
     """Plan one instance in a fresh process (so that its peak memory is its own) and return
     the row it reports."""
     job = {
-        "map": grid.source, "starts": np.asarray(starts).tolist(),
+        "map": grid.source,
+        "starts": np.asarray(starts).tolist(),
         "goals": None if goals is None else np.asarray(goals).tolist(),
         "clauses": None if clauses is None else [np.asarray(c).tolist() for c in clauses],
-        "bounds": bounds, "options": opts,
+        "bounds": bounds,
+        "options": opts,
     }
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as fh:
         json.dump(job, fh)
         path = fh.name
     try:
-        out = subprocess.run([sys.executable, __file__, "--one", path], capture_output=True,
-                             text=True, check=False)
+        out = subprocess.run(
+            [sys.executable, __file__, "--one", path], capture_output=True, text=True, check=False
+        )
     finally:
         os.unlink(path)
     lines = [ln for ln in out.stdout.splitlines() if ln.startswith("{")]
     if out.returncode != 0 or not lines:
-        return {"status": "error", "method": "-", "seconds": float("nan"), "peak": float("nan"),
-                "baseline": float("nan"), "ok": False,
-                "check": (out.stderr or out.stdout).strip().splitlines()[-1:]}
+        return {
+            "status": "error",
+            "method": "-",
+            "seconds": float("nan"),
+            "peak": float("nan"),
+            "baseline": float("nan"),
+            "ok": False,
+            "check": (out.stderr or out.stdout).strip().splitlines()[-1:],
+        }
     return json.loads(lines[-1])
 
 
@@ -171,8 +181,9 @@ def run_here(job) -> dict:
     plan_tapf(grid.team_model(np.arange(3)), np.arange(3, 6))  # load the numba kernels
     starts = np.asarray(job["starts"], dtype=np.int64)
     goals = None if job["goals"] is None else np.asarray(job["goals"], dtype=np.int64)
-    clauses = None if job["clauses"] is None else [np.asarray(c, dtype=np.int64)
-                                                     for c in job["clauses"]]
+    clauses = (
+        None if job["clauses"] is None else [np.asarray(c, dtype=np.int64) for c in job["clauses"]]
+    )
     model = grid.team_model(starts)
     reset_peak()
     baseline = peak_memory_mb()
@@ -180,19 +191,32 @@ def run_here(job) -> dict:
     plan = plan_tapf(model, goals, clauses=clauses, options=TapfOptions(**job["options"]))
     wall = time.perf_counter() - t0
     peak = peak_memory_mb()
-    row = {"status": plan.status.value, "method": plan.method, "seconds": wall, "peak": peak,
-           "baseline": baseline, "ok": False}
+    row = {
+        "status": plan.status.value,
+        "method": plan.method,
+        "seconds": wall,
+        "peak": peak,
+        "baseline": baseline,
+        "ok": False,
+    }
     if plan.has_plan:
         rc = grid.rows_cols
         xy = lambda cells: np.stack([rc[cells, 1], rc[cells, 0]], axis=1)  # noqa: E731
         v = check_grid_paths(
-            grid.free, grid.centres[plan.runs], starts_xy=xy(starts),
+            grid.free,
+            grid.centres[plan.runs],
+            starts_xy=xy(starts),
             goals_xy=None if goals is None else xy(goals),
             goal_clauses_xy=None if clauses is None else [xy(c) for c in clauses],
         )
         st = plan.stats
-        row.update(ok=v.ok, stages=st.get("stages"), moves=st["moves"], makespan=st["makespan"],
-                   check=v.summary(2))
+        row.update(
+            ok=v.ok,
+            stages=st.get("stages"),
+            moves=st["moves"],
+            makespan=st["makespan"],
+            check=v.summary(2),
+        )
         if job["bounds"] and goals is not None:
             lb_moves, lb_span = lower_bounds(model, goals)
             row.update(moves_ratio=st["moves"] / max(lb_moves, 1), makespan_lb=lb_span)
@@ -234,10 +258,12 @@ def chantry(ns, draws, limit):
         for label, (st, gl) in cases:
             r = run(grid, st, gl, bounds=True, time_limit_s=limit)
             rows.append(r)
-            say(f"  ht_chantry N={n:5d} {label:7s} {r['status']:10s} {r['seconds']:7.2f} s  "
+            say(
+                f"  ht_chantry N={n:5d} {label:7s} {r['status']:10s} {r['seconds']:7.2f} s  "
                 f"stages {r.get('stages', '-')}  moves {r.get('moves', '-')}  makespan "
                 f"{r.get('makespan', '-')}  peak {r['peak']:.0f} MiB  "
-                f"{'checked' if r['ok'] else 'FAILED ' + r.get('check', '')}")
+                f"{'checked' if r['ok'] else 'FAILED ' + r.get('check', '')}"
+            )
         results[n] = summarise(rows)
     return grid, results, instances
 
@@ -251,19 +277,37 @@ def alternatives(grid, instances, te_ns, highs_ns, limit):
         base = run(grid, st, gl, time_limit_s=limit)
         variants = [("stages, min-cost flow (default)", base)]
         if n in highs_ns:
-            variants.append(("stages, HiGHS LP (paper's form)",
-                             run(grid, st, gl, time_limit_s=limit, solver="highs")))
+            variants.append(
+                (
+                    "stages, HiGHS LP (paper's form)",
+                    run(grid, st, gl, time_limit_s=limit, solver="highs"),
+                )
+            )
         if n in te_ns:
-            variants.append(("time-expanded, min-cost flow",
-                             run(grid, st, gl, time_limit_s=limit, method="time-expanded")))
+            variants.append(
+                (
+                    "time-expanded, min-cost flow",
+                    run(grid, st, gl, time_limit_s=limit, method="time-expanded"),
+                )
+            )
         for name, r in variants:
-            say(f"  alternatives N={n} {name}: {r['status']} {r['seconds']:.2f} s "
-                f"makespan {r.get('makespan', '-')} moves {r.get('moves', '-')}")
-            rows.append([n, name, r["status"] + ("" if r["ok"] or r["status"] == "limit"
-                                                 else " (check failed)"),
-                         fmt(r["seconds"]), r.get("stages") or "-", r.get("moves", "-"),
-                         r.get("makespan", "-"), fmt(r["peak"], 0),
-                         fmt(r["peak"] - r["baseline"], 0)])
+            say(
+                f"  alternatives N={n} {name}: {r['status']} {r['seconds']:.2f} s "
+                f"makespan {r.get('makespan', '-')} moves {r.get('moves', '-')}"
+            )
+            rows.append(
+                [
+                    n,
+                    name,
+                    r["status"] + ("" if r["ok"] or r["status"] == "limit" else " (check failed)"),
+                    fmt(r["seconds"]),
+                    r.get("stages") or "-",
+                    r.get("moves", "-"),
+                    r.get("makespan", "-"),
+                    fmt(r["peak"], 0),
+                    fmt(r["peak"] - r["baseline"], 0),
+                ]
+            )
     return rows
 
 
@@ -287,9 +331,11 @@ def warehouse(draws, limit, n_ps, overlapping_ps, n_robots=100):
                     clauses = [rng.choice(goal_pool, k, replace=False) for k in sizes]
                 r = run(grid, starts, clauses=clauses, time_limit_s=limit)
                 rows.append(r)
-                say(f"  warehouse {kind} n_P={n_p:2d} draw {d}: {r['status']} "
+                say(
+                    f"  warehouse {kind} n_P={n_p:2d} draw {d}: {r['status']} "
                     f"{r['seconds']:.2f} s stages {r.get('stages', '-')} moves "
-                    f"{r.get('moves', '-')} {'checked' if r['ok'] else 'FAILED'}")
+                    f"{r.get('moves', '-')} {'checked' if r['ok'] else 'FAILED'}"
+                )
             out.append((kind, n_p, summarise(rows)))
     return out
 
@@ -335,26 +381,91 @@ def main(argv=None) -> int:
     rows = []
     for n, r in results.items():
         pub = PUBLISHED.get(n)
-        rows.append([
-            n, r["n"], f"{r['success']:.0f}%", "-" if pub is None else f"{pub[4]}%",
-            fmt(r["seconds"]), fmt(r["max_seconds"]), "-" if pub is None else fmt(pub[1]),
-            fmt(r["stages"]), "-" if pub is None else fmt(pub[3]),
-            fmt(r["moves"], 1), fmt(r["moves_ratio"], 3), "-" if pub is None else fmt(pub[2], 1),
-            fmt(r["makespan"], 1), fmt(r["makespan_lb"], 1), fmt(r["peak"], 0),
-            fmt(r["above"], 0),
-        ])
+        rows.append(
+            [
+                n,
+                r["n"],
+                f"{r['success']:.0f}%",
+                "-" if pub is None else f"{pub[4]}%",
+                fmt(r["seconds"]),
+                fmt(r["max_seconds"]),
+                "-" if pub is None else fmt(pub[1]),
+                fmt(r["stages"]),
+                "-" if pub is None else fmt(pub[3]),
+                fmt(r["moves"], 1),
+                fmt(r["moves_ratio"], 3),
+                "-" if pub is None else fmt(pub[2], 1),
+                fmt(r["makespan"], 1),
+                fmt(r["makespan_lb"], 1),
+                fmt(r["peak"], 0),
+                fmt(r["above"], 0),
+            ]
+        )
     t1 = table(
-        ["robots", "instances", "success", "published success", "time s (mean)", "time s (max)",
-         "published ILP s", "stages (mean)", "published s̄", "moves (mean)",
-         "moves / bound", "published cost", "makespan (mean)", "makespan bound", "peak MiB",
-         "above baseline MiB"], rows)
-    t2 = table(["robots", "method", "status", "time s", "stages", "moves", "makespan",
-                "peak MiB", "above baseline MiB"], alt)
-    wrows = [[kind, n_p, r["n"], f"{r['success']:.0f}%", fmt(r["seconds"]), fmt(r["stages"]),
-              fmt(r["moves"], 1), fmt(r["makespan"], 1), fmt(r["peak"], 0), fmt(r["above"], 0)]
-             for kind, n_p, r in wh]
-    t3 = table(["clauses", "n_P", "instances", "success", "time s (mean)", "stages (mean)",
-                "moves (mean)", "makespan (mean)", "peak MiB", "above baseline MiB"], wrows)
+        [
+            "robots",
+            "instances",
+            "success",
+            "published success",
+            "time s (mean)",
+            "time s (max)",
+            "published ILP s",
+            "stages (mean)",
+            "published s̄",
+            "moves (mean)",
+            "moves / bound",
+            "published cost",
+            "makespan (mean)",
+            "makespan bound",
+            "peak MiB",
+            "above baseline MiB",
+        ],
+        rows,
+    )
+    t2 = table(
+        [
+            "robots",
+            "method",
+            "status",
+            "time s",
+            "stages",
+            "moves",
+            "makespan",
+            "peak MiB",
+            "above baseline MiB",
+        ],
+        alt,
+    )
+    wrows = [
+        [
+            kind,
+            n_p,
+            r["n"],
+            f"{r['success']:.0f}%",
+            fmt(r["seconds"]),
+            fmt(r["stages"]),
+            fmt(r["moves"], 1),
+            fmt(r["makespan"], 1),
+            fmt(r["peak"], 0),
+            fmt(r["above"], 0),
+        ]
+        for kind, n_p, r in wh
+    ]
+    t3 = table(
+        [
+            "clauses",
+            "n_P",
+            "instances",
+            "success",
+            "time s (mean)",
+            "stages (mean)",
+            "moves (mean)",
+            "makespan (mean)",
+            "peak MiB",
+            "above baseline MiB",
+        ],
+        wrows,
+    )
     body = f"""## Large teams on MovingAI maps (`python bench/scale.py`)
 
 Machine: {machine()}.  Per-instance time limit {args.time_limit:g} s; times are wall clock of

@@ -167,10 +167,7 @@ def centroid_trajectories(
             pts, steps = [d.centroids[c0]], [0]
         else:
             pts, steps = [np.asarray(starts[r], dtype=float)], [0]
-            if (
-                not direct_start
-                and np.linalg.norm(pts[0] - d.centroids[c0]) > 1e-12 * d.scale
-            ):
+            if not direct_start and np.linalg.norm(pts[0] - d.centroids[c0]) > 1e-12 * d.scale:
                 pts.append(d.centroids[c0])
                 steps.append(1)
         cell = c0
@@ -301,8 +298,9 @@ def plan_ltl_mission(
                 if (plan.runs[r] == plan.runs[r, 0]).all()
                 and (plan.cycle_runs[r] == plan.runs[r, 0]).all()
             ]
-            trajs, ctr = _stay_at_starts(trajs, idle, scenario.robots), _stay_at_starts(
-                ctr, idle, scenario.robots
+            trajs, ctr = (
+                _stay_at_starts(trajs, idle, scenario.robots),
+                _stay_at_starts(ctr, idle, scenario.robots),
             )
             paths = tuple(t.points for t in trajs)
             timed = tuple(timed_waypoints(trajs, speed))
@@ -416,9 +414,7 @@ def plan_temporal(
     from petriplan.solve.milp import SolveOptions
 
     given = [
-        (n, v)
-        for n, v in (("--ltl", ltl), ("--regex", regex), ("--buchi", buchi))
-        if v is not None
+        (n, v) for n, v in (("--ltl", ltl), ("--regex", regex), ("--buchi", buchi)) if v is not None
     ]
     if len(given) != 1:
         raise InputError("give exactly one of --ltl, --regex and --buchi", field="mission")

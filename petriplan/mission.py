@@ -94,20 +94,24 @@ def check_link_uri(uri: str, field: str = "--uri") -> str:
     from urllib.parse import urlsplit
 
     if not isinstance(uri, str) or "://" not in uri:
-        raise InputError(f"not a link URI: {uri!r} (for example udp://127.0.0.1:19850)",
-                         field=field)
+        raise InputError(
+            f"not a link URI: {uri!r} (for example udp://127.0.0.1:19850)", field=field
+        )
     parts = urlsplit(uri)
     if parts.scheme not in LINK_SCHEMES:
-        raise InputError(f"unknown link type '{parts.scheme}' in {uri} "
-                         f"(one of {', '.join(LINK_SCHEMES)})", field=field)
+        raise InputError(
+            f"unknown link type '{parts.scheme}' in {uri} (one of {', '.join(LINK_SCHEMES)})",
+            field=field,
+        )
     if parts.scheme in ("udp", "tcp"):
         try:
             port = parts.port
         except ValueError:
             port = -1
         if not parts.hostname or port is None or not 1 <= port <= 65535:
-            raise InputError(f"{uri}: expected {parts.scheme}://HOST:PORT with a port in "
-                             "1..65535", field=field)
+            raise InputError(
+                f"{uri}: expected {parts.scheme}://HOST:PORT with a port in 1..65535", field=field
+            )
     return uri
 
 

@@ -326,9 +326,7 @@ def verify_paths(
         length = (
             float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum()) if len(path) > 1 else 0.0
         )
-        robots.append(
-            RobotVerdict(r, visited, final, tuple(mine), length, touched, touched_end)
-        )
+        robots.append(RobotVerdict(r, visited, final, tuple(mine), length, touched, touched_end))
 
     team_visited = tuple(n for n in names if who_visits[n])
     team_final = tuple(n for n in names if who_ends[n])

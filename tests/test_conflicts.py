@@ -8,8 +8,20 @@ import pytest
 from petriplan.petri.conflicts import check_grid_paths, check_runs
 
 # a 3 x 3 grid of cells 0..8 (row-major), 4-neighbour edges in both directions
-_E = [(0, 1), (1, 2), (3, 4), (4, 5), (6, 7), (7, 8), (0, 3), (3, 6), (1, 4), (4, 7), (2, 5),
-      (5, 8)]
+_E = [
+    (0, 1),
+    (1, 2),
+    (3, 4),
+    (4, 5),
+    (6, 7),
+    (7, 8),
+    (0, 3),
+    (3, 6),
+    (1, 4),
+    (4, 7),
+    (2, 5),
+    (5, 8),
+]
 SRC = np.array([a for a, b in _E] + [b for a, b in _E])
 DST = np.array([b for a, b in _E] + [a for a, b in _E])
 

@@ -128,9 +128,7 @@ def test_max_cells_can_be_lowered_and_raised(seed_scenario):
 
 @pytest.mark.parametrize("method", ["triangular", "trapezoidal", "polytopal"])
 def test_cell_size_is_refused_where_it_does_nothing(method, capsys):
-    rc = main(
-        ["plan", str(EXAMPLES / "seed.yaml"), "--decomposition", method, "--cell-size", "1"]
-    )
+    rc = main(["plan", str(EXAMPLES / "seed.yaml"), "--decomposition", method, "--cell-size", "1"])
     assert rc == 2 and "takes no cell size" in capsys.readouterr().err
 
 

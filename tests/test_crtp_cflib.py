@@ -171,8 +171,9 @@ def test_scan_connect_and_cached_reconnect(servers, tmp_path):
     assert len(list(tmp_path.glob("*.json"))) == 2  # log and parameter TOCs, distinct CRCs
 
     with connected(srv.uris[0], cache_dir=str(tmp_path), params_timeout_s=2.0) as scf:
-        assert "stateEstimate.z" in [f"{g}.{n}" for g in scf.cf.log.toc.toc
-                                     for n in scf.cf.log.toc.toc[g]]
+        assert "stateEstimate.z" in [
+            f"{g}.{n}" for g in scf.cf.log.toc.toc for n in scf.cf.log.toc.toc[g]
+        ]
         assert scf.cf.param.get_value("posCtlPid.thrustBase") == "36000"
     assert srv.toc_item_requests(0) == (n_param, n_log)  # nothing fetched the second time
 
@@ -192,8 +193,9 @@ def test_param_round_trip_changes_the_controller(servers):
         with pytest.raises(KeyError):
             param.set_value("pid_attitude.nope", 1)
         got = {}
-        param.add_update_callback(group="pid_rate", name="yaw_kp",
-                                  cb=lambda name, value: got.setdefault(name, value))
+        param.add_update_callback(
+            group="pid_rate", name="yaw_kp", cb=lambda name, value: got.setdefault(name, value)
+        )
         param.request_param_update("pid_rate.yaw_kp")
         wait_until(lambda: "pid_rate.yaw_kp" in got, 3.0, "read")
         assert got["pid_rate.yaw_kp"] == "120.0"
@@ -285,8 +287,12 @@ def test_watchdog_levels_out_then_locks(servers):
     srv = servers()
     with connected(srv.uris[0]) as scf:
         cf = scf.cf
-        lc, samples = start_log(cf, ("supervisor.info", "stabilizer.roll", "stateEstimate.z"),
-                                period_ms=20, types={"supervisor.info": "uint16_t"})
+        lc, samples = start_log(
+            cf,
+            ("supervisor.info", "stabilizer.roll", "stateEstimate.z"),
+            period_ms=20,
+            types={"supervisor.info": "uint16_t"},
+        )
         keep_sending(lambda: cf.commander.send_zdistance_setpoint(0, 0, 0, 0.5), 2.5)
         keep_sending(lambda: cf.commander.send_zdistance_setpoint(10, 0, 0, 0.5), 0.3)
         t_stop = time.monotonic()
@@ -312,8 +318,11 @@ def test_swarm_flies_waypoints_without_collisions(servers):
         [(1.0, 0.0, 0.9), (1.5, 0.0, 0.9), (1.5, 0.5, 0.9)],
         [(0.0, 1.0, 0.7), (0.5, 1.5, 0.7)],
     ]
-    result = run_bounded(lambda: fly_waypoints(srv.uris, waypoints, 0.8, log_period_ms=20,
-                                               tolerance_m=0.1), 90.0, "fly_waypoints")
+    result = run_bounded(
+        lambda: fly_waypoints(srv.uris, waypoints, 0.8, log_period_ms=20, tolerance_m=0.1),
+        90.0,
+        "fly_waypoints",
+    )
     assert all(all(r) for r in result.reached), result.reached
     assert max(result.final_error_m) < 0.1
     assert result.min_separation_m > 0.3
@@ -323,8 +332,14 @@ def test_swarm_flies_waypoints_without_collisions(servers):
             assert np.min(np.linalg.norm(traj.position_m - np.array(wp), axis=1)) < 0.1
         assert traj.position_m[-1, 2] == pytest.approx(0.0, abs=0.02)  # landed
     for st in srv.status():  # landed (or already re-armed after the landing timeout)
-        assert st.supervisor_state in ("LANDED", "RESET", "PRE_FLIGHT_CHECKS_NOT_PASSED",
-                                       "PRE_FLIGHT_CHECKS_PASSED", "ARMING", "READY_TO_FLY")
+        assert st.supervisor_state in (
+            "LANDED",
+            "RESET",
+            "PRE_FLIGHT_CHECKS_NOT_PASSED",
+            "PRE_FLIGHT_CHECKS_PASSED",
+            "ARMING",
+            "READY_TO_FLY",
+        )
         assert st.motor_pwm == (0, 0, 0, 0)
 
 
@@ -354,7 +369,7 @@ def test_random_datagrams_leave_the_server_serving(servers):
         offset = 0
         for k, n in enumerate(lengths):
             with contextlib.suppress(BlockingIOError):
-                flood.sendto(payload[offset:offset + n], addr)
+                flood.sendto(payload[offset : offset + n], addr)
             offset += n
             if k % 100 == 99:
                 time.sleep(0.001)  # let the server keep up (drops are fine, hangs are not)
@@ -371,8 +386,9 @@ def test_random_datagrams_leave_the_server_serving(servers):
         flood.close()
     assert srv.is_running and srv.status()[0].packets_in > 50_000
     with connected(srv.uris[0]) as scf:
-        assert "pid_attitude.roll_kp" in [f"{g}.{n}" for g in scf.cf.param.toc.toc
-                                          for n in scf.cf.param.toc.toc[g]]
+        assert "pid_attitude.roll_kp" in [
+            f"{g}.{n}" for g in scf.cf.param.toc.toc for n in scf.cf.param.toc.toc[g]
+        ]
 
 
 def test_stopping_the_server_reports_the_lost_link(servers):

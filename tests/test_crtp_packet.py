@@ -59,8 +59,14 @@ def test_payload_limit_and_bad_fields():
         CRTPPacket.decode(bytes(32))
     with pytest.raises(PacketError):
         CRTPPacket.decode(b"")
-    for kwargs in ({"port": 16}, {"port": -1}, {"port": 1, "channel": 4},
-                   {"port": 1, "reserved": 4}, {"port": True}, {"port": 1.0}):
+    for kwargs in (
+        {"port": 16},
+        {"port": -1},
+        {"port": 1, "channel": 4},
+        {"port": 1, "reserved": 4},
+        {"port": True},
+        {"port": 1.0},
+    ):
         with pytest.raises(PacketError):
             CRTPPacket(**kwargs)
     with pytest.raises(PacketError):
@@ -82,7 +88,7 @@ def test_toc_item_has_exactly_one_nul_after_each_name():
     assert raw[:4] == struct.pack("<BHB", 2, 258, 6)
     assert raw[4:] == b"pid_attitude\0roll_kp\0"
     naming = raw[4:]  # cflib's log parser: group up to the first NUL, name up to the last byte
-    assert naming[naming.find(b"\0") + 1:-1] == b"roll_kp"
+    assert naming[naming.find(b"\0") + 1 : -1] == b"roll_kp"
 
 
 def test_toc_crc_depends_on_kind_and_content():
@@ -167,7 +173,8 @@ def test_planner_state_machine():
 
 def test_yaw_takes_the_short_way():
     assert shortest_angle_rad(math.radians(170), math.radians(-170)) == pytest.approx(
-        math.radians(20))
+        math.radians(20)
+    )
     p = Planner()
     p.takeoff(np.zeros(3), math.radians(170), 1.0, math.radians(-170), 1.0, 0.0)
     assert math.degrees(p.current_goal(1.0).yaw_rad) == pytest.approx(190.0)
@@ -188,27 +195,61 @@ def _loaded_after_import(module: str) -> list[str]:
     import subprocess
     import sys
 
-    code = (f"import importlib, json, sys; importlib.import_module({module!r}); "
-            "print(json.dumps(sorted(sys.modules)))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True, timeout=120)
+    code = (
+        f"import importlib, json, sys; importlib.import_module({module!r}); "
+        "print(json.dumps(sorted(sys.modules)))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=120
+    )
     return json.loads(out.stdout)
 
 
-@pytest.mark.parametrize("module, forbidden", [
-    ("petriplan.crtp.packet", ["petriplan.crtp.services", "petriplan.crtp.transport",
-                               "petriplan.crtp.server", "petriplan.drone"]),
-    ("petriplan.crtp.transport", ["petriplan.crtp.services", "petriplan.crtp.firmware",
-                                  "petriplan.crtp.server", "petriplan.drone"]),
-    ("petriplan.crtp.firmware", ["petriplan.crtp.services", "petriplan.crtp.transport",
-                                 "petriplan.crtp.server"]),
-    ("petriplan.crtp.server", ["cflib", "petriplan.crtp.client", "petriplan.geometry",
-                               "petriplan.petri", "petriplan.spec", "petriplan.solve",
-                               "petriplan.planners", "petriplan.paths", "petriplan.pipeline",
-                               "petriplan.viz", "petriplan.cli"]),
-    ("petriplan.crtp", ["cflib", "petriplan.crtp.client"]),
-    ("petriplan.crtp.client", ["cflib"]),  # imported lazily, inside the functions
-])
+@pytest.mark.parametrize(
+    "module, forbidden",
+    [
+        (
+            "petriplan.crtp.packet",
+            [
+                "petriplan.crtp.services",
+                "petriplan.crtp.transport",
+                "petriplan.crtp.server",
+                "petriplan.drone",
+            ],
+        ),
+        (
+            "petriplan.crtp.transport",
+            [
+                "petriplan.crtp.services",
+                "petriplan.crtp.firmware",
+                "petriplan.crtp.server",
+                "petriplan.drone",
+            ],
+        ),
+        (
+            "petriplan.crtp.firmware",
+            ["petriplan.crtp.services", "petriplan.crtp.transport", "petriplan.crtp.server"],
+        ),
+        (
+            "petriplan.crtp.server",
+            [
+                "cflib",
+                "petriplan.crtp.client",
+                "petriplan.geometry",
+                "petriplan.petri",
+                "petriplan.spec",
+                "petriplan.solve",
+                "petriplan.planners",
+                "petriplan.paths",
+                "petriplan.pipeline",
+                "petriplan.viz",
+                "petriplan.cli",
+            ],
+        ),
+        ("petriplan.crtp", ["cflib", "petriplan.crtp.client"]),
+        ("petriplan.crtp.client", ["cflib"]),  # imported lazily, inside the functions
+    ],
+)
 def test_crtp_layers(module, forbidden):
     loaded = _loaded_after_import(module)
     bad = [m for m in loaded for f in forbidden if m == f or m.startswith(f + ".")]

@@ -48,8 +48,9 @@ class RawClient:
         except TimeoutError:
             return None
 
-    def request(self, port: int, channel: int, data: bytes = b"",
-                timeout_s: float = 1.0) -> CRTPPacket:
+    def request(
+        self, port: int, channel: int, data: bytes = b"", timeout_s: float = 1.0
+    ) -> CRTPPacket:
         """Send, then return the next reply on the same port and channel (skipping log
         data); fails the test if none comes in time."""
         self.send(port, channel, data)
@@ -82,8 +83,11 @@ class RawClient:
 
 @pytest.fixture
 def server():
-    srv = CrazyflieServer(ServerConfig(n_drones=2, base_port=0, realtime=False,
-                                       initial_positions_m=((0, 0, 0), (1, 0, 0))))
+    srv = CrazyflieServer(
+        ServerConfig(
+            n_drones=2, base_port=0, realtime=False, initial_positions_m=((0, 0, 0), (1, 0, 0))
+        )
+    )
     srv.start()
     yield srv
     srv.stop()
@@ -150,11 +154,18 @@ def test_param_toc_lists_the_drone_registry(server, client):
         assert ident == i and rest == b""
         names.append(f"{group.decode()}.{name.decode()}")
         spec = specs[i]
-        assert type_byte == PARAM_TYPES[spec.c_type][0] | (TYPE_READ_ONLY if spec.read_only
-                                                           else 0)
-    for needed in ("pid_attitude.roll_kp", "pid_rate.yaw_kp", "posCtlPid.zKi",
-                   "velCtlPid.vzKp", "stabilizer.estimator", "stabilizer.controller",
-                   "kalman.resetEstimation", "commander.enHighLevel", "hlCommander.vtoff"):
+        assert type_byte == PARAM_TYPES[spec.c_type][0] | (TYPE_READ_ONLY if spec.read_only else 0)
+    for needed in (
+        "pid_attitude.roll_kp",
+        "pid_rate.yaw_kp",
+        "posCtlPid.zKi",
+        "velCtlPid.vzKp",
+        "stabilizer.estimator",
+        "stabilizer.controller",
+        "kalman.resetEstimation",
+        "commander.enHighLevel",
+        "hlCommander.vtoff",
+    ):
         assert needed in names
     assert client.request(PARAM, 0, struct.pack("<BH", 2, count)).data == b"\x02"
     log_crc = struct.unpack_from("<I", client.request(LOG, 0, b"\x03").data, 3)[0]
@@ -172,26 +183,32 @@ def test_param_read_write_changes_the_controller(server, client):
     assert server.get_param(1, "pid_attitude.roll_kp") == 6.0  # per drone
     j = param_id("posCtlPid.thrustBase")
     assert client.request(PARAM, 2, struct.pack("<HH", j, 37000)).data == struct.pack(
-        "<HH", j, 37000)
+        "<HH", j, 37000
+    )
     assert server.get_param(0, "posCtlPid.thrustBase") == 37000
 
 
 def test_param_errors_get_one_reply(server, client):
     bad = 0xFFF0
     assert client.request(PARAM, 1, struct.pack("<H", bad)).data == struct.pack(
-        "<HB", bad, errno.ENOENT)
+        "<HB", bad, errno.ENOENT
+    )
     assert client.request(PARAM, 2, struct.pack("<Hf", bad, 1.0)).data == struct.pack(
-        "<HB", bad, errno.ENOENT)
+        "<HB", bad, errno.ENOENT
+    )
     ro = param_id("firmware.revision0")
     before = server.get_param(0, "firmware.revision0")
     assert client.request(PARAM, 2, struct.pack("<HI", ro, 1)).data == struct.pack(
-        "<HB", ro, errno.EACCES)
+        "<HB", ro, errno.EACCES
+    )
     assert server.get_param(0, "firmware.revision0") == before
     kp = param_id("pid_rate.roll_kp")
     assert client.request(PARAM, 2, struct.pack("<Hf", kp, math.nan)).data == struct.pack(
-        "<HB", kp, errno.EINVAL)
+        "<HB", kp, errno.EINVAL
+    )
     assert client.request(PARAM, 2, struct.pack("<HB", kp, 1)).data == struct.pack(
-        "<HB", kp, errno.EINVAL)  # value too short for a float
+        "<HB", kp, errno.EINVAL
+    )  # value too short for a float
     assert server.get_param(0, "pid_rate.roll_kp") == 250.0
     assert client.recv(0.1) is None  # nothing more
 
@@ -210,7 +227,8 @@ def test_param_misc_channel(server, client):
     assert by_name(b"firmware", b"modified", 0x08, b"\x00") == errno.EACCES
     i = param_id("pid_attitude.yaw_kd")
     assert client.request(PARAM, 3, struct.pack("<BH", 7, i)).data == struct.pack(
-        "<BHBB", 7, i, 0, 0)
+        "<BHBB", 7, i, 0, 0
+    )
     default = client.request(PARAM, 3, struct.pack("<BH", 8, i)).data
     assert default[:4] == struct.pack("<BHB", 8, i, 0)
     assert struct.unpack("<f", default[4:])[0] == pytest.approx(0.35)
@@ -236,14 +254,19 @@ def test_log_toc(server, client):
     for i in range(count):
         item = client.request(LOG, 0, struct.pack("<BH", 2, i)).data
         naming = item[4:]
-        group = naming[:naming.find(b"\0")].decode()
-        name = naming[naming.find(b"\0") + 1:-1].decode()
+        group = naming[: naming.find(b"\0")].decode()
+        name = naming[naming.find(b"\0") + 1 : -1].decode()
         names[f"{group}.{name}"] = item[3]
-    needed = [f"stateEstimate.{a}" for a in ("x", "y", "z", "vx", "vy", "vz", "roll", "pitch",
-                                             "yaw")]
+    needed = [
+        f"stateEstimate.{a}" for a in ("x", "y", "z", "vx", "vy", "vz", "roll", "pitch", "yaw")
+    ]
     needed += [f"stabilizer.{a}" for a in ("roll", "pitch", "yaw", "thrust")]
-    needed += [f"motor.m{i}" for i in range(1, 5)] + ["pm.vbat", "kalman.varPX",
-                                                      "kalman.varPY", "kalman.varPZ"]
+    needed += [f"motor.m{i}" for i in range(1, 5)] + [
+        "pm.vbat",
+        "kalman.varPX",
+        "kalman.varPY",
+        "kalman.varPZ",
+    ]
     for n in needed:
         assert names[n] in (2, 7), n
     assert names["supervisor.info"] == 2  # uint16
@@ -285,18 +308,21 @@ def test_log_limits(server, client):
     seven = bytes((6, 9)) + b"".join(struct.pack("<BH", 7, x) for _ in range(7))  # 28 bytes
     assert client.request(LOG, 1, seven).data == bytes((6, 9, errno.E2BIG))
     assert client.request(LOG, 1, bytes((6, 10)) + struct.pack("<BH", 7, 999)).data == bytes(
-        (6, 10, errno.ENOENT))
+        (6, 10, errno.ENOENT)
+    )
     assert client.request(LOG, 1, b"\x05").data[2] == 0  # reset
     for b in range(16):
         assert client.request(LOG, 1, bytes((6, b)) + struct.pack("<BH", 1, x)).data[2] == 0
     assert client.request(LOG, 1, bytes((6, 16)) + struct.pack("<BH", 1, x)).data == bytes(
-        (6, 16, errno.ENOMEM))
+        (6, 16, errno.ENOMEM)
+    )
     client.request(LOG, 1, b"\x05")
     for b in range(16):  # 16 blocks x 8 uint8 = 128 variables, then the 129th fails
         body = bytes((6, b)) + b"".join(struct.pack("<BH", 1, x) for _ in range(8))
         assert client.request(LOG, 1, body).data[2] == 0
     assert client.request(LOG, 1, bytes((7, 0)) + struct.pack("<BH", 1, x)).data == bytes(
-        (7, 0, errno.ENOMEM))
+        (7, 0, errno.ENOMEM)
+    )
     assert client.request(LOG, 1, b"\x63\x01").data == bytes((0x63, 1, errno.ENOEXEC))
 
 
@@ -467,8 +493,10 @@ def test_supervisor_arming_and_emergency_stop(server, client):
     assert client.request(SUPERVISOR, 1, b"\x01\x00").data == b"\x81\x01\x00"  # disarm
     server.advance(0.01)
     assert server.status()[0].supervisor_state == "PRE_FLIGHT_CHECKS_NOT_PASSED"
-    assert not struct.unpack("<H", client.request(SUPERVISOR, 0, b"\x0c").data[1:])[0] & \
-        InfoBit.IS_ARMED
+    assert (
+        not struct.unpack("<H", client.request(SUPERVISOR, 0, b"\x0c").data[1:])[0]
+        & InfoBit.IS_ARMED
+    )
     server.advance(0.05)  # auto-arming arms again
     assert server.status()[0].supervisor_state == "READY_TO_FLY"
     assert client.request(SUPERVISOR, 0, b"\x02").data == b"\x82\x01"
@@ -504,9 +532,14 @@ def test_garbage_never_stops_the_server(server, client):
 
 
 def test_config_is_checked():
-    for kwargs in ({"n_drones": 0}, {"base_port": 70000}, {"host": "localhost"},
-                   {"idle_timeout_s": 0}, {"initial_positions_m": ((0, 0),)},
-                   {"n_drones": 2, "base_port": 65535}):
+    for kwargs in (
+        {"n_drones": 0},
+        {"base_port": 70000},
+        {"host": "localhost"},
+        {"idle_timeout_s": 0},
+        {"initial_positions_m": ((0, 0),)},
+        {"n_drones": 2, "base_port": 65535},
+    ):
         with pytest.raises(InputError):
             ServerConfig(**kwargs)
 
@@ -535,8 +568,21 @@ def _cli(argv):
 
 
 def test_cli_serve_prints_a_status_line_per_drone(capsys):
-    rc = _cli(["serve", "--port", "0", "--start", "0,0,0", "--start", "1,0.5",
-               "--duration", "0.5", "--status-period", "0.2"])
+    rc = _cli(
+        [
+            "serve",
+            "--port",
+            "0",
+            "--start",
+            "0,0,0",
+            "--start",
+            "1,0.5",
+            "--duration",
+            "0.5",
+            "--status-period",
+            "0.2",
+        ]
+    )
     assert rc == 0
     out = capsys.readouterr().out
     assert out.startswith("serving 2 simulated Crazyflie(s): udp://127.0.0.1:")
@@ -567,17 +613,20 @@ def test_cli_serve_scenario_starts_and_ctrl_c(monkeypatch, capsys):
     assert calls == [1.0]
 
 
-@pytest.mark.parametrize("argv, field", [
-    (["--port", "70000"], "--port"),
-    (["--drones", "0"], "--drones"),
-    (["--drones", "3", "--start", "0,0,0"], "--drones"),
-    (["--start", "a,b,c"], "--start"),
-    (["--start", "0,0,-1"], "--start"),
-    (["--start", "0,0,0", "--scenario", "x.yaml"], "--start"),
-    (["--host", "localhost"], "--host"),
-    (["--status-period", "0"], "--status-period"),
-    (["--duration", "-1"], "--duration"),
-])
+@pytest.mark.parametrize(
+    "argv, field",
+    [
+        (["--port", "70000"], "--port"),
+        (["--drones", "0"], "--drones"),
+        (["--drones", "3", "--start", "0,0,0"], "--drones"),
+        (["--start", "a,b,c"], "--start"),
+        (["--start", "0,0,-1"], "--start"),
+        (["--start", "0,0,0", "--scenario", "x.yaml"], "--start"),
+        (["--host", "localhost"], "--host"),
+        (["--status-period", "0"], "--status-period"),
+        (["--duration", "-1"], "--duration"),
+    ],
+)
 def test_cli_bad_values_name_the_option(argv, field):
     with pytest.raises(InputError) as info:
         _cli(["serve", *argv])

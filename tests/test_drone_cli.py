@@ -18,16 +18,39 @@ def _leftovers(folder):
 
 def test_hover_writes_csv_and_png_and_prints_the_summary(tmp_path, capsys):
     out, plot = tmp_path / "hover.csv", tmp_path / "hover.png"
-    code = cli.main(["drone", "hover", "--height", "1.2", "--duration", "12",
-                     "--out", str(out), "--plot", str(plot)])
+    code = cli.main(
+        [
+            "drone",
+            "hover",
+            "--height",
+            "1.2",
+            "--duration",
+            "12",
+            "--out",
+            str(out),
+            "--plot",
+            str(plot),
+        ]
+    )
     printed = capsys.readouterr().out
     assert code == 0
     assert "hover PWM" in printed and "rise time" in printed and "overshoot" in printed
     assert "settling" in printed
     with open(out, newline="") as fh:
         rows = list(csv.reader(fh))
-    assert rows[0] == ["t_s", "x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg",
-                       "m1_pwm", "m2_pwm", "m3_pwm", "m4_pwm"]
+    assert rows[0] == [
+        "t_s",
+        "x_m",
+        "y_m",
+        "z_m",
+        "roll_deg",
+        "pitch_deg",
+        "yaw_deg",
+        "m1_pwm",
+        "m2_pwm",
+        "m3_pwm",
+        "m4_pwm",
+    ]
     assert len(rows) == 1 + 1201
     assert float(rows[-1][0]) == pytest.approx(12.0)
     assert float(rows[-1][3]) == pytest.approx(1.2, abs=0.05)
@@ -40,8 +63,25 @@ def test_hover_writes_csv_and_png_and_prints_the_summary(tmp_path, capsys):
 def test_hover_options_change_the_run(tmp_path, capsys):
     a, b = tmp_path / "a.csv", tmp_path / "b.csv"
     assert cli.main(["drone", "hover", "--duration", "2", "--out", str(a)]) == 0
-    assert cli.main(["drone", "hover", "--duration", "2", "--noise", "0.01", "--seed", "4",
-                     "--delay", "0.05", "--out", str(b)]) == 0
+    assert (
+        cli.main(
+            [
+                "drone",
+                "hover",
+                "--duration",
+                "2",
+                "--noise",
+                "0.01",
+                "--seed",
+                "4",
+                "--delay",
+                "0.05",
+                "--out",
+                str(b),
+            ]
+        )
+        == 0
+    )
     capsys.readouterr()
     ya = [row.split(",")[2] for row in a.read_text().splitlines()[1:]]
     yb = [row.split(",")[2] for row in b.read_text().splitlines()[1:]]

@@ -79,17 +79,27 @@ def test_registry_names_types_and_defaults():
     required = [f"pid_attitude.{a}_{t}" for a in axes for t in terms]
     required += [f"pid_rate.{a}_{t}" for a in axes for t in terms]
     required += [f"posCtlPid.{a}{t}" for a in "xyz" for t in ("Kp", "Ki", "Kd")]
-    required += [f"posCtlPid.{n}" for n in ("thrustBase", "thrustMin", "rLimit", "pLimit",
-                                            "xVelMax", "yVelMax", "zVelMax")]
+    required += [
+        f"posCtlPid.{n}"
+        for n in ("thrustBase", "thrustMin", "rLimit", "pLimit", "xVelMax", "yVelMax", "zVelMax")
+    ]
     required += [f"velCtlPid.v{a}{t}" for a in "xyz" for t in ("Kp", "Ki", "Kd")]
-    required += ["stabilizer.estimator", "stabilizer.controller", "kalman.resetEstimation",
-                 "commander.enHighLevel"]
+    required += [
+        "stabilizer.estimator",
+        "stabilizer.controller",
+        "kalman.resetEstimation",
+        "commander.enHighLevel",
+    ]
     assert set(required) <= set(names)
     for s in PARAMETERS:
         assert s.c_type in {"uint8", "uint16", "uint32", "int8", "int16", "int32", "float"}
         assert s.doc
-    for n in ("stabilizer.estimator", "stabilizer.controller", "kalman.resetEstimation",
-              "commander.enHighLevel"):
+    for n in (
+        "stabilizer.estimator",
+        "stabilizer.controller",
+        "kalman.resetEstimation",
+        "commander.enHighLevel",
+    ):
         assert ctl.param_spec(n).c_type == "uint8"
     sim = Simulator(1)
     gains = ControllerGains()

@@ -146,12 +146,15 @@ def test_small_angle_linearisation_matches_finite_differences():
     # dU/dw at hover: thrust 2 C_T w for each rotor, roll/pitch arms, yaw signs -,+,-,+
     ct, arm = P.thrust_coeff_n_per_rpm2, P.moment_arm_m
     np.testing.assert_allclose(du_drpm_fd[0], 2 * ct * w0 * np.ones(4), rtol=1e-6)
-    np.testing.assert_allclose(du_drpm_fd[1], 2 * ct * arm * w0 * np.array([-1, -1, 1, 1]),
-                               rtol=1e-6)
-    np.testing.assert_allclose(du_drpm_fd[2], 2 * ct * arm * w0 * np.array([-1, 1, 1, -1]),
-                               rtol=1e-6)
-    np.testing.assert_allclose(du_drpm_fd[3], 2 * P.torque_coeff_nm_per_rpm2 * w0
-                               * np.array([-1, 1, -1, 1]), rtol=1e-6)
+    np.testing.assert_allclose(
+        du_drpm_fd[1], 2 * ct * arm * w0 * np.array([-1, -1, 1, 1]), rtol=1e-6
+    )
+    np.testing.assert_allclose(
+        du_drpm_fd[2], 2 * ct * arm * w0 * np.array([-1, 1, 1, -1]), rtol=1e-6
+    )
+    np.testing.assert_allclose(
+        du_drpm_fd[3], 2 * P.torque_coeff_nm_per_rpm2 * w0 * np.array([-1, 1, -1, 1]), rtol=1e-6
+    )
 
 
 def test_gyroscopic_coupling_uses_qr_for_roll():
@@ -175,8 +178,9 @@ def test_vectorised_derivative_equals_row_by_row():
     alone = np.vstack([state_derivative(states[i], rpm[i], P) for i in range(n)])
     np.testing.assert_array_equal(together, alone)
     stepped = rk4_step(states, rpm, P, 0.001)
-    stepped_alone = np.vstack([rk4_step(states[i:i + 1], rpm[i:i + 1], P, 0.001)
-                               for i in range(n)])
+    stepped_alone = np.vstack(
+        [rk4_step(states[i : i + 1], rpm[i : i + 1], P, 0.001) for i in range(n)]
+    )
     np.testing.assert_array_equal(stepped, stepped_alone)
 
 
@@ -184,8 +188,9 @@ def test_position_rate_is_rotated_body_velocity():
     rng = np.random.default_rng(5)
     s = rng.normal(size=(5, 12))
     r = rotation_body_to_world(s[:, 6], s[:, 7], s[:, 8])
-    np.testing.assert_allclose(np.einsum("nij,nkj->nik", r, r), np.broadcast_to(np.eye(3), r.shape),
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        np.einsum("nij,nkj->nik", r, r), np.broadcast_to(np.eye(3), r.shape), atol=1e-12
+    )
     np.testing.assert_allclose(np.linalg.det(r), 1.0)
     d = state_derivative(s, np.ones((5, 4)) * 1e4, P)
     np.testing.assert_allclose(d[:, 0:3], world_velocity(s), atol=1e-12)
@@ -203,10 +208,13 @@ def test_bad_shapes_and_params_are_rejected():
 
 
 def test_drone_package_imports_no_planning_or_crtp_code():
-    code = ("import sys, petriplan.drone, petriplan.drone.experiments; "
-            "print(' '.join(m for m in sys.modules if m.startswith('petriplan.')))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True).stdout.split()
+    code = (
+        "import sys, petriplan.drone, petriplan.drone.experiments; "
+        "print(' '.join(m for m in sys.modules if m.startswith('petriplan.')))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout.split()
     forbidden = ("geometry", "petri", "spec", "solve", "planners", "paths", "crtp")
     bad = [m for m in out if m.split(".")[1] in forbidden]
     assert "petriplan.drone.sim" in out

@@ -47,8 +47,14 @@ def test_a_grounded_drone_lifts_off_once_thrust_exceeds_weight():
 
 
 def _noisy_run(seed, chunks=(1.0,), **kw):
-    sim = Simulator(2, position_noise_std_m=0.01, velocity_noise_std_mps=0.02,
-                    gyro_noise_std_dps=1.0, rng=seed, **kw)
+    sim = Simulator(
+        2,
+        position_noise_std_m=0.01,
+        velocity_noise_std_mps=0.02,
+        gyro_noise_std_dps=1.0,
+        rng=seed,
+        **kw,
+    )
     sim.set_setpoint(None, PositionSetpoint(0.0, 0.0, 1.0))
     for c in chunks:
         sim.step(c)
@@ -69,6 +75,7 @@ def test_runs_are_deterministic_for_a_seed_and_depend_on_it():
 def test_warm_up_changes_nothing(backend):
     """warm_up() compiles the kernel (servers call it before answering) and leaves the clock,
     the state and the noise stream as they were."""
+
     def run(warm):
         sim = Simulator(2, position_noise_std_m=0.01, rng=5, backend=backend)
         if warm:
@@ -98,8 +105,13 @@ def test_noise_changes_the_flight_and_the_reported_variance():
 
 def test_the_position_estimate_is_the_true_position_delayed():
     delay_ticks = 50
-    sim = Simulator(1, feedback_delay_s=delay_ticks / 1000, record=True, record_every_s=0.001,
-                    initial_positions=[[0, 0, 0]])
+    sim = Simulator(
+        1,
+        feedback_delay_s=delay_ticks / 1000,
+        record=True,
+        record_every_s=0.001,
+        initial_positions=[[0, 0, 0]],
+    )
     assert sim.feedback_delay_s == pytest.approx(0.05)
     sim.set_setpoint(0, PositionSetpoint(0, 0, 1))
     sim.step(1.0)
@@ -126,17 +138,26 @@ def test_longer_delay_degrades_the_step_response():
 def test_drones_stepped_together_equal_each_stepped_alone(backend):
     starts = np.array([[0, 0, 0], [1, 2, 0], [-1, 0.5, 0.3]])
     yaws = np.array([0.0, 45.0, -120.0])
-    sps = [PositionSetpoint(0.5, 0.2, 1.0, 20), HoverSetpoint(0.3, -0.1, 15.0, 0.8),
-           VelocityWorldSetpoint(0.2, 0.1, 0.3, -10.0)]
-    together = Simulator(3, initial_positions=starts, initial_yaw_deg=yaws, backend=backend,
-                         feedback_delay_s=0.02)
+    sps = [
+        PositionSetpoint(0.5, 0.2, 1.0, 20),
+        HoverSetpoint(0.3, -0.1, 15.0, 0.8),
+        VelocityWorldSetpoint(0.2, 0.1, 0.3, -10.0),
+    ]
+    together = Simulator(
+        3, initial_positions=starts, initial_yaw_deg=yaws, backend=backend, feedback_delay_s=0.02
+    )
     for i, sp in enumerate(sps):
         together.set_setpoint(i, sp)
     together.set_param(2, "velCtlPid.vxKp", 15.0)
     together.step(0.8)
     for i, sp in enumerate(sps):
-        alone = Simulator(1, initial_positions=starts[i:i + 1], initial_yaw_deg=yaws[i:i + 1],
-                          backend=backend, feedback_delay_s=0.02)
+        alone = Simulator(
+            1,
+            initial_positions=starts[i : i + 1],
+            initial_yaw_deg=yaws[i : i + 1],
+            backend=backend,
+            feedback_delay_s=0.02,
+        )
         alone.set_setpoint(0, sp)
         if i == 2:
             alone.set_param(0, "velCtlPid.vxKp", 15.0)
@@ -148,8 +169,15 @@ def test_drones_stepped_together_equal_each_stepped_alone(backend):
 @pytest.mark.skipif(not HAVE_NUMBA, reason="numba not installed")
 def test_numba_and_numpy_backends_agree():
     def run(backend):
-        sim = Simulator(3, backend=backend, position_noise_std_m=0.003, gyro_noise_std_dps=0.5,
-                        feedback_delay_s=0.03, rng=5, dt_physics_s=0.0005)
+        sim = Simulator(
+            3,
+            backend=backend,
+            position_noise_std_m=0.003,
+            gyro_noise_std_dps=0.5,
+            feedback_delay_s=0.03,
+            rng=5,
+            dt_physics_s=0.0005,
+        )
         sim.set_setpoint(0, PositionSetpoint(0.4, 0.0, 1.0, 30.0))
         sim.set_setpoint(1, HoverSetpoint(0.2, 0.1, 20.0, 0.7))
         sim.set_setpoint(2, ZDistanceSetpoint(3.0, -2.0, 5.0, 0.9))
@@ -173,13 +201,15 @@ def test_finer_physics_step_gives_nearly_the_same_flight():
 
 
 def test_constructor_and_step_arguments_are_checked():
-    for kwargs, field in [({"dt_physics_s": 0.0003}, "dt_physics_s"),
-                          ({"dt_physics_s": -1.0}, "dt_physics_s"),
-                          ({"feedback_delay_s": -0.1}, "feedback_delay_s"),
-                          ({"position_noise_std_m": float("nan")}, "position_noise_std_m"),
-                          ({"initial_positions": np.zeros((2, 3))}, "initial_positions"),
-                          ({"backend": "cuda"}, "backend"),
-                          ({"rng": "seed"}, "rng")]:
+    for kwargs, field in [
+        ({"dt_physics_s": 0.0003}, "dt_physics_s"),
+        ({"dt_physics_s": -1.0}, "dt_physics_s"),
+        ({"feedback_delay_s": -0.1}, "feedback_delay_s"),
+        ({"position_noise_std_m": float("nan")}, "position_noise_std_m"),
+        ({"initial_positions": np.zeros((2, 3))}, "initial_positions"),
+        ({"backend": "cuda"}, "backend"),
+        ({"rng": "seed"}, "rng"),
+    ]:
         with pytest.raises(InputError) as info:
             Simulator(1, **kwargs)
         assert info.value.field == field

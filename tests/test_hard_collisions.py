@@ -16,13 +16,15 @@ from petriplan.spec.boolean import evaluate, parse
 
 
 def grid(rows):
-    return parse_map(f"type octile\nheight {len(rows)}\nwidth {len(rows[0])}\nmap\n"
-                     + "\n".join(rows) + "\n")
+    return parse_map(
+        f"type octile\nheight {len(rows)}\nwidth {len(rows[0])}\nmap\n" + "\n".join(rows) + "\n"
+    )
 
 
 def conflict_free(model, runs):
-    v = check_runs(runs, n_cells=model.n_places, src=model.src, dst=model.dst,
-                   starts=model.robot_places)
+    v = check_runs(
+        runs, n_cells=model.n_places, src=model.src, dst=model.dst, starts=model.robot_places
+    )
     assert v.ok, v.summary()
 
 
@@ -90,8 +92,10 @@ GAP = ["..@..", "..@..", "....."]  # a wall at column 2 with a gap in the last r
 def gap_model(starts, regions):
     g = grid(GAP)
     c = g.cell_of
-    return g, g.team_model([c[r, k] for r, k in starts],
-                           {name: [c[r, k] for r, k in cells] for name, cells in regions.items()})
+    return g, g.team_model(
+        [c[r, k] for r, k in starts],
+        {name: [c[r, k] for r, k in cells] for name, cells in regions.items()},
+    )
 
 
 def test_final_mission_through_a_gap_takes_one_stage_per_robot():
@@ -120,9 +124,13 @@ def test_avoided_regions_are_never_entered_and_visits_are_made():
     assert int(g.cell_of[1, 3]) not in cells  # Y1 is avoided...
     assert int(g.cell_of[0, 1]) in cells  # ...Y2 visited...
     assert plan.runs[0, -1] == g.cell_of[0, 4]  # ...and the robot ends in Y3
-    visited = {n for n, c in zip(m.region_names, ([g.cell_of[1, 3]], [g.cell_of[0, 1]],
-                                                   [g.cell_of[0, 4]]), strict=True)
-               if set(map(int, c)) & cells}
+    visited = {
+        n
+        for n, c in zip(
+            m.region_names, ([g.cell_of[1, 3]], [g.cell_of[0, 1]], [g.cell_of[0, 4]]), strict=True
+        )
+        if set(map(int, c)) & cells
+    }
     assert evaluate(spec, visited, {"Y3"})
 
 

@@ -210,13 +210,30 @@ def test_cli_time_expanded_and_soft(tmp_path, capsys):
     m = write(tmp_path, "tiny.map", TINY)
     sc = write(tmp_path, "t.scen", scen_text([(0, 0, 5, 0), (1, 1, 4, 1)]))
     out = tmp_path / "te.json"
-    assert main(["movingai", m, sc, "--agents", "2", "--method", "time-expanded",
-                 "--out", str(out), "-q"]) == 0
+    assert (
+        main(
+            [
+                "movingai",
+                m,
+                sc,
+                "--agents",
+                "2",
+                "--method",
+                "time-expanded",
+                "--out",
+                str(out),
+                "-q",
+            ]
+        )
+        == 0
+    )
     doc = json.loads(out.read_text())
     assert doc["method"].startswith("tapf-time-expanded") and doc["verified"]
     out = tmp_path / "soft.json"
-    assert main(["movingai", m, sc, "--agents", "2", "--collisions", "soft",
-                 "--out", str(out), "-q"]) == 0
+    assert (
+        main(["movingai", m, sc, "--agents", "2", "--collisions", "soft", "--out", str(out), "-q"])
+        == 0
+    )
     doc = json.loads(out.read_text())
     assert doc["collisions"] == "soft" and doc["method"] == "boolean-milp"
     assert "conflict_check" in doc["stats"]
@@ -244,9 +261,19 @@ def test_cli_bad_input_and_infeasible(tmp_path, capsys):
 def test_end_to_end_on_ht_chantry(tmp_path, capsys):
     """The one test on a real benchmark map: 60 agents of the shipped scenario (a copy)."""
     out = tmp_path / "chantry.json"
-    code = main(["movingai", str(DATA / "ht_chantry.map"),
-                 str(DATA / "ht_chantry-random-1-first60.scen"), "--agents", "60",
-                 "--out", str(out), "--time-limit", "60"])
+    code = main(
+        [
+            "movingai",
+            str(DATA / "ht_chantry.map"),
+            str(DATA / "ht_chantry-random-1-first60.scen"),
+            "--agents",
+            "60",
+            "--out",
+            str(out),
+            "--time-limit",
+            "60",
+        ]
+    )
     assert code == 0, capsys.readouterr()
     doc = json.loads(out.read_text())
     g = read_map(DATA / "ht_chantry.map")
@@ -262,16 +289,18 @@ def test_cli_goal_clauses(tmp_path, capsys):
     sc = write(tmp_path, "t.scen", scen_text([(0, 0, 5, 0), (1, 1, 4, 1)]))
     cl = write(tmp_path, "c.json", json.dumps([[[5, 3], [4, 3]], [[3, 0]]]))
     out = tmp_path / "plan.json"
-    assert main(["movingai", m, sc, "--agents", "2", "--clauses", cl, "--out", str(out),
-                 "-q"]) == 0
+    assert main(["movingai", m, sc, "--agents", "2", "--clauses", cl, "--out", str(out), "-q"]) == 0
     doc = json.loads(out.read_text())
     assert doc["goals"] == "clauses" and doc["verified"]
     ends = {tuple(r["path"][-1]) for r in doc["robots"]}
     assert (3.5, 0.5) in ends and ends & {(5.5, 3.5), (4.5, 3.5)}
-    for bad, needle in [("[]", "non-empty list of clauses"), ("[[[2, 0]]]", "not a free cell"),
-                        ("[[[1.5, 0]]]", "whole numbers"), ("[[", "malformed JSON")]:
+    for bad, needle in [
+        ("[]", "non-empty list of clauses"),
+        ("[[[2, 0]]]", "not a free cell"),
+        ("[[[1.5, 0]]]", "whole numbers"),
+        ("[[", "malformed JSON"),
+    ]:
         b = write(tmp_path, "b.json", bad)
         assert main(["movingai", m, sc, "--agents", "2", "--clauses", b]) == 2
         assert needle in capsys.readouterr().err
-    assert main(["movingai", m, sc, "--agents", "2", "--clauses", cl, "--collisions",
-                 "soft"]) == 2
+    assert main(["movingai", m, sc, "--agents", "2", "--clauses", cl, "--collisions", "soft"]) == 2

@@ -210,8 +210,15 @@ def test_walk_bound_only_with_symmetric_costs(seed_scenario):
     w = np.array(model.w, dtype=float)
     w[0] += 1.0  # one transition now costs more than its reverse
     skew = TeamModel(
-        model.n_places, model.src, model.dst, model.edge, w, model.m0, model.robot_places,
-        model.V, model.region_names,
+        model.n_places,
+        model.src,
+        model.dst,
+        model.edge,
+        w,
+        model.m0,
+        model.robot_places,
+        model.V,
+        model.region_names,
     )
     assert not symmetric_costs(skew)
     prob2, _ = build_boolean_milp(skew, cf, 1, aggregate=True)

@@ -22,16 +22,24 @@ from petriplan.planners.tapf import TapfOptions, plan_tapf
 
 
 def grid(rows: list[str]):
-    return parse_map(f"type octile\nheight {len(rows)}\nwidth {len(rows[0])}\nmap\n"
-                     + "\n".join(rows) + "\n")
+    return parse_map(
+        f"type octile\nheight {len(rows)}\nwidth {len(rows[0])}\nmap\n" + "\n".join(rows) + "\n"
+    )
 
 
 CORRIDOR = grid(["....."])  # cells 0..4 in a row
 
 
 def verify(model, plan, goals=None, clauses=None):
-    v = check_runs(plan.runs, n_cells=model.n_places, src=model.src, dst=model.dst,
-                   starts=model.robot_places, goals=goals, goal_clauses=clauses)
+    v = check_runs(
+        plan.runs,
+        n_cells=model.n_places,
+        src=model.src,
+        dst=model.dst,
+        starts=model.robot_places,
+        goals=goals,
+        goal_clauses=clauses,
+    )
     assert v.ok, v.summary()
 
 
@@ -107,8 +115,9 @@ def test_network_flow_and_highs_lp_agree(seed):
     from scipy.sparse.csgraph import connected_components
 
     p = g.pairs
-    _, comp = connected_components(coo_matrix((np.ones(len(p)), (p[:, 0], p[:, 1])),
-                                              shape=(g.n_cells,) * 2), directed=False)
+    _, comp = connected_components(
+        coo_matrix((np.ones(len(p)), (p[:, 0], p[:, 1])), shape=(g.n_cells,) * 2), directed=False
+    )
     big = np.flatnonzero(comp == np.bincount(comp).argmax())
     n = 12
     starts = rng.choice(big, n, replace=False)
@@ -156,8 +165,9 @@ def test_infeasible_and_limit_statuses():
     assert plan.status == PlanStatus.INFEASIBLE and "any number of stages" in plan.message
     plan = plan_tapf(model, clauses=[np.array([1]), np.array([2])])
     assert plan.status == PlanStatus.INFEASIBLE and "need 2 robots" in plan.message
-    capped = plan_tapf(CORRIDOR.team_model([0, 1]), np.array([3, 4]),
-                       options=TapfOptions(max_stages=1))
+    capped = plan_tapf(
+        CORRIDOR.team_model([0, 1]), np.array([3, 4]), options=TapfOptions(max_stages=1)
+    )
     assert capped.status == PlanStatus.LIMIT and "cap of 1 stages" in capped.message
     assert not capped.has_plan
 
@@ -235,15 +245,21 @@ def test_min_cost_flow_matches_networkx(seed):
         assert res.cost == nx.cost_of_flow(G, ref)
     assert check_optimality(net, res)
     # flow conservation at every inner node
-    bal = np.bincount(net.head, res.flow, net.n_nodes) - np.bincount(net.tail, res.flow,
-                                                                    net.n_nodes)
+    bal = np.bincount(net.head, res.flow, net.n_nodes) - np.bincount(
+        net.tail, res.flow, net.n_nodes
+    )
     assert (bal[1:-1] == 0).all() and bal[-1] == value
 
 
 def test_optimality_check_rejects_a_dearer_flow():
     # two parallel routes 0-1-3 (cost 1) and 0-2-3 (cost 5), one unit
-    net = Network(4, np.array([0, 1, 0, 2]), np.array([1, 3, 2, 3]), np.ones(4, dtype=np.int64),
-                  np.array([1, 0, 5, 0]))
+    net = Network(
+        4,
+        np.array([0, 1, 0, 2]),
+        np.array([1, 3, 2, 3]),
+        np.ones(4, dtype=np.int64),
+        np.array([1, 0, 5, 0]),
+    )
     best = min_cost_flow(net, 0, 3, 1)
     assert best.cost == 1 and check_optimality(net, best)
     dear = FlowResult(np.array([0, 0, 1, 1]), 1, 5, True, 1, 0.0, best.potentials)
@@ -282,11 +298,19 @@ def test_congestion_bound_is_the_ceiling_of_the_stage_one_lp(seed):
     m0 = model.m0.astype(float)
     mf = np.zeros(P)
     mf[goals] = 1
-    A = sp.vstack([sp.hstack([model.C, sp.csr_matrix((P, 1))]),
-                   sp.hstack([model.post, -np.ones((P, 1))])], format="csr")
-    prob = MilpProblem(np.r_[np.ones(T), T + 1.0], A, np.r_[mf - m0, np.full(P, -np.inf)],
-                       np.r_[mf - m0, -m0], np.zeros(T + 1), np.full(T + 1, np.inf),
-                       np.zeros(T + 1, dtype=bool))
+    A = sp.vstack(
+        [sp.hstack([model.C, sp.csr_matrix((P, 1))]), sp.hstack([model.post, -np.ones((P, 1))])],
+        format="csr",
+    )
+    prob = MilpProblem(
+        np.r_[np.ones(T), T + 1.0],
+        A,
+        np.r_[mf - m0, np.full(P, -np.inf)],
+        np.r_[mf - m0, -m0],
+        np.zeros(T + 1),
+        np.full(T + 1, np.inf),
+        np.zeros(T + 1, dtype=bool),
+    )
     res = solve(prob)
     s_star = res.x[-1]
     plan = plan_tapf(model, goals)
@@ -311,8 +335,7 @@ def test_a_flow_carried_into_more_stages_stays_a_flow(grouped):
     value, flow = max_flow(small, lay1.source, lay1.sink)
     big, lay3 = tapf.stage_network(model, 3, goals, tie_break=False)
     carried = tapf._extend_flow(model, flow, 1, 3, goals)
-    bal = np.bincount(big.head, carried, big.n_nodes) - np.bincount(big.tail, carried,
-                                                                    big.n_nodes)
+    bal = np.bincount(big.head, carried, big.n_nodes) - np.bincount(big.tail, carried, big.n_nodes)
     assert bal[lay3.sink] == value and bal[lay3.source] == -value
     assert np.count_nonzero(bal) == (2 if value else 0)
     warm, _ = max_flow_from(big, lay3.source, lay3.sink, carried)

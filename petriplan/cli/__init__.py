@@ -62,6 +62,7 @@ def _sigterm_as_interrupt() -> Iterator[None]:
     finally:
         signal.signal(signal.SIGTERM, previous)
 
+
 #: Sub-command modules, in the order ``--help`` lists them.  A module that fails to import is
 #: a bug, so it is not hidden.
 COMMAND_MODULES = (

@@ -41,31 +41,57 @@ __all__ = ["add_parser", "run_serve", "parse_point"]
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``crazyflie`` and its sub-commands on the top-level sub-parser set."""
     parser = subparsers.add_parser(
-        "crazyflie", help="simulated Crazyflies speaking CRTP for cflib",
+        "crazyflie",
+        help="simulated Crazyflies speaking CRTP for cflib",
         description="Simulated Crazyflie 2.0s that the unmodified cflib connects to over UDP.",
     )
     sub = parser.add_subparsers(dest="crazyflie_command", metavar="SUBCOMMAND")
     sub.required = True
     serve = sub.add_parser(
-        "serve", help="serve simulated drones on udp://HOST:PORT+i until Ctrl-C",
+        "serve",
+        help="serve simulated drones on udp://HOST:PORT+i until Ctrl-C",
         description="Serve simulated Crazyflies over CRTP/UDP (drone i on PORT+i); a status "
-                    "line per drone goes to stdout every --status-period seconds.")
-    serve.add_argument("--drones", type=int, default=None,
-                       help="number of drones (default: the scenario's robots, the number of "
-                            "--start points, or 1)")
-    serve.add_argument("--port", type=int, default=19850,
-                       help="UDP port of drone 0; drone i listens on PORT+i; 0 lets the "
-                            "system pick free ports (19850)")
-    serve.add_argument("--host", default="127.0.0.1",
-                       help="IPv4 address to bind (127.0.0.1)")
-    serve.add_argument("--scenario", metavar="FILE",
-                       help="start the drones at this scenario's robot positions")
-    serve.add_argument("--start", metavar="X,Y,Z", action="append", default=None,
-                       help="start position of the next drone [m] (repeat once per drone)")
-    serve.add_argument("--status-period", type=float, default=1.0, metavar="S",
-                       help="seconds between status lines (1)")
-    serve.add_argument("--duration", type=float, default=None, metavar="S",
-                       help="stop after S seconds (default: run until Ctrl-C)")
+        "line per drone goes to stdout every --status-period seconds.",
+    )
+    serve.add_argument(
+        "--drones",
+        type=int,
+        default=None,
+        help="number of drones (default: the scenario's robots, the number of "
+        "--start points, or 1)",
+    )
+    serve.add_argument(
+        "--port",
+        type=int,
+        default=19850,
+        help="UDP port of drone 0; drone i listens on PORT+i; 0 lets the "
+        "system pick free ports (19850)",
+    )
+    serve.add_argument("--host", default="127.0.0.1", help="IPv4 address to bind (127.0.0.1)")
+    serve.add_argument(
+        "--scenario", metavar="FILE", help="start the drones at this scenario's robot positions"
+    )
+    serve.add_argument(
+        "--start",
+        metavar="X,Y,Z",
+        action="append",
+        default=None,
+        help="start position of the next drone [m] (repeat once per drone)",
+    )
+    serve.add_argument(
+        "--status-period",
+        type=float,
+        default=1.0,
+        metavar="S",
+        help="seconds between status lines (1)",
+    )
+    serve.add_argument(
+        "--duration",
+        type=float,
+        default=None,
+        metavar="S",
+        help="stop after S seconds (default: run until Ctrl-C)",
+    )
     serve.add_argument("--quiet", action="store_true", help="no status lines")
     serve.set_defaults(func=run_serve)
     return parser
@@ -99,8 +125,9 @@ def _start_positions(args) -> np.ndarray | None:
 
         robots = np.asarray(load_scenario(args.scenario).robots, dtype=float)
         if robots.ndim != 2 or robots.shape[1] not in (2, 3) or len(robots) == 0:
-            raise InputError(f"robot starts of shape {robots.shape} are not (N, 2) or (N, 3)",
-                             field="--scenario")
+            raise InputError(
+                f"robot starts of shape {robots.shape} are not (N, 2) or (N, 3)", field="--scenario"
+            )
         if robots.shape[1] == 2:
             robots = np.column_stack([robots, np.zeros(len(robots))])
         return robots
@@ -112,8 +139,10 @@ def _start_positions(args) -> np.ndarray | None:
 def _status_line(t_s: float, st) -> str:
     x, y, z = st.position_m
     who = f"client {st.client}" if st.connected else "no client"
-    return (f"[{t_s:7.1f} s] cf{st.index} {st.uri} {who} {st.supervisor_state} "
-            f"x={x:+.2f} y={y:+.2f} z={z:+.2f} m pwm {max(st.motor_pwm)}")
+    return (
+        f"[{t_s:7.1f} s] cf{st.index} {st.uri} {who} {st.supervisor_state} "
+        f"x={x:+.2f} y={y:+.2f} z={z:+.2f} m pwm {max(st.motor_pwm)}"
+    )
 
 
 def run_serve(args) -> int:
@@ -129,16 +158,21 @@ def run_serve(args) -> int:
         what = "--scenario robots" if args.scenario else "--start points"
         raise InputError(f"{len(starts)} {what} for {n} drones", field="--drones")
     if args.port != 0 and not 1 <= args.port <= 65536 - n:
-        raise InputError(f"must be 0 (system-picked ports) or leave room for {n} ports in "
-                         f"1..65535, got {args.port}", field="--port")
-    for option, value in (("--status-period", args.status_period),
-                          ("--duration", args.duration)):
+        raise InputError(
+            f"must be 0 (system-picked ports) or leave room for {n} ports in "
+            f"1..65535, got {args.port}",
+            field="--port",
+        )
+    for option, value in (("--status-period", args.status_period), ("--duration", args.duration)):
         if value is not None and not (math.isfinite(value) and value > 0):
-            raise InputError(f"must be a positive number of seconds, got {value:g}",
-                             field=option)
+            raise InputError(f"must be a positive number of seconds, got {value:g}", field=option)
     try:
-        config = ServerConfig(n_drones=n, host=args.host, base_port=args.port,
-                              initial_positions_m=None if starts is None else starts)
+        config = ServerConfig(
+            n_drones=n,
+            host=args.host,
+            base_port=args.port,
+            initial_positions_m=None if starts is None else starts,
+        )
     except InputError as exc:
         field = {"host": "--host", "n_drones": "--drones"}.get(exc.field or "", exc.field)
         raise InputError(exc.message, field=field) from None
@@ -147,12 +181,15 @@ def run_serve(args) -> int:
     try:
         server.start()
     except TransportError as exc:
-        raise EnvironmentFault(f"--port {args.port}: {exc} (is another server running?)"
-                               ) from None
+        raise EnvironmentFault(f"--port {args.port}: {exc} (is another server running?)") from None
     out = sys.stdout
     try:
-        print(f"serving {n} simulated Crazyflie(s): {', '.join(server.uris)}"
-              + ("" if args.duration else "  (Ctrl-C to stop)"), file=out, flush=True)
+        print(
+            f"serving {n} simulated Crazyflie(s): {', '.join(server.uris)}"
+            + ("" if args.duration else "  (Ctrl-C to stop)"),
+            file=out,
+            flush=True,
+        )
         t0 = time.monotonic()
         while True:
             left = None if args.duration is None else args.duration - (time.monotonic() - t0)

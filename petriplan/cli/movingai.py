@@ -25,33 +25,59 @@ def add_parser(sub) -> None:
     p.add_argument("--agents", type=positive_int, metavar="N", help="number of robots")
     pick = p.add_mutually_exclusive_group()
     pick.add_argument(
-        "--first", type=positive_int, nargs="?", const=0, metavar="N",
+        "--first",
+        type=positive_int,
+        nargs="?",
+        const=0,
+        metavar="N",
         help="take the first N agents of the file (the default; N defaults to --agents)",
     )
     pick.add_argument(
-        "--seed", type=int, metavar="S",
+        "--seed",
+        type=int,
+        metavar="S",
         help="draw N distinct starts and N distinct goals from the file's at random (seeded), "
         "continuing among the map's free cells when the file has fewer",
     )
     p.add_argument(
-        "--clauses", metavar="FILE.json",
+        "--clauses",
+        metavar="FILE.json",
         help="Boolean goals instead of the file's: a JSON list of clauses, each a list of [x, y] "
         "cells, some robot ending in each clause (the scenario gives only the starts)",
     )
     p.add_argument("--out", metavar="PLAN.json", help="write the plan here ('-' for stdout)")
-    p.add_argument("--time-limit", type=positive_float, metavar="S",
-                   help="wall-clock limit of the planner in seconds")
-    p.add_argument("--collisions", choices=("hard", "soft"), default="hard",
-                   help="hard (default): one robot a cell, no swaps; soft: the seed's MILP, "
-                   "whose congestion term only discourages sharing cells")
-    p.add_argument("--method", choices=("stages", "time-expanded"), default="stages",
-                   help="hard mode: stage-expanded flow (default; fewest synchronisations) or "
-                   "time-expanded flow (shortest makespan, larger)")
-    p.add_argument("--solver", choices=("network", "highs"), default="network",
-                   help="stage flow solver: min-cost flow (default) or HiGHS on the Petri-net LP")
-    p.add_argument("--no-retime", action="store_true",
-                   help="keep the stage-by-stage schedule (robots synchronise only between "
-                   "stages) instead of moving every step as early as possible")
+    p.add_argument(
+        "--time-limit",
+        type=positive_float,
+        metavar="S",
+        help="wall-clock limit of the planner in seconds",
+    )
+    p.add_argument(
+        "--collisions",
+        choices=("hard", "soft"),
+        default="hard",
+        help="hard (default): one robot a cell, no swaps; soft: the seed's MILP, "
+        "whose congestion term only discourages sharing cells",
+    )
+    p.add_argument(
+        "--method",
+        choices=("stages", "time-expanded"),
+        default="stages",
+        help="hard mode: stage-expanded flow (default; fewest synchronisations) or "
+        "time-expanded flow (shortest makespan, larger)",
+    )
+    p.add_argument(
+        "--solver",
+        choices=("network", "highs"),
+        default="network",
+        help="stage flow solver: min-cost flow (default) or HiGHS on the Petri-net LP",
+    )
+    p.add_argument(
+        "--no-retime",
+        action="store_true",
+        help="keep the stage-by-stage schedule (robots synchronise only between "
+        "stages) instead of moving every step as early as possible",
+    )
     p.add_argument("--quiet", "-q", action="store_true", help="no summary")
     p.set_defaults(func=run)
 
@@ -82,19 +108,27 @@ def _read_clauses(path: str, grid):
     clauses = []
     for j, clause in enumerate(data):
         if not isinstance(clause, list) or not clause:
-            raise InputError("expected a non-empty list of [x, y] cells", source=path,
-                             field=f"[{j}]")
+            raise InputError(
+                "expected a non-empty list of [x, y] cells", source=path, field=f"[{j}]"
+            )
         cells = []
         for i, xy in enumerate(clause):
-            ok = (isinstance(xy, list) and len(xy) == 2
-                  and all(isinstance(v, int) and not isinstance(v, bool) for v in xy))
+            ok = (
+                isinstance(xy, list)
+                and len(xy) == 2
+                and all(isinstance(v, int) and not isinstance(v, bool) for v in xy)
+            )
             if not ok:
-                raise InputError(f"expected [x, y] whole numbers, found {xy!r}", source=path,
-                                 field=f"[{j}][{i}]")
+                raise InputError(
+                    f"expected [x, y] whole numbers, found {xy!r}", source=path, field=f"[{j}][{i}]"
+                )
             c = int(grid.cells_at(np.array([xy]))[0])
             if c < 0:
-                raise InputError(f"(x={xy[0]}, y={xy[1]}) is not a free cell of {grid.name}",
-                                 source=path, field=f"[{j}][{i}]")
+                raise InputError(
+                    f"(x={xy[0]}, y={xy[1]}) is not a free cell of {grid.name}",
+                    source=path,
+                    field=f"[{j}][{i}]",
+                )
             cells.append(c)
         clauses.append(np.unique(np.array(cells, dtype=np.int64)))
     return clauses
@@ -153,8 +187,7 @@ def run(args: argparse.Namespace) -> int:
     if clauses is not None and args.collisions == "soft":
         from petriplan.errors import InputError
 
-        raise InputError("--clauses plans with hard collision avoidance only",
-                         field="--collisions")
+        raise InputError("--clauses plans with hard collision avoidance only", field="--collisions")
     t0 = time.perf_counter()
     if args.collisions == "soft":
         plan = _soft_plan(grid, starts, goals, args.time_limit)
@@ -162,8 +195,12 @@ def run(args: argparse.Namespace) -> int:
         plan.stats.setdefault("seconds", time.perf_counter() - t0)
         plan.stats.setdefault("peak_memory_mb", peak_memory_mb())
     else:
-        options = TapfOptions(method=args.method, solver=args.solver,
-                              time_limit_s=args.time_limit, compress=not args.no_retime)
+        options = TapfOptions(
+            method=args.method,
+            solver=args.solver,
+            time_limit_s=args.time_limit,
+            compress=not args.no_retime,
+        )
         if clauses is None:
             plan = plan_tapf(grid.team_model(starts), goals, options=options)
         else:
@@ -179,22 +216,29 @@ def run(args: argparse.Namespace) -> int:
             return np.stack([rc[cells, 1], rc[cells, 0]], axis=1)
 
         verdict = check_grid_paths(
-            grid.free, paths, starts_xy=xy(starts),
+            grid.free,
+            paths,
+            starts_xy=xy(starts),
             goals_xy=None if clauses is not None else xy(goals),
             goal_clauses_xy=None if clauses is None else [xy(c) for c in clauses],
         )
         for r in range(n):
-            robots.append({
-                "start": centres[starts[r]].tolist(),
-                "goal": centres[plan.runs[r, -1]].tolist(),
-                "cells": plan.runs[r].tolist(),
-                "path": paths[r].tolist(),
-                "timed": _unit_step_timed(paths[r]),
-            })
+            robots.append(
+                {
+                    "start": centres[starts[r]].tolist(),
+                    "goal": centres[plan.runs[r, -1]].tolist(),
+                    "cells": plan.runs[r].tolist(),
+                    "path": paths[r].tolist(),
+                    "timed": _unit_step_timed(paths[r]),
+                }
+            )
     stats = dict(plan.stats)
     if verdict is not None:
-        stats["conflict_check"] = {"ok": verdict.ok, "counts": verdict.counts,
-                                   "summary": verdict.summary()}
+        stats["conflict_check"] = {
+            "ok": verdict.ok,
+            "counts": verdict.counts,
+            "summary": verdict.summary(),
+        }
     doc = {
         "format": FORMAT,
         "status": plan.status.value,
@@ -203,10 +247,19 @@ def run(args: argparse.Namespace) -> int:
         "scenario": scen.source,
         "method": plan.method,
         "collisions": args.collisions,
-        "decomposition": {"method": "movingai-grid", "map": grid.name, "cells": grid.n_cells,
-                          "width": grid.width, "height": grid.height, "neighbourhood": 4},
-        "agents": {"count": n, "selection": "first" if args.seed is None else "seeded draw",
-                   "seed": args.seed},
+        "decomposition": {
+            "method": "movingai-grid",
+            "map": grid.name,
+            "cells": grid.n_cells,
+            "width": grid.width,
+            "height": grid.height,
+            "neighbourhood": 4,
+        },
+        "agents": {
+            "count": n,
+            "selection": "first" if args.seed is None else "seeded draw",
+            "seed": args.seed,
+        },
         "robots": robots,
         "stats": stats,
         "message": plan.message,
@@ -217,18 +270,24 @@ def run(args: argparse.Namespace) -> int:
         doc["verified"] = bool(verdict.ok)
     if args.out:
         write_plan(args.out, jsonable(doc))
-    say(f"map       {grid.name}: {grid.width} x {grid.height}, {grid.n_cells} free cells",
+    say(
+        f"map       {grid.name}: {grid.width} x {grid.height}, {grid.n_cells} free cells",
         f"agents    {n} ({doc['agents']['selection']}) from {scen.source}",
-        f"status    {plan.status.value} ({plan.method}): {plan.message}")
+        f"status    {plan.status.value} ({plan.method}): {plan.message}",
+    )
     if plan.has_plan:
         st = plan.stats
         if "stages" in st:
-            say(f"stages    {st['stages']} ({st.get('synchronisations', st['stages'])} "
-                "synchronisations when executed stage by stage)")
-        say(f"plan      {int(st.get('makespan', plan.k))} steps, "
+            say(
+                f"stages    {st['stages']} ({st.get('synchronisations', st['stages'])} "
+                "synchronisations when executed stage by stage)"
+            )
+        say(
+            f"plan      {int(st.get('makespan', plan.k))} steps, "
             f"{int(st.get('moves', 0))} moves; {st.get('seconds', 0.0):.2f} s, peak memory "
             f"{st.get('peak_memory_mb', 0.0):.0f} MiB",
-            f"check     {verdict.summary()}")
+            f"check     {verdict.summary()}",
+        )
     if args.out and args.out != "-":
         say(f"wrote     {args.out}")
     if plan.status == PlanStatus.INFEASIBLE:
@@ -237,8 +296,10 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_LIMIT
     if not verdict.ok:
         if args.collisions == "soft":
-            say.warn("soft collisions: the seed's congestion term does not forbid shared "
-                     f"cells or swaps ({verdict.summary(3)})")
+            say.warn(
+                "soft collisions: the seed's congestion term does not forbid shared "
+                f"cells or swaps ({verdict.summary(3)})"
+            )
             return EXIT_OK
         return EXIT_INTERNAL
     return EXIT_OK

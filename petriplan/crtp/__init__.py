@@ -22,13 +22,23 @@ import importlib
 # Public names and the module that defines each.  They are imported on first use (PEP 562),
 # so that importing a low layer (``petriplan.crtp.packet``) does not load the higher ones.
 _EXPORTS = {
-    "CRTPPacket": "packet", "Port": "packet", "MAX_DATA_SIZE": "packet",
-    "Transport": "transport", "UdpTransport": "transport",
-    "CrazyflieServer": "server", "ServerConfig": "server", "DroneStatus": "server",
+    "CRTPPacket": "packet",
+    "Port": "packet",
+    "MAX_DATA_SIZE": "packet",
+    "Transport": "transport",
+    "UdpTransport": "transport",
+    "CrazyflieServer": "server",
+    "ServerConfig": "server",
+    "DroneStatus": "server",
     "DEFAULT_BASE_PORT": "server",
-    "SupervisorState": "firmware", "InfoBit": "firmware", "Poly4D": "firmware",
-    "CrtpError": "errors", "PacketError": "errors", "TransportError": "errors",
-    "LinkTimeoutError": "errors", "FlightError": "errors",
+    "SupervisorState": "firmware",
+    "InfoBit": "firmware",
+    "Poly4D": "firmware",
+    "CrtpError": "errors",
+    "PacketError": "errors",
+    "TransportError": "errors",
+    "LinkTimeoutError": "errors",
+    "FlightError": "errors",
 }
 
 __all__ = list(_EXPORTS)

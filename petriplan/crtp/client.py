@@ -63,8 +63,9 @@ def _import_cflib():
         from cflib.crazyflie.swarm import Swarm
         from cflib.crazyflie.syncCrazyflie import SyncCrazyflie
     except ImportError as exc:
-        raise OptionalDependencyError("cflib", "flying Crazyflies through CRTP",
-                                      extra="crazyflie") from exc
+        raise OptionalDependencyError(
+            "cflib", "flying Crazyflies through CRTP", extra="crazyflie"
+        ) from exc
     return cflib.crtp, Crazyflie, LogConfig, Swarm, SyncCrazyflie
 
 
@@ -74,7 +75,7 @@ def link_failure_reason(message: str) -> str:
     lines = [ln.strip() for ln in str(message).splitlines() if ln.strip()]
     for ln in lines:
         if ln.startswith("Exception:"):
-            return ln[len("Exception:"):].strip() or lines[0]
+            return ln[len("Exception:") :].strip() or lines[0]
     return lines[0] if lines else "unknown error"
 
 
@@ -122,8 +123,15 @@ def _bounded_class(SyncCrazyflie):
     ``Swarm`` accept it)."""
 
     class BoundedSyncCrazyflie(SyncCrazyflie):
-        def __init__(self, link_uri: str, cf, *, connect_timeout_s: float,
-                     params_timeout_s: float, close_timeout_s: float = 5.0) -> None:
+        def __init__(
+            self,
+            link_uri: str,
+            cf,
+            *,
+            connect_timeout_s: float,
+            params_timeout_s: float,
+            close_timeout_s: float = 5.0,
+        ) -> None:
             super().__init__(link_uri, cf=cf)
             self._uri = link_uri
             self._connect_timeout_s = connect_timeout_s
@@ -173,31 +181,39 @@ def _bounded_class(SyncCrazyflie):
         def open_link(self) -> None:
             if self._open:
                 raise FlightError(f"{self._uri}: link already open")
-            for ev in (self._connected_ev, self._failed_ev, self._params_ev, self._closed_ev,
-                       self.lost):
+            for ev in (
+                self._connected_ev,
+                self._failed_ev,
+                self._params_ev,
+                self._closed_ev,
+                self.lost,
+            ):
                 ev.clear()
             self._cancelled = False
             self.cf.open_link(self._uri)
             if not self._connected_ev.wait(self._connect_timeout_s):
                 self.cf.close_link()
-                raise LinkTimeoutError(f"{self._uri}: no connection within "
-                                       f"{self._connect_timeout_s:g} s (is a drone served "
-                                       "there?)")
+                raise LinkTimeoutError(
+                    f"{self._uri}: no connection within "
+                    f"{self._connect_timeout_s:g} s (is a drone served "
+                    "there?)"
+                )
             if self._cancelled:  # close in the background: cflib's close waits up to 1 s
                 self._open = False
-                threading.Thread(target=self.cf.close_link, daemon=True,
-                                 name="petriplan-cancel-link").start()
+                threading.Thread(
+                    target=self.cf.close_link, daemon=True, name="petriplan-cancel-link"
+                ).start()
                 raise FlightError(f"{self._uri}: connection cancelled")
             if self._failed_ev.is_set() and not self._open:
                 self.cf.close_link()
-                raise FlightError(f"{self._uri}: connection failed: {self._failure} "
-                                  "(is a drone served there?)")
+                raise FlightError(
+                    f"{self._uri}: connection failed: {self._failure} (is a drone served there?)"
+                )
 
         def wait_for_params(self, timeout_s: float | None = None) -> None:
             t = self._params_timeout_s if timeout_s is None else timeout_s
             if not self._params_ev.wait(t):
-                raise LinkTimeoutError(f"{self._uri}: parameter values not received within "
-                                       f"{t:g} s")
+                raise LinkTimeoutError(f"{self._uri}: parameter values not received within {t:g} s")
             if self._cancelled:
                 raise FlightError(f"{self._uri}: cancelled")
 
@@ -217,16 +233,25 @@ def _bounded_class(SyncCrazyflie):
     return BoundedSyncCrazyflie
 
 
-def sync_crazyflie(uri: str, *, cache_dir: str | None = None, connect_timeout_s: float = 10.0,
-                   params_timeout_s: float = 10.0):
+def sync_crazyflie(
+    uri: str,
+    *,
+    cache_dir: str | None = None,
+    connect_timeout_s: float = 10.0,
+    params_timeout_s: float = 10.0,
+):
     """A cflib ``SyncCrazyflie`` for ``uri`` with bounded waits (use it as a context
     manager; ``open_link`` raises :class:`LinkTimeoutError` instead of hanging).  With
     ``cache_dir`` the TOCs are cached there (cflib's ``rw_cache``)."""
     crtp, Crazyflie, _, _, SyncCrazyflie = _import_cflib()
     crtp.init_drivers()
     cls = _bounded_class(SyncCrazyflie)
-    return cls(uri, Crazyflie(rw_cache=cache_dir), connect_timeout_s=connect_timeout_s,
-               params_timeout_s=params_timeout_s)
+    return cls(
+        uri,
+        Crazyflie(rw_cache=cache_dir),
+        connect_timeout_s=connect_timeout_s,
+        params_timeout_s=params_timeout_s,
+    )
 
 
 @dataclass(frozen=True)
@@ -263,25 +288,41 @@ class FlightOptions:
     land_on_interrupt: bool = True
 
     def __post_init__(self) -> None:
-        for name in ("takeoff_speed_mps", "min_segment_s", "tolerance_m", "land_duration_s",
-                     "connect_timeout_s", "params_timeout_s"):
+        for name in (
+            "takeoff_speed_mps",
+            "min_segment_s",
+            "tolerance_m",
+            "land_duration_s",
+            "connect_timeout_s",
+            "params_timeout_s",
+        ):
             v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (
-                    math.isfinite(v) and v > 0):
+            if (
+                isinstance(v, bool)
+                or not isinstance(v, (int, float))
+                or not (math.isfinite(v) and v > 0)
+            ):
                 raise InputError(f"must be a positive number, got {v!r}", field=name)
         for name in ("settle_s", "settle_timeout_s", "landed_timeout_s"):
             v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (
-                    math.isfinite(v) and v >= 0):
+            if (
+                isinstance(v, bool)
+                or not isinstance(v, (int, float))
+                or not (math.isfinite(v) and v >= 0)
+            ):
                 raise InputError(f"must be a number >= 0, got {v!r}", field=name)
         h = self.takeoff_height_m
-        if h is not None and (isinstance(h, bool) or not isinstance(h, (int, float))
-                              or not (math.isfinite(h) and h > 0)):
+        if h is not None and (
+            isinstance(h, bool)
+            or not isinstance(h, (int, float))
+            or not (math.isfinite(h) and h > 0)
+        ):
             raise InputError(f"must be a positive height, got {h!r}", field="takeoff_height_m")
         p = self.log_period_ms
         if isinstance(p, bool) or not isinstance(p, int) or not (10 <= p <= 2540 and p % 10 == 0):
-            raise InputError(f"must be a multiple of 10 in 10..2540, got {p!r}",
-                             field="log_period_ms")
+            raise InputError(
+                f"must be a multiple of 10 in 10..2540, got {p!r}", field="log_period_ms"
+            )
 
 
 @dataclass(frozen=True)
@@ -322,8 +363,12 @@ def minimum_separation_m(trajectories: Sequence[DroneTrajectory], step_s: float 
     if t1 <= t0:
         return math.nan
     grid = np.arange(t0, t1, step_s)
-    pos = np.stack([np.stack([np.interp(grid, t.host_t_s, t.position_m[:, k]) for k in range(3)],
-                             axis=1) for t in trajectories])  # (N, G, 3)
+    pos = np.stack(
+        [
+            np.stack([np.interp(grid, t.host_t_s, t.position_m[:, k]) for k in range(3)], axis=1)
+            for t in trajectories
+        ]
+    )  # (N, G, 3)
     best = math.inf
     for i in range(len(trajectories)):
         for j in range(i + 1, len(trajectories)):
@@ -337,17 +382,23 @@ def _check_waypoints(uris: Sequence[str], waypoints_per_drone) -> list[np.ndarra
     if len(set(uris)) != len(uris):
         raise InputError("URIs must be distinct", field="uris")
     if len(waypoints_per_drone) != len(uris):
-        raise InputError(f"{len(waypoints_per_drone)} waypoint lists for {len(uris)} drones",
-                         field="waypoints_per_drone")
+        raise InputError(
+            f"{len(waypoints_per_drone)} waypoint lists for {len(uris)} drones",
+            field="waypoints_per_drone",
+        )
     out = []
     for i, wps in enumerate(waypoints_per_drone):
         a = np.asarray(wps, dtype=float)
         if a.ndim != 2 or a.shape[1] != 3 or len(a) == 0 or not np.all(np.isfinite(a)):
-            raise InputError("must be a non-empty list of finite (x, y, z) points",
-                             field=f"waypoints_per_drone[{i}]")
+            raise InputError(
+                "must be a non-empty list of finite (x, y, z) points",
+                field=f"waypoints_per_drone[{i}]",
+            )
         if np.any(a[:, 2] <= 0):
-            raise InputError("waypoint heights must be above the floor (z > 0)",
-                             field=f"waypoints_per_drone[{i}]")
+            raise InputError(
+                "waypoint heights must be above the floor (z > 0)",
+                field=f"waypoints_per_drone[{i}]",
+            )
         out.append(a)
     return out
 
@@ -360,8 +411,13 @@ class _PositionLog:
         self._rows: list[tuple[float, float, float, float, float]] = []
 
     def add(self, timestamp_ms, data, _block) -> None:
-        row = (timestamp_ms / 1000.0, time.monotonic(), data[_LOG_VARIABLES[0]],
-               data[_LOG_VARIABLES[1]], data[_LOG_VARIABLES[2]])
+        row = (
+            timestamp_ms / 1000.0,
+            time.monotonic(),
+            data[_LOG_VARIABLES[0]],
+            data[_LOG_VARIABLES[1]],
+            data[_LOG_VARIABLES[2]],
+        )
         with self._lock:
             self._rows.append(row)
 
@@ -427,12 +483,15 @@ def _close_all(scfs, timeout_s: float) -> None:
     """Close every link at once and wait at most ``timeout_s`` in all.  cflib's
     ``Swarm.close_links`` closes one link after the other, each waiting up to a second for
     its receive thread."""
+
     def close(scf) -> None:
         with contextlib.suppress(Exception):  # a link that is already gone
             scf.close_link()
 
-    threads = [threading.Thread(target=close, args=(scf,), daemon=True,
-                                name=f"petriplan-close-{i}") for i, scf in enumerate(scfs)]
+    threads = [
+        threading.Thread(target=close, args=(scf,), daemon=True, name=f"petriplan-close-{i}")
+        for i, scf in enumerate(scfs)
+    ]
     for t in threads:
         t.start()
     end = time.monotonic() + timeout_s
@@ -440,8 +499,14 @@ def _close_all(scfs, timeout_s: float) -> None:
         t.join(max(0.0, end - time.monotonic()))
 
 
-def fly_waypoints(uris: Sequence[str], waypoints_per_drone, speed_mps: float = 0.5, *,
-                  options: FlightOptions | None = None, **option_overrides) -> FlightResult:
+def fly_waypoints(
+    uris: Sequence[str],
+    waypoints_per_drone,
+    speed_mps: float = 0.5,
+    *,
+    options: FlightOptions | None = None,
+    **option_overrides,
+) -> FlightResult:
     """Fly each drone of ``uris`` through its waypoints (``(K_i, 3)`` [m], world frame) at
     about ``speed_mps`` with the high-level commander, logging positions through CRTP.
 
@@ -458,8 +523,11 @@ def fly_waypoints(uris: Sequence[str], waypoints_per_drone, speed_mps: float = 0
         import dataclasses
 
         options = dataclasses.replace(options, **option_overrides)
-    if isinstance(speed_mps, bool) or not isinstance(speed_mps, (int, float)) or not (
-            math.isfinite(speed_mps) and speed_mps > 0):
+    if (
+        isinstance(speed_mps, bool)
+        or not isinstance(speed_mps, (int, float))
+        or not (math.isfinite(speed_mps) and speed_mps > 0)
+    ):
         raise InputError(f"must be a positive speed, got {speed_mps!r}", field="speed_mps")
     waypoints = _check_waypoints(uris, waypoints_per_drone)
     uris = list(uris)
@@ -471,9 +539,12 @@ def fly_waypoints(uris: Sequence[str], waypoints_per_drone, speed_mps: float = 0
 
     class _Factory:
         def construct(self, uri):
-            made[uri] = scf = bounded(uri, Crazyflie(rw_cache=options.cache_dir),
-                                      connect_timeout_s=options.connect_timeout_s,
-                                      params_timeout_s=options.params_timeout_s)
+            made[uri] = scf = bounded(
+                uri,
+                Crazyflie(rw_cache=options.cache_dir),
+                connect_timeout_s=options.connect_timeout_s,
+                params_timeout_s=options.params_timeout_s,
+            )
             return scf
 
     swarm = Swarm(uris, factory=_Factory())
@@ -508,8 +579,9 @@ def fly_waypoints(uris: Sequence[str], waypoints_per_drone, speed_mps: float = 0
             lc.data_received_cb.add_callback(log.add)
             lc.start()
             configs.append(lc)
-        reached, final_error, durations = _fly(scfs, logs, lost, waypoints, float(speed_mps),
-                                               options)
+        reached, final_error, durations = _fly(
+            scfs, logs, lost, waypoints, float(speed_mps), options
+        )
     except BaseException as exc:
         interrupted = isinstance(exc, KeyboardInterrupt)
         if interrupted:
@@ -531,8 +603,9 @@ def fly_waypoints(uris: Sequence[str], waypoints_per_drone, speed_mps: float = 0
                     lc.stop()
         _close_all(scfs, _INTERRUPT_CLOSE_S if interrupted else _CLOSE_S)
     trajectories = tuple(log.trajectory(u) for log, u in zip(logs, uris, strict=True))
-    return FlightResult(trajectories, reached, final_error, durations,
-                        minimum_separation_m(trajectories))
+    return FlightResult(
+        trajectories, reached, final_error, durations, minimum_separation_m(trajectories)
+    )
 
 
 def _fly(scfs, logs, lost, waypoints, speed_mps, options: FlightOptions):
@@ -542,15 +615,21 @@ def _fly(scfs, logs, lost, waypoints, speed_mps, options: FlightOptions):
     end = time.monotonic() + options.params_timeout_s
     while any(log.latest() is None for log in logs):
         if time.monotonic() > end:
-            raise FlightError("no position received from a drone's log block within "
-                              f"{options.params_timeout_s:g} s")
+            raise FlightError(
+                "no position received from a drone's log block within "
+                f"{options.params_timeout_s:g} s"
+            )
         _sleep_bounded(0.02, lost)
     _sleep_bounded(0.1, lost)  # the high-level commander takes over at its next step
     starts = [log.latest() for log in logs]
-    heights = [options.takeoff_height_m if options.takeoff_height_m is not None
-               else float(w[0, 2]) for w in waypoints]
-    durations = [max(1.0, (h - s[2]) / options.takeoff_speed_mps)
-                 for h, s in zip(heights, starts, strict=True)]
+    heights = [
+        options.takeoff_height_m if options.takeoff_height_m is not None else float(w[0, 2])
+        for w in waypoints
+    ]
+    durations = [
+        max(1.0, (h - s[2]) / options.takeoff_speed_mps)
+        for h, s in zip(heights, starts, strict=True)
+    ]
     takeoff_s = max(durations)
     for scf, h in zip(scfs, heights, strict=True):
         scf.cf.high_level_commander.takeoff(h, takeoff_s)

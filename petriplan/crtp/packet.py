@@ -80,16 +80,21 @@ class CRTPPacket:
     reserved: int = 0
 
     def __post_init__(self) -> None:
-        for name, value, top in (("port", self.port, 15), ("channel", self.channel, 3),
-                                 ("reserved", self.reserved, 3)):
+        for name, value, top in (
+            ("port", self.port, 15),
+            ("channel", self.channel, 3),
+            ("reserved", self.reserved, 3),
+        ):
             if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= top:
                 raise PacketError(f"must be an integer in 0..{top}, got {value!r}", field=name)
         if not isinstance(self.data, (bytes, bytearray, memoryview)):
             raise PacketError(f"must be bytes, got {type(self.data).__name__}", field="data")
         data = bytes(self.data)
         if len(data) > MAX_DATA_SIZE:
-            raise PacketError(f"payload of {len(data)} bytes exceeds the CRTP limit of "
-                              f"{MAX_DATA_SIZE}", field="data")
+            raise PacketError(
+                f"payload of {len(data)} bytes exceeds the CRTP limit of {MAX_DATA_SIZE}",
+                field="data",
+            )
         object.__setattr__(self, "data", data)
 
     @property
@@ -112,8 +117,10 @@ class CRTPPacket:
         if len(datagram) == 0:
             raise PacketError("empty datagram (no CRTP header)", field="datagram")
         if len(datagram) > MAX_DATAGRAM_SIZE:
-            raise PacketError(f"datagram of {len(datagram)} bytes exceeds the CRTP limit of "
-                              f"{MAX_DATAGRAM_SIZE}", field="datagram")
+            raise PacketError(
+                f"datagram of {len(datagram)} bytes exceeds the CRTP limit of {MAX_DATAGRAM_SIZE}",
+                field="datagram",
+            )
         h = datagram[0]
         return cls((h >> 4) & 0x0F, h & 0x03, bytes(datagram[1:]), (h >> 2) & 0x03)
 

@@ -59,8 +59,7 @@ def _positive(value, field: str, *, allow_zero: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise InputError(f"must be a finite number, got {value!r}", field=field)
     if value < 0 or (value == 0 and not allow_zero):
-        raise InputError(f"must be {'>= 0' if allow_zero else '> 0'}, got {value!r}",
-                         field=field)
+        raise InputError(f"must be {'>= 0' if allow_zero else '> 0'}, got {value!r}", field=field)
     return float(value)
 
 
@@ -96,8 +95,10 @@ class ServerConfig:
             raise InputError(f"must be a whole number in 1..1000, got {n!r}", field="n_drones")
         p = self.base_port
         if isinstance(p, bool) or not isinstance(p, int) or not (p == 0 or 1 <= p <= 65535 - n + 1):
-            raise InputError(f"must be 0 or a UDP port leaving room for {n} drones "
-                             f"(1..{65536 - n}), got {p!r}", field="base_port")
+            raise InputError(
+                f"must be 0 or a UDP port leaving room for {n} drones (1..{65536 - n}), got {p!r}",
+                field="base_port",
+            )
         if not isinstance(self.host, str) or not self.host:
             raise InputError("must be an IPv4 address", field="host")
         try:
@@ -107,18 +108,21 @@ class ServerConfig:
         if self.initial_positions_m is not None:
             pos = np.asarray(self.initial_positions_m, dtype=float)
             if pos.shape != (n, 3) or not np.all(np.isfinite(pos)):
-                raise InputError(f"must be {n} finite (x, y, z) positions",
-                                 field="initial_positions_m")
-            object.__setattr__(self, "initial_positions_m",
-                               tuple(tuple(float(v) for v in row) for row in pos))
+                raise InputError(
+                    f"must be {n} finite (x, y, z) positions", field="initial_positions_m"
+                )
+            object.__setattr__(
+                self, "initial_positions_m", tuple(tuple(float(v) for v in row) for row in pos)
+            )
         _positive(self.idle_timeout_s, "idle_timeout_s")
         _positive(self.max_lag_s, "max_lag_s")
         _positive(self.feedback_delay_s, "feedback_delay_s", allow_zero=True)
         _positive(self.position_noise_std_m, "position_noise_std_m", allow_zero=True)
         m = self.max_packets_per_wakeup
         if isinstance(m, bool) or not isinstance(m, int) or m < 1:
-            raise InputError(f"must be a whole number >= 1, got {m!r}",
-                             field="max_packets_per_wakeup")
+            raise InputError(
+                f"must be a whole number >= 1, got {m!r}", field="max_packets_per_wakeup"
+            )
 
 
 @dataclass(frozen=True)
@@ -140,8 +144,9 @@ class DroneStatus:
 class _Endpoint:
     """One drone: its transport, firmware and services."""
 
-    def __init__(self, sim: Simulator, index: int, transport: UdpTransport,
-                 timeouts: WatchdogTimeouts) -> None:
+    def __init__(
+        self, sim: Simulator, index: int, transport: UdpTransport, timeouts: WatchdogTimeouts
+    ) -> None:
         self.transport = transport
         self.vehicle = VirtualCrazyflie(sim, index, timeouts=timeouts)
         self.build_services()
@@ -153,8 +158,10 @@ class _Endpoint:
         self.param = next(s for s in self.services if isinstance(s, ParamService))
 
     def active(self, now_s: float, idle_timeout_s: float) -> bool:
-        return (self.transport.client is not None
-                and self.transport.seconds_since_rx(now_s) < idle_timeout_s)
+        return (
+            self.transport.client is not None
+            and self.transport.seconds_since_rx(now_s) < idle_timeout_s
+        )
 
 
 class CrazyflieServer:
@@ -165,17 +172,24 @@ class CrazyflieServer:
     from :meth:`start`, :class:`~petriplan.crtp.errors.TransportError` if a port is taken.
     """
 
-    def __init__(self, config: ServerConfig | None = None, *,
-                 simulator: Simulator | None = None) -> None:
+    def __init__(
+        self, config: ServerConfig | None = None, *, simulator: Simulator | None = None
+    ) -> None:
         self.config = cfg = config or ServerConfig()
         if simulator is None:
             pos = None if cfg.initial_positions_m is None else np.array(cfg.initial_positions_m)
-            simulator = Simulator(cfg.n_drones, initial_positions=pos,
-                                  feedback_delay_s=cfg.feedback_delay_s,
-                                  position_noise_std_m=cfg.position_noise_std_m, rng=cfg.seed)
+            simulator = Simulator(
+                cfg.n_drones,
+                initial_positions=pos,
+                feedback_delay_s=cfg.feedback_delay_s,
+                position_noise_std_m=cfg.position_noise_std_m,
+                rng=cfg.seed,
+            )
         elif simulator.n_drones != cfg.n_drones:
-            raise InputError(f"the simulator has {simulator.n_drones} drones, the config "
-                             f"{cfg.n_drones}", field="simulator")
+            raise InputError(
+                f"the simulator has {simulator.n_drones} drones, the config {cfg.n_drones}",
+                field="simulator",
+            )
         self.simulator = simulator
         #: Held by the server thread while it handles packets or steps; hold it to read or
         #: change the simulator or firmware objects from another thread.
@@ -213,8 +227,9 @@ class CrazyflieServer:
             for t in transports:
                 t.close()
             raise
-        self._endpoints = [_Endpoint(self.simulator, i, t, cfg.watchdog)
-                           for i, t in enumerate(transports)]
+        self._endpoints = [
+            _Endpoint(self.simulator, i, t, cfg.watchdog) for i, t in enumerate(transports)
+        ]
         for ep in self._endpoints:
             ep.vehicle.boot()
         self._wake_r, self._wake_w = socket.socketpair()
@@ -222,8 +237,7 @@ class CrazyflieServer:
         self._stop.clear()
         self._thread = threading.Thread(target=self._serve, name="crtp-server", daemon=True)
         self._thread.start()
-        logger.info("serving %d simulated Crazyflie(s) on %s", cfg.n_drones,
-                    ", ".join(self.uris))
+        logger.info("serving %d simulated Crazyflie(s) on %s", cfg.n_drones, ", ".join(self.uris))
         return self
 
     def stop(self, timeout_s: float = 5.0) -> None:
@@ -285,12 +299,20 @@ class CrazyflieServer:
             out = []
             for i, ep in enumerate(self._endpoints):
                 c = ep.transport.client
-                out.append(DroneStatus(
-                    i, ep.transport.uri, None if c is None else f"{c[0]}:{c[1]}",
-                    ep.active(now, self.config.idle_timeout_s),
-                    tuple(float(v) for v in pos[i]), ep.vehicle.supervisor_state.name,
-                    ep.vehicle.info_bits(), tuple(int(v) for v in pwm[i]),
-                    ep.transport.stats.received, ep.transport.stats.sent))
+                out.append(
+                    DroneStatus(
+                        i,
+                        ep.transport.uri,
+                        None if c is None else f"{c[0]}:{c[1]}",
+                        ep.active(now, self.config.idle_timeout_s),
+                        tuple(float(v) for v in pos[i]),
+                        ep.vehicle.supervisor_state.name,
+                        ep.vehicle.info_bits(),
+                        tuple(int(v) for v in pwm[i]),
+                        ep.transport.stats.received,
+                        ep.transport.stats.sent,
+                    )
+                )
             return out
 
     def get_param(self, drone: int, full_name: str) -> float | int:
@@ -326,8 +348,9 @@ class CrazyflieServer:
             ep.build_services()
             ep.vehicle.boot()
 
-    def upload_trajectory(self, drone: int, pieces: list[Poly4D], *, trajectory_id: int = 1,
-                          offset_bytes: int = 0) -> None:
+    def upload_trajectory(
+        self, drone: int, pieces: list[Poly4D], *, trajectory_id: int = 1, offset_bytes: int = 0
+    ) -> None:
         """Write ``pieces`` into ``drone``'s trajectory memory and define ``trajectory_id``
         on them, so that cflib's ``start_trajectory(trajectory_id)`` flies them (cflib itself
         cannot upload: the simulated drone lists no memories)."""
@@ -335,11 +358,15 @@ class CrazyflieServer:
         with self.lock:
             hl = self._endpoints[drone].vehicle.high_level
             if not hl.write_trajectory_memory(offset_bytes, data):
-                raise InputError(f"{len(data)} bytes at offset {offset_bytes} do not fit the "
-                                 "4096-byte trajectory memory", field="pieces")
+                raise InputError(
+                    f"{len(data)} bytes at offset {offset_bytes} do not fit the "
+                    "4096-byte trajectory memory",
+                    field="pieces",
+                )
             if hl.define_trajectory(trajectory_id, 1, 0, offset_bytes, len(pieces)) != 0:
-                raise InputError(f"trajectory id must be below 10, got {trajectory_id}",
-                                 field="trajectory_id")
+                raise InputError(
+                    f"trajectory id must be below 10, got {trajectory_id}", field="trajectory_id"
+                )
 
     # -- the loop ---------------------------------------------------------------------
     def _wake(self) -> None:
@@ -362,8 +389,7 @@ class CrazyflieServer:
                 try:
                     ep.router.step()
                 except Exception:
-                    logger.exception("drone %d: periodic service output failed",
-                                     ep.vehicle.index)
+                    logger.exception("drone %d: periodic service output failed", ep.vehicle.index)
         self.steps += 1
 
     def _drain(self, ep: _Endpoint) -> None:
@@ -376,8 +402,7 @@ class CrazyflieServer:
                     ep.router.new_connection()
                 ep.router.dispatch(incoming.packet)
             except Exception:  # a service bug must not take every drone down
-                logger.exception("drone %d: error handling %r", ep.vehicle.index,
-                                 incoming.packet)
+                logger.exception("drone %d: error handling %r", ep.vehicle.index, incoming.packet)
 
     def _serve(self) -> None:
         cfg = self.config
@@ -392,7 +417,8 @@ class CrazyflieServer:
                 now = time.monotonic()
                 running = cfg.realtime and (
                     cfg.run_when_idle
-                    or any(ep.active(now, cfg.idle_timeout_s) for ep in self._endpoints))
+                    or any(ep.active(now, cfg.idle_timeout_s) for ep in self._endpoints)
+                )
                 if running and not self._running:
                     self._anchor_s = now - self.simulator.time_s
                 self._running = running

@@ -107,9 +107,10 @@ class UdpTransport(Transport):
             sock.bind((self._host, self._port))
         except OSError as exc:
             sock.close()
-            raise TransportError(exc.errno or errno.EIO,
-                                 f"cannot bind UDP {self._host}:{self._port}: "
-                                 f"{exc.strerror or exc}") from exc
+            raise TransportError(
+                exc.errno or errno.EIO,
+                f"cannot bind UDP {self._host}:{self._port}: {exc.strerror or exc}",
+            ) from exc
         self._sock = sock
         self._port = sock.getsockname()[1]
         return self
@@ -192,8 +193,9 @@ class UdpTransport(Transport):
         new = addr != self._client
         if new:
             if self._client is not None:
-                logger.info("UDP %s: new client %s:%d replaces %s:%d", self.uri, *addr,
-                            *self._client)
+                logger.info(
+                    "UDP %s: new client %s:%d replaces %s:%d", self.uri, *addr, *self._client
+                )
             self._client = addr
             self.stats.connections += 1
         self._last_rx_s = time.monotonic()

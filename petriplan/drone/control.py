@@ -80,8 +80,12 @@ __all__ = [
 # Parameter registry (firmware param TOC subset).
 
 _C_TYPE_RANGES = {
-    "uint8": (0, 2**8 - 1), "uint16": (0, 2**16 - 1), "uint32": (0, 2**32 - 1),
-    "int8": (-(2**7), 2**7 - 1), "int16": (-(2**15), 2**15 - 1), "int32": (-(2**31), 2**31 - 1),
+    "uint8": (0, 2**8 - 1),
+    "uint16": (0, 2**16 - 1),
+    "uint32": (0, 2**32 - 1),
+    "int8": (-(2**7), 2**7 - 1),
+    "int16": (-(2**15), 2**15 - 1),
+    "int32": (-(2**31), 2**31 - 1),
 }
 
 
@@ -116,8 +120,10 @@ class ParamSpec:
             return float(np.float32(value))
         lo, hi = _C_TYPE_RANGES[self.c_type]
         if value != int(value) or not lo <= value <= hi:
-            raise InputError(f"must be an integer in {lo}..{hi} ({self.c_type}), got {value!r}",
-                             field=self.full_name)
+            raise InputError(
+                f"must be an integer in {lo}..{hi} ({self.c_type}), got {value!r}",
+                field=self.full_name,
+            )
         return float(int(value))
 
 
@@ -132,23 +138,62 @@ class ReadOnlyParamError(InputError):
 def _gain_specs() -> list[ParamSpec]:
     specs: list[ParamSpec] = []
     for axis in ("roll", "pitch", "yaw"):
-        for term, what in (("kp", "proportional"), ("ki", "integral"), ("kd", "derivative"),
-                           ("kff", "feed-forward")):
-            specs.append(ParamSpec("pid_attitude", f"{axis}_{term}", "float", False,
-                                   f"{what} gain of the {axis} attitude PID (deg -> deg/s)"))
-    specs.append(ParamSpec("pid_attitude", "yawMaxDelta", "float", False,
-                           "max lead of the yaw setpoint over the measured yaw in yaw-rate "
-                           "modes [deg], 0 = off"))
+        for term, what in (
+            ("kp", "proportional"),
+            ("ki", "integral"),
+            ("kd", "derivative"),
+            ("kff", "feed-forward"),
+        ):
+            specs.append(
+                ParamSpec(
+                    "pid_attitude",
+                    f"{axis}_{term}",
+                    "float",
+                    False,
+                    f"{what} gain of the {axis} attitude PID (deg -> deg/s)",
+                )
+            )
+    specs.append(
+        ParamSpec(
+            "pid_attitude",
+            "yawMaxDelta",
+            "float",
+            False,
+            "max lead of the yaw setpoint over the measured yaw in yaw-rate modes [deg], 0 = off",
+        )
+    )
     for axis in ("roll", "pitch", "yaw"):
-        for term, what in (("kp", "proportional"), ("ki", "integral"), ("kd", "derivative"),
-                           ("kff", "feed-forward")):
-            specs.append(ParamSpec("pid_rate", f"{axis}_{term}", "float", False,
-                                   f"{what} gain of the {axis} rate PID (deg/s -> int16 units)"))
+        for term, what in (
+            ("kp", "proportional"),
+            ("ki", "integral"),
+            ("kd", "derivative"),
+            ("kff", "feed-forward"),
+        ):
+            specs.append(
+                ParamSpec(
+                    "pid_rate",
+                    f"{axis}_{term}",
+                    "float",
+                    False,
+                    f"{what} gain of the {axis} rate PID (deg/s -> int16 units)",
+                )
+            )
     for axis in ("x", "y", "z"):
-        for term, what in (("Kp", "proportional"), ("Ki", "integral"), ("Kd", "derivative"),
-                           ("Kff", "feed-forward")):
-            specs.append(ParamSpec("posCtlPid", f"{axis}{term}", "float", False,
-                                   f"{what} gain of the {axis} position PID (m -> m/s)"))
+        for term, what in (
+            ("Kp", "proportional"),
+            ("Ki", "integral"),
+            ("Kd", "derivative"),
+            ("Kff", "feed-forward"),
+        ):
+            specs.append(
+                ParamSpec(
+                    "posCtlPid",
+                    f"{axis}{term}",
+                    "float",
+                    False,
+                    f"{what} gain of the {axis} position PID (m -> m/s)",
+                )
+            )
     specs += [
         ParamSpec("posCtlPid", "thrustBase", "uint16", False, "approximate hover thrust [PWM]"),
         ParamSpec("posCtlPid", "thrustMin", "uint16", False, "minimum thrust output [PWM]"),
@@ -159,11 +204,22 @@ def _gain_specs() -> list[ParamSpec]:
         ParamSpec("posCtlPid", "zVelMax", "float", False, "max z velocity setpoint [m/s]"),
     ]
     for axis in ("x", "y", "z"):
-        for term, what in (("Kp", "proportional"), ("Ki", "integral"), ("Kd", "derivative"),
-                           ("KFF", "feed-forward")):
+        for term, what in (
+            ("Kp", "proportional"),
+            ("Ki", "integral"),
+            ("Kd", "derivative"),
+            ("KFF", "feed-forward"),
+        ):
             out = "deg" if axis != "z" else "thrust/1000"
-            specs.append(ParamSpec("velCtlPid", f"v{axis}{term}", "float", False,
-                                   f"{what} gain of the v{axis} velocity PID (m/s -> {out})"))
+            specs.append(
+                ParamSpec(
+                    "velCtlPid",
+                    f"v{axis}{term}",
+                    "float",
+                    False,
+                    f"{what} gain of the v{axis} velocity PID (m/s -> {out})",
+                )
+            )
     return specs
 
 
@@ -171,15 +227,31 @@ def _gain_specs() -> list[ParamSpec]:
 #: simulation (the simulator has one estimator and one controller), except that
 #: ``kalman.resetEstimation`` reads back 0 after the next step, like the firmware's flag.
 _OTHER_SPECS = [
-    ParamSpec("stabilizer", "estimator", "uint8", False,
-              "estimator: 0 auto, 1 complementary, 2 kalman (no effect: the sim's estimate is "
-              "the true state, delayed and noised)"),
-    ParamSpec("stabilizer", "controller", "uint8", False,
-              "controller: 0 auto, 1 PID, 2 Mellinger... (no effect: always PID)"),
-    ParamSpec("kalman", "resetEstimation", "uint8", False,
-              "write 1 to reset the estimator; self-clears (no other effect)"),
-    ParamSpec("commander", "enHighLevel", "uint8", False,
-              "legacy switch, no effect (as in the firmware)"),
+    ParamSpec(
+        "stabilizer",
+        "estimator",
+        "uint8",
+        False,
+        "estimator: 0 auto, 1 complementary, 2 kalman (no effect: the sim's estimate is "
+        "the true state, delayed and noised)",
+    ),
+    ParamSpec(
+        "stabilizer",
+        "controller",
+        "uint8",
+        False,
+        "controller: 0 auto, 1 PID, 2 Mellinger... (no effect: always PID)",
+    ),
+    ParamSpec(
+        "kalman",
+        "resetEstimation",
+        "uint8",
+        False,
+        "write 1 to reset the estimator; self-clears (no other effect)",
+    ),
+    ParamSpec(
+        "commander", "enHighLevel", "uint8", False, "legacy switch, no effect (as in the firmware)"
+    ),
     ParamSpec("firmware", "revision0", "uint32", True, "bytes 0-7 of the firmware revision"),
     ParamSpec("firmware", "revision1", "uint16", True, "bytes 8-11 of the firmware revision"),
     ParamSpec("firmware", "modified", "uint8", True, "nonzero: firmware has local changes"),
@@ -191,16 +263,26 @@ PARAMETERS: tuple[ParamSpec, ...] = tuple(_gain_specs() + _OTHER_SPECS)
 PARAM_INDEX: dict[str, int] = {s.full_name: i for i, s in enumerate(PARAMETERS)}
 
 _OTHER_DEFAULTS = {
-    "stabilizer.estimator": 0, "stabilizer.controller": 0, "kalman.resetEstimation": 0,
+    "stabilizer.estimator": 0,
+    "stabilizer.controller": 0,
+    "kalman.resetEstimation": 0,
     "commander.enHighLevel": 0,
     # The revision of the firmware tree this controller was written from (2a18fc299d7b).
-    "firmware.revision0": 0x2A18FC29, "firmware.revision1": 0x9D7B, "firmware.modified": 1,
+    "firmware.revision0": 0x2A18FC29,
+    "firmware.revision1": 0x9D7B,
+    "firmware.modified": 1,
     "deck.bcFlow2": 0,
 }
 
 # Hidden per-drone columns after the registry: the build-time integration limits.
-_HIDDEN = ("pid_attitude.roll_ilimit", "pid_attitude.pitch_ilimit", "pid_attitude.yaw_ilimit",
-           "pid_rate.roll_ilimit", "pid_rate.pitch_ilimit", "pid_rate.yaw_ilimit")
+_HIDDEN = (
+    "pid_attitude.roll_ilimit",
+    "pid_attitude.pitch_ilimit",
+    "pid_attitude.yaw_ilimit",
+    "pid_rate.roll_ilimit",
+    "pid_rate.pitch_ilimit",
+    "pid_rate.yaw_ilimit",
+)
 N_PARAM_ROWS = len(PARAMETERS) + len(_HIDDEN)
 
 
@@ -271,15 +353,23 @@ _VEL_MAX_OVERHEAD = 1.10
 _VZ_OUTPUT_LIMIT = (PWM_MAX // 2) / 1000.0
 
 
-def lowpass_coefficients(sample_hz: float = POSITION_RATE_HZ,
-                         cutoff_hz: float = 20.0) -> np.ndarray:
+def lowpass_coefficients(
+    sample_hz: float = POSITION_RATE_HZ, cutoff_hz: float = 20.0
+) -> np.ndarray:
     """Second-order Butterworth low-pass ``[b0, b1, b2, a1, a2]`` as ``filter.c`` builds it
     (the position and velocity PIDs filter their D term at 20 Hz by default)."""
     ohm = math.tan(math.pi * cutoff_hz / sample_hz)
     c = 1.0 + 2.0 * math.cos(math.pi / 4.0) * ohm + ohm * ohm
     b0 = ohm * ohm / c
-    return np.array([b0, 2.0 * b0, b0, 2.0 * (ohm * ohm - 1.0) / c,
-                     (1.0 - 2.0 * math.cos(math.pi / 4.0) * ohm + ohm * ohm) / c])
+    return np.array(
+        [
+            b0,
+            2.0 * b0,
+            b0,
+            2.0 * (ohm * ohm - 1.0) / c,
+            (1.0 - 2.0 * math.cos(math.pi / 4.0) * ohm + ohm * ohm) / c,
+        ]
+    )
 
 
 def initial_control_memory(n_drones: int) -> np.ndarray:
@@ -398,23 +488,67 @@ def controller_kernel(tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz
         y_abs = sp[S_MODE_Y] == MODE_ABS
         z_abs = sp[S_MODE_Z] == MODE_ABS
         body = sp[S_VEL_BODY] != 0.0
-        out_x = _pid_pos(sp[S_POS_X] * cy + sp[S_POS_Y] * sy, px * cy + py * sy, mem, C_POSPID,
-                         prm, P_POS, prm[P_X_VEL_MAX] * _VEL_MAX_OVERHEAD, x_abs, fc)
-        out_y = _pid_pos(-sp[S_POS_X] * sy + sp[S_POS_Y] * cy, -px * sy + py * cy, mem,
-                         C_POSPID + 4, prm, P_POS + 4, prm[P_Y_VEL_MAX] * _VEL_MAX_OVERHEAD,
-                         y_abs, fc)
-        out_z = _pid_pos(sp[S_POS_Z], pz, mem, C_POSPID + 8, prm, P_POS + 8,
-                         np.maximum(prm[P_Z_VEL_MAX], 0.5) * _VEL_MAX_OVERHEAD, z_abs, fc)
+        out_x = _pid_pos(
+            sp[S_POS_X] * cy + sp[S_POS_Y] * sy,
+            px * cy + py * sy,
+            mem,
+            C_POSPID,
+            prm,
+            P_POS,
+            prm[P_X_VEL_MAX] * _VEL_MAX_OVERHEAD,
+            x_abs,
+            fc,
+        )
+        out_y = _pid_pos(
+            -sp[S_POS_X] * sy + sp[S_POS_Y] * cy,
+            -px * sy + py * cy,
+            mem,
+            C_POSPID + 4,
+            prm,
+            P_POS + 4,
+            prm[P_Y_VEL_MAX] * _VEL_MAX_OVERHEAD,
+            y_abs,
+            fc,
+        )
+        out_z = _pid_pos(
+            sp[S_POS_Z],
+            pz,
+            mem,
+            C_POSPID + 8,
+            prm,
+            P_POS + 8,
+            np.maximum(prm[P_Z_VEL_MAX], 0.5) * _VEL_MAX_OVERHEAD,
+            z_abs,
+            fc,
+        )
         gvx = sp[S_VEL_X]
         gvy = sp[S_VEL_Y]
         svx = select(x_abs, out_x, select(body, gvx, gvx * cy + gvy * sy))
         svy = select(y_abs, out_y, select(body, gvy, gvy * cy - gvx * sy))
         svz = select(z_abs, out_z, sp[S_VEL_Z])
         # velocity controller
-        pitch_des = -_pid_pos(svx, vx * cy + vy * sy, mem, C_POSPID + 12, prm, P_VEL,
-                              prm[P_P_LIMIT] * _RP_LIMIT_OVERHEAD, True, fc)
-        roll_des = -_pid_pos(svy, -vx * sy + vy * cy, mem, C_POSPID + 16, prm, P_VEL + 4,
-                             prm[P_R_LIMIT] * _RP_LIMIT_OVERHEAD, True, fc)
+        pitch_des = -_pid_pos(
+            svx,
+            vx * cy + vy * sy,
+            mem,
+            C_POSPID + 12,
+            prm,
+            P_VEL,
+            prm[P_P_LIMIT] * _RP_LIMIT_OVERHEAD,
+            True,
+            fc,
+        )
+        roll_des = -_pid_pos(
+            svy,
+            -vx * sy + vy * cy,
+            mem,
+            C_POSPID + 16,
+            prm,
+            P_VEL + 4,
+            prm[P_R_LIMIT] * _RP_LIMIT_OVERHEAD,
+            True,
+            fc,
+        )
         mem[C_ATT_DES_ROLL] = _clip(roll_des, prm[P_R_LIMIT])
         mem[C_ATT_DES_PITCH] = _clip(pitch_des, prm[P_P_LIMIT])
         raw = _pid_pos(svz, vz, mem, C_POSPID + 20, prm, P_VEL + 8, _VZ_OUTPUT_LIMIT, True, fc)
@@ -426,25 +560,49 @@ def controller_kernel(tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz
         manual_xy = (sp[S_MODE_X] == MODE_DISABLE) | (sp[S_MODE_Y] == MODE_DISABLE)
         mem[C_ATT_DES_ROLL] = select(manual_xy, sp[S_ROLL], mem[C_ATT_DES_ROLL])
         mem[C_ATT_DES_PITCH] = select(manual_xy, sp[S_PITCH], mem[C_ATT_DES_PITCH])
-        rr = _pid_att(mem[C_ATT_DES_ROLL], roll, mem, C_ATTPID, prm, P_ATT,
-                      prm[P_ATT_ILIM], ATT_DT_S, False)
-        pr = _pid_att(mem[C_ATT_DES_PITCH], pitch, mem, C_ATTPID + 2, prm, P_ATT + 4,
-                      prm[P_ATT_ILIM + 1], ATT_DT_S, False)
-        yr = _pid_att(mem[C_ATT_DES_YAW], yaw, mem, C_ATTPID + 4, prm, P_ATT + 8,
-                      prm[P_ATT_ILIM + 2], ATT_DT_S, True)
+        rr = _pid_att(
+            mem[C_ATT_DES_ROLL], roll, mem, C_ATTPID, prm, P_ATT, prm[P_ATT_ILIM], ATT_DT_S, False
+        )
+        pr = _pid_att(
+            mem[C_ATT_DES_PITCH],
+            pitch,
+            mem,
+            C_ATTPID + 2,
+            prm,
+            P_ATT + 4,
+            prm[P_ATT_ILIM + 1],
+            ATT_DT_S,
+            False,
+        )
+        yr = _pid_att(
+            mem[C_ATT_DES_YAW],
+            yaw,
+            mem,
+            C_ATTPID + 4,
+            prm,
+            P_ATT + 8,
+            prm[P_ATT_ILIM + 2],
+            ATT_DT_S,
+            True,
+        )
         rr = select(sp[S_MODE_ROLL] == MODE_VELOCITY, sp[S_RATE_ROLL], rr)
         pr = select(sp[S_MODE_PITCH] == MODE_VELOCITY, sp[S_RATE_PITCH], pr)
         mem[C_RATE_DES_ROLL] = rr
         mem[C_RATE_DES_PITCH] = pr
         mem[C_RATE_DES_YAW] = yr
         mem[C_OUT_ROLL] = _saturate_int16(
-            _pid_att(rr, gx, mem, C_RATEPID, prm, P_RATE, prm[P_RATE_ILIM], ATT_DT_S, False))
+            _pid_att(rr, gx, mem, C_RATEPID, prm, P_RATE, prm[P_RATE_ILIM], ATT_DT_S, False)
+        )
         mem[C_OUT_PITCH] = _saturate_int16(
-            _pid_att(pr, -gy, mem, C_RATEPID + 2, prm, P_RATE + 4, prm[P_RATE_ILIM + 1],
-                     ATT_DT_S, False))
+            _pid_att(
+                pr, -gy, mem, C_RATEPID + 2, prm, P_RATE + 4, prm[P_RATE_ILIM + 1], ATT_DT_S, False
+            )
+        )
         mem[C_OUT_YAW] = -_saturate_int16(
-            _pid_att(yr, gz, mem, C_RATEPID + 4, prm, P_RATE + 8, prm[P_RATE_ILIM + 2],
-                     ATT_DT_S, False))
+            _pid_att(
+                yr, gz, mem, C_RATEPID + 4, prm, P_RATE + 8, prm[P_RATE_ILIM + 2], ATT_DT_S, False
+            )
+        )
 
     thrust = mem[C_ACT_THRUST]
     off = thrust == 0.0
@@ -469,5 +627,9 @@ def mixer_kernel(mem):
     m4 = np.trunc(t + r + p - y)
     top = np.maximum(np.maximum(np.maximum(m1, m2), np.maximum(m3, m4)), 0.0)
     cut = np.maximum(top - PWM_MAX, 0.0)
-    return (np.maximum(m1 - cut, 0.0), np.maximum(m2 - cut, 0.0),
-            np.maximum(m3 - cut, 0.0), np.maximum(m4 - cut, 0.0))
+    return (
+        np.maximum(m1 - cut, 0.0),
+        np.maximum(m2 - cut, 0.0),
+        np.maximum(m3 - cut, 0.0),
+        np.maximum(m4 - cut, 0.0),
+    )

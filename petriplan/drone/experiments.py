@@ -157,18 +157,25 @@ class DelayStudy:
             "position_noise_std_m": self.position_noise_std_m,
             "hold_window_s": list(self.hold_window_s),
             "step_window_s": list(self.step_window_s),
-            "tolerant_gain_factors": {"posCtlPid (Kp, Ki)": self.tolerant_pos_factor,
-                                      "velCtlPid (Kp, Ki)": self.tolerant_vel_factor},
-            "tolerant_gains": {n: float(self.tolerant_gains.value(n))
-                               for n in POS_GAIN_NAMES + VEL_GAIN_NAMES},
+            "tolerant_gain_factors": {
+                "posCtlPid (Kp, Ki)": self.tolerant_pos_factor,
+                "velCtlPid (Kp, Ki)": self.tolerant_vel_factor,
+            },
+            "tolerant_gains": {
+                n: float(self.tolerant_gains.value(n)) for n in POS_GAIN_NAMES + VEL_GAIN_NAMES
+            },
             "cases": [
                 {
-                    "label": c.label, "gains_label": c.gains_label,
+                    "label": c.label,
+                    "gains_label": c.gains_label,
                     "feedback_delay_s": c.feedback_delay_s,
                     "gains": {k: v for k, v in c.gain_factors},
-                    "hold_rms_error_m": c.hold_rms_error_m, "hold_max_error_m": c.hold_max_error_m,
-                    "step_rms_error_m": c.step_rms_error_m, "step_max_error_m": c.step_max_error_m,
-                    "step_x": metrics(c.step_metrics), "settled": c.settled,
+                    "hold_rms_error_m": c.hold_rms_error_m,
+                    "hold_max_error_m": c.hold_max_error_m,
+                    "step_rms_error_m": c.step_rms_error_m,
+                    "step_max_error_m": c.step_max_error_m,
+                    "step_x": metrics(c.step_metrics),
+                    "settled": c.settled,
                 }
                 for c in self.cases
             ],
@@ -186,8 +193,9 @@ def _json_float(v):
     return v if math.isfinite(v) else None
 
 
-def hover_analysis(params: CrazyflieParams | None = None,
-                   gains: ControllerGains | None = None) -> HoverAnalysis:
+def hover_analysis(
+    params: CrazyflieParams | None = None, gains: ControllerGains | None = None
+) -> HoverAnalysis:
     """The hover rotor speed and PWM from mass and C_T (see :class:`CrazyflieParams`)."""
     p = params or CrazyflieParams()
     g = gains or ControllerGains()
@@ -202,8 +210,9 @@ def hover_analysis(params: CrazyflieParams | None = None,
     )
 
 
-def equal_motor_hold(params: CrazyflieParams | None = None, duration_s: float = 5.0,
-                     dt_s: float = 0.001) -> EqualMotorHold:
+def equal_motor_hold(
+    params: CrazyflieParams | None = None, duration_s: float = 5.0, dt_s: float = 0.001
+) -> EqualMotorHold:
     """Integrate (RK4, no controller) from rest at 1 m with all rotors at hover speed."""
     p = params or CrazyflieParams()
     s0 = hover_state((0.0, 0.0, 1.0))[None, :]
@@ -252,10 +261,18 @@ def step_metrics(t_s, y, start: float, target: float, band: float = 0.02) -> Ste
     return StepMetrics(float(rise), overshoot, settling, float(y[-1]), float(y[-1] - target))
 
 
-def climb(height_m: float = 1.9, duration_s: float = 20.0, *, feedback_delay_s: float = 0.0,
-          position_noise_std_m: float = 0.0, seed: int = 0,
-          params: CrazyflieParams | None = None, gains: ControllerGains | None = None,
-          backend: str = "auto", progress: Progress | None = None) -> ClimbResult:
+def climb(
+    height_m: float = 1.9,
+    duration_s: float = 20.0,
+    *,
+    feedback_delay_s: float = 0.0,
+    position_noise_std_m: float = 0.0,
+    seed: int = 0,
+    params: CrazyflieParams | None = None,
+    gains: ControllerGains | None = None,
+    backend: str = "auto",
+    progress: Progress | None = None,
+) -> ClimbResult:
     """Take off from the floor with a position setpoint at ``height_m`` (seed Figure 6).
 
     ``progress(done_s, total_s)`` is called after every simulated second."""
@@ -263,23 +280,40 @@ def climb(height_m: float = 1.9, duration_s: float = 20.0, *, feedback_delay_s: 
         raise InputError(f"must be a positive number, got {height_m!r}", field="height_m")
     if not (isinstance(duration_s, (int, float)) and math.isfinite(duration_s) and duration_s > 0):
         raise InputError(f"must be a positive number, got {duration_s!r}", field="duration_s")
-    sim = Simulator(1, params, gains, feedback_delay_s=feedback_delay_s,
-                    position_noise_std_m=position_noise_std_m, rng=seed,
-                    initial_positions=[[0.0, 0.0, 0.0]], backend=backend, record=True)
+    sim = Simulator(
+        1,
+        params,
+        gains,
+        feedback_delay_s=feedback_delay_s,
+        position_noise_std_m=position_noise_std_m,
+        rng=seed,
+        initial_positions=[[0.0, 0.0, 0.0]],
+        backend=backend,
+        record=True,
+    )
     sim.set_setpoint(0, PositionSetpoint(0.0, 0.0, height_m))
     _step_reporting(sim, duration_s, progress, 0.0, duration_s)
     rec = sim.recording()
     z = rec.position_m[:, 0, 2]
     last = rec.t_s >= rec.t_s[-1] - 1.0
     return ClimbResult(
-        height_m=float(height_m), feedback_delay_s=sim.feedback_delay_s, t_s=rec.t_s, z_m=z,
+        height_m=float(height_m),
+        feedback_delay_s=sim.feedback_delay_s,
+        t_s=rec.t_s,
+        z_m=z,
         metrics=step_metrics(rec.t_s, z, 0.0, height_m),
-        hover_pwm_measured=float(rec.motor_pwm[last, 0, :].mean()), recording=rec,
+        hover_pwm_measured=float(rec.motor_pwm[last, 0, :].mean()),
+        recording=rec,
     )
 
 
-def _step_reporting(sim: Simulator, duration_s: float, progress: Progress | None,
-                    done_before_s: float, total_s: float) -> None:
+def _step_reporting(
+    sim: Simulator,
+    duration_s: float,
+    progress: Progress | None,
+    done_before_s: float,
+    total_s: float,
+) -> None:
     """``sim.step(duration_s)`` one simulated second at a time, calling ``progress`` (with
     the simulated time done of ``total_s``) after each second."""
     ticks = round(duration_s / TICK_S)
@@ -292,8 +326,9 @@ def _step_reporting(sim: Simulator, duration_s: float, progress: Progress | None
         progress(done_before_s + (sim.tick - start) * TICK_S, total_s)
 
 
-def gain_factors_to_gains(pos_factor: float, vel_factor: float,
-                          base: ControllerGains | None = None) -> ControllerGains:
+def gain_factors_to_gains(
+    pos_factor: float, vel_factor: float, base: ControllerGains | None = None
+) -> ControllerGains:
     """``base`` with the position-loop and velocity-loop Kp and Ki scaled."""
     factors = {n: pos_factor for n in POS_GAIN_NAMES}
     factors.update({n: vel_factor for n in VEL_GAIN_NAMES})
@@ -308,21 +343,37 @@ class _Protocol:
     height_m: float = 1.0
     step_m: float = 1.0
 
-
     @property
     def duration_s(self) -> float:
         return self.takeoff_s + self.hold_s + self.step_s
 
 
-def _run_protocol(delay_s: float, factors: list[tuple[float, float]], noise_m: float,
-                  seed: int, proto: _Protocol, params, base_gains, backend,
-                  progress: Progress | None = None, done_before_s: float = 0.0,
-                  total_s: float = 0.0) -> list[dict]:
+def _run_protocol(
+    delay_s: float,
+    factors: list[tuple[float, float]],
+    noise_m: float,
+    seed: int,
+    proto: _Protocol,
+    params,
+    base_gains,
+    backend,
+    progress: Progress | None = None,
+    done_before_s: float = 0.0,
+    total_s: float = 0.0,
+) -> list[dict]:
     """Fly the hold-then-step protocol for one delay, one drone per gain-factor pair."""
     n = len(factors)
-    sim = Simulator(n, params, base_gains, feedback_delay_s=delay_s,
-                    position_noise_std_m=noise_m, rng=seed, initial_positions=np.zeros((n, 3)),
-                    backend=backend, record=True)
+    sim = Simulator(
+        n,
+        params,
+        base_gains,
+        feedback_delay_s=delay_s,
+        position_noise_std_m=noise_m,
+        rng=seed,
+        initial_positions=np.zeros((n, 3)),
+        backend=backend,
+        record=True,
+    )
     for i, (fp, fv) in enumerate(factors):
         gains = gain_factors_to_gains(fp, fv, base_gains)
         for name in POS_GAIN_NAMES + VEL_GAIN_NAMES:
@@ -332,8 +383,9 @@ def _run_protocol(delay_s: float, factors: list[tuple[float, float]], noise_m: f
     sim.set_setpoint(None, PositionSetpoint(*hold_target))
     _step_reporting(sim, proto.takeoff_s + proto.hold_s, progress, done_before_s, total_s)
     sim.set_setpoint(None, PositionSetpoint(*step_target))
-    _step_reporting(sim, proto.step_s, progress, done_before_s + proto.takeoff_s + proto.hold_s,
-                    total_s)
+    _step_reporting(
+        sim, proto.step_s, progress, done_before_s + proto.takeoff_s + proto.hold_s, total_s
+    )
     rec = sim.recording()
     t = rec.t_s
     t_step = proto.takeoff_s + proto.hold_s
@@ -346,15 +398,22 @@ def _run_protocol(delay_s: float, factors: list[tuple[float, float]], noise_m: f
         eh = np.linalg.norm(p[hold] - hold_target, axis=1)
         es = np.linalg.norm(p[step] - step_target, axis=1)
         et = np.linalg.norm(p[tail] - step_target, axis=1)
-        out.append({
-            "hold_rms": float(np.sqrt(np.mean(eh**2))), "hold_max": float(eh.max()),
-            "step_rms": float(np.sqrt(np.mean(es**2))), "step_max": float(es.max()),
-            "metrics": step_metrics(t[step], p[step, 0], hold_target[0], step_target[0]),
-            "settled": bool(et.max() < 0.05 and eh.max() < 0.05),
-            "hold_t": t[hold], "hold_p": p[hold], "step_t": t[step], "step_p": p[step],
-            "hold_target": tuple(float(v) for v in hold_target),
-            "step_target": tuple(float(v) for v in step_target),
-        })
+        out.append(
+            {
+                "hold_rms": float(np.sqrt(np.mean(eh**2))),
+                "hold_max": float(eh.max()),
+                "step_rms": float(np.sqrt(np.mean(es**2))),
+                "step_max": float(es.max()),
+                "metrics": step_metrics(t[step], p[step, 0], hold_target[0], step_target[0]),
+                "settled": bool(et.max() < 0.05 and eh.max() < 0.05),
+                "hold_t": t[hold],
+                "hold_p": p[hold],
+                "step_t": t[step],
+                "step_p": p[step],
+                "hold_target": tuple(float(v) for v in hold_target),
+                "step_target": tuple(float(v) for v in step_target),
+            }
+        )
     return out
 
 
@@ -362,20 +421,41 @@ def search_delay_tolerant_gains(
     feedback_delay_s: float = 0.15,
     pos_factors: tuple[float, ...] = (1.0, 0.7, 0.5, 0.35, 0.25),
     vel_factors: tuple[float, ...] = (1.0, 0.6, 0.4, 0.25, 0.15),
-    *, position_noise_std_m: float = 0.002, seed: int = 0,
-    params: CrazyflieParams | None = None, gains: ControllerGains | None = None,
-    backend: str = "auto", progress: Progress | None = None,
+    *,
+    position_noise_std_m: float = 0.002,
+    seed: int = 0,
+    params: CrazyflieParams | None = None,
+    gains: ControllerGains | None = None,
+    backend: str = "auto",
+    progress: Progress | None = None,
 ) -> tuple[GainCandidate, ...]:
     """Scale the position and velocity loops' Kp/Ki on a grid (one drone per grid point, in
     one vectorised run) and report each point; sorted best first: settled ones, then by 2 %
     settling time of the 1 m step.  ``progress(done_s, total_s)``: as in :func:`climb`."""
     grid = list(itertools.product(pos_factors, vel_factors))
     proto = _Protocol()
-    runs = _run_protocol(feedback_delay_s, grid, position_noise_std_m, seed, proto,
-                         params, gains, backend, progress, 0.0, proto.duration_s)
+    runs = _run_protocol(
+        feedback_delay_s,
+        grid,
+        position_noise_std_m,
+        seed,
+        proto,
+        params,
+        gains,
+        backend,
+        progress,
+        0.0,
+        proto.duration_s,
+    )
     cands = [
-        GainCandidate(fp, fv, r["settled"], r["metrics"].settling_time_s,
-                      r["metrics"].overshoot_pct, r["hold_rms"])
+        GainCandidate(
+            fp,
+            fv,
+            r["settled"],
+            r["metrics"].settling_time_s,
+            r["metrics"].overshoot_pct,
+            r["hold_rms"],
+        )
         for (fp, fv), r in zip(grid, runs, strict=True)
     ]
 
@@ -386,10 +466,16 @@ def search_delay_tolerant_gains(
     return tuple(sorted(cands, key=key))
 
 
-def delay_study(delays_s: tuple[float, ...] = (0.01, 0.15), *, position_noise_std_m: float = 0.002,
-                seed: int = 0, params: CrazyflieParams | None = None,
-                gains: ControllerGains | None = None, backend: str = "auto",
-                progress: Progress | None = None) -> DelayStudy:
+def delay_study(
+    delays_s: tuple[float, ...] = (0.01, 0.15),
+    *,
+    position_noise_std_m: float = 0.002,
+    seed: int = 0,
+    params: CrazyflieParams | None = None,
+    gains: ControllerGains | None = None,
+    backend: str = "auto",
+    progress: Progress | None = None,
+) -> DelayStudy:
     """Hold at 1 m then a 1 m step in x, for each delay with the firmware gains and with
     the gains that :func:`search_delay_tolerant_gains` finds for the longest delay.
 
@@ -407,31 +493,62 @@ def delay_study(delays_s: tuple[float, ...] = (0.01, 0.15), *, position_noise_st
     longest = max(delays_s)
     total_s = proto.duration_s * (1 + len(delays_s))
     search_progress = None if progress is None else (lambda d, _t: progress(d, total_s))
-    cands = search_delay_tolerant_gains(longest, position_noise_std_m=position_noise_std_m,
-                                        seed=seed, params=params, gains=gains, backend=backend,
-                                        progress=search_progress)
+    cands = search_delay_tolerant_gains(
+        longest,
+        position_noise_std_m=position_noise_std_m,
+        seed=seed,
+        params=params,
+        gains=gains,
+        backend=backend,
+        progress=search_progress,
+    )
     best = cands[0]
     tuned_label = f"pos x{best.pos_factor:g} vel x{best.vel_factor:g}"
     sets = [(1.0, 1.0, "firmware gains"), (best.pos_factor, best.vel_factor, tuned_label)]
     cases = []
     for j, d in enumerate(delays_s):
-        runs = _run_protocol(d, [(fp, fv) for fp, fv, _ in sets], position_noise_std_m, seed,
-                             proto, params, gains, backend, progress,
-                             (1 + j) * proto.duration_s, total_s)
+        runs = _run_protocol(
+            d,
+            [(fp, fv) for fp, fv, _ in sets],
+            position_noise_std_m,
+            seed,
+            proto,
+            params,
+            gains,
+            backend,
+            progress,
+            (1 + j) * proto.duration_s,
+            total_s,
+        )
         for (fp, fv, gains_label), r in zip(sets, runs, strict=True):
-            cases.append(DelayCase(
-                label=f"{d * 1000:.0f} ms, {gains_label}", gains_label=gains_label,
-                feedback_delay_s=d,
-                gain_factors=(("posCtlPid (Kp, Ki)", fp), ("velCtlPid (Kp, Ki)", fv)),
-                hold_rms_error_m=r["hold_rms"], hold_max_error_m=r["hold_max"],
-                step_rms_error_m=r["step_rms"], step_max_error_m=r["step_max"],
-                step_metrics=r["metrics"], settled=r["settled"],
-                hold_target_m=r["hold_target"], step_target_m=r["step_target"],
-                hold_t_s=r["hold_t"], hold_position_m=r["hold_p"],
-                step_t_s=r["step_t"], step_position_m=r["step_p"],
-            ))
+            cases.append(
+                DelayCase(
+                    label=f"{d * 1000:.0f} ms, {gains_label}",
+                    gains_label=gains_label,
+                    feedback_delay_s=d,
+                    gain_factors=(("posCtlPid (Kp, Ki)", fp), ("velCtlPid (Kp, Ki)", fv)),
+                    hold_rms_error_m=r["hold_rms"],
+                    hold_max_error_m=r["hold_max"],
+                    step_rms_error_m=r["step_rms"],
+                    step_max_error_m=r["step_max"],
+                    step_metrics=r["metrics"],
+                    settled=r["settled"],
+                    hold_target_m=r["hold_target"],
+                    step_target_m=r["step_target"],
+                    hold_t_s=r["hold_t"],
+                    hold_position_m=r["hold_p"],
+                    step_t_s=r["step_t"],
+                    step_position_m=r["step_p"],
+                )
+            )
     t_step = proto.takeoff_s + proto.hold_s
-    return DelayStudy(tuple(cases), cands, best.pos_factor, best.vel_factor,
-                      gain_factors_to_gains(best.pos_factor, best.vel_factor, gains),
-                      position_noise_std_m, (proto.takeoff_s, t_step),
-                      (t_step, t_step + proto.step_s))
+    return DelayStudy(
+        tuple(cases),
+        cands,
+        best.pos_factor,
+        best.vel_factor,
+        gain_factors_to_gains(best.pos_factor, best.vel_factor, gains),
+        position_noise_std_m,
+        (proto.takeoff_s, t_step),
+        (t_step, t_step + proto.step_s),
+    )

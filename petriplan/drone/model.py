@@ -192,10 +192,16 @@ def derivative_kernel(u, v, w, phi, theta, psi, p, q, r, u1, u2, u3, u4, k):
     cpsi = np.cos(psi)
     g = k[K_G]
     # position kinematics: world velocity = R @ body velocity
-    xd = (cpsi * cth * u + (cpsi * sth * sphi - spsi * cphi) * v
-          + (cpsi * sth * cphi + spsi * sphi) * w)
-    yd = (spsi * cth * u + (spsi * sth * sphi + cpsi * cphi) * v
-          + (spsi * sth * cphi - cpsi * sphi) * w)
+    xd = (
+        cpsi * cth * u
+        + (cpsi * sth * sphi - spsi * cphi) * v
+        + (cpsi * sth * cphi + spsi * sphi) * w
+    )
+    yd = (
+        spsi * cth * u
+        + (spsi * sth * sphi + cpsi * cphi) * v
+        + (spsi * sth * cphi - cpsi * sphi) * w
+    )
     zd = -sth * u + cth * sphi * v + cth * cphi * w
     # translational dynamics in the body frame: v' = -omega x v + R^T g + F/m
     ud = r * v - q * w + g * sth

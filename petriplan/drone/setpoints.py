@@ -42,10 +42,33 @@ MODE_VELOCITY = 2
 # ---------------------------------------------------------------------------------------
 # Setpoints: small frozen value objects, encoded to one float vector per drone.
 
-(S_MODE_X, S_MODE_Y, S_MODE_Z, S_MODE_ROLL, S_MODE_PITCH, S_MODE_YAW, S_MODE_QUAT,
- S_POS_X, S_POS_Y, S_POS_Z, S_VEL_X, S_VEL_Y, S_VEL_Z, S_ACC_X, S_ACC_Y, S_ACC_Z,
- S_ROLL, S_PITCH, S_YAW, S_RATE_ROLL, S_RATE_PITCH, S_RATE_YAW, S_THRUST, S_VEL_BODY,
- S_SIGNATURE) = range(25)
+(
+    S_MODE_X,
+    S_MODE_Y,
+    S_MODE_Z,
+    S_MODE_ROLL,
+    S_MODE_PITCH,
+    S_MODE_YAW,
+    S_MODE_QUAT,
+    S_POS_X,
+    S_POS_Y,
+    S_POS_Z,
+    S_VEL_X,
+    S_VEL_Y,
+    S_VEL_Z,
+    S_ACC_X,
+    S_ACC_Y,
+    S_ACC_Z,
+    S_ROLL,
+    S_PITCH,
+    S_YAW,
+    S_RATE_ROLL,
+    S_RATE_PITCH,
+    S_RATE_YAW,
+    S_THRUST,
+    S_VEL_BODY,
+    S_SIGNATURE,
+) = range(25)
 N_SETPOINT = 25
 
 
@@ -121,11 +144,19 @@ class FullStateSetpoint:
         return _encode(
             {S_MODE_X: MODE_ABS, S_MODE_Y: MODE_ABS, S_MODE_Z: MODE_ABS, S_MODE_QUAT: MODE_ABS},
             {
-                S_POS_X: self.x_m, S_POS_Y: self.y_m, S_POS_Z: self.z_m,
-                S_VEL_X: self.vx_mps, S_VEL_Y: self.vy_mps, S_VEL_Z: self.vz_mps,
-                S_ACC_X: self.ax_mps2, S_ACC_Y: self.ay_mps2, S_ACC_Z: self.az_mps2,
-                S_YAW: self.yaw_deg, S_RATE_ROLL: self.roll_rate_dps,
-                S_RATE_PITCH: self.pitch_rate_dps, S_RATE_YAW: self.yaw_rate_dps,
+                S_POS_X: self.x_m,
+                S_POS_Y: self.y_m,
+                S_POS_Z: self.z_m,
+                S_VEL_X: self.vx_mps,
+                S_VEL_Y: self.vy_mps,
+                S_VEL_Z: self.vz_mps,
+                S_ACC_X: self.ax_mps2,
+                S_ACC_Y: self.ay_mps2,
+                S_ACC_Z: self.az_mps2,
+                S_YAW: self.yaw_deg,
+                S_RATE_ROLL: self.roll_rate_dps,
+                S_RATE_PITCH: self.pitch_rate_dps,
+                S_RATE_YAW: self.yaw_rate_dps,
             },
         )
 
@@ -140,15 +171,28 @@ class VelocityWorldSetpoint:
     yawrate_dps: float = 0.0
 
     def __post_init__(self) -> None:
-        _finite("VelocityWorldSetpoint", vx_mps=self.vx_mps, vy_mps=self.vy_mps,
-                vz_mps=self.vz_mps, yawrate_dps=self.yawrate_dps)
+        _finite(
+            "VelocityWorldSetpoint",
+            vx_mps=self.vx_mps,
+            vy_mps=self.vy_mps,
+            vz_mps=self.vz_mps,
+            yawrate_dps=self.yawrate_dps,
+        )
 
     def encode(self) -> np.ndarray:
         return _encode(
-            {S_MODE_X: MODE_VELOCITY, S_MODE_Y: MODE_VELOCITY, S_MODE_Z: MODE_VELOCITY,
-             S_MODE_YAW: MODE_VELOCITY},
-            {S_VEL_X: self.vx_mps, S_VEL_Y: self.vy_mps, S_VEL_Z: self.vz_mps,
-             S_RATE_YAW: self.yawrate_dps},
+            {
+                S_MODE_X: MODE_VELOCITY,
+                S_MODE_Y: MODE_VELOCITY,
+                S_MODE_Z: MODE_VELOCITY,
+                S_MODE_YAW: MODE_VELOCITY,
+            },
+            {
+                S_VEL_X: self.vx_mps,
+                S_VEL_Y: self.vy_mps,
+                S_VEL_Z: self.vz_mps,
+                S_RATE_YAW: self.yawrate_dps,
+            },
         )
 
 
@@ -163,15 +207,29 @@ class HoverSetpoint:
     z_m: float
 
     def __post_init__(self) -> None:
-        _finite("HoverSetpoint", vx_mps=self.vx_mps, vy_mps=self.vy_mps,
-                yawrate_dps=self.yawrate_dps, z_m=self.z_m)
+        _finite(
+            "HoverSetpoint",
+            vx_mps=self.vx_mps,
+            vy_mps=self.vy_mps,
+            yawrate_dps=self.yawrate_dps,
+            z_m=self.z_m,
+        )
 
     def encode(self) -> np.ndarray:
         return _encode(
-            {S_MODE_X: MODE_VELOCITY, S_MODE_Y: MODE_VELOCITY, S_MODE_Z: MODE_ABS,
-             S_MODE_YAW: MODE_VELOCITY},
-            {S_VEL_X: self.vx_mps, S_VEL_Y: self.vy_mps, S_POS_Z: self.z_m,
-             S_RATE_YAW: self.yawrate_dps, S_VEL_BODY: 1.0},
+            {
+                S_MODE_X: MODE_VELOCITY,
+                S_MODE_Y: MODE_VELOCITY,
+                S_MODE_Z: MODE_ABS,
+                S_MODE_YAW: MODE_VELOCITY,
+            },
+            {
+                S_VEL_X: self.vx_mps,
+                S_VEL_Y: self.vy_mps,
+                S_POS_Z: self.z_m,
+                S_RATE_YAW: self.yawrate_dps,
+                S_VEL_BODY: 1.0,
+            },
         )
 
 
@@ -186,15 +244,28 @@ class ZDistanceSetpoint:
     z_m: float
 
     def __post_init__(self) -> None:
-        _finite("ZDistanceSetpoint", roll_deg=self.roll_deg, pitch_deg=self.pitch_deg,
-                yawrate_dps=self.yawrate_dps, z_m=self.z_m)
+        _finite(
+            "ZDistanceSetpoint",
+            roll_deg=self.roll_deg,
+            pitch_deg=self.pitch_deg,
+            yawrate_dps=self.yawrate_dps,
+            z_m=self.z_m,
+        )
 
     def encode(self) -> np.ndarray:
         return _encode(
-            {S_MODE_Z: MODE_ABS, S_MODE_ROLL: MODE_ABS, S_MODE_PITCH: MODE_ABS,
-             S_MODE_YAW: MODE_VELOCITY},
-            {S_ROLL: self.roll_deg, S_PITCH: self.pitch_deg, S_RATE_YAW: self.yawrate_dps,
-             S_POS_Z: self.z_m},
+            {
+                S_MODE_Z: MODE_ABS,
+                S_MODE_ROLL: MODE_ABS,
+                S_MODE_PITCH: MODE_ABS,
+                S_MODE_YAW: MODE_VELOCITY,
+            },
+            {
+                S_ROLL: self.roll_deg,
+                S_PITCH: self.pitch_deg,
+                S_RATE_YAW: self.yawrate_dps,
+                S_POS_Z: self.z_m,
+            },
         )
 
 
@@ -217,11 +288,17 @@ class AttitudeSetpoint:
     rate_mode: bool = False
 
     def __post_init__(self) -> None:
-        _finite("AttitudeSetpoint", roll_deg=self.roll_deg, pitch_deg=self.pitch_deg,
-                yawrate_dps=self.yawrate_dps, thrust=self.thrust)
+        _finite(
+            "AttitudeSetpoint",
+            roll_deg=self.roll_deg,
+            pitch_deg=self.pitch_deg,
+            yawrate_dps=self.yawrate_dps,
+            thrust=self.thrust,
+        )
         if not 0 <= self.thrust <= PWM_MAX:
-            raise InputError(f"must be in 0..{PWM_MAX}, got {self.thrust}",
-                             field="AttitudeSetpoint.thrust")
+            raise InputError(
+                f"must be in 0..{PWM_MAX}, got {self.thrust}", field="AttitudeSetpoint.thrust"
+            )
 
     @property
     def commanded_thrust(self) -> float:
@@ -250,5 +327,12 @@ class StopSetpoint:
         return _encode({}, {})
 
 
-Setpoint = (PositionSetpoint | FullStateSetpoint | VelocityWorldSetpoint | HoverSetpoint
-            | ZDistanceSetpoint | AttitudeSetpoint | StopSetpoint)
+Setpoint = (
+    PositionSetpoint
+    | FullStateSetpoint
+    | VelocityWorldSetpoint
+    | HoverSetpoint
+    | ZDistanceSetpoint
+    | AttitudeSetpoint
+    | StopSetpoint
+)

@@ -76,12 +76,27 @@ MAX_TICKS_PER_CALL = 1000
 
 #: Log variables of :meth:`Simulator.log_variables`, with the firmware's log types.
 LOG_VARIABLES: tuple[tuple[str, str], ...] = (
-    *((f"stateEstimate.{n}", "float") for n in ("x", "y", "z", "vx", "vy", "vz", "roll",
-                                                "pitch", "yaw", "qx", "qy", "qz", "qw")),
+    *(
+        (f"stateEstimate.{n}", "float")
+        for n in ("x", "y", "z", "vx", "vy", "vz", "roll", "pitch", "yaw", "qx", "qy", "qz", "qw")
+    ),
     *((f"stabilizer.{n}", "float") for n in ("roll", "pitch", "yaw", "thrust")),
-    *((f"controller.{n}", "float") for n in ("roll", "pitch", "yaw", "rollRate", "pitchRate",
-                                             "yawRate", "actuatorThrust", "cmd_thrust",
-                                             "cmd_roll", "cmd_pitch", "cmd_yaw")),
+    *(
+        (f"controller.{n}", "float")
+        for n in (
+            "roll",
+            "pitch",
+            "yaw",
+            "rollRate",
+            "pitchRate",
+            "yawRate",
+            "actuatorThrust",
+            "cmd_thrust",
+            "cmd_roll",
+            "cmd_pitch",
+            "cmd_yaw",
+        )
+    ),
     *((f"motor.m{i}", "uint16") for i in range(1, 5)),
     ("pm.vbat", "float"),
     *((f"kalman.varP{a}", "float") for a in ("X", "Y", "Z")),
@@ -102,10 +117,22 @@ def _motor_stage(cmd, rpm, sk):
 
 @jitable
 def _eval(b, d, h, ua, k):
-    return derivative_kernel(b[3] + h * d[3], b[4] + h * d[4], b[5] + h * d[5],
-                             b[6] + h * d[6], b[7] + h * d[7], b[8] + h * d[8],
-                             b[9] + h * d[9], b[10] + h * d[10], b[11] + h * d[11],
-                             ua[0], ua[1], ua[2], ua[3], k)
+    return derivative_kernel(
+        b[3] + h * d[3],
+        b[4] + h * d[4],
+        b[5] + h * d[5],
+        b[6] + h * d[6],
+        b[7] + h * d[7],
+        b[8] + h * d[8],
+        b[9] + h * d[9],
+        b[10] + h * d[10],
+        b[11] + h * d[11],
+        ua[0],
+        ua[1],
+        ua[2],
+        ua[3],
+        k,
+    )
 
 
 @jitable
@@ -120,23 +147,26 @@ def _physics_substep(x, rpm, c1, c2, c3, c4, k, sk):
     uh = inputs_kernel(a1, a2, a3, a4, k)
     ue = inputs_kernel(e1, e2, e3, e4, k)
     b = (x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9], x[10], x[11])
-    d1 = derivative_kernel(b[3], b[4], b[5], b[6], b[7], b[8], b[9], b[10], b[11],
-                           u0[0], u0[1], u0[2], u0[3], k)
+    d1 = derivative_kernel(
+        b[3], b[4], b[5], b[6], b[7], b[8], b[9], b[10], b[11], u0[0], u0[1], u0[2], u0[3], k
+    )
     d2 = _eval(b, d1, 0.5 * h, uh, k)
     d3 = _eval(b, d2, 0.5 * h, uh, k)
     d4 = _eval(b, d3, h, ue, k)
-    new = (b[0] + h / 6.0 * (d1[0] + 2.0 * d2[0] + 2.0 * d3[0] + d4[0]),
-           b[1] + h / 6.0 * (d1[1] + 2.0 * d2[1] + 2.0 * d3[1] + d4[1]),
-           b[2] + h / 6.0 * (d1[2] + 2.0 * d2[2] + 2.0 * d3[2] + d4[2]),
-           b[3] + h / 6.0 * (d1[3] + 2.0 * d2[3] + 2.0 * d3[3] + d4[3]),
-           b[4] + h / 6.0 * (d1[4] + 2.0 * d2[4] + 2.0 * d3[4] + d4[4]),
-           b[5] + h / 6.0 * (d1[5] + 2.0 * d2[5] + 2.0 * d3[5] + d4[5]),
-           b[6] + h / 6.0 * (d1[6] + 2.0 * d2[6] + 2.0 * d3[6] + d4[6]),
-           b[7] + h / 6.0 * (d1[7] + 2.0 * d2[7] + 2.0 * d3[7] + d4[7]),
-           b[8] + h / 6.0 * (d1[8] + 2.0 * d2[8] + 2.0 * d3[8] + d4[8]),
-           b[9] + h / 6.0 * (d1[9] + 2.0 * d2[9] + 2.0 * d3[9] + d4[9]),
-           b[10] + h / 6.0 * (d1[10] + 2.0 * d2[10] + 2.0 * d3[10] + d4[10]),
-           b[11] + h / 6.0 * (d1[11] + 2.0 * d2[11] + 2.0 * d3[11] + d4[11]))
+    new = (
+        b[0] + h / 6.0 * (d1[0] + 2.0 * d2[0] + 2.0 * d3[0] + d4[0]),
+        b[1] + h / 6.0 * (d1[1] + 2.0 * d2[1] + 2.0 * d3[1] + d4[1]),
+        b[2] + h / 6.0 * (d1[2] + 2.0 * d2[2] + 2.0 * d3[2] + d4[2]),
+        b[3] + h / 6.0 * (d1[3] + 2.0 * d2[3] + 2.0 * d3[3] + d4[3]),
+        b[4] + h / 6.0 * (d1[4] + 2.0 * d2[4] + 2.0 * d3[4] + d4[4]),
+        b[5] + h / 6.0 * (d1[5] + 2.0 * d2[5] + 2.0 * d3[5] + d4[5]),
+        b[6] + h / 6.0 * (d1[6] + 2.0 * d2[6] + 2.0 * d3[6] + d4[6]),
+        b[7] + h / 6.0 * (d1[7] + 2.0 * d2[7] + 2.0 * d3[7] + d4[7]),
+        b[8] + h / 6.0 * (d1[8] + 2.0 * d2[8] + 2.0 * d3[8] + d4[8]),
+        b[9] + h / 6.0 * (d1[9] + 2.0 * d2[9] + 2.0 * d3[9] + d4[9]),
+        b[10] + h / 6.0 * (d1[10] + 2.0 * d2[10] + 2.0 * d3[10] + d4[10]),
+        b[11] + h / 6.0 * (d1[11] + 2.0 * d2[11] + 2.0 * d3[11] + d4[11]),
+    )
     for i in range(12):
         x[i] = new[i]
     grounded = new[2] < 0.0
@@ -157,9 +187,11 @@ def _world_velocity(x):
     st, ct = np.sin(x[7]), np.cos(x[7])
     sp, cp = np.sin(x[8]), np.cos(x[8])
     u, v, w = x[3], x[4], x[5]
-    return (cp * ct * u + (cp * st * sf - sp * cf) * v + (cp * st * cf + sp * sf) * w,
-            sp * ct * u + (sp * st * sf + cp * cf) * v + (sp * st * cf - cp * sf) * w,
-            -st * u + ct * sf * v + ct * cf * w)
+    return (
+        cp * ct * u + (cp * st * sf - sp * cf) * v + (cp * st * cf + sp * sf) * w,
+        sp * ct * u + (sp * st * sf + cp * cf) * v + (sp * st * cf - cp * sf) * w,
+        -st * u + ct * sf * v + ct * cf * w,
+    )
 
 
 @jitable
@@ -190,8 +222,25 @@ def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, delay, nsub, k, sk, f
     gx = np.degrees(x[9]) + sk[SK_SIG_GYRO] * nz[6]
     gy = np.degrees(x[10]) + sk[SK_SIG_GYRO] * nz[7]
     gz = np.degrees(x[11]) + sk[SK_SIG_GYRO] * nz[8]
-    controller_kernel(tick, ex, ey, ez, evx, evy, evz, np.degrees(x[6]), -np.degrees(x[7]),
-                      cap_angle(np.degrees(x[8])), gx, gy, gz, mem, prm, sp, fc)
+    controller_kernel(
+        tick,
+        ex,
+        ey,
+        ez,
+        evx,
+        evy,
+        evz,
+        np.degrees(x[6]),
+        -np.degrees(x[7]),
+        cap_angle(np.degrees(x[8])),
+        gx,
+        gy,
+        gz,
+        mem,
+        prm,
+        sp,
+        fc,
+    )
     m1, m2, m3, m4 = mixer_kernel(mem)
     pwm[0] = m1
     pwm[1] = m2
@@ -205,11 +254,13 @@ def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, delay, nsub, k, sk, f
         _physics_substep(x, rpm, c1, c2, c3, c4, k, sk)
 
 
-def _advance_python(n, tick0, x, rpm, pwm, mem, prm, sp, hist, noise, use_noise, delay, nsub,
-                    k, sk, fc):
+def _advance_python(
+    n, tick0, x, rpm, pwm, mem, prm, sp, hist, noise, use_noise, delay, nsub, k, sk, fc
+):
     for j in range(n):
-        tick_kernel(tick0 + j, x, rpm, pwm, mem, prm, sp, hist, noise[j * use_noise], delay,
-                    nsub, k, sk, fc)
+        tick_kernel(
+            tick0 + j, x, rpm, pwm, mem, prm, sp, hist, noise[j * use_noise], delay, nsub, k, sk, fc
+        )
 
 
 def _kernel_digest() -> int:
@@ -228,15 +279,29 @@ def _kernel_digest() -> int:
 
 
 def _compile_numba(digest: int):  # pragma: no cover - compiled
-    def advance(n, tick0, x, rpm, pwm, mem, prm, sp, hist, noise, use_noise, delay, nsub,
-                k, sk, fc):
+    def advance(
+        n, tick0, x, rpm, pwm, mem, prm, sp, hist, noise, use_noise, delay, nsub, k, sk, fc
+    ):
         if digest < 0:  # never true; makes the digest part of numba's cache key
             return
         for j in range(n):
             for i in range(x.shape[1]):
-                tick_kernel(tick0 + j, x[:, i], rpm[:, i], pwm[:, i], mem[:, i], prm[:, i],
-                            sp[:, i], hist[:, :, i], noise[j * use_noise, :, i], delay, nsub,
-                            k, sk, fc)
+                tick_kernel(
+                    tick0 + j,
+                    x[:, i],
+                    rpm[:, i],
+                    pwm[:, i],
+                    mem[:, i],
+                    prm[:, i],
+                    sp[:, i],
+                    hist[:, :, i],
+                    noise[j * use_noise, :, i],
+                    delay,
+                    nsub,
+                    k,
+                    sk,
+                    fc,
+                )
 
     return numba.njit(cache=True)(advance)
 
@@ -318,8 +383,11 @@ class Simulator:
         record: bool = False,
         record_every_s: float = 0.01,
     ) -> None:
-        if (isinstance(n_drones, bool) or not isinstance(n_drones, (int, np.integer))
-                or n_drones < 1):
+        if (
+            isinstance(n_drones, bool)
+            or not isinstance(n_drones, (int, np.integer))
+            or n_drones < 1
+        ):
             raise InputError(f"must be a positive integer, got {n_drones!r}", field="n_drones")
         self._n = int(n_drones)
         self._params = params or CrazyflieParams()
@@ -341,8 +409,9 @@ class Simulator:
             raise InputError("must be a numpy.random.Generator or an integer seed", field="rng")
         self._rng = rng
         if backend not in ("auto", "numba", "numpy"):
-            raise InputError(f"must be 'auto', 'numba' or 'numpy', got {backend!r}",
-                             field="backend")
+            raise InputError(
+                f"must be 'auto', 'numba' or 'numpy', got {backend!r}", field="backend"
+            )
         if backend == "numba" and not HAVE_NUMBA:
             raise OptionalDependencyError("numba", "the compiled simulator backend")
         use_numba = backend == "numba" or (backend == "auto" and HAVE_NUMBA)
@@ -374,12 +443,18 @@ class Simulator:
         self._hist[:, 0:3, :] = pos.T[None]
         self._k = physics_constants(self._params)
         p = self._params
-        self._sk = np.array([
-            dt,
-            math.exp(-0.5 * dt / p.motor_tau_up_s), math.exp(-dt / p.motor_tau_up_s),
-            math.exp(-0.5 * dt / p.motor_tau_down_s), math.exp(-dt / p.motor_tau_down_s),
-            sig_p, sig_v, sig_g,
-        ])
+        self._sk = np.array(
+            [
+                dt,
+                math.exp(-0.5 * dt / p.motor_tau_up_s),
+                math.exp(-dt / p.motor_tau_up_s),
+                math.exp(-0.5 * dt / p.motor_tau_down_s),
+                math.exp(-dt / p.motor_tau_down_s),
+                sig_p,
+                sig_v,
+                sig_g,
+            ]
+        )
         self._fc = ctl.lowpass_coefficients()
         self._zero_noise = np.zeros((1, 9, n))
         self._tick = 0
@@ -391,8 +466,9 @@ class Simulator:
             every = _check_number(record_every_s, "record_every_s", strict=True)
             self._record_every = round(every / TICK_S)
             if self._record_every < 1 or abs(self._record_every * TICK_S - every) > 1e-9:
-                raise InputError(f"must be a whole number of ms, got {every}",
-                                 field="record_every_s")
+                raise InputError(
+                    f"must be a whole number of ms, got {every}", field="record_every_s"
+                )
             self._rec = {"t": [], "pos": [], "vel": [], "eul": [], "pwm": []}
             self._record_sample()
 
@@ -450,8 +526,9 @@ class Simulator:
         try:
             idx = np.arange(self._n)[drones]
         except (IndexError, TypeError, ValueError):
-            raise InputError(f"not a drone index, slice or mask for {self._n} drones: {drones!r}",
-                             field="drone") from None
+            raise InputError(
+                f"not a drone index, slice or mask for {self._n} drones: {drones!r}", field="drone"
+            ) from None
         idx = np.atleast_1d(idx)
         if isinstance(drones, (int, np.integer)) and not -self._n <= drones < self._n:
             raise InputError(f"drone index {drones} out of range", field="drone")
@@ -546,8 +623,24 @@ class Simulator:
         else:
             noise, use = self._zero_noise, 0
         run = _advance_numba if self._backend == "numba" else _advance_python
-        run(n, self._tick, self._x, self._rpm, self._pwm, self._mem, self._prm, self._sp,
-            self._hist, noise, use, self._delay_ticks, self._nsub, self._k, self._sk, self._fc)
+        run(
+            n,
+            self._tick,
+            self._x,
+            self._rpm,
+            self._pwm,
+            self._mem,
+            self._prm,
+            self._sp,
+            self._hist,
+            noise,
+            use,
+            self._delay_ticks,
+            self._nsub,
+            self._k,
+            self._sk,
+            self._fc,
+        )
         self._tick += n
 
     # -- outputs ----------------------------------------------------------------------
@@ -564,8 +657,13 @@ class Simulator:
         if self._rec is None:
             raise InputError("the simulator was created with record=False", field="record")
         r = self._rec
-        return Recording(np.array(r["t"]), np.array(r["pos"]), np.array(r["vel"]),
-                         np.array(r["eul"]), np.array(r["pwm"]))
+        return Recording(
+            np.array(r["t"]),
+            np.array(r["pos"]),
+            np.array(r["vel"]),
+            np.array(r["eul"]),
+            np.array(r["pwm"]),
+        )
 
     def log_variables(self, drone: int) -> dict[str, float]:
         """Firmware log variables of one drone (names in :data:`LOG_VARIABLES`).
@@ -584,31 +682,42 @@ class Simulator:
         cp, sp = math.cos(x[7] / 2), math.sin(x[7] / 2)
         cy, sy = math.cos(x[8] / 2), math.sin(x[8] / 2)
         out = {
-            "stateEstimate.x": m[C_EST], "stateEstimate.y": m[C_EST + 1],
-            "stateEstimate.z": m[C_EST + 2], "stateEstimate.vx": m[C_EST + 3],
-            "stateEstimate.vy": m[C_EST + 4], "stateEstimate.vz": m[C_EST + 5],
-            "stateEstimate.roll": roll, "stateEstimate.pitch": pitch, "stateEstimate.yaw": yaw,
+            "stateEstimate.x": m[C_EST],
+            "stateEstimate.y": m[C_EST + 1],
+            "stateEstimate.z": m[C_EST + 2],
+            "stateEstimate.vx": m[C_EST + 3],
+            "stateEstimate.vy": m[C_EST + 4],
+            "stateEstimate.vz": m[C_EST + 5],
+            "stateEstimate.roll": roll,
+            "stateEstimate.pitch": pitch,
+            "stateEstimate.yaw": yaw,
             "stateEstimate.qx": sr * cp * cy - cr * sp * sy,
             "stateEstimate.qy": cr * sp * cy + sr * cp * sy,
             "stateEstimate.qz": cr * cp * sy - sr * sp * cy,
             "stateEstimate.qw": cr * cp * cy + sr * sp * sy,
-            "stabilizer.roll": roll, "stabilizer.pitch": pitch, "stabilizer.yaw": yaw,
+            "stabilizer.roll": roll,
+            "stabilizer.pitch": pitch,
+            "stabilizer.yaw": yaw,
             "stabilizer.thrust": m[C_CTRL_THRUST],
-            "controller.roll": m[ctl.C_ATT_DES_ROLL], "controller.pitch": m[ctl.C_ATT_DES_PITCH],
-            "controller.yaw": m[ctl.C_ATT_DES_YAW], "controller.rollRate": m[ctl.C_RATE_DES_ROLL],
+            "controller.roll": m[ctl.C_ATT_DES_ROLL],
+            "controller.pitch": m[ctl.C_ATT_DES_PITCH],
+            "controller.yaw": m[ctl.C_ATT_DES_YAW],
+            "controller.rollRate": m[ctl.C_RATE_DES_ROLL],
             "controller.pitchRate": m[ctl.C_RATE_DES_PITCH],
             "controller.yawRate": m[ctl.C_RATE_DES_YAW],
             "controller.actuatorThrust": m[ctl.C_ACT_THRUST],
-            "controller.cmd_thrust": m[C_CTRL_THRUST], "controller.cmd_roll": m[C_OUT_ROLL],
-            "controller.cmd_pitch": m[C_OUT_PITCH], "controller.cmd_yaw": m[C_OUT_YAW],
+            "controller.cmd_thrust": m[C_CTRL_THRUST],
+            "controller.cmd_roll": m[C_OUT_ROLL],
+            "controller.cmd_pitch": m[C_OUT_PITCH],
+            "controller.cmd_yaw": m[C_OUT_YAW],
         }
         for j in range(4):
             out[f"motor.m{j + 1}"] = int(self._pwm[j, i])
         p = self._params
-        out["pm.vbat"] = p.battery_full_v - p.battery_sag_v_at_full_pwm * float(
-            self._pwm[:, i].mean()) / 65535.0
+        out["pm.vbat"] = (
+            p.battery_full_v - p.battery_sag_v_at_full_pwm * float(self._pwm[:, i].mean()) / 65535.0
+        )
         var = self._sk[SK_SIG_POS] ** 2 + 1e-6
         for a in ("X", "Y", "Z"):
             out[f"kalman.varP{a}"] = var
         return {key: (v if isinstance(v, int) else float(v)) for key, v in out.items()}
-

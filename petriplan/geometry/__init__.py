@@ -78,8 +78,7 @@ def decompose(
 
         if method not in METHODS_3D:
             raise InputError(
-                f"3D scenarios support the decompositions {', '.join(METHODS_3D)}, "
-                f"not '{method}'",
+                f"3D scenarios support the decompositions {', '.join(METHODS_3D)}, not '{method}'",
                 field="decomposition",
             )
         return prism_decomposition(scenario, method, cell_size, max_cells=max_cells)

@@ -285,8 +285,7 @@ def _load_yaml(text: str, source: str, error: type[InputError]) -> tuple[Any, Li
         line = text.count("\n", 0, exc.position) + 1
         col = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
         raise error(
-            f"malformed YAML: the control character U+{char:04X} is not allowed "
-            f"(column {col})",
+            f"malformed YAML: the control character U+{char:04X} is not allowed (column {col})",
             source=source,
             line=line,
         ) from None

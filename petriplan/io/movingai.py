@@ -168,8 +168,9 @@ def _int(text: str, source: str | None, line: int, what: str) -> int:
     try:
         return int(text)
     except ValueError:
-        raise ScenarioError(f"{what} must be a whole number, found {text!r}", source=source,
-                            line=line) from None
+        raise ScenarioError(
+            f"{what} must be a whole number, found {text!r}", source=source, line=line
+        ) from None
 
 
 def parse_map(text: str, source: str | None = None, name: str | None = None) -> GridMap:
@@ -188,7 +189,8 @@ def parse_map(text: str, source: str | None = None, name: str | None = None) -> 
         if key not in expect or len(parts) != 2:
             raise ScenarioError(
                 f"expected a header line 'type T', 'height H', 'width W' or 'map', found {raw!r}",
-                source=source, line=i,
+                source=source,
+                line=i,
             )
         header[key] = (parts[1], i)
     if i == len(lines):
@@ -207,7 +209,8 @@ def parse_map(text: str, source: str | None = None, name: str | None = None) -> 
     if len(grid_lines) != h:
         raise ScenarioError(
             f"the header says height {h}, but {len(grid_lines)} grid lines follow",
-            source=source, line=first + min(len(grid_lines), h) + 1,
+            source=source,
+            line=first + min(len(grid_lines), h) + 1,
         )
     free = np.zeros((h, w), dtype=bool)
     allowed = FREE_CHARS | BLOCKED_CHARS
@@ -217,7 +220,8 @@ def parse_map(text: str, source: str | None = None, name: str | None = None) -> 
         if len(row) != w:
             raise ScenarioError(
                 f"row {r} has {len(row)} characters, the header says width {w}",
-                source=source, line=lineno,
+                source=source,
+                line=lineno,
             )
         bad = set(row) - allowed
         if bad:
@@ -225,7 +229,8 @@ def parse_map(text: str, source: str | None = None, name: str | None = None) -> 
             raise ScenarioError(
                 f"unknown map character {ch!r} at column {row.index(ch)} of row {r} "
                 f"(free: {''.join(sorted(FREE_CHARS))}; blocked: {''.join(sorted(BLOCKED_CHARS))})",
-                source=source, line=lineno,
+                source=source,
+                line=lineno,
             )
         free[r] = np.isin(np.frombuffer(row.encode("ascii"), dtype=np.uint8), _FREE_BYTES)
     if not free.any():
@@ -261,18 +266,19 @@ def parse_scen(
             raise ScenarioError(
                 f"expected 9 fields (bucket map width height start_x start_y goal_x goal_y "
                 f"optimal_length), found {len(parts)}",
-                source=source, line=lineno,
+                source=source,
+                line=lineno,
             )
         names = ("bucket", None, "width", "height", "start_x", "start_y", "goal_x", "goal_y")
         vals = [
-            _int(parts[j], source, lineno, names[j]) if names[j] else parts[j]
-            for j in range(8)
+            _int(parts[j], source, lineno, names[j]) if names[j] else parts[j] for j in range(8)
         ]
         try:
             opt = float(parts[8])
         except ValueError:
-            raise ScenarioError(f"optimal_length must be a number, found {parts[8]!r}",
-                                source=source, line=lineno) from None
+            raise ScenarioError(
+                f"optimal_length must be a number, found {parts[8]!r}", source=source, line=lineno
+            ) from None
         rows.append((lineno, vals, opt))
     if not rows:
         raise ScenarioError("no agents in the scenario file", source=source)
@@ -299,7 +305,8 @@ def check_scen(scen: MovingAIScenario, grid: GridMap) -> None:
         raise ScenarioError(
             f"the agent's map is {scen.width[i]} x {scen.height[i]} (width x height), but "
             f"{grid.name} is {grid.width} x {grid.height}",
-            source=src, line=int(scen.lines[i]),
+            source=src,
+            line=int(scen.lines[i]),
         )
     for what, xy in (("start", scen.start_xy), ("goal", scen.goal_xy)):
         cells = grid.cells_at(xy)
@@ -307,8 +314,11 @@ def check_scen(scen: MovingAIScenario, grid: GridMap) -> None:
             x, y = (int(v) for v in xy[i])
             inside = 0 <= x < grid.width and 0 <= y < grid.height
             why = "is a blocked cell" if inside else "is outside the map"
-            raise ScenarioError(f"the {what} (x={x}, y={y}) {why} of {grid.name}",
-                                source=src, line=int(scen.lines[i]))
+            raise ScenarioError(
+                f"the {what} (x={x}, y={y}) {why} of {grid.name}",
+                source=src,
+                line=int(scen.lines[i]),
+            )
 
 
 def read_scen(path: str | Path, grid: GridMap | None = None) -> MovingAIScenario:
@@ -365,7 +375,8 @@ def select_agents(
                     f"cell (x={scen.start_xy[a][0] if what == 'start' else scen.goal_xy[a][0]}, "
                     f"y={scen.start_xy[a][1] if what == 'start' else scen.goal_xy[a][1]}); "
                     "with unit-capacity cells every robot needs its own",
-                    source=scen.source, line=int(scen.lines[b]),
+                    source=scen.source,
+                    line=int(scen.lines[b]),
                 )
         return starts.copy(), goals.copy()
     rng = np.random.default_rng(seed)
@@ -390,7 +401,8 @@ def select_agents(
                 "connected part",
                 field="agents",
             )
-        return np.concatenate([rng.permutation(pool), rng.choice(rest, n - len(pool),
-                                                                 replace=False)])
+        return np.concatenate(
+            [rng.permutation(pool), rng.choice(rest, n - len(pool), replace=False)]
+        )
 
     return draw(starts), draw(goals)

@@ -50,8 +50,10 @@ class ConflictVerdict:
 
     def summary(self, limit: int = 5) -> str:
         if self.ok:
-            return (f"no conflict: {self.n_robots} robots, {self.n_steps} steps, every move "
-                    "between neighbours, starts and goals as given")
+            return (
+                f"no conflict: {self.n_robots} robots, {self.n_steps} steps, every move "
+                "between neighbours, starts and goals as given"
+            )
         shown = "; ".join(p.message for p in self.problems[:limit])
         total = sum(self.counts.values())
         more = f" (and {total - limit} more)" if total > limit else ""
@@ -68,8 +70,11 @@ class _Collector:
         self.counts[kind] = self.counts.get(kind, 0) + 1
         if len(self.items) < self.cap:
             step = None if step is None else int(step)
-            self.items.append(Conflict(kind, message, step, tuple(int(r) for r in robots),
-                                       tuple(int(c) for c in cells)))
+            self.items.append(
+                Conflict(
+                    kind, message, step, tuple(int(r) for r in robots), tuple(int(c) for c in cells)
+                )
+            )
 
     def room(self) -> int:
         return max(0, self.cap - len(self.items))
@@ -127,8 +132,13 @@ def _check_core(
 
         def jump(i):
             r, t = moved_r[i], moved_t[i] + 1
-            return (f"step {t}: robot {r} jumps from {describe(a[i])} to {describe(b[i])}, "
-                    "which are not neighbours", t, (r,), (a[i], b[i]))
+            return (
+                f"step {t}: robot {r} jumps from {describe(a[i])} to {describe(b[i])}, "
+                "which are not neighbours",
+                t,
+                (r,),
+                (a[i], b[i]),
+            )
 
         out.bulk("move", np.flatnonzero(~ok), jump)
         # swaps: a move (t, a -> b) whose reverse (t, b -> a) is also made
@@ -143,8 +153,13 @@ def _check_core(
         def swap(i):
             j = korder[pos[i]]
             t = moved_t[i] + 1
-            return (f"step {t}: robots {moved_r[i]} and {moved_r[j]} swap {describe(a[i])} "
-                    f"and {describe(b[i])}", t, (moved_r[i], moved_r[j]), (a[i], b[i]))
+            return (
+                f"step {t}: robots {moved_r[i]} and {moved_r[j]} swap {describe(a[i])} "
+                f"and {describe(b[i])}",
+                t,
+                (moved_r[i], moved_r[j]),
+                (a[i], b[i]),
+            )
 
         out.bulk("swap", np.flatnonzero(hit & (a < b)), swap)
     if starts is not None:
@@ -152,34 +167,64 @@ def _check_core(
         if starts.shape != (n,):
             out.add("shape", f"{len(starts)} starts for {n} robots")
         else:
-            out.bulk("start", np.flatnonzero(runs[:, 0] != starts), lambda r: (
-                f"robot {r} starts in {describe(runs[r, 0])}, not at its start "
-                f"{describe(starts[r])}", 0, (r,), (runs[r, 0],)))
+            out.bulk(
+                "start",
+                np.flatnonzero(runs[:, 0] != starts),
+                lambda r: (
+                    f"robot {r} starts in {describe(runs[r, 0])}, not at its start "
+                    f"{describe(starts[r])}",
+                    0,
+                    (r,),
+                    (runs[r, 0],),
+                ),
+            )
     last = runs[:, -1]
     if goals is not None:
         goals = np.asarray(goals, dtype=np.int64)
         if goals.shape != (n,):
             out.add("shape", f"{len(goals)} goals for {n} robots")
         elif ordered_goals:
-            out.bulk("goal", np.flatnonzero(last != goals), lambda r: (
-                f"robot {r} ends in {describe(last[r])}, not at its goal "
-                f"{describe(goals[r])}", k1 - 1, (r,), (last[r],)))
+            out.bulk(
+                "goal",
+                np.flatnonzero(last != goals),
+                lambda r: (
+                    f"robot {r} ends in {describe(last[r])}, not at its goal {describe(goals[r])}",
+                    k1 - 1,
+                    (r,),
+                    (last[r],),
+                ),
+            )
         else:
             ends = np.bincount(last, minlength=n_cells)
             want = np.bincount(goals, minlength=n_cells)
-            out.bulk("goal", np.flatnonzero(want > ends), lambda c: (
-                f"no robot ends on the goal {describe(c)}", k1 - 1, (), (c,)))
-            out.bulk("goal", np.flatnonzero(ends > want), lambda c: (
-                f"robot {np.flatnonzero(last == c)[0]} ends in {describe(c)}, which is not a "
-                "goal", k1 - 1, tuple(np.flatnonzero(last == c)[:1]), (c,)))
+            out.bulk(
+                "goal",
+                np.flatnonzero(want > ends),
+                lambda c: (f"no robot ends on the goal {describe(c)}", k1 - 1, (), (c,)),
+            )
+            out.bulk(
+                "goal",
+                np.flatnonzero(ends > want),
+                lambda c: (
+                    f"robot {np.flatnonzero(last == c)[0]} ends in {describe(c)}, which is not a "
+                    "goal",
+                    k1 - 1,
+                    tuple(np.flatnonzero(last == c)[:1]),
+                    (c,),
+                ),
+            )
     if goal_clauses is not None:
         ends = np.zeros(n_cells, dtype=bool)
         ends[last] = True
         for j, cl in enumerate(goal_clauses):
             cl = np.asarray(cl, dtype=np.int64)
             if not ends[cl].any():
-                out.add("goal", f"goal clause {j}: no robot ends in any of its "
-                        f"{len(cl)} cell(s)", step=k1 - 1, cells=tuple(cl[:5]))
+                out.add(
+                    "goal",
+                    f"goal clause {j}: no robot ends in any of its {len(cl)} cell(s)",
+                    step=k1 - 1,
+                    cells=tuple(cl[:5]),
+                )
 
 
 def check_runs(
@@ -212,9 +257,16 @@ def check_runs(
     runs = runs.astype(np.int64)
     bad = (runs < 0) | (runs >= n_cells)
     br, bt = np.nonzero(bad)
-    out.bulk("cell", np.arange(len(br)), lambda i: (
-        f"step {bt[i]}: robot {br[i]} is in {runs[br[i], bt[i]]}, which is not a cell "
-        f"(0..{n_cells - 1})", bt[i], (br[i],)))
+    out.bulk(
+        "cell",
+        np.arange(len(br)),
+        lambda i: (
+            f"step {bt[i]}: robot {br[i]} is in {runs[br[i], bt[i]]}, which is not a cell "
+            f"(0..{n_cells - 1})",
+            bt[i],
+            (br[i],),
+        ),
+    )
     if bad.any():
         return out.verdict(runs.shape[0], runs.shape[1] - 1)
     keys = _neighbour_keys(n_cells, src, dst)
@@ -224,9 +276,17 @@ def check_runs(
         pos = np.minimum(np.searchsorted(keys, q), len(keys) - 1)
         return keys[pos] == q if len(keys) else np.zeros(len(q), dtype=bool)
 
-    _check_core(runs, out, n_cells=n_cells, is_move_ok=move_ok, starts=starts, goals=goals,
-                ordered_goals=ordered_goals, goal_clauses=goal_clauses,
-                describe=lambda c: f"cell {int(c)}")
+    _check_core(
+        runs,
+        out,
+        n_cells=n_cells,
+        is_move_ok=move_ok,
+        starts=starts,
+        goals=goals,
+        ordered_goals=ordered_goals,
+        goal_clauses=goal_clauses,
+        describe=lambda c: f"cell {int(c)}",
+    )
     return out.verdict(runs.shape[0], runs.shape[1] - 1)
 
 
@@ -253,8 +313,11 @@ def check_grid_paths(
         return out.verdict(0, 0)
     if len(lengths) != 1:
         short = min(range(len(paths)), key=lambda i: len(paths[i]))
-        out.add("shape", f"paths of different lengths {sorted(lengths)[:2]}... (robot {short} "
-                f"has {len(paths[short])} points): every robot needs one point per step")
+        out.add(
+            "shape",
+            f"paths of different lengths {sorted(lengths)[:2]}... (robot {short} "
+            f"has {len(paths[short])} points): every robot needs one point per step",
+        )
         return out.verdict(len(paths), 0)
     try:
         pts = np.asarray(paths, dtype=float)
@@ -268,8 +331,12 @@ def check_grid_paths(
     col = pts[..., 0] - 0.5
     row = pts[..., 1] - 0.5
     ci, ri = np.rint(col), np.rint(row)
-    centred = (np.abs(col - ci) <= 1e-9) & (np.abs(row - ri) <= 1e-9) & np.isfinite(col) & \
-        np.isfinite(row)
+    centred = (
+        (np.abs(col - ci) <= 1e-9)
+        & (np.abs(row - ri) <= 1e-9)
+        & np.isfinite(col)
+        & np.isfinite(row)
+    )
     ci = np.where(centred, ci, -1).astype(np.int64)
     ri = np.where(centred, ri, -1).astype(np.int64)
     inside = centred & (ci >= 0) & (ci < w) & (ri >= 0) & (ri < h)
@@ -279,8 +346,13 @@ def check_grid_paths(
 
     def off(i):
         r, t = br[i], bt[i]
-        why = ("is not a cell centre" if not centred[r, t] else
-               "is outside the map" if not inside[r, t] else "is on a blocked cell")
+        why = (
+            "is not a cell centre"
+            if not centred[r, t]
+            else "is outside the map"
+            if not inside[r, t]
+            else "is on a blocked cell"
+        )
         return f"step {t}: robot {r} at ({pts[r, t, 0]:g}, {pts[r, t, 1]:g}) {why}", t, (r,)
 
     out.bulk("cell", np.arange(len(br)), off)
@@ -302,7 +374,10 @@ def check_grid_paths(
         return f"cell (x={x}, y={y})"
 
     _check_core(
-        runs, out, n_cells=h * w, is_move_ok=move_ok,
+        runs,
+        out,
+        n_cells=h * w,
+        is_move_ok=move_ok,
         starts=None if starts_xy is None else lin(starts_xy),
         goals=None if goals_xy is None else lin(goals_xy),
         ordered_goals=ordered_goals,

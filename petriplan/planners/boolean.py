@@ -380,6 +380,7 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
     best: tuple[int, MilpProblem, BooleanLayout, MilpResult] | None = None
     lower_bound = None
     all_k_optimal = False
+
     def relaxation(walk_bound: bool, opts):
         """Build and solve the horizon-free relaxation: ``(result, problem, plan or None)``."""
         problem, layout = build_boolean_milp(

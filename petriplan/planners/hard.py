@@ -286,13 +286,19 @@ def build_hard_milp(
     first[:P] = m0
     rows = []
     # state equation m_i - m_{i-1} - C sigma_i = [m0; 0...]
-    rows.append((place([(L.m, sp.kron(Is - Ss, IP)), (L.sigma, -sp.kron(Is, C))], s * P),
-                 first, first))
+    rows.append(
+        (place([(L.m, sp.kron(Is - Ss, IP)), (L.sigma, -sp.kron(Is, C))], s * P), first, first)
+    )
     # unit capacity m_{i-1} + Post sigma_i <= 1
     cap = np.ones(s * P)
     cap[:P] -= m0
-    rows.append((place([(L.m, sp.kron(Ss, IP)), (L.sigma, sp.kron(Is, post))], s * P),
-                 np.full(s * P, -inf), cap))
+    rows.append(
+        (
+            place([(L.m, sp.kron(Ss, IP)), (L.sigma, sp.kron(Is, post))], s * P),
+            np.full(s * P, -inf),
+            cap,
+        )
+    )
     # clauses
     cols = _clause_columns(model, clauses, L)
     cr, cc, cd, clo = [], [], [], []
@@ -303,21 +309,33 @@ def build_hard_milp(
             cd.append(1.0 if lit > 0 else -1.0)
         clo.append(1.0 - sum(lit < 0 for lit in clause))
     nc = len(clauses.clauses)
-    rows.append((sp.csr_matrix((cd, (cr, cc)), shape=(nc, n)), np.asarray(clo, dtype=float),
-                 np.full(nc, inf)))
+    rows.append(
+        (
+            sp.csr_matrix((cd, (cr, cc)), shape=(nc, n)),
+            np.asarray(clo, dtype=float),
+            np.full(nc, inf),
+        )
+    )
     size = np.asarray(V.sum(axis=1)).ravel()
     # final: xF - V m_s <= 0 ; min(|g|, N) xF - V m_s >= 0
     last = (L.m + (s - 1) * P, -V)
     rows.append((place([(L.x_final, IG), last], G), np.full(G, -inf), np.zeros(G)))
-    rows.append((place([(L.x_final, sp.diags(np.minimum(size, N))), last], G), np.zeros(G),
-                 np.full(G, inf)))
+    rows.append(
+        (place([(L.x_final, sp.diags(np.minimum(size, N))), last], G), np.zeros(G), np.full(G, inf))
+    )
     # trajectory: xT - V sum_i m_i <= V m0 ; (V m0 + s|g|) xT - V Post sum_i sigma_i >= V m0
     Vm0 = V @ m0
-    rows.append((place([(L.x_traj, IG), (L.m, sp.kron(np.ones((1, s)), -V))], G),
-                 np.full(G, -inf), Vm0))
+    rows.append(
+        (place([(L.x_traj, IG), (L.m, sp.kron(np.ones((1, s)), -V))], G), np.full(G, -inf), Vm0)
+    )
     big = sp.diags(Vm0 + s * size)
-    rows.append((place([(L.x_traj, big), (L.sigma, sp.kron(np.ones((1, s)), -(V @ post)))], G),
-                 Vm0, np.full(G, inf)))
+    rows.append(
+        (
+            place([(L.x_traj, big), (L.sigma, sp.kron(np.ones((1, s)), -(V @ post)))], G),
+            Vm0,
+            np.full(G, inf),
+        )
+    )
     A = sp.vstack([r[0] for r in rows], format="csr")
     row_lower = np.concatenate([r[1] for r in rows])
     row_upper = np.concatenate([r[2] for r in rows])
@@ -334,9 +352,7 @@ def build_hard_milp(
     integrality[L.m : L.sigma] = False  # integral once sigma is
     integrality[L.b] = False
     c = np.zeros(n)
-    c[L.sigma : L.x_traj] = lam * np.concatenate(
-        [model.w * (1.0 + EARLY * i) for i in range(s)]
-    )
+    c[L.sigma : L.x_traj] = lam * np.concatenate([model.w * (1.0 + EARLY * i) for i in range(s)])
     blocks = {
         "m": (L.m, L.sigma),
         "sigma": (L.sigma, L.x_traj),
@@ -380,9 +396,7 @@ def _hard_relaxation(model, cf, forbidden, options: HardOptions):
     return solve(problem, replace(options.solver, time_limit_s=budget))
 
 
-def plan_boolean_hard(
-    model: TeamModel, spec: Formula, options: HardOptions | None = None
-) -> Plan:
+def plan_boolean_hard(model: TeamModel, spec: Formula, options: HardOptions | None = None) -> Plan:
     """Plan a Boolean ``spec`` with hard collision avoidance; returns the same
     :class:`~petriplan.planners.plan.Plan` as :func:`~petriplan.planners.boolean.plan_boolean`.
 
@@ -418,8 +432,12 @@ def plan_boolean_hard(
     }
     simple = simplify(spec)
     if (isinstance(simple, Const) and not simple.value) or cf.trivially_false:
-        return Plan(PlanStatus.INFEASIBLE, "the mission is a contradiction (always false)",
-                    METHOD, stats=base)
+        return Plan(
+            PlanStatus.INFEASIBLE,
+            "the mission is a contradiction (always false)",
+            METHOD,
+            stats=base,
+        )
     _, _, forbidden, reasons = horizon_bounds(model, cf)
     if reasons:
         return Plan(PlanStatus.INFEASIBLE, "; ".join(reasons), METHOD, stats=base)
@@ -429,14 +447,16 @@ def plan_boolean_hard(
 
     attempts: list[Attempt] = []
     relax = _hard_relaxation(model, cf, forbidden, options)
-    attempts.append(Attempt(0, f"relaxation-{relax.status.value}", relax.solve_seconds,
-                            relax.objective))
+    attempts.append(
+        Attempt(0, f"relaxation-{relax.status.value}", relax.solve_seconds, relax.objective)
+    )
     if relax.status == MilpStatus.INFEASIBLE:
         return Plan(
             PlanStatus.INFEASIBLE,
             "no collision-free plan satisfies the mission with any number of stages: even the "
             "relaxation that ignores stages (final cells holding one robot each) is infeasible",
-            METHOD, stats={**base, "attempts": [a.__dict__ for a in attempts]},
+            METHOD,
+            stats={**base, "attempts": [a.__dict__ for a in attempts]},
             attempts=tuple(attempts),
         )
     per_stage = model.n_places + model.n_transitions
@@ -487,22 +507,29 @@ def plan_boolean_hard(
             break
     infeasible_below = lo
 
-    search = {"attempts": [a.__dict__ for a in attempts], "stage_cap": cap,
-              "relaxation_bound": relax.bound, "total_seconds": time.perf_counter() - t_start}
+    search = {
+        "attempts": [a.__dict__ for a in attempts],
+        "stage_cap": cap,
+        "relaxation_bound": relax.bound,
+        "total_seconds": time.perf_counter() - t_start,
+    }
     if best is None:
         stats = {**base, "search": search, "peak_memory_mb": peak_memory_mb()}
         if last is not None and last.status == MilpStatus.INFEASIBLE and options.stages:
-            msg = (f"no collision-free plan within {options.stages} stages "
-                   "(try more stages)")
+            msg = f"no collision-free plan within {options.stages} stages (try more stages)"
             return Plan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats, attempts=tuple(attempts))
         if last is not None and last.status == MilpStatus.INFEASIBLE:
-            msg = (f"no collision-free plan within {cap} stages (the cap of the stage search; "
-                   "raise max_stages)")
+            msg = (
+                f"no collision-free plan within {cap} stages (the cap of the stage search; "
+                "raise max_stages)"
+            )
         elif last is None:
             msg = "the time limit ran out before the first stage MILP"
         else:
-            msg = (f"the solver stopped ({last.message}) at {attempts[-1].k} stages before "
-                   "finding a plan; raise the time limit")
+            msg = (
+                f"the solver stopped ({last.message}) at {attempts[-1].k} stages before "
+                "finding a plan; raise the time limit"
+            )
         return Plan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=tuple(attempts))
 
     s, problem, layout, res = best
@@ -516,8 +543,7 @@ def plan_boolean_hard(
     markings = markings_of_runs(runs, P)
     firings = firings_of_runs(model, runs)
     check_firings(model, markings, firings)
-    verdict = check_runs(runs, n_cells=P, src=model.src, dst=model.dst,
-                         starts=model.robot_places)
+    verdict = check_runs(runs, n_cells=P, src=model.src, dst=model.dst, starts=model.robot_places)
     if not verdict.ok:
         raise InternalError(f"the hard plan has conflicts: {verdict.summary()}")
     V = model.V
@@ -553,10 +579,21 @@ def plan_boolean_hard(
     if not options.compress:
         stats["stage_ends"] = list(staged.stage_ends)
     status = PlanStatus.OPTIMAL if res.status == MilpStatus.OPTIMAL else PlanStatus.FEASIBLE
-    msg = (f"{status.value} collision-free plan for '{spec_text}' in {s} stage(s) "
-           f"({stats['synchronisations']} synchronisations), {stats['makespan']} steps")
+    msg = (
+        f"{status.value} collision-free plan for '{spec_text}' in {s} stage(s) "
+        f"({stats['synchronisations']} synchronisations), {stats['makespan']} steps"
+    )
     if status == PlanStatus.FEASIBLE:
         msg += f"; a limit stopped the optimality proof (gap {res.mip_gap:.3g})"
-    return Plan(status, msg, METHOD, k=int(runs.shape[1] - 1), markings=markings,
-                firings=firings, runs=runs, objective=res.objective, stats=stats,
-                attempts=tuple(attempts))
+    return Plan(
+        status,
+        msg,
+        METHOD,
+        k=int(runs.shape[1] - 1),
+        markings=markings,
+        firings=firings,
+        runs=runs,
+        objective=res.objective,
+        stats=stats,
+        attempts=tuple(attempts),
+    )

@@ -535,9 +535,7 @@ def plan_composed(model, prep, options, lasso, hard, attempts, deadline, base, t
     status = PlanStatus.OPTIMAL if res.status == MilpStatus.OPTIMAL else PlanStatus.FEASIBLE
     how = "fixed" if fixed else "automatic"
     best = (
-        "the best"
-        if status == PlanStatus.OPTIMAL
-        else f"within gap {res.mip_gap:.3g} of the best"
+        "the best" if status == PlanStatus.OPTIMAL else f"within gap {res.mip_gap:.3g} of the best"
     )
     msg = (
         f"{status.value} plan ending with {shape} for k = {kp} ({how}): {best} of the plans "

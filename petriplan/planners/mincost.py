@@ -63,8 +63,10 @@ class Network:
         for name in ("head", "capacity", "cost"):
             if len(getattr(self, name)) != m:
                 raise ValueError(f"{name} has {len(getattr(self, name))} entries for {m} arcs")
-        if m and (min(self.tail.min(), self.head.min()) < 0
-                  or max(self.tail.max(), self.head.max()) >= self.n_nodes):
+        if m and (
+            min(self.tail.min(), self.head.min()) < 0
+            or max(self.tail.max(), self.head.max()) >= self.n_nodes
+        ):
             raise ValueError("an arc names a node outside the network")
         if m and (self.cost.min() < 0 or self.capacity.min() < 0):
             raise ValueError("costs and capacities must be non-negative")
@@ -196,8 +198,12 @@ def _phases(start, head, rcap, rcost, rev, pi, source, sink, demand, flow, max_p
                     while cur[u] < start[u + 1]:
                         a = cur[u]
                         v = head[a]
-                        if (rcap[a] > 0 and dead[v] != sweep and onstack[v] == 0
-                                and rcost[a] + pi[u] - pi[v] == 0):
+                        if (
+                            rcap[a] > 0
+                            and dead[v] != sweep
+                            and onstack[v] == 0
+                            and rcost[a] + pi[u] - pi[v] == 0
+                        ):
                             if stamp[v] != sweep:
                                 stamp[v] = sweep
                                 cur[v] = start[v]
@@ -283,8 +289,9 @@ def min_cost_flow(
             break
     arc_flow = np.asarray(net.capacity, dtype=np.int64) - rcap[pos]
     cost = int(np.asarray(net.cost, dtype=np.int64) @ arc_flow)
-    return FlowResult(arc_flow, int(flow), cost, bool(finished), phases,
-                      time.perf_counter() - t0, pi)
+    return FlowResult(
+        arc_flow, int(flow), cost, bool(finished), phases, time.perf_counter() - t0, pi
+    )
 
 
 def max_flow_from(
@@ -303,8 +310,9 @@ def max_flow_from(
     if (bal[inner] != 0).any():
         raise ValueError("the initial flow is not conserved")
     value = int(bal[sink])
-    free = Network(net.n_nodes, net.tail, net.head, net.capacity,
-                   np.zeros(net.n_arcs, dtype=np.int64))
+    free = Network(
+        net.n_nodes, net.tail, net.head, net.capacity, np.zeros(net.n_arcs, dtype=np.int64)
+    )
     start, head, rcap, rcost, rev, pos = _residual(free)
     rcap[pos] = cap - f
     rcap[rev[pos]] = f
@@ -312,8 +320,9 @@ def max_flow_from(
     want = int(cap.sum()) if demand is None else int(demand)
     finished = value >= want
     while not finished:
-        value, _, finished = _phases(start, head, rcap, rcost, rev, pi, source, sink, want,
-                                     value, 8)
+        value, _, finished = _phases(
+            start, head, rcap, rcost, rev, pi, source, sink, want, value, 8
+        )
     return int(value), cap - rcap[pos]
 
 
@@ -324,8 +333,11 @@ def check_optimality(net: Network, result: FlowResult) -> bool:
     cap = np.asarray(net.capacity, dtype=np.int64)
     if (f < 0).any() or (f > cap).any():
         return False
-    rc = np.asarray(net.cost, dtype=np.int64) + result.potentials[net.tail] - result.potentials[
-        net.head]
+    rc = (
+        np.asarray(net.cost, dtype=np.int64)
+        + result.potentials[net.tail]
+        - result.potentials[net.head]
+    )
     forward_ok = (rc >= 0) | (f == cap)
     backward_ok = (rc <= 0) | (f == 0)
     return bool(forward_ok.all() and backward_ok.all())
@@ -339,9 +351,7 @@ def max_flow(net: Network, source: int, sink: int) -> tuple[int, np.ndarray]:
     n = net.n_nodes
     tail = np.asarray(net.tail, dtype=np.int64)
     head = np.asarray(net.head, dtype=np.int64)
-    g = sp.csr_matrix(
-        (np.asarray(net.capacity, dtype=np.int32), (tail, head)), shape=(n, n)
-    )
+    g = sp.csr_matrix((np.asarray(net.capacity, dtype=np.int32), (tail, head)), shape=(n, n))
     if g.nnz != net.n_arcs:
         raise ValueError("parallel arcs: max_flow needs one arc per node pair")
     res = maximum_flow(g, int(source), int(sink), method="dinic")

@@ -115,26 +115,32 @@ class TapfOptions:
 
     def __post_init__(self) -> None:
         if self.method not in METHODS:
-            raise InputError(f"unknown method '{self.method}' (choose {' or '.join(METHODS)})",
-                             field="method")
+            raise InputError(
+                f"unknown method '{self.method}' (choose {' or '.join(METHODS)})", field="method"
+            )
         if self.solver not in SOLVERS:
-            raise InputError(f"unknown solver '{self.solver}' (choose {' or '.join(SOLVERS)})",
-                             field="solver")
+            raise InputError(
+                f"unknown solver '{self.solver}' (choose {' or '.join(SOLVERS)})", field="solver"
+            )
         if self.time_limit_s is not None and not self.time_limit_s > 0:
-            raise InputError(f"the time limit must be positive, not {self.time_limit_s}",
-                             field="time_limit")
-        if self.max_stages is not None and (int(self.max_stages) != self.max_stages
-                                            or self.max_stages < 1):
-            raise InputError(f"max_stages must be a whole number >= 1, not {self.max_stages}",
-                             field="max_stages")
+            raise InputError(
+                f"the time limit must be positive, not {self.time_limit_s}", field="time_limit"
+            )
+        if self.max_stages is not None and (
+            int(self.max_stages) != self.max_stages or self.max_stages < 1
+        ):
+            raise InputError(
+                f"max_stages must be a whole number >= 1, not {self.max_stages}", field="max_stages"
+            )
 
 
 # --------------------------------------------------------------------------------------------
 # Stage I for overlapping clauses: choose the final marking
 
 
-def _final_cells_milp(model: TeamModel, clauses: Sequence[np.ndarray], options: TapfOptions,
-                      deadline: float | None):
+def _final_cells_milp(
+    model: TeamModel, clauses: Sequence[np.ndarray], options: TapfOptions, deadline: float | None
+):
     """Choose the final cells for overlapping clauses: ``min w'sigma`` with
     ``m_f = m_0 + C sigma``, ``sum_{v in G_j} m_f[v] >= 1`` and ``m_f`` in {0, 1}; the LP
     relaxation first, integer ``m_f`` only if the LP's is fractional (within the Stage I
@@ -145,8 +151,10 @@ def _final_cells_milp(model: TeamModel, clauses: Sequence[np.ndarray], options: 
     rr = np.concatenate([np.full(len(c), j) for j, c in enumerate(clauses)])
     cc = np.concatenate([np.asarray(c, dtype=np.int64) for c in clauses])
     G = sp.csr_matrix((np.ones(len(rr)), (rr, cc)), shape=(nc, P))
-    A = sp.vstack([sp.hstack([-model.C, sp.identity(P)]),
-                   sp.hstack([sp.csr_matrix((nc, T)), G])], format="csr")
+    A = sp.vstack(
+        [sp.hstack([-model.C, sp.identity(P)]), sp.hstack([sp.csr_matrix((nc, T)), G])],
+        format="csr",
+    )
     lo = np.concatenate([m0, np.ones(nc)])
     hi = np.concatenate([m0, np.full(nc, np.inf)])
     c = np.concatenate([model.w, np.zeros(P)])
@@ -200,15 +208,19 @@ def _validate(model: TeamModel, goals, clauses) -> None:
     if (model.m0 > 1).any():
         p = int(np.flatnonzero(model.m0 > 1)[0])
         who = np.flatnonzero(model.robot_places == p)[:2]
-        raise InputError(f"robots {who[0]} and {who[1]} start in the same cell {p}: unit "
-                         "capacity needs one robot a cell", field="starts")
+        raise InputError(
+            f"robots {who[0]} and {who[1]} start in the same cell {p}: unit "
+            "capacity needs one robot a cell",
+            field="starts",
+        )
     if (goals is None) == (clauses is None):
         raise InputError("give either anonymous goals or goal clauses", field="goals")
     if goals is not None:
         g = np.asarray(goals)
         if g.ndim != 1 or len(g) != N:
-            raise InputError(f"{len(g)} goals for {N} robots: anonymous goals need one a robot",
-                             field="goals")
+            raise InputError(
+                f"{len(g)} goals for {N} robots: anonymous goals need one a robot", field="goals"
+            )
         if not np.issubdtype(g.dtype, np.integer) or g.min() < 0 or g.max() >= P:
             raise InputError(f"goals must be cell numbers 0..{P - 1}", field="goals")
         u, cnt = np.unique(g, return_counts=True)
@@ -222,8 +234,9 @@ def _validate(model: TeamModel, goals, clauses) -> None:
             if c.ndim != 1 or not len(c):
                 raise InputError(f"goal clause {j} has no cell", field=f"clauses[{j}]")
             if not np.issubdtype(c.dtype, np.integer) or c.min() < 0 or c.max() >= P:
-                raise InputError(f"goal clause {j} names a cell outside 0..{P - 1}",
-                                 field=f"clauses[{j}]")
+                raise InputError(
+                    f"goal clause {j} names a cell outside 0..{P - 1}", field=f"clauses[{j}]"
+                )
 
 
 def _disjoint(clauses: Sequence[np.ndarray], n_places: int) -> bool:
@@ -281,29 +294,41 @@ def _finish(model, runs, goals, options, stats, method, status, message, t_start
         runs = retime(runs, following=options.following)
     t0 = time.perf_counter()
     verdict = check_runs(
-        runs, n_cells=model.n_places, src=model.src, dst=model.dst,
+        runs,
+        n_cells=model.n_places,
+        src=model.src,
+        dst=model.dst,
         starts=model.robot_places,
         goals=goals.cells if goals.anonymous else None,
-        goal_clauses=None if goals.anonymous else [
-            goals.cells[goals.group_of[goals.cells] == j] for j in range(len(goals.need))
-        ],
+        goal_clauses=None
+        if goals.anonymous
+        else [goals.cells[goals.group_of[goals.cells] == j] for j in range(len(goals.need))],
     )
     if not verdict.ok:
         raise InternalError(f"the plan has conflicts: {verdict.summary()}")
     moves = int((runs[:, 1:] != runs[:, :-1]).sum())
-    stats.update({
-        "moves": moves,
-        "makespan": int(runs.shape[1] - 1),
-        "makespan_before_retiming": staged_makespan,
-        "retimed": options.compress,
-        "following": bool(options.compress and options.following),
-        "check_seconds": time.perf_counter() - t0,
-        "seconds": time.perf_counter() - t_start,
-        "peak_memory_mb": peak_memory_mb(),
-        "verified": True,
-    })
-    return Plan(status, message, method, k=int(runs.shape[1] - 1), runs=runs,
-                objective=float(stats.get("cost", moves)), stats=stats)
+    stats.update(
+        {
+            "moves": moves,
+            "makespan": int(runs.shape[1] - 1),
+            "makespan_before_retiming": staged_makespan,
+            "retimed": options.compress,
+            "following": bool(options.compress and options.following),
+            "check_seconds": time.perf_counter() - t0,
+            "seconds": time.perf_counter() - t_start,
+            "peak_memory_mb": peak_memory_mb(),
+            "verified": True,
+        }
+    )
+    return Plan(
+        status,
+        message,
+        method,
+        k=int(runs.shape[1] - 1),
+        runs=runs,
+        objective=float(stats.get("cost", moves)),
+        stats=stats,
+    )
 
 
 def plan_tapf(
@@ -337,9 +362,13 @@ def plan_tapf(
         stats["clauses"] = len(clauses)
         if _disjoint(clauses, P):
             if len(clauses) > N:
-                return Plan(PlanStatus.INFEASIBLE,
-                            f"{len(clauses)} disjoint goal clauses need {len(clauses)} robots, "
-                            f"the team has {N}", "tapf", stats=stats)
+                return Plan(
+                    PlanStatus.INFEASIBLE,
+                    f"{len(clauses)} disjoint goal clauses need {len(clauses)} robots, "
+                    f"the team has {N}",
+                    "tapf",
+                    stats=stats,
+                )
             g = _grouped(clauses, P, N)
             stats["clause_structure"] = "disjoint (network, totally unimodular)"
         else:
@@ -349,13 +378,20 @@ def plan_tapf(
             if options.stage_one_budget_s > 0:
                 res, prob = _final_cells_milp(model, clauses, options, deadline)
                 stats["stage_one_milp"] = {
-                    "status": res.status.value, "seconds": res.solve_seconds,
-                    "settled_by": "LP relaxation (integral final marking)" if res.method == "lp"
-                    else "MILP (integer final marking)", **prob.statistics(),
+                    "status": res.status.value,
+                    "seconds": res.solve_seconds,
+                    "settled_by": "LP relaxation (integral final marking)"
+                    if res.method == "lp"
+                    else "MILP (integer final marking)",
+                    **prob.statistics(),
                 }
                 if res.status == MilpStatus.INFEASIBLE:
-                    return Plan(PlanStatus.INFEASIBLE, "no final marking with one robot a cell "
-                                "satisfies every goal clause", "tapf", stats=stats)
+                    return Plan(
+                        PlanStatus.INFEASIBLE,
+                        "no final marking with one robot a cell satisfies every goal clause",
+                        "tapf",
+                        stats=stats,
+                    )
                 why = res.message
                 if res.status.has_solution:
                     x = res.x[T:]
@@ -367,9 +403,14 @@ def plan_tapf(
             else:  # the MILP ran out of its budget: solve a disjoint restriction instead
                 parts = _disjoint_restriction(clauses, P)
                 if parts is None or len(parts) > N:
-                    return Plan(PlanStatus.LIMIT, f"choosing the final cells stopped ({why}) "
-                                "and the clauses have no disjoint restriction that the team "
-                                "can cover", "tapf", stats=stats)
+                    return Plan(
+                        PlanStatus.LIMIT,
+                        f"choosing the final cells stopped ({why}) "
+                        "and the clauses have no disjoint restriction that the team "
+                        "can cover",
+                        "tapf",
+                        stats=stats,
+                    )
                 stats["clause_structure"] += f"; MILP stopped ({why}): disjoint restriction"
                 g = _grouped(parts, P, N)
                 stage_one_exact = False
@@ -378,8 +419,11 @@ def plan_tapf(
     else:
         plan = _plan_stages(model, g, options, stats, t_start, deadline)
     if not stage_one_exact and plan.status == PlanStatus.OPTIMAL:
-        plan = replace(plan, status=PlanStatus.FEASIBLE,
-                       message=plan.message + "; the final cells are not proven the best choice")
+        plan = replace(
+            plan,
+            status=PlanStatus.FEASIBLE,
+            message=plan.message + "; the final cells are not proven the best choice",
+        )
     if clauses is not None and plan.has_plan:  # the goal side used may be a restriction
         ends = np.zeros(P, dtype=bool)
         ends[plan.runs[:, -1]] = True
@@ -392,13 +436,20 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
     P, T, N = model.n_places, model.n_transitions, model.n_robots
     t0 = time.perf_counter()
     bound, calls = _congestion_bound(model, g)
-    stats["stage_one"] = {"congestion_bound": bound, "max_flows": calls,
-                          "seconds": time.perf_counter() - t0}
+    stats["stage_one"] = {
+        "congestion_bound": bound,
+        "max_flows": calls,
+        "seconds": time.perf_counter() - t0,
+    }
     if bound is None:
-        return Plan(PlanStatus.INFEASIBLE, "no plan at any number of stages: even moving all "
-                    "robots at once with unlimited cell capacity cannot reach the goals "
-                    "(a part of the graph holds more robots than goals)", "tapf-stages",
-                    stats=stats)
+        return Plan(
+            PlanStatus.INFEASIBLE,
+            "no plan at any number of stages: even moving all "
+            "robots at once with unlimited cell capacity cannot reach the goals "
+            "(a part of the graph holds more robots than goals)",
+            "tapf-stages",
+            stats=stats,
+        )
     per_stage = 2 * P + T
     cap = options.max_stages or N + 1
     cap = max(1, min(cap, options.max_arcs // per_stage))
@@ -435,14 +486,26 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
             hi, found = mid, (flow, net, lay)
         else:
             lo, warm = mid, (flow, mid)
-    stats["stage_search"] = {"steps": search, "seconds": time.perf_counter() - t0,
-                             "cap": cap, "fewest_stages_proven": hi is not None and hi - lo == 1}
+    stats["stage_search"] = {
+        "steps": search,
+        "seconds": time.perf_counter() - t0,
+        "cap": cap,
+        "fewest_stages_proven": hi is not None and hi - lo == 1,
+    }
     if found is None:
-        why = ("the time limit" if deadline is not None and time.perf_counter() > deadline
-               else f"the cap of {cap} stages")
-        return Plan(PlanStatus.LIMIT, f"no plan found before {why} "
-                    f"({search[-1]['robots_through']} of {N} robots through at "
-                    f"{search[-1]['stages']} stages)", "tapf-stages", stats=stats)
+        why = (
+            "the time limit"
+            if deadline is not None and time.perf_counter() > deadline
+            else f"the cap of {cap} stages"
+        )
+        return Plan(
+            PlanStatus.LIMIT,
+            f"no plan found before {why} "
+            f"({search[-1]['robots_through']} of {N} robots through at "
+            f"{search[-1]['stages']} stages)",
+            "tapf-stages",
+            stats=stats,
+        )
     s = hi
     stats["stages"] = s
     maxflow, _, _ = found
@@ -456,8 +519,12 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
         if deadline is not None:
             opts = replace(opts, time_limit_s=max(deadline - time.perf_counter(), 1e-3))
         res = solve(prob, opts)
-        stats["stage_two"] = {"solver": "HiGHS LP (Petri-net form)", "status": res.status.value,
-                              "seconds": time.perf_counter() - t0, **prob.statistics()}
+        stats["stage_two"] = {
+            "solver": "HiGHS LP (Petri-net form)",
+            "status": res.status.value,
+            "seconds": time.perf_counter() - t0,
+            **prob.statistics(),
+        }
         if res.status == MilpStatus.OPTIMAL:
             sig = res.x[off:].reshape(s, T)
             frac = float(np.abs(sig - np.rint(sig)).max(initial=0.0))
@@ -475,9 +542,13 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
     else:
         res = min_cost_flow(net, lay.source, lay.sink, N, deadline=deadline)
         certified = res.finished and check_optimality(net, res)
-        stats["stage_two"] = {"solver": "min-cost flow (primal-dual, network)",
-                              "phases": res.phases, "seconds": res.seconds,
-                              "complete": res.finished, "optimality_certified": certified}
+        stats["stage_two"] = {
+            "solver": "min-cost flow (primal-dual, network)",
+            "phases": res.phases,
+            "seconds": res.seconds,
+            "complete": res.finished,
+            "optimality_certified": certified,
+        }
         if res.finished and res.value == N:
             fired = _stage_fired(model, res.flow, lay)
             stats["cost"] = float(res.cost)
@@ -495,8 +566,10 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
     if not options.compress:
         stats["stage_ends"] = list(staged.stage_ends)
     how = "cheapest" if status == PlanStatus.OPTIMAL else "feasible (not proven cheapest)"
-    msg = (f"{how} collision-free plan for {N} robots in {s} stage(s)"
-           f"{' (the fewest possible)' if stats['stage_search']['fewest_stages_proven'] else ''}")
+    msg = (
+        f"{how} collision-free plan for {N} robots in {s} stage(s)"
+        f"{' (the fewest possible)' if stats['stage_search']['fewest_stages_proven'] else ''}"
+    )
     return _finish(model, staged.runs, g, options, stats, method, status, msg, t_start)
 
 
@@ -532,19 +605,31 @@ def _plan_time_expanded(model, g, options, stats, t_start, deadline) -> Plan:
             hi, found = mid, flow
         else:
             lo = mid
-    stats["horizon_search"] = {"distance_bound": low, "steps": search, "cap": cap,
-                               "seconds": time.perf_counter() - t0,
-                               "makespan_optimal": hi is not None and hi - lo == 1}
+    stats["horizon_search"] = {
+        "distance_bound": low,
+        "steps": search,
+        "cap": cap,
+        "seconds": time.perf_counter() - t0,
+        "makespan_optimal": hi is not None and hi - lo == 1,
+    }
     if found is None:
-        return Plan(PlanStatus.LIMIT, f"no plan within a horizon of {search[-1]['horizon']} "
-                    "steps before the limit", "tapf-time-expanded", stats=stats)
+        return Plan(
+            PlanStatus.LIMIT,
+            f"no plan within a horizon of {search[-1]['horizon']} steps before the limit",
+            "tapf-time-expanded",
+            stats=stats,
+        )
     net, src, snk = time_network(model, hi, g)
     stats["network"] = {"nodes": net.n_nodes, "arcs": net.n_arcs}
     res = min_cost_flow(net, src, snk, N, deadline=deadline)
     certified = res.finished and check_optimality(net, res)
-    stats["flow"] = {"solver": "min-cost flow (primal-dual, network)", "phases": res.phases,
-                     "seconds": res.seconds, "complete": res.finished,
-                     "optimality_certified": certified}
+    stats["flow"] = {
+        "solver": "min-cost flow (primal-dual, network)",
+        "phases": res.phases,
+        "seconds": res.seconds,
+        "complete": res.finished,
+        "optimality_certified": certified,
+    }
     stats["horizon"] = hi
     if res.finished and res.value == N:
         flow, status, method = res.flow, PlanStatus.OPTIMAL, "tapf-time-expanded/min-cost-flow"
@@ -554,6 +639,8 @@ def _plan_time_expanded(model, g, options, stats, t_start, deadline) -> Plan:
     runs = _time_runs(model, flow, hi)
     stats["solve_seconds"] = time.perf_counter() - t_start
     opt = stats["horizon_search"]["makespan_optimal"]
-    msg = (f"{'cheapest ' if status == PlanStatus.OPTIMAL else ''}collision-free plan for {N} "
-           f"robots in {hi} steps{' (the shortest possible)' if opt else ''}")
+    msg = (
+        f"{'cheapest ' if status == PlanStatus.OPTIMAL else ''}collision-free plan for {N} "
+        f"robots in {hi} steps{' (the shortest possible)' if opt else ''}"
+    )
     return _finish(model, runs, g, options, stats, method, status, msg, t_start)

@@ -61,8 +61,13 @@ def _grouped(clauses: Sequence[np.ndarray], n_places: int, n_robots: int) -> _Go
     group = np.full(n_places, -1, dtype=np.int64)
     for j, c in enumerate(clauses):
         group[np.asarray(c, dtype=np.int64)] = j
-    return _Goals(np.arange(n_places), group, np.ones(len(clauses), dtype=np.int64),
-                  n_robots - len(clauses), False)
+    return _Goals(
+        np.arange(n_places),
+        group,
+        np.ones(len(clauses), dtype=np.int64),
+        n_robots - len(clauses),
+        False,
+    )
 
 
 def _sink_arcs(goals: _Goals, last_out: np.ndarray, first_extra: int):
@@ -76,10 +81,18 @@ def _sink_arcs(goals: _Goals, last_out: np.ndarray, first_extra: int):
         return 1, first_extra, tails, np.full(len(tails), first_extra), np.ones(len(tails))
     cells = goals.cells
     g = goals.group_of[cells]
-    t = [last_out[cells[g >= 0]], last_out[cells], first_extra + np.arange(n_groups),
-         np.array([free_node])]
-    h = [first_extra + g[g >= 0], np.full(len(cells), free_node), np.full(n_groups, sink),
-         np.array([sink])]
+    t = [
+        last_out[cells[g >= 0]],
+        last_out[cells],
+        first_extra + np.arange(n_groups),
+        np.array([free_node]),
+    ]
+    h = [
+        first_extra + g[g >= 0],
+        np.full(len(cells), free_node),
+        np.full(n_groups, sink),
+        np.array([sink]),
+    ]
     c = [np.ones(int((g >= 0).sum())), np.ones(len(cells)), goals.need, np.array([goals.n_free])]
     return n_groups + 2, sink, np.concatenate(t), np.concatenate(h), np.concatenate(c)
 
@@ -191,8 +204,9 @@ def _check_stage_rows(model: TeamModel, fired: list[np.ndarray], goals: _Goals) 
         if not np.array_equal(m, want):
             raise InternalError("the last marking is not the goal marking")
     else:
-        got = np.bincount(goals.group_of[m > 0][goals.group_of[m > 0] >= 0],
-                          minlength=len(goals.need))
+        got = np.bincount(
+            goals.group_of[m > 0][goals.group_of[m > 0] >= 0], minlength=len(goals.need)
+        )
         if (got < goals.need).any():
             raise InternalError("a goal clause holds no robot at the end")
 
@@ -227,22 +241,32 @@ def stage_lp(model: TeamModel, s: int, goals: _Goals) -> tuple[MilpProblem, int]
     else:
         rows = goals.group_of[goals.cells]
         keep = rows >= 0
-        G = sp.csr_matrix((np.ones(int(keep.sum())), (rows[keep], goals.cells[keep])),
-                          shape=(len(goals.need), P))
-        blocks.append(sp.hstack([sp.csr_matrix((len(goals.need), (s - 1) * P)), G,
-                                 sp.csr_matrix((len(goals.need), s * T))]))
+        G = sp.csr_matrix(
+            (np.ones(int(keep.sum())), (rows[keep], goals.cells[keep])), shape=(len(goals.need), P)
+        )
+        blocks.append(
+            sp.hstack(
+                [
+                    sp.csr_matrix((len(goals.need), (s - 1) * P)),
+                    G,
+                    sp.csr_matrix((len(goals.need), s * T)),
+                ]
+            )
+        )
         lo.append(goals.need.astype(float))
         hi.append(np.full(len(goals.need), np.inf))
     c = np.zeros(n)
     c[s * P :] = np.concatenate([_stage_costs(wi, s, i) for i in range(s)]).astype(float)
     A = sp.vstack(blocks, format="csr")
-    prob = MilpProblem(c, A, np.concatenate(lo), np.concatenate(hi), col_lo, col_hi,
-                       np.zeros(n, dtype=bool))
+    prob = MilpProblem(
+        c, A, np.concatenate(lo), np.concatenate(hi), col_lo, col_hi, np.zeros(n, dtype=bool)
+    )
     return prob, s * P
 
 
-def _extend_flow(model: TeamModel, flow: np.ndarray, s_old: int, s_new: int,
-                 goals: _Goals) -> np.ndarray:
+def _extend_flow(
+    model: TeamModel, flow: np.ndarray, s_old: int, s_new: int, goals: _Goals
+) -> np.ndarray:
     """An ``s_old``-stage flow as an ``s_new``-stage flow (``s_new > s_old``): the robots that
     reached the goal side wait in their cells through the added stages."""
     P, T, N = model.n_places, model.n_transitions, model.n_robots
@@ -306,9 +330,13 @@ def time_network(model: TeamModel, horizon: int, goals: _Goals) -> tuple[Network
     heads.append(sh)
     caps.append(sc)
     costs.append(np.zeros(len(st), dtype=np.int64))
-    net = Network(source + 1 + n_extra, np.concatenate(tails).astype(np.int64),
-                  np.concatenate(heads).astype(np.int64), np.concatenate(caps).astype(np.int64),
-                  np.concatenate(costs).astype(np.int64))
+    net = Network(
+        source + 1 + n_extra,
+        np.concatenate(tails).astype(np.int64),
+        np.concatenate(heads).astype(np.int64),
+        np.concatenate(caps).astype(np.int64),
+        np.concatenate(costs).astype(np.int64),
+    )
     return net, source, sink
 
 
@@ -348,8 +376,12 @@ def _distance_bound(model: TeamModel, goals: _Goals) -> int:
         d2 = dijkstra(adj, unweighted=True, indices=goals.cells, min_only=True)
         vals = np.concatenate([d1[goals.cells], d2[starts]])
     else:
-        vals = np.array([d1[goals.cells[goals.group_of[goals.cells] == j]].min()
-                         for j in range(len(goals.need))])
+        vals = np.array(
+            [
+                d1[goals.cells[goals.group_of[goals.cells] == j]].min()
+                for j in range(len(goals.need))
+            ]
+        )
     vals = vals[np.isfinite(vals)]
     if len(vals):
         bound = int(vals.max())

@@ -101,9 +101,7 @@ def run_interruptible(h, progress=None, interval_s: float = 2.0, label: str = ""
             return
         gap = _finite(d.mip_gap)
         progress(
-            SolveProgress(
-                t, _finite(d.mip_primal_bound), _finite(d.mip_dual_bound), gap, label
-            )
+            SolveProgress(t, _finite(d.mip_primal_bound), _finite(d.mip_dual_bound), gap, label)
         )
 
     def report_lp(event) -> None:  # an LP (alone, or a MILP's root): no incumbent yet

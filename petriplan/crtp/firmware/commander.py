@@ -57,8 +57,12 @@ class Commander:
     relaxed (the firmware tells the high-level commander the current state).
     """
 
-    def __init__(self, *, on_preempt: Callable[[], None] | None = None,
-                 on_relax: Callable[[], None] | None = None) -> None:
+    def __init__(
+        self,
+        *,
+        on_preempt: Callable[[], None] | None = None,
+        on_relax: Callable[[], None] | None = None,
+    ) -> None:
         self._on_preempt = on_preempt
         self._on_relax = on_relax
         self._priority = int(Priority.DISABLE)
@@ -108,8 +112,9 @@ def level_out_setpoint(setpoint: Setpoint, current_z_m: float) -> Setpoint:
         return setpoint
     if isinstance(setpoint, AttitudeSetpoint):
         return AttitudeSetpoint(0.0, 0.0, 0.0, setpoint.thrust)
-    if isinstance(setpoint, (PositionSetpoint, FullStateSetpoint, HoverSetpoint,
-                             ZDistanceSetpoint)):
+    if isinstance(
+        setpoint, (PositionSetpoint, FullStateSetpoint, HoverSetpoint, ZDistanceSetpoint)
+    ):
         return ZDistanceSetpoint(0.0, 0.0, 0.0, setpoint.z_m)
     if isinstance(setpoint, VelocityWorldSetpoint):
         if not math.isfinite(current_z_m):

@@ -38,8 +38,12 @@ from petriplan.crtp.firmware.planner import (
 )
 from petriplan.drone import FullStateSetpoint, Setpoint, StopSetpoint
 
-__all__ = ["HighLevelCommander", "TrajectoryDescription", "TRAJECTORY_MEMORY_SIZE",
-           "NUM_TRAJECTORY_DEFINITIONS"]
+__all__ = [
+    "HighLevelCommander",
+    "TrajectoryDescription",
+    "TRAJECTORY_MEMORY_SIZE",
+    "NUM_TRAJECTORY_DEFINITIONS",
+]
 
 TRAJECTORY_MEMORY_SIZE = 4096
 NUM_TRAJECTORY_DEFINITIONS = 10
@@ -85,8 +89,11 @@ class HighLevelCommander:
 
     def block(self, do_block: bool) -> None:
         """``crtpCommanderBlock``: while the supervisor forbids flight, stop and refuse."""
-        if do_block and not self.blocked and not (self.planner.is_disabled
-                                                  or self.planner.is_stopped):
+        if (
+            do_block
+            and not self.blocked
+            and not (self.planner.is_disabled or self.planner.is_stopped)
+        ):
             self.planner.stop()
         self.blocked = do_block
 
@@ -94,8 +101,9 @@ class HighLevelCommander:
     def active(self) -> bool:
         return (int(self.planner.state) & int(PlannerState.FLYING)) == int(PlannerState.FLYING)
 
-    def setpoint(self, t_s: float, position_m: np.ndarray, velocity_mps: np.ndarray,
-                 yaw_rad: float) -> Setpoint | None:
+    def setpoint(
+        self, t_s: float, position_m: np.ndarray, velocity_mps: np.ndarray, yaw_rad: float
+    ) -> Setpoint | None:
         """The 100 Hz high-level setpoint for the current estimate, or None (no offer)."""
         goal = self.planner.current_goal(t_s)
         if self.planner.is_disabled or self.planner.is_stopped:
@@ -105,16 +113,29 @@ class HighLevelCommander:
             self.planner.disable()
             return None
         p, v, a = goal.position_m, goal.velocity_mps, goal.acceleration_mps2
-        if not (np.all(np.isfinite(p)) and np.all(np.isfinite(v)) and np.all(np.isfinite(a))
-                and math.isfinite(goal.yaw_rad) and math.isfinite(goal.yaw_rate_radps)):
+        if not (
+            np.all(np.isfinite(p))
+            and np.all(np.isfinite(v))
+            and np.all(np.isfinite(a))
+            and math.isfinite(goal.yaw_rad)
+            and math.isfinite(goal.yaw_rate_radps)
+        ):
             self.planner.disable()  # the firmware's reaction to an invalid evaluation
             return None
         self._pos, self._vel, self._yaw = p, v, goal.yaw_rad
-        return FullStateSetpoint(float(p[0]), float(p[1]), float(p[2]),
-                                 float(v[0]), float(v[1]), float(v[2]),
-                                 float(a[0]), float(a[1]), float(a[2]),
-                                 yaw_deg=math.degrees(goal.yaw_rad),
-                                 yaw_rate_dps=math.degrees(goal.yaw_rate_radps))
+        return FullStateSetpoint(
+            float(p[0]),
+            float(p[1]),
+            float(p[2]),
+            float(v[0]),
+            float(v[1]),
+            float(v[2]),
+            float(a[0]),
+            float(a[1]),
+            float(a[2]),
+            yaw_deg=math.degrees(goal.yaw_rad),
+            yaw_rate_dps=math.degrees(goal.yaw_rate_radps),
+        )
 
     # -- commands ---------------------------------------------------------------------
     def stop(self, group_mask: int) -> int:
@@ -122,18 +143,42 @@ class HighLevelCommander:
             self.planner.stop()
         return 0
 
-    def takeoff(self, group_mask: int, height_m: float, yaw_rad: float, use_current_yaw: bool,
-                duration_s: float, t_s: float) -> int:
-        return self._vertical(self.planner.takeoff, group_mask, height_m, yaw_rad,
-                              use_current_yaw, duration_s, t_s)
+    def takeoff(
+        self,
+        group_mask: int,
+        height_m: float,
+        yaw_rad: float,
+        use_current_yaw: bool,
+        duration_s: float,
+        t_s: float,
+    ) -> int:
+        return self._vertical(
+            self.planner.takeoff, group_mask, height_m, yaw_rad, use_current_yaw, duration_s, t_s
+        )
 
-    def land(self, group_mask: int, height_m: float, yaw_rad: float, use_current_yaw: bool,
-             duration_s: float, t_s: float) -> int:
-        return self._vertical(self.planner.land, group_mask, height_m, yaw_rad,
-                              use_current_yaw, duration_s, t_s)
+    def land(
+        self,
+        group_mask: int,
+        height_m: float,
+        yaw_rad: float,
+        use_current_yaw: bool,
+        duration_s: float,
+        t_s: float,
+    ) -> int:
+        return self._vertical(
+            self.planner.land, group_mask, height_m, yaw_rad, use_current_yaw, duration_s, t_s
+        )
 
-    def _vertical(self, plan, group_mask: int, height_m: float, yaw_rad: float,
-                  use_current_yaw: bool, duration_s: float, t_s: float) -> int:
+    def _vertical(
+        self,
+        plan,
+        group_mask: int,
+        height_m: float,
+        yaw_rad: float,
+        use_current_yaw: bool,
+        duration_s: float,
+        t_s: float,
+    ) -> int:
         """Take-off and landing: the same checks, then the planner's ``plan``."""
         if self.blocked:
             return errno.EBUSY
@@ -144,9 +189,16 @@ class HighLevelCommander:
         hover_yaw = self._yaw if use_current_yaw else yaw_rad
         return plan(self._pos, self._yaw, height_m, hover_yaw, duration_s, t_s)
 
-    def takeoff_with_velocity(self, group_mask: int, height_m: float, relative: bool,
-                              yaw_rad: float, use_current_yaw: bool, velocity_mps: float,
-                              t_s: float) -> int:
+    def takeoff_with_velocity(
+        self,
+        group_mask: int,
+        height_m: float,
+        relative: bool,
+        yaw_rad: float,
+        use_current_yaw: bool,
+        velocity_mps: float,
+        t_s: float,
+    ) -> int:
         if not _finite(height_m, velocity_mps):
             return errno.EINVAL
         target = height_m + (self._pos[2] if relative else 0.0)
@@ -154,9 +206,16 @@ class HighLevelCommander:
         duration = max(abs(target - self._pos[2]) / v, 1e-3)
         return self.takeoff(group_mask, target, yaw_rad, use_current_yaw, duration, t_s)
 
-    def land_with_velocity(self, group_mask: int, height_m: float, relative: bool,
-                           yaw_rad: float, use_current_yaw: bool, velocity_mps: float,
-                           t_s: float) -> int:
+    def land_with_velocity(
+        self,
+        group_mask: int,
+        height_m: float,
+        relative: bool,
+        yaw_rad: float,
+        use_current_yaw: bool,
+        velocity_mps: float,
+        t_s: float,
+    ) -> int:
         if not _finite(height_m, velocity_mps):
             return errno.EINVAL
         target = self._pos[2] - height_m if relative else height_m
@@ -164,8 +223,18 @@ class HighLevelCommander:
         duration = max(abs(target - self._pos[2]) / v, 1e-3)
         return self.land(group_mask, target, yaw_rad, use_current_yaw, duration, t_s)
 
-    def go_to(self, group_mask: int, relative: bool, linear: bool, x_m: float, y_m: float,
-              z_m: float, yaw_rad: float, duration_s: float, t_s: float) -> int:
+    def go_to(
+        self,
+        group_mask: int,
+        relative: bool,
+        linear: bool,
+        x_m: float,
+        y_m: float,
+        z_m: float,
+        yaw_rad: float,
+        duration_s: float,
+        t_s: float,
+    ) -> int:
         if self.blocked:
             return errno.EBUSY
         if not _finite(x_m, y_m, z_m, yaw_rad, duration_s) or duration_s <= 0.0:
@@ -175,47 +244,68 @@ class HighLevelCommander:
         goal = np.array([x_m, y_m, z_m])
         if self.planner.is_disabled or self.planner.is_stopped:
             start = TrajectoryEval(self._pos, self._vel, np.zeros(3), self._yaw)
-            return self.planner.go_to_from(start, relative, linear, goal, yaw_rad, duration_s,
-                                           t_s)
+            return self.planner.go_to_from(start, relative, linear, goal, yaw_rad, duration_s, t_s)
         return self.planner.go_to(relative, linear, goal, yaw_rad, duration_s, t_s)
 
-    def define_trajectory(self, trajectory_id: int, location: int, trajectory_type: int,
-                          offset_bytes: int, n_pieces: int) -> int:
+    def define_trajectory(
+        self,
+        trajectory_id: int,
+        location: int,
+        trajectory_type: int,
+        offset_bytes: int,
+        n_pieces: int,
+    ) -> int:
         if trajectory_id >= NUM_TRAJECTORY_DEFINITIONS:
             return errno.ENOEXEC
-        self.descriptions[trajectory_id] = TrajectoryDescription(location, trajectory_type,
-                                                                 offset_bytes, n_pieces)
+        self.descriptions[trajectory_id] = TrajectoryDescription(
+            location, trajectory_type, offset_bytes, n_pieces
+        )
         return 0
 
     def write_trajectory_memory(self, offset_bytes: int, data: bytes) -> bool:
         """Write ``data`` into the 4 KiB trajectory memory; False if it does not fit."""
         if offset_bytes < 0 or offset_bytes + len(data) > TRAJECTORY_MEMORY_SIZE:
             return False
-        self.memory[offset_bytes:offset_bytes + len(data)] = data
+        self.memory[offset_bytes : offset_bytes + len(data)] = data
         return True
 
-    def start_trajectory(self, group_mask: int, relative_position: bool, relative_yaw: bool,
-                         reversed_: bool, trajectory_id: int, timescale: float,
-                         t_s: float) -> int:
+    def start_trajectory(
+        self,
+        group_mask: int,
+        relative_position: bool,
+        relative_yaw: bool,
+        reversed_: bool,
+        trajectory_id: int,
+        timescale: float,
+        t_s: float,
+    ) -> int:
         if self.blocked:
             return errno.EBUSY
         if not self.in_group(group_mask):
             return 0
         desc = self.descriptions.get(trajectory_id)
-        if (desc is None or desc.location != TRAJECTORY_LOCATION_MEM
-                or desc.trajectory_type != TRAJECTORY_TYPE_POLY4D):
+        if (
+            desc is None
+            or desc.location != TRAJECTORY_LOCATION_MEM
+            or desc.trajectory_type != TRAJECTORY_TYPE_POLY4D
+        ):
             return errno.ENOEXEC
         end = desc.offset_bytes + desc.n_pieces * POLY4D_STRUCT.size
-        if (desc.n_pieces < 1 or end > TRAJECTORY_MEMORY_SIZE or not _finite(timescale)
-                or timescale <= 0.0):
+        if (
+            desc.n_pieces < 1
+            or end > TRAJECTORY_MEMORY_SIZE
+            or not _finite(timescale)
+            or timescale <= 0.0
+        ):
             return errno.EINVAL
-        pieces = tuple(decode_poly4d(bytes(self.memory[desc.offset_bytes:end]), desc.n_pieces))
+        pieces = tuple(decode_poly4d(bytes(self.memory[desc.offset_bytes : end]), desc.n_pieces))
         if not all(np.all(np.isfinite(p.coeffs)) and p.duration_s > 0 for p in pieces):
             return errno.EINVAL
         traj = PiecewiseTrajectory(pieces, t_s, timescale, reversed_)
         start = traj.evaluate(t_s)
         shift = self._pos - start.position_m if relative_position else np.zeros(3)
         yaw_offset = self._yaw - start.yaw_rad if relative_yaw else 0.0
-        traj = PiecewiseTrajectory(pieces, t_s, timescale, reversed_, shift, yaw_offset,
-                                   start.position_m)
+        traj = PiecewiseTrajectory(
+            pieces, t_s, timescale, reversed_, shift, yaw_offset, start.position_m
+        )
         return self.planner.start_trajectory(traj)

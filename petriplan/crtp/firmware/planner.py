@@ -45,12 +45,14 @@ __all__ = [
 POLY4D_STRUCT = struct.Struct("<33f")
 
 # Rows: value, 1st, 2nd, 3rd derivative at tau = 1 of tau^4..tau^7.
-_END_ROWS = np.array([
-    [1.0, 1.0, 1.0, 1.0],
-    [4.0, 5.0, 6.0, 7.0],
-    [12.0, 20.0, 30.0, 42.0],
-    [24.0, 60.0, 120.0, 210.0],
-])
+_END_ROWS = np.array(
+    [
+        [1.0, 1.0, 1.0, 1.0],
+        [4.0, 5.0, 6.0, 7.0],
+        [12.0, 20.0, 30.0, 42.0],
+        [24.0, 60.0, 120.0, 210.0],
+    ]
+)
 _END_INV = np.linalg.inv(_END_ROWS)
 
 
@@ -109,9 +111,16 @@ class PolySegment:
         return TrajectoryEval(p[:3], v[:3], a[:3], float(p[3]), float(v[3]))
 
 
-def plan_segment(t_begin_s: float, duration_s: float, start: np.ndarray, start_vel: np.ndarray,
-                 start_acc: np.ndarray, goal: np.ndarray, goal_vel: np.ndarray | None = None,
-                 goal_acc: np.ndarray | None = None) -> PolySegment:
+def plan_segment(
+    t_begin_s: float,
+    duration_s: float,
+    start: np.ndarray,
+    start_vel: np.ndarray,
+    start_acc: np.ndarray,
+    goal: np.ndarray,
+    goal_vel: np.ndarray | None = None,
+    goal_acc: np.ndarray | None = None,
+) -> PolySegment:
     """The 7th-order segment from ``start`` (``(4,)``: x, y, z, yaw) with the given velocity
     and acceleration to ``goal`` with ``goal_vel``/``goal_acc`` (default zero); zero jerk at
     both ends.  ``duration_s`` must be positive."""
@@ -123,12 +132,14 @@ def plan_segment(t_begin_s: float, duration_s: float, start: np.ndarray, start_v
     b[:, 2] = np.asarray(start_acc, float) * T * T / 2.0
     gv = np.zeros(4) if goal_vel is None else np.asarray(goal_vel, float)
     ga = np.zeros(4) if goal_acc is None else np.asarray(goal_acc, float)
-    rhs = np.stack([
-        np.asarray(goal, float) - (b[:, 0] + b[:, 1] + b[:, 2]),
-        gv * T - (b[:, 1] + 2.0 * b[:, 2]),
-        ga * T * T - 2.0 * b[:, 2],
-        np.zeros(4),
-    ])  # (4 conditions, 4 axes)
+    rhs = np.stack(
+        [
+            np.asarray(goal, float) - (b[:, 0] + b[:, 1] + b[:, 2]),
+            gv * T - (b[:, 1] + 2.0 * b[:, 2]),
+            ga * T * T - 2.0 * b[:, 2],
+            np.zeros(4),
+        ]
+    )  # (4 conditions, 4 axes)
     b[:, 4:] = (_END_INV @ rhs).T
     return PolySegment(b, T, float(t_begin_s))
 
@@ -152,8 +163,9 @@ def decode_poly4d(data: bytes, n_pieces: int) -> list[Poly4D]:
 
 def encode_poly4d(pieces: list[Poly4D]) -> bytes:
     """The trajectory-memory bytes of ``pieces`` (inverse of :func:`decode_poly4d`)."""
-    return b"".join(POLY4D_STRUCT.pack(*np.asarray(p.coeffs, float).reshape(32), p.duration_s)
-                    for p in pieces)
+    return b"".join(
+        POLY4D_STRUCT.pack(*np.asarray(p.coeffs, float).reshape(32), p.duration_s) for p in pieces
+    )
 
 
 @dataclass(frozen=True)
@@ -204,8 +216,9 @@ class PiecewiseTrajectory:
         c, s = math.cos(self.yaw_offset_rad), math.sin(self.yaw_offset_rad)
         rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
         pos = rot @ (p[:3] - self.origin_m) + self.origin_m + self.shift_m
-        return TrajectoryEval(pos, rot @ v[:3], rot @ a[:3], float(p[3] + self.yaw_offset_rad),
-                              float(v[3]))
+        return TrajectoryEval(
+            pos, rot @ v[:3], rot @ a[:3], float(p[3] + self.yaw_offset_rad), float(v[3])
+        )
 
 
 class PlannerState(IntEnum):
@@ -259,32 +272,61 @@ class Planner:
             return self.trajectory.evaluate(t_s)
         return None
 
-    def _vertical(self, pos: np.ndarray, yaw: float, height_m: float, hover_yaw: float,
-                  duration_s: float, t_s: float) -> PolySegment:
+    def _vertical(
+        self,
+        pos: np.ndarray,
+        yaw: float,
+        height_m: float,
+        hover_yaw: float,
+        duration_s: float,
+        t_s: float,
+    ) -> PolySegment:
         cur = normalize_rad(yaw)
         goal_yaw = cur + shortest_angle_rad(cur, normalize_rad(hover_yaw))
         start = np.array([pos[0], pos[1], pos[2], cur])
         goal = np.array([pos[0], pos[1], height_m, goal_yaw])
         return plan_segment(t_s, duration_s, start, np.zeros(4), np.zeros(4), goal)
 
-    def takeoff(self, pos: np.ndarray, yaw: float, height_m: float, hover_yaw: float,
-                duration_s: float, t_s: float) -> int:
+    def takeoff(
+        self,
+        pos: np.ndarray,
+        yaw: float,
+        height_m: float,
+        hover_yaw: float,
+        duration_s: float,
+        t_s: float,
+    ) -> int:
         if self.state != PlannerState.IDLE:
             return 1
         self.trajectory = self._vertical(pos, yaw, height_m, hover_yaw, duration_s, t_s)
         self.state = PlannerState.FLYING
         return 0
 
-    def land(self, pos: np.ndarray, yaw: float, height_m: float, hover_yaw: float,
-             duration_s: float, t_s: float) -> int:
+    def land(
+        self,
+        pos: np.ndarray,
+        yaw: float,
+        height_m: float,
+        hover_yaw: float,
+        duration_s: float,
+        t_s: float,
+    ) -> int:
         if self.state == PlannerState.LANDING:
             return 1
         self.trajectory = self._vertical(pos, yaw, height_m, hover_yaw, duration_s, t_s)
         self.state = PlannerState.LANDING
         return 0
 
-    def go_to_from(self, start: TrajectoryEval, relative: bool, linear: bool, goal_m: np.ndarray,
-                   goal_yaw: float, duration_s: float, t_s: float) -> int:
+    def go_to_from(
+        self,
+        start: TrajectoryEval,
+        relative: bool,
+        linear: bool,
+        goal_m: np.ndarray,
+        goal_yaw: float,
+        duration_s: float,
+        t_s: float,
+    ) -> int:
         goal_m = np.asarray(goal_m, float)
         if relative:
             goal_m = goal_m + start.position_m
@@ -304,8 +346,15 @@ class Planner:
         self.state = PlannerState.FLYING
         return 0
 
-    def go_to(self, relative: bool, linear: bool, goal_m: np.ndarray, goal_yaw: float,
-              duration_s: float, t_s: float) -> int:
+    def go_to(
+        self,
+        relative: bool,
+        linear: bool,
+        goal_m: np.ndarray,
+        goal_yaw: float,
+        duration_s: float,
+        t_s: float,
+    ) -> int:
         current = self.current_goal(t_s)
         if current is None:  # pragma: no cover - callers use go_to_from when idle
             return 1

@@ -133,8 +133,9 @@ class _Rule:
         return bool(conds & req) or (conds & neg) != neg
 
     def fires(self, conds: Condition) -> bool:
-        return (self._met(conds, self.triggers, self.negated, self.combine)
-                and not self._met(conds, self.blockers, C.NONE, self.block_combine))
+        return self._met(conds, self.triggers, self.negated, self.combine) and not self._met(
+            conds, self.blockers, C.NONE, self.block_combine
+        )
 
 
 _ESTOP = _Rule(S.EXCEPT_FREE_FALL, C.EMERGENCY_STOP, combine=_ANY)
@@ -142,8 +143,9 @@ _RULES: dict[SupervisorState, tuple[_Rule, ...]] = {
     S.NOT_INITIALIZED: (_Rule(S.PRE_FLIGHT_CHECKS_NOT_PASSED, combine=_ALWAYS),),
     S.PRE_FLIGHT_CHECKS_NOT_PASSED: (
         _ESTOP,
-        _Rule(S.PRE_FLIGHT_CHECKS_PASSED, combine=_ALWAYS, blockers=C.IS_TUMBLED,
-              block_combine=_ANY),
+        _Rule(
+            S.PRE_FLIGHT_CHECKS_PASSED, combine=_ALWAYS, blockers=C.IS_TUMBLED, block_combine=_ANY
+        ),
     ),
     S.PRE_FLIGHT_CHECKS_PASSED: (
         _ESTOP,
@@ -152,14 +154,19 @@ _RULES: dict[SupervisorState, tuple[_Rule, ...]] = {
     ),
     S.ARMING: (
         _ESTOP,
-        _Rule(S.PRE_FLIGHT_CHECKS_NOT_PASSED, C.IS_TUMBLED | C.SPINUP_TIMEOUT, C.ARMED,
-              combine=_ANY),
+        _Rule(
+            S.PRE_FLIGHT_CHECKS_NOT_PASSED, C.IS_TUMBLED | C.SPINUP_TIMEOUT, C.ARMED, combine=_ANY
+        ),
         _Rule(S.READY_TO_FLY, C.RPM_AT_ARMING_VALID),
     ),
     S.READY_TO_FLY: (
         _ESTOP,
-        _Rule(S.PRE_FLIGHT_CHECKS_NOT_PASSED, C.IS_TUMBLED | C.PREFLIGHT_TIMEOUT, C.ARMED,
-              combine=_ANY),
+        _Rule(
+            S.PRE_FLIGHT_CHECKS_NOT_PASSED,
+            C.IS_TUMBLED | C.PREFLIGHT_TIMEOUT,
+            C.ARMED,
+            combine=_ANY,
+        ),
         _Rule(S.FLYING, C.IS_FLYING),
     ),
     S.FLYING: (
@@ -175,8 +182,9 @@ _RULES: dict[SupervisorState, tuple[_Rule, ...]] = {
     ),
     S.RESET: (_Rule(S.PRE_FLIGHT_CHECKS_NOT_PASSED, combine=_ALWAYS),),
     S.WARNING_LEVEL_OUT: (
-        _Rule(S.EXCEPT_FREE_FALL, C.WATCHDOG_TIMEOUT | C.IS_TUMBLED | C.EMERGENCY_STOP,
-              combine=_ANY),
+        _Rule(
+            S.EXCEPT_FREE_FALL, C.WATCHDOG_TIMEOUT | C.IS_TUMBLED | C.EMERGENCY_STOP, combine=_ANY
+        ),
         _Rule(S.FLYING, C.NONE, C.WATCHDOG_WARNING | C.WATCHDOG_TIMEOUT),
     ),
     S.EXCEPT_FREE_FALL: (_Rule(S.LOCKED, combine=_ALWAYS),),
@@ -230,17 +238,23 @@ class Supervisor:
     def motors_allowed(self) -> bool:
         return self.state in _ARMED_STATES
 
-    def info_bits(self, *, hl_active: bool = False, hl_finished: bool = False,
-                  hl_disabled: bool = False) -> int:
+    def info_bits(
+        self, *, hl_active: bool = False, hl_finished: bool = False, hl_disabled: bool = False
+    ) -> int:
         """The ``supervisor.info`` bitfield."""
         bits = InfoBit.AUTO_ARMED
-        for flag, on in ((InfoBit.CAN_BE_ARMED, self.can_arm), (InfoBit.IS_ARMED, self.armed),
-                         (InfoBit.CAN_FLY, self.can_fly), (InfoBit.IS_FLYING, self.is_flying),
-                         (InfoBit.IS_TUMBLED, bool(self.conditions & C.IS_TUMBLED)),
-                         (InfoBit.IS_LOCKED, self.is_locked), (InfoBit.IS_CRASHED, self.crashed),
-                         (InfoBit.HL_ACTIVE, hl_active),
-                         (InfoBit.HL_TRAJECTORY_FINISHED, hl_finished),
-                         (InfoBit.HL_DISABLED, hl_disabled)):
+        for flag, on in (
+            (InfoBit.CAN_BE_ARMED, self.can_arm),
+            (InfoBit.IS_ARMED, self.armed),
+            (InfoBit.CAN_FLY, self.can_fly),
+            (InfoBit.IS_FLYING, self.is_flying),
+            (InfoBit.IS_TUMBLED, bool(self.conditions & C.IS_TUMBLED)),
+            (InfoBit.IS_LOCKED, self.is_locked),
+            (InfoBit.IS_CRASHED, self.crashed),
+            (InfoBit.HL_ACTIVE, hl_active),
+            (InfoBit.HL_TRAJECTORY_FINISHED, hl_finished),
+            (InfoBit.HL_DISABLED, hl_disabled),
+        ):
             if on:
                 bits |= flag
         return int(bits)
@@ -279,8 +293,15 @@ class Supervisor:
             return True
         return held > self.timeouts.tilt_ms
 
-    def update(self, now_ms: int, *, setpoint_age_ms: int, motor_pwm_max: float,
-               roll_rad: float, pitch_rad: float) -> SupervisorState:
+    def update(
+        self,
+        now_ms: int,
+        *,
+        setpoint_age_ms: int,
+        motor_pwm_max: float,
+        roll_rad: float,
+        pitch_rad: float,
+    ) -> SupervisorState:
         """Advance the state machine; returns the new state."""
         t = self.timeouts
         conds = C.RPM_AT_ARMING_VALID
@@ -288,8 +309,10 @@ class Supervisor:
             conds |= C.ARMED
         if motor_pwm_max > 0.0:
             self._last_thrust_ms = now_ms
-        if self._last_thrust_ms is not None and now_ms - self._last_thrust_ms < \
-                t.flying_hysteresis_ms:
+        if (
+            self._last_thrust_ms is not None
+            and now_ms - self._last_thrust_ms < t.flying_hysteresis_ms
+        ):
             conds |= C.IS_FLYING
         if self._tumbled(now_ms, roll_rad, pitch_rad):
             conds |= C.IS_TUMBLED
@@ -297,8 +320,10 @@ class Supervisor:
             conds |= C.WATCHDOG_WARNING
         if setpoint_age_ms > t.shutdown_ms:
             conds |= C.WATCHDOG_TIMEOUT
-        if (self._estop_watchdog_ms is not None
-                and now_ms >= self._estop_watchdog_ms + t.emergency_stop_watchdog_ms):
+        if (
+            self._estop_watchdog_ms is not None
+            and now_ms >= self._estop_watchdog_ms + t.emergency_stop_watchdog_ms
+        ):
             conds |= C.EMERGENCY_STOP
         if self.emergency_stop_requested or self.emergency_stop_param:
             conds |= C.EMERGENCY_STOP
@@ -308,8 +333,11 @@ class Supervisor:
             conds |= C.PREFLIGHT_TIMEOUT
         if self._landed_ms is not None and now_ms - self._landed_ms > t.landing_ms:
             conds |= C.LANDING_TIMEOUT
-        if (self.state == S.ARMING and self._arming_ms is not None
-                and now_ms - self._arming_ms > t.spinup_ms):
+        if (
+            self.state == S.ARMING
+            and self._arming_ms is not None
+            and now_ms - self._arming_ms > t.spinup_ms
+        ):
             conds |= C.SPINUP_TIMEOUT
         self.conditions = conds
         for rule in _RULES[self.state]:

@@ -73,18 +73,21 @@ def _world_velocity(state_row: np.ndarray) -> np.ndarray:
     st, ct = math.sin(pitch), math.cos(pitch)
     sp, cp = math.sin(yaw), math.cos(yaw)
     u, v, w = state_row[3], state_row[4], state_row[5]
-    return np.array([
-        cp * ct * u + (cp * st * sf - sp * cf) * v + (cp * st * cf + sp * sf) * w,
-        sp * ct * u + (sp * st * sf + cp * cf) * v + (sp * st * cf - cp * sf) * w,
-        -st * u + ct * sf * v + ct * cf * w,
-    ])
+    return np.array(
+        [
+            cp * ct * u + (cp * st * sf - sp * cf) * v + (cp * st * cf + sp * sf) * w,
+            sp * ct * u + (sp * st * sf + cp * cf) * v + (sp * st * cf - cp * sf) * w,
+            -st * u + ct * sf * v + ct * cf * w,
+        ]
+    )
 
 
 class VirtualCrazyflie:
     """The firmware state of drone ``index`` of ``sim`` (not thread-safe: one owner)."""
 
-    def __init__(self, sim: Simulator, index: int, *,
-                 timeouts: WatchdogTimeouts | None = None) -> None:
+    def __init__(
+        self, sim: Simulator, index: int, *, timeouts: WatchdogTimeouts | None = None
+    ) -> None:
         self.sim = sim
         self.index = int(index)
         self._timeouts = timeouts
@@ -104,28 +107,48 @@ class VirtualCrazyflie:
         """Power-on state of the firmware objects (the simulated body is not touched)."""
         self.high_level = HighLevelCommander()
         self.supervisor = Supervisor(self._timeouts)
-        self.commander = Commander(on_preempt=lambda: self.high_level.stop(0),
-                                   on_relax=self._tell_high_level)
+        self.commander = Commander(
+            on_preempt=lambda: self.high_level.stop(0), on_relax=self._tell_high_level
+        )
         self._applied: Setpoint | None = None
         self._last = (np.zeros(3), np.zeros(3), 0.0)
         self._log_cache = None
         hl, sup = self.high_level, self.supervisor
         self._local = (
-            _LocalParam(ParamSpec("hlCommander", "vtoff", "float", False,
-                                  "default take-off velocity [m/s]"),
-                        lambda: hl.default_takeoff_velocity_mps,
-                        lambda v: setattr(hl, "default_takeoff_velocity_mps", v)),
-            _LocalParam(ParamSpec("hlCommander", "vland", "float", False,
-                                  "default landing velocity [m/s]"),
-                        lambda: hl.default_landing_velocity_mps,
-                        lambda v: setattr(hl, "default_landing_velocity_mps", v)),
-            _LocalParam(ParamSpec("hlCommander", "groupmask", "uint8", False,
-                                  "groups of this drone for high-level commands (0: none)"),
-                        lambda: hl.group_mask, lambda v: setattr(hl, "group_mask", int(v))),
-            _LocalParam(ParamSpec("stabilizer", "stop", "uint8", False,
-                                  "nonzero: emergency stop (the supervisor locks)"),
-                        lambda: sup.emergency_stop_param,
-                        lambda v: setattr(sup, "emergency_stop_param", int(v))),
+            _LocalParam(
+                ParamSpec(
+                    "hlCommander", "vtoff", "float", False, "default take-off velocity [m/s]"
+                ),
+                lambda: hl.default_takeoff_velocity_mps,
+                lambda v: setattr(hl, "default_takeoff_velocity_mps", v),
+            ),
+            _LocalParam(
+                ParamSpec("hlCommander", "vland", "float", False, "default landing velocity [m/s]"),
+                lambda: hl.default_landing_velocity_mps,
+                lambda v: setattr(hl, "default_landing_velocity_mps", v),
+            ),
+            _LocalParam(
+                ParamSpec(
+                    "hlCommander",
+                    "groupmask",
+                    "uint8",
+                    False,
+                    "groups of this drone for high-level commands (0: none)",
+                ),
+                lambda: hl.group_mask,
+                lambda v: setattr(hl, "group_mask", int(v)),
+            ),
+            _LocalParam(
+                ParamSpec(
+                    "stabilizer",
+                    "stop",
+                    "uint8",
+                    False,
+                    "nonzero: emergency stop (the supervisor locks)",
+                ),
+                lambda: sup.emergency_stop_param,
+                lambda v: setattr(sup, "emergency_stop_param", int(v)),
+            ),
         )
         self._local_defaults = tuple(p.get() for p in self._local)
 
@@ -190,9 +213,11 @@ class VirtualCrazyflie:
     def info_bits(self) -> int:
         t = self.now_ms / 1000.0
         hl = self.high_level
-        return self.supervisor.info_bits(hl_active=hl.active,
-                                         hl_finished=hl.planner.is_finished(t),
-                                         hl_disabled=hl.planner.is_disabled)
+        return self.supervisor.info_bits(
+            hl_active=hl.active,
+            hl_finished=hl.planner.is_finished(t),
+            hl_disabled=hl.planner.is_disabled,
+        )
 
     @property
     def supervisor_state(self) -> SupervisorState:
@@ -219,9 +244,13 @@ class VirtualCrazyflie:
             if hl_sp is not None:
                 self.commander.set_setpoint(hl_sp, Priority.HIGHLEVEL, now)
         active = self.commander.active
-        sup.update(now, setpoint_age_ms=now - active.timestamp_ms,
-                   motor_pwm_max=float(np.max(pwm_row)), roll_rad=float(state_row[6]),
-                   pitch_rad=float(state_row[7]))
+        sup.update(
+            now,
+            setpoint_age_ms=now - active.timestamp_ms,
+            motor_pwm_max=float(np.max(pwm_row)),
+            roll_rad=float(state_row[6]),
+            pitch_rad=float(state_row[7]),
+        )
         final = sup.override(active.setpoint, float(pos[2]))
         if final != self._applied:
             self.sim.set_setpoint(self.index, final)
@@ -232,7 +261,12 @@ class VirtualCrazyflie:
         """Run the supervisor through its start-up states (no time passes)."""
         state = self.sim.state[self.index]
         for _ in range(steps):
-            self.supervisor.update(self.now_ms, setpoint_age_ms=0, motor_pwm_max=0.0,
-                                   roll_rad=float(state[6]), pitch_rad=float(state[7]))
+            self.supervisor.update(
+                self.now_ms,
+                setpoint_age_ms=0,
+                motor_pwm_max=0.0,
+                roll_rad=float(state[6]),
+                pitch_rad=float(state[7]),
+            )
         self.sim.set_setpoint(self.index, StopSetpoint())
         self._applied = StopSetpoint()

@@ -106,7 +106,16 @@ def default_services(vehicle: VirtualCrazyflie, send: SendFn) -> list[Service]:
     from petriplan.crtp.services.platform import PlatformService
     from petriplan.crtp.services.supervisor import SupervisorService
 
-    classes = (LinkService, PlatformService, MemoryService, ParamService, LogService,
-               CommanderService, GenericCommanderService, HighLevelService, SupervisorService,
-               LocalizationService)
+    classes = (
+        LinkService,
+        PlatformService,
+        MemoryService,
+        ParamService,
+        LogService,
+        CommanderService,
+        GenericCommanderService,
+        HighLevelService,
+        SupervisorService,
+        LocalizationService,
+    )
     return [cls(vehicle, send) for cls in classes]

@@ -44,14 +44,18 @@ def toc_crc(kind: bytes, entries: Sequence[tuple[int, str, str]]) -> int:
     """CRC-32 of ``kind`` then every ``(type, group, name)`` entry, in order."""
     crc = zlib.crc32(kind)
     for type_byte, group, name in entries:
-        crc = zlib.crc32(bytes((type_byte,)) + group.encode() + b"\0" + name.encode() + b"\0",
-                         crc)
+        crc = zlib.crc32(bytes((type_byte,)) + group.encode() + b"\0" + name.encode() + b"\0", crc)
     return crc & 0xFFFFFFFF
 
 
 def item_reply(ident: int, type_byte: int, group: str, name: str) -> bytes:
-    return (struct.pack("<BHB", CMD_TOC_ITEM_V2, ident, type_byte) + group.encode() + b"\0"
-            + name.encode() + b"\0")
+    return (
+        struct.pack("<BHB", CMD_TOC_ITEM_V2, ident, type_byte)
+        + group.encode()
+        + b"\0"
+        + name.encode()
+        + b"\0"
+    )
 
 
 def item_answer(data: bytes, entries: Sequence[tuple[int, str, str]]) -> bytes:

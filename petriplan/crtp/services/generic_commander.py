@@ -139,10 +139,20 @@ class GenericCommanderService(Service):
             x, y, z, vx, vy, vz, ax, ay, az, quat, rr, pr, yr = _FULL_STATE.unpack_from(body)
             mrad = 180.0 / math.pi / 1000.0
             return FullStateSetpoint(
-                x / 1000.0, y / 1000.0, z / 1000.0, vx / 1000.0, vy / 1000.0, vz / 1000.0,
-                ax / 1000.0, ay / 1000.0, az / 1000.0,
+                x / 1000.0,
+                y / 1000.0,
+                z / 1000.0,
+                vx / 1000.0,
+                vy / 1000.0,
+                vz / 1000.0,
+                ax / 1000.0,
+                ay / 1000.0,
+                az / 1000.0,
                 yaw_deg=quaternion_yaw_deg(*decompress_quaternion(quat)),
-                roll_rate_dps=rr * mrad, pitch_rate_dps=pr * mrad, yaw_rate_dps=yr * mrad)
+                roll_rate_dps=rr * mrad,
+                pitch_rate_dps=pr * mrad,
+                yaw_rate_dps=yr * mrad,
+            )
         if kind == TYPE_MANUAL:
             roll, pitch, rate, thrust, rate_mode = _MANUAL.unpack_from(body)
             return AttitudeSetpoint(roll, pitch, rate, float(thrust), rate_mode=bool(rate_mode))

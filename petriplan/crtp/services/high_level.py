@@ -41,10 +41,18 @@ from petriplan.crtp.services import Service
 __all__ = ["HighLevelService"]
 
 _FORMATS = {
-    0: struct.Struct("<B"), 1: struct.Struct("<Bff"), 2: struct.Struct("<Bff"),
-    3: struct.Struct("<B"), 4: struct.Struct("<BBfffff"), 5: struct.Struct("<BBBBf"),
-    6: struct.Struct("<BBBIB"), 7: struct.Struct("<Bff?f"), 8: struct.Struct("<Bff?f"),
-    9: struct.Struct("<Bf?f?f"), 10: struct.Struct("<Bf?f?f"), 12: struct.Struct("<BBBfffff"),
+    0: struct.Struct("<B"),
+    1: struct.Struct("<Bff"),
+    2: struct.Struct("<Bff"),
+    3: struct.Struct("<B"),
+    4: struct.Struct("<BBfffff"),
+    5: struct.Struct("<BBBBf"),
+    6: struct.Struct("<BBBIB"),
+    7: struct.Struct("<Bff?f"),
+    8: struct.Struct("<Bff?f"),
+    9: struct.Struct("<Bf?f?f"),
+    10: struct.Struct("<Bf?f?f"),
+    12: struct.Struct("<BBBfffff"),
     13: struct.Struct("<BBBBBf"),
 }
 

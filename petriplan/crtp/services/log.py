@@ -63,8 +63,14 @@ MEMORY_VARIABLE = 0xFFFF
 
 #: log type code -> (C type name, struct format).
 LOG_TYPES: dict[int, tuple[str, str]] = {
-    1: ("uint8", "<B"), 2: ("uint16", "<H"), 3: ("uint32", "<I"), 4: ("int8", "<b"),
-    5: ("int16", "<h"), 6: ("int32", "<i"), 7: ("float", "<f"), 8: ("FP16", "<e"),
+    1: ("uint8", "<B"),
+    2: ("uint16", "<H"),
+    3: ("uint32", "<I"),
+    4: ("int8", "<b"),
+    5: ("int16", "<h"),
+    6: ("int32", "<i"),
+    7: ("float", "<f"),
+    8: ("FP16", "<e"),
 }
 _CODE_BY_CTYPE = {name: code for code, (name, _) in LOG_TYPES.items()}
 _SIZES = {code: struct.calcsize(fmt) for code, (_, fmt) in LOG_TYPES.items()}
@@ -130,8 +136,18 @@ class LogService(Service):
             return
         if packet.channel == CH_TOC:
             if data[0] == CMD_TOC_INFO_V2:
-                self.send(packet.reply(struct.pack("<BHIBB", CMD_TOC_INFO_V2, len(self._vars),
-                                                   self.crc, MAX_BLOCKS, MAX_OPS)))
+                self.send(
+                    packet.reply(
+                        struct.pack(
+                            "<BHIBB",
+                            CMD_TOC_INFO_V2,
+                            len(self._vars),
+                            self.crc,
+                            MAX_BLOCKS,
+                            MAX_OPS,
+                        )
+                    )
+                )
             elif data[0] == CMD_TOC_ITEM_V2 and len(data) >= 3:
                 self.item_requests += 1
                 self.send(packet.reply(item_answer(data, self._entries)))

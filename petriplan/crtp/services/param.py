@@ -60,9 +60,13 @@ TYPE_READ_ONLY = 0x40
 
 #: C type -> (type byte without flags, struct format).
 PARAM_TYPES: dict[str, tuple[int, str]] = {
-    "int8": (0x00, "<b"), "int16": (0x01, "<h"), "int32": (0x02, "<i"),
+    "int8": (0x00, "<b"),
+    "int16": (0x01, "<h"),
+    "int32": (0x02, "<i"),
     "float": (0x06, "<f"),
-    "uint8": (0x08, "<B"), "uint16": (0x09, "<H"), "uint32": (0x0A, "<I"),
+    "uint8": (0x08, "<B"),
+    "uint16": (0x09, "<H"),
+    "uint32": (0x0A, "<I"),
 }
 _FORMAT_BY_TYPE = {code: fmt for code, fmt in PARAM_TYPES.values()}
 
@@ -135,8 +139,9 @@ class ParamService(Service):
     def _toc(self, packet: CRTPPacket) -> None:
         data = packet.data
         if data[0] == CMD_TOC_INFO_V2:
-            self.send(packet.reply(struct.pack("<BHI", CMD_TOC_INFO_V2, len(self._specs),
-                                               self.crc)))
+            self.send(
+                packet.reply(struct.pack("<BHI", CMD_TOC_INFO_V2, len(self._specs), self.crc))
+            )
         elif data[0] == CMD_TOC_ITEM_V2 and len(data) >= 3:
             self.item_requests += 1
             self.send(packet.reply(item_answer(data, self._entries)))
@@ -178,7 +183,7 @@ class ParamService(Service):
             return  # no room for two names and a type: the firmware does not answer either
         group_b, name_b, rest = parts
         type_byte = rest[0]
-        prefix = data[:1 + len(group_b) + 1 + len(name_b) + 1]
+        prefix = data[: 1 + len(group_b) + 1 + len(name_b) + 1]
         ident = self._by_name.get((group_b.decode("latin-1"), name_b.decode("latin-1")))
         if ident is None:
             err = errno.ENOENT
