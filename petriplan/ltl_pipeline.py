@@ -446,6 +446,14 @@ def plan_temporal(
             **({} if max_variables is None else {"max_variables": max_variables}),
         )
     elif planner == "product":
+        from petriplan.planners.ltl_petri import SUFFIX
+
+        if suffix not in SUFFIX:  # the Petri-net planner's options check it; the product's too
+            raise InputError(
+                f"unknown suffix {suffix!r} (choose one of {', '.join(SUFFIX)})", field="suffix"
+            )
+        if method != "auto":
+            raise InputError("method applies to the Petri-net planner", field="method")
         if k is not None or k_max is not None:
             raise InputError("--k and --k-max apply to the Petri-net planner", field="--k")
         product = ProductOptions(

@@ -359,3 +359,43 @@ def test_hard_temporal_plan_whose_team_cannot_move(capsys):
     )
     err = capsys.readouterr().err
     assert rc in (0, 4) and "internal error" not in err, err
+
+
+# --------------------------------------------------------------------------------------------
+# unknown option values and solver bounds (issue 11's bugs found on the way)
+
+
+def test_product_planner_refuses_unknown_suffix_and_method(seed_scenario):
+    from petriplan.ltl_pipeline import plan_temporal
+
+    with pytest.raises(InputError, match="unknown suffix 'alwyas'"):
+        plan_temporal(seed_scenario, regex=".* ; Y4", planner="product", suffix="alwyas")
+    with pytest.raises(InputError, match="method applies to the Petri-net planner"):
+        plan_temporal(seed_scenario, regex=".* ; Y4", planner="product", method="stages")
+    with pytest.raises(InputError, match="unknown suffix mode 'alwyas'"):
+        plan_temporal(seed_scenario, regex=".* ; Y4", planner="petri", suffix="alwyas")
+
+
+@pytest.mark.parametrize("backend", ["highs", "scipy"])
+@pytest.mark.parametrize("integer", [False, True])
+def test_objective_and_bound_carry_the_same_offset(backend, integer):
+    """min x + 2y + 5 s.t. x + y >= 1.5, 0 <= x, y <= 3: the optimum is 1.5 + 5 (LP) or
+    2 + 5 with integers (x = 2, y = 0); the bound of an optimal solve equals the objective."""
+    import scipy.sparse as sp
+
+    from petriplan.solve.milp import MilpProblem, SolveOptions, solve
+
+    problem = MilpProblem(
+        c=np.array([1.0, 2.0]),
+        A=sp.csr_matrix(np.array([[1.0, 1.0]])),
+        row_lower=np.array([1.5]),
+        row_upper=np.array([np.inf]),
+        col_lower=np.zeros(2),
+        col_upper=np.full(2, 3.0),
+        integrality=np.array([integer, integer]),
+        offset=5.0,
+    )
+    res = solve(problem, SolveOptions(backend=backend, lp_first=False))
+    want = 7.0 if integer else 6.5
+    assert res.objective == pytest.approx(want)
+    assert res.bound == pytest.approx(want)

@@ -45,6 +45,13 @@ def solve_scipy(problem: MilpProblem, options: SolveOptions) -> MilpResult:
     if x is not None and status == MilpStatus.LIMIT:
         status = MilpStatus.FEASIBLE
     objective = None if x is None else float(res.fun) + problem.offset
+    bound = getattr(res, "mip_dual_bound", None)
+    if bound is not None and np.isfinite(bound):
+        bound = float(bound) + problem.offset  # the same offset as the objective
+    elif status == MilpStatus.OPTIMAL and objective is not None:
+        bound = objective  # an LP, or a MILP that reports no bound: the optimum is its own bound
+    else:
+        bound = None
     return MilpResult(
         status=status,
         x=x,
@@ -54,5 +61,5 @@ def solve_scipy(problem: MilpProblem, options: SolveOptions) -> MilpResult:
         mip_gap=getattr(res, "mip_gap", None),
         nodes=getattr(res, "mip_node_count", None),
         backend="scipy",
-        bound=getattr(res, "mip_dual_bound", None),
+        bound=bound,
     )
