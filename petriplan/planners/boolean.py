@@ -225,12 +225,13 @@ def solve_at_horizon(model, cf, k, options, forbidden=None, deadline=None, budge
     return problem, layout, solve(problem, solver, _completion(model, cf, layout))
 
 
-def _walks_objective(model, options, walks) -> float:
-    """The objective (lambda distance + mu congestion) of robot walks ``(runs, markings,
-    firings)``, as the k-step MILP counts it."""
-    total = walks[2].sum(axis=0)
+def _walks_cost(model, options, firings) -> tuple[float, float, int]:
+    """``(objective, distance, congestion)`` of robot walks' ``firings``, as the k-step MILP
+    counts them (objective = lambda distance + mu congestion)."""
+    total = firings.sum(axis=0)
+    distance = float(model.w @ total)
     congestion = int((model.post @ total).max(initial=0))
-    return options.lam * float(model.w @ total) + options.mu * congestion
+    return options.lam * distance + options.mu * congestion, distance, congestion
 
 
 def _grow(k: int) -> int:
@@ -262,10 +263,7 @@ def _finish_flow(
     walks) a feasible plan with its gap to ``lower_bound``."""
     runs, markings, firings = fast
     k = runs.shape[1] - 1
-    total_firings = firings.sum(axis=0)
-    distance = float(model.w @ total_firings)
-    congestion = int((model.post @ total_firings).max(initial=0))
-    objective = options.lam * distance + options.mu * congestion
+    objective, distance, congestion = _walks_cost(model, options, firings)
     proven = origin is None and agg_res.status == MilpStatus.OPTIMAL
     bound = agg_res.bound if proven else lower_bound
     sized, _ = _milp_for(model, cf, k, options, forbidden)
@@ -287,7 +285,7 @@ def _finish_flow(
         "objective": objective,
         "congestion": congestion,
         "distance": distance,
-        "moves": int(total_firings.sum()),
+        "moves": int(firings.sum()),
         "mip_gap": (
             None if bound is None else max(0.0, objective - bound) / max(1.0, abs(objective))
         ),
@@ -501,7 +499,7 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
                 "walks built on the cell graph (robots assigned to the final regions, detours "
                 "for the visits)"
             )
-            objective = _walks_objective(model, options, built)
+            objective = _walks_cost(model, options, built[2])[0]
             attempts.append(Attempt(0, "greedy-walks", 0.0, objective))
     refine_stopped = False
     size_capped = False
@@ -552,7 +550,7 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         k = min(_grow(k), k_cap)
 
     if incumbent is not None and (
-        best is None or best[3].objective > _walks_objective(model, options, incumbent) + 1e-9
+        best is None or best[3].objective > _walks_cost(model, options, incumbent[2])[0] + 1e-9
     ):
         extra = {"k_cap": k_cap, "refinement_stopped_by_budget": refine_stopped}
         return _finish_flow(
