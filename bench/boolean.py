@@ -17,11 +17,11 @@ from pathlib import Path
 import numpy as np
 from _results import machine, table, update_section
 
-from petriplan.generate import random_scenario
 from petriplan.geometry import decompose
 from petriplan.petri import team_model
 from petriplan.planners.boolean import BooleanOptions, build_boolean_milp, plan_boolean
 from petriplan.scenario import DecompositionOptions, load_scenario
+from petriplan.scenario.generate import random_scenario
 from petriplan.solve import SolveOptions, solve
 from petriplan.spec import parse, to_clauses
 

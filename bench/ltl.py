@@ -60,8 +60,8 @@ def _rss_mb() -> float:
 
 
 def _scenario(spec: dict):
-    from petriplan.generate import random_free_points, random_scenario
     from petriplan.scenario import DecompositionOptions, load_scenario
+    from petriplan.scenario.generate import random_free_points, random_scenario
 
     if spec["kind"] == "file":
         sc = load_scenario(ROOT / "examples" / spec["file"])
@@ -107,8 +107,8 @@ PETRI_REPEATS = 5
 def worker(spec: dict) -> dict:
     from petriplan.geometry import decompose
     from petriplan.petri import team_model
-    from petriplan.planners.ltl_petri import LtlPetriOptions, plan_ltl_petri
-    from petriplan.planners.product import ProductOptions, plan_product
+    from petriplan.planners.temporal.petri import LtlPetriOptions, plan_ltl_petri
+    from petriplan.planners.temporal.product import ProductOptions, plan_product
     from petriplan.solve import MilpProblem, solve
     from petriplan.spec.ltl import ltl_automaton, parse_ltl
 

@@ -29,13 +29,13 @@ import shapely
 from _results import machine, table, update_section  # noqa: E402  (puts the repo on the path)
 from shapely.geometry import Polygon, box
 
-from petriplan.generate import random_free_points
+from petriplan.files.atomic import write_text
 from petriplan.geometry import METHODS, decompose
-from petriplan.io.atomic import write_text
 from petriplan.paths.optimize import OBJECTIVES, optimize_waypoints, waypoint_corridor
 from petriplan.paths.route import ROUTE_COSTS, route, route_scenario
 from petriplan.paths.visibility import shortest_path
 from petriplan.scenario import Scenario
+from petriplan.scenario.generate import random_free_points
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 BEGIN, END = "<!-- PATHS-BENCH-BEGIN -->", "<!-- PATHS-BENCH-END -->"
@@ -217,7 +217,7 @@ def figures() -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from petriplan.io.atomic import atomic_path
+    from petriplan.files.atomic import atomic_path
     from petriplan.paths.robots import CarLike, PurePursuit, Unicycle, time_law, track
     from petriplan.pipeline import plan_mission
     from petriplan.scenario import load_scenario

@@ -2,7 +2,7 @@
 side by side in one run, on a family of random environments.
 
 In every optimal plan each robot fires each transition at most once (costs are symmetric:
-see petriplan.planners.boolean_milp), so the relaxation may bound its integer firing counts by
+see petriplan.planners.boolean.milp), so the relaxation may bound its integer firing counts by
 the team size N without losing its lower-bound property.  Unbounded integer domains cost HiGHS
 about 0.2 s in root reduced-cost fixing even on tiny models, and the bounded relaxation is
 tighter.  (When HiGHS misses the relaxation's budget on the bounded model, the planner tries

@@ -41,8 +41,8 @@ from _results import machine, table, update_section
 
 from petriplan.io.movingai import read_map, read_scen
 from petriplan.petri.conflicts import check_grid_paths
-from petriplan.planners.hard import peak_memory_mb
-from petriplan.planners.tapf import TapfOptions, plan_tapf
+from petriplan.planners.boolean.hard import peak_memory_mb
+from petriplan.planners.teams.tapf import TapfOptions, plan_tapf
 
 DATA = Path(__file__).resolve().parent.parent.parent / "shared" / "data" / "movingai"
 
@@ -131,12 +131,12 @@ def paper_draw(grid, scens, n, seed):
 def lower_bounds(model, goals):
     """Moves: the cheapest transport ignoring collisions (one stage, unlimited cell capacity);
     makespan: the farthest robot from every goal / goal from every robot."""
-    from petriplan.planners import tapf
-    from petriplan.planners.mincost import min_cost_flow
+    from petriplan.planners.teams import network as tapf
+    from petriplan.solve.mincost import min_cost_flow
 
-    g = tapf._anonymous(goals)
+    g = tapf.anonymous_goals(goals)
     net, lay = tapf.stage_network(model, 1, g, node_capacity=model.n_robots, tie_break=False)
-    return min_cost_flow(net, lay.source, lay.sink, model.n_robots).cost, tapf._distance_bound(
+    return min_cost_flow(net, lay.source, lay.sink, model.n_robots).cost, tapf.distance_bound(
         model, g
     )
 

@@ -14,10 +14,10 @@ import shapely
 
 from petriplan.cli import main
 from petriplan.errors import InputError, InternalError
-from petriplan.generate import random_scenario
 from petriplan.geometry import DEFAULT_MAX_CELLS, METHODS, decompose
 from petriplan.geometry.connectivity import check_connected, free_components_2d
 from petriplan.scenario import load_scenario
+from petriplan.scenario.generate import random_scenario
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
@@ -214,7 +214,7 @@ def test_default_weights_still_apply(tmp_path, capsys):
 
 
 def test_faked_visits_are_repaired_with_detours(seed_model):
-    from petriplan.planners.boolean_relax import _detour_plan
+    from petriplan.planners.boolean.relax import detour_plan
     from petriplan.spec.boolean import evaluate, parse
 
     d, model = seed_model
@@ -222,9 +222,7 @@ def test_faked_visits_are_repaired_with_detours(seed_model):
     spec = parse("Y1 & Y3 & !Y2", names)
     starts = [[int(p)] for p in model.robot_places]  # every robot idle: the visits are missing
     forbidden = np.flatnonzero(model.V.toarray()[names.index("Y2")] > 0)
-    plan = _detour_plan(
-        model, spec, starts, [names.index("Y1"), names.index("Y3")], forbidden, None
-    )
+    plan = detour_plan(model, spec, starts, [names.index("Y1"), names.index("Y3")], forbidden, None)
     assert plan is not None
     runs, markings, firings = plan
     assert (runs[:, -1] == model.robot_places).all()  # detours come back: no end changes
@@ -242,7 +240,7 @@ def test_faked_visits_are_repaired_with_detours(seed_model):
 
 
 def test_detours_never_enter_forbidden_cells(seed_model):
-    from petriplan.planners.boolean_relax import _detour_plan
+    from petriplan.planners.boolean.relax import detour_plan
     from petriplan.spec.boolean import parse
 
     d, model = seed_model
@@ -253,7 +251,7 @@ def test_detours_never_enter_forbidden_cells(seed_model):
     forbidden = np.array([p for p in range(model.n_places) if p not in allowed])
     spec = parse("Y1", names)
     starts = [[int(p)] for p in model.robot_places]
-    assert _detour_plan(model, spec, starts, [names.index("Y1")], forbidden, None) is None
+    assert detour_plan(model, spec, starts, [names.index("Y1")], forbidden, None) is None
 
 
 # --------------------------------------------------------------------------------------------
@@ -314,7 +312,7 @@ def test_large_team_summary_is_one_line(tmp_path, capsys):
 
 def test_greedy_walks_meet_a_conjunction_of_literals(seed_model):
     from petriplan.planners.boolean import horizon_bounds
-    from petriplan.planners.boolean_greedy import greedy_walks
+    from petriplan.planners.boolean.greedy import greedy_walks
     from petriplan.spec.boolean import evaluate, parse
     from petriplan.spec.clauses import to_clauses
 
@@ -366,7 +364,7 @@ def test_hard_temporal_plan_whose_team_cannot_move(capsys):
 
 
 def test_product_planner_refuses_unknown_suffix_and_method(seed_scenario):
-    from petriplan.ltl_pipeline import plan_temporal
+    from petriplan.pipeline.temporal import plan_temporal
 
     with pytest.raises(InputError, match="unknown suffix 'alwyas'"):
         plan_temporal(seed_scenario, regex=".* ; Y4", planner="product", suffix="alwyas")

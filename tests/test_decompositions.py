@@ -9,11 +9,11 @@ import shapely
 from checks import check_partition
 
 from petriplan.errors import InputError
-from petriplan.generate import random_scenario
 from petriplan.geometry import METHODS, decompose
 from petriplan.geometry.grid import default_cell_size
 from petriplan.geometry.polytopal import supporting_lines
 from petriplan.scenario import scenario_from_dict
+from petriplan.scenario.generate import random_scenario
 
 
 def _mixed_scenario():

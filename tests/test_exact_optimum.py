@@ -32,7 +32,7 @@ import pytest
 from petriplan.geometry import decompose
 from petriplan.petri import team_model
 from petriplan.planners.boolean import BooleanOptions, plan_boolean
-from petriplan.planners.plan import PlanStatus
+from petriplan.planners.result import PlanStatus
 from petriplan.scenario import scenario_from_dict
 from petriplan.spec import parse
 

@@ -9,10 +9,15 @@ import numpy as np
 import pytest
 
 from petriplan.cli import main
-from petriplan.flight import FlightOptions, FlightResult, fly_mission, reference_trajectories
 from petriplan.paths import Trajectory, sample, synchronised_times, timed_waypoints
 from petriplan.paths.timing import phase_boundaries
 from petriplan.pipeline import plan_mission
+from petriplan.pipeline.flight import (
+    FlightOptions,
+    FlightResult,
+    fly_mission,
+    reference_trajectories,
+)
 from petriplan.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent

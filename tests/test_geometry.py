@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from checks import check_partition
 
-from petriplan.generate import random_scenario
 from petriplan.geometry import decompose
+from petriplan.scenario.generate import random_scenario
 
 
 @pytest.mark.parametrize("method", ["triangular", "rectangular"])

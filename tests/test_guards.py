@@ -206,7 +206,7 @@ def test_a_write_error_is_one_line_naming_the_file_and_leaves_no_temporary(tmp_p
 
 def test_atomic_writers_raise_input_errors_for_os_errors(tmp_path):
     from petriplan.errors import InputError
-    from petriplan.io.atomic import write_text, write_with
+    from petriplan.files.atomic import write_text, write_with
 
     target = tmp_path / "big.txt"
     with _file_size_limit(1024), pytest.raises(InputError, match="cannot write .*big.txt"):
@@ -463,7 +463,7 @@ def test_fly_settle_beyond_a_lowered_bound_is_refused_before_planning(capsys):
 
 def test_flight_options_bound_is_a_positive_number():
     from petriplan.errors import InputError
-    from petriplan.flight import FlightOptions
+    from petriplan.pipeline.flight import FlightOptions
 
     for bad in (0.0, -1.0, float("inf"), float("nan")):
         with pytest.raises(InputError, match="max_duration_s"):
@@ -472,7 +472,7 @@ def test_flight_options_bound_is_a_positive_number():
 
 
 def test_fly_mission_reports_every_simulated_second():
-    from petriplan.flight import FlightOptions, FlightResult, fly_mission
+    from petriplan.pipeline.flight import FlightOptions, FlightResult, fly_mission
     from petriplan.scenario import load_scenario
 
     calls: list[tuple[float, float]] = []

@@ -10,8 +10,8 @@ from petriplan.io.movingai import parse_map
 from petriplan.petri.conflicts import check_runs
 from petriplan.petri.runs import check_firings
 from petriplan.planners.boolean import plan_boolean
-from petriplan.planners.hard import HardOptions, expand_stages, plan_boolean_hard, retime
-from petriplan.planners.plan import PlanStatus
+from petriplan.planners.boolean.hard import HardOptions, expand_stages, plan_boolean_hard, retime
+from petriplan.planners.result import PlanStatus
 from petriplan.spec.boolean import evaluate, parse
 
 
@@ -67,7 +67,7 @@ def test_retime_of_a_rotation_needs_following():
 
 
 def test_retimed_random_stage_plans_stay_conflict_free():
-    from petriplan.planners.tapf import TapfOptions, plan_tapf
+    from petriplan.planners.teams.tapf import TapfOptions, plan_tapf
 
     rng = np.random.default_rng(5)
     g = grid(["........", "..@@....", "........", "....@@..", "........"])

@@ -13,7 +13,7 @@ import pytest
 
 from petriplan.cli import main
 from petriplan.errors import InputError, ScenarioError, SpecError
-from petriplan.io.documents import (
+from petriplan.files.documents import (
     MAX_ALIAS_NODES,
     MAX_ALIASES,
     MAX_DEPTH,

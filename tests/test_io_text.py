@@ -6,7 +6,7 @@ import pytest
 
 from petriplan.cli import main
 from petriplan.errors import PlanFileError, ScenarioError
-from petriplan.io.text import read_text
+from petriplan.files.text import read_text
 
 
 def test_read_text_names_each_failure(tmp_path):

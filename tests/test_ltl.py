@@ -38,7 +38,7 @@ def test_missing_spot_gives_a_clear_message(monkeypatch):
 def test_missing_spot_in_the_pipeline_is_an_input_level_error(monkeypatch, seed_scenario):
     """The CLI maps OptionalDependencyError to exit 2 with one line: the pipeline must raise
     exactly that, before any work, for LTL; regular missions need no Spot."""
-    from petriplan.ltl_pipeline import plan_ltl_mission
+    from petriplan.pipeline.temporal import plan_ltl_mission
 
     monkeypatch.setitem(sys.modules, "spot", None)
     with pytest.raises(OptionalDependencyError):

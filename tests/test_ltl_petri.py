@@ -12,10 +12,10 @@ import pytest
 from petriplan.errors import InputError
 from petriplan.geometry import decompose
 from petriplan.petri import team_model
-from petriplan.planners.ltl_common import check_plan, quotient, team_letters
-from petriplan.planners.ltl_petri import LtlPetriOptions, plan_ltl_petri
-from petriplan.planners.plan import PlanStatus
-from petriplan.planners.product import ProductOptions, plan_product
+from petriplan.planners.result import PlanStatus
+from petriplan.planners.temporal.common import check_plan, quotient, team_letters
+from petriplan.planners.temporal.petri import LtlPetriOptions, plan_ltl_petri
+from petriplan.planners.temporal.product import ProductOptions, plan_product
 from petriplan.scenario import scenario_from_dict
 from petriplan.spec.regex import parse_regex, regex_automaton
 
@@ -200,7 +200,7 @@ def test_quotient_plan_is_realised(grid):
 
 
 def _no_stages():
-    from petriplan.planners.ltl_stages import StageBudget
+    from petriplan.planners.temporal.stages import StageBudget
 
     return StageBudget(max_candidates=0)
 

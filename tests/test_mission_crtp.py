@@ -11,8 +11,8 @@ import pytest
 pytest.importorskip("cflib", reason="the CRTP mission needs Bitcraze's cflib")
 
 from petriplan.cli import main  # noqa: E402
-from petriplan.mission import judged_segment, step_aligned_waypoints  # noqa: E402
 from petriplan.paths.trajectories import Trajectory  # noqa: E402
+from petriplan.pipeline.mission import judged_segment, step_aligned_waypoints  # noqa: E402
 
 pytestmark = pytest.mark.timeout(240)
 

@@ -17,9 +17,10 @@ from shapely.geometry import LineString
 from petriplan.paths.optimize import OBJECTIVES
 from petriplan.pipeline import plan_mission
 from petriplan.scenario import load_scenario, scenario_from_dict
-from petriplan.shapes3d import point_inside, segment_enters
+from petriplan.scenario.shapes3d import point_inside, segment_enters
 from petriplan.spec.boolean import parse
-from petriplan.verify import _Geometry3D, verify_paths
+from petriplan.verify import verify_paths
+from petriplan.verify.regions import RegionGeometry3D
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 
@@ -185,7 +186,7 @@ def _old_3d(scenario, path, tol):
 
 def test_3d_verifier_gives_the_old_verdicts(lab3d):
     tol = 1e-9 * lab3d.scale
-    geo = _Geometry3D(lab3d, tol)
+    geo = RegionGeometry3D(lab3d, tol)
     res = plan_mission(lab3d)
     rng = np.random.default_rng(7)
     lo, hi = np.array([0, 0, 0]), np.array([4, 2.5, 2.8])

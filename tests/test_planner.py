@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 
 from petriplan.errors import InputError
-from petriplan.generate import random_scenario
 from petriplan.petri import markings_of_runs
 from petriplan.pipeline import plan_mission
-from petriplan.planners import BooleanOptions, PlanStatus, plan_boolean
+from petriplan.planners import PlanStatus
+from petriplan.planners.boolean import BooleanOptions, plan_boolean
+from petriplan.scenario.generate import random_scenario
 from petriplan.spec import evaluate, parse
 
 SEED_SPEC = "!Y2 & Y1 & !final(Y1) & final(Y3) & final(Y4) & final(Y5)"
@@ -196,7 +197,7 @@ def test_walk_bound_only_with_symmetric_costs(seed_scenario):
     the hard-collision relaxation (a robot may have to make way and come back)."""
     from petriplan.geometry import decompose
     from petriplan.petri.team import TeamModel, team_model
-    from petriplan.planners.boolean_milp import build_boolean_milp, symmetric_costs
+    from petriplan.planners.boolean.milp import build_boolean_milp, symmetric_costs
     from petriplan.spec.clauses import to_clauses
 
     model = team_model(decompose(seed_scenario), seed_scenario.robots)

@@ -9,9 +9,9 @@ import pytest
 from petriplan.errors import InputError
 from petriplan.geometry import decompose
 from petriplan.petri import team_model
-from petriplan.planners.ltl_common import plan_word, team_letters
-from petriplan.planners.plan import PlanStatus
-from petriplan.planners.product import ProductOptions, plan_product
+from petriplan.planners.result import PlanStatus
+from petriplan.planners.temporal.common import plan_word, team_letters
+from petriplan.planners.temporal.product import ProductOptions, plan_product
 from petriplan.scenario import scenario_from_dict
 from petriplan.spec.automata import letter_names
 from petriplan.spec.regex import parse_regex, regex_automaton

@@ -117,7 +117,7 @@ def test_plan_a_regular_mission_without_spot(monkeypatch, seed_scenario):
     trajectories; the word visits Y1, then Y3, and never Y2 in between."""
     import sys
 
-    from petriplan.ltl_pipeline import plan_ltl_mission
+    from petriplan.pipeline.temporal import plan_ltl_mission
 
     monkeypatch.setitem(sys.modules, "spot", None)
     r = plan_ltl_mission(seed_scenario, ".* ; Y1 ; [!Y2]* ; Y3", kind="regex")

@@ -13,7 +13,6 @@ import shapely
 from scipy.optimize import minimize
 
 from petriplan.errors import InputError
-from petriplan.generate import random_scenario
 from petriplan.geometry import METHODS, decompose
 from petriplan.paths.optimize import (
     OBJECTIVES,
@@ -27,6 +26,7 @@ from petriplan.paths.trajectories import midpoint_trajectories
 from petriplan.paths.visibility import shortest_path
 from petriplan.pipeline import plan_mission
 from petriplan.scenario import load_scenario, scenario_from_dict
+from petriplan.scenario.generate import random_scenario
 from petriplan.spec.boolean import parse
 from petriplan.verify import verify_paths
 

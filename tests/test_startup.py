@@ -106,13 +106,13 @@ def test_cli_choices_equal_the_library_constants():
     [
         ("plan", "--smooth", "petriplan.paths.optimize:OBJECTIVES"),
         ("plan", "--decomposition", "petriplan.geometry:METHODS"),
-        ("plan", "--formulation", "petriplan.planners.boolean_milp:FORMULATIONS"),
+        ("plan", "--formulation", "petriplan.planners.boolean.milp:FORMULATIONS"),
         ("plan", "--solver", "petriplan.solve.milp:BACKENDS"),
         ("route", "--smooth", "petriplan.paths.optimize:OBJECTIVES"),
         ("route", "--cost", "petriplan.paths.route:ROUTE_COSTS"),
         ("route", "--decomposition", "petriplan.geometry:METHODS"),
         ("animate", "--law", "petriplan.paths.robots:TIME_LAWS"),
-        ("movingai", "--method", "petriplan.planners.tapf:METHODS"),
+        ("movingai", "--method", "petriplan.planners.teams.tapf:METHODS"),
         ("fly", "--decomposition", "petriplan.geometry:METHODS_3D"),
     ],
 )

@@ -9,7 +9,9 @@ import pytest
 from petriplan.errors import InputError
 from petriplan.io.movingai import parse_map
 from petriplan.petri.conflicts import check_runs
-from petriplan.planners.mincost import (
+from petriplan.planners.result import PlanStatus
+from petriplan.planners.teams.tapf import TapfOptions, plan_tapf
+from petriplan.solve.mincost import (
     FlowResult,
     Network,
     check_optimality,
@@ -17,8 +19,6 @@ from petriplan.planners.mincost import (
     max_flow_from,
     min_cost_flow,
 )
-from petriplan.planners.plan import PlanStatus
-from petriplan.planners.tapf import TapfOptions, plan_tapf
 
 
 def grid(rows: list[str]):
@@ -320,7 +320,7 @@ def test_congestion_bound_is_the_ceiling_of_the_stage_one_lp(seed):
 
 @pytest.mark.parametrize("grouped", [False, True])
 def test_a_flow_carried_into_more_stages_stays_a_flow(grouped):
-    from petriplan.planners import tapf
+    from petriplan.planners.teams import network as tapf
 
     g = grid(["......", "..@...", "......", "...@..", "......"])
     rng = np.random.default_rng(9)
@@ -328,13 +328,13 @@ def test_a_flow_carried_into_more_stages_stays_a_flow(grouped):
     model = g.team_model(starts)
     if grouped:
         cells = rng.choice(g.n_cells, 14, replace=False)
-        goals = tapf._grouped(np.split(cells, [3, 5, 9, 10, 12]), g.n_cells, 12)
+        goals = tapf.grouped_goals(np.split(cells, [3, 5, 9, 10, 12]), g.n_cells, 12)
     else:
-        goals = tapf._anonymous(rng.choice(g.n_cells, 12, replace=False))
+        goals = tapf.anonymous_goals(rng.choice(g.n_cells, 12, replace=False))
     small, lay1 = tapf.stage_network(model, 1, goals, tie_break=False)
     value, flow = max_flow(small, lay1.source, lay1.sink)
     big, lay3 = tapf.stage_network(model, 3, goals, tie_break=False)
-    carried = tapf._extend_flow(model, flow, 1, 3, goals)
+    carried = tapf.extend_flow(model, flow, 1, 3, goals)
     bal = np.bincount(big.head, carried, big.n_nodes) - np.bincount(big.tail, carried, big.n_nodes)
     assert bal[lay3.sink] == value and bal[lay3.source] == -value
     assert np.count_nonzero(bal) == (2 if value else 0)
@@ -349,7 +349,7 @@ def test_a_flow_carried_into_more_stages_stays_a_flow(grouped):
 
 
 def test_disjoint_restriction_of_overlapping_clauses():
-    from petriplan.planners.tapf import _disjoint_restriction
+    from petriplan.planners.teams.tapf import _disjoint_restriction
 
     clauses = [np.array([1, 2]), np.array([2, 3]), np.array([1, 2, 3]), np.array([5])]
     parts = _disjoint_restriction(clauses, 8)

@@ -13,7 +13,7 @@ import pytest
 from petriplan.scenario import scenario_from_dict
 from petriplan.spec.automata import read_hoa
 from petriplan.spec.regex import parse_regex
-from petriplan.verify_ltl import team_word, verify_timed
+from petriplan.verify.temporal import team_word, verify_timed
 
 STRIP = {
     "name": "strip",
@@ -140,7 +140,7 @@ def _check_document(doc, result):
 @pytest.mark.parametrize("planner", ["petri", "product"])
 def test_seed_like_mission_verified_on_continuous_paths(seed_scenario, planner):
     pytest.importorskip("spot")
-    from petriplan.ltl_pipeline import ltl_plan_document, plan_ltl_mission
+    from petriplan.pipeline.temporal import ltl_plan_document, plan_ltl_mission
 
     r = plan_ltl_mission(seed_scenario, "F (Y1 & F Y3) & G !Y2", planner=planner)
     assert r.plan.status.has_plan and r.verdict.ok
@@ -157,7 +157,7 @@ def test_seed_like_mission_verified_on_continuous_paths(seed_scenario, planner):
 
 def test_not_cosafe_formula_gets_a_suffix_cycle(seed_scenario):
     pytest.importorskip("spot")
-    from petriplan.ltl_pipeline import ltl_plan_document, plan_ltl_mission
+    from petriplan.pipeline.temporal import ltl_plan_document, plan_ltl_mission
 
     one = scenario_from_dict(
         {
@@ -187,7 +187,7 @@ def test_not_cosafe_formula_gets_a_suffix_cycle(seed_scenario):
 
 
 def test_hoa_mission_through_the_pipeline(monkeypatch, seed_scenario):
-    from petriplan.ltl_pipeline import plan_ltl_mission
+    from petriplan.pipeline.temporal import plan_ltl_mission
 
     monkeypatch.setitem(sys.modules, "spot", None)  # HOA needs no Spot
     text = """HOA: v1
@@ -215,7 +215,7 @@ def test_3d_mission():
     pytest.importorskip("spot")
     from pathlib import Path
 
-    from petriplan.ltl_pipeline import ltl_plan_document, plan_ltl_mission
+    from petriplan.pipeline.temporal import ltl_plan_document, plan_ltl_mission
     from petriplan.scenario import load_scenario
 
     sc = load_scenario(Path(__file__).resolve().parent.parent / "examples" / "small3d.yaml")
@@ -236,7 +236,7 @@ def test_start_on_a_region_boundary_is_refused():
 def test_command_line_entry_point(tmp_path, seed_scenario):
     """plan_temporal is what `petriplan plan --ltl/--regex/--buchi` calls."""
     from petriplan.errors import InputError
-    from petriplan.ltl_pipeline import plan_temporal, summary_lines
+    from petriplan.pipeline.temporal import plan_temporal, summary_lines
 
     hoa = tmp_path / "reach.hoa"
     hoa.write_text(
@@ -265,7 +265,11 @@ def test_plan_files_are_verified_again(tmp_path, seed_scenario, kind, text):
     """A written plan file carries its mission and timed trajectories: verify it back, and
     catch a tampered one."""
     from petriplan.io.plan_json import to_json
-    from petriplan.ltl_pipeline import ltl_plan_document, plan_ltl_mission, verify_plan_document
+    from petriplan.pipeline.temporal import (
+        ltl_plan_document,
+        plan_ltl_mission,
+        verify_plan_document,
+    )
     from petriplan.spec.automata import read_hoa, to_hoa
 
     if kind == "hoa":

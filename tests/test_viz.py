@@ -292,7 +292,7 @@ def test_gif_of_a_lasso_plays_the_prefix_then_the_cycle(seed_scenario):
 
 def test_cycle_steps_match_the_temporal_pipeline(seed_model):
     from petriplan.cli.animate import _cycle_steps
-    from petriplan.ltl_pipeline import centroid_trajectories
+    from petriplan.pipeline.temporal import centroid_trajectories
 
     d, _ = seed_model
     rng = np.random.default_rng(7)

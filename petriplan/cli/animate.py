@@ -108,7 +108,7 @@ def _steps(scenario, doc, robots, source):
 
 def _cycle_steps(cells: list[int]) -> list[int]:
     """The plan steps of a cycle's waypoints as the temporal pipeline writes them
-    (:func:`petriplan.ltl_pipeline.centroid_trajectories` from the centroids): the first
+    (:func:`petriplan.pipeline.temporal.centroid_trajectories` from the centroids): the first
     centroid at step 0, then for every move the shared edge's midpoint and the next centroid,
     both at the step of the move."""
     steps = [0]

@@ -30,7 +30,7 @@ import math
 
 from petriplan.cli.common import Printer, check_output_path
 from petriplan.errors import InputError
-from petriplan.io.atomic import write_text
+from petriplan.files.atomic import write_text
 
 __all__ = ["add_parser", "run_hover", "run_delay", "MAX_DURATION_S"]
 

@@ -95,10 +95,10 @@ def _m(value) -> str:
 def run(args: argparse.Namespace) -> int:
     from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
     from petriplan.errors import InputError
-    from petriplan.flight import FlightOptions, FlightResult, fly_mission
     from petriplan.io.flight_json import flight_document, write_flight
+    from petriplan.pipeline.flight import FlightOptions, FlightResult, fly_mission
     from petriplan.planners.boolean import BooleanOptions
-    from petriplan.planners.plan import PlanStatus
+    from petriplan.planners.result import PlanStatus
     from petriplan.scenario import load_scenario
     from petriplan.solve.milp import SolveOptions
 

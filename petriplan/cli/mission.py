@@ -63,7 +63,7 @@ def _run_quietly(**kwargs):
     import sys
 
     from petriplan.crtp.client import cflib_output_captured
-    from petriplan.mission import run_mission
+    from petriplan.pipeline.mission import run_mission
 
     with cflib_output_captured() as said:
         try:
@@ -77,9 +77,9 @@ def run(args: argparse.Namespace) -> int:
     from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
     from petriplan.errors import InputError
     from petriplan.io.plan_json import jsonable, write_plan
-    from petriplan.mission import CrtpMission
+    from petriplan.pipeline.mission import CrtpMission
     from petriplan.planners.boolean import BooleanOptions
-    from petriplan.planners.plan import PlanStatus
+    from petriplan.planners.result import PlanStatus
     from petriplan.scenario import load_scenario
 
     check_output_path(args.out, "--out", (".json",))

@@ -100,7 +100,7 @@ def _read_clauses(path: str, grid):
     import numpy as np
 
     from petriplan.errors import InputError
-    from petriplan.io.documents import read_document
+    from petriplan.files.documents import read_document
 
     data, _ = read_document(path, kind="json")
     if not isinstance(data, list) or not data:
@@ -173,9 +173,9 @@ def run(args: argparse.Namespace) -> int:
     from petriplan.io.movingai import read_map, read_scen, select_agents
     from petriplan.io.plan_json import FORMAT, jsonable, write_plan
     from petriplan.petri.conflicts import check_grid_paths
-    from petriplan.planners.hard import peak_memory_mb
-    from petriplan.planners.plan import PlanStatus
-    from petriplan.planners.tapf import TapfOptions, plan_tapf
+    from petriplan.planners.boolean.hard import peak_memory_mb
+    from petriplan.planners.result import PlanStatus
+    from petriplan.planners.teams.tapf import TapfOptions, plan_tapf
 
     check_output_path(args.out, "--out", (".json",))
     say = Printer(to_stderr=args.out == "-", quiet=args.quiet)

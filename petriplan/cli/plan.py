@@ -183,7 +183,7 @@ def run(args: argparse.Namespace) -> int:
     refuse(args, {"max_states": "--max-states"}, "applies to --planner product")
     hard = None
     if args.collisions == "hard":
-        from petriplan.planners.hard import HardOptions
+        from petriplan.planners.boolean.hard import HardOptions
 
         refuse(
             args,
@@ -327,7 +327,7 @@ def _model_lines(scenario, result) -> tuple[str, str]:
 def _finish(args: argparse.Namespace, plan, say) -> int:
     """Name the files written; the exit code of the plan's status."""
     from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
-    from petriplan.planners.plan import PlanStatus
+    from petriplan.planners.result import PlanStatus
 
     if args.out and args.out != "-":
         say(f"wrote     {args.out}")
@@ -355,7 +355,7 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
     """``--ltl``, ``--regex`` or ``--buchi``: plan, verify on the timed trajectories, write."""
     from petriplan.errors import InputError
     from petriplan.io.plan_json import write_plan
-    from petriplan.ltl_pipeline import ltl_plan_document, plan_temporal, summary_lines
+    from petriplan.pipeline.temporal import ltl_plan_document, plan_temporal, summary_lines
 
     refuse(
         args, {"stages": "--stages", "formulation": "--formulation"}, "applies to Boolean missions"

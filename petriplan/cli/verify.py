@@ -33,8 +33,8 @@ def run(args: argparse.Namespace) -> int:
     doc = read_plan(args.plan)
     if "temporal" in doc.raw:
         from petriplan.errors import InputError
-        from petriplan.ltl_pipeline import verify_plan_document
-        from petriplan.verify_ltl import format_letter
+        from petriplan.pipeline.temporal import verify_plan_document
+        from petriplan.verify.temporal import format_letter
 
         if args.spec is not None:
             raise InputError("--spec does not apply to a temporal plan", field="--spec")

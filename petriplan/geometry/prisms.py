@@ -26,7 +26,7 @@ from petriplan.geometry.cells import CellGraph, Decomposition, build_decompositi
 from petriplan.geometry.connectivity import check_connected, free_components_layers
 from petriplan.geometry.rectangular import rectangular_cells
 from petriplan.geometry.triangular import triangular_cells
-from petriplan.shapes3d import Prism
+from petriplan.scenario.shapes3d import Prism
 
 __all__ = ["Decomposition3D", "prism_decomposition"]
 
@@ -109,8 +109,8 @@ def prism_decomposition(
     *,
     max_cells: int | None = None,
 ) -> Decomposition3D:
-    """Decompose a :class:`~petriplan.scenario3d.Scenario3D` for planning (obstacles inflated by
-    ``robot_radius + margin``, the workspace shrunk by it).
+    """Decompose a :class:`~petriplan.scenario.spatial.Scenario3D` for planning (obstacles
+    inflated by ``robot_radius + margin``, the workspace shrunk by it).
 
     Every altitude layer gets its own 2D decomposition of its free footprint (the workspace
     minus the obstacles present in that layer, with the regions present as labels), so a layer

@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from petriplan.errors import InputError, ScenarioError
-from petriplan.io.text import read_text
+from petriplan.files.text import read_text
 
 __all__ = [
     "FREE_CHARS",

@@ -27,8 +27,8 @@ from typing import Any
 import numpy as np
 
 from petriplan.errors import PlanFileError
-from petriplan.io.atomic import write_text
-from petriplan.io.documents import read_document
+from petriplan.files.atomic import write_text
+from petriplan.files.documents import read_document
 
 __all__ = [
     "FORMAT",

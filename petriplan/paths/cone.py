@@ -15,10 +15,10 @@ from petriplan.errors import InternalError
 if TYPE_CHECKING:
     from petriplan.paths.optimize import Corridor
 
-_GAP = 1e-10  # euclid: relative duality gap at which the barrier method stops
+GAP = 1e-10  # euclid: relative duality gap at which the barrier method stops
 
 
-class _Chain:
+class Chain:
     """The corridor in normalised coordinates (origin at the start, unit = the scale), with every
     set padded to ``b`` variables (padding variables are pinned to 0)."""
 
@@ -115,7 +115,7 @@ class _Chain:
         return Y
 
 
-def _dual_bound(chain: _Chain, u: np.ndarray) -> float:
+def _dual_bound(chain: Chain, u: np.ndarray) -> float:
     """The certificate: for multipliers ``u`` (n - 1, d) with norms at most 1, every path
     through the sets is at least ``sum_j min_{x in S_j} x . (u_{j-1} - u_j)`` long (weak
     duality: ``|z| >= u . z``, summed by parts, each point minimised over its set's corners)."""
@@ -131,7 +131,7 @@ def _dual_bound(chain: _Chain, u: np.ndarray) -> float:
     return bound
 
 
-def _refine_dual(chain: _Chain, X: np.ndarray, u0: np.ndarray) -> float:
+def refine_dual(chain: Chain, X: np.ndarray, u0: np.ndarray) -> float:
     """A tighter certificate at the (polished) path ``X``: ``u = z/|z|`` on its segments, and
     on every run of zero-length segments (the path bending at a vertex several sets share)
     the multipliers that maximise the bound, found by SLSQP on the small concave problem
@@ -147,7 +147,7 @@ def _refine_dual(chain: _Chain, X: np.ndarray, u0: np.ndarray) -> float:
     )
 
 
-def _cluster_dual(chain: _Chain, short: np.ndarray, u: np.ndarray) -> float:
+def _cluster_dual(chain: Chain, short: np.ndarray, u: np.ndarray) -> float:
     """The bound with the multipliers of every run of ``short`` segments optimised."""
     u = u.copy()
     j = 0
@@ -163,7 +163,7 @@ def _cluster_dual(chain: _Chain, short: np.ndarray, u: np.ndarray) -> float:
     return _dual_bound(chain, u)
 
 
-def _optimise_run(chain: _Chain, u: np.ndarray, first: int, last: int) -> np.ndarray:
+def _optimise_run(chain: Chain, u: np.ndarray, first: int, last: int) -> np.ndarray:
     """Multipliers of segments ``first..last`` that maximise the bound (points ``first`` to
     ``last + 1`` see them): ``max sum_p w_p`` s.t. ``w_p <= x . g_p`` at every corner x of
     point p's set, ``|u_i| <= 1``; SLSQP on the variables ``(u_first..u_last, w)``."""
@@ -211,7 +211,7 @@ def _optimise_run(chain: _Chain, u: np.ndarray, first: int, last: int) -> np.nda
     return multipliers(res.x) if np.all(np.isfinite(res.x)) else u
 
 
-def _solve_linear(chain: _Chain, objective: str) -> np.ndarray:
+def solve_linear(chain: Chain, objective: str) -> np.ndarray:
     """``l1`` or ``linf`` (LP) and ``l2sq`` (QP) on HiGHS; returns Y."""
     from petriplan.solve.milp import MilpProblem, MilpStatus, SolveOptions, solve
 
@@ -353,7 +353,7 @@ class _Banded:
         return out.ravel()
 
 
-def _solve_euclid(chain: _Chain):
+def solve_euclid(chain: Chain):
     """The barrier method for ``min sum ||z_j||``; returns Y, a lower bound (normalised
     units), the multipliers behind it and the number of Newton steps."""
     n, b = chain.n, chain.b
@@ -423,7 +423,7 @@ def _solve_euclid(chain: _Chain):
         length = float(np.linalg.norm(z, axis=1).sum())
         if length - bound < best_len - best_bound:
             best_Y, best_bound, best_len, best_u = Y.copy(), bound, length, u
-        if length - bound <= _GAP * max(length, 1e-12) or m_total / t < 1e-14 or stalled:
+        if length - bound <= GAP * max(length, 1e-12) or m_total / t < 1e-14 or stalled:
             break
         t *= 100.0
     return best_Y, best_bound, best_u, newton

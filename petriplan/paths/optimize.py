@@ -68,7 +68,7 @@ from shapely.geometry import Polygon
 from shapely.geometry.polygon import orient
 
 from petriplan.errors import InputError
-from petriplan.paths.cone import _GAP, _Chain, _refine_dual, _solve_euclid, _solve_linear
+from petriplan.paths.cone import GAP, Chain, refine_dual, solve_euclid, solve_linear
 from petriplan.paths.trajectories import Trajectory
 
 __all__ = [
@@ -581,22 +581,22 @@ def optimize_waypoints(corridor: Corridor, objective: str = "euclid") -> Smoothi
     t0 = time.perf_counter()
     bound = None
     iterations = 0
-    chain = _Chain(corridor) if len(corridor.sets) > 1 else None
+    chain = Chain(corridor) if len(corridor.sets) > 1 else None
     if chain is None or objective == "midpoint" or int(chain.k.sum()) == 0:
         points = corridor.reference
         if objective == "euclid":
             bound = objective_value(points, "euclid")
     elif objective == "euclid":
-        Y, lb, u, iterations = _solve_euclid(chain)
+        Y, lb, u, iterations = solve_euclid(chain)
         Y = chain.clip(Y)  # (a no-op unless round-off nudged a waypoint out of its set)
         points = _snap_clusters(corridor, chain.denormalise(chain.points(Y)))
         length = objective_value(points, "euclid")
-        if length - lb * chain.unit > _GAP * length:
+        if length - lb * chain.unit > GAP * length:
             X = (points - chain.shift) / chain.unit
-            lb = max(lb, _refine_dual(chain, X, u))
+            lb = max(lb, refine_dual(chain, X, u))
         bound = lb * chain.unit
     else:
-        Y = _solve_linear(chain, objective)
+        Y = solve_linear(chain, objective)
         points = chain.denormalise(chain.points(Y))
     seconds = time.perf_counter() - t0
     # the fixed points are exact (no round-off from the normalisation)

@@ -7,7 +7,7 @@ import numpy as np
 from petriplan.errors import InternalError
 from petriplan.petri.team import TeamModel
 
-__all__ = ["check_firings", "token_runs", "markings_of_runs"]
+__all__ = ["check_firings", "firings_of_runs", "token_runs", "markings_of_runs"]
 
 
 def check_firings(model: TeamModel, markings: np.ndarray, firings: np.ndarray) -> None:
@@ -78,3 +78,18 @@ def markings_of_runs(runs: np.ndarray, n_places: int) -> np.ndarray:
     for i in range(k1):
         out[i] = np.bincount(runs[:, i], minlength=n_places)
     return out
+
+
+def firings_of_runs(model: TeamModel, runs: np.ndarray) -> np.ndarray:
+    """The firing vectors (k, T) that the unit-step runs make."""
+    runs = np.asarray(runs, dtype=np.int64)
+    k = runs.shape[1] - 1
+    firings = np.zeros((k, model.n_transitions), dtype=np.int64)
+    r, t = np.nonzero(runs[:, 1:] != runs[:, :-1])
+    if len(r):
+        a, b = runs[r, t], runs[r, t + 1]
+        tr = np.asarray(model.adjacency[a, b]).ravel().astype(np.int64) - 1
+        if (tr < 0).any():
+            raise InternalError("a run moves between cells that are not adjacent")
+        np.add.at(firings, (t, tr), 1)
+    return firings

@@ -1,6 +1,11 @@
-"""Planners: from a team model and a specification to a :class:`~petriplan.planners.plan.Plan`."""
+"""Planners: from a team model and a specification to a :class:`~petriplan.planners.result.Plan`.
 
-from petriplan.planners.boolean import BooleanOptions, plan_boolean
-from petriplan.planners.plan import Attempt, Plan, PlanStatus
+* :mod:`~petriplan.planners.boolean`: Boolean missions (soft and hard collisions);
+* :mod:`~petriplan.planners.temporal`: LTL, regular expressions, Büchi automata;
+* :mod:`~petriplan.planners.teams`: large teams as min-cost flows;
+* :mod:`~petriplan.planners.result`: the result types they all return.
+"""
 
-__all__ = ["Attempt", "BooleanOptions", "Plan", "PlanStatus", "plan_boolean"]
+from petriplan.planners.result import Attempt, Plan, PlanStatus
+
+__all__ = ["Attempt", "Plan", "PlanStatus"]

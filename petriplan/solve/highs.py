@@ -136,7 +136,7 @@ def run_interruptible(h, progress=None, interval_s: float = 2.0, label: str = ""
         h.HandleUserInterrupt = False
 
 
-_STATUS = {
+HIGHS_STATUS = {
     "kOptimal": MilpStatus.OPTIMAL,
     "kInfeasible": MilpStatus.INFEASIBLE,
     "kUnbounded": MilpStatus.UNBOUNDED,
@@ -207,7 +207,7 @@ def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
 
     model_status = h.getModelStatus()
     name = str(model_status).split(".")[-1]
-    status = _STATUS.get(name, MilpStatus.ERROR)
+    status = HIGHS_STATUS.get(name, MilpStatus.ERROR)
     info = h.getInfo()
     has_primal = int(info.primal_solution_status) == 2  # kSolutionStatusFeasible
     x = None

@@ -29,7 +29,7 @@ def solve_qp(
     """
     import highspy
 
-    from petriplan.solve.highs import _STATUS, highs_lp, new_highs, run_interruptible
+    from petriplan.solve.highs import HIGHS_STATUS, highs_lp, new_highs, run_interruptible
 
     options = options or SolveOptions()
     n = problem.n_vars
@@ -62,7 +62,7 @@ def solve_qp(
     run_interruptible(h)
     seconds = time.perf_counter() - t0
     model_status = h.getModelStatus()
-    status = _STATUS.get(str(model_status).split(".")[-1], MilpStatus.ERROR)
+    status = HIGHS_STATUS.get(str(model_status).split(".")[-1], MilpStatus.ERROR)
     info = h.getInfo()
     x = objective = None
     if int(info.primal_solution_status) == 2:

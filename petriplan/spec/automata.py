@@ -97,14 +97,14 @@ class Guard:
             return "true"
         terms = []
         for p, n in self.cubes:
-            lits = [props[g] for g in _bits(p)] + ["!" + props[g] for g in _bits(n)]
+            lits = [props[g] for g in bits(p)] + ["!" + props[g] for g in bits(n)]
             terms.append(" & ".join(lits))
         if len(terms) == 1:
             return terms[0]
         return " | ".join(f"({t})" if " & " in t else t for t in terms)
 
 
-def _bits(mask: int) -> list[int]:
+def bits(mask: int) -> list[int]:
     out, g = [], 0
     while mask:
         if mask & 1:
@@ -218,7 +218,7 @@ class Automaton:
 
         def remap(mask: int) -> int:
             out = 0
-            for g in _bits(mask):
+            for g in bits(mask):
                 out |= 1 << where[g]
             return out
 
@@ -260,7 +260,7 @@ def letter_mask(regions: Iterable[str], props: Sequence[str]) -> int:
 
 
 def letter_names(mask: int, props: Sequence[str]) -> tuple[str, ...]:
-    return tuple(props[g] for g in _bits(int(mask)))
+    return tuple(props[g] for g in bits(int(mask)))
 
 
 def step(aut: Automaton, states: Iterable[int], letter: int) -> frozenset[int]:

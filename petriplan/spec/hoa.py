@@ -18,7 +18,7 @@ import re
 from typing import NamedTuple
 
 from petriplan.errors import SpecError
-from petriplan.spec.automata import Automaton, Edge, Guard, _bits, expr_dnf, trim
+from petriplan.spec.automata import Automaton, Edge, Guard, bits, expr_dnf, trim
 from petriplan.spec.measure import TreeMeasure
 
 __all__ = ["read_hoa", "to_hoa", "MAX_LABEL_DEPTH", "MAX_LABEL_NODES"]
@@ -396,7 +396,7 @@ def to_hoa(aut: Automaton, name: str | None = None) -> str:
             return "t"
         terms = []
         for p, n in g.cubes:
-            lits = [str(i) for i in _bits(p)] + [f"!{i}" for i in _bits(n)]
+            lits = [str(i) for i in bits(p)] + [f"!{i}" for i in bits(n)]
             terms.append("&".join(lits) if lits else "t")
         return " | ".join(terms) if terms else "f"
 

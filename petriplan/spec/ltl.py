@@ -10,7 +10,7 @@ or X not followed by a digit (Spot reads ``Goal`` as ``G oal``; ``G1`` is fine),
 PSL/SERE operators are refused
 (regular missions have their own syntax, :mod:`petriplan.spec.regex`).
 
-Words are the team's words (:mod:`petriplan.verify_ltl`): the sequence of observed region sets,
+Words are the team's words (:mod:`petriplan.verify.temporal`): the sequence of observed region sets,
 each kept once while it lasts, and the last one repeated forever, or a lasso ``u v^omega`` when
 the plan ends in a cycle.  ``X`` therefore means "at the next change of the observed set".
 

@@ -11,7 +11,7 @@ Grammar (``;`` is concatenation, ``|`` union; postfix operators bind tightest)::
     pred    := a Boolean formula over regions: ! & | -> <-> ( ) true false
 
 Each *letter* of the team's word is the set of regions occupied by at least one robot, kept once
-while it lasts (the word of :mod:`petriplan.verify_ltl`).  A predicate ``[...]`` matches one
+while it lasts (the word of :mod:`petriplan.verify.temporal`).  A predicate ``[...]`` matches one
 letter: ``A`` holds when region A is in it.  ``.`` matches any letter, ``A`` is short for
 ``[A]`` and ``!A`` for ``[!A]``.  The mission holds when a *prefix* of the team's word matches
 the expression; the first letter is the team's observation at its start.  So:

@@ -18,7 +18,7 @@ import textwrap
 
 import numpy as np
 
-from petriplan.io.atomic import atomic_path
+from petriplan.files.atomic import atomic_path
 from petriplan.viz.plot2d import draw_plan, halo, robot_colours
 
 __all__ = ["animate_plan", "frame_times", "GifFrames"]

@@ -5,7 +5,7 @@
 * :func:`plot_delay_study` -- the feedback-delay study side by side: one column per delay,
   hold error on top and the 1 m step below, firmware and reduced gains overlaid.
 
-Files are written atomically (:func:`petriplan.io.atomic.atomic_path`); the format follows
+Files are written atomically (:func:`petriplan.files.atomic.atomic_path`); the format follows
 the file suffix (``.png``, ``.pdf``, ``.svg``).
 """
 
@@ -20,7 +20,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from petriplan.drone.experiments import ClimbResult, DelayStudy
-from petriplan.io.atomic import atomic_path
+from petriplan.files.atomic import atomic_path
 
 __all__ = ["plot_climb", "plot_delay_study"]
 

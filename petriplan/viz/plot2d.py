@@ -23,7 +23,7 @@ from collections.abc import Sequence
 import numpy as np
 import shapely
 
-from petriplan.io.atomic import atomic_path
+from petriplan.files.atomic import atomic_path
 
 __all__ = [
     "plot_plan",

@@ -45,16 +45,16 @@ import scipy.sparse as sp
 
 from petriplan.errors import InputError, InternalError
 from petriplan.petri.conflicts import check_runs
-from petriplan.petri.runs import check_firings, markings_of_runs
+from petriplan.petri.runs import check_firings, firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.boolean import (
+from petriplan.planners.boolean.planner import (
     BooleanLayout,
-    _clause_columns,
-    _completion,
     build_boolean_milp,
+    clause_columns,
+    completion,
     horizon_bounds,
 )
-from petriplan.planners.plan import Attempt, Plan, PlanStatus
+from petriplan.planners.result import Attempt, Plan, PlanStatus
 from petriplan.solve.milp import MilpProblem, MilpStatus, SolveOptions, solve
 from petriplan.spec.boolean import Const, Formula, atoms, evaluate, format_formula
 from petriplan.spec.clauses import ClauseForm, simplify, to_clauses
@@ -233,21 +233,6 @@ def retime(runs: np.ndarray, *, following: bool = True) -> np.ndarray:
     return runs[:, :1] + np.cumsum(delta[:, : k + 1], axis=1)
 
 
-def firings_of_runs(model: TeamModel, runs: np.ndarray) -> np.ndarray:
-    """The firing vectors (k, T) that the unit-step runs make."""
-    runs = np.asarray(runs, dtype=np.int64)
-    k = runs.shape[1] - 1
-    firings = np.zeros((k, model.n_transitions), dtype=np.int64)
-    r, t = np.nonzero(runs[:, 1:] != runs[:, :-1])
-    if len(r):
-        a, b = runs[r, t], runs[r, t + 1]
-        tr = np.asarray(model.adjacency[a, b]).ravel().astype(np.int64) - 1
-        if (tr < 0).any():
-            raise InternalError("a run moves between cells that are not adjacent")
-        np.add.at(firings, (t, tr), 1)
-    return firings
-
-
 # --------------------------------------------------------------------------------------------
 # The stage MILP of a Boolean mission
 
@@ -300,7 +285,7 @@ def build_hard_milp(
         )
     )
     # clauses
-    cols = _clause_columns(model, clauses, L)
+    cols = clause_columns(model, clauses, L)
     cr, cc, cd, clo = [], [], [], []
     for j, clause in enumerate(clauses.clauses):
         for lit in clause:
@@ -398,7 +383,7 @@ def _hard_relaxation(model, cf, forbidden, options: HardOptions):
 
 def plan_boolean_hard(model: TeamModel, spec: Formula, options: HardOptions | None = None) -> Plan:
     """Plan a Boolean ``spec`` with hard collision avoidance; returns the same
-    :class:`~petriplan.planners.plan.Plan` as :func:`~petriplan.planners.boolean.plan_boolean`.
+    :class:`~petriplan.planners.result.Plan` as :func:`~petriplan.planners.boolean.plan_boolean`.
 
     ``plan.runs`` (N, k+1) are synchronised unit steps (one move at most a step); ``markings``
     and ``firings`` follow them.  ``stats`` hold ``stages`` (synchronisations when executed
@@ -477,7 +462,7 @@ def plan_boolean_hard(model: TeamModel, spec: Formula, options: HardOptions | No
         solver = replace(options.solver, label=f"{s} stage(s)")
         if deadline is not None:
             solver = replace(solver, time_limit_s=max(deadline - time.perf_counter(), 1e-3))
-        res = solve(problem, solver, _completion(model, cf, layout, hard=True))
+        res = solve(problem, solver, completion(model, cf, layout, hard=True))
         attempts.append(Attempt(s, res.status.value, res.solve_seconds, res.objective))
         return problem, layout, res
 

@@ -38,8 +38,8 @@ import shapely
 from shapely.geometry import LinearRing, Polygon, box
 
 from petriplan.errors import ScenarioError, SpecError
-from petriplan.io.documents import Lines as _Lines
-from petriplan.io.documents import load_document, read_document
+from petriplan.files.documents import Lines as _Lines
+from petriplan.files.documents import load_document, read_document
 from petriplan.spec.boolean import KEYWORDS, NAME_PATTERN, Formula, parse
 
 __all__ = [
@@ -54,7 +54,7 @@ __all__ = [
 ]
 
 DECOMPOSITION_METHODS = ("triangular", "rectangular", "trapezoidal", "polytopal", "grid")
-_TOP_KEYS = (
+TOP_KEYS = (
     "name",
     "workspace",
     "obstacles",
@@ -240,7 +240,7 @@ class Scenario(ScenarioBase):
 
 def load_scenario(path: str | os.PathLike[str]) -> Scenario:
     """Load and validate a scenario file (``.yaml``/``.yml``/``.json``) through the bounded
-    reader :func:`petriplan.io.documents.read_document` (size, depth, aliases, duplicate
+    reader :func:`petriplan.files.documents.read_document` (size, depth, aliases, duplicate
     keys)."""
     data, lines = read_document(path, error=ScenarioError)
     return scenario_from_dict(data, source=str(path), _lines=lines, default_name=Path(path).stem)
@@ -264,7 +264,7 @@ class _Checker:
     def number(self, value: Any, field: str) -> float:
         """A finite number of magnitude at most :data:`MAX_COORDINATE`."""
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise self.error(field, f"expected a number, found {_describe(value)}")
+            raise self.error(field, f"expected a number, found {describe(value)}")
         if isinstance(value, float) and not math.isfinite(value):
             raise self.error(field, f"expected a finite number, found {value}")
         if abs(value) > MAX_COORDINATE:
@@ -291,7 +291,7 @@ class _Checker:
 
     def point(self, value: Any, field: str, dim: int = 2) -> tuple[float, ...]:
         if not isinstance(value, list | tuple) or len(value) != dim:
-            raise self.error(field, f"expected a point [x, y], found {_describe(value)}")
+            raise self.error(field, f"expected a point [x, y], found {describe(value)}")
         return tuple(self.number(v, f"{field}[{i}]") for i, v in enumerate(value))
 
     def polygon(self, value: Any, field: str) -> Polygon:
@@ -308,7 +308,7 @@ class _Checker:
                 f"{{polygon: [...]}}, found keys {sorted(map(str, keys))}",
             )
         if not isinstance(value, list | tuple):
-            raise self.error(field, f"expected a polygon [[x, y], ...], found {_describe(value)}")
+            raise self.error(field, f"expected a polygon [[x, y], ...], found {describe(value)}")
         pts = [self.point(v, f"{field}[{i}]") for i, v in enumerate(value)]
         if len(pts) > 1 and pts[0] == pts[-1]:
             pts = pts[:-1]
@@ -334,7 +334,7 @@ class _Checker:
 
     def box(self, value: Any, field: str) -> Polygon:
         if not isinstance(value, list | tuple) or len(value) != 4:
-            raise self.error(field, f"expected [xmin, ymin, xmax, ymax], found {_describe(value)}")
+            raise self.error(field, f"expected [xmin, ymin, xmax, ymax], found {describe(value)}")
         xmin, ymin, xmax, ymax = (self.number(v, f"{field}[{i}]") for i, v in enumerate(value))
         if not (xmin < xmax and ymin < ymax):
             raise self.error(
@@ -359,7 +359,7 @@ class _Checker:
             dec_raw = {"method": dec_raw}
         if not isinstance(dec_raw, Mapping):
             raise self.error(
-                "decomposition", f"expected a method name or a mapping, found {_describe(dec_raw)}"
+                "decomposition", f"expected a method name or a mapping, found {describe(dec_raw)}"
             )
         self.keys(dec_raw, _DECOMP_KEYS, "decomposition")
         method = dec_raw.get("method", "triangular")
@@ -384,7 +384,7 @@ class _Checker:
         if spec is None:
             return None
         if not isinstance(spec, str):
-            raise self.error("spec", f"expected a formula as text, found {_describe(spec)}")
+            raise self.error("spec", f"expected a formula as text, found {describe(spec)}")
         try:
             parse(spec, names, source=self.source, field="spec")
         except SpecError as exc:
@@ -411,7 +411,7 @@ def _is_flat_numbers(value: Any, n: int) -> bool:
     )
 
 
-def _describe(value: Any) -> str:
+def describe(value: Any) -> str:
     if value is None:
         return "nothing (null)"
     if isinstance(value, bool):
@@ -436,8 +436,8 @@ def scenario_from_dict(
     chk = _Checker(source, _lines or _Lines())
     if not isinstance(data, Mapping):
         raise ScenarioError(
-            f"the top level must be a mapping of keys ({', '.join(_TOP_KEYS)}), "
-            f"found {_describe(data)}",
+            f"the top level must be a mapping of keys ({', '.join(TOP_KEYS)}), "
+            f"found {describe(data)}",
             source=source,
         )
     for required in ("workspace", "robots"):
@@ -446,15 +446,15 @@ def scenario_from_dict(
 
     name = data.get("name", default_name)
     if not isinstance(name, str) or not name.strip():
-        raise chk.error("name", f"expected a non-empty text, found {_describe(name)}")
+        raise chk.error("name", f"expected a non-empty text, found {describe(name)}")
 
     # Workspace
     ws_raw = data["workspace"]
     if _is_flat_numbers(ws_raw, 6):
-        from petriplan.scenario3d import scenario3d_from_dict
+        from petriplan.scenario.spatial import scenario3d_from_dict
 
         return scenario3d_from_dict(data, chk, name)
-    chk.keys(data, _TOP_KEYS, "")
+    chk.keys(data, TOP_KEYS, "")
     if _is_flat_numbers(ws_raw, 4):
         workspace = chk.box(ws_raw, "workspace")
     else:
@@ -466,7 +466,7 @@ def scenario_from_dict(
     # Obstacles
     obs_raw = data.get("obstacles") or []
     if not isinstance(obs_raw, list | tuple):
-        raise chk.error("obstacles", f"expected a list of polygons, found {_describe(obs_raw)}")
+        raise chk.error("obstacles", f"expected a list of polygons, found {describe(obs_raw)}")
     obstacles = []
     for i, o in enumerate(obs_raw):
         poly = chk.polygon(o, f"obstacles[{i}]")
@@ -478,7 +478,7 @@ def scenario_from_dict(
     reg_raw = data.get("regions") or {}
     if not isinstance(reg_raw, Mapping):
         raise chk.error(
-            "regions", f"expected a mapping of region names to polygons, found {_describe(reg_raw)}"
+            "regions", f"expected a mapping of region names to polygons, found {describe(reg_raw)}"
         )
     names: list[str] = []
     polys: list[Polygon] = []
@@ -503,7 +503,7 @@ def scenario_from_dict(
     rob_raw = data["robots"]
     if not isinstance(rob_raw, list | tuple):
         raise chk.error(
-            "robots", f"expected a list of start points [x, y], found {_describe(rob_raw)}"
+            "robots", f"expected a list of start points [x, y], found {describe(rob_raw)}"
         )
     if len(rob_raw) == 0:
         raise chk.error("robots", "the team is empty: give at least one robot start [x, y]")
@@ -522,7 +522,7 @@ def scenario_from_dict(
     for rname, poly in zip(names, polys, strict=True):
         on_edge = shapely.dwithin(poly.boundary, pts, START_EDGE_BAND * scale)
         for i in np.flatnonzero(on_edge):
-            raise chk.error(f"robots[{i}]", _on_boundary(robots[i], rname))
+            raise chk.error(f"robots[{i}]", on_boundary(robots[i], rname))
     robots.setflags(write=False)
 
     radius = chk.optional_nonnegative(data, "robot_radius", 0.0)
@@ -560,7 +560,7 @@ def scenario_from_dict(
     return scenario
 
 
-def _on_boundary(point, region: str) -> str:
+def on_boundary(point, region: str) -> str:
     where = ", ".join(f"{v:g}" for v in point)
     return (
         f"the start ({where}) lies on the boundary of region {region}: whether the robot is in "

@@ -29,7 +29,7 @@ and the entering robot of a cube stage last, so every letter before the stage's 
 the automaton waiting.  The plan's word is therefore accepted: the method is **sound**.  It is
 not complete (the modes are sufficient conditions, paths are simple and their number capped)
 and not optimal over all plans (the cheapest over the paths tried); the composed k-step MILP
-(:mod:`petriplan.planners.ltl_petri`) is the complete fallback.  Collisions are soft only.
+(:mod:`petriplan.planners.temporal.petri`) is the complete fallback.  Collisions are soft only.
 """
 
 from __future__ import annotations
@@ -42,17 +42,16 @@ import scipy.sparse as sp
 
 from petriplan.errors import InternalError
 from petriplan.petri.flows import robot_walks
-from petriplan.petri.runs import markings_of_runs
+from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.ltl_common import (
+from petriplan.planners.result import Attempt, PlanStatus
+from petriplan.planners.temporal.common import (
     LtlPlan,
     TeamLetters,
     check_plan,
     close_cycle,
     cycle_fields,
-    firings_of_runs,
 )
-from petriplan.planners.plan import Attempt, PlanStatus
 from petriplan.solve.milp import MilpProblem, SolveOptions, solve
 
 __all__ = ["plan_stages", "StageBudget", "METHOD"]

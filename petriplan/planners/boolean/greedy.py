@@ -12,7 +12,7 @@ directly on the cell graph, avoiding the cells of every region whose visit is fo
 2. every other robot stays, unless its start lies in a region of a ``!final``: then it walks to
    the nearest cell outside all of them;
 3. every ``R`` still unvisited gets a detour (go and come back) of the robot passing nearest to
-   it (:func:`petriplan.planners.boolean_relax._detour_plan`).
+   it (:func:`petriplan.planners.boolean.relax.detour_plan`).
 
 The walks are returned only when they satisfy the mission (checked), as a plan that
 :func:`petriplan.planners.boolean.plan_boolean` keeps as its incumbent: feasible, not optimal.
@@ -25,6 +25,7 @@ import scipy.sparse as sp
 from scipy.optimize import linear_sum_assignment
 from scipy.sparse.csgraph import dijkstra
 
+from petriplan.petri.runs import firings_of_runs
 from petriplan.petri.team import TeamModel
 from petriplan.spec.boolean import Final, Formula, Visit
 from petriplan.spec.clauses import ClauseForm
@@ -68,7 +69,7 @@ def greedy_walks(
     ``None`` when ``spec`` is not a conjunction of literals or the construction fails."""
     from petriplan.petri.flows import runs_from_walks
     from petriplan.petri.runs import markings_of_runs
-    from petriplan.planners.boolean_relax import _detour_plan, _firings_of_runs
+    from petriplan.planners.boolean.relax import detour_plan
     from petriplan.spec.boolean import evaluate
 
     lits = _literals(cf)
@@ -128,7 +129,7 @@ def greedy_walks(
     seen = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
     missing = [names.index(name) for name in sorted(visit - seen)]
     if missing:
-        return _detour_plan(model, spec, walks, missing, forbidden, k_fixed)
+        return detour_plan(model, spec, walks, missing, forbidden, k_fixed)
     if k_fixed is not None:
         if runs.shape[1] - 1 > k_fixed:
             return None
@@ -137,4 +138,4 @@ def greedy_walks(
     ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
     if not evaluate(spec, seen, ended):
         return None
-    return runs, markings, _firings_of_runs(model, runs)
+    return runs, markings, firings_of_runs(model, runs)

@@ -1,22 +1,22 @@
-"""The flow networks of :mod:`petriplan.planners.tapf`: how they are built and how their flows
+"""The flow networks of :mod:`petriplan.planners.teams.tapf`: how they are built and how their flows
 are read back as moves.
 
-* The goal side (:class:`_Goals`): anonymous goals (one unit arc a goal cell to the sink) or
+* The goal side (:class:`Goals`): anonymous goals (one unit arc a goal cell to the sink) or
   pairwise disjoint goal clauses (a node per clause, with its quota of robots, and a node for
   the robots free to end anywhere).
 * The stage-expanded network (:func:`stage_network`): per stage and cell a node pair
   ``in -> out`` of the cell's capacity, move arcs within a stage, stop arcs into the next one;
   the same Stage II in Petri-net form as an LP (:func:`stage_lp`); reading a flow as the
-  transitions fired per stage (:func:`_stage_fired`), checking those against the Petri-net rows
-  (:func:`_check_stage_rows`), and carrying a flow into a network with more stages
-  (:func:`_extend_flow`, a warm start for the stage search).
+  transitions fired per stage (:func:`stage_fired`), checking those against the Petri-net rows
+  (:func:`check_stage_rows`), and carrying a flow into a network with more stages
+  (:func:`extend_flow`, a warm start for the stage search).
 * The time-expanded network (:func:`time_network`): a node pair per cell and unit step, waits
-  and moves between consecutive steps; its flows as runs (:func:`_time_runs`) and the distance
-  lower bound on its horizon (:func:`_distance_bound`).
+  and moves between consecutive steps; its flows as runs (:func:`time_runs`) and the distance
+  lower bound on its horizon (:func:`distance_bound`).
 
 Move costs are integers (:func:`_integer_costs`); a move in stage ``i`` of ``s`` costs
 ``4 w + floor(4 i / s)`` (:func:`_stage_costs`).  The searches over the number of stages or the
-horizon, and the solvers, are in :mod:`petriplan.planners.tapf`.
+horizon, and the solvers, are in :mod:`petriplan.planners.teams.tapf`.
 """
 
 from __future__ import annotations
@@ -29,8 +29,8 @@ import scipy.sparse as sp
 
 from petriplan.errors import InternalError
 from petriplan.petri.team import TeamModel
-from petriplan.planners.mincost import Network
 from petriplan.solve.milp import MilpProblem
+from petriplan.solve.mincost import Network
 
 __all__ = ["StageLayout", "stage_network", "stage_lp", "time_network"]
 
@@ -40,7 +40,7 @@ __all__ = ["StageLayout", "stage_network", "stage_lp", "time_network"]
 
 
 @dataclass(frozen=True, eq=False)
-class _Goals:
+class Goals:
     """Where the flow may end: ``cells`` each taking at most one robot, grouped: group ``j`` of
     ``group_of`` (cells in no clause: -1) must receive exactly ``need[j]`` robots, and at most
     ``n_free`` robots end outside the groups' quota."""
@@ -52,16 +52,16 @@ class _Goals:
     anonymous: bool
 
 
-def _anonymous(goals: np.ndarray) -> _Goals:
+def anonymous_goals(goals: np.ndarray) -> Goals:
     g = np.asarray(goals, dtype=np.int64)
-    return _Goals(g, np.arange(len(g)), np.ones(len(g), dtype=np.int64), 0, True)
+    return Goals(g, np.arange(len(g)), np.ones(len(g), dtype=np.int64), 0, True)
 
 
-def _grouped(clauses: Sequence[np.ndarray], n_places: int, n_robots: int) -> _Goals:
+def grouped_goals(clauses: Sequence[np.ndarray], n_places: int, n_robots: int) -> Goals:
     group = np.full(n_places, -1, dtype=np.int64)
     for j, c in enumerate(clauses):
         group[np.asarray(c, dtype=np.int64)] = j
-    return _Goals(
+    return Goals(
         np.arange(n_places),
         group,
         np.ones(len(clauses), dtype=np.int64),
@@ -70,7 +70,7 @@ def _grouped(clauses: Sequence[np.ndarray], n_places: int, n_robots: int) -> _Go
     )
 
 
-def _sink_arcs(goals: _Goals, last_out: np.ndarray, first_extra: int):
+def _sink_arcs(goals: Goals, last_out: np.ndarray, first_extra: int):
     """Arcs from the last layer's out-nodes to the sink (through group nodes): returns
     ``(n_extra_nodes, sink, tails, heads, caps)``."""
     n_groups = 0 if goals.anonymous else len(goals.need)
@@ -128,7 +128,7 @@ def _stage_costs(wi: np.ndarray, s: int, i: int) -> np.ndarray:
 
 
 def stage_network(
-    model: TeamModel, s: int, goals: _Goals, *, node_capacity: int = 1, tie_break: bool = True
+    model: TeamModel, s: int, goals: Goals, *, node_capacity: int = 1, tie_break: bool = True
 ) -> tuple[Network, StageLayout]:
     """The stage-expanded network with ``s`` stages (``node_capacity`` > 1 with ``s = 1`` is
     Stage I's network with cell capacity ``node_capacity``)."""
@@ -174,7 +174,7 @@ def stage_network(
     return net, StageLayout(s, source, sink, offsets)
 
 
-def _stage_fired(model: TeamModel, flow: np.ndarray, layout: StageLayout) -> list[np.ndarray]:
+def stage_fired(model: TeamModel, flow: np.ndarray, layout: StageLayout) -> list[np.ndarray]:
     T = model.n_transitions
     out = []
     for off in layout.move_offsets:
@@ -185,7 +185,7 @@ def _stage_fired(model: TeamModel, flow: np.ndarray, layout: StageLayout) -> lis
     return out
 
 
-def _check_stage_rows(model: TeamModel, fired: list[np.ndarray], goals: _Goals) -> None:
+def check_stage_rows(model: TeamModel, fired: list[np.ndarray], goals: Goals) -> None:
     """Check the Petri-net rows of Stage II on the solution: ``m_i = m_{i-1} + C sigma_i >= 0``,
     ``m_{i-1} + Post sigma_i <= 1`` and the goal rows (independently of the solver)."""
     m = model.m0.astype(np.int64)
@@ -211,7 +211,7 @@ def _check_stage_rows(model: TeamModel, fired: list[np.ndarray], goals: _Goals) 
             raise InternalError("a goal clause holds no robot at the end")
 
 
-def stage_lp(model: TeamModel, s: int, goals: _Goals) -> tuple[MilpProblem, int]:
+def stage_lp(model: TeamModel, s: int, goals: Goals) -> tuple[MilpProblem, int]:
     """The paper's Stage II in Petri-net form, as an LP (no integrality: TU): columns
     ``m_1..m_s`` then ``sigma_1..sigma_s``; rows state equation and unit capacity; anonymous
     goals fix ``m_s``, clauses add ``sum_{v in G_j} m_s[v] >= 1``.  Same costs as the network.
@@ -264,8 +264,8 @@ def stage_lp(model: TeamModel, s: int, goals: _Goals) -> tuple[MilpProblem, int]
     return prob, s * P
 
 
-def _extend_flow(
-    model: TeamModel, flow: np.ndarray, s_old: int, s_new: int, goals: _Goals
+def extend_flow(
+    model: TeamModel, flow: np.ndarray, s_old: int, s_new: int, goals: Goals
 ) -> np.ndarray:
     """An ``s_old``-stage flow as an ``s_new``-stage flow (``s_new > s_old``): the robots that
     reached the goal side wait in their cells through the added stages."""
@@ -300,7 +300,7 @@ def _extend_flow(
 # Time-expanded network
 
 
-def time_network(model: TeamModel, horizon: int, goals: _Goals) -> tuple[Network, int, int]:
+def time_network(model: TeamModel, horizon: int, goals: Goals) -> tuple[Network, int, int]:
     """Node pair per cell and step 0..horizon; waits and moves between consecutive steps.
     Returns ``(network, source, sink)``.  Arcs per step t: through (P), then for t < horizon
     waits (P) and moves (T, in transition order), so step t's moves start at (2P + T) t + 2P."""
@@ -340,7 +340,7 @@ def time_network(model: TeamModel, horizon: int, goals: _Goals) -> tuple[Network
     return net, source, sink
 
 
-def _time_runs(model: TeamModel, flow: np.ndarray, horizon: int) -> np.ndarray:
+def time_runs(model: TeamModel, flow: np.ndarray, horizon: int) -> np.ndarray:
     """Runs from a time-expanded flow; swaps (u -> v and v -> u in one step) become waits."""
     P, T = model.n_places, model.n_transitions
     per = 2 * P + T
@@ -362,7 +362,7 @@ def _time_runs(model: TeamModel, flow: np.ndarray, horizon: int) -> np.ndarray:
     return np.stack(cols, axis=1)
 
 
-def _distance_bound(model: TeamModel, goals: _Goals) -> int:
+def distance_bound(model: TeamModel, goals: Goals) -> int:
     """Every robot needs at least its distance to the nearest goal, and every goal the
     distance to its nearest robot (unit steps)."""
     from scipy.sparse.csgraph import dijkstra

@@ -3,7 +3,7 @@ runs -> timed trajectories -> temporal verification.
 
 :func:`plan_ltl_mission` is what the command line calls for ``--ltl``, ``--regex`` and
 ``--buchi``.  Like :func:`petriplan.pipeline.plan_mission`, a plan is reported only after the
-independent verifier (:mod:`petriplan.verify_ltl`) has accepted the team's word read off the
+independent verifier (:mod:`petriplan.verify.temporal`) has accepted the team's word read off the
 continuous, timed trajectories.
 
 Trajectories of temporal plans go from cell centroid to cell centroid through the midpoint of
@@ -12,7 +12,7 @@ at every marking of the plan every robot is inside its cell (at its centroid, or
 start before its first move; a robot that never moves stays at its start), so the team's
 observation there is exactly the marking's letter, and in each step the one robot that changes
 its letter shows the crossing letter on the shared edge (the word of
-:mod:`petriplan.planners.ltl_common`).  A lasso plan's robots go to their first centroid
+:mod:`petriplan.planners.temporal.common`).  A lasso plan's robots go to their first centroid
 first, since its cycle starts and ends at the centroids.
 """
 
@@ -29,12 +29,12 @@ from petriplan.geometry import Decomposition, decompose
 from petriplan.paths.timing import timed_waypoints
 from petriplan.paths.trajectories import Trajectory
 from petriplan.petri.team import TeamModel, team_model
-from petriplan.pipeline import planning_scenario
-from petriplan.planners.ltl_common import LtlPlan, team_letters
-from petriplan.planners.ltl_petri import LtlPetriOptions, plan_ltl_petri
-from petriplan.planners.product import ProductOptions, plan_product
+from petriplan.pipeline.boolean import planning_scenario
+from petriplan.planners.temporal.common import LtlPlan, team_letters
+from petriplan.planners.temporal.petri import LtlPetriOptions, plan_ltl_petri
+from petriplan.planners.temporal.product import ProductOptions, plan_product
 from petriplan.spec.automata import Automaton, letter_names, read_hoa, to_hoa
-from petriplan.verify_ltl import TemporalVerdict, observed_regions, verify_timed
+from petriplan.verify.temporal import TemporalVerdict, observed_regions, verify_timed
 
 __all__ = [
     "KINDS",
@@ -253,8 +253,9 @@ def plan_ltl_mission(
     ``spec`` is LTL (``kind="ltl"``, Spot syntax, needs Spot), a regular expression
     (``"regex"``, :mod:`petriplan.spec.regex`) or a Büchi automaton in HOA format
     (``"hoa"``: its text, or an :class:`Automaton`).  ``planner`` is ``"petri"`` (the
-    Petri-net planner, :mod:`petriplan.planners.ltl_petri`, options ``petri``) or
-    ``"product"`` (the transition-system baseline, :mod:`petriplan.planners.product`, options
+    Petri-net planner, :mod:`petriplan.planners.temporal.petri`, options ``petri``) or
+    ``"product"`` (the transition-system baseline, :mod:`~petriplan.planners.temporal.product`,
+    options
     ``product``).  ``speed`` (units per second) sets the time law of the ``timed``
     trajectories.  ``radius`` (default: the scenario's ``robot_radius``) grows the obstacles
     for planning, as in :func:`petriplan.pipeline.plan_mission`.  Raises :class:`InputError`
@@ -427,7 +428,7 @@ def plan_temporal(
     if kind == "hoa":
         if not str(value).strip():
             raise InputError("give the path of a HOA file", field="--buchi")
-        from petriplan.io.text import read_text
+        from petriplan.files.text import read_text
 
         source = str(value)
         value = read_text(value, field="--buchi")
@@ -446,7 +447,7 @@ def plan_temporal(
             **({} if max_variables is None else {"max_variables": max_variables}),
         )
     elif planner == "product":
-        from petriplan.planners.ltl_petri import SUFFIX
+        from petriplan.planners.temporal.petri import SUFFIX
 
         if suffix not in SUFFIX:  # the Petri-net planner's options check it; the product's too
             raise InputError(

@@ -29,22 +29,22 @@ from typing import Any
 
 import numpy as np
 
-from petriplan.scenario import (
-    _TOP_KEYS,
+from petriplan.scenario.planar import (
     START_EDGE_BAND,
+    TOP_KEYS,
     DecompositionOptions,
     ScenarioBase,
-    _describe,
-    _on_boundary,
+    describe,
+    on_boundary,
 )
-from petriplan.shapes3d import Prism, diameter, prism_box
+from petriplan.scenario.shapes3d import Prism, diameter, prism_box
 
 __all__ = ["Scenario3D", "scenario3d_from_dict", "CRAZYFLIE_RADIUS_M", "DEFAULT_MARGIN_M"]
 
 #: half the motor-to-motor diagonal (92 mm) plus a propeller radius (22.5 mm), rounded up
 CRAZYFLIE_RADIUS_M = 0.07
 DEFAULT_MARGIN_M = 0.05
-_TOP_KEYS_3D = (*_TOP_KEYS, "margin")
+_TOP_KEYS_3D = (*TOP_KEYS, "margin")
 
 
 @dataclass(frozen=True, eq=False)
@@ -93,13 +93,13 @@ def _prism(chk, value: Any, fld: str) -> Prism:
         raise chk.error(
             fld,
             "expected {box: [xmin, ymin, zmin, xmax, ymax, zmax]} or "
-            f"{{polygon: [[x, y], ...], z: [zmin, zmax]}}, found {_describe(value)}",
+            f"{{polygon: [[x, y], ...], z: [zmin, zmax]}}, found {describe(value)}",
         )
     keys = set(map(str, value))
     if keys == {"box"}:
         b = value["box"]
         if not isinstance(b, list | tuple) or len(b) != 6:
-            raise chk.error(f"{fld}.box", f"expected 6 numbers, found {_describe(b)}")
+            raise chk.error(f"{fld}.box", f"expected 6 numbers, found {describe(b)}")
         nums = [chk.number(v, f"{fld}.box[{i}]") for i, v in enumerate(b)]
         if not (nums[0] < nums[3] and nums[1] < nums[4] and nums[2] < nums[5]):
             raise chk.error(f"{fld}.box", f"empty box: need min < max on every axis, found {nums}")
@@ -108,7 +108,7 @@ def _prism(chk, value: Any, fld: str) -> Prism:
         fp = chk.polygon(value["polygon"], f"{fld}.polygon")
         z = value["z"]
         if not isinstance(z, list | tuple) or len(z) != 2:
-            raise chk.error(f"{fld}.z", f"expected [zmin, zmax], found {_describe(z)}")
+            raise chk.error(f"{fld}.z", f"expected [zmin, zmax], found {describe(z)}")
         z0, z1 = (chk.number(v, f"{fld}.z[{i}]") for i, v in enumerate(z))
         if not z0 < z1:
             raise chk.error(f"{fld}.z", f"need zmin < zmax, found [{z0:g}, {z1:g}]")
@@ -142,7 +142,7 @@ def scenario3d_from_dict(data: Mapping, chk, name: str) -> Scenario3D:
 
     obs_raw = data.get("obstacles") or []
     if not isinstance(obs_raw, list | tuple):
-        raise chk.error("obstacles", f"expected a list, found {_describe(obs_raw)}")
+        raise chk.error("obstacles", f"expected a list, found {describe(obs_raw)}")
     obstacles = []
     for i, o in enumerate(obs_raw):
         pr = _prism(chk, o, f"obstacles[{i}]")
@@ -153,7 +153,7 @@ def scenario3d_from_dict(data: Mapping, chk, name: str) -> Scenario3D:
     reg_raw = data.get("regions") or {}
     if not isinstance(reg_raw, Mapping):
         raise chk.error(
-            "regions", f"expected a mapping of names to shapes, found {_describe(reg_raw)}"
+            "regions", f"expected a mapping of names to shapes, found {describe(reg_raw)}"
         )
     names, prisms = [], []
     for key, value in reg_raw.items():
@@ -167,7 +167,7 @@ def scenario3d_from_dict(data: Mapping, chk, name: str) -> Scenario3D:
     rob_raw = data["robots"]
     if not isinstance(rob_raw, list | tuple):
         raise chk.error(
-            "robots", f"expected a list of start points [x, y, z], found {_describe(rob_raw)}"
+            "robots", f"expected a list of start points [x, y, z], found {describe(rob_raw)}"
         )
     if len(rob_raw) == 0:
         raise chk.error("robots", "the team is empty: give at least one start [x, y, z]")
@@ -205,7 +205,7 @@ def scenario3d_from_dict(data: Mapping, chk, name: str) -> Scenario3D:
     for rname, pr in zip(names, prisms, strict=True):
         on_edge = pr.covers_points(robots, band) & ~pr.contains_points(robots, band)
         for i in np.flatnonzero(on_edge):
-            raise chk.error(f"robots[{i}]", _on_boundary(robots[i], rname))
+            raise chk.error(f"robots[{i}]", on_boundary(robots[i], rname))
     warnings = []
     ws_plan, _ = scen.inflated(scen.clearance)
     if ws_plan.is_empty:  # pragma: no cover - a start inside it was checked above

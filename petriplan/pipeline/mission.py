@@ -22,7 +22,7 @@ import numpy as np
 
 from petriplan.errors import InputError
 from petriplan.paths.trajectories import Trajectory
-from petriplan.pipeline import MissionResult, plan_mission
+from petriplan.pipeline.boolean import MissionResult, plan_mission
 from petriplan.planners.boolean import BooleanOptions
 from petriplan.verify import Verdict, verify_paths
 

@@ -2,7 +2,7 @@
 one MILP over a horizon of k steps (after Hustiu, Mahulea, Kloetzer, Lesage, TAC 2024, "Büchi
 included"), and the search over k (:func:`plan_composed`).
 
-The composed MILP follows the word semantics of :mod:`petriplan.planners.ltl_common`: in
+The composed MILP follows the word semantics of :mod:`petriplan.planners.temporal.common`: in
 step i the net fires ``sigma_i`` (every token moves at most one hop, at most one of them
 changing its letter), and the automaton reads two letters, the crossing letter ``x_i`` and the
 arrival letter ``y_i`` (position 2i-1 and 2i; position 0 is the initial marking's letter).  ::
@@ -33,7 +33,7 @@ one robot per cell, no swaps).  The cost is ``lambda w' sum sigma_i (+ mu b)``.
 
 **Horizon.**  The k-step MILP is complete up to its horizon: if a plan of at most k steps
 exists, it finds the cheapest one.  :func:`plan_composed` searches k from the lower bound of
-:func:`~petriplan.planners.ltl_prepare.prepare` (hop distances to the regions the automaton
+:func:`~petriplan.planners.temporal.prepare.prepare` (hop distances to the regions the automaton
 must see) and grows it by half until the MILP is feasible, then while the optimum improves; a
 plan is decoded into robot runs and its word checked against the automaton before returning.
 """
@@ -50,14 +50,14 @@ import scipy.sparse as sp
 from petriplan.errors import InternalError
 from petriplan.petri.runs import token_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.ltl_common import (
+from petriplan.planners.result import Attempt, PlanStatus
+from petriplan.planners.temporal.common import (
     LtlPlan,
     check_plan,
     close_cycle,
     cycle_fields,
 )
-from petriplan.planners.ltl_prepare import Prepared
-from petriplan.planners.plan import Attempt, PlanStatus
+from petriplan.planners.temporal.prepare import Prepared
 from petriplan.solve.milp import MilpProblem, MilpStatus, solve
 
 __all__ = ["build_ltl_milp", "LtlLayout", "plan_composed", "METHOD"]
@@ -427,7 +427,7 @@ def _grow(k: int) -> int:
 def plan_composed(model, prep, options, lasso, hard, attempts, deadline, base, t_start) -> LtlPlan:
     """The composed-MILP plan for ``prep`` ending with the robots stopping or (``lasso``) with
     a suffix cycle, searching the horizon as in the module docstring.  ``options`` is the
-    planner's :class:`~petriplan.planners.ltl_petri.LtlPetriOptions`; the MILP attempts are
+    planner's :class:`~petriplan.planners.temporal.petri.LtlPetriOptions`; the MILP attempts are
     appended to ``attempts``; ``deadline`` (a :func:`time.perf_counter` time) caps the search."""
     fixed = options.k is not None
     k = int(options.k) if fixed else prep.k_lower

@@ -17,8 +17,8 @@ k|P| + clauses + 4|Pi| + |P| inequalities.
 
 :class:`BooleanLayout` holds the column offsets of these blocks and :func:`build_boolean_milp`
 writes the rows (with ``aggregate=True`` also the horizon-free relaxation that
-:mod:`petriplan.planners.boolean_relax` solves).  :func:`_extract` reads an optimum back as
-markings and firing counts, and :func:`_completion` completes an LP point whose firing counts
+:mod:`petriplan.planners.boolean.relax` solves).  :func:`extract_plan` reads an optimum back as
+markings and firing counts, and :func:`completion` completes an LP point whose firing counts
 are integral into a full MILP solution.  Choosing the horizon k is
 :mod:`petriplan.planners.boolean`'s job.
 """
@@ -80,7 +80,7 @@ class BooleanLayout:
         return self.aux + self.n_aux
 
 
-def _clause_columns(model: TeamModel, cf: ClauseForm, layout: BooleanLayout) -> np.ndarray:
+def clause_columns(model: TeamModel, cf: ClauseForm, layout: BooleanLayout) -> np.ndarray:
     """Column of every clause variable (index 1.. of ``cf``; entry 0 unused)."""
     cols = np.zeros(cf.n_vars + 1, dtype=np.int64)
     gidx = {g: i for i, g in enumerate(model.region_names)}
@@ -185,7 +185,7 @@ def build_boolean_milp(
         rows.append((A_en, np.full(k * P, -inf), first_step))
 
     # (3) clauses: sum_pos x - sum_neg x >= 1 - #neg
-    cols = _clause_columns(model, clauses, L)
+    cols = clause_columns(model, clauses, L)
     cr, cc, cd, clo = [], [], [], []
     for j, clause in enumerate(clauses.clauses):
         neg = 0
@@ -275,7 +275,9 @@ def build_boolean_milp(
 # Reading solutions back
 
 
-def _extract(model: TeamModel, L: BooleanLayout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def extract_plan(
+    model: TeamModel, L: BooleanLayout, x: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     P, T, k = L.n_places, L.n_transitions, L.k
     sig = x[L.sigma : L.x_traj].reshape(k, T)
     s = np.rint(sig)
@@ -293,15 +295,16 @@ def _extract(model: TeamModel, L: BooleanLayout, x: np.ndarray) -> tuple[np.ndar
     return markings, s
 
 
-def _completion(model: TeamModel, cf: ClauseForm, L: BooleanLayout, *, hard: bool = False):
+def completion(model: TeamModel, cf: ClauseForm, L: BooleanLayout, *, hard: bool = False):
     """Complete an LP point whose firing counts are integral: markings follow from them, and the
     indicator, congestion and auxiliary variables follow from the markings;
     :func:`~petriplan.solve.milp.solve` keeps it only if it is feasible.  ``hard``: the stage
-    model of :mod:`petriplan.planners.hard` (no congestion variable; a point where a robot enters
-    a region it never stops in has no consistent indicator and is refused)."""
+    model of :mod:`~petriplan.planners.boolean.hard` (no congestion variable; a
+    point where a robot enters a region it never stops in has no consistent indicator and is
+    refused)."""
     P, T, k = L.n_places, L.n_transitions, L.k
     V = model.V
-    cols = _clause_columns(model, cf, L)
+    cols = clause_columns(model, cf, L)
 
     def complete(x: np.ndarray) -> np.ndarray | None:
         sig = x[L.sigma : L.x_traj].reshape(k, T)

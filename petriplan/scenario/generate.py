@@ -6,7 +6,7 @@ import numpy as np
 import shapely
 from shapely.geometry import Polygon, box
 
-from petriplan.scenario import DecompositionOptions, Scenario
+from petriplan.scenario.planar import DecompositionOptions, Scenario
 
 __all__ = ["random_scenario", "random_free_points"]
 

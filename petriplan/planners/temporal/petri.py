@@ -2,23 +2,24 @@
 
 :func:`plan_ltl_petri` tries, in order (``method="auto"``):
 
-1. **stage MILPs along accepting runs of the automaton** (:mod:`petriplan.planners.ltl_stages`,
+1. **stage MILPs along accepting runs of the automaton** (:mod:`petriplan.planners.temporal.stages`,
    after Kloetzer & Mahulea, DEDS 2020): horizon-free, a few milliseconds each; sound, not
    complete, not proven optimal; soft collisions;
-2. **the quotient check**: the product search (:mod:`petriplan.planners.product`) on the quotient
+2. **the quotient check**: the product search (:mod:`~petriplan.planners.temporal.product`)
+   on the quotient
    net, whose places are the connected sets of cells of one letter (RMTool's reduced system).
    A robot moving inside a merged place keeps its letter, so the quotient has exactly the
    feasible missions of the full net (with soft collisions): "infeasible" there is a proof, and
    a quotient plan is walked out in the full net (sound, not optimal).  It is small when the
    regions are few, but it is a product: it grows with the team, and it is capped;
 3. **the net composed with the Büchi automaton** in one MILP over a horizon of k steps
-   (:mod:`petriplan.planners.ltl_milp`, after Hustiu, Mahulea, Kloetzer, Lesage, TAC 2024,
+   (:mod:`petriplan.planners.temporal.composed`, after Hustiu, Mahulea, Kloetzer, Lesage, TAC 2024,
    "Büchi included"): exact for its horizon and the only method for hard collisions.
 
-All three start from the mission prepared by :func:`~petriplan.planners.ltl_prepare.prepare`
+All three start from the mission prepared by :func:`~petriplan.planners.temporal.prepare.prepare`
 (the automaton pruned to what the team can show, horizon bounds, a structural proof of
 infeasibility).  This module holds the options, the driver and the quotient check (whose
-quotient net and realisation are in :mod:`petriplan.planners.ltl_common`).
+quotient net and realisation are in :mod:`petriplan.planners.temporal.common`).
 
 **Guarantees.**  Every method is sound: a plan decodes to robot runs whose word the automaton
 accepts (checked again before returning, and verified on the continuous trajectories by the
@@ -38,22 +39,21 @@ import time
 from dataclasses import dataclass, field, replace
 
 from petriplan.errors import InputError
-from petriplan.petri.runs import markings_of_runs
+from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.ltl_common import (
+from petriplan.planners.result import Attempt, PlanStatus
+from petriplan.planners.temporal.common import (
     LtlPlan,
     check_plan,
     cycle_fields,
-    firings_of_runs,
     quotient,
     realise_quotient,
 )
-from petriplan.planners.ltl_milp import METHOD, LtlLayout, build_ltl_milp, plan_composed
-from petriplan.planners.ltl_prepare import Prepared, prepare
-from petriplan.planners.ltl_prepare import replace_edges as replace_edges
-from petriplan.planners.ltl_stages import StageBudget, plan_stages
-from petriplan.planners.plan import Attempt, PlanStatus
-from petriplan.planners.product import ProductOptions, plan_product
+from petriplan.planners.temporal.composed import METHOD, LtlLayout, build_ltl_milp, plan_composed
+from petriplan.planners.temporal.prepare import Prepared, prepare
+from petriplan.planners.temporal.prepare import replace_edges as replace_edges
+from petriplan.planners.temporal.product import ProductOptions, plan_product
+from petriplan.planners.temporal.stages import StageBudget, plan_stages
 from petriplan.solve.milp import SolveOptions
 from petriplan.spec.automata import MAX_TABLE_PROPS, Automaton
 
@@ -125,7 +125,7 @@ def plan_ltl_petri(
     """Plan the team for the automaton ``aut`` on its Petri net.
 
     ``method="auto"`` (default): (1) stage MILPs along accepting runs of the automaton
-    (:mod:`petriplan.planners.ltl_stages`; soft collisions); (2) if none works, the quotient
+    (:mod:`petriplan.planners.temporal.stages`; soft collisions); (2) if none works, the quotient
     check: the product search on the quotient net (cells of one letter merged), which decides
     feasibility exactly: "infeasible" there is a proof, and with soft collisions its plan is
     realised in the full net; (3) the composed k-step MILP (hard collisions, or when the

@@ -14,7 +14,7 @@ maximum flows on the single-stage network with node capacity ``s`` (bisection), 
 bound on the number of stages.
 
 **Stage II (stages).**  With ``s`` stages, ``m_i = m_{i-1} + C sigma_i`` and
-``m_{i-1} + Post sigma_i <= 1`` (see :mod:`petriplan.planners.hard`) is a flow on the
+``m_{i-1} + Post sigma_i <= 1`` (see :mod:`petriplan.planners.boolean.hard`) is a flow on the
 *stage-expanded network*: per stage and cell a node pair ``in -> out`` of capacity 1 (the tokens
 present at the stage start plus those entering), move arcs ``u_out -> v_in`` within a stage and
 stop arcs ``v_out -> v_in`` of the next stage.  It is a network matrix (the paper's Theorem 4),
@@ -22,7 +22,7 @@ so its LP optimum is integral.  The number of stages starts at Stage I's bound a
 a maximum flow carries every robot (by the secant of the robots carried so far, at most doubling
 the distance from the bound, each flow carried over into the next network; then bisection: the
 fewest stages for which a plan exists), and the min-cost flow at that number is solved by
-:func:`~petriplan.planners.mincost.min_cost_flow` (``solver="network"``) or as the Petri-net LP
+:func:`~petriplan.solve.mincost.min_cost_flow` (``solver="network"``) or as the Petri-net LP
 by HiGHS (``solver="highs"``: the paper's formulation, integrality checked).  A move in stage
 ``i`` (0-based) costs ``4 w + floor(4 i / s)``: travelled distance first, then early stages.
 
@@ -45,13 +45,14 @@ Yu & LaValle 2013), and the min-cost flow at T the fewest moves for it.  A swap 
 where waiting costs none, so optimal flows have no swaps (any left by a non-optimal flow are
 replaced by waits: robots are anonymous).  Exact, but its network is T/s times larger.
 
-Every plan is retimed (:func:`~petriplan.planners.hard.retime`) unless asked not to, and checked
+Every plan is retimed (:func:`~petriplan.planners.boolean.hard.retime`) unless asked not to,
+and checked
 by :func:`~petriplan.petri.conflicts.check_runs` before it is returned.
 
 This module holds the planner: its options, the input checks, the final cells of overlapping
 clauses, the searches over the number of stages and the horizon, the solvers and the checks of
 the plan.  The networks themselves (and reading their flows back as moves) are built by
-:mod:`petriplan.planners.tapf_network`; its public names are re-exported here.
+:mod:`petriplan.planners.teams.network`; its public names are re-exported here.
 """
 
 from __future__ import annotations
@@ -66,24 +67,24 @@ import scipy.sparse as sp
 from petriplan.errors import InputError, InternalError
 from petriplan.petri.conflicts import check_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.hard import expand_stages, peak_memory_mb, retime
-from petriplan.planners.mincost import check_optimality, max_flow, max_flow_from, min_cost_flow
-from petriplan.planners.plan import Plan, PlanStatus
-from petriplan.planners.tapf_network import StageLayout as StageLayout  # re-exported
-from petriplan.planners.tapf_network import (
-    _anonymous,
-    _check_stage_rows,
-    _distance_bound,
-    _extend_flow,
-    _Goals,
-    _grouped,
-    _stage_fired,
-    _time_runs,
+from petriplan.planners.boolean.hard import expand_stages, peak_memory_mb, retime
+from petriplan.planners.result import Plan, PlanStatus
+from petriplan.planners.teams.network import (
+    Goals,
+    anonymous_goals,
+    check_stage_rows,
+    distance_bound,
+    extend_flow,
+    grouped_goals,
+    stage_fired,
     stage_lp,
     stage_network,
     time_network,
+    time_runs,
 )
+from petriplan.planners.teams.network import StageLayout as StageLayout  # re-exported
 from petriplan.solve.milp import MilpProblem, MilpStatus, SolveOptions, solve
+from petriplan.solve.mincost import check_optimality, max_flow, max_flow_from, min_cost_flow
 
 __all__ = ["TapfOptions", "plan_tapf", "stage_network", "stage_lp", "METHODS", "SOLVERS"]
 
@@ -248,17 +249,17 @@ def _disjoint(clauses: Sequence[np.ndarray], n_places: int) -> bool:
 
 def _max_flow_value(model, s, goals, node_capacity=1, warm=None):
     """Maximum flow through ``s`` stages; ``warm = (flow, s_old)`` with ``s_old < s`` starts
-    from a smaller network's flow carried over (:func:`_extend_flow`)."""
+    from a smaller network's flow carried over (:func:`extend_flow`)."""
     net, lay = stage_network(model, s, goals, node_capacity=node_capacity, tie_break=False)
     if warm is None:
         value, flow = max_flow(net, lay.source, lay.sink)
     else:
-        start = _extend_flow(model, warm[0], warm[1], s, goals)
+        start = extend_flow(model, warm[0], warm[1], s, goals)
         value, flow = max_flow_from(net, lay.source, lay.sink, start, model.n_robots)
     return value, flow, net, lay
 
 
-def _congestion_bound(model: TeamModel, goals: _Goals) -> tuple[int | None, int]:
+def _congestion_bound(model: TeamModel, goals: Goals) -> tuple[int | None, int]:
     """Stage I: the smallest integer cell capacity ``c`` for which all robots reach the goals in
     one stage (``ceil(s*)``), or ``None`` when no capacity suffices; and the max-flow count."""
     N = model.n_robots
@@ -341,7 +342,7 @@ def plan_tapf(
     """Plan the team of ``model`` to anonymous ``goals`` (one distinct cell a robot), or so that
     every goal clause (a cell set) holds a robot at the end, with hard collision avoidance.
 
-    Returns a :class:`~petriplan.planners.plan.Plan` whose ``runs`` (N, k+1) are synchronised
+    Returns a :class:`~petriplan.planners.result.Plan` whose ``runs`` (N, k+1) are synchronised
     unit steps (``markings`` and ``firings`` are left out: at thousands of robots they would be
     large and dense); ``method`` says what produced it and ``stats`` give the stages, the stage
     search, the solver, the moves, the makespan, the timings and the peak memory.  Raises
@@ -355,7 +356,7 @@ def plan_tapf(
     stats: dict = {"places": P, "transitions": T, "robots": N, "collisions": "hard"}
     stage_one_exact = True
     if goals is not None:
-        g = _anonymous(goals)
+        g = anonymous_goals(goals)
         stats["goals"] = "anonymous"
     else:
         stats["goals"] = "clauses"
@@ -369,7 +370,7 @@ def plan_tapf(
                     "tapf",
                     stats=stats,
                 )
-            g = _grouped(clauses, P, N)
+            g = grouped_goals(clauses, P, N)
             stats["clause_structure"] = "disjoint (network, totally unimodular)"
         else:
             stats["clause_structure"] = "overlapping (final cells chosen first)"
@@ -399,7 +400,7 @@ def plan_tapf(
                         mf = np.rint(x).astype(np.int64)
                         stage_one_exact = res.status == MilpStatus.OPTIMAL
             if mf is not None:
-                g = _anonymous(np.flatnonzero(mf > 0))
+                g = anonymous_goals(np.flatnonzero(mf > 0))
             else:  # the MILP ran out of its budget: solve a disjoint restriction instead
                 parts = _disjoint_restriction(clauses, P)
                 if parts is None or len(parts) > N:
@@ -412,7 +413,7 @@ def plan_tapf(
                         stats=stats,
                     )
                 stats["clause_structure"] += f"; MILP stopped ({why}): disjoint restriction"
-                g = _grouped(parts, P, N)
+                g = grouped_goals(parts, P, N)
                 stage_one_exact = False
     if options.method == "time-expanded":
         plan = _plan_time_expanded(model, g, options, stats, t_start, deadline)
@@ -536,7 +537,7 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
             stats["cost"] = float(res.objective)
             method = "tapf-stages/highs-lp"
         else:
-            fired = _stage_fired(model, maxflow, lay)
+            fired = stage_fired(model, maxflow, lay)
             status = PlanStatus.FEASIBLE
             method = "tapf-stages/max-flow"
     else:
@@ -550,15 +551,15 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
             "optimality_certified": certified,
         }
         if res.finished and res.value == N:
-            fired = _stage_fired(model, res.flow, lay)
+            fired = stage_fired(model, res.flow, lay)
             stats["cost"] = float(res.cost)
             stats["lp_integral"] = True  # an integral flow meeting the LP's certificate
             method = "tapf-stages/min-cost-flow"
         else:  # the deadline stopped it: the maximum flow is a plan, not a cheapest one
-            fired = _stage_fired(model, maxflow, lay)
+            fired = stage_fired(model, maxflow, lay)
             status = PlanStatus.FEASIBLE
             method = "tapf-stages/max-flow"
-    _check_stage_rows(model, fired, g)
+    check_stage_rows(model, fired, g)
     staged = expand_stages(model.src, model.dst, P, model.robot_places, fired)
     stats["synchronisations"] = int(sum(1 for m in staged.stage_moves if m))
     stats["dropped_firings"] = staged.dropped_firings
@@ -576,7 +577,7 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
 def _plan_time_expanded(model, g, options, stats, t_start, deadline) -> Plan:
     P, T, N = model.n_places, model.n_transitions, model.n_robots
     t0 = time.perf_counter()
-    low = _distance_bound(model, g)
+    low = distance_bound(model, g)
     per_step = 2 * P + T
     cap = options.max_stages or 4 * P
     cap = max(low, min(cap, options.max_arcs // per_step - 1))
@@ -636,7 +637,7 @@ def _plan_time_expanded(model, g, options, stats, t_start, deadline) -> Plan:
         stats["cost"] = float(res.cost)
     else:
         flow, status, method = found, PlanStatus.FEASIBLE, "tapf-time-expanded/max-flow"
-    runs = _time_runs(model, flow, hi)
+    runs = time_runs(model, flow, hi)
     stats["solve_seconds"] = time.perf_counter() - t_start
     opt = stats["horizon_search"]["makespan_optimal"]
     msg = (

@@ -1,13 +1,13 @@
 """The horizon-free relaxation of Boolean planning and its realisation as robot walks.
 
-``build_boolean_milp(model, cf, 1, aggregate=True)`` (:mod:`petriplan.planners.boolean_milp`)
+``build_boolean_milp(model, cf, 1, aggregate=True)`` (:mod:`petriplan.planners.boolean.milp`)
 is a relaxation valid for *every* horizon: sigma is the total firing count of a whole plan.
 Its optimum is a lower bound on the cost of any plan, and its infeasibility proves the mission
 infeasible at every horizon.  Often its optimal sigma already is a plan:
-:func:`_walk_plan` decomposes it into one walk per robot, dropping firings on cycles that no
+:func:`walk_plan` decomposes it into one walk per robot, dropping firings on cycles that no
 robot reaches (they only cost).  When the dropped cycles faked the visit of some region,
-:func:`_with_reachability` adds flow rows that tie the visit to fired transitions reachable
-from the robots' starts, and :func:`_solve_relaxation` solves again, until the walks carry
+:func:`with_reachability` adds flow rows that tie the visit to fired transitions reachable
+from the robots' starts, and :func:`solve_relaxation` solves again, until the walks carry
 the mission or no new region is faked.  Walks found this way meet the lower bound, so
 :func:`petriplan.planners.boolean.plan_boolean` returns them as optimal for every horizon.
 """
@@ -20,22 +20,13 @@ from dataclasses import replace
 import numpy as np
 import scipy.sparse as sp
 
+from petriplan.petri.runs import firings_of_runs
 from petriplan.petri.team import TeamModel
 from petriplan.solve.milp import MilpProblem, MilpStatus, solve
 from petriplan.spec.boolean import evaluate
 
 
-def _firings_of_runs(model: TeamModel, runs: np.ndarray) -> np.ndarray:
-    k = runs.shape[1] - 1
-    firings = np.zeros((k, model.n_transitions), dtype=np.int64)
-    for i in range(k):
-        moved = runs[:, i] != runs[:, i + 1]
-        for a, b in zip(runs[moved, i], runs[moved, i + 1], strict=True):
-            firings[i, model.transition(int(a), int(b))] += 1
-    return firings
-
-
-def _walk_plan(model, spec, sigma, k_fixed):
+def walk_plan(model, spec, sigma, k_fixed):
     """Robot walks that make every firing of ``sigma`` some robot can make (firings on empty
     cycles are dropped: they only cost), as ``(runs, markings, firings, faked)``; ``faked`` are
     the regions whose visit the dropped firings were needed for (the mission fails without
@@ -49,7 +40,7 @@ def _walk_plan(model, spec, sigma, k_fixed):
         return None
     runs = runs_from_walks(walks, k_fixed)
     markings = markings_of_runs(runs, model.n_places)
-    firings = _firings_of_runs(model, runs)
+    firings = firings_of_runs(model, runs)
     V = model.V.toarray().astype(bool)
     names = model.region_names
     visited = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
@@ -67,7 +58,7 @@ def _walk_plan(model, spec, sigma, k_fixed):
     return runs, markings, firings, faked, walks
 
 
-def _detour_plan(model, spec, walks, faked, forbidden, k_fixed):
+def detour_plan(model, spec, walks, faked, forbidden, k_fixed):
     """Walks repaired with detours: for every region of ``faked`` (whose visit only dropped
     cycles made), the robot whose walk passes nearest to one of its cells (through cells the
     mission does not forbid) goes there and comes back, so that no end changes.  Returns
@@ -118,10 +109,10 @@ def _detour_plan(model, spec, walks, faked, forbidden, k_fixed):
     ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
     if not evaluate(spec, visited, ended):
         return None
-    return runs, markings, _firings_of_runs(model, runs)
+    return runs, markings, firings_of_runs(model, runs)
 
 
-def _with_reachability(
+def with_reachability(
     model: TeamModel, problem: MilpProblem, layout, regions_wanted
 ) -> MilpProblem:
     """Add to the horizon-free relaxation, for every region g of ``regions_wanted`` (where no
@@ -193,11 +184,11 @@ def _with_reachability(
     )
 
 
-def _solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, forbidden):
+def solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, forbidden):
     """Solve the horizon-free relaxation and, with ``realise``, try to turn its optimum into
     robot walks.  Firings on cycles that no robot reaches only cost and are dropped; when the
     mission then fails, those cycles faked the visit of some regions, and the relaxation is
-    solved again with reachability flows for them (:func:`_with_reachability`), until the walks
+    solved again with reachability flows for them (:func:`with_reachability`), until the walks
     carry the mission or no new region is faked.  Returns ``(result, problem, plan or None)``."""
     t0 = time.perf_counter()
     budget = opts.time_limit_s
@@ -213,7 +204,7 @@ def _solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, 
         s = np.rint(sig)
         if np.abs(sig - s).max(initial=0.0) > 1e-7:
             break
-        attempt = _walk_plan(model, spec, s.astype(np.int64), k_fixed)
+        attempt = walk_plan(model, spec, s.astype(np.int64), k_fixed)
         if attempt is None:
             break
         runs, markings, firings, faked, walks = attempt
@@ -226,13 +217,13 @@ def _solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, 
         if not new:
             break
         flows |= new
-        problem = _with_reachability(model, base, layout, flows)
+        problem = with_reachability(model, base, layout, flows)
         left = None if budget is None else budget - (time.perf_counter() - t0)
         if left is not None and left <= 0:
             break
         res = solve(problem, replace(opts, time_limit_s=left))
     if plan is None and repair is not None:
-        plan = _detour_plan(model, spec, *repair, forbidden, k_fixed)
+        plan = detour_plan(model, spec, *repair, forbidden, k_fixed)
         if plan is not None and res.status == MilpStatus.OPTIMAL:
             res = replace(res, status=MilpStatus.FEASIBLE)  # a plan, no longer the optimum
     res = replace(res, solve_seconds=time.perf_counter() - t0)

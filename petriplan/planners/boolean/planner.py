@@ -1,9 +1,9 @@
 """Boolean-specification planning on the team Petri net (the seed's MILP, formulation (2)).
 
 :func:`plan_boolean` first solves the horizon-free relaxation
-(:mod:`petriplan.planners.boolean_relax`): a lower bound on every horizon, a fast
+(:mod:`petriplan.planners.boolean.relax`): a lower bound on every horizon, a fast
 infeasibility proof and, when its optimum can be realised as robot walks, the plan itself.
-Otherwise it searches the horizon k of the k-step MILP (:mod:`petriplan.planners.boolean_milp`,
+Otherwise it searches the horizon k of the k-step MILP (:mod:`petriplan.planners.boolean.milp`,
 whose docstring states the formulation).  The names of those two modules that other code uses
 are re-exported here.
 
@@ -34,22 +34,21 @@ from scipy.sparse.csgraph import connected_components, shortest_path
 from petriplan.errors import InputError
 from petriplan.petri.runs import token_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.boolean_milp import (  # noqa: F401 - re-exported
+from petriplan.planners.boolean.milp import (  # noqa: F401 - re-exported
     FORMULATIONS,
     BooleanLayout,
-    _clause_columns,
-    _completion,
-    _extract,
     build_boolean_milp,
+    clause_columns,
+    completion,
+    extract_plan,
     symmetric_costs,
 )
-from petriplan.planners.boolean_relax import (  # noqa: F401 - re-exported
-    _firings_of_runs,
-    _solve_relaxation,
-    _walk_plan,
-    _with_reachability,
+from petriplan.planners.boolean.relax import (  # noqa: F401 - re-exported
+    solve_relaxation,
+    walk_plan,
+    with_reachability,
 )
-from petriplan.planners.plan import Attempt, Plan, PlanStatus
+from petriplan.planners.result import Attempt, Plan, PlanStatus
 from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
 from petriplan.spec.boolean import Const, Final, Formula, Visit, atoms, format_formula
 from petriplan.spec.clauses import ClauseForm, simplify, to_clauses
@@ -222,7 +221,7 @@ def solve_at_horizon(model, cf, k, options, forbidden=None, deadline=None, budge
     ]
     if limits:
         solver = replace(solver, time_limit_s=max(min(limits), 1e-3))
-    return problem, layout, solve(problem, solver, _completion(model, cf, layout))
+    return problem, layout, solve(problem, solver, completion(model, cf, layout))
 
 
 def _walks_cost(model, options, firings) -> tuple[float, float, int]:
@@ -391,7 +390,7 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
             aggregate=True,
             walk_bound=walk_bound,
         )
-        return _solve_relaxation(
+        return solve_relaxation(
             model,
             cf,
             spec,
@@ -490,7 +489,7 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         return _finish_flow(model, cf, spec_text, options, fast, **flow_args)
     origin = None
     if incumbent is None:  # walks built directly, kept in case HiGHS finds nothing in time
-        from petriplan.planners.boolean_greedy import greedy_walks
+        from petriplan.planners.boolean.greedy import greedy_walks
 
         built = greedy_walks(model, spec, cf, forbidden, int(options.k) if schedule_fixed else None)
         if built is not None and built[0].shape[1] - 1 <= k_cap:
@@ -603,7 +602,7 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         return Plan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=tuple(attempts))
 
     k, problem, layout, res = best
-    markings, firings = _extract(model, layout, res.x)
+    markings, firings = extract_plan(model, layout, res.x)
     runs = token_runs(model, markings, firings)
     b = float(res.x[layout.b])
     stats = {

@@ -4,7 +4,7 @@
 (regions) that contain it; a team's letter at a marking is the union of its robots' letters.  In
 one step every robot stays or moves to an adjacent cell, and **at most one robot changes its
 letter** (enters or leaves a region the mission names).  The continuous motion of the step
-(:mod:`petriplan.ltl_pipeline`: every robot goes from the centroid of its cell through the
+(:mod:`petriplan.pipeline.temporal`: every robot goes from the centroid of its cell through the
 midpoint of the shared edge to the centroid of the next cell) then shows exactly two letters:
 the *crossing letter*, while the robot that changes is on the shared edge (it observes only the
 regions containing both cells), then the new marking's letter.  The word is the sequence of
@@ -25,8 +25,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from petriplan.errors import InputError, InternalError
+from petriplan.petri.runs import firings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.plan import Plan
+from petriplan.planners.result import Plan
 from petriplan.spec.automata import Automaton, accepts_lasso
 
 __all__ = [
@@ -36,7 +37,6 @@ __all__ = [
     "plan_word",
     "check_plan",
     "close_cycle",
-    "firings_of_runs",
     "cycle_fields",
     "Quotient",
     "quotient",
@@ -157,18 +157,6 @@ def check_plan(aut: Automaton, tl: TeamLetters, runs, cycle_runs=None) -> tuple[
     if not accepts_lasso(aut, word, cycle):
         raise InternalError("the planner's plan does not satisfy the mission on its own word")
     return word, cycle
-
-
-def firings_of_runs(model: TeamModel, runs: np.ndarray) -> np.ndarray:
-    """(k, T) firing counts of synchronised runs (N, k+1)."""
-    runs = np.asarray(runs)
-    k = runs.shape[1] - 1
-    out = np.zeros((k, model.n_transitions), dtype=np.int64)
-    for i in range(k):
-        moved = np.flatnonzero(runs[:, i] != runs[:, i + 1])
-        for r in moved:
-            out[i, model.transition(int(runs[r, i]), int(runs[r, i + 1]))] += 1
-    return out
 
 
 def cycle_fields(model: TeamModel, cycle_runs: np.ndarray, stats: dict) -> dict:

@@ -3,7 +3,7 @@ formula, a regular mission or a Büchi automaton.
 
 Like :mod:`petriplan.verify` it uses only the scenario's geometry and the trajectories, with the
 same predicates (a region is *observed* while some robot is in its interior shrunk by
-``1e-9`` x the workspace diameter; 3D: the drones' prisms, :mod:`petriplan.shapes3d`).
+``1e-9`` x the workspace diameter; 3D: the drones' prisms, :mod:`petriplan.scenario.shapes3d`).
 
 **The team's word.**  Each robot's trajectory is piecewise linear between its timed points
 ``[t, x, y(, z)]`` and the robot stays at its last point.  The instants where some robot
@@ -32,7 +32,7 @@ import shapely
 from shapely.geometry import LineString
 
 from petriplan.paths.timing import sample
-from petriplan.verify import REL_TOL, _Geometry2D, _Geometry3D
+from petriplan.verify.regions import REL_TOL, RegionGeometry2D, RegionGeometry3D, region_geometry
 
 __all__ = ["TemporalVerdict", "team_word", "verify_timed", "mission_holds", "observed_regions"]
 
@@ -66,7 +66,7 @@ def format_letter(letter: Sequence[str]) -> str:
 
 class _Regions2D:
     def __init__(self, scenario, tol):
-        self.geo = _Geometry2D(scenario, tol)
+        self.geo = RegionGeometry2D(scenario, tol)
         self.bounds = [inner.boundary for inner in self.geo.interiors]
 
     def crossings(self, a: np.ndarray, b: np.ndarray) -> list[float]:
@@ -101,7 +101,7 @@ class _Regions2D:
 
 class _Regions3D:
     def __init__(self, scenario, tol):
-        self.geo = _Geometry3D(scenario, tol)
+        self.geo = RegionGeometry3D(scenario, tol)
         self.tol = tol
         self.fps = []
         for r in self.geo.regions:
@@ -276,7 +276,7 @@ def verify_timed(
     robot) against the temporal mission ``spec`` (see :func:`mission_holds`)."""
     tol = REL_TOL * scenario.scale
     dim = getattr(scenario, "dim", 2)
-    geo = _Geometry3D(scenario, tol) if dim == 3 else _Geometry2D(scenario, tol)
+    geo = region_geometry(scenario, tol)
     problems: list[str] = []
     text = str(getattr(spec, "text", None) or getattr(spec, "source", None) or spec)
     if hasattr(spec, "normalized") and spec.normalized:

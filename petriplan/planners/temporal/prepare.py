@@ -1,20 +1,20 @@
 """The analysis of an LTL mission against a team, shared by the Petri-net LTL planner's methods.
 
 :func:`prepare` reads the automaton with the letters the team can show
-(:mod:`petriplan.planners.ltl_common`) and returns a :class:`Prepared` mission:
+(:mod:`petriplan.planners.temporal.common`) and returns a :class:`Prepared` mission:
 
 * the automaton **pruned** to what the team can realise: the edge-cubes no achievable letter
   satisfies are dropped, and so are the cells no accepting run can enter (a robot there makes
   every remaining edge false), until nothing changes;
 * its edge-cubes, the stay guards of its states (:func:`~petriplan.spec.automata.stay_guards`),
   the states after the initial marking's letter;
-* the **horizon bounds** of the composed MILP (:mod:`petriplan.planners.ltl_milp`): a lower
+* the **horizon bounds** of the composed MILP (:mod:`petriplan.planners.temporal.composed`): a lower
   bound from the hop distances to the regions the automaton must see, and the automatic cap;
 * a **structural proof** of infeasibility when the pruned automaton has no accepting run over
   the letters the team can show (``Prepared.proof``).
 
-The stage MILPs (:mod:`petriplan.planners.ltl_stages`), the quotient check and the composed
-MILP all start from it (:func:`petriplan.planners.ltl_petri.plan_ltl_petri`).
+The stage MILPs (:mod:`petriplan.planners.temporal.stages`), the quotient check and the composed
+MILP all start from it (:func:`petriplan.planners.temporal.petri.plan_ltl_petri`).
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ from scipy.sparse.csgraph import shortest_path
 
 from petriplan.errors import InputError
 from petriplan.petri.team import TeamModel
-from petriplan.planners.ltl_common import TeamLetters, team_letters
+from petriplan.planners.temporal.common import TeamLetters, team_letters
 from petriplan.spec.automata import (
     MAX_TABLE_PROPS,
     Automaton,

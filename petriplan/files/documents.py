@@ -26,10 +26,8 @@ import os
 import re
 from typing import Any, Literal
 
-import numpy as np
-
 from petriplan.errors import InputError
-from petriplan.io.text import read_text
+from petriplan.files.text import read_text
 
 __all__ = [
     "Lines",
@@ -323,6 +321,8 @@ def _json_depth_check(text: str, source: str, error: type[InputError]) -> None:
     Strings are blanked first; JSON strings hold no raw newline, so line numbers survive."""
     if text.count("[") + text.count("{") <= MAX_DEPTH:
         return
+    import numpy as np  # only for deep JSON: reading a small file stays free of numpy
+
     bare = _JSON_STRING.sub('""', text).encode("utf-8")
     base = 0
     chunk = 1 << 22

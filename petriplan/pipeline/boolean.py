@@ -20,7 +20,7 @@ from petriplan.paths.optimize import check_objective, smooth_trajectories
 from petriplan.paths.trajectories import Trajectory
 from petriplan.petri.team import TeamModel, team_model
 from petriplan.planners.boolean import BooleanOptions, plan_boolean
-from petriplan.planners.plan import Plan
+from petriplan.planners.result import Plan
 from petriplan.scenario import Scenario
 from petriplan.spec.boolean import Formula, Not, format_formula
 from petriplan.verify import Verdict, verify_paths
@@ -247,7 +247,7 @@ def plan_mission(
     waypoint objective (:mod:`petriplan.paths.optimize`: ``midpoint``, ``l1``, ``l2sq``,
     ``linf`` or ``euclid``), applied before verification; every waypoint keeps its plan step.
     ``collisions="hard"`` plans with at most one robot per cell at every step and no swaps
-    (:func:`petriplan.planners.hard.plan_boolean_hard`, options ``hard_options``); ``"soft"``
+    (:func:`~petriplan.planners.boolean.plan_boolean_hard`, options ``hard_options``); ``"soft"``
     is the seed's congestion term (``options``).
     """
     check_objective(smooth)
@@ -266,7 +266,7 @@ def plan_mission(
     model = team_model(dec, scenario.robots, source=scenario.source)
     t2 = time.perf_counter()
     if collisions == "hard":
-        from petriplan.planners.hard import HardOptions, plan_boolean_hard
+        from petriplan.planners.boolean.hard import HardOptions, plan_boolean_hard
 
         if hard_options is None:
             solver = options.solver if options is not None else None

@@ -1,7 +1,7 @@
 """Min-cost flow on sparse networks: primal-dual successive shortest paths, compiled with numba.
 
 The stage-expanded and time-expanded networks of the team Petri net (see
-:mod:`petriplan.planners.tapf`) have network constraint matrices, so their LP relaxation is
+:mod:`petriplan.planners.teams.tapf`) have network constraint matrices, so their LP relaxation is
 integral (total unimodularity) and a combinatorial algorithm finds the same optimum with integer
 arithmetic, far faster than a general LP solver on these sizes (hundreds of thousands of arcs).
 

@@ -5,7 +5,7 @@ scipy.sparse graph algorithms (RMTool's ``rmt_path_planning_ltl_trsys``, LOMAP, 
    places and transitions of the team net); a robot stays or moves to an adjacent cell.
 2. **The team product** is their synchronous product: a team state gives every robot a cell, a
    team move moves every robot at once, with at most one robot changing its letter (see
-   :mod:`petriplan.planners.ltl_common`).  Identical robots are interchangeable: the
+   :mod:`petriplan.planners.temporal.common`).  Identical robots are interchangeable: the
    observation, the cost and the moves of a team state do not change when robots are
    permuted, so with ``symmetric=True`` (default) team states are *multisets* of cells
    (sorted tuples).  This reduction is sound and complete for identical robots, which is every
@@ -41,17 +41,16 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components, dijkstra
 
 from petriplan.errors import InputError, InternalError
-from petriplan.petri.runs import markings_of_runs
+from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.ltl_common import (
+from petriplan.planners.result import PlanStatus
+from petriplan.planners.temporal.common import (
     LtlPlan,
     TeamLetters,
     check_plan,
     cycle_fields,
-    firings_of_runs,
     team_letters,
 )
-from petriplan.planners.plan import PlanStatus
 from petriplan.spec.automata import Automaton, stay_states, step
 
 __all__ = ["ProductOptions", "plan_product", "METHOD"]
@@ -372,7 +371,7 @@ def _reduced(prev: int, x: int, y: int) -> tuple[int, ...]:
 
 def plan_product(model: TeamModel, aut: Automaton, options: ProductOptions | None = None):
     """The cheapest plan for ``aut`` by product search (see the module docstring); returns an
-    :class:`~petriplan.planners.ltl_common.LtlPlan`."""
+    :class:`~petriplan.planners.temporal.common.LtlPlan`."""
     options = options or ProductOptions()
     t0 = time.perf_counter()
     tl = team_letters(model, aut)
