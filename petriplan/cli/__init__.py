@@ -28,6 +28,7 @@ import signal
 import sys
 from collections.abc import Iterator, Sequence
 
+from petriplan.cli.flags import error_text, flag_wording
 from petriplan.errors import EnvironmentFault, InputError, OptionalDependencyError, PetriplanError
 
 EXIT_OK = 0
@@ -111,13 +112,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         with _sigterm_as_interrupt():
             return int(args.func(args))
     except InputError as exc:
-        print(f"petriplan: error: {exc}", file=sys.stderr)
+        print(f"petriplan: error: {error_text(exc)}", file=sys.stderr)
         return EXIT_INPUT
     except OptionalDependencyError as exc:
-        print(f"petriplan: error: {exc}", file=sys.stderr)
+        print(f"petriplan: error: {flag_wording(str(exc))}", file=sys.stderr)
         return EXIT_INPUT
     except EnvironmentFault as exc:
-        print(f"petriplan: error: {exc}", file=sys.stderr)
+        print(f"petriplan: error: {flag_wording(str(exc))}", file=sys.stderr)
         return EXIT_ENVIRONMENT
     except Terminated:
         print("petriplan: terminated", file=sys.stderr)

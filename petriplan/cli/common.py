@@ -11,6 +11,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from petriplan.cli.flags import flag_wording
 from petriplan.errors import InputError
 
 __all__ = ["positive_float", "positive_int", "nonnegative_float", "check_output_path", "Printer"]
@@ -161,7 +162,7 @@ class Printer:
         if self.quiet:
             return
         for line in lines:
-            print(line, file=self.stream)
+            print(flag_wording(line), file=self.stream)
 
     def warn(self, message: str) -> None:
-        print(f"petriplan: warning: {message}", file=sys.stderr)
+        print(f"petriplan: warning: {flag_wording(message)}", file=sys.stderr)

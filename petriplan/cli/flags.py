@@ -1,0 +1,75 @@
+"""The only place that knows how the library's option names are spelled on the command line.
+
+Library code names an option by its keyword or field, between backquotes, in messages
+(``"raise `time_limit` or fix `k`"``) and as the ``field`` of an :class:`InputError`
+(``field="collisions"``); the command line shows the flag instead (``--time-limit``,
+``--collisions``).  :func:`flag_wording` does the translation for every line the CLI prints
+(:class:`~petriplan.cli.common.Printer`) and for every error it reports (:func:`error_text`).
+A backquoted name that is not an option here is printed without its backquotes.
+"""
+
+from __future__ import annotations
+
+import re
+
+from petriplan.errors import InputError
+
+__all__ = ["FLAGS", "error_text", "flag_wording"]
+
+#: library option name -> command-line flag
+FLAGS: dict[str, str] = {
+    "buchi": "--buchi",
+    "cell_size": "--cell-size",
+    "clauses": "--clauses",
+    "collisions": "--collisions",
+    "decomposition": "--decomposition",
+    "formulation": "--formulation",
+    "k": "--k",
+    "k_max": "--k-max",
+    "lam": "--lambda",
+    "ltl": "--ltl",
+    "max_cells": "--max-cells",
+    "max_duration_s": "--max-duration",
+    "max_states": "--max-states",
+    "max_variables": "--max-variables",
+    "method": "--method",
+    "mip_gap": "--mip-gap",
+    "mu": "--mu",
+    "planner": "--planner",
+    "radius": "--radius",
+    "regex": "--regex",
+    "seed": "--seed",
+    "smooth": "--smooth",
+    "solver": "--solver",
+    "spec": "--spec",
+    "speed": "--speed",
+    "stages": "--stages",
+    "start": "--from",
+    "goal": "--to",
+    "threads": "--threads",
+    "time_limit": "--time-limit",
+    "uri": "--uri",
+}
+
+_QUOTED = re.compile(r"`([A-Za-z_][A-Za-z0-9_.]*)`")
+
+
+def flag_wording(text: str) -> str:
+    """``text`` with every backquoted option name replaced by its flag."""
+    return _QUOTED.sub(lambda m: FLAGS.get(m.group(1), m.group(1)), text)
+
+
+def error_text(exc: InputError) -> str:
+    """An input error as the command line reports it: its field shown as the flag when the
+    field is an option (and no file is named), its message in flag wording."""
+    field = exc.field
+    if field is not None and exc.source is None and field in FLAGS:
+        field = FLAGS[field]
+    where = []
+    if exc.source:
+        where.append(f"{exc.source}:{exc.line}" if exc.line else str(exc.source))
+    if field:
+        where.append(f"field '{field}'")
+    prefix = ": ".join(where)
+    message = flag_wording(exc.message)
+    return f"{prefix}: {message}" if prefix else message

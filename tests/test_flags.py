@@ -1,0 +1,36 @@
+"""The library names options, the command line names flags (cli/flags.py)."""
+
+from __future__ import annotations
+
+from petriplan.cli.flags import FLAGS, error_text, flag_wording
+from petriplan.errors import InputError, ScenarioError
+
+
+def test_backquoted_options_become_flags():
+    assert flag_wording("raise `time_limit` or fix `k`") == "raise --time-limit or fix --k"
+    assert flag_wording("`k_max` and `lam`") == "--k-max and --lambda"
+    # a backquoted name that is not an option loses its backquotes only
+    assert flag_wording("the field `regions.Y1`") == "the field regions.Y1"
+    assert flag_wording("no options here: k = 3") == "no options here: k = 3"
+
+
+def test_an_option_field_is_shown_as_its_flag():
+    assert error_text(InputError("unknown mode 'x'", field="collisions")) == (
+        "field '--collisions': unknown mode 'x'"
+    )
+    # a field inside a file stays the file's field
+    err = ScenarioError("not a number", source="s.yaml", field="spec", line=3)
+    assert error_text(err) == "s.yaml:3: field 'spec': not a number"
+
+
+def test_flags_are_flags_of_the_parser():
+    from petriplan.cli import build_parser
+
+    parser = build_parser()
+    known = set()
+    for action in parser._subparsers._group_actions:  # the subcommands
+        for sub in action.choices.values():
+            for a in sub._actions:
+                known.update(a.option_strings)
+    missing = sorted(f for f in FLAGS.values() if f not in known)
+    assert not missing, missing
