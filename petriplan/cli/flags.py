@@ -60,16 +60,10 @@ def flag_wording(text: str) -> str:
 
 
 def error_text(exc: InputError) -> str:
-    """An input error as the command line reports it: its field shown as the flag when the
-    field is an option (and no file is named), its message in flag wording."""
-    field = exc.field
-    if field is not None and exc.source is None and field in FLAGS:
-        field = FLAGS[field]
-    where = []
-    if exc.source:
-        where.append(f"{exc.source}:{exc.line}" if exc.line else str(exc.source))
-    if field:
-        where.append(f"field '{field}'")
-    prefix = ": ".join(where)
-    message = flag_wording(exc.message)
-    return f"{prefix}: {message}" if prefix else message
+    """An input error as the command line reports it (its ``str``, which subclasses extend with
+    a column or a line): its field shown as the flag when the field is an option and no file is
+    named, its message in flag wording."""
+    text = str(exc)
+    if exc.field in FLAGS and not exc.source:
+        text = text.replace(f"field '{exc.field}'", f"field '{FLAGS[exc.field]}'", 1)
+    return flag_wording(text)
