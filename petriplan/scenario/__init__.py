@@ -2,21 +2,22 @@
 
 2D scenarios (:class:`Scenario`, :mod:`~petriplan.scenario.planar`) and 3D ones
 (:class:`Scenario3D`, prisms of :mod:`~petriplan.scenario.shapes3d`,
-:mod:`~petriplan.scenario.spatial`) are read by one :func:`load_scenario`, validated field by
-field; :func:`random_scenario` draws random 2D ones for tests and benchmarks.
+:mod:`~petriplan.scenario.spatial`) share :mod:`~petriplan.scenario.common` and are read by one
+:func:`load_scenario` (:mod:`~petriplan.scenario.load`), validated field by field;
+:func:`random_scenario` draws random 2D ones for tests and benchmarks.
 """
 
-from petriplan.scenario.generate import random_free_points, random_scenario
-from petriplan.scenario.planar import (
+from petriplan.scenario.common import (
     DECOMPOSITION_METHODS,
     MAX_COORDINATE,
     START_EDGE_BAND,
+    DecompositionMethod,
     DecompositionOptions,
-    Scenario,
     ScenarioBase,
-    load_scenario,
-    scenario_from_dict,
 )
+from petriplan.scenario.generate import random_free_points, random_scenario
+from petriplan.scenario.load import AnyScenario, load_scenario, scenario_from_dict
+from petriplan.scenario.planar import Scenario
 from petriplan.scenario.shapes3d import Prism, prism_box
 from petriplan.scenario.spatial import CRAZYFLIE_RADIUS_M, DEFAULT_MARGIN_M, Scenario3D
 
@@ -26,6 +27,8 @@ __all__ = [
     "DEFAULT_MARGIN_M",
     "MAX_COORDINATE",
     "START_EDGE_BAND",
+    "AnyScenario",
+    "DecompositionMethod",
     "DecompositionOptions",
     "Prism",
     "Scenario",

@@ -6,7 +6,8 @@ import numpy as np
 import shapely
 from shapely.geometry import Polygon, box
 
-from petriplan.scenario.planar import DecompositionOptions, Scenario
+from petriplan.scenario.common import DecompositionOptions
+from petriplan.scenario.planar import Scenario
 
 __all__ = ["random_scenario", "random_free_points"]
 

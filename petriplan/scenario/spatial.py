@@ -22,6 +22,7 @@ to the margin and still be judged collision-free.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -29,9 +30,10 @@ from typing import Any
 
 import numpy as np
 
-from petriplan.scenario.planar import (
+from petriplan.scenario.common import (
     START_EDGE_BAND,
     TOP_KEYS,
+    Checker,
     DecompositionOptions,
     ScenarioBase,
     describe,
@@ -49,6 +51,26 @@ _TOP_KEYS_3D = (*TOP_KEYS, "margin")
 
 @dataclass(frozen=True, eq=False)
 class Scenario3D(ScenarioBase):
+    """A validated 3D planning problem for drones; shapes are vertical prisms.
+
+    Attributes
+    ----------
+    workspace
+        The workspace box.
+    obstacles
+        Obstacle prisms, inside the workspace.
+    region_names, region_prisms
+        The named regions of interest, in the file's order.
+    robots
+        Start positions, ``(N, 3)``, read-only.
+    spec, decomposition, warnings
+        As in :class:`~petriplan.scenario.Scenario`.
+    robot_radius
+        The drones' radius (m): verification keeps it from every obstacle and wall.
+    margin
+        Planning keeps ``robot_radius + margin`` (:attr:`clearance`).
+    """
+
     name: str
     workspace: Prism
     obstacles: tuple[Prism, ...]
@@ -66,6 +88,7 @@ class Scenario3D(ScenarioBase):
 
     @cached_property
     def scale(self) -> float:
+        """The workspace diameter: the length unit that tolerances are relative to."""
         return diameter(self.workspace.bounds)
 
     @property
@@ -88,7 +111,7 @@ class Scenario3D(ScenarioBase):
         return ok
 
 
-def _prism(chk, value: Any, fld: str) -> Prism:
+def _prism(chk: Checker, value: Any, fld: str) -> Prism:
     if not isinstance(value, Mapping):
         raise chk.error(
             fld,
@@ -127,8 +150,15 @@ def _inside(inner: Prism, outer: Prism, tol: float) -> bool:
     )
 
 
-def scenario3d_from_dict(data: Mapping, chk, name: str) -> Scenario3D:
-    """Validate the 3D form (called by :func:`petriplan.scenario.scenario_from_dict`)."""
+def scenario3d_from_dict(data: Mapping[str, Any], chk: Checker, name: str) -> Scenario3D:
+    """Validate the 3D form of a scenario document (called by
+    :func:`petriplan.scenario.scenario_from_dict`, which checked the top level and ``name``).
+
+    Raises
+    ------
+    ScenarioError
+        For the first field that is wrong, with its line.
+    """
     chk.keys(data, _TOP_KEYS_3D, "")
     raw = data["workspace"]
     nums = [chk.number(v, f"workspace[{i}]") for i, v in enumerate(raw)]
@@ -139,40 +169,9 @@ def scenario3d_from_dict(data: Mapping, chk, name: str) -> Scenario3D:
 
     radius = chk.optional_nonnegative(data, "robot_radius", CRAZYFLIE_RADIUS_M)
     margin = chk.optional_nonnegative(data, "margin", DEFAULT_MARGIN_M)
-
-    obs_raw = data.get("obstacles") or []
-    if not isinstance(obs_raw, list | tuple):
-        raise chk.error("obstacles", f"expected a list, found {describe(obs_raw)}")
-    obstacles = []
-    for i, o in enumerate(obs_raw):
-        pr = _prism(chk, o, f"obstacles[{i}]")
-        if not _inside(pr, workspace, tol):
-            raise chk.error(f"obstacles[{i}]", "the obstacle is not inside the workspace")
-        obstacles.append(pr)
-
-    reg_raw = data.get("regions") or {}
-    if not isinstance(reg_raw, Mapping):
-        raise chk.error(
-            "regions", f"expected a mapping of names to shapes, found {describe(reg_raw)}"
-        )
-    names, prisms = [], []
-    for key, value in reg_raw.items():
-        rname = chk.region_name(key)
-        pr = _prism(chk, value, f"regions.{rname}")
-        if not _inside(pr, workspace, tol):
-            raise chk.error(f"regions.{rname}", "the region is not inside the workspace")
-        names.append(rname)
-        prisms.append(pr)
-
-    rob_raw = data["robots"]
-    if not isinstance(rob_raw, list | tuple):
-        raise chk.error(
-            "robots", f"expected a list of start points [x, y, z], found {describe(rob_raw)}"
-        )
-    if len(rob_raw) == 0:
-        raise chk.error("robots", "the team is empty: give at least one start [x, y, z]")
-    robots = np.array([chk.point(r, f"robots[{i}]", dim=3) for i, r in enumerate(rob_raw)])
-    robots.setflags(write=False)
+    obstacles = _obstacles(chk, data.get("obstacles") or [], workspace, tol)
+    names, prisms = _regions(chk, data.get("regions") or {}, workspace, tol)
+    robots = _robots(chk, data["robots"])
 
     scen = Scenario3D(
         name=name,
@@ -187,7 +186,56 @@ def scenario3d_from_dict(data: Mapping, chk, name: str) -> Scenario3D:
         robot_radius=radius,
         margin=margin,
     )
-    inside_ws = workspace.covers_points(robots, tol)
+    _check_starts(chk, scen, tol)
+    ws_plan, _ = scen.inflated(scen.clearance)
+    if ws_plan.is_empty:  # pragma: no cover - a start inside it was checked above
+        raise chk.error("robot_radius", "robot_radius + margin leaves no room in the workspace")
+    return dataclasses.replace(scen, spec=chk.spec(data.get("spec"), names))
+
+
+def _obstacles(chk: Checker, raw: Any, workspace: Prism, tol: float) -> list[Prism]:
+    if not isinstance(raw, list | tuple):
+        raise chk.error("obstacles", f"expected a list, found {describe(raw)}")
+    obstacles = []
+    for i, o in enumerate(raw):
+        pr = _prism(chk, o, f"obstacles[{i}]")
+        if not _inside(pr, workspace, tol):
+            raise chk.error(f"obstacles[{i}]", "the obstacle is not inside the workspace")
+        obstacles.append(pr)
+    return obstacles
+
+
+def _regions(chk: Checker, raw: Any, workspace: Prism, tol: float) -> tuple[list[str], list[Prism]]:
+    if not isinstance(raw, Mapping):
+        raise chk.error("regions", f"expected a mapping of names to shapes, found {describe(raw)}")
+    names: list[str] = []
+    prisms: list[Prism] = []
+    for key, value in raw.items():
+        rname = chk.region_name(key)
+        pr = _prism(chk, value, f"regions.{rname}")
+        if not _inside(pr, workspace, tol):
+            raise chk.error(f"regions.{rname}", "the region is not inside the workspace")
+        names.append(rname)
+        prisms.append(pr)
+    return names, prisms
+
+
+def _robots(chk: Checker, raw: Any) -> np.ndarray:
+    if not isinstance(raw, list | tuple):
+        raise chk.error(
+            "robots", f"expected a list of start points [x, y, z], found {describe(raw)}"
+        )
+    if len(raw) == 0:
+        raise chk.error("robots", "the team is empty: give at least one start [x, y, z]")
+    robots = np.array([chk.point(r, f"robots[{i}]", dim=3) for i, r in enumerate(raw)])
+    robots.setflags(write=False)
+    return robots
+
+
+def _check_starts(chk: Checker, scen: Scenario3D, tol: float) -> None:
+    """Every start keeps the planning clearance and lies off the regions' boundaries."""
+    robots = scen.robots
+    inside_ws = scen.workspace.covers_points(robots, tol)
     clear = scen.in_free_space(robots, scen.clearance, tol)
     for i in np.flatnonzero(~clear):
         x, y, z = robots[i]
@@ -201,27 +249,8 @@ def scenario3d_from_dict(data: Mapping, chk, name: str) -> Scenario3D:
                 "or an obstacle"
             )
         raise chk.error(f"robots[{i}]", f"the start ({x:g}, {y:g}, {z:g}) {what}")
-    band = START_EDGE_BAND * diameter(workspace.bounds)
-    for rname, pr in zip(names, prisms, strict=True):
+    band = START_EDGE_BAND * diameter(scen.workspace.bounds)
+    for rname, pr in zip(scen.region_names, scen.region_prisms, strict=True):
         on_edge = pr.covers_points(robots, band) & ~pr.contains_points(robots, band)
         for i in np.flatnonzero(on_edge):
             raise chk.error(f"robots[{i}]", on_boundary(robots[i], rname))
-    warnings = []
-    ws_plan, _ = scen.inflated(scen.clearance)
-    if ws_plan.is_empty:  # pragma: no cover - a start inside it was checked above
-        raise chk.error("robot_radius", "robot_radius + margin leaves no room in the workspace")
-    spec = chk.spec(data.get("spec"), names)
-    return Scenario3D(
-        name=scen.name,
-        workspace=workspace,
-        obstacles=scen.obstacles,
-        region_names=scen.region_names,
-        region_prisms=scen.region_prisms,
-        robots=robots,
-        spec=spec,
-        decomposition=scen.decomposition,
-        source=scen.source,
-        warnings=tuple(warnings),
-        robot_radius=radius,
-        margin=margin,
-    )
