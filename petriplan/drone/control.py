@@ -458,6 +458,175 @@ def _reinitialize(mask, mem, px, py, pz, roll, pitch, yaw):
 
 
 @jitable
+def _yaw_setpoint(yaw, mem, prm, sp):
+    """Integrate the yaw setpoint (yaw-rate modes, with the ``yawMaxDelta`` lead limit) or
+    take it from the setpoint (absolute modes) into ``mem[C_ATT_DES_YAW]``."""
+    yaw_vel = sp[S_MODE_YAW] == MODE_VELOCITY
+    yaw_abs = (sp[S_MODE_YAW] == MODE_ABS) | (sp[S_MODE_QUAT] == MODE_ABS)
+    yd = cap_angle(mem[C_ATT_DES_YAW] + sp[S_RATE_YAW] * ATT_DT_S)
+    ymd = prm[P_YAW_MAX_DELTA]
+    delta = cap_angle(yd - yaw)
+    yd = select((ymd != 0.0) & (delta > ymd), yaw + ymd, yd)
+    yd = select((ymd != 0.0) & (delta < -ymd), yaw - ymd, yd)
+    yd = select(yaw_vel, yd, select(yaw_abs, sp[S_YAW], mem[C_ATT_DES_YAW]))
+    mem[C_ATT_DES_YAW] = cap_angle(yd)
+
+
+@jitable
+def _velocity_setpoint(px, py, pz, cy, sy, mem, prm, sp, fc):
+    """The position PIDs (yaw-aligned body x/y, world z) where the axis is absolute, else
+    the setpoint's velocity; returns the velocity setpoint ``(body x, body y, z)``."""
+    x_abs = sp[S_MODE_X] == MODE_ABS
+    y_abs = sp[S_MODE_Y] == MODE_ABS
+    z_abs = sp[S_MODE_Z] == MODE_ABS
+    body = sp[S_VEL_BODY] != 0.0
+    out_x = _pid_pos(
+        sp[S_POS_X] * cy + sp[S_POS_Y] * sy,
+        px * cy + py * sy,
+        mem,
+        C_POSPID,
+        prm,
+        P_POS,
+        prm[P_X_VEL_MAX] * _VEL_MAX_OVERHEAD,
+        x_abs,
+        fc,
+    )
+    out_y = _pid_pos(
+        -sp[S_POS_X] * sy + sp[S_POS_Y] * cy,
+        -px * sy + py * cy,
+        mem,
+        C_POSPID + 4,
+        prm,
+        P_POS + 4,
+        prm[P_Y_VEL_MAX] * _VEL_MAX_OVERHEAD,
+        y_abs,
+        fc,
+    )
+    out_z = _pid_pos(
+        sp[S_POS_Z],
+        pz,
+        mem,
+        C_POSPID + 8,
+        prm,
+        P_POS + 8,
+        np.maximum(prm[P_Z_VEL_MAX], 0.5) * _VEL_MAX_OVERHEAD,
+        z_abs,
+        fc,
+    )
+    gvx = sp[S_VEL_X]
+    gvy = sp[S_VEL_Y]
+    svx = select(x_abs, out_x, select(body, gvx, gvx * cy + gvy * sy))
+    svy = select(y_abs, out_y, select(body, gvy, gvy * cy - gvx * sy))
+    svz = select(z_abs, out_z, sp[S_VEL_Z])
+    return svx, svy, svz
+
+
+@jitable
+def _velocity_stage(svx, svy, svz, vx, vy, vz, cy, sy, mem, prm, fc):
+    """The velocity PIDs: desired roll/pitch [deg] and the actuator thrust, into ``mem``."""
+    pitch_des = -_pid_pos(
+        svx,
+        vx * cy + vy * sy,
+        mem,
+        C_POSPID + 12,
+        prm,
+        P_VEL,
+        prm[P_P_LIMIT] * _RP_LIMIT_OVERHEAD,
+        True,
+        fc,
+    )
+    roll_des = -_pid_pos(
+        svy,
+        -vx * sy + vy * cy,
+        mem,
+        C_POSPID + 16,
+        prm,
+        P_VEL + 4,
+        prm[P_R_LIMIT] * _RP_LIMIT_OVERHEAD,
+        True,
+        fc,
+    )
+    mem[C_ATT_DES_ROLL] = _clip(roll_des, prm[P_R_LIMIT])
+    mem[C_ATT_DES_PITCH] = _clip(pitch_des, prm[P_P_LIMIT])
+    raw = _pid_pos(svz, vz, mem, C_POSPID + 20, prm, P_VEL + 8, _VZ_OUTPUT_LIMIT, True, fc)
+    thrust = np.maximum(raw * 1000.0 + prm[P_THRUST_BASE], prm[P_THRUST_MIN])
+    mem[C_ACT_THRUST] = np.minimum(np.maximum(thrust, 0.0), float(PWM_MAX))
+
+
+@jitable
+def _position_stage(px, py, pz, vx, vy, vz, yaw, mem, prm, sp, fc):
+    """The 100 Hz position and velocity loops."""
+    cy = np.cos(np.radians(yaw))
+    sy = np.sin(np.radians(yaw))
+    svx, svy, svz = _velocity_setpoint(px, py, pz, cy, sy, mem, prm, sp, fc)
+    _velocity_stage(svx, svy, svz, vx, vy, vz, cy, sy, mem, prm, fc)
+
+
+@jitable
+def _attitude_stage(roll, pitch, yaw, gx, gy, gz, mem, prm, sp):
+    """The 500 Hz attitude and rate loops (manual thrust/roll/pitch where the setpoint
+    disables an axis); the int16 rate outputs go to ``mem[C_OUT_*]``."""
+    mem[C_ACT_THRUST] = select(sp[S_MODE_Z] == MODE_DISABLE, sp[S_THRUST], mem[C_ACT_THRUST])
+    manual_xy = (sp[S_MODE_X] == MODE_DISABLE) | (sp[S_MODE_Y] == MODE_DISABLE)
+    mem[C_ATT_DES_ROLL] = select(manual_xy, sp[S_ROLL], mem[C_ATT_DES_ROLL])
+    mem[C_ATT_DES_PITCH] = select(manual_xy, sp[S_PITCH], mem[C_ATT_DES_PITCH])
+    rr = _pid_att(
+        mem[C_ATT_DES_ROLL], roll, mem, C_ATTPID, prm, P_ATT, prm[P_ATT_ILIM], ATT_DT_S, False
+    )
+    pr = _pid_att(
+        mem[C_ATT_DES_PITCH],
+        pitch,
+        mem,
+        C_ATTPID + 2,
+        prm,
+        P_ATT + 4,
+        prm[P_ATT_ILIM + 1],
+        ATT_DT_S,
+        False,
+    )
+    yr = _pid_att(
+        mem[C_ATT_DES_YAW],
+        yaw,
+        mem,
+        C_ATTPID + 4,
+        prm,
+        P_ATT + 8,
+        prm[P_ATT_ILIM + 2],
+        ATT_DT_S,
+        True,
+    )
+    rr = select(sp[S_MODE_ROLL] == MODE_VELOCITY, sp[S_RATE_ROLL], rr)
+    pr = select(sp[S_MODE_PITCH] == MODE_VELOCITY, sp[S_RATE_PITCH], pr)
+    mem[C_RATE_DES_ROLL] = rr
+    mem[C_RATE_DES_PITCH] = pr
+    mem[C_RATE_DES_YAW] = yr
+    mem[C_OUT_ROLL] = _saturate_int16(
+        _pid_att(rr, gx, mem, C_RATEPID, prm, P_RATE, prm[P_RATE_ILIM], ATT_DT_S, False)
+    )
+    mem[C_OUT_PITCH] = _saturate_int16(
+        _pid_att(
+            pr, -gy, mem, C_RATEPID + 2, prm, P_RATE + 4, prm[P_RATE_ILIM + 1], ATT_DT_S, False
+        )
+    )
+    mem[C_OUT_YAW] = -_saturate_int16(
+        _pid_att(yr, gz, mem, C_RATEPID + 4, prm, P_RATE + 8, prm[P_RATE_ILIM + 2], ATT_DT_S, False)
+    )
+
+
+@jitable
+def _output_thrust(px, py, pz, roll, pitch, yaw, mem):
+    """The controller's thrust; a thrust of 0 turns the motors off and resets every PID."""
+    thrust = mem[C_ACT_THRUST]
+    off = thrust == 0.0
+    mem[C_CTRL_THRUST] = thrust
+    mem[C_OUT_ROLL] = select(off, 0.0, mem[C_OUT_ROLL])
+    mem[C_OUT_PITCH] = select(off, 0.0, mem[C_OUT_PITCH])
+    mem[C_OUT_YAW] = select(off, 0.0, mem[C_OUT_YAW])
+    _reinitialize(off, mem, px, py, pz, roll, pitch, yaw)
+    mem[C_ATT_DES_YAW] = select(off, yaw, mem[C_ATT_DES_YAW])
+
+
+@jitable
 def controller_kernel(tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz, mem, prm, sp, fc):
     """One 1 kHz firmware tick of ``controllerPid`` for the estimate given.
 
@@ -469,149 +638,13 @@ def controller_kernel(tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz
     _reinitialize(sig != mem[C_PREV_SIGNATURE], mem, px, py, pz, roll, pitch, yaw)
     mem[C_PREV_SIGNATURE] = sig
     att_tick = tick % 2 == 0
-
     if att_tick:
-        yaw_vel = sp[S_MODE_YAW] == MODE_VELOCITY
-        yaw_abs = (sp[S_MODE_YAW] == MODE_ABS) | (sp[S_MODE_QUAT] == MODE_ABS)
-        yd = cap_angle(mem[C_ATT_DES_YAW] + sp[S_RATE_YAW] * ATT_DT_S)
-        ymd = prm[P_YAW_MAX_DELTA]
-        delta = cap_angle(yd - yaw)
-        yd = select((ymd != 0.0) & (delta > ymd), yaw + ymd, yd)
-        yd = select((ymd != 0.0) & (delta < -ymd), yaw - ymd, yd)
-        yd = select(yaw_vel, yd, select(yaw_abs, sp[S_YAW], mem[C_ATT_DES_YAW]))
-        mem[C_ATT_DES_YAW] = cap_angle(yd)
-
+        _yaw_setpoint(yaw, mem, prm, sp)
     if tick % 10 == 0:
-        cy = np.cos(np.radians(yaw))
-        sy = np.sin(np.radians(yaw))
-        x_abs = sp[S_MODE_X] == MODE_ABS
-        y_abs = sp[S_MODE_Y] == MODE_ABS
-        z_abs = sp[S_MODE_Z] == MODE_ABS
-        body = sp[S_VEL_BODY] != 0.0
-        out_x = _pid_pos(
-            sp[S_POS_X] * cy + sp[S_POS_Y] * sy,
-            px * cy + py * sy,
-            mem,
-            C_POSPID,
-            prm,
-            P_POS,
-            prm[P_X_VEL_MAX] * _VEL_MAX_OVERHEAD,
-            x_abs,
-            fc,
-        )
-        out_y = _pid_pos(
-            -sp[S_POS_X] * sy + sp[S_POS_Y] * cy,
-            -px * sy + py * cy,
-            mem,
-            C_POSPID + 4,
-            prm,
-            P_POS + 4,
-            prm[P_Y_VEL_MAX] * _VEL_MAX_OVERHEAD,
-            y_abs,
-            fc,
-        )
-        out_z = _pid_pos(
-            sp[S_POS_Z],
-            pz,
-            mem,
-            C_POSPID + 8,
-            prm,
-            P_POS + 8,
-            np.maximum(prm[P_Z_VEL_MAX], 0.5) * _VEL_MAX_OVERHEAD,
-            z_abs,
-            fc,
-        )
-        gvx = sp[S_VEL_X]
-        gvy = sp[S_VEL_Y]
-        svx = select(x_abs, out_x, select(body, gvx, gvx * cy + gvy * sy))
-        svy = select(y_abs, out_y, select(body, gvy, gvy * cy - gvx * sy))
-        svz = select(z_abs, out_z, sp[S_VEL_Z])
-        # velocity controller
-        pitch_des = -_pid_pos(
-            svx,
-            vx * cy + vy * sy,
-            mem,
-            C_POSPID + 12,
-            prm,
-            P_VEL,
-            prm[P_P_LIMIT] * _RP_LIMIT_OVERHEAD,
-            True,
-            fc,
-        )
-        roll_des = -_pid_pos(
-            svy,
-            -vx * sy + vy * cy,
-            mem,
-            C_POSPID + 16,
-            prm,
-            P_VEL + 4,
-            prm[P_R_LIMIT] * _RP_LIMIT_OVERHEAD,
-            True,
-            fc,
-        )
-        mem[C_ATT_DES_ROLL] = _clip(roll_des, prm[P_R_LIMIT])
-        mem[C_ATT_DES_PITCH] = _clip(pitch_des, prm[P_P_LIMIT])
-        raw = _pid_pos(svz, vz, mem, C_POSPID + 20, prm, P_VEL + 8, _VZ_OUTPUT_LIMIT, True, fc)
-        thrust = np.maximum(raw * 1000.0 + prm[P_THRUST_BASE], prm[P_THRUST_MIN])
-        mem[C_ACT_THRUST] = np.minimum(np.maximum(thrust, 0.0), float(PWM_MAX))
-
+        _position_stage(px, py, pz, vx, vy, vz, yaw, mem, prm, sp, fc)
     if att_tick:
-        mem[C_ACT_THRUST] = select(sp[S_MODE_Z] == MODE_DISABLE, sp[S_THRUST], mem[C_ACT_THRUST])
-        manual_xy = (sp[S_MODE_X] == MODE_DISABLE) | (sp[S_MODE_Y] == MODE_DISABLE)
-        mem[C_ATT_DES_ROLL] = select(manual_xy, sp[S_ROLL], mem[C_ATT_DES_ROLL])
-        mem[C_ATT_DES_PITCH] = select(manual_xy, sp[S_PITCH], mem[C_ATT_DES_PITCH])
-        rr = _pid_att(
-            mem[C_ATT_DES_ROLL], roll, mem, C_ATTPID, prm, P_ATT, prm[P_ATT_ILIM], ATT_DT_S, False
-        )
-        pr = _pid_att(
-            mem[C_ATT_DES_PITCH],
-            pitch,
-            mem,
-            C_ATTPID + 2,
-            prm,
-            P_ATT + 4,
-            prm[P_ATT_ILIM + 1],
-            ATT_DT_S,
-            False,
-        )
-        yr = _pid_att(
-            mem[C_ATT_DES_YAW],
-            yaw,
-            mem,
-            C_ATTPID + 4,
-            prm,
-            P_ATT + 8,
-            prm[P_ATT_ILIM + 2],
-            ATT_DT_S,
-            True,
-        )
-        rr = select(sp[S_MODE_ROLL] == MODE_VELOCITY, sp[S_RATE_ROLL], rr)
-        pr = select(sp[S_MODE_PITCH] == MODE_VELOCITY, sp[S_RATE_PITCH], pr)
-        mem[C_RATE_DES_ROLL] = rr
-        mem[C_RATE_DES_PITCH] = pr
-        mem[C_RATE_DES_YAW] = yr
-        mem[C_OUT_ROLL] = _saturate_int16(
-            _pid_att(rr, gx, mem, C_RATEPID, prm, P_RATE, prm[P_RATE_ILIM], ATT_DT_S, False)
-        )
-        mem[C_OUT_PITCH] = _saturate_int16(
-            _pid_att(
-                pr, -gy, mem, C_RATEPID + 2, prm, P_RATE + 4, prm[P_RATE_ILIM + 1], ATT_DT_S, False
-            )
-        )
-        mem[C_OUT_YAW] = -_saturate_int16(
-            _pid_att(
-                yr, gz, mem, C_RATEPID + 4, prm, P_RATE + 8, prm[P_RATE_ILIM + 2], ATT_DT_S, False
-            )
-        )
-
-    thrust = mem[C_ACT_THRUST]
-    off = thrust == 0.0
-    mem[C_CTRL_THRUST] = thrust
-    mem[C_OUT_ROLL] = select(off, 0.0, mem[C_OUT_ROLL])
-    mem[C_OUT_PITCH] = select(off, 0.0, mem[C_OUT_PITCH])
-    mem[C_OUT_YAW] = select(off, 0.0, mem[C_OUT_YAW])
-    _reinitialize(off, mem, px, py, pz, roll, pitch, yaw)
-    mem[C_ATT_DES_YAW] = select(off, yaw, mem[C_ATT_DES_YAW])
+        _attitude_stage(roll, pitch, yaw, gx, gy, gz, mem, prm, sp)
+    _output_thrust(px, py, pz, roll, pitch, yaw, mem)
 
 
 @jitable
