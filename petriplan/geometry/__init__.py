@@ -1,18 +1,36 @@
-"""Cell decompositions of the free space (2D).  Knows nothing of Petri nets or solvers."""
+"""Cell decompositions of the free space: 2D cells (:class:`Decomposition`) and 3D prisms
+(:class:`~petriplan.geometry.prisms.Decomposition3D`), both :class:`CellComplex`.  Knows nothing
+of Petri nets or solvers."""
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any, overload
+
+from petriplan.errors import InputError
 from petriplan.geometry.cells import (
     DEFAULT_MAX_CELLS,
+    CellComplex,
     Decomposition,
     build_decomposition,
     check_cell_count,
     is_convex,
 )
+from petriplan.scenario.common import DECOMPOSITION_METHODS
+
+if TYPE_CHECKING:
+    from petriplan.geometry.prisms import Decomposition3D
+    from petriplan.scenario import Scenario, Scenario3D
+
+    def _both_are_cell_complexes(
+        d2: Decomposition, d3: Decomposition3D
+    ) -> tuple[CellComplex, CellComplex]:
+        return d2, d3  # mypy checks that both decompositions satisfy the protocol
+
 
 __all__ = [
     "DEFAULT_MAX_CELLS",
     "SIZED_METHODS",
+    "CellComplex",
     "Decomposition",
     "build_decomposition",
     "decompose",
@@ -22,7 +40,8 @@ __all__ = [
 ]
 # the 3D decomposition lives in petriplan.geometry.prisms (Decomposition3D)
 
-METHODS = ("triangular", "rectangular", "trapezoidal", "polytopal", "grid")
+#: the cell decompositions (of the free space in 2D, of every layer's footprint in 3D)
+METHODS = DECOMPOSITION_METHODS
 #: the footprint decompositions that 3D (prism) decompositions support
 METHODS_3D = ("triangular", "rectangular")
 
@@ -31,33 +50,93 @@ METHODS_3D = ("triangular", "rectangular")
 SIZED_METHODS = ("rectangular", "grid")
 
 
+@overload
 def decompose(
-    scenario,
+    scenario: Scenario,
     method: str | None = None,
     *,
     cell_size: float | None = None,
     max_cells: int | None = None,
-) -> Decomposition:
+) -> Decomposition: ...
+
+
+@overload
+def decompose(
+    scenario: Scenario3D,
+    method: str | None = None,
+    *,
+    cell_size: float | None = None,
+    max_cells: int | None = None,
+) -> Decomposition3D: ...
+
+
+@overload
+def decompose(
+    scenario: Scenario | Scenario3D,
+    method: str | None = None,
+    *,
+    cell_size: float | None = None,
+    max_cells: int | None = None,
+) -> Decomposition | Decomposition3D: ...
+
+
+def decompose(
+    scenario: Scenario | Scenario3D,
+    method: str | None = None,
+    *,
+    cell_size: float | None = None,
+    max_cells: int | None = None,
+) -> Decomposition | Decomposition3D:
     """Split ``scenario``'s free space into labelled convex cells (prisms for 3D scenarios).
 
-    ``method`` and ``cell_size`` default to the scenario's ``decomposition`` entry, then to
-    ``"triangular"``.  ``cell_size`` applies to the rectangular and grid methods only; given
-    with another method it is refused.  ``max_cells`` (default :data:`DEFAULT_MAX_CELLS`)
-    bounds the decomposition, checked before the work where the cell size sets the count.
     Every decomposition's cell graph is checked to have as many connected components as the
-    free space.  Raises :class:`~petriplan.errors.InputError` for an unknown method, a cell
-    size the method does not take, or too many cells.
-    """
-    from petriplan.errors import InputError
-    from petriplan.geometry.connectivity import check_connected, free_components_2d
-    from petriplan.geometry.rectangular import rectangular_cells
-    from petriplan.geometry.triangular import triangular_cells
+    free space.
 
+    Parameters
+    ----------
+    scenario
+        The scenario to decompose, as planning sees it (``for_planning()`` in 2D; a 3D one is
+        inflated by its clearance here).
+    method
+        One of :data:`METHODS` (3D: :data:`METHODS_3D`); default: the scenario's
+        ``decomposition`` entry, then ``"triangular"``.
+    cell_size
+        Rectangular and grid only (:data:`SIZED_METHODS`): the largest cell side; default: the
+        scenario's entry when it names the same method.
+    max_cells
+        The most cells made (default :data:`DEFAULT_MAX_CELLS`), checked before the work where
+        the cell size sets the count.
+
+    Returns
+    -------
+    Decomposition or Decomposition3D
+        A :class:`Decomposition` of a 2D scenario, a
+        :class:`~petriplan.geometry.prisms.Decomposition3D` of a 3D one.
+
+    Raises
+    ------
+    InputError
+        For an unknown method, a cell size the method does not take, or too many cells.
+    """
     opts = scenario.decomposition
     if method is None:
         method = opts.method if opts is not None else "triangular"
     if cell_size is None and opts is not None and method == opts.method:
         cell_size = opts.cell_size
+    _check_options(method, cell_size, max_cells)
+    if scenario.dim == 3:
+        from petriplan.geometry.prisms import prism_decomposition
+
+        if method not in METHODS_3D:
+            raise InputError(
+                f"3D scenarios support the decompositions {', '.join(METHODS_3D)}, not '{method}'",
+                field="decomposition",
+            )
+        return prism_decomposition(scenario, method, cell_size, max_cells=max_cells)
+    return _planar_decomposition(scenario, method, cell_size, max_cells)
+
+
+def _check_options(method: str, cell_size: float | None, max_cells: int | None) -> None:
     if method not in METHODS:
         raise InputError(
             f"unknown decomposition '{method}' (choose one of {', '.join(METHODS)})",
@@ -73,17 +152,17 @@ def decompose(
         )
     if max_cells is not None and not max_cells >= 1:
         raise InputError(f"max_cells must be at least 1, not {max_cells}", field="max_cells")
-    if getattr(scenario, "dim", 2) == 3:
-        from petriplan.geometry.prisms import prism_decomposition
 
-        if method not in METHODS_3D:
-            raise InputError(
-                f"3D scenarios support the decompositions {', '.join(METHODS_3D)}, not '{method}'",
-                field="decomposition",
-            )
-        return prism_decomposition(scenario, method, cell_size, max_cells=max_cells)
+
+def _planar_decomposition(
+    scenario: Scenario, method: str, cell_size: float | None, max_cells: int | None
+) -> Decomposition:
+    from petriplan.geometry.connectivity import check_connected, free_components_2d
+    from petriplan.geometry.rectangular import rectangular_cells
+    from petriplan.geometry.triangular import triangular_cells
+
     args = (scenario.workspace, scenario.obstacles, scenario.region_polygons, scenario.free_space)
-    params: dict = {}
+    params: dict[str, Any] = {}
     if method == "triangular":
         cells = triangular_cells(*args)
     elif method == "rectangular":

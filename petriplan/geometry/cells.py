@@ -1,8 +1,10 @@
 """The :class:`Decomposition` data type: convex cells, their labels and their adjacency.
 
-Every decomposition method produces the same object, built by :func:`build_decomposition` from a
-list of convex cell polygons.  Adjacency means a shared boundary of positive length; for each
-adjacent pair the shared edge (its two end points) and its midpoint are kept.
+Every 2D decomposition method produces the same object, built by :func:`build_decomposition`
+from a list of convex cell polygons; :class:`CellComplex` is what it shares with the 3D
+:class:`~petriplan.geometry.prisms.Decomposition3D`.  Adjacency means a shared boundary of
+positive length; for each adjacent pair the shared edge (its two end points) and its midpoint
+are kept.
 """
 
 from __future__ import annotations
@@ -11,14 +13,17 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any
+from typing import Any, ClassVar, Literal, Protocol
 
 import numpy as np
 import scipy.sparse as sp
 import shapely
 from shapely.geometry import Polygon
 
+from petriplan.errors import InputError, InternalError
+
 __all__ = [
+    "CellComplex",
     "CellGraph",
     "Decomposition",
     "build_decomposition",
@@ -34,26 +39,102 @@ __all__ = [
 DEFAULT_MAX_CELLS = 200_000
 
 
-def check_cell_count(method: str, n: int, max_cells: int | None, cell_size=None) -> None:
+def check_cell_count(
+    method: str, n: int, max_cells: int | None, cell_size: float | None = None
+) -> None:
     """Raise :class:`~petriplan.errors.InputError` when ``n`` cells exceed ``max_cells``
     (``None``: :data:`DEFAULT_MAX_CELLS`)."""
-    from petriplan.errors import InputError
-
     limit = DEFAULT_MAX_CELLS if max_cells is None else int(max_cells)
     if n > limit:
         size = f" of side {cell_size:g}" if cell_size is not None else ""
         raise InputError(
             f"the {method} decomposition{size} would make about {n:,} cells; the limit is "
-            f"{limit:,} (raise it with max_cells, on the command line --max-cells, or use "
-            "larger cells)",
+            f"{limit:,} (raise `max_cells` or use larger cells)",
             field="max_cells",
         )
+
+
+class CellComplex(Protocol):
+    """What a decomposition offers, in 2D (:class:`Decomposition`) and 3D
+    (:class:`~petriplan.geometry.prisms.Decomposition3D`): convex cells (polygons or prisms),
+    their region labels and their adjacency through shared edges (faces in 3D)."""
+
+    @property
+    def dim(self) -> int:
+        """2 or 3."""
+        ...
+
+    @property
+    def cells(self) -> Sequence[Any]:
+        """The cells (shapely polygons, or :class:`~petriplan.scenario.Prism`)."""
+        ...
+
+    @property
+    def n_cells(self) -> int: ...
+
+    @property
+    def n_edges(self) -> int: ...
+
+    @property
+    def centroids(self) -> np.ndarray:
+        """``(n, dim)``."""
+        ...
+
+    @property
+    def measures(self) -> np.ndarray:
+        """Cell areas (2D) or volumes (3D), ``(n,)``."""
+        ...
+
+    @property
+    def labels(self) -> np.ndarray:
+        """``(n, n_regions)`` bool: ``labels[c, g]`` when cell ``c`` lies in region ``g``."""
+        ...
+
+    @property
+    def region_names(self) -> tuple[str, ...]: ...
+
+    @property
+    def edges(self) -> np.ndarray:
+        """``(m, 2)`` adjacent cell pairs ``(i, j)``, ``i < j``."""
+        ...
+
+    @property
+    def edge_midpoints(self) -> np.ndarray:
+        """``(m, dim)``: the midpoint of each shared edge (a face's centroid in 3D)."""
+        ...
+
+    @property
+    def method(self) -> str: ...
+
+    @property
+    def parameters(self) -> dict[str, Any]: ...
+
+    @property
+    def scale(self) -> float:
+        """The diameter of the cells' bounding box."""
+        ...
+
+    @property
+    def adjacency(self) -> sp.csr_matrix: ...
+
+    def edge_index(self, a: int, b: int) -> int: ...
+
+    def locate(self, points: np.ndarray) -> np.ndarray: ...
+
+    def boundary_distance(self, cell: int, point: Any) -> float: ...
+
+    def cells_in_region(self, name: str) -> np.ndarray: ...
 
 
 class CellGraph:
     """Adjacency helpers shared by the 2D and 3D decompositions (needs ``edges``, ``n_cells``)."""
 
     edges: np.ndarray
+
+    @property
+    def n_cells(self) -> int:
+        """The number of cells (given by each decomposition)."""
+        raise NotImplementedError
 
     @property
     def n_edges(self) -> int:
@@ -80,7 +161,8 @@ class CellGraph:
 
 @dataclass(frozen=True, eq=False)
 class Decomposition(CellGraph):
-    """Convex cells covering the free space, each wholly inside or outside every region.
+    """A 2D decomposition: convex cells covering the free space, each wholly inside or outside
+    every region (a :class:`CellComplex`).
 
     Attributes
     ----------
@@ -112,7 +194,7 @@ class Decomposition(CellGraph):
     method: str
     parameters: dict[str, Any] = field(default_factory=dict)
 
-    dim = 2
+    dim: ClassVar[Literal[2]] = 2
 
     @property
     def n_cells(self) -> int:
@@ -127,7 +209,7 @@ class Decomposition(CellGraph):
     def _tree(self) -> shapely.STRtree:
         return shapely.STRtree(list(self.cells))
 
-    def boundary_distance(self, cell: int, point) -> float:
+    def boundary_distance(self, cell: int, point: Any) -> float:
         """Distance from ``point`` (inside ``cell``) to the cell's boundary."""
         return float(self.cells[cell].exterior.distance(shapely.Point(point)))
 
@@ -155,10 +237,12 @@ class Decomposition(CellGraph):
 
     @cached_property
     def scale(self) -> float:
+        """The diameter of the cells' bounding box."""
         b = shapely.total_bounds(list(self.cells))
         return float(math.hypot(b[2] - b[0], b[3] - b[1]))
 
     def cells_in_region(self, name: str) -> np.ndarray:
+        """The indices of the cells inside region ``name``."""
         g = self.region_names.index(name)
         return np.flatnonzero(self.labels[:, g])
 
@@ -183,7 +267,7 @@ def build_decomposition(
     cell_arr = np.array(list(cells), dtype=object)
     n = len(cell_arr)
     if n == 0:
-        raise ValueError("no cells")
+        raise InternalError(f"the {method} decomposition made no cells")
     cell_arr = shapely.simplify(cell_arr, 0.0)  # drop collinear vertices; geometry unchanged
     centroids = shapely.get_coordinates(shapely.centroid(cell_arr)).reshape(n, 2)
     areas = shapely.area(cell_arr)

@@ -54,8 +54,8 @@ def grid_cells(
     # between two squares is no shared edge).
     xs = xmin + size * np.arange(nx + 1)
     ys = ymin + size * np.arange(ny + 1)
-    ix, iy = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
-    ix, iy = ix.ravel(), iy.ravel()
+    gx, gy = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
+    ix, iy = gx.ravel(), gy.ravel()
     squares = shapely.box(xs[ix], ys[iy], xs[ix + 1], ys[iy + 1])
     face_arr = np.array(faces, dtype=object)
     si, fi = shapely.STRtree(face_arr).query(squares, predicate="intersects")

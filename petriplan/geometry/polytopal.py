@@ -47,7 +47,8 @@ def supporting_lines(geoms, tol: float) -> tuple[np.ndarray, np.ndarray]:
     n[flip] *= -1
     c = np.einsum("ij,ij->i", n, segs[:, 0])
     order = np.lexsort((c, np.round(n[:, 1], 9), np.round(n[:, 0], 9)))
-    normals, offsets = [], []
+    normals: list[np.ndarray] = []
+    offsets: list[float] = []
     for i in order:
         if normals:
             dn = np.abs(np.asarray(normals) - n[i]).max(axis=1)

@@ -24,7 +24,7 @@ __all__ = ["rectangular_cells", "grid_lines"]
 
 def grid_lines(vertices: np.ndarray, lo: float, hi: float, cell_size: float | None) -> np.ndarray:
     """Sorted grid coordinates: the vertices, plus a uniform refinement, near-duplicates merged."""
-    coords = [vertices, [lo, hi]]
+    coords: list[np.ndarray] = [np.asarray(vertices, dtype=float), np.array([lo, hi])]
     if cell_size is not None:
         n = int(np.ceil((hi - lo) / cell_size - 1e-9))
         coords.append(lo + cell_size * np.arange(n + 1))
