@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import shapely
 from shapely.geometry import Polygon, box
 
+from petriplan.errors import InputError
 from petriplan.scenario.common import DecompositionOptions
 from petriplan.scenario.planar import Scenario
 
@@ -35,11 +38,20 @@ def _random_convex(rng: np.random.Generator, w: float, h: float, radius: float) 
     return shapely.normalize(poly)
 
 
-def random_free_points(rng: np.random.Generator, free, n: int, margin: float = 0.0) -> np.ndarray:
-    """``n`` points drawn uniformly in ``free`` (at least ``margin`` from its boundary)."""
+def random_free_points(
+    rng: np.random.Generator, free: Any, n: int, margin: float = 0.0
+) -> np.ndarray:
+    """``n`` points drawn uniformly in ``free`` (a shapely (Multi)Polygon), at least ``margin``
+    from its boundary.
+
+    Raises
+    ------
+    InputError
+        When nothing of ``free`` is farther than ``margin`` from its boundary.
+    """
     region = free.buffer(-margin) if margin > 0 else free
     if region.is_empty:
-        raise ValueError("no free space left for the points")
+        raise InputError("no free space left for the points", field="margin")
     xmin, ymin, xmax, ymax = region.bounds
     out: list[np.ndarray] = []
     shapely.prepare(region)
@@ -66,9 +78,28 @@ def random_scenario(
     spec: str | None = None,
     decomposition: DecompositionOptions | None = None,
 ) -> Scenario:
-    """A scenario with random obstacles (boxes), random convex regions (boxes when
-    ``axis_aligned``) that avoid the obstacles, and robots in free space outside the regions.
-    With ``snap``, box corners are rounded to multiples of it (a unit grid stays a unit grid)."""
+    """A random 2D scenario: box obstacles, convex regions that avoid them, robots in the free
+    space outside the regions.
+
+    Parameters
+    ----------
+    rng
+        A generator or a seed: the same seed gives the same scenario.
+    width, height
+        The workspace ``[0, width] x [0, height]``.
+    n_obstacles, n_regions, n_robots
+        How many of each (fewer obstacles or regions when they do not fit after many tries).
+    obstacle_size
+        The range of the obstacles' sides.
+    region_radius
+        The convex regions' radius (boxes: sides from it to twice it).
+    axis_aligned
+        Regions are boxes rather than convex polygons.
+    snap
+        Round box corners to multiples of it (a unit grid stays a unit grid).
+    name, spec, decomposition
+        The scenario's name, mission and default decomposition.
+    """
     rng = np.random.default_rng(rng)
     ws = box(0, 0, width, height)
     obstacles: list[Polygon] = []

@@ -28,7 +28,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any, NamedTuple
+from typing import Any, ClassVar, Literal, NamedTuple
 
 import numpy as np
 import shapely
@@ -85,7 +85,7 @@ class Scenario(ScenarioBase):
     warnings: tuple[str, ...] = field(default=())
     robot_radius: float = 0.0
 
-    dim = 2
+    dim: ClassVar[Literal[2]] = 2
 
     @property
     def regions(self) -> dict[str, Polygon]:

@@ -26,7 +26,7 @@ import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 
@@ -84,7 +84,7 @@ class Scenario3D(ScenarioBase):
     robot_radius: float = CRAZYFLIE_RADIUS_M
     margin: float = DEFAULT_MARGIN_M
 
-    dim = 3
+    dim: ClassVar[Literal[3]] = 3
 
     @cached_property
     def scale(self) -> float:
