@@ -37,7 +37,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from petriplan.drone.model import any_true, jitable, select
-from petriplan.drone.params import ATTITUDE_RATE_HZ, POSITION_RATE_HZ, PWM_MAX, ControllerGains
+from petriplan.drone.params import (
+    ATTITUDE_RATE_HZ,
+    POSITION_RATE_HZ,
+    PWM_MAX,
+    ControllerGains,
+    UnknownParamError,
+)
 from petriplan.drone.setpoints import (
     MODE_ABS,
     MODE_DISABLE,
@@ -65,7 +71,7 @@ from petriplan.drone.setpoints import (
     S_VEL_Z,
     S_YAW,
 )
-from petriplan.errors import InputError
+from petriplan.errors import InputError, InternalError
 
 __all__ = [
     "ParamSpec",
@@ -101,7 +107,7 @@ class ParamSpec:
 
     def __post_init__(self) -> None:
         if self.c_type not in (*_C_TYPE_RANGES, "float"):
-            raise ValueError(f"unknown c_type {self.c_type!r}")
+            raise InternalError(f"parameter {self.full_name}: unknown c_type {self.c_type!r}")
 
     @property
     def full_name(self) -> str:
@@ -125,10 +131,6 @@ class ParamSpec:
                 field=self.full_name,
             )
         return float(int(value))
-
-
-class UnknownParamError(InputError, KeyError):
-    """A parameter name that is not in :data:`PARAMETERS`."""
 
 
 class ReadOnlyParamError(InputError):
@@ -298,9 +300,8 @@ def param_table(gains: ControllerGains, n_drones: int) -> np.ndarray:
     """The ``(N_PARAM_ROWS, n_drones)`` per-drone parameter array for ``gains``."""
     col = np.empty(N_PARAM_ROWS)
     for i, spec in enumerate(PARAMETERS):
-        value = _OTHER_DEFAULTS.get(spec.full_name)
-        if value is None:
-            value = gains.value(spec.full_name)
+        default = _OTHER_DEFAULTS.get(spec.full_name)
+        value = gains.value(spec.full_name) if default is None else default
         col[i] = spec.coerce(value)
     for j, name in enumerate(_HIDDEN):
         col[len(PARAMETERS) + j] = gains.value(name)

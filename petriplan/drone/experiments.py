@@ -23,7 +23,7 @@ import numpy as np
 from petriplan.drone.model import hover_state, state_derivative
 from petriplan.drone.params import ControllerGains, CrazyflieParams
 from petriplan.drone.setpoints import PositionSetpoint
-from petriplan.drone.sim import TICK_S, Recording, Simulator, rk4_step
+from petriplan.drone.sim import TICK_S, BackendChoice, Recording, Simulator, rk4_step
 from petriplan.errors import InputError
 
 #: ``progress(done_s, total_s)``: simulated seconds done so far, of the whole run.
@@ -270,7 +270,7 @@ def climb(
     seed: int = 0,
     params: CrazyflieParams | None = None,
     gains: ControllerGains | None = None,
-    backend: str = "auto",
+    backend: BackendChoice = "auto",
     progress: Progress | None = None,
 ) -> ClimbResult:
     """Take off from the floor with a position setpoint at ``height_m`` (seed Figure 6).
@@ -426,7 +426,7 @@ def search_delay_tolerant_gains(
     seed: int = 0,
     params: CrazyflieParams | None = None,
     gains: ControllerGains | None = None,
-    backend: str = "auto",
+    backend: BackendChoice = "auto",
     progress: Progress | None = None,
 ) -> tuple[GainCandidate, ...]:
     """Scale the position and velocity loops' Kp/Ki on a grid (one drone per grid point, in
@@ -473,7 +473,7 @@ def delay_study(
     seed: int = 0,
     params: CrazyflieParams | None = None,
     gains: ControllerGains | None = None,
-    backend: str = "auto",
+    backend: BackendChoice = "auto",
     progress: Progress | None = None,
 ) -> DelayStudy:
     """Hold at 1 m then a 1 m step in x, for each delay with the firmware gains and with

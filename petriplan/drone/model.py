@@ -58,12 +58,17 @@ and, compiled with numba when it is installed, on scalars inside the simulator's
 
 from __future__ import annotations
 
+import importlib
+from typing import Any
+
 import numpy as np
 
 from petriplan.drone.params import CrazyflieParams
+from petriplan.errors import InputError
 
+numba: Any  # the module, or None where it is not installed
 try:  # optional compiled backend; every result is the same without it
-    import numba
+    numba = importlib.import_module("numba")
     from numba.extending import overload, register_jitable
 
     HAVE_NUMBA = True
@@ -231,7 +236,7 @@ def _as_2d(a, width: int, what: str) -> np.ndarray:
     if arr.ndim == 1:
         arr = arr[None, :]
     if arr.ndim != 2 or arr.shape[1] != width:
-        raise ValueError(f"{what} must have shape (N, {width}), got {np.shape(a)}")
+        raise InputError(f"must have shape (N, {width}), got {np.shape(a)}", field=what)
     return arr
 
 
@@ -259,7 +264,7 @@ def state_derivative(state, motor_rpm, params: CrazyflieParams | None = None) ->
     s = _as_2d(state, 12, "state")
     w = _as_2d(motor_rpm, 4, "motor_rpm")
     if s.shape[0] != w.shape[0]:
-        raise ValueError("state and motor_rpm must have the same number of rows")
+        raise InputError("must have as many rows as `state`", field="motor_rpm")
     k = physics_constants(params or CrazyflieParams())
     u1, u2, u3, u4 = inputs_kernel(w[:, 0], w[:, 1], w[:, 2], w[:, 3], k)
     cols = [s[:, i] for i in range(3, 12)]

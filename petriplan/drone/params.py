@@ -31,6 +31,8 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 
+from petriplan.errors import InputError
+
 __all__ = [
     "CrazyflieParams",
     "AttitudePidGains",
@@ -38,6 +40,7 @@ __all__ = [
     "PositionPidGains",
     "VelocityPidGains",
     "ControllerGains",
+    "UnknownParamError",
     "MAIN_LOOP_RATE_HZ",
     "ATTITUDE_RATE_HZ",
     "POSITION_RATE_HZ",
@@ -130,9 +133,13 @@ class CrazyflieParams:
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)
             if not (isinstance(value, (int, float)) and math.isfinite(value)):
-                raise ValueError(f"CrazyflieParams.{f.name} must be a finite number")
+                raise InputError(
+                    f"must be a finite number, got {value!r}", field=f"CrazyflieParams.{f.name}"
+                )
             if value <= 0 and f.name != "battery_sag_v_at_full_pwm":
-                raise ValueError(f"CrazyflieParams.{f.name} must be positive, got {value}")
+                raise InputError(
+                    f"must be positive, got {value}", field=f"CrazyflieParams.{f.name}"
+                )
 
     @classmethod
     def firmware_mass(cls, **overrides: float) -> CrazyflieParams:
@@ -289,7 +296,8 @@ class ControllerGains:
     velCtlPid: VelocityPidGains = field(default_factory=VelocityPidGains)
 
     def value(self, full_name: str) -> float:
-        """The value of ``"group.name"`` (raises ``KeyError`` for an unknown name)."""
+        """The value of ``"group.name"``; :class:`UnknownParamError` (a ``KeyError``) for an
+        unknown name."""
         group, name = _split(full_name)
         return getattr(getattr(self, group), name)
 
@@ -310,10 +318,14 @@ class ControllerGains:
 _GROUPS = ("pid_attitude", "pid_rate", "posCtlPid", "velCtlPid")
 
 
+class UnknownParamError(InputError, KeyError):
+    """A parameter name that is not in the registry (:data:`petriplan.drone.PARAMETERS`)."""
+
+
 def _split(full_name: str) -> tuple[str, str]:
-    group, _, name = full_name.partition(".")
+    group, _, name = str(full_name).partition(".")
     if group not in _GROUPS or not name:
-        raise KeyError(full_name)
+        raise UnknownParamError(f"unknown parameter {full_name!r}", field=str(full_name))
     sub = {
         "pid_attitude": AttitudePidGains,
         "pid_rate": RatePidGains,
@@ -321,5 +333,5 @@ def _split(full_name: str) -> tuple[str, str]:
         "velCtlPid": VelocityPidGains,
     }[group]
     if name not in {f.name for f in dataclasses.fields(sub)}:
-        raise KeyError(full_name)
+        raise UnknownParamError(f"unknown parameter {full_name!r}", field=str(full_name))
     return group, name

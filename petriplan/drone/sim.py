@@ -27,8 +27,10 @@ from __future__ import annotations
 import hashlib
 import math
 import sys
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal, get_args
 
 import numpy as np
 
@@ -63,9 +65,23 @@ from petriplan.drone.params import (
     CrazyflieParams,
 )
 from petriplan.drone.setpoints import Setpoint, StopSetpoint
-from petriplan.errors import InputError, OptionalDependencyError
+from petriplan.errors import InputError, InternalError, OptionalDependencyError
 
-__all__ = ["Simulator", "Recording", "LOG_VARIABLES", "rk4_step", "TICK_S"]
+__all__ = [
+    "Simulator",
+    "Recording",
+    "LOG_VARIABLES",
+    "rk4_step",
+    "TICK_S",
+    "BackendChoice",
+    "BACKENDS",
+]
+
+#: What ``Simulator(backend=...)`` accepts; ``"auto"`` is numba when it is installed.
+BackendChoice = Literal["auto", "numba", "numpy"]
+BACKENDS: tuple[str, ...] = get_args(BackendChoice)
+#: The kernel a simulator runs.
+Backend = Literal["numba", "numpy"]
 
 #: Length of one firmware tick (the main loop runs at 1 kHz).
 TICK_S = 1.0 / MAIN_LOOP_RATE_HZ
@@ -272,8 +288,8 @@ def _kernel_digest() -> int:
     h = hashlib.sha256()
     for mod in (params, model, setpoints, control, sys.modules[__name__]):
         try:
-            h.update(Path(mod.__file__).read_bytes())
-        except (OSError, TypeError):  # pragma: no cover - sources not on disk
+            h.update(Path(mod.__file__ or mod.__name__).read_bytes())
+        except OSError:  # pragma: no cover - sources not on disk
             h.update(mod.__name__.encode())
     return int(h.hexdigest()[:15], 16)
 
@@ -306,7 +322,9 @@ def _compile_numba(digest: int):  # pragma: no cover - compiled
     return numba.njit(cache=True)(advance)
 
 
-_advance_numba = _compile_numba(_kernel_digest()) if HAVE_NUMBA else None
+_advance_numba: Callable[..., None] | None = (
+    _compile_numba(_kernel_digest()) if HAVE_NUMBA else None
+)
 
 
 def rk4_step(state, motor_rpm, params: CrazyflieParams | None = None, dt_s: float = TICK_S):
@@ -341,6 +359,82 @@ def _check_number(value, field: str, *, minimum: float = 0.0, strict: bool = Fal
         op = ">" if strict else ">="
         raise InputError(f"must be finite and {op} {minimum}, got {value}", field=field)
     return value
+
+
+def _check_n_drones(n_drones: object) -> int:
+    if isinstance(n_drones, bool) or not isinstance(n_drones, (int, np.integer)) or n_drones < 1:
+        raise InputError(f"must be a positive integer, got {n_drones!r}", field="n_drones")
+    return int(n_drones)
+
+
+def _substeps(dt_physics_s: float) -> tuple[float, int]:
+    """The RK4 step and the number of them in one tick (it must divide the tick)."""
+    dt = _check_number(dt_physics_s, "dt_physics_s", strict=True)
+    nsub = round(TICK_S / dt)
+    if nsub < 1 or abs(nsub * dt - TICK_S) > 1e-12:
+        raise InputError(f"must divide the 1 ms tick, got {dt}", field="dt_physics_s")
+    return dt, nsub
+
+
+def _make_rng(rng: np.random.Generator | int | None) -> np.random.Generator:
+    if rng is None or isinstance(rng, (int, np.integer)):
+        return np.random.default_rng(0 if rng is None else int(rng))
+    if not isinstance(rng, np.random.Generator):
+        raise InputError("must be a numpy.random.Generator or an integer seed", field="rng")
+    return rng
+
+
+def _choose_backend(backend: object) -> Backend:
+    """The kernel to run: ``"numba"`` or ``"numpy"``."""
+    if backend not in BACKENDS:
+        raise InputError(f"must be 'auto', 'numba' or 'numpy', got {backend!r}", field="backend")
+    if backend == "numba" and not HAVE_NUMBA:
+        raise OptionalDependencyError("numba", "the compiled simulator backend")
+    use_numba = backend == "numba" or (backend == "auto" and HAVE_NUMBA)
+    return "numba" if use_numba else "numpy"
+
+
+def _initial_pose(n: int, initial_positions, initial_yaw_deg) -> tuple[np.ndarray, np.ndarray]:
+    """Checked ``(n, 3)`` start positions (none below the floor) and ``(n,)`` yaws [deg]."""
+    if initial_positions is None:
+        pos = np.zeros((n, 3))
+        pos[:, 0] = 0.5 * np.arange(n)
+    else:
+        pos = np.asarray(initial_positions, dtype=float)
+        if pos.shape != (n, 3) or not np.all(np.isfinite(pos)):
+            raise InputError(f"must be a finite ({n}, 3) array", field="initial_positions")
+        pos = np.maximum(pos, [-np.inf, -np.inf, 0.0])
+    yaw = np.zeros(n) if initial_yaw_deg is None else np.asarray(initial_yaw_deg, dtype=float)
+    if yaw.shape != (n,) or not np.all(np.isfinite(yaw)):
+        raise InputError(f"must be a finite ({n},) array", field="initial_yaw_deg")
+    return pos, yaw
+
+
+def _simulation_constants(
+    p: CrazyflieParams, dt: float, sig_p: float, sig_v: float, sig_g: float
+) -> np.ndarray:
+    """The kernel's constant vector (indices ``SK_*``): step, motor decay factors, noise."""
+    return np.array(
+        [
+            dt,
+            math.exp(-0.5 * dt / p.motor_tau_up_s),
+            math.exp(-dt / p.motor_tau_up_s),
+            math.exp(-0.5 * dt / p.motor_tau_down_s),
+            math.exp(-dt / p.motor_tau_down_s),
+            sig_p,
+            sig_v,
+            sig_g,
+        ]
+    )
+
+
+def _record_interval(record_every_s: float) -> int:
+    """The recording interval in whole ticks."""
+    every = _check_number(record_every_s, "record_every_s", strict=True)
+    ticks = round(every / TICK_S)
+    if ticks < 1 or abs(ticks * TICK_S - every) > 1e-9:
+        raise InputError(f"must be a whole number of ms, got {every}", field="record_every_s")
+    return ticks
 
 
 class Simulator:
@@ -379,57 +473,25 @@ class Simulator:
         rng: np.random.Generator | int | None = None,
         initial_positions=None,
         initial_yaw_deg=None,
-        backend: str = "auto",
+        backend: BackendChoice = "auto",
         record: bool = False,
         record_every_s: float = 0.01,
     ) -> None:
-        if (
-            isinstance(n_drones, bool)
-            or not isinstance(n_drones, (int, np.integer))
-            or n_drones < 1
-        ):
-            raise InputError(f"must be a positive integer, got {n_drones!r}", field="n_drones")
-        self._n = int(n_drones)
+        self._n = _check_n_drones(n_drones)
         self._params = params or CrazyflieParams()
         self._gains = gains or ControllerGains()
-        dt = _check_number(dt_physics_s, "dt_physics_s", strict=True)
-        nsub = round(TICK_S / dt)
-        if nsub < 1 or abs(nsub * dt - TICK_S) > 1e-12:
-            raise InputError(f"must divide the 1 ms tick, got {dt}", field="dt_physics_s")
-        self._nsub = nsub
+        dt, self._nsub = _substeps(dt_physics_s)
         self._delay_s = _check_number(feedback_delay_s, "feedback_delay_s")
         self._delay_ticks = round(self._delay_s / TICK_S)
         sig_p = _check_number(position_noise_std_m, "position_noise_std_m")
         sig_v = _check_number(velocity_noise_std_mps, "velocity_noise_std_mps")
         sig_g = _check_number(gyro_noise_std_dps, "gyro_noise_std_dps")
         self._noisy = (sig_p + sig_v + sig_g) > 0.0
-        if rng is None or isinstance(rng, (int, np.integer)):
-            rng = np.random.default_rng(0 if rng is None else int(rng))
-        elif not isinstance(rng, np.random.Generator):
-            raise InputError("must be a numpy.random.Generator or an integer seed", field="rng")
-        self._rng = rng
-        if backend not in ("auto", "numba", "numpy"):
-            raise InputError(
-                f"must be 'auto', 'numba' or 'numpy', got {backend!r}", field="backend"
-            )
-        if backend == "numba" and not HAVE_NUMBA:
-            raise OptionalDependencyError("numba", "the compiled simulator backend")
-        use_numba = backend == "numba" or (backend == "auto" and HAVE_NUMBA)
-        self._backend = "numba" if use_numba else "numpy"
+        self._rng = _make_rng(rng)
+        self._backend = _choose_backend(backend)
 
         n = self._n
-        if initial_positions is None:
-            pos = np.zeros((n, 3))
-            pos[:, 0] = 0.5 * np.arange(n)
-        else:
-            pos = np.asarray(initial_positions, dtype=float)
-            if pos.shape != (n, 3) or not np.all(np.isfinite(pos)):
-                raise InputError(f"must be a finite ({n}, 3) array", field="initial_positions")
-            pos = np.maximum(pos, [-np.inf, -np.inf, 0.0])
-        yaw = np.zeros(n) if initial_yaw_deg is None else np.asarray(initial_yaw_deg, dtype=float)
-        if yaw.shape != (n,) or not np.all(np.isfinite(yaw)):
-            raise InputError(f"must be a finite ({n},) array", field="initial_yaw_deg")
-
+        pos, yaw = _initial_pose(n, initial_positions, initial_yaw_deg)
         self._x = np.zeros((12, n))
         self._x[0:3] = pos.T
         self._x[8] = np.radians(yaw)
@@ -442,19 +504,7 @@ class Simulator:
         self._hist = np.zeros((self._delay_ticks + 1, 6, n))
         self._hist[:, 0:3, :] = pos.T[None]
         self._k = physics_constants(self._params)
-        p = self._params
-        self._sk = np.array(
-            [
-                dt,
-                math.exp(-0.5 * dt / p.motor_tau_up_s),
-                math.exp(-dt / p.motor_tau_up_s),
-                math.exp(-0.5 * dt / p.motor_tau_down_s),
-                math.exp(-dt / p.motor_tau_down_s),
-                sig_p,
-                sig_v,
-                sig_g,
-            ]
-        )
+        self._sk = _simulation_constants(self._params, dt, sig_p, sig_v, sig_g)
         self._fc = ctl.lowpass_coefficients()
         self._zero_noise = np.zeros((1, 9, n))
         self._tick = 0
@@ -463,12 +513,7 @@ class Simulator:
         self._record_every = 0
         self._rec: dict[str, list[np.ndarray]] | None = None
         if record:
-            every = _check_number(record_every_s, "record_every_s", strict=True)
-            self._record_every = round(every / TICK_S)
-            if self._record_every < 1 or abs(self._record_every * TICK_S - every) > 1e-9:
-                raise InputError(
-                    f"must be a whole number of ms, got {every}", field="record_every_s"
-                )
+            self._record_every = _record_interval(record_every_s)
             self._rec = {"t": [], "pos": [], "vel": [], "eul": [], "pwm": []}
             self._record_sample()
 
@@ -482,7 +527,7 @@ class Simulator:
         return self._params
 
     @property
-    def backend(self) -> str:
+    def backend(self) -> Backend:
         """``"numba"`` or ``"numpy"``: the kernel in use."""
         return self._backend
 
@@ -622,7 +667,11 @@ class Simulator:
             use = 1
         else:
             noise, use = self._zero_noise, 0
-        run = _advance_numba if self._backend == "numba" else _advance_python
+        run = _advance_python
+        if self._backend == "numba":
+            if _advance_numba is None:
+                raise InternalError("the numba backend was chosen without numba")
+            run = _advance_numba
         run(
             n,
             self._tick,
@@ -645,7 +694,8 @@ class Simulator:
 
     # -- outputs ----------------------------------------------------------------------
     def _record_sample(self) -> None:
-        assert self._rec is not None
+        if self._rec is None:
+            raise InternalError("_record_sample called on a simulator that does not record")
         self._rec["t"].append(np.array(self.time_s))
         self._rec["pos"].append(self._x[0:3].T.copy())
         self._rec["vel"].append(np.stack(_world_velocity(self._x), axis=1))
