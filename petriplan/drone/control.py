@@ -289,7 +289,13 @@ N_PARAM_ROWS = len(PARAMETERS) + len(_HIDDEN)
 
 
 def param_spec(full_name: str) -> ParamSpec:
-    """The :class:`ParamSpec` of ``"group.name"``; :class:`UnknownParamError` if none."""
+    """The :class:`ParamSpec` of ``"group.name"``.
+
+    Raises
+    ------
+    UnknownParamError
+        If no parameter has that name.
+    """
     try:
         return PARAMETERS[PARAM_INDEX[full_name]]
     except (KeyError, TypeError):

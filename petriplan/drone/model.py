@@ -260,7 +260,27 @@ def motor_inputs(motor_rpm, params: CrazyflieParams | None = None) -> np.ndarray
 
 
 def state_derivative(state, motor_rpm, params: CrazyflieParams | None = None) -> np.ndarray:
-    """``d state / dt`` for ``(N, 12)`` states driven by ``(N, 4)`` rotor speeds [RPM]."""
+    """``d state / dt`` for ``(N, 12)`` states driven by ``(N, 4)`` rotor speeds [RPM].
+
+    Parameters
+    ----------
+    state : array_like
+        ``(N, 12)`` (or ``(12,)``) states in the order of :data:`STATE_NAMES`.
+    motor_rpm : array_like
+        ``(N, 4)`` (or ``(4,)``) rotor speeds m1..m4 [RPM].
+    params : CrazyflieParams, optional
+        Airframe constants (default: :class:`CrazyflieParams`).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(N, 12)`` time derivatives.
+
+    Raises
+    ------
+    InputError
+        For arrays of the wrong shape or row counts that differ.
+    """
     s = _as_2d(state, 12, "state")
     w = _as_2d(motor_rpm, 4, "motor_rpm")
     if s.shape[0] != w.shape[0]:

@@ -70,6 +70,11 @@ class CrazyflieParams:
     The defaults are the gym / Luis & Le Ny set with the firmware's arm length and Forster's
     inertia, as used by the seed paper's model.  :meth:`firmware_mass` gives the firmware's
     29 g instead of the 27 g of the bare airframe.
+
+    Raises
+    ------
+    InputError
+        For a field that is not a finite number, or not positive (the battery sag may be 0).
     """
 
     mass_kg: float = 0.027

@@ -442,21 +442,38 @@ class Simulator:
 
     Parameters
     ----------
-    n_drones: number of drones N.
-    params: airframe constants (shared by all drones).
-    gains: initial controller parameters (copied per drone, then changeable with
+    n_drones : int
+        Number of drones N.
+    params : CrazyflieParams, optional
+        Airframe constants (shared by all drones).
+    gains : ControllerGains, optional
+        Initial controller parameters (copied per drone, then changeable with
         :meth:`set_param`).
-    dt_physics_s: RK4 step; must divide the 1 ms tick (0.001, 0.0005, ...).
-    feedback_delay_s: delay of the position/velocity estimate (rounded to whole ms).
-    position_noise_std_m, velocity_noise_std_mps, gyro_noise_std_dps: white Gaussian noise
-        added to the estimate fed to the controller (drawn every tick).
-    rng: ``numpy.random.Generator`` or seed for the noise (default: seed 0).
-    initial_positions: ``(N, 3)`` start positions [m]; default a 0.5 m grid line on the
-        floor along x.  ``initial_yaw_deg``: ``(N,)`` start yaw.
-    backend: ``"auto"`` (numba if installed), ``"numba"`` or ``"numpy"``.
-    record: keep a :class:`Recording` sampled every ``record_every_s`` (whole ms).
+    dt_physics_s : float
+        RK4 step; must divide the 1 ms tick (0.001, 0.0005, ...).
+    feedback_delay_s : float
+        Delay of the position/velocity estimate (rounded to whole ms).
+    position_noise_std_m, velocity_noise_std_mps, gyro_noise_std_dps : float
+        White Gaussian noise added to the estimate fed to the controller (drawn every tick).
+    rng : numpy.random.Generator or int, optional
+        Generator or seed for the noise (default: seed 0).
+    initial_positions : array_like, optional
+        ``(N, 3)`` start positions [m]; default a 0.5 m grid line on the floor along x.
+    initial_yaw_deg : array_like, optional
+        ``(N,)`` start yaws [deg].
+    backend : {"auto", "numba", "numpy"}
+        The kernel; ``"auto"`` is numba if installed.
+    record : bool
+        Keep a :class:`Recording` sampled every ``record_every_s`` (whole ms).
+    record_every_s : float
+        Sampling interval of the recording.
 
-    Raises :class:`~petriplan.errors.InputError` for bad arguments.
+    Raises
+    ------
+    InputError
+        For a bad argument.
+    OptionalDependencyError
+        For ``backend="numba"`` without numba installed.
     """
 
     def __init__(
@@ -580,8 +597,20 @@ class Simulator:
         return idx
 
     def set_setpoint(self, drones, setpoint: Setpoint) -> None:
-        """Give ``setpoint`` to the drones selected by ``drones`` (index, slice, sequence,
-        boolean mask, or ``None`` for all).  It holds until replaced."""
+        """Give ``setpoint`` to some drones; it holds until replaced.
+
+        Parameters
+        ----------
+        drones : int, slice, sequence, boolean mask or None
+            The drones (``None``: all).
+        setpoint : Setpoint
+            One of the setpoint classes of :mod:`petriplan.drone.setpoints`.
+
+        Raises
+        ------
+        InputError
+            For a selection that names no drones of this simulator or a non-setpoint.
+        """
         if not isinstance(setpoint, Setpoint):
             raise InputError(f"not a setpoint: {setpoint!r}", field="setpoint")
         idx = self._indices(drones)
@@ -615,10 +644,19 @@ class Simulator:
     def set_param(self, drones, full_name: str, value: float) -> float | int:
         """Set ``"group.name"`` on the selected drones; takes effect at the next tick.
 
-        Returns the value as stored (float32-rounded, or an integer).  Raises
-        :class:`~petriplan.drone.control.UnknownParamError` (a ``KeyError``) for an unknown
-        name, :class:`~petriplan.drone.control.ReadOnlyParamError` for a read-only one and
-        :class:`~petriplan.errors.InputError` for a value the C type cannot hold.
+        Returns
+        -------
+        float or int
+            The value as stored (float32-rounded, or an integer).
+
+        Raises
+        ------
+        UnknownParamError
+            For an unknown name (it is also a ``KeyError``).
+        ReadOnlyParamError
+            For a read-only parameter.
+        InputError
+            For a value the parameter's C type cannot hold.
         """
         spec = param_spec(full_name)
         if spec.read_only:
