@@ -27,6 +27,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -43,13 +44,25 @@ from petriplan.spec.boolean import (
     evaluate,
     format_formula,
 )
-from petriplan.verify.regions import REL_TOL, format_point, region_geometry
+from petriplan.verify.regions import (
+    REL_TOL,
+    RegionGeometry2D,
+    RegionGeometry3D,
+    format_point,
+    region_geometry,
+)
+
+if TYPE_CHECKING:
+    from petriplan.scenario import Scenario, Scenario3D
 
 __all__ = ["Verdict", "RobotVerdict", "verify_paths", "robustly_true"]
 
 
 @dataclass(frozen=True)
 class RobotVerdict:
+    """One robot's reading: the regions its centre visits and ends in, its body touches (along
+    the path and at its end), its problems and its path's length."""
+
     index: int
     visited: tuple[str, ...]
     final: tuple[str, ...]
@@ -62,6 +75,24 @@ class RobotVerdict:
 
 @dataclass(frozen=True)
 class Verdict:
+    """The judgement of a team's paths against a Boolean mission.
+
+    Attributes
+    ----------
+    ok
+        No problem at all: the paths are sound and the mission holds for the robots' bodies.
+    spec
+        The mission, as text.
+    satisfied
+        The mission holds (for the bodies, in Kleene's logic; see the module).
+    visited, final, touched, touched_final
+        The regions the team visits, ends in, and touches along the paths / at the end.
+    robots
+        Every robot's reading.
+    problems
+        What is wrong, one line each.
+    """
+
     ok: bool
     spec: str
     satisfied: bool
@@ -73,27 +104,68 @@ class Verdict:
     touched_final: tuple[str, ...] = ()
 
     def summary(self) -> str:
+        """One line when the plan is good, else its problems, one a line."""
         if self.ok:
             return f"the plan meets the mission '{self.spec}'"
         return "the plan does not meet the mission:\n  - " + "\n  - ".join(self.problems)
 
 
+@dataclass(frozen=True)
+class _Team:
+    """Which robots visit, end in, touch and touch at the end each region."""
+
+    visits: dict[str, list[int]]
+    ends: dict[str, list[int]]
+    touches: dict[str, list[int]]
+    touches_end: dict[str, list[int]]
+
+    @classmethod
+    def of(cls, names: Sequence[str], robots: Sequence[RobotVerdict]) -> _Team:
+        def who(field: str) -> dict[str, list[int]]:
+            out: dict[str, list[int]] = {n: [] for n in names}
+            for rv in robots:
+                for n in getattr(rv, field):
+                    out[n].append(rv.index)
+            return out
+
+        return cls(who("visited"), who("final"), who("touched"), who("touched_final"))
+
+    @staticmethod
+    def anyone(who: dict[str, list[int]]) -> tuple[str, ...]:
+        return tuple(n for n, ids in who.items() if ids)
+
+
 def verify_paths(
-    scenario,
+    scenario: Scenario | Scenario3D,
     spec: Formula,
-    paths: Sequence[Sequence[Sequence[float]]],
+    paths: Sequence[Sequence[Sequence[float]] | np.ndarray],
     *,
     start_tolerance: float | None = None,
     radius: float | None = None,
 ) -> Verdict:
-    """Judge ``paths`` (one polyline per robot, in robot order) against ``spec`` on ``scenario``
-    (2D: points [x, y]; 3D: points [x, y, z]) for robots of ``radius`` (default: the
-    scenario's ``robot_radius``; see the module for what a body touching a region means).
+    """Judge the robots' paths against a Boolean mission on the scenario's geometry alone.
 
-    A path must start within ``start_tolerance`` of its robot's start (default: a millionth of
-    the workspace diameter; a flown trajectory is allowed its tracking error)."""
+    Parameters
+    ----------
+    scenario
+        The scenario (2D: points ``[x, y]``; 3D: points ``[x, y, z]``).
+    spec
+        The mission.
+    paths
+        One polyline per robot, in robot order.
+    start_tolerance
+        How far a path may start from its robot's start (default: a millionth of the workspace
+        diameter; a flown trajectory is allowed its tracking error).
+    radius
+        The robots' radius (default: the scenario's ``robot_radius``; see the module for what a
+        body touching a region means).
+
+    Returns
+    -------
+    Verdict
+        Its ``problems`` list every fault: path shape, start, collision, mission.
+    """
     tol = REL_TOL * scenario.scale
-    dim = getattr(scenario, "dim", 2)
     geo = region_geometry(scenario, tol, radius)
     names = scenario.region_names
     problems: list[str] = []
@@ -101,84 +173,79 @@ def verify_paths(
         problems.append(
             f"the plan has {len(paths)} robot path(s), the scenario {scenario.n_robots} robot(s)"
         )
+    allowed = 1e3 * tol if start_tolerance is None else start_tolerance
     robots: list[RobotVerdict] = []
-    who_visits: dict[str, list[int]] = {n: [] for n in names}
-    who_ends: dict[str, list[int]] = {n: [] for n in names}
-    who_touches: dict[str, list[int]] = {n: [] for n in names}
-    who_touches_end: dict[str, list[int]] = {n: [] for n in names}
-    point = "[x, y, z]" if dim == 3 else "[x, y]"
     for r, raw in enumerate(paths):
-        mine: list[str] = []
-        path = np.asarray(raw, dtype=float)
-        if path.ndim != 2 or path.shape[0] == 0 or path.shape[1] != dim:
-            problems.append(f"robot {r}: the path is not a list of {point} points")
-            robots.append(RobotVerdict(r, (), (), tuple(mine), 0.0))
-            continue
-        if not np.isfinite(path).all():
-            problems.append(f"robot {r}: the path has non-finite coordinates")
-            robots.append(RobotVerdict(r, (), (), tuple(mine), 0.0))
-            continue
-        if r < scenario.n_robots:
-            start = scenario.robots[r]
-            allowed = 1e3 * tol if start_tolerance is None else start_tolerance
-            if np.linalg.norm(path[0] - start) > allowed:
-                mine.append(
-                    f"robot {r}: the path starts at {format_point(path[0])}, "
-                    f"not at the robot's start {format_point(start)}"
-                )
-        hit = geo.collision(path)
-        if hit is not None:
-            i, what = hit
-            b = path[min(i + 1, len(path) - 1)]
-            mine.append(
-                f"robot {r}: segment {i} from {format_point(path[i])} to {format_point(b)} {what}"
-            )
-        visited = tuple(n for n, ok in zip(names, geo.visits(path), strict=True) if ok)
-        final = tuple(n for n, ok in zip(names, geo.ends(path), strict=True) if ok)
-        touched = tuple(
-            n for n, ok in zip(names, geo.touches(path), strict=True) if ok or n in visited
-        )
-        touched_end = tuple(
-            n for n, ok in zip(names, geo.touches_at_end(path), strict=True) if ok or n in final
-        )
-        for n in visited:
-            who_visits[n].append(r)
-        for n in final:
-            who_ends[n].append(r)
-        for n in touched:
-            who_touches[n].append(r)
-        for n in touched_end:
-            who_touches_end[n].append(r)
-        problems.extend(mine)
-        length = (
-            float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum()) if len(path) > 1 else 0.0
-        )
-        robots.append(RobotVerdict(r, visited, final, tuple(mine), length, touched, touched_end))
-
-    team_visited = tuple(n for n in names if who_visits[n])
-    team_final = tuple(n for n in names if who_ends[n])
-    team_touched = tuple(n for n in names if who_touches[n])
-    team_touched_end = tuple(n for n in names if who_touches_end[n])
-    satisfied = evaluate(spec, team_visited, team_final)
-    robust = satisfied and robustly_true(
-        spec, team_visited, team_touched, team_final, team_touched_end
-    )
+        verdict, shape_problem = _judge_robot(scenario, geo, r, raw, allowed)
+        problems.extend([shape_problem] if shape_problem else verdict.problems)
+        robots.append(verdict)
+    team = _Team.of(names, robots)
+    visited, final = team.anyone(team.visits), team.anyone(team.ends)
+    touched, touched_end = team.anyone(team.touches), team.anyone(team.touches_end)
+    satisfied = evaluate(spec, visited, final)
+    robust = satisfied and robustly_true(spec, visited, touched, final, touched_end)
     if not satisfied:
-        problems.extend(_explain(spec, who_visits, who_ends))
+        problems.extend(_explain(spec, team.visits, team.ends))
     elif not robust:
-        problems.extend(_explain_bodies(spec, who_visits, who_ends, who_touches, who_touches_end))
+        problems.extend(
+            _explain_bodies(spec, team.visits, team.ends, team.touches, team.touches_end)
+        )
         satisfied = False
     return Verdict(
         ok=not problems,
         spec=format_formula(spec),
         satisfied=satisfied,
-        visited=team_visited,
-        final=team_final,
+        visited=visited,
+        final=final,
         robots=tuple(robots),
         problems=tuple(problems),
-        touched=team_touched,
-        touched_final=team_touched_end,
+        touched=touched,
+        touched_final=touched_end,
     )
+
+
+def _judge_robot(
+    scenario: Scenario | Scenario3D,
+    geo: RegionGeometry2D | RegionGeometry3D,
+    r: int,
+    raw: Sequence[Sequence[float]] | np.ndarray,
+    allowed: float,
+) -> tuple[RobotVerdict, str | None]:
+    """Robot ``r``'s reading of its path, and the problem of a path that is no list of points
+    (then the reading is empty)."""
+    dim = scenario.dim
+    path = np.asarray(raw, dtype=float)
+    if path.ndim != 2 or path.shape[0] == 0 or path.shape[1] != dim:
+        point = "[x, y, z]" if dim == 3 else "[x, y]"
+        return RobotVerdict(
+            r, (), (), (), 0.0
+        ), f"robot {r}: the path is not a list of {point} points"
+    if not np.isfinite(path).all():
+        return RobotVerdict(r, (), (), (), 0.0), f"robot {r}: the path has non-finite coordinates"
+    mine: list[str] = []
+    if r < scenario.n_robots:
+        start = scenario.robots[r]
+        if np.linalg.norm(path[0] - start) > allowed:
+            mine.append(
+                f"robot {r}: the path starts at {format_point(path[0])}, "
+                f"not at the robot's start {format_point(start)}"
+            )
+    hit = geo.collision(path)
+    if hit is not None:
+        i, what = hit
+        b = path[min(i + 1, len(path) - 1)]
+        mine.append(
+            f"robot {r}: segment {i} from {format_point(path[i])} to {format_point(b)} {what}"
+        )
+    names = scenario.region_names
+    visited = tuple(n for n, ok in zip(names, geo.visits(path), strict=True) if ok)
+    final = tuple(n for n, ok in zip(names, geo.ends(path), strict=True) if ok)
+    touched = tuple(n for n, ok in zip(names, geo.touches(path), strict=True) if ok or n in visited)
+    touched_end = tuple(
+        n for n, ok in zip(names, geo.touches_at_end(path), strict=True) if ok or n in final
+    )
+    length = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum()) if len(path) > 1 else 0.0
+    return RobotVerdict(r, visited, final, tuple(mine), length, touched, touched_end), None
 
 
 def robustly_true(spec: Formula, visited, touched, final, touched_final) -> bool:

@@ -9,9 +9,14 @@ them; "interior" is taken with ``REL_TOL`` times the workspace diameter.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import shapely
 from shapely.geometry import LineString, Point
+
+if TYPE_CHECKING:
+    from petriplan.scenario import Scenario, Scenario3D
 
 __all__ = ["REL_TOL", "RegionGeometry2D", "RegionGeometry3D", "format_point", "region_geometry"]
 
@@ -30,7 +35,7 @@ def format_point(p) -> str:
 class RegionGeometry2D:
     """Free space, region interiors and the checks of one 2D scenario."""
 
-    def __init__(self, scenario, tol: float, radius: float | None = None):
+    def __init__(self, scenario: Scenario, tol: float, radius: float | None = None):
         self.tol = tol
         if radius is None:
             radius = float(getattr(scenario, "robot_radius", 0.0) or 0.0)
@@ -149,7 +154,7 @@ class RegionGeometry3D:
     """The same for a 3D scenario: a drone of ``robot_radius`` must not touch anything.
     Regions are judged on the drone's centre (the ball is not yet judged against regions)."""
 
-    def __init__(self, scenario, tol: float, radius: float | None = None):
+    def __init__(self, scenario: Scenario3D, tol: float, radius: float | None = None):
         self.tol = tol
         self.radius = scenario.robot_radius if radius is None else float(radius)
         self.workspace, obstacles = scenario.inflated(self.radius)
@@ -192,8 +197,10 @@ class RegionGeometry3D:
         return self.ends(path)
 
 
-def region_geometry(scenario, tol: float, radius: float | None = None):
+def region_geometry(
+    scenario: Scenario | Scenario3D, tol: float, radius: float | None = None
+) -> RegionGeometry2D | RegionGeometry3D:
     """The region geometry of a 2D or 3D ``scenario`` (by its ``dim``)."""
-    if getattr(scenario, "dim", 2) == 3:
+    if scenario.dim == 3:
         return RegionGeometry3D(scenario, tol, radius)
     return RegionGeometry2D(scenario, tol, radius)

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import shapely
@@ -34,11 +35,31 @@ from shapely.geometry import LineString
 from petriplan.paths.timing import sample
 from petriplan.verify.regions import REL_TOL, RegionGeometry2D, RegionGeometry3D, region_geometry
 
+if TYPE_CHECKING:
+    from petriplan.scenario import Scenario, Scenario3D
+
 __all__ = ["TemporalVerdict", "team_word", "verify_timed", "mission_holds", "observed_regions"]
 
 
 @dataclass(frozen=True)
 class TemporalVerdict:
+    """The judgement of timed trajectories against a temporal mission.
+
+    Attributes
+    ----------
+    ok
+        No problem at all: the trajectories are sound and the word satisfies the mission.
+    spec
+        The mission, as text.
+    satisfied
+        The team's word satisfies the mission.
+    word, times, cycle
+        The team's word (letters are region names), when each letter begins, and one period
+        of the suffix cycle.
+    problems
+        What is wrong, one line each.
+    """
+
     ok: bool
     spec: str
     satisfied: bool
@@ -51,6 +72,7 @@ class TemporalVerdict:
     problems: tuple[str, ...]
 
     def summary(self) -> str:
+        """One line when the plan is good, else its problems, one a line."""
         if self.ok:
             tail = " (then the cycle forever)" if self.cycle else " (the last one forever)"
             return (
@@ -65,7 +87,7 @@ def format_letter(letter: Sequence[str]) -> str:
 
 
 class _Regions2D:
-    def __init__(self, scenario, tol):
+    def __init__(self, scenario: Scenario, tol: float):
         self.geo = RegionGeometry2D(scenario, tol)
         self.bounds = [inner.boundary for inner in self.geo.interiors]
 
@@ -100,7 +122,7 @@ class _Regions2D:
 
 
 class _Regions3D:
-    def __init__(self, scenario, tol):
+    def __init__(self, scenario: Scenario3D, tol: float):
         self.geo = RegionGeometry3D(scenario, tol)
         self.tol = tol
         self.fps = []
@@ -132,20 +154,20 @@ class _Regions3D:
         )
 
 
-def _regions(scenario):
+def _regions(scenario: Scenario | Scenario3D) -> _Regions2D | _Regions3D:
     tol = REL_TOL * scenario.scale
-    if getattr(scenario, "dim", 2) == 3:
+    if scenario.dim == 3:
         return _Regions3D(scenario, tol)
     return _Regions2D(scenario, tol)
 
 
-def observed_regions(scenario, points: np.ndarray) -> np.ndarray:
+def observed_regions(scenario: Scenario | Scenario3D, points: np.ndarray) -> np.ndarray:
     """(n, n_regions) bool: which region interiors contain each point (the verifier's
     predicate)."""
     return _regions(scenario).observed(np.asarray(points, dtype=float))
 
 
-def _event_times(reg, timed: Sequence[np.ndarray]) -> np.ndarray:
+def _event_times(reg: _Regions2D | _Regions3D, timed: Sequence[np.ndarray]) -> np.ndarray:
     ev = []
     for tr in timed:
         t, p = tr[:, 0], tr[:, 1:]
@@ -160,15 +182,15 @@ def _event_times(reg, timed: Sequence[np.ndarray]) -> np.ndarray:
 
 
 def team_word(
-    scenario, timed: Sequence[np.ndarray], *, t_begin: float | None = None
+    scenario: Scenario | Scenario3D,
+    timed: Sequence[np.ndarray],
+    *,
+    t_begin: float | None = None,
 ) -> tuple[list[tuple[str, ...]], list[float]]:
     """The reduced word of timed trajectories (one ``[[t, x, y(, z)], ...]`` array per robot)
     and the time each letter begins.  ``t_begin`` (default: the earliest time) is where the
     word starts."""
-    tol = REL_TOL * scenario.scale
-    reg = (
-        _Regions3D(scenario, tol) if getattr(scenario, "dim", 2) == 3 else _Regions2D(scenario, tol)
-    )
+    reg = _regions(scenario)
     arrs = [np.asarray(t, dtype=float) for t in timed]
     events = _event_times(reg, arrs)
     t0 = float(min(a[0, 0] for a in arrs)) if t_begin is None else float(t_begin)
@@ -265,24 +287,46 @@ def _explain(spec, prefix, cycle) -> list[str]:
 
 
 def verify_timed(
-    scenario,
-    spec,
-    timed: Sequence[Sequence[Sequence[float]]],
+    scenario: Scenario | Scenario3D,
+    spec: Any,
+    timed: Sequence[Sequence[Sequence[float]] | np.ndarray],
     *,
-    cycle: Sequence[Sequence[Sequence[float]]] | None = None,
+    cycle: Sequence[Sequence[Sequence[float]] | np.ndarray] | None = None,
     start_tolerance: float | None = None,
 ) -> TemporalVerdict:
-    """Judge timed trajectories (one per robot; ``cycle``: one period of a suffix cycle per
-    robot) against the temporal mission ``spec`` (see :func:`mission_holds`)."""
+    """Judge timed trajectories against a temporal mission on the scenario's geometry alone.
+
+    Parameters
+    ----------
+    scenario
+        The scenario (2D or 3D).
+    spec
+        The mission: an LTL formula, a regular mission or a Büchi automaton
+        (see :func:`mission_holds`).
+    timed
+        One trajectory per robot, rows ``[t, x, y(, z)]``.
+    cycle
+        One period of a suffix cycle per robot (None: the robots stay at their last point).
+    start_tolerance
+        How far a trajectory may start from its robot's start (default: a millionth of the
+        workspace diameter).
+
+    Returns
+    -------
+    TemporalVerdict
+        The team's word and every problem found.
+    """
     tol = REL_TOL * scenario.scale
-    dim = getattr(scenario, "dim", 2)
+    dim = scenario.dim
     geo = region_geometry(scenario, tol)
     problems: list[str] = []
     text = str(getattr(spec, "text", None) or getattr(spec, "source", None) or spec)
     if hasattr(spec, "normalized") and spec.normalized:
         text = spec.normalized
 
-    def check(trs, what) -> list[np.ndarray] | None:
+    def check(
+        trs: Sequence[Sequence[Sequence[float]] | np.ndarray], what: str
+    ) -> list[np.ndarray] | None:
         if len(trs) != scenario.n_robots:
             problems.append(
                 f"the {what} has {len(trs)} trajectory(ies), the scenario {scenario.n_robots} "
