@@ -29,6 +29,7 @@ every drone is within ``tolerance_m`` (bounded by ``settle_timeout_s``), then la
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import logging
 import math
 import sys
@@ -36,6 +37,7 @@ import threading
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -117,118 +119,136 @@ def cflib_output_captured() -> Iterator[list[str]]:
         cflib_logger.removeHandler(handler)
 
 
-def _bounded_class(SyncCrazyflie):
-    """A ``SyncCrazyflie`` whose waits all have timeouts (own events and callbacks; it
-    relies on the base class only for ``cf``, so ``SyncLogger``, ``MotionCommander`` and
-    ``Swarm`` accept it)."""
+class BoundedLink:
+    """The bounded waits of a ``SyncCrazyflie`` (own events and callbacks on ``cf``), mixed
+    in before cflib's class by :func:`_bounded_class`; it relies on the base class only for
+    ``cf``, so ``SyncLogger``, ``MotionCommander`` and ``Swarm`` accept the result."""
 
-    class BoundedSyncCrazyflie(SyncCrazyflie):
+    cf: Any  # cflib's Crazyflie, set by SyncCrazyflie.__init__
+
+    def _bound(
+        self,
+        link_uri: str,
+        cf: Any,
+        connect_timeout_s: float,
+        params_timeout_s: float,
+        close_timeout_s: float,
+    ) -> None:
+        self._uri = link_uri
+        self._connect_timeout_s = connect_timeout_s
+        self._params_timeout_s = params_timeout_s
+        self._close_timeout_s = close_timeout_s
+        self._connected_ev = threading.Event()
+        self._failed_ev = threading.Event()
+        self._params_ev = threading.Event()
+        self._closed_ev = threading.Event()
+        self._open = False
+        self._failure = ""
+        self._cancelled = False
+        self.lost = threading.Event()
+        cf.connected.add_callback(self._on_connected)
+        cf.connection_failed.add_callback(self._on_failed)
+        cf.fully_connected.add_callback(self._on_params)
+        cf.disconnected.add_callback(self._on_disconnected)
+        cf.connection_lost.add_callback(self._on_lost)
+
+    def _on_connected(self, uri: str) -> None:
+        self._open = True
+        self._connected_ev.set()
+
+    def _on_failed(self, uri: str, msg: str) -> None:
+        self._failure = link_failure_reason(msg)
+        self._failed_ev.set()
+        self._connected_ev.set()
+
+    def _on_params(self, uri: str) -> None:
+        self._params_ev.set()
+
+    def _on_disconnected(self, uri: str) -> None:
+        self._open = False
+        self._closed_ev.set()
+
+    def _on_lost(self, uri: str, msg: str) -> None:
+        self._failure = link_failure_reason(msg)
+        self.lost.set()
+
+    def cancel(self) -> None:
+        """Wake a waiting :meth:`open_link` or :meth:`wait_for_params` in another thread
+        (Ctrl-C in the main thread): it closes the link and raises at once."""
+        self._cancelled = True
+        self._connected_ev.set()
+        self._params_ev.set()
+
+    def open_link(self) -> None:
+        """Connect; :class:`LinkTimeoutError` or :class:`FlightError` instead of hanging."""
+        if self._open:
+            raise FlightError(f"{self._uri}: link already open")
+        for ev in (
+            self._connected_ev,
+            self._failed_ev,
+            self._params_ev,
+            self._closed_ev,
+            self.lost,
+        ):
+            ev.clear()
+        self._cancelled = False
+        self.cf.open_link(self._uri)
+        if not self._connected_ev.wait(self._connect_timeout_s):
+            self.cf.close_link()
+            raise LinkTimeoutError(
+                f"{self._uri}: no connection within "
+                f"{self._connect_timeout_s:g} s (is a drone served "
+                "there?)"
+            )
+        if self._cancelled:  # close in the background: cflib's close waits up to 1 s
+            self._open = False
+            threading.Thread(
+                target=self.cf.close_link, daemon=True, name="petriplan-cancel-link"
+            ).start()
+            raise FlightError(f"{self._uri}: connection cancelled")
+        if self._failed_ev.is_set() and not self._open:
+            self.cf.close_link()
+            raise FlightError(
+                f"{self._uri}: connection failed: {self._failure} (is a drone served there?)"
+            )
+
+    def wait_for_params(self, timeout_s: float | None = None) -> None:
+        """Wait for the parameter values (at most ``timeout_s``, default the bound's)."""
+        t = self._params_timeout_s if timeout_s is None else timeout_s
+        if not self._params_ev.wait(t):
+            raise LinkTimeoutError(f"{self._uri}: parameter values not received within {t:g} s")
+        if self._cancelled:
+            raise FlightError(f"{self._uri}: cancelled")
+
+    def is_link_open(self) -> bool:
+        return self._open
+
+    def is_params_updated(self) -> bool:
+        return self._params_ev.is_set()
+
+    def close_link(self) -> None:
+        if self._open:
+            self._closed_ev.clear()
+            self.cf.close_link()
+            self._closed_ev.wait(self._close_timeout_s)
+        self._open = False
+
+
+def _bounded_class(sync_crazyflie: Any) -> Any:
+    """cflib's ``SyncCrazyflie`` class with the waits of :class:`BoundedLink`."""
+
+    class BoundedSyncCrazyflie(BoundedLink, sync_crazyflie):
         def __init__(
             self,
             link_uri: str,
-            cf,
+            cf: Any,
             *,
             connect_timeout_s: float,
             params_timeout_s: float,
             close_timeout_s: float = 5.0,
         ) -> None:
-            super().__init__(link_uri, cf=cf)
-            self._uri = link_uri
-            self._connect_timeout_s = connect_timeout_s
-            self._params_timeout_s = params_timeout_s
-            self._close_timeout_s = close_timeout_s
-            self._connected_ev = threading.Event()
-            self._failed_ev = threading.Event()
-            self._params_ev = threading.Event()
-            self._closed_ev = threading.Event()
-            self._open = False
-            self._failure = ""
-            self._cancelled = False
-            self.lost = threading.Event()
-            cf.connected.add_callback(self._on_connected)
-            cf.connection_failed.add_callback(self._on_failed)
-            cf.fully_connected.add_callback(self._on_params)
-            cf.disconnected.add_callback(self._on_disconnected)
-            cf.connection_lost.add_callback(self._on_lost)
-
-        def _on_connected(self, uri):
-            self._open = True
-            self._connected_ev.set()
-
-        def _on_failed(self, uri, msg):
-            self._failure = link_failure_reason(msg)
-            self._failed_ev.set()
-            self._connected_ev.set()
-
-        def _on_params(self, uri):
-            self._params_ev.set()
-
-        def _on_disconnected(self, uri):
-            self._open = False
-            self._closed_ev.set()
-
-        def _on_lost(self, uri, msg):
-            self._failure = link_failure_reason(msg)
-            self.lost.set()
-
-        def cancel(self) -> None:
-            """Wake a waiting :meth:`open_link` or :meth:`wait_for_params` in another thread
-            (Ctrl-C in the main thread): it closes the link and raises at once."""
-            self._cancelled = True
-            self._connected_ev.set()
-            self._params_ev.set()
-
-        def open_link(self) -> None:
-            if self._open:
-                raise FlightError(f"{self._uri}: link already open")
-            for ev in (
-                self._connected_ev,
-                self._failed_ev,
-                self._params_ev,
-                self._closed_ev,
-                self.lost,
-            ):
-                ev.clear()
-            self._cancelled = False
-            self.cf.open_link(self._uri)
-            if not self._connected_ev.wait(self._connect_timeout_s):
-                self.cf.close_link()
-                raise LinkTimeoutError(
-                    f"{self._uri}: no connection within "
-                    f"{self._connect_timeout_s:g} s (is a drone served "
-                    "there?)"
-                )
-            if self._cancelled:  # close in the background: cflib's close waits up to 1 s
-                self._open = False
-                threading.Thread(
-                    target=self.cf.close_link, daemon=True, name="petriplan-cancel-link"
-                ).start()
-                raise FlightError(f"{self._uri}: connection cancelled")
-            if self._failed_ev.is_set() and not self._open:
-                self.cf.close_link()
-                raise FlightError(
-                    f"{self._uri}: connection failed: {self._failure} (is a drone served there?)"
-                )
-
-        def wait_for_params(self, timeout_s: float | None = None) -> None:
-            t = self._params_timeout_s if timeout_s is None else timeout_s
-            if not self._params_ev.wait(t):
-                raise LinkTimeoutError(f"{self._uri}: parameter values not received within {t:g} s")
-            if self._cancelled:
-                raise FlightError(f"{self._uri}: cancelled")
-
-        def is_link_open(self) -> bool:
-            return self._open
-
-        def is_params_updated(self) -> bool:
-            return self._params_ev.is_set()
-
-        def close_link(self) -> None:
-            if self._open:
-                self._closed_ev.clear()
-                self.cf.close_link()
-                self._closed_ev.wait(self._close_timeout_s)
-            self._open = False
+            sync_crazyflie.__init__(self, link_uri, cf=cf)
+            self._bound(link_uri, cf, connect_timeout_s, params_timeout_s, close_timeout_s)
 
     return BoundedSyncCrazyflie
 
@@ -239,10 +259,30 @@ def sync_crazyflie(
     cache_dir: str | None = None,
     connect_timeout_s: float = 10.0,
     params_timeout_s: float = 10.0,
-):
-    """A cflib ``SyncCrazyflie`` for ``uri`` with bounded waits (use it as a context
-    manager; ``open_link`` raises :class:`LinkTimeoutError` instead of hanging).  With
-    ``cache_dir`` the TOCs are cached there (cflib's ``rw_cache``)."""
+) -> Any:
+    """A cflib ``SyncCrazyflie`` for ``uri`` whose waits are bounded.
+
+    Use it as a context manager; ``open_link`` raises instead of hanging.
+
+    Parameters
+    ----------
+    uri : str
+        The link URI.
+    cache_dir : str, optional
+        Where to cache the TOCs (cflib's ``rw_cache``).
+    connect_timeout_s, params_timeout_s : float
+        Longest waits for the connection and for the parameter values.
+
+    Returns
+    -------
+    SyncCrazyflie
+        A subclass of cflib's, with the waits of :class:`BoundedLink`.
+
+    Raises
+    ------
+    OptionalDependencyError
+        Without cflib.
+    """
     crtp, Crazyflie, _, _, SyncCrazyflie = _import_cflib()
     crtp.init_drivers()
     cls = _bounded_class(SyncCrazyflie)
@@ -501,28 +541,46 @@ def _close_all(scfs, timeout_s: float) -> None:
 
 def fly_waypoints(
     uris: Sequence[str],
-    waypoints_per_drone,
+    waypoints_per_drone: Sequence[Any],
     speed_mps: float = 0.5,
     *,
     options: FlightOptions | None = None,
-    **option_overrides,
+    **option_overrides: Any,
 ) -> FlightResult:
-    """Fly each drone of ``uris`` through its waypoints (``(K_i, 3)`` [m], world frame) at
-    about ``speed_mps`` with the high-level commander, logging positions through CRTP.
+    """Fly each drone through its waypoints with the high-level commander, logging positions
+    through CRTP.
 
-    Options: a :class:`FlightOptions` or its fields as keywords (``log_period_ms=...``).
-    Raises :class:`~petriplan.errors.InputError` for bad arguments,
-    :class:`~petriplan.crtp.errors.LinkTimeoutError` if a drone does not connect in time,
-    :class:`~petriplan.crtp.errors.FlightError` if a link fails or is lost (the other drones
-    are told to land first), and :class:`~petriplan.errors.OptionalDependencyError` without
-    cflib.  Drones must start where the plan starts (take-off is straight up).
+    Drones must start where the plan starts (take-off is straight up).
+
+    Parameters
+    ----------
+    uris : sequence of str
+        One distinct link URI per drone (``"udp://127.0.0.1:19850"``, ``"radio://..."``).
+    waypoints_per_drone : sequence of array_like
+        Per drone, ``(K_i, 3)`` waypoints [m] in the world frame, all above the floor.
+    speed_mps : float
+        About the speed of every go-to.
+    options : FlightOptions, optional
+        How to fly; its fields may also be given (or overridden) as keywords
+        (``log_period_ms=...``).
+
+    Returns
+    -------
+    FlightResult
+        The logged trajectories, which waypoints were reached, final errors and separation.
+
+    Raises
+    ------
+    InputError
+        For bad arguments.
+    LinkTimeoutError
+        If a drone does not connect in time.
+    FlightError
+        If a link fails or is lost (the other drones are told to land first).
+    OptionalDependencyError
+        Without cflib.
     """
-    if options is None:
-        options = FlightOptions(**option_overrides)
-    elif option_overrides:
-        import dataclasses
-
-        options = dataclasses.replace(options, **option_overrides)
+    opts = _flight_options(options, option_overrides)
     if (
         isinstance(speed_mps, bool)
         or not isinstance(speed_mps, (int, float))
@@ -531,14 +589,45 @@ def fly_waypoints(
         raise InputError(f"must be a positive speed, got {speed_mps!r}", field="speed_mps")
     waypoints = _check_waypoints(uris, waypoints_per_drone)
     uris = list(uris)
-    crtp, Crazyflie, LogConfig, Swarm, SyncCrazyflie = _import_cflib()
+    LogConfig = _import_cflib()[2]
+    scfs = _connect(uris, opts)
+    logs = [_PositionLog() for _ in uris]
+    lost = [scf.lost for scf in scfs]
+    configs: list[Any] = []
+    try:
+        for scf in scfs:
+            scf.wait_for_params()
+        _check_unlocked(uris, scfs)
+        _start_logs(scfs, logs, LogConfig, opts.log_period_ms, configs)
+        reached, final_error, durations = _fly(scfs, logs, lost, waypoints, float(speed_mps), opts)
+    except BaseException as exc:
+        _land_after_failure(scfs, opts, interrupted=isinstance(exc, KeyboardInterrupt))
+        raise
+    finally:
+        interrupted = isinstance(sys.exc_info()[1], KeyboardInterrupt)
+        _stop_logs(configs)
+        _close_all(scfs, _INTERRUPT_CLOSE_S if interrupted else _CLOSE_S)
+    trajectories = tuple(log.trajectory(u) for log, u in zip(logs, uris, strict=True))
+    return FlightResult(
+        trajectories, reached, final_error, durations, minimum_separation_m(trajectories)
+    )
+
+
+def _flight_options(options: FlightOptions | None, overrides: dict[str, Any]) -> FlightOptions:
+    if options is None:
+        return FlightOptions(**overrides)
+    return dataclasses.replace(options, **overrides) if overrides else options
+
+
+def _connect(uris: list[str], options: FlightOptions) -> list[BoundedLink]:
+    """Open every link in parallel (cflib ``Swarm`` with a bounded factory)."""
+    crtp, Crazyflie, _, Swarm, SyncCrazyflie = _import_cflib()
     crtp.init_drivers()
     bounded = _bounded_class(SyncCrazyflie)
-
-    made: dict[str, object] = {}
+    made: dict[str, BoundedLink] = {}
 
     class _Factory:
-        def construct(self, uri):
+        def construct(self, uri: str) -> BoundedLink:
             made[uri] = scf = bounded(
                 uri,
                 Crazyflie(rw_cache=options.cache_dir),
@@ -561,51 +650,56 @@ def fly_waypoints(
             scf.cancel()
         _close_all(scfs, _INTERRUPT_CLOSE_S)
         raise
-    logs = [_PositionLog() for _ in uris]
-    lost = [scf.lost for scf in scfs]
-    configs = []
-    try:
+    return scfs
+
+
+def _check_unlocked(uris: list[str], scfs: list[BoundedLink]) -> None:
+    for uri, scf in zip(uris, scfs, strict=True):
+        supervisor = getattr(scf.cf, "supervisor", None)
+        if supervisor is not None and supervisor.is_locked:
+            raise FlightError(f"{uri} is locked by its supervisor (it needs a reboot)")
+
+
+def _start_logs(
+    scfs: list[BoundedLink],
+    logs: list[_PositionLog],
+    LogConfig: Any,
+    period_ms: int,
+    configs: list[Any],
+) -> None:
+    """Start one position log block per drone, each appended to ``configs`` once started
+    (cflib ``LogConfig`` objects, for :func:`_stop_logs`)."""
+    for scf, log in zip(scfs, logs, strict=True):
+        lc = LogConfig(name="petriplan-position", period_in_ms=period_ms)
+        for name in _LOG_VARIABLES:
+            lc.add_variable(name, "float")
+        scf.cf.log.add_config(lc)
+        lc.data_received_cb.add_callback(log.add)
+        lc.start()
+        configs.append(lc)
+
+
+def _land_after_failure(
+    scfs: list[BoundedLink], options: FlightOptions, *, interrupted: bool
+) -> None:
+    """Bring every reachable drone down after an error or Ctrl-C, before the links close."""
+    if interrupted:
         for scf in scfs:
-            scf.wait_for_params()
-        for uri, scf in zip(uris, scfs, strict=True):
-            supervisor = getattr(scf.cf, "supervisor", None)
-            if supervisor is not None and supervisor.is_locked:
-                raise FlightError(f"{uri} is locked by its supervisor (it needs a reboot)")
-        for scf, log in zip(scfs, logs, strict=True):
-            lc = LogConfig(name="petriplan-position", period_in_ms=options.log_period_ms)
-            for name in _LOG_VARIABLES:
-                lc.add_variable(name, "float")
-            scf.cf.log.add_config(lc)
-            lc.data_received_cb.add_callback(log.add)
-            lc.start()
-            configs.append(lc)
-        reached, final_error, durations = _fly(
-            scfs, logs, lost, waypoints, float(speed_mps), options
-        )
-    except BaseException as exc:
-        interrupted = isinstance(exc, KeyboardInterrupt)
-        if interrupted:
-            for scf in scfs:
-                scf.cancel()
-        if options.land_on_interrupt or not interrupted:
-            landing = [scf for scf in scfs if scf.is_link_open() and not scf.lost.is_set()]
-            for scf in landing:  # best effort: bring every reachable drone down
-                with contextlib.suppress(Exception):
-                    scf.cf.high_level_commander.land(0.0, options.land_duration_s)
-            if landing:  # closing sends a zero setpoint (motors off): let them land first
-                time.sleep(options.land_duration_s)
-        raise
-    finally:
-        interrupted = isinstance(sys.exc_info()[1], KeyboardInterrupt)
-        for lc in configs:
-            if lc.cf is not None and lc.cf.link is not None:
-                with contextlib.suppress(Exception):
-                    lc.stop()
-        _close_all(scfs, _INTERRUPT_CLOSE_S if interrupted else _CLOSE_S)
-    trajectories = tuple(log.trajectory(u) for log, u in zip(logs, uris, strict=True))
-    return FlightResult(
-        trajectories, reached, final_error, durations, minimum_separation_m(trajectories)
-    )
+            scf.cancel()
+    if options.land_on_interrupt or not interrupted:
+        landing = [scf for scf in scfs if scf.is_link_open() and not scf.lost.is_set()]
+        for scf in landing:  # best effort: bring every reachable drone down
+            with contextlib.suppress(Exception):
+                scf.cf.high_level_commander.land(0.0, options.land_duration_s)
+        if landing:  # closing sends a zero setpoint (motors off): let them land first
+            time.sleep(options.land_duration_s)
+
+
+def _stop_logs(configs: list[Any]) -> None:
+    for lc in configs:
+        if lc.cf is not None and lc.cf.link is not None:
+            with contextlib.suppress(Exception):
+                lc.stop()
 
 
 def _fly(scfs, logs, lost, waypoints, speed_mps, options: FlightOptions):
