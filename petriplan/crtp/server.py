@@ -43,7 +43,7 @@ from petriplan.crtp.services.log import LogService
 from petriplan.crtp.services.param import ParamService
 from petriplan.crtp.transport import UdpTransport
 from petriplan.drone import Simulator
-from petriplan.errors import InputError
+from petriplan.errors import InputError, InternalError
 
 __all__ = ["ServerConfig", "CrazyflieServer", "DroneStatus", "DEFAULT_BASE_PORT"]
 
@@ -305,10 +305,10 @@ class CrazyflieServer:
                         ep.transport.uri,
                         None if c is None else f"{c[0]}:{c[1]}",
                         ep.active(now, self.config.idle_timeout_s),
-                        tuple(float(v) for v in pos[i]),
+                        (float(pos[i, 0]), float(pos[i, 1]), float(pos[i, 2])),
                         ep.vehicle.supervisor_state.name,
                         ep.vehicle.info_bits(),
-                        tuple(int(v) for v in pwm[i]),
+                        (int(pwm[i, 0]), int(pwm[i, 1]), int(pwm[i, 2]), int(pwm[i, 3])),
                         ep.transport.stats.received,
                         ep.transport.stats.sent,
                     )
@@ -410,7 +410,8 @@ class CrazyflieServer:
         try:
             for ep in self._endpoints:
                 sel.register(ep.transport.fileno(), selectors.EVENT_READ, ep)
-            assert self._wake_r is not None
+            if self._wake_r is None:
+                raise InternalError("the server loop runs without its wake-up socket")
             sel.register(self._wake_r, selectors.EVENT_READ, None)
             step_s = CONTROL_STEP_MS / 1000.0
             while not self._stop.is_set():
@@ -450,7 +451,8 @@ class CrazyflieServer:
             self.slips += 1
 
     def _drain_wake(self) -> None:
-        assert self._wake_r is not None
+        if self._wake_r is None:
+            raise InternalError("the server loop runs without its wake-up socket")
         try:
             while self._wake_r.recv(64):
                 pass

@@ -26,6 +26,7 @@ from petriplan.drone import (
     VelocityWorldSetpoint,
     ZDistanceSetpoint,
 )
+from petriplan.errors import InternalError
 
 __all__ = ["Priority", "Commander", "level_out_setpoint", "StampedSetpoint"]
 
@@ -120,4 +121,4 @@ def level_out_setpoint(setpoint: Setpoint, current_z_m: float) -> Setpoint:
         if not math.isfinite(current_z_m):
             return StopSetpoint()
         return ZDistanceSetpoint(0.0, 0.0, 0.0, float(current_z_m))
-    raise TypeError(f"not a setpoint: {setpoint!r}")  # pragma: no cover
+    raise InternalError(f"not a setpoint: {setpoint!r}")  # pragma: no cover

@@ -27,6 +27,8 @@ from enum import IntEnum
 
 import numpy as np
 
+from petriplan.errors import InternalError
+
 __all__ = [
     "TrajectoryEval",
     "PolySegment",
@@ -198,7 +200,7 @@ class PiecewiseTrajectory:
                 t = min(max(t, 0.0), piece.duration_s)
                 return _poly_eval(piece.coeffs, t)
             t -= piece.duration_s
-        raise AssertionError("unreachable")  # pragma: no cover
+        raise InternalError("a trajectory without pieces")  # pragma: no cover
 
     def evaluate(self, t_s: float) -> TrajectoryEval:
         total = sum(p.duration_s for p in self.pieces)
@@ -265,12 +267,15 @@ class Planner:
         if self.state == PlannerState.LANDING:
             if self.is_finished(t_s):
                 self.state = PlannerState.IDLE
-            assert self.trajectory is not None
-            return self.trajectory.evaluate(t_s)
+            return self._active_trajectory().evaluate(t_s)
         if self.state == PlannerState.FLYING:
-            assert self.trajectory is not None
-            return self.trajectory.evaluate(t_s)
+            return self._active_trajectory().evaluate(t_s)
         return None
+
+    def _active_trajectory(self) -> PolySegment | PiecewiseTrajectory:
+        if self.trajectory is None:
+            raise InternalError(f"planner {self.state.name} without a trajectory")
+        return self.trajectory
 
     def _vertical(
         self,

@@ -82,6 +82,11 @@ def _world_velocity(state_row: np.ndarray) -> np.ndarray:
     )
 
 
+def _log_entry(full_name: str, c_type: str) -> LogEntry:
+    group, _, name = full_name.partition(".")
+    return LogEntry(group, name, c_type)
+
+
 class VirtualCrazyflie:
     """The firmware state of drone ``index`` of ``sim`` (not thread-safe: one owner)."""
 
@@ -93,7 +98,7 @@ class VirtualCrazyflie:
         self._timeouts = timeouts
         self._defaults = {s.full_name: sim.get_param(self.index, s.full_name) for s in PARAMETERS}
         self.log_entries: tuple[LogEntry, ...] = (
-            *(LogEntry(*name.split("."), c_type) for name, c_type in LOG_VARIABLES),
+            *(_log_entry(name, c_type) for name, c_type in LOG_VARIABLES),
             LogEntry("supervisor", "info", "uint16"),
             LogEntry("sys", "canfly", "uint8"),
             LogEntry("sys", "isFlying", "uint8"),
@@ -107,9 +112,7 @@ class VirtualCrazyflie:
         """Power-on state of the firmware objects (the simulated body is not touched)."""
         self.high_level = HighLevelCommander()
         self.supervisor = Supervisor(self._timeouts)
-        self.commander = Commander(
-            on_preempt=lambda: self.high_level.stop(0), on_relax=self._tell_high_level
-        )
+        self.commander = Commander(on_preempt=self._stop_high_level, on_relax=self._tell_high_level)
         self._applied: Setpoint | None = None
         self._last = (np.zeros(3), np.zeros(3), 0.0)
         self._log_cache = None
@@ -224,6 +227,9 @@ class VirtualCrazyflie:
         return self.supervisor.state
 
     # -- control ----------------------------------------------------------------------
+    def _stop_high_level(self) -> None:
+        self.high_level.stop(0)
+
     def _tell_high_level(self) -> None:
         self.high_level.tell_state(*self._last)
 

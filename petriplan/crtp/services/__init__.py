@@ -31,6 +31,7 @@ from typing import ClassVar
 
 from petriplan.crtp.firmware import VirtualCrazyflie
 from petriplan.crtp.packet import CRTPPacket, Port
+from petriplan.errors import InternalError
 
 __all__ = ["Service", "Router", "SendFn", "default_services"]
 
@@ -69,7 +70,7 @@ class Router:
         self._services: dict[int, Service] = {}
         for s in services:
             if int(s.port) in self._services:
-                raise ValueError(f"two services for port {int(s.port)}")
+                raise InternalError(f"two services for port {int(s.port)}")
             self._services[int(s.port)] = s
 
     def service(self, port: int) -> Service | None:

@@ -86,7 +86,7 @@ class HighLevelService(Service):
         if cmd == 3:
             return hl.stop(a[0])
         if cmd == 4:
-            return hl.go_to(a[0], bool(a[1]), False, *a[2:7], t)
+            return hl.go_to(a[0], bool(a[1]), False, a[2], a[3], a[4], a[5], a[6], t)
         if cmd == 5:
             return hl.start_trajectory(a[0], bool(a[1]), False, bool(a[2]), a[3], a[4], t)
         if cmd == 6:
@@ -96,9 +96,9 @@ class HighLevelService(Service):
         if cmd == 8:
             return hl.land(a[0], a[1], a[2], a[3], a[4], t)
         if cmd == 9:
-            return hl.takeoff_with_velocity(*a, t)
+            return hl.takeoff_with_velocity(a[0], a[1], a[2], a[3], a[4], a[5], t)
         if cmd == 10:
-            return hl.land_with_velocity(*a, t)
+            return hl.land_with_velocity(a[0], a[1], a[2], a[3], a[4], a[5], t)
         if cmd == 12:
-            return hl.go_to(a[0], bool(a[1]), bool(a[2]), *a[3:8], t)
+            return hl.go_to(a[0], bool(a[1]), bool(a[2]), a[3], a[4], a[5], a[6], a[7], t)
         return hl.start_trajectory(a[0], bool(a[1]), bool(a[2]), bool(a[3]), a[4], a[5], t)

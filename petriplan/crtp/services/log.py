@@ -1,6 +1,6 @@
 """Port 5, logging: TOC v2, log blocks and their periodic data.
 
-Channel 0, TOC (same commands as the parameter TOC; see :mod:`._toc`)::
+Channel 0, TOC (same commands as the parameter TOC; see :mod:`.toc`)::
 
     [3]            -> [3, count u16, crc u32, max_blocks=16, max_ops=128]   (9 bytes)
     [2, id u16]    -> [2, id u16, type, group\\0, name\\0]   or [2] when out of range
@@ -43,7 +43,7 @@ from dataclasses import dataclass, field
 
 from petriplan.crtp.packet import CRTPPacket, Port
 from petriplan.crtp.services import Service
-from petriplan.crtp.services._toc import (
+from petriplan.crtp.services.toc import (
     CMD_TOC_INFO_V2,
     CMD_TOC_ITEM_V2,
     check_names,

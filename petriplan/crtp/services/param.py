@@ -40,7 +40,7 @@ import struct
 
 from petriplan.crtp.packet import CRTPPacket, Port
 from petriplan.crtp.services import Service
-from petriplan.crtp.services._toc import (
+from petriplan.crtp.services.toc import (
     CMD_TOC_INFO_V2,
     CMD_TOC_ITEM_V2,
     check_names,

@@ -19,6 +19,8 @@ import struct
 import zlib
 from collections.abc import Sequence
 
+from petriplan.errors import InternalError
+
 __all__ = [
     "CMD_TOC_ITEM_V2",
     "CMD_TOC_INFO_V2",
@@ -37,7 +39,7 @@ MAX_NAME_BYTES = 26
 def check_names(entries: Sequence[tuple[int, str, str]]) -> None:
     for _, group, name in entries:
         if len(group.encode()) + len(name.encode()) + 2 > MAX_NAME_BYTES:
-            raise ValueError(f"TOC name '{group}.{name}' does not fit in a CRTP packet")
+            raise InternalError(f"TOC name '{group}.{name}' does not fit in a CRTP packet")
 
 
 def toc_crc(kind: bytes, entries: Sequence[tuple[int, str, str]]) -> int:
