@@ -25,15 +25,18 @@ import scipy.sparse as sp
 from scipy.optimize import linear_sum_assignment
 from scipy.sparse.csgraph import dijkstra
 
-from petriplan.petri.runs import firings_of_runs
+from petriplan.errors import InternalError
+from petriplan.petri.flows import runs_from_walks
+from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.spec.boolean import Final, Formula, Visit
+from petriplan.planners.boolean.relax import Walks, detour_plan
+from petriplan.spec.boolean import Final, Formula, Visit, evaluate
 from petriplan.spec.clauses import ClauseForm
 
 __all__ = ["greedy_walks"]
 
 
-def _literals(cf: ClauseForm):
+def _literals(cf: ClauseForm) -> tuple[set[str], set[str], set[str], set[str]] | None:
     """``(visit, no_visit, final, no_final)`` region names when ``cf`` is a conjunction of
     literals over atoms, else ``None``."""
     if cf.n_aux or any(len(c) != 1 for c in cf.clauses):
@@ -50,28 +53,27 @@ def _literals(cf: ClauseForm):
     return sets
 
 
-def _path(pred: np.ndarray, source: int, target: int) -> list[int] | None:
+def _path(pred: np.ndarray, source: int, target: int) -> list[int]:
     """The cells from ``source`` to ``target`` in a predecessor row of a search from
-    ``source``."""
+    ``source`` (the caller knows ``target`` is reachable)."""
     out = [target]
     while out[-1] != source:
         p = int(pred[out[-1]])
         if p < 0:
-            return None
+            raise InternalError(f"cell {target} is not reachable from cell {source}")
         out.append(p)
     return out[::-1]
 
 
 def greedy_walks(
-    model: TeamModel, spec: Formula, cf: ClauseForm, forbidden, k_fixed: int | None = None
-):
-    """Robot walks ``(runs, markings, firings)`` that satisfy ``spec`` (see the module), or
-    ``None`` when ``spec`` is not a conjunction of literals or the construction fails."""
-    from petriplan.petri.flows import runs_from_walks
-    from petriplan.petri.runs import markings_of_runs
-    from petriplan.planners.boolean.relax import detour_plan
-    from petriplan.spec.boolean import evaluate
-
+    model: TeamModel,
+    spec: Formula,
+    cf: ClauseForm,
+    forbidden: np.ndarray | None,
+    k_fixed: int | None = None,
+) -> Walks | None:
+    """Robot walks that satisfy ``spec`` (see the module), or ``None`` when ``spec`` is not a
+    conjunction of literals or the construction fails."""
     lits = _literals(cf)
     if lits is None:
         return None
@@ -138,4 +140,4 @@ def greedy_walks(
     ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
     if not evaluate(spec, seen, ended):
         return None
-    return runs, markings, firings_of_runs(model, runs)
+    return Walks(runs, markings, firings_of_runs(model, runs))

@@ -39,6 +39,7 @@ import resource
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
@@ -47,21 +48,33 @@ from petriplan.errors import InputError, InternalError
 from petriplan.petri.conflicts import check_runs
 from petriplan.petri.runs import check_firings, firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.boolean.planner import (
+from petriplan.planners.boolean.milp import (
     BooleanLayout,
+    Rows,
     build_boolean_milp,
-    clause_columns,
+    clause_rows,
+    close_forbidden,
     completion,
-    horizon_bounds,
+    place_columns,
+    stack_rows,
+)
+from petriplan.planners.boolean.options import BooleanOptions
+from petriplan.planners.boolean.prepare import (
+    InfeasibleMission,
+    PreparedMission,
+    SearchEnd,
+    prepare_mission,
 )
 from petriplan.planners.result import Attempt, Plan, PlanStatus
-from petriplan.solve.milp import MilpProblem, MilpStatus, SolveOptions, solve
-from petriplan.spec.boolean import Const, Formula, atoms, evaluate, format_formula
-from petriplan.spec.clauses import ClauseForm, simplify, to_clauses
+from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
+from petriplan.spec.boolean import Formula, evaluate
+from petriplan.spec.clauses import ClauseForm
 
 __all__ = [
     "HardOptions",
+    "StageAttempt",
     "StageRuns",
+    "StageSearch",
     "plan_boolean_hard",
     "build_hard_milp",
     "expand_stages",
@@ -89,26 +102,45 @@ def peak_memory_mb() -> float:
 
 @dataclass(frozen=True)
 class HardOptions:
-    #: fixed number of stages; ``None`` chooses it automatically (see the module docstring)
+    """Options of :func:`plan_boolean_hard`.
+
+    Parameters
+    ----------
+    stages : int, optional
+        Fixed number of stages; ``None`` chooses it automatically (see the module docstring).
+    max_stages : int, optional
+        Cap for the automatic choice (default: N + 1, the bound up to which arXiv 2506.04881
+        states its stage search complete; it is not used as a proof here).
+    solver : SolveOptions
+        How every MILP is solved; its time limit bounds the whole search.
+    compress : bool
+        Retime the stage plan so that moves happen as early as the cell orders allow.
+    following : bool
+        Let the retimed plan move a robot into a cell in the step its occupant leaves it.
+    max_variables : int
+        Never build a stage MILP larger than this (memory guard).
+    relaxation_budget_s : float
+        Time for the horizon-free relaxation, seconds.
+
+    Raises
+    ------
+    InputError
+        When ``stages`` or ``max_stages`` is not a whole number >= 1.
+    """
+
     stages: int | None = None
-    #: cap for the automatic choice (default: N + 1, the bound up to which arXiv 2506.04881
-    #: states its stage search complete; it is not used as a proof here)
     max_stages: int | None = None
     solver: SolveOptions = field(default_factory=SolveOptions)
-    #: retime the stage plan so that moves happen as early as the cell orders allow
     compress: bool = True
-    #: let the retimed plan move a robot into a cell in the step its occupant leaves it
     following: bool = True
-    #: never build a stage MILP larger than this (memory guard)
     max_variables: int = 3_000_000
-    #: time for the horizon-free relaxation
     relaxation_budget_s: float = 3.0
 
     def __post_init__(self) -> None:
         for name in ("stages", "max_stages"):
             v = getattr(self, name)
             if v is not None and (int(v) != v or v < 1):
-                raise InputError(f"{name} must be a whole number >= 1, not {v}", field=name)
+                raise InputError(f"`{name}` must be a whole number >= 1, not {v}", field=name)
 
 
 # --------------------------------------------------------------------------------------------
@@ -117,6 +149,8 @@ class HardOptions:
 
 @dataclass(frozen=True, eq=False)
 class StageRuns:
+    """The unit-step runs of a stage plan (:func:`expand_stages`)."""
+
     #: (N, k+1) the cell of every robot at every unit step
     runs: np.ndarray
     #: the unit step at which every stage ends (``stage_ends[-1] == k``)
@@ -237,115 +271,94 @@ def retime(runs: np.ndarray, *, following: bool = True) -> np.ndarray:
 # The stage MILP of a Boolean mission
 
 
+def _stage_rows(model: TeamModel, L: BooleanLayout) -> list[Rows]:
+    """The state equation ``m_i - m_{i-1} - C sigma_i = [m0; 0...]`` and the unit capacity
+    ``m_{i-1} + Post sigma_i <= 1`` of every stage."""
+    s, P, n = L.k, L.n_places, L.n_vars
+    m0 = model.m0.astype(float)
+    Is = sp.identity(s, format="csr")
+    Ss = sp.eye(s, s, -1, format="csr")
+    IP = sp.identity(P, format="csr")
+    first = np.zeros(s * P)
+    first[:P] = m0
+    state = place_columns([(L.m, sp.kron(Is - Ss, IP)), (L.sigma, -sp.kron(Is, model.C))], s * P, n)
+    cap = np.ones(s * P)
+    cap[:P] -= m0
+    capacity = place_columns([(L.m, sp.kron(Ss, IP)), (L.sigma, sp.kron(Is, model.post))], s * P, n)
+    return [(state, first, first), (capacity, np.full(s * P, -np.inf), cap)]
+
+
+def _region_rows(model: TeamModel, L: BooleanLayout) -> list[Rows]:
+    """The final and trajectory rows of the module docstring."""
+    s, P, G, N, n = L.k, L.n_places, L.n_regions, model.n_robots, L.n_vars
+    V, inf = model.V, np.inf
+    IG = sp.identity(G, format="csr")
+    size = np.asarray(V.sum(axis=1)).ravel()
+    # final: xF - V m_s <= 0 ; min(|g|, N) xF - V m_s >= 0
+    last = (L.m + (s - 1) * P, -V)
+    final_hi = place_columns([(L.x_final, IG), last], G, n)
+    final_lo = place_columns([(L.x_final, sp.diags(np.minimum(size, N))), last], G, n)
+    # trajectory: xT - V sum_i m_i <= V m0 ; (V m0 + s|g|) xT - V Post sum_i sigma_i >= V m0
+    Vm0 = V @ model.m0.astype(float)
+    traj_hi = place_columns([(L.x_traj, IG), (L.m, sp.kron(np.ones((1, s)), -V))], G, n)
+    big = sp.diags(Vm0 + s * size)
+    entries = sp.kron(np.ones((1, s)), -(V @ model.post))
+    traj_lo = place_columns([(L.x_traj, big), (L.sigma, entries)], G, n)
+    return [
+        (final_hi, np.full(G, -inf), np.zeros(G)),
+        (final_lo, np.zeros(G), np.full(G, inf)),
+        (traj_hi, np.full(G, -inf), Vm0),
+        (traj_lo, Vm0, np.full(G, inf)),
+    ]
+
+
 def build_hard_milp(
     model: TeamModel,
     clauses: ClauseForm,
     s: int,
     *,
-    lam: float = 1.0,
+    lam: float = BooleanOptions.lam,
     forbidden_places: np.ndarray | None = None,
 ) -> tuple[MilpProblem, BooleanLayout]:
-    """The ``s``-stage MILP of the module docstring.  Columns follow
-    :class:`~petriplan.planners.boolean.BooleanLayout` with ``k = s``: ``m_1..m_s``,
-    ``sigma_1..sigma_s``, ``x^T``, ``x^F``, an unused column (the soft planner's ``b``, fixed
-    at 0) and the Tseitin auxiliaries."""
-    P, T, G, N = model.n_places, model.n_transitions, model.n_regions, model.n_robots
-    L = BooleanLayout(s, P, T, G, clauses.n_aux)
+    """The ``s``-stage MILP of the module docstring.
+
+    Columns follow :class:`~petriplan.planners.boolean.milp.BooleanLayout` with ``k = s``:
+    ``m_1..m_s``, ``sigma_1..sigma_s``, ``x^T``, ``x^F``, an unused column (the soft planner's
+    ``b``, fixed at 0) and the Tseitin auxiliaries.
+
+    Parameters
+    ----------
+    model : TeamModel
+        The team net (one robot a cell at the start).
+    clauses : ClauseForm
+        The mission in clause form.
+    s : int
+        The number of stages.
+    lam : float
+        The weight of the distance (default: :class:`BooleanOptions`'s).
+    forbidden_places : int array, optional
+        Places no robot may enter.
+
+    Returns
+    -------
+    (MilpProblem, BooleanLayout)
+        The problem and its column offsets.
+    """
+    L = BooleanLayout(s, model.n_places, model.n_transitions, model.n_regions, clauses.n_aux)
     n = L.n_vars
-    m0 = model.m0.astype(float)
-    Is = sp.identity(s, format="csr")
-    Ss = sp.eye(s, s, -1, format="csr")
-    IP = sp.identity(P, format="csr")
-    IG = sp.identity(G, format="csr")
-    C, post, V = model.C, model.post, model.V
-    inf = np.inf
-
-    def place(blocks, nrows):
-        parts = [sp.coo_matrix(M) for _, M in blocks]
-        r = np.concatenate([p.row for p in parts])
-        c = np.concatenate([p.col + off for (off, _), p in zip(blocks, parts, strict=True)])
-        d = np.concatenate([p.data for p in parts])
-        return sp.csr_matrix((d, (r, c)), shape=(nrows, n))
-
-    first = np.zeros(s * P)
-    first[:P] = m0
-    rows = []
-    # state equation m_i - m_{i-1} - C sigma_i = [m0; 0...]
-    rows.append(
-        (place([(L.m, sp.kron(Is - Ss, IP)), (L.sigma, -sp.kron(Is, C))], s * P), first, first)
-    )
-    # unit capacity m_{i-1} + Post sigma_i <= 1
-    cap = np.ones(s * P)
-    cap[:P] -= m0
-    rows.append(
-        (
-            place([(L.m, sp.kron(Ss, IP)), (L.sigma, sp.kron(Is, post))], s * P),
-            np.full(s * P, -inf),
-            cap,
-        )
-    )
-    # clauses
-    cols = clause_columns(model, clauses, L)
-    cr, cc, cd, clo = [], [], [], []
-    for j, clause in enumerate(clauses.clauses):
-        for lit in clause:
-            cr.append(j)
-            cc.append(cols[abs(lit)])
-            cd.append(1.0 if lit > 0 else -1.0)
-        clo.append(1.0 - sum(lit < 0 for lit in clause))
-    nc = len(clauses.clauses)
-    rows.append(
-        (
-            sp.csr_matrix((cd, (cr, cc)), shape=(nc, n)),
-            np.asarray(clo, dtype=float),
-            np.full(nc, inf),
-        )
-    )
-    size = np.asarray(V.sum(axis=1)).ravel()
-    # final: xF - V m_s <= 0 ; min(|g|, N) xF - V m_s >= 0
-    last = (L.m + (s - 1) * P, -V)
-    rows.append((place([(L.x_final, IG), last], G), np.full(G, -inf), np.zeros(G)))
-    rows.append(
-        (place([(L.x_final, sp.diags(np.minimum(size, N))), last], G), np.zeros(G), np.full(G, inf))
-    )
-    # trajectory: xT - V sum_i m_i <= V m0 ; (V m0 + s|g|) xT - V Post sum_i sigma_i >= V m0
-    Vm0 = V @ m0
-    rows.append(
-        (place([(L.x_traj, IG), (L.m, sp.kron(np.ones((1, s)), -V))], G), np.full(G, -inf), Vm0)
-    )
-    big = sp.diags(Vm0 + s * size)
-    rows.append(
-        (
-            place([(L.x_traj, big), (L.sigma, sp.kron(np.ones((1, s)), -(V @ post)))], G),
-            Vm0,
-            np.full(G, inf),
-        )
-    )
-    A = sp.vstack([r[0] for r in rows], format="csr")
-    row_lower = np.concatenate([r[1] for r in rows])
-    row_upper = np.concatenate([r[2] for r in rows])
-    col_lower = np.zeros(n)
+    rows = [*_stage_rows(model, L), clause_rows(model, clauses, L), *_region_rows(model, L)]
+    A, row_lower, row_upper = stack_rows(rows)
     col_upper = np.ones(n)
     col_upper[L.b] = 0
-    if forbidden_places is not None and len(forbidden_places):
-        fp = np.asarray(forbidden_places, dtype=np.int64)
-        into = np.flatnonzero(np.isin(model.dst, fp))
-        for i in range(s):
-            col_upper[L.m + i * P + fp] = 0
-            col_upper[L.sigma + i * T + into] = 0
+    close_forbidden(col_upper, model, L, forbidden_places)
     integrality = np.ones(n, dtype=bool)
     integrality[L.m : L.sigma] = False  # integral once sigma is
     integrality[L.b] = False
     c = np.zeros(n)
     c[L.sigma : L.x_traj] = lam * np.concatenate([model.w * (1.0 + EARLY * i) for i in range(s)])
-    blocks = {
-        "m": (L.m, L.sigma),
-        "sigma": (L.sigma, L.x_traj),
-        "x_traj": (L.x_traj, L.x_final),
-        "x_final": (L.x_final, L.b),
-        "aux": (L.aux, L.n_vars),
-    }
-    return MilpProblem(c, A, row_lower, row_upper, col_lower, col_upper, integrality, blocks), L
+    blocks = {name: cols for name, cols in L.blocks().items() if name != "b"}
+    problem = MilpProblem(c, A, row_lower, row_upper, np.zeros(n), col_upper, integrality, blocks)
+    return problem, L
 
 
 def _schedule(first: int, cap: int) -> list[int]:
@@ -358,16 +371,67 @@ def _schedule(first: int, cap: int) -> list[int]:
     return sorted(set(out))
 
 
-def _hard_relaxation(model, cf, forbidden, options: HardOptions):
+# --------------------------------------------------------------------------------------------
+# Planning: relaxation, stage search, plan
+
+
+@dataclass(frozen=True, eq=False)
+class StageAttempt:
+    """One stage MILP, solved."""
+
+    stages: int
+    problem: MilpProblem
+    layout: BooleanLayout
+    result: MilpResult
+
+
+@dataclass(frozen=True, eq=False)
+class StageSearch:
+    """The outcome of the stage search."""
+
+    end: SearchEnd
+    #: the plan with the fewest stages found
+    best: StageAttempt | None
+    #: the last solve of the growing phase
+    last: StageAttempt | None
+    #: every number of stages up to this one is proven infeasible
+    infeasible_below: int
+
+
+@dataclass(frozen=True, eq=False)
+class _HardRun:
+    """What every phase of one call of :func:`plan_boolean_hard` reads (and the attempts)."""
+
+    model: TeamModel
+    mission: PreparedMission
+    options: HardOptions
+    attempts: list[Attempt]
+
+    def solve_stages(self, s: int) -> StageAttempt:
+        cf = self.mission.clauses
+        problem, layout = build_hard_milp(
+            self.model, cf, s, forbidden_places=self.mission.bounds.forbidden
+        )
+        solver = replace(self.options.solver, label=f"{s} stage(s)")
+        left = self.mission.left()
+        if left is not None:
+            solver = replace(solver, time_limit_s=max(left, 1e-3))
+        res = solve(problem, solver, completion(self.model, cf, layout, hard=True))
+        self.attempts.append(Attempt(s, res.status.value, res.solve_seconds, res.objective))
+        return StageAttempt(s, problem, layout, res)
+
+
+def _hard_relaxation(run: _HardRun) -> MilpResult:
     """The horizon-free relaxation with a unit-capacity final marking: infeasible => no hard
     plan at any number of stages; its optimum bounds the distance of every hard plan."""
+    options = run.options
     problem, _ = build_boolean_milp(
-        model,
-        cf,
+        run.model,
+        run.mission.clauses,
         1,
         lam=1.0,
         mu=0.0,
-        forbidden_places=forbidden,
+        forbidden_places=run.mission.bounds.forbidden,
         aggregate=True,
         walk_bound=False,  # a hard plan may fire a transition twice (to make way)
     )
@@ -378,148 +442,103 @@ def _hard_relaxation(model, cf, forbidden, options: HardOptions):
     budget = options.relaxation_budget_s
     if options.solver.time_limit_s is not None:
         budget = min(budget, options.solver.time_limit_s)
-    return solve(problem, replace(options.solver, time_limit_s=budget))
-
-
-def plan_boolean_hard(model: TeamModel, spec: Formula, options: HardOptions | None = None) -> Plan:
-    """Plan a Boolean ``spec`` with hard collision avoidance; returns the same
-    :class:`~petriplan.planners.result.Plan` as :func:`~petriplan.planners.boolean.plan_boolean`.
-
-    ``plan.runs`` (N, k+1) are synchronised unit steps (one move at most a step); ``markings``
-    and ``firings`` follow them.  ``stats`` hold ``stages`` (synchronisations when executed
-    stage by stage), ``makespan`` (unit steps), ``moves``, ``distance``, ``stage_ends`` (when not
-    retimed), the search attempts and ``peak_memory_mb``.  Raises :class:`InputError` when two
-    robots start in one cell or the mission names unknown regions.
-    """
-    options = options or HardOptions()
-    t_start = time.perf_counter()
-    spec_text = format_formula(spec)
-    unknown = {a.region for a in atoms(spec)} - set(model.region_names)
-    if unknown:
-        raise InputError(f"unknown region(s) in the mission: {', '.join(sorted(unknown))}")
-    if (model.m0 > 1).any():
-        p = int(np.flatnonzero(model.m0 > 1)[0])
-        who = np.flatnonzero(model.robot_places == p)
-        raise InputError(
-            f"robots {who[0]} and {who[1]} start in the same cell {p}: hard collision avoidance "
-            "needs one robot a cell: use smaller cells, e.g. the rectangular or grid "
-            "decomposition with a small cell size (--decomposition grid --cell-size L)",
-            field="robots",
-        )
-    cf = to_clauses(spec)
-    base = {
-        "places": model.n_places,
-        "transitions": model.n_transitions,
-        "regions": model.n_regions,
-        "robots": model.n_robots,
-        "clauses": len(cf.clauses),
-        "collisions": "hard",
-    }
-    simple = simplify(spec)
-    if (isinstance(simple, Const) and not simple.value) or cf.trivially_false:
-        return Plan(
-            PlanStatus.INFEASIBLE,
-            "the mission is a contradiction (always false)",
-            METHOD,
-            stats=base,
-        )
-    _, _, forbidden, reasons = horizon_bounds(model, cf)
-    if reasons:
-        return Plan(PlanStatus.INFEASIBLE, "; ".join(reasons), METHOD, stats=base)
-    deadline = None
-    if options.solver.time_limit_s is not None:
-        deadline = t_start + options.solver.time_limit_s
-
-    attempts: list[Attempt] = []
-    relax = _hard_relaxation(model, cf, forbidden, options)
-    attempts.append(
-        Attempt(0, f"relaxation-{relax.status.value}", relax.solve_seconds, relax.objective)
+    res = solve(problem, replace(options.solver, time_limit_s=budget))
+    run.attempts.append(
+        Attempt(0, f"relaxation-{res.status.value}", res.solve_seconds, res.objective)
     )
-    if relax.status == MilpStatus.INFEASIBLE:
-        return Plan(
-            PlanStatus.INFEASIBLE,
-            "no collision-free plan satisfies the mission with any number of stages: even the "
-            "relaxation that ignores stages (final cells holding one robot each) is infeasible",
-            METHOD,
-            stats={**base, "attempts": [a.__dict__ for a in attempts]},
-            attempts=tuple(attempts),
-        )
-    per_stage = model.n_places + model.n_transitions
+    return res
+
+
+def _stage_cap(model: TeamModel, options: HardOptions) -> tuple[int, list[int]]:
+    """``(cap, schedule)``: the most stages the search tries and the numbers it grows by."""
     if options.stages is not None:
-        schedule = [int(options.stages)]
-        cap = schedule[0]
-    else:
-        cap = options.max_stages or model.n_robots + 1
-        cap = max(1, min(cap, options.max_variables // per_stage))
-        schedule = _schedule(1, cap)
+        return int(options.stages), [int(options.stages)]
+    per_stage = model.n_places + model.n_transitions
+    cap = options.max_stages or model.n_robots + 1
+    cap = max(1, min(cap, options.max_variables // per_stage))
+    return cap, _schedule(1, cap)
 
-    best = None
+
+def _search_stages(run: _HardRun, schedule: list[int]) -> StageSearch:
+    """Grow the stages along ``schedule`` until feasible, then (automatic stages) bisect down
+    to the fewest stages this search proves necessary."""
+    best: StageAttempt | None = None
+    last: StageAttempt | None = None
     lo = 0  # every s <= lo is proven infeasible
-    last = None
-
-    def attempt(s: int):
-        problem, layout = build_hard_milp(model, cf, s, forbidden_places=forbidden)
-        solver = replace(options.solver, label=f"{s} stage(s)")
-        if deadline is not None:
-            solver = replace(solver, time_limit_s=max(deadline - time.perf_counter(), 1e-3))
-        res = solve(problem, solver, completion(model, cf, layout, hard=True))
-        attempts.append(Attempt(s, res.status.value, res.solve_seconds, res.objective))
-        return problem, layout, res
-
-    def out_of_time() -> bool:
-        return deadline is not None and time.perf_counter() >= deadline
-
     for s in schedule:  # grow until feasible
-        if out_of_time():
+        if run.mission.out_of_time():
             break
-        problem, layout, last = attempt(s)
-        if last.status.has_solution:
-            best = (s, problem, layout, last)
+        last = run.solve_stages(s)
+        if last.result.status.has_solution:
+            best = last
             break
-        if last.status != MilpStatus.INFEASIBLE:
+        if last.result.status != MilpStatus.INFEASIBLE:
             break  # a limit or an error: stop searching
         lo = s
-    hi = best[0] if best else None
     # the fewest stages, unless the caller fixed them
-    while options.stages is None and best is not None and hi - lo > 1 and not out_of_time():
-        mid = (lo + hi) // 2
-        problem, layout, res = attempt(mid)
-        if res.status.has_solution:
-            best, hi = (mid, problem, layout, res), mid
-        elif res.status == MilpStatus.INFEASIBLE:
+    while (
+        run.options.stages is None
+        and best is not None
+        and best.stages - lo > 1
+        and not run.mission.out_of_time()
+    ):
+        mid = (lo + best.stages) // 2
+        tried = run.solve_stages(mid)
+        if tried.result.status.has_solution:
+            best = tried
+        elif tried.result.status == MilpStatus.INFEASIBLE:
             lo = mid
         else:
             break
-    infeasible_below = lo
+    if best is not None:
+        end = SearchEnd.FOUND
+    elif last is None:
+        end = SearchEnd.NO_TIME
+    elif last.result.status == MilpStatus.INFEASIBLE:
+        end = SearchEnd.INFEASIBLE
+    else:
+        end = SearchEnd.STOPPED
+    return StageSearch(end, best, last, lo)
 
-    search = {
-        "attempts": [a.__dict__ for a in attempts],
-        "stage_cap": cap,
-        "relaxation_bound": relax.bound,
-        "total_seconds": time.perf_counter() - t_start,
-    }
-    if best is None:
-        stats = {**base, "search": search, "peak_memory_mb": peak_memory_mb()}
-        if last is not None and last.status == MilpStatus.INFEASIBLE and options.stages:
-            msg = f"no collision-free plan within {options.stages} stages (try more stages)"
-            return Plan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats, attempts=tuple(attempts))
-        if last is not None and last.status == MilpStatus.INFEASIBLE:
-            msg = (
-                f"no collision-free plan within {cap} stages (the cap of the stage search; "
-                "raise max_stages)"
-            )
-        elif last is None:
-            msg = "the time limit ran out before the first stage MILP"
-        else:
-            msg = (
-                f"the solver stopped ({last.message}) at {attempts[-1].k} stages before "
-                "finding a plan; raise the time limit"
-            )
-        return Plan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=tuple(attempts))
 
-    s, problem, layout, res = best
-    P, T = model.n_places, model.n_transitions
-    sig = np.rint(res.x[layout.sigma : layout.x_traj]).reshape(s, T)
+def _no_hard_plan(run: _HardRun, search: StageSearch, cap: int, stats: dict[str, Any]) -> Plan:
+    attempts = tuple(run.attempts)
+    if search.end == SearchEnd.INFEASIBLE and run.options.stages:
+        msg = f"no collision-free plan within {run.options.stages} stages (try more `stages`)"
+        return Plan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats, attempts=attempts)
+    if search.end == SearchEnd.INFEASIBLE:
+        msg = (
+            f"no collision-free plan within {cap} stages (the cap of the stage search; "
+            "raise `max_stages`)"
+        )
+    elif search.last is None:
+        msg = "the time limit ran out before the first stage MILP"
+    else:
+        msg = (
+            f"the solver stopped ({search.last.result.message}) at {attempts[-1].k} stages "
+            "before finding a plan; raise `time_limit`"
+        )
+    return Plan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=attempts)
+
+
+@dataclass(frozen=True, eq=False)
+class _HardRuns:
+    """A stage solution as checked unit-step runs."""
+
+    staged: StageRuns
+    runs: np.ndarray
+    markings: np.ndarray
+    firings: np.ndarray
+
+
+def _realise(run: _HardRun, best: StageAttempt) -> _HardRuns:
+    """The stages of ``best`` as unit steps, retimed when asked; raises :class:`InternalError`
+    when they conflict or miss the mission."""
+    model, options, res = run.model, run.options, best.result
+    if res.x is None:
+        raise InternalError("the solver reports a solution but returned no point")
+    s, P, T = best.stages, model.n_places, model.n_transitions
+    sig = np.rint(res.x[best.layout.sigma : best.layout.x_traj]).reshape(s, T)
     fired = [np.flatnonzero(sig[i] > 0.5) for i in range(s)]
     staged = expand_stages(model.src, model.dst, P, model.robot_places, fired)
     runs = staged.runs
@@ -531,41 +550,49 @@ def plan_boolean_hard(model: TeamModel, spec: Formula, options: HardOptions | No
     verdict = check_runs(runs, n_cells=P, src=model.src, dst=model.dst, starts=model.robot_places)
     if not verdict.ok:
         raise InternalError(f"the hard plan has conflicts: {verdict.summary()}")
-    V = model.V
     names = model.region_names
     touched = np.zeros(P, dtype=bool)
     touched[runs.ravel()] = True
-    visited = {names[g] for g in np.flatnonzero(V @ touched > 0)}
-    ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
-    if not evaluate(spec, visited, ended):
+    visited = {names[g] for g in np.flatnonzero(model.V @ touched > 0)}
+    ended = {names[g] for g in np.flatnonzero(model.V @ markings[-1] > 0)}
+    if not evaluate(run.mission.spec, visited, ended):
         raise InternalError("the hard plan's runs do not satisfy the mission")
-    total = firings.sum(axis=0)
+    return _HardRuns(staged, runs, markings, firings)
+
+
+def _hard_plan(run: _HardRun, search: StageSearch, search_stats: dict[str, Any]) -> Plan:
+    best = search.best
+    if best is None:
+        raise InternalError("a plan from a stage search that found none")
+    model, options, res, s = run.model, run.options, best.result, best.stages
+    made = _realise(run, best)
+    total = made.firings.sum(axis=0)
     stats = {
-        **base,
-        **problem.statistics(),
+        **run.mission.stats,
+        **best.problem.statistics(),
         "stages": s,
-        "synchronisations": int(sum(1 for mv in staged.stage_moves if mv)),
+        "synchronisations": int(sum(1 for mv in made.staged.stage_moves if mv)),
         # proven only when s - 1 stages were shown infeasible (never with fixed stages > 1)
-        "stages_minimal": infeasible_below == s - 1,
-        "makespan": int(runs.shape[1] - 1),
-        "makespan_by_stages": int(staged.runs.shape[1] - 1),
+        "stages_minimal": search.infeasible_below == s - 1,
+        "makespan": int(made.runs.shape[1] - 1),
+        "makespan_by_stages": int(made.staged.runs.shape[1] - 1),
         "retimed": options.compress,
         "following": options.following if options.compress else False,
         "moves": int(total.sum()),
         "distance": float(model.w @ total),
-        "dropped_firings": staged.dropped_firings,
+        "dropped_firings": made.staged.dropped_firings,
         "objective": res.objective,
         "mip_gap": res.mip_gap,
-        "solve_seconds": sum(a.seconds for a in attempts),
+        "solve_seconds": sum(a.seconds for a in run.attempts),
         "solved_by": "LP relaxation (integral)" if res.method == "lp" else "MILP",
-        "search": search,
+        "search": search_stats,
         "peak_memory_mb": peak_memory_mb(),
     }
     if not options.compress:
-        stats["stage_ends"] = list(staged.stage_ends)
+        stats["stage_ends"] = list(made.staged.stage_ends)
     status = PlanStatus.OPTIMAL if res.status == MilpStatus.OPTIMAL else PlanStatus.FEASIBLE
     msg = (
-        f"{status.value} collision-free plan for '{spec_text}' in {s} stage(s) "
+        f"{status.value} collision-free plan for '{run.mission.spec_text}' in {s} stage(s) "
         f"({stats['synchronisations']} synchronisations), {stats['makespan']} steps"
     )
     if status == PlanStatus.FEASIBLE:
@@ -574,11 +601,67 @@ def plan_boolean_hard(model: TeamModel, spec: Formula, options: HardOptions | No
         status,
         msg,
         METHOD,
-        k=int(runs.shape[1] - 1),
-        markings=markings,
-        firings=firings,
-        runs=runs,
+        k=int(made.runs.shape[1] - 1),
+        markings=made.markings,
+        firings=made.firings,
+        runs=made.runs,
         objective=res.objective,
         stats=stats,
-        attempts=tuple(attempts),
+        attempts=tuple(run.attempts),
     )
+
+
+def plan_boolean_hard(model: TeamModel, spec: Formula, options: HardOptions | None = None) -> Plan:
+    """Plan a Boolean mission with hard collision avoidance (at most one robot a cell, no swaps).
+
+    Parameters
+    ----------
+    model : TeamModel
+        The team net; every robot must start in its own cell.
+    spec : Formula
+        The mission.
+    options : HardOptions, optional
+        Stages, retiming and solver options (defaults: :class:`HardOptions`).
+
+    Returns
+    -------
+    Plan
+        The same :class:`~petriplan.planners.result.Plan` as
+        :func:`~petriplan.planners.boolean.plan_boolean`: ``runs`` (N, k+1) are synchronised
+        unit steps (one move at most a step), ``markings`` and ``firings`` follow them.
+        ``stats`` hold ``stages`` (synchronisations when executed stage by stage), ``makespan``
+        (unit steps), ``moves``, ``distance``, ``stage_ends`` (when not retimed), the search
+        attempts and ``peak_memory_mb``.
+
+    Raises
+    ------
+    InputError
+        When two robots start in one cell or the mission names unknown regions.
+    """
+    options = options or HardOptions()
+    mission = prepare_mission(model, spec, options.solver.time_limit_s, hard=True)
+    if isinstance(mission, InfeasibleMission):
+        return Plan(PlanStatus.INFEASIBLE, mission.message, METHOD, stats=mission.stats)
+    run = _HardRun(model, mission, options, [])
+    relax = _hard_relaxation(run)
+    if relax.status == MilpStatus.INFEASIBLE:
+        return Plan(
+            PlanStatus.INFEASIBLE,
+            "no collision-free plan satisfies the mission with any number of stages: even the "
+            "relaxation that ignores stages (final cells holding one robot each) is infeasible",
+            METHOD,
+            stats={**mission.stats, "attempts": [a.__dict__ for a in run.attempts]},
+            attempts=tuple(run.attempts),
+        )
+    cap, schedule = _stage_cap(model, options)
+    search = _search_stages(run, schedule)
+    search_stats = {
+        "attempts": [a.__dict__ for a in run.attempts],
+        "stage_cap": cap,
+        "relaxation_bound": relax.bound,
+        "total_seconds": time.perf_counter() - mission.t_start,
+    }
+    if search.best is None:
+        stats = {**mission.stats, "search": search_stats, "peak_memory_mb": peak_memory_mb()}
+        return _no_hard_plan(run, search, cap, stats)
+    return _hard_plan(run, search, search_stats)

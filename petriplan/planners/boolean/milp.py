@@ -19,26 +19,45 @@ k|P| + clauses + 4|Pi| + |P| inequalities.
 writes the rows (with ``aggregate=True`` also the horizon-free relaxation that
 :mod:`petriplan.planners.boolean.relax` solves).  :func:`extract_plan` reads an optimum back as
 markings and firing counts, and :func:`completion` completes an LP point whose firing counts
-are integral into a full MILP solution.  Choosing the horizon k is
-:mod:`petriplan.planners.boolean`'s job.
+are integral into a full MILP solution.  The row blocks (:func:`place_columns`,
+:func:`clause_rows`, :func:`stack_rows`, :func:`close_forbidden`) are shared with the stage MILP
+of :mod:`petriplan.planners.boolean.hard`.  Choosing the horizon k is
+:mod:`petriplan.planners.boolean.planner`'s job.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
 
-from petriplan.errors import InputError
+from petriplan.errors import InternalError
 from petriplan.petri.team import TeamModel
+from petriplan.planners.boolean.options import BooleanOptions, Formulation, check_formulation
 from petriplan.solve.milp import MilpProblem
-from petriplan.spec.boolean import Visit, evaluate
+from petriplan.spec.boolean import Final, Formula, Visit, evaluate
 from petriplan.spec.clauses import ClauseForm
 
-__all__ = ["FORMULATIONS", "BooleanLayout", "build_boolean_milp"]
+__all__ = [
+    "BooleanLayout",
+    "Rows",
+    "atom_region",
+    "build_boolean_milp",
+    "clause_columns",
+    "clause_rows",
+    "close_forbidden",
+    "completion",
+    "extract_plan",
+    "place_columns",
+    "stack_rows",
+    "symmetric_costs",
+]
 
-FORMULATIONS = ("crossings", "entries", "seed")
+#: a block of rows: (matrix, lower bounds, upper bounds)
+Rows = tuple[sp.csr_matrix, np.ndarray, np.ndarray]
 
 
 @dataclass(frozen=True)
@@ -79,13 +98,31 @@ class BooleanLayout:
     def n_vars(self) -> int:
         return self.aux + self.n_aux
 
+    def blocks(self) -> dict[str, tuple[int, int]]:
+        """The named column ranges of a problem with this layout."""
+        return {
+            "m": (self.m, self.sigma),
+            "sigma": (self.sigma, self.x_traj),
+            "x_traj": (self.x_traj, self.x_final),
+            "x_final": (self.x_final, self.b),
+            "b": (self.b, self.b + 1),
+            "aux": (self.aux, self.n_vars),
+        }
+
+
+def atom_region(atom: Formula) -> str:
+    """The region of a :class:`Visit` or :class:`Final` atom."""
+    if isinstance(atom, Visit | Final):
+        return atom.region
+    raise InternalError(f"{atom!r} is not an atom")
+
 
 def clause_columns(model: TeamModel, cf: ClauseForm, layout: BooleanLayout) -> np.ndarray:
     """Column of every clause variable (index 1.. of ``cf``; entry 0 unused)."""
     cols = np.zeros(cf.n_vars + 1, dtype=np.int64)
     gidx = {g: i for i, g in enumerate(model.region_names)}
     for v, atom in enumerate(cf.atoms, start=1):
-        g = gidx[atom.region]  # type: ignore[attr-defined]
+        g = gidx[atom_region(atom)]
         cols[v] = (layout.x_traj if isinstance(atom, Visit) else layout.x_final) + g
     for a in range(cf.n_aux):
         cols[len(cf.atoms) + 1 + a] = layout.aux + a
@@ -113,15 +150,168 @@ def symmetric_costs(model: TeamModel) -> bool:
     return bool(np.all(np.abs(w[order[pos]] - w) <= 1e-12 * np.maximum(1.0, np.abs(w))))
 
 
+# --------------------------------------------------------------------------------------------
+# Row blocks (shared with the stage MILP of hard.py)
+
+
+def place_columns(blocks: Sequence[tuple[int, Any]], rows: int, n: int) -> sp.csr_matrix:
+    """Place column blocks ``(offset, matrix)`` into a ``rows`` x ``n`` matrix."""
+    parts = []
+    for off, M in blocks:
+        M = sp.coo_matrix(M)
+        parts.append((M.row, M.col + off, M.data))
+    r = np.concatenate([p[0] for p in parts])
+    c = np.concatenate([p[1] for p in parts])
+    d = np.concatenate([p[2] for p in parts])
+    return sp.csr_matrix((d, (r, c)), shape=(rows, n))
+
+
+def clause_rows(model: TeamModel, clauses: ClauseForm, L: BooleanLayout) -> Rows:
+    """One row a clause: ``sum_pos x - sum_neg x >= 1 - #neg``."""
+    cols = clause_columns(model, clauses, L)
+    cr, cc, cd, clo = [], [], [], []
+    for j, clause in enumerate(clauses.clauses):
+        neg = 0
+        for lit in clause:
+            cr.append(j)
+            cc.append(cols[abs(lit)])
+            cd.append(1.0 if lit > 0 else -1.0)
+            neg += lit < 0
+        clo.append(1.0 - neg)
+    nc = len(clauses.clauses)
+    A = sp.csr_matrix((cd, (cr, cc)), shape=(nc, L.n_vars))
+    return A, np.asarray(clo, dtype=float), np.full(nc, np.inf)
+
+
+def stack_rows(rows: Sequence[Rows]) -> Rows:
+    """The blocks of rows one under the other."""
+    A = sp.vstack([r[0] for r in rows], format="csr")
+    return A, np.concatenate([r[1] for r in rows]), np.concatenate([r[2] for r in rows])
+
+
+def close_forbidden(
+    col_upper: np.ndarray, model: TeamModel, L: BooleanLayout, forbidden: np.ndarray | None
+) -> None:
+    """Fix at 0, in ``col_upper``, the markings of ``forbidden`` places and the firings into
+    them at every step."""
+    if forbidden is None or not len(forbidden):
+        return
+    P, T = L.n_places, L.n_transitions
+    fp = np.asarray(forbidden, dtype=np.int64)
+    into = np.flatnonzero(np.isin(model.dst, fp))
+    for i in range(L.k):
+        col_upper[L.m + i * P + fp] = 0
+        col_upper[L.sigma + i * T + into] = 0
+
+
+# --------------------------------------------------------------------------------------------
+# The k-step MILP
+
+
+@dataclass(frozen=True)
+class _Builder:
+    """What every row block of one k-step MILP needs."""
+
+    model: TeamModel
+    L: BooleanLayout
+    aggregate: bool
+
+    def cols(self, blocks: Sequence[tuple[int, Any]], rows: int) -> sp.csr_matrix:
+        return place_columns(blocks, rows, self.L.n_vars)
+
+    def step_rows(self) -> list[Rows]:
+        """(1) the state equation and (2) the enabling rows (not in the relaxation)."""
+        model, L, k = self.model, self.L, self.L.k
+        P = L.n_places
+        Ik = sp.identity(k, format="csr")
+        Sk = sp.eye(k, k, -1, format="csr")  # sub-diagonal: step i refers to m_{i-1}
+        IP = sp.identity(P, format="csr")
+        first_step = np.zeros(k * P)
+        first_step[:P] = model.m0.astype(float)
+        # (1) state equation: m_i - m_{i-1} - C sigma_i = [m0; 0; ...]
+        A_eq = self.cols([(L.m, sp.kron(Ik - Sk, IP)), (L.sigma, -sp.kron(Ik, model.C))], k * P)
+        rows: list[Rows] = [(A_eq, first_step, first_step)]
+        # (2) enabling: Pre sigma_i - m_{i-1} <= [m0; 0; ...]
+        if not self.aggregate:
+            A_en = self.cols([(L.m, -sp.kron(Sk, IP)), (L.sigma, sp.kron(Ik, model.pre))], k * P)
+            rows.append((A_en, np.full(k * P, -np.inf), first_step))
+        return rows
+
+    def final_rows(self) -> list[Rows]:
+        """(4) final propositions: ``N xF - V m_k >= 0``, ``xF - V m_k <= 0``."""
+        L, G, N = self.L, self.L.n_regions, self.model.n_robots
+        IG = sp.identity(G, format="csr")
+        last = (L.m + (L.k - 1) * L.n_places, -self.model.V)
+        return [
+            (self.cols([(L.x_final, N * IG), last], G), np.zeros(G), np.full(G, np.inf)),
+            (self.cols([(L.x_final, IG), last], G), np.full(G, -np.inf), np.zeros(G)),
+        ]
+
+    def trajectory_rows(self, formulation: Formulation) -> list[Rows]:
+        """(5) trajectory propositions: the lower row (not in the relaxation) and the upper
+        row as ``formulation`` writes it."""
+        model, L, k = self.model, self.L, self.L.k
+        G, N = L.n_regions, model.n_robots
+        pre, post, V = model.pre, model.post, model.V
+        IG = sp.identity(G, format="csr")
+        Vm0 = V @ model.m0.astype(float)
+        Vsum = sp.kron(np.ones((1, k)), -V)
+        rows: list[Rows] = []
+        # N(k+1) xT - V sum_{i>=1} m_i >= V m0
+        if not self.aggregate:
+            A_tr_lo = self.cols([(L.x_traj, N * (k + 1) * IG), (L.m, Vsum)], G)
+            rows.append((A_tr_lo, Vm0, np.full(G, np.inf)))
+        if formulation == "seed" and not self.aggregate:  # xT - V sum m_i <= V m0
+            A_tr_hi = self.cols([(L.x_traj, IG), (L.m, Vsum)], G)
+        else:  # xT - V Post sum_i sigma_i <= V m0: count entries into the region, not presence
+            if formulation == "crossings":  # only moves into a region from outside it count
+                crossing = V @ post - V @ pre
+                crossing.data = np.maximum(crossing.data, 0)
+                crossing.eliminate_zeros()
+                entries = sp.kron(np.ones((1, k)), -crossing)
+            else:
+                entries = sp.kron(np.ones((1, k)), -(V @ post))
+            A_tr_hi = self.cols([(L.x_traj, IG), (L.sigma, entries)], G)
+        rows.append((A_tr_hi, np.full(G, -np.inf), Vm0))
+        return rows
+
+    def congestion_rows(self) -> Rows:
+        """(6) congestion: ``Post sum_i sigma_i - b <= 0``."""
+        L, P, post = self.L, self.L.n_places, self.model.post
+        A_cg = self.cols([(L.sigma, sp.kron(np.ones((1, L.k)), post)), (L.b, -np.ones((P, 1)))], P)
+        return A_cg, np.full(P, -np.inf), np.zeros(P)
+
+    def col_upper(self, walk_bound: bool, forbidden: np.ndarray | None) -> np.ndarray:
+        """The columns' upper bounds."""
+        L, N = self.L, self.model.n_robots
+        col_upper = np.empty(L.n_vars)
+        col_upper[: L.sigma] = N
+        # sigma <= N: in a step at most N tokens fire.  Horizon-free (aggregate), sigma counts
+        # the firings of the whole plan, and N is still a valid bound: a robot that fires
+        # u -> v twice walks P1 (u -> v) P2 (u -> v) P3 with P2 from v back to u;
+        # P1 reverse(P2) P3 visits the same cells, ends in the same cell, enters no cell more
+        # often and is 2 w(u, v) shorter (costs are symmetric), so in every optimal plan each
+        # robot fires each transition at most once.  The bound keeps the relaxation a lower
+        # bound, and finite bounds spare HiGHS's root reduced-cost fixing a walk over
+        # unbounded integer domains (0.2 s on tiny models).
+        bounded = not self.aggregate or (walk_bound and symmetric_costs(self.model))
+        col_upper[L.sigma : L.x_traj] = N if bounded else np.inf
+        col_upper[L.x_traj : L.b] = 1
+        col_upper[L.b] = np.inf
+        col_upper[L.aux :] = 1
+        close_forbidden(col_upper, self.model, L, forbidden)
+        return col_upper
+
+
 def build_boolean_milp(
     model: TeamModel,
     clauses: ClauseForm,
     k: int,
     *,
-    lam: float = 1.0,
-    mu: float = 1000.0,
+    lam: float = BooleanOptions.lam,
+    mu: float = BooleanOptions.mu,
     forbidden_places: np.ndarray | None = None,
-    formulation: str = "crossings",
+    formulation: str = BooleanOptions.formulation,
     aggregate: bool = False,
     walk_bound: bool = True,
 ) -> tuple[MilpProblem, BooleanLayout]:
@@ -144,130 +334,60 @@ def build_boolean_milp(
     ``walk_bound`` (and symmetric costs, every transition with a reverse of the same cost) its
     firing counts are bounded by N, which holds for every optimal plan of the seed's objective
     (see below) but not for plans under other rules (hard collisions: pass ``False``).
+
+    Parameters
+    ----------
+    model : TeamModel
+        The team net.
+    clauses : ClauseForm
+        The mission in clause form.
+    k : int
+        The horizon (1 with ``aggregate``).
+    lam, mu : float
+        Weights of distance and congestion (defaults: :class:`BooleanOptions`'s).
+    forbidden_places : int array, optional
+        Places no robot may enter (their markings and the firings into them are fixed at 0).
+    formulation : {"crossings", "entries", "seed"}
+        The upper trajectory rows.
+    aggregate, walk_bound : bool
+        The horizon-free relaxation, and its bound on firing counts.
+
+    Returns
+    -------
+    (MilpProblem, BooleanLayout)
+        The problem and its column offsets.
+
+    Raises
+    ------
+    InputError
+        When ``formulation`` is unknown.
+    InternalError
+        When ``aggregate`` comes with ``k != 1``.
     """
     if aggregate and k != 1:
-        raise ValueError("the aggregate relaxation has one step")
-    if formulation not in FORMULATIONS:
-        raise InputError(
-            f"unknown formulation '{formulation}' (choose one of {', '.join(FORMULATIONS)})",
-            field="formulation",
-        )
-    P, T, G, N = model.n_places, model.n_transitions, model.n_regions, model.n_robots
-    L = BooleanLayout(k, P, T, G, clauses.n_aux)
+        raise InternalError("the aggregate relaxation has one step")
+    form = check_formulation(formulation)
+    L = BooleanLayout(k, model.n_places, model.n_transitions, model.n_regions, clauses.n_aux)
     n = L.n_vars
-    m0 = model.m0.astype(float)
-    Ik = sp.identity(k, format="csr")
-    Sk = sp.eye(k, k, -1, format="csr")  # sub-diagonal: step i refers to m_{i-1}
-    IP = sp.identity(P, format="csr")
-    C, pre, post, V = model.C, model.pre, model.post, model.V
-
-    def hcat(blocks: list[tuple[int, sp.spmatrix]], rows: int) -> sp.csr_matrix:
-        """Place column blocks (offset, matrix) into a rows x n matrix."""
-        parts = []
-        for off, M in blocks:
-            M = sp.coo_matrix(M)
-            parts.append((M.row, M.col + off, M.data))
-        r = np.concatenate([p[0] for p in parts])
-        c = np.concatenate([p[1] for p in parts])
-        d = np.concatenate([p[2] for p in parts])
-        return sp.csr_matrix((d, (r, c)), shape=(rows, n))
-
-    inf = np.inf
-    first_step = np.zeros(k * P)
-    first_step[:P] = m0
-    rows: list[tuple[sp.csr_matrix, np.ndarray, np.ndarray]] = []
-    # (1) state equation: m_i - m_{i-1} - C sigma_i = [m0; 0; ...]
-    A_eq = hcat([(L.m, sp.kron(Ik - Sk, IP)), (L.sigma, -sp.kron(Ik, C))], k * P)
-    rows.append((A_eq, first_step, first_step))
-    # (2) enabling: Pre sigma_i - m_{i-1} <= [m0; 0; ...]
-    if not aggregate:
-        A_en = hcat([(L.m, -sp.kron(Sk, IP)), (L.sigma, sp.kron(Ik, pre))], k * P)
-        rows.append((A_en, np.full(k * P, -inf), first_step))
-
-    # (3) clauses: sum_pos x - sum_neg x >= 1 - #neg
-    cols = clause_columns(model, clauses, L)
-    cr, cc, cd, clo = [], [], [], []
-    for j, clause in enumerate(clauses.clauses):
-        neg = 0
-        for lit in clause:
-            cr.append(j)
-            cc.append(cols[abs(lit)])
-            cd.append(1.0 if lit > 0 else -1.0)
-            neg += lit < 0
-        clo.append(1.0 - neg)
-    nc = len(clauses.clauses)
-    A_cl = sp.csr_matrix((cd, (cr, cc)), shape=(nc, n))
-    rows.append((A_cl, np.asarray(clo, dtype=float), np.full(nc, inf)))
-
-    # (4) final propositions: N xF - V m_k >= 0 ; xF - V m_k <= 0
-    IG = sp.identity(G, format="csr")
-    last = (L.m + (k - 1) * P, -V)
-    rows.append((hcat([(L.x_final, N * IG), last], G), np.zeros(G), np.full(G, inf)))
-    rows.append((hcat([(L.x_final, IG), last], G), np.full(G, -inf), np.zeros(G)))
-    # (5) trajectory: N(k+1) xT - V sum_{i>=1} m_i >= V m0 ; xT - V sum m_i <= V m0
-    Vm0 = V @ m0
-    Vsum = sp.kron(np.ones((1, k)), -V)
-    if not aggregate:
-        A_tr_lo = hcat([(L.x_traj, N * (k + 1) * IG), (L.m, Vsum)], G)
-        rows.append((A_tr_lo, Vm0, np.full(G, inf)))
-    if formulation == "seed" and not aggregate:
-        A_tr_hi = hcat([(L.x_traj, IG), (L.m, Vsum)], G)
-    else:  # xT - V Post sum_i sigma_i <= V m0: count entries into the region, not presence
-        if formulation == "crossings":  # only moves into a region from outside it count
-            crossing = V @ post - V @ pre
-            crossing.data = np.maximum(crossing.data, 0)
-            crossing.eliminate_zeros()
-            entries = sp.kron(np.ones((1, k)), -crossing)
-        else:
-            entries = sp.kron(np.ones((1, k)), -(V @ post))
-        A_tr_hi = hcat([(L.x_traj, IG), (L.sigma, entries)], G)
-    rows.append((A_tr_hi, np.full(G, -inf), Vm0))
-    # (6) congestion: Post sum_i sigma_i - b <= 0
-    A_cg = hcat([(L.sigma, sp.kron(np.ones((1, k)), post)), (L.b, -np.ones((P, 1)))], P)
-    rows.append((A_cg, np.full(P, -inf), np.zeros(P)))
-
-    A = sp.vstack([r[0] for r in rows], format="csr")
-    row_lower = np.concatenate([r[1] for r in rows])
-    row_upper = np.concatenate([r[2] for r in rows])
-
-    col_lower = np.zeros(n)
-    col_upper = np.empty(n)
-    col_upper[: L.sigma] = N
-    # sigma <= N: in a step at most N tokens fire.  Horizon-free (aggregate), sigma counts the
-    # firings of the whole plan, and N is still a valid bound: a robot that fires u -> v twice
-    # walks P1 (u -> v) P2 (u -> v) P3 with P2 from v back to u; P1 reverse(P2) P3 visits the
-    # same cells, ends in the same cell, enters no cell more often and is 2 w(u, v) shorter
-    # (costs are symmetric), so in every optimal plan each robot fires each transition at most
-    # once.  The bound keeps the relaxation a lower bound, and finite bounds spare HiGHS's
-    # root reduced-cost fixing a walk over unbounded integer domains (0.2 s on tiny models).
-    bounded = not aggregate or (walk_bound and symmetric_costs(model))
-    col_upper[L.sigma : L.x_traj] = N if bounded else inf
-    col_upper[L.x_traj : L.b] = 1
-    col_upper[L.b] = inf
-    col_upper[L.aux :] = 1
-    if forbidden_places is not None and len(forbidden_places):
-        fp = np.asarray(forbidden_places, dtype=np.int64)
-        for i in range(k):
-            col_upper[L.m + i * P + fp] = 0
-        into = np.flatnonzero(np.isin(model.dst, fp))
-        for i in range(k):
-            col_upper[L.sigma + i * T + into] = 0
+    build = _Builder(model, L, aggregate)
+    rows = [
+        *build.step_rows(),
+        clause_rows(model, clauses, L),  # (3)
+        *build.final_rows(),
+        *build.trajectory_rows(form),
+        build.congestion_rows(),
+    ]
+    A, row_lower, row_upper = stack_rows(rows)
+    col_upper = build.col_upper(walk_bound, forbidden_places)
     integrality = np.zeros(n, dtype=bool)
     integrality[L.sigma :] = True
     integrality[L.b] = False
-
     c = np.zeros(n)
     c[L.sigma : L.x_traj] = lam * np.tile(model.w, k)
     c[L.b] = mu
-    blocks = {
-        "m": (L.m, L.sigma),
-        "sigma": (L.sigma, L.x_traj),
-        "x_traj": (L.x_traj, L.x_final),
-        "x_final": (L.x_final, L.b),
-        "b": (L.b, L.b + 1),
-        "aux": (L.aux, L.n_vars),
-    }
-    problem = MilpProblem(c, A, row_lower, row_upper, col_lower, col_upper, integrality, blocks)
+    problem = MilpProblem(
+        c, A, row_lower, row_upper, np.zeros(n), col_upper, integrality, L.blocks()
+    )
     return problem, L
 
 
@@ -278,11 +398,14 @@ def build_boolean_milp(
 def extract_plan(
     model: TeamModel, L: BooleanLayout, x: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
+    """``(markings, firings)`` of a MILP solution ``x``: (k+1, P) and (k, T) integer arrays.
+    Raises :class:`InternalError` when the firing counts are fractional or the markings do not
+    follow from them."""
     P, T, k = L.n_places, L.n_transitions, L.k
     sig = x[L.sigma : L.x_traj].reshape(k, T)
     s = np.rint(sig)
     if np.abs(sig - s).max(initial=0.0) > 1e-6:
-        raise AssertionError("the solver returned fractional firing counts")
+        raise InternalError("the solver returned fractional firing counts")
     s = np.maximum(s, 0).astype(np.int64)
     markings = np.empty((k + 1, P), dtype=np.int64)
     markings[0] = model.m0
@@ -291,11 +414,13 @@ def extract_plan(
         markings[i + 1] = markings[i] + (C @ s[i]).astype(np.int64)
     m_solver = np.rint(x[L.m : L.sigma].reshape(k, P))
     if not np.array_equal(m_solver.astype(np.int64), markings[1:]):
-        raise AssertionError("the solver's markings disagree with its firing counts")
+        raise InternalError("the solver's markings disagree with its firing counts")
     return markings, s
 
 
-def completion(model: TeamModel, cf: ClauseForm, L: BooleanLayout, *, hard: bool = False):
+def completion(
+    model: TeamModel, cf: ClauseForm, L: BooleanLayout, *, hard: bool = False
+) -> Callable[[np.ndarray], np.ndarray | None]:
     """Complete an LP point whose firing counts are integral: markings follow from them, and the
     indicator, congestion and auxiliary variables follow from the markings;
     :func:`~petriplan.solve.milp.solve` keeps it only if it is feasible.  ``hard``: the stage

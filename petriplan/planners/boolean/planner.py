@@ -4,8 +4,15 @@
 (:mod:`petriplan.planners.boolean.relax`): a lower bound on every horizon, a fast
 infeasibility proof and, when its optimum can be realised as robot walks, the plan itself.
 Otherwise it searches the horizon k of the k-step MILP (:mod:`petriplan.planners.boolean.milp`,
-whose docstring states the formulation).  The names of those two modules that other code uses
-are re-exported here.
+whose docstring states the formulation).  It shares with the hard-collision planner
+(:mod:`petriplan.planners.boolean.hard`) the preparation of
+:mod:`petriplan.planners.boolean.prepare` (clause form, trivial cases, horizon bounds).
+
+The phases, each with a typed outcome: :func:`~petriplan.planners.boolean.prepare.prepare_mission`
+(a :class:`~petriplan.planners.boolean.prepare.PreparedMission`), the relaxation
+(:class:`RelaxationOutcome`), the horizon search (:class:`HorizonSearch`, its end a
+:class:`SearchEnd`, its solves :class:`HorizonAttempt`), then the plan of the walks or of the
+best MILP solution.
 
 **Choosing k.**  ``m_{i-1} >= Pre sigma_i`` lets every robot move at most one cell a step, so k
 bounds the number of hops.  Feasibility is monotone in k (robots may idle), so the automatic
@@ -25,206 +32,154 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
+from typing import Any
 
-import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components, shortest_path
-
-from petriplan.errors import InputError
+from petriplan.errors import InternalError
 from petriplan.petri.runs import token_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.boolean.milp import (  # noqa: F401 - re-exported
-    FORMULATIONS,
+from petriplan.planners.boolean.greedy import greedy_walks
+from petriplan.planners.boolean.milp import (
     BooleanLayout,
     build_boolean_milp,
-    clause_columns,
     completion,
     extract_plan,
     symmetric_costs,
 )
-from petriplan.planners.boolean.relax import (  # noqa: F401 - re-exported
-    solve_relaxation,
-    walk_plan,
-    with_reachability,
+from petriplan.planners.boolean.options import BooleanOptions
+from petriplan.planners.boolean.prepare import (
+    HorizonBounds,
+    InfeasibleMission,
+    PreparedMission,
+    SearchEnd,
+    prepare_mission,
 )
+from petriplan.planners.boolean.relax import Walks, solve_relaxation
 from petriplan.planners.result import Attempt, Plan, PlanStatus
 from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
-from petriplan.spec.boolean import Const, Final, Formula, Visit, atoms, format_formula
-from petriplan.spec.clauses import ClauseForm, simplify, to_clauses
+from petriplan.spec.boolean import Formula
 
 __all__ = [
-    "BooleanOptions",
+    "HorizonAttempt",
+    "HorizonSearch",
+    "Horizons",
+    "RelaxationOutcome",
     "plan_boolean",
-    "build_boolean_milp",
-    "BooleanLayout",
-    "horizon_bounds",
 ]
 
 METHOD = "boolean-milp"
-#: time for the horizon-free relaxation (a lower bound and a fast infeasibility proof)
-AGGREGATE_BUDGET_S = 3.0
 #: relative MIP gap of the horizon-free relaxation (HiGHS's default is 1e-4)
 AGGREGATE_GAP = 1e-6
+#: how a plan of the greedy walks says where they come from
+GREEDY_ORIGIN = (
+    "walks built on the cell graph (robots assigned to the final regions, detours for the visits)"
+)
+
+
+# --------------------------------------------------------------------------------------------
+# The phases' outcomes
 
 
 @dataclass(frozen=True)
-class BooleanOptions:
-    #: fixed horizon; ``None`` chooses it automatically (see the module docstring)
-    k: int | None = None
-    #: cap on the automatic horizon (default: the proven bound K*)
-    k_max: int | None = None
-    lam: float = 1.0
-    mu: float = 1000.0
-    solver: SolveOptions = field(default_factory=SolveOptions)
-    #: with automatic k, keep growing k while the optimum improves
-    refine: bool = True
-    #: "crossings" (default, tightest LP), "entries" or "seed" (the printed rows); see
-    #: build_boolean_milp
-    formulation: str = "crossings"
-    #: time for each refinement solve (default: the first plan's solve time, 0.25 .. 10 s)
-    refine_budget_s: float | None = None
-    #: the automatic search never builds a MILP larger than this (memory guard)
-    max_variables: int = 3_000_000
-    #: first try to realise the horizon-free relaxation's optimum as robot walks (exact when it
-    #: works: see plan_boolean); False always solves the k-step MILP
-    flow_first: bool = True
-    #: bound the relaxation's firing counts by the team size (valid for symmetric costs: see
-    #: build_boolean_milp); False leaves them unbounded (for comparison, bench/relaxation.py)
-    walk_bound: bool = True
-    #: time for the horizon-free relaxation (each of its solves), seconds
-    relaxation_budget_s: float = AGGREGATE_BUDGET_S
+class Horizons:
+    """The horizons the search may try: from ``first`` up to ``cap`` (both ``k`` when fixed)."""
 
-    def __post_init__(self) -> None:
-        for name in ("k", "k_max"):
-            v = getattr(self, name)
-            if v is not None and (int(v) != v or v < 1):
-                raise InputError(f"{name} must be a whole number >= 1, not {v}", field=name)
-        if not (math.isfinite(self.relaxation_budget_s) and self.relaxation_budget_s > 0):
-            raise InputError(
-                f"relaxation_budget_s must be a positive number, not {self.relaxation_budget_s}",
-                field="relaxation_budget_s",
-            )
-        for name in ("lam", "mu"):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v >= 0):
-                raise InputError(f"{name} must be a finite number >= 0, not {v}", field=name)
+    fixed: bool
+    first: int
+    cap: int
+
+    @property
+    def k_fixed(self) -> int | None:
+        """The fixed horizon, else ``None``."""
+        return self.first if self.fixed else None
 
 
-# --------------------------------------------------------------------------------------------
-# Horizon bounds
+@dataclass(frozen=True, eq=False)
+class RelaxationOutcome:
+    """The horizon-free relaxation, solved (once or twice: bounded and unbounded).
 
-
-def _unit_literals(cf: ClauseForm) -> tuple[list[Formula], list[Formula]]:
-    """Atoms forced true and forced false by unit clauses."""
-    pos, neg = [], []
-    for c in cf.clauses:
-        if len(c) == 1 and abs(c[0]) <= len(cf.atoms):
-            (pos if c[0] > 0 else neg).append(cf.atoms[abs(c[0]) - 1])
-    return pos, neg
-
-
-def _place_graph(model: TeamModel, allowed: np.ndarray) -> sp.csr_matrix:
-    keep = allowed[model.src] & allowed[model.dst]
-    return sp.csr_matrix(
-        (np.ones(int(keep.sum())), (model.src[keep], model.dst[keep])),
-        shape=(model.n_places, model.n_places),
-    )
-
-
-def horizon_bounds(model: TeamModel, cf: ClauseForm) -> tuple[int, int, np.ndarray, list[str]]:
-    """``(k_lower, k_star, forbidden_places, reasons)``.
-
-    ``forbidden_places`` are cells of regions whose visit the formula forbids by a unit clause;
-    ``reasons`` explain a mission that is infeasible for structural reasons (then non-empty).
+    ``walks`` are its optimum realised as robot walks within the cap (then the plan, optimal for
+    every horizon); ``incumbent`` the walks of a relaxation that a limit stopped (a plan, not a
+    proven one); ``lower_bound`` the best bound on every plan's objective.
     """
-    pos, neg = _unit_literals(cf)
-    gidx = {g: i for i, g in enumerate(model.region_names)}
-    V = model.V.toarray().astype(bool)
-    forbidden = np.zeros(model.n_places, dtype=bool)
-    for a in neg:
-        if isinstance(a, Visit):
-            forbidden |= V[gidx[a.region]]
-    reasons: list[str] = []
-    for a in pos:
-        if a in neg:
-            reasons.append(f"the mission both requires and forbids visiting {a.region}")
-    for r, p in enumerate(model.robot_places):
-        if forbidden[p]:
-            bad = [a.region for a in neg if isinstance(a, Visit) and V[gidx[a.region], p]]
-            reasons.append(f"robot {r} starts in {bad[0]}, which the mission forbids visiting")
-    allowed = ~forbidden
-    graph = _place_graph(model, allowed)
-    starts = np.unique(model.robot_places[allowed[model.robot_places]])
-    k_lower = 1
-    if len(starts):
-        dist = shortest_path(graph, unweighted=True, directed=True, indices=starts)
-        best = dist.min(axis=0)
-        for a in pos:
-            if a in neg:
-                continue
-            region = V[gidx[a.region]]  # type: ignore[attr-defined]
-            cells = np.flatnonzero(region & allowed)
-            d = best[cells].min() if len(cells) else np.inf
-            if not np.isfinite(d):
-                kind = "end in" if isinstance(a, Final) else "visit"
-                if not region.any():
-                    why = "it has no free cell (it lies inside obstacles)"
-                elif not len(cells):
-                    why = "the mission forbids visiting every cell of it"
-                else:
-                    why = "no robot can reach it without entering a forbidden region"
-                    if not forbidden.any():
-                        why = "no robot can reach it (it is in another part of the free space)"
-                reasons.append(
-                    f"the mission requires a robot to {kind} {a.region}, but {why}"  # type: ignore[attr-defined]
-                )
-            else:
-                k_lower = max(k_lower, int(d))
-        _, comp = connected_components(graph, directed=False)
-        sizes = np.bincount(comp[allowed])
-        c = int(max(sizes[np.unique(comp[starts])]))
-    else:
-        c = 1
-    n_regions = len({a.region for a in cf.atoms})  # type: ignore[attr-defined]
-    k_star = max(1, (n_regions + 1) * (c - 1))
-    return k_lower, k_star, np.flatnonzero(forbidden), reasons
+
+    problem: MilpProblem
+    result: MilpResult
+    walks: Walks | None
+    incumbent: Walks | None
+    lower_bound: float | None
 
 
-# --------------------------------------------------------------------------------------------
-# Planning
+@dataclass(frozen=True, eq=False)
+class HorizonAttempt:
+    """One k-step MILP, solved."""
+
+    k: int
+    problem: MilpProblem
+    layout: BooleanLayout
+    result: MilpResult
+
+    @property
+    def objective(self) -> float:
+        """The objective of a solution (an :class:`InternalError` without one)."""
+        if self.result.objective is None:
+            raise InternalError(f"the solve at k = {self.k} has no objective")
+        return self.result.objective
 
 
-def _milp_for(
-    model, cf, k, options: BooleanOptions, forbidden
-) -> tuple[MilpProblem, BooleanLayout]:
-    """The k-step MILP with the options' weights and formulation."""
-    return build_boolean_milp(
-        model,
-        cf,
-        k,
-        lam=options.lam,
-        mu=options.mu,
-        forbidden_places=forbidden,
-        formulation=options.formulation,
-    )
+@dataclass(frozen=True, eq=False)
+class HorizonSearch:
+    """The outcome of the horizon search: the best and the last solve."""
+
+    end: SearchEnd
+    best: HorizonAttempt | None
+    last: HorizonAttempt | None
+    #: a refinement solve hit its budget (the proven plan before it was kept)
+    refine_stopped: bool
+    #: the best plan meets the horizon-free lower bound: no horizon can do better
+    all_k_optimal: bool
 
 
-def solve_at_horizon(model, cf, k, options, forbidden=None, deadline=None, budget=None):
-    """Build and solve the MILP for one horizon ``k``: ``(problem, layout, result)``."""
-    problem, layout = _milp_for(model, cf, k, options, forbidden)
-    solver = replace(options.solver, label=f"k = {k}")
-    limits = [
-        x
-        for x in (budget, None if deadline is None else deadline - time.perf_counter())
-        if x is not None
-    ]
-    if limits:
-        solver = replace(solver, time_limit_s=max(min(limits), 1e-3))
-    return problem, layout, solve(problem, solver, completion(model, cf, layout))
+@dataclass(frozen=True, eq=False)
+class _Run:
+    """What every phase of one call of :func:`plan_boolean` reads (and the attempts so far)."""
+
+    model: TeamModel
+    mission: PreparedMission
+    options: BooleanOptions
+    horizons: Horizons
+    attempts: list[Attempt]
+
+    @property
+    def bounds(self) -> HorizonBounds:
+        return self.mission.bounds
+
+    def milp(self, k: int) -> tuple[MilpProblem, BooleanLayout]:
+        """The k-step MILP with the options' weights and formulation."""
+        return build_boolean_milp(
+            self.model,
+            self.mission.clauses,
+            k,
+            lam=self.options.lam,
+            mu=self.options.mu,
+            forbidden_places=self.bounds.forbidden,
+            formulation=self.options.formulation,
+        )
+
+    def attempt_stats(self) -> list[dict[str, Any]]:
+        return [a.__dict__ for a in self.attempts]
 
 
-def _walks_cost(model, options, firings) -> tuple[float, float, int]:
+def _horizons(bounds: HorizonBounds, options: BooleanOptions) -> Horizons:
+    if options.k is not None:
+        return Horizons(True, int(options.k), int(options.k))
+    cap = min(bounds.k_star, options.k_max) if options.k_max is not None else bounds.k_star
+    return Horizons(False, min(bounds.k_lower, cap), cap)
+
+
+def _walks_cost(
+    model: TeamModel, options: BooleanOptions, firings: Any
+) -> tuple[float, float, int]:
     """``(objective, distance, congestion)`` of robot walks' ``firings``, as the k-step MILP
     counts them (objective = lambda distance + mu congestion)."""
     total = firings.sum(axis=0)
@@ -237,203 +192,76 @@ def _grow(k: int) -> int:
     return max(k + 1, math.ceil(1.5 * k))
 
 
-def _finish_flow(
-    model,
-    cf,
-    spec_text,
-    options,
-    fast,
-    *,
-    agg,
-    agg_res,
-    base_stats,
-    attempts,
-    k_lower,
-    k_star,
-    t_start,
-    schedule_fixed,
-    forbidden,
-    lower_bound=None,
-    search_extra=None,
-    origin=None,
-):
-    """The Plan of the walks ``fast``: the relaxation's, optimal for every horizon when the
-    relaxation was solved to optimality; else (or when ``origin`` names another source of
-    walks) a feasible plan with its gap to ``lower_bound``."""
-    runs, markings, firings = fast
-    k = runs.shape[1] - 1
-    objective, distance, congestion = _walks_cost(model, options, firings)
-    proven = origin is None and agg_res.status == MilpStatus.OPTIMAL
-    bound = agg_res.bound if proven else lower_bound
-    sized, _ = _milp_for(model, cf, k, options, forbidden)
-    search = {
-        "k_lower": k_lower,
-        "k_star": k_star,
-        "lower_bound": bound,
-        "optimal_for_every_k": proven,
-        **(search_extra or {}),
-        "total_seconds": time.perf_counter() - t_start,
-        "attempts": [a.__dict__ for a in attempts],
-        "relaxation": agg.statistics(),
-    }
-    stats = {
-        **base_stats,
-        **sized.statistics(),
-        "k": k,
-        "solve_seconds": agg_res.solve_seconds,
-        "objective": objective,
-        "congestion": congestion,
-        "distance": distance,
-        "moves": int(firings.sum()),
-        "mip_gap": (
-            None if bound is None else max(0.0, objective - bound) / max(1.0, abs(objective))
-        ),
-        "nodes": agg_res.nodes,
-        "solved_by": "horizon-free relaxation + flow decomposition"
-        if origin is None
-        else "walks built on the cell graph",
-        "lp_seconds": agg_res.lp_seconds,
-        "lambda": options.lam,
-        "mu": options.mu,
-        "formulation": options.formulation,
-        "search": search,
-    }
-    how = "fixed" if schedule_fixed else "automatic: the longest walk"
-    if proven:
-        status = PlanStatus.OPTIMAL
-        msg = (
-            f"optimal plan for '{spec_text}' with k = {k} ({how}); it meets the horizon-free "
-            "lower bound, so no horizon can do better (within the MIP gap)"
-        )
-    else:
-        status = PlanStatus.FEASIBLE
-        gap = stats["mip_gap"]
-        source = origin or (
-            "the horizon-free relaxation's solution realised as robot walks (with detours "
-            "where its visits needed them)"
-        )
-        msg = (
-            f"feasible plan for '{spec_text}' with k = {k} ({how}), the best found: "
-            f"{source}; optimality was not proven"
-            + (f" (gap {gap:.3g} to the lower bound {bound:.6g})" if gap is not None else "")
-        )
-    return Plan(
-        status,
-        msg,
-        METHOD,
-        k=k,
-        markings=markings,
-        firings=firings,
-        runs=runs,
-        objective=objective,
-        stats=stats,
-        attempts=tuple(attempts),
-    )
+# --------------------------------------------------------------------------------------------
+# The horizon-free relaxation
 
 
-def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None = None) -> Plan:
-    """Plan the team for a Boolean ``spec``; the status tells whether a plan was found."""
-    options = options or BooleanOptions()
-    t_start = time.perf_counter()
-    spec_text = format_formula(spec)
-    unknown = {a.region for a in atoms(spec)} - set(model.region_names)
-    if unknown:
-        raise InputError(f"unknown region(s) in the mission: {', '.join(sorted(unknown))}")
-    cf = to_clauses(spec)
-    base_stats = {
-        "places": model.n_places,
-        "transitions": model.n_transitions,
-        "regions": model.n_regions,
-        "robots": model.n_robots,
-        "clauses": len(cf.clauses),
-        "auxiliary_variables": cf.n_aux,
-        "cnf": cf.is_cnf,
-    }
-
-    if isinstance(simplify(spec), Const) and not simplify(spec).value or cf.trivially_false:
-        return Plan(
-            PlanStatus.INFEASIBLE,
-            "the mission is a contradiction (always false)",
-            METHOD,
-            stats=base_stats,
-        )
-    k_lower, k_star, forbidden, reasons = horizon_bounds(model, cf)
-    if reasons:
-        return Plan(PlanStatus.INFEASIBLE, "; ".join(reasons), METHOD, stats=base_stats)
-
-    deadline = None
-    if options.solver.time_limit_s is not None:
-        deadline = t_start + options.solver.time_limit_s
-    if options.k is not None:
-        schedule_fixed = True
-        k = int(options.k)
-        k_cap = k
-    else:
-        schedule_fixed = False
-        k_cap = min(k_star, options.k_max) if options.k_max is not None else k_star
-        k = min(k_lower, k_cap)
-
-    attempts: list[Attempt] = []
-    best: tuple[int, MilpProblem, BooleanLayout, MilpResult] | None = None
-    lower_bound = None
-    all_k_optimal = False
-
-    def relaxation(walk_bound: bool, opts):
-        """Build and solve the horizon-free relaxation: ``(result, problem, plan or None)``."""
-        problem, layout = build_boolean_milp(
-            model,
-            cf,
-            1,
-            lam=options.lam,
-            mu=options.mu,
-            forbidden_places=forbidden,
-            aggregate=True,
-            walk_bound=walk_bound,
-        )
-        return solve_relaxation(
-            model,
-            cf,
-            spec,
-            problem,
-            layout,
-            opts,
-            options.flow_first,
-            int(options.k) if schedule_fixed else None,
-            forbidden,
-        )
-
-    # the horizon-free relaxation: a bound, an infeasibility proof and, often, the plan itself;
-    # it never gets more than a few seconds
-    agg_opts = replace(
-        options.solver,
+def _relaxation_options(options: BooleanOptions) -> SolveOptions:
+    """The relaxation never gets more than a few seconds; its plan is claimed optimal for
+    every horizon, so it is solved to a tight gap."""
+    solver = options.solver
+    return replace(
+        solver,
         label="horizon-free relaxation",
         time_limit_s=min(
-            options.relaxation_budget_s, options.solver.time_limit_s or options.relaxation_budget_s
+            options.relaxation_budget_s, solver.time_limit_s or options.relaxation_budget_s
         ),
-        # its plan is claimed optimal for every horizon: solve it to a tight gap
-        mip_rel_gap=AGGREGATE_GAP
-        if options.solver.mip_rel_gap is None
-        else options.solver.mip_rel_gap,
+        mip_rel_gap=AGGREGATE_GAP if solver.mip_rel_gap is None else solver.mip_rel_gap,
     )
-    agg_res, agg, fast = relaxation(options.walk_bound, agg_opts)
+
+
+def _solve_relaxation(
+    run: _Run, walk_bound: bool, opts: SolveOptions
+) -> tuple[MilpResult, MilpProblem, Walks | None]:
+    """Build and solve the horizon-free relaxation: ``(result, problem, walks or None)``."""
+    model, mission, options = run.model, run.mission, run.options
+    problem, layout = build_boolean_milp(
+        model,
+        mission.clauses,
+        1,
+        lam=options.lam,
+        mu=options.mu,
+        forbidden_places=run.bounds.forbidden,
+        aggregate=True,
+        walk_bound=walk_bound,
+    )
+    return solve_relaxation(
+        model,
+        mission.spec,
+        problem,
+        layout,
+        opts,
+        options.flow_first,
+        run.horizons.k_fixed,
+        run.bounds.forbidden,
+    )
+
+
+def _relax(run: _Run) -> RelaxationOutcome:
+    """The relaxation: a bound, an infeasibility proof and, often, the plan itself."""
+    options, attempts = run.options, run.attempts
+    agg_opts = _relaxation_options(options)
+    agg_res, agg, fast = _solve_relaxation(run, options.walk_bound, agg_opts)
     attempts.append(
         Attempt(0, f"relaxation-{agg_res.status.value}", agg_res.solve_seconds, agg_res.objective)
     )
     bounds = [agg_res.bound] if agg_res.bound is not None else []
+    left = run.mission.left()
     if (
         fast is None
         and agg_res.status not in (MilpStatus.OPTIMAL, MilpStatus.INFEASIBLE)
         and options.walk_bound
-        and symmetric_costs(model)
-        and (deadline is None or deadline - time.perf_counter() > 0.5)
+        and symmetric_costs(run.model)
+        and (left is None or left > 0.5)
     ):
         # HiGHS's search on the bounded relaxation missed its budget; the unbounded one is a
         # different (weaker, but sometimes luckier) model: try it once, keep the better bound
         free_opts = agg_opts
-        if deadline is not None:
-            left = max(0.1, deadline - time.perf_counter())
-            free_opts = replace(agg_opts, time_limit_s=min(agg_opts.time_limit_s, left))
-        res2, free, fast2 = relaxation(False, free_opts)
+        now_left = run.mission.left()
+        if now_left is not None and agg_opts.time_limit_s is not None:
+            budget = min(agg_opts.time_limit_s, max(0.1, now_left))
+            free_opts = replace(agg_opts, time_limit_s=budget)
+        res2, free, fast2 = _solve_relaxation(run, False, free_opts)
         attempts.append(
             Attempt(
                 0, f"relaxation-unbounded-{res2.status.value}", res2.solve_seconds, res2.objective
@@ -444,189 +272,306 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         if fast2 is not None or res2.status == MilpStatus.INFEASIBLE:
             total = agg_res.solve_seconds + res2.solve_seconds
             agg_res, agg, fast = replace(res2, solve_seconds=total), free, fast2
-    if agg_res.status == MilpStatus.INFEASIBLE:
-        stats = {
-            **base_stats,
-            "search": {
-                "k_lower": k_lower,
-                "k_star": k_star,
-                "attempts": [a.__dict__ for a in attempts],
-            },
-        }
-        return Plan(
-            PlanStatus.INFEASIBLE,
-            "no plan satisfies the mission at any horizon: even the relaxation that "
-            "ignores time steps is infeasible",
-            METHOD,
-            stats=stats,
-            attempts=tuple(attempts),
-        )
-    if bounds:
-        lower_bound = max(bounds)  # both relaxations bound every plan from below
-    if fast is not None and fast[0].shape[1] - 1 > k_cap:
+    # both relaxations bound every plan from below
+    lower_bound = max(bounds) if bounds else None
+    if fast is not None and fast.runs.shape[1] - 1 > run.horizons.cap:
         # the relaxation's walks need more steps than the cap k_max allows: the k-step search
-        # below looks for the best plan within the cap instead
+        # looks for the best plan within the cap instead
         attempts.append(Attempt(0, "relaxation-walks-exceed-k-max", 0.0, None))
         fast = None
     incumbent = None
     if fast is not None and agg_res.status != MilpStatus.OPTIMAL:
         # walks of a relaxation that a limit stopped: a plan, not a proven one; the k-step
-        # search below may do better, and this one is kept if it does not
+        # search may do better, and this one is kept if it does not
         incumbent, fast = fast, None
-    flow_args = dict(
-        agg=agg,
-        agg_res=agg_res,
-        base_stats=base_stats,
-        attempts=attempts,
-        k_lower=k_lower,
-        k_star=k_star,
-        t_start=t_start,
-        schedule_fixed=schedule_fixed,
-        forbidden=forbidden,
-        lower_bound=lower_bound,
-    )
-    if fast is not None:
-        return _finish_flow(model, cf, spec_text, options, fast, **flow_args)
-    origin = None
-    if incumbent is None:  # walks built directly, kept in case HiGHS finds nothing in time
-        from petriplan.planners.boolean.greedy import greedy_walks
+    return RelaxationOutcome(agg, agg_res, fast, incumbent, lower_bound)
 
-        built = greedy_walks(model, spec, cf, forbidden, int(options.k) if schedule_fixed else None)
-        if built is not None and built[0].shape[1] - 1 <= k_cap:
-            incumbent = built
-            origin = (
-                "walks built on the cell graph (robots assigned to the final regions, detours "
-                "for the visits)"
-            )
-            objective = _walks_cost(model, options, built[2])[0]
-            attempts.append(Attempt(0, "greedy-walks", 0.0, objective))
-    refine_stopped = False
-    size_capped = False
-    per_step = model.n_places + model.n_transitions
+
+def _greedy_incumbent(run: _Run) -> Walks | None:
+    """Walks built directly, kept in case HiGHS finds nothing in time."""
+    mission = run.mission
+    built = greedy_walks(
+        run.model, mission.spec, mission.clauses, run.bounds.forbidden, run.horizons.k_fixed
+    )
+    if built is None or built.runs.shape[1] - 1 > run.horizons.cap:
+        return None
+    objective = _walks_cost(run.model, run.options, built.firings)[0]
+    run.attempts.append(Attempt(0, "greedy-walks", 0.0, objective))
+    return built
+
+
+# --------------------------------------------------------------------------------------------
+# The horizon search
+
+
+def _solve_at(run: _Run, k: int, budget: float | None) -> HorizonAttempt:
+    """Build and solve the MILP for one horizon ``k`` within ``budget`` and the deadline."""
+    problem, layout = run.milp(k)
+    solver = replace(run.options.solver, label=f"k = {k}")
+    limits = [x for x in (budget, run.mission.left()) if x is not None]
+    if limits:
+        solver = replace(solver, time_limit_s=max(min(limits), 1e-3))
+    res = solve(problem, solver, completion(run.model, run.mission.clauses, layout))
+    run.attempts.append(Attempt(k, res.status.value, res.solve_seconds, res.objective))
+    return HorizonAttempt(k, problem, layout, res)
+
+
+def _refine_budget(options: BooleanOptions, best: HorizonAttempt | None) -> float | None:
+    """Refining, an optional improvement gets a bounded time budget."""
+    if best is None:
+        return None
+    if options.refine_budget_s is not None:
+        return options.refine_budget_s
+    return min(max(0.25, best.result.solve_seconds), 10.0)
+
+
+def _search(run: _Run, lower_bound: float | None) -> HorizonSearch:
+    """Grow k from the first horizon until the MILP is feasible, then (automatic k, with
+    ``refine``) while the optimum improves, within the cap, the size cap and the deadline."""
+    h, options = run.horizons, run.options
+    per_step = run.model.n_places + run.model.n_transitions
+    k = h.first
+    best: HorizonAttempt | None = None
+    last: HorizonAttempt | None = None
+    refine_stopped = all_k_optimal = size_capped = False
     while True:
-        if (
-            not schedule_fixed
-            and k * per_step > options.max_variables
-            and attempts
-            and best is None
-        ):
+        if not h.fixed and k * per_step > options.max_variables and best is None:
             size_capped = True
             break
-        budget = None
-        if best is not None:  # refining: an optional improvement gets a bounded time budget
-            budget = options.refine_budget_s
-            if budget is None:
-                budget = min(max(0.25, best[3].solve_seconds), 10.0)
-        problem, layout, res = solve_at_horizon(model, cf, k, options, forbidden, deadline, budget)
-        attempts.append(Attempt(k, res.status.value, res.solve_seconds, res.objective))
-        if best is not None and res.status != MilpStatus.OPTIMAL:
+        last = _solve_at(run, k, _refine_budget(options, best))
+        status = last.result.status
+        if best is not None and status != MilpStatus.OPTIMAL:
             refine_stopped = True  # the refinement hit its budget: keep the proven plan
             break
-        if res.status.has_solution:
-            improved = best is None or res.objective < best[3].objective - 1e-9 * max(
-                1.0, abs(best[3].objective)
+        if status.has_solution:
+            improved = best is None or last.objective < best.objective - 1e-9 * max(
+                1.0, abs(best.objective)
             )
             if improved:
-                best = (k, problem, layout, res)
+                best = last
             if (
                 lower_bound is not None
-                and res.status == MilpStatus.OPTIMAL
-                and res.objective <= lower_bound + 1e-7 * max(1.0, abs(lower_bound))
+                and status == MilpStatus.OPTIMAL
+                and last.objective <= lower_bound + 1e-7 * max(1.0, abs(lower_bound))
             ):
                 all_k_optimal = True  # no horizon can beat the horizon-free lower bound
                 break
-            if schedule_fixed or not options.refine or not improved or k >= k_cap:
+            if h.fixed or not options.refine or not improved or k >= h.cap:
                 break
-            if res.status != MilpStatus.OPTIMAL:
+            if status != MilpStatus.OPTIMAL:
                 break  # a limit was hit: stop searching
-        elif res.status == MilpStatus.INFEASIBLE:
-            if best is not None or schedule_fixed or k >= k_cap:
+        elif status == MilpStatus.INFEASIBLE:
+            if best is not None or h.fixed or k >= h.cap:
                 break
         else:  # limit without a solution, unbounded or error
             break
-        if deadline is not None and time.perf_counter() >= deadline:
+        if run.mission.out_of_time():
             break
-        k = min(_grow(k), k_cap)
+        k = min(_grow(k), h.cap)
+    if best is not None:
+        end = SearchEnd.FOUND
+    elif size_capped:
+        end = SearchEnd.SIZE_CAPPED
+    elif last is not None and last.result.status == MilpStatus.INFEASIBLE:
+        end = SearchEnd.INFEASIBLE
+    else:
+        end = SearchEnd.STOPPED
+    return HorizonSearch(end, best, last, refine_stopped, all_k_optimal)
 
-    if incumbent is not None and (
-        best is None or best[3].objective > _walks_cost(model, options, incumbent[2])[0] + 1e-9
-    ):
-        extra = {"k_cap": k_cap, "refinement_stopped_by_budget": refine_stopped}
-        return _finish_flow(
-            model, cf, spec_text, options, incumbent, **flow_args, search_extra=extra, origin=origin
+
+# --------------------------------------------------------------------------------------------
+# Plans
+
+
+def _weights(options: BooleanOptions) -> dict[str, Any]:
+    return {"lambda": options.lam, "mu": options.mu, "formulation": options.formulation}
+
+
+def _walks_message(
+    run: _Run, k: int, proven: bool, gap: float | None, bound: float | None, origin: str | None
+) -> str:
+    spec_text = run.mission.spec_text
+    how = "fixed" if run.horizons.fixed else "automatic: the longest walk"
+    if proven:
+        return (
+            f"optimal plan for '{spec_text}' with k = {k} ({how}); it meets the horizon-free "
+            "lower bound, so no horizon can do better (within the MIP gap)"
         )
-    total = time.perf_counter() - t_start
-    search = {
-        "k_lower": k_lower,
-        "k_star": k_star,
-        "k_cap": k_cap,
-        "lower_bound": lower_bound,
-        "optimal_for_every_k": all_k_optimal,
-        "refinement_stopped_by_budget": refine_stopped,
-        "total_seconds": total,
-        "attempts": [a.__dict__ for a in attempts],
+    source = origin or (
+        "the horizon-free relaxation's solution realised as robot walks (with detours "
+        "where its visits needed them)"
+    )
+    return (
+        f"feasible plan for '{spec_text}' with k = {k} ({how}), the best found: "
+        f"{source}; optimality was not proven"
+        + (f" (gap {gap:.3g} to the lower bound {bound:.6g})" if gap is not None else "")
+    )
+
+
+def _walks_plan(
+    run: _Run,
+    relaxation: RelaxationOutcome,
+    walks: Walks,
+    search: HorizonSearch | None = None,
+    origin: str | None = None,
+) -> Plan:
+    """The Plan of ``walks``: the relaxation's, optimal for every horizon when the relaxation
+    was solved to optimality; else (after a ``search``, or when ``origin`` names another source
+    of walks) a feasible plan with its gap to the lower bound."""
+    model, options, bounds = run.model, run.options, run.bounds
+    agg_res = relaxation.result
+    k = walks.runs.shape[1] - 1
+    objective, distance, congestion = _walks_cost(model, options, walks.firings)
+    proven = origin is None and agg_res.status == MilpStatus.OPTIMAL
+    bound = agg_res.bound if proven else relaxation.lower_bound
+    sized, _ = run.milp(k)
+    extra: dict[str, Any] = {}
+    if search is not None:
+        extra = {"k_cap": run.horizons.cap, "refinement_stopped_by_budget": search.refine_stopped}
+    search_stats = {
+        "k_lower": bounds.k_lower,
+        "k_star": bounds.k_star,
+        "lower_bound": bound,
+        "optimal_for_every_k": proven,
+        **extra,
+        "total_seconds": time.perf_counter() - run.mission.t_start,
+        "attempts": run.attempt_stats(),
+        "relaxation": relaxation.problem.statistics(),
     }
-    if best is None and size_capped:
-        stats = {**base_stats, "search": search}
+    gap = None if bound is None else max(0.0, objective - bound) / max(1.0, abs(objective))
+    stats = {
+        **run.mission.stats,
+        **sized.statistics(),
+        "k": k,
+        "solve_seconds": agg_res.solve_seconds,
+        "objective": objective,
+        "congestion": congestion,
+        "distance": distance,
+        "moves": int(walks.firings.sum()),
+        "mip_gap": gap,
+        "nodes": agg_res.nodes,
+        "solved_by": "horizon-free relaxation + flow decomposition"
+        if origin is None
+        else "walks built on the cell graph",
+        "lp_seconds": agg_res.lp_seconds,
+        **_weights(options),
+        "search": search_stats,
+    }
+    return Plan(
+        PlanStatus.OPTIMAL if proven else PlanStatus.FEASIBLE,
+        _walks_message(run, k, proven, gap, bound, origin),
+        METHOD,
+        k=k,
+        markings=walks.markings,
+        firings=walks.firings,
+        runs=walks.runs,
+        objective=objective,
+        stats=stats,
+        attempts=tuple(run.attempts),
+    )
+
+
+def _search_stats(run: _Run, lower_bound: float | None, search: HorizonSearch) -> dict[str, Any]:
+    return {
+        "k_lower": run.bounds.k_lower,
+        "k_star": run.bounds.k_star,
+        "k_cap": run.horizons.cap,
+        "lower_bound": lower_bound,
+        "optimal_for_every_k": search.all_k_optimal,
+        "refinement_stopped_by_budget": search.refine_stopped,
+        "total_seconds": time.perf_counter() - run.mission.t_start,
+        "attempts": run.attempt_stats(),
+    }
+
+
+def _infeasible_at_every_horizon(run: _Run) -> Plan:
+    stats = {
+        **run.mission.stats,
+        "search": {
+            "k_lower": run.bounds.k_lower,
+            "k_star": run.bounds.k_star,
+            "attempts": run.attempt_stats(),
+        },
+    }
+    return Plan(
+        PlanStatus.INFEASIBLE,
+        "no plan satisfies the mission at any horizon: even the relaxation that "
+        "ignores time steps is infeasible",
+        METHOD,
+        stats=stats,
+        attempts=tuple(run.attempts),
+    )
+
+
+def _no_plan(run: _Run, lower_bound: float | None, search: HorizonSearch) -> Plan:
+    """The Plan of a search that found nothing: size cap, infeasible or a limit."""
+    search_stats = _search_stats(run, lower_bound, search)
+    k_star, k_cap, attempts = run.bounds.k_star, run.horizons.cap, tuple(run.attempts)
+    if search.end == SearchEnd.SIZE_CAPPED or search.last is None:
         tried = [a.k for a in attempts if a.k > 0]
         what = f"no plan up to k = {tried[-1]}; a larger" if tried else "the first"
         msg = (
-            f"{what} horizon would exceed the model size cap of {options.max_variables} "
-            f"variables (the proven bound is k* = {k_star}); fix --k or raise the cap"
+            f"{what} horizon would exceed the model size cap of {run.options.max_variables} "
+            f"variables (the proven bound is k* = {k_star}); fix `k` or raise `max_variables`"
         )
-        return Plan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=tuple(attempts))
-    if best is None:
-        last = attempts[-1]
-        stats = {
-            **base_stats,
-            **problem.statistics(),
-            "k": k,
-            "solve_seconds": res.solve_seconds,
-            "search": search,
-        }
-        if res.status == MilpStatus.INFEASIBLE:
-            if schedule_fixed:
-                msg = f"no plan satisfies the mission within k = {k} steps (try a larger --k)"
-            elif k_cap >= k_star:
-                msg = (
-                    f"no plan satisfies the mission: infeasible at k = {k}, and "
-                    f"k* = {k_star} steps provably suffice"
-                )
-            else:
-                msg = f"no plan within the cap k_max = {k_cap} (the proven bound is {k_star})"
-            return Plan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats, attempts=tuple(attempts))
-        msg = (
-            f"the solver stopped ({res.message}) at k = {last.k} before finding a plan; "
-            "raise --time-limit or fix --k"
-        )
-        return Plan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=tuple(attempts))
-
-    k, problem, layout, res = best
-    markings, firings = extract_plan(model, layout, res.x)
-    runs = token_runs(model, markings, firings)
-    b = float(res.x[layout.b])
+        stats = {**run.mission.stats, "search": search_stats}
+        return Plan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=attempts)
+    last = search.last
+    k = last.k
     stats = {
-        **base_stats,
-        **problem.statistics(),
+        **run.mission.stats,
+        **last.problem.statistics(),
+        "k": k,
+        "solve_seconds": last.result.solve_seconds,
+        "search": search_stats,
+    }
+    if search.end == SearchEnd.INFEASIBLE:
+        if run.horizons.fixed:
+            msg = f"no plan satisfies the mission within k = {k} steps (try a larger `k`)"
+        elif k_cap >= k_star:
+            msg = (
+                f"no plan satisfies the mission: infeasible at k = {k}, and "
+                f"k* = {k_star} steps provably suffice"
+            )
+        else:
+            msg = f"no plan within the cap k_max = {k_cap} (the proven bound is {k_star})"
+        return Plan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats, attempts=attempts)
+    msg = (
+        f"the solver stopped ({last.result.message}) at k = {k} before finding a plan; "
+        "raise `time_limit` or fix `k`"
+    )
+    return Plan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=attempts)
+
+
+def _milp_plan(run: _Run, lower_bound: float | None, search: HorizonSearch) -> Plan:
+    """The Plan of the best k-step MILP solution."""
+    model, best = run.model, search.best
+    if best is None:
+        raise InternalError("a plan from a search that found none")
+    k, res, x = best.k, best.result, best.result.x
+    if x is None:
+        raise InternalError("the solver reports a solution but returned no point")
+    markings, firings = extract_plan(model, best.layout, x)
+    stats = {
+        **run.mission.stats,
+        **best.problem.statistics(),
         "k": k,
         "solve_seconds": res.solve_seconds,
         "objective": res.objective,
-        "congestion": int(round(b)),
+        "congestion": int(round(float(x[best.layout.b]))),
         "distance": float(model.w @ firings.sum(axis=0)),
         "moves": int(firings.sum()),
         "mip_gap": res.mip_gap,
         "nodes": res.nodes,
         "solved_by": "LP relaxation (integral)" if res.method == "lp" else "MILP",
         "lp_seconds": res.lp_seconds,
-        "lambda": options.lam,
-        "mu": options.mu,
-        "formulation": options.formulation,
-        "search": search,
+        **_weights(run.options),
+        "search": _search_stats(run, lower_bound, search),
     }
     status = PlanStatus.OPTIMAL if res.status == MilpStatus.OPTIMAL else PlanStatus.FEASIBLE
-    how = "fixed" if schedule_fixed else "automatic"
-    msg = f"{status.value} plan for '{spec_text}' with k = {k} ({how})"
-    if all_k_optimal:
+    how = "fixed" if run.horizons.fixed else "automatic"
+    msg = f"{status.value} plan for '{run.mission.spec_text}' with k = {k} ({how})"
+    if search.all_k_optimal:
         msg += (
             "; no longer horizon can do better (it meets the horizon-free lower bound, "
             "within the MIP gap)"
@@ -645,8 +590,61 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         k=k,
         markings=markings,
         firings=firings,
-        runs=runs,
+        runs=token_runs(model, markings, firings),
         objective=res.objective,
         stats=stats,
-        attempts=tuple(attempts),
+        attempts=tuple(run.attempts),
     )
+
+
+# --------------------------------------------------------------------------------------------
+# Planning
+
+
+def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None = None) -> Plan:
+    """Plan the team for a Boolean mission (soft collisions: the seed's congestion term).
+
+    Parameters
+    ----------
+    model : TeamModel
+        The team net.
+    spec : Formula
+        The mission.
+    options : BooleanOptions, optional
+        Horizon, weights, formulation and solver options (defaults: :class:`BooleanOptions`).
+
+    Returns
+    -------
+    Plan
+        Its status tells whether a plan was found (``OPTIMAL``, ``FEASIBLE``), the mission is
+        infeasible (``INFEASIBLE``, within the stated horizon) or a limit stopped the search
+        (``LIMIT``); ``stats`` hold the model sizes and the search.
+
+    Raises
+    ------
+    InputError
+        When the mission names regions the model does not have.
+    """
+    options = options or BooleanOptions()
+    mission = prepare_mission(model, spec, options.solver.time_limit_s)
+    if isinstance(mission, InfeasibleMission):
+        return Plan(PlanStatus.INFEASIBLE, mission.message, METHOD, stats=mission.stats)
+    run = _Run(model, mission, options, _horizons(mission.bounds, options), [])
+    relaxation = _relax(run)
+    if relaxation.result.status == MilpStatus.INFEASIBLE:
+        return _infeasible_at_every_horizon(run)
+    if relaxation.walks is not None:
+        return _walks_plan(run, relaxation, relaxation.walks)
+    incumbent, origin = relaxation.incumbent, None
+    if incumbent is None:
+        incumbent = _greedy_incumbent(run)
+        origin = None if incumbent is None else GREEDY_ORIGIN
+    search = _search(run, relaxation.lower_bound)
+    if incumbent is not None and (
+        search.best is None
+        or search.best.objective > _walks_cost(model, options, incumbent.firings)[0] + 1e-9
+    ):
+        return _walks_plan(run, relaxation, incumbent, search, origin)
+    if search.best is None:
+        return _no_plan(run, relaxation.lower_bound, search)
+    return _milp_plan(run, relaxation.lower_bound, search)

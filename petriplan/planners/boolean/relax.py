@@ -15,25 +15,57 @@ the mission or no new region is faked.  Walks found this way meet the lower boun
 from __future__ import annotations
 
 import time
+from collections.abc import Collection, Sequence
 from dataclasses import replace
+from typing import NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
+from scipy.sparse.csgraph import dijkstra
 
-from petriplan.petri.runs import firings_of_runs
+from petriplan.errors import InternalError
+from petriplan.petri.flows import robot_walks, runs_from_walks
+from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.solve.milp import MilpProblem, MilpStatus, solve
-from petriplan.spec.boolean import evaluate
+from petriplan.planners.boolean.milp import BooleanLayout
+from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
+from petriplan.spec.boolean import Formula, evaluate
+
+__all__ = [
+    "Walks",
+    "WalkAttempt",
+    "detour_plan",
+    "solve_relaxation",
+    "walk_plan",
+    "with_reachability",
+]
 
 
-def walk_plan(model, spec, sigma, k_fixed):
+class Walks(NamedTuple):
+    """Robot walks as a plan: (N, k+1) cells, (k+1, P) markings, (k, T) firing counts."""
+
+    runs: np.ndarray
+    markings: np.ndarray
+    firings: np.ndarray
+
+
+class WalkAttempt(NamedTuple):
+    """The walks of a relaxation's firing counts and the regions whose visit they miss."""
+
+    plan: Walks
+    #: regions whose visit only the dropped firings made (``[-1]``: none identified)
+    faked: list[int]
+    #: every robot's cells, one walk a robot
+    walks: list[list[int]]
+
+
+def walk_plan(
+    model: TeamModel, spec: Formula, sigma: np.ndarray, k_fixed: int | None
+) -> WalkAttempt | None:
     """Robot walks that make every firing of ``sigma`` some robot can make (firings on empty
-    cycles are dropped: they only cost), as ``(runs, markings, firings, faked)``; ``faked`` are
-    the regions whose visit the dropped firings were needed for (the mission fails without
-    them).  ``None`` when the walks do not fit in ``k_fixed`` steps."""
-    from petriplan.petri.flows import robot_walks, runs_from_walks
-    from petriplan.petri.runs import markings_of_runs
-
+    cycles are dropped: they only cost); ``faked`` are the regions whose visit the dropped
+    firings were needed for (the mission fails without them).  ``None`` when the walks do not
+    fit in ``k_fixed`` steps."""
     walks, empty = robot_walks(model, sigma)
     longest = max(len(w) - 1 for w in walks)
     if k_fixed is not None and longest > k_fixed:
@@ -55,20 +87,22 @@ def walk_plan(model, spec, sigma, k_fixed):
         ]
         if not faked:  # pragma: no cover - the relaxation's x agree with its real visits
             faked = [-1]
-    return runs, markings, firings, faked, walks
+    return WalkAttempt(Walks(runs, markings, firings), faked, walks)
 
 
-def detour_plan(model, spec, walks, faked, forbidden, k_fixed):
+def detour_plan(
+    model: TeamModel,
+    spec: Formula,
+    walks: Sequence[Sequence[int]],
+    faked: Sequence[int],
+    forbidden: np.ndarray | None,
+    k_fixed: int | None,
+) -> Walks | None:
     """Walks repaired with detours: for every region of ``faked`` (whose visit only dropped
     cycles made), the robot whose walk passes nearest to one of its cells (through cells the
     mission does not forbid) goes there and comes back, so that no end changes.  Returns
     ``(runs, markings, firings)`` when the mission then holds, else ``None``.  A plan, not an
     optimal one: plan_boolean keeps it as its incumbent."""
-    from scipy.sparse.csgraph import dijkstra
-
-    from petriplan.petri.flows import runs_from_walks
-    from petriplan.petri.runs import markings_of_runs
-
     if not faked or min(faked) < 0:
         return None
     allowed = np.ones(model.n_places, dtype=bool)
@@ -80,7 +114,7 @@ def detour_plan(model, spec, walks, faked, forbidden, k_fixed):
         shape=(model.n_places, model.n_places),
     )
     V = model.V.toarray().astype(bool)
-    walks = [list(w) for w in walks]
+    paths = [list(w) for w in walks]
     for g in faked:
         targets = np.flatnonzero(V[g] & allowed)
         if len(targets) == 0:
@@ -89,31 +123,31 @@ def detour_plan(model, spec, walks, faked, forbidden, k_fixed):
         # target
         dist, pred = dijkstra(graph, indices=targets, min_only=True, return_predecessors=True)[:2]
         best = min(
-            ((dist[c], r, t) for r, w in enumerate(walks) for t, c in enumerate(w)),
+            ((dist[c], r, t) for r, w in enumerate(paths) for t, c in enumerate(w)),
             default=(np.inf, -1, -1),
         )
         if not np.isfinite(best[0]):
             return None
         _, r, t = best
-        go = [walks[r][t]]
+        go = [paths[r][t]]
         while pred[go[-1]] >= 0:
             go.append(int(pred[go[-1]]))
-        walks[r] = walks[r][:t] + go + go[-2::-1] + walks[r][t + 1 :]
-    longest = max(len(w) - 1 for w in walks)
+        paths[r] = paths[r][:t] + go + go[-2::-1] + paths[r][t + 1 :]
+    longest = max(len(w) - 1 for w in paths)
     if k_fixed is not None and longest > k_fixed:
         return None
-    runs = runs_from_walks(walks, k_fixed)
+    runs = runs_from_walks(paths, k_fixed)
     markings = markings_of_runs(runs, model.n_places)
     names = model.region_names
     visited = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
     ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
     if not evaluate(spec, visited, ended):
         return None
-    return runs, markings, firings_of_runs(model, runs)
+    return Walks(runs, markings, firings_of_runs(model, runs))
 
 
 def with_reachability(
-    model: TeamModel, problem: MilpProblem, layout, regions_wanted
+    model: TeamModel, problem: MilpProblem, layout: BooleanLayout, regions_wanted: Collection[int]
 ) -> MilpProblem:
     """Add to the horizon-free relaxation, for every region g of ``regions_wanted`` (where no
     robot starts), a unit of flow ``f^g`` from the robots' start places to the
@@ -184,7 +218,16 @@ def with_reachability(
     )
 
 
-def solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, forbidden):
+def solve_relaxation(
+    model: TeamModel,
+    spec: Formula,
+    problem: MilpProblem,
+    layout: BooleanLayout,
+    opts: SolveOptions,
+    realise: bool,
+    k_fixed: int | None,
+    forbidden: np.ndarray | None,
+) -> tuple[MilpResult, MilpProblem, Walks | None]:
     """Solve the horizon-free relaxation and, with ``realise``, try to turn its optimum into
     robot walks.  Firings on cycles that no robot reaches only cost and are dropped; when the
     mission then fails, those cycles faked the visit of some regions, and the relaxation is
@@ -194,12 +237,14 @@ def solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, f
     budget = opts.time_limit_s
     base = problem
     res = solve(problem, opts)
-    plan = None
+    plan: Walks | None = None
     flows: set[int] = set()
     repair = None  # the last walks whose visits dropped cycles faked, to repair with detours
     # an optimal relaxation realised is a plan optimal for every horizon; a feasible one (a limit
     # stopped HiGHS) realised is still a plan, kept by plan_boolean as its incumbent
     while realise and res.status in (MilpStatus.OPTIMAL, MilpStatus.FEASIBLE):
+        if res.x is None:
+            raise InternalError("the solver reports a solution but returned no point")
         sig = res.x[layout.sigma : layout.x_traj]
         s = np.rint(sig)
         if np.abs(sig - s).max(initial=0.0) > 1e-7:
@@ -207,13 +252,12 @@ def solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, f
         attempt = walk_plan(model, spec, s.astype(np.int64), k_fixed)
         if attempt is None:
             break
-        runs, markings, firings, faked, walks = attempt
-        if not faked:
-            plan = (runs, markings, firings)
+        if not attempt.faked:
+            plan = attempt.plan
             repair = None
             break
-        repair = (walks, faked)
-        new = {g for g in faked if g >= 0} - flows
+        repair = attempt
+        new = {g for g in attempt.faked if g >= 0} - flows
         if not new:
             break
         flows |= new
@@ -223,7 +267,7 @@ def solve_relaxation(model, cf, spec, problem, layout, opts, realise, k_fixed, f
             break
         res = solve(problem, replace(opts, time_limit_s=left))
     if plan is None and repair is not None:
-        plan = detour_plan(model, spec, *repair, forbidden, k_fixed)
+        plan = detour_plan(model, spec, repair.walks, repair.faked, forbidden, k_fixed)
         if plan is not None and res.status == MilpStatus.OPTIMAL:
             res = replace(res, status=MilpStatus.FEASIBLE)  # a plan, no longer the optimum
     res = replace(res, solve_seconds=time.perf_counter() - t0)
