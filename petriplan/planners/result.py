@@ -12,19 +12,42 @@ __all__ = ["Plan", "PlanStatus", "Attempt"]
 
 
 class PlanStatus(enum.Enum):
-    OPTIMAL = "optimal"  # optimal for its horizon k (within the MIP gap)
-    FEASIBLE = "feasible"  # a plan, but a limit stopped the proof of optimality
-    INFEASIBLE = "infeasible"  # no plan satisfies the mission (within the stated horizon)
-    LIMIT = "limit"  # a time or size limit was reached before any plan was found
+    """How a planner ended.
+
+    Infeasible missions and solver limits are statuses, never exceptions: ``OPTIMAL`` (optimal
+    for its horizon k, within the MIP gap), ``FEASIBLE`` (a plan, but a limit stopped the proof
+    of optimality), ``INFEASIBLE`` (no plan satisfies the mission, within the stated horizon) and
+    ``LIMIT`` (a time or size limit was reached before any plan was found).
+    """
+
+    OPTIMAL = "optimal"
+    FEASIBLE = "feasible"
+    INFEASIBLE = "infeasible"
+    LIMIT = "limit"
 
     @property
     def has_plan(self) -> bool:
+        """Whether a planner with this status returns a plan."""
         return self in (PlanStatus.OPTIMAL, PlanStatus.FEASIBLE)
 
 
 @dataclass(frozen=True)
 class Attempt:
-    """One solve of the automatic horizon search."""
+    """One solve of a planner's search (plan files list them under ``stats.search``).
+
+    Parameters
+    ----------
+    k : int
+        The horizon (or the number of stages) solved; 0 for a horizon-free solve or a
+        constructed plan.
+    status : str
+        How the solve ended (a :class:`~petriplan.solve.milp.MilpStatus` value, or a label such
+        as ``"relaxation-optimal"`` or ``"greedy-walks"``).
+    seconds : float
+        Its wall-clock time.
+    objective : float, optional
+        Its objective, when it found a solution.
+    """
 
     k: int
     status: str
@@ -34,15 +57,38 @@ class Attempt:
 
 @dataclass(frozen=True, eq=False)
 class Plan:
+    """What every planner returns.
+
+    Parameters
+    ----------
+    status : PlanStatus
+        How the planner ended; ``has_plan`` tells whether the arrays below are set.
+    message : str
+        One line for the user (options named in backquotes, see :mod:`petriplan.cli.flags`).
+    method : str
+        The planner that made it (``"boolean-milp"``, ``"boolean-hard-stages"``, ...).
+    k : int, optional
+        The number of steps of the plan.
+    markings : (k+1, P) int array, optional
+        Token counts ``m_0 .. m_k``.
+    firings : (k, T) int array, optional
+        Firing counts ``sigma_1 .. sigma_k``.
+    runs : (N, k+1) int array, optional
+        The cell of every robot at every marking.
+    objective : float, optional
+        The objective of the plan.
+    stats : dict
+        Model sizes, solve times and the search, as written to plan files.
+    attempts : tuple of Attempt
+        Every solve of the search, in order.
+    """
+
     status: PlanStatus
     message: str
     method: str
     k: int | None = None
-    #: (k+1, P) token counts m_0 .. m_k
     markings: np.ndarray | None = None
-    #: (k, T) firing counts sigma_1 .. sigma_k
     firings: np.ndarray | None = None
-    #: (N, k+1) the cell of every robot at every marking
     runs: np.ndarray | None = None
     objective: float | None = None
     stats: dict[str, Any] = field(default_factory=dict)
@@ -50,4 +96,5 @@ class Plan:
 
     @property
     def has_plan(self) -> bool:
+        """Whether there is a plan (a status with a plan, and runs)."""
         return self.status.has_plan and self.runs is not None
