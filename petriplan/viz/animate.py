@@ -18,6 +18,7 @@ import textwrap
 
 import numpy as np
 
+from petriplan.errors import InputError
 from petriplan.files.atomic import atomic_path
 from petriplan.viz.plot2d import draw_plan, halo, robot_colours
 
@@ -60,9 +61,11 @@ class GifFrames:
         from matplotlib.patches import Circle
 
         if cycle is not None and cycle.n_robots != law.n_robots:
-            raise ValueError(f"a cycle of {cycle.n_robots} robots for {law.n_robots}")
+            raise InputError(
+                f"a cycle of {cycle.n_robots} robots for {law.n_robots}", field="cycle"
+            )
         if periods < 1:
-            raise ValueError("periods must be at least 1")
+            raise InputError("`periods` must be at least 1", field="periods")
         self.law, self.cycle = law, cycle
         self.periods = periods if cycle is not None else 0
         self.k = k if k is not None else max(int(s.max()) for s in law.steps) - 1
@@ -84,7 +87,7 @@ class GifFrames:
         width = 8.0
         height = max(3.2, min(8.0, width * aspect * 0.85 + 1.2))
         fig = Figure(figsize=(width, height), dpi=dpi)
-        FigureCanvasAgg(fig)
+        canvas = FigureCanvasAgg(fig)
         ax = fig.add_subplot()
         draw_plan(ax, scenario, decomposition, None, None, legend=False)
         if title:
@@ -130,7 +133,7 @@ class GifFrames:
             animated=True,
         )
         fig.tight_layout(rect=(0.0, 0.06, 1.0, 1.0))
-        self.canvas = fig.canvas
+        self.canvas = canvas
         _fit_inside(fig, ax, bottom=0.06)
         self._background = self.canvas.copy_from_bbox(fig.bbox)
         self._palette = None
@@ -210,10 +213,10 @@ class GifFrames:
             gap = 1.3 * self._size
             if pos[0] < right:
                 label.set_position((pos[0] + gap, pos[1] + gap))
-                label.set_ha("left")
+                label.set_horizontalalignment("left")
             else:
                 label.set_position((pos[0] - gap, pos[1] + gap))
-                label.set_ha("right")
+                label.set_horizontalalignment("right")
         self.counter.set_text(self._label(f))
 
     def render(self, f: int):

@@ -19,10 +19,12 @@ import math
 import os
 import textwrap
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 import shapely
 
+from petriplan.errors import InputError
 from petriplan.files.atomic import atomic_path
 
 __all__ = [
@@ -74,17 +76,22 @@ def robot_colours(n: int) -> list[tuple[float, float, float, float]]:
 
     if n <= 10:
         cmap = colormaps["tab10"]
-        return [tuple(cmap(i)) for i in range(n)]
+        return [_rgba(cmap(i)) for i in range(n)]
     if n <= 20:
         cmap = colormaps["tab20"]
         # the dark shade of every pair first, then the light ones
         order = [*range(0, 20, 2), *range(1, 20, 2)]
-        return [tuple(cmap(order[i])) for i in range(n)]
+        return [_rgba(cmap(order[i])) for i in range(n)]
     lut = colormaps["turbo"](np.linspace(0.0, 1.0, 256))
     # interpolated between the map's 256 entries: distinct for any n
     at = np.linspace(0.04, 0.96, n) * 255
     rgb = np.stack([np.interp(at, np.arange(256), lut[:, c]) for c in range(3)], axis=1)
     return [(float(r), float(g), float(b), 1.0) for r, g, b in rgb]
+
+
+def _rgba(colour: Sequence[float]) -> tuple[float, float, float, float]:
+    r, g, b, a = colour
+    return (r, g, b, a)
 
 
 def _polygon_patches(ax, geom, **kw):
@@ -94,7 +101,8 @@ def _polygon_patches(ax, geom, **kw):
     for poly in shapely.get_parts(geom):
         if poly.is_empty or poly.geom_type != "Polygon":
             continue
-        verts, codes = [], []
+        verts: list[np.ndarray] = []
+        codes: list[np.uint8] = []
         for ring in [poly.exterior, *poly.interiors]:
             xy = np.asarray(ring.coords)
             verts.extend(xy)
@@ -211,7 +219,8 @@ def place_labels(
     lines = [np.asarray(p) for p in avoid_lines if len(p) >= 2]
     mls = shapely.MultiLineString(lines) if lines else None
     r_mark, r_line = 8.0 * unit, 3.0 * unit  # a marker's reach (ring offsets included), a line's
-    out, placed = [], []  # the labels placed so far are avoided too
+    out: list[np.ndarray] = []
+    placed: list[Any] = []  # the label boxes placed so far (shapely) are avoided too
     for poly, name in zip(polygons, names, strict=True):
         hx = 0.5 * max(1, len(name)) * 0.62 * fontsize * unit + 1.5 * unit
         hy = 0.5 * 1.15 * fontsize * unit + 1.0 * unit
@@ -293,23 +302,72 @@ def _colour_bar(ax, colours) -> None:
 
 
 def draw_plan(
-    ax,
-    scenario,
-    decomposition=None,
+    ax: Any,
+    scenario: Any,
+    decomposition: Any = None,
     paths: Sequence[np.ndarray] | None = None,
-    title=None,
+    title: str | None = None,
     *,
     cycles: Sequence[np.ndarray] | None = None,
     starts: bool = False,
     legend: bool = True,
     wrap: int = 110,
-    avoid: tuple[Sequence, Sequence] | None = None,
-):
-    """Draw on a matplotlib ``ax``: the scenario, and ``paths`` (one array per robot) with
-    their markers.  ``cycles``: a lasso plan's suffix cycle per robot (one period, starting
-    where its path ends).  ``starts``: without paths, mark the scenario's starts.
-    ``legend``: the marker legend (and robot names or colour bar) beside the axes.
-    ``avoid``: (points, polylines) the caller draws itself, kept clear of the region names."""
+    avoid: tuple[Sequence[Any], Sequence[Any]] | None = None,
+) -> None:
+    """Draw a scenario and a plan on a matplotlib axes.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    scenario : PlanarScenario
+        The workspace, obstacles and regions (their names placed clear of the plan).
+    decomposition : optional
+        Its cells are drawn as light lines.
+    paths : sequence of numpy.ndarray, optional
+        One ``(T, 2)`` path per robot, with start (``o``) and end (``x``) markers.
+    title : str, optional
+        Wrapped at ``wrap`` characters.
+    cycles : sequence of numpy.ndarray, optional
+        A lasso plan's suffix cycle per robot (one period, starting where its path ends),
+        dashed with arrows.
+    starts : bool
+        Without paths, mark the scenario's starts.
+    legend : bool
+        The marker legend (and robot names or colour bar) beside the axes.
+    avoid : (points, polylines), optional
+        What the caller draws itself, kept clear of the region names.
+
+    Raises
+    ------
+    InputError
+        If ``cycles`` and ``paths`` have different lengths.
+    """
+    _draw_scenario(ax, scenario, decomposition)
+    tol = 0.012 * float(scenario.scale)
+    marks: list[np.ndarray] = []
+    lines: list[np.ndarray] = []
+    if paths is not None:
+        paths = [np.asarray(p, dtype=float) for p in paths]
+        if cycles is not None:
+            cycles = [np.asarray(c, dtype=float) for c in cycles]
+            if len(cycles) != len(paths):
+                raise InputError(f"{len(cycles)} cycles for {len(paths)} paths", field="cycles")
+        _draw_paths(ax, paths, cycles, tol, legend, marks, lines)
+    elif starts and scenario.n_robots:
+        _draw_starts(ax, np.asarray(scenario.robots, dtype=float), tol, legend, marks)
+    if avoid is not None:
+        marks.extend(np.asarray(p, dtype=float) for p in avoid[0])
+        lines.extend(np.asarray(q, dtype=float) for q in avoid[1])
+    _draw_region_names(ax, scenario, marks, lines)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    if title:
+        ax.set_title(textwrap.fill(title, wrap), fontsize=9)
+
+
+def _draw_scenario(ax: Any, scenario: Any, decomposition: Any) -> None:
+    """Workspace, cell edges, regions and obstacles."""
     _polygon_patches(ax, scenario.workspace, facecolor="white", edgecolor="black", lw=1.2, zorder=0)
     if decomposition is not None:
         for cell in decomposition.cells:
@@ -320,75 +378,75 @@ def draw_plan(
         _polygon_patches(ax, poly, facecolor=colour, alpha=0.25, edgecolor=colour, lw=1.0, zorder=2)
     for obs in scenario.obstacles:
         _polygon_patches(ax, obs, facecolor="#505050", edgecolor="black", lw=0.8, zorder=3)
-    scale = float(scenario.scale)
-    tol = 0.012 * scale
-    marks: list[np.ndarray] = []
-    lines: list[np.ndarray] = []
-    if paths is not None:
-        paths = [np.asarray(p, dtype=float) for p in paths]
-        if cycles is not None:
-            cycles = [np.asarray(c, dtype=float) for c in cycles]
-            if len(cycles) != len(paths):
-                raise ValueError(f"{len(cycles)} cycles for {len(paths)} paths")
-        colours = robot_colours(len(paths))
-        handles = []
-        for r, p in enumerate(paths):
-            (h,) = ax.plot(
-                p[:, 0], p[:, 1], "-", color=colours[r], lw=1.8, zorder=4, label=f"robot {r}"
-            )
-            handles.append(h)
-            lines.append(p)
-            if cycles is not None and len(cycles[r]) >= 2:
-                c = cycles[r]
-                ax.plot(c[:, 0], c[:, 1], ls=(0, (4, 2)), color=colours[r], lw=1.6, zorder=4)
-                _arrows(ax, c, colours[r], 4.3)
-                lines.append(c)
-        first = np.array([p[0] for p in paths])
-        draw_markers(ax, first, colours, "o", tol, ms=7, mfc="none", mew=2)
-        marks.extend(first)
-        if cycles is None:
-            last = np.array([p[-1] for p in paths])
-            draw_markers(ax, last, colours, "x", tol, ms=8, mew=2.2)
-        else:
-            last = np.array([c[0] for c in cycles])
-            draw_markers(ax, last, colours, "D", tol, ms=6, mfc="none", mew=1.6)
-        marks.extend(last)
-        if legend:
-            many = len(paths) > LEGEND_ROBOTS
-            marker_legend(
-                ax, [] if many else handles, ends=cycles is None, cycles=cycles is not None
-            )
-            if many:
-                _colour_bar(ax, colours)
-    elif starts and scenario.n_robots:
-        first = np.asarray(scenario.robots, dtype=float)
-        colours = robot_colours(len(first))
-        draw_markers(ax, first, colours, "o", tol, ms=7, mfc="none", mew=2)
-        marks.extend(first)
-        if legend:
-            from matplotlib.lines import Line2D
 
-            named = [
-                Line2D(
-                    [],
-                    [],
-                    ls="none",
-                    marker="o",
-                    mfc="none",
-                    mew=2,
-                    ms=7,
-                    color=c,
-                    label=f"robot {r}",
-                )
-                for r, c in enumerate(colours)
-            ]
-            many = len(first) > LEGEND_ROBOTS
-            marker_legend(ax, [] if many else named, ends=False, cycles=False, starts_only=True)
-            if many:
-                _colour_bar(ax, colours)
-    if avoid is not None:
-        marks.extend(np.asarray(p, dtype=float) for p in avoid[0])
-        lines.extend(np.asarray(q, dtype=float) for q in avoid[1])
+
+def _draw_paths(
+    ax: Any,
+    paths: list[np.ndarray],
+    cycles: list[np.ndarray] | None,
+    tol: float,
+    legend: bool,
+    marks: list[np.ndarray],
+    lines: list[np.ndarray],
+) -> None:
+    """The robots' paths (and cycles) with their markers and legend; what was drawn is
+    added to ``marks`` (points) and ``lines`` (polylines)."""
+    colours = robot_colours(len(paths))
+    handles = []
+    for r, p in enumerate(paths):
+        (h,) = ax.plot(
+            p[:, 0], p[:, 1], "-", color=colours[r], lw=1.8, zorder=4, label=f"robot {r}"
+        )
+        handles.append(h)
+        lines.append(p)
+        if cycles is not None and len(cycles[r]) >= 2:
+            c = cycles[r]
+            ax.plot(c[:, 0], c[:, 1], ls=(0, (4, 2)), color=colours[r], lw=1.6, zorder=4)
+            _arrows(ax, c, colours[r], 4.3)
+            lines.append(c)
+    first = np.array([p[0] for p in paths])
+    draw_markers(ax, first, colours, "o", tol, ms=7, mfc="none", mew=2)
+    marks.extend(first)
+    if cycles is None:
+        last = np.array([p[-1] for p in paths])
+        draw_markers(ax, last, colours, "x", tol, ms=8, mew=2.2)
+    else:
+        last = np.array([c[0] for c in cycles])
+        draw_markers(ax, last, colours, "D", tol, ms=6, mfc="none", mew=1.6)
+    marks.extend(last)
+    if legend:
+        many = len(paths) > LEGEND_ROBOTS
+        marker_legend(ax, [] if many else handles, ends=cycles is None, cycles=cycles is not None)
+        if many:
+            _colour_bar(ax, colours)
+
+
+def _draw_starts(
+    ax: Any, first: np.ndarray, tol: float, legend: bool, marks: list[np.ndarray]
+) -> None:
+    """The robots' start markers (no plan), added to ``marks``, and their legend."""
+    colours = robot_colours(len(first))
+    draw_markers(ax, first, colours, "o", tol, ms=7, mfc="none", mew=2)
+    marks.extend(first)
+    if legend:
+        from matplotlib.lines import Line2D
+
+        named = [
+            Line2D(
+                [], [], ls="none", marker="o", mfc="none", mew=2, ms=7, color=c, label=f"robot {r}"
+            )
+            for r, c in enumerate(colours)
+        ]
+        many = len(first) > LEGEND_ROBOTS
+        marker_legend(ax, [] if many else named, ends=False, cycles=False, starts_only=True)
+        if many:
+            _colour_bar(ax, colours)
+
+
+def _draw_region_names(
+    ax: Any, scenario: Any, marks: list[np.ndarray], lines: list[np.ndarray]
+) -> None:
+    """Fix the axes' limits, then write the region names clear of ``marks`` and ``lines``."""
     blocked = shapely.union_all(list(scenario.obstacles)) if len(scenario.obstacles) else None
     xmin, ymin, xmax, ymax = scenario.workspace.bounds
     pad = 0.02 * max(xmax - xmin, ymax - ymin)
@@ -411,10 +469,6 @@ def draw_plan(
             zorder=4.8,  # over paths and markers, under any legend (5)
             path_effects=halo(),
         )
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    if title:
-        ax.set_title(textwrap.fill(title, wrap), fontsize=9)
 
 
 def figure_plan(

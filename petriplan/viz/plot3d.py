@@ -11,9 +11,11 @@ from __future__ import annotations
 import os
 import textwrap
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
+from petriplan.errors import InputError
 from petriplan.viz.plot2d import (
     LEGEND_ROBOTS,
     REGION_COLOURS,
@@ -137,32 +139,81 @@ def _flat(ax, scenario, axes: tuple[int, int], paths, cycles, flown, starts, col
 
 
 def figure_plan_3d(
-    scenario,
+    scenario: Any,
     paths: Sequence[np.ndarray] | None = None,
     title: str | None = None,
     flown: Sequence[np.ndarray] | None = None,
     *,
     cycles: Sequence[np.ndarray] | None = None,
-):
-    """The figure :func:`plot_plan_3d` writes: the 3D axes, a top and a side view."""
+) -> Any:
+    """The figure :func:`plot_plan_3d` writes: the 3D axes, a top and a side view.
+
+    Parameters
+    ----------
+    scenario : SpatialScenario
+        Workspace box, obstacle and region prisms, robot starts.
+    paths : sequence of numpy.ndarray, optional
+        One ``(T, 3)`` planned path per robot; ``None`` draws the starts only.
+    title : str, optional
+        The figure's title.
+    flown : sequence of numpy.ndarray, optional
+        Flown ``(T, 3)`` trajectories, drawn thin.
+    cycles : sequence of numpy.ndarray, optional
+        A lasso plan's suffix cycle per robot, dashed.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (no pyplot).
+
+    Raises
+    ------
+    InputError
+        If ``cycles`` and ``paths`` have different lengths.
+    """
     from matplotlib.figure import Figure
     from matplotlib.gridspec import GridSpec
-    from matplotlib.lines import Line2D
 
+    starts: np.ndarray | None = None
     if paths is not None:
         paths = [np.asarray(p, dtype=float) for p in paths]
         if cycles is not None:
             cycles = [np.asarray(c, dtype=float) for c in cycles]
             if len(cycles) != len(paths):
-                raise ValueError(f"{len(cycles)} cycles for {len(paths)} paths")
+                raise InputError(f"{len(cycles)} cycles for {len(paths)} paths", field="cycles")
+        n = len(paths)
     else:
         cycles = None
-    starts = np.asarray(scenario.robots, dtype=float).reshape(-1, 3) if paths is None else None
-    n = len(paths) if paths is not None else len(starts)
+        starts = np.asarray(scenario.robots, dtype=float).reshape(-1, 3)
+        n = len(starts)
     colours = robot_colours(max(n, len(flown or ())))
     fig = Figure(figsize=(14.0, 7.2))
     gs = GridSpec(2, 2, figure=fig, width_ratios=(1.45, 1.0), height_ratios=(1.0, 1.0))
-    ax = fig.add_subplot(gs[:, 0], projection="3d")
+    _draw_3d(
+        fig.add_subplot(gs[:, 0], projection="3d"), scenario, paths, cycles, flown, starts, colours
+    )
+    _flat(fig.add_subplot(gs[0, 1]), scenario, (0, 1), paths, cycles, flown, starts, colours)
+    _flat(fig.add_subplot(gs[1, 1]), scenario, (0, 2), paths, cycles, flown, starts, colours)
+    handles = _legend_handles(n, colours, paths is not None, cycles is not None, bool(flown))
+    fig.legend(
+        handles=handles, loc="lower center", ncol=min(len(handles), 8), fontsize=8, frameon=False
+    )
+    if title:
+        fig.suptitle(textwrap.fill(title, 150), fontsize=10)
+    fig.subplots_adjust(left=0.02, right=0.98, bottom=0.1, top=0.92, wspace=0.12, hspace=0.3)
+    return fig
+
+
+def _draw_3d(
+    ax: Any,
+    scenario: Any,
+    paths: list[np.ndarray] | None,
+    cycles: list[np.ndarray] | None,
+    flown: Sequence[np.ndarray] | None,
+    starts: np.ndarray | None,
+    colours: list[Any],
+) -> None:
+    """The 3D view: prisms with region names, paths and cycles, starts, flown lines."""
     for obs in scenario.obstacles:
         draw_prism(ax, obs, "#707070", 0.25, edge="#404040")
     for i, (name, reg) in enumerate(
@@ -212,8 +263,14 @@ def figure_plan_3d(
     ax.set_ylabel("y [m]")
     ax.set_zlabel("z [m]")
     ax.view_init(elev=28, azim=-60)
-    _flat(fig.add_subplot(gs[0, 1]), scenario, (0, 1), paths, cycles, flown, starts, colours)
-    _flat(fig.add_subplot(gs[1, 1]), scenario, (0, 2), paths, cycles, flown, starts, colours)
+
+
+def _legend_handles(
+    n: int, colours: list[Any], planned: bool, cycles: bool, flown: bool
+) -> list[Any]:
+    """The legend beneath the views: the drones (up to :data:`LEGEND_ROBOTS`), the markers."""
+    from matplotlib.lines import Line2D
+
     grey = "#333333"
     handles = []
     if n <= LEGEND_ROBOTS:
@@ -221,26 +278,20 @@ def figure_plan_3d(
     handles.append(
         Line2D([], [], ls="none", marker="o", mfc="none", mew=1.6, color=grey, label="start")
     )
-    if paths is not None and cycles is None:
+    if planned and not cycles:
         handles.append(
             Line2D([], [], ls="none", marker="x", mew=1.8, color=grey, label="end (stops)")
         )
-    if cycles is not None:
+    if cycles:
         handles.append(Line2D([], [], ls="--", color=grey, label="cycle (repeats)"))
         handles.append(
             Line2D([], [], ls="none", marker="D", mfc="none", color=grey, label="cycle start")
         )
     if flown:
         handles.append(Line2D([], [], color=grey, lw=0.7, label="flown"))
-    if paths is None:
+    if not planned:
         handles.append(Line2D([], [], ls="none", label="no plan: starts only"))
-    fig.legend(
-        handles=handles, loc="lower center", ncol=min(len(handles), 8), fontsize=8, frameon=False
-    )
-    if title:
-        fig.suptitle(textwrap.fill(title, 150), fontsize=10)
-    fig.subplots_adjust(left=0.02, right=0.98, bottom=0.1, top=0.92, wspace=0.12, hspace=0.3)
-    return fig
+    return handles
 
 
 def plot_plan_3d(
