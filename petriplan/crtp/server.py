@@ -73,6 +73,11 @@ class ServerConfig:
     client silent this long counts as gone (cflib pings every 0.1 s).  ``max_lag_s``: how far
     the simulation may trail the wall clock before it slips.  The noise and delay fields go to
     the :class:`~petriplan.drone.Simulator` (``seed`` seeds its noise).
+
+    Raises
+    ------
+    InputError
+        For a field out of its range (the error's ``field`` names it).
     """
 
     n_drones: int = 1
@@ -167,9 +172,22 @@ class _Endpoint:
 class CrazyflieServer:
     """Simulated Crazyflies speaking CRTP over UDP (see the module docstring).
 
-    ``simulator`` may be given (it must have ``config.n_drones`` drones); otherwise one is
-    built from the config.  Raises :class:`~petriplan.errors.InputError` for a bad config and,
-    from :meth:`start`, :class:`~petriplan.crtp.errors.TransportError` if a port is taken.
+    Use it as a context manager, or call :meth:`start` and :meth:`stop`.
+
+    Parameters
+    ----------
+    config : ServerConfig, optional
+        Drones, ports, timing and simulator settings (default: one drone on port 19850).
+    simulator : Simulator, optional
+        The simulator to serve (it must have ``config.n_drones`` drones); otherwise one is
+        built from the config.
+
+    Raises
+    ------
+    InputError
+        For a simulator whose drone count differs from the config's.
+    TransportError
+        From :meth:`start`, if a port is taken.
     """
 
     def __init__(
@@ -206,7 +224,18 @@ class CrazyflieServer:
 
     # -- life cycle -------------------------------------------------------------------
     def start(self) -> CrazyflieServer:
-        """Bind every port, boot the drones and start the server thread."""
+        """Bind every port, boot the drones and start the server thread.
+
+        Returns
+        -------
+        CrazyflieServer
+            ``self`` (already started: a second call does nothing).
+
+        Raises
+        ------
+        TransportError
+            If a port cannot be bound (no socket is left open).
+        """
         if self._thread is not None:
             return self
         cfg = self.config

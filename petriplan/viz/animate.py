@@ -304,10 +304,40 @@ def animate_plan(
     cycle_k: int | None = None,
     periods: int = 2,
 ) -> int:
-    """Write a GIF of the team moving under ``law`` (a :class:`~petriplan.paths.robots.TimeLaw`)
-    and return the number of frames.  ``k`` is the plan's number of steps (for the counter;
-    default: from the waypoints' steps).  ``cycle``: a lasso plan's cycle, one period's time
-    law (clock from 0), played ``periods`` times after the prefix (see :class:`GifFrames`)."""
+    """Write a GIF of the team moving under a time law.
+
+    Parameters
+    ----------
+    target : path
+        The GIF to write (atomically).
+    scenario : PlanarScenario
+        The workspace drawn behind the robots.
+    law : TimeLaw
+        The robots' positions over time (:class:`~petriplan.paths.robots.TimeLaw`).
+    decomposition : optional
+        Its cells are drawn as light lines.
+    k : int, optional
+        The plan's number of steps, for the counter (default: from the waypoints' steps).
+    radius : float
+        Robot radius drawn (0: a small fixed size).
+    fps, max_frames : float, int
+        Frame rate and the most frames written.
+    title : str, optional
+        Above the picture.
+    cycle : TimeLaw, optional
+        A lasso plan's cycle, one period's time law (clock from 0), played ``periods`` times
+        after the prefix (see :class:`GifFrames`); ``cycle_k`` its number of steps.
+
+    Returns
+    -------
+    int
+        The number of frames written.
+
+    Raises
+    ------
+    InputError
+        For a cycle with another number of robots, or ``periods`` < 1.
+    """
     frames = GifFrames(
         scenario,
         law,

@@ -498,9 +498,28 @@ def plot_plan(
     *,
     cycles: Sequence[np.ndarray] | None = None,
 ) -> None:
-    """Write a picture (``.png``, ``.svg`` or ``.pdf``, by the file's extension).  ``paths``
-    ``None`` (no plan): the scenario and the robots' starts.  ``cycles``: a lasso plan's suffix
-    cycle per robot, drawn dashed with arrows after its prefix ``paths``."""
+    """Write a picture of a 2D scenario and plan (see :func:`draw_plan`).
+
+    Parameters
+    ----------
+    target : path
+        ``.png``, ``.svg`` or ``.pdf``: the format follows the extension (written atomically).
+    scenario : PlanarScenario
+        The workspace, obstacles and regions.
+    decomposition : optional
+        Its cells are drawn as light lines.
+    paths : sequence of numpy.ndarray, optional
+        One ``(T, 2)`` path per robot; ``None`` (no plan): the robots' starts.
+    title : str, optional
+        Above the picture.
+    cycles : sequence of numpy.ndarray, optional
+        A lasso plan's suffix cycle per robot, drawn dashed with arrows after its prefix.
+
+    Raises
+    ------
+    InputError
+        If ``cycles`` and ``paths`` have different lengths.
+    """
     save_figure(figure_plan(scenario, decomposition, paths, title, cycles=cycles), target, 130)
 
 

@@ -303,7 +303,16 @@ def plot_plan_3d(
     *,
     cycles: Sequence[np.ndarray] | None = None,
 ) -> None:
-    """Write the 3D, top and side views of the workspace, obstacles (grey), regions
-    (coloured, named), planned paths (start 'o', end 'x'), a lasso's ``cycles`` (dashed)
-    and, when given, flown trajectories (thin lines).  ``paths`` ``None``: the starts."""
+    """Write the 3D, top and side views of a 3D scenario, plan and flight.
+
+    Obstacles are grey, regions coloured and named, planned paths marked (start 'o', end
+    'x'), a lasso's ``cycles`` dashed, flown trajectories thin.  The arguments are those of
+    :func:`figure_plan_3d`, after ``target`` (``.png``, ``.svg`` or ``.pdf``, written
+    atomically).
+
+    Raises
+    ------
+    InputError
+        If ``cycles`` and ``paths`` have different lengths.
+    """
     save_figure(figure_plan_3d(scenario, paths, title, flown, cycles=cycles), target, 120)
