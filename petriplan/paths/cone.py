@@ -13,7 +13,7 @@ import scipy.sparse as sp
 from petriplan.errors import InternalError
 
 if TYPE_CHECKING:
-    from petriplan.paths.optimize import Corridor
+    from petriplan.paths.corridor import Corridor
 
 GAP = 1e-10  # euclid: relative duality gap at which the barrier method stops
 
@@ -184,12 +184,12 @@ def _optimise_run(chain: Chain, u: np.ndarray, first: int, last: int) -> np.ndar
         return uu
 
     def g(uu: np.ndarray, p: int) -> np.ndarray:
-        return (uu[p - 1] if p > 0 else 0.0) - (uu[p] if p < len(uu) else 0.0)
+        return np.asarray((uu[p - 1] if p > 0 else 0.0) - (uu[p] if p < len(uu) else 0.0))
 
     def bounds_ok(v: np.ndarray) -> np.ndarray:
         uu = multipliers(v)
         rows = [
-            cs @ g(uu, p) - v[nf * d + i]
+            cs @ g(uu, int(p)) - v[nf * d + i]
             for i, (p, cs) in enumerate(zip(points, corners, strict=True))
         ]
         return np.concatenate(rows)
@@ -200,7 +200,9 @@ def _optimise_run(chain: Chain, u: np.ndarray, first: int, last: int) -> np.ndar
 
     v0 = np.r_[u[free].ravel(), np.zeros(len(points))]
     uu = multipliers(v0)
-    v0[nf * d :] = [float((cs @ g(uu, p)).min()) for p, cs in zip(points, corners, strict=True)]
+    v0[nf * d :] = [
+        float((cs @ g(uu, int(p))).min()) for p, cs in zip(points, corners, strict=True)
+    ]
     res = minimize(
         lambda v: -float(v[nf * d :].sum()),
         v0,

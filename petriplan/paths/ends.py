@@ -39,8 +39,8 @@ _END_DEPTH = 1e-6  # relative to the decomposition's diameter
 
 def is_idle(run: Sequence[int]) -> bool:
     """Whether a robot's run never changes cell."""
-    run = np.asarray(run)
-    return bool((run == run[0]).all())
+    cells = np.asarray(run)
+    return bool((cells == cells[0]).all())
 
 
 def _footprint(d, c: int) -> Polygon:

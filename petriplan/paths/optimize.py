@@ -61,6 +61,7 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from typing import Literal, get_args
 
 import numpy as np
 import shapely
@@ -69,10 +70,12 @@ from shapely.geometry.polygon import orient
 
 from petriplan.errors import InputError
 from petriplan.paths.cone import GAP, Chain, refine_dual, solve_euclid, solve_linear
+from petriplan.paths.corridor import Corridor, WaypointSet
 from petriplan.paths.trajectories import Trajectory
 
 __all__ = [
     "OBJECTIVES",
+    "Objective",
     "VISIT_DEPTH",
     "WaypointSet",
     "Corridor",
@@ -85,7 +88,9 @@ __all__ = [
     "steps_from_run",
 ]
 
-OBJECTIVES = ("midpoint", "l1", "l2sq", "linf", "euclid")
+#: the waypoint objectives (see the module's table)
+Objective = Literal["midpoint", "l1", "l2sq", "linf", "euclid"]
+OBJECTIVES: tuple[Objective, ...] = get_args(Objective)
 #: how deep (relative to the decomposition's diameter) a path stays inside a region's cell
 VISIT_DEPTH = 1e-8
 #: the midpoint path's test for "two points on one side of a cell" (see trajectories.py)
@@ -110,52 +115,6 @@ def _check_margin(margin: float) -> float:
 
 # --------------------------------------------------------------------------------------------
 # Waypoint sets
-
-
-@dataclass(frozen=True, eq=False)
-class WaypointSet:
-    """The convex set a waypoint may take: ``origin + basis @ y`` with ``G @ y <= h``.
-
-    ``origin`` is the midpoint path's position (``y = 0``, strictly inside: ``h > 0``);
-    ``vertices`` (v, k) are the set's extreme points in ``y``.  ``k = 0`` is a fixed point.
-    """
-
-    origin: np.ndarray  # (d,)
-    basis: np.ndarray  # (d, k)
-    G: np.ndarray  # (m, k)
-    h: np.ndarray  # (m,)
-    vertices: np.ndarray  # (v, k)
-    step: int
-    kind: str  # "start" | "end" | "edge" | "face" | "cell" | "fixed"
-    index: int = -1  # edge (face) index for crossings, cell index for free waypoints
-
-    @property
-    def k(self) -> int:
-        return int(self.basis.shape[1])
-
-    def points(self, y: np.ndarray) -> np.ndarray:
-        return self.origin + self.basis @ np.asarray(y, dtype=float)
-
-    def corners(self) -> np.ndarray:
-        """The extreme points (v, d) in space."""
-        if self.k == 0:
-            return self.origin[None, :]
-        return self.origin + self.vertices @ self.basis.T
-
-    def shrunk(self, factor: float) -> WaypointSet:
-        """The set scaled by ``factor`` about its midpoint position."""
-        if self.k == 0:
-            return self
-        return replace(self, h=self.h * factor, vertices=self.vertices * factor)
-
-    def contains(self, point: np.ndarray, tol: float) -> bool:
-        """Whether ``point`` lies in the set (within ``tol``)."""
-        p = np.asarray(point, dtype=float) - self.origin
-        if self.k == 0:
-            return bool(np.linalg.norm(p) <= tol)
-        y, *_ = np.linalg.lstsq(self.basis, p, rcond=None)
-        off_plane = np.linalg.norm(self.basis @ y - p)
-        return bool(off_plane <= tol and np.all(self.G @ y <= self.h + tol))
 
 
 def _fixed(point, step: int, kind: str) -> WaypointSet:
@@ -207,29 +166,6 @@ def _polygon_set(
 
 # --------------------------------------------------------------------------------------------
 # The corridor of a run
-
-
-@dataclass(frozen=True, eq=False)
-class Corridor:
-    """The waypoint sets of one run, in order, and the cell each segment between two
-    consecutive waypoints lies in (``cells[j]`` for the segment from set j to set j + 1)."""
-
-    sets: tuple[WaypointSet, ...]
-    cells: tuple[int, ...]
-    scale: float
-
-    @property
-    def dim(self) -> int:
-        return int(self.sets[0].origin.shape[0])
-
-    @property
-    def reference(self) -> np.ndarray:
-        """The midpoint path (n, d)."""
-        return np.array([s.origin for s in self.sets])
-
-    @property
-    def steps(self) -> np.ndarray:
-        return np.array([s.step for s in self.sets], dtype=np.int64)
 
 
 class _Cells:
@@ -644,10 +580,37 @@ def smooth_trajectories(
     ends: np.ndarray | None = None,
     clear: dict | None = None,
 ) -> tuple[Trajectory, ...]:
-    """One optimised :class:`~petriplan.paths.trajectories.Trajectory` per robot run (N, k+1),
-    ending at ``ends`` (N, d) (default: the final cells' centroids; a robot that never changes
-    cell stays at its start); ``objective="midpoint"`` without ``clear`` gives exactly
-    :func:`~petriplan.paths.trajectories.midpoint_trajectories` (same ``ends``)."""
+    """One optimised path per robot run, 2D or 3D (see the module).
+
+    Parameters
+    ----------
+    decomposition
+        The cells the runs go through.
+    runs
+        ``(N, k + 1)``: every robot's cell at every step.
+    starts
+        ``(N, d)``: the robots' start points.
+    objective
+        One of :data:`OBJECTIVES`; ``"midpoint"`` without ``clear`` gives exactly
+        :func:`~petriplan.paths.trajectories.midpoint_trajectories` (same ``ends``).
+    margin
+        How far crossings keep from the ends of the edges (the robots' radius).
+    ends
+        ``(N, d)``: where the robots end (default: the final cells' centroids; a robot that
+        never changes cell stays at its start).
+    clear
+        Cell -> its clear part (:func:`petriplan.paths.ends.clear_sets`), 2D.
+
+    Returns
+    -------
+    tuple of Trajectory
+        One per robot.
+
+    Raises
+    ------
+    InputError
+        For an unknown objective or a negative margin.
+    """
     check_objective(objective)
     _check_margin(margin)
     runs = np.asarray(runs)

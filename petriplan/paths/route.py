@@ -20,7 +20,8 @@ Graph costs (``cost``):
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any, Literal, get_args
 
 import numpy as np
 import scipy.sparse as sp
@@ -30,8 +31,14 @@ from petriplan.errors import InputError
 from petriplan.paths.optimize import SmoothingResult, check_objective, smooth_run
 from petriplan.paths.trajectories import Trajectory
 
+if TYPE_CHECKING:
+    from petriplan.geometry import Decomposition
+    from petriplan.geometry.prisms import Decomposition3D
+    from petriplan.scenario import Scenario, Scenario3D
+
 __all__ = [
     "ROUTE_COSTS",
+    "RouteCost",
     "RouteStatus",
     "Route",
     "edge_costs",
@@ -41,12 +48,16 @@ __all__ = [
     "route_scenario",
 ]
 
-ROUTE_COSTS = ("hops", "centroid", "edge-midpoint", "portals")
+#: what a route minimises (see the module)
+RouteCost = Literal["hops", "centroid", "edge-midpoint", "portals"]
+ROUTE_COSTS: tuple[RouteCost, ...] = get_args(RouteCost)
 PORTAL_SAMPLES = (3, 9)  # fewest and most points a shared edge
 PORTAL_SPACING = 0.01  # wanted spacing of the points, relative to the diameter
 
 
 class RouteStatus(enum.Enum):
+    """Whether a route was found."""
+
     #: the cheapest cell sequence in the route's cost over the cell graph, then smoothed: a
     #: plan, not a proven shortest path (``hops`` minimises the number of cells, not the length)
     FOUND = "feasible"
@@ -55,8 +66,23 @@ class RouteStatus(enum.Enum):
 
 @dataclass(frozen=True, eq=False)
 class Route:
-    """A route: its status, the cells it passes (start cell ... goal cell, one per step), the
-    graph cost, and the optimised path (``None`` when unreachable)."""
+    """One robot's route.
+
+    Attributes
+    ----------
+    status
+        Found, or the goal is unreachable.
+    start, goal
+        The end points.
+    cells
+        The cells it passes, start cell ... goal cell, one per step (empty when unreachable).
+    graph_cost
+        The cell sequence's cost in the route's graph cost (inf when unreachable).
+    smoothing
+        The optimised path (None when unreachable).
+    decomposition
+        The decomposition routed through.
+    """
 
     status: RouteStatus
     start: np.ndarray
@@ -64,22 +90,26 @@ class Route:
     cells: np.ndarray
     graph_cost: float
     smoothing: SmoothingResult | None
-    decomposition: object
+    decomposition: Decomposition | Decomposition3D
 
     @property
     def found(self) -> bool:
+        """The goal is reached."""
         return self.status == RouteStatus.FOUND
 
     @property
     def trajectory(self) -> Trajectory | None:
+        """The optimised path (None when unreachable)."""
         return self.smoothing.trajectory if self.smoothing is not None else None
 
     @property
     def length(self) -> float:
+        """The path's Euclidean length (inf when unreachable)."""
         return self.smoothing.length if self.smoothing is not None else float("inf")
 
 
 def check_cost(cost: str) -> str:
+    """``cost``, or an :class:`~petriplan.errors.InputError` when it is no route cost."""
     if cost not in ROUTE_COSTS:
         raise InputError(
             f"unknown route cost '{cost}' (choose one of {', '.join(ROUTE_COSTS)})", field="cost"
@@ -87,7 +117,9 @@ def check_cost(cost: str) -> str:
     return cost
 
 
-def edge_costs(decomposition, cost: str = "edge-midpoint") -> np.ndarray:
+def edge_costs(
+    decomposition: Decomposition | Decomposition3D, cost: str = "edge-midpoint"
+) -> np.ndarray:
     """The cost of every adjacent pair ``decomposition.edges`` (m,) (not for ``portals``)."""
     check_cost(cost)
     if cost == "portals":
@@ -104,7 +136,12 @@ def edge_costs(decomposition, cost: str = "edge-midpoint") -> np.ndarray:
     )
 
 
-def cell_path(decomposition, source: int, target: int, cost: str = "edge-midpoint"):
+def cell_path(
+    decomposition: Decomposition | Decomposition3D,
+    source: int,
+    target: int,
+    cost: str = "edge-midpoint",
+) -> tuple[np.ndarray | None, float]:
     """The cheapest cell sequence from cell ``source`` to cell ``target`` (Dijkstra), and its
     cost; ``(None, inf)`` when the target cannot be reached."""
     d = decomposition
@@ -123,15 +160,15 @@ def cell_path(decomposition, source: int, target: int, cost: str = "edge-midpoin
 
 
 def portal_path(
-    decomposition,
-    start,
-    goal,
+    decomposition: Decomposition,
+    start: np.ndarray,
+    goal: np.ndarray,
     source: int,
     target: int,
     *,
     samples: int | None = None,
     margin: float = 0.0,
-):
+) -> tuple[np.ndarray | None, float]:
     """The cell sequence of the shortest chain start -> points on shared edges -> goal, each
     link inside one cell (see the module's docstring), and its length; ``(None, inf)`` when
     the goal cannot be reached.  2D decompositions."""
@@ -157,13 +194,14 @@ def portal_path(
     order = np.argsort(inc, kind="stable")
     inc, eid = inc[order], eid[order]
     bounds = np.searchsorted(inc, np.arange(d.n_cells + 1))
-    rows, cols = [], []
+    rows: list[np.ndarray] = []
+    cols: list[np.ndarray] = []
     local = np.arange(samples)
     for c, attach in ((source, True), (target, False)):
-        ids = (eid[bounds[c] : bounds[c + 1]][:, None] * samples + local).ravel()
-        end = np.full(len(ids), S if attach else G)
-        rows.append(end if attach else ids)
-        cols.append(ids if attach else end)
+        own = (eid[bounds[c] : bounds[c + 1]][:, None] * samples + local).ravel()
+        end = np.full(len(own), S if attach else G)
+        rows.append(end if attach else own)
+        cols.append(own if attach else end)
     # links between the points of two different edges of one cell, cells grouped by their
     # number of edges so that each group is one array operation
     degree = np.diff(bounds)
@@ -176,9 +214,9 @@ def portal_path(
         rows.append(ids[:, a].ravel())
         cols.append(ids[:, b].ravel())
     r = np.concatenate(rows)
-    c = np.concatenate(cols)
-    w = np.maximum(np.linalg.norm(nodes[r] - nodes[c], axis=1), 1e-12 * d.scale)
-    graph = sp.csr_matrix((w, (r, c)), shape=(n_nodes, n_nodes))
+    col = np.concatenate(cols)
+    w = np.maximum(np.linalg.norm(nodes[r] - nodes[col], axis=1), 1e-12 * d.scale)
+    graph = sp.csr_matrix((w, (r, col)), shape=(n_nodes, n_nodes))
     dist, pred = dijkstra(graph, directed=True, indices=S, return_predecessors=True)
     if not np.isfinite(dist[G]):
         return None, float("inf")
@@ -198,9 +236,9 @@ def portal_path(
 
 
 def route(
-    decomposition,
-    start,
-    goal,
+    decomposition: Decomposition | Decomposition3D,
+    start: Any,
+    goal: Any,
     *,
     cost: str = "portals",
     smooth: str = "midpoint",
@@ -208,8 +246,29 @@ def route(
 ) -> Route:
     """Route one robot from ``start`` to ``goal`` through ``decomposition``.
 
-    Raises :class:`~petriplan.errors.InputError` when a point lies in no cell (outside the
-    free space the decomposition covers); an unreachable goal is a status.
+    Parameters
+    ----------
+    decomposition
+        The cells (``portals`` needs a 2D decomposition).
+    start, goal
+        The end points.
+    cost
+        The graph cost, one of :data:`ROUTE_COSTS` (see the module).
+    smooth
+        The waypoint objective (:data:`~petriplan.paths.optimize.OBJECTIVES`).
+    margin
+        How far waypoints keep from the ends of the edges they cross (the robot's radius).
+
+    Returns
+    -------
+    Route
+        An unreachable goal is a status, not an error.
+
+    Raises
+    ------
+    InputError
+        When a point lies in no cell (outside the free space the decomposition covers), or
+        for an unknown cost or objective.
     """
     check_cost(cost)
     check_objective(smooth)
@@ -221,10 +280,10 @@ def route(
         if cell < 0:
             raise InputError(
                 f"the {name} ({', '.join(f'{v:g}' for v in point)}) is not in the free space",
-                field="--from" if name == "start" else "--to",
+                field=name,
             )
     if cost == "portals":
-        if getattr(d, "dim", 2) != 2:
+        if d.dim != 2:
             raise InputError("the portals cost is for 2D decompositions", field="cost")
         cells, total = portal_path(d, start, goal, int(where[0]), int(where[1]), margin=margin)
     else:
@@ -237,9 +296,9 @@ def route(
 
 
 def route_scenario(
-    scenario,
-    start,
-    goal,
+    scenario: Scenario | Scenario3D,
+    start: Any,
+    goal: Any,
     *,
     decomposition: str | None = None,
     cell_size: float | None = None,
@@ -248,12 +307,36 @@ def route_scenario(
     smooth: str = "midpoint",
     radius: float | None = None,
 ) -> Route:
-    """Decompose ``scenario`` for a robot of ``radius`` (default: the scenario's
-    ``robot_radius``; obstacles grown, walls moved in) and route it from ``start`` to
-    ``goal``; waypoints keep ``radius`` from the ends of the edges they cross."""
+    """Decompose a 2D scenario for one robot and route it from ``start`` to ``goal``.
+
+    Parameters
+    ----------
+    scenario
+        The scenario (2D only).
+    start, goal
+        The end points ``(x, y)``.
+    decomposition, cell_size, max_cells
+        As in :func:`petriplan.geometry.decompose`.
+    cost, smooth
+        As in :func:`route`.
+    radius
+        The robot's radius (default: the scenario's ``robot_radius``): obstacles are grown and
+        walls moved in by it, and waypoints keep it from the ends of the edges they cross.
+
+    Returns
+    -------
+    Route
+        An unreachable goal is a status, not an error.
+
+    Raises
+    ------
+    InputError
+        For a 3D scenario, an end point that is not a point of the free space or closer than
+        the radius to an obstacle or a wall, or a bad option.
+    """
     from petriplan.geometry import decompose
 
-    if getattr(scenario, "dim", 2) != 2:
+    if scenario.dim != 2:
         raise InputError("routes are planned in 2D scenarios", field="scenario")
     r = scenario.robot_radius if radius is None else float(radius)
     planning = scenario.for_planning(r)
@@ -265,23 +348,21 @@ def route_scenario(
             raise InputError(
                 f"the {name} ({p[0]:g}, {p[1]:g}) is closer than the robot radius {r:g} to an "
                 "obstacle or the workspace boundary",
-                field="--from" if name == "start" else "--to",
+                field=name,
             )
     d = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
     if r > 0:
-        from dataclasses import replace
-
         d = replace(d, parameters={**d.parameters, "robot_radius": r})
     return route(d, start, goal, cost=cost, smooth=smooth, margin=r)
 
 
-def _point(p):
+def _point(p: np.ndarray) -> Any:
     import shapely
 
     return shapely.Point(float(p[0]), float(p[1]))
 
 
-def _covers(scenario, p) -> bool:
+def _covers(scenario: Scenario, p: np.ndarray) -> bool:
     return bool(
         scenario.free_space.buffer(1e-9 * scenario.scale, join_style="mitre").covers(_point(p))
     )

@@ -59,13 +59,31 @@ def synchronised_times(trajectories: Sequence[Trajectory], speed: float) -> list
 
 
 def timed_waypoints(trajectories: Sequence[Trajectory], speed: float) -> list[np.ndarray]:
-    """Per robot an array of rows ``[t, x, y(, z)]``: its waypoints with their times, plus, for
-    a robot that waits before a phase, the point where it waits at the time it leaves."""
+    """The team's timed trajectories under the synchronised time law (see the module).
+
+    Parameters
+    ----------
+    trajectories
+        One per robot, 2D or 3D.
+    speed
+        Every robot's constant speed (> 0).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Per robot rows ``[t, x, y(, z)]``: its waypoints with their times, plus, for a robot
+        that waits before a phase, the point where it waits at the time it leaves.
+
+    Raises
+    ------
+    InputError
+        For a speed that is not a positive number.
+    """
     times = synchronised_times(trajectories, speed)
     bounds = phase_boundaries(trajectories, speed)
     rows_all = []
     for t, tt in zip(trajectories, times, strict=True):
-        rows = [[0.0, *t.points[0]]]
+        rows: list[list[float]] = [[0.0, *t.points[0]]]
         for j in range(1, len(t.points)):
             depart = tt[j] - np.linalg.norm(t.points[j] - t.points[j - 1]) / speed
             if depart > rows[-1][0] + 1e-12:  # waited at the previous point

@@ -19,27 +19,54 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from petriplan.geometry import CellComplex
 
 __all__ = ["Trajectory", "midpoint_trajectories", "midpoint_paths", "path_length"]
 
 
 @dataclass(frozen=True, eq=False)
 class Trajectory:
+    """One robot's polyline: its waypoints ``points`` (n, d) and the plan step of each
+    ``steps`` (n,), non-decreasing (see the module)."""
+
     points: np.ndarray  # (n, d)
     steps: np.ndarray  # (n,) plan step of each point, non-decreasing
 
     @property
     def length(self) -> float:
+        """The Euclidean length."""
         return path_length(self.points)
 
 
 def midpoint_trajectories(
-    decomposition, runs: np.ndarray, starts: np.ndarray, ends: np.ndarray | None = None
+    decomposition: CellComplex,
+    runs: np.ndarray,
+    starts: np.ndarray,
+    ends: np.ndarray | None = None,
 ) -> tuple[Trajectory, ...]:
-    """One :class:`Trajectory` per robot from its run of cells (N, k+1), ending at ``ends``
-    (N, d; default: the final cells' centroids)."""
+    """The midpoint path of every robot (see the module), 2D or 3D.
+
+    Parameters
+    ----------
+    decomposition
+        The cells the runs go through.
+    runs
+        ``(N, k + 1)``: every robot's cell at every step.
+    starts
+        ``(N, d)``: the robots' start points.
+    ends
+        ``(N, d)``: where the robots end (default: their final cells' centroids).
+
+    Returns
+    -------
+    tuple of Trajectory
+        One per robot.
+    """
     d = decomposition
     tol = 1e-7 * d.scale
     out = []
@@ -83,13 +110,28 @@ def midpoint_trajectories(
 
 
 def midpoint_paths(
-    decomposition, runs: np.ndarray, starts: np.ndarray, ends: np.ndarray | None = None
+    decomposition: CellComplex,
+    runs: np.ndarray,
+    starts: np.ndarray,
+    ends: np.ndarray | None = None,
 ) -> tuple[np.ndarray, ...]:
-    """One (n_i, d) array of waypoints per robot (the points of :func:`midpoint_trajectories`)."""
+    """The waypoints of the midpoint paths, without their steps.
+
+    Parameters
+    ----------
+    decomposition, runs, starts, ends
+        As in :func:`midpoint_trajectories`.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        One ``(n_i, d)`` array per robot (the points of :func:`midpoint_trajectories`).
+    """
     return tuple(t.points for t in midpoint_trajectories(decomposition, runs, starts, ends))
 
 
-def path_length(path: Sequence[Sequence[float]]) -> float:
+def path_length(path: Sequence[Sequence[float]] | np.ndarray) -> float:
+    """The Euclidean length of a polyline ``(n, d)``."""
     p = np.asarray(path, dtype=float)
     if len(p) < 2:
         return 0.0
