@@ -60,7 +60,7 @@ def _steps(scenario, doc, robots, source):
 
     from petriplan.errors import InputError
 
-    out = [None] * len(robots)
+    out: list[np.ndarray | None] = [None] * len(robots)
     missing = []
     for i, r in enumerate(robots):
         if r.steps is not None:  # validated by read_plan
@@ -225,9 +225,11 @@ def run(args: argparse.Namespace) -> int:
     steps = _steps(scenario, doc, robots, args.plan)
     trajectories = [Trajectory(r.path, s) for r, s in zip(robots, steps, strict=True)]
     runs = None
-    if all(r.cells for r in robots) and len({len(r.cells) for r in robots}) == 1:
-        runs = np.array([r.cells for r in robots])
-    k = len(robots[0].cells) - 1 if robots[0].cells else None
+    all_cells = [r.cells for r in robots if r.cells]
+    if len(all_cells) == len(robots) and len({len(c) for c in all_cells}) == 1:
+        runs = np.array(all_cells)
+    first_cells = robots[0].cells
+    k = len(first_cells) - 1 if first_cells else None
     law = time_law(trajectories, args.speed, args.law, runs=runs)
     cycle = _cycles(doc, robots, args.plan)
     cycle_law = cycle_k = None

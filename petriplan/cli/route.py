@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING, Any
 
 from petriplan.cli.choices import OBJECTIVES, ROUTE_COSTS
 from petriplan.cli.common import (
@@ -12,6 +13,13 @@ from petriplan.cli.common import (
     nonnegative_float,
     positive_float,
 )
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from petriplan.paths.robots import Tracking
+    from petriplan.paths.route import Route
+    from petriplan.scenario import Scenario
 
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
 
@@ -100,17 +108,14 @@ def add_parser(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    import dataclasses
-
+    """``petriplan route``: route, verify, write the plan and pictures, print the summary."""
     import numpy as np
 
     from petriplan.cli import EXIT_INFEASIBLE, EXIT_OK
-    from petriplan.errors import InputError, InternalError
-    from petriplan.io.plan_json import FORMAT, jsonable, write_plan
+    from petriplan.errors import InputError
+    from petriplan.io.plan_json import write_plan
     from petriplan.paths.route import route_scenario
     from petriplan.scenario import load_scenario
-    from petriplan.spec.boolean import Const
-    from petriplan.verify import verify_paths
 
     check_output_path(args.out, "--out", (".json",))
     check_output_path(args.plot, "--plot", PLOT_SUFFIXES)
@@ -136,35 +141,72 @@ def run(args: argparse.Namespace) -> int:
         smooth=args.smooth,
         radius=args.radius,
     )
-    d = result.decomposition
-    robots = []
-    verdict = None
-    if result.found:
-        one = dataclasses.replace(scenario, robots=start[None, :])
-        verdict = verify_paths(one, Const(True), [result.trajectory.points])
-        if not verdict.ok:
-            raise InternalError("the route fails verification: " + "; ".join(verdict.problems))
-        from petriplan.paths.timing import timed_waypoints
+    verified = _verify(scenario, result, start)
+    message = _message(args, result, start, goal)
+    if args.out:
+        write_plan(args.out, _plan_document(args, scenario, result, start, message, verified))
+    tracking = _track(args, result)
+    _pictures(args, scenario, result, message, tracking)
+    _summary(say, args, scenario, result, message, verified, tracking)
+    return EXIT_OK if result.found else EXIT_INFEASIBLE
 
-        robots.append(
-            {
-                "start": start,
-                "cells": result.cells,
-                "path": result.trajectory.points,
-                "steps": result.trajectory.steps,
-                "timed": timed_waypoints([result.trajectory], 1.0)[0],
-            }
-        )
-    status = result.status.value
-    message = f"route from ({start[0]:g}, {start[1]:g}) to ({goal[0]:g}, {goal[1]:g}): " + (
+
+def _verify(scenario: Scenario, result: Route, start: np.ndarray) -> bool:
+    """Whether the route's path was verified (False: no path); a path that fails verification
+    is an internal error."""
+    import dataclasses
+
+    from petriplan.errors import InternalError
+    from petriplan.spec.boolean import Const
+    from petriplan.verify import verify_paths
+
+    if result.trajectory is None:
+        return False
+    one = dataclasses.replace(scenario, robots=start[None, :])
+    verdict = verify_paths(one, Const(True), [result.trajectory.points])
+    if not verdict.ok:
+        raise InternalError("the route fails verification: " + "; ".join(verdict.problems))
+    return True
+
+
+def _message(args: argparse.Namespace, result: Route, start: np.ndarray, goal: np.ndarray) -> str:
+    return f"route from ({start[0]:g}, {start[1]:g}) to ({goal[0]:g}, {goal[1]:g}): " + (
         f"{len(result.cells)} cells, length {result.length:.4g} (the cheapest cell sequence "
         f"by {COST_MEANING[args.cost]}, smoothed by {args.smooth}; not proven the shortest path)"
         if result.found
         else "the goal lies in another connected part of the free space"
     )
-    doc = {
+
+
+def _plan_document(
+    args: argparse.Namespace,
+    scenario: Scenario,
+    result: Route,
+    start: np.ndarray,
+    message: str,
+    verified: bool,
+) -> Any:
+    """The route as a one-robot plan file (JSON-ready)."""
+    from petriplan.io.plan_json import FORMAT, jsonable
+    from petriplan.paths.timing import timed_waypoints
+
+    d = result.decomposition
+    traj = result.trajectory
+    robots = []
+    if traj is not None:
+        robots.append(
+            {
+                "start": start,
+                "cells": result.cells,
+                "path": traj.points,
+                "steps": traj.steps,
+                "timed": timed_waypoints([traj], 1.0)[0],
+            }
+        )
+    smoothing = result.smoothing
+    doc: dict[str, Any] = {
         "format": FORMAT,
-        "status": status,
+        "status": result.status.value,
         "spec": "true",
         "scenario": scenario.name,
         "decomposition": {"method": d.method, "cells": d.n_cells, **d.parameters},
@@ -174,28 +216,40 @@ def run(args: argparse.Namespace) -> int:
             "graph_cost": result.graph_cost if result.found else None,
             "smooth": args.smooth,
             "length": result.length if result.found else None,
-            "smooth_seconds": result.smoothing.seconds if result.found else None,
+            "smooth_seconds": smoothing.seconds if smoothing is not None else None,
         },
         "message": message,
     }
     if result.found:
         doc["timing"] = {"law": "synchronised", "speed": 1.0}
-    if verdict is not None:
-        doc["verified"] = bool(verdict.ok)
-    doc = jsonable(doc)
-    if args.out:
-        write_plan(args.out, doc)
-    tracking = None
-    if result.found and args.robot:
-        from petriplan.paths.robots import CarLike, Unicycle, track
+    if verified:
+        doc["verified"] = True
+    return jsonable(doc)
 
-        model = (
-            Unicycle(max_speed_mps=args.speed)
-            if args.robot == "unicycle"
-            else CarLike(max_speed_mps=args.speed)
-        )
-        tracking = track(result.trajectory.points, model)
-    if args.plot and result.found:
+
+def _track(args: argparse.Namespace, result: Route) -> Tracking | None:
+    """The robot model driven along the path (``--robot``), or None."""
+    from petriplan.paths.robots import CarLike, Unicycle, track
+
+    if result.trajectory is None or not args.robot:
+        return None
+    model = (
+        Unicycle(max_speed_mps=args.speed)
+        if args.robot == "unicycle"
+        else CarLike(max_speed_mps=args.speed)
+    )
+    return track(result.trajectory.points, model)
+
+
+def _pictures(
+    args: argparse.Namespace,
+    scenario: Scenario,
+    result: Route,
+    message: str,
+    tracking: Tracking | None,
+) -> None:
+    d = result.decomposition
+    if args.plot and result.trajectory is not None:
         from petriplan.viz.plot2d import plot_plan
 
         plot_plan(
@@ -211,12 +265,24 @@ def run(args: argparse.Namespace) -> int:
             decomposition=d,
             title=f"{scenario.name}: {tracking.model.name} following the route",
         )
+
+
+def _summary(
+    say: Printer,
+    args: argparse.Namespace,
+    scenario: Scenario,
+    result: Route,
+    message: str,
+    verified: bool,
+    tracking: Tracking | None,
+) -> None:
+    d = result.decomposition
     say(
         f"scenario  {scenario.name}",
         f"cells     {d.n_cells} {d.method} cells; cost {args.cost}, smoothing {args.smooth}",
-        f"status    {status}: {message}",
+        f"status    {result.status.value}: {message}",
     )
-    if verdict is not None:
+    if verified:
         say("verified  the path stays in free space")
     if tracking is not None:
         say(
@@ -231,4 +297,3 @@ def run(args: argparse.Namespace) -> int:
     ):
         if target and target != "-" and (result.found or name == "--out"):
             say(f"wrote     {target}")
-    return EXIT_OK if result.found else EXIT_INFEASIBLE

@@ -25,6 +25,7 @@ import enum
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
@@ -216,7 +217,7 @@ class Unicycle:
 
     max_speed_mps: float = 1.0
     max_turn_rate_radps: float = 2.0
-    name = "unicycle"
+    name: ClassVar[str] = "unicycle"
 
     def __post_init__(self) -> None:
         _positive(self.max_speed_mps, "max_speed_mps")
@@ -232,7 +233,7 @@ class CarLike:
     wheelbase_m: float = 0.3
     max_steer_rad: float = 0.6
     max_speed_mps: float = 1.0
-    name = "car"
+    name: ClassVar[str] = "car"
 
     def __post_init__(self) -> None:
         _positive(self.wheelbase_m, "wheelbase_m")
@@ -287,7 +288,7 @@ class Tracking:
     from each sample to the next, and ``deviation_m`` (T,): the distance to the reference."""
 
     status: TrackingStatus
-    model: object
+    model: Unicycle | CarLike
     t_s: np.ndarray
     state: np.ndarray
     inputs: np.ndarray

@@ -286,6 +286,70 @@ def _explain(spec, prefix, cycle) -> list[str]:
     return out
 
 
+def _checked(
+    scenario: Scenario | Scenario3D,
+    geo: RegionGeometry2D | RegionGeometry3D,
+    trs: Sequence[Sequence[Sequence[float]] | np.ndarray],
+    what: str,
+    problems: list[str],
+) -> list[np.ndarray] | None:
+    """The trajectories as arrays, their problems added to ``problems``; None when they are
+    too broken to read a word from."""
+    dim = scenario.dim
+    if len(trs) != scenario.n_robots:
+        problems.append(
+            f"the {what} has {len(trs)} trajectory(ies), the scenario {scenario.n_robots} robot(s)"
+        )
+        return None
+    out = []
+    for r, raw in enumerate(trs):
+        a = np.asarray(raw, dtype=float)
+        if a.ndim != 2 or a.shape[0] == 0 or a.shape[1] != dim + 1:
+            row = "[t, x, y, z]" if dim == 3 else "[t, x, y]"
+            problems.append(f"robot {r}: the {what} is not a list of {row} rows")
+            return None
+        if not np.isfinite(a).all():
+            problems.append(f"robot {r}: the {what} has non-finite values")
+            return None
+        if (np.diff(a[:, 0]) < 0).any():
+            problems.append(f"robot {r}: the {what}'s times decrease")
+        hit = geo.collision(a[:, 1:])
+        if hit is not None:
+            i, why = hit
+            problems.append(f"robot {r}: {what} segment {i} {why}")
+        out.append(a)
+    return out
+
+
+def _cycle_word(
+    scenario: Scenario | Scenario3D,
+    pre: list[np.ndarray],
+    cyc: list[np.ndarray],
+    word: list[tuple[str, ...]],
+    allowed: float,
+    problems: list[str],
+) -> list[tuple[str, ...]]:
+    """The cycle's letters (repetitions removed, also against the prefix's last letter), its
+    problems added to ``problems``."""
+    t_end = max(a[-1, 0] for a in pre)
+    for r, (a, c) in enumerate(zip(pre, cyc, strict=True)):
+        if (
+            np.linalg.norm(c[0, 1:] - a[-1, 1:]) > allowed
+            or np.linalg.norm(c[-1, 1:] - c[0, 1:]) > allowed
+        ):
+            problems.append(f"robot {r}: the cycle does not start and end where the prefix ends")
+        if c[0, 0] < t_end - 1e-9 * max(1.0, t_end):
+            problems.append(f"robot {r}: the cycle begins before the prefix ends")
+    letters, _ = team_word(scenario, cyc)
+    cyc_word: list[tuple[str, ...]] = []
+    for x in letters:
+        if (cyc_word[-1] if cyc_word else word[-1]) != x:
+            cyc_word.append(x)
+    if cyc_word and cyc_word[-1] != word[-1]:
+        problems.append("the cycle does not come back to the observation it began with")
+    return cyc_word
+
+
 def verify_timed(
     scenario: Scenario | Scenario3D,
     spec: Any,
@@ -317,43 +381,14 @@ def verify_timed(
         The team's word and every problem found.
     """
     tol = REL_TOL * scenario.scale
-    dim = scenario.dim
     geo = region_geometry(scenario, tol)
     problems: list[str] = []
     text = str(getattr(spec, "text", None) or getattr(spec, "source", None) or spec)
     if hasattr(spec, "normalized") and spec.normalized:
         text = spec.normalized
 
-    def check(
-        trs: Sequence[Sequence[Sequence[float]] | np.ndarray], what: str
-    ) -> list[np.ndarray] | None:
-        if len(trs) != scenario.n_robots:
-            problems.append(
-                f"the {what} has {len(trs)} trajectory(ies), the scenario {scenario.n_robots} "
-                "robot(s)"
-            )
-            return None
-        out = []
-        for r, raw in enumerate(trs):
-            a = np.asarray(raw, dtype=float)
-            if a.ndim != 2 or a.shape[0] == 0 or a.shape[1] != dim + 1:
-                row = "[t, x, y, z]" if dim == 3 else "[t, x, y]"
-                problems.append(f"robot {r}: the {what} is not a list of {row} rows")
-                return None
-            if not np.isfinite(a).all():
-                problems.append(f"robot {r}: the {what} has non-finite values")
-                return None
-            if (np.diff(a[:, 0]) < 0).any():
-                problems.append(f"robot {r}: the {what}'s times decrease")
-            hit = geo.collision(a[:, 1:])
-            if hit is not None:
-                i, why = hit
-                problems.append(f"robot {r}: {what} segment {i} {why}")
-            out.append(a)
-        return out
-
-    pre = check(timed, "trajectory")
-    cyc = check(cycle, "cycle") if cycle is not None else None
+    pre = _checked(scenario, geo, timed, "trajectory", problems)
+    cyc = _checked(scenario, geo, cycle, "cycle", problems) if cycle is not None else None
     if pre is None or (cycle is not None and cyc is None):
         return TemporalVerdict(False, text, False, (), (), (), tuple(problems))
     allowed = 1e3 * tol if start_tolerance is None else start_tolerance
@@ -361,25 +396,7 @@ def verify_timed(
         if np.linalg.norm(a[0, 1:] - scenario.robots[r]) > allowed:
             problems.append(f"robot {r}: the trajectory does not start at the robot's start")
     word, times = team_word(scenario, pre)
-    cyc_word: list[tuple[str, ...]] = []
-    if cyc is not None:
-        t_end = max(a[-1, 0] for a in pre)
-        for r, (a, c) in enumerate(zip(pre, cyc, strict=True)):
-            if (
-                np.linalg.norm(c[0, 1:] - a[-1, 1:]) > allowed
-                or np.linalg.norm(c[-1, 1:] - c[0, 1:]) > allowed
-            ):
-                problems.append(
-                    f"robot {r}: the cycle does not start and end where the prefix ends"
-                )
-            if c[0, 0] < t_end - 1e-9 * max(1.0, t_end):
-                problems.append(f"robot {r}: the cycle begins before the prefix ends")
-        letters, _ = team_word(scenario, cyc)
-        for x in letters:
-            if (cyc_word[-1] if cyc_word else word[-1]) != x:
-                cyc_word.append(x)
-        if cyc_word and cyc_word[-1] != word[-1]:
-            problems.append("the cycle does not come back to the observation it began with")
+    cyc_word = _cycle_word(scenario, pre, cyc, word, allowed, problems) if cyc is not None else []
     seen, seen_cycle = mission_word(spec, word, cyc_word)
     satisfied = mission_holds(spec, seen, seen_cycle)
     if not satisfied:
