@@ -114,3 +114,78 @@ def test_highs_prints_nothing_on_stdout(tmp_path):
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout == "ok"
+
+
+def _tiny_problem():
+    import scipy.sparse as sp
+
+    from petriplan.solve import MilpProblem
+
+    return MilpProblem(
+        c=np.array([1.0, 2.0]),
+        A=sp.csr_matrix(np.array([[1.0, 1.0]])),
+        row_lower=np.array([1.0]),
+        row_upper=np.array([np.inf]),
+        col_lower=np.zeros(2),
+        col_upper=np.ones(2),
+        integrality=np.array([True, False]),
+    )
+
+
+def test_scipy_refuses_threads_rather_than_ignoring_them():
+    from petriplan.errors import InputError
+
+    problem = _tiny_problem()
+    with pytest.raises(InputError, match="`threads`") as err:
+        solve(problem, SolveOptions(backend="scipy", threads=2))
+    assert err.value.field == "threads"
+    res = solve(problem, SolveOptions(backend="scipy"))  # threads unset: fine
+    assert res.status == MilpStatus.OPTIMAL and res.objective == pytest.approx(1.0)
+
+
+def test_malformed_problems_are_internal_errors():
+    import scipy.sparse as sp
+
+    from petriplan.errors import InternalError
+    from petriplan.solve import MilpProblem
+    from petriplan.solve.qp import solve_qp
+
+    good = _tiny_problem()
+    with pytest.raises(InternalError, match="columns"):
+        MilpProblem(
+            good.c[:1],
+            good.A,
+            good.row_lower,
+            good.row_upper,
+            good.col_lower[:1],
+            good.col_upper[:1],
+            good.integrality[:1],
+        )
+    with pytest.raises(InternalError, match="row_upper"):
+        MilpProblem(
+            good.c,
+            good.A,
+            good.row_lower,
+            np.ones(2),
+            good.col_lower,
+            good.col_upper,
+            good.integrality,
+        )
+    with pytest.raises(InternalError, match="continuous"):
+        solve_qp(good, sp.identity(2))
+    with pytest.raises(InternalError, match="Hessian"):
+        solve_qp(good.relaxed(), sp.identity(3))
+
+
+def test_backends_never_import_the_dispatcher():
+    """problem.py holds the shared types: the back-ends import it, not solve/milp.py (no cycle)."""
+    import ast
+    import pathlib
+
+    import petriplan.solve as pkg
+
+    root = pathlib.Path(pkg.__file__).parent
+    for name in ("highs.py", "scipy_backend.py", "qp.py", "problem.py"):
+        tree = ast.parse((root / name).read_text())
+        imported = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+        assert "petriplan.solve.milp" not in imported, name

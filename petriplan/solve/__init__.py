@@ -1,5 +1,29 @@
-"""Sparse MILP container and solver back-ends (HiGHS via highspy; scipy.optimize.milp)."""
+"""Sparse MILP container and solver back-ends (HiGHS via highspy; scipy.optimize.milp).
 
-from petriplan.solve.milp import BACKENDS, MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
+:mod:`~petriplan.solve.problem` holds the problem, option and result types,
+:mod:`~petriplan.solve.milp` the :func:`solve` that dispatches to a back-end,
+:mod:`~petriplan.solve.qp` convex QPs on HiGHS and :mod:`~petriplan.solve.mincost` min-cost flow.
+"""
 
-__all__ = ["BACKENDS", "MilpProblem", "MilpResult", "MilpStatus", "SolveOptions", "solve"]
+from petriplan.solve.milp import integral_solution, solve
+from petriplan.solve.problem import (
+    BACKENDS,
+    Backend,
+    MilpProblem,
+    MilpResult,
+    MilpStatus,
+    SolveOptions,
+    SolveProgress,
+)
+
+__all__ = [
+    "BACKENDS",
+    "Backend",
+    "MilpProblem",
+    "MilpResult",
+    "MilpStatus",
+    "SolveOptions",
+    "SolveProgress",
+    "integral_solution",
+    "solve",
+]

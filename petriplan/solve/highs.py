@@ -12,10 +12,18 @@ import os
 import sys
 import threading
 import time
+from collections.abc import Callable, Iterator
+from typing import Any
 
 import numpy as np
 
-from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions
+from petriplan.solve.problem import (
+    MilpProblem,
+    MilpResult,
+    MilpStatus,
+    SolveOptions,
+    SolveProgress,
+)
 
 __all__ = ["solve_highs", "new_highs", "run_interruptible"]
 
@@ -27,7 +35,7 @@ _banner_done = False
 
 
 @contextlib.contextmanager
-def _stdout_to_devnull():
+def _stdout_to_devnull() -> Iterator[None]:
     """Redirect file descriptor 1 (C-level stdout) to /dev/null for the duration."""
     try:
         fd = sys.stdout.fileno()
@@ -47,38 +55,42 @@ def _stdout_to_devnull():
         os.close(saved)
 
 
-def new_highs():
+def new_highs() -> Any:
     """A silent ``highspy.Highs`` instance."""
     import highspy
 
     global _banner_done
+    highs_class: Any = highspy.Highs  # the class is untyped in highspy
     with _banner_lock:
         if not _banner_done:
             with _stdout_to_devnull():
-                h = highspy.Highs()
+                h = highs_class()
             _banner_done = True
         else:
-            h = highspy.Highs()
+            h = highs_class()
     h.setOptionValue("output_flag", False)
     return h
 
 
-def _finite(v) -> float | None:
-    v = float(v)
+def _finite(value: Any) -> float | None:
+    v = float(value)
     return v if np.isfinite(v) and abs(v) < 1e300 else None
 
 
-def run_interruptible(h, progress=None, interval_s: float = 2.0, label: str = "") -> None:
+def run_interruptible(
+    h: Any,
+    progress: Callable[[SolveProgress], None] | None = None,
+    interval_s: float = 2.0,
+    label: str = "",
+) -> None:
     """``h.run()``, interruptible: HiGHS solves in its own thread while the main thread waits
     in short slices, so Ctrl-C (or SIGTERM, which the command line turns into a
     KeyboardInterrupt) cancels the solve through HiGHS's interrupt callbacks within a fraction
     of a second and is then raised.  ``progress`` is called with a
-    :class:`~petriplan.solve.milp.SolveProgress` after ``interval_s`` of a solve, then at
+    :class:`~petriplan.solve.problem.SolveProgress` after ``interval_s`` of a solve, then at
     intervals growing by half each time (30 s at most): branch and bound reports its incumbent,
     bound and gap, an LP its time.
     Outside the main thread (no signals arrive there) the solve simply runs."""
-    from petriplan.solve.milp import SolveProgress
-
     if threading.current_thread() is not threading.main_thread():
         h.run()
         return
@@ -94,19 +106,19 @@ def run_interruptible(h, progress=None, interval_s: float = 2.0, label: str = ""
         gaps[0] = min(1.5 * gaps[0], max(30.0, interval_s))
         return True
 
-    def report(event) -> None:  # branch and bound: incumbent, bound and gap
+    def report(event: Any) -> None:  # branch and bound: incumbent, bound and gap
         d = event.data_out
         t = time.perf_counter() - start
-        if not due(t):
+        if progress is None or not due(t):
             return
         gap = _finite(d.mip_gap)
         progress(
             SolveProgress(t, _finite(d.mip_primal_bound), _finite(d.mip_dual_bound), gap, label)
         )
 
-    def report_lp(event) -> None:  # an LP (alone, or a MILP's root): no incumbent yet
+    def report_lp(event: Any) -> None:  # an LP (alone, or a MILP's root): no incumbent yet
         t = time.perf_counter() - start
-        if not due(t):
+        if progress is None or not due(t):
             return
         progress(SolveProgress(t, None, None, None, f"{label} (LP)" if label else "LP"))
 
@@ -151,7 +163,7 @@ HIGHS_STATUS = {
 }
 
 
-def highs_lp(problem: MilpProblem):
+def highs_lp(problem: MilpProblem) -> Any:
     """The ``highspy.HighsLp`` of ``problem``'s costs, bounds and rows (CSC; infinities as
     HiGHS's), without integrality."""
     import highspy
@@ -178,6 +190,7 @@ def highs_lp(problem: MilpProblem):
 
 
 def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
+    """Solve ``problem`` with HiGHS (highspy), honouring every field of ``options``."""
     import highspy
 
     h = new_highs()

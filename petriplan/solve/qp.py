@@ -1,31 +1,48 @@
-"""Convex quadratic programs on HiGHS (highspy): a :class:`~petriplan.solve.milp.MilpProblem`
+"""Convex quadratic programs on HiGHS (highspy): a :class:`~petriplan.solve.problem.MilpProblem`
 with a quadratic term.
 
     min  c' x + 1/2 x' H x + offset   s.t.  row_lower <= A x <= row_upper,
                                             col_lower <= x <= col_upper
 
 ``H`` is symmetric positive semidefinite; the variables are continuous (HiGHS has no MIQP).  The
-result is the shared :class:`~petriplan.solve.milp.MilpResult`: a failure is a status.
+result is the shared :class:`~petriplan.solve.problem.MilpResult`: a failure is a status.
 """
 
 from __future__ import annotations
 
 import time
+from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
 
-from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions
+from petriplan.errors import InternalError
+from petriplan.solve.problem import MilpProblem, MilpResult, MilpStatus, SolveOptions
 
 __all__ = ["solve_qp"]
 
 
-def solve_qp(
-    problem: MilpProblem, hessian: sp.spmatrix, options: SolveOptions | None = None
-) -> MilpResult:
+def solve_qp(problem: MilpProblem, hessian: Any, options: SolveOptions | None = None) -> MilpResult:
     """Solve the QP ``problem`` + ``1/2 x' hessian x`` with HiGHS.
 
-    Raises :class:`ValueError` for a Hessian of the wrong shape or integer variables.
+    Parameters
+    ----------
+    problem : MilpProblem
+        Costs, rows and bounds; every variable continuous.
+    hessian : scipy.sparse matrix or array, shape (n, n)
+        Symmetric positive semidefinite.
+    options : SolveOptions, optional
+        ``time_limit_s`` and ``threads`` are honoured.
+
+    Returns
+    -------
+    MilpResult
+        With ``method="qp"``; a failure is a status.
+
+    Raises
+    ------
+    InternalError
+        For a Hessian of the wrong shape or integer variables (petriplan builds these QPs).
     """
     import highspy
 
@@ -35,9 +52,9 @@ def solve_qp(
     n = problem.n_vars
     H = sp.csc_matrix(hessian)
     if H.shape != (n, n):
-        raise ValueError(f"the Hessian has shape {H.shape}, expected ({n}, {n})")
+        raise InternalError(f"the Hessian has shape {H.shape}, expected ({n}, {n})")
     if np.any(problem.integrality):
-        raise ValueError("HiGHS solves QPs with continuous variables only")
+        raise InternalError("HiGHS solves QPs with continuous variables only")
     h = new_highs()
     if options.time_limit_s is not None:
         h.setOptionValue("time_limit", float(options.time_limit_s))

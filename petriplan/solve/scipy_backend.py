@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import time
+from typing import Any
 
 import numpy as np
 
-from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions
+from petriplan.errors import InputError
+from petriplan.solve.problem import MilpProblem, MilpResult, MilpStatus, SolveOptions
 
 __all__ = ["solve_scipy"]
 
@@ -21,9 +23,22 @@ _STATUS = {
 
 
 def solve_scipy(problem: MilpProblem, options: SolveOptions) -> MilpResult:
+    """Solve ``problem`` with ``scipy.optimize.milp``.
+
+    Raises
+    ------
+    InputError
+        For ``threads``, which scipy's HiGHS does not take (rather than ignoring it silently).
+    """
     from scipy.optimize import Bounds, LinearConstraint, milp
 
-    opts: dict = {"disp": bool(options.verbose)}
+    if options.threads is not None:
+        raise InputError(
+            f"the scipy back-end takes no `threads` (asked for {options.threads}): "
+            'leave it unset or choose `solver` "highs"',
+            field="threads",
+        )
+    opts: dict[str, Any] = {"disp": bool(options.verbose)}
     if options.time_limit_s is not None:
         opts["time_limit"] = float(options.time_limit_s)
     if options.mip_rel_gap is not None:
@@ -45,13 +60,12 @@ def solve_scipy(problem: MilpProblem, options: SolveOptions) -> MilpResult:
     if x is not None and status == MilpStatus.LIMIT:
         status = MilpStatus.FEASIBLE
     objective = None if x is None else float(res.fun) + problem.offset
-    bound = getattr(res, "mip_dual_bound", None)
-    if bound is not None and np.isfinite(bound):
-        bound = float(bound) + problem.offset  # the same offset as the objective
+    dual = getattr(res, "mip_dual_bound", None)
+    bound: float | None = None
+    if dual is not None and np.isfinite(dual):
+        bound = float(dual) + problem.offset  # the same offset as the objective
     elif status == MilpStatus.OPTIMAL and objective is not None:
         bound = objective  # an LP, or a MILP that reports no bound: the optimum is its own bound
-    else:
-        bound = None
     return MilpResult(
         status=status,
         x=x,
