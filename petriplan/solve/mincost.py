@@ -21,23 +21,45 @@ The solver works in slices of phases so that a deadline is honoured between slic
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any, TypeVar, cast
 
 import numpy as np
+import numpy.typing as npt
 import scipy.sparse as sp
 
+from petriplan.errors import InputError
+
+_njit: Any
 try:  # numba is a declared dependency; the pure-Python fallback is only for broken installs
     import numba
 
-    _jit = numba.njit(cache=True, nogil=True)
+    _njit = numba.njit(cache=True, nogil=True)
 except ImportError:  # pragma: no cover
-    numba = None
+    _njit = None
 
-    def _jit(f):
-        return f
+_F = TypeVar("_F", bound=Callable[..., Any])
 
+
+def _jit(f: _F) -> _F:
+    """``f`` compiled by numba (``njit``, cached), or ``f`` itself without numba."""
+    return f if _njit is None else cast(_F, _njit(f))
+
+
+#: an int64 array (arcs, nodes, flows)
+IntArray = npt.NDArray[np.int64]
+#: a uint8 array of flags
+_Flags = npt.NDArray[np.uint8]
+#: Dijkstra's work arrays: distances, settled flags, heap keys, heap values
+_Dijkstra = tuple[IntArray, _Flags, IntArray, IntArray]
+#: the sweeps' work arrays: current arcs, stamps, dead ends, on-stack flags, stack, path arcs
+_Sweep = tuple[IntArray, IntArray, IntArray, _Flags, IntArray, IntArray]
+#: "no path": larger than any distance
+INF = 1 << 60
 
 __all__ = [
+    "IntArray",
     "Network",
     "FlowResult",
     "min_cost_flow",
@@ -50,26 +72,33 @@ __all__ = [
 @dataclass(frozen=True, eq=False)
 class Network:
     """A directed network: arc ``a`` goes ``tail[a] -> head[a]`` with ``capacity[a]`` and
-    ``cost[a]`` (non-negative integers)."""
+    ``cost[a]`` (non-negative integers).
+
+    Raises
+    ------
+    InputError
+        When the arrays differ in length, an arc names a node outside ``range(n_nodes)``, or a
+        cost or capacity is negative.
+    """
 
     n_nodes: int
-    tail: np.ndarray
-    head: np.ndarray
-    capacity: np.ndarray
-    cost: np.ndarray
+    tail: IntArray
+    head: IntArray
+    capacity: IntArray
+    cost: IntArray
 
     def __post_init__(self) -> None:
         m = len(self.tail)
         for name in ("head", "capacity", "cost"):
             if len(getattr(self, name)) != m:
-                raise ValueError(f"{name} has {len(getattr(self, name))} entries for {m} arcs")
+                raise InputError(f"{name} has {len(getattr(self, name))} entries for {m} arcs")
         if m and (
             min(self.tail.min(), self.head.min()) < 0
             or max(self.tail.max(), self.head.max()) >= self.n_nodes
         ):
-            raise ValueError("an arc names a node outside the network")
+            raise InputError("an arc names a node outside the network")
         if m and (self.cost.min() < 0 or self.capacity.min() < 0):
-            raise ValueError("costs and capacities must be non-negative")
+            raise InputError("costs and capacities must be non-negative")
 
     @property
     def n_arcs(self) -> int:
@@ -78,18 +107,20 @@ class Network:
 
 @dataclass(frozen=True, eq=False)
 class FlowResult:
-    flow: np.ndarray  # (arcs,) int64
+    """A flow found by :func:`min_cost_flow`, with its value, cost and dual certificate."""
+
+    flow: IntArray  # (arcs,) int64
     value: int
     cost: int
     #: the demand was met, or no more flow can reach the sink (then ``value`` is the max flow)
     finished: bool
     phases: int
     seconds: float
-    potentials: np.ndarray  # (nodes,) the dual certificate
+    potentials: IntArray  # (nodes,) the dual certificate
 
 
 @_jit
-def _push(hk, hv, size, key, val):
+def _push(hk: IntArray, hv: IntArray, size: int, key: np.int64, val: np.int64) -> int:
     i = size
     hk[i] = key
     hv[i] = val
@@ -104,7 +135,7 @@ def _push(hk, hv, size, key, val):
 
 
 @_jit
-def _pop(hk, hv, size):
+def _pop(hk: IntArray, hv: IntArray, size: int) -> tuple[np.int64, np.int64, int]:
     key = hk[0]
     val = hv[0]
     size -= 1
@@ -126,120 +157,209 @@ def _pop(hk, hv, size):
 
 
 @_jit
-def _phases(start, head, rcap, rcost, rev, pi, source, sink, demand, flow, max_phases):
-    """Run up to ``max_phases`` primal-dual phases; returns ``(flow, phases, finished)``."""
+def _dijkstra(
+    start: IntArray,
+    head: IntArray,
+    rcap: IntArray,
+    rcost: IntArray,
+    pi: IntArray,
+    source: int,
+    sink: int,
+    work: _Dijkstra,
+) -> np.int64:
+    """Shortest reduced-cost distances from ``source`` into ``work.dist`` (settled nodes marked
+    in ``work.done``), stopping at ``sink``; returns the sink's distance (``INF`` when cut off)."""
+    dist, done, hk, hv = work
+    for v in range(dist.shape[0]):
+        dist[v] = INF
+        done[v] = 0
+    dist[source] = 0
+    size = _push(hk, hv, 0, np.int64(0), np.int64(source))
+    big_d: np.int64 = np.int64(INF)
+    while size > 0:
+        d, u, size = _pop(hk, hv, size)
+        if done[u]:
+            continue
+        done[u] = 1
+        if u == sink:
+            big_d = d
+            break
+        pu = pi[u]
+        for a in range(start[u], start[u + 1]):
+            if rcap[a] > 0:
+                v = head[a]
+                if done[v]:
+                    continue
+                nd = d + rcost[a] + pu - pi[v]
+                if nd < dist[v]:
+                    dist[v] = nd
+                    size = _push(hk, hv, size, nd, np.int64(v))
+    return big_d
+
+
+@_jit
+def _admissible_path(
+    start: IntArray,
+    head: IntArray,
+    rcap: IntArray,
+    rcost: IntArray,
+    pi: IntArray,
+    source: int,
+    sink: int,
+    sweep: int,
+    work: _Sweep,
+) -> int:
+    """Depth-first search for a ``source -> sink`` path of admissible arcs (residual, zero
+    reduced cost) within the current sweep: its arcs go to ``work.arcs[:depth]`` and ``depth``
+    is returned, or -1 when the sweep has no path left.  Current-arc pointers and dead ends
+    persist for the sweep."""
+    cur, stamp, dead, onstack, stack, arcs = work
+    if stamp[source] != sweep:
+        stamp[source] = sweep
+        cur[source] = start[source]
+    if dead[source] == sweep:
+        return -1
+    depth = 0
+    stack[0] = source
+    onstack[source] = 1
+    while depth >= 0:
+        u = stack[depth]
+        if u == sink:
+            return depth
+        moved = False
+        while cur[u] < start[u + 1]:
+            a = cur[u]
+            v = head[a]
+            if (
+                rcap[a] > 0
+                and dead[v] != sweep
+                and onstack[v] == 0
+                and rcost[a] + pi[u] - pi[v] == 0
+            ):
+                if stamp[v] != sweep:
+                    stamp[v] = sweep
+                    cur[v] = start[v]
+                arcs[depth] = a
+                depth += 1
+                stack[depth] = v
+                onstack[v] = 1
+                moved = True
+                break
+            cur[u] += 1
+        if not moved:
+            dead[u] = sweep
+            onstack[u] = 0
+            depth -= 1
+            if depth >= 0:
+                cur[stack[depth]] += 1
+    return -1
+
+
+@_jit
+def _augment(
+    rcap: IntArray, rev: IntArray, demand: int, flow: int, depth: int, work: _Sweep
+) -> int:
+    """Push the bottleneck (at most ``demand - flow``) along the path in ``work.arcs[:depth]``,
+    clear the path from the stack marks; returns the new flow value."""
+    onstack, stack, arcs = work[3], work[4], work[5]
+    b = demand - flow
+    for i in range(depth):
+        if rcap[arcs[i]] < b:
+            b = rcap[arcs[i]]
+    for i in range(depth):
+        a = arcs[i]
+        rcap[a] -= b
+        rcap[rev[a]] += b
+    for i in range(depth + 1):
+        onstack[stack[i]] = 0
+    return flow + b
+
+
+@_jit
+def _saturate(
+    start: IntArray,
+    head: IntArray,
+    rcap: IntArray,
+    rcost: IntArray,
+    rev: IntArray,
+    pi: IntArray,
+    source: int,
+    sink: int,
+    demand: int,
+    flow: int,
+    sweep: int,
+    work: _Sweep,
+) -> tuple[int, int]:
+    """Saturate the admissible subnetwork by depth-first sweeps; sweeps repeat until one finds
+    no path (reverse arcs opened by a sweep's augmentations are seen by the next one).  Returns
+    ``(flow, sweep)``."""
+    while flow < demand:
+        sweep += 1
+        augmented = False
+        while flow < demand:
+            depth = _admissible_path(start, head, rcap, rcost, pi, source, sink, sweep, work)
+            if depth < 0:
+                break
+            flow = _augment(rcap, rev, demand, flow, depth, work)
+            augmented = True
+        if not augmented:
+            break
+    return flow, sweep
+
+
+@_jit
+def _phases(
+    start: IntArray,
+    head: IntArray,
+    rcap: IntArray,
+    rcost: IntArray,
+    rev: IntArray,
+    pi: IntArray,
+    source: int,
+    sink: int,
+    demand: int,
+    flow: int,
+    max_phases: int,
+) -> tuple[int, int, bool]:
+    """Run up to ``max_phases`` primal-dual phases; returns ``(flow, phases, finished)``.
+
+    A phase: Dijkstra on the reduced costs, the potentials raised by the distances (capped at
+    the sink's), then the admissible subnetwork saturated."""
     n = start.shape[0] - 1
     m = head.shape[0]
-    inf = np.int64(1) << np.int64(60)
-    dist = np.empty(n, np.int64)
-    done = np.zeros(n, np.uint8)
-    hk = np.empty(m + 1, np.int64)
-    hv = np.empty(m + 1, np.int64)
-    cur = np.empty(n, np.int64)
-    stamp = np.zeros(n, np.int64)
-    dead = np.zeros(n, np.int64)
-    onstack = np.zeros(n, np.uint8)
+    dijkstra = (
+        np.empty(n, np.int64),
+        np.zeros(n, np.uint8),
+        np.empty(m + 1, np.int64),
+        np.empty(m + 1, np.int64),
+    )
+    sweeps = (
+        np.empty(n, np.int64),
+        np.zeros(n, np.int64),
+        np.zeros(n, np.int64),
+        np.zeros(n, np.uint8),
+        np.empty(n + 1, np.int64),
+        np.empty(n + 1, np.int64),
+    )
+    dist, done = dijkstra[0], dijkstra[1]
     sweep = 0
-    stack = np.empty(n + 1, np.int64)
-    arcs = np.empty(n + 1, np.int64)
     phases = 0
     while flow < demand and phases < max_phases:
-        for v in range(n):
-            dist[v] = inf
-            done[v] = 0
-        dist[source] = 0
-        size = _push(hk, hv, 0, np.int64(0), np.int64(source))
-        big_d = inf
-        while size > 0:
-            d, u, size = _pop(hk, hv, size)
-            if done[u]:
-                continue
-            done[u] = 1
-            if u == sink:
-                big_d = d
-                break
-            pu = pi[u]
-            for a in range(start[u], start[u + 1]):
-                if rcap[a] > 0:
-                    v = head[a]
-                    if done[v]:
-                        continue
-                    nd = d + rcost[a] + pu - pi[v]
-                    if nd < dist[v]:
-                        dist[v] = nd
-                        size = _push(hk, hv, size, nd, np.int64(v))
-        if big_d == inf:
+        big_d = _dijkstra(start, head, rcap, rcost, pi, source, sink, dijkstra)
+        if big_d == INF:
             return flow, phases, True
         phases += 1
         for v in range(n):
             pi[v] += dist[v] if done[v] else big_d
-        # augment along admissible arcs (residual, zero reduced cost) by depth-first sweeps:
-        # current-arc pointers and dead ends hold for a sweep; sweeps repeat until one finds
-        # no path (reverse arcs opened by a sweep's augmentations are seen by the next one)
-        while flow < demand:
-            sweep += 1
-            augmented = False
-            while flow < demand:
-                if stamp[source] != sweep:
-                    stamp[source] = sweep
-                    cur[source] = start[source]
-                if dead[source] == sweep:
-                    break
-                depth = 0
-                stack[0] = source
-                onstack[source] = 1
-                found = False
-                while depth >= 0:
-                    u = stack[depth]
-                    if u == sink:
-                        found = True
-                        break
-                    moved = False
-                    while cur[u] < start[u + 1]:
-                        a = cur[u]
-                        v = head[a]
-                        if (
-                            rcap[a] > 0
-                            and dead[v] != sweep
-                            and onstack[v] == 0
-                            and rcost[a] + pi[u] - pi[v] == 0
-                        ):
-                            if stamp[v] != sweep:
-                                stamp[v] = sweep
-                                cur[v] = start[v]
-                            arcs[depth] = a
-                            depth += 1
-                            stack[depth] = v
-                            onstack[v] = 1
-                            moved = True
-                            break
-                        cur[u] += 1
-                    if not moved:
-                        dead[u] = sweep
-                        onstack[u] = 0
-                        depth -= 1
-                        if depth >= 0:
-                            cur[stack[depth]] += 1
-                if not found:
-                    break
-                b = demand - flow
-                for i in range(depth):
-                    if rcap[arcs[i]] < b:
-                        b = rcap[arcs[i]]
-                for i in range(depth):
-                    a = arcs[i]
-                    rcap[a] -= b
-                    rcap[rev[a]] += b
-                for i in range(depth + 1):
-                    onstack[stack[i]] = 0
-                flow += b
-                augmented = True
-            if not augmented:
-                break
+        flow, sweep = _saturate(
+            start, head, rcap, rcost, rev, pi, source, sink, demand, flow, sweep, sweeps
+        )
     return flow, phases, flow >= demand
 
 
-def _residual(net: Network):
+def _residual(
+    net: Network,
+) -> tuple[IntArray, IntArray, IntArray, IntArray, IntArray, IntArray]:
     """Residual arcs grouped by tail: ``(start, head, rcap, rcost, rev, position)`` where
     ``position[a]`` is where arc ``a``'s forward residual arc went."""
     m = net.n_arcs
@@ -295,20 +415,21 @@ def min_cost_flow(
 
 
 def max_flow_from(
-    net: Network, source: int, sink: int, initial_flow: np.ndarray, demand: int | None = None
-) -> tuple[int, np.ndarray]:
+    net: Network, source: int, sink: int, initial_flow: IntArray, demand: int | None = None
+) -> tuple[int, IntArray]:
     """A maximum flow (up to ``demand``), augmenting from a feasible ``initial_flow`` (for
     instance a smaller network's flow carried over): ``(value, flow per arc)``.  Costs are
-    ignored."""
+    ignored.  An :class:`InputError` when ``initial_flow`` exceeds a capacity or is not
+    conserved."""
     f = np.asarray(initial_flow, dtype=np.int64)
     cap = np.asarray(net.capacity, dtype=np.int64)
     if f.shape != cap.shape or (f < 0).any() or (f > cap).any():
-        raise ValueError("the initial flow does not fit the capacities")
+        raise InputError("the initial flow does not fit the capacities")
     bal = np.bincount(net.head, f, net.n_nodes) - np.bincount(net.tail, f, net.n_nodes)
     inner = np.ones(net.n_nodes, dtype=bool)
     inner[[source, sink]] = False
     if (bal[inner] != 0).any():
-        raise ValueError("the initial flow is not conserved")
+        raise InputError("the initial flow is not conserved")
     value = int(bal[sink])
     free = Network(
         net.n_nodes, net.tail, net.head, net.capacity, np.zeros(net.n_arcs, dtype=np.int64)
@@ -343,9 +464,9 @@ def check_optimality(net: Network, result: FlowResult) -> bool:
     return bool(forward_ok.all() and backward_ok.all())
 
 
-def max_flow(net: Network, source: int, sink: int) -> tuple[int, np.ndarray]:
+def max_flow(net: Network, source: int, sink: int) -> tuple[int, IntArray]:
     """``(value, flow per arc)`` of a maximum flow (scipy's Dinic).  Arcs must join distinct
-    node pairs (no parallel arcs)."""
+    node pairs (no parallel arcs: an :class:`InputError`)."""
     from scipy.sparse.csgraph import maximum_flow
 
     n = net.n_nodes
@@ -353,7 +474,7 @@ def max_flow(net: Network, source: int, sink: int) -> tuple[int, np.ndarray]:
     head = np.asarray(net.head, dtype=np.int64)
     g = sp.csr_matrix((np.asarray(net.capacity, dtype=np.int32), (tail, head)), shape=(n, n))
     if g.nnz != net.n_arcs:
-        raise ValueError("parallel arcs: max_flow needs one arc per node pair")
+        raise InputError("parallel arcs: max_flow needs one arc per node pair")
     res = maximum_flow(g, int(source), int(sink), method="dinic")
     fl = res.flow.tocsr()
     fl.sort_indices()
