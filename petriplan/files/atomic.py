@@ -43,11 +43,26 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
     """Yield a temporary path in the target's folder; rename it onto ``target`` on success.
 
     The temporary name keeps the target's suffix, so writers that pick a format from the
-    extension (matplotlib's ``savefig``) still do the right thing.  An :class:`OSError` while
-    creating, writing or renaming (a read-only folder, a full disk) becomes an
-    :class:`~petriplan.errors.InputError` (or, for a full disk or an I/O error,
-    :class:`~petriplan.errors.EnvironmentFault`) that names ``target``; the temporary file is
+    extension (matplotlib's ``savefig``) still do the right thing; the temporary file is
     removed whatever happens.
+
+    Parameters
+    ----------
+    target : str or path-like
+        The file to write.
+
+    Yields
+    ------
+    Path
+        The temporary file to write instead.
+
+    Raises
+    ------
+    InputError
+        For an :class:`OSError` while creating, writing or renaming (a read-only folder), or a
+        target that is a folder or not a regular file; names ``target``.
+    EnvironmentFault
+        For a full disk or an I/O error.
     """
     target = Path(target)
     folder = target.parent if str(target.parent) else Path(".")
@@ -76,7 +91,13 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
 
 
 def write_text(target: str | os.PathLike[str], text: str, encoding: str = "utf-8") -> None:
-    """Write ``text`` to ``target`` atomically."""
+    """Write ``text`` to ``target`` atomically (see :func:`atomic_path`).
+
+    Raises
+    ------
+    InputError, EnvironmentFault
+        As :func:`atomic_path`.
+    """
     with atomic_path(target) as tmp, open(tmp, "w", encoding=encoding, newline="\n") as fh:
         fh.write(text)
         fh.flush()

@@ -24,10 +24,15 @@ from __future__ import annotations
 import json
 import os
 import re
-from typing import Any, Literal
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any, Literal, Protocol
 
 from petriplan.errors import InputError
 from petriplan.files.text import read_text
+
+if TYPE_CHECKING:  # yaml is imported only when a YAML document is read
+    from yaml.events import AliasEvent, Event
+    from yaml.nodes import MappingNode, Node
 
 __all__ = [
     "Lines",
@@ -61,14 +66,14 @@ class Lines:
 
     ``get(path)`` falls back to the nearest enclosing field that has a line."""
 
-    def __init__(self, node=None):
+    def __init__(self, node: Node | None = None) -> None:
         self.lines: dict[str, int] = {}
         #: id of each mapping node -> its dotted path (for messages about duplicate keys)
         self.paths: dict[int, str] = {}
         if node is not None:
             self._walk(node, "")
 
-    def _walk(self, node, path: str) -> None:
+    def _walk(self, node: Node, path: str) -> None:
         import yaml
 
         self.lines.setdefault(path, node.start_mark.line + 1)
@@ -101,8 +106,27 @@ def read_document(
     kind: Kind | None = None,
     error: type[InputError] = InputError,
 ) -> tuple[Any, Lines]:
-    """Read and parse a YAML or JSON file (``kind`` default: JSON for a ``.json`` suffix,
-    else YAML); the size is checked before the file is read.  See :func:`load_document`."""
+    """Read and parse a YAML or JSON file; the size is checked before the file is read.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The file.
+    kind : {"yaml", "json"}, optional
+        Default: JSON for a ``.json`` suffix, else YAML.
+    error : type of InputError
+        The class raised for a bad file (say, :class:`~petriplan.errors.ScenarioError`).
+
+    Returns
+    -------
+    (data, Lines)
+        The parsed document and the line of each field (empty for JSON).
+
+    Raises
+    ------
+    InputError
+        (``error``) for a file that cannot be read or breaks a bound of :func:`load_document`.
+    """
     source = str(path)
     try:
         size = os.stat(path).st_size
@@ -121,15 +145,35 @@ def load_document(
 ) -> tuple[Any, Lines]:
     """Parse ``text`` (YAML or JSON) within the bounds of the module docstring.
 
-    Returns ``(data, lines)``; ``lines`` is empty for JSON.  Raises ``error`` (an
-    :class:`InputError` class) naming ``source``, the line when known, and the problem."""
+    Parameters
+    ----------
+    text : str
+        The document.
+    source : str
+        What to call it in messages (a file name, ``"<string>"``).
+    kind : {"yaml", "json"}
+        Its format.
+    error : type of InputError
+        The class raised for a bad document.
+
+    Returns
+    -------
+    (data, Lines)
+        The parsed document and the line of each field (empty for JSON).
+
+    Raises
+    ------
+    InputError
+        (``error``) naming ``source``, the line when known, and the problem; an unknown
+        ``kind`` is an :class:`InputError` too.
+    """
     if len(text) > MAX_DOCUMENT_BYTES:
         raise error(_too_big(len(text)), source=source)
     if kind == "json":
         return _load_json(text, source, error), Lines()
     if kind == "yaml":
         return _load_yaml(text, source, error)
-    raise ValueError(f"unknown document kind {kind!r}")
+    raise InputError(f"unknown document kind {kind!r} (choose yaml or json)", field="kind")
 
 
 _LONG_INT = "a number has more than 4,300 digits (Python's limit for whole numbers)"
@@ -150,7 +194,120 @@ def _too_deep() -> str:
 # YAML
 
 
-def _loader_class():
+class _Bounds:
+    """The limits a YAML loader enforces while it composes and constructs one document: depth,
+    aliases (count, recursion, nodes they stand for) and duplicate keys."""
+
+    def __init__(self, source: str, error: type[InputError]) -> None:
+        self.source = source
+        self.error = error
+        self.depth = 0
+        self.n_aliases = 0
+        self.alias_nodes = 0
+        self.open_anchors: set[str] = set()
+        self.measured: dict[int, tuple[int, int]] = {}
+        #: id of each mapping node -> its dotted path (set once the document is composed)
+        self.mapping_paths: dict[int, str] = {}
+
+    def fail(self, message: str, mark: Any) -> InputError:  # mark: a yaml Mark or None
+        return self.error(message, source=self.source, line=mark.line + 1 if mark else None)
+
+    def check_alias(self, event: AliasEvent, target: Node | None) -> None:
+        """Count the alias ``event`` (standing for ``target``) against the limits."""
+        self.n_aliases += 1
+        if self.n_aliases > MAX_ALIASES:
+            raise self.fail(f"more than {MAX_ALIASES} aliases (*name): the limit", event.start_mark)
+        if event.anchor in self.open_anchors:
+            raise self.fail(
+                f"the alias *{event.anchor} is inside its own anchor &{event.anchor} "
+                "(a recursive document)",
+                event.start_mark,
+            )
+        if target is None:
+            return
+        size, height = self.measure(target)
+        self.alias_nodes += size
+        if self.alias_nodes > MAX_ALIAS_NODES:
+            raise self.fail(
+                f"the aliases stand for more than {MAX_ALIAS_NODES:,} nodes in all "
+                "(the limit; an alias repeats its anchor's whole content)",
+                event.start_mark,
+            )
+        if self.depth + height > MAX_DEPTH:
+            raise self.fail(_too_deep(), event.start_mark)
+
+    def enter(self, event: Event) -> str | None:
+        """One level deeper, for the node that ``event`` starts; returns its anchor, if any."""
+        self.depth += 1
+        if self.depth > MAX_DEPTH:
+            raise self.fail(_too_deep(), event.start_mark)
+        anchor: str | None = getattr(event, "anchor", None)
+        if anchor is not None:
+            self.open_anchors.add(anchor)
+        return anchor
+
+    def leave(self, anchor: str | None) -> None:
+        """Back from the node :meth:`enter` entered."""
+        self.depth -= 1
+        if anchor is not None:
+            self.open_anchors.discard(anchor)
+
+    def measure(self, node: Node) -> tuple[int, int]:
+        """(number of nodes, height) of the tree below ``node``, aliases expanded."""
+        import yaml
+
+        got = self.measured.get(id(node))
+        if got is not None:
+            return got
+        if isinstance(node, yaml.MappingNode):
+            parts = [self.measure(x) for kv in node.value for x in kv]
+        elif isinstance(node, yaml.SequenceNode):
+            parts = [self.measure(x) for x in node.value]
+        else:
+            parts = []
+        got = (1 + sum(p[0] for p in parts), 1 + max((p[1] for p in parts), default=0))
+        self.measured[id(node)] = got
+        return got
+
+    def check_duplicate_keys(self, node: MappingNode, construct: Callable[[Node], Any]) -> None:
+        """Refuse a key that appears twice in the mapping ``node`` (``construct`` builds a key)."""
+        seen: dict[Any, Any] = {}
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue
+            key = construct(key_node)
+            try:
+                first = seen.get(key)
+            except TypeError:  # unhashable: PyYAML reports it
+                continue
+            if first is not None:
+                path = self.mapping_paths.get(id(node), "")
+                where = f"{path}.{key}" if path else str(key)
+                a, b = first.start_mark.line + 1, key_node.start_mark.line + 1
+                raise self.error(
+                    f"duplicate key '{key}' (lines {a} and {b}): a key may appear only "
+                    "once in a mapping",
+                    source=self.source,
+                    field=where,
+                    line=b,
+                )
+            seen[key] = key_node
+
+
+class _Loader(Protocol):
+    """What :func:`_load_yaml` uses of the loader :func:`_loader_class` makes."""
+
+    bounds: _Bounds
+
+    def get_single_node(self) -> Node | None: ...
+
+    def construct_document(self, node: Node) -> Any: ...
+
+    def dispose(self) -> None: ...
+
+
+def _loader_class() -> Callable[[str, str, type[InputError]], _Loader]:
+    """PyYAML's safe loader with the :class:`_Bounds` (a function: yaml is imported late)."""
     import yaml
     from yaml.events import AliasEvent
 
@@ -159,102 +316,31 @@ def _loader_class():
 
         def __init__(self, text: str, source: str, error: type[InputError]):
             super().__init__(text)
-            self.source = source
-            self.error = error
-            self.depth = 0
-            self.n_aliases = 0
-            self.alias_nodes = 0
-            self.open_anchors: set[str] = set()
-            self.measured: dict[int, tuple[int, int]] = {}
-            self.mapping_paths: dict[int, str] = {}
+            self.bounds = _Bounds(source, error)
 
-        def fail(self, message: str, mark) -> InputError:
-            return self.error(message, source=self.source, line=mark.line + 1 if mark else None)
-
-        def compose_node(self, parent, index):
-            event = self.peek_event()
+        def compose_node(self, parent: Node | None, index: int) -> Node | None:
+            peek: Callable[[], Any] = self.peek_event  # untyped in the yaml stubs
+            event = peek()
             if isinstance(event, AliasEvent):
-                self.n_aliases += 1
-                if self.n_aliases > MAX_ALIASES:
-                    raise self.fail(
-                        f"more than {MAX_ALIASES} aliases (*name): the limit", event.start_mark
-                    )
-                if event.anchor in self.open_anchors:
-                    raise self.fail(
-                        f"the alias *{event.anchor} is inside its own anchor &{event.anchor} "
-                        "(a recursive document)",
-                        event.start_mark,
-                    )
-                target = self.anchors.get(event.anchor)
-                if target is not None:
-                    size, height = self.measure(target)
-                    self.alias_nodes += size
-                    if self.alias_nodes > MAX_ALIAS_NODES:
-                        raise self.fail(
-                            f"the aliases stand for more than {MAX_ALIAS_NODES:,} nodes in all "
-                            "(the limit; an alias repeats its anchor's whole content)",
-                            event.start_mark,
-                        )
-                    if self.depth + height > MAX_DEPTH:
-                        raise self.fail(_too_deep(), event.start_mark)
+                self.bounds.check_alias(event, self.anchors.get(event.anchor))
                 return super().compose_node(parent, index)
-            self.depth += 1
-            if self.depth > MAX_DEPTH:
-                raise self.fail(_too_deep(), event.start_mark)
-            anchor = getattr(event, "anchor", None)
-            if anchor is not None:
-                self.open_anchors.add(anchor)
+            anchor = self.bounds.enter(event)
             try:
                 return super().compose_node(parent, index)
             finally:
-                self.depth -= 1
-                if anchor is not None:
-                    self.open_anchors.discard(anchor)
+                self.bounds.leave(anchor)
 
-        def measure(self, node) -> tuple[int, int]:
-            """(number of nodes, height) of the tree below ``node``, aliases expanded."""
-            got = self.measured.get(id(node))
-            if got is not None:
-                return got
+        def construct_mapping(self, node: MappingNode, deep: bool = False) -> dict[Any, Any]:
             if isinstance(node, yaml.MappingNode):
-                parts = [self.measure(x) for kv in node.value for x in kv]
-            elif isinstance(node, yaml.SequenceNode):
-                parts = [self.measure(x) for x in node.value]
-            else:
-                parts = []
-            got = (1 + sum(p[0] for p in parts), 1 + max((p[1] for p in parts), default=0))
-            self.measured[id(node)] = got
-            return got
-
-        def construct_mapping(self, node, deep=False):
-            if isinstance(node, yaml.MappingNode):
-                seen: dict[Any, Any] = {}
-                for key_node, _ in node.value:
-                    if key_node.tag == "tag:yaml.org,2002:merge":
-                        continue
-                    key = self.construct_object(key_node, deep=True)
-                    try:
-                        first = seen.get(key)
-                    except TypeError:  # unhashable: PyYAML reports it
-                        continue
-                    if first is not None:
-                        path = self.mapping_paths.get(id(node), "")
-                        where = f"{path}.{key}" if path else str(key)
-                        a, b = first.start_mark.line + 1, key_node.start_mark.line + 1
-                        raise self.error(
-                            f"duplicate key '{key}' (lines {a} and {b}): a key may appear only "
-                            "once in a mapping",
-                            source=self.source,
-                            field=where,
-                            line=b,
-                        )
-                    seen[key] = key_node
+                self.bounds.check_duplicate_keys(
+                    node, lambda key: self.construct_object(key, deep=True)
+                )
             return super().construct_mapping(node, deep=deep)
 
     return BoundedLoader
 
 
-_LOADER = None
+_LOADER: Callable[[str, str, type[InputError]], _Loader] | None = None
 
 
 def _load_yaml(text: str, source: str, error: type[InputError]) -> tuple[Any, Lines]:
@@ -270,7 +356,7 @@ def _load_yaml(text: str, source: str, error: type[InputError]) -> tuple[Any, Li
         if node is None:
             raise error("the file is empty", source=source)
         lines = Lines(node)
-        loader.mapping_paths = lines.paths
+        loader.bounds.mapping_paths = lines.paths
         data = loader.construct_document(node)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark

@@ -17,9 +17,25 @@ def read_text(
     encoding: str = "utf-8",
     field: str | None = None,
 ) -> str:
-    """The text of ``path``; raises ``error`` (an :class:`InputError` class) naming the file:
-    "file not found", "is a folder, not a file", "not a <encoding> text file (byte N is not
-    <encoding>: reason)" or "cannot read the file: why"."""
+    """The whole text of ``path``.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The file.
+    error : type of InputError
+        The class raised when the file cannot be read.
+    encoding : str
+        Its encoding.
+    field : str, optional
+        The field of the error (the option that named the file).
+
+    Raises
+    ------
+    InputError
+        (``error``) naming the file: "file not found", "is a folder, not a file", "not a text
+        file in <encoding> (byte N is not <encoding>: reason)" or "cannot read the file: why".
+    """
     source = str(path)
     try:
         return Path(path).read_text(encoding=encoding)
