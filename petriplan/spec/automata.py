@@ -28,12 +28,13 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import breadth_first_order, connected_components
 
-from petriplan.errors import SpecError
+from petriplan.errors import InputError, InternalError, SpecError
 
 __all__ = [
     "Guard",
@@ -57,6 +58,8 @@ MAX_CUBES = 4096
 MAX_TABLE_PROPS = 16
 
 Cube = tuple[int, int]  # (pos mask, neg mask)
+#: a Boolean expression tree over proposition indices (see :func:`expr_dnf`)
+BoolExpr = tuple[Any, ...]
 
 
 @dataclass(frozen=True)
@@ -155,10 +158,10 @@ class Automaton:
 
     def __post_init__(self) -> None:
         if not 0 <= self.initial < self.n_states:
-            raise ValueError("the initial state is not a state")
+            raise InputError("the initial state is not a state")
         for e in self.edges:
             if not (0 <= e.src < self.n_states and 0 <= e.dst < self.n_states):
-                raise ValueError(f"edge {e.src} -> {e.dst} leaves the states")
+                raise InputError(f"edge {e.src} -> {e.dst} leaves the states")
 
     @property
     def n_edges(self) -> int:
@@ -213,7 +216,7 @@ class Automaton:
         ones, in any order): guards are re-indexed."""
         missing = set(self.propositions) - set(names)
         if missing:
-            raise ValueError(f"propositions {sorted(missing)} are not in the new list")
+            raise InputError(f"propositions {sorted(missing)} are not in the new list")
         where = [list(names).index(p) for p in self.propositions]
 
         def remap(mask: int) -> int:
@@ -292,7 +295,7 @@ def _lasso_states(adj: np.ndarray, accepting: np.ndarray) -> np.ndarray:
         star = _closure(adj)
         plus = (adj.astype(np.int32) @ star.astype(np.int32)) > 0
         good = accepting & np.diag(plus)
-        return star[:, good].any(axis=1)
+        return np.asarray(star[:, good].any(axis=1), dtype=bool)
     g = sp.csr_matrix(adj.astype(np.int8))
     n, comp = connected_components(g, directed=True, connection="strong")
     size = np.bincount(comp, minlength=n)
@@ -309,7 +312,7 @@ def _lasso_states(adj: np.ndarray, accepting: np.ndarray) -> np.ndarray:
         new = rev[frontier].any(axis=0) & ~reach
         reach |= new
         frontier = new
-    return reach[:S]
+    return np.asarray(reach[:S], dtype=bool)
 
 
 def stay_states(aut: Automaton, letter: int) -> np.ndarray:
@@ -323,7 +326,7 @@ def accepts_lasso(aut: Automaton, prefix: Sequence[int], cycle: Sequence[int] = 
     prefix, cycle = list(prefix), list(cycle)
     if not cycle:
         if not prefix:
-            raise ValueError("an empty word")
+            raise InputError("an empty word: give `prefix` or `cycle` a letter")
         cycle = [prefix.pop()]
     word = prefix + cycle
     n, loop = len(word), len(prefix)
@@ -389,7 +392,7 @@ def stay_guards(aut: Automaton, care: np.ndarray | None = None) -> tuple[Guard, 
     if G > MAX_TABLE_PROPS:
         raise SpecError(
             f"the automaton has {G} propositions; planning with the Petri net supports at most "
-            f"{MAX_TABLE_PROPS} (use --planner product, or name fewer regions)"
+            f'{MAX_TABLE_PROPS} (use `planner` "product", or name fewer regions)'
         )
     letters = np.arange(1 << G, dtype=np.int64)
     if care is None:
@@ -413,11 +416,11 @@ def stay_guards(aut: Automaton, care: np.ndarray | None = None) -> tuple[Guard, 
 # Boolean expressions -> DNF (for HOA labels and regular-expression predicates)
 
 
-def expr_dnf(expr, source: str | None = None) -> tuple[Cube, ...]:
+def expr_dnf(expr: BoolExpr, source: str | None = None) -> tuple[Cube, ...]:
     """DNF of a small Boolean expression tree: ``("var", g)``, ``("const", bool)``,
     ``("not", e)``, ``("and", e1, e2, ...)``, ``("or", e1, ...)``."""
 
-    def rec(e, neg: bool) -> list[Cube]:
+    def rec(e: BoolExpr, neg: bool) -> list[Cube]:
         op = e[0]
         if op == "const":
             return [(0, 0)] if e[1] != neg else []
@@ -453,10 +456,10 @@ def expr_dnf(expr, source: str | None = None) -> tuple[Cube, ...]:
 # Spot -> Automaton
 
 
-def _spot_guard(f, index: dict[str, int]) -> tuple[Cube, ...]:
+def _spot_guard(f: Any, index: dict[str, int]) -> tuple[Cube, ...]:
     import spot
 
-    def expr(g):
+    def expr(g: Any) -> BoolExpr:
         k = g.kind()
         if k == spot.op_tt:
             return ("const", True)
@@ -470,13 +473,19 @@ def _spot_guard(f, index: dict[str, int]) -> tuple[Cube, ...]:
             return ("and", *[expr(c) for c in g])
         if k == spot.op_Or:
             return ("or", *[expr(c) for c in g])
-        raise ValueError(f"unexpected guard operator {g.kindstr()}")  # pragma: no cover
+        raise InternalError(f"unexpected guard operator {g.kindstr()}")  # pragma: no cover
 
     return expr_dnf(expr(f))
 
 
 def from_spot(
-    aut, props: Sequence[str], *, kind: str, source: str, stutter_invariant: bool, cosafe: bool
+    aut: Any,
+    props: Sequence[str],
+    *,
+    kind: str,
+    source: str,
+    stutter_invariant: bool,
+    cosafe: bool,
 ) -> Automaton:
     """Convert a state-based Büchi automaton of Spot (``spot.translate(..., 'BA', 'sbacc')``)."""
     import spot

@@ -147,13 +147,19 @@ def _tokenize(text: str, source: str | None, field: str | None) -> list[_Tok]:
         if kind == "op":
             append(_Tok(value, value, m.start() + 1))
         else:
-            append(_Tok(_KINDS.get(kind, "name"), value, m.start() + 1))
+            append(_Tok(_KINDS.get(kind or "", "name"), value, m.start() + 1))
     toks.append(_Tok("end", "", len(text) + 1))
     return toks
 
 
 class _Parser:
-    def __init__(self, text: str, regions: frozenset[str] | None, source, field):
+    def __init__(
+        self,
+        text: str,
+        regions: frozenset[str] | None,
+        source: str | None,
+        field: str | None,
+    ) -> None:
         self.text = text
         self.regions = regions
         self.source = source

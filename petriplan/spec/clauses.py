@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from petriplan.errors import InternalError
 from petriplan.spec.boolean import (
     And,
     Const,
@@ -76,7 +77,7 @@ def simplify(f: Formula) -> Formula:
                     return Const(absorbing)
                 continue
             if type(s) is type(f):
-                out.extend(s.args)  # type: ignore[attr-defined]
+                out.extend(s.args)
             else:
                 out.append(s)
         deduped = tuple(dict.fromkeys(out))
@@ -156,8 +157,8 @@ def to_clauses(f: Formula) -> ClauseForm:
 
     clauses: list[tuple[int, ...]] = []
     seen: set[tuple[int, ...]] = set()
-    for c in top + encoder.definitions:
-        lits = tuple(dict.fromkeys(c))
+    for clause in top + encoder.definitions:
+        lits = tuple(dict.fromkeys(clause))
         if any(-lit in lits for lit in lits):
             continue  # tautology
         key = tuple(sorted(lits))
@@ -221,13 +222,13 @@ class _Encoder:
             a_pos, a_neg = self.literal(f.left, +1), self.literal(f.left, -1)
             b_pos, b_neg = self.literal(f.right, +1), self.literal(f.right, -1)
             if a_pos != a_neg or b_pos != b_neg:  # pragma: no cover - same aux by construction
-                raise AssertionError("auxiliary literal differs by polarity")
-            a, b = a_pos, b_pos
+                raise InternalError("auxiliary literal differs by polarity")
+            la, lb = a_pos, b_pos
             if polarity > 0:  # z -> (a <-> b)
-                emit((-z, -a, b))
-                emit((-z, a, -b))
+                emit((-z, -la, lb))
+                emit((-z, la, -lb))
             else:  # (a <-> b) -> z
-                emit((z, a, b))
-                emit((z, -a, -b))
+                emit((z, la, lb))
+                emit((z, -la, -lb))
         else:  # pragma: no cover - NNF has no other node kinds here
-            raise TypeError(f"unexpected node in NNF: {f!r}")
+            raise InternalError(f"unexpected node in NNF: {f!r}")

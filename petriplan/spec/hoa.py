@@ -15,10 +15,20 @@ Both are also importable from :mod:`petriplan.spec.automata`.
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from typing import NamedTuple
 
-from petriplan.errors import SpecError
-from petriplan.spec.automata import Automaton, Edge, Guard, bits, expr_dnf, trim
+from petriplan.errors import InternalError, SpecError
+from petriplan.spec.automata import (
+    Automaton,
+    BoolExpr,
+    Cube,
+    Edge,
+    Guard,
+    bits,
+    expr_dnf,
+    trim,
+)
 from petriplan.spec.measure import TreeMeasure
 
 __all__ = ["read_hoa", "to_hoa", "MAX_LABEL_DEPTH", "MAX_LABEL_NODES"]
@@ -46,6 +56,12 @@ class _HTok(NamedTuple):
     line: int
 
 
+#: label aliases (``@name``) -> their expression
+Aliases = dict[str, BoolExpr]
+#: an edge ready for degeneralisation: (src, dst, cubes, acceptance marks)
+_MarkedEdge = tuple[int, int, tuple[Cube, ...], set[int]]
+
+
 def _hoa_tokens(text: str, source: str) -> list[_HTok]:
     out: list[_HTok] = []
     pos = 0
@@ -63,8 +79,10 @@ def _hoa_tokens(text: str, source: str) -> list[_HTok]:
                 source=source,
                 line=line,
             )
-        line += text[pos : m.start(m.lastgroup)].count("\n")
         kind = m.lastgroup
+        if kind is None:  # every alternative of the token pattern is a named group
+            raise InternalError(f"an HOA token without a kind at line {line}")
+        line += text[pos : m.start(kind)].count("\n")
         tok = m.group(kind)
         if kind != "comment":
             out.append(_HTok(kind, tok, line))
@@ -90,6 +108,16 @@ class _HoaParser:
     def peek(self) -> _HTok | None:
         return self.toks[self.i] if self.i < len(self.toks) else None
 
+    def at(self, text: str) -> bool:
+        """Is the next token ``text``?  (False at the end.)"""
+        t = self.peek()
+        return t is not None and t.text == text
+
+    def at_kind(self, *kinds: str) -> bool:
+        """Is the next token of one of ``kinds``?  (False at the end.)"""
+        t = self.peek()
+        return t is not None and t.kind in kinds
+
     def next(self) -> _HTok:
         t = self.peek()
         if t is None:
@@ -107,7 +135,7 @@ class _HoaParser:
     # label expressions: or := and ("|" and)*; and := not ("&" not)*; not := "!" not | atom.
     # Bounded: MAX_LABEL_DEPTH brackets and tree levels, MAX_LABEL_NODES nodes in all labels
     # together (aliases expanded: an alias may use earlier aliases, doubling each time).
-    def mk(self, tok: _HTok, node: tuple, children) -> tuple:
+    def mk(self, tok: _HTok | None, node: BoolExpr, children: Iterable[object]) -> BoolExpr:
         height, size = self.measure.add(node, children)
         if height > MAX_LABEL_DEPTH:
             raise self.error(f"a label nests more than {MAX_LABEL_DEPTH} levels deep", tok)
@@ -118,7 +146,7 @@ class _HoaParser:
             )
         return node
 
-    def label(self, aliases: dict, n_ap: int):
+    def label(self, aliases: Aliases, n_ap: int) -> BoolExpr:
         t = self.next()
         if t.text != "[":
             raise self.error(f"expected '[' to open a label, found {t.text!r}", t)
@@ -137,25 +165,25 @@ class _HoaParser:
                 )
         return e
 
-    def _or(self, aliases, n_ap):
+    def _or(self, aliases: Aliases, n_ap: int) -> BoolExpr:
         tok = self.peek()
         args = [self._and(aliases, n_ap)]
-        while self.peek() is not None and self.peek().text == "|":
+        while self.at("|"):
             self.next()
             args.append(self._and(aliases, n_ap))
         return args[0] if len(args) == 1 else self.mk(tok, ("or", *args), args)
 
-    def _and(self, aliases, n_ap):
+    def _and(self, aliases: Aliases, n_ap: int) -> BoolExpr:
         tok = self.peek()
         args = [self._not(aliases, n_ap)]
-        while self.peek() is not None and self.peek().text == "&":
+        while self.at("&"):
             self.next()
             args.append(self._not(aliases, n_ap))
         return args[0] if len(args) == 1 else self.mk(tok, ("and", *args), args)
 
-    def _not(self, aliases, n_ap):
-        nots = []
-        while self.peek() is not None and self.peek().text == "!":
+    def _not(self, aliases: Aliases, n_ap: int) -> BoolExpr:
+        nots: list[_HTok] = []
+        while self.at("!"):
             nots.append(self.next())
             if len(nots) >= MAX_LABEL_DEPTH:
                 raise self.error(f"a label nests more than {MAX_LABEL_DEPTH} levels deep")
@@ -164,7 +192,7 @@ class _HoaParser:
             e = self.mk(nots.pop(), ("not", e), (e,))
         return e
 
-    def _atom(self, aliases, n_ap):
+    def _atom(self, aliases: Aliases, n_ap: int) -> BoolExpr:
         t = self.next()
         if t.text == "(":
             self.parens += 1
@@ -193,7 +221,7 @@ class _HoaParser:
 
     def marks(self) -> set[int]:
         out: set[int] = set()
-        if self.peek() is not None and self.peek().text == "{":
+        if self.at("{"):
             self.next()
             while True:
                 t = self.next()
@@ -226,20 +254,23 @@ def _parse_acceptance(tokens: list[_HTok], n_sets: int, p: _HoaParser) -> int | 
     )
 
 
-def read_hoa(text: str, *, source: str = "<hoa>") -> Automaton:
-    """Read one automaton in the HOA format (v1): Büchi or generalised Büchi acceptance with
-    marks on states or on edges, labels on edges (``[0 & !1]``) or on states, aliases, several
-    start states.  Generalised and edge-based acceptance is turned into a state-based Büchi
-    automaton (degeneralisation).  Raises :class:`SpecError` naming the line of a problem."""
-    p = _HoaParser(text, source)
+class _Headers(NamedTuple):
+    """What the header of an HOA automaton declares."""
+
+    items: dict[str, list[_HTok]]
+    aliases: Aliases
+    starts: list[int]
+    ap: list[str]
+    n_states: int | None
+
+
+def _read_headers(p: _HoaParser, source: str) -> _Headers:
+    """The header items up to ``--BODY--`` (aliases parsed, start states collected)."""
     headers: dict[str, list[_HTok]] = {}
-    aliases: dict[str, tuple] = {}
+    aliases: Aliases = {}
     starts: list[int] = []
     ap: list[str] = []
     n_states = None
-    first = p.peek()
-    if first is None or first.text != "HOA:":
-        raise p.error("not an HOA automaton (it must begin with 'HOA: v1')", first)
     while True:
         t = p.next()
         if t.kind == "body" and t.text == "--BODY--":
@@ -248,7 +279,7 @@ def read_hoa(text: str, *, source: str = "<hoa>") -> Automaton:
             raise p.error(f"expected a header item or --BODY--, found {t.text!r}", t)
         name = t.text[:-1]
         vals: list[_HTok] = []
-        while p.peek() is not None and p.peek().kind not in ("header", "body"):
+        while p.peek() is not None and not p.at_kind("header", "body"):
             vals.append(p.next())
         if name == "Start":
             if any(v.text == "&" for v in vals):
@@ -270,13 +301,23 @@ def read_hoa(text: str, *, source: str = "<hoa>") -> Automaton:
             sub.toks = [_HTok("punct", "[", t.line), *vals[1:], _HTok("punct", "]", t.line)]
             aliases[vals[0].text] = sub.label(aliases, len(ap) if ap else 10**9)
         headers[name] = vals
-    if "Acceptance" not in headers:
-        raise p.error("missing 'Acceptance:' header", first)
-    acc_vals = headers["Acceptance"]
-    n_sets = int(acc_vals[0].text) if acc_vals and acc_vals[0].kind == "int" else 0
-    k_sets = _parse_acceptance(acc_vals[1:], n_sets, p)
-    # body
-    state_edges: dict[int, list[tuple[tuple, int, set[int]]]] = {}
+    return _Headers(headers, aliases, starts, ap, n_states)
+
+
+#: an edge as read: (label, destination, acceptance marks)
+_RawEdge = tuple[BoolExpr, int, set[int]]
+
+
+class _Body(NamedTuple):
+    """The states of an HOA body: each one's edges and acceptance marks."""
+
+    edges: dict[int, list[_RawEdge]]
+    marks: dict[int, set[int]]
+
+
+def _read_body(p: _HoaParser, aliases: Aliases, n_ap: int) -> _Body:
+    """The states and edges from ``--BODY--`` to ``--END--``."""
+    state_edges: dict[int, list[_RawEdge]] = {}
     state_marks: dict[int, set[int]] = {}
     while True:
         t = p.next()
@@ -287,27 +328,35 @@ def read_hoa(text: str, *, source: str = "<hoa>") -> Automaton:
         if t.text != "State:":
             raise p.error(f"expected 'State:' or --END--, found {t.text!r}", t)
         slabel = None
-        if p.peek() is not None and p.peek().text == "[":
-            slabel = p.label(aliases, len(ap))
+        if p.at("["):
+            slabel = p.label(aliases, n_ap)
         s = p.expect_int("a state number")
-        if p.peek() is not None and p.peek().kind == "string":
+        if p.at_kind("string"):
             p.next()
         state_marks[s] = p.marks()
         lst = state_edges.setdefault(s, [])
-        while p.peek() is not None and p.peek().text not in ("State:",) and p.peek().kind != "body":
+        while p.peek() is not None and not p.at("State:") and not p.at_kind("body"):
             lab = slabel
-            if p.peek().text == "[":
+            if p.at("["):
                 if slabel is not None:
                     raise p.error("labels on both a state and its edges")
-                lab = p.label(aliases, len(ap))
+                lab = p.label(aliases, n_ap)
             elif slabel is None:
                 raise p.error("implicit (unlabelled) edges are not supported; label every edge")
+            if lab is None:  # one of the two branches above set it
+                raise InternalError("an HOA edge without a label")
             dst = p.expect_int("a destination state")
-            if p.peek() is not None and p.peek().text == "&":
+            if p.at("&"):
                 raise p.error("alternating automata (universal edges) are not supported")
             lst.append((lab, dst, p.marks()))
-    n = n_states if n_states is not None else (max(list(state_edges) + [-1]) + 1)
-    for s, edges in state_edges.items():
+    return _Body(state_edges, state_marks)
+
+
+def _count_states(n_states: int | None, body: _Body, starts: list[int], source: str) -> int:
+    """The number of states (declared, or one more than the largest used), checked against
+    every state, edge and start state."""
+    n = n_states if n_states is not None else (max([*body.edges, -1]) + 1)
+    for s, edges in body.edges.items():
         if s >= n:
             raise SpecError(f"state {s} is beyond 'States: {n}'", source=source)
         for _, d, _ in edges:
@@ -320,21 +369,75 @@ def read_hoa(text: str, *, source: str = "<hoa>") -> Automaton:
     for s0 in starts:
         if s0 >= n:
             raise SpecError(f"start state {s0} is beyond 'States: {n}'", source=source)
-    raw = []  # (src, dst, cubes, marks)
-    dnf: dict[int, tuple] = {}  # a label shared by several edges (an alias) is expanded once
-    for s, edges in state_edges.items():
+    return n
+
+
+def _marked_edges(body: _Body, source: str) -> list[_MarkedEdge]:
+    """``(src, dst, cubes, marks)`` of every satisfiable edge, with its state's marks."""
+    raw: list[_MarkedEdge] = []
+    dnf: dict[int, tuple[Cube, ...]] = {}  # a label shared by edges (an alias) is expanded once
+    for s, edges in body.edges.items():
         for lab, d, marks in edges:
             cubes = dnf.get(id(lab))
             if cubes is None:
                 cubes = dnf[id(lab)] = expr_dnf(lab, source)
             if cubes:
-                raw.append((s, d, cubes, marks | state_marks.get(s, set())))
-    props = tuple(ap)
-    stutter = "stutter-invariant" in {v.text for v in headers.get("properties", [])}
-    return _build_buchi(n, starts, raw, k_sets, state_marks, props, source, stutter)
+                raw.append((s, d, cubes, marks | body.marks.get(s, set())))
+    return raw
 
 
-def _build_buchi(n, starts, raw, k_sets, state_marks, props, source, stutter) -> Automaton:
+def read_hoa(text: str, *, source: str = "<hoa>") -> Automaton:
+    """Read one automaton in the HOA format (v1).
+
+    Büchi or generalised Büchi acceptance with marks on states or on edges, labels on edges
+    (``[0 & !1]``) or on states, aliases, several start states.  Generalised and edge-based
+    acceptance is turned into a state-based Büchi automaton (degeneralisation).
+
+    Parameters
+    ----------
+    text : str
+        The automaton.
+    source : str
+        What to call it in messages (a file name).
+
+    Returns
+    -------
+    Automaton
+        A state-based Büchi automaton over the ``AP:`` names, trimmed.
+
+    Raises
+    ------
+    SpecError
+        Naming the line of a problem (syntax, an unsupported feature, a state out of range).
+    """
+    p = _HoaParser(text, source)
+    first = p.peek()
+    if first is None or first.text != "HOA:":
+        raise p.error("not an HOA automaton (it must begin with 'HOA: v1')", first)
+    head = _read_headers(p, source)
+    if "Acceptance" not in head.items:
+        raise p.error("missing 'Acceptance:' header", first)
+    acc_vals = head.items["Acceptance"]
+    n_sets = int(acc_vals[0].text) if acc_vals and acc_vals[0].kind == "int" else 0
+    k_sets = _parse_acceptance(acc_vals[1:], n_sets, p)
+    body = _read_body(p, head.aliases, len(head.ap))
+    n = _count_states(head.n_states, body, head.starts, source)
+    raw = _marked_edges(body, source)
+    props = tuple(head.ap)
+    stutter = "stutter-invariant" in {v.text for v in head.items.get("properties", [])}
+    return _build_buchi(n, head.starts, raw, k_sets, body.marks, props, source, stutter)
+
+
+def _build_buchi(
+    n: int,
+    starts: list[int],
+    raw: list[_MarkedEdge],
+    k_sets: int | None,
+    state_marks: dict[int, set[int]],
+    props: tuple[str, ...],
+    source: str,
+    stutter: bool,
+) -> Automaton:
     """State-based Büchi automaton from edges with acceptance marks (degeneralising)."""
     state_based = k_sets == 1 and all(not (m - state_marks.get(s, set())) for s, _, _, m in raw)
     if k_sets is None or state_based:
@@ -349,7 +452,7 @@ def _build_buchi(n, starts, raw, k_sets, state_marks, props, source, stutter) ->
         # (state, level) for level 0..k; level k is accepting and resets
         k = k_sets
 
-        def nid(s, j):
+        def nid(s: int, j: int) -> int:
             return s * (k + 1) + j
 
         edges = []

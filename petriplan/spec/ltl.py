@@ -23,11 +23,12 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
-from petriplan.errors import OptionalDependencyError, SpecError
-from petriplan.spec.automata import suggest
+from petriplan.errors import InputError, InternalError, OptionalDependencyError, SpecError
+from petriplan.spec.automata import Automaton, suggest
 
 __all__ = [
     "Ltl",
@@ -97,7 +98,7 @@ class LtlFormula:
         return self.normalized or self.text
 
 
-def require_spot():
+def require_spot() -> Any:
     """Import Spot, or raise :class:`OptionalDependencyError` saying how to install it."""
     try:
         import spot  # noqa: F401
@@ -126,7 +127,11 @@ def _spot_error(text: str, message: str, source: str | None, fld: str | None) ->
     )
 
 
-def _convert(f, spot) -> Ltl:
+class _UnsupportedOperator(Exception):
+    """A Spot operator that has no :class:`Ltl` node (never raised for an LTL formula)."""
+
+
+def _convert(f: Any, spot: Any) -> Ltl:
     k = f.kind()
     if k == spot.op_tt:
         return Ltl("true")
@@ -151,12 +156,12 @@ def _convert(f, spot) -> Ltl:
     }
     op = simple.get(k)
     if op is None:
-        raise ValueError(f.kindstr())
+        raise _UnsupportedOperator(f.kindstr())
     return Ltl(op, tuple(_convert(c, spot) for c in f))
 
 
 def _walk_aps(t: Ltl, out: list[str]) -> None:
-    if t.op == "ap" and t.name not in out:
+    if t.op == "ap" and t.name is not None and t.name not in out:
         out.append(t.name)
     for a in t.args:
         _walk_aps(a, out)
@@ -178,7 +183,7 @@ def needs_quotes(name: str) -> bool:
     return name[0] in "FGX" and not (len(name) > 1 and name[1].isdigit())
 
 
-def _check_brackets(text: str, source, fld) -> None:
+def _check_brackets(text: str, source: str | None, fld: str | None) -> None:
     """Refuse more than MAX_DEPTH brackets open at once (before Spot's parser sees them)."""
     depth = 0
     for m in _LEX.finditer(text):
@@ -196,7 +201,7 @@ def _check_brackets(text: str, source, fld) -> None:
             depth = max(0, depth - 1)
 
 
-def _too_deep(f) -> bool:
+def _too_deep(f: Any) -> bool:
     """Is a Spot formula (a shared DAG) more than MAX_DEPTH levels high?  Without recursion,
     and stopping at the first path that is too long."""
     height: dict[int, int] = {}  # id -> height, for the nodes done
@@ -311,7 +316,7 @@ def parse_ltl(
         )
     try:
         tree = _convert(f, spot)
-    except ValueError as exc:  # pragma: no cover - every LTL operator is converted
+    except _UnsupportedOperator as exc:  # pragma: no cover - every LTL operator is converted
         raise SpecError(f"unsupported operator {exc}", text=text, source=source) from None
     props: list[str] = []
     _walk_aps(tree, props)
@@ -335,7 +340,7 @@ def parse_ltl(
     return LtlFormula(text, tree, tuple(props), cls, cosafe, stutter, str(f))
 
 
-def ltl_automaton(formula: LtlFormula):
+def ltl_automaton(formula: LtlFormula) -> Automaton:
     """The state-based Büchi automaton of ``formula`` (Spot's ``translate(f, 'BA', 'sbacc')``)
     as a :class:`~petriplan.spec.automata.Automaton` over ``formula.propositions``."""
     from petriplan.spec.automata import from_spot
@@ -368,7 +373,7 @@ def evaluate_lasso(
     cyc = [frozenset(x) for x in cycle]
     if not cyc:
         if not pre:
-            raise ValueError("an empty word")
+            raise InputError("an empty word: give `prefix` or `cycle` a letter")
         cyc = [pre.pop()]
     word = pre + cyc
     n, loop = len(word), len(pre)
@@ -427,7 +432,7 @@ def evaluate_lasso(
         elif op == "M":
             r = fix(ev(t.args[0]), ev(t.args[1]), until=False, least=True)
         else:  # pragma: no cover - the tree is built by _convert
-            raise ValueError(f"unknown LTL operator {op}")
+            raise InternalError(f"unknown LTL operator {op}")
         memo[t] = r
         return r
 

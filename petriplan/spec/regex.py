@@ -29,10 +29,12 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
-from petriplan.errors import SpecError
+from petriplan.errors import InternalError, SpecError
 from petriplan.spec.automata import (
     Automaton,
+    Cube,
     Edge,
     Guard,
     expr_dnf,
@@ -53,6 +55,9 @@ __all__ = [
 ]
 
 #: bounded repetitions are unrolled; the NFA may not grow beyond this
+#: a regex tree or a Boolean expression over region names: nested tuples (see _Parser)
+Tree = tuple[Any, ...]
+
 MAX_NFA_STATES = 5000
 #: brackets open at once, and the height of the syntax tree (as in the Boolean missions)
 MAX_DEPTH = 100
@@ -77,14 +82,14 @@ class RegularMission:
     """A parsed regular mission: the text, its syntax tree and the regions it names."""
 
     text: str
-    tree: tuple
+    tree: Tree
     propositions: tuple[str, ...]
 
     def __str__(self) -> str:
         return self.text
 
 
-def _tokens(text: str, source, fld) -> list[_Tok]:
+def _tokens(text: str, source: str | None, fld: str | None) -> list[_Tok]:
     toks: list[_Tok] = []
     pos = 0
     while pos < len(text):
@@ -101,6 +106,8 @@ def _tokens(text: str, source, fld) -> list[_Tok]:
                 field=fld,
             )
         kind = m.lastgroup
+        if kind is None:  # every alternative of _TOKEN is a named group
+            raise InternalError(f"a token without a kind at column {pos + 1}")
         tok = m.group(kind)
         col = m.start(kind) + 1
         toks.append(_Tok("op" if kind in ("iff", "imp") else kind, tok, col))
@@ -114,7 +121,13 @@ class _Parser:
     ("plus", a), ("opt", a), ("rep", a, n, m|None).  Boolean expressions over names:
     ("name", str, col), ("const", bool), ("not", e), ("and", ...), ("or", ...)."""
 
-    def __init__(self, text, source, fld, names):
+    def __init__(
+        self,
+        text: str,
+        source: str | None,
+        fld: str | None,
+        names: tuple[str, ...] | None,
+    ) -> None:
         self.text, self.source, self.fld = text, source, fld
         self.toks = _tokens(text, source, fld)
         self.i = 0
@@ -142,7 +155,7 @@ class _Parser:
             raise self.error(f"expected {what}, found {found}", t)
         return t
 
-    def parse(self):
+    def parse(self) -> Tree:
         if self.peek().kind == "end":
             raise self.error("the regular expression is empty")
         tree = self.union()
@@ -166,7 +179,7 @@ class _Parser:
     def too_big(self, tok: _Tok, what: str) -> SpecError:
         return self.error(f"the regular expression {what}; write it flatter or split it", tok)
 
-    def mk(self, tok: _Tok, node: tuple, children) -> tuple:
+    def mk(self, tok: _Tok, node: Tree, children: Iterable[object]) -> Tree:
         height, size = self.measure.add(node, children)
         if height > MAX_DEPTH:
             raise self.too_big(tok, f"nests more than {MAX_DEPTH} levels deep")
@@ -183,7 +196,7 @@ class _Parser:
         self.brackets -= 1
         return self.expect(text, what)
 
-    def union(self):
+    def union(self) -> Tree:
         tok = self.peek()
         parts = [self.concat()]
         while self.peek().text == "|":
@@ -191,7 +204,7 @@ class _Parser:
             parts.append(self.concat())
         return parts[0] if len(parts) == 1 else self.mk(tok, ("alt", *parts), parts)
 
-    def concat(self):
+    def concat(self) -> Tree:
         tok = self.peek()
         parts = [self.repeat()]
         while self.peek().text == ";":
@@ -199,7 +212,7 @@ class _Parser:
             parts.append(self.repeat())
         return parts[0] if len(parts) == 1 else self.mk(tok, ("cat", *parts), parts)
 
-    def repeat(self):
+    def repeat(self) -> Tree:
         node = self.primary()
         while True:
             t = self.peek()
@@ -217,7 +230,8 @@ class _Parser:
                 n_tok = self.take()
                 if n_tok.kind != "num":
                     raise self.error("expected a repetition count", n_tok)
-                n, m = int(n_tok.text), int(n_tok.text)
+                n = int(n_tok.text)
+                m: int | None = n
                 if self.peek().text == ",":
                     self.take()
                     m = int(self.take().text) if self.peek().kind == "num" else None
@@ -228,7 +242,7 @@ class _Parser:
             else:
                 return node
 
-    def primary(self):
+    def primary(self) -> Tree:
         t = self.peek()
         if t.text == "(":
             self.open(self.take())
@@ -250,7 +264,7 @@ class _Parser:
         raise self.error(f"expected a letter ([pred], '.', a region or '('), found {found}", t)
 
     # predicates
-    def p_iff(self):
+    def p_iff(self) -> Tree:
         left = self.p_imp()
         while self.peek().text == "<->":
             t = self.take()
@@ -261,7 +275,7 @@ class _Parser:
             left = self.mk(t, ("or", both, neither), (both, neither))
         return left
 
-    def p_imp(self):
+    def p_imp(self) -> Tree:
         parts = [self.p_or()]
         toks = []
         while self.peek().text == "->":
@@ -276,7 +290,7 @@ class _Parser:
             e = self.mk(t, ("or", nl, e), (nl, e))
         return e
 
-    def p_or(self):
+    def p_or(self) -> Tree:
         tok = self.peek()
         args = [self.p_and()]
         while self.peek().text == "|":
@@ -284,7 +298,7 @@ class _Parser:
             args.append(self.p_and())
         return args[0] if len(args) == 1 else self.mk(tok, ("or", *args), args)
 
-    def p_and(self):
+    def p_and(self) -> Tree:
         tok = self.peek()
         args = [self.p_unary()]
         while self.peek().text == "&":
@@ -292,7 +306,7 @@ class _Parser:
             args.append(self.p_unary())
         return args[0] if len(args) == 1 else self.mk(tok, ("and", *args), args)
 
-    def p_unary(self):
+    def p_unary(self) -> Tree:
         nots = []
         while self.peek().text == "!":
             nots.append(self.take())
@@ -303,7 +317,7 @@ class _Parser:
             e = self.mk(nots.pop(), ("not", e), (e,))
         return e
 
-    def p_atom(self):
+    def p_atom(self) -> Tree:
         t = self.take()
         if t.text in ("(", "["):
             self.open(t)
@@ -350,7 +364,7 @@ def parse_regex(
 class _Nfa:
     def __init__(self, text: str):
         self.eps: list[list[int]] = []
-        self.sym: list[list[tuple[tuple, int]]] = []  # (boolexpr, dst)
+        self.sym: list[list[tuple[Tree, int]]] = []  # (boolexpr, dst)
         self.text = text
 
     def new(self) -> int:
@@ -364,7 +378,7 @@ class _Nfa:
         self.sym.append([])
         return len(self.eps) - 1
 
-    def build(self, node) -> tuple[int, int]:
+    def build(self, node: Tree) -> tuple[int, int]:
         op = node[0]
         if op == "pred":
             s, e = self.new(), self.new()
@@ -413,7 +427,7 @@ class _Nfa:
                     e = a[1]
                 e = end
             return s, e
-        raise ValueError(op)  # pragma: no cover
+        raise InternalError(f"unknown regular-expression node {op!r}")  # pragma: no cover
 
     def closure(self, states: Iterable[int]) -> frozenset[int]:
         seen = set(states)
@@ -427,7 +441,7 @@ class _Nfa:
         return frozenset(seen)
 
 
-def _index_expr(e, index: dict[str, int]):
+def _index_expr(e: Tree, index: dict[str, int]) -> Tree:
     op = e[0]
     if op == "name":
         return ("var", index[e[1]])
@@ -436,7 +450,7 @@ def _index_expr(e, index: dict[str, int]):
     return (op, *[_index_expr(a, index) for a in e[1:]])
 
 
-def _holds(e, letter: frozenset[str]) -> bool:
+def _holds(e: Tree, letter: frozenset[str]) -> bool:
     op = e[0]
     if op == "name":
         return e[1] in letter
@@ -460,8 +474,8 @@ def regex_automaton(mission: RegularMission) -> Automaton:
     keep = [start] + sorted({d for lst in nfa.sym for _, d in lst} - {start})
     new_id = {s: i for i, s in enumerate(keep)}
     edges: list[Edge] = []
-    accepting = set()
-    cache: dict[int, tuple] = {}
+    accepting: set[int] = set()
+    cache: dict[int, tuple[Cube, ...]] = {}
     for q in keep:
         cl = nfa.closure([q])
         if end in cl:
@@ -477,7 +491,7 @@ def regex_automaton(mission: RegularMission) -> Automaton:
     for a in sorted(accepting):
         edges.append(Edge(a, a, Guard(((0, 0),))))
     # merge parallel edges (same src, dst) into one guard
-    merged: dict[tuple[int, int], list] = {}
+    merged: dict[tuple[int, int], list[Cube]] = {}
     for e in edges:
         merged.setdefault((e.src, e.dst), []).extend(e.guard.cubes)
     edges = [Edge(s, d, Guard.of(c)) for (s, d), c in sorted(merged.items())]
