@@ -22,12 +22,23 @@ the checker shares no code with the planners it judges.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 __all__ = ["Conflict", "ConflictVerdict", "check_runs", "check_grid_paths"]
+
+IntArray = npt.NDArray[np.int64]
+BoolArray = npt.NDArray[np.bool_]
+#: how a cell is named in messages
+Describe = Callable[[Any], str]
+#: which moves ``a[i] -> b[i]`` join neighbours
+MoveOk = Callable[[IntArray, IntArray], BoolArray]
+#: the details of one problem: (message, step[, robots[, cells]])
+Problem = tuple[Any, ...]
 
 
 @dataclass(frozen=True)
@@ -66,7 +77,14 @@ class _Collector:
         self.items: list[Conflict] = []
         self.counts: dict[str, int] = {}
 
-    def add(self, kind: str, message: str, step=None, robots=(), cells=()) -> None:
+    def add(
+        self,
+        kind: str,
+        message: str,
+        step: Any = None,
+        robots: Sequence[Any] = (),
+        cells: Sequence[Any] = (),
+    ) -> None:
         self.counts[kind] = self.counts.get(kind, 0) + 1
         if len(self.items) < self.cap:
             step = None if step is None else int(step)
@@ -84,7 +102,7 @@ class _Collector:
         if extra > 0:
             self.counts[kind] = self.counts.get(kind, 0) + extra
 
-    def bulk(self, kind: str, indices: np.ndarray, make) -> None:
+    def bulk(self, kind: str, indices: npt.NDArray[Any], make: Callable[[Any], Problem]) -> None:
         """Record the problems at ``indices``: details for as many as the cap allows."""
         shown = indices[: self.room()]
         for i in shown:
@@ -95,136 +113,174 @@ class _Collector:
         return ConflictVerdict(not self.counts, tuple(self.items), n, k, dict(self.counts))
 
 
-def _neighbour_keys(n_cells: int, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
+def _neighbour_keys(n_cells: int, src: npt.ArrayLike, dst: npt.ArrayLike) -> IntArray:
     keys = np.asarray(src, dtype=np.int64) * n_cells + np.asarray(dst, dtype=np.int64)
     return np.unique(keys)
 
 
-def _check_core(
-    runs: np.ndarray,
-    out: _Collector,
-    *,
-    n_cells: int,
-    is_move_ok,
-    starts,
-    goals,
-    ordered_goals: bool,
-    goal_clauses,
-    describe,
-) -> None:
-    n, k1 = runs.shape
-    # vertex conflicts: sort the cells of every step
+def _check_vertices(runs: IntArray, out: _Collector, describe: Describe) -> None:
+    """Vertex conflicts: two robots in one cell at one step (the cells of every step sorted)."""
     order = np.argsort(runs, axis=0, kind="stable")
     srt = np.take_along_axis(runs, order, axis=0)
     dup_r, dup_t = np.nonzero(srt[1:] == srt[:-1])
 
-    def vertex(i):
+    def vertex(i: int) -> Problem:
         r, t = dup_r[i], dup_t[i]
         a, b, c = order[r, t], order[r + 1, t], srt[r, t]
         return f"step {t}: robots {a} and {b} are both in {describe(c)}", t, (a, b), (c,)
 
     out.bulk("vertex", np.arange(len(dup_r)), vertex)
-    if k1 > 1:
-        prev, nxt = runs[:, :-1], runs[:, 1:]
-        moved_r, moved_t = np.nonzero(prev != nxt)
-        a, b = prev[moved_r, moved_t], nxt[moved_r, moved_t]
-        ok = is_move_ok(a, b) if len(a) else np.zeros(0, dtype=bool)
 
-        def jump(i):
-            r, t = moved_r[i], moved_t[i] + 1
-            return (
-                f"step {t}: robot {r} jumps from {describe(a[i])} to {describe(b[i])}, "
-                "which are not neighbours",
-                t,
-                (r,),
-                (a[i], b[i]),
-            )
 
-        out.bulk("move", np.flatnonzero(~ok), jump)
-        # swaps: a move (t, a -> b) whose reverse (t, b -> a) is also made
-        step = moved_t.astype(np.int64)
-        key = (step * n_cells + a) * n_cells + b
-        rkey = (step * n_cells + b) * n_cells + a
-        korder = np.argsort(key, kind="stable")
-        ks = key[korder]
-        pos = np.minimum(np.searchsorted(ks, rkey), max(len(ks) - 1, 0))
-        hit = ks[pos] == rkey if len(ks) else np.zeros(0, dtype=bool)
+def _check_moves(
+    runs: IntArray, out: _Collector, n_cells: int, is_move_ok: MoveOk, describe: Describe
+) -> None:
+    """Moves between cells that are not neighbours, and swaps: a move (t, a -> b) whose reverse
+    (t, b -> a) is also made."""
+    prev, nxt = runs[:, :-1], runs[:, 1:]
+    moved_r, moved_t = np.nonzero(prev != nxt)
+    a, b = prev[moved_r, moved_t], nxt[moved_r, moved_t]
+    ok = is_move_ok(a, b) if len(a) else np.zeros(0, dtype=bool)
 
-        def swap(i):
-            j = korder[pos[i]]
-            t = moved_t[i] + 1
-            return (
-                f"step {t}: robots {moved_r[i]} and {moved_r[j]} swap {describe(a[i])} "
-                f"and {describe(b[i])}",
-                t,
-                (moved_r[i], moved_r[j]),
-                (a[i], b[i]),
-            )
+    def jump(i: int) -> Problem:
+        r, t = moved_r[i], moved_t[i] + 1
+        return (
+            f"step {t}: robot {r} jumps from {describe(a[i])} to {describe(b[i])}, "
+            "which are not neighbours",
+            t,
+            (r,),
+            (a[i], b[i]),
+        )
 
-        out.bulk("swap", np.flatnonzero(hit & (a < b)), swap)
-    if starts is not None:
-        starts = np.asarray(starts, dtype=np.int64)
-        if starts.shape != (n,):
-            out.add("shape", f"{len(starts)} starts for {n} robots")
-        else:
-            out.bulk(
-                "start",
-                np.flatnonzero(runs[:, 0] != starts),
-                lambda r: (
-                    f"robot {r} starts in {describe(runs[r, 0])}, not at its start "
-                    f"{describe(starts[r])}",
-                    0,
-                    (r,),
-                    (runs[r, 0],),
-                ),
-            )
+    out.bulk("move", np.flatnonzero(~ok), jump)
+    step = moved_t.astype(np.int64)
+    key = (step * n_cells + a) * n_cells + b
+    rkey = (step * n_cells + b) * n_cells + a
+    korder = np.argsort(key, kind="stable")
+    ks = key[korder]
+    pos = np.minimum(np.searchsorted(ks, rkey), max(len(ks) - 1, 0))
+    hit = ks[pos] == rkey if len(ks) else np.zeros(0, dtype=bool)
+
+    def swap(i: int) -> Problem:
+        j = korder[pos[i]]
+        t = moved_t[i] + 1
+        return (
+            f"step {t}: robots {moved_r[i]} and {moved_r[j]} swap {describe(a[i])} "
+            f"and {describe(b[i])}",
+            t,
+            (moved_r[i], moved_r[j]),
+            (a[i], b[i]),
+        )
+
+    out.bulk("swap", np.flatnonzero(hit & (a < b)), swap)
+
+
+def _check_starts(
+    runs: IntArray, out: _Collector, starts: npt.ArrayLike, describe: Describe
+) -> None:
+    """Every run begins at its robot's start."""
+    n = runs.shape[0]
+    first = np.asarray(starts, dtype=np.int64)
+    if first.shape != (n,):
+        out.add("shape", f"{len(first)} starts for {n} robots")
+        return
+    out.bulk(
+        "start",
+        np.flatnonzero(runs[:, 0] != first),
+        lambda r: (
+            f"robot {r} starts in {describe(runs[r, 0])}, not at its start {describe(first[r])}",
+            0,
+            (r,),
+            (runs[r, 0],),
+        ),
+    )
+
+
+def _check_goals(
+    runs: IntArray,
+    out: _Collector,
+    n_cells: int,
+    goals: npt.ArrayLike,
+    ordered_goals: bool,
+    describe: Describe,
+) -> None:
+    """The final cells are the goals: robot by robot when ordered, else as a multiset."""
+    n, k1 = runs.shape
     last = runs[:, -1]
+    want_cells = np.asarray(goals, dtype=np.int64)
+    if want_cells.shape != (n,):
+        out.add("shape", f"{len(want_cells)} goals for {n} robots")
+        return
+    if ordered_goals:
+        out.bulk(
+            "goal",
+            np.flatnonzero(last != want_cells),
+            lambda r: (
+                f"robot {r} ends in {describe(last[r])}, not at its goal {describe(want_cells[r])}",
+                k1 - 1,
+                (r,),
+                (last[r],),
+            ),
+        )
+        return
+    ends = np.bincount(last, minlength=n_cells)
+    want = np.bincount(want_cells, minlength=n_cells)
+    out.bulk(
+        "goal",
+        np.flatnonzero(want > ends),
+        lambda c: (f"no robot ends on the goal {describe(c)}", k1 - 1, (), (c,)),
+    )
+    out.bulk(
+        "goal",
+        np.flatnonzero(ends > want),
+        lambda c: (
+            f"robot {np.flatnonzero(last == c)[0]} ends in {describe(c)}, which is not a goal",
+            k1 - 1,
+            tuple(np.flatnonzero(last == c)[:1]),
+            (c,),
+        ),
+    )
+
+
+def _check_clauses(
+    runs: IntArray, out: _Collector, n_cells: int, goal_clauses: Sequence[npt.ArrayLike]
+) -> None:
+    """Some robot ends in a cell of every goal clause."""
+    k1 = runs.shape[1]
+    ends = np.zeros(n_cells, dtype=bool)
+    ends[runs[:, -1]] = True
+    for j, clause in enumerate(goal_clauses):
+        cl = np.asarray(clause, dtype=np.int64)
+        if not ends[cl].any():
+            out.add(
+                "goal",
+                f"goal clause {j}: no robot ends in any of its {len(cl)} cell(s)",
+                step=k1 - 1,
+                cells=tuple(cl[:5]),
+            )
+
+
+def _check_core(
+    runs: IntArray,
+    out: _Collector,
+    *,
+    n_cells: int,
+    is_move_ok: MoveOk,
+    starts: npt.ArrayLike | None,
+    goals: npt.ArrayLike | None,
+    ordered_goals: bool,
+    goal_clauses: Sequence[npt.ArrayLike] | None,
+    describe: Describe,
+) -> None:
+    _check_vertices(runs, out, describe)
+    if runs.shape[1] > 1:
+        _check_moves(runs, out, n_cells, is_move_ok, describe)
+    if starts is not None:
+        _check_starts(runs, out, starts, describe)
     if goals is not None:
-        goals = np.asarray(goals, dtype=np.int64)
-        if goals.shape != (n,):
-            out.add("shape", f"{len(goals)} goals for {n} robots")
-        elif ordered_goals:
-            out.bulk(
-                "goal",
-                np.flatnonzero(last != goals),
-                lambda r: (
-                    f"robot {r} ends in {describe(last[r])}, not at its goal {describe(goals[r])}",
-                    k1 - 1,
-                    (r,),
-                    (last[r],),
-                ),
-            )
-        else:
-            ends = np.bincount(last, minlength=n_cells)
-            want = np.bincount(goals, minlength=n_cells)
-            out.bulk(
-                "goal",
-                np.flatnonzero(want > ends),
-                lambda c: (f"no robot ends on the goal {describe(c)}", k1 - 1, (), (c,)),
-            )
-            out.bulk(
-                "goal",
-                np.flatnonzero(ends > want),
-                lambda c: (
-                    f"robot {np.flatnonzero(last == c)[0]} ends in {describe(c)}, which is not a "
-                    "goal",
-                    k1 - 1,
-                    tuple(np.flatnonzero(last == c)[:1]),
-                    (c,),
-                ),
-            )
+        _check_goals(runs, out, n_cells, goals, ordered_goals, describe)
     if goal_clauses is not None:
-        ends = np.zeros(n_cells, dtype=bool)
-        ends[last] = True
-        for j, cl in enumerate(goal_clauses):
-            cl = np.asarray(cl, dtype=np.int64)
-            if not ends[cl].any():
-                out.add(
-                    "goal",
-                    f"goal clause {j}: no robot ends in any of its {len(cl)} cell(s)",
-                    step=k1 - 1,
-                    cells=tuple(cl[:5]),
-                )
+        _check_clauses(runs, out, n_cells, goal_clauses)
 
 
 def check_runs(
@@ -271,7 +327,7 @@ def check_runs(
         return out.verdict(runs.shape[0], runs.shape[1] - 1)
     keys = _neighbour_keys(n_cells, src, dst)
 
-    def move_ok(a, b):
+    def move_ok(a: IntArray, b: IntArray) -> BoolArray:
         q = a * n_cells + b
         pos = np.minimum(np.searchsorted(keys, q), len(keys) - 1)
         return keys[pos] == q if len(keys) else np.zeros(len(q), dtype=bool)
@@ -344,7 +400,7 @@ def check_grid_paths(
     onfree[inside] = free[ri[inside], ci[inside]]
     br, bt = np.nonzero(~onfree)
 
-    def off(i):
+    def off(i: int) -> Problem:
         r, t = br[i], bt[i]
         why = (
             "is not a cell centre"
@@ -360,16 +416,18 @@ def check_grid_paths(
         return out.verdict(n, k1 - 1)
     runs = ri * w + ci  # linear position index
 
-    def move_ok(a, b):
+    def move_ok(a: IntArray, b: IntArray) -> BoolArray:
         ra, ca = np.divmod(a, w)
         rb, cb = np.divmod(b, w)
-        return np.abs(ra - rb) + np.abs(ca - cb) == 1
+        adjacent: BoolArray = np.abs(ra - rb) + np.abs(ca - cb) == 1
+        return adjacent
 
-    def lin(xy):
-        xy = np.asarray(xy, dtype=np.int64).reshape(-1, 2)
-        return xy[:, 1] * w + xy[:, 0]
+    def lin(xy: npt.ArrayLike) -> IntArray:
+        cells = np.asarray(xy, dtype=np.int64).reshape(-1, 2)
+        linear: IntArray = cells[:, 1] * w + cells[:, 0]
+        return linear
 
-    def describe(c):
+    def describe(c: Any) -> str:
         y, x = divmod(int(c), w)
         return f"cell (x={x}, y={y})"
 

@@ -14,8 +14,12 @@ reachability when no firing lies on an empty cycle).
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
+from petriplan.errors import InputError, InternalError
 from petriplan.petri.team import TeamModel
+
+IntArray = npt.NDArray[np.int64]
 
 __all__ = ["decompose_flow", "empty_cycles", "robot_walks", "runs_from_walks"]
 
@@ -27,26 +31,26 @@ def decompose_flow(model: TeamModel, sigma: np.ndarray) -> list[list[int]] | Non
     return None if leftover else walks
 
 
-def robot_walks(model: TeamModel, sigma: np.ndarray) -> tuple[list[list[int]], list[np.ndarray]]:
+def robot_walks(model: TeamModel, sigma: np.ndarray) -> tuple[list[list[int]], list[IntArray]]:
     """``(walks, empty)``: one walk per robot using every firing that some robot can make, and
     the place sets of the firings left on empty cycles (which no robot makes)."""
     return _decompose(model, sigma)
 
 
-def empty_cycles(model: TeamModel, sigma: np.ndarray) -> list[np.ndarray]:
+def empty_cycles(model: TeamModel, sigma: np.ndarray) -> list[IntArray]:
     """The place sets of the firings no robot can make: connected components of the firings
     left over by the decomposition (empty when ``sigma`` decomposes)."""
     return _decompose(model, sigma)[1]
 
 
-def _decompose(model: TeamModel, sigma: np.ndarray):
+def _decompose(model: TeamModel, sigma: np.ndarray) -> tuple[list[list[int]], list[IntArray]]:
     s = np.asarray(sigma, dtype=np.int64)
     if (s < 0).any():
-        raise ValueError("negative firing counts")
+        raise InputError("negative firing counts")
     P = model.n_places
     m_f = model.m0 + (model.C @ s).astype(np.int64)
     if (m_f < 0).any():
-        raise ValueError("the firings leave a place with a negative token count")
+        raise InputError("the firings leave a place with a negative token count")
     SRC, SNK = P, P + 1
     # adjacency lists of edge targets with multiplicities expanded
     out: list[list[int]] = [[] for _ in range(P + 2)]
@@ -86,16 +90,16 @@ def _decompose(model: TeamModel, sigma: np.ndarray):
     by_start: dict[int, list[list[int]]] = {}
     for w in walks:
         by_start.setdefault(w[0], []).append(w)
-    result = []
+    result: list[list[int]] = []
     for p in model.robot_places:
         pool = by_start.get(int(p))
         if not pool:  # pragma: no cover - the circuit starts one walk per start token
-            raise AssertionError("a robot without a walk")
+            raise InternalError("a robot without a walk")
         result.append(pool.pop())
     return result, leftover
 
 
-def _leftover_components(out: list[list[int]], ptr: list[int], P: int) -> list[np.ndarray]:
+def _leftover_components(out: list[list[int]], ptr: list[int], P: int) -> list[IntArray]:
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
@@ -118,7 +122,7 @@ def runs_from_walks(walks: list[list[int]], k: int | None = None) -> np.ndarray:
     longest = max((len(w) - 1 for w in walks), default=0)
     k = max(longest, 1) if k is None else k
     if longest > k:
-        raise ValueError(f"a walk of {longest} moves does not fit in {k} steps")
+        raise InputError(f"a walk of {longest} moves does not fit in {k} steps")
     runs = np.empty((len(walks), k + 1), dtype=np.int64)
     for r, w in enumerate(walks):
         runs[r, : len(w)] = w

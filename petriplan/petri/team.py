@@ -131,11 +131,11 @@ def team_model(
     d = decomposition
     pts = np.asarray(robots, dtype=float)
     places = d.locate(pts)
-    for i in np.flatnonzero(places < 0):
+    for r in np.flatnonzero(places < 0):
         raise ScenarioError(
-            f"the start {tuple(pts[i])} is in no cell of the decomposition",
+            f"the start {tuple(pts[r])} is in no cell of the decomposition",
             source=source,
-            field=f"robots[{i}]",
+            field=f"robots[{r}]",
         )
     i, j = d.edges[:, 0], d.edges[:, 1]
     mid = d.edge_midpoints
