@@ -20,9 +20,9 @@ from petriplan.crtp.firmware.planner import (
     shortest_angle_rad,
 )
 from petriplan.crtp.packet import MAX_DATA_SIZE, is_null_header
-from petriplan.crtp.services.toc import item_reply, toc_crc
 from petriplan.crtp.services.generic_commander import decompress_quaternion, quaternion_yaw_deg
 from petriplan.crtp.services.log import _pack
+from petriplan.crtp.services.toc import item_reply, toc_crc
 from petriplan.errors import InputError
 
 
