@@ -11,10 +11,24 @@ __all__ = ["check_firings", "firings_of_runs", "token_runs", "markings_of_runs"]
 
 
 def check_firings(model: TeamModel, markings: np.ndarray, firings: np.ndarray) -> None:
-    """Raise :class:`InternalError` unless the firings reproduce the markings step by step.
+    """Check that the firings reproduce the markings step by step.
 
     Checks ``m_i = m_{i-1} + C sigma_i``, ``m_{i-1} >= Pre sigma_i`` (every firing consumes a
     token present at the start of its step) and ``sigma_i >= 0``.
+
+    Parameters
+    ----------
+    model : TeamModel
+        The net.
+    markings : (k+1, P) int array
+        The markings, the first one ``model.m0``.
+    firings : (k, T) int array
+        The firing counts of every step.
+
+    Raises
+    ------
+    InternalError
+        When they do not (a planner produced them, so this is a bug).
     """
     m = np.asarray(markings)
     s = np.asarray(firings)
@@ -34,11 +48,30 @@ def check_firings(model: TeamModel, markings: np.ndarray, firings: np.ndarray) -
 
 
 def token_runs(model: TeamModel, markings: np.ndarray, firings: np.ndarray) -> np.ndarray:
-    """One synchronised run of places per robot, shape (N, k+1), consistent with the markings.
+    """One synchronised run of places per robot, consistent with the markings.
 
     Robots are the tokens of ``model.robot_places`` in order.  Tokens are identical, so at each
     step the robots in a place are given to the firings leaving it in robot order; the robots
-    left over stay.  The result reproduces every marking exactly.
+    left over stay.
+
+    Parameters
+    ----------
+    model : TeamModel
+        The net.
+    markings : (k+1, P) int array
+        The markings.
+    firings : (k, T) int array
+        The firing counts of every step.
+
+    Returns
+    -------
+    (N, k+1) int array
+        The place of every robot at every step; it reproduces every marking exactly.
+
+    Raises
+    ------
+    InternalError
+        When the firings do not reproduce the markings (see :func:`check_firings`).
     """
     check_firings(model, markings, firings)
     s = np.asarray(firings)
@@ -71,7 +104,20 @@ def token_runs(model: TeamModel, markings: np.ndarray, firings: np.ndarray) -> n
 
 
 def markings_of_runs(runs: np.ndarray, n_places: int) -> np.ndarray:
-    """The markings (k+1, P) that the runs (N, k+1) produce."""
+    """The markings that runs produce.
+
+    Parameters
+    ----------
+    runs : (N, k+1) int array
+        The place of every robot at every step.
+    n_places : int
+        Places of the net, ``P``.
+
+    Returns
+    -------
+    (k+1, P) int array
+        Robots per place at every step.
+    """
     runs = np.asarray(runs)
     k1 = runs.shape[1]
     out = np.zeros((k1, n_places), dtype=np.int64)
@@ -81,7 +127,25 @@ def markings_of_runs(runs: np.ndarray, n_places: int) -> np.ndarray:
 
 
 def firings_of_runs(model: TeamModel, runs: np.ndarray) -> np.ndarray:
-    """The firing vectors (k, T) that the unit-step runs make."""
+    """The firing vectors that unit-step runs make.
+
+    Parameters
+    ----------
+    model : TeamModel
+        The net.
+    runs : (N, k+1) int array
+        The place of every robot at every step; each step stays or moves to a neighbour.
+
+    Returns
+    -------
+    (k, T) int array
+        Firing counts of every step.
+
+    Raises
+    ------
+    InternalError
+        When a run moves between places that no transition joins.
+    """
     runs = np.asarray(runs, dtype=np.int64)
     k = runs.shape[1] - 1
     firings = np.zeros((k, model.n_transitions), dtype=np.int64)

@@ -24,6 +24,28 @@ __all__ = ["TeamModel", "team_model", "net_from_graph"]
 
 @dataclass(frozen=True, eq=False)
 class TeamModel:
+    """The team's Petri net with outputs: places are cells, transitions moves, tokens robots.
+
+    Parameters
+    ----------
+    n_places : int
+        Places (cells), ``P``.
+    src, dst : (T,) int arrays
+        Input and output place of each transition.
+    edge : (T,) int array
+        The decomposition edge each transition crosses (-1 when not geometric).
+    w : (T,) float array
+        Cost of each transition.
+    m0 : (P,) int array
+        Initial marking (robots per place).
+    robot_places : (N,) int array
+        Start place of each robot, in robot order.
+    V : scipy.sparse matrix, shape (regions, P)
+        The output map: ``V[g, p]`` when place ``p`` lies in region ``g``.
+    region_names : tuple of str
+        The regions, in the rows' order.
+    """
+
     n_places: int
     src: np.ndarray  # (T,) input place of each transition
     dst: np.ndarray  # (T,) output place
@@ -96,8 +118,30 @@ def net_from_graph(
     robot_places: np.ndarray,
     edge_ids: np.ndarray | None = None,
 ) -> TeamModel:
-    """A team model from an undirected place graph: ``pairs`` (m, 2) with per-direction costs
-    ``costs`` (m, 2) (cost of going pairs[:,0] -> pairs[:,1], and back)."""
+    """A team model from an undirected place graph.
+
+    Parameters
+    ----------
+    n_places : int
+        Places of the graph.
+    pairs : (m, 2) int array
+        Adjacent places; each pair gives two transitions, ``i -> j`` then ``j -> i``.
+    costs : (m, 2) float array
+        Cost of going ``pairs[:, 0] -> pairs[:, 1]``, and back.
+    labels : (P, regions) bool array
+        Which regions each place lies in.
+    region_names : tuple of str
+        The regions, in the columns' order.
+    robot_places : (N,) int array
+        Start place of each robot.
+    edge_ids : (m,) int array, optional
+        The decomposition edge of each pair (default: the pair's index).
+
+    Returns
+    -------
+    TeamModel
+        With read-only arrays.
+    """
     pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
     costs = np.asarray(costs, dtype=float).reshape(-1, 2)
     m = len(pairs)
@@ -125,8 +169,21 @@ def team_model(
 ) -> TeamModel:
     """Algorithm 1 of the seed: the team's Petri net with outputs from a decomposition.
 
-    ``robots`` are start points (N, 2); each robot's token goes to the cell containing its start
-    (the lowest-numbered one when the start lies on a shared boundary).
+    Parameters
+    ----------
+    decomposition : Decomposition
+        The cells, their adjacency and region labels; transition costs are centroid to edge
+        midpoint to centroid.
+    robots : (N, 2) float array
+        Start points; each robot's token goes to the cell containing its start (the
+        lowest-numbered one when the start lies on a shared boundary).
+    source : str, optional
+        The scenario file, for messages.
+
+    Raises
+    ------
+    ScenarioError
+        For a start in no cell (``field`` ``robots[i]``).
     """
     d = decomposition
     pts = np.asarray(robots, dtype=float)

@@ -1,4 +1,8 @@
-"""Mission specifications: Boolean formulas over regions (temporal logic comes later)."""
+"""Mission specifications over regions: Boolean formulas (:mod:`~petriplan.spec.boolean`, in
+clause form by :mod:`~petriplan.spec.clauses`), LTL (:mod:`~petriplan.spec.ltl`, with Spot),
+regular expressions (:mod:`~petriplan.spec.regex`) and Büchi automata
+(:mod:`~petriplan.spec.automata`, read and written in the HOA format by
+:mod:`~petriplan.spec.hoa`)."""
 
 from petriplan.spec.boolean import (
     And,

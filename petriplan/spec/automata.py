@@ -138,7 +138,17 @@ class Edge:
 
 @dataclass(frozen=True, eq=False)
 class Automaton:
-    """A state-based Büchi automaton over region letters (see the module docstring)."""
+    """A state-based Büchi automaton over region letters (see the module docstring).
+
+    A letter is a bit mask over ``propositions``; every edge carries a :class:`Guard` (a DNF of
+    cubes).  Made by :func:`~petriplan.spec.ltl.ltl_automaton`,
+    :func:`~petriplan.spec.regex.regex_automaton` or :func:`read_hoa`.
+
+    Raises
+    ------
+    InputError
+        When the initial state or an edge lies outside ``range(n_states)``.
+    """
 
     propositions: tuple[str, ...]
     n_states: int

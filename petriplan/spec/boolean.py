@@ -333,8 +333,20 @@ def parse(
 ) -> Formula:
     """Parse ``text`` into a :class:`Formula`.
 
-    With ``regions`` given, names outside it are rejected.  Raises :class:`SpecError` with the
-    1-based column of the offending character.
+    Parameters
+    ----------
+    text : str
+        The Boolean mission (``!Y2 & final(Y1)``...).
+    regions : iterable of str, optional
+        The scenario's regions; names outside it are rejected.
+    source, field : str, optional
+        Where the text came from, for messages.
+
+    Raises
+    ------
+    SpecError
+        For a syntax error or an unknown region, with the 1-based column of the offending
+        character.
     """
     if not isinstance(text, str):
         raise SpecError(

@@ -35,6 +35,22 @@ __all__ = ["ClauseForm", "to_clauses", "simplify", "to_nnf", "is_literal"]
 
 @dataclass(frozen=True)
 class ClauseForm:
+    """A formula as clauses over numbered literals (see the module docstring).
+
+    Parameters
+    ----------
+    atoms : tuple of Formula
+        The atoms (``Visit`` / ``Final``); atom ``i`` is variable ``i + 1``.
+    n_aux : int
+        Auxiliary variables, numbered after the atoms.
+    clauses : tuple of tuple of int
+        Each clause a disjunction of literals (``-v`` for "not v"); ``()`` is false.
+    is_cnf : bool
+        The formula was CNF already (no auxiliary variables were needed).
+    aux_formulas : tuple of Formula
+        The sub-formula each auxiliary variable stands for.
+    """
+
     atoms: tuple[Formula, ...]
     n_aux: int
     clauses: tuple[tuple[int, ...], ...]
@@ -140,7 +156,19 @@ def _atom_order(f: Formula) -> tuple[Formula, ...]:
 
 
 def to_clauses(f: Formula) -> ClauseForm:
-    """Clause form of ``f`` (see the module docstring)."""
+    """Clause form of ``f`` (see the module docstring).
+
+    Parameters
+    ----------
+    f : Formula
+        A parsed Boolean mission.
+
+    Returns
+    -------
+    ClauseForm
+        Equisatisfiable clauses: the CNF itself when ``f`` is CNF, else a polarity-aware
+        Tseitin encoding with auxiliary variables.
+    """
     g = simplify(f)
     if isinstance(g, Const):
         return ClauseForm(atoms=(), n_aux=0, clauses=() if g.value else ((),), is_cnf=True)
