@@ -34,6 +34,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -41,8 +42,23 @@ from _results import machine, table, update_section
 
 from petriplan.io.movingai import read_map, read_scen
 from petriplan.petri.conflicts import check_grid_paths
+from petriplan.petri.grid import Grid
 from petriplan.planners.boolean.hard import peak_memory_mb
 from petriplan.planners.teams.tapf import TapfOptions, plan_tapf
+
+
+@dataclass(frozen=True, eq=False)
+class MapGrid(Grid):
+    """A .map file's grid of cells, with the map's name and file (for read_scen and the jobs)."""
+
+    name: str = "map"
+    source: str | None = None
+
+
+def read_grid(path) -> MapGrid:
+    gmap = read_map(path)
+    return MapGrid(gmap.free, gmap.name, gmap.source)
+
 
 DATA = Path(__file__).resolve().parent.parent.parent / "shared" / "data" / "movingai"
 
@@ -177,7 +193,7 @@ def run(grid, starts, goals=None, clauses=None, bounds=False, **opts):
 
 def run_here(job) -> dict:
     """The child's side of :func:`run`: warm up, reset the peak, plan, check."""
-    grid = read_map(job["map"])
+    grid = read_grid(job["map"])
     plan_tapf(grid.team_model(np.arange(3)), np.arange(3, 6))  # load the numba kernels
     starts = np.asarray(job["starts"], dtype=np.int64)
     goals = None if job["goals"] is None else np.asarray(job["goals"], dtype=np.int64)
@@ -246,7 +262,7 @@ def summarise(rows):
 
 
 def chantry(ns, draws, limit):
-    grid = read_map(DATA / "ht_chantry.map")
+    grid = read_grid(DATA / "ht_chantry.map")
     scens = [read_scen(DATA / f"ht_chantry-{k}-1.scen", grid) for k in ("random", "even")]
     results = {}
     instances = {}
@@ -312,7 +328,7 @@ def alternatives(grid, instances, te_ns, highs_ns, limit):
 
 
 def warehouse(draws, limit, n_ps, overlapping_ps, n_robots=100):
-    grid = read_map(DATA / "warehouse-10-20-10-2-1.map")
+    grid = read_grid(DATA / "warehouse-10-20-10-2-1.map")
     rc = grid.rows_cols
     start_pool = np.flatnonzero(rc[:, 1] < 25)
     goal_pool = np.flatnonzero((rc[:, 1] > 28) & (rc[:, 1] < 130))
@@ -369,7 +385,7 @@ def main(argv=None) -> int:
     wh_draws = 1 if args.quick else 3
 
     # compile the numba kernels once (cached on disk for the child processes)
-    plan_tapf(read_map(DATA / "ht_chantry.map").team_model(np.arange(3)), np.arange(10, 13))
+    plan_tapf(read_grid(DATA / "ht_chantry.map").team_model(np.arange(3)), np.arange(10, 13))
 
     say("ht_chantry TAPF")
     grid, results, instances = chantry(ns, draws, args.time_limit)

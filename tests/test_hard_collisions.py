@@ -8,6 +8,7 @@ import pytest
 from petriplan.errors import InputError, InternalError
 from petriplan.io.movingai import parse_map
 from petriplan.petri.conflicts import check_runs
+from petriplan.petri.grid import Grid
 from petriplan.petri.runs import check_firings
 from petriplan.planners.boolean import plan_boolean
 from petriplan.planners.boolean.hard import HardOptions, expand_stages, plan_boolean_hard, retime
@@ -16,8 +17,10 @@ from petriplan.spec.boolean import evaluate, parse
 
 
 def grid(rows):
-    return parse_map(
-        f"type octile\nheight {len(rows)}\nwidth {len(rows[0])}\nmap\n" + "\n".join(rows) + "\n"
+    return Grid(
+        parse_map(
+            f"type octile\nheight {len(rows)}\nwidth {len(rows[0])}\nmap\n" + "\n".join(rows) + "\n"
+        ).free
     )
 
 

@@ -163,11 +163,11 @@ def test_duplicate_key_in_a_plan_file(tmp_path, capsys):
 
 
 def test_duplicate_key_in_movingai_clauses(tmp_path):
-    from petriplan.cli.movingai import _read_clauses
+    from petriplan.io.movingai import read_clauses
 
     p = write(tmp_path, "c.json", '[[[1, 1]], {"a": 1, "a": 2}]')
     with pytest.raises(InputError, match="duplicate key 'a'"):
-        _read_clauses(str(p), grid=None)
+        read_clauses(str(p))
 
 
 # --------------------------------------------------------------------------------------------

@@ -13,6 +13,7 @@ from petriplan.errors import InputError, ScenarioError
 from petriplan.io.movingai import parse_map, parse_scen, read_map, read_scen, select_agents
 from petriplan.io.plan_json import read_plan
 from petriplan.petri.conflicts import check_grid_paths
+from petriplan.petri.grid import Grid
 
 DATA = Path(__file__).resolve().parent / "data" / "movingai"
 
@@ -46,7 +47,9 @@ def write(tmp_path, name, text):
 
 
 def test_map_cells_numbering_centres_and_neighbours():
-    g = parse_map(TINY, "tiny.map")
+    gmap = parse_map(TINY, "tiny.map")
+    assert (gmap.width, gmap.height, gmap.n_cells, gmap.name) == (6, 4, 21, "tiny.map")
+    g = Grid(gmap.free)
     assert (g.width, g.height, g.n_cells) == (6, 4, 21)
     assert not g.free[0, 2] and not g.free[1, 2] and g.free[1, 1] and g.free[1, 4]
     # row-major numbering from the first line
@@ -133,8 +136,9 @@ def test_select_first_agents_and_duplicates():
     g = parse_map(TINY, "tiny.map")
     s = parse_scen(scen_text([(0, 0, 5, 3), (1, 1, 4, 1), (0, 0, 5, 0)]), "t.scen", g)
     st, gl = select_agents(s, g, 2)
-    assert st.tolist() == [int(g.cell_of[0, 0]), int(g.cell_of[1, 1])]
-    assert gl.tolist() == [int(g.cell_of[3, 5]), int(g.cell_of[1, 4])]
+    c = Grid(g.free).cell_of
+    assert st.tolist() == [int(c[0, 0]), int(c[1, 1])]
+    assert gl.tolist() == [int(c[3, 5]), int(c[1, 4])]
     with pytest.raises(ScenarioError, match="lines 2 and 4 have the same start") as err:
         select_agents(s, g, 3)
     assert err.value.line == 4
@@ -150,10 +154,11 @@ def test_seeded_draws_are_distinct_reproducible_and_extend_to_free_cells():
     a = select_agents(s, g, 3, seed=7)
     b = select_agents(s, g, 3, seed=7)
     assert all(np.array_equal(x, y) for x, y in zip(a, b, strict=True))
-    assert sorted(a[0].tolist()) == sorted(g.cells_at(s.start_xy).tolist())
+    cells_at = Grid(g.free).cells_at
+    assert sorted(a[0].tolist()) == sorted(cells_at(s.start_xy).tolist())
     st, gl = select_agents(s, g, 10, seed=1)  # more than the file has
     assert len(set(st.tolist())) == 10 and len(set(gl.tolist())) == 10
-    assert set(g.cells_at(s.start_xy).tolist()) <= set(st.tolist())
+    assert set(cells_at(s.start_xy).tolist()) <= set(st.tolist())
     with pytest.raises(InputError, match="do not fit"):
         select_agents(s, g, 22, seed=1)
 

@@ -9,6 +9,7 @@ import pytest
 from petriplan.errors import InputError
 from petriplan.io.movingai import parse_map
 from petriplan.petri.conflicts import check_runs
+from petriplan.petri.grid import Grid
 from petriplan.planners.result import PlanStatus
 from petriplan.planners.teams.tapf import TapfOptions, plan_tapf
 from petriplan.solve.mincost import (
@@ -22,8 +23,10 @@ from petriplan.solve.mincost import (
 
 
 def grid(rows: list[str]):
-    return parse_map(
-        f"type octile\nheight {len(rows)}\nwidth {len(rows[0])}\nmap\n" + "\n".join(rows) + "\n"
+    return Grid(
+        parse_map(
+            f"type octile\nheight {len(rows)}\nwidth {len(rows[0])}\nmap\n" + "\n".join(rows) + "\n"
+        ).free
     )
 
 

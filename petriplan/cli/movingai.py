@@ -4,8 +4,17 @@ from __future__ import annotations
 
 import argparse
 import time
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from petriplan.cli.common import Printer, check_output_path, positive_float, positive_int
+
+if TYPE_CHECKING:  # the parser must not import numpy
+    import numpy as np
+
+    from petriplan.io.movingai import GridMap, MovingAIScenario
+    from petriplan.petri.conflicts import ConflictVerdict
+    from petriplan.petri.grid import Grid
+    from petriplan.planners.result import Plan
 
 
 def add_parser(sub) -> None:
@@ -82,7 +91,7 @@ def add_parser(sub) -> None:
     p.set_defaults(func=run)
 
 
-def _count(args) -> int:
+def _count(args: argparse.Namespace) -> int:
     from petriplan.errors import InputError
 
     n = args.agents
@@ -95,46 +104,7 @@ def _count(args) -> int:
     return n
 
 
-def _read_clauses(path: str, grid):
-    """Goal clauses from a JSON file: ``[[[x, y], ...], ...]`` -> lists of cell numbers."""
-    import numpy as np
-
-    from petriplan.errors import InputError
-    from petriplan.files.documents import read_document
-
-    data, _ = read_document(path, kind="json")
-    if not isinstance(data, list) or not data:
-        raise InputError("expected a non-empty list of clauses", source=path)
-    clauses = []
-    for j, clause in enumerate(data):
-        if not isinstance(clause, list) or not clause:
-            raise InputError(
-                "expected a non-empty list of [x, y] cells", source=path, field=f"[{j}]"
-            )
-        cells = []
-        for i, xy in enumerate(clause):
-            ok = (
-                isinstance(xy, list)
-                and len(xy) == 2
-                and all(isinstance(v, int) and not isinstance(v, bool) for v in xy)
-            )
-            if not ok:
-                raise InputError(
-                    f"expected [x, y] whole numbers, found {xy!r}", source=path, field=f"[{j}][{i}]"
-                )
-            c = int(grid.cells_at(np.array([xy]))[0])
-            if c < 0:
-                raise InputError(
-                    f"(x={xy[0]}, y={xy[1]}) is not a free cell of {grid.name}",
-                    source=path,
-                    field=f"[{j}][{i}]",
-                )
-            cells.append(c)
-        clauses.append(np.unique(np.array(cells, dtype=np.int64)))
-    return clauses
-
-
-def _soft_plan(grid, starts, goals, time_limit):
+def _soft_plan(grid: Grid, starts: np.ndarray, goals: np.ndarray, time_limit: float | None) -> Plan:
     """The seed's soft MILP on the grid: one region a goal, the mission 'every goal holds a
     robot at the end'; runs may share cells."""
     from petriplan.planners.boolean import BooleanOptions, plan_boolean
@@ -148,7 +118,7 @@ def _soft_plan(grid, starts, goals, time_limit):
     return plan_boolean(model, spec, options)
 
 
-def _unit_step_timed(path) -> list[list[float]]:
+def _unit_step_timed(path: np.ndarray) -> list[list[float]]:
     """Rows ``[t, x, y]`` of a grid path with one point per unit step (one cell side a time
     unit): the rows where the robot starts, stops or sets off again, and the last one; the
     trajectory is piecewise linear between them and the robot waits where two rows share a
@@ -166,72 +136,111 @@ def _unit_step_timed(path) -> list[list[float]]:
     return [[float(i), float(p[i, 0]), float(p[i, 1])] for i in idx]
 
 
-def run(args: argparse.Namespace) -> int:
+class _Inputs(NamedTuple):
+    """What the command plans: the map, its cells, the agents and the goals."""
+
+    n: int
+    gmap: GridMap
+    grid: Grid
+    scen: MovingAIScenario
+    starts: np.ndarray  # (N,) start cells
+    goals: np.ndarray  # (N,) goal cells (anonymous)
+    clauses: list[np.ndarray] | None  # goal clauses (cell sets) instead of the goals
+
+
+class _Checked(NamedTuple):
+    """The plan's robots as the plan file lists them, and the conflict check of their paths."""
+
+    robots: list[dict[str, Any]]
+    verdict: ConflictVerdict | None
+
+
+def _read_inputs(args: argparse.Namespace) -> _Inputs:
     import numpy as np
 
-    from petriplan.cli import EXIT_INFEASIBLE, EXIT_INTERNAL, EXIT_LIMIT, EXIT_OK
-    from petriplan.io.movingai import read_map, read_scen, select_agents
-    from petriplan.io.plan_json import FORMAT, jsonable, write_plan
-    from petriplan.petri.conflicts import check_grid_paths
+    from petriplan.errors import InputError
+    from petriplan.io.movingai import read_clauses, read_map, read_scen, select_agents
+    from petriplan.petri.grid import Grid
+
+    n = _count(args)
+    gmap = read_map(args.map)
+    scen = read_scen(args.scen, gmap)
+    starts, goals = select_agents(scen, gmap, n, seed=args.seed)
+    grid = Grid(gmap.free)
+    clauses = None
+    if args.clauses is not None:
+        clauses = [np.unique(grid.cells_at(xy)) for xy in read_clauses(args.clauses, gmap)]
+        if args.collisions == "soft":
+            raise InputError(
+                "--clauses plans with hard collision avoidance only", field="--collisions"
+            )
+    return _Inputs(n, gmap, grid, scen, starts, goals, clauses)
+
+
+def _plan(args: argparse.Namespace, inp: _Inputs) -> Plan:
     from petriplan.planners.boolean.hard import peak_memory_mb
-    from petriplan.planners.result import PlanStatus
     from petriplan.planners.teams.tapf import TapfOptions, plan_tapf
 
-    check_output_path(args.out, "--out", (".json",))
-    say = Printer(to_stderr=args.out == "-", quiet=args.quiet)
-    n = _count(args)
-    grid = read_map(args.map)
-    scen = read_scen(args.scen, grid)
-    starts, goals = select_agents(scen, grid, n, seed=args.seed)
-    clauses = None if args.clauses is None else _read_clauses(args.clauses, grid)
-    if clauses is not None and args.collisions == "soft":
-        from petriplan.errors import InputError
-
-        raise InputError("--clauses plans with hard collision avoidance only", field="--collisions")
     t0 = time.perf_counter()
     if args.collisions == "soft":
-        plan = _soft_plan(grid, starts, goals, args.time_limit)
+        plan = _soft_plan(inp.grid, inp.starts, inp.goals, args.time_limit)
         plan.stats.setdefault("makespan", plan.k)
         plan.stats.setdefault("seconds", time.perf_counter() - t0)
         plan.stats.setdefault("peak_memory_mb", peak_memory_mb())
-    else:
-        options = TapfOptions(
-            method=args.method,
-            solver=args.solver,
-            time_limit_s=args.time_limit,
-            compress=not args.no_retime,
-        )
-        if clauses is None:
-            plan = plan_tapf(grid.team_model(starts), goals, options=options)
-        else:
-            plan = plan_tapf(grid.team_model(starts), clauses=clauses, options=options)
-    centres = grid.centres
-    robots = []
-    verdict = None
-    if plan.has_plan:
-        paths = centres[plan.runs]  # (N, k+1, 2)
-        rc = grid.rows_cols
+        return plan
+    options = TapfOptions(
+        method=args.method,
+        solver=args.solver,
+        time_limit_s=args.time_limit,
+        compress=not args.no_retime,
+    )
+    model = inp.grid.team_model(inp.starts)
+    if inp.clauses is None:
+        return plan_tapf(model, inp.goals, options=options)
+    return plan_tapf(model, clauses=inp.clauses, options=options)
 
-        def xy(cells):
-            return np.stack([rc[cells, 1], rc[cells, 0]], axis=1)
 
-        verdict = check_grid_paths(
-            grid.free,
-            paths,
-            starts_xy=xy(starts),
-            goals_xy=None if clauses is not None else xy(goals),
-            goal_clauses_xy=None if clauses is None else [xy(c) for c in clauses],
-        )
-        for r in range(n):
-            robots.append(
-                {
-                    "start": centres[starts[r]].tolist(),
-                    "goal": centres[plan.runs[r, -1]].tolist(),
-                    "cells": plan.runs[r].tolist(),
-                    "path": paths[r].tolist(),
-                    "timed": _unit_step_timed(paths[r]),
-                }
-            )
+def _check(inp: _Inputs, plan: Plan) -> _Checked:
+    """The plan's paths at the cell centres, checked on the grid."""
+    import numpy as np
+
+    from petriplan.petri.conflicts import check_grid_paths
+
+    if not plan.has_plan or plan.runs is None:
+        return _Checked([], None)
+    centres = inp.grid.centres
+    paths = centres[plan.runs]  # (N, k+1, 2)
+    rc = inp.grid.rows_cols
+
+    def xy(cells: np.ndarray) -> np.ndarray:
+        return np.stack([rc[cells, 1], rc[cells, 0]], axis=1)
+
+    verdict = check_grid_paths(
+        inp.grid.free,
+        paths,
+        starts_xy=xy(inp.starts),
+        goals_xy=None if inp.clauses is not None else xy(inp.goals),
+        goal_clauses_xy=None if inp.clauses is None else [xy(c) for c in inp.clauses],
+    )
+    robots = [
+        {
+            "start": centres[inp.starts[r]].tolist(),
+            "goal": centres[plan.runs[r, -1]].tolist(),
+            "cells": plan.runs[r].tolist(),
+            "path": paths[r].tolist(),
+            "timed": _unit_step_timed(paths[r]),
+        }
+        for r in range(inp.n)
+    ]
+    return _Checked(robots, verdict)
+
+
+def _document(
+    args: argparse.Namespace, inp: _Inputs, plan: Plan, checked: _Checked
+) -> dict[str, Any]:
+    from petriplan.io.plan_json import FORMAT
+
+    verdict = checked.verdict
     stats = dict(plan.stats)
     if verdict is not None:
         stats["conflict_check"] = {
@@ -239,28 +248,28 @@ def run(args: argparse.Namespace) -> int:
             "counts": verdict.counts,
             "summary": verdict.summary(),
         }
-    doc = {
+    doc: dict[str, Any] = {
         "format": FORMAT,
         "status": plan.status.value,
         "spec": None,
-        "goals": "anonymous" if clauses is None else "clauses",
-        "scenario": scen.source,
+        "goals": "anonymous" if inp.clauses is None else "clauses",
+        "scenario": inp.scen.source,
         "method": plan.method,
         "collisions": args.collisions,
         "decomposition": {
             "method": "movingai-grid",
-            "map": grid.name,
-            "cells": grid.n_cells,
-            "width": grid.width,
-            "height": grid.height,
+            "map": inp.gmap.name,
+            "cells": inp.grid.n_cells,
+            "width": inp.grid.width,
+            "height": inp.grid.height,
             "neighbourhood": 4,
         },
         "agents": {
-            "count": n,
-            "selection": "first" if args.seed is None else "seeded draw",
+            "count": inp.n,
+            "selection": _selection(args),
             "seed": args.seed,
         },
-        "robots": robots,
+        "robots": checked.robots,
         "stats": stats,
         "message": plan.message,
     }
@@ -268,14 +277,23 @@ def run(args: argparse.Namespace) -> int:
         doc["timing"] = {"law": "unit steps", "speed": 1.0}
     if verdict is not None:
         doc["verified"] = bool(verdict.ok)
-    if args.out:
-        write_plan(args.out, jsonable(doc))
+    return doc
+
+
+def _selection(args: argparse.Namespace) -> str:
+    return "first" if args.seed is None else "seeded draw"
+
+
+def _summary(
+    say: Printer, args: argparse.Namespace, inp: _Inputs, plan: Plan, checked: _Checked
+) -> None:
+    g = inp.grid
     say(
-        f"map       {grid.name}: {grid.width} x {grid.height}, {grid.n_cells} free cells",
-        f"agents    {n} ({doc['agents']['selection']}) from {scen.source}",
+        f"map       {inp.gmap.name}: {g.width} x {g.height}, {g.n_cells} free cells",
+        f"agents    {inp.n} ({_selection(args)}) from {inp.scen.source}",
         f"status    {plan.status.value} ({plan.method}): {plan.message}",
     )
-    if plan.has_plan:
+    if checked.verdict is not None:
         st = plan.stats
         if "stages" in st:
             say(
@@ -283,16 +301,23 @@ def run(args: argparse.Namespace) -> int:
                 "synchronisations when executed stage by stage)"
             )
         say(
-            f"plan      {int(st.get('makespan', plan.k))} steps, "
+            f"plan      {int(st.get('makespan', plan.k or 0))} steps, "
             f"{int(st.get('moves', 0))} moves; {st.get('seconds', 0.0):.2f} s, peak memory "
             f"{st.get('peak_memory_mb', 0.0):.0f} MiB",
-            f"check     {verdict.summary()}",
+            f"check     {checked.verdict.summary()}",
         )
     if args.out and args.out != "-":
         say(f"wrote     {args.out}")
+
+
+def _exit_code(say: Printer, args: argparse.Namespace, plan: Plan, checked: _Checked) -> int:
+    from petriplan.cli import EXIT_INFEASIBLE, EXIT_INTERNAL, EXIT_LIMIT, EXIT_OK
+    from petriplan.planners.result import PlanStatus
+
+    verdict = checked.verdict
     if plan.status == PlanStatus.INFEASIBLE:
         return EXIT_INFEASIBLE
-    if not plan.has_plan:
+    if verdict is None:
         return EXIT_LIMIT
     if not verdict.ok:
         if args.collisions == "soft":
@@ -303,3 +328,17 @@ def run(args: argparse.Namespace) -> int:
             return EXIT_OK
         return EXIT_INTERNAL
     return EXIT_OK
+
+
+def run(args: argparse.Namespace) -> int:
+    from petriplan.io.plan_json import jsonable, write_plan
+
+    check_output_path(args.out, "--out", (".json",))
+    say = Printer(to_stderr=args.out == "-", quiet=args.quiet)
+    inp = _read_inputs(args)
+    plan = _plan(args, inp)
+    checked = _check(inp, plan)
+    if args.out:
+        write_plan(args.out, jsonable(_document(args, inp, plan, checked)))
+    _summary(say, args, inp, plan, checked)
+    return _exit_code(say, args, plan, checked)

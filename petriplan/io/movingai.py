@@ -22,20 +22,23 @@ A ``.scen`` file is an optional ``version`` line and one agent a line, tab- or s
 with ``x`` the column and ``y`` the row, 0-based from the top-left corner.
 
 Readers raise :class:`~petriplan.errors.ScenarioError` naming the file, the line and what is
-wrong.  :meth:`GridMap.team_model` turns a grid and a team into the Petri net of the seed (one
-place a cell, one transition a directed neighbour pair, unit costs).
+wrong.  They return plain data (:class:`GridMap`: the free-cell mask; :class:`MovingAIScenario`:
+the agents' positions); :class:`petriplan.petri.grid.Grid` numbers the free cells and turns a grid
+and a team into the Petri net of the seed.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import NDArray
 
 from petriplan.errors import InputError, ScenarioError
+from petriplan.files.documents import read_document
 from petriplan.files.text import read_text
+from petriplan.petri.grid import Grid
 
 __all__ = [
     "FREE_CHARS",
@@ -46,6 +49,8 @@ __all__ = [
     "read_map",
     "parse_scen",
     "read_scen",
+    "check_scen",
+    "read_clauses",
     "select_agents",
 ]
 
@@ -56,10 +61,20 @@ _FREE_BYTES = np.frombuffer("".join(sorted(FREE_CHARS)).encode("ascii"), dtype=n
 
 @dataclass(frozen=True, eq=False)
 class GridMap:
-    """A 4-neighbour grid of unit cells."""
+    """The grid of a ``.map`` file.
+
+    Parameters
+    ----------
+    name
+        The map's name (its file name by default).
+    free
+        (H, W) bool, ``free[row, column]``, row 0 = the map's first line.
+    source
+        The file it was read from, if any.
+    """
 
     name: str
-    free: np.ndarray  # (H, W) bool, row 0 = the map's first line
+    free: NDArray[np.bool_]
     source: str | None = None
 
     @property
@@ -70,79 +85,10 @@ class GridMap:
     def width(self) -> int:
         return int(self.free.shape[1])
 
-    @cached_property
-    def cell_of(self) -> np.ndarray:
-        """(H, W) cell number of every free position, -1 where blocked."""
-        idx = np.full(self.free.shape, -1, dtype=np.int64)
-        idx[self.free] = np.arange(int(self.free.sum()))
-        idx.setflags(write=False)
-        return idx
-
     @property
     def n_cells(self) -> int:
+        """The number of free cells."""
         return int(self.free.sum())
-
-    @cached_property
-    def rows_cols(self) -> np.ndarray:
-        """(P, 2) ``[row, column]`` of every cell."""
-        rc = np.argwhere(self.free).astype(np.int64)
-        rc.setflags(write=False)
-        return rc
-
-    @cached_property
-    def centres(self) -> np.ndarray:
-        """(P, 2) ``[x, y] = [column + 0.5, row + 0.5]`` of every cell."""
-        rc = self.rows_cols
-        c = np.stack([rc[:, 1] + 0.5, rc[:, 0] + 0.5], axis=1)
-        c.setflags(write=False)
-        return c
-
-    @cached_property
-    def pairs(self) -> np.ndarray:
-        """(m, 2) the neighbouring cell pairs (horizontal ones first, then vertical)."""
-        idx = self.cell_of
-        out = []
-        for a, b in ((idx[:, :-1], idx[:, 1:]), (idx[:-1, :], idx[1:, :])):
-            keep = (a >= 0) & (b >= 0)
-            out.append(np.stack([a[keep], b[keep]], axis=1))
-        p = np.concatenate(out).astype(np.int64)
-        p.setflags(write=False)
-        return p
-
-    def cells_at(self, xy: np.ndarray) -> np.ndarray:
-        """Cell numbers of integer positions ``[x, y]`` (column, row); -1 where blocked/outside."""
-        xy = np.asarray(xy, dtype=np.int64).reshape(-1, 2)
-        x, y = xy[:, 0], xy[:, 1]
-        inside = (x >= 0) & (x < self.width) & (y >= 0) & (y < self.height)
-        out = np.full(len(xy), -1, dtype=np.int64)
-        out[inside] = self.cell_of[y[inside], x[inside]]
-        return out
-
-    def team_model(
-        self,
-        robot_cells: np.ndarray,
-        regions: dict[str, np.ndarray] | None = None,
-    ):
-        """The team's Petri net on this grid: unit-cost transitions between neighbours; robots
-        start in ``robot_cells``; ``regions`` name cell sets (observations of the net)."""
-        from petriplan.petri.team import net_from_graph
-
-        regions = regions or {}
-        labels = np.zeros((self.n_cells, len(regions)), dtype=bool)
-        for j, cells in enumerate(regions.values()):
-            cells = np.asarray(cells, dtype=np.int64)
-            if len(cells) and (cells.min() < 0 or cells.max() >= self.n_cells):
-                raise InputError(f"region {list(regions)[j]} names a cell outside the grid")
-            labels[cells, j] = True
-        pairs = self.pairs
-        return net_from_graph(
-            self.n_cells,
-            pairs,
-            np.ones((len(pairs), 2)),
-            labels,
-            tuple(regions),
-            np.asarray(robot_cells, dtype=np.int64),
-        )
 
 
 @dataclass(frozen=True, eq=False)
@@ -251,7 +197,7 @@ def parse_scen(
 ) -> MovingAIScenario:
     """Parse the text of a ``.scen`` file; with ``grid``, check every agent against it (size,
     starts and goals inside the grid and on free cells)."""
-    rows = []
+    rows: list[tuple[int, list[int | str], float]] = []
     for lineno, raw in enumerate(text.splitlines(), start=1):
         line = raw.strip()
         if not line:
@@ -270,9 +216,9 @@ def parse_scen(
                 line=lineno,
             )
         names = ("bucket", None, "width", "height", "start_x", "start_y", "goal_x", "goal_y")
-        vals = [
-            _int(parts[j], source, lineno, names[j]) if names[j] else parts[j] for j in range(8)
-        ]
+        vals: list[int | str] = []
+        for j, what in enumerate(names):
+            vals.append(parts[j] if what is None else _int(parts[j], source, lineno, what))
         try:
             opt = float(parts[8])
         except ValueError:
@@ -289,8 +235,8 @@ def parse_scen(
     height = np.array([r[1][3] for r in rows], dtype=np.int64)
     start = np.array([[r[1][4], r[1][5]] for r in rows], dtype=np.int64)
     goal = np.array([[r[1][6], r[1][7]] for r in rows], dtype=np.int64)
-    opt = np.array([r[2] for r in rows], dtype=float)
-    scen = MovingAIScenario(source, map_name, width, height, start, goal, opt, lines, buckets)
+    optimal = np.array([r[2] for r in rows], dtype=float)
+    scen = MovingAIScenario(source, map_name, width, height, start, goal, optimal, lines, buckets)
     if grid is not None:
         check_scen(scen, grid)
     return scen
@@ -309,8 +255,7 @@ def check_scen(scen: MovingAIScenario, grid: GridMap) -> None:
             line=int(scen.lines[i]),
         )
     for what, xy in (("start", scen.start_xy), ("goal", scen.goal_xy)):
-        cells = grid.cells_at(xy)
-        for i in np.flatnonzero(cells < 0)[:1]:
+        for i in np.flatnonzero(~_free_at(grid, xy))[:1]:
             x, y = (int(v) for v in xy[i])
             inside = 0 <= x < grid.width and 0 <= y < grid.height
             why = "is a blocked cell" if inside else "is outside the map"
@@ -321,9 +266,70 @@ def check_scen(scen: MovingAIScenario, grid: GridMap) -> None:
             )
 
 
+def _free_at(grid: GridMap, xy: np.ndarray) -> NDArray[np.bool_]:
+    """Whether every integer position ``[x, y]`` (column, row) is a free cell of ``grid``."""
+    x, y = xy[:, 0], xy[:, 1]
+    inside = (x >= 0) & (x < grid.width) & (y >= 0) & (y < grid.height)
+    free = np.zeros(len(xy), dtype=bool)
+    free[inside] = grid.free[y[inside], x[inside]]
+    return free
+
+
 def read_scen(path: str | Path, grid: GridMap | None = None) -> MovingAIScenario:
     """Read a ``.scen`` file (see :func:`parse_scen`)."""
     return parse_scen(read_text(path, ScenarioError), str(path), grid)
+
+
+def read_clauses(path: str | Path, grid: GridMap | None = None) -> list[NDArray[np.int64]]:
+    """Goal clauses from a JSON file ``[[[x, y], ...], ...]``: one (n, 2) array of positions
+    ``[x, y]`` (column, row) a clause.
+
+    Parameters
+    ----------
+    path
+        The JSON file: a non-empty list of clauses, each a non-empty list of ``[x, y]`` whole
+        numbers.
+    grid
+        When given, every position must be a free cell of it.
+
+    Raises
+    ------
+    InputError
+        Naming the file and the field (``[j][i]``) of the first bad entry.
+    """
+    source = str(path)
+    data, _ = read_document(path, kind="json")
+    if not isinstance(data, list) or not data:
+        raise InputError("expected a non-empty list of clauses", source=source)
+    clauses = []
+    for j, clause in enumerate(data):
+        if not isinstance(clause, list) or not clause:
+            raise InputError(
+                "expected a non-empty list of [x, y] cells", source=source, field=f"[{j}]"
+            )
+        for i, xy in enumerate(clause):
+            ok = (
+                isinstance(xy, list)
+                and len(xy) == 2
+                and all(isinstance(v, int) and not isinstance(v, bool) for v in xy)
+            )
+            if not ok:
+                raise InputError(
+                    f"expected [x, y] whole numbers, found {xy!r}",
+                    source=source,
+                    field=f"[{j}][{i}]",
+                )
+            x, y = xy
+            if grid is not None and not (
+                0 <= x < grid.width and 0 <= y < grid.height and grid.free[y, x]
+            ):
+                raise InputError(
+                    f"(x={x}, y={y}) is not a free cell of {grid.name}",
+                    source=source,
+                    field=f"[{j}][{i}]",
+                )
+        clauses.append(np.array(clause, dtype=np.int64).reshape(-1, 2))
+    return clauses
 
 
 def _first_duplicate(cells: np.ndarray) -> tuple[int, int] | None:
@@ -343,7 +349,8 @@ def select_agents(
     *,
     seed: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """``(start_cells, goal_cells)`` of ``n`` agents.
+    """``(start_cells, goal_cells)`` of ``n`` agents, numbered as the cells of
+    ``Grid(grid.free)`` (:class:`petriplan.petri.grid.Grid`: row by row).
 
     Without ``seed``: the first ``n`` agents of the file; their starts must be distinct cells and
     so must their goals (one robot a cell), else :class:`ScenarioError` names both lines.  With
@@ -356,18 +363,19 @@ def select_agents(
     if n < 1:
         raise InputError(f"the number of agents must be >= 1, not {n}", field="agents")
     check_scen(scen, grid)
-    starts = grid.cells_at(scen.start_xy)
-    goals = grid.cells_at(scen.goal_xy)
+    cells = Grid(grid.free)
+    starts = cells.cells_at(scen.start_xy)
+    goals = cells.cells_at(scen.goal_xy)
     if seed is None:
         if n > scen.n_agents:
             raise ScenarioError(
                 f"{n} agents requested, but the file has {scen.n_agents} "
-                "(use --seed to draw more among the free cells)",
+                "(use `seed` to draw more among the free cells)",
                 source=scen.source,
             )
         starts, goals = starts[:n], goals[:n]
-        for what, cells in (("start", starts), ("goal", goals)):
-            d = _first_duplicate(cells)
+        for what, chosen in (("start", starts), ("goal", goals)):
+            d = _first_duplicate(chosen)
             if d is not None:
                 a, b = d
                 raise ScenarioError(
@@ -383,8 +391,8 @@ def select_agents(
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
-    p = grid.pairs
-    g = coo_matrix((np.ones(len(p)), (p[:, 0], p[:, 1])), shape=(grid.n_cells,) * 2)
+    p = cells.pairs
+    g = coo_matrix((np.ones(len(p)), (p[:, 0], p[:, 1])), shape=(cells.n_cells,) * 2)
     _, comp = connected_components(g, directed=False)
     # the connected part holding most of the file's agents
     part = int(np.bincount(comp[starts]).argmax())
