@@ -60,6 +60,7 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from typing import Any, Literal, NamedTuple, get_args
 
 import numpy as np
 import scipy.sparse as sp
@@ -83,35 +84,78 @@ from petriplan.planners.teams.network import (
     time_runs,
 )
 from petriplan.planners.teams.network import StageLayout as StageLayout  # re-exported
-from petriplan.solve.milp import MilpProblem, MilpStatus, SolveOptions, solve
-from petriplan.solve.mincost import check_optimality, max_flow, max_flow_from, min_cost_flow
+from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
+from petriplan.solve.mincost import (
+    Network,
+    check_optimality,
+    max_flow,
+    max_flow_from,
+    min_cost_flow,
+)
 
-__all__ = ["TapfOptions", "plan_tapf", "stage_network", "stage_lp", "METHODS", "SOLVERS"]
+__all__ = [
+    "METHODS",
+    "SOLVERS",
+    "TapfMethod",
+    "TapfOptions",
+    "TapfSolver",
+    "plan_tapf",
+    "stage_lp",
+    "stage_network",
+]
 
-METHODS = ("stages", "time-expanded")
-SOLVERS = ("network", "highs")
+#: how the plan is found: stage-expanded flows (fewest stages) or time-expanded flows (shortest
+#: makespan); see the module docstring
+TapfMethod = Literal["stages", "time-expanded"]
+#: Stage II solver: min-cost flow on the network, or the Petri-net LP on HiGHS
+TapfSolver = Literal["network", "highs"]
+METHODS: tuple[TapfMethod, ...] = get_args(TapfMethod)
+SOLVERS: tuple[TapfSolver, ...] = get_args(TapfSolver)
 
 
 @dataclass(frozen=True)
 class TapfOptions:
-    #: "stages" (default) or "time-expanded" (see the module docstring)
-    method: str = "stages"
-    #: Stage II solver: "network" (min-cost flow) or "highs" (the Petri-net LP on HiGHS)
-    solver: str = "network"
-    #: wall-clock limit of the whole planner (s); on expiry the last feasible flow is used
+    """Options of :func:`plan_tapf`.
+
+    Parameters
+    ----------
+    method
+        ``"stages"`` (default: stage-expanded flows, fewest synchronisations) or
+        ``"time-expanded"`` (shortest makespan, larger networks).
+    solver
+        Stage II solver: ``"network"`` (min-cost flow, default) or ``"highs"`` (the Petri-net
+        LP on HiGHS).
+    time_limit_s
+        Wall-clock limit of the whole planner (s); on expiry the last feasible flow is used.
+    max_stages
+        Cap of the stage search (default N + 1) / of the horizon search (default 4 |P|).
+    compress
+        Retime the plan so that every move happens as early as the cell orders allow.
+    following
+        The retimed plan may move a robot into a cell in the step its occupant leaves it.
+    highs
+        HiGHS threads and options for the MILP of overlapping clauses / ``solver="highs"``.
+    max_arcs
+        Never build a network with more arcs than this (memory guard).
+    stage_one_budget_s
+        Time for choosing the final cells of overlapping clauses (the MILP when its LP is
+        fractional); past it (or with 0) a disjoint restriction of the clauses is solved.
+
+    Raises
+    ------
+    InputError
+        For an unknown method or solver, a time limit that is not positive, or a stage cap
+        that is not a whole number >= 1.
+    """
+
+    method: TapfMethod = "stages"
+    solver: TapfSolver = "network"
     time_limit_s: float | None = None
-    #: cap of the stage search (default N + 1) / of the horizon search (default 4 |P|)
     max_stages: int | None = None
-    #: retime the plan so that every move happens as early as the cell orders allow
     compress: bool = True
-    #: the retimed plan may move a robot into a cell in the step its occupant leaves it
     following: bool = True
-    #: HiGHS threads and options for the MILP of overlapping clauses / solver="highs"
     highs: SolveOptions = field(default_factory=SolveOptions)
-    #: never build a network with more arcs than this (memory guard)
     max_arcs: int = 40_000_000
-    #: time for choosing the final cells of overlapping clauses (the MILP when its LP is
-    #: fractional); past it (or with 0) a disjoint restriction of the clauses is solved instead
     stage_one_budget_s: float = 30.0
 
     def __post_init__(self) -> None:
@@ -131,7 +175,8 @@ class TapfOptions:
             int(self.max_stages) != self.max_stages or self.max_stages < 1
         ):
             raise InputError(
-                f"max_stages must be a whole number >= 1, not {self.max_stages}", field="max_stages"
+                f"`max_stages` must be a whole number >= 1, not {self.max_stages}",
+                field="max_stages",
             )
 
 
@@ -141,7 +186,7 @@ class TapfOptions:
 
 def _final_cells_milp(
     model: TeamModel, clauses: Sequence[np.ndarray], options: TapfOptions, deadline: float | None
-):
+) -> tuple[MilpResult, MilpProblem]:
     """Choose the final cells for overlapping clauses: ``min w'sigma`` with
     ``m_f = m_0 + C sigma``, ``sum_{v in G_j} m_f[v] >= 1`` and ``m_f`` in {0, 1}; the LP
     relaxation first, integer ``m_f`` only if the LP's is fractional (within the Stage I
@@ -170,7 +215,7 @@ def _final_cells_milp(
     return res, prob
 
 
-def _disjoint_restriction(clauses: Sequence[np.ndarray], n_places: int):
+def _disjoint_restriction(clauses: Sequence[np.ndarray], n_places: int) -> list[np.ndarray] | None:
     """Disjoint clauses that imply the given ones: drop clauses that contain another one, give
     every remaining clause a cell of its own (a maximum bipartite matching), and every other
     shared cell to one of its clauses.  ``None`` when some clauses share too few cells for a
@@ -179,7 +224,7 @@ def _disjoint_restriction(clauses: Sequence[np.ndarray], n_places: int):
 
     sets = [frozenset(int(v) for v in c) for c in clauses]
     order = sorted(range(len(sets)), key=lambda j: len(sets[j]))
-    kept: list[frozenset] = []
+    kept: list[frozenset[int]] = []
     for j in order:
         if not any(k <= sets[j] for k in kept):
             kept.append(sets[j])
@@ -202,7 +247,9 @@ def _disjoint_restriction(clauses: Sequence[np.ndarray], n_places: int):
 # The planner
 
 
-def _validate(model: TeamModel, goals, clauses) -> None:
+def _validate(
+    model: TeamModel, goals: np.ndarray | None, clauses: Sequence[np.ndarray] | None
+) -> None:
     P, N = model.n_places, model.n_robots
     if N == 0:
         raise InputError("the team has no robot", field="robots")
@@ -227,11 +274,11 @@ def _validate(model: TeamModel, goals, clauses) -> None:
         u, cnt = np.unique(g, return_counts=True)
         if (cnt > 1).any():
             raise InputError(f"the cell {u[cnt > 1][0]} is given twice as a goal", field="goals")
-    else:
+    elif clauses is not None:
         if not len(clauses):
             raise InputError("no goal clause", field="clauses")
-        for j, c in enumerate(clauses):
-            c = np.asarray(c)
+        for j, clause in enumerate(clauses):
+            c = np.asarray(clause)
             if c.ndim != 1 or not len(c):
                 raise InputError(f"goal clause {j} has no cell", field=f"clauses[{j}]")
             if not np.issubdtype(c.dtype, np.integer) or c.min() < 0 or c.max() >= P:
@@ -247,7 +294,13 @@ def _disjoint(clauses: Sequence[np.ndarray], n_places: int) -> bool:
     return bool(seen.max() <= 1)
 
 
-def _max_flow_value(model, s, goals, node_capacity=1, warm=None):
+def _max_flow_value(
+    model: TeamModel,
+    s: int,
+    goals: Goals,
+    node_capacity: int = 1,
+    warm: tuple[np.ndarray, int] | None = None,
+) -> tuple[int, np.ndarray, Network, StageLayout]:
     """Maximum flow through ``s`` stages; ``warm = (flow, s_old)`` with ``s_old < s`` starts
     from a smaller network's flow carried over (:func:`extend_flow`)."""
     net, lay = stage_network(model, s, goals, node_capacity=node_capacity, tie_break=False)
@@ -289,7 +342,17 @@ def _congestion_bound(model: TeamModel, goals: Goals) -> tuple[int | None, int]:
     return hi, calls
 
 
-def _finish(model, runs, goals, options, stats, method, status, message, t_start):
+def _finish(
+    model: TeamModel,
+    runs: np.ndarray,
+    goals: Goals,
+    options: TapfOptions,
+    stats: dict[str, Any],
+    method: str,
+    status: PlanStatus,
+    message: str,
+    t_start: float,
+) -> Plan:
     staged_makespan = int(runs.shape[1] - 1)
     if options.compress:
         runs = retime(runs, following=options.following)
@@ -339,102 +402,207 @@ def plan_tapf(
     clauses: Sequence[np.ndarray] | None = None,
     options: TapfOptions | None = None,
 ) -> Plan:
-    """Plan the team of ``model`` to anonymous ``goals`` (one distinct cell a robot), or so that
-    every goal clause (a cell set) holds a robot at the end, with hard collision avoidance.
+    """Plan the team of ``model`` to anonymous goals, or to goal clauses, with hard collision
+    avoidance (at most one robot a cell, no swaps).
 
-    Returns a :class:`~petriplan.planners.result.Plan` whose ``runs`` (N, k+1) are synchronised
-    unit steps (``markings`` and ``firings`` are left out: at thousands of robots they would be
-    large and dense); ``method`` says what produced it and ``stats`` give the stages, the stage
-    search, the solver, the moves, the makespan, the timings and the peak memory.  Raises
-    :class:`InputError` for bad input (shared starts or goals, wrong counts).
+    Parameters
+    ----------
+    model
+        The team's Petri net (unit-capacity cells; one robot a start cell).
+    goals
+        Anonymous goals: one distinct cell a robot (any robot may take any goal).
+    clauses
+        Instead of ``goals``: cell sets, every one of which must hold a robot at the end.
+    options
+        The method, the solver and the limits (:class:`TapfOptions`).
+
+    Returns
+    -------
+    Plan
+        ``runs`` (N, k+1) are synchronised unit steps (``markings`` and ``firings`` are left
+        out: at thousands of robots they would be large and dense); ``method`` says what
+        produced it and ``stats`` give the stages, the stage search, the solver, the moves, the
+        makespan, the timings and the peak memory.
+
+    Raises
+    ------
+    InputError
+        For bad input (shared starts or goals, wrong counts, both or neither of ``goals`` and
+        ``clauses``).
     """
     options = options or TapfOptions()
     t_start = time.perf_counter()
     deadline = None if options.time_limit_s is None else t_start + options.time_limit_s
     _validate(model, goals, clauses)
-    P, T, N = model.n_places, model.n_transitions, model.n_robots
-    stats: dict = {"places": P, "transitions": T, "robots": N, "collisions": "hard"}
-    stage_one_exact = True
+    stats: dict[str, Any] = {
+        "places": model.n_places,
+        "transitions": model.n_transitions,
+        "robots": model.n_robots,
+        "collisions": "hard",
+    }
     if goals is not None:
-        g = anonymous_goals(goals)
+        side: _GoalSide | Plan = _GoalSide(anonymous_goals(goals), True)
         stats["goals"] = "anonymous"
-    else:
+    elif clauses is not None:
         stats["goals"] = "clauses"
         stats["clauses"] = len(clauses)
-        if _disjoint(clauses, P):
-            if len(clauses) > N:
-                return Plan(
-                    PlanStatus.INFEASIBLE,
-                    f"{len(clauses)} disjoint goal clauses need {len(clauses)} robots, "
-                    f"the team has {N}",
-                    "tapf",
-                    stats=stats,
-                )
-            g = grouped_goals(clauses, P, N)
-            stats["clause_structure"] = "disjoint (network, totally unimodular)"
-        else:
-            stats["clause_structure"] = "overlapping (final cells chosen first)"
-            mf = None
-            why = "no time was given to it"
-            if options.stage_one_budget_s > 0:
-                res, prob = _final_cells_milp(model, clauses, options, deadline)
-                stats["stage_one_milp"] = {
-                    "status": res.status.value,
-                    "seconds": res.solve_seconds,
-                    "settled_by": "LP relaxation (integral final marking)"
-                    if res.method == "lp"
-                    else "MILP (integer final marking)",
-                    **prob.statistics(),
-                }
-                if res.status == MilpStatus.INFEASIBLE:
-                    return Plan(
-                        PlanStatus.INFEASIBLE,
-                        "no final marking with one robot a cell satisfies every goal clause",
-                        "tapf",
-                        stats=stats,
-                    )
-                why = res.message
-                if res.status.has_solution:
-                    x = res.x[T:]
-                    if np.abs(x - np.rint(x)).max(initial=0.0) <= 1e-6:
-                        mf = np.rint(x).astype(np.int64)
-                        stage_one_exact = res.status == MilpStatus.OPTIMAL
-            if mf is not None:
-                g = anonymous_goals(np.flatnonzero(mf > 0))
-            else:  # the MILP ran out of its budget: solve a disjoint restriction instead
-                parts = _disjoint_restriction(clauses, P)
-                if parts is None or len(parts) > N:
-                    return Plan(
-                        PlanStatus.LIMIT,
-                        f"choosing the final cells stopped ({why}) "
-                        "and the clauses have no disjoint restriction that the team "
-                        "can cover",
-                        "tapf",
-                        stats=stats,
-                    )
-                stats["clause_structure"] += f"; MILP stopped ({why}): disjoint restriction"
-                g = grouped_goals(parts, P, N)
-                stage_one_exact = False
+        side = _clause_goals(model, clauses, options, deadline, stats)
+    else:  # pragma: no cover - refused by _validate
+        raise InternalError("neither goals nor goal clauses passed the input checks")
+    if isinstance(side, Plan):
+        return side
     if options.method == "time-expanded":
-        plan = _plan_time_expanded(model, g, options, stats, t_start, deadline)
+        plan = _plan_time_expanded(model, side.goals, options, stats, t_start, deadline)
     else:
-        plan = _plan_stages(model, g, options, stats, t_start, deadline)
-    if not stage_one_exact and plan.status == PlanStatus.OPTIMAL:
+        plan = _plan_stages(model, side.goals, options, stats, t_start, deadline)
+    if not side.exact and plan.status == PlanStatus.OPTIMAL:
         plan = replace(
             plan,
             status=PlanStatus.FEASIBLE,
             message=plan.message + "; the final cells are not proven the best choice",
         )
-    if clauses is not None and plan.has_plan:  # the goal side used may be a restriction
-        ends = np.zeros(P, dtype=bool)
+    if clauses is not None and plan.has_plan and plan.runs is not None:
+        # the goal side used may be a restriction
+        ends = np.zeros(model.n_places, dtype=bool)
         ends[plan.runs[:, -1]] = True
         if not all(ends[np.asarray(c, dtype=np.int64)].any() for c in clauses):
             raise InternalError("a goal clause holds no robot at the end")
     return plan
 
 
-def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
-    P, T, N = model.n_places, model.n_transitions, model.n_robots
+class _GoalSide(NamedTuple):
+    """The goal side of the flows, and whether it is the best one for the goal clauses (False
+    when the final cells were not proven optimal or a restriction of the clauses is used)."""
+
+    goals: Goals
+    exact: bool
+
+
+def _clause_goals(
+    model: TeamModel,
+    clauses: Sequence[np.ndarray],
+    options: TapfOptions,
+    deadline: float | None,
+    stats: dict[str, Any],
+) -> _GoalSide | Plan:
+    """The goal side for goal clauses: a network of disjoint clauses as they are; for
+    overlapping ones, the final cells chosen first (or a disjoint restriction); a
+    :class:`Plan` without runs when no plan can exist or the choice stopped."""
+    P, N = model.n_places, model.n_robots
+    if _disjoint(clauses, P):
+        if len(clauses) > N:
+            return Plan(
+                PlanStatus.INFEASIBLE,
+                f"{len(clauses)} disjoint goal clauses need {len(clauses)} robots, "
+                f"the team has {N}",
+                "tapf",
+                stats=stats,
+            )
+        stats["clause_structure"] = "disjoint (network, totally unimodular)"
+        return _GoalSide(grouped_goals(clauses, P, N), True)
+    stats["clause_structure"] = "overlapping (final cells chosen first)"
+    final = _final_marking(model, clauses, options, deadline, stats)
+    if isinstance(final, Plan):
+        return final
+    if final.marking is not None:
+        return _GoalSide(anonymous_goals(np.flatnonzero(final.marking > 0)), final.optimal)
+    # the MILP ran out of its budget: solve a disjoint restriction instead
+    parts = _disjoint_restriction(clauses, P)
+    if parts is None or len(parts) > N:
+        return Plan(
+            PlanStatus.LIMIT,
+            f"choosing the final cells stopped ({final.why}) "
+            "and the clauses have no disjoint restriction that the team "
+            "can cover",
+            "tapf",
+            stats=stats,
+        )
+    stats["clause_structure"] += f"; MILP stopped ({final.why}): disjoint restriction"
+    return _GoalSide(grouped_goals(parts, P, N), False)
+
+
+class _FinalMarking(NamedTuple):
+    """Stage I of overlapping clauses: the final marking (None when it was not found), whether
+    it is proven optimal, and why it was not found."""
+
+    marking: np.ndarray | None
+    optimal: bool
+    why: str
+
+
+def _final_marking(
+    model: TeamModel,
+    clauses: Sequence[np.ndarray],
+    options: TapfOptions,
+    deadline: float | None,
+    stats: dict[str, Any],
+) -> _FinalMarking | Plan:
+    if not options.stage_one_budget_s > 0:
+        return _FinalMarking(None, False, "no time was given to it")
+    res, prob = _final_cells_milp(model, clauses, options, deadline)
+    stats["stage_one_milp"] = {
+        "status": res.status.value,
+        "seconds": res.solve_seconds,
+        "settled_by": "LP relaxation (integral final marking)"
+        if res.method == "lp"
+        else "MILP (integer final marking)",
+        **prob.statistics(),
+    }
+    if res.status == MilpStatus.INFEASIBLE:
+        return Plan(
+            PlanStatus.INFEASIBLE,
+            "no final marking with one robot a cell satisfies every goal clause",
+            "tapf",
+            stats=stats,
+        )
+    if res.status.has_solution and res.x is not None:
+        x = res.x[model.n_transitions :]
+        if np.abs(x - np.rint(x)).max(initial=0.0) <= 1e-6:
+            marking = np.rint(x).astype(np.int64)
+            return _FinalMarking(marking, res.status == MilpStatus.OPTIMAL, res.message)
+    return _FinalMarking(None, False, res.message)
+
+
+# --------------------------------------------------------------------------------------------
+# Stage-expanded flows
+
+
+class _Found(NamedTuple):
+    """A maximum flow carrying every robot, and its network."""
+
+    flow: np.ndarray
+    net: Network
+    layout: StageLayout
+
+
+class _StageSearch(NamedTuple):
+    """The search over the number of stages: its steps, the cap, the largest number proven
+    infeasible (``lo``), the fewest found feasible (``hi``, None if none) and its flow."""
+
+    steps: list[dict[str, int]]
+    cap: int
+    lo: int
+    hi: int | None
+    found: _Found | None
+
+
+class _StageTwo(NamedTuple):
+    """Stage II's firings per stage, the plan's status and the method that produced them."""
+
+    fired: list[np.ndarray]
+    status: PlanStatus
+    method: str
+
+
+def _plan_stages(
+    model: TeamModel,
+    g: Goals,
+    options: TapfOptions,
+    stats: dict[str, Any],
+    t_start: float,
+    deadline: float | None,
+) -> Plan:
+    P, N = model.n_places, model.n_robots
     t0 = time.perf_counter()
     bound, calls = _congestion_bound(model, g)
     stats["stage_one"] = {
@@ -451,11 +619,57 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
             "tapf-stages",
             stats=stats,
         )
-    per_stage = 2 * P + T
+    t0 = time.perf_counter()
+    search = _search_stages(model, g, bound, options, deadline)
+    proven = search.hi is not None and search.hi - search.lo == 1
+    stats["stage_search"] = {
+        "steps": search.steps,
+        "seconds": time.perf_counter() - t0,
+        "cap": search.cap,
+        "fewest_stages_proven": proven,
+    }
+    if search.found is None or search.hi is None:
+        why = (
+            "the time limit"
+            if deadline is not None and time.perf_counter() > deadline
+            else f"the cap of {search.cap} stages"
+        )
+        last = search.steps[-1]
+        return Plan(
+            PlanStatus.LIMIT,
+            f"no plan found before {why} "
+            f"({last['robots_through']} of {N} robots through at {last['stages']} stages)",
+            "tapf-stages",
+            stats=stats,
+        )
+    s = search.hi
+    stats["stages"] = s
+    two = _stage_two(model, s, g, search.found, options, stats, deadline)
+    check_stage_rows(model, two.fired, g)
+    staged = expand_stages(model.src, model.dst, P, model.robot_places, two.fired)
+    stats["synchronisations"] = int(sum(1 for m in staged.stage_moves if m))
+    stats["dropped_firings"] = staged.dropped_firings
+    stats["solve_seconds"] = time.perf_counter() - t_start
+    if not options.compress:
+        stats["stage_ends"] = list(staged.stage_ends)
+    how = "cheapest" if two.status == PlanStatus.OPTIMAL else "feasible (not proven cheapest)"
+    msg = (
+        f"{how} collision-free plan for {N} robots in {s} stage(s)"
+        f"{' (the fewest possible)' if proven else ''}"
+    )
+    return _finish(model, staged.runs, g, options, stats, two.method, two.status, msg, t_start)
+
+
+def _search_stages(
+    model: TeamModel, g: Goals, bound: int, options: TapfOptions, deadline: float | None
+) -> _StageSearch:
+    """The fewest stages through which a maximum flow carries every robot: grow from
+    ``bound`` (secant on the robots carried, at most doubling the distance), then bisect."""
+    N = model.n_robots
+    per_stage = 2 * model.n_places + model.n_transitions
     cap = options.max_stages or N + 1
     cap = max(1, min(cap, options.max_arcs // per_stage))
-    t0 = time.perf_counter()
-    search = []
+    search: list[dict[str, int]] = []
     lo, hi = bound - 1, None  # lo: proven infeasible
     found = None
     s = min(bound, cap)
@@ -464,7 +678,7 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
         value, flow, net, lay = _max_flow_value(model, s, g, warm=warm)
         search.append({"stages": s, "robots_through": value})
         if value == N:
-            hi, found = s, (flow, net, lay)
+            hi, found = s, _Found(flow, net, lay)
             break
         lo, warm = s, (flow, s)
         if s >= cap or (deadline is not None and time.perf_counter() > deadline):
@@ -484,64 +698,32 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
         value, flow, net, lay = _max_flow_value(model, mid, g, warm=warm)
         search.append({"stages": mid, "robots_through": value})
         if value == N:
-            hi, found = mid, (flow, net, lay)
+            hi, found = mid, _Found(flow, net, lay)
         else:
             lo, warm = mid, (flow, mid)
-    stats["stage_search"] = {
-        "steps": search,
-        "seconds": time.perf_counter() - t0,
-        "cap": cap,
-        "fewest_stages_proven": hi is not None and hi - lo == 1,
-    }
-    if found is None:
-        why = (
-            "the time limit"
-            if deadline is not None and time.perf_counter() > deadline
-            else f"the cap of {cap} stages"
-        )
-        return Plan(
-            PlanStatus.LIMIT,
-            f"no plan found before {why} "
-            f"({search[-1]['robots_through']} of {N} robots through at "
-            f"{search[-1]['stages']} stages)",
-            "tapf-stages",
-            stats=stats,
-        )
-    s = hi
-    stats["stages"] = s
-    maxflow, _, _ = found
+    return _StageSearch(search, cap, lo, hi, found)
+
+
+def _stage_two(
+    model: TeamModel,
+    s: int,
+    g: Goals,
+    found: _Found,
+    options: TapfOptions,
+    stats: dict[str, Any],
+    deadline: float | None,
+) -> _StageTwo:
+    """The cheapest flow through ``s`` stages (or, when the solver stops, the maximum flow
+    ``found``), as firings per stage."""
     t0 = time.perf_counter()
     net, lay = stage_network(model, s, g)
     stats["network"] = {"nodes": net.n_nodes, "arcs": net.n_arcs}
-    status = PlanStatus.OPTIMAL
     if options.solver == "highs":
-        prob, off = stage_lp(model, s, g)
-        opts = options.highs
-        if deadline is not None:
-            opts = replace(opts, time_limit_s=max(deadline - time.perf_counter(), 1e-3))
-        res = solve(prob, opts)
-        stats["stage_two"] = {
-            "solver": "HiGHS LP (Petri-net form)",
-            "status": res.status.value,
-            "seconds": time.perf_counter() - t0,
-            **prob.statistics(),
-        }
-        if res.status == MilpStatus.OPTIMAL:
-            sig = res.x[off:].reshape(s, T)
-            frac = float(np.abs(sig - np.rint(sig)).max(initial=0.0))
-            stats["stage_two"]["max_fractionality"] = frac
-            stats["lp_integral"] = frac <= 1e-7
-            if frac > 1e-7:  # pragma: no cover - excluded by total unimodularity
-                raise InternalError(f"the Stage II LP optimum is fractional ({frac:.3g})")
-            fired = [np.flatnonzero(np.rint(sig[i]) > 0) for i in range(s)]
-            stats["cost"] = float(res.objective)
-            method = "tapf-stages/highs-lp"
-        else:
-            fired = stage_fired(model, maxflow, lay)
-            status = PlanStatus.FEASIBLE
-            method = "tapf-stages/max-flow"
+        fired = _stage_two_highs(model, s, g, options, stats, deadline, t0)
+        if fired is not None:
+            return _StageTwo(fired, PlanStatus.OPTIMAL, "tapf-stages/highs-lp")
     else:
-        res = min_cost_flow(net, lay.source, lay.sink, N, deadline=deadline)
+        res = min_cost_flow(net, lay.source, lay.sink, model.n_robots, deadline=deadline)
         certified = res.finished and check_optimality(net, res)
         stats["stage_two"] = {
             "solver": "min-cost flow (primal-dual, network)",
@@ -550,38 +732,70 @@ def _plan_stages(model, g, options, stats, t_start, deadline) -> Plan:
             "complete": res.finished,
             "optimality_certified": certified,
         }
-        if res.finished and res.value == N:
-            fired = stage_fired(model, res.flow, lay)
+        if res.finished and res.value == model.n_robots:
             stats["cost"] = float(res.cost)
             stats["lp_integral"] = True  # an integral flow meeting the LP's certificate
-            method = "tapf-stages/min-cost-flow"
-        else:  # the deadline stopped it: the maximum flow is a plan, not a cheapest one
-            fired = stage_fired(model, maxflow, lay)
-            status = PlanStatus.FEASIBLE
-            method = "tapf-stages/max-flow"
-    check_stage_rows(model, fired, g)
-    staged = expand_stages(model.src, model.dst, P, model.robot_places, fired)
-    stats["synchronisations"] = int(sum(1 for m in staged.stage_moves if m))
-    stats["dropped_firings"] = staged.dropped_firings
-    stats["solve_seconds"] = time.perf_counter() - t_start
-    if not options.compress:
-        stats["stage_ends"] = list(staged.stage_ends)
-    how = "cheapest" if status == PlanStatus.OPTIMAL else "feasible (not proven cheapest)"
-    msg = (
-        f"{how} collision-free plan for {N} robots in {s} stage(s)"
-        f"{' (the fewest possible)' if stats['stage_search']['fewest_stages_proven'] else ''}"
-    )
-    return _finish(model, staged.runs, g, options, stats, method, status, msg, t_start)
+            fired = stage_fired(model, res.flow, lay)
+            return _StageTwo(fired, PlanStatus.OPTIMAL, "tapf-stages/min-cost-flow")
+    # the solver stopped: the maximum flow is a plan, not a cheapest one
+    fired = stage_fired(model, found.flow, lay)
+    return _StageTwo(fired, PlanStatus.FEASIBLE, "tapf-stages/max-flow")
 
 
-def _plan_time_expanded(model, g, options, stats, t_start, deadline) -> Plan:
+def _stage_two_highs(
+    model: TeamModel,
+    s: int,
+    g: Goals,
+    options: TapfOptions,
+    stats: dict[str, Any],
+    deadline: float | None,
+    t0: float,
+) -> list[np.ndarray] | None:
+    """Stage II as the Petri-net LP on HiGHS: the firings per stage of its (integral) optimum,
+    None when HiGHS stopped before it."""
+    prob, off = stage_lp(model, s, g)
+    opts = options.highs
+    if deadline is not None:
+        opts = replace(opts, time_limit_s=max(deadline - time.perf_counter(), 1e-3))
+    res = solve(prob, opts)
+    stage_two: dict[str, Any] = {
+        "solver": "HiGHS LP (Petri-net form)",
+        "status": res.status.value,
+        "seconds": time.perf_counter() - t0,
+        **prob.statistics(),
+    }
+    stats["stage_two"] = stage_two
+    if res.status != MilpStatus.OPTIMAL or res.x is None:
+        return None
+    sig = res.x[off:].reshape(s, model.n_transitions)
+    frac = float(np.abs(sig - np.rint(sig)).max(initial=0.0))
+    stage_two["max_fractionality"] = frac
+    stats["lp_integral"] = frac <= 1e-7
+    if frac > 1e-7:  # pragma: no cover - excluded by total unimodularity
+        raise InternalError(f"the Stage II LP optimum is fractional ({frac:.3g})")
+    stats["cost"] = float(res.objective if res.objective is not None else 0.0)
+    return [np.flatnonzero(np.rint(sig[i]) > 0) for i in range(s)]
+
+
+# --------------------------------------------------------------------------------------------
+# Time-expanded flows
+
+
+def _plan_time_expanded(
+    model: TeamModel,
+    g: Goals,
+    options: TapfOptions,
+    stats: dict[str, Any],
+    t_start: float,
+    deadline: float | None,
+) -> Plan:
     P, T, N = model.n_places, model.n_transitions, model.n_robots
     t0 = time.perf_counter()
     low = distance_bound(model, g)
     per_step = 2 * P + T
     cap = options.max_stages or 4 * P
     cap = max(low, min(cap, options.max_arcs // per_step - 1))
-    search = []
+    search: list[dict[str, int]] = []
     lo, hi, found = low - 1, None, None
     h = low
     while hi is None:
@@ -613,7 +827,7 @@ def _plan_time_expanded(model, g, options, stats, t_start, deadline) -> Plan:
         "seconds": time.perf_counter() - t0,
         "makespan_optimal": hi is not None and hi - lo == 1,
     }
-    if found is None:
+    if found is None or hi is None:
         return Plan(
             PlanStatus.LIMIT,
             f"no plan within a horizon of {search[-1]['horizon']} steps before the limit",
