@@ -6,17 +6,38 @@
 * :func:`plan_product` (:mod:`~petriplan.planners.temporal.product`): the classical
   transition-system x Büchi product, the baseline;
 * :mod:`~petriplan.planners.temporal.prepare` and :mod:`~petriplan.planners.temporal.common`:
-  the automaton over the team's letters, plan words, suffix cycles, the quotient.
+  the automaton over the team's letters, plan words, suffix cycles, the quotient;
+* :mod:`~petriplan.planners.temporal.options`: the Petri-net planner's options and choices.
 """
 
-from petriplan.planners.temporal.common import LtlPlan, TeamLetters, team_letters
-from petriplan.planners.temporal.petri import LtlPetriOptions, plan_ltl_petri
-from petriplan.planners.temporal.product import ProductOptions, plan_product
+from petriplan.planners.temporal.common import SUFFIXES, LtlPlan, Suffix, TeamLetters, team_letters
+from petriplan.planners.temporal.options import (
+    COLLISIONS,
+    METHODS,
+    Collisions,
+    LtlPetriOptions,
+    Method,
+)
+from petriplan.planners.temporal.petri import plan_ltl_petri
+from petriplan.planners.temporal.product import (
+    PRODUCT_COLLISIONS,
+    ProductCollisions,
+    ProductOptions,
+    plan_product,
+)
 
 __all__ = [
+    "COLLISIONS",
+    "Collisions",
     "LtlPetriOptions",
     "LtlPlan",
+    "METHODS",
+    "Method",
+    "PRODUCT_COLLISIONS",
+    "ProductCollisions",
     "ProductOptions",
+    "SUFFIXES",
+    "Suffix",
     "TeamLetters",
     "plan_ltl_petri",
     "plan_product",

@@ -21,6 +21,7 @@ at distinct instants, and any plan can be serialised so (it only takes more step
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal, get_args
 
 import numpy as np
 
@@ -31,6 +32,9 @@ from petriplan.planners.result import Plan
 from petriplan.spec.automata import Automaton, accepts_lasso
 
 __all__ = [
+    "Suffix",
+    "SUFFIXES",
+    "suffix_lasso",
     "LtlPlan",
     "TeamLetters",
     "team_letters",
@@ -44,15 +48,38 @@ __all__ = [
 ]
 
 
+#: how a temporal plan may end: "auto" (the robots stop if they can, else, for a formula that is
+#: not co-safe, a suffix cycle), "never" (they stop), "always" (a suffix cycle)
+Suffix = Literal["auto", "never", "always"]
+SUFFIXES: tuple[Suffix, ...] = get_args(Suffix)
+
+
+def suffix_lasso(suffix: Suffix) -> bool | None:
+    """The product planner's ``lasso`` for a ``suffix`` mode: None (its own choice, from the
+    automaton), False or True."""
+    return {"auto": None, "never": False, "always": True}[suffix]
+
+
 @dataclass(frozen=True, eq=False)
 class LtlPlan(Plan):
     """A :class:`Plan` whose word may end in a suffix cycle.
 
-    ``runs`` (N, k+1) is the prefix.  For a lasso, ``cycle_runs`` (N, c+1) starts and ends
-    where the prefix ends (``cycle_runs[:, 0] == cycle_runs[:, -1] == runs[:, -1]``) and is
-    repeated forever; ``cycle_markings``/``cycle_firings`` are its markings and firings.
-    ``word`` is the plan's word (letters as bit masks over ``propositions``) and ``cycle_word``
-    the letters of one period of the cycle."""
+    ``runs`` (N, k+1) is the prefix.
+
+    Attributes
+    ----------
+    cycle_runs : (N, c+1) int array or None
+        For a lasso, the suffix cycle, repeated forever: it starts and ends where the prefix
+        ends (``cycle_runs[:, 0] == cycle_runs[:, -1] == runs[:, -1]``).
+    cycle_markings, cycle_firings : array or None
+        The cycle's markings and firings.
+    propositions : tuple of str
+        The automaton's propositions (regions), the bits of the letters.
+    word : tuple of int
+        The plan's word, letters as bit masks over ``propositions``.
+    cycle_word : tuple of int
+        The letters of one period of the cycle (empty for a plan that stops).
+    """
 
     cycle_runs: np.ndarray | None = None
     cycle_markings: np.ndarray | None = None
@@ -63,24 +90,35 @@ class LtlPlan(Plan):
 
     @property
     def is_lasso(self) -> bool:
+        """Whether the plan ends in a suffix cycle."""
         return self.cycle_runs is not None
 
 
 @dataclass(frozen=True, eq=False)
 class TeamLetters:
-    """Letters of the cells of a team model for an automaton's propositions."""
+    """Letters of the cells of a team model for an automaton's propositions.
+
+    Attributes
+    ----------
+    propositions : tuple of str
+        The automaton's propositions: bit g of a letter is ``propositions[g]``.
+    cell : (P,) int64 array
+        The letter of each cell (the regions containing it).
+    changes : (T,) bool array
+        Whether firing the transition changes its robot's letter.
+    """
 
     propositions: tuple[str, ...]
-    #: (P,) int64: the letter of each cell
     cell: np.ndarray
-    #: (T,) bool: firing the transition changes its robot's letter
     changes: np.ndarray
 
     def marking(self, m: np.ndarray) -> int:
+        """The team's letter at marking ``m``: the union of its occupied cells' letters."""
         occupied = np.flatnonzero(np.asarray(m) > 0)
         return int(np.bitwise_or.reduce(self.cell[occupied], initial=0))
 
     def of_cells(self, cells: np.ndarray) -> int:
+        """The team's letter with robots in ``cells``."""
         return int(np.bitwise_or.reduce(self.cell[np.asarray(cells, dtype=np.int64)], initial=0))
 
 
@@ -181,7 +219,7 @@ def close_cycle(model: TeamModel, start: np.ndarray, cycle_firings: np.ndarray) 
     from petriplan.petri.runs import markings_of_runs, token_runs
 
     start = np.asarray(start, dtype=np.int64)
-    parts = []
+    parts: list[np.ndarray] = []
     here = start
     for _ in range(max(1, len(start)) * 8 + 1):
         sub = model.with_robots(here)
@@ -222,11 +260,11 @@ def quotient(model: TeamModel, tl: TeamLetters) -> Quotient:
     keep = ~tl.changes
     g = sp.csr_matrix((np.ones(int(keep.sum())), (model.src[keep], model.dst[keep])), shape=(P, P))
     n, comp = connected_components(g, directed=False)
-    keys = set()
+    pairs: set[tuple[int, int]] = set()
     for t in np.flatnonzero(tl.changes):
         a, b = int(comp[model.src[t]]), int(comp[model.dst[t]])
-        keys.add((min(a, b), max(a, b)))
-    keys = sorted(keys)
+        pairs.add((min(a, b), max(a, b)))
+    keys = sorted(pairs)
     edges = np.array(keys, dtype=np.int64).reshape(-1, 2)
     costs = np.ones((len(keys), 2))
     labels = np.zeros((n, len(tl.propositions)), dtype=bool)
@@ -252,8 +290,9 @@ def realise_quotient(
     inside = comp[model.src] == comp[model.dst]
     G = sp.csr_matrix((model.w[inside], (model.src[inside], model.dst[inside])), shape=(P, P))
 
-    def walk(a: int, targets: np.ndarray, extra: np.ndarray) -> list[int]:
-        """Cheapest walk inside a's place from a to one of ``targets`` (+ its extra cost)."""
+    def walk(a: int, targets: np.ndarray, extra: np.ndarray) -> tuple[list[int], int]:
+        """Cheapest walk inside a's place from a to one of ``targets`` (+ its extra cost), and
+        the index of the target reached."""
         d, pred = dijkstra(G, directed=True, indices=a, return_predecessors=True)
         j = int(np.argmin(d[targets] + extra))
         t = int(targets[j])

@@ -18,8 +18,9 @@
 
 All three start from the mission prepared by :func:`~petriplan.planners.temporal.prepare.prepare`
 (the automaton pruned to what the team can show, horizon bounds, a structural proof of
-infeasibility).  This module holds the options, the driver and the quotient check (whose
-quotient net and realisation are in :mod:`petriplan.planners.temporal.common`).
+infeasibility).  This module holds the driver and the quotient check (whose quotient net and
+realisation are in :mod:`petriplan.planners.temporal.common`); the options are in
+:mod:`~petriplan.planners.temporal.options`.
 
 **Guarantees.**  Every method is sound: a plan decodes to robot runs whose word the automaton
 accepts (checked again before returning, and verified on the continuous trajectories by the
@@ -34,106 +35,95 @@ not a proof).
 
 from __future__ import annotations
 
-import math
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
+from typing import NamedTuple
 
-from petriplan.errors import InputError
+from petriplan.errors import InputError, InternalError
 from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
 from petriplan.planners.result import Attempt, PlanStatus
 from petriplan.planners.temporal.common import (
     LtlPlan,
+    Quotient,
     check_plan,
     cycle_fields,
     quotient,
     realise_quotient,
+    suffix_lasso,
 )
 from petriplan.planners.temporal.composed import METHOD, LtlLayout, build_ltl_milp, plan_composed
+from petriplan.planners.temporal.options import (
+    COLLISIONS,
+    METHODS,
+    Collisions,
+    LtlPetriOptions,
+    Method,
+)
 from petriplan.planners.temporal.prepare import Prepared, prepare
 from petriplan.planners.temporal.prepare import replace_edges as replace_edges
 from petriplan.planners.temporal.product import ProductOptions, plan_product
-from petriplan.planners.temporal.stages import StageBudget, plan_stages
-from petriplan.solve.milp import SolveOptions
+from petriplan.planners.temporal.stages import plan_stages
 from petriplan.spec.automata import MAX_TABLE_PROPS, Automaton
 
-__all__ = ["LtlPetriOptions", "plan_ltl_petri", "build_ltl_milp", "LtlLayout", "METHOD"]
-
-COLLISIONS = ("soft", "hard")
-SUFFIX = ("auto", "never", "always")
-METHODS = ("auto", "stages", "composed")
-
-
-@dataclass(frozen=True)
-class LtlPetriOptions:
-    #: fixed horizon (steps; for a lasso, of the prefix and of the cycle each); None: search
-    k: int | None = None
-    #: cap on the automatic horizon (default: (automaton states + 1) x the hop diameter)
-    k_max: int | None = None
-    lam: float = 1.0
-    mu: float = 1000.0
-    #: "soft" (congestion cost mu b) or "hard" (at most one robot per cell, no swaps)
-    collisions: str = "soft"
-    #: "auto": stop if possible, else (formulas that are not co-safe) a suffix cycle;
-    #: "never": stop only; "always": a suffix cycle
-    suffix: str = "auto"
-    solver: SolveOptions = field(default_factory=SolveOptions)
-    #: keep growing k while the optimum improves
-    refine: bool = True
-    #: never build a MILP larger than this
-    max_variables: int = 2_000_000
-    #: "auto": stage MILPs along automaton runs first (fast, soft collisions), then the
-    #: composed k-step MILP; "stages" or "composed" alone
-    method: str = "auto"
-    stages: StageBudget = field(default_factory=StageBudget)
-    #: wall-clock cap of the whole planner (None: no cap)
-    time_limit_s: float | None = 300.0
-    #: caps of the quotient check
-    quotient_max_states: int = 2_000_000
-    quotient_max_memory_mb: float = 1024.0
-    quotient_time_limit_s: float = 60.0
-
-    def __post_init__(self) -> None:
-        for name in ("k", "k_max"):
-            v = getattr(self, name)
-            if v is not None and (int(v) != v or v < 1):
-                raise InputError(f"{name} must be a whole number >= 1, not {v}", field=name)
-        for name in ("lam", "mu"):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v >= 0):
-                raise InputError(f"{name} must be a finite number >= 0, not {v}", field=name)
-        if self.collisions not in COLLISIONS:
-            raise InputError(
-                f"unknown collision mode '{self.collisions}' (choose soft or hard)",
-                field="collisions",
-            )
-        if self.method not in METHODS:
-            raise InputError(
-                f"unknown method '{self.method}' (choose auto, stages or composed)",
-                field="method",
-            )
-        if self.suffix not in SUFFIX:
-            raise InputError(
-                f"unknown suffix mode '{self.suffix}' (choose auto, never or always)",
-                field="suffix",
-            )
+__all__ = [
+    "LtlPetriOptions",
+    "plan_ltl_petri",
+    "build_ltl_milp",
+    "LtlLayout",
+    "METHOD",
+    "Collisions",
+    "COLLISIONS",
+    "Method",
+    "METHODS",
+]
 
 
-def plan_ltl_petri(
-    model: TeamModel, aut: Automaton, options: LtlPetriOptions | None = None
-) -> LtlPlan:
-    """Plan the team for the automaton ``aut`` on its Petri net.
+class _Run:
+    """One call of the planner: its inputs, clock and deadline, the attempts so far, the
+    statistics every plan carries and the mission prepared for each ending."""
 
-    ``method="auto"`` (default): (1) stage MILPs along accepting runs of the automaton
-    (:mod:`petriplan.planners.temporal.stages`; soft collisions); (2) if none works, the quotient
-    check: the product search on the quotient net (cells of one letter merged), which decides
-    feasibility exactly: "infeasible" there is a proof, and with soft collisions its plan is
-    realised in the full net; (3) the composed k-step MILP (hard collisions, or when the
-    quotient is too large).  ``"stages"`` and ``"composed"`` run one method alone."""
-    options = options or LtlPetriOptions()
-    t_start = time.perf_counter()
-    hard = options.collisions == "hard"
-    if hard and (model.m0 > 1).any():
+    def __init__(self, model: TeamModel, aut: Automaton, options: LtlPetriOptions):
+        self.model, self.aut, self.options = model, aut, options
+        self.t_start = time.perf_counter()
+        self.hard = options.collisions == "hard"
+        self.attempts: list[Attempt] = []
+        self.deadline: float | None = None
+        if options.time_limit_s is not None:
+            self.deadline = self.t_start + options.time_limit_s
+        if options.solver.time_limit_s is not None:
+            end = self.t_start + options.solver.time_limit_s
+            self.deadline = end if self.deadline is None else min(self.deadline, end)
+        self.base: dict = {
+            "places": model.n_places,
+            "transitions": model.n_transitions,
+            "robots": model.n_robots,
+            "automaton_states": aut.n_states,
+            "automaton_edges": aut.n_edges,
+            "collisions": options.collisions,
+            "exact_reading": not aut.stutter_invariant,
+        }
+        self._prepared: dict[bool, Prepared] = {}
+
+    def prep(self, lasso: bool) -> Prepared:
+        """The mission prepared for a plan that stops or (``lasso``) ends in a cycle."""
+        if lasso not in self._prepared:
+            self._prepared[lasso] = prepare(self.model, self.aut, lasso)
+        return self._prepared[lasso]
+
+    def finish(self, plan: LtlPlan) -> LtlPlan:
+        """``plan`` with every attempt and the planner's time."""
+        plan.stats["attempts"] = [a.__dict__ for a in self.attempts]
+        plan.stats["seconds"] = time.perf_counter() - self.t_start
+        return replace(plan, attempts=tuple(self.attempts))
+
+    def infeasible(self, msg: str, proof: str) -> LtlPlan:
+        stats = {**self.base, "proof": proof}
+        return self.finish(LtlPlan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats))
+
+
+def _check_input(model: TeamModel, aut: Automaton, options: LtlPetriOptions) -> None:
+    if options.collisions == "hard" and (model.m0 > 1).any():
         raise InputError(
             "hard collision avoidance needs the robots to start in distinct cells",
             field="robots",
@@ -143,114 +133,170 @@ def plan_ltl_petri(
             f"the mission names {len(aut.propositions)} regions; the Petri-net LTL planner "
             f"supports at most {MAX_TABLE_PROPS} (use the product baseline)"
         )
+
+
+def _endings(options: LtlPetriOptions, aut: Automaton) -> list[bool]:
+    """The endings to try, in order: False (the robots stop), True (a suffix cycle)."""
     modes = []
     if options.suffix in ("auto", "never"):
         modes.append(False)
     if options.suffix == "always" or (options.suffix == "auto" and not aut.cosafe):
         modes.append(True)
-    base = {
-        "places": model.n_places,
-        "transitions": model.n_transitions,
-        "robots": model.n_robots,
-        "automaton_states": aut.n_states,
-        "automaton_edges": aut.n_edges,
-        "collisions": options.collisions,
-        "exact_reading": not aut.stutter_invariant,
-    }
-    attempts: list[Attempt] = []
-    deadline = None
-    if options.time_limit_s is not None:
-        deadline = t_start + options.time_limit_s
-    if options.solver.time_limit_s is not None:
-        end = t_start + options.solver.time_limit_s
-        deadline = end if deadline is None else min(deadline, end)
+    return modes
 
-    def finish(plan: LtlPlan) -> LtlPlan:
-        plan.stats["attempts"] = [a.__dict__ for a in attempts]
-        plan.stats["seconds"] = time.perf_counter() - t_start
-        return replace(plan, attempts=tuple(attempts))
 
-    def infeasible(msg: str, proof: str) -> LtlPlan:
-        stats = {**base, "proof": proof}
-        return finish(LtlPlan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats))
+def plan_ltl_petri(
+    model: TeamModel, aut: Automaton, options: LtlPetriOptions | None = None
+) -> LtlPlan:
+    """Plan the team for the automaton ``aut`` on its Petri net.
 
-    cache: dict[bool, Prepared] = {}
+    ``method="auto"`` (default): (1) stage MILPs along accepting runs of the automaton
+    (:mod:`petriplan.planners.temporal.stages`; soft collisions); (2) if none works, the
+    quotient check: the product search on the quotient net (cells of one letter merged), which
+    decides feasibility exactly: "infeasible" there is a proof, and with soft collisions its
+    plan is realised in the full net; (3) the composed k-step MILP (hard collisions, or when
+    the quotient is too large).  ``"stages"`` and ``"composed"`` run one method alone.
 
-    def prep_of(lasso: bool) -> Prepared:
-        if lasso not in cache:
-            cache[lasso] = prepare(model, aut, lasso)
-        return cache[lasso]
+    Parameters
+    ----------
+    model : TeamModel
+        The team's Petri net.
+    aut : Automaton
+        The mission's Büchi automaton, over regions of ``model``.
+    options : LtlPetriOptions, optional
+        The planner's options (default ones when None).
 
-    any_prep = prep_of(modes[0])
-    base.update(
+    Returns
+    -------
+    LtlPlan
+        Its status says whether a plan was found; ``stats['proof']`` why there is none.
+
+    Raises
+    ------
+    InputError
+        Hard collisions with robots sharing a cell, too many regions, or a region the model
+        does not have.
+    """
+    options = options or LtlPetriOptions()
+    _check_input(model, aut, options)
+    run = _Run(model, aut, options)
+    modes = _endings(options, aut)
+    any_prep = run.prep(modes[0])
+    run.base.update(
         automaton_states_used=any_prep.aut.n_states, automaton_edge_cubes=len(any_prep.cubes)
     )
-    if all(prep_of(m).proof is not None for m in modes):
-        return infeasible(f"no plan satisfies the mission: {any_prep.proof}", "structural")
-    # (1) stages
-    if options.method != "composed" and not hard:
-        for lasso in modes:
-            prep = prep_of(lasso)
-            if prep.proof is not None:
-                continue
-            budget = options.stages
-            if deadline is not None:
-                left = max(deadline - time.perf_counter(), 1e-3)
-                budget = replace(budget, time_limit_s=min(budget.time_limit_s, left))
-            staged = plan_stages(
-                model,
-                prep,
-                lasso=lasso,
-                lam=options.lam,
-                mu=options.mu,
-                solver=options.solver,
-                budget=budget,
-                attempts=attempts,
-                base_stats=dict(base),
-            )
-            if staged is not None:
-                return finish(staged)
+    if all(run.prep(m).proof is not None for m in modes):
+        return run.infeasible(f"no plan satisfies the mission: {any_prep.proof}", "structural")
+    if options.method != "composed" and not run.hard:
+        staged = _by_stages(run, modes)
+        if staged is not None:
+            return run.finish(staged)
         if options.method == "stages":
-            return infeasible(
+            return run.infeasible(
                 "no stage plan along the automaton runs tried (the stage method is not "
                 "complete: use method 'auto' or 'composed')",
                 "none",
             )
-    # (2) the quotient decides feasibility
     if options.method == "auto":
-        found = _quotient_plan(model, any_prep, options, attempts, deadline)
-        if found is not None and found[0] == "infeasible":
-            return infeasible(
-                "no plan satisfies the mission: the product of the quotient net (cells of one "
-                f"letter merged, {found[1]} states) with the automaton has no accepting run",
-                "quotient",
-            )
-        if found is not None and found[0] == "plan" and not hard:
-            plan = _realised(model, any_prep, found[1], found[2], options, base)
-            return finish(plan)
-    # (3) the composed MILP
-    last = None
+        decided = _by_quotient(run, any_prep)
+        if decided is not None:
+            return decided
+    return _by_composed(run, modes)
+
+
+def _by_stages(run: _Run, modes: list[bool]) -> LtlPlan | None:
+    """(1) the stage MILPs, for each ending in turn."""
+    options = run.options
     for lasso in modes:
-        prep = prep_of(lasso)
+        prep = run.prep(lasso)
         if prep.proof is not None:
             continue
-        result = plan_composed(model, prep, options, lasso, hard, attempts, deadline, base, t_start)
+        budget = options.stages
+        if run.deadline is not None:
+            left = max(run.deadline - time.perf_counter(), 1e-3)
+            budget = replace(budget, time_limit_s=min(budget.time_limit_s, left))
+        staged = plan_stages(
+            run.model,
+            prep,
+            lasso=lasso,
+            lam=options.lam,
+            mu=options.mu,
+            solver=options.solver,
+            budget=budget,
+            attempts=run.attempts,
+            base_stats=dict(run.base),
+        )
+        if staged is not None:
+            return staged
+    return None
+
+
+def _by_quotient(run: _Run, prep: Prepared) -> LtlPlan | None:
+    """(2) the quotient decides feasibility: an infeasible plan (a proof) or, with soft
+    collisions, a quotient plan realised in the full net; None when undecided."""
+    found = _quotient_plan(run.model, prep, run.options, run.attempts, run.deadline)
+    if isinstance(found, _NoQuotientRun):
+        return run.infeasible(
+            "no plan satisfies the mission: the product of the quotient net (cells of one "
+            f"letter merged, {found.states} states) with the automaton has no accepting run",
+            "quotient",
+        )
+    if isinstance(found, _QuotientPlan) and not run.hard:
+        plan = _realised(run.model, prep, found.quotient, found.plan, run.options, run.base)
+        return run.finish(plan)
+    return None
+
+
+def _by_composed(run: _Run, modes: list[bool]) -> LtlPlan:
+    """(3) the composed MILP, for each ending in turn."""
+    last = None
+    for lasso in modes:
+        prep = run.prep(lasso)
+        if prep.proof is not None:
+            continue
+        result = plan_composed(
+            run.model,
+            prep,
+            run.options,
+            lasso,
+            run.hard,
+            run.attempts,
+            run.deadline,
+            run.base,
+            run.t_start,
+        )
         if result.status.has_plan or result.status == PlanStatus.LIMIT:
-            return finish(result)
+            return run.finish(result)
         last = result
-    stats = {**base, "proof": "horizon"}
+    stats = {**run.base, "proof": "horizon"}
     msg = last.message if last is not None else "no plan"
-    return finish(LtlPlan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats))
+    return run.finish(LtlPlan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats))
 
 
-def _quotient_plan(model, prep, options, attempts, deadline):
-    """("infeasible", states) | ("plan", quotient, plan) | None (the search hit a cap)."""
+class _NoQuotientRun(NamedTuple):
+    """The quotient's product has no accepting run: a proof of infeasibility."""
+
+    states: int
+
+
+class _QuotientPlan(NamedTuple):
+    quotient: Quotient
+    plan: LtlPlan
+
+
+def _quotient_plan(
+    model: TeamModel,
+    prep: Prepared,
+    options: LtlPetriOptions,
+    attempts: list[Attempt],
+    deadline: float | None,
+) -> _NoQuotientRun | _QuotientPlan | None:
+    """The product search on the quotient net; None when it hit a cap."""
     t0 = time.perf_counter()
     q = quotient(model, prep.tl)
     left = options.quotient_time_limit_s
     if deadline is not None:
         left = min(left, max(deadline - time.perf_counter(), 1e-3))
-    lasso = {"auto": None, "never": False, "always": True}[options.suffix]
     res = plan_product(
         q.model,
         prep.aut,
@@ -258,20 +304,29 @@ def _quotient_plan(model, prep, options, attempts, deadline):
             max_states=options.quotient_max_states,
             max_memory_mb=options.quotient_max_memory_mb,
             time_limit_s=left,
-            lasso=lasso,
+            lasso=suffix_lasso(options.suffix),
         ),
     )
     attempts.append(
         Attempt(0, f"quotient-{res.status.value}", time.perf_counter() - t0, res.objective)
     )
     if res.status == PlanStatus.INFEASIBLE:
-        return ("infeasible", res.stats.get("product_states", 0))
+        return _NoQuotientRun(res.stats.get("product_states", 0))
     if res.status.has_plan:
-        return ("plan", q, res)
+        return _QuotientPlan(q, res)
     return None
 
 
-def _realised(model, prep, q, qplan, options, base) -> LtlPlan:
+def _realised(
+    model: TeamModel,
+    prep: Prepared,
+    q: Quotient,
+    qplan: LtlPlan,
+    options: LtlPetriOptions,
+    base: dict,
+) -> LtlPlan:
+    if qplan.runs is None:
+        raise InternalError("a quotient plan without runs")
     runs, cycle_runs = realise_quotient(model, q, qplan.runs, qplan.cycle_runs)
     word, cyc = check_plan(prep.aut, prep.tl, runs, cycle_runs)
     firings = firings_of_runs(model, runs)

@@ -35,6 +35,7 @@ import math
 import os
 import time
 from dataclasses import dataclass
+from typing import Any, Literal, NamedTuple, get_args
 
 import numpy as np
 import scipy.sparse as sp
@@ -53,41 +54,67 @@ from petriplan.planners.temporal.common import (
 )
 from petriplan.spec.automata import Automaton, stay_states, step
 
-__all__ = ["ProductOptions", "plan_product", "METHOD"]
+__all__ = ["ProductOptions", "plan_product", "METHOD", "ProductCollisions", "PRODUCT_COLLISIONS"]
 
 METHOD = "product-baseline"
-COLLISIONS = ("ignore", "avoid")
+#: "ignore": robots may share cells; "avoid": at most one robot per cell, no swaps
+ProductCollisions = Literal["ignore", "avoid"]
+PRODUCT_COLLISIONS: tuple[ProductCollisions, ...] = get_args(ProductCollisions)
 #: successors generated per chunk (bounds the temporary arrays)
 CHUNK_ROWS = 500_000
 
 
 @dataclass(frozen=True)
 class ProductOptions:
-    #: cap on product states (team states x automaton states)
+    """Options of :func:`plan_product`.
+
+    Parameters
+    ----------
+    max_states : int
+        Cap on product states (team states x automaton states).
+    max_memory_mb : float
+        Cap on the estimated memory of the search's arrays.
+    time_limit_s : float, optional
+        Cap on the wall-clock time of the whole baseline (None: no cap).
+    symmetric : bool
+        Identical robots: team states are multisets of cells (sound; see the module
+        docstring).
+    collisions : {"ignore", "avoid"}
+        Ignore: robots may share cells; avoid: at most one robot per cell, no swaps.
+    lasso : bool, optional
+        Also search suffix cycles (None: only for automata that are not co-safe).
+
+    Raises
+    ------
+    InputError
+        For a cap that is not positive or an unknown choice.
+    """
+
     max_states: int = 5_000_000
-    #: cap on the estimated memory of the search's arrays
     max_memory_mb: float = 2048.0
-    #: cap on the wall-clock time of the whole baseline
     time_limit_s: float | None = 300.0
-    #: identical robots: team states are multisets of cells (sound; see the module docstring)
     symmetric: bool = True
-    #: "ignore" (robots may share cells) or "avoid" (at most one robot per cell, no swaps)
-    collisions: str = "ignore"
-    #: also search suffix cycles (default: only for automata that are not co-safe)
+    collisions: ProductCollisions = "ignore"
     lasso: bool | None = None
 
     def __post_init__(self) -> None:
-        if self.collisions not in COLLISIONS:
+        if self.collisions not in PRODUCT_COLLISIONS:
             raise InputError(
                 f"unknown collision mode '{self.collisions}' (choose ignore or avoid)",
                 field="collisions",
             )
         if not self.max_states >= 1:
-            raise InputError("max_states must be at least 1", field="max_states")
+            raise InputError("`max_states` must be at least 1", field="max_states")
         if not self.max_memory_mb > 0:
-            raise InputError("max_memory_mb must be positive", field="max_memory_mb")
+            raise InputError("`max_memory_mb` must be positive", field="max_memory_mb")
         if self.time_limit_s is not None and not self.time_limit_s > 0:
             raise InputError("the time limit must be positive", field="time_limit")
+        if not isinstance(self.symmetric, bool):
+            raise InputError(f"`symmetric` must be true or false, not {self.symmetric!r}")
+        if self.lasso is not None and not isinstance(self.lasso, bool):
+            raise InputError(
+                f"`lasso` must be None, true or false, not {self.lasso!r}", field="lasso"
+            )
 
 
 class _Cap(Exception):
@@ -115,8 +142,8 @@ class _Budget:
         self.t0 = time.perf_counter()
         self.opts = options
         self.n_aut = n_aut
-        self.held = 0  # bytes of arrays kept
-        self.peak = 0
+        self.held: float = 0  # bytes of arrays kept
+        self.peak: float = 0
         self.rss0 = _rss_bytes()
 
     def time(self) -> None:
@@ -369,104 +396,97 @@ def _reduced(prev: int, x: int, y: int) -> tuple[int, ...]:
     return tuple(seq)
 
 
-def plan_product(model: TeamModel, aut: Automaton, options: ProductOptions | None = None):
-    """The cheapest plan for ``aut`` by product search (see the module docstring); returns an
-    :class:`~petriplan.planners.temporal.common.LtlPlan`."""
-    options = options or ProductOptions()
-    t0 = time.perf_counter()
-    tl = team_letters(model, aut)
-    S = aut.n_states
-    lasso = (not aut.cosafe) if options.lasso is None else bool(options.lasso)
-    budget = _Budget(options, S)
-    base = {
-        "places": model.n_places,
-        "transitions": model.n_transitions,
-        "robots": model.n_robots,
-        "automaton_states": S,
-        "automaton_edges": aut.n_edges,
-        "symmetric": options.symmetric,
-        "collisions": options.collisions,
-    }
-    if options.collisions == "avoid" and len(set(model.robot_places.tolist())) < model.n_robots:
-        raise InputError(
-            "collision avoidance needs the robots to start in distinct cells", field="robots"
-        )
-    stats = dict(base)
-    try:
-        states, e_src, e_dst, e_cost, e_x, _ = _team_system(model, tl, options, budget)
-        t_team = time.perf_counter()
-        n_team = len(states)
-        stats.update(team_states=n_team, team_moves=len(e_src))
-        budget.memory(len(e_src) * 40)
-        y = np.bitwise_or.reduce(tl.cell[states], axis=1)
-        G, edge_tid, edge_read = _product_graph(aut, y, e_src, e_dst, e_cost, e_x, budget)
-        N_prod = n_team * S
-        stats.update(product_states=N_prod, product_edges=int(G.nnz))
-        t_prod = time.perf_counter()
-        budget.time()
+class _Searched(NamedTuple):
+    """The team system, its product with the automaton and the cheapest accepting run."""
 
-        letters, lid = np.unique(y, return_inverse=True)
-        lid = np.asarray(lid).reshape(-1)
-        stay = np.array([stay_states(aut, int(a)) for a in letters]).reshape(len(letters), S)
-        init_states = sorted(step(aut, [aut.initial], int(y[0])))
-        if not init_states:
-            stats.update(_times(t0, t_team, t_prod, time.perf_counter(), budget))
-            return LtlPlan(
-                PlanStatus.INFEASIBLE,
-                "no plan satisfies the mission: the team's first observation already violates it",
-                METHOD,
-                stats=stats,
-                propositions=tl.propositions,
-            )
-        sources = np.array(init_states, dtype=np.int64)  # team state 0
-        dist, pred, _src = dijkstra(
-            G, directed=True, indices=sources, return_predecessors=True, min_only=True
-        )
-        budget.time()
-        stay_mask = stay[lid][:, :].reshape(-1)  # node u*S + s
-        stay_cost = np.where(stay_mask, dist, np.inf)
-        best_node = int(np.argmin(stay_cost)) if len(stay_cost) else -1
-        best = float(stay_cost[best_node]) if best_node >= 0 else math.inf
-        best_cycle = None
-        lasso_stopped = None
-        if lasso:
-            try:
-                found = _best_lasso(G, dist, aut, S, edge_read, best, budget)
-            except _Cap as cap:  # keep a plan that stops, if there is one
-                if not math.isfinite(best):
-                    raise
-                found, lasso_stopped = None, cap.what
-                stats["lasso_search"] = f"stopped at {cap.what}"
-            if found is not None and found[0] < best - 1e-9:
-                best, best_node, best_cycle = found
-        t_search = time.perf_counter()
-        stats.update(_times(t0, t_team, t_prod, t_search, budget))
-    except _Cap as cap:
-        stats.update(seconds=time.perf_counter() - t0, memory_mb_estimated=budget.peak / 2**20)
-        return LtlPlan(
-            PlanStatus.LIMIT,
-            f"the product baseline stopped at {cap.what}; raise the cap or use the Petri-net "
-            "planner",
-            METHOD,
-            stats=stats,
-            propositions=tl.propositions,
-        )
-    if not math.isfinite(best):
-        why = "with the robots stopping at the end" + (" or repeating a cycle" if lasso else "")
-        return LtlPlan(
-            PlanStatus.INFEASIBLE,
-            f"no plan satisfies the mission ({why}): the product has no accepting run",
-            METHOD,
-            stats=stats,
-            propositions=tl.propositions,
-        )
-    path = _path(pred, best_node, set(sources.tolist()))
+    states: np.ndarray
+    #: the product graph and its edges' team moves: (G, edge_tid, e_src, e_dst, e_x)
+    edges: tuple[sp.csr_matrix, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+    pred: np.ndarray
+    sources: np.ndarray
+    #: the cheapest plan's cost (inf: none) and its last product state
+    best: float
+    best_node: int
+    #: the product path of its suffix cycle, for a lasso
+    best_cycle: list[int] | None
+    #: why the search for a cheaper suffix cycle stopped, when a cap stopped it
+    lasso_stopped: str | None
+
+
+def _search(
+    model: TeamModel,
+    aut: Automaton,
+    tl: TeamLetters,
+    options: ProductOptions,
+    budget: _Budget,
+    lasso: bool,
+    stats: dict,
+    t0: float,
+) -> _Searched | None:
+    """Build the team system and the product, search the cheapest accepting run; None when
+    the team's first observation already violates the mission.  Raises :class:`_Cap`."""
+    S = aut.n_states
+    states, e_src, e_dst, e_cost, e_x, _ = _team_system(model, tl, options, budget)
+    t_team = time.perf_counter()
+    n_team = len(states)
+    stats.update(team_states=n_team, team_moves=len(e_src))
+    budget.memory(len(e_src) * 40)
+    y = np.bitwise_or.reduce(tl.cell[states], axis=1)
+    G, edge_tid, edge_read = _product_graph(aut, y, e_src, e_dst, e_cost, e_x, budget)
+    stats.update(product_states=n_team * S, product_edges=int(G.nnz))
+    t_prod = time.perf_counter()
+    budget.time()
+
+    letters, lid = np.unique(y, return_inverse=True)
+    lid = np.asarray(lid).reshape(-1)
+    stay = np.array([stay_states(aut, int(a)) for a in letters]).reshape(len(letters), S)
+    init_states = sorted(step(aut, [aut.initial], int(y[0])))
+    if not init_states:
+        stats.update(_times(t0, t_team, t_prod, time.perf_counter(), budget))
+        return None
+    sources = np.array(init_states, dtype=np.int64)  # team state 0
+    dist, pred, _src = dijkstra(
+        G, directed=True, indices=sources, return_predecessors=True, min_only=True
+    )
+    budget.time()
+    stay_mask = stay[lid][:, :].reshape(-1)  # node u*S + s
+    stay_cost = np.where(stay_mask, dist, np.inf)
+    best_node = int(np.argmin(stay_cost)) if len(stay_cost) else -1
+    best = float(stay_cost[best_node]) if best_node >= 0 else math.inf
+    best_cycle = None
+    lasso_stopped = None
+    if lasso:
+        try:
+            found = _best_lasso(G, dist, aut, S, edge_read, best, budget)
+        except _Cap as cap:  # keep a plan that stops, if there is one
+            if not math.isfinite(best):
+                raise
+            found, lasso_stopped = None, cap.what
+            stats["lasso_search"] = f"stopped at {cap.what}"
+        if found is not None and found[0] < best - 1e-9:
+            best, best_node, best_cycle = found
+    stats.update(_times(t0, t_team, t_prod, time.perf_counter(), budget))
     edges = (G, edge_tid, e_src, e_dst, e_x)
+    return _Searched(states, edges, pred, sources, best, best_node, best_cycle, lasso_stopped)
+
+
+def _plan_of(
+    model: TeamModel,
+    aut: Automaton,
+    tl: TeamLetters,
+    options: ProductOptions,
+    found: _Searched,
+    stats: dict,
+) -> LtlPlan:
+    """The robots' plan of the cheapest accepting run, its word checked."""
+    best, edges, states = found.best, found.edges, found.states
+    path = _path(found.pred, found.best_node, set(found.sources.tolist()))
     runs = _robot_runs(model, tl, options, states, path, *edges)
     cycle_runs = None
-    if best_cycle is not None:
-        cycle_runs = _robot_runs(model, tl, options, states, best_cycle, *edges, start=runs[:, -1])
-        cycle_runs = _close(model, tl, options, states, *edges, best_cycle, cycle_runs)
+    if found.best_cycle is not None:
+        cyc = found.best_cycle
+        cycle_runs = _robot_runs(model, tl, options, states, cyc, *edges, start=runs[:, -1])
+        cycle_runs = _close(model, tl, options, states, *edges, cyc, cycle_runs)
     word, cyc_word = check_plan(aut, tl, runs, cycle_runs)
     markings = markings_of_runs(runs, model.n_places)
     firings = firings_of_runs(model, runs)
@@ -477,11 +497,11 @@ def plan_product(model: TeamModel, aut: Automaton, options: ProductOptions | Non
     k = runs.shape[1] - 1
     stats.update(k=k, distance=distance, objective=best, moves=int(firings.sum()))
     shape = "a prefix and a suffix cycle" if cycle_runs is not None else "robots stop at the end"
-    if lasso_stopped is not None:
+    if found.lasso_stopped is not None:
         status = PlanStatus.FEASIBLE
         msg = (
             f"feasible plan ({shape}) of cost {best:.6g}: the cheapest that stops; the search "
-            f"for a cheaper suffix cycle stopped at {lasso_stopped}"
+            f"for a cheaper suffix cycle stopped at {found.lasso_stopped}"
         )
     else:
         status = PlanStatus.OPTIMAL
@@ -504,6 +524,81 @@ def plan_product(model: TeamModel, aut: Automaton, options: ProductOptions | Non
         cycle_word=tuple(cyc_word),
         **kw,
     )
+
+
+def plan_product(
+    model: TeamModel, aut: Automaton, options: ProductOptions | None = None
+) -> LtlPlan:
+    """The cheapest plan for ``aut`` by product search (see the module docstring).
+
+    Parameters
+    ----------
+    model : TeamModel
+        The team's net (its places and transitions are the robots' transition systems).
+    aut : Automaton
+        The mission's Büchi automaton, over regions of ``model``.
+    options : ProductOptions, optional
+        Caps and the product's variant (default ones when None).
+
+    Returns
+    -------
+    LtlPlan
+        Optimal (the cheapest of all plans), feasible (a cap stopped the search for a cheaper
+        suffix cycle), infeasible (a proof) or a limit (a cap was hit: the message says which).
+
+    Raises
+    ------
+    InputError
+        Collision avoidance with robots sharing a cell, or a region the model does not have.
+    """
+    options = options or ProductOptions()
+    t0 = time.perf_counter()
+    tl = team_letters(model, aut)
+    lasso = (not aut.cosafe) if options.lasso is None else bool(options.lasso)
+    budget = _Budget(options, aut.n_states)
+    if options.collisions == "avoid" and len(set(model.robot_places.tolist())) < model.n_robots:
+        raise InputError(
+            "collision avoidance needs the robots to start in distinct cells", field="robots"
+        )
+    stats: dict[str, Any] = {
+        "places": model.n_places,
+        "transitions": model.n_transitions,
+        "robots": model.n_robots,
+        "automaton_states": aut.n_states,
+        "automaton_edges": aut.n_edges,
+        "symmetric": options.symmetric,
+        "collisions": options.collisions,
+    }
+    try:
+        found = _search(model, aut, tl, options, budget, lasso, stats, t0)
+    except _Cap as cap:
+        stats.update(seconds=time.perf_counter() - t0, memory_mb_estimated=budget.peak / 2**20)
+        return LtlPlan(
+            PlanStatus.LIMIT,
+            f"the product baseline stopped at {cap.what}; raise the cap or use the Petri-net "
+            "planner",
+            METHOD,
+            stats=stats,
+            propositions=tl.propositions,
+        )
+    if found is None:
+        return LtlPlan(
+            PlanStatus.INFEASIBLE,
+            "no plan satisfies the mission: the team's first observation already violates it",
+            METHOD,
+            stats=stats,
+            propositions=tl.propositions,
+        )
+    if not math.isfinite(found.best):
+        why = "with the robots stopping at the end" + (" or repeating a cycle" if lasso else "")
+        return LtlPlan(
+            PlanStatus.INFEASIBLE,
+            f"no plan satisfies the mission ({why}): the product has no accepting run",
+            METHOD,
+            stats=stats,
+            propositions=tl.propositions,
+        )
+    return _plan_of(model, aut, tl, options, found, stats)
 
 
 def _product_graph(aut, y, e_src, e_dst, e_cost, e_x, budget):
