@@ -368,7 +368,7 @@ def test_product_planner_refuses_unknown_suffix_and_method(seed_scenario):
 
     with pytest.raises(InputError, match="unknown suffix 'alwyas'"):
         plan_temporal(seed_scenario, regex=".* ; Y4", planner="product", suffix="alwyas")
-    with pytest.raises(InputError, match="method applies to the Petri-net planner"):
+    with pytest.raises(InputError, match="`method` applies to the Petri-net planner"):
         plan_temporal(seed_scenario, regex=".* ; Y4", planner="product", method="stages")
     with pytest.raises(InputError, match="unknown suffix mode 'alwyas'"):
         plan_temporal(seed_scenario, regex=".* ; Y4", planner="petri", suffix="alwyas")

@@ -20,25 +20,29 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal, NamedTuple, get_args
 
 import numpy as np
 
 from petriplan.errors import InputError, InternalError, ScenarioError, SpecError
-from petriplan.geometry import Decomposition, decompose
+from petriplan.geometry import CellComplex, decompose
 from petriplan.paths.timing import timed_waypoints
 from petriplan.paths.trajectories import Trajectory
 from petriplan.petri.team import TeamModel, team_model
 from petriplan.pipeline.boolean import planning_scenario
-from petriplan.planners.temporal.common import LtlPlan, team_letters
-from petriplan.planners.temporal.petri import LtlPetriOptions, plan_ltl_petri
-from petriplan.planners.temporal.product import ProductOptions, plan_product
+from petriplan.planners.temporal.common import SUFFIXES, LtlPlan, Suffix, suffix_lasso, team_letters
+from petriplan.planners.temporal.options import COLLISIONS, Collisions, LtlPetriOptions, Method
+from petriplan.planners.temporal.petri import plan_ltl_petri
+from petriplan.planners.temporal.product import ProductCollisions, ProductOptions, plan_product
+from petriplan.solve.milp import SolveOptions
 from petriplan.spec.automata import Automaton, letter_names, read_hoa, to_hoa
 from petriplan.verify.temporal import TemporalVerdict, observed_regions, verify_timed
 
 __all__ = [
     "KINDS",
+    "MissionKind",
     "PLANNERS",
+    "Planner",
     "LtlMissionResult",
     "parse_mission",
     "plan_ltl_mission",
@@ -49,29 +53,62 @@ __all__ = [
     "verify_plan_document",
 ]
 
-KINDS = ("ltl", "regex", "hoa")
-PLANNERS = ("petri", "product")
+#: how a temporal mission is written: LTL (Spot syntax), a regular expression, a HOA automaton
+MissionKind = Literal["ltl", "regex", "hoa"]
+KINDS: tuple[MissionKind, ...] = get_args(MissionKind)
+#: the Petri-net planner or the transition-system x Büchi product baseline
+Planner = Literal["petri", "product"]
+PLANNERS: tuple[Planner, ...] = get_args(Planner)
 
 
 @dataclass(frozen=True, eq=False)
 class LtlMissionResult:
+    """A temporal mission planned and verified (:func:`plan_ltl_mission`).
+
+    Attributes
+    ----------
+    scenario
+        The scenario (2D or 3D).
+    decomposition : CellComplex
+        Its cells.
+    model : TeamModel
+        The team's Petri net.
+    kind : {"ltl", "regex", "hoa"}
+        How the mission was written.
+    spec
+        The parsed mission: an ``LtlFormula``, a ``RegularMission`` or (hoa) an
+        :class:`Automaton`.
+    automaton : Automaton
+        The mission's Büchi automaton.
+    planner : {"petri", "product"}
+        The planner that made the plan.
+    plan : LtlPlan
+        The plan (its status says whether there is one).
+    paths, trajectories, timed : tuple or None
+        Per robot, the waypoints of the prefix, its trajectory, and its rows [t, x, y(, z)] on
+        the team's clock (None without a plan).
+    cycle_paths, timed_cycle : tuple or None
+        For a plan with a suffix cycle, per robot, one period (times continue the prefix's).
+    verdict : TemporalVerdict or None
+        The verifier's judgement of the timed trajectories (None without a plan).
+    timings : dict
+        Seconds of each stage (automaton, decomposition, planning, verification).
+    speed : float
+        The robots' speed of the time law (units per second).
+    """
+
     scenario: Any
-    decomposition: Decomposition
+    decomposition: CellComplex
     model: TeamModel
-    #: "ltl", "regex" or "hoa"
-    kind: str
-    #: the parsed mission: LtlFormula, RegularMission or Automaton (hoa)
+    kind: MissionKind
     spec: Any
     automaton: Automaton
-    planner: str
+    planner: Planner
     plan: LtlPlan
-    #: per robot, the waypoints of the prefix (None without a plan)
-    paths: tuple | None
+    paths: tuple[np.ndarray, ...] | None
     trajectories: tuple[Trajectory, ...] | None
-    #: per robot, rows [t, x, y(, z)] on the team's clock (None without a plan)
     timed: tuple[np.ndarray, ...] | None
-    #: for a plan with a suffix cycle: per robot, one period (times continue the prefix's)
-    cycle_paths: tuple | None
+    cycle_paths: tuple[np.ndarray, ...] | None
     timed_cycle: tuple[np.ndarray, ...] | None
     verdict: TemporalVerdict | None
     timings: dict
@@ -115,20 +152,47 @@ class LtlMissionResult:
         }
 
 
-def parse_mission(scenario, spec, kind: str = "ltl", *, source: str | None = None):
-    """``(mission, automaton)`` for ``spec`` (text, or an :class:`Automaton` for ``hoa``),
-    checked against the scenario's regions.  Raises :class:`SpecError` for bad input and
-    :class:`~petriplan.errors.OptionalDependencyError` when LTL needs Spot and it is missing."""
+def parse_mission(
+    scenario: Any, spec: str | Automaton, kind: MissionKind = "ltl", *, source: str | None = None
+) -> tuple[Any, Automaton]:
+    """The mission ``spec`` parsed and translated into its automaton.
+
+    Parameters
+    ----------
+    scenario
+        Its region names are the mission's propositions.
+    spec : str or Automaton
+        The mission's text (an :class:`Automaton` too for ``kind="hoa"``).
+    kind : {"ltl", "regex", "hoa"}
+        LTL (Spot syntax, needs Spot), a regular expression or a HOA automaton.
+    source : str, optional
+        Where the text came from, for error messages.
+
+    Returns
+    -------
+    tuple
+        ``(mission, automaton)``: the parsed mission (an ``LtlFormula``, a
+        ``RegularMission`` or the automaton itself) and its :class:`Automaton`.
+
+    Raises
+    ------
+    SpecError
+        For a text that does not parse or names a region the scenario does not have.
+    InputError
+        For an unknown ``kind``.
+    OptionalDependencyError
+        When LTL needs Spot and it is missing.
+    """
     names = scenario.region_names
     if kind == "ltl":
         from petriplan.spec.ltl import ltl_automaton, parse_ltl
 
-        f = parse_ltl(spec, names, source=source or "--ltl")
+        f = parse_ltl(_text(spec, kind), names, source=source or "--ltl")
         return f, ltl_automaton(f)
     if kind == "regex":
         from petriplan.spec.regex import parse_regex, regex_automaton
 
-        r = parse_regex(spec, names, source=source or "--regex")
+        r = parse_regex(_text(spec, kind), names, source=source or "--regex")
         return r, regex_automaton(r)
     if kind == "hoa":
         aut = spec if isinstance(spec, Automaton) else read_hoa(spec, source=source or "<hoa>")
@@ -142,6 +206,12 @@ def parse_mission(scenario, spec, kind: str = "ltl", *, source: str | None = Non
             )
         return aut, aut
     raise InputError(f"unknown mission kind '{kind}' (choose ltl, regex or hoa)", field="kind")
+
+
+def _text(spec: str | Automaton, kind: str) -> str:
+    if not isinstance(spec, str):
+        raise InputError(f"a mission of kind '{kind}' is text, not {type(spec).__name__}")
+    return spec
 
 
 def centroid_trajectories(
@@ -233,12 +303,81 @@ def _check_starts(scenario, model: TeamModel, aut: Automaton) -> None:
             )
 
 
+class _Motion(NamedTuple):
+    """The continuous motion of a plan: per robot, waypoints, trajectories and timed rows of
+    the prefix and (a lasso) of one period of the cycle."""
+
+    paths: tuple[np.ndarray, ...]
+    trajectories: tuple[Trajectory, ...]
+    timed: tuple[np.ndarray, ...]
+    cycle_paths: tuple[np.ndarray, ...] | None
+    timed_cycle: tuple[np.ndarray, ...] | None
+
+
+def _motion(
+    dec: CellComplex,
+    plan: LtlPlan,
+    scenario: Any,
+    speed: float,
+    margin: float,
+) -> _Motion:
+    """Centroid-to-centroid trajectories of ``plan`` (see the module docstring), timed."""
+    runs = plan.runs
+    if runs is None:
+        raise InternalError("a plan without robot runs")
+    starts = np.asarray(scenario.robots, dtype=float)
+    # a lasso's cycle starts at the centroids, so its prefix must end there
+    cycle_runs = plan.cycle_runs
+    trajs = centroid_trajectories(dec, runs, starts, direct_start=cycle_runs is None)
+    if cycle_runs is None:  # robots that end in one cell end at distinct points of it
+        from petriplan.paths.ends import end_points
+
+        ends = end_points(dec, runs, starts, radius=margin)
+        trajs = _ending_at(trajs, ends)
+        timed = tuple(timed_waypoints(trajs, speed))
+        return _Motion(tuple(t.points for t in trajs), trajs, timed, None, None)
+    ctr = centroid_trajectories(dec, cycle_runs, starts, from_centroids=True)
+    # a robot that moves neither in the prefix nor in the cycle stays at its start
+    idle = [
+        r
+        for r in range(scenario.n_robots)
+        if (runs[r] == runs[r, 0]).all() and (cycle_runs[r] == runs[r, 0]).all()
+    ]
+    trajs = _stay_at_starts(trajs, idle, starts)
+    ctr = _stay_at_starts(ctr, idle, starts)
+    timed = tuple(timed_waypoints(trajs, speed))
+    t_end = max(float(t[-1, 0]) for t in timed)
+    shifted = []
+    for t in timed_waypoints(ctr, speed):
+        t = t.copy()
+        t[:, 0] += t_end
+        shifted.append(t)
+    return _Motion(
+        tuple(t.points for t in trajs),
+        trajs,
+        timed,
+        tuple(t.points for t in ctr),
+        tuple(shifted),
+    )
+
+
+def _verified(scenario: Any, mission: Any, motion: _Motion) -> TemporalVerdict:
+    """The verifier's verdict on the timed trajectories; a plan it rejects is a bug."""
+    verdict = verify_timed(scenario, mission, motion.timed, cycle=motion.timed_cycle)
+    if not verdict.ok:
+        raise InternalError(
+            "the planner produced a plan that fails temporal verification: "
+            + "; ".join(verdict.problems)
+        )
+    return verdict
+
+
 def plan_ltl_mission(
-    scenario,
-    spec,
+    scenario: Any,
+    spec: str | Automaton,
     *,
-    kind: str = "ltl",
-    planner: str = "petri",
+    kind: MissionKind = "ltl",
+    planner: Planner = "petri",
     decomposition: str | None = None,
     cell_size: float | None = None,
     max_cells: int | None = None,
@@ -250,16 +389,42 @@ def plan_ltl_mission(
 ) -> LtlMissionResult:
     """Plan ``scenario`` for a temporal mission and verify the plan on the timed trajectories.
 
-    ``spec`` is LTL (``kind="ltl"``, Spot syntax, needs Spot), a regular expression
-    (``"regex"``, :mod:`petriplan.spec.regex`) or a Büchi automaton in HOA format
-    (``"hoa"``: its text, or an :class:`Automaton`).  ``planner`` is ``"petri"`` (the
-    Petri-net planner, :mod:`petriplan.planners.temporal.petri`, options ``petri``) or
-    ``"product"`` (the transition-system baseline, :mod:`~petriplan.planners.temporal.product`,
-    options
-    ``product``).  ``speed`` (units per second) sets the time law of the ``timed``
-    trajectories.  ``radius`` (default: the scenario's ``robot_radius``) grows the obstacles
-    for planning, as in :func:`petriplan.pipeline.plan_mission`.  Raises :class:`InputError`
-    for bad input; an infeasible mission or a limit is the plan's status."""
+    Parameters
+    ----------
+    scenario
+        A 2D or 3D scenario.
+    spec : str or Automaton
+        LTL (``kind="ltl"``, Spot syntax, needs Spot), a regular expression (``"regex"``,
+        :mod:`petriplan.spec.regex`) or a Büchi automaton in HOA format (``"hoa"``: its text,
+        or an :class:`Automaton`).
+    kind : {"ltl", "regex", "hoa"}
+        How ``spec`` is written.
+    planner : {"petri", "product"}
+        The Petri-net planner (:mod:`petriplan.planners.temporal.petri`, options ``petri``) or
+        the transition-system baseline (:mod:`~petriplan.planners.temporal.product`, options
+        ``product``).
+    decomposition, cell_size, max_cells
+        The cell decomposition (default: the scenario's).
+    petri, product : LtlPetriOptions or ProductOptions, optional
+        The chosen planner's options.
+    speed : float
+        Units per second: the time law of the ``timed`` trajectories.
+    radius : float, optional
+        Grows the obstacles for planning, as in :func:`petriplan.pipeline.plan_mission`
+        (default: the scenario's ``robot_radius``).
+    source : str, optional
+        Where ``spec`` came from, for error messages.
+
+    Returns
+    -------
+    LtlMissionResult
+        An infeasible mission or a limit is the plan's status.
+
+    Raises
+    ------
+    InputError
+        For bad input (:class:`InternalError` when a plan fails the temporal verification).
+    """
     if planner not in PLANNERS:
         raise InputError(f"unknown planner '{planner}' (choose petri or product)", field="planner")
     if not (np.isfinite(speed) and speed > 0):
@@ -267,9 +432,10 @@ def plan_ltl_mission(
     t0 = time.perf_counter()
     mission, aut = parse_mission(scenario, spec, kind, source=source)
     t1 = time.perf_counter()
-    scenario, planning, _margin = planning_scenario(scenario, radius)
+    scenario, planning, margin = planning_scenario(scenario, radius)
     dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
-    model = team_model(dec, scenario.robots, source=getattr(scenario, "source", None))
+    # team_model reads only what 2D and 3D decompositions share; its annotation names the 2D one
+    model = team_model(dec, scenario.robots, source=getattr(scenario, "source", None))  # type: ignore[arg-type]
     _check_starts(scenario, model, aut)
     t2 = time.perf_counter()
     if planner == "petri":
@@ -277,48 +443,8 @@ def plan_ltl_mission(
     else:
         plan = plan_product(model, aut, product)
     t3 = time.perf_counter()
-    paths = trajs = timed = cyc_paths = timed_cyc = verdict = None
-    if plan.has_plan:
-        # a lasso's cycle starts at the centroids, so its prefix must end there
-        trajs = centroid_trajectories(
-            dec, plan.runs, scenario.robots, direct_start=not plan.is_lasso
-        )
-        if not plan.is_lasso:  # robots that end in one cell end at distinct points of it
-            from petriplan.paths.ends import end_points
-
-            ends = end_points(dec, plan.runs, scenario.robots, radius=_margin)
-            trajs = _ending_at(trajs, ends)
-        paths = tuple(t.points for t in trajs)
-        timed = tuple(timed_waypoints(trajs, speed))
-        if plan.is_lasso:
-            ctr = centroid_trajectories(dec, plan.cycle_runs, None, from_centroids=True)
-            # a robot that moves neither in the prefix nor in the cycle stays at its start
-            idle = [
-                r
-                for r in range(scenario.n_robots)
-                if (plan.runs[r] == plan.runs[r, 0]).all()
-                and (plan.cycle_runs[r] == plan.runs[r, 0]).all()
-            ]
-            trajs, ctr = (
-                _stay_at_starts(trajs, idle, scenario.robots),
-                _stay_at_starts(ctr, idle, scenario.robots),
-            )
-            paths = tuple(t.points for t in trajs)
-            timed = tuple(timed_waypoints(trajs, speed))
-            cyc_paths = tuple(t.points for t in ctr)
-            t_end = max(float(t[-1, 0]) for t in timed)
-            timed_cyc = []
-            for t in timed_waypoints(ctr, speed):
-                t = t.copy()
-                t[:, 0] += t_end
-                timed_cyc.append(t)
-            timed_cyc = tuple(timed_cyc)
-        verdict = verify_timed(scenario, mission, timed, cycle=timed_cyc)
-        if not verdict.ok:
-            raise InternalError(
-                "the planner produced a plan that fails temporal verification: "
-                + "; ".join(verdict.problems)
-            )
+    motion = _motion(dec, plan, scenario, speed, margin) if plan.has_plan else None
+    verdict = _verified(scenario, mission, motion) if motion is not None else None
     t4 = time.perf_counter()
     timings = {
         "automaton_seconds": t1 - t0,
@@ -335,11 +461,11 @@ def plan_ltl_mission(
         aut,
         planner,
         plan,
-        paths,
-        trajs,
-        timed,
-        cyc_paths,
-        timed_cyc,
+        motion.paths if motion else None,
+        motion.trajectories if motion else None,
+        motion.timed if motion else None,
+        motion.cycle_paths if motion else None,
+        motion.timed_cycle if motion else None,
         verdict,
         timings,
         float(speed),
@@ -359,11 +485,14 @@ def ltl_plan_document(result: LtlMissionResult) -> dict:
 
     doc = plan_document(result, speed=result.speed)
     plan = result.plan
-    if plan.has_plan and plan.is_lasso:  # "timed" is the Boolean document's, on the same clock
+    cycle_runs, cycle_paths, timed_cycle = plan.cycle_runs, result.cycle_paths, result.timed_cycle
+    if plan.has_plan and cycle_runs is not None:  # "timed" is the Boolean document's, same clock
+        if cycle_paths is None or timed_cycle is None:
+            raise InternalError("a lasso plan without the trajectories of its cycle")
         for r, entry in enumerate(doc["robots"]):
-            entry["cycle_cells"] = [int(c) for c in plan.cycle_runs[r]]
-            entry["cycle_path"] = _rows(result.cycle_paths[r])
-            entry["timed_cycle"] = _rows(result.timed_cycle[r])
+            entry["cycle_cells"] = [int(c) for c in cycle_runs[r]]
+            entry["cycle_path"] = _rows(cycle_paths[r])
+            entry["timed_cycle"] = _rows(timed_cycle[r])
     temporal = {
         "kind": result.kind,
         "mission": result.spec_text if result.kind != "hoa" else to_hoa(result.spec),
@@ -383,21 +512,21 @@ def ltl_plan_document(result: LtlMissionResult) -> dict:
 
 
 def plan_temporal(
-    scenario,
+    scenario: Any,
     *,
     ltl: str | None = None,
     regex: str | None = None,
     buchi: str | None = None,
-    planner: str = "petri",
-    collisions: str = "soft",
+    planner: Planner = "petri",
+    collisions: Collisions | None = None,
     k: int | None = None,
     k_max: int | None = None,
     time_limit_s: float | None = None,
-    lam: float = 1.0,
-    mu: float = 1000.0,
-    solver=None,
-    suffix: str = "auto",
-    method: str = "auto",
+    lam: float | None = None,
+    mu: float | None = None,
+    solver: SolveOptions | None = None,
+    suffix: Suffix | None = None,
+    method: Method | None = None,
     decomposition: str | None = None,
     cell_size: float | None = None,
     max_cells: int | None = None,
@@ -406,63 +535,66 @@ def plan_temporal(
     radius: float | None = None,
     speed: float = 1.0,
 ) -> LtlMissionResult:
-    """The command line's entry point: exactly one of ``ltl`` (a formula), ``regex`` (an
-    expression) or ``buchi`` (the path of a HOA file); the options of ``petriplan plan``
-    (``collisions`` "soft"/"hard", ``k``, ``k_max``, ``time_limit_s`` over the whole planner,
-    ``lam``, ``mu``, ``solver`` a :class:`~petriplan.solve.milp.SolveOptions`) are passed to the
-    chosen planner.  Raises :class:`InputError` for bad input."""
+    """The command line's entry point: a temporal mission planned with the options of
+    ``petriplan plan``.
 
-    from petriplan.solve.milp import SolveOptions
+    Parameters
+    ----------
+    scenario
+        A 2D or 3D scenario.
+    ltl, regex, buchi : str, optional
+        Exactly one: an LTL formula, a regular expression or the path of a HOA file.
+    planner : {"petri", "product"}
+        The Petri-net planner or the product baseline.
+    collisions : {"soft", "hard"}, optional
+        Hard: at most one robot per cell (the product's ``"avoid"``).
+    k, k_max, lam, mu, suffix, method, max_variables, solver
+        The Petri-net planner's options (:class:`LtlPetriOptions`); ``suffix`` applies to the
+        product too (its ``lasso``), the others only to the Petri-net planner.
+    time_limit_s : float, optional
+        Wall-clock cap of the whole planner.
+    max_states : int, optional
+        The product's cap on its states.
+    decomposition, cell_size, max_cells, radius, speed
+        As in :func:`plan_ltl_mission`.
 
-    given = [
-        (n, v) for n, v in (("--ltl", ltl), ("--regex", regex), ("--buchi", buchi)) if v is not None
-    ]
+    The options left None are the planners' defaults.
+
+    Returns
+    -------
+    LtlMissionResult
+
+    Raises
+    ------
+    InputError
+        For bad input (an option of the other planner included).
+    """
+    given = [(n, v) for n, v in (("ltl", ltl), ("regex", regex), ("buchi", buchi)) if v is not None]
     if len(given) != 1:
-        raise InputError("give exactly one of --ltl, --regex and --buchi", field="mission")
+        raise InputError("give exactly one of `ltl`, `regex` and `buchi`", field="mission")
     option, value = given[0]
-    if collisions not in ("soft", "hard"):
-        raise InputError(f"unknown collision mode '{collisions}'", field="--collisions")
-    solver = solver or SolveOptions()
-    kind = {"--ltl": "ltl", "--regex": "regex", "--buchi": "hoa"}[option]
-    source = option
+    if collisions is not None and collisions not in COLLISIONS:
+        raise InputError(
+            f"unknown collision mode '{collisions}' (choose soft or hard)", field="collisions"
+        )
+    kind: MissionKind = "hoa" if option == "buchi" else "ltl" if option == "ltl" else "regex"
+    source = f"--{option}"  # the command line's name of the text (errors cite it)
     if kind == "hoa":
         if not str(value).strip():
-            raise InputError("give the path of a HOA file", field="--buchi")
+            raise InputError("give the path of a HOA file", field="buchi")
         from petriplan.files.text import read_text
 
         source = str(value)
+        # a file's error shows its field as given (cli.flags translates only errors without a
+        # file), so the flag is named here
         value = read_text(value, field="--buchi")
     petri = product = None
     if planner == "petri":
-        petri = LtlPetriOptions(
-            k=k,
-            k_max=k_max,
-            lam=lam,
-            mu=mu,
-            collisions=collisions,
-            suffix=suffix,
-            method=method,
-            solver=solver,
-            time_limit_s=time_limit_s if time_limit_s is not None else 300.0,
-            **({} if max_variables is None else {"max_variables": max_variables}),
+        petri = _petri_options(
+            collisions, k, k_max, time_limit_s, lam, mu, solver, suffix, method, max_variables
         )
     elif planner == "product":
-        from petriplan.planners.temporal.petri import SUFFIX
-
-        if suffix not in SUFFIX:  # the Petri-net planner's options check it; the product's too
-            raise InputError(
-                f"unknown suffix {suffix!r} (choose one of {', '.join(SUFFIX)})", field="suffix"
-            )
-        if method != "auto":
-            raise InputError("method applies to the Petri-net planner", field="method")
-        if k is not None or k_max is not None:
-            raise InputError("--k and --k-max apply to the Petri-net planner", field="--k")
-        product = ProductOptions(
-            collisions="avoid" if collisions == "hard" else "ignore",
-            time_limit_s=time_limit_s if time_limit_s is not None else 300.0,
-            **({} if max_states is None else {"max_states": max_states}),
-            lasso={"auto": None, "never": False, "always": True}.get(suffix),
-        )
+        product = _product_options(collisions, k, k_max, time_limit_s, suffix, method, max_states)
     return plan_ltl_mission(
         scenario,
         value,
@@ -476,6 +608,74 @@ def plan_temporal(
         speed=speed,
         radius=radius,
         source=source,
+    )
+
+
+def _given(**options: Any) -> dict[str, Any]:
+    """The options that are not None (the others keep the planner's defaults)."""
+    return {name: v for name, v in options.items() if v is not None}
+
+
+def _petri_options(
+    collisions: Collisions | None,
+    k: int | None,
+    k_max: int | None,
+    time_limit_s: float | None,
+    lam: float | None,
+    mu: float | None,
+    solver: SolveOptions | None,
+    suffix: Suffix | None,
+    method: Method | None,
+    max_variables: int | None,
+) -> LtlPetriOptions:
+    return LtlPetriOptions(
+        k=k,
+        k_max=k_max,
+        **_given(
+            lam=lam,
+            mu=mu,
+            collisions=collisions,
+            suffix=suffix,
+            method=method,
+            solver=solver,
+            time_limit_s=time_limit_s,
+            max_variables=max_variables,
+        ),
+    )
+
+
+#: the product planner's name of each collision mode
+_PRODUCT_COLLISIONS: dict[Collisions, ProductCollisions] = {"soft": "ignore", "hard": "avoid"}
+
+
+def _product_options(
+    collisions: Collisions | None,
+    k: int | None,
+    k_max: int | None,
+    time_limit_s: float | None,
+    suffix: Suffix | None,
+    method: Method | None,
+    max_states: int | None,
+) -> ProductOptions:
+    if suffix is not None and suffix not in SUFFIXES:  # the Petri-net planner's options check it
+        raise InputError(
+            f"unknown suffix {suffix!r} (choose one of {', '.join(SUFFIXES)})", field="suffix"
+        )
+    if method not in (None, "auto"):
+        raise InputError("`method` applies to the Petri-net planner", field="method")
+    if k is not None or k_max is not None:
+        raise InputError("`k` and `k_max` apply to the Petri-net planner", field="k")
+    return ProductOptions(
+        **_given(
+            collisions=None
+            if collisions is None
+            else "avoid"
+            if collisions == "hard"
+            else "ignore",
+            time_limit_s=time_limit_s,
+            max_states=max_states,
+            lasso=None if suffix is None else suffix_lasso(suffix),
+        )
     )
 
 
