@@ -101,13 +101,35 @@ def test_cli_choices_equal_the_library_constants():
     assert choices.DEFAULT_MAX_CELLS == DEFAULT_MAX_CELLS
 
 
+def test_cli_plan_choices_and_defaults_equal_the_library_ones():
+    from petriplan.cli import choices
+    from petriplan.pipeline.temporal import PLANNERS
+    from petriplan.planners.boolean.options import FORMULATIONS, BooleanOptions
+    from petriplan.planners.temporal.options import COLLISIONS, LtlPetriOptions
+    from petriplan.planners.temporal.product import ProductOptions
+    from petriplan.solve.milp import BACKENDS
+
+    assert choices.FORMULATIONS == FORMULATIONS
+    assert choices.SOLVER_BACKENDS == BACKENDS
+    assert choices.COLLISIONS == COLLISIONS
+    assert choices.PLANNERS == PLANNERS
+    boolean, temporal = BooleanOptions(), LtlPetriOptions()
+    assert choices.DEFAULT_LAMBDA == boolean.lam == temporal.lam
+    assert choices.DEFAULT_MU == boolean.mu == temporal.mu
+    assert boolean.max_variables == choices.DEFAULT_MAX_VARIABLES
+    assert temporal.max_variables == choices.DEFAULT_TEMPORAL_MAX_VARIABLES
+    assert ProductOptions().max_states == choices.DEFAULT_MAX_STATES
+
+
 @pytest.mark.parametrize(
     ("command", "option", "library"),
     [
         ("plan", "--smooth", "petriplan.paths.optimize:OBJECTIVES"),
         ("plan", "--decomposition", "petriplan.geometry:METHODS"),
-        ("plan", "--formulation", "petriplan.planners.boolean.milp:FORMULATIONS"),
+        ("plan", "--formulation", "petriplan.planners.boolean.options:FORMULATIONS"),
         ("plan", "--solver", "petriplan.solve.milp:BACKENDS"),
+        ("plan", "--collisions", "petriplan.planners.temporal.options:COLLISIONS"),
+        ("plan", "--planner", "petriplan.pipeline.temporal:PLANNERS"),
         ("route", "--smooth", "petriplan.paths.optimize:OBJECTIVES"),
         ("route", "--cost", "petriplan.paths.route:ROUTE_COSTS"),
         ("route", "--decomposition", "petriplan.geometry:METHODS"),

@@ -18,3 +18,18 @@ TIME_LAWS = ("synchronised", "unsynchronised", "auto")
 DECOMPOSITION_METHODS = ("triangular", "rectangular", "trapezoidal", "polytopal", "grid")
 #: petriplan.geometry.DEFAULT_MAX_CELLS: the default bound on a decomposition's cells
 DEFAULT_MAX_CELLS = 200_000
+#: petriplan.planners.boolean.options.FORMULATIONS: the Boolean MILP's trajectory rows
+FORMULATIONS = ("crossings", "entries", "seed")
+#: petriplan.solve.milp.BACKENDS: the MILP back-ends
+SOLVER_BACKENDS = ("highs", "scipy")
+#: petriplan.planners.temporal.options.COLLISIONS: collision modes (Boolean and temporal)
+COLLISIONS = ("soft", "hard")
+#: petriplan.pipeline.temporal.PLANNERS: the temporal planners
+PLANNERS = ("petri", "product")
+#: the defaults of BooleanOptions and LtlPetriOptions that the help names
+DEFAULT_LAMBDA = 1.0
+DEFAULT_MU = 1000.0
+#: BooleanOptions.max_variables, LtlPetriOptions.max_variables, ProductOptions.max_states
+DEFAULT_MAX_VARIABLES = 3_000_000
+DEFAULT_TEMPORAL_MAX_VARIABLES = 2_000_000
+DEFAULT_MAX_STATES = 5_000_000

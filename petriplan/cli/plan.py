@@ -3,8 +3,20 @@
 from __future__ import annotations
 
 import argparse
+from typing import Any
 
-from petriplan.cli.choices import OBJECTIVES
+from petriplan.cli.choices import (
+    COLLISIONS,
+    DEFAULT_LAMBDA,
+    DEFAULT_MAX_STATES,
+    DEFAULT_MAX_VARIABLES,
+    DEFAULT_MU,
+    DEFAULT_TEMPORAL_MAX_VARIABLES,
+    FORMULATIONS,
+    OBJECTIVES,
+    PLANNERS,
+    SOLVER_BACKENDS,
+)
 from petriplan.cli.common import (
     Printer,
     add_decomposition_options,
@@ -15,9 +27,6 @@ from petriplan.cli.common import (
 )
 
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
-DEFAULT_LAMBDA = 1.0
-DEFAULT_MU = 1000.0
-DEFAULT_FORMULATION = "crossings"
 #: the summary has one line per robot up to this team size, then a line for the whole team
 ROBOT_LINES = 20
 
@@ -41,6 +50,16 @@ def add_parser(sub) -> None:
         "verify the plan on the geometry, and write it.  Exit codes: 0 plan found, 2 invalid "
         "input, 3 mission infeasible, 4 solver limit reached without a plan, 1 internal error.",
     )
+    _add_mission_arguments(p)
+    _add_output_arguments(p)
+    _add_horizon_arguments(p)
+    _add_model_arguments(p)
+    p.add_argument("--quiet", "-q", action="store_true", help="no summary")
+    p.set_defaults(func=run)
+
+
+def _add_mission_arguments(p: argparse.ArgumentParser) -> None:
+    """The scenario, the mission (Boolean or temporal), the temporal planner and the speed."""
     p.add_argument("scenario", help="scenario file (.yaml, .yml or .json)")
     mission = p.add_mutually_exclusive_group()
     mission.add_argument("--spec", help="Boolean mission, overriding the scenario's 'spec'")
@@ -57,8 +76,7 @@ def add_parser(sub) -> None:
     mission.add_argument("--buchi", metavar="FILE.hoa", help="Büchi automaton in HOA format")
     p.add_argument(
         "--planner",
-        choices=("petri", "product"),
-        default="petri",
+        choices=PLANNERS,
         help="temporal missions: the Petri-net planner (default) or the transition-system "
         "x Büchi product baseline",
     )
@@ -69,13 +87,16 @@ def add_parser(sub) -> None:
         metavar="V",
         help="robot speed for the plan's 'timed' trajectories (units per second, default 1)",
     )
+
+
+def _add_output_arguments(p: argparse.ArgumentParser) -> None:
+    """The files written, the cells, and the waypoints."""
     p.add_argument("--out", metavar="PLAN.json", help="write the plan here ('-' for stdout)")
     p.add_argument("--plot", metavar="FILE", help="write a picture (.png, .svg or .pdf)")
     add_decomposition_options(p)
     p.add_argument(
         "--smooth",
         choices=OBJECTIVES,
-        default="midpoint",
         help="waypoint optimisation: slide each crossing along its shared edge to minimise "
         "the L1 (LP), squared L2 (QP), L-infinity (LP) or true Euclidean length "
         "(default midpoint: no optimisation)",
@@ -87,6 +108,10 @@ def add_parser(sub) -> None:
         help="robot radius: obstacles grown and walls moved in by R for planning, crossings "
         "kept R from the edges' ends (default: the scenario's robot_radius, else 0)",
     )
+
+
+def _add_horizon_arguments(p: argparse.ArgumentParser) -> None:
+    """The horizon and the solver's limits."""
     p.add_argument("--k", type=positive_int, help="fix the number of steps (default: automatic)")
     p.add_argument("--k-max", type=positive_int, help="cap for the automatic choice of k")
     p.add_argument(
@@ -97,8 +122,12 @@ def add_parser(sub) -> None:
     )
     p.add_argument("--mip-gap", type=nonnegative_float, metavar="G", help="relative MIP gap")
     p.add_argument("--threads", type=positive_int, help="solver threads")
-    # the defaults of these three are filled in by run(), so that a flag given where it does
-    # nothing (--collisions hard, --planner product) is refused instead of ignored
+
+
+def _add_model_arguments(p: argparse.ArgumentParser) -> None:
+    """The objective, the formulation, the back-end, collisions and the size caps.  None of
+    them has a default here (the library's options hold them), so that a flag given where it
+    does nothing (--collisions hard, --planner product) is refused instead of ignored."""
     p.add_argument(
         "--lambda",
         dest="lam",
@@ -112,19 +141,17 @@ def add_parser(sub) -> None:
     )
     p.add_argument(
         "--formulation",
-        choices=("crossings", "entries", "seed"),
+        choices=FORMULATIONS,
         help="trajectory rows: 'crossings' (tightest, default), 'entries', or the seed's 'seed'",
     )
     p.add_argument(
         "--solver",
-        choices=("highs", "scipy"),
-        default="highs",
+        choices=SOLVER_BACKENDS,
         help="MILP back-end (default highs)",
     )
     p.add_argument(
         "--collisions",
-        choices=("soft", "hard"),
-        default="soft",
+        choices=COLLISIONS,
         help="soft: the seed's congestion term (default); hard: at most one robot per cell at "
         "every step and no swaps (robots must start in different cells)",
     )
@@ -133,24 +160,21 @@ def add_parser(sub) -> None:
         "--max-variables",
         type=positive_int,
         metavar="N",
-        help="never build a MILP of more than N variables (default 3,000,000; temporal "
-        "missions 2,000,000): a larger horizon is a limit (exit 4), not an out-of-memory",
+        help=f"never build a MILP of more than N variables (default {DEFAULT_MAX_VARIABLES:,}; "
+        f"temporal missions {DEFAULT_TEMPORAL_MAX_VARIABLES:,}): a larger horizon is a limit "
+        "(exit 4), not an out-of-memory",
     )
     p.add_argument(
         "--max-states",
         type=positive_int,
         metavar="N",
-        help="--planner product: stop at N product states (default 5,000,000)",
+        help=f"--planner product: stop at N product states (default {DEFAULT_MAX_STATES:,})",
     )
-    p.add_argument("--quiet", "-q", action="store_true", help="no summary")
-    p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    """``petriplan plan``: check the outputs, load the scenario, plan the mission."""
     from petriplan.errors import InputError
-    from petriplan.io.plan_json import plan_document, write_plan
-    from petriplan.pipeline import plan_mission
-    from petriplan.planners.boolean import BooleanOptions
     from petriplan.scenario import load_scenario
     from petriplan.solve.milp import SolveOptions
 
@@ -171,12 +195,26 @@ def run(args: argparse.Namespace) -> int:
         time_limit_s=args.time_limit,
         mip_rel_gap=args.mip_gap,
         threads=args.threads,
-        backend=args.solver,
         progress=None if args.quiet else _progress_printer(),
+        **_given(backend=args.solver),
     )
     if args.ltl is not None or args.regex is not None or args.buchi is not None:
         return _run_temporal(args, scenario, solver, say)
-    if args.planner != "petri":
+    return _run_boolean(args, scenario, solver, say)
+
+
+def _given(**options: Any) -> dict[str, Any]:
+    """The options given on the command line (the others keep the library's defaults)."""
+    return {name: v for name, v in options.items() if v is not None}
+
+
+def _boolean_options(args: argparse.Namespace, solver: Any) -> tuple[Any, Any]:
+    """The Boolean planners' options (soft, and hard when ``--collisions hard``), after
+    refusing the flags that do nothing for them."""
+    from petriplan.errors import InputError
+    from petriplan.planners.boolean import BooleanOptions
+
+    if args.planner not in (None, "petri"):
         raise InputError(
             "--planner applies to temporal missions (--ltl, --regex, --buchi)", field="--planner"
         )
@@ -198,12 +236,19 @@ def run(args: argparse.Namespace) -> int:
     options = BooleanOptions(
         k=args.k,
         k_max=args.k_max,
-        lam=DEFAULT_LAMBDA if args.lam is None else args.lam,
-        mu=DEFAULT_MU if args.mu is None else args.mu,
         solver=solver,
-        formulation=args.formulation or DEFAULT_FORMULATION,
+        **_given(lam=args.lam, mu=args.mu, formulation=args.formulation),
         **_size_cap(args),
     )
+    return options, hard
+
+
+def _run_boolean(args: argparse.Namespace, scenario, solver, say) -> int:
+    """A Boolean mission (``--spec`` or the scenario's): plan, verify, write, summarise."""
+    from petriplan.io.plan_json import plan_document, write_plan
+    from petriplan.pipeline import plan_mission
+
+    options, hard = _boolean_options(args, solver)
     result = plan_mission(
         scenario,
         args.spec,
@@ -211,10 +256,9 @@ def run(args: argparse.Namespace) -> int:
         cell_size=args.cell_size,
         max_cells=args.max_cells,
         options=options,
-        smooth=args.smooth,
         radius=args.radius,
-        collisions=args.collisions,
         hard_options=hard,
+        **_given(smooth=args.smooth, collisions=args.collisions),
     )
     plan = result.plan
     doc = plan_document(result, speed=args.speed)
@@ -222,36 +266,47 @@ def run(args: argparse.Namespace) -> int:
         write_plan(args.out, doc)
     if args.plot:
         _plot(args.plot, scenario, result.decomposition, result.paths, _plot_title(result, plan))
-    st = plan.stats
     say(*_model_lines(scenario, result), f"mission   {result.spec_text}")
+    say(*_boolean_lines(result))
+    return _finish(args, plan, say)
+
+
+def _boolean_lines(result) -> list[str]:
+    """The summary of a Boolean plan: the MILP's size, how it was solved, the verdict."""
+    plan = result.plan
+    st = plan.stats
+    lines = []
     if "variables" in st:
         horizon = f"k = {st['k']}" if "k" in st else f"{st.get('stages', '?')} stage(s)"
-        say(
+        lines.append(
             f"MILP      {horizon}: {st['variables']} variables ({st['integer_variables']} "
             f"integer, {st['binary_variables']} binary), {st['equalities']} equalities, "
             f"{st['inequalities']} inequalities"
         )
-    if plan.status.has_plan:
-        extra = []
-        if "distance" in st:
-            extra.append(f"distance {st['distance']:.4g}")
-        if "congestion" in st:
-            extra.append(f"congestion {st['congestion']}")
-        if "synchronisations" in st:
-            extra.append(f"{st['synchronisations']} synchronisations, makespan {st['makespan']}")
-        say(
-            f"solved    {st.get('solve_seconds', 0.0):.3f} s by "
-            f"{st.get('solved_by', plan.method)}; objective "
-            f"{st.get('objective', float('nan')):.4g} ({', '.join(extra)})",
-            f"status    {plan.status.value}: {plan.message}",
-            f"verified  {result.verdict.summary()}",
-        )
-        if result.path_stats is not None:
-            say(_paths_line(result.path_stats))
-        say(*_robot_lines(result.verdict.robots))
-    else:
-        say(f"status    {plan.status.value}: {plan.message}")
-    return _finish(args, plan, say)
+    if not plan.status.has_plan:
+        return [*lines, f"status    {plan.status.value}: {plan.message}"]
+    verdict = result.verdict
+    if verdict is None:
+        from petriplan.errors import InternalError
+
+        raise InternalError("a plan without its verdict")
+    extra = []
+    if "distance" in st:
+        extra.append(f"distance {st['distance']:.4g}")
+    if "congestion" in st:
+        extra.append(f"congestion {st['congestion']}")
+    if "synchronisations" in st:
+        extra.append(f"{st['synchronisations']} synchronisations, makespan {st['makespan']}")
+    lines += [
+        f"solved    {st.get('solve_seconds', 0.0):.3f} s by "
+        f"{st.get('solved_by', plan.method)}; objective "
+        f"{st.get('objective', float('nan')):.4g} ({', '.join(extra)})",
+        f"status    {plan.status.value}: {plan.message}",
+        f"verified  {verdict.summary()}",
+    ]
+    if result.path_stats is not None:
+        lines.append(_paths_line(result.path_stats))
+    return [*lines, *_robot_lines(verdict.robots)]
 
 
 def _size_cap(args: argparse.Namespace) -> dict:
@@ -364,7 +419,7 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
         refuse(args, {"max_variables": "--max-variables"}, "applies to the Petri-net planner")
     else:
         refuse(args, {"max_states": "--max-states"}, "applies to --planner product")
-    if args.smooth != "midpoint":
+    if args.smooth not in (None, "midpoint"):
         raise InputError(
             "--smooth applies to Boolean missions (temporal plans follow the cells' centroids "
             "and the shared edges' midpoints)",
@@ -377,20 +432,19 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
             "applies to the Petri-net planner (the product planner is a shortest-path search "
             "on the travelled distance, with no MILP)",
         )
-        if args.solver != "highs":
+        if args.solver not in (None, "highs"):
             raise InputError("--solver applies to the Petri-net planner", field="--solver")
     result = plan_temporal(
         scenario,
         ltl=args.ltl,
         regex=args.regex,
         buchi=args.buchi,
-        planner=args.planner,
         collisions=args.collisions,
         k=args.k,
         k_max=args.k_max,
         time_limit_s=args.time_limit,
-        lam=DEFAULT_LAMBDA if args.lam is None else args.lam,
-        mu=DEFAULT_MU if args.mu is None else args.mu,
+        lam=args.lam,
+        mu=args.mu,
         solver=solver,
         decomposition=args.decomposition,
         cell_size=args.cell_size,
@@ -399,6 +453,7 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
         max_states=args.max_states,
         radius=args.radius,
         speed=args.speed,
+        **_given(planner=args.planner),
     )
     plan = result.plan
     if args.out:
