@@ -26,7 +26,7 @@ import struct
 
 from petriplan.crtp.firmware import Priority
 from petriplan.crtp.packet import CRTPPacket, Port
-from petriplan.crtp.services import Service
+from petriplan.crtp.services.base import Service
 from petriplan.drone import AttitudeSetpoint
 from petriplan.errors import InputError
 

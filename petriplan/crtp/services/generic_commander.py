@@ -41,7 +41,7 @@ import struct
 
 from petriplan.crtp.firmware import Priority
 from petriplan.crtp.packet import CRTPPacket, Port
-from petriplan.crtp.services import Service
+from petriplan.crtp.services.base import Service
 from petriplan.drone import (
     AttitudeSetpoint,
     FullStateSetpoint,

@@ -36,7 +36,7 @@ import errno
 import struct
 
 from petriplan.crtp.packet import CRTPPacket, Port
-from petriplan.crtp.services import Service
+from petriplan.crtp.services.base import Service
 
 __all__ = ["HighLevelService"]
 

@@ -14,7 +14,7 @@ channel  request             reply
 from __future__ import annotations
 
 from petriplan.crtp.packet import MAX_DATA_SIZE, CRTPPacket, Port
-from petriplan.crtp.services import Service
+from petriplan.crtp.services.base import Service
 
 __all__ = ["LinkService", "SOURCE_STRING"]
 

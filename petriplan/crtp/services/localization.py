@@ -9,7 +9,7 @@ is the simulator's own.
 from __future__ import annotations
 
 from petriplan.crtp.packet import CRTPPacket, Port
-from petriplan.crtp.services import Service
+from petriplan.crtp.services.base import Service
 
 __all__ = ["LocalizationService"]
 

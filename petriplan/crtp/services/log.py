@@ -42,7 +42,7 @@ import struct
 from dataclasses import dataclass, field
 
 from petriplan.crtp.packet import CRTPPacket, Port
-from petriplan.crtp.services import Service
+from petriplan.crtp.services.base import Service
 from petriplan.crtp.services.toc import (
     CMD_TOC_INFO_V2,
     CMD_TOC_ITEM_V2,

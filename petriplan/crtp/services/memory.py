@@ -17,7 +17,7 @@ from __future__ import annotations
 import errno
 
 from petriplan.crtp.packet import CRTPPacket, Port
-from petriplan.crtp.services import Service
+from petriplan.crtp.services.base import Service
 
 __all__ = ["MemoryService"]
 

@@ -39,7 +39,7 @@ import math
 import struct
 
 from petriplan.crtp.packet import CRTPPacket, Port
-from petriplan.crtp.services import Service
+from petriplan.crtp.services.base import Service
 from petriplan.crtp.services.toc import (
     CMD_TOC_INFO_V2,
     CMD_TOC_ITEM_V2,

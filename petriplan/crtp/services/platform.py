@@ -23,7 +23,7 @@ from __future__ import annotations
 import struct
 
 from petriplan.crtp.packet import CRTPPacket, Port
-from petriplan.crtp.services import Service
+from petriplan.crtp.services.base import Service
 
 __all__ = ["PlatformService", "PROTOCOL_VERSION", "FIRMWARE_VERSION", "DEVICE_TYPE"]
 
