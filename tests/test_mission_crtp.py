@@ -11,6 +11,7 @@ import pytest
 pytest.importorskip("cflib", reason="the CRTP mission needs Bitcraze's cflib")
 
 from petriplan.cli import main  # noqa: E402
+from petriplan.io.mission_json import read_mission  # noqa: E402
 from petriplan.paths.trajectories import Trajectory  # noqa: E402
 from petriplan.pipeline.mission import judged_segment, step_aligned_waypoints  # noqa: E402
 
@@ -53,6 +54,20 @@ def test_three_drones_fly_a_planned_mission_over_crtp(tmp_path, capsys):
     assert doc["stats"]["reached_all_waypoints"] is True
     assert doc["stats"]["min_separation_m"] > 0.14
     assert "meets the mission" in printed.out
+    # its own document, read back validated and judged by verify as the mission judged it
+    assert doc["format"] == "petriplan-crtp-mission/1"
+    m = read_mission(out)
+    assert m.verified and len(m.uris) == 3 and m.tolerance_m == 0.1
+    for d in m.drones:
+        a, b = d.judged
+        assert 0 < a < b <= len(d.t)  # take-off and landing are not judged
+        assert np.linalg.norm(d.judged_xyz[0] - d.start) <= m.tolerance_m
+    assert main(["verify", str(SMALL), str(out)]) == 0
+    assert "meets the mission" in capsys.readouterr().out
+    doc["drones"][0]["judged"] = [0, len(doc["drones"][0]["t"])]  # judge the take-off too
+    tampered = tmp_path / "tampered.json"
+    tampered.write_text(json.dumps(doc))
+    assert main(["verify", str(SMALL), str(tampered)]) == 3
 
 
 def test_mission_needs_a_3d_scenario(capsys):

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+from collections.abc import Callable
+from typing import Any
 
 from petriplan.cli.common import (
     Printer,
@@ -13,7 +15,7 @@ from petriplan.cli.common import (
 )
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: Any) -> None:
     p = sub.add_parser(
         "fly",
         help="plan a 3D mission and fly it in the drone simulator",
@@ -80,7 +82,7 @@ class _LazyProgress:
 
     def __init__(self, say: Printer) -> None:
         self.say = say
-        self.report = None
+        self.report: Callable[[float, float], None] | None = None
 
     def __call__(self, done: float, total: float) -> None:
         if self.report is None:
@@ -88,7 +90,7 @@ class _LazyProgress:
         self.report(done, total)
 
 
-def _m(value) -> str:
+def _m(value: float | None) -> str:
     return "-" if value is None else f"{value:.3f} m"
 
 

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
+from typing import Any
 
 from petriplan.cli.common import Printer, check_output_path, positive_float, positive_int
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: Any) -> None:
     p = sub.add_parser(
         "mission",
         help="plan a 3D mission and fly it over CRTP with cflib (planner -> PC -> CRTP -> drones)",
@@ -56,7 +57,7 @@ def add_parser(sub) -> None:
     p.set_defaults(func=run)
 
 
-def _run_quietly(**kwargs):
+def _run_quietly(**kwargs: Any) -> Any:
     """``run_mission`` with cflib's own log output and thread tracebacks kept off stderr (the
     failure reaches the user as one error line; ``PETRIPLAN_DEBUG=1`` shows what cflib said)."""
     import os
@@ -76,7 +77,7 @@ def _run_quietly(**kwargs):
 def run(args: argparse.Namespace) -> int:
     from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
     from petriplan.errors import InputError
-    from petriplan.io.plan_json import jsonable, write_plan
+    from petriplan.io.mission_json import mission_document, write_mission
     from petriplan.pipeline.mission import CrtpMission
     from petriplan.planners.boolean import BooleanOptions
     from petriplan.planners.result import PlanStatus
@@ -101,25 +102,7 @@ def run(args: argparse.Namespace) -> int:
         say(f"status    {result.plan.status.value}: {result.plan.message}")
         return EXIT_INFEASIBLE if result.plan.status == PlanStatus.INFEASIBLE else EXIT_LIMIT
     if args.out:
-        doc = {
-            "format": "petriplan-flight/1",
-            "source": "crtp",
-            "spec": result.mission.spec_text,
-            "scenario": scenario.name,
-            "uris": list(result.uris),
-            "verified": result.verified,
-            "problems": list(result.verdict.problems),
-            "drones": [
-                {
-                    "t": [round(float(v), 4) for v in lg[:, 0]],
-                    "xyz": [[round(float(v), 4) for v in row] for row in lg[:, 1:]],
-                    "waypoints": wp.tolist(),
-                }
-                for lg, wp in zip(result.logged, result.waypoints, strict=True)
-            ],
-            "stats": result.stats,
-        }
-        write_plan(args.out, jsonable(doc))
+        write_mission(args.out, mission_document(result))
     if args.plot:
         from petriplan.viz.plot3d import plot_plan_3d
 

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import sys
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -34,10 +35,15 @@ __all__ = [
     "FORMAT",
     "PlanDocument",
     "RobotEntry",
+    "check_format",
+    "jsonable",
+    "parse_plan",
     "plan_document",
-    "write_plan",
+    "read_json_document",
     "read_plan",
+    "read_points",
     "to_json",
+    "write_plan",
 ]
 
 FORMAT = "petriplan-plan/1"
@@ -63,18 +69,30 @@ def jsonable(value: Any) -> Any:
     return value
 
 
-def plan_document(result, *, speed: float = 1.0) -> dict[str, Any]:
-    """The plan file content for a :class:`~petriplan.pipeline.MissionResult`.
+def plan_document(result: Any, *, speed: float = 1.0) -> dict[str, Any]:
+    """The plan file content for a mission's result.
 
-    With the paths' plan steps known, every robot also gets ``timed``: rows ``[t, x, y(, z)]``
-    on one clock shared by the team (the synchronised time law of
-    :func:`petriplan.paths.timing.timed_waypoints` at ``speed``), and the document a ``timing``
-    entry naming the law and the speed."""
+    Parameters
+    ----------
+    result
+        A :class:`~petriplan.pipeline.MissionResult` (or a temporal mission's result).
+    speed
+        The speed of the synchronised time law of the ``timed`` rows.
+
+    Returns
+    -------
+    dict
+        The ``petriplan-plan/1`` document, plain JSON types.  With the paths' plan steps known,
+        every robot also gets ``timed``: rows ``[t, x, y(, z)]`` on one clock shared by the team
+        (:func:`petriplan.paths.timing.timed_waypoints` at ``speed``), and the document a
+        ``timing`` entry naming the law and the speed.
+    """
     plan = result.plan
     scenario = result.scenario
     robots = []
     timing = None
-    if plan.has_plan and result.paths is not None:
+    paths = result.paths
+    if plan.has_plan and paths is not None:
         trajs = getattr(result, "trajectories", None)
         timed = getattr(result, "timed", None)  # a temporal mission's, already computed
         if trajs is not None:
@@ -82,16 +100,17 @@ def plan_document(result, *, speed: float = 1.0) -> dict[str, Any]:
                 from petriplan.paths.timing import timed_waypoints
 
                 timed = timed_waypoints(trajs, speed)
+            timed_rows: Any = timed
             timing = {"law": "synchronised", "speed": float(speed)}
         for r in range(scenario.n_robots):
             entry = {
                 "start": [float(v) for v in scenario.robots[r]],
                 "cells": [int(c) for c in plan.runs[r]],
-                "path": [[float(v) for v in p] for p in result.paths[r]],
+                "path": [[float(v) for v in p] for p in paths[r]],
             }
             if trajs is not None:
                 entry["steps"] = [int(v) for v in trajs[r].steps]
-                entry["timed"] = [[float(v) for v in row] for row in timed[r]]
+                entry["timed"] = [[float(v) for v in row] for row in timed_rows[r]]
             robots.append(entry)
     stats = dict(plan.stats)
     stats.update(result.timings)
@@ -123,7 +142,15 @@ def to_json(doc: Mapping[str, Any]) -> str:
 
 
 def write_plan(target: str, doc: Mapping[str, Any]) -> None:
-    """Write ``doc`` to ``target`` atomically (``-`` writes to standard output)."""
+    """Write ``doc`` as JSON to ``target`` atomically.
+
+    Parameters
+    ----------
+    target
+        A file name, or ``-`` for standard output.
+    doc
+        Plain JSON types (see :func:`jsonable`).
+    """
     text = to_json(doc)
     if target == "-":
         sys.stdout.write(text)
@@ -151,8 +178,10 @@ class PlanDocument:
     raw: dict[str, Any]
 
 
-def _points(value: Any, source: str, field: str, dims: tuple[int, ...] = (2, 3)) -> np.ndarray:
-    what = "[x, y]" if dims == (2, 3) else "[t, x, y]"
+def read_points(value: Any, source: str, field: str, dims: tuple[int, ...] = (2, 3)) -> np.ndarray:
+    """``value`` as an (n, d) array of finite numbers, ``d`` one of ``dims``; otherwise
+    :class:`PlanFileError` naming ``source`` and ``field``."""
+    what = {(2, 3): "[x, y]", (3,): "[x, y, z]"}.get(dims, "[t, x, y]")
     if not isinstance(value, list) or not value:
         raise PlanFileError(
             f"expected a non-empty list of points {what}", source=source, field=field
@@ -177,17 +206,98 @@ def _points(value: Any, source: str, field: str, dims: tuple[int, ...] = (2, 3))
     return np.asarray(value, dtype=float)
 
 
-def read_plan(path: str) -> PlanDocument:
-    """Read and validate a plan file; raises :class:`PlanFileError` naming the bad field."""
-    source = str(path)
+def _robot_entry(r: Any, source: str, fld: str) -> RobotEntry:
+    if not isinstance(r, dict):
+        raise PlanFileError("expected an object with 'path'", source=source, field=fld)
+    if "path" not in r:
+        raise PlanFileError("missing 'path'", source=source, field=f"{fld}.path")
+    pts = read_points(r["path"], source, f"{fld}.path")
+    start = r.get("start")
+    if start is not None:
+        start = tuple(read_points([start], source, f"{fld}.start")[0])
+    cells = r.get("cells")
+    if cells is not None:
+        if not isinstance(cells, list) or not all(
+            isinstance(c, int) and not isinstance(c, bool) and c >= 0 for c in cells
+        ):
+            raise PlanFileError(
+                "expected a list of cell numbers", source=source, field=f"{fld}.cells"
+            )
+        cells = tuple(cells)
+    steps = r.get("steps")
+    if steps is not None:
+        if (
+            not isinstance(steps, list)
+            or len(steps) != len(pts)
+            or not all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in steps)
+            or any(b < a for a, b in zip(steps, steps[1:], strict=False))
+        ):
+            raise PlanFileError(
+                "expected one non-decreasing step number per path point",
+                source=source,
+                field=f"{fld}.steps",
+            )
+        steps = tuple(steps)
+    timed = r.get("timed")
+    if timed is not None:
+        timed = read_points(timed, source, f"{fld}.timed", dims=(3, 4))
+        if timed.shape[1] != pts.shape[1] + 1 or np.any(np.diff(timed[:, 0]) < 0):
+            raise PlanFileError(
+                f"expected rows [t, {', '.join('xyz'[: pts.shape[1]])}] with non-decreasing times",
+                source=source,
+                field=f"{fld}.timed",
+            )
+    return RobotEntry(start, cells, pts, steps, timed)
+
+
+def read_json_document(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """The JSON object of a plan or flight file; :class:`PlanFileError` when the file cannot
+    be read, is not JSON or is not an object."""
     data, _ = read_document(path, kind="json", error=PlanFileError)
     if not isinstance(data, dict):
-        raise PlanFileError("the top level must be a JSON object", source=source)
+        raise PlanFileError("the top level must be a JSON object", source=str(path))
+    return data
+
+
+def check_format(data: Mapping[str, Any], source: str, expected: str) -> None:
+    """:class:`PlanFileError` naming the field ``format`` unless it is ``expected``."""
     fmt = data.get("format")
-    if fmt != FORMAT:
+    if fmt != expected:
         raise PlanFileError(
-            f"expected format '{FORMAT}', found {fmt!r}", source=source, field="format"
+            f"expected format '{expected}', found {fmt!r}", source=source, field="format"
         )
+
+
+def read_plan(path: str | os.PathLike[str]) -> PlanDocument:
+    """Read and validate a plan file (see :func:`parse_plan`).
+
+    Parameters
+    ----------
+    path
+        A ``petriplan-plan/1`` JSON file.
+
+    Returns
+    -------
+    PlanDocument
+        Its status, spec, robots and statistics, validated.
+
+    Raises
+    ------
+    PlanFileError
+        Naming the file and the bad field.
+    """
+    return parse_plan(read_json_document(path), str(path))
+
+
+def parse_plan(data: dict[str, Any], source: str) -> PlanDocument:
+    """Validate the JSON object ``data`` of a plan file read from ``source``.
+
+    Raises
+    ------
+    PlanFileError
+        Naming ``source`` and the bad field.
+    """
+    check_format(data, source, FORMAT)
     status = data.get("status")
     if not isinstance(status, str):
         raise PlanFileError("missing or non-text status", source=source, field="status")
@@ -197,52 +307,8 @@ def read_plan(path: str) -> PlanDocument:
     robots_raw = data.get("robots")
     if not isinstance(robots_raw, list):
         raise PlanFileError("expected a list of robots", source=source, field="robots")
-    robots = []
-    for i, r in enumerate(robots_raw):
-        fld = f"robots[{i}]"
-        if not isinstance(r, dict):
-            raise PlanFileError("expected an object with 'path'", source=source, field=fld)
-        if "path" not in r:
-            raise PlanFileError("missing 'path'", source=source, field=f"{fld}.path")
-        pts = _points(r["path"], source, f"{fld}.path")
-        start = r.get("start")
-        if start is not None:
-            start = tuple(_points([start], source, f"{fld}.start")[0])
-        cells = r.get("cells")
-        if cells is not None:
-            if not isinstance(cells, list) or not all(
-                isinstance(c, int) and not isinstance(c, bool) and c >= 0 for c in cells
-            ):
-                raise PlanFileError(
-                    "expected a list of cell numbers", source=source, field=f"{fld}.cells"
-                )
-            cells = tuple(cells)
-        steps = r.get("steps")
-        if steps is not None:
-            if (
-                not isinstance(steps, list)
-                or len(steps) != len(pts)
-                or not all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in steps)
-                or any(b < a for a, b in zip(steps, steps[1:], strict=False))
-            ):
-                raise PlanFileError(
-                    "expected one non-decreasing step number per path point",
-                    source=source,
-                    field=f"{fld}.steps",
-                )
-            steps = tuple(steps)
-        timed = r.get("timed")
-        if timed is not None:
-            timed = _points(timed, source, f"{fld}.timed", dims=(3, 4))
-            if timed.shape[1] != pts.shape[1] + 1 or np.any(np.diff(timed[:, 0]) < 0):
-                raise PlanFileError(
-                    f"expected rows [t, {', '.join('xyz'[: pts.shape[1]])}] with "
-                    "non-decreasing times",
-                    source=source,
-                    field=f"{fld}.timed",
-                )
-        robots.append(RobotEntry(start, cells, pts, steps, timed))
+    robots = tuple(_robot_entry(r, source, f"robots[{i}]") for i, r in enumerate(robots_raw))
     stats = data.get("stats") or {}
     if not isinstance(stats, dict):
         raise PlanFileError("expected an object", source=source, field="stats")
-    return PlanDocument(status, spec, tuple(robots), stats, data)
+    return PlanDocument(status, spec, robots, stats, data)

@@ -17,8 +17,9 @@ reference by ``v_ref / Kp`` on each axis.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import shapely
@@ -29,23 +30,55 @@ from petriplan.pipeline.boolean import MissionResult, plan_mission
 from petriplan.planners.boolean import BooleanOptions
 from petriplan.verify import Verdict, verify_paths
 
-__all__ = ["FlightOptions", "FlightResult", "fly_mission", "reference_trajectories"]
+__all__ = [
+    "FlightOptions",
+    "FlightResult",
+    "fly_mission",
+    "judge_flown",
+    "reference_trajectories",
+]
 
 
 @dataclass(frozen=True)
 class FlightOptions:
+    """How :func:`fly_mission` flies a plan.
+
+    Parameters
+    ----------
+    speed_mps
+        Peak speed on every leg (minimum-jerk profile).
+    sample_period_s
+        Setpoint rate and recording period (a whole number of milliseconds).
+    preroll_s
+        Hover at the starts this long before the mission clock starts.
+    settle_s
+        Hold the final points this long after the last phase.
+    lead
+        Lead the setpoint by ``v_ref / Kp`` (see the module docstring).
+    feedback_delay_s, position_noise_std_m, seed
+        The simulated position feedback: its delay, its noise and the noise seed.
+    max_duration_s
+        Bound on the flight's simulated length (reference + ``settle_s``), checked before the
+        flight's arrays are allocated; raise it for longer flights.
+    progress
+        ``progress(simulated_s, total_s)``, called about every simulated second of the flight
+        (not compared).
+
+    Raises
+    ------
+    InputError
+        For a value out of range (field: its name).
+    """
+
     speed_mps: float = 0.3
-    sample_period_s: float = 0.01  # setpoint rate and recording period
-    preroll_s: float = 3.0  # hover at the starts before the mission clock starts
-    settle_s: float = 3.0  # hold the final points after the last phase
-    lead: bool = True  # lead the setpoint by v_ref / Kp (see the module docstring)
+    sample_period_s: float = 0.01
+    preroll_s: float = 3.0
+    settle_s: float = 3.0
+    lead: bool = True
     feedback_delay_s: float = 0.0
     position_noise_std_m: float = 0.0
     seed: int = 0
-    #: bound on the flight's simulated length (reference + ``settle_s``), checked before the
-    #: flight's arrays are allocated; raise it for longer flights
     max_duration_s: float = 3600.0
-    #: ``progress(simulated_s, total_s)``, called about every simulated second of the flight
     progress: Callable[[float, float], None] | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
@@ -66,14 +99,34 @@ class FlightOptions:
 
 @dataclass(frozen=True, eq=False)
 class FlightResult:
+    """A simulated flight of a planned mission, and its verdict.
+
+    Parameters
+    ----------
+    mission
+        The planned mission.
+    options
+        The options it was flown with.
+    t
+        (T,) sample times [s] from the start of the mission clock.
+    flown, reference
+        (N, T, 3) flown and reference positions of every drone.
+    verdict
+        The verifier's verdict on the flown trajectories.
+    drone_stats
+        Tracking errors, flight time and obstacle distance of every drone.
+    stats
+        The team's errors, separation, clearance and the flight's duration.
+    """
+
     mission: MissionResult
     options: FlightOptions
-    t: np.ndarray  # (T,)
-    flown: np.ndarray  # (N, T, 3)
-    reference: np.ndarray  # (N, T, 3)
+    t: np.ndarray
+    flown: np.ndarray
+    reference: np.ndarray
     verdict: Verdict
-    drone_stats: tuple[dict, ...]
-    stats: dict = field(default_factory=dict)
+    drone_stats: tuple[dict[str, Any], ...]
+    stats: dict[str, Any] = field(default_factory=dict)
 
     @property
     def verified(self) -> bool:
@@ -134,22 +187,39 @@ def _distance_to_prism(points: np.ndarray, prism) -> np.ndarray:
 
 
 def fly_mission(
-    scenario,
-    spec=None,
+    scenario: Any,
+    spec: Any = None,
     *,
     options: FlightOptions | None = None,
     plan_options: BooleanOptions | None = None,
     decomposition: str | None = None,
 ) -> FlightResult | MissionResult:
-    """Plan ``scenario`` (3D) and fly the plan.  Returns the :class:`MissionResult` alone when
-    there is no plan to fly (its status says why).
+    """Plan ``scenario`` (3D) and fly the plan on simulated drones, then judge the flight.
 
-    Raises :class:`~petriplan.errors.InputError` (field ``max_duration_s``) before any of the
-    flight's arrays is allocated when the flight (reference + ``settle_s``) would last longer
-    than ``options.max_duration_s`` of simulated time."""
-    from petriplan.drone import PositionSetpoint, Simulator
-    from petriplan.drone.model import hover_state
+    Parameters
+    ----------
+    scenario
+        A 3D scenario.
+    spec
+        The Boolean mission (default: the scenario's).
+    options
+        The flight's reference, simulation and bounds (:class:`FlightOptions`).
+    plan_options, decomposition
+        For the planner (:func:`~petriplan.pipeline.boolean.plan_mission`).
 
+    Returns
+    -------
+    FlightResult or MissionResult
+        The flight and its verdict; the :class:`MissionResult` alone when there is no plan to
+        fly (its status says why).
+
+    Raises
+    ------
+    InputError
+        For a 2D scenario; (field ``max_duration_s``) before any of the flight's arrays is
+        allocated, when the flight (reference + ``settle_s``) would last longer than
+        ``options.max_duration_s`` of simulated time.
+    """
     options = options or FlightOptions()
     if getattr(scenario, "dim", 2) != 3:
         raise InputError(
@@ -158,25 +228,55 @@ def fly_mission(
             field="workspace",
         )
     mission = plan_mission(scenario, spec, decomposition=decomposition, options=plan_options)
-    if not mission.plan.has_plan:
+    if not mission.plan.has_plan or mission.trajectories is None:
         return mission
     trajs = list(mission.trajectories)
-    dt = options.sample_period_s
-    # the length of the flight: the reference, then settle_s of hovering at the end
-    probe = np.array([0.0])
-    _, _, t_end, _ = reference_trajectories(trajs, options.speed_mps, probe)
+    t_end, total_s = _flight_length(trajs, options)
+    n_samples = int(math.ceil(total_s / options.sample_period_s)) + 1
+    t = np.arange(n_samples) * options.sample_period_s
+    ref, vref, _, ends = reference_trajectories(trajs, options.speed_mps, t)
+    flown = _simulate(scenario, ref, vref, options, total_s)
+    verdict = judge_flown(scenario, mission.spec, flown)
+    drone_stats, stats = _flight_stats(scenario, flown, ref, ends, t_end, options)
+    return FlightResult(mission, options, t, flown, ref, verdict, drone_stats, stats)
+
+
+def judge_flown(scenario: Any, spec: Any, flown: Sequence[np.ndarray] | np.ndarray) -> Verdict:
+    """The verifier's verdict on flown trajectories (every drone's (T, 3) positions), the
+    starts judged within the scenario's ``margin``."""
+    return verify_paths(
+        scenario, spec, [np.asarray(f) for f in flown], start_tolerance=scenario.margin
+    )
+
+
+def _flight_length(trajs: list[Trajectory], options: FlightOptions) -> tuple[float, float]:
+    """The end of the reference and the flight's length (reference, then ``settle_s`` of
+    hovering at the end); :class:`InputError` beyond ``max_duration_s``."""
+    _, _, t_end, _ = reference_trajectories(trajs, options.speed_mps, np.array([0.0]))
     total_s = t_end + options.settle_s
     if not total_s <= options.max_duration_s:  # also catches an overflow to inf
         raise InputError(
             f"the flight lasts {total_s:.0f} s of simulated time; the limit is "
-            f"{options.max_duration_s:g} s (max_duration_s, on the command line --max-duration)",
+            f"{options.max_duration_s:g} s (`max_duration_s`)",
             field="max_duration_s",
         )
-    n_samples = int(math.ceil(total_s / dt)) + 1
-    t = np.arange(n_samples) * dt
-    ref, vref, _, ends = reference_trajectories(trajs, options.speed_mps, t)
+    return t_end, total_s
 
-    N = scenario.n_robots
+
+def _simulate(
+    scenario: Any,
+    ref: np.ndarray,
+    vref: np.ndarray,
+    options: FlightOptions,
+    total_s: float,
+) -> np.ndarray:
+    """(N, T, 3) positions of the drones flown together after hovering ``preroll_s`` at their
+    starts, one setpoint a sample of the reference (led by ``v_ref / Kp``)."""
+    from petriplan.drone import PositionSetpoint, Simulator
+    from petriplan.drone.model import hover_state
+
+    N, n_samples = ref.shape[0], ref.shape[1]
+    dt = options.sample_period_s
     sim = Simulator(
         N,
         initial_positions=scenario.robots,
@@ -185,8 +285,9 @@ def fly_mission(
         rng=options.seed,
     )
     for i in range(N):
+        x, y, z = (float(v) for v in scenario.robots[i])
         sim.set_state(i, hover_state(scenario.robots[i]))
-        sim.set_setpoint(i, PositionSetpoint(*map(float, scenario.robots[i]), 0.0))
+        sim.set_setpoint(i, PositionSetpoint(x, y, z, 0.0))
     sim.step(options.preroll_s)
     kp = np.array([[sim.get_param(i, f"posCtlPid.{a}Kp") for a in "xyz"] for i in range(N)])
     flown = np.empty((N, n_samples, 3))
@@ -207,11 +308,19 @@ def fly_mission(
         sim.advance(ticks)
     if progress is not None:
         progress(total_s, total_s)
+    return flown
 
-    spec_f = mission.spec
-    verdict = verify_paths(
-        scenario, spec_f, [flown[i] for i in range(N)], start_tolerance=scenario.margin
-    )
+
+def _flight_stats(
+    scenario: Any,
+    flown: np.ndarray,
+    ref: np.ndarray,
+    ends: list[float],
+    t_end: float,
+    options: FlightOptions,
+) -> tuple[tuple[dict[str, Any], ...], dict[str, Any]]:
+    """Tracking errors and clearances of every drone, and of the team."""
+    N = flown.shape[0]
     err = np.linalg.norm(flown - ref, axis=2)  # (N, T)
     drone_stats = []
     for i in range(N):
@@ -242,4 +351,4 @@ def fly_mission(
         "robot_radius": scenario.robot_radius,
         "margin": scenario.margin,
     }
-    return FlightResult(mission, options, t, flown, ref, verdict, tuple(drone_stats), stats)
+    return tuple(drone_stats), stats

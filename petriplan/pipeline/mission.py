@@ -16,7 +16,9 @@ waypoints are grouped by the step of the plan they belong to and padded with wai
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -26,24 +28,56 @@ from petriplan.pipeline.boolean import MissionResult, plan_mission
 from petriplan.planners.boolean import BooleanOptions
 from petriplan.verify import Verdict, verify_paths
 
+if TYPE_CHECKING:
+    from petriplan.crtp.client import FlightResult
+
 __all__ = [
     "CrtpMission",
     "run_mission",
     "step_aligned_waypoints",
+    "judge_logged",
     "judged_segment",
+    "judged_span",
     "check_link_uri",
 ]
 
 
 @dataclass(frozen=True, eq=False)
 class CrtpMission:
+    """A mission planned and flown over CRTP, and its verdict.
+
+    Parameters
+    ----------
+    mission
+        The planned mission (scenario, spec, plan, trajectories).
+    uris
+        The link of every drone, in robot order.
+    waypoints
+        What each drone was sent after its take-off to its start (step-aligned, see
+        :func:`step_aligned_waypoints`).
+    logged
+        (T_i, 4) rows ``t [s], x, y, z`` of each drone's whole logged flight.
+    judged
+        The judged part of each logged trajectory (T'_i, 3), see :func:`judged_segment`.
+    verdict
+        The verifier's verdict on the judged parts.
+    stats
+        Waypoints reached, final errors, separation, segments, flight time, samples.
+    spans
+        ``(first, end)`` sample indices of every judged part in its logged trajectory.
+    tolerance_m
+        Distance within which a drone counts as at a waypoint.
+    """
+
     mission: MissionResult
     uris: tuple[str, ...]
-    waypoints: tuple[np.ndarray, ...]  # what each drone was sent (step-aligned)
-    logged: tuple[np.ndarray, ...]  # (T_i, 4): t [s], x, y, z for each drone, whole flight
-    judged: tuple[np.ndarray, ...]  # the judged part of each logged trajectory (T'_i, 3)
+    waypoints: tuple[np.ndarray, ...]
+    logged: tuple[np.ndarray, ...]
+    judged: tuple[np.ndarray, ...]
     verdict: Verdict
-    stats: dict = field(default_factory=dict)
+    stats: dict[str, Any] = field(default_factory=dict)
+    spans: tuple[tuple[int, int], ...] = ()
+    tolerance_m: float = 0.1
 
     @property
     def verified(self) -> bool:
@@ -68,27 +102,71 @@ def step_aligned_waypoints(
     return [np.array(w, dtype=float).reshape(-1, 3) for w in out]
 
 
+def judged_span(
+    positions: np.ndarray, start: np.ndarray, end: np.ndarray, tol: float
+) -> tuple[int, int]:
+    """``(first, end)`` indices of the part of a logged trajectory from its first sample within
+    ``tol`` of ``start`` to its last sample within ``tol`` of ``end`` (after that first
+    sample); ``(0, 0)`` when no sample comes within ``tol`` of ``start``."""
+    p = np.asarray(positions, dtype=float)
+    near_start = np.flatnonzero(np.linalg.norm(p - start, axis=1) <= tol)
+    if not len(near_start):
+        return 0, 0
+    a = int(near_start[0])
+    near_end = np.flatnonzero(np.linalg.norm(p[a:] - end, axis=1) <= tol)
+    if not len(near_end):
+        return a, len(p)
+    return a, a + int(near_end[-1]) + 1
+
+
 def judged_segment(
     positions: np.ndarray, start: np.ndarray, end: np.ndarray, tol: float
 ) -> np.ndarray:
     """The part of a logged trajectory from its first sample within ``tol`` of ``start`` to its
     last sample within ``tol`` of ``end`` (after that first sample)."""
     p = np.asarray(positions, dtype=float)
-    near_start = np.flatnonzero(np.linalg.norm(p - start, axis=1) <= tol)
-    if not len(near_start):
-        return p[:0]
-    a = int(near_start[0])
-    near_end = np.flatnonzero(np.linalg.norm(p[a:] - end, axis=1) <= tol)
-    if not len(near_end):
-        return p[a:]
-    return p[a : a + int(near_end[-1]) + 1]
+    a, b = judged_span(p, start, end, tol)
+    return p[a:b]
+
+
+def judge_logged(
+    scenario: Any,
+    spec: Any,
+    judged: Sequence[np.ndarray],
+    starts: Sequence[np.ndarray],
+    tolerance_m: float,
+) -> Verdict:
+    """The verifier's verdict on the judged parts of logged flights (a drone whose part is
+    empty never came within ``tolerance_m`` of its start: a problem, and its start stands in
+    for its path)."""
+    problems_extra = [
+        f"drone {i}: the log never came within {tolerance_m} m of its start"
+        for i, j in enumerate(judged)
+        if len(j) == 0
+    ]
+    paths = [
+        j if len(j) else np.asarray(s, dtype=float).reshape(1, -1)
+        for j, s in zip(judged, starts, strict=True)
+    ]
+    verdict = verify_paths(scenario, spec, paths, start_tolerance=tolerance_m)
+    if problems_extra:
+        verdict = Verdict(
+            False,
+            verdict.spec,
+            verdict.satisfied,
+            verdict.visited,
+            verdict.final,
+            verdict.robots,
+            verdict.problems + tuple(problems_extra),
+        )
+    return verdict
 
 
 #: URI schemes of cflib's link drivers.
 LINK_SCHEMES = ("udp", "radio", "usb", "serial", "tcp", "prrt")
 
 
-def check_link_uri(uri: str, field: str = "--uri") -> str:
+def check_link_uri(uri: str, field: str = "uri") -> str:
     """``uri`` if it names a cflib link (``udp://HOST:PORT``, ``radio://0/80/2M``, ...);
     :class:`InputError` otherwise (before anything connects)."""
     from urllib.parse import urlsplit
@@ -116,8 +194,8 @@ def check_link_uri(uri: str, field: str = "--uri") -> str:
 
 
 def run_mission(
-    scenario,
-    spec=None,
+    scenario: Any,
+    spec: Any = None,
     *,
     speed_mps: float = 0.4,
     uris: list[str] | None = None,
@@ -127,28 +205,104 @@ def run_mission(
     log_period_ms: int = 20,
     tolerance_m: float = 0.1,
 ) -> CrtpMission | MissionResult:
-    """Plan and fly ``scenario`` through CRTP.  With ``uris``, fly the drones served there (one
-    per robot, already at their starts' footprints on the floor); otherwise serve them here on
-    127.0.0.1 (``base_port=0``: free ports).  Returns the :class:`MissionResult` alone when there
-    is no plan to fly."""
-    from petriplan.crtp.client import FlightOptions, fly_waypoints
+    """Plan and fly ``scenario`` through CRTP, and judge the logged flight.
 
+    Parameters
+    ----------
+    scenario
+        A 3D scenario.
+    spec
+        The Boolean mission (default: the scenario's).
+    speed_mps
+        The go-to speed.
+    uris
+        Fly the drones served there (one per robot, in robot order, already at their starts'
+        footprints on the floor); default: serve simulated drones here on 127.0.0.1.
+    base_port
+        The first UDP port when serving here (0: free ports).
+    plan_options, decomposition
+        For the planner (:func:`~petriplan.pipeline.boolean.plan_mission`).
+    log_period_ms
+        The position log period.
+    tolerance_m
+        A waypoint counts as reached within this distance.
+
+    Returns
+    -------
+    CrtpMission or MissionResult
+        The flight and its verdict; the :class:`MissionResult` alone when there is no plan to
+        fly (its status says why).
+
+    Raises
+    ------
+    InputError
+        For a 2D scenario, or ``uris`` of the wrong number or form (field ``uri``), before
+        anything connects.
+    """
     if getattr(scenario, "dim", 2) != 3:
         raise InputError(
             "a CRTP mission needs a 3D scenario", source=scenario.source, field="workspace"
         )
     if uris is not None and len(uris) != scenario.n_robots:
-        raise InputError(f"{len(uris)} URI(s) for {scenario.n_robots} drones", field="--uri")
+        raise InputError(f"{len(uris)} URI(s) for {scenario.n_robots} drones", field="uri")
     for uri in uris or ():
         check_link_uri(uri)
     mission = plan_mission(scenario, spec, decomposition=decomposition, options=plan_options)
-    if not mission.plan.has_plan:
+    if not mission.plan.has_plan or mission.trajectories is None:
         return mission
     trajs = list(mission.trajectories)
     waypoints = step_aligned_waypoints(trajs)
-    floor = np.array(scenario.robots, dtype=float)
-    floor[:, 2] = 0.0
+    # take off to each start, then fly the step-aligned waypoints
+    legs = [np.vstack([tr.points[:1], w]) for tr, w in zip(trajs, waypoints, strict=True)]
+    flown_uris, flight = _fly(
+        scenario, legs, uris, base_port, speed_mps, log_period_ms, tolerance_m
+    )
+    logged = [np.c_[dt.t_s, dt.position_m] for dt in flight.trajectories]
+    spans = [
+        judged_span(dt.position_m, tr.points[0], tr.points[-1], tolerance_m)
+        for tr, dt in zip(trajs, flight.trajectories, strict=True)
+    ]
+    judged = [
+        np.asarray(dt.position_m, dtype=float)[a:b]
+        for dt, (a, b) in zip(flight.trajectories, spans, strict=True)
+    ]
+    starts = [tr.points[0] for tr in trajs]
+    verdict = judge_logged(scenario, mission.spec, judged, starts, tolerance_m)
+    stats = {
+        "reached_all_waypoints": bool(all(all(r) for r in flight.reached)),
+        "final_error_m": [float(e) for e in flight.final_error_m],
+        "min_separation_m": float(flight.min_separation_m),
+        "segments": len(flight.segment_durations_s),
+        "flight_seconds": float(sum(flight.segment_durations_s)),
+        "samples": [int(len(lg)) for lg in logged],
+    }
+    return CrtpMission(
+        mission,
+        tuple(flown_uris),
+        tuple(waypoints),
+        tuple(logged),
+        tuple(judged),
+        verdict,
+        stats,
+        tuple(spans),
+        tolerance_m,
+    )
+
+
+def _fly(
+    scenario: Any,
+    legs: list[np.ndarray],
+    uris: list[str] | None,
+    base_port: int,
+    speed_mps: float,
+    log_period_ms: int,
+    tolerance_m: float,
+) -> tuple[list[str], FlightResult]:
+    """Fly every drone through its legs with cflib: the drones at ``uris``, or simulated ones
+    served here for the flight (on the floor below their starts).  Returns the links flown."""
     import tempfile
+
+    from petriplan.crtp.client import FlightOptions, fly_waypoints
 
     cache = tempfile.TemporaryDirectory(prefix="petriplan-toc-")  # cflib's TOC cache
     # drones served here are simulated and stop with the servers: Ctrl-C need not land them
@@ -162,6 +316,8 @@ def run_mission(
     if uris is None:
         from petriplan.crtp.server import CrazyflieServer, ServerConfig
 
+        floor = np.array(scenario.robots, dtype=float)
+        floor[:, 2] = 0.0
         config = ServerConfig(
             n_drones=scenario.n_robots,
             base_port=base_port,
@@ -174,47 +330,8 @@ def run_mission(
             raise
         uris = list(server.uris)
     try:
-        # take off to each start, then fly the step-aligned waypoints
-        flight = fly_waypoints(
-            uris,
-            [np.vstack([tr.points[:1], w]) for tr, w in zip(trajs, waypoints, strict=True)],
-            speed_mps,
-            options=options,
-        )
+        return uris, fly_waypoints(uris, legs, speed_mps, options=options)
     finally:
         if server is not None:
             server.stop()
         cache.cleanup()
-    logged, judged = [], []
-    for tr, dt in zip(trajs, flight.trajectories, strict=True):
-        arr = np.c_[dt.t_s, dt.position_m]
-        logged.append(arr)
-        judged.append(judged_segment(dt.position_m, tr.points[0], tr.points[-1], tolerance_m))
-    problems_extra = [
-        f"drone {i}: the log never came within {tolerance_m} m of its start"
-        for i, j in enumerate(judged)
-        if len(j) == 0
-    ]
-    paths = [j if len(j) else tr.points[:1] for j, tr in zip(judged, trajs, strict=True)]
-    verdict = verify_paths(scenario, mission.spec, paths, start_tolerance=tolerance_m)
-    if problems_extra:
-        verdict = Verdict(
-            False,
-            verdict.spec,
-            verdict.satisfied,
-            verdict.visited,
-            verdict.final,
-            verdict.robots,
-            verdict.problems + tuple(problems_extra),
-        )
-    stats = {
-        "reached_all_waypoints": bool(all(all(r) for r in flight.reached)),
-        "final_error_m": [float(e) for e in flight.final_error_m],
-        "min_separation_m": float(flight.min_separation_m),
-        "segments": len(flight.segment_durations_s),
-        "flight_seconds": float(sum(flight.segment_durations_s)),
-        "samples": [int(len(lg)) for lg in logged],
-    }
-    return CrtpMission(
-        mission, tuple(uris), tuple(waypoints), tuple(logged), tuple(judged), verdict, stats
-    )
