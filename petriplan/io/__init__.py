@@ -1,1 +1,1 @@
-"""Reading and writing files: atomic writes, plan JSON, importers."""
+"""File formats: plan, simulated flight and CRTP mission JSON; MovingAI grid benchmarks."""
