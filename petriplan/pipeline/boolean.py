@@ -9,23 +9,42 @@ from __future__ import annotations
 import dataclasses
 import time
 from dataclasses import dataclass
+from typing import Any, Literal, get_args
 
 import numpy as np
 import shapely
 
 from petriplan.errors import InputError, InternalError, ScenarioError
-from petriplan.geometry import Decomposition, decompose
+from petriplan.geometry import CellComplex, decompose
 from petriplan.paths.ends import clear_sets, end_points, is_idle
 from petriplan.paths.optimize import check_objective, smooth_trajectories
 from petriplan.paths.trajectories import Trajectory
 from petriplan.petri.team import TeamModel, team_model
-from petriplan.planners.boolean import BooleanOptions, plan_boolean
+from petriplan.planners.boolean import (
+    BooleanOptions,
+    HardOptions,
+    plan_boolean,
+    plan_boolean_hard,
+)
 from petriplan.planners.result import Plan
-from petriplan.scenario import Scenario
-from petriplan.spec.boolean import Formula, Not, format_formula
+from petriplan.scenario import AnyScenario, Scenario, Scenario3D
+from petriplan.spec.boolean import (
+    And,
+    Final,
+    Formula,
+    Iff,
+    Implies,
+    Not,
+    Or,
+    Visit,
+    atoms,
+    format_formula,
+)
 from petriplan.verify import Verdict, verify_paths
 
 __all__ = [
+    "COLLISIONS",
+    "Collisions",
     "MissionResult",
     "plan_mission",
     "planning_scenario",
@@ -35,28 +54,59 @@ __all__ = [
     "body_planning",
 ]
 
+#: how robots may share cells: "soft" (the seed's congestion term) or "hard" (one a cell)
+Collisions = Literal["soft", "hard"]
+COLLISIONS: tuple[Collisions, ...] = get_args(Collisions)
+
 
 @dataclass(frozen=True, eq=False)
 class MissionResult:
-    scenario: Scenario
-    decomposition: Decomposition
+    """A Boolean mission planned and verified (:func:`plan_mission`).
+
+    Parameters
+    ----------
+    scenario : Scenario or Scenario3D
+        The scenario (in 3D with the radius the caller asked for).
+    decomposition : CellComplex
+        Its cells (of the planning scenario: obstacles grown by the radius in 2D).
+    model : TeamModel
+        The team net.
+    spec : Formula
+        The user's mission.
+    plan : Plan
+        The planner's result.
+    paths : tuple of (L, d) float arrays, optional
+        Every robot's waypoints, when there is a plan.
+    verdict : Verdict, optional
+        The independent verifier's judgement of the paths.
+    timings : dict
+        Seconds of every stage (``decompose_seconds``, ``model_seconds``, ...).
+    trajectories : tuple of Trajectory, optional
+        The paths with the plan step of every waypoint (for time laws).
+    path_stats : dict, optional
+        The paths' lengths against the plan's distance (:func:`path_statistics`).
+    """
+
+    scenario: AnyScenario
+    decomposition: CellComplex
     model: TeamModel
     spec: Formula
     plan: Plan
-    paths: tuple | None
+    paths: tuple[np.ndarray, ...] | None
     verdict: Verdict | None
-    timings: dict
-    #: the paths with the plan step of every waypoint (for time laws)
+    timings: dict[str, float]
     trajectories: tuple[Trajectory, ...] | None = None
-    #: the paths' lengths against the plan's distance (:func:`path_statistics`)
-    path_stats: dict | None = None
+    path_stats: dict[str, Any] | None = None
 
     @property
     def spec_text(self) -> str:
+        """The user's mission as text."""
         return format_formula(self.spec)
 
 
-def resolve_spec(scenario: Scenario, spec: str | Formula | None, source: str = "--spec") -> Formula:
+def resolve_spec(
+    scenario: AnyScenario, spec: str | Formula | None, source: str = "--spec"
+) -> Formula:
     """The mission to plan: ``spec`` if given (text is parsed against the scenario's regions),
     otherwise the scenario's own."""
     if spec is None:
@@ -66,13 +116,28 @@ def resolve_spec(scenario: Scenario, spec: str | Formula | None, source: str = "
     return scenario.parse_spec(spec, source=source)
 
 
-def planning_scenario(scenario, radius: float | None = None):
-    """``(scenario, planning, margin)``: the scenario (in 3D with ``robot_radius`` replaced by
-    ``radius`` when given), the scenario to decompose (2D: obstacles grown and walls moved in by
-    the radius, :meth:`~petriplan.scenario.Scenario.for_planning`; 3D: the scenario, whose
-    decomposition keeps the drones' radius itself) and the radius that waypoints keep from the
-    ends of the edges they cross."""
-    if scenario.dim == 3:
+def planning_scenario(
+    scenario: AnyScenario, radius: float | None = None
+) -> tuple[AnyScenario, AnyScenario, float]:
+    """The scenario to report, the one to decompose and the waypoints' margin.
+
+    Parameters
+    ----------
+    scenario : Scenario or Scenario3D
+        The scenario as loaded.
+    radius : float, optional
+        The robots' radius (default: the scenario's ``robot_radius``).
+
+    Returns
+    -------
+    (scenario, planning, margin)
+        The scenario (in 3D with ``robot_radius`` replaced by ``radius`` when given), the
+        scenario to decompose (2D: obstacles grown and walls moved in by the radius,
+        :meth:`~petriplan.scenario.Scenario.for_planning`; 3D: the scenario, whose
+        decomposition keeps the drones' radius itself) and the radius that waypoints keep from
+        the ends of the edges they cross.
+    """
+    if isinstance(scenario, Scenario3D):
         if radius is not None:
             scenario = dataclasses.replace(scenario, robot_radius=float(radius))
         return scenario, scenario, scenario.robot_radius
@@ -80,7 +145,9 @@ def planning_scenario(scenario, radius: float | None = None):
     return scenario, scenario.for_planning(radius), margin
 
 
-def body_constraints(scenario, decomposition, runs: np.ndarray, radius: float):
+def body_constraints(
+    scenario: AnyScenario, decomposition: CellComplex, runs: np.ndarray, radius: float
+) -> tuple[np.ndarray, dict[Any, Any]]:
     """``(ends, clear)`` for :func:`~petriplan.paths.optimize.smooth_trajectories`: every
     robot's end point (:func:`~petriplan.paths.ends.end_points`; the bodies of the robots that
     end keep ``radius`` from the regions no robot ends in) and, in 2D with a radius, the clear
@@ -89,7 +156,7 @@ def body_constraints(scenario, decomposition, runs: np.ndarray, radius: float):
     d = decomposition
     runs = np.asarray(runs)
     avoid_path = avoid_end = None
-    if radius > 0 and scenario.dim == 2:
+    if radius > 0 and isinstance(scenario, Scenario):
         cols = [list(d.region_names).index(n) for n in scenario.region_names]
         entered = d.labels[np.unique(runs)][:, cols].any(axis=0)
         final = d.labels[runs[:, -1]][:, cols].any(axis=0)
@@ -101,7 +168,9 @@ def body_constraints(scenario, decomposition, runs: np.ndarray, radius: float):
     return ends, clear
 
 
-def path_statistics(decomposition, runs: np.ndarray, trajectories) -> dict:
+def path_statistics(
+    decomposition: CellComplex, runs: np.ndarray, trajectories: tuple[Trajectory, ...]
+) -> dict[str, Any]:
     """The paths' total length against the plan's distance.
 
     The plan's distance (the transitions' costs ``w``) counts, for every move, centroid ->
@@ -140,7 +209,7 @@ def path_statistics(decomposition, runs: np.ndarray, trajectories) -> dict:
 _BODY = "~body"  # suffix of the planning regions that grow a negated region by the radius
 
 
-def _grown(poly, radius: float):
+def _grown(poly: Any, radius: float) -> Any:
     """``poly`` grown by a little more than ``radius`` (the buffer's polygon circumscribes the
     rounded one, so a point outside keeps at least ``radius``)."""
     return poly.buffer(radius / np.cos(np.pi / 16) * (1 + 1e-9), quad_segs=4)
@@ -149,8 +218,6 @@ def _grown(poly, radius: float):
 def _polar(f: Formula, negated: set[str], positive: bool = True) -> Formula:
     """``f`` with every atom under an odd number of negations renamed to its body region
     (``Y`` -> ``Y~body``) when ``Y`` is in ``negated``; ``->`` and ``<->`` are expanded."""
-    from petriplan.spec.boolean import And, Final, Iff, Implies, Or, Visit
-
     if isinstance(f, Visit | Final):
         if not positive and f.region in negated:
             return type(f)(f.region + _BODY)
@@ -168,8 +235,6 @@ def _polar(f: Formula, negated: set[str], positive: bool = True) -> Formula:
 
 
 def _negated_regions(f: Formula, positive: bool = True) -> set[str]:
-    from petriplan.spec.boolean import And, Final, Iff, Implies, Or, Visit
-
     if isinstance(f, Visit | Final):
         return set() if positive else {f.region}
     if isinstance(f, Not):
@@ -179,18 +244,20 @@ def _negated_regions(f: Formula, positive: bool = True) -> set[str]:
     if isinstance(f, Implies):
         return _negated_regions(f.left, not positive) | _negated_regions(f.right, positive)
     if isinstance(f, Iff):
-        return {a.region for a in _atoms(f)}
+        return {_region(a) for a in atoms(f)}
     return set()
 
 
-def body_planning(scenario, planning, formula: Formula, radius: float):
+def body_planning(
+    scenario: AnyScenario, planning: AnyScenario, formula: Formula, radius: float
+) -> tuple[AnyScenario, Formula]:
     """``(planning, formula)`` for robots with a body (2D, ``radius`` > 0): every region the
     mission negates gets a planning region ``Y~body``, the region grown by the radius, and its
     negated occurrences (``!Y``, ``!final(Y)``) read it instead, so the planner keeps every
     robot's body out of ``Y`` while a visit still needs the centre inside ``Y``.  Raises
     :class:`ScenarioError` when a start's body already touches such a region (it cannot keep
     out of it)."""
-    if radius <= 0 or scenario.dim != 2:
+    if radius <= 0 or not isinstance(scenario, Scenario) or not isinstance(planning, Scenario):
         return planning, formula
     negated = _negated_regions(formula) & set(scenario.region_names)
     if not negated:
@@ -220,14 +287,78 @@ def body_planning(scenario, planning, formula: Formula, radius: float):
     return planning, _polar(formula, negated)
 
 
-def _atoms(g):
-    from petriplan.spec.boolean import atoms
+def _region(atom: Formula) -> str:
+    if isinstance(atom, Visit | Final):
+        return atom.region
+    raise InternalError(f"{atom!r} is not an atom")
 
-    return atoms(g)
+
+def _plan_on_net(
+    model: TeamModel,
+    plan_formula: Formula,
+    formula: Formula,
+    margin: float,
+    collisions: Collisions,
+    options: BooleanOptions | None,
+    hard_options: HardOptions | None,
+) -> Plan:
+    """The planner's plan for ``plan_formula``, its message saying the user's ``formula``."""
+    if collisions == "hard":
+        if hard_options is None:
+            solver = options.solver if options is not None else None
+            hard_options = HardOptions() if solver is None else HardOptions(solver=solver)
+        plan = plan_boolean_hard(model, plan_formula, hard_options)
+    else:
+        plan = plan_boolean(model, plan_formula, options)
+    if plan_formula is not formula:  # say the user's mission, and what the radius did to it
+        grown = sorted(
+            {_region(a)[: -len(_BODY)] for a in atoms(plan_formula) if _region(a).endswith(_BODY)}
+        )
+        message = plan.message.replace(format_formula(plan_formula), format_formula(formula))
+        message += f"; bodies of radius {margin:g} kept off {', '.join(grown)} where forbidden"
+        plan = dataclasses.replace(plan, message=message)
+    return plan
+
+
+@dataclass(frozen=True, eq=False)
+class _Paths:
+    """A plan's verified paths."""
+
+    trajectories: tuple[Trajectory, ...]
+    paths: tuple[np.ndarray, ...]
+    stats: dict[str, Any]
+    verdict: Verdict
+    smooth_seconds: float
+
+
+def _verified_paths(
+    scenario: AnyScenario,
+    dec: CellComplex,
+    formula: Formula,
+    runs: np.ndarray,
+    smooth: str,
+    margin: float,
+) -> _Paths:
+    """The plan's runs as smoothed paths, accepted by the independent verifier (else an
+    :class:`InternalError`)."""
+    ts = time.perf_counter()
+    ends, clear = body_constraints(scenario, dec, runs, margin)
+    trajectories = smooth_trajectories(
+        dec, runs, scenario.robots, smooth, margin=margin, ends=ends, clear=clear
+    )
+    smooth_seconds = time.perf_counter() - ts
+    paths = tuple(t.points for t in trajectories)
+    stats = path_statistics(dec, runs, trajectories)
+    verdict = verify_paths(scenario, formula, paths, radius=margin)
+    if not verdict.ok:
+        raise InternalError(
+            "the planner produced a plan that fails verification: " + "; ".join(verdict.problems)
+        )
+    return _Paths(trajectories, paths, stats, verdict, smooth_seconds)
 
 
 def plan_mission(
-    scenario: Scenario,
+    scenario: AnyScenario,
     spec: str | Formula | None = None,
     *,
     decomposition: str | None = None,
@@ -237,69 +368,73 @@ def plan_mission(
     smooth: str = "midpoint",
     radius: float | None = None,
     collisions: str = "soft",
-    hard_options=None,
+    hard_options: HardOptions | None = None,
 ) -> MissionResult:
     """Plan ``scenario`` for ``spec`` and verify the plan on the geometry.
 
-    ``radius`` (default: the scenario's ``robot_radius``) grows the obstacles and shrinks the
-    workspace for planning (2D; in 3D it replaces the drones' ``robot_radius``), and keeps the
-    waypoints that far from the ends of the edges (faces) they cross.  ``smooth`` is the
-    waypoint objective (:mod:`petriplan.paths.optimize`: ``midpoint``, ``l1``, ``l2sq``,
-    ``linf`` or ``euclid``), applied before verification; every waypoint keeps its plan step.
-    ``collisions="hard"`` plans with at most one robot per cell at every step and no swaps
-    (:func:`~petriplan.planners.boolean.plan_boolean_hard`, options ``hard_options``); ``"soft"``
-    is the seed's congestion term (``options``).
+    Parameters
+    ----------
+    scenario : Scenario or Scenario3D
+        The environment and the team.
+    spec : str or Formula, optional
+        The mission (text is parsed against the scenario's regions); default: the scenario's.
+    decomposition, cell_size, max_cells
+        The cell decomposition (:func:`~petriplan.geometry.decompose`).
+    options : BooleanOptions, optional
+        Options of the soft-collision planner (its solver options also serve the hard one
+        when ``hard_options`` is not given).
+    smooth : {"midpoint", "l1", "l2sq", "linf", "euclid"}
+        The waypoint objective (:mod:`petriplan.paths.optimize`), applied before verification;
+        every waypoint keeps its plan step.
+    radius : float, optional
+        The robots' radius (default: the scenario's ``robot_radius``): grows the obstacles and
+        shrinks the workspace for planning (2D; in 3D it replaces the drones'
+        ``robot_radius``), and keeps the waypoints that far from the ends of the edges (faces)
+        they cross.
+    collisions : {"soft", "hard"}
+        ``"hard"`` plans with at most one robot per cell at every step and no swaps
+        (:func:`~petriplan.planners.boolean.plan_boolean_hard`, options ``hard_options``);
+        ``"soft"`` is the seed's congestion term (``options``).
+    hard_options : HardOptions, optional
+        Options of the hard-collision planner.
+
+    Returns
+    -------
+    MissionResult
+        The plan and, when there is one, its verified paths.
+
+    Raises
+    ------
+    InputError
+        When an option or the mission is wrong (the scenario's own errors are
+        :class:`ScenarioError`).
+    InternalError
+        When the verifier rejects the plan's paths.
     """
     check_objective(smooth)
-    if collisions not in ("soft", "hard"):
+    if collisions not in COLLISIONS:
         raise InputError(
-            f"collisions must be 'soft' or 'hard', not {collisions!r}", field="collisions"
+            f"`collisions` must be 'soft' or 'hard', not {collisions!r}", field="collisions"
         )
+    mode: Collisions = "hard" if collisions == "hard" else "soft"
     formula = resolve_spec(scenario, spec)
     t0 = time.perf_counter()
     scenario, planning, margin = planning_scenario(scenario, radius)
     planning, plan_formula = body_planning(scenario, planning, formula, margin)
     dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
-    if margin > 0 and scenario.dim == 2:
+    if margin > 0 and isinstance(scenario, Scenario):
         dec = dataclasses.replace(dec, parameters={**dec.parameters, "robot_radius": margin})
     t1 = time.perf_counter()
-    model = team_model(dec, scenario.robots, source=scenario.source)
+    # team_model reads only what 2D and 3D decompositions share; its annotation names the 2D one
+    model = team_model(dec, scenario.robots, source=scenario.source)  # type: ignore[arg-type]
     t2 = time.perf_counter()
-    if collisions == "hard":
-        from petriplan.planners.boolean.hard import HardOptions, plan_boolean_hard
-
-        if hard_options is None:
-            solver = options.solver if options is not None else None
-            hard_options = HardOptions() if solver is None else HardOptions(solver=solver)
-        plan = plan_boolean_hard(model, plan_formula, hard_options)
-    else:
-        plan = plan_boolean(model, plan_formula, options)
-    if plan_formula is not formula:  # say the user's mission, and what the radius did to it
-        grown = sorted(
-            {a.region[: -len(_BODY)] for a in _atoms(plan_formula) if a.region.endswith(_BODY)}
-        )
-        message = plan.message.replace(format_formula(plan_formula), format_formula(formula))
-        message += f"; bodies of radius {margin:g} kept off {', '.join(grown)} where forbidden"
-        plan = dataclasses.replace(plan, message=message)
+    plan = _plan_on_net(model, plan_formula, formula, margin, mode, options, hard_options)
     t3 = time.perf_counter()
-    paths = verdict = trajectories = path_stats = None
-    smooth_seconds = 0.0
-    if plan.has_plan:
-        ts = time.perf_counter()
-        ends, clear = body_constraints(scenario, dec, plan.runs, margin)
-        trajectories = smooth_trajectories(
-            dec, plan.runs, scenario.robots, smooth, margin=margin, ends=ends, clear=clear
-        )
-        smooth_seconds = time.perf_counter() - ts
-        paths = tuple(t.points for t in trajectories)
-        path_stats = path_statistics(dec, plan.runs, trajectories)
-        verdict = verify_paths(scenario, formula, paths, radius=margin)
-        if not verdict.ok:
-            raise InternalError(
-                "the planner produced a plan that fails verification: "
-                + "; ".join(verdict.problems)
-            )
+    made = None
+    if plan.has_plan and plan.runs is not None:
+        made = _verified_paths(scenario, dec, formula, plan.runs, smooth, margin)
     t4 = time.perf_counter()
+    smooth_seconds = 0.0 if made is None else made.smooth_seconds
     timings = {
         "decompose_seconds": t1 - t0,
         "model_seconds": t2 - t1,
@@ -307,6 +442,7 @@ def plan_mission(
         "smooth_seconds": smooth_seconds,
         "verify_seconds": t4 - t3 - smooth_seconds,
     }
-    return MissionResult(
-        scenario, dec, model, formula, plan, paths, verdict, timings, trajectories, path_stats
-    )
+    if made is None:
+        return MissionResult(scenario, dec, model, formula, plan, None, None, timings)
+    paths = (made.paths, made.verdict, timings, made.trajectories, made.stats)
+    return MissionResult(scenario, dec, model, formula, plan, *paths)
