@@ -58,7 +58,7 @@ from petriplan.planners.boolean.milp import (
     place_columns,
     stack_rows,
 )
-from petriplan.planners.boolean.options import BooleanOptions
+from petriplan.planners.boolean.options import AGGREGATE_BUDGET_S, MAX_VARIABLES, BooleanOptions
 from petriplan.planners.boolean.prepare import (
     InfeasibleMission,
     PreparedMission,
@@ -133,8 +133,8 @@ class HardOptions:
     solver: SolveOptions = field(default_factory=SolveOptions)
     compress: bool = True
     following: bool = True
-    max_variables: int = 3_000_000
-    relaxation_budget_s: float = 3.0
+    max_variables: int = MAX_VARIABLES
+    relaxation_budget_s: float = AGGREGATE_BUDGET_S
 
     def __post_init__(self) -> None:
         for name in ("stages", "max_stages"):

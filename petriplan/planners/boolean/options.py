@@ -17,7 +17,14 @@ from typing import Literal, get_args
 from petriplan.errors import InputError
 from petriplan.solve.milp import SolveOptions
 
-__all__ = ["Formulation", "FORMULATIONS", "BooleanOptions", "check_formulation"]
+__all__ = [
+    "AGGREGATE_BUDGET_S",
+    "FORMULATIONS",
+    "MAX_VARIABLES",
+    "BooleanOptions",
+    "Formulation",
+    "check_formulation",
+]
 
 #: how the upper trajectory rows of the k-step MILP are written (see build_boolean_milp)
 Formulation = Literal["crossings", "entries", "seed"]
@@ -25,6 +32,8 @@ FORMULATIONS: tuple[Formulation, ...] = get_args(Formulation)
 
 #: time for the horizon-free relaxation (a lower bound and a fast infeasibility proof)
 AGGREGATE_BUDGET_S = 3.0
+#: the largest MILP an automatic search builds (a memory guard, for both Boolean planners)
+MAX_VARIABLES = 3_000_000
 
 
 def check_formulation(formulation: str) -> Formulation:
@@ -91,7 +100,7 @@ class BooleanOptions:
     refine: bool = True
     formulation: Formulation = "crossings"
     refine_budget_s: float | None = None
-    max_variables: int = 3_000_000
+    max_variables: int = MAX_VARIABLES
     flow_first: bool = True
     walk_bound: bool = True
     relaxation_budget_s: float = AGGREGATE_BUDGET_S
