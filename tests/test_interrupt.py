@@ -68,3 +68,45 @@ def test_signal_stops_a_highs_solve(tmp_path, sig, code, word):
     assert proc.returncode == code, err
     assert f"petriplan: {word}" in err and "Traceback" not in err
     assert list(tmp_path.iterdir()) == []  # no plan, no temporary file
+
+
+class _Alarm(Exception):
+    pass
+
+
+def test_any_exception_while_waiting_cancels_the_solve():
+    """Not only Ctrl-C: whatever is raised in the main thread while HiGHS solves (here a signal
+    handler's exception, as a test runner's timeout raises) cancels the solve, so HiGHS is not
+    left solving in the background."""
+    import numpy as np
+
+    from petriplan.solve.highs import new_highs, run_interruptible
+
+    # a market-split instance (Cornuejols & Dawande): 4 equalities over 30 binaries, hours of
+    # branch and bound
+    rng = np.random.default_rng(3)
+    a = rng.integers(0, 100, size=(4, 30))
+    b = a.sum(axis=1) // 2
+    h = new_highs()
+    for _ in range(30):
+        h.addVar(0.0, 1.0)
+    h.changeColsIntegrality(30, np.arange(30, dtype=np.int32), np.ones(30, dtype=np.uint8))
+    for i in range(4):
+        idx = np.arange(30, dtype=np.int32)
+        h.addRow(float(b[i]), float(b[i]), 30, idx, a[i].astype(float))
+    h.changeColsCost(30, np.arange(30, dtype=np.int32), np.zeros(30))
+
+    def alarm(signum, frame):
+        raise _Alarm
+
+    old = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_REAL, 0.5)
+    try:
+        with pytest.raises(_Alarm):
+            run_interruptible(h)
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+    # the cancelled solve has stopped (a running one would not finish for a long time)
+    assert h.wait(5.0)[0]
+    assert str(h.getModelStatus()).endswith("kInterrupt")

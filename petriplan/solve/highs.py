@@ -133,7 +133,8 @@ def run_interruptible(
         try:
             while not h.wait(0.05)[0]:
                 pass
-        except KeyboardInterrupt:
+        except BaseException:  # Ctrl-C, SIGTERM, or anything raised while waiting (a test's
+            # timeout): never leave HiGHS solving in the background
             h.cancelSolve()
             stop = time.perf_counter() + CANCEL_WAIT_S
             while time.perf_counter() < stop and not h.wait(0.05)[0]:
