@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from petriplan.scenario import scenario_from_dict
-from petriplan.spec.automata import read_hoa
+from petriplan.spec.hoa import read_hoa
 from petriplan.spec.regex import parse_regex
 from petriplan.verify.temporal import team_word, verify_timed
 
@@ -270,7 +270,7 @@ def test_plan_files_are_verified_again(tmp_path, seed_scenario, kind, text):
         plan_ltl_mission,
         verify_plan_document,
     )
-    from petriplan.spec.automata import read_hoa, to_hoa
+    from petriplan.spec.hoa import read_hoa, to_hoa
 
     if kind == "hoa":
         text = to_hoa(read_hoa(GF_A_GF_B.replace('"A"', '"Y3"').replace('"B"', '"Y5"')))

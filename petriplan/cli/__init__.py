@@ -27,6 +27,7 @@ import importlib
 import signal
 import sys
 from collections.abc import Iterator, Sequence
+from typing import NoReturn
 
 from petriplan.cli.flags import error_text, flag_wording
 from petriplan.errors import EnvironmentFault, InputError, OptionalDependencyError, PetriplanError
@@ -82,7 +83,7 @@ COMMAND_MODULES = (
 class _Parser(argparse.ArgumentParser):
     """argparse exits with 2 on bad arguments already; keep its message short and clear."""
 
-    def error(self, message: str) -> None:  # pragma: no cover - exercised through main()
+    def error(self, message: str) -> NoReturn:  # pragma: no cover - exercised through main()
         self.print_usage(sys.stderr)
         self.exit(EXIT_INPUT, f"{self.prog}: error: {message}\n")
 

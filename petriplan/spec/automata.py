@@ -11,8 +11,8 @@ letter of the word (the team's observation at its start).  A word is accepted wh
 visits accepting states infinitely often.
 
 Sources: :func:`from_spot` (an automaton Spot translated from LTL; needs Spot),
-:func:`read_hoa` (a Büchi automaton in the HOA format, read by :mod:`petriplan.spec.hoa`,
-without Spot), and :mod:`petriplan.spec.regex`.
+a Büchi automaton in the HOA format (:func:`petriplan.spec.hoa.read_hoa`, without Spot),
+and :mod:`petriplan.spec.regex`.
 
 Besides the type, this module answers the questions every planner and the verifier ask:
 :func:`step` (successor states on a letter), :func:`stay_states` (from which states the word
@@ -20,7 +20,7 @@ Besides the type, this module answers the questions every planner and the verifi
 ``prefix . cycle^omega`` accepted) and :func:`stay_guards` (the same as Boolean functions, for a
 MILP).  :func:`trim` drops the states no accepting run can use; :func:`expr_dnf` turns a
 Boolean expression tree into a guard's cubes.  The HOA reader and writer live in
-:mod:`petriplan.spec.hoa` (:func:`read_hoa` and :func:`to_hoa` here call them).
+:mod:`petriplan.spec.hoa`, which builds on this module.
 """
 
 from __future__ import annotations
@@ -46,8 +46,6 @@ __all__ = [
     "stay_states",
     "accepts_lasso",
     "stay_guards",
-    "read_hoa",
-    "to_hoa",
     "from_spot",
     "MAX_CUBES",
 ]
@@ -142,7 +140,7 @@ class Automaton:
 
     A letter is a bit mask over ``propositions``; every edge carries a :class:`Guard` (a DNF of
     cubes).  Made by :func:`~petriplan.spec.ltl.ltl_automaton`,
-    :func:`~petriplan.spec.regex.regex_automaton` or :func:`read_hoa`.
+    :func:`~petriplan.spec.regex.regex_automaton` or :func:`~petriplan.spec.hoa.read_hoa`.
 
     Raises
     ------
@@ -562,18 +560,3 @@ def trim(aut: Automaton) -> Automaton:
         aut.stutter_invariant,
         aut.cosafe,
     )
-
-
-def read_hoa(text: str, *, source: str = "<hoa>") -> Automaton:
-    """Read one automaton in the HOA format (v1); see :func:`petriplan.spec.hoa.read_hoa`.
-    Raises :class:`SpecError` naming the line of a problem."""
-    from petriplan.spec.hoa import read_hoa as _read_hoa
-
-    return _read_hoa(text, source=source)
-
-
-def to_hoa(aut: Automaton, name: str | None = None) -> str:
-    """The automaton in the HOA format; see :func:`petriplan.spec.hoa.to_hoa`."""
-    from petriplan.spec.hoa import to_hoa as _to_hoa
-
-    return _to_hoa(aut, name)
