@@ -103,6 +103,7 @@ def test_cli_choices_equal_the_library_constants():
 
 def test_cli_plan_choices_and_defaults_equal_the_library_ones():
     from petriplan.cli import choices
+    from petriplan.pipeline.boolean import COLLISIONS as BOOLEAN_COLLISIONS
     from petriplan.pipeline.temporal import PLANNERS
     from petriplan.planners.boolean.options import FORMULATIONS, BooleanOptions
     from petriplan.planners.temporal.options import COLLISIONS, LtlPetriOptions
@@ -111,7 +112,7 @@ def test_cli_plan_choices_and_defaults_equal_the_library_ones():
 
     assert choices.FORMULATIONS == FORMULATIONS
     assert choices.SOLVER_BACKENDS == BACKENDS
-    assert choices.COLLISIONS == COLLISIONS
+    assert choices.COLLISIONS == COLLISIONS == BOOLEAN_COLLISIONS
     assert choices.PLANNERS == PLANNERS
     boolean, temporal = BooleanOptions(), LtlPetriOptions()
     assert choices.DEFAULT_LAMBDA == boolean.lam == temporal.lam
@@ -128,13 +129,15 @@ def test_cli_plan_choices_and_defaults_equal_the_library_ones():
         ("plan", "--decomposition", "petriplan.geometry:METHODS"),
         ("plan", "--formulation", "petriplan.planners.boolean.options:FORMULATIONS"),
         ("plan", "--solver", "petriplan.solve.milp:BACKENDS"),
-        ("plan", "--collisions", "petriplan.planners.temporal.options:COLLISIONS"),
+        ("plan", "--collisions", "petriplan.planners.result:COLLISIONS"),
         ("plan", "--planner", "petriplan.pipeline.temporal:PLANNERS"),
         ("route", "--smooth", "petriplan.paths.optimize:OBJECTIVES"),
         ("route", "--cost", "petriplan.paths.route:ROUTE_COSTS"),
         ("route", "--decomposition", "petriplan.geometry:METHODS"),
         ("animate", "--law", "petriplan.paths.robots:TIME_LAWS"),
         ("movingai", "--method", "petriplan.planners.teams.tapf:METHODS"),
+        ("movingai", "--solver", "petriplan.planners.teams.tapf:SOLVERS"),
+        ("movingai", "--collisions", "petriplan.planners.result:COLLISIONS"),
         ("fly", "--decomposition", "petriplan.geometry:METHODS_3D"),
     ],
 )

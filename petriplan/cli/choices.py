@@ -25,6 +25,9 @@ SOLVER_BACKENDS = ("highs", "scipy")
 #: petriplan.planners.temporal.options.COLLISIONS: collision modes (Boolean and temporal)
 COLLISIONS = ("soft", "hard")
 #: petriplan.pipeline.temporal.PLANNERS: the temporal planners
+#: petriplan.planners.teams.tapf.METHODS / SOLVERS: the large-team planner's flows
+TAPF_METHODS = ("stages", "time-expanded")
+TAPF_SOLVERS = ("network", "highs")
 PLANNERS = ("petri", "product")
 #: the defaults of BooleanOptions and LtlPetriOptions that the help names
 DEFAULT_LAMBDA = 1.0

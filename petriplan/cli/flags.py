@@ -18,6 +18,7 @@ __all__ = ["FLAGS", "error_text", "flag_wording"]
 
 #: library option name -> command-line flag
 FLAGS: dict[str, str] = {
+    "agents": "--agents",
     "buchi": "--buchi",
     "cell_size": "--cell-size",
     "clauses": "--clauses",

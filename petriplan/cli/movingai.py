@@ -6,6 +6,7 @@ import argparse
 import time
 from typing import TYPE_CHECKING, Any, NamedTuple
 
+from petriplan.cli.choices import COLLISIONS, TAPF_METHODS, TAPF_SOLVERS
 from petriplan.cli.common import Printer, check_output_path, positive_float, positive_int
 
 if TYPE_CHECKING:  # the parser must not import numpy
@@ -63,21 +64,21 @@ def add_parser(sub) -> None:
     )
     p.add_argument(
         "--collisions",
-        choices=("hard", "soft"),
+        choices=COLLISIONS,
         default="hard",
         help="hard (default): one robot a cell, no swaps; soft: the seed's MILP, "
         "whose congestion term only discourages sharing cells",
     )
     p.add_argument(
         "--method",
-        choices=("stages", "time-expanded"),
+        choices=TAPF_METHODS,
         default="stages",
         help="hard mode: stage-expanded flow (default; fewest synchronisations) or "
         "time-expanded flow (shortest makespan, larger)",
     )
     p.add_argument(
         "--solver",
-        choices=("network", "highs"),
+        choices=TAPF_SOLVERS,
         default="network",
         help="stage flow solver: min-cost flow (default) or HiGHS on the Petri-net LP",
     )

@@ -17,7 +17,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from petriplan.errors import ScenarioError
-from petriplan.geometry.cells import Decomposition
+from petriplan.geometry.cells import CellComplex
 
 __all__ = ["TeamModel", "team_model", "net_from_graph"]
 
@@ -165,13 +165,13 @@ def net_from_graph(
 
 
 def team_model(
-    decomposition: Decomposition, robots: np.ndarray, *, source: str | None = None
+    decomposition: CellComplex, robots: np.ndarray, *, source: str | None = None
 ) -> TeamModel:
     """Algorithm 1 of the seed: the team's Petri net with outputs from a decomposition.
 
     Parameters
     ----------
-    decomposition : Decomposition
+    decomposition : CellComplex
         The cells, their adjacency and region labels; transition costs are centroid to edge
         midpoint to centroid.
     robots : (N, 2) float array

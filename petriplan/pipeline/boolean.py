@@ -9,7 +9,7 @@ from __future__ import annotations
 import dataclasses
 import time
 from dataclasses import dataclass
-from typing import Any, Literal, get_args
+from typing import Any
 
 import numpy as np
 import shapely
@@ -26,7 +26,7 @@ from petriplan.planners.boolean import (
     plan_boolean,
     plan_boolean_hard,
 )
-from petriplan.planners.result import Plan
+from petriplan.planners.result import COLLISIONS, Collisions, Plan
 from petriplan.scenario import AnyScenario, Scenario, Scenario3D
 from petriplan.spec.boolean import (
     And,
@@ -43,8 +43,6 @@ from petriplan.spec.boolean import (
 from petriplan.verify import Verdict, verify_paths
 
 __all__ = [
-    "COLLISIONS",
-    "Collisions",
     "MissionResult",
     "plan_mission",
     "planning_scenario",
@@ -53,10 +51,6 @@ __all__ = [
     "body_constraints",
     "body_planning",
 ]
-
-#: how robots may share cells: "soft" (the seed's congestion term) or "hard" (one a cell)
-Collisions = Literal["soft", "hard"]
-COLLISIONS: tuple[Collisions, ...] = get_args(Collisions)
 
 
 @dataclass(frozen=True, eq=False)
@@ -425,8 +419,7 @@ def plan_mission(
     if margin > 0 and isinstance(scenario, Scenario):
         dec = dataclasses.replace(dec, parameters={**dec.parameters, "robot_radius": margin})
     t1 = time.perf_counter()
-    # team_model reads only what 2D and 3D decompositions share; its annotation names the 2D one
-    model = team_model(dec, scenario.robots, source=scenario.source)  # type: ignore[arg-type]
+    model = team_model(dec, scenario.robots, source=scenario.source)
     t2 = time.perf_counter()
     plan = _plan_on_net(model, plan_formula, formula, margin, mode, options, hard_options)
     t3 = time.perf_counter()

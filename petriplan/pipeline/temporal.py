@@ -435,8 +435,7 @@ def plan_ltl_mission(
     t1 = time.perf_counter()
     scenario, planning, margin = planning_scenario(scenario, radius)
     dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
-    # team_model reads only what 2D and 3D decompositions share; its annotation names the 2D one
-    model = team_model(dec, scenario.robots, source=getattr(scenario, "source", None))  # type: ignore[arg-type]
+    model = team_model(dec, scenario.robots, source=getattr(scenario, "source", None))
     _check_starts(scenario, model, aut)
     t2 = time.perf_counter()
     if planner == "petri":

@@ -4,11 +4,16 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Literal, get_args
 
 import numpy as np
 
-__all__ = ["Plan", "PlanStatus", "Attempt"]
+__all__ = ["Plan", "PlanStatus", "Attempt", "Collisions", "COLLISIONS"]
+
+#: how robots may share cells, for every planner: "soft" (the seed's congestion term mu b
+#: discourages it) or "hard" (at most one robot a cell at every step, no swaps)
+Collisions = Literal["soft", "hard"]
+COLLISIONS: tuple[Collisions, ...] = get_args(Collisions)
 
 
 class PlanStatus(enum.Enum):

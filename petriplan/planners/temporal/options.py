@@ -10,15 +10,13 @@ from dataclasses import dataclass, field
 from typing import Literal, get_args
 
 from petriplan.errors import InputError
+from petriplan.planners.result import COLLISIONS, Collisions
 from petriplan.planners.temporal.common import SUFFIXES, Suffix
 from petriplan.planners.temporal.stages import StageBudget
 from petriplan.solve.milp import SolveOptions
 
 __all__ = ["LtlPetriOptions", "Collisions", "COLLISIONS", "Method", "METHODS"]
 
-#: "soft": the congestion cost mu b; "hard": at most one robot per cell, no swaps
-Collisions = Literal["soft", "hard"]
-COLLISIONS: tuple[Collisions, ...] = get_args(Collisions)
 #: "auto": stage MILPs first, then the quotient check, then the composed MILP; or one alone
 Method = Literal["auto", "stages", "composed"]
 METHODS: tuple[Method, ...] = get_args(Method)
