@@ -88,3 +88,12 @@ def test_decomposition_methods_are_the_geometry_methods():
     from petriplan.geometry import METHODS
 
     assert METHODS == DECOMPOSITION_METHODS
+
+
+def test_shortest_path_from_inside_an_obstacle_is_an_input_error():
+    from petriplan.paths.visibility import shortest_path
+
+    free = box(0, 0, 10, 10).difference(box(4, 4, 6, 6))
+    with pytest.raises(InputError, match="not in the free space"):
+        shortest_path(free, (5, 5), (9, 9))
+    assert shortest_path(free, (1, 1), (9, 9)).length > 0

@@ -21,6 +21,8 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 from shapely.geometry.polygon import orient
 
+from petriplan.errors import InputError
+
 __all__ = ["ShortestPath", "reflex_vertices", "shortest_path"]
 
 
@@ -68,7 +70,7 @@ def shortest_path(free_space, start, goal, *, tol: float | None = None) -> Short
     grown = free_space.buffer(tol, join_style="mitre")
     shapely.prepare(grown)
     if not (grown.covers(shapely.Point(start)) and grown.covers(shapely.Point(goal))):
-        raise ValueError("the start or the goal is not in the free space")
+        raise InputError("the start or the goal is not in the free space")
     if grown.covers(shapely.LineString([start, goal])):
         return ShortestPath(np.stack([start, goal]), float(np.linalg.norm(goal - start)), 2)
     nodes = np.concatenate([start[None], goal[None], reflex_vertices(free_space)])
