@@ -15,10 +15,10 @@ from petriplan.spec.automata import (
     Guard,
     accepts_lasso,
     letter_mask,
-    read_hoa,
     stay_guards,
     stay_states,
 )
+from petriplan.spec.hoa import read_hoa
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 REGIONS = ("A", "B", "C")

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.optimize import linear_sum_assignment
 from scipy.sparse.csgraph import dijkstra
 
 from petriplan.errors import InternalError
@@ -113,6 +112,8 @@ def greedy_walks(
             cost[:, g] = d[np.arange(n), best]
             target[:, g] = cells[best]
         big = 1e6 * (1.0 + np.nanmax(np.where(np.isfinite(cost), cost, 0.0)))
+        from scipy.optimize import linear_sum_assignment  # scipy.optimize is slow to import
+
         rows, cols = linear_sum_assignment(np.where(np.isfinite(cost), cost, big))
         for r, g in zip(rows, cols, strict=True):
             if not np.isfinite(cost[r, g]):
