@@ -27,8 +27,9 @@ class PetriplanError(Exception):
 class InputError(PetriplanError, ValueError):
     """Bad input: a file, a field or an argument that is wrong.
 
-    ``source`` names the file (or ``"<string>"``, ``"--spec"``...), ``field`` the dotted path of
-    the offending entry inside it (``"regions.Y1[2]"``), and the message says what is wrong.
+    ``source`` names the file (or the option that held the text: ``"spec"``, ``"ltl"``...),
+    ``field`` the dotted path of the offending entry inside it (``"regions.Y1[2]"``), and the
+    message says what is wrong.
     """
 
     def __init__(

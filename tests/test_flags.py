@@ -18,6 +18,11 @@ def test_an_option_field_is_shown_as_its_flag():
     assert error_text(InputError("unknown mode 'x'", field="collisions")) == (
         "field '--collisions': unknown mode 'x'"
     )
+    # a formula's source that is an option is shown as the flag (the column is kept)
+    from petriplan.errors import SpecError
+
+    err = SpecError("unknown region 'Q'", text="Q", column=1, source="spec")
+    assert error_text(err).startswith("--spec") and "column 1" in error_text(err)
     # a field inside a file stays the file's field
     err = ScenarioError("not a number", source="s.yaml", field="spec", line=3)
     assert error_text(err) == "s.yaml:3: field 'spec': not a number"

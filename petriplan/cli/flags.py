@@ -63,8 +63,11 @@ def flag_wording(text: str) -> str:
 def error_text(exc: InputError) -> str:
     """An input error as the command line reports it (its ``str``, which subclasses extend with
     a column or a line): its field shown as the flag when the field is an option and no file is
-    named, its message in flag wording."""
+    named, a source that is an option (the text of ``spec``, ``ltl``...) shown as the flag, its
+    message in flag wording."""
     text = str(exc)
     if exc.field in FLAGS and not exc.source:
         text = text.replace(f"field '{exc.field}'", f"field '{FLAGS[exc.field]}'", 1)
+    if exc.source in FLAGS:  # a formula given on the command line: its option is its source
+        text = FLAGS[exc.source] + text[len(exc.source) :]
     return flag_wording(text)

@@ -99,7 +99,7 @@ class MissionResult:
 
 
 def resolve_spec(
-    scenario: AnyScenario, spec: str | Formula | None, source: str = "--spec"
+    scenario: AnyScenario, spec: str | Formula | None, source: str = "spec"
 ) -> Formula:
     """The mission to plan: ``spec`` if given (text is parsed against the scenario's regions),
     otherwise the scenario's own."""

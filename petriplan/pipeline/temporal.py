@@ -188,12 +188,12 @@ def parse_mission(
     if kind == "ltl":
         from petriplan.spec.ltl import ltl_automaton, parse_ltl
 
-        f = parse_ltl(_text(spec, kind), names, source=source or "--ltl")
+        f = parse_ltl(_text(spec, kind), names, source=source or "ltl")
         return f, ltl_automaton(f)
     if kind == "regex":
         from petriplan.spec.regex import parse_regex, regex_automaton
 
-        r = parse_regex(_text(spec, kind), names, source=source or "--regex")
+        r = parse_regex(_text(spec, kind), names, source=source or "regex")
         return r, regex_automaton(r)
     if kind == "hoa":
         aut = spec if isinstance(spec, Automaton) else read_hoa(spec, source=source or "<hoa>")

@@ -131,7 +131,7 @@ class ScenarioBase:
                     field="spec",
                 )
             return parse(self.spec, self.region_names, source=self.source, field="spec")
-        return parse(text, self.region_names, source=source or "--spec")
+        return parse(text, self.region_names, source=source or "spec")
 
 
 class Checker:

@@ -280,7 +280,7 @@ def parse_ltl(
     text: str,
     region_names: Sequence[str] | None = None,
     *,
-    source: str | None = "--ltl",
+    source: str | None = "ltl",
     field: str | None = None,
 ) -> LtlFormula:
     """Parse ``text`` with Spot, check its propositions against ``region_names`` (when given)

@@ -345,7 +345,7 @@ def parse_regex(
     text: str,
     region_names: Sequence[str] | None = None,
     *,
-    source: str | None = "--regex",
+    source: str | None = "regex",
     field: str | None = None,
 ) -> RegularMission:
     """Parse a regular mission (grammar in the module docstring); raises :class:`SpecError`
