@@ -23,6 +23,8 @@ def test_an_option_field_is_shown_as_its_flag():
 
     err = SpecError("unknown region 'Q'", text="Q", column=1, source="spec")
     assert error_text(err).startswith("--spec") and "column 1" in error_text(err)
+    # any other source is a file, whatever its name
+    assert error_text(InputError("empty", source="seed")) == "seed: empty"
     # a field inside a file stays the file's field
     err = ScenarioError("not a number", source="s.yaml", field="spec", line=3)
     assert error_text(err) == "s.yaml:3: field 'spec': not a number"

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 
-from petriplan.errors import InputError
+from petriplan.errors import InputError, SpecError
 
 __all__ = ["FLAGS", "error_text", "flag_wording"]
 
@@ -52,6 +52,10 @@ FLAGS: dict[str, str] = {
     "uri": "--uri",
 }
 
+#: the options whose text is a formula: the error in a formula given there names the option as
+#: its source (only a formula in a file named exactly ``spec``, ``ltl`` or ``regex`` reads alike)
+FORMULA_OPTIONS = ("spec", "ltl", "regex")
+
 _QUOTED = re.compile(r"`([A-Za-z_][A-Za-z0-9_.]*)`")
 
 
@@ -68,6 +72,6 @@ def error_text(exc: InputError) -> str:
     text = str(exc)
     if exc.field in FLAGS and not exc.source:
         text = text.replace(f"field '{exc.field}'", f"field '{FLAGS[exc.field]}'", 1)
-    if exc.source in FLAGS:  # a formula given on the command line: its option is its source
+    if isinstance(exc, SpecError) and exc.source in FORMULA_OPTIONS:
         text = FLAGS[exc.source] + text[len(exc.source) :]
     return flag_wording(text)
