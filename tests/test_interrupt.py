@@ -22,9 +22,12 @@ PETRIPLAN = [sys.executable, "-m", "petriplan"]
 
 
 def _start_long_solve(out: Path) -> subprocess.Popen:
-    # 2,978 grid cells and no time limit: minutes of HiGHS without the signal
+    # 8,593 grid cells and no time limit: the horizon-free relaxation's LP alone reports
+    # progress (it runs longer than 2 s), then minutes of HiGHS.  With 0.25 (2,978 cells) the
+    # relaxation sometimes finished within its 3 s budget with a plan, and no solve was left to
+    # stop.
     cmd = PETRIPLAN + ["plan", str(ROOT / "examples" / "seed.yaml"), "--decomposition", "grid"]
-    cmd += ["--cell-size", "0.25", "--out", str(out)]
+    cmd += ["--cell-size", "0.15", "--out", str(out)]
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     return subprocess.Popen(
         cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=ROOT
