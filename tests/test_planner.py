@@ -8,7 +8,7 @@ import pytest
 from petriplan.errors import InputError
 from petriplan.petri import markings_of_runs
 from petriplan.pipeline import plan_mission
-from petriplan.planners import PlanStatus
+from petriplan.planners import AttemptKind, AttemptStatus, PlanStatus
 from petriplan.planners.boolean import BooleanOptions, plan_boolean
 from petriplan.scenario.generate import random_scenario
 from petriplan.spec import evaluate, parse
@@ -239,9 +239,13 @@ def test_relaxation_missing_its_budget_is_retried_unbounded_then_the_search_goes
     grid = load_scenario(Path(__file__).resolve().parent.parent / "examples" / "rmtool_grid.yaml")
     opts = BooleanOptions(relaxation_budget_s=1e-4)
     result = plan_mission(grid, options=opts)
-    tried = [a.status for a in result.plan.attempts]
-    assert tried[0] in ("relaxation-limit", "relaxation-feasible")
-    assert tried[1].startswith("relaxation-unbounded-")
+    tried = [(a.kind, a.status) for a in result.plan.attempts]
+    assert tried[0] in (
+        (AttemptKind.RELAXATION, AttemptStatus.LIMIT),
+        (AttemptKind.RELAXATION, AttemptStatus.FEASIBLE),
+    )
+    assert tried[1][0] is AttemptKind.RELAXATION_UNBOUNDED
+    assert result.plan.attempts[0].label.startswith("relaxation-")
     assert result.plan.status.has_plan and result.verdict.ok
     reference = plan_mission(grid)  # the default budget settles it by the relaxation
     assert result.plan.objective == pytest.approx(reference.plan.objective)

@@ -239,10 +239,10 @@ def _check(inp: _Inputs, plan: Plan) -> _Checked:
 def _document(
     args: argparse.Namespace, inp: _Inputs, plan: Plan, checked: _Checked
 ) -> dict[str, Any]:
-    from petriplan.io.plan_json import FORMAT
+    from petriplan.io.plan_json import FORMAT, stats_document
 
     verdict = checked.verdict
-    stats = dict(plan.stats)
+    stats = stats_document(plan.stats)
     if verdict is not None:
         stats["conflict_check"] = {
             "ok": verdict.ok,

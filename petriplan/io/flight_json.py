@@ -30,6 +30,7 @@ from petriplan.io.plan_json import (
     jsonable,
     read_json_document,
     read_points,
+    stats_document,
     write_plan,
 )
 
@@ -88,7 +89,7 @@ def flight_document(result: Any) -> dict[str, Any]:
         "stats": result.stats,
         "plan": {
             "status": plan.status.value,
-            **{k: v for k, v in plan.stats.items() if k != "search"},
+            **{k: v for k, v in stats_document(plan.stats).items() if k != "search"},
         },
     }
     out: dict[str, Any] = jsonable(doc)

@@ -17,19 +17,21 @@ the same format with an empty ``robots`` list, so scripts can read its status an
 
 from __future__ import annotations
 
+import enum
 import json
 import math
 import os
 import sys
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, is_dataclass
 from typing import Any
 
 import numpy as np
 
-from petriplan.errors import PlanFileError
+from petriplan.errors import InternalError, PlanFileError
 from petriplan.files.atomic import write_text
 from petriplan.files.documents import read_document
+from petriplan.planners.result import FLATTEN, KEY, Attempt
 
 __all__ = [
     "FORMAT",
@@ -42,6 +44,7 @@ __all__ = [
     "read_json_document",
     "read_plan",
     "read_points",
+    "stats_document",
     "to_json",
     "write_plan",
 ]
@@ -65,6 +68,55 @@ def jsonable(value: Any) -> Any:
         v = float(value)
         return v if math.isfinite(v) else None
     if hasattr(value, "value") and hasattr(value, "name"):  # enum
+        return value.value
+    return value
+
+
+def stats_document(stats: Any) -> dict[str, Any]:
+    """The ``stats`` object of a plan file from a planner's typed statistics.
+
+    Every field of the dataclass ``stats`` is written under its name (or its ``KEY``
+    metadata), except that a None value is left out and a block marked ``FLATTEN`` has its
+    fields written in its parent's place (see :mod:`petriplan.planners.result`).  Nested
+    dataclasses become objects, attempts ``{"k", "status", "seconds", "objective"}``.
+
+    Raises
+    ------
+    InternalError
+        When two fields would write the same key.
+    """
+    if isinstance(stats, Mapping):  # a planner that still keeps a dict
+        return {k: _stat_value(v) for k, v in stats.items()}
+    out: dict[str, Any] = {}
+    for f in fields(stats):
+        value = getattr(stats, f.name)
+        if value is None:
+            continue
+        items: list[tuple[str, Any]]
+        if f.metadata.get(FLATTEN):
+            items = list(stats_document(value).items())
+        else:
+            items = [(f.metadata.get(KEY, f.name), _stat_value(value))]
+        for key, v in items:
+            if key in out:
+                raise InternalError(f"two statistics write the key {key!r}")
+            out[key] = v
+    return out
+
+
+def _stat_value(value: Any) -> Any:
+    if isinstance(value, Attempt):
+        return {
+            "k": value.k,
+            "status": value.label,
+            "seconds": value.seconds,
+            "objective": value.objective,
+        }
+    if isinstance(value, Mapping) or (is_dataclass(value) and not isinstance(value, type)):
+        return stats_document(value)
+    if isinstance(value, list | tuple):
+        return [_stat_value(v) for v in value]
+    if isinstance(value, enum.Enum):
         return value.value
     return value
 
@@ -112,7 +164,7 @@ def plan_document(result: Any, *, speed: float = 1.0) -> dict[str, Any]:
                 entry["steps"] = [int(v) for v in trajs[r].steps]
                 entry["timed"] = [[float(v) for v in row] for row in timed_rows[r]]
             robots.append(entry)
-    stats = dict(plan.stats)
+    stats = stats_document(plan.stats)
     stats.update(result.timings)
     if getattr(result, "path_stats", None) is not None:
         stats["paths"] = dict(result.path_stats)

@@ -6,6 +6,24 @@
 * :mod:`~petriplan.planners.result`: the result types they all return.
 """
 
-from petriplan.planners.result import Attempt, Plan, PlanStatus
+from petriplan.planners.result import (
+    Attempt,
+    AttemptKind,
+    AttemptStatus,
+    NetSize,
+    Plan,
+    PlanMetrics,
+    PlanStats,
+    PlanStatus,
+)
 
-__all__ = ["Attempt", "Plan", "PlanStatus"]
+__all__ = [
+    "Attempt",
+    "AttemptKind",
+    "AttemptStatus",
+    "NetSize",
+    "Plan",
+    "PlanMetrics",
+    "PlanStats",
+    "PlanStatus",
+]

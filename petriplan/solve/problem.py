@@ -22,6 +22,7 @@ import numpy.typing as npt
 from petriplan.errors import InputError, InternalError
 
 __all__ = [
+    "MilpSize",
     "Backend",
     "BACKENDS",
     "Method",
@@ -42,6 +43,32 @@ Method = Literal["lp", "milp", "qp"]
 
 FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]
+
+
+@dataclass(frozen=True)
+class MilpSize:
+    """The size of a MILP, as plan files report it (``stats.variables`` ...).
+
+    Parameters
+    ----------
+    variables : int
+        Columns.
+    integer_variables : int
+        Integer columns that are not binary.
+    binary_variables : int
+        Integer columns bounded by 0 and 1.
+    equalities, inequalities : int
+        Rows with equal and with different bounds.
+    nonzeros : int
+        Nonzero coefficients of the constraint matrix.
+    """
+
+    variables: int
+    integer_variables: int
+    binary_variables: int
+    equalities: int
+    inequalities: int
+    nonzeros: int
 
 
 @dataclass(frozen=True, eq=False)
@@ -107,18 +134,22 @@ class MilpProblem:
         """The number of rows."""
         return int(self.A.shape[0])
 
-    def statistics(self) -> dict[str, int]:
-        """Model size as reported in plans (integer excludes binary variables)."""
+    def size(self) -> MilpSize:
+        """The model's size as plans report it (integer variables exclude binary ones)."""
         binary = self.integrality & (self.col_lower == 0) & (self.col_upper == 1)
         eq = self.row_lower == self.row_upper
-        return {
-            "variables": self.n_vars,
-            "integer_variables": int(np.count_nonzero(self.integrality & ~binary)),
-            "binary_variables": int(np.count_nonzero(binary)),
-            "equalities": int(np.count_nonzero(eq)),
-            "inequalities": int(np.count_nonzero(~eq)),
-            "nonzeros": int(self.A.nnz),
-        }
+        return MilpSize(
+            variables=self.n_vars,
+            integer_variables=int(np.count_nonzero(self.integrality & ~binary)),
+            binary_variables=int(np.count_nonzero(binary)),
+            equalities=int(np.count_nonzero(eq)),
+            inequalities=int(np.count_nonzero(~eq)),
+            nonzeros=int(self.A.nnz),
+        )
+
+    def statistics(self) -> dict[str, int]:
+        """:meth:`size` as a dict (until every planner keeps typed statistics)."""
+        return dict(vars(self.size()))
 
     def relaxed(self) -> MilpProblem:
         """The LP relaxation (same rows and bounds, no integrality)."""

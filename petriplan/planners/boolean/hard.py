@@ -65,7 +65,7 @@ from petriplan.planners.boolean.prepare import (
     SearchEnd,
     prepare_mission,
 )
-from petriplan.planners.result import Attempt, Plan, PlanStatus
+from petriplan.planners.result import Attempt, AttemptKind, AttemptStatus, Plan, PlanStatus
 from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
 from petriplan.spec.boolean import Formula, evaluate
 from petriplan.spec.clauses import ClauseForm
@@ -417,7 +417,9 @@ class _HardRun:
         if left is not None:
             solver = replace(solver, time_limit_s=max(left, 1e-3))
         res = solve(problem, solver, completion(self.model, cf, layout, hard=True))
-        self.attempts.append(Attempt(s, res.status.value, res.solve_seconds, res.objective))
+        self.attempts.append(
+            Attempt(s, AttemptStatus.of(res.status), res.solve_seconds, res.objective)
+        )
         return StageAttempt(s, problem, layout, res)
 
 
@@ -444,7 +446,13 @@ def _hard_relaxation(run: _HardRun) -> MilpResult:
         budget = min(budget, options.solver.time_limit_s)
     res = solve(problem, replace(options.solver, time_limit_s=budget))
     run.attempts.append(
-        Attempt(0, f"relaxation-{res.status.value}", res.solve_seconds, res.objective)
+        Attempt(
+            0,
+            AttemptStatus.of(res.status),
+            res.solve_seconds,
+            res.objective,
+            AttemptKind.RELAXATION,
+        )
     )
     return res
 
@@ -650,13 +658,13 @@ def plan_boolean_hard(model: TeamModel, spec: Formula, options: HardOptions | No
             "no collision-free plan satisfies the mission with any number of stages: even the "
             "relaxation that ignores stages (final cells holding one robot each) is infeasible",
             METHOD,
-            stats={**mission.stats, "attempts": [a.__dict__ for a in run.attempts]},
+            stats={**mission.stats, "attempts": tuple(run.attempts)},
             attempts=tuple(run.attempts),
         )
     cap, schedule = _stage_cap(model, options)
     search = _search_stages(run, schedule)
     search_stats = {
-        "attempts": [a.__dict__ for a in run.attempts],
+        "attempts": tuple(run.attempts),
         "stage_cap": cap,
         "relaxation_bound": relax.bound,
         "total_seconds": time.perf_counter() - mission.t_start,

@@ -55,7 +55,7 @@ from petriplan.planners.boolean.prepare import (
     prepare_mission,
 )
 from petriplan.planners.boolean.relax import Walks, solve_relaxation
-from petriplan.planners.result import Attempt, Plan, PlanStatus
+from petriplan.planners.result import Attempt, AttemptKind, AttemptStatus, Plan, PlanStatus
 from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
 from petriplan.spec.boolean import Formula
 
@@ -166,8 +166,8 @@ class _Run:
             formulation=self.options.formulation,
         )
 
-    def attempt_stats(self) -> list[dict[str, Any]]:
-        return [a.__dict__ for a in self.attempts]
+    def attempt_stats(self) -> tuple[Attempt, ...]:
+        return tuple(self.attempts)
 
 
 def _horizons(bounds: HorizonBounds, options: BooleanOptions) -> Horizons:
@@ -243,7 +243,13 @@ def _relax(run: _Run) -> RelaxationOutcome:
     agg_opts = _relaxation_options(options)
     agg_res, agg, fast = _solve_relaxation(run, options.walk_bound, agg_opts)
     attempts.append(
-        Attempt(0, f"relaxation-{agg_res.status.value}", agg_res.solve_seconds, agg_res.objective)
+        Attempt(
+            0,
+            AttemptStatus.of(agg_res.status),
+            agg_res.solve_seconds,
+            agg_res.objective,
+            AttemptKind.RELAXATION,
+        )
     )
     bounds = [agg_res.bound] if agg_res.bound is not None else []
     left = run.mission.left()
@@ -264,7 +270,11 @@ def _relax(run: _Run) -> RelaxationOutcome:
         res2, free, fast2 = _solve_relaxation(run, False, free_opts)
         attempts.append(
             Attempt(
-                0, f"relaxation-unbounded-{res2.status.value}", res2.solve_seconds, res2.objective
+                0,
+                AttemptStatus.of(res2.status),
+                res2.solve_seconds,
+                res2.objective,
+                AttemptKind.RELAXATION_UNBOUNDED,
             )
         )
         if res2.bound is not None:
@@ -277,7 +287,9 @@ def _relax(run: _Run) -> RelaxationOutcome:
     if fast is not None and fast.runs.shape[1] - 1 > run.horizons.cap:
         # the relaxation's walks need more steps than the cap k_max allows: the k-step search
         # looks for the best plan within the cap instead
-        attempts.append(Attempt(0, "relaxation-walks-exceed-k-max", 0.0, None))
+        attempts.append(
+            Attempt(0, AttemptStatus.WALKS_EXCEED_K_MAX, 0.0, None, AttemptKind.RELAXATION)
+        )
         fast = None
     incumbent = None
     if fast is not None and agg_res.status != MilpStatus.OPTIMAL:
@@ -296,7 +308,7 @@ def _greedy_incumbent(run: _Run) -> Walks | None:
     if built is None or built.runs.shape[1] - 1 > run.horizons.cap:
         return None
     objective = _walks_cost(run.model, run.options, built.firings)[0]
-    run.attempts.append(Attempt(0, "greedy-walks", 0.0, objective))
+    run.attempts.append(Attempt(0, AttemptStatus.WALKS, 0.0, objective, AttemptKind.GREEDY))
     return built
 
 
@@ -312,7 +324,7 @@ def _solve_at(run: _Run, k: int, budget: float | None) -> HorizonAttempt:
     if limits:
         solver = replace(solver, time_limit_s=max(min(limits), 1e-3))
     res = solve(problem, solver, completion(run.model, run.mission.clauses, layout))
-    run.attempts.append(Attempt(k, res.status.value, res.solve_seconds, res.objective))
+    run.attempts.append(Attempt(k, AttemptStatus.of(res.status), res.solve_seconds, res.objective))
     return HorizonAttempt(k, problem, layout, res)
 
 

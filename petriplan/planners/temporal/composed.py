@@ -51,7 +51,7 @@ import scipy.sparse as sp
 from petriplan.errors import InternalError
 from petriplan.petri.runs import token_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.result import Attempt, PlanStatus
+from petriplan.planners.result import Attempt, AttemptStatus, PlanStatus
 from petriplan.planners.temporal.common import (
     LtlPlan,
     TeamLetters,
@@ -589,7 +589,7 @@ def _search(
                 break
             solver = replace(solver, time_limit_s=max(min(limits), 1e-3))
         res = solve(problem, solver)
-        attempts.append(Attempt(k, res.status.value, res.solve_seconds, res.objective))
+        attempts.append(Attempt(k, AttemptStatus.of(res.status), res.solve_seconds, res.objective))
         if res.status.has_solution:
             now = _solved(problem, layout, res)
             improved = best is None or now.objective < best.objective - 1e-9 * max(
@@ -736,7 +736,7 @@ def plan_composed(
         When the planner started (for ``stats['seconds']``).
     """
     search = _search(model, prep, options, lasso, hard, attempts, deadline)
-    stats = {**base, "attempts": [a.__dict__ for a in attempts], "k_lower": prep.k_lower}
+    stats = {**base, "attempts": tuple(attempts), "k_lower": prep.k_lower}
     stats["k_cap"] = search.k_cap
     if search.best is None:
         stats["seconds"] = time.perf_counter() - t_start

@@ -42,7 +42,7 @@ from typing import NamedTuple
 from petriplan.errors import InputError, InternalError
 from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.result import Attempt, PlanStatus
+from petriplan.planners.result import Attempt, AttemptKind, AttemptStatus, PlanStatus
 from petriplan.planners.temporal.common import (
     LtlPlan,
     Quotient,
@@ -113,7 +113,7 @@ class _Run:
 
     def finish(self, plan: LtlPlan) -> LtlPlan:
         """``plan`` with every attempt and the planner's time."""
-        plan.stats["attempts"] = [a.__dict__ for a in self.attempts]
+        plan.stats["attempts"] = tuple(self.attempts)
         plan.stats["seconds"] = time.perf_counter() - self.t_start
         return replace(plan, attempts=tuple(self.attempts))
 
@@ -308,7 +308,13 @@ def _quotient_plan(
         ),
     )
     attempts.append(
-        Attempt(0, f"quotient-{res.status.value}", time.perf_counter() - t0, res.objective)
+        Attempt(
+            0,
+            AttemptStatus.of(res.status),
+            time.perf_counter() - t0,
+            res.objective,
+            AttemptKind.QUOTIENT,
+        )
     )
     if res.status == PlanStatus.INFEASIBLE:
         return _NoQuotientRun(res.stats.get("product_states", 0))

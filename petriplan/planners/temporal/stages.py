@@ -46,7 +46,7 @@ from petriplan.errors import InternalError
 from petriplan.petri.flows import robot_walks
 from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.result import Attempt, PlanStatus
+from petriplan.planners.result import Attempt, AttemptKind, AttemptStatus, PlanStatus
 from petriplan.planners.temporal.common import (
     LtlPlan,
     TeamLetters,
@@ -618,9 +618,10 @@ def plan_stages(
     attempts.append(
         Attempt(
             0,
-            f"stages-{'found' if best else 'none'}",
+            AttemptStatus.FOUND if best else AttemptStatus.NONE,
             seconds,
             best.objective if best else None,
+            AttemptKind.STAGES,
         )
     )
     if best is None:
