@@ -61,11 +61,11 @@ def run_instance(label, scenario, spec_text, k, time_limit):
         base_txt += f" ({base.status.value})"
     return row + [
         kk,
-        st["variables"],
+        st.milp.variables,
         fmt_s(lp.solve_seconds),
         fmt_s(solve_s),
         base_txt,
-        st["solved_by"],
+        st.solved_by,
         same,
         fmt_s(wall),
     ]

@@ -43,8 +43,8 @@ def describe(plan) -> tuple[str, str]:
     if not plan.status.has_plan:
         return plan.status.value, "-"
     st = plan.stats
-    every = " (every k)" if st.get("search", {}).get("optimal_for_every_k") else ""
-    return f"{st['objective']:.6g}", st.get("solved_by", plan.method) + every
+    every = " (every k)" if st.search is not None and st.search.optimal_for_every_k else ""
+    return f"{st.metrics.objective:.6g}", (st.solved_by or plan.method) + every
 
 
 def main() -> None:

@@ -76,10 +76,10 @@ def test_prepare_mission_outcomes(seed_model):
     assert isinstance(ready, PreparedMission)
     assert ready.deadline == pytest.approx(ready.t_start + 5.0)
     assert ready.bounds.k_lower >= 1 and ready.bounds.k_star >= ready.bounds.k_lower
-    assert "cnf" in ready.stats and "collisions" not in ready.stats
+    assert ready.size.cnf is not None and ready.size.collisions is None
     hard = prepare_mission(m, parse(SEED_SPEC), None, hard=True)
     assert isinstance(hard, PreparedMission) and hard.deadline is None
-    assert hard.stats["collisions"] == "hard" and "cnf" not in hard.stats
+    assert hard.size.collisions == "hard" and hard.size.cnf is None
     never = prepare_mission(m, parse("false"), None)
     assert isinstance(never, InfeasibleMission) and "contradiction" in never.message
     both = prepare_mission(m, parse("Y1 & !Y1"), None)

@@ -278,7 +278,7 @@ def test_horizon_optimal_plan_says_so(seed_scenario):
 
     opts = BooleanOptions(k=10, relaxation_budget_s=1e-4)
     plan = plan_mission(seed_scenario, None, options=opts).plan
-    assert plan.status.value == "optimal" and not plan.stats["search"]["optimal_for_every_k"]
+    assert plan.status.value == "optimal" and not plan.stats.search.optimal_for_every_k
     assert "the best plan of 10 steps" in plan.message
     assert "not proven unable to do better" in plan.message
 

@@ -90,17 +90,17 @@ def _plan(model, spec, formulation, flow_first):
     assert plan.status == PlanStatus.OPTIMAL, plan.message
     assert plan.has_plan
     # the path asked for is the one that ran
-    from_relaxation = plan.stats["solved_by"].startswith("horizon-free relaxation")
-    assert from_relaxation == flow_first, plan.stats["solved_by"]
+    from_relaxation = plan.stats.solved_by.startswith("horizon-free relaxation")
+    assert from_relaxation == flow_first, plan.stats.solved_by
     return plan
 
 
 def _check(plan, objective, distance, congestion):
     assert abs(plan.objective - objective) <= TOL, plan.objective
-    assert abs(plan.stats["objective"] - objective) <= TOL
-    assert abs(plan.stats["distance"] - distance) <= TOL, plan.stats["distance"]
-    assert plan.stats["congestion"] == congestion
-    assert plan.stats["lambda"] == 1.0 and plan.stats["mu"] == 1000.0
+    assert abs(plan.stats.metrics.objective - objective) <= TOL
+    assert abs(plan.stats.metrics.distance - distance) <= TOL, plan.stats.metrics.distance
+    assert plan.stats.metrics.congestion == congestion
+    assert plan.stats.weights.lam == 1.0 and plan.stats.weights.mu == 1000.0
 
 
 # ---------------------------------------------------------------------------------------------

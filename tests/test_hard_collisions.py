@@ -107,12 +107,12 @@ def test_final_mission_through_a_gap_takes_one_stage_per_robot():
     plan = plan_boolean_hard(m, spec)
     assert plan.status == PlanStatus.OPTIMAL and plan.method == "boolean-hard-stages"
     st = plan.stats
-    assert st["stages"] == 2 and st["stages_minimal"] and st["synchronisations"] == 2
+    assert st.stages == 2 and st.stages_minimal and st.synchronisations == 2
     conflict_free(m, plan.runs)
     check_firings(m, plan.markings, plan.firings)
     ends = {int(c) for c in plan.runs[:, -1]}
     assert ends == {int(g.cell_of[0, 4]), int(g.cell_of[1, 3])}
-    assert st["moves"] == plan.firings.sum() and st["makespan"] == plan.k
+    assert st.metrics.moves == plan.firings.sum() and st.metrics.makespan == plan.k
     # the seed's soft plan shares the gap: same final cells, congestion 2 in the gap
     soft = plan_boolean(m, spec)
     assert soft.has_plan
@@ -155,8 +155,8 @@ def test_rmtool_grid_needs_ten_stages(grid_scenario):
     m = team_model(d, grid_scenario.robots)
     plan = plan_boolean_hard(m, grid_scenario.parse_spec())
     assert plan.status == PlanStatus.OPTIMAL
-    assert plan.stats["stages"] == 10 and plan.stats["stages_minimal"]
-    assert plan.stats["makespan"] < plan.stats["makespan_by_stages"]
+    assert plan.stats.stages == 10 and plan.stats.stages_minimal
+    assert plan.stats.metrics.makespan < plan.stats.makespan_by_stages
     conflict_free(m, plan.runs)
 
 
@@ -182,7 +182,7 @@ def test_contradictions_fixed_stages_and_caps():
     capped = plan_boolean_hard(m, spec, HardOptions(max_stages=1))
     assert capped.status == PlanStatus.LIMIT and "cap of the stage search" in capped.message
     kept = plan_boolean_hard(m, spec, HardOptions(stages=3, compress=False))
-    assert kept.has_plan and kept.stats["stage_ends"][-1] == kept.k
+    assert kept.has_plan and kept.stats.stage_ends[-1] == kept.k
     conflict_free(m, kept.runs)
     with pytest.raises(InputError, match="whole number"):
         HardOptions(stages=0)

@@ -63,7 +63,7 @@ def _length(p) -> float:
 @pytest.mark.parametrize("smooth", OBJECTIVES)
 def test_idle_robots_stay_at_their_start(seed, smooth):
     res = plan_mission(seed, "true", smooth=smooth)
-    assert res.plan.stats["distance"] == 0
+    assert res.plan.stats.metrics.distance == 0
     for r, p in enumerate(res.paths):
         assert np.allclose(p, seed.robots[r]), (r, p)
         assert _length(p) == 0
@@ -98,7 +98,7 @@ def test_lengths_match_the_plans_distance(seed, smooth):
         )
         # start -> crossings -> end is never longer than the plan's legs plus the two offsets
         assert _length(p) <= w + offset + 1e-9, (r, _length(p), w, offset)
-    assert total_w == pytest.approx(res.plan.stats["distance"], rel=1e-9)
+    assert total_w == pytest.approx(res.plan.stats.metrics.distance, rel=1e-9)
     st = res.path_stats
     assert st["plan_distance"] == pytest.approx(total_w, rel=1e-12)
     assert st["path_length"] == pytest.approx(sum(_length(p) for p in res.paths), rel=1e-12)

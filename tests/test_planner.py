@@ -9,7 +9,7 @@ from petriplan.errors import InputError
 from petriplan.petri import markings_of_runs
 from petriplan.pipeline import plan_mission
 from petriplan.planners import AttemptKind, AttemptStatus, PlanStatus
-from petriplan.planners.boolean import BooleanOptions, plan_boolean
+from petriplan.planners.boolean import BooleanOptions, BooleanStats, plan_boolean
 from petriplan.scenario.generate import random_scenario
 from petriplan.spec import evaluate, parse
 
@@ -35,11 +35,12 @@ def test_seed_example_plan(seed_scenario, seed_model, k):
     visited, final = visits_of_runs(d, plan.runs)
     assert evaluate(spec, visited, final)
     st = plan.stats
-    assert st["places"] == m.n_places and st["transitions"] == m.n_transitions
-    assert st["objective"] == pytest.approx(plan.objective)
-    assert st["distance"] == pytest.approx(float(m.w @ plan.firings.sum(axis=0)))
+    assert isinstance(st, BooleanStats)
+    assert st.net.places == m.n_places and st.net.transitions == m.n_transitions
+    assert st.metrics.objective == pytest.approx(plan.objective)
+    assert st.metrics.distance == pytest.approx(float(m.w @ plan.firings.sum(axis=0)))
     # congestion = the largest number of entries into one cell
-    assert st["congestion"] == int((m.post @ plan.firings.sum(axis=0)).max())
+    assert st.metrics.congestion == int((m.post @ plan.firings.sum(axis=0)).max())
 
 
 def test_automatic_k_is_no_worse_than_a_fixed_one(seed_model):
@@ -111,7 +112,7 @@ def test_non_cnf_mission_is_planned_and_verified(seed_scenario):
     text = "(Y1 & final(Y5)) | (final(Y3) <-> Y4)"
     res = plan_mission(seed_scenario, text)
     assert res.plan.status == PlanStatus.OPTIMAL
-    assert res.plan.stats["auxiliary_variables"] > 0
+    assert res.plan.stats.mission.auxiliary_variables > 0
     assert res.verdict.ok
 
 
@@ -127,7 +128,7 @@ def test_stopping_where_you_start_counts():
     )
     res = plan_mission(s, "A & final(A)")
     assert res.plan.status == PlanStatus.OPTIMAL
-    assert res.plan.stats["moves"] == 0
+    assert res.plan.stats.metrics.moves == 0
     assert res.verdict.ok
 
 
@@ -163,7 +164,7 @@ def test_grid_example_plan(grid_scenario):
     d = res.decomposition
     gap = d.locate(np.array([[9.5, 4.5]]))[0]
     assert (res.plan.runs == gap).any(axis=1).all()
-    assert res.plan.stats["congestion"] >= 10
+    assert res.plan.stats.metrics.congestion >= 10
 
 
 @pytest.mark.parametrize("text", [SEED_SPEC, "final(Y4) | (Y1 & !final(Y3))", "Y3 & final(Y1)"])
@@ -174,7 +175,7 @@ def test_flow_plan_is_optimal_for_every_k(seed_model, text):
     spec = parse(text)
     fast = plan_boolean(m, spec)
     assert fast.status == PlanStatus.OPTIMAL
-    assert fast.stats["solved_by"] == "horizon-free relaxation + flow decomposition"
+    assert fast.stats.solved_by == "horizon-free relaxation + flow decomposition"
     assert np.array_equal(markings_of_runs(fast.runs, m.n_places), fast.markings)
     for k in (fast.k, fast.k + 3):
         slow = plan_boolean(m, spec, BooleanOptions(flow_first=False, k=k))
@@ -188,7 +189,7 @@ def test_flow_plan_with_fixed_k_is_padded(seed_model):
     _, m = seed_model
     plan = plan_boolean(m, parse(SEED_SPEC), BooleanOptions(k=30))
     assert plan.k == 30 and plan.runs.shape[1] == 31
-    assert plan.stats["variables"] == 30 * (m.n_places + m.n_transitions) + 2 * m.n_regions + 1
+    assert plan.stats.milp.variables == 30 * (m.n_places + m.n_transitions) + 2 * m.n_regions + 1
 
 
 def test_walk_bound_only_with_symmetric_costs(seed_scenario):

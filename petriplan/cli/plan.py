@@ -273,15 +273,21 @@ def _run_boolean(args: argparse.Namespace, scenario, solver, say) -> int:
 
 def _boolean_lines(result) -> list[str]:
     """The summary of a Boolean plan: the MILP's size, how it was solved, the verdict."""
+    from petriplan.planners.boolean.stats import HardStats
+    from petriplan.planners.result import PlanMetrics
+
     plan = result.plan
     st = plan.stats
+    hard = st if isinstance(st, HardStats) else None
     lines = []
-    if "variables" in st:
-        horizon = f"k = {st['k']}" if "k" in st else f"{st.get('stages', '?')} stage(s)"
+    if st.milp is not None:
+        stages = "?" if hard is None or hard.stages is None else hard.stages
+        horizon = f"k = {st.k}" if st.k is not None else f"{stages} stage(s)"
+        size = st.milp
         lines.append(
-            f"MILP      {horizon}: {st['variables']} variables ({st['integer_variables']} "
-            f"integer, {st['binary_variables']} binary), {st['equalities']} equalities, "
-            f"{st['inequalities']} inequalities"
+            f"MILP      {horizon}: {size.variables} variables ({size.integer_variables} "
+            f"integer, {size.binary_variables} binary), {size.equalities} equalities, "
+            f"{size.inequalities} inequalities"
         )
     if not plan.status.has_plan:
         return [*lines, f"status    {plan.status.value}: {plan.message}"]
@@ -290,17 +296,18 @@ def _boolean_lines(result) -> list[str]:
         from petriplan.errors import InternalError
 
         raise InternalError("a plan without its verdict")
+    metrics = st.metrics or PlanMetrics()
     extra = []
-    if "distance" in st:
-        extra.append(f"distance {st['distance']:.4g}")
-    if "congestion" in st:
-        extra.append(f"congestion {st['congestion']}")
-    if "synchronisations" in st:
-        extra.append(f"{st['synchronisations']} synchronisations, makespan {st['makespan']}")
+    if metrics.distance is not None:
+        extra.append(f"distance {metrics.distance:.4g}")
+    if metrics.congestion is not None:
+        extra.append(f"congestion {metrics.congestion}")
+    if hard is not None and hard.synchronisations is not None:
+        extra.append(f"{hard.synchronisations} synchronisations, makespan {metrics.makespan}")
+    objective = float("nan") if metrics.objective is None else metrics.objective
     lines += [
-        f"solved    {st.get('solve_seconds', 0.0):.3f} s by "
-        f"{st.get('solved_by', plan.method)}; objective "
-        f"{st.get('objective', float('nan')):.4g} ({', '.join(extra)})",
+        f"solved    {st.solve_seconds or 0.0:.3f} s by "
+        f"{st.solved_by or plan.method}; objective {objective:.4g} ({', '.join(extra)})",
         f"status    {plan.status.value}: {plan.message}",
         f"verified  {verdict.summary()}",
     ]

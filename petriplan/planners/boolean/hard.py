@@ -39,7 +39,6 @@ import resource
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
@@ -65,7 +64,15 @@ from petriplan.planners.boolean.prepare import (
     SearchEnd,
     prepare_mission,
 )
-from petriplan.planners.result import Attempt, AttemptKind, AttemptStatus, Plan, PlanStatus
+from petriplan.planners.boolean.stats import HardSearch, HardStats
+from petriplan.planners.result import (
+    Attempt,
+    AttemptKind,
+    AttemptStatus,
+    Plan,
+    PlanMetrics,
+    PlanStatus,
+)
 from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
 from petriplan.spec.boolean import Formula, evaluate
 from petriplan.spec.clauses import ClauseForm
@@ -509,7 +516,7 @@ def _search_stages(run: _HardRun, schedule: list[int]) -> StageSearch:
     return StageSearch(end, best, last, lo)
 
 
-def _no_hard_plan(run: _HardRun, search: StageSearch, cap: int, stats: dict[str, Any]) -> Plan:
+def _no_hard_plan(run: _HardRun, search: StageSearch, cap: int, stats: HardStats) -> Plan:
     attempts = tuple(run.attempts)
     if search.end == SearchEnd.INFEASIBLE and run.options.stages:
         msg = f"no collision-free plan within {run.options.stages} stages (try more `stages`)"
@@ -568,40 +575,41 @@ def _realise(run: _HardRun, best: StageAttempt) -> _HardRuns:
     return _HardRuns(staged, runs, markings, firings)
 
 
-def _hard_plan(run: _HardRun, search: StageSearch, search_stats: dict[str, Any]) -> Plan:
+def _hard_plan(run: _HardRun, search: StageSearch, trace: HardSearch) -> Plan:
     best = search.best
     if best is None:
         raise InternalError("a plan from a stage search that found none")
     model, options, res, s = run.model, run.options, best.result, best.stages
     made = _realise(run, best)
     total = made.firings.sum(axis=0)
-    stats = {
-        **run.mission.stats,
-        **best.problem.statistics(),
-        "stages": s,
-        "synchronisations": int(sum(1 for mv in made.staged.stage_moves if mv)),
+    makespan = int(made.runs.shape[1] - 1)
+    synchronisations = int(sum(1 for mv in made.staged.stage_moves if mv))
+    stats = HardStats(
+        net=run.mission.net,
+        mission=run.mission.size,
+        milp=best.problem.size(),
+        stages=s,
+        synchronisations=synchronisations,
         # proven only when s - 1 stages were shown infeasible (never with fixed stages > 1)
-        "stages_minimal": search.infeasible_below == s - 1,
-        "makespan": int(made.runs.shape[1] - 1),
-        "makespan_by_stages": int(made.staged.runs.shape[1] - 1),
-        "retimed": options.compress,
-        "following": options.following if options.compress else False,
-        "moves": int(total.sum()),
-        "distance": float(model.w @ total),
-        "dropped_firings": made.staged.dropped_firings,
-        "objective": res.objective,
-        "mip_gap": res.mip_gap,
-        "solve_seconds": sum(a.seconds for a in run.attempts),
-        "solved_by": "LP relaxation (integral)" if res.method == "lp" else "MILP",
-        "search": search_stats,
-        "peak_memory_mb": peak_memory_mb(),
-    }
-    if not options.compress:
-        stats["stage_ends"] = list(made.staged.stage_ends)
+        stages_minimal=search.infeasible_below == s - 1,
+        metrics=PlanMetrics(
+            res.objective, float(model.w @ total), int(total.sum()), makespan=makespan
+        ),
+        makespan_by_stages=int(made.staged.runs.shape[1] - 1),
+        retimed=options.compress,
+        following=options.following if options.compress else False,
+        dropped_firings=made.staged.dropped_firings,
+        mip_gap=res.mip_gap,
+        solve_seconds=sum(a.seconds for a in run.attempts),
+        solved_by="LP relaxation (integral)" if res.method == "lp" else "MILP",
+        search=trace,
+        peak_memory_mb=peak_memory_mb(),
+        stage_ends=None if options.compress else tuple(made.staged.stage_ends),
+    )
     status = PlanStatus.OPTIMAL if res.status == MilpStatus.OPTIMAL else PlanStatus.FEASIBLE
     msg = (
         f"{status.value} collision-free plan for '{run.mission.spec_text}' in {s} stage(s) "
-        f"({stats['synchronisations']} synchronisations), {stats['makespan']} steps"
+        f"({synchronisations} synchronisations), {makespan} steps"
     )
     if status == PlanStatus.FEASIBLE:
         msg += f"; a limit stopped the optimality proof (gap {res.mip_gap:.3g})"
@@ -649,7 +657,8 @@ def plan_boolean_hard(model: TeamModel, spec: Formula, options: HardOptions | No
     options = options or HardOptions()
     mission = prepare_mission(model, spec, options.solver.time_limit_s, hard=True)
     if isinstance(mission, InfeasibleMission):
-        return Plan(PlanStatus.INFEASIBLE, mission.message, METHOD, stats=mission.stats)
+        stats = HardStats(net=mission.net, mission=mission.size)
+        return Plan(PlanStatus.INFEASIBLE, mission.message, METHOD, stats=stats)
     run = _HardRun(model, mission, options, [])
     relax = _hard_relaxation(run)
     if relax.status == MilpStatus.INFEASIBLE:
@@ -658,18 +667,15 @@ def plan_boolean_hard(model: TeamModel, spec: Formula, options: HardOptions | No
             "no collision-free plan satisfies the mission with any number of stages: even the "
             "relaxation that ignores stages (final cells holding one robot each) is infeasible",
             METHOD,
-            stats={**mission.stats, "attempts": tuple(run.attempts)},
+            stats=HardStats(net=mission.net, mission=mission.size, attempts=tuple(run.attempts)),
             attempts=tuple(run.attempts),
         )
     cap, schedule = _stage_cap(model, options)
     search = _search_stages(run, schedule)
-    search_stats = {
-        "attempts": tuple(run.attempts),
-        "stage_cap": cap,
-        "relaxation_bound": relax.bound,
-        "total_seconds": time.perf_counter() - mission.t_start,
-    }
+    trace = HardSearch(tuple(run.attempts), cap, relax.bound, time.perf_counter() - mission.t_start)
     if search.best is None:
-        stats = {**mission.stats, "search": search_stats, "peak_memory_mb": peak_memory_mb()}
+        stats = HardStats(
+            net=mission.net, mission=mission.size, search=trace, peak_memory_mb=peak_memory_mb()
+        )
         return _no_hard_plan(run, search, cap, stats)
-    return _hard_plan(run, search, search_stats)
+    return _hard_plan(run, search, trace)

@@ -55,7 +55,15 @@ from petriplan.planners.boolean.prepare import (
     prepare_mission,
 )
 from petriplan.planners.boolean.relax import Walks, solve_relaxation
-from petriplan.planners.result import Attempt, AttemptKind, AttemptStatus, Plan, PlanStatus
+from petriplan.planners.boolean.stats import BooleanSearch, BooleanStats, Weights
+from petriplan.planners.result import (
+    Attempt,
+    AttemptKind,
+    AttemptStatus,
+    Plan,
+    PlanMetrics,
+    PlanStatus,
+)
 from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
 from petriplan.spec.boolean import Formula
 
@@ -166,8 +174,15 @@ class _Run:
             formulation=self.options.formulation,
         )
 
-    def attempt_stats(self) -> tuple[Attempt, ...]:
-        return tuple(self.attempts)
+    def stats(self, **fields: Any) -> BooleanStats:
+        """The plan's statistics: the model's and the mission's sizes, then ``fields``."""
+        return BooleanStats(net=self.mission.net, mission=self.mission.size, **fields)
+
+    def search_trace(self, **fields: Any) -> BooleanSearch:
+        """The horizon search so far: its bounds and attempts, then ``fields``."""
+        return BooleanSearch(
+            self.bounds.k_lower, self.bounds.k_star, tuple(self.attempts), **fields
+        )
 
 
 def _horizons(bounds: HorizonBounds, options: BooleanOptions) -> Horizons:
@@ -395,8 +410,8 @@ def _search(run: _Run, lower_bound: float | None) -> HorizonSearch:
 # Plans
 
 
-def _weights(options: BooleanOptions) -> dict[str, Any]:
-    return {"lambda": options.lam, "mu": options.mu, "formulation": options.formulation}
+def _weights(options: BooleanOptions) -> Weights:
+    return Weights(options.lam, options.mu, options.formulation)
 
 
 def _walks_message(
@@ -430,45 +445,36 @@ def _walks_plan(
     """The Plan of ``walks``: the relaxation's, optimal for every horizon when the relaxation
     was solved to optimality; else (after a ``search``, or when ``origin`` names another source
     of walks) a feasible plan with its gap to the lower bound."""
-    model, options, bounds = run.model, run.options, run.bounds
+    model, options = run.model, run.options
     agg_res = relaxation.result
     k = walks.runs.shape[1] - 1
     objective, distance, congestion = _walks_cost(model, options, walks.firings)
     proven = origin is None and agg_res.status == MilpStatus.OPTIMAL
     bound = agg_res.bound if proven else relaxation.lower_bound
     sized, _ = run.milp(k)
-    extra: dict[str, Any] = {}
-    if search is not None:
-        extra = {"k_cap": run.horizons.cap, "refinement_stopped_by_budget": search.refine_stopped}
-    search_stats = {
-        "k_lower": bounds.k_lower,
-        "k_star": bounds.k_star,
-        "lower_bound": bound,
-        "optimal_for_every_k": proven,
-        **extra,
-        "total_seconds": time.perf_counter() - run.mission.t_start,
-        "attempts": run.attempt_stats(),
-        "relaxation": relaxation.problem.statistics(),
-    }
+    trace = run.search_trace(
+        k_cap=None if search is None else run.horizons.cap,
+        lower_bound=bound,
+        optimal_for_every_k=proven,
+        refinement_stopped_by_budget=None if search is None else search.refine_stopped,
+        total_seconds=time.perf_counter() - run.mission.t_start,
+        relaxation=relaxation.problem.size(),
+    )
     gap = None if bound is None else max(0.0, objective - bound) / max(1.0, abs(objective))
-    stats = {
-        **run.mission.stats,
-        **sized.statistics(),
-        "k": k,
-        "solve_seconds": agg_res.solve_seconds,
-        "objective": objective,
-        "congestion": congestion,
-        "distance": distance,
-        "moves": int(walks.firings.sum()),
-        "mip_gap": gap,
-        "nodes": agg_res.nodes,
-        "solved_by": "horizon-free relaxation + flow decomposition"
+    stats = run.stats(
+        milp=sized.size(),
+        k=k,
+        solve_seconds=agg_res.solve_seconds,
+        metrics=PlanMetrics(objective, distance, int(walks.firings.sum()), congestion),
+        mip_gap=gap,
+        nodes=agg_res.nodes,
+        solved_by="horizon-free relaxation + flow decomposition"
         if origin is None
         else "walks built on the cell graph",
-        "lp_seconds": agg_res.lp_seconds,
-        **_weights(options),
-        "search": search_stats,
-    }
+        lp_seconds=agg_res.lp_seconds,
+        weights=_weights(options),
+        search=trace,
+    )
     return Plan(
         PlanStatus.OPTIMAL if proven else PlanStatus.FEASIBLE,
         _walks_message(run, k, proven, gap, bound, origin),
@@ -483,28 +489,18 @@ def _walks_plan(
     )
 
 
-def _search_stats(run: _Run, lower_bound: float | None, search: HorizonSearch) -> dict[str, Any]:
-    return {
-        "k_lower": run.bounds.k_lower,
-        "k_star": run.bounds.k_star,
-        "k_cap": run.horizons.cap,
-        "lower_bound": lower_bound,
-        "optimal_for_every_k": search.all_k_optimal,
-        "refinement_stopped_by_budget": search.refine_stopped,
-        "total_seconds": time.perf_counter() - run.mission.t_start,
-        "attempts": run.attempt_stats(),
-    }
+def _search_trace(run: _Run, lower_bound: float | None, search: HorizonSearch) -> BooleanSearch:
+    return run.search_trace(
+        k_cap=run.horizons.cap,
+        lower_bound=lower_bound,
+        optimal_for_every_k=search.all_k_optimal,
+        refinement_stopped_by_budget=search.refine_stopped,
+        total_seconds=time.perf_counter() - run.mission.t_start,
+    )
 
 
 def _infeasible_at_every_horizon(run: _Run) -> Plan:
-    stats = {
-        **run.mission.stats,
-        "search": {
-            "k_lower": run.bounds.k_lower,
-            "k_star": run.bounds.k_star,
-            "attempts": run.attempt_stats(),
-        },
-    }
+    stats = run.stats(search=run.search_trace())
     return Plan(
         PlanStatus.INFEASIBLE,
         "no plan satisfies the mission at any horizon: even the relaxation that "
@@ -517,7 +513,7 @@ def _infeasible_at_every_horizon(run: _Run) -> Plan:
 
 def _no_plan(run: _Run, lower_bound: float | None, search: HorizonSearch) -> Plan:
     """The Plan of a search that found nothing: size cap, infeasible or a limit."""
-    search_stats = _search_stats(run, lower_bound, search)
+    trace = _search_trace(run, lower_bound, search)
     k_star, k_cap, attempts = run.bounds.k_star, run.horizons.cap, tuple(run.attempts)
     if search.end == SearchEnd.SIZE_CAPPED or search.last is None:
         tried = [a.k for a in attempts if a.k > 0]
@@ -526,17 +522,13 @@ def _no_plan(run: _Run, lower_bound: float | None, search: HorizonSearch) -> Pla
             f"{what} horizon would exceed the model size cap of {run.options.max_variables} "
             f"variables (the proven bound is k* = {k_star}); fix `k` or raise `max_variables`"
         )
-        stats = {**run.mission.stats, "search": search_stats}
+        stats = run.stats(search=trace)
         return Plan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=attempts)
     last = search.last
     k = last.k
-    stats = {
-        **run.mission.stats,
-        **last.problem.statistics(),
-        "k": k,
-        "solve_seconds": last.result.solve_seconds,
-        "search": search_stats,
-    }
+    stats = run.stats(
+        milp=last.problem.size(), k=k, solve_seconds=last.result.solve_seconds, search=trace
+    )
     if search.end == SearchEnd.INFEASIBLE:
         if run.horizons.fixed:
             msg = f"no plan satisfies the mission within k = {k} steps (try a larger `k`)"
@@ -564,22 +556,24 @@ def _milp_plan(run: _Run, lower_bound: float | None, search: HorizonSearch) -> P
     if x is None:
         raise InternalError("the solver reports a solution but returned no point")
     markings, firings = extract_plan(model, best.layout, x)
-    stats = {
-        **run.mission.stats,
-        **best.problem.statistics(),
-        "k": k,
-        "solve_seconds": res.solve_seconds,
-        "objective": res.objective,
-        "congestion": int(round(float(x[best.layout.b]))),
-        "distance": float(model.w @ firings.sum(axis=0)),
-        "moves": int(firings.sum()),
-        "mip_gap": res.mip_gap,
-        "nodes": res.nodes,
-        "solved_by": "LP relaxation (integral)" if res.method == "lp" else "MILP",
-        "lp_seconds": res.lp_seconds,
-        **_weights(run.options),
-        "search": _search_stats(run, lower_bound, search),
-    }
+    metrics = PlanMetrics(
+        res.objective,
+        float(model.w @ firings.sum(axis=0)),
+        int(firings.sum()),
+        int(round(float(x[best.layout.b]))),
+    )
+    stats = run.stats(
+        milp=best.problem.size(),
+        k=k,
+        solve_seconds=res.solve_seconds,
+        metrics=metrics,
+        mip_gap=res.mip_gap,
+        nodes=res.nodes,
+        solved_by="LP relaxation (integral)" if res.method == "lp" else "MILP",
+        lp_seconds=res.lp_seconds,
+        weights=_weights(run.options),
+        search=_search_trace(run, lower_bound, search),
+    )
     status = PlanStatus.OPTIMAL if res.status == MilpStatus.OPTIMAL else PlanStatus.FEASIBLE
     how = "fixed" if run.horizons.fixed else "automatic"
     msg = f"{status.value} plan for '{run.mission.spec_text}' with k = {k} ({how})"
@@ -640,7 +634,8 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
     options = options or BooleanOptions()
     mission = prepare_mission(model, spec, options.solver.time_limit_s)
     if isinstance(mission, InfeasibleMission):
-        return Plan(PlanStatus.INFEASIBLE, mission.message, METHOD, stats=mission.stats)
+        stats = BooleanStats(net=mission.net, mission=mission.size)
+        return Plan(PlanStatus.INFEASIBLE, mission.message, METHOD, stats=stats)
     run = _Run(model, mission, options, _horizons(mission.bounds, options), [])
     relaxation = _relax(run)
     if relaxation.result.status == MilpStatus.INFEASIBLE:

@@ -16,7 +16,7 @@ from __future__ import annotations
 import enum
 import time
 from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
@@ -25,6 +25,8 @@ from scipy.sparse.csgraph import connected_components, shortest_path
 from petriplan.errors import InputError
 from petriplan.petri.team import TeamModel
 from petriplan.planners.boolean.milp import atom_region
+from petriplan.planners.boolean.stats import MissionSize
+from petriplan.planners.result import NetSize
 from petriplan.spec.boolean import Const, Final, Formula, Visit, format_formula, regions_used
 from petriplan.spec.clauses import ClauseForm, simplify, to_clauses
 
@@ -164,8 +166,10 @@ class PreparedMission:
         Its clause form.
     bounds : HorizonBounds
         The horizon bounds and the forbidden cells (no structural reasons).
-    stats : dict
-        The model and mission sizes every plan's statistics start with.
+    net : NetSize
+        The model's size (every plan's statistics start with it and ``size``).
+    size : MissionSize
+        The mission's clause form.
     t_start : float
         ``time.perf_counter()`` when the planner started.
     deadline : float, optional
@@ -176,7 +180,8 @@ class PreparedMission:
     spec_text: str
     clauses: ClauseForm
     bounds: HorizonBounds
-    stats: dict[str, Any]
+    net: NetSize
+    size: MissionSize
     t_start: float
     deadline: float | None
 
@@ -201,10 +206,12 @@ class SearchEnd(enum.Enum):
 
 @dataclass(frozen=True)
 class InfeasibleMission:
-    """A mission that no plan satisfies, known before any solve: ``message`` says why."""
+    """A mission that no plan satisfies, known before any solve: ``message`` says why; ``net``
+    and ``size`` are the model's and the mission's sizes."""
 
     message: str
-    stats: dict[str, Any]
+    net: NetSize
+    size: MissionSize
 
 
 def _check_shared_starts(model: TeamModel) -> None:
@@ -255,22 +262,16 @@ def prepare_mission(
     if hard:
         _check_shared_starts(model)
     cf = to_clauses(spec)
-    stats: dict[str, Any] = {
-        "places": model.n_places,
-        "transitions": model.n_transitions,
-        "regions": model.n_regions,
-        "robots": model.n_robots,
-        "clauses": len(cf.clauses),
-    }
+    net = NetSize(model.n_places, model.n_transitions, model.n_robots, model.n_regions)
     if hard:
-        stats["collisions"] = "hard"
+        size = MissionSize(len(cf.clauses), collisions="hard")
     else:
-        stats.update(auxiliary_variables=cf.n_aux, cnf=cf.is_cnf)
+        size = MissionSize(len(cf.clauses), auxiliary_variables=cf.n_aux, cnf=cf.is_cnf)
     simple = simplify(spec)
     if (isinstance(simple, Const) and not simple.value) or cf.trivially_false:
-        return InfeasibleMission("the mission is a contradiction (always false)", stats)
+        return InfeasibleMission("the mission is a contradiction (always false)", net, size)
     bounds = horizon_bounds(model, cf)
     if bounds.reasons:
-        return InfeasibleMission("; ".join(bounds.reasons), stats)
+        return InfeasibleMission("; ".join(bounds.reasons), net, size)
     deadline = None if time_limit_s is None else t_start + time_limit_s
-    return PreparedMission(spec, spec_text, cf, bounds, stats, t_start, deadline)
+    return PreparedMission(spec, spec_text, cf, bounds, net, size, t_start, deadline)
