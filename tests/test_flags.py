@@ -28,6 +28,21 @@ def test_an_option_field_is_shown_as_its_flag():
     # a field inside a file stays the file's field
     err = ScenarioError("not a number", source="s.yaml", field="spec", line=3)
     assert error_text(err) == "s.yaml:3: field 'spec': not a number"
+    # ... but the file an option names keeps that option as its field, shown as the flag
+    err = InputError("file not found", source="m.hoa", field="buchi")
+    assert error_text(err) == "m.hoa: field '--buchi': file not found"
+
+
+def test_a_missing_hoa_file_names_the_flag(tmp_path, capsys):
+    from pathlib import Path
+
+    from petriplan.cli import main
+
+    seed = Path(__file__).resolve().parent.parent / "examples" / "seed.yaml"
+    missing = tmp_path / "missing.hoa"
+    assert main(["plan", str(seed), "--buchi", str(missing)]) == 2
+    err = capsys.readouterr().err
+    assert f"{missing}: field '--buchi': file not found" in err, err
 
 
 def test_flags_are_flags_of_the_parser():

@@ -56,6 +56,10 @@ FLAGS: dict[str, str] = {
 #: its source (only a formula in a file named exactly ``spec``, ``ltl`` or ``regex`` reads alike)
 FORMULA_OPTIONS = ("spec", "ltl", "regex")
 
+#: the options whose value is a file's path: an error in reading that file names the option as
+#: its field (no scenario file has a field of these names)
+FILE_OPTIONS = ("buchi",)
+
 _QUOTED = re.compile(r"`([A-Za-z_][A-Za-z0-9_.]*)`")
 
 
@@ -67,10 +71,10 @@ def flag_wording(text: str) -> str:
 def error_text(exc: InputError) -> str:
     """An input error as the command line reports it (its ``str``, which subclasses extend with
     a column or a line): its field shown as the flag when the field is an option and no file is
-    named, a source that is an option (the text of ``spec``, ``ltl``...) shown as the flag, its
-    message in flag wording."""
+    named (or the file is an option's, :data:`FILE_OPTIONS`), a source that is an option (the
+    text of ``spec``, ``ltl``...) shown as the flag, its message in flag wording."""
     text = str(exc)
-    if exc.field in FLAGS and not exc.source:
+    if exc.field in FLAGS and (not exc.source or exc.field in FILE_OPTIONS):
         text = text.replace(f"field '{exc.field}'", f"field '{FLAGS[exc.field]}'", 1)
     if isinstance(exc, SpecError) and exc.source in FORMULA_OPTIONS:
         text = FLAGS[exc.source] + text[len(exc.source) :]
