@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from petriplan.cli.flags import FLAGS, error_text, flag_wording
+from petriplan.cli.flags import FLAGS, error_text, flag_document, flag_wording
 from petriplan.errors import InputError, ScenarioError
 
 
@@ -56,3 +56,21 @@ def test_flags_are_flags_of_the_parser():
                 known.update(a.option_strings)
     missing = sorted(f for f in FLAGS.values() if f not in known)
     assert not missing, missing
+
+
+def test_plan_files_written_by_the_command_line_name_flags(tmp_path, capsys):
+    import json
+    from pathlib import Path
+
+    from petriplan.cli import main
+
+    seed = Path(__file__).resolve().parent.parent / "examples" / "seed.yaml"
+    out = tmp_path / "k1.json"
+    assert main(["plan", str(seed), "--k", "1", "--out", str(out), "-q"]) == 3
+    message = json.loads(out.read_text())["message"]
+    # the library says "`k`"; the file the user asked the command line for says the flag
+    assert "within k = 1 steps" in message and "--k" in message and "`" not in message
+    assert flag_document({"message": "raise `time_limit`", "k": 1}) == {
+        "message": "raise --time-limit",
+        "k": 1,
+    }

@@ -11,10 +11,11 @@ A backquoted name that is not an option here is printed without its backquotes.
 from __future__ import annotations
 
 import re
+from typing import Any
 
 from petriplan.errors import InputError, SpecError
 
-__all__ = ["FLAGS", "error_text", "flag_wording"]
+__all__ = ["FLAGS", "error_text", "flag_document", "flag_wording"]
 
 #: library option name -> command-line flag
 FLAGS: dict[str, str] = {
@@ -66,6 +67,15 @@ _QUOTED = re.compile(r"`([A-Za-z_][A-Za-z0-9_.]*)`")
 def flag_wording(text: str) -> str:
     """``text`` with every backquoted option name replaced by its flag."""
     return _QUOTED.sub(lambda m: FLAGS.get(m.group(1), m.group(1)), text)
+
+
+def flag_document(doc: dict[str, Any]) -> dict[str, Any]:
+    """A plan document as the command line writes it: its ``message`` in flag wording (the
+    user who ran the command reads the file's message as they read the terminal's)."""
+    message = doc.get("message")
+    if not isinstance(message, str):
+        return doc
+    return {**doc, "message": flag_wording(message)}
 
 
 def error_text(exc: InputError) -> str:

@@ -25,6 +25,7 @@ from petriplan.cli.common import (
     positive_float,
     positive_int,
 )
+from petriplan.cli.flags import flag_document
 
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
 #: the summary has one line per robot up to this team size, then a line for the whole team
@@ -261,9 +262,8 @@ def _run_boolean(args: argparse.Namespace, scenario, solver, say) -> int:
         **_given(smooth=args.smooth, collisions=args.collisions),
     )
     plan = result.plan
-    doc = plan_document(result, speed=args.speed)
     if args.out:
-        write_plan(args.out, doc)
+        write_plan(args.out, flag_document(plan_document(result, speed=args.speed)))
     if args.plot:
         _plot(args.plot, scenario, result.decomposition, result.paths, _plot_title(result, plan))
     say(*_model_lines(scenario, result), f"mission   {result.spec_text}")
@@ -464,7 +464,7 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
     )
     plan = result.plan
     if args.out:
-        write_plan(args.out, ltl_plan_document(result))
+        write_plan(args.out, flag_document(ltl_plan_document(result)))
     if args.plot:
         _plot(
             args.plot,

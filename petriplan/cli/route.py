@@ -13,6 +13,7 @@ from petriplan.cli.common import (
     nonnegative_float,
     positive_float,
 )
+from petriplan.cli.flags import flag_document
 
 if TYPE_CHECKING:
     import numpy as np
@@ -144,7 +145,8 @@ def run(args: argparse.Namespace) -> int:
     verified = _verify(scenario, result, start)
     message = _message(args, result, start, goal)
     if args.out:
-        write_plan(args.out, _plan_document(args, scenario, result, start, message, verified))
+        doc = _plan_document(args, scenario, result, start, message, verified)
+        write_plan(args.out, flag_document(doc))
     tracking = _track(args, result)
     _pictures(args, scenario, result, message, tracking)
     _summary(say, args, scenario, result, message, verified, tracking)
