@@ -44,6 +44,8 @@ from petriplan.io.movingai import read_map, read_scen
 from petriplan.petri.conflicts import check_grid_paths
 from petriplan.petri.grid import Grid
 from petriplan.planners.boolean.hard import peak_memory_mb
+from petriplan.planners.result import PlanMetrics
+from petriplan.planners.teams import TapfStats
 from petriplan.planners.teams.tapf import TapfOptions, plan_tapf
 
 
@@ -225,17 +227,19 @@ def run_here(job) -> dict:
             goals_xy=None if goals is None else xy(goals),
             goal_clauses_xy=None if clauses is None else [xy(c) for c in clauses],
         )
-        st = plan.stats
+        st: TapfStats = plan.stats
+        metrics = st.metrics or PlanMetrics()  # every plan has its moves and makespan
+        moves = metrics.moves or 0
         row.update(
             ok=v.ok,
-            stages=st.get("stages"),
-            moves=st["moves"],
-            makespan=st["makespan"],
+            stages=st.stages,
+            moves=moves,
+            makespan=metrics.makespan,
             check=v.summary(2),
         )
         if job["bounds"] and goals is not None:
             lb_moves, lb_span = lower_bounds(model, goals)
-            row.update(moves_ratio=st["moves"] / max(lb_moves, 1), makespan_lb=lb_span)
+            row.update(moves_ratio=moves / max(lb_moves, 1), makespan_lb=lb_span)
     return row
 
 

@@ -175,8 +175,11 @@ def test_cli_writes_a_checked_plan(tmp_path, capsys):
     code = main(["movingai", m, sc, "--agents", "3", "--out", str(out)])
     text = capsys.readouterr().out
     assert code == 0, text
-    assert "no conflict" in text and "stages" in text
+    assert "no conflict" in text
+    assert "stages    3 (3 synchronisations when executed stage by stage)" in text
     doc = json.loads(out.read_text())
+    st = doc["stats"]
+    assert f"plan      {st['makespan']} steps, {st['moves']} moves; " in text
     assert doc["status"] == "optimal" and doc["verified"] is True
     assert doc["collisions"] == "hard" and doc["method"] == "tapf-stages/min-cost-flow"
     paths = [r["path"] for r in doc["robots"]]
@@ -235,13 +238,19 @@ def test_cli_time_expanded_and_soft(tmp_path, capsys):
     doc = json.loads(out.read_text())
     assert doc["method"].startswith("tapf-time-expanded") and doc["verified"]
     out = tmp_path / "soft.json"
-    assert (
-        main(["movingai", m, sc, "--agents", "2", "--collisions", "soft", "--out", str(out), "-q"])
-        == 0
-    )
+    capsys.readouterr()
+    code = main(["movingai", m, sc, "--agents", "2", "--collisions", "soft", "--out", str(out)])
+    assert code == 0
     doc = json.loads(out.read_text())
     assert doc["collisions"] == "soft" and doc["method"] == "boolean-milp"
     assert "conflict_check" in doc["stats"]
+    # the command adds the makespan, its time and the peak memory to the soft plan's stats
+    st = doc["stats"]
+    assert st["seconds"] > 0 and st["peak_memory_mb"] > 0
+    assert st["makespan"] == len(doc["robots"][0]["cells"]) - 1
+    text = capsys.readouterr().out
+    assert f"plan      {st['makespan']} steps, {st['moves']} moves; " in text
+    assert "stages    " not in text
 
 
 def test_cli_bad_input_and_infeasible(tmp_path, capsys):

@@ -8,9 +8,11 @@ import pytest
 
 from petriplan.errors import InputError
 from petriplan.io.movingai import parse_map
+from petriplan.io.plan_json import stats_document
 from petriplan.petri.conflicts import check_runs
 from petriplan.petri.grid import Grid
-from petriplan.planners.result import PlanStatus
+from petriplan.planners.result import NetSize, PlanStatus
+from petriplan.planners.teams import MinCostFlowStats, StageLpStats, StageStep, TapfStats
 from petriplan.planners.teams.tapf import TapfOptions, plan_tapf
 from petriplan.solve.mincost import (
     FlowResult,
@@ -20,6 +22,7 @@ from petriplan.solve.mincost import (
     max_flow_from,
     min_cost_flow,
 )
+from petriplan.solve.problem import MilpStatus
 
 
 def grid(rows: list[str]):
@@ -57,25 +60,54 @@ def test_corridor_needs_two_stages_and_six_moves():
     assert plan.status == PlanStatus.OPTIMAL and plan.method == "tapf-stages/min-cost-flow"
     st = plan.stats
     # the robot at 0 cannot enter cell 1 in the stage its occupant leaves it
-    assert st["stage_one"]["congestion_bound"] == 2 and st["stages"] == 2
-    assert st["stage_search"]["fewest_stages_proven"]
-    assert st["moves"] == 6 and st["synchronisations"] == 2
-    assert st["stage_ends"] == [3, 6] and st["makespan"] == 6
-    assert st["stage_two"]["optimality_certified"] and st["lp_integral"]
+    assert st.stage_one.congestion_bound == 2 and st.stages == 2
+    assert st.stage_search.fewest_stages_proven
+    assert st.metrics.moves == 6 and st.synchronisations == 2
+    assert st.stage_ends == (3, 6) and st.metrics.makespan == 6
+    assert st.stage_two.optimality_certified and st.lp_integral
     assert plan.runs.tolist() == [[0, 0, 0, 0, 1, 2, 3], [1, 2, 3, 4, 4, 4, 4]]
     verify(model, plan, goals)
+
+
+def test_stats_are_typed_and_written_as_plan_files_had_them():
+    model = CORRIDOR.team_model([0, 1])
+    plan = plan_tapf(model, np.array([3, 4]), options=TapfOptions(compress=False))
+    st = plan.stats
+    assert isinstance(st, TapfStats) and isinstance(st.stage_two, MinCostFlowStats)
+    assert st.net == NetSize(places=5, transitions=8, robots=2)
+    assert st.stage_search.steps == (StageStep(stages=2, robots_through=2),)
+    doc = stats_document(st)
+    assert set(doc) == {
+        "places", "transitions", "robots", "collisions", "goals", "stage_one", "stage_search",
+        "stages", "network", "stage_two", "cost", "lp_integral", "synchronisations",
+        "dropped_firings", "solve_seconds", "stage_ends", "moves", "makespan",
+        "makespan_before_retiming", "retimed", "following", "check_seconds", "seconds",
+        "peak_memory_mb", "verified",
+    }  # fmt: skip
+    assert doc["stage_search"]["steps"] == [{"stages": 2, "robots_through": 2}]
+    assert doc["network"] == {"nodes": 22, "arcs": 35} and doc["stage_ends"] == [3, 6]
+    two = doc["stage_two"]
+    assert set(two) == {"solver", "phases", "seconds", "complete", "optimality_certified"}
+    lp = plan_tapf(model, np.array([3, 4]), options=TapfOptions(solver="highs"))
+    assert isinstance(lp.stats.stage_two, StageLpStats)
+    two = stats_document(lp.stats)["stage_two"]  # the LP's size in its place
+    assert two["status"] == "optimal" and two["max_fractionality"] == 0.0
+    assert {"variables", "nonzeros"} <= set(two) and "size" not in two
+    # Stage I finds no capacity at all: the bound is left out (it was written as null)
+    cut = plan_tapf(grid(["..@.."]).team_model([0]), np.array([3]))
+    assert set(stats_document(cut.stats)["stage_one"]) == {"max_flows", "seconds"}
 
 
 def test_retiming_shortens_the_corridor_plan():
     model = CORRIDOR.team_model([0, 1])
     goals = np.array([3, 4])
     follow = plan_tapf(model, goals)
-    assert follow.stats["makespan"] == 3 and follow.stats["makespan_before_retiming"] == 6
+    assert follow.stats.metrics.makespan == 3 and follow.stats.makespan_before_retiming == 6
     assert follow.runs.tolist() == [[0, 1, 2, 3], [1, 2, 3, 4]]
     strict = plan_tapf(model, goals, options=TapfOptions(following=False))
-    assert strict.stats["makespan"] == 4 and not strict.stats["following"]
+    assert strict.stats.metrics.makespan == 4 and not strict.stats.following
     for p in (follow, strict):
-        assert p.stats["moves"] == 6
+        assert p.stats.metrics.moves == 6
         verify(model, p, goals)
 
 
@@ -83,8 +115,8 @@ def test_time_expanded_is_makespan_optimal_on_the_corridor():
     model = CORRIDOR.team_model([0, 1])
     plan = plan_tapf(model, np.array([3, 4]), options=TapfOptions(method="time-expanded"))
     assert plan.method == "tapf-time-expanded/min-cost-flow"
-    assert plan.stats["horizon"] == 3 and plan.stats["horizon_search"]["makespan_optimal"]
-    assert plan.stats["moves"] == 6 and plan.stats["flow"]["optimality_certified"]
+    assert plan.stats.horizon == 3 and plan.stats.horizon_search.makespan_optimal
+    assert plan.stats.metrics.moves == 6 and plan.stats.flow.optimality_certified
     verify(model, plan, np.array([3, 4]))
 
 
@@ -92,7 +124,7 @@ def test_robots_already_on_their_goals_need_no_move():
     model = CORRIDOR.team_model([0, 4])
     plan = plan_tapf(model, np.array([4, 0]))  # anonymous: any robot may take any goal
     assert plan.status == PlanStatus.OPTIMAL
-    assert plan.stats["moves"] == 0 and plan.stats["makespan"] == 0 and plan.k == 0
+    assert plan.stats.metrics.moves == 0 and plan.stats.metrics.makespan == 0 and plan.k == 0
     assert plan.runs.tolist() == [[0], [4]]
 
 
@@ -102,7 +134,7 @@ def test_a_one_cell_gap_takes_one_stage_per_robot():
     right = [g.cell_of[r, c] for r, c in ((0, 6), (1, 5), (0, 4))]
     model = g.team_model(left)
     plan = plan_tapf(model, np.array(right))
-    assert plan.stats["stages"] == 3  # the gap cell holds one robot a stage
+    assert plan.stats.stages == 3  # the gap cell holds one robot a stage
     verify(model, plan, np.array(right))
 
 
@@ -128,9 +160,9 @@ def test_network_flow_and_highs_lp_agree(seed):
     model = g.team_model(starts)
     net = plan_tapf(model, goals)
     lp = plan_tapf(model, goals, options=TapfOptions(solver="highs"))
-    assert lp.method == "tapf-stages/highs-lp" and lp.stats["lp_integral"]
-    assert net.stats["stages"] == lp.stats["stages"]
-    assert net.stats["cost"] == pytest.approx(lp.stats["cost"])
+    assert lp.method == "tapf-stages/highs-lp" and lp.stats.lp_integral
+    assert net.stats.stages == lp.stats.stages
+    assert net.stats.cost == pytest.approx(lp.stats.cost)
     for plan in (net, lp):
         verify(model, plan, goals)
 
@@ -143,10 +175,10 @@ def test_disjoint_goal_clauses_are_a_network():
     model = g.team_model(starts)
     plan = plan_tapf(model, clauses=clauses)
     assert plan.status == PlanStatus.OPTIMAL
-    assert plan.stats["clause_structure"].startswith("disjoint")
+    assert plan.stats.clause_structure.startswith("disjoint")
     verify(model, plan, clauses=clauses)
     lp = plan_tapf(model, clauses=clauses, options=TapfOptions(solver="highs"))
-    assert lp.stats["cost"] == pytest.approx(plan.stats["cost"]) and lp.stats["lp_integral"]
+    assert lp.stats.cost == pytest.approx(plan.stats.cost) and lp.stats.lp_integral
 
 
 def test_overlapping_clauses_go_through_the_stage_one_milp():
@@ -154,8 +186,8 @@ def test_overlapping_clauses_go_through_the_stage_one_milp():
     clauses = [np.array([2, 3]), np.array([3, 4])]  # one robot in cell 3 satisfies both
     plan = plan_tapf(model, clauses=clauses)
     assert plan.status == PlanStatus.OPTIMAL
-    assert plan.stats["clause_structure"].startswith("overlapping")
-    assert plan.runs[0, -1] == 3 and plan.stats["moves"] == 3
+    assert plan.stats.clause_structure.startswith("overlapping")
+    assert plan.runs[0, -1] == 3 and plan.stats.metrics.moves == 3
     verify(model, plan, clauses=clauses)
     none = plan_tapf(model, clauses=[np.array([1, 2]), np.array([2, 3]), np.array([4])])
     assert none.status == PlanStatus.INFEASIBLE and "final marking" in none.message
@@ -182,10 +214,11 @@ def test_an_expired_deadline_falls_back_to_the_maximum_flow():
     model = g.team_model(starts)
     plan = plan_tapf(model, goals, options=TapfOptions(time_limit_s=1e-6))
     assert plan.status == PlanStatus.FEASIBLE and plan.method == "tapf-stages/max-flow"
-    assert not plan.stats["stage_two"]["complete"]
+    assert not plan.stats.stage_two.complete
     verify(model, plan, goals)
     full = plan_tapf(model, goals)
-    assert full.status == PlanStatus.OPTIMAL and full.stats["moves"] <= plan.stats["moves"]
+    assert full.status == PlanStatus.OPTIMAL
+    assert full.stats.metrics.moves <= plan.stats.metrics.moves
 
 
 @pytest.mark.parametrize(
@@ -317,8 +350,8 @@ def test_congestion_bound_is_the_ceiling_of_the_stage_one_lp(seed):
     res = solve(prob)
     s_star = res.x[-1]
     plan = plan_tapf(model, goals)
-    assert plan.stats["stage_one"]["congestion_bound"] == int(np.ceil(s_star - 1e-9))
-    assert plan.stats["stages"] >= plan.stats["stage_one"]["congestion_bound"]
+    assert plan.stats.stage_one.congestion_bound == int(np.ceil(s_star - 1e-9))
+    assert plan.stats.stages >= plan.stats.stage_one.congestion_bound
 
 
 @pytest.mark.parametrize("grouped", [False, True])
@@ -376,10 +409,10 @@ def test_a_stage_one_budget_overrun_solves_the_disjoint_restriction():
     model = g.team_model([0, 6, 1])
     exact = plan_tapf(model, clauses=clauses)
     assert exact.status == PlanStatus.OPTIMAL
-    assert exact.stats["stage_one_milp"]["status"] == "optimal"
+    assert exact.stats.stage_one_milp.status is MilpStatus.OPTIMAL
     verify(model, exact, clauses=clauses)
     rushed = plan_tapf(model, clauses=clauses, options=TapfOptions(stage_one_budget_s=0))
     assert rushed.status == PlanStatus.FEASIBLE and "not proven" in rushed.message
-    assert "disjoint restriction" in rushed.stats["clause_structure"]
+    assert "disjoint restriction" in rushed.stats.clause_structure
     verify(model, rushed, clauses=clauses)
-    assert rushed.stats["moves"] >= exact.stats["moves"]
+    assert rushed.stats.metrics.moves >= exact.stats.metrics.moves

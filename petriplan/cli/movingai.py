@@ -185,10 +185,7 @@ def _plan(args: argparse.Namespace, inp: _Inputs) -> Plan:
     t0 = time.perf_counter()
     if args.collisions == "soft":
         plan = _soft_plan(inp.grid, inp.starts, inp.goals, args.time_limit)
-        plan.stats.setdefault("makespan", plan.k)
-        plan.stats.setdefault("seconds", time.perf_counter() - t0)
-        plan.stats.setdefault("peak_memory_mb", peak_memory_mb())
-        return plan
+        return _with_totals(plan, time.perf_counter() - t0, peak_memory_mb())
     options = TapfOptions(
         method=args.method,
         solver=args.solver,
@@ -199,6 +196,26 @@ def _plan(args: argparse.Namespace, inp: _Inputs) -> Plan:
     if inp.clauses is None:
         return plan_tapf(model, inp.goals, options=options)
     return plan_tapf(model, clauses=inp.clauses, options=options)
+
+
+def _with_totals(plan: Plan, seconds: float, peak_mb: float) -> Plan:
+    """The soft plan with the makespan (its horizon), the command's time and the peak memory
+    in its statistics, where the planner left them out."""
+    from dataclasses import replace
+
+    from petriplan.planners.result import PlanMetrics, PlanStats
+
+    st: PlanStats = plan.stats
+    metrics = st.metrics or PlanMetrics()
+    if metrics.makespan is None:
+        metrics = replace(metrics, makespan=plan.k)
+    st = replace(
+        st,
+        metrics=metrics,
+        seconds=seconds if st.seconds is None else st.seconds,
+        peak_memory_mb=peak_mb if st.peak_memory_mb is None else st.peak_memory_mb,
+    )
+    return replace(plan, stats=st)
 
 
 def _check(inp: _Inputs, plan: Plan) -> _Checked:
@@ -295,20 +312,28 @@ def _summary(
         f"status    {plan.status.value} ({plan.method}): {plan.message}",
     )
     if checked.verdict is not None:
+        from petriplan.planners.teams.stats import TapfStats
+
         st = plan.stats
-        if "stages" in st:
-            say(
-                f"stages    {st['stages']} ({st.get('synchronisations', st['stages'])} "
-                "synchronisations when executed stage by stage)"
-            )
-        say(
-            f"plan      {int(st.get('makespan', plan.k or 0))} steps, "
-            f"{int(st.get('moves', 0))} moves; {st.get('seconds', 0.0):.2f} s, peak memory "
-            f"{st.get('peak_memory_mb', 0.0):.0f} MiB",
-            f"check     {checked.verdict.summary()}",
-        )
+        if isinstance(st, TapfStats) and st.stages is not None:
+            syncs = st.stages if st.synchronisations is None else st.synchronisations
+            say(f"stages    {st.stages} ({syncs} synchronisations when executed stage by stage)")
+        say(_plan_line(plan), f"check     {checked.verdict.summary()}")
     if args.out and args.out != "-":
         say(f"wrote     {args.out}")
+
+
+def _plan_line(plan: Plan) -> str:
+    """The summary's line of the plan's makespan, moves, time and peak memory."""
+    from petriplan.planners.result import PlanMetrics, PlanStats
+
+    st: PlanStats = plan.stats
+    m = st.metrics or PlanMetrics()
+    steps = m.makespan if m.makespan is not None else plan.k or 0
+    return (
+        f"plan      {int(steps)} steps, {int(m.moves or 0)} moves; {st.seconds or 0.0:.2f} s, "
+        f"peak memory {st.peak_memory_mb or 0.0:.0f} MiB"
+    )
 
 
 def _exit_code(say: Printer, args: argparse.Namespace, plan: Plan, checked: _Checked) -> int:

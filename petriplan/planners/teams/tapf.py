@@ -60,7 +60,7 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any, Literal, NamedTuple, get_args
+from typing import Literal, NamedTuple, get_args
 
 import numpy as np
 import scipy.sparse as sp
@@ -69,7 +69,7 @@ from petriplan.errors import InputError, InternalError
 from petriplan.petri.conflicts import check_runs
 from petriplan.petri.team import TeamModel
 from petriplan.planners.boolean.hard import expand_stages, peak_memory_mb, retime
-from petriplan.planners.result import Plan, PlanStatus
+from petriplan.planners.result import NetSize, Plan, PlanMetrics, PlanStatus
 from petriplan.planners.teams.network import (
     Goals,
     anonymous_goals,
@@ -84,8 +84,21 @@ from petriplan.planners.teams.network import (
     time_runs,
 )
 from petriplan.planners.teams.network import StageLayout as StageLayout  # re-exported
+from petriplan.planners.teams.stats import (
+    FinalCellsStats,
+    FlowNetworkSize,
+    HorizonSearchStats,
+    HorizonStep,
+    MinCostFlowStats,
+    StageLpStats,
+    StageOneStats,
+    StageSearchStats,
+    StageStep,
+    TapfStats,
+)
 from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
 from petriplan.solve.mincost import (
+    FlowResult,
     Network,
     check_optimality,
     max_flow,
@@ -347,12 +360,14 @@ def _finish(
     runs: np.ndarray,
     goals: Goals,
     options: TapfOptions,
-    stats: dict[str, Any],
+    stats: TapfStats,
     method: str,
     status: PlanStatus,
     message: str,
     t_start: float,
 ) -> Plan:
+    """The plan of ``runs``: retimed (unless asked not to), checked, and its statistics
+    completed with the moves, the makespan, the check and the planner's time and memory."""
     staged_makespan = int(runs.shape[1] - 1)
     if options.compress:
         runs = retime(runs, following=options.following)
@@ -371,26 +386,25 @@ def _finish(
     if not verdict.ok:
         raise InternalError(f"the plan has conflicts: {verdict.summary()}")
     moves = int((runs[:, 1:] != runs[:, :-1]).sum())
-    stats.update(
-        {
-            "moves": moves,
-            "makespan": int(runs.shape[1] - 1),
-            "makespan_before_retiming": staged_makespan,
-            "retimed": options.compress,
-            "following": bool(options.compress and options.following),
-            "check_seconds": time.perf_counter() - t0,
-            "seconds": time.perf_counter() - t_start,
-            "peak_memory_mb": peak_memory_mb(),
-            "verified": True,
-        }
+    makespan = int(runs.shape[1] - 1)
+    stats = replace(
+        stats,
+        metrics=PlanMetrics(moves=moves, makespan=makespan),
+        makespan_before_retiming=staged_makespan,
+        retimed=options.compress,
+        following=bool(options.compress and options.following),
+        check_seconds=time.perf_counter() - t0,
+        seconds=time.perf_counter() - t_start,
+        peak_memory_mb=peak_memory_mb(),
+        verified=True,
     )
     return Plan(
         status,
         message,
         method,
-        k=int(runs.shape[1] - 1),
+        k=makespan,
         runs=runs,
-        objective=float(stats.get("cost", moves)),
+        objective=float(stats.cost if stats.cost is not None else moves),
         stats=stats,
     )
 
@@ -434,27 +448,21 @@ def plan_tapf(
     t_start = time.perf_counter()
     deadline = None if options.time_limit_s is None else t_start + options.time_limit_s
     _validate(model, goals, clauses)
-    stats: dict[str, Any] = {
-        "places": model.n_places,
-        "transitions": model.n_transitions,
-        "robots": model.n_robots,
-        "collisions": "hard",
-    }
+    net = NetSize(places=model.n_places, transitions=model.n_transitions, robots=model.n_robots)
     if goals is not None:
-        side: _GoalSide | Plan = _GoalSide(anonymous_goals(goals), True)
-        stats["goals"] = "anonymous"
+        stats = TapfStats(net=net, collisions="hard", goals="anonymous")
+        side: _GoalSide | Plan = _GoalSide(anonymous_goals(goals), True, stats)
     elif clauses is not None:
-        stats["goals"] = "clauses"
-        stats["clauses"] = len(clauses)
+        stats = TapfStats(net=net, collisions="hard", goals="clauses", clauses=len(clauses))
         side = _clause_goals(model, clauses, options, deadline, stats)
     else:  # pragma: no cover - refused by _validate
         raise InternalError("neither goals nor goal clauses passed the input checks")
     if isinstance(side, Plan):
         return side
     if options.method == "time-expanded":
-        plan = _plan_time_expanded(model, side.goals, options, stats, t_start, deadline)
+        plan = _plan_time_expanded(model, side.goals, options, side.stats, t_start, deadline)
     else:
-        plan = _plan_stages(model, side.goals, options, stats, t_start, deadline)
+        plan = _plan_stages(model, side.goals, options, side.stats, t_start, deadline)
     if not side.exact and plan.status == PlanStatus.OPTIMAL:
         plan = replace(
             plan,
@@ -471,11 +479,13 @@ def plan_tapf(
 
 
 class _GoalSide(NamedTuple):
-    """The goal side of the flows, and whether it is the best one for the goal clauses (False
-    when the final cells were not proven optimal or a restriction of the clauses is used)."""
+    """The goal side of the flows, whether it is the best one for the goal clauses (False
+    when the final cells were not proven optimal or a restriction of the clauses is used), and
+    the plan's statistics so far (with how the clauses were planned)."""
 
     goals: Goals
     exact: bool
+    stats: TapfStats
 
 
 def _clause_goals(
@@ -483,7 +493,7 @@ def _clause_goals(
     clauses: Sequence[np.ndarray],
     options: TapfOptions,
     deadline: float | None,
-    stats: dict[str, Any],
+    stats: TapfStats,
 ) -> _GoalSide | Plan:
     """The goal side for goal clauses: a network of disjoint clauses as they are; for
     overlapping ones, the final cells chosen first (or a disjoint restriction); a
@@ -498,14 +508,21 @@ def _clause_goals(
                 "tapf",
                 stats=stats,
             )
-        stats["clause_structure"] = "disjoint (network, totally unimodular)"
-        return _GoalSide(grouped_goals(clauses, P, N), True)
-    stats["clause_structure"] = "overlapping (final cells chosen first)"
-    final = _final_marking(model, clauses, options, deadline, stats)
-    if isinstance(final, Plan):
-        return final
+        stats = replace(stats, clause_structure="disjoint (network, totally unimodular)")
+        return _GoalSide(grouped_goals(clauses, P, N), True, stats)
+    final = _final_marking(model, clauses, options, deadline)
+    structure = "overlapping (final cells chosen first)"
+    stats = replace(stats, clause_structure=structure, stage_one_milp=final.milp)
+    if final.infeasible:
+        return Plan(
+            PlanStatus.INFEASIBLE,
+            "no final marking with one robot a cell satisfies every goal clause",
+            "tapf",
+            stats=stats,
+        )
     if final.marking is not None:
-        return _GoalSide(anonymous_goals(np.flatnonzero(final.marking > 0)), final.optimal)
+        marked = anonymous_goals(np.flatnonzero(final.marking > 0))
+        return _GoalSide(marked, final.optimal, stats)
     # the MILP ran out of its budget: solve a disjoint restriction instead
     parts = _disjoint_restriction(clauses, P)
     if parts is None or len(parts) > N:
@@ -517,17 +534,21 @@ def _clause_goals(
             "tapf",
             stats=stats,
         )
-    stats["clause_structure"] += f"; MILP stopped ({final.why}): disjoint restriction"
-    return _GoalSide(grouped_goals(parts, P, N), False)
+    structure += f"; MILP stopped ({final.why}): disjoint restriction"
+    stats = replace(stats, clause_structure=structure)
+    return _GoalSide(grouped_goals(parts, P, N), False, stats)
 
 
 class _FinalMarking(NamedTuple):
     """Stage I of overlapping clauses: the final marking (None when it was not found), whether
-    it is proven optimal, and why it was not found."""
+    it is proven optimal, why it was not found, the MILP's statistics (None when it was not
+    solved) and whether it proved that no final marking exists."""
 
     marking: np.ndarray | None
     optimal: bool
     why: str
+    milp: FinalCellsStats | None = None
+    infeasible: bool = False
 
 
 def _final_marking(
@@ -535,32 +556,26 @@ def _final_marking(
     clauses: Sequence[np.ndarray],
     options: TapfOptions,
     deadline: float | None,
-    stats: dict[str, Any],
-) -> _FinalMarking | Plan:
+) -> _FinalMarking:
     if not options.stage_one_budget_s > 0:
         return _FinalMarking(None, False, "no time was given to it")
     res, prob = _final_cells_milp(model, clauses, options, deadline)
-    stats["stage_one_milp"] = {
-        "status": res.status.value,
-        "seconds": res.solve_seconds,
-        "settled_by": "LP relaxation (integral final marking)"
+    milp = FinalCellsStats(
+        status=res.status,
+        seconds=res.solve_seconds,
+        settled_by="LP relaxation (integral final marking)"
         if res.method == "lp"
         else "MILP (integer final marking)",
-        **prob.statistics(),
-    }
+        size=prob.size(),
+    )
     if res.status == MilpStatus.INFEASIBLE:
-        return Plan(
-            PlanStatus.INFEASIBLE,
-            "no final marking with one robot a cell satisfies every goal clause",
-            "tapf",
-            stats=stats,
-        )
+        return _FinalMarking(None, False, res.message, milp, infeasible=True)
     if res.status.has_solution and res.x is not None:
         x = res.x[model.n_transitions :]
         if np.abs(x - np.rint(x)).max(initial=0.0) <= 1e-6:
             marking = np.rint(x).astype(np.int64)
-            return _FinalMarking(marking, res.status == MilpStatus.OPTIMAL, res.message)
-    return _FinalMarking(None, False, res.message)
+            return _FinalMarking(marking, res.status == MilpStatus.OPTIMAL, res.message, milp)
+    return _FinalMarking(None, False, res.message, milp)
 
 
 # --------------------------------------------------------------------------------------------
@@ -579,7 +594,7 @@ class _StageSearch(NamedTuple):
     """The search over the number of stages: its steps, the cap, the largest number proven
     infeasible (``lo``), the fewest found feasible (``hi``, None if none) and its flow."""
 
-    steps: list[dict[str, int]]
+    steps: list[StageStep]
     cap: int
     lo: int
     hi: int | None
@@ -587,29 +602,34 @@ class _StageSearch(NamedTuple):
 
 
 class _StageTwo(NamedTuple):
-    """Stage II's firings per stage, the plan's status and the method that produced them."""
+    """Stage II's firings per stage, the plan's status, the method that produced them, the
+    network's size, the solve's statistics and, when the solver gave the cheapest flow, its
+    cost and the LP's integrality."""
 
     fired: list[np.ndarray]
     status: PlanStatus
     method: str
+    network: FlowNetworkSize
+    solve: MinCostFlowStats | StageLpStats
+    cost: float | None = None
+    lp_integral: bool | None = None
 
 
 def _plan_stages(
     model: TeamModel,
     g: Goals,
     options: TapfOptions,
-    stats: dict[str, Any],
+    stats: TapfStats,
     t_start: float,
     deadline: float | None,
 ) -> Plan:
     P, N = model.n_places, model.n_robots
     t0 = time.perf_counter()
     bound, calls = _congestion_bound(model, g)
-    stats["stage_one"] = {
-        "congestion_bound": bound,
-        "max_flows": calls,
-        "seconds": time.perf_counter() - t0,
-    }
+    stage_one = StageOneStats(
+        congestion_bound=bound, max_flows=calls, seconds=time.perf_counter() - t0
+    )
+    stats = replace(stats, stage_one=stage_one)
     if bound is None:
         return Plan(
             PlanStatus.INFEASIBLE,
@@ -622,12 +642,13 @@ def _plan_stages(
     t0 = time.perf_counter()
     search = _search_stages(model, g, bound, options, deadline)
     proven = search.hi is not None and search.hi - search.lo == 1
-    stats["stage_search"] = {
-        "steps": search.steps,
-        "seconds": time.perf_counter() - t0,
-        "cap": search.cap,
-        "fewest_stages_proven": proven,
-    }
+    stage_search = StageSearchStats(
+        steps=tuple(search.steps),
+        seconds=time.perf_counter() - t0,
+        cap=search.cap,
+        fewest_stages_proven=proven,
+    )
+    stats = replace(stats, stage_search=stage_search)
     if search.found is None or search.hi is None:
         why = (
             "the time limit"
@@ -638,20 +659,26 @@ def _plan_stages(
         return Plan(
             PlanStatus.LIMIT,
             f"no plan found before {why} "
-            f"({last['robots_through']} of {N} robots through at {last['stages']} stages)",
+            f"({last.robots_through} of {N} robots through at {last.stages} stages)",
             "tapf-stages",
             stats=stats,
         )
     s = search.hi
-    stats["stages"] = s
-    two = _stage_two(model, s, g, search.found, options, stats, deadline)
+    two = _stage_two(model, s, g, search.found, options, deadline)
     check_stage_rows(model, two.fired, g)
     staged = expand_stages(model.src, model.dst, P, model.robot_places, two.fired)
-    stats["synchronisations"] = int(sum(1 for m in staged.stage_moves if m))
-    stats["dropped_firings"] = staged.dropped_firings
-    stats["solve_seconds"] = time.perf_counter() - t_start
-    if not options.compress:
-        stats["stage_ends"] = list(staged.stage_ends)
+    stats = replace(
+        stats,
+        stages=s,
+        network=two.network,
+        stage_two=two.solve,
+        cost=two.cost,
+        lp_integral=two.lp_integral,
+        synchronisations=int(sum(1 for m in staged.stage_moves if m)),
+        dropped_firings=int(staged.dropped_firings),
+        solve_seconds=time.perf_counter() - t_start,
+        stage_ends=None if options.compress else tuple(int(e) for e in staged.stage_ends),
+    )
     how = "cheapest" if two.status == PlanStatus.OPTIMAL else "feasible (not proven cheapest)"
     msg = (
         f"{how} collision-free plan for {N} robots in {s} stage(s)"
@@ -669,14 +696,14 @@ def _search_stages(
     per_stage = 2 * model.n_places + model.n_transitions
     cap = options.max_stages or N + 1
     cap = max(1, min(cap, options.max_arcs // per_stage))
-    search: list[dict[str, int]] = []
+    search: list[StageStep] = []
     lo, hi = bound - 1, None  # lo: proven infeasible
     found = None
     s = min(bound, cap)
     warm = None  # the flow at lo, carried into larger networks
     while hi is None:  # grow: secant on the robots carried, at most doubling the distance
         value, flow, net, lay = _max_flow_value(model, s, g, warm=warm)
-        search.append({"stages": s, "robots_through": value})
+        search.append(StageStep(stages=s, robots_through=value))
         if value == N:
             hi, found = s, _Found(flow, net, lay)
             break
@@ -686,7 +713,7 @@ def _search_stages(
         step = 1
         if len(search) >= 2:
             before = search[-2]
-            gain = (value - before["robots_through"]) / (s - before["stages"])
+            gain = (value - before.robots_through) / (s - before.stages)
             if gain > 0:
                 step = int(np.ceil((N - value) / gain))
         step = max(1, min(step, 2 * (s - bound + 1)))
@@ -696,12 +723,22 @@ def _search_stages(
             break
         mid = (lo + hi) // 2
         value, flow, net, lay = _max_flow_value(model, mid, g, warm=warm)
-        search.append({"stages": mid, "robots_through": value})
+        search.append(StageStep(stages=mid, robots_through=value))
         if value == N:
             hi, found = mid, _Found(flow, net, lay)
         else:
             lo, warm = mid, (flow, mid)
     return _StageSearch(search, cap, lo, hi, found)
+
+
+def _flow_stats(net: Network, res: FlowResult) -> MinCostFlowStats:
+    """The statistics of a min-cost flow solve on ``net``."""
+    return MinCostFlowStats(
+        phases=int(res.phases),
+        seconds=float(res.seconds),
+        complete=bool(res.finished),
+        optimality_certified=bool(res.finished and check_optimality(net, res)),
+    )
 
 
 def _stage_two(
@@ -710,36 +747,39 @@ def _stage_two(
     g: Goals,
     found: _Found,
     options: TapfOptions,
-    stats: dict[str, Any],
     deadline: float | None,
 ) -> _StageTwo:
     """The cheapest flow through ``s`` stages (or, when the solver stops, the maximum flow
     ``found``), as firings per stage."""
     t0 = time.perf_counter()
     net, lay = stage_network(model, s, g)
-    stats["network"] = {"nodes": net.n_nodes, "arcs": net.n_arcs}
+    size = FlowNetworkSize(nodes=net.n_nodes, arcs=net.n_arcs)
+    solve_stats: MinCostFlowStats | StageLpStats
     if options.solver == "highs":
-        fired = _stage_two_highs(model, s, g, options, stats, deadline, t0)
-        if fired is not None:
-            return _StageTwo(fired, PlanStatus.OPTIMAL, "tapf-stages/highs-lp")
+        solve_stats, solved = _stage_two_highs(model, s, g, options, deadline, t0)
+        if solved is not None:  # an integral optimum (else _stage_two_highs raises)
+            fired, cost = solved
+            method = "tapf-stages/highs-lp"
+            return _StageTwo(fired, PlanStatus.OPTIMAL, method, size, solve_stats, cost, True)
     else:
         res = min_cost_flow(net, lay.source, lay.sink, model.n_robots, deadline=deadline)
-        certified = res.finished and check_optimality(net, res)
-        stats["stage_two"] = {
-            "solver": "min-cost flow (primal-dual, network)",
-            "phases": res.phases,
-            "seconds": res.seconds,
-            "complete": res.finished,
-            "optimality_certified": certified,
-        }
+        solve_stats = _flow_stats(net, res)
         if res.finished and res.value == model.n_robots:
-            stats["cost"] = float(res.cost)
-            stats["lp_integral"] = True  # an integral flow meeting the LP's certificate
+            # an integral flow meeting the LP's certificate: lp_integral
             fired = stage_fired(model, res.flow, lay)
-            return _StageTwo(fired, PlanStatus.OPTIMAL, "tapf-stages/min-cost-flow")
+            method = "tapf-stages/min-cost-flow"
+            cost = float(res.cost)
+            return _StageTwo(fired, PlanStatus.OPTIMAL, method, size, solve_stats, cost, True)
     # the solver stopped: the maximum flow is a plan, not a cheapest one
     fired = stage_fired(model, found.flow, lay)
-    return _StageTwo(fired, PlanStatus.FEASIBLE, "tapf-stages/max-flow")
+    return _StageTwo(fired, PlanStatus.FEASIBLE, "tapf-stages/max-flow", size, solve_stats)
+
+
+class _LpFirings(NamedTuple):
+    """The firings per stage of the Stage II LP's (integral) optimum, and its cost."""
+
+    fired: list[np.ndarray]
+    cost: float
 
 
 def _stage_two_highs(
@@ -747,61 +787,59 @@ def _stage_two_highs(
     s: int,
     g: Goals,
     options: TapfOptions,
-    stats: dict[str, Any],
     deadline: float | None,
     t0: float,
-) -> list[np.ndarray] | None:
-    """Stage II as the Petri-net LP on HiGHS: the firings per stage of its (integral) optimum,
-    None when HiGHS stopped before it."""
+) -> tuple[StageLpStats, _LpFirings | None]:
+    """Stage II as the Petri-net LP on HiGHS: its statistics, and the firings per stage of its
+    (integral) optimum, None when HiGHS stopped before it."""
     prob, off = stage_lp(model, s, g)
     opts = options.highs
     if deadline is not None:
         opts = replace(opts, time_limit_s=max(deadline - time.perf_counter(), 1e-3))
     res = solve(prob, opts)
-    stage_two: dict[str, Any] = {
-        "solver": "HiGHS LP (Petri-net form)",
-        "status": res.status.value,
-        "seconds": time.perf_counter() - t0,
-        **prob.statistics(),
-    }
-    stats["stage_two"] = stage_two
+    lp = StageLpStats(status=res.status, seconds=time.perf_counter() - t0, size=prob.size())
     if res.status != MilpStatus.OPTIMAL or res.x is None:
-        return None
+        return lp, None
     sig = res.x[off:].reshape(s, model.n_transitions)
     frac = float(np.abs(sig - np.rint(sig)).max(initial=0.0))
-    stage_two["max_fractionality"] = frac
-    stats["lp_integral"] = frac <= 1e-7
     if frac > 1e-7:  # pragma: no cover - excluded by total unimodularity
         raise InternalError(f"the Stage II LP optimum is fractional ({frac:.3g})")
-    stats["cost"] = float(res.objective if res.objective is not None else 0.0)
-    return [np.flatnonzero(np.rint(sig[i]) > 0) for i in range(s)]
+    fired = [np.flatnonzero(np.rint(sig[i]) > 0) for i in range(s)]
+    cost = float(res.objective if res.objective is not None else 0.0)
+    return replace(lp, max_fractionality=frac), _LpFirings(fired, cost)
 
 
 # --------------------------------------------------------------------------------------------
 # Time-expanded flows
 
 
-def _plan_time_expanded(
-    model: TeamModel,
-    g: Goals,
-    options: TapfOptions,
-    stats: dict[str, Any],
-    t_start: float,
-    deadline: float | None,
-) -> Plan:
+class _HorizonSearch(NamedTuple):
+    """The search over the horizon: its statistics, the shortest horizon found feasible (None
+    if none) and its maximum flow."""
+
+    stats: HorizonSearchStats
+    hi: int | None
+    found: np.ndarray | None
+
+
+def _search_horizon(
+    model: TeamModel, g: Goals, options: TapfOptions, deadline: float | None
+) -> _HorizonSearch:
+    """The shortest horizon at which a maximum flow on the time-expanded network carries every
+    robot: grow from the distance bound by a quarter, then bisect."""
     P, T, N = model.n_places, model.n_transitions, model.n_robots
     t0 = time.perf_counter()
     low = distance_bound(model, g)
     per_step = 2 * P + T
     cap = options.max_stages or 4 * P
     cap = max(low, min(cap, options.max_arcs // per_step - 1))
-    search: list[dict[str, int]] = []
+    search: list[HorizonStep] = []
     lo, hi, found = low - 1, None, None
     h = low
     while hi is None:
         net, src, snk = time_network(model, h, g)
         value, flow = max_flow(net, src, snk)
-        search.append({"horizon": h, "robots_through": value})
+        search.append(HorizonStep(horizon=h, robots_through=value))
         if value == N:
             hi, found = h, flow
             break
@@ -815,45 +853,58 @@ def _plan_time_expanded(
         mid = (lo + hi) // 2
         net, src, snk = time_network(model, mid, g)
         value, flow = max_flow(net, src, snk)
-        search.append({"horizon": mid, "robots_through": value})
+        search.append(HorizonStep(horizon=mid, robots_through=value))
         if value == N:
             hi, found = mid, flow
         else:
             lo = mid
-    stats["horizon_search"] = {
-        "distance_bound": low,
-        "steps": search,
-        "cap": cap,
-        "seconds": time.perf_counter() - t0,
-        "makespan_optimal": hi is not None and hi - lo == 1,
-    }
+    stats = HorizonSearchStats(
+        distance_bound=low,
+        steps=tuple(search),
+        cap=cap,
+        seconds=time.perf_counter() - t0,
+        makespan_optimal=hi is not None and hi - lo == 1,
+    )
+    return _HorizonSearch(stats, hi, found)
+
+
+def _plan_time_expanded(
+    model: TeamModel,
+    g: Goals,
+    options: TapfOptions,
+    stats: TapfStats,
+    t_start: float,
+    deadline: float | None,
+) -> Plan:
+    N = model.n_robots
+    search = _search_horizon(model, g, options, deadline)
+    stats = replace(stats, horizon_search=search.stats)
+    hi, found = search.hi, search.found
     if found is None or hi is None:
         return Plan(
             PlanStatus.LIMIT,
-            f"no plan within a horizon of {search[-1]['horizon']} steps before the limit",
+            f"no plan within a horizon of {search.stats.steps[-1].horizon} steps before the limit",
             "tapf-time-expanded",
             stats=stats,
         )
     net, src, snk = time_network(model, hi, g)
-    stats["network"] = {"nodes": net.n_nodes, "arcs": net.n_arcs}
     res = min_cost_flow(net, src, snk, N, deadline=deadline)
-    certified = res.finished and check_optimality(net, res)
-    stats["flow"] = {
-        "solver": "min-cost flow (primal-dual, network)",
-        "phases": res.phases,
-        "seconds": res.seconds,
-        "complete": res.finished,
-        "optimality_certified": certified,
-    }
-    stats["horizon"] = hi
+    cost = None
     if res.finished and res.value == N:
         flow, status, method = res.flow, PlanStatus.OPTIMAL, "tapf-time-expanded/min-cost-flow"
-        stats["cost"] = float(res.cost)
+        cost = float(res.cost)
     else:
         flow, status, method = found, PlanStatus.FEASIBLE, "tapf-time-expanded/max-flow"
     runs = time_runs(model, flow, hi)
-    stats["solve_seconds"] = time.perf_counter() - t_start
-    opt = stats["horizon_search"]["makespan_optimal"]
+    stats = replace(
+        stats,
+        network=FlowNetworkSize(nodes=net.n_nodes, arcs=net.n_arcs),
+        flow=_flow_stats(net, res),
+        horizon=hi,
+        cost=cost,
+        solve_seconds=time.perf_counter() - t_start,
+    )
+    opt = search.stats.makespan_optimal
     msg = (
         f"{'cheapest ' if status == PlanStatus.OPTIMAL else ''}collision-free plan for {N} "
         f"robots in {hi} steps{' (the shortest possible)' if opt else ''}"
