@@ -435,8 +435,9 @@ def plan_tapf(
     Plan
         ``runs`` (N, k+1) are synchronised unit steps (``markings`` and ``firings`` are left
         out: at thousands of robots they would be large and dense); ``method`` says what
-        produced it and ``stats`` give the stages, the stage search, the solver, the moves, the
-        makespan, the timings and the peak memory.
+        produced it and ``stats`` (a :class:`~petriplan.planners.teams.stats.TapfStats`) give
+        the stages, the stage search, the solver, the moves, the makespan, the timings and the
+        peak memory.
 
     Raises
     ------
