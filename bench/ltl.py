@@ -109,6 +109,7 @@ def worker(spec: dict) -> dict:
     from petriplan.petri import team_model
     from petriplan.planners.temporal.petri import LtlPetriOptions, plan_ltl_petri
     from petriplan.planners.temporal.product import ProductOptions, plan_product
+    from petriplan.planners.temporal.stats import ProductStats
     from petriplan.solve import MilpProblem, solve
     from petriplan.spec.ltl import ltl_automaton, parse_ltl
 
@@ -161,6 +162,7 @@ def worker(spec: dict) -> dict:
             times.append(time.perf_counter() - t1)
         seconds = float(np.median(times))
     st = plan.stats
+    size = st.size if isinstance(st, ProductStats) else None
     return {
         "cells": model.n_places,
         "transitions": model.n_transitions,
@@ -172,15 +174,15 @@ def worker(spec: dict) -> dict:
         "seconds": seconds,
         "memory_mb": max(0.0, peak - before),
         "peak_rss_mb": peak,
-        "product_states": st.get("product_states"),
-        "product_edges": st.get("product_edges"),
-        "team_states": st.get("team_states"),
-        "memory_mb_estimated": st.get("memory_mb_estimated"),
-        "distance": st.get("distance"),
-        "cycle_distance": st.get("cycle_distance"),
+        "product_states": size.product_states if size is not None else None,
+        "product_edges": size.product_edges if size is not None else None,
+        "team_states": size.team_states if size is not None else None,
+        "memory_mb_estimated": st.memory_mb_estimated if isinstance(st, ProductStats) else None,
+        "distance": st.metrics.distance if st.metrics is not None else None,
+        "cycle_distance": st.cycle.distance if st.cycle is not None else None,
         "lasso": bool(plan.has_plan and plan.is_lasso),
         "k": plan.k,
-        "variables": st.get("variables"),
+        "variables": st.milp.variables if st.milp is not None else None,
         "message": plan.message,
     }
 
@@ -372,20 +374,24 @@ def main() -> None:
         "baseline's distance.  "
         "*agree*: both say feasible, or both infeasible.\n\n" + table(HEADERS, rows)
     )
-    lines = []
-    for label, base, lab, mine in seed3:
-        lines.append(
-            f"* {label.split(': ', 1)[-1]}: Petri net {mine['seconds'] * 1000:.1f} ms; "
-            f"symmetric product {_ratio(base, mine)}; labelled product {_ratio(lab, mine)}"
-        )
-    if lines:
-        body += (
-            "\n\nAt 3 robots on the seed-like example (the target is >= 1000x):\n\n"
-            + "\n".join(lines)
-        )
+    body += _seed3_section(seed3)
     print(body)
     if not args.no_write:
         update_section("ltl", body)
+
+
+def _seed3_section(seed3: list) -> str:
+    """The speed-ups at 3 robots on the seed-like example ("" when it was not run)."""
+    lines = [
+        f"* {label.split(': ', 1)[-1]}: Petri net {mine['seconds'] * 1000:.1f} ms; "
+        f"symmetric product {_ratio(base, mine)}; labelled product {_ratio(lab, mine)}"
+        for label, base, lab, mine in seed3
+    ]
+    if not lines:
+        return ""
+    return "\n\nAt 3 robots on the seed-like example (the target is >= 1000x):\n\n" + "\n".join(
+        lines
+    )
 
 
 def _ratio(b: dict, mine: dict) -> str:

@@ -81,10 +81,10 @@ def test_petri_and_product_agree_on_satisfiability(grid, text, n):
         check_plan(aut, team_letters(m, aut), mine.runs, mine.cycle_runs)
         if not base.is_lasso and not mine.is_lasso:
             # the baseline is optimal over all plans that stop
-            assert mine.stats["distance"] >= base.objective - 1e-9
+            assert mine.stats.metrics.distance >= base.objective - 1e-9
     else:
         assert mine.status == PlanStatus.INFEASIBLE
-        assert mine.stats["proof"] in ("structural", "quotient")
+        assert mine.stats.proof in ("structural", "quotient")
 
 
 @pytest.mark.parametrize(
@@ -140,7 +140,7 @@ def test_suffix_cycle_with_the_composed_milp(grid):
     mine = plan_ltl_petri(m, aut, LtlPetriOptions(mu=0, method="composed", k=k, suffix="always"))
     assert mine.status == PlanStatus.OPTIMAL and mine.is_lasso
     assert mine.cycle_runs[0, 0] == mine.cycle_runs[0, -1] == mine.runs[0, -1]
-    total = mine.stats["distance"] + mine.stats["cycle_distance"]
+    total = mine.stats.metrics.distance + mine.stats.cycle.distance
     assert total <= base.objective + 1e-6
     assert {"A", "B"} <= {g for w in mine.cycle_word for g in _names(w, mine.propositions)}
 
@@ -154,7 +154,7 @@ def test_stage_method_plans_the_seed_like_mission(seed_model):
     aut = ltl_automaton(parse_ltl("F (Y1 & F Y3) & G !Y2", model.region_names))
     plan = plan_ltl_petri(model, aut)
     assert plan.status == PlanStatus.FEASIBLE and plan.method == "ltl-petri-stages"
-    assert plan.stats["stages"] == 2
+    assert plan.stats.stage_search.stages == 2
 
 
 def test_structural_proofs():
@@ -165,12 +165,12 @@ def test_structural_proofs():
     m = team_model(decompose(sc), sc.robots)
     aut = ltl_automaton(parse_ltl("F y3 & F y4 & G !(y1 | y2 | y5 | y6)", sc.region_names))
     plan = plan_ltl_petri(m, aut)
-    assert plan.status == PlanStatus.INFEASIBLE and plan.stats["proof"] == "structural"
+    assert plan.status == PlanStatus.INFEASIBLE and plan.stats.proof == "structural"
     assert plan_product(m, aut).status == PlanStatus.INFEASIBLE
     ok = ltl_automaton(parse_ltl("F y3 & F y4 & G !(y1 | y5)", sc.region_names))
     p, q = plan_ltl_petri(m, ok), plan_product(m, ok)
     assert p.status.has_plan and q.objective == pytest.approx(20.0)
-    assert p.stats["distance"] == pytest.approx(20.0)
+    assert p.stats.metrics.distance == pytest.approx(20.0)
 
 
 def test_quotient_decides_orderings(grid):
@@ -185,7 +185,7 @@ def test_quotient_decides_orderings(grid):
     m = team_model(decompose(sc), sc.robots)
     aut = ltl_automaton(parse_ltl("!(A | B) U (A & B)", sc.region_names))
     plan = plan_ltl_petri(m, aut)
-    assert plan.status == PlanStatus.INFEASIBLE and plan.stats["proof"] == "quotient"
+    assert plan.status == PlanStatus.INFEASIBLE and plan.stats.proof == "quotient"
     assert plan_product(m, aut).status == PlanStatus.INFEASIBLE
     q = quotient(m, team_letters(m, aut))
     assert q.model.n_places < m.n_places
@@ -226,7 +226,7 @@ def test_agreement_on_regular_missions_without_spot(grid, text, n):
     assert mine.status.has_plan == base.status.has_plan, (mine.message, base.message)
     if base.status.has_plan:
         check_plan(aut, team_letters(m, aut), mine.runs, mine.cycle_runs)
-        assert mine.stats["distance"] >= base.objective - 1e-9
+        assert mine.stats.metrics.distance >= base.objective - 1e-9
         if base.k > 0:
             comp = plan_ltl_petri(
                 m, aut, LtlPetriOptions(mu=0, method="composed", k=base.k, suffix="never")
@@ -240,7 +240,7 @@ def test_regular_mission_on_the_net(grid):
     base = plan_product(model, aut)
     mine = plan_ltl_petri(model, aut, LtlPetriOptions(mu=0))
     assert mine.status.has_plan and base.status == PlanStatus.OPTIMAL
-    assert mine.stats["distance"] >= base.objective - 1e-9
+    assert mine.stats.metrics.distance >= base.objective - 1e-9
     comp = plan_ltl_petri(
         model, aut, LtlPetriOptions(mu=0, method="composed", k=base.k, suffix="never")
     )
@@ -256,3 +256,56 @@ def test_options_are_checked():
         LtlPetriOptions(method="magic")
     with pytest.raises(InputError):
         LtlPetriOptions(suffix="sometimes")
+
+
+def test_stats_are_typed_and_written_flat(grid):
+    """A stage plan's statistics are a PetriStats; the plan file writes its blocks flat, the
+    stage path and the attempts as nested lists."""
+    from petriplan.io.plan_json import stats_document
+    from petriplan.planners.temporal import AutomatonSize, PetriStats, StageSearch
+
+    sc, model = grid
+    aut = regex_automaton(parse_regex("[!C]* ; A ; [!C]* ; B", sc.region_names))
+    plan = plan_ltl_petri(model, aut)
+    st = plan.stats
+    assert plan.method == "ltl-petri-stages" and isinstance(st, PetriStats)
+    assert st.automaton == AutomatonSize(states=5, edges=9, states_used=5, edge_cubes=9)
+    assert st.stage_search == StageSearch(
+        stages=3, path=((1, 2), (2, 3), (3, 4)), candidates_tried=4
+    )
+    assert st.cycle is None and st.proof is None and st.attempts == plan.attempts
+    doc = stats_document(st)
+    assert set(doc) == {
+        "places", "transitions", "robots", "automaton_states", "automaton_edges",
+        "automaton_states_used", "automaton_edge_cubes", "collisions", "exact_reading",
+        "variables", "integer_variables", "binary_variables", "equalities", "inequalities",
+        "nonzeros", "k", "stages", "stage_path", "candidates_tried", "solve_seconds",
+        "objective", "distance", "congestion", "moves", "solved_by", "lam", "mu", "attempts",
+        "seconds",
+    }  # fmt: skip
+    assert doc["stage_path"] == [[1, 2], [2, 3], [3, 4]] and doc["exact_reading"] is True
+    assert doc["distance"] == st.metrics.distance == 6.0 and doc["collisions"] == "soft"
+    assert doc["attempts"] == [
+        {"k": 0, "status": "stages-found", "seconds": st.attempts[0].seconds, "objective": 1006.0}
+    ]
+
+
+def test_composed_stats_and_a_horizon_too_short(grid):
+    """The composed plan reports its horizon search; below the horizon the mission needs, the
+    plan is infeasible with the proof "horizon" (not a proof) and the search's attempts."""
+    from petriplan.io.plan_json import stats_document
+    from petriplan.planners.temporal import HorizonSearch, PetriStats
+
+    sc, model = grid
+    aut = regex_automaton(parse_regex("[!C]* ; A ; [!C]* ; B", sc.region_names))
+    plan = plan_ltl_petri(model, aut, LtlPetriOptions(method="composed", refine=False))
+    st = plan.stats
+    assert plan.status == PlanStatus.OPTIMAL and isinstance(st, PetriStats)
+    assert st.horizon == HorizonSearch(k_lower=4, k_cap=30) and st.k == plan.k == 6
+    doc = stats_document(st)
+    assert {"k_lower", "k_cap", "mip_gap", "variables", "lam", "mu"} <= set(doc)
+    assert not {"stages", "stage_path", "quotient_places", "proof", "cycle_steps"} & set(doc)
+    short = plan_ltl_petri(model, aut, LtlPetriOptions(method="composed", k_max=3))
+    assert short.status == PlanStatus.INFEASIBLE and short.stats.proof == "horizon"
+    assert "within k = 3 steps (k_max)" in short.message
+    assert [a.label for a in short.stats.attempts] == ["infeasible"]

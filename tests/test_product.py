@@ -63,7 +63,7 @@ def test_a_lasso_for_a_recurrence():
     aut = aut_of("G F A & G F B", sc)
     p = plan_product(m, aut)
     assert p.status == PlanStatus.OPTIMAL and p.is_lasso
-    assert p.stats["cycle_distance"] == pytest.approx(4.0)  # B <-> A, twice two hops
+    assert p.stats.cycle.distance == pytest.approx(4.0)  # B <-> A, twice two hops
     assert p.cycle_runs[0, 0] == p.cycle_runs[0, -1] == p.runs[0, -1]
     _, cyc = words_of(p, m, aut)
     assert set(cyc) == {("A",), (), ("B",)}
@@ -114,9 +114,9 @@ def test_symmetric_reduction_is_exact():
     sym = plan_product(m, aut)
     lab = plan_product(m, aut, ProductOptions(symmetric=False))
     assert sym.objective == pytest.approx(lab.objective)
-    assert sym.stats["team_states"] < lab.stats["team_states"]
-    assert sym.stats["team_states"] == 35  # multisets of 3 out of 5 cells
-    assert lab.stats["team_states"] == 125
+    assert sym.stats.size.team_states < lab.stats.size.team_states
+    assert sym.stats.size.team_states == 35  # multisets of 3 out of 5 cells
+    assert lab.stats.size.team_states == 125
 
 
 def test_collision_avoidance():
@@ -154,7 +154,7 @@ def test_plan_runs_are_consistent():
 
     assert np.array_equal(p.markings, markings_of_runs(p.runs, m.n_places))
     assert p.firings.shape == (p.k, m.n_transitions)
-    assert p.stats["distance"] == pytest.approx(float(m.w @ p.firings.sum(axis=0)))
+    assert p.stats.metrics.distance == pytest.approx(float(m.w @ p.firings.sum(axis=0)))
 
 
 def test_regular_missions_without_spot():
@@ -168,3 +168,32 @@ def test_regular_missions_without_spot():
     assert plan_product(m, never).status == PlanStatus.INFEASIBLE  # B is in the way
     capped = plan_product(m.with_robots([0, 1, 2]), aut, ProductOptions(max_states=10))
     assert capped.status == PlanStatus.LIMIT and "cap of 10 product states" in capped.message
+
+
+def test_stats_are_typed_and_written_flat():
+    """The product's statistics are a ProductStats; the plan file writes its blocks flat, and
+    a cap leaves out what was not built."""
+    from petriplan.io.plan_json import stats_document
+    from petriplan.planners.temporal import ProductSize, ProductStats
+
+    sc, _d, m = corridor([[0.5, 0.5]])
+    aut = regex_automaton(parse_regex(".* ; A ; .* ; B", sc.region_names))
+    p = plan_product(m, aut)
+    st = p.stats
+    assert isinstance(st, ProductStats) and st.symmetric and st.collisions == "ignore"
+    assert st.size == ProductSize(team_states=5, team_moves=8, product_states=25, product_edges=46)
+    assert st.times is not None and st.cycle is None and st.lasso_search is None
+    doc = stats_document(st)
+    assert set(doc) == {
+        "places", "transitions", "robots", "automaton_states", "automaton_edges", "symmetric",
+        "collisions", "team_states", "team_moves", "product_states", "product_edges",
+        "team_seconds", "product_seconds", "search_seconds", "seconds", "memory_mb_estimated",
+        "k", "distance", "objective", "moves",
+    }  # fmt: skip
+    assert doc["product_states"] == 25 and doc["distance"] == doc["objective"] == 6.0
+    capped = plan_product(m.with_robots([0, 1, 2]), aut, ProductOptions(max_states=10))
+    assert capped.status == PlanStatus.LIMIT and capped.stats.size is None
+    assert set(stats_document(capped.stats)) == {
+        "places", "transitions", "robots", "automaton_states", "automaton_edges", "symmetric",
+        "collisions", "seconds", "memory_mb_estimated",
+    }  # fmt: skip

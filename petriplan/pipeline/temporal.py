@@ -34,6 +34,7 @@ from petriplan.planners.temporal.common import SUFFIXES, LtlPlan, Suffix, suffix
 from petriplan.planners.temporal.options import COLLISIONS, Collisions, LtlPetriOptions, Method
 from petriplan.planners.temporal.petri import plan_ltl_petri
 from petriplan.planners.temporal.product import ProductCollisions, ProductOptions, plan_product
+from petriplan.planners.temporal.stats import ProductStats, TemporalStats
 from petriplan.solve.milp import SolveOptions
 from petriplan.spec.automata import Automaton, letter_names
 from petriplan.spec.hoa import read_hoa, to_hoa
@@ -578,16 +579,14 @@ def plan_temporal(
             f"unknown collision mode '{collisions}' (choose soft or hard)", field="collisions"
         )
     kind: MissionKind = "hoa" if option == "buchi" else "ltl" if option == "ltl" else "regex"
-    source = f"--{option}"  # the command line's name of the text (errors cite it)
+    source = option  # errors in the text cite the option that gave it
     if kind == "hoa":
         if not str(value).strip():
             raise InputError("give the path of a HOA file", field="buchi")
         from petriplan.files.text import read_text
 
         source = str(value)
-        # a file's error shows its field as given (cli.flags translates only errors without a
-        # file), so the flag is named here
-        value = read_text(value, field="--buchi")
+        value = read_text(value, field="buchi")
     petri = product = None
     if planner == "petri":
         petri = _petri_options(
@@ -690,16 +689,18 @@ def summary_lines(result: LtlMissionResult) -> list[str]:
         f"automaton {result.automaton.n_states} states, {result.automaton.n_edges} edges",
         f"planner   {result.planner} ({plan.method}); status {plan.status.value}: {plan.message}",
     ]
-    if "product_states" in st:
+    size = st.size if isinstance(st, ProductStats) else None
+    if size is not None and size.product_states is not None:
         lines.append(
-            f"product   {st.get('team_states', 0):,} team states, {st['product_states']:,} "
-            f"product states, {st.get('product_edges', 0):,} edges, "
-            f"{st.get('memory_mb_estimated', 0):.1f} MB"
+            f"product   {size.team_states:,} team states, {size.product_states:,} "
+            f"product states, {size.product_edges or 0:,} edges, "
+            f"{st.memory_mb_estimated:.1f} MB"
         )
     if plan.has_plan:
-        dist = st.get("distance", 0.0)
-        cyc = st.get("cycle_distance")
-        tail = f" + a cycle of {cyc:.4g} repeated forever" if cyc is not None else ""
+        dist = st.metrics.distance if st.metrics is not None else None
+        dist = 0.0 if dist is None else dist
+        cyc = st.cycle if isinstance(st, TemporalStats) else None
+        tail = f" + a cycle of {cyc.distance:.4g} repeated forever" if cyc is not None else ""
         lines.append(f"plan      k = {plan.k} steps, distance {dist:.4g}{tail}")
         if result.verdict is not None:
             lines.append(f"verified  {result.verdict.summary()}")

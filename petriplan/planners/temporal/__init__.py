@@ -7,7 +7,9 @@
   transition-system x Büchi product, the baseline;
 * :mod:`~petriplan.planners.temporal.prepare` and :mod:`~petriplan.planners.temporal.common`:
   the automaton over the team's letters, plan words, suffix cycles, the quotient;
-* :mod:`~petriplan.planners.temporal.options`: the Petri-net planner's options and choices.
+* :mod:`~petriplan.planners.temporal.options`: the Petri-net planner's options and choices;
+* :mod:`~petriplan.planners.temporal.stats`: the plans' statistics (:class:`PetriStats`,
+  :class:`ProductStats`).
 """
 
 from petriplan.planners.temporal.common import SUFFIXES, LtlPlan, Suffix, TeamLetters, team_letters
@@ -25,20 +27,48 @@ from petriplan.planners.temporal.product import (
     ProductOptions,
     plan_product,
 )
+from petriplan.planners.temporal.stats import (
+    PROOFS,
+    AutomatonSize,
+    Cycle,
+    HorizonSearch,
+    ObjectiveWeights,
+    PetriStats,
+    ProductSize,
+    ProductStats,
+    ProductTimes,
+    Proof,
+    QuotientSize,
+    StageSearch,
+    TemporalStats,
+)
 
 __all__ = [
     "COLLISIONS",
+    "AutomatonSize",
     "Collisions",
+    "Cycle",
+    "HorizonSearch",
     "LtlPetriOptions",
     "LtlPlan",
     "METHODS",
     "Method",
+    "ObjectiveWeights",
+    "PROOFS",
     "PRODUCT_COLLISIONS",
+    "PetriStats",
     "ProductCollisions",
     "ProductOptions",
+    "ProductSize",
+    "ProductStats",
+    "ProductTimes",
+    "Proof",
+    "QuotientSize",
     "SUFFIXES",
+    "StageSearch",
     "Suffix",
     "TeamLetters",
+    "TemporalStats",
     "plan_ltl_petri",
     "plan_product",
     "team_letters",

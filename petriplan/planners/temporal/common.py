@@ -21,7 +21,7 @@ at distinct instants, and any plan can be serialised so (it only takes more step
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal, get_args
+from typing import Any, Literal, get_args
 
 import numpy as np
 
@@ -29,6 +29,7 @@ from petriplan.errors import InputError, InternalError
 from petriplan.petri.runs import firings_of_runs
 from petriplan.petri.team import TeamModel
 from petriplan.planners.result import Plan
+from petriplan.planners.temporal.stats import Cycle
 from petriplan.spec.automata import Automaton, accepts_lasso
 
 __all__ = [
@@ -197,19 +198,19 @@ def check_plan(aut: Automaton, tl: TeamLetters, runs, cycle_runs=None) -> tuple[
     return word, cycle
 
 
-def cycle_fields(model: TeamModel, cycle_runs: np.ndarray, stats: dict) -> dict:
+def cycle_fields(model: TeamModel, cycle_runs: np.ndarray) -> tuple[dict[str, Any], Cycle]:
     """The :class:`LtlPlan` fields of a suffix cycle (``cycle_runs``, ``cycle_markings``,
-    ``cycle_firings``); records its steps and distance in ``stats``."""
+    ``cycle_firings``) and its statistics (steps and distance of one period)."""
     from petriplan.petri.runs import markings_of_runs
 
     cf = firings_of_runs(model, cycle_runs)
-    stats["cycle_steps"] = int(cycle_runs.shape[1] - 1)
-    stats["cycle_distance"] = float(model.w @ cf.sum(axis=0))
-    return dict(
+    cycle = Cycle(steps=int(cycle_runs.shape[1] - 1), distance=float(model.w @ cf.sum(axis=0)))
+    fields = dict(
         cycle_runs=cycle_runs,
         cycle_markings=markings_of_runs(cycle_runs, model.n_places),
         cycle_firings=cf,
     )
+    return fields, cycle
 
 
 def close_cycle(model: TeamModel, start: np.ndarray, cycle_firings: np.ndarray) -> np.ndarray:

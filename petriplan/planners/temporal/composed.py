@@ -43,7 +43,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, replace
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
@@ -51,7 +51,7 @@ import scipy.sparse as sp
 from petriplan.errors import InternalError
 from petriplan.petri.runs import token_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.result import Attempt, AttemptStatus, PlanStatus
+from petriplan.planners.result import Attempt, AttemptStatus, PlanMetrics, PlanStatus
 from petriplan.planners.temporal.common import (
     LtlPlan,
     TeamLetters,
@@ -61,6 +61,7 @@ from petriplan.planners.temporal.common import (
 )
 from petriplan.planners.temporal.options import LtlPetriOptions
 from petriplan.planners.temporal.prepare import Prepared
+from petriplan.planners.temporal.stats import HorizonSearch, ObjectiveWeights, PetriStats
 from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, solve
 
 __all__ = ["build_ltl_milp", "LtlLayout", "plan_composed", "METHOD"]
@@ -617,7 +618,11 @@ def _shape(lasso: bool) -> str:
 
 
 def _no_plan(
-    search: _Search, options: LtlPetriOptions, lasso: bool, attempts: list[Attempt], stats: dict
+    search: _Search,
+    options: LtlPetriOptions,
+    lasso: bool,
+    attempts: list[Attempt],
+    stats: PetriStats,
 ) -> LtlPlan:
     """The plan of a search that found none: a limit, or infeasible up to the horizon."""
     shape = _shape(lasso)
@@ -628,7 +633,7 @@ def _no_plan(
             f"horizon would exceed {options.max_variables} variables"
         )
         return LtlPlan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=tuple(attempts))
-    if last is not None and last.status == MilpStatus.INFEASIBLE.value:
+    if last is not None and last.label == AttemptStatus.INFEASIBLE.value:
         how = "fixed" if search.fixed else ("k_max" if options.k_max else "the automatic cap")
         msg = (
             f"no plan ending with {shape} within k = {last.k} steps ({how}); the Petri-net "
@@ -636,7 +641,7 @@ def _no_plan(
             "exactly with `planner` product)"
         )
         return LtlPlan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats, attempts=tuple(attempts))
-    why = "the time limit" if last is None else f"the solver ({last.status})"
+    why = "the time limit" if last is None else f"the solver ({last.label})"
     msg = f"{why} stopped the search before a plan ending with {shape} was found"
     return LtlPlan(PlanStatus.LIMIT, msg, METHOD, stats=stats, attempts=tuple(attempts))
 
@@ -649,36 +654,41 @@ def _plan_of(
     search: _Search,
     best: _Solved,
     attempts: list[Attempt],
-    stats: dict,
+    stats: PetriStats,
     t_start: float,
 ) -> LtlPlan:
-    """The plan of the best solution: decoded into robot runs, its word checked."""
+    """The plan of the best solution (``stats``: the search's, the plan's added): decoded into
+    robot runs, its word checked."""
     L, res = best.layout, best.result
     markings, firings = _decode(model, L, best.x)
     runs_all = token_runs(model, markings, firings)
     kp = L.k_prefix
     runs = runs_all[:, : kp + 1]
-    cycle_kw = {}
+    cycle_kw: dict[str, Any] = {}
     cycle_runs = None
+    cycle = None
     if lasso:
         cycle_runs = close_cycle(model, runs[:, -1], firings[kp:])
-        cycle_kw = cycle_fields(model, cycle_runs, stats)
+        cycle_kw, cycle = cycle_fields(model, cycle_runs)
     word, cyc = check_plan(prep.aut, prep.tl, runs, cycle_runs)
     pf = firings[:kp]
     total = firings.sum(axis=0)
-    stats.update(best.problem.statistics())
-    stats.update(
+    stats = replace(
+        stats,
+        cycle=cycle,
+        milp=best.problem.size(),
         k=kp,
         solve_seconds=sum(a.seconds for a in attempts),
-        objective=best.objective,
-        distance=float(model.w @ pf.sum(axis=0)),
-        congestion=int((model.post @ total).max(initial=0)),
-        moves=int(pf.sum()),
+        metrics=PlanMetrics(
+            objective=best.objective,
+            distance=float(model.w @ pf.sum(axis=0)),
+            congestion=int((model.post @ total).max(initial=0)),
+            moves=int(pf.sum()),
+        ),
         mip_gap=res.mip_gap,
         solved_by="LP relaxation (integral)" if res.method == "lp" else "MILP",
         seconds=time.perf_counter() - t_start,
-        lam=options.lam,
-        mu=options.mu,
+        weights=ObjectiveWeights(lam=options.lam, mu=options.mu),
     )
     status = PlanStatus.OPTIMAL if res.status == MilpStatus.OPTIMAL else PlanStatus.FEASIBLE
     how = "fixed" if search.fixed else "automatic"
@@ -716,7 +726,7 @@ def plan_composed(
     hard: bool,
     attempts: list[Attempt],
     deadline: float | None,
-    base: dict,
+    base: PetriStats,
     t_start: float,
 ) -> LtlPlan:
     """The composed-MILP plan for ``prep`` ending with the robots stopping or (``lasso``) with
@@ -730,15 +740,18 @@ def plan_composed(
         The MILP solves are appended to it.
     deadline : float or None
         A :func:`time.perf_counter` time that caps the search.
-    base : dict
+    base : PetriStats
         The statistics every plan of the planner carries.
     t_start : float
-        When the planner started (for ``stats['seconds']``).
+        When the planner started (for ``stats.seconds``).
     """
     search = _search(model, prep, options, lasso, hard, attempts, deadline)
-    stats = {**base, "attempts": tuple(attempts), "k_lower": prep.k_lower}
-    stats["k_cap"] = search.k_cap
+    stats = replace(
+        base,
+        attempts=tuple(attempts),
+        horizon=HorizonSearch(k_lower=prep.k_lower, k_cap=search.k_cap),
+    )
     if search.best is None:
-        stats["seconds"] = time.perf_counter() - t_start
+        stats = replace(stats, seconds=time.perf_counter() - t_start)
         return _no_plan(search, options, lasso, attempts, stats)
     return _plan_of(model, prep, options, lasso, search, search.best, attempts, stats, t_start)

@@ -27,7 +27,7 @@ accepts (checked again before returning, and verified on the continuous trajecto
 pipeline).  The composed MILP is complete up to its horizon: if a plan of at most k steps
 exists, the k-step MILP finds the cheapest one; k is searched from a lower bound (hop distances
 to the regions the automaton must see) and grown by half until the MILP is feasible, then while
-the optimum improves.  ``stats['proof']`` says why a mission is infeasible: "structural" (no
+the optimum improves.  ``stats.proof`` says why a mission is infeasible: "structural" (no
 accepting run over the letters the team can show, after removing the cells no accepting run
 can enter), "quotient" (the exact quotient check), or "horizon" (no plan within k_max steps:
 not a proof).
@@ -37,12 +37,19 @@ from __future__ import annotations
 
 import time
 from dataclasses import replace
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from petriplan.errors import InputError, InternalError
 from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.result import Attempt, AttemptKind, AttemptStatus, PlanStatus
+from petriplan.planners.result import (
+    Attempt,
+    AttemptKind,
+    AttemptStatus,
+    NetSize,
+    PlanMetrics,
+    PlanStatus,
+)
 from petriplan.planners.temporal.common import (
     LtlPlan,
     Quotient,
@@ -64,6 +71,7 @@ from petriplan.planners.temporal.prepare import Prepared, prepare
 from petriplan.planners.temporal.prepare import replace_edges as replace_edges
 from petriplan.planners.temporal.product import ProductOptions, plan_product
 from petriplan.planners.temporal.stages import plan_stages
+from petriplan.planners.temporal.stats import AutomatonSize, PetriStats, Proof, QuotientSize
 from petriplan.spec.automata import MAX_TABLE_PROPS, Automaton
 
 __all__ = [
@@ -81,9 +89,10 @@ __all__ = [
 
 class _Run:
     """One call of the planner: its inputs, clock and deadline, the attempts so far, the
-    statistics every plan carries and the mission prepared for each ending."""
+    mission prepared for each ending (``first`` at once) and the statistics every plan
+    carries."""
 
-    def __init__(self, model: TeamModel, aut: Automaton, options: LtlPetriOptions):
+    def __init__(self, model: TeamModel, aut: Automaton, options: LtlPetriOptions, first: bool):
         self.model, self.aut, self.options = model, aut, options
         self.t_start = time.perf_counter()
         self.hard = options.collisions == "hard"
@@ -94,16 +103,19 @@ class _Run:
         if options.solver.time_limit_s is not None:
             end = self.t_start + options.solver.time_limit_s
             self.deadline = end if self.deadline is None else min(self.deadline, end)
-        self.base: dict = {
-            "places": model.n_places,
-            "transitions": model.n_transitions,
-            "robots": model.n_robots,
-            "automaton_states": aut.n_states,
-            "automaton_edges": aut.n_edges,
-            "collisions": options.collisions,
-            "exact_reading": not aut.stutter_invariant,
-        }
         self._prepared: dict[bool, Prepared] = {}
+        self.first = self.prep(first)
+        self.base = PetriStats(
+            net=NetSize(model.n_places, model.n_transitions, model.n_robots),
+            automaton=AutomatonSize(
+                states=aut.n_states,
+                edges=aut.n_edges,
+                states_used=self.first.aut.n_states,
+                edge_cubes=len(self.first.cubes),
+            ),
+            collisions=options.collisions,
+            exact_reading=not aut.stutter_invariant,
+        )
 
     def prep(self, lasso: bool) -> Prepared:
         """The mission prepared for a plan that stops or (``lasso``) ends in a cycle."""
@@ -113,12 +125,13 @@ class _Run:
 
     def finish(self, plan: LtlPlan) -> LtlPlan:
         """``plan`` with every attempt and the planner's time."""
-        plan.stats["attempts"] = tuple(self.attempts)
-        plan.stats["seconds"] = time.perf_counter() - self.t_start
-        return replace(plan, attempts=tuple(self.attempts))
+        attempts = tuple(self.attempts)
+        seconds = time.perf_counter() - self.t_start
+        stats = replace(plan.stats, attempts=attempts, seconds=seconds)
+        return replace(plan, stats=stats, attempts=attempts)
 
-    def infeasible(self, msg: str, proof: str) -> LtlPlan:
-        stats = {**self.base, "proof": proof}
+    def infeasible(self, msg: str, proof: Proof) -> LtlPlan:
+        stats = replace(self.base, proof=proof)
         return self.finish(LtlPlan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats))
 
 
@@ -169,7 +182,7 @@ def plan_ltl_petri(
     Returns
     -------
     LtlPlan
-        Its status says whether a plan was found; ``stats['proof']`` why there is none.
+        Its status says whether a plan was found; ``stats.proof`` why there is none.
 
     Raises
     ------
@@ -179,12 +192,9 @@ def plan_ltl_petri(
     """
     options = options or LtlPetriOptions()
     _check_input(model, aut, options)
-    run = _Run(model, aut, options)
     modes = _endings(options, aut)
-    any_prep = run.prep(modes[0])
-    run.base.update(
-        automaton_states_used=any_prep.aut.n_states, automaton_edge_cubes=len(any_prep.cubes)
-    )
+    run = _Run(model, aut, options, modes[0])
+    any_prep = run.first
     if all(run.prep(m).proof is not None for m in modes):
         return run.infeasible(f"no plan satisfies the mission: {any_prep.proof}", "structural")
     if options.method != "composed" and not run.hard:
@@ -224,7 +234,7 @@ def _by_stages(run: _Run, modes: list[bool]) -> LtlPlan | None:
             solver=options.solver,
             budget=budget,
             attempts=run.attempts,
-            base_stats=dict(run.base),
+            base=run.base,
         )
         if staged is not None:
             return staged
@@ -268,7 +278,7 @@ def _by_composed(run: _Run, modes: list[bool]) -> LtlPlan:
         if result.status.has_plan or result.status == PlanStatus.LIMIT:
             return run.finish(result)
         last = result
-    stats = {**run.base, "proof": "horizon"}
+    stats = replace(run.base, proof="horizon")
     msg = last.message if last is not None else "no plan"
     return run.finish(LtlPlan(PlanStatus.INFEASIBLE, msg, METHOD, stats=stats))
 
@@ -317,7 +327,8 @@ def _quotient_plan(
         )
     )
     if res.status == PlanStatus.INFEASIBLE:
-        return _NoQuotientRun(res.stats.get("product_states", 0))
+        size = res.stats.size
+        return _NoQuotientRun((size.product_states or 0) if size is not None else 0)
     if res.status.has_plan:
         return _QuotientPlan(q, res)
     return None
@@ -329,31 +340,35 @@ def _realised(
     q: Quotient,
     qplan: LtlPlan,
     options: LtlPetriOptions,
-    base: dict,
+    base: PetriStats,
 ) -> LtlPlan:
     if qplan.runs is None:
         raise InternalError("a quotient plan without runs")
     runs, cycle_runs = realise_quotient(model, q, qplan.runs, qplan.cycle_runs)
     word, cyc = check_plan(prep.aut, prep.tl, runs, cycle_runs)
     firings = firings_of_runs(model, runs)
-    kw = {}
-    stats = dict(base)
+    kw: dict[str, Any] = {}
+    cycle = None
     total = firings.sum(axis=0)
     if cycle_runs is not None:
-        kw = cycle_fields(model, cycle_runs, stats)
+        kw, cycle = cycle_fields(model, cycle_runs)
         total = total + kw["cycle_firings"].sum(axis=0)
     distance = float(model.w @ firings.sum(axis=0))
     congestion = int((model.post @ total).max(initial=0))
     objective = options.lam * float(model.w @ total) + options.mu * congestion
     k = runs.shape[1] - 1
-    stats.update(
+    qsize = qplan.stats.size
+    stats = replace(
+        base,
+        cycle=cycle,
         k=k,
-        distance=distance,
-        congestion=congestion,
-        objective=objective,
-        moves=int(firings.sum()),
-        quotient_places=q.model.n_places,
-        quotient_product_states=qplan.stats.get("product_states"),
+        metrics=PlanMetrics(
+            distance=distance, congestion=congestion, objective=objective, moves=int(firings.sum())
+        ),
+        quotient=QuotientSize(
+            places=q.model.n_places,
+            product_states=qsize.product_states if qsize is not None else None,
+        ),
         solved_by="quotient product, realised in the full net",
     )
     shape = "a suffix cycle" if cycle_runs is not None else "the robots stopping"

@@ -34,7 +34,7 @@ import itertools
 import math
 import os
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Literal, NamedTuple, get_args
 
 import numpy as np
@@ -44,13 +44,19 @@ from scipy.sparse.csgraph import connected_components, dijkstra
 from petriplan.errors import InputError, InternalError
 from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.result import PlanStatus
+from petriplan.planners.result import NetSize, PlanMetrics, PlanStatus
 from petriplan.planners.temporal.common import (
     LtlPlan,
     TeamLetters,
     check_plan,
     cycle_fields,
     team_letters,
+)
+from petriplan.planners.temporal.stats import (
+    AutomatonSize,
+    ProductSize,
+    ProductStats,
+    ProductTimes,
 )
 from petriplan.spec.automata import Automaton, stay_states, step
 
@@ -118,8 +124,12 @@ class ProductOptions:
 
 
 class _Cap(Exception):
-    def __init__(self, what: str):
+    """A cap stopped the search: ``what`` says which, ``size`` what was built by then."""
+
+    def __init__(self, what: str, size: ProductSize | None = None):
+        super().__init__(what)
         self.what = what
+        self.size = size
 
 
 def _rss_bytes() -> int:
@@ -396,6 +406,14 @@ def _reduced(prev: int, x: int, y: int) -> tuple[int, ...]:
     return tuple(seq)
 
 
+class _Ended(NamedTuple):
+    """When a search ended: its phases' times, the planner's seconds and the memory peak."""
+
+    times: ProductTimes | None
+    seconds: float
+    memory_mb: float
+
+
 class _Searched(NamedTuple):
     """The team system, its product with the automaton and the cheapest accepting run."""
 
@@ -411,6 +429,16 @@ class _Searched(NamedTuple):
     best_cycle: list[int] | None
     #: why the search for a cheaper suffix cycle stopped, when a cap stopped it
     lasso_stopped: str | None
+    size: ProductSize
+    ended: _Ended
+
+
+class _Violated(NamedTuple):
+    """The team's first observation already violates the mission (the product's size and the
+    search's times)."""
+
+    size: ProductSize
+    ended: _Ended
 
 
 def _search(
@@ -420,54 +448,57 @@ def _search(
     options: ProductOptions,
     budget: _Budget,
     lasso: bool,
-    stats: dict,
     t0: float,
-) -> _Searched | None:
-    """Build the team system and the product, search the cheapest accepting run; None when
-    the team's first observation already violates the mission.  Raises :class:`_Cap`."""
+) -> _Searched | _Violated:
+    """Build the team system and the product, search the cheapest accepting run.  Raises
+    :class:`_Cap` (with what was built by then)."""
     S = aut.n_states
-    states, e_src, e_dst, e_cost, e_x, _ = _team_system(model, tl, options, budget)
-    t_team = time.perf_counter()
-    n_team = len(states)
-    stats.update(team_states=n_team, team_moves=len(e_src))
-    budget.memory(len(e_src) * 40)
-    y = np.bitwise_or.reduce(tl.cell[states], axis=1)
-    G, edge_tid, edge_read = _product_graph(aut, y, e_src, e_dst, e_cost, e_x, budget)
-    stats.update(product_states=n_team * S, product_edges=int(G.nnz))
-    t_prod = time.perf_counter()
-    budget.time()
+    size = None
+    try:
+        states, e_src, e_dst, e_cost, e_x, _ = _team_system(model, tl, options, budget)
+        t_team = time.perf_counter()
+        n_team = len(states)
+        size = ProductSize(team_states=n_team, team_moves=len(e_src))
+        budget.memory(len(e_src) * 40)
+        y = np.bitwise_or.reduce(tl.cell[states], axis=1)
+        G, edge_tid, edge_read = _product_graph(aut, y, e_src, e_dst, e_cost, e_x, budget)
+        size = replace(size, product_states=n_team * S, product_edges=int(G.nnz))
+        t_prod = time.perf_counter()
+        budget.time()
 
-    letters, lid = np.unique(y, return_inverse=True)
-    lid = np.asarray(lid).reshape(-1)
-    stay = np.array([stay_states(aut, int(a)) for a in letters]).reshape(len(letters), S)
-    init_states = sorted(step(aut, [aut.initial], int(y[0])))
-    if not init_states:
-        stats.update(_times(t0, t_team, t_prod, time.perf_counter(), budget))
-        return None
-    sources = np.array(init_states, dtype=np.int64)  # team state 0
-    dist, pred, _src = dijkstra(
-        G, directed=True, indices=sources, return_predecessors=True, min_only=True
-    )
-    budget.time()
-    stay_mask = stay[lid][:, :].reshape(-1)  # node u*S + s
-    stay_cost = np.where(stay_mask, dist, np.inf)
-    best_node = int(np.argmin(stay_cost)) if len(stay_cost) else -1
-    best = float(stay_cost[best_node]) if best_node >= 0 else math.inf
-    best_cycle = None
-    lasso_stopped = None
-    if lasso:
-        try:
-            found = _best_lasso(G, dist, aut, S, edge_read, best, budget)
-        except _Cap as cap:  # keep a plan that stops, if there is one
-            if not math.isfinite(best):
-                raise
-            found, lasso_stopped = None, cap.what
-            stats["lasso_search"] = f"stopped at {cap.what}"
-        if found is not None and found[0] < best - 1e-9:
-            best, best_node, best_cycle = found
-    stats.update(_times(t0, t_team, t_prod, time.perf_counter(), budget))
+        letters, lid = np.unique(y, return_inverse=True)
+        lid = np.asarray(lid).reshape(-1)
+        stay = np.array([stay_states(aut, int(a)) for a in letters]).reshape(len(letters), S)
+        init_states = sorted(step(aut, [aut.initial], int(y[0])))
+        if not init_states:
+            return _Violated(size, _ended(t0, t_team, t_prod, time.perf_counter(), budget))
+        sources = np.array(init_states, dtype=np.int64)  # team state 0
+        dist, pred, _src = dijkstra(
+            G, directed=True, indices=sources, return_predecessors=True, min_only=True
+        )
+        budget.time()
+        stay_mask = stay[lid][:, :].reshape(-1)  # node u*S + s
+        stay_cost = np.where(stay_mask, dist, np.inf)
+        best_node = int(np.argmin(stay_cost)) if len(stay_cost) else -1
+        best = float(stay_cost[best_node]) if best_node >= 0 else math.inf
+        best_cycle = None
+        lasso_stopped = None
+        if lasso:
+            try:
+                found = _best_lasso(G, dist, aut, S, edge_read, best, budget)
+            except _Cap as cap:  # keep a plan that stops, if there is one
+                if not math.isfinite(best):
+                    raise
+                found, lasso_stopped = None, cap.what
+            if found is not None and found[0] < best - 1e-9:
+                best, best_node, best_cycle = found
+    except _Cap as cap:
+        raise _Cap(cap.what, size) from None
+    ended = _ended(t0, t_team, t_prod, time.perf_counter(), budget)
     edges = (G, edge_tid, e_src, e_dst, e_x)
-    return _Searched(states, edges, pred, sources, best, best_node, best_cycle, lasso_stopped)
+    return _Searched(
+        states, edges, pred, sources, best, best_node, best_cycle, lasso_stopped, size, ended
+    )
 
 
 def _plan_of(
@@ -476,9 +507,10 @@ def _plan_of(
     tl: TeamLetters,
     options: ProductOptions,
     found: _Searched,
-    stats: dict,
+    stats: ProductStats,
 ) -> LtlPlan:
-    """The robots' plan of the cheapest accepting run, its word checked."""
+    """The robots' plan of the cheapest accepting run, its word checked (``stats``: the
+    search's, the plan's added)."""
     best, edges, states = found.best, found.edges, found.states
     path = _path(found.pred, found.best_node, set(found.sources.tolist()))
     runs = _robot_runs(model, tl, options, states, path, *edges)
@@ -491,11 +523,18 @@ def _plan_of(
     markings = markings_of_runs(runs, model.n_places)
     firings = firings_of_runs(model, runs)
     distance = float(model.w @ firings.sum(axis=0))
-    kw = {}
+    kw: dict[str, Any] = {}
+    cycle = None
     if cycle_runs is not None:
-        kw = cycle_fields(model, cycle_runs, stats)
+        kw, cycle = cycle_fields(model, cycle_runs)
     k = runs.shape[1] - 1
-    stats.update(k=k, distance=distance, objective=best, moves=int(firings.sum()))
+    stats = replace(
+        stats,
+        cycle=cycle,
+        k=k,
+        metrics=PlanMetrics(distance=distance, objective=best, moves=int(firings.sum())),
+        lasso_search=None if found.lasso_stopped is None else f"stopped at {found.lasso_stopped}",
+    )
     shape = "a prefix and a suffix cycle" if cycle_runs is not None else "robots stop at the end"
     if found.lasso_stopped is not None:
         status = PlanStatus.FEASIBLE
@@ -507,7 +546,7 @@ def _plan_of(
         status = PlanStatus.OPTIMAL
         msg = (
             f"optimal plan ({shape}) of cost {best:.6g} over all plans: an exact search of "
-            f"{stats['product_states']} product states"
+            f"{found.size.product_states} product states"
         )
     return LtlPlan(
         status,
@@ -560,33 +599,37 @@ def plan_product(
         raise InputError(
             "collision avoidance needs the robots to start in distinct cells", field="robots"
         )
-    stats: dict[str, Any] = {
-        "places": model.n_places,
-        "transitions": model.n_transitions,
-        "robots": model.n_robots,
-        "automaton_states": aut.n_states,
-        "automaton_edges": aut.n_edges,
-        "symmetric": options.symmetric,
-        "collisions": options.collisions,
-    }
+
+    def stats(size: ProductSize | None, ended: _Ended) -> ProductStats:
+        return ProductStats(
+            net=NetSize(model.n_places, model.n_transitions, model.n_robots),
+            automaton=AutomatonSize(states=aut.n_states, edges=aut.n_edges),
+            symmetric=options.symmetric,
+            collisions=options.collisions,
+            size=size,
+            times=ended.times,
+            seconds=ended.seconds,
+            memory_mb_estimated=ended.memory_mb,
+        )
+
     try:
-        found = _search(model, aut, tl, options, budget, lasso, stats, t0)
+        found = _search(model, aut, tl, options, budget, lasso, t0)
     except _Cap as cap:
-        stats.update(seconds=time.perf_counter() - t0, memory_mb_estimated=budget.peak / 2**20)
+        ended = _Ended(None, time.perf_counter() - t0, budget.peak / 2**20)
         return LtlPlan(
             PlanStatus.LIMIT,
             f"the product baseline stopped at {cap.what}; raise the cap or use the Petri-net "
             "planner",
             METHOD,
-            stats=stats,
+            stats=stats(cap.size, ended),
             propositions=tl.propositions,
         )
-    if found is None:
+    if isinstance(found, _Violated):
         return LtlPlan(
             PlanStatus.INFEASIBLE,
             "no plan satisfies the mission: the team's first observation already violates it",
             METHOD,
-            stats=stats,
+            stats=stats(found.size, found.ended),
             propositions=tl.propositions,
         )
     if not math.isfinite(found.best):
@@ -595,10 +638,10 @@ def plan_product(
             PlanStatus.INFEASIBLE,
             f"no plan satisfies the mission ({why}): the product has no accepting run",
             METHOD,
-            stats=stats,
+            stats=stats(found.size, found.ended),
             propositions=tl.propositions,
         )
-    return _plan_of(model, aut, tl, options, found, stats)
+    return _plan_of(model, aut, tl, options, found, stats(found.size, found.ended))
 
 
 def _product_graph(aut, y, e_src, e_dst, e_cost, e_x, budget):
@@ -676,14 +719,11 @@ def _product_graph(aut, y, e_src, e_dst, e_cost, e_x, budget):
     return G, edge_tid, reads[inv[edge_tid]]
 
 
-def _times(t0, t_team, t_prod, t_end, budget) -> dict:
-    return {
-        "team_seconds": t_team - t0,
-        "product_seconds": t_prod - t_team,
-        "search_seconds": t_end - t_prod,
-        "seconds": t_end - t0,
-        "memory_mb_estimated": budget.peak / 2**20,
-    }
+def _ended(t0: float, t_team: float, t_prod: float, t_end: float, budget: _Budget) -> _Ended:
+    times = ProductTimes(
+        team_seconds=t_team - t0, product_seconds=t_prod - t_team, search_seconds=t_end - t_prod
+    )
+    return _Ended(times, t_end - t0, budget.peak / 2**20)
 
 
 def _path(pred: np.ndarray, node: int, sources: set[int]) -> list[int]:

@@ -37,7 +37,7 @@ from __future__ import annotations
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, replace
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
@@ -46,7 +46,13 @@ from petriplan.errors import InternalError
 from petriplan.petri.flows import robot_walks
 from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.result import Attempt, AttemptKind, AttemptStatus, PlanStatus
+from petriplan.planners.result import (
+    Attempt,
+    AttemptKind,
+    AttemptStatus,
+    PlanMetrics,
+    PlanStatus,
+)
 from petriplan.planners.temporal.common import (
     LtlPlan,
     TeamLetters,
@@ -55,6 +61,7 @@ from petriplan.planners.temporal.common import (
     cycle_fields,
 )
 from petriplan.planners.temporal.prepare import Prepared
+from petriplan.planners.temporal.stats import Cycle, ObjectiveWeights, PetriStats, StageSearch
 from petriplan.solve.milp import MilpProblem, MilpResult, SolveOptions, solve
 from petriplan.spec.automata import Automaton, Guard
 
@@ -558,10 +565,11 @@ class _Walked(NamedTuple):
 
     runs: np.ndarray
     cycle_runs: np.ndarray | None
-    cycle_kw: dict
+    cycle_kw: dict[str, Any]
+    cycle: Cycle | None
 
 
-def _walk(model: TeamModel, tl: TeamLetters, best: _Best, lasso: bool, stats: dict) -> _Walked:
+def _walk(model: TeamModel, tl: TeamLetters, best: _Best, lasso: bool) -> _Walked:
     """The robots walk every stage's firings (:func:`_schedule`); a lasso's cycle is closed."""
     J, T = len(best.stages), model.n_transitions
     if J:
@@ -581,19 +589,20 @@ def _walk(model: TeamModel, tl: TeamLetters, best: _Best, lasso: bool, stats: di
         here = runs_j[:, -1]
     runs_all = np.concatenate(parts, axis=1)
     cycle_runs = None
-    kw: dict = {}
+    kw: dict[str, Any] = {}
+    cycle = None
     if lasso:
         if cycle_from is None:  # pragma: no cover - a lasso has a cycle
             raise InternalError("a lasso stage plan without its cycle")
         runs = runs_all[:, : cycle_from + 1]
         first = runs_all[:, cycle_from:]
         cycle_runs = close_cycle(model, first[:, 0], firings_of_runs(model, first))
-        kw = cycle_fields(model, cycle_runs, stats)
+        kw, cycle = cycle_fields(model, cycle_runs)
     else:
         runs = runs_all
     if runs.shape[1] < 2:  # the robots need not move: one idle step keeps shapes regular
         runs = np.concatenate([runs, runs], axis=1)
-    return _Walked(runs, cycle_runs, kw)
+    return _Walked(runs, cycle_runs, kw, cycle)
 
 
 def plan_stages(
@@ -606,12 +615,12 @@ def plan_stages(
     solver: SolveOptions,
     budget: StageBudget,
     attempts: list[Attempt],
-    base_stats: dict,
+    base: PetriStats,
 ) -> LtlPlan | None:
     """The cheapest stage plan over the automaton paths tried, or None when none works.
 
-    The search is appended to ``attempts`` (one :class:`Attempt`); the plan's statistics start
-    from ``base_stats``."""
+    The search is appended to ``attempts`` (one :class:`Attempt`); the plan's statistics are
+    ``base`` with the plan's."""
     aut, tl = prep.aut, prep.tl
     found = _search(model, prep, lasso, lam, mu, solver, budget)
     best, tried, seconds = found
@@ -627,28 +636,31 @@ def plan_stages(
     if best is None:
         return None
     J = len(best.stages)
-    stats = dict(base_stats)
-    walked = _walk(model, tl, best, lasso, stats)
+    walked = _walk(model, tl, best, lasso)
     runs, kw = walked.runs, walked.cycle_kw
     word, cyc = check_plan(aut, tl, runs, walked.cycle_runs)
     firings = firings_of_runs(model, runs)
     total = firings.sum(axis=0) + (kw["cycle_firings"].sum(axis=0) if kw else 0)
     k = runs.shape[1] - 1
-    if best.problem is not None:
-        stats.update(best.problem.statistics())
-    stats.update(
+    stats = replace(
+        base,
+        cycle=walked.cycle,
+        milp=best.problem.size() if best.problem is not None else None,
         k=k,
-        stages=J,
-        stage_path=[[s.src, s.dst] for s in best.stages],
-        candidates_tried=tried,
+        stage_search=StageSearch(
+            stages=J,
+            path=tuple((s.src, s.dst) for s in best.stages),
+            candidates_tried=tried,
+        ),
         solve_seconds=seconds,
-        objective=best.objective,
-        distance=float(model.w @ firings.sum(axis=0)),
-        congestion=int((model.post @ total).max(initial=0)),
-        moves=int(firings.sum()),
+        metrics=PlanMetrics(
+            objective=best.objective,
+            distance=float(model.w @ firings.sum(axis=0)),
+            congestion=int((model.post @ total).max(initial=0)),
+            moves=int(firings.sum()),
+        ),
         solved_by="stage MILPs along automaton runs",
-        lam=lam,
-        mu=mu,
+        weights=ObjectiveWeights(lam=lam, mu=mu),
     )
     shape = "a suffix cycle" if lasso else "the robots stopping"
     msg = (
