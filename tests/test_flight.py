@@ -90,16 +90,16 @@ def test_flight_meets_the_mission(flight):
     sc = flight.mission.scenario
     # the drones end inside the regions the mission names, hovering
     assert set(flight.verdict.final) >= {"A", "C", "D"}
-    assert flight.stats["max_error"] < sc.clearance + 0.05
-    assert flight.stats["min_obstacle_distance"] > sc.robot_radius
-    assert flight.stats["min_separation"] > 2 * sc.robot_radius
+    assert flight.stats.max_error < sc.clearance + 0.05
+    assert flight.stats.min_obstacle_distance > sc.robot_radius
+    assert flight.stats.min_separation > 2 * sc.robot_radius
     for ds in flight.drone_stats:
-        assert ds["final_error"] < 0.01 and ds["rms_error"] < 0.05
+        assert ds.final_error < 0.01 and ds.rms_error < 0.05
 
 
 def test_lead_compensation_reduces_tracking_error(flight):
     plain = fly_mission(flight.mission.scenario, options=FlightOptions(lead=False))
-    assert plain.stats["rms_error"] > 1.5 * flight.stats["rms_error"]
+    assert plain.stats.rms_error > 1.5 * flight.stats.rms_error
 
 
 def test_fly_cli_writes_a_flight_file(tmp_path, capsys):

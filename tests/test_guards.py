@@ -479,7 +479,7 @@ def test_fly_mission_reports_every_simulated_second():
     options = FlightOptions(settle_s=1.0, progress=lambda d, t: calls.append((d, t)))
     result = fly_mission(load_scenario(SMALL3D), options=options)
     assert isinstance(result, FlightResult)
-    total = result.stats["duration"] + 1.0
+    total = result.stats.duration + 1.0
     assert {t for _, t in calls} == {total}
     done = [d for d, _ in calls]
     assert done[0] == 0.0 and done[-1] == total

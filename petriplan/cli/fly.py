@@ -150,15 +150,15 @@ def run(args: argparse.Namespace) -> int:
     st = result.stats
     say(
         f"plan      {result.mission.plan.message}",
-        f"flight    {st['duration']:.1f} s at {args.speed:g} m/s peak; tracking error RMS "
-        f"{100 * st['rms_error']:.1f} cm, max {100 * st['max_error']:.1f} cm",
-        f"clearance min separation {_m(st['min_separation'])}, "
-        f"min distance to an obstacle {_m(st['min_obstacle_distance'])}",
+        f"flight    {st.duration:.1f} s at {args.speed:g} m/s peak; tracking error RMS "
+        f"{100 * st.rms_error:.1f} cm, max {100 * st.max_error:.1f} cm",
+        f"clearance min separation {_m(st.min_separation)}, "
+        f"min distance to an obstacle {_m(st.min_obstacle_distance)}",
     )
     for i, ds in enumerate(result.drone_stats):
         say(
-            f"  drone {i}: RMS {100 * ds['rms_error']:.1f} cm, max {100 * ds['max_error']:.1f} cm, "
-            f"flight time {ds['flight_time']:.1f} s"
+            f"  drone {i}: RMS {100 * ds.rms_error:.1f} cm, max {100 * ds.max_error:.1f} cm, "
+            f"flight time {ds.flight_time:.1f} s"
         )
     say(f"verified  {result.verdict.summary()}")
     if args.out and args.out != "-":

@@ -117,9 +117,9 @@ def run(args: argparse.Namespace) -> int:
     say(
         f"plan      {result.mission.plan.message}",
         f"drones    {', '.join(result.uris)}",
-        f"flight    {st['segments']} synchronised go-tos, {st['flight_seconds']:.1f} s; "
-        f"min separation {st['min_separation_m']:.3f} m; final errors "
-        + ", ".join(f"{100 * e:.1f} cm" for e in st["final_error_m"]),
+        f"flight    {st.segments} synchronised go-tos, {st.flight_seconds:.1f} s; "
+        f"min separation {st.min_separation_m:.3f} m; final errors "
+        + ", ".join(f"{100 * e:.1f} cm" for e in st.final_error_m),
         f"verified  {result.verdict.summary()}",
     )
     if args.out and args.out != "-":

@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from typing import Any
 
 import numpy as np
@@ -75,7 +75,7 @@ def flight_document(result: Any) -> dict[str, Any]:
                 "t": t,
                 "xyz": _round(result.flown[i]),
                 "reference": _round(result.reference[i]),
-                "stats": result.drone_stats[i],
+                "stats": asdict(result.drone_stats[i]),
             }
         )
     doc = {
@@ -86,7 +86,7 @@ def flight_document(result: Any) -> dict[str, Any]:
         "verified": bool(result.verdict.ok),
         "problems": list(result.verdict.problems),
         "drones": drones,
-        "stats": result.stats,
+        "stats": asdict(result.stats),
         "plan": {
             "status": plan.status.value,
             **{k: v for k, v in stats_document(plan.stats).items() if k != "search"},

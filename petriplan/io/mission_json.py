@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from typing import Any
 
 import numpy as np
@@ -86,7 +86,7 @@ def mission_document(result: Any) -> dict[str, Any]:
         "verified": result.verified,
         "problems": list(result.verdict.problems),
         "drones": drones,
-        "stats": result.stats,
+        "stats": asdict(result.stats),
     }
     out: dict[str, Any] = jsonable(doc)
     return out

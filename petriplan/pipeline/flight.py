@@ -31,8 +31,10 @@ from petriplan.planners.boolean import BooleanOptions
 from petriplan.verify import Verdict, verify_paths
 
 __all__ = [
+    "DroneFlightStats",
     "FlightOptions",
     "FlightResult",
+    "FlightStats",
     "fly_mission",
     "judge_flown",
     "reference_trajectories",
@@ -97,6 +99,57 @@ class FlightOptions:
             )
 
 
+@dataclass(frozen=True)
+class DroneFlightStats:
+    """How one drone flew (metres, seconds).
+
+    Parameters
+    ----------
+    rms_error, max_error, final_error : float
+        Its distance from its reference: root mean square, largest, at the end.
+    flight_time : float
+        When it reached its last waypoint.
+    min_obstacle_distance : float, optional
+        Its least distance to an obstacle (None without obstacles).
+    """
+
+    rms_error: float
+    max_error: float
+    flight_time: float
+    final_error: float
+    min_obstacle_distance: float | None
+
+
+@dataclass(frozen=True)
+class FlightStats:
+    """How the team flew (metres, seconds).
+
+    Parameters
+    ----------
+    rms_error, max_error : float
+        The team's distance from its references: root mean square and largest.
+    min_separation : float, optional
+        The least distance between two drones (None for one drone).
+    min_obstacle_distance : float, optional
+        The least distance of a drone to an obstacle (None without obstacles).
+    duration : float
+        The flight's length.
+    speed_mps : float
+        The reference's peak speed.
+    robot_radius, margin : float
+        The scenario's drone radius and safety margin.
+    """
+
+    rms_error: float
+    max_error: float
+    min_separation: float | None
+    min_obstacle_distance: float | None
+    duration: float
+    speed_mps: float
+    robot_radius: float
+    margin: float
+
+
 @dataclass(frozen=True, eq=False)
 class FlightResult:
     """A simulated flight of a planned mission, and its verdict.
@@ -125,8 +178,8 @@ class FlightResult:
     flown: np.ndarray
     reference: np.ndarray
     verdict: Verdict
-    drone_stats: tuple[dict[str, Any], ...]
-    stats: dict[str, Any] = field(default_factory=dict)
+    drone_stats: tuple[DroneFlightStats, ...]
+    stats: FlightStats
 
     @property
     def verified(self) -> bool:
@@ -318,37 +371,35 @@ def _flight_stats(
     ends: list[float],
     t_end: float,
     options: FlightOptions,
-) -> tuple[tuple[dict[str, Any], ...], dict[str, Any]]:
+) -> tuple[tuple[DroneFlightStats, ...], FlightStats]:
     """Tracking errors and clearances of every drone, and of the team."""
     N = flown.shape[0]
     err = np.linalg.norm(flown - ref, axis=2)  # (N, T)
-    drone_stats = []
+    drones = []
     for i in range(N):
         d_obs = [_distance_to_prism(flown[i], o).min() for o in scenario.obstacles]
-        drone_stats.append(
-            {
-                "rms_error": float(np.sqrt(np.mean(err[i] ** 2))),
-                "max_error": float(err[i].max()),
-                "flight_time": float(ends[i]),
-                "final_error": float(err[i, -1]),
-                "min_obstacle_distance": float(min(d_obs)) if d_obs else None,
-            }
+        drones.append(
+            DroneFlightStats(
+                rms_error=float(np.sqrt(np.mean(err[i] ** 2))),
+                max_error=float(err[i].max()),
+                flight_time=float(ends[i]),
+                final_error=float(err[i, -1]),
+                min_obstacle_distance=float(min(d_obs)) if d_obs else None,
+            )
         )
     sep = np.inf
     for a in range(N):
         for b in range(a + 1, N):
             sep = min(sep, float(np.linalg.norm(flown[a] - flown[b], axis=1).min()))
-    obstacle_d = [
-        s["min_obstacle_distance"] for s in drone_stats if s["min_obstacle_distance"] is not None
-    ]
-    stats = {
-        "rms_error": float(np.sqrt(np.mean(err**2))),
-        "max_error": float(err.max()),
-        "min_separation": None if not np.isfinite(sep) else sep,
-        "min_obstacle_distance": min(obstacle_d) if obstacle_d else None,
-        "duration": float(t_end),
-        "speed_mps": options.speed_mps,
-        "robot_radius": scenario.robot_radius,
-        "margin": scenario.margin,
-    }
-    return tuple(drone_stats), stats
+    obstacle_d = [d.min_obstacle_distance for d in drones if d.min_obstacle_distance is not None]
+    stats = FlightStats(
+        rms_error=float(np.sqrt(np.mean(err**2))),
+        max_error=float(err.max()),
+        min_separation=None if not np.isfinite(sep) else sep,
+        min_obstacle_distance=min(obstacle_d) if obstacle_d else None,
+        duration=float(t_end),
+        speed_mps=options.speed_mps,
+        robot_radius=scenario.robot_radius,
+        margin=scenario.margin,
+    )
+    return tuple(drones), stats

@@ -17,7 +17,7 @@ waypoints are grouped by the step of the plan they belong to and padded with wai
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -32,6 +32,7 @@ if TYPE_CHECKING:
     from petriplan.crtp.client import FlightResult
 
 __all__ = [
+    "CrtpFlightStats",
     "CrtpMission",
     "run_mission",
     "step_aligned_waypoints",
@@ -40,6 +41,34 @@ __all__ = [
     "judged_span",
     "check_link_uri",
 ]
+
+
+@dataclass(frozen=True)
+class CrtpFlightStats:
+    """How the drones flew over CRTP (metres, seconds).
+
+    Parameters
+    ----------
+    reached_all_waypoints : bool
+        Whether every drone came within the tolerance of every waypoint.
+    final_error_m : tuple of float
+        Every drone's distance from its last waypoint at the end.
+    min_separation_m : float
+        The least distance between two drones' logged positions.
+    segments : int
+        Synchronised go-tos flown.
+    flight_seconds : float
+        Their total duration.
+    samples : tuple of int
+        Logged position samples of every drone.
+    """
+
+    reached_all_waypoints: bool
+    final_error_m: tuple[float, ...]
+    min_separation_m: float
+    segments: int
+    flight_seconds: float
+    samples: tuple[int, ...]
 
 
 @dataclass(frozen=True, eq=False)
@@ -75,7 +104,7 @@ class CrtpMission:
     logged: tuple[np.ndarray, ...]
     judged: tuple[np.ndarray, ...]
     verdict: Verdict
-    stats: dict[str, Any] = field(default_factory=dict)
+    stats: CrtpFlightStats
     spans: tuple[tuple[int, int], ...] = ()
     tolerance_m: float = 0.1
 
@@ -268,14 +297,14 @@ def run_mission(
     ]
     starts = [tr.points[0] for tr in trajs]
     verdict = judge_logged(scenario, mission.spec, judged, starts, tolerance_m)
-    stats = {
-        "reached_all_waypoints": bool(all(all(r) for r in flight.reached)),
-        "final_error_m": [float(e) for e in flight.final_error_m],
-        "min_separation_m": float(flight.min_separation_m),
-        "segments": len(flight.segment_durations_s),
-        "flight_seconds": float(sum(flight.segment_durations_s)),
-        "samples": [int(len(lg)) for lg in logged],
-    }
+    stats = CrtpFlightStats(
+        reached_all_waypoints=bool(all(all(r) for r in flight.reached)),
+        final_error_m=tuple(float(e) for e in flight.final_error_m),
+        min_separation_m=float(flight.min_separation_m),
+        segments=len(flight.segment_durations_s),
+        flight_seconds=float(sum(flight.segment_durations_s)),
+        samples=tuple(int(len(lg)) for lg in logged),
+    )
     return CrtpMission(
         mission,
         tuple(flown_uris),
