@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
 from petriplan.planners.boolean import build_boolean_milp
-from petriplan.solve import MilpStatus, SolveOptions, solve
+from petriplan.solve import MilpSize, MilpStatus, SolveOptions, solve
 from petriplan.spec import parse, to_clauses
 
 SEED_SPEC = "!Y2 & Y1 & !final(Y1) & final(Y3) & final(Y4) & final(Y5)"
@@ -19,12 +21,12 @@ def test_sizes_follow_the_formula(seed_model, formulation, k):
     cf = to_clauses(parse(SEED_SPEC))
     problem, _ = build_boolean_milp(m, cf, k, formulation=formulation)
     P, T, G = m.n_places, m.n_transitions, m.n_regions
-    st = problem.statistics()
-    assert st["variables"] == k * (P + T) + 2 * G + 1
-    assert st["integer_variables"] == k * T
-    assert st["binary_variables"] == 2 * G
-    assert st["equalities"] == k * P
-    assert st["inequalities"] == k * P + len(cf.clauses) + 4 * G + P
+    st = problem.size()
+    assert st.variables == k * (P + T) + 2 * G + 1
+    assert st.integer_variables == k * T
+    assert st.binary_variables == 2 * G
+    assert st.equalities == k * P
+    assert st.inequalities == k * P + len(cf.clauses) + 4 * G + P
     assert len(cf.clauses) == 6
 
 
@@ -45,14 +47,16 @@ def test_seed_sized_numbers():
         P, pairs, np.ones((70, 2)), labels, ("Y1", "Y2", "Y3", "Y4", "Y5"), np.array([10, 11, 12])
     )
     problem, _ = build_boolean_milp(m, to_clauses(parse(SEED_SPEC)), 10)
-    assert problem.statistics() | {"nonzeros": 0} == {
-        "variables": 1891,
-        "integer_variables": 1400,
-        "binary_variables": 10,
-        "equalities": 480,
-        "inequalities": 554,
-        "nonzeros": 0,
-    }
+    size = problem.size()
+    assert replace(size, nonzeros=0) == MilpSize(
+        variables=1891,
+        integer_variables=1400,
+        binary_variables=10,
+        equalities=480,
+        inequalities=554,
+        nonzeros=0,
+    )
+    assert size.nonzeros == problem.A.nnz
 
 
 def test_non_cnf_adds_auxiliary_binaries(seed_model):
@@ -60,9 +64,9 @@ def test_non_cnf_adds_auxiliary_binaries(seed_model):
     cf = to_clauses(parse("(Y1 & final(Y3)) | (Y4 <-> !final(Y5))"))
     assert cf.n_aux > 0
     problem, layout = build_boolean_milp(m, cf, 5)
-    st = problem.statistics()
-    assert st["binary_variables"] == 2 * m.n_regions + cf.n_aux
-    assert layout.n_vars == st["variables"]
+    st = problem.size()
+    assert st.binary_variables == 2 * m.n_regions + cf.n_aux
+    assert layout.n_vars == st.variables
 
 
 @pytest.mark.parametrize("formulation", ["crossings", "entries", "seed"])

@@ -85,6 +85,7 @@ def test_plan_temporal_errors_name_options(seed_scenario, tmp_path):
         ({"regex": "Y1", "planner": "product", "k_max": 3}, "k", "--k and --k-max apply"),
         ({"regex": "Y1", "planner": "product", "method": "stages"}, "method", "--method"),
         ({"buchi": " "}, "buchi", "field '--buchi': give the path of a HOA file"),
+        ({"buchi": "/nonexistent/m.hoa"}, "buchi", "field '--buchi': file not found"),
     ]
     for kwargs, field, shown in cases:
         with pytest.raises(InputError) as info:

@@ -85,8 +85,6 @@ def stats_document(stats: Any) -> dict[str, Any]:
     InternalError
         When two fields would write the same key.
     """
-    if isinstance(stats, Mapping):  # a planner that still keeps a dict
-        return {k: _stat_value(v) for k, v in stats.items()}
     out: dict[str, Any] = {}
     for f in fields(stats):
         value = getattr(stats, f.name)
@@ -112,7 +110,7 @@ def _stat_value(value: Any) -> Any:
             "seconds": value.seconds,
             "objective": value.objective,
         }
-    if isinstance(value, Mapping) or (is_dataclass(value) and not isinstance(value, type)):
+    if is_dataclass(value) and not isinstance(value, type):
         return stats_document(value)
     if isinstance(value, list | tuple):
         return [_stat_value(v) for v in value]

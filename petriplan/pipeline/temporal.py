@@ -689,12 +689,13 @@ def summary_lines(result: LtlMissionResult) -> list[str]:
         f"automaton {result.automaton.n_states} states, {result.automaton.n_edges} edges",
         f"planner   {result.planner} ({plan.method}); status {plan.status.value}: {plan.message}",
     ]
-    size = st.size if isinstance(st, ProductStats) else None
-    if size is not None and size.product_states is not None:
+    prod = st if isinstance(st, ProductStats) else None
+    size = None if prod is None else prod.size
+    if prod is not None and size is not None and size.product_states is not None:
         lines.append(
             f"product   {size.team_states:,} team states, {size.product_states:,} "
             f"product states, {size.product_edges or 0:,} edges, "
-            f"{st.memory_mb_estimated:.1f} MB"
+            f"{prod.memory_mb_estimated:.1f} MB"
         )
     if plan.has_plan:
         dist = st.metrics.distance if st.metrics is not None else None

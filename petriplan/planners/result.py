@@ -243,7 +243,7 @@ class Plan:
     firings: np.ndarray | None = None
     runs: np.ndarray | None = None
     objective: float | None = None
-    stats: Any = field(default_factory=PlanStats)  # PlanStats once every planner keeps one
+    stats: PlanStats = field(default_factory=PlanStats)
     attempts: tuple[Attempt, ...] = ()
 
     @property

@@ -147,10 +147,6 @@ class MilpProblem:
             nonzeros=int(self.A.nnz),
         )
 
-    def statistics(self) -> dict[str, int]:
-        """:meth:`size` as a dict (until every planner keeps typed statistics)."""
-        return dict(vars(self.size()))
-
     def relaxed(self) -> MilpProblem:
         """The LP relaxation (same rows and bounds, no integrality)."""
         return MilpProblem(

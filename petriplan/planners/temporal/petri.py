@@ -71,7 +71,13 @@ from petriplan.planners.temporal.prepare import Prepared, prepare
 from petriplan.planners.temporal.prepare import replace_edges as replace_edges
 from petriplan.planners.temporal.product import ProductOptions, plan_product
 from petriplan.planners.temporal.stages import plan_stages
-from petriplan.planners.temporal.stats import AutomatonSize, PetriStats, Proof, QuotientSize
+from petriplan.planners.temporal.stats import (
+    AutomatonSize,
+    PetriStats,
+    Proof,
+    QuotientSize,
+    product_stats,
+)
 from petriplan.spec.automata import MAX_TABLE_PROPS, Automaton
 
 __all__ = [
@@ -127,6 +133,8 @@ class _Run:
         """``plan`` with every attempt and the planner's time."""
         attempts = tuple(self.attempts)
         seconds = time.perf_counter() - self.t_start
+        if not isinstance(plan.stats, PetriStats):
+            raise InternalError(f"a Petri-net plan with {type(plan.stats).__name__}")
         stats = replace(plan.stats, attempts=attempts, seconds=seconds)
         return replace(plan, stats=stats, attempts=attempts)
 
@@ -327,7 +335,7 @@ def _quotient_plan(
         )
     )
     if res.status == PlanStatus.INFEASIBLE:
-        size = res.stats.size
+        size = product_stats(res).size
         return _NoQuotientRun((size.product_states or 0) if size is not None else 0)
     if res.status.has_plan:
         return _QuotientPlan(q, res)
@@ -357,7 +365,7 @@ def _realised(
     congestion = int((model.post @ total).max(initial=0))
     objective = options.lam * float(model.w @ total) + options.mu * congestion
     k = runs.shape[1] - 1
-    qsize = qplan.stats.size
+    qsize = product_stats(qplan).size
     stats = replace(
         base,
         cycle=cycle,

@@ -17,9 +17,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Literal, get_args
 
-from petriplan.planners.result import FLATTEN, KEY, Attempt, PlanStats, flat, renamed
+from petriplan.errors import InternalError
+from petriplan.planners.result import FLATTEN, KEY, Attempt, Plan, PlanStats, flat, renamed
 
 __all__ = [
+    "product_stats",
     "PROOFS",
     "AutomatonSize",
     "Cycle",
@@ -262,3 +264,16 @@ class ProductStats(TemporalStats):
     times: ProductTimes | None = flat()
     memory_mb_estimated: float
     lasso_search: str | None = None
+
+
+def product_stats(plan: Plan) -> ProductStats:
+    """The statistics of a plan of :func:`~petriplan.planners.temporal.product.plan_product`.
+
+    Raises
+    ------
+    InternalError
+        When the plan is another planner's.
+    """
+    if not isinstance(plan.stats, ProductStats):
+        raise InternalError(f"a product plan with {type(plan.stats).__name__}")
+    return plan.stats
