@@ -357,6 +357,7 @@ def _exit_code(say: Printer, args: argparse.Namespace, plan: Plan, checked: _Che
 
 
 def run(args: argparse.Namespace) -> int:
+    from petriplan.cli.flags import flag_document
     from petriplan.io.plan_json import jsonable, write_plan
 
     check_output_path(args.out, "--out", (".json",))
@@ -365,6 +366,6 @@ def run(args: argparse.Namespace) -> int:
     plan = _plan(args, inp)
     checked = _check(inp, plan)
     if args.out:
-        write_plan(args.out, jsonable(_document(args, inp, plan, checked)))
+        write_plan(args.out, flag_document(jsonable(_document(args, inp, plan, checked))))
     _summary(say, args, inp, plan, checked)
     return _exit_code(say, args, plan, checked)
