@@ -74,6 +74,16 @@ def test_version_imports_no_heavy_package():
     assert result["heavy"] == [], f"petriplan --version imported {result['heavy']}"
 
 
+def test_version_says_what_the_parser_says(capsys):
+    from petriplan.cli import build_parser, main
+
+    assert main(["--version"]) == 0  # the short way, without the sub-commands' parsers
+    short = capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        build_parser().parse_args(["--version"])
+    assert short == capsys.readouterr().out and short.startswith("petriplan ")
+
+
 @pytest.mark.parametrize("command", sorted(_subparsers(_parser())))
 def test_help_of_every_command_imports_no_heavy_package(command):
     result = _probe([command, "--help"])
