@@ -338,7 +338,7 @@ def test_a_limit_with_no_solver_plan_returns_the_built_walks(grid_scenario):
     """1 ms for every solve: HiGHS finds nothing, the built walks are the verified plan."""
     from petriplan.pipeline import plan_mission
     from petriplan.planners.boolean import BooleanOptions
-    from petriplan.solve.milp import SolveOptions
+    from petriplan.solve import SolveOptions
 
     opts = BooleanOptions(solver=SolveOptions(time_limit_s=1e-3), relaxation_budget_s=1e-3)
     result = plan_mission(grid_scenario, None, options=opts)
@@ -381,7 +381,7 @@ def test_objective_and_bound_carry_the_same_offset(backend, integer):
     2 + 5 with integers (x = 2, y = 0); the bound of an optimal solve equals the objective."""
     import scipy.sparse as sp
 
-    from petriplan.solve.milp import MilpProblem, SolveOptions, solve
+    from petriplan.solve import MilpProblem, SolveOptions, solve
 
     problem = MilpProblem(
         c=np.array([1.0, 2.0]),

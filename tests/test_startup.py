@@ -118,7 +118,7 @@ def test_cli_plan_choices_and_defaults_equal_the_library_ones():
     from petriplan.planners.boolean.options import FORMULATIONS, BooleanOptions
     from petriplan.planners.temporal.options import COLLISIONS, LtlPetriOptions
     from petriplan.planners.temporal.product import ProductOptions
-    from petriplan.solve.milp import BACKENDS
+    from petriplan.solve import BACKENDS
 
     assert choices.FORMULATIONS == FORMULATIONS
     assert choices.SOLVER_BACKENDS == BACKENDS
@@ -138,7 +138,7 @@ def test_cli_plan_choices_and_defaults_equal_the_library_ones():
         ("plan", "--smooth", "petriplan.paths.optimize:OBJECTIVES"),
         ("plan", "--decomposition", "petriplan.geometry:METHODS"),
         ("plan", "--formulation", "petriplan.planners.boolean.options:FORMULATIONS"),
-        ("plan", "--solver", "petriplan.solve.milp:BACKENDS"),
+        ("plan", "--solver", "petriplan.solve:BACKENDS"),
         ("plan", "--collisions", "petriplan.planners.result:COLLISIONS"),
         ("plan", "--planner", "petriplan.pipeline.temporal:PLANNERS"),
         ("route", "--smooth", "petriplan.paths.optimize:OBJECTIVES"),

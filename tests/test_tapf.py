@@ -323,7 +323,7 @@ def test_congestion_bound_is_the_ceiling_of_the_stage_one_lp(seed):
     max-flow bisection agree: the bound is ceil(s*) (Theorem 3: TU once s is fixed)."""
     import scipy.sparse as sp
 
-    from petriplan.solve.milp import MilpProblem, solve
+    from petriplan.solve import MilpProblem, solve
 
     rng = np.random.default_rng(seed)
     g = grid(["........", "..@@@...", "........", "...@@@..", "........"])

@@ -20,7 +20,7 @@ DECOMPOSITION_METHODS = ("triangular", "rectangular", "trapezoidal", "polytopal"
 DEFAULT_MAX_CELLS = 200_000
 #: petriplan.planners.boolean.options.FORMULATIONS: the Boolean MILP's trajectory rows
 FORMULATIONS = ("crossings", "entries", "seed")
-#: petriplan.solve.milp.BACKENDS: the MILP back-ends
+#: petriplan.solve.BACKENDS: the MILP back-ends
 SOLVER_BACKENDS = ("highs", "scipy")
 #: petriplan.planners.temporal.options.COLLISIONS: collision modes (Boolean and temporal)
 COLLISIONS = ("soft", "hard")

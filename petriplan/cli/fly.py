@@ -102,7 +102,7 @@ def run(args: argparse.Namespace) -> int:
     from petriplan.planners.boolean import BooleanOptions
     from petriplan.planners.result import PlanStatus
     from petriplan.scenario import load_scenario
-    from petriplan.solve.milp import SolveOptions
+    from petriplan.solve import SolveOptions
 
     if args.settle > args.max_duration:  # refused before planning: no flight can fit
         raise InputError(

@@ -109,7 +109,7 @@ def _soft_plan(grid: Grid, starts: np.ndarray, goals: np.ndarray, time_limit: fl
     """The seed's soft MILP on the grid: one region a goal, the mission 'every goal holds a
     robot at the end'; runs may share cells."""
     from petriplan.planners.boolean import BooleanOptions, plan_boolean
-    from petriplan.solve.milp import SolveOptions
+    from petriplan.solve import SolveOptions
     from petriplan.spec.boolean import And, Final
 
     regions = {f"G{i}": [int(c)] for i, c in enumerate(goals)}

@@ -177,7 +177,7 @@ def run(args: argparse.Namespace) -> int:
     """``petriplan plan``: check the outputs, load the scenario, plan the mission."""
     from petriplan.errors import InputError
     from petriplan.scenario import load_scenario
-    from petriplan.solve.milp import SolveOptions
+    from petriplan.solve import SolveOptions
 
     check_output_path(args.out, "--out", (".json",))
     if args.plot == "-":
@@ -322,7 +322,7 @@ def _size_cap(args: argparse.Namespace) -> dict:
 
 
 def _progress_printer():
-    """A :class:`~petriplan.solve.milp.SolveOptions` progress callback: one line on stderr for
+    """A :class:`~petriplan.solve.SolveOptions` progress callback: one line on stderr for
     each report of a long solve (HiGHS reports every 2 s, so short solves print nothing)."""
     import sys
 

@@ -215,7 +215,7 @@ def _optimise_run(chain: Chain, u: np.ndarray, first: int, last: int) -> np.ndar
 
 def solve_linear(chain: Chain, objective: str) -> np.ndarray:
     """``l1`` or ``linf`` (LP) and ``l2sq`` (QP) on HiGHS; returns Y."""
-    from petriplan.solve.milp import MilpProblem, MilpStatus, SolveOptions, solve
+    from petriplan.solve import MilpProblem, MilpStatus, SolveOptions, solve
 
     Z, w = chain.segment_map()
     A_set, u_set = chain.set_rows()

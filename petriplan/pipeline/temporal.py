@@ -35,7 +35,7 @@ from petriplan.planners.temporal.options import COLLISIONS, Collisions, LtlPetri
 from petriplan.planners.temporal.petri import plan_ltl_petri
 from petriplan.planners.temporal.product import ProductCollisions, ProductOptions, plan_product
 from petriplan.planners.temporal.stats import ProductStats, TemporalStats
-from petriplan.solve.milp import SolveOptions
+from petriplan.solve import SolveOptions
 from petriplan.spec.automata import Automaton, letter_names
 from petriplan.spec.hoa import read_hoa, to_hoa
 from petriplan.verify.temporal import TemporalVerdict, observed_regions, verify_timed

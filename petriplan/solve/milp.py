@@ -1,8 +1,8 @@
 """Solve a :class:`~petriplan.solve.problem.MilpProblem` with one of the back-ends.
 
 The problem, option and result types live in :mod:`petriplan.solve.problem` (the back-ends import
-them from there); they are re-exported here, so ``from petriplan.solve.milp import SolveOptions``
-keeps working.  A failure to find a solution is a status of the result, never an exception.
+them from there); :mod:`petriplan.solve` is the public face of both.  A failure to find a
+solution is a status of the result, never an exception.
 """
 
 from __future__ import annotations
@@ -13,28 +13,9 @@ from dataclasses import replace
 import numpy as np
 
 from petriplan.errors import InternalError
-from petriplan.solve.problem import (
-    BACKENDS,
-    Backend,
-    FloatArray,
-    MilpProblem,
-    MilpResult,
-    MilpStatus,
-    SolveOptions,
-    SolveProgress,
-)
+from petriplan.solve.problem import FloatArray, MilpProblem, MilpResult, MilpStatus, SolveOptions
 
-__all__ = [
-    "MilpProblem",
-    "SolveOptions",
-    "MilpResult",
-    "MilpStatus",
-    "SolveProgress",
-    "Backend",
-    "solve",
-    "integral_solution",
-    "BACKENDS",
-]
+__all__ = ["integral_solution", "solve"]
 
 #: a back-end: solve a problem with options (see :mod:`petriplan.solve.highs`)
 Runner = Callable[[MilpProblem, SolveOptions], MilpResult]

@@ -37,7 +37,7 @@ import scipy.sparse as sp
 from petriplan.errors import InternalError
 from petriplan.petri.team import TeamModel
 from petriplan.planners.boolean.options import BooleanOptions, Formulation, check_formulation
-from petriplan.solve.milp import MilpProblem
+from petriplan.solve import MilpProblem
 from petriplan.spec.boolean import Final, Formula, Visit, evaluate
 from petriplan.spec.clauses import ClauseForm
 

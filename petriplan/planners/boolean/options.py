@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from typing import Literal, get_args
 
 from petriplan.errors import InputError
-from petriplan.solve.milp import SolveOptions
+from petriplan.solve import SolveOptions
 
 __all__ = [
     "AGGREGATE_BUDGET_S",

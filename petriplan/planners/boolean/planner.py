@@ -64,7 +64,7 @@ from petriplan.planners.result import (
     PlanMetrics,
     PlanStatus,
 )
-from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
+from petriplan.solve import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
 from petriplan.spec.boolean import Formula
 
 __all__ = [

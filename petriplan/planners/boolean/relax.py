@@ -28,7 +28,7 @@ from petriplan.petri.flows import robot_walks, runs_from_walks
 from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
 from petriplan.planners.boolean.milp import BooleanLayout
-from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
+from petriplan.solve import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
 from petriplan.spec.boolean import Formula, evaluate
 
 __all__ = [

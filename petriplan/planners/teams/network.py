@@ -29,7 +29,7 @@ import scipy.sparse as sp
 
 from petriplan.errors import InternalError
 from petriplan.petri.team import TeamModel
-from petriplan.solve.milp import MilpProblem
+from petriplan.solve import MilpProblem
 from petriplan.solve.mincost import Network
 
 __all__ = ["StageLayout", "stage_network", "stage_lp", "time_network"]

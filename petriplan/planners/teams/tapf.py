@@ -72,6 +72,7 @@ from petriplan.planners.boolean.hard import expand_stages, peak_memory_mb, retim
 from petriplan.planners.result import NetSize, Plan, PlanMetrics, PlanStatus
 from petriplan.planners.teams.network import (
     Goals,
+    StageLayout,
     anonymous_goals,
     check_stage_rows,
     distance_bound,
@@ -83,7 +84,6 @@ from petriplan.planners.teams.network import (
     time_network,
     time_runs,
 )
-from petriplan.planners.teams.network import StageLayout as StageLayout  # re-exported
 from petriplan.planners.teams.stats import (
     FinalCellsStats,
     FlowNetworkSize,
@@ -96,7 +96,7 @@ from petriplan.planners.teams.stats import (
     StageStep,
     TapfStats,
 )
-from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
+from petriplan.solve import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
 from petriplan.solve.mincost import (
     FlowResult,
     Network,

@@ -62,7 +62,7 @@ from petriplan.planners.temporal.common import (
 from petriplan.planners.temporal.options import LtlPetriOptions
 from petriplan.planners.temporal.prepare import Prepared
 from petriplan.planners.temporal.stats import HorizonSearch, ObjectiveWeights, PetriStats
-from petriplan.solve.milp import MilpProblem, MilpResult, MilpStatus, solve
+from petriplan.solve import MilpProblem, MilpResult, MilpStatus, solve
 
 __all__ = ["build_ltl_milp", "LtlLayout", "plan_composed", "METHOD"]
 

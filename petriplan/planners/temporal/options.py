@@ -13,7 +13,7 @@ from petriplan.errors import InputError
 from petriplan.planners.result import COLLISIONS, Collisions
 from petriplan.planners.temporal.common import SUFFIXES, Suffix
 from petriplan.planners.temporal.stages import StageBudget
-from petriplan.solve.milp import SolveOptions
+from petriplan.solve import SolveOptions
 
 __all__ = ["LtlPetriOptions", "Collisions", "COLLISIONS", "Method", "METHODS"]
 

@@ -68,7 +68,6 @@ from petriplan.planners.temporal.options import (
     Method,
 )
 from petriplan.planners.temporal.prepare import Prepared, prepare
-from petriplan.planners.temporal.prepare import replace_edges as replace_edges
 from petriplan.planners.temporal.product import ProductOptions, plan_product
 from petriplan.planners.temporal.stages import plan_stages
 from petriplan.planners.temporal.stats import (

@@ -62,7 +62,7 @@ from petriplan.planners.temporal.common import (
 )
 from petriplan.planners.temporal.prepare import Prepared
 from petriplan.planners.temporal.stats import Cycle, ObjectiveWeights, PetriStats, StageSearch
-from petriplan.solve.milp import MilpProblem, MilpResult, SolveOptions, solve
+from petriplan.solve import MilpProblem, MilpResult, SolveOptions, solve
 from petriplan.spec.automata import Automaton, Guard
 
 __all__ = ["plan_stages", "StageBudget", "METHOD"]
