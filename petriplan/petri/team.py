@@ -10,6 +10,7 @@ distance a robot travels when ``t`` fires: centroid -> shared-edge midpoint -> c
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -44,6 +45,16 @@ class TeamModel:
         The output map: ``V[g, p]`` when place ``p`` lies in region ``g``.
     region_names : tuple of str
         The regions, in the rows' order.
+    place_cell : (P,) int array, optional
+        The cell of every place, when the net is a coloured (unfolded) one
+        (:mod:`petriplan.petri.colours`): one copy of the cells a token class may enter per
+        class.  None for the plain net, whose places are the cells.
+    place_class : (P,) int array, optional
+        The token class of every place (coloured nets).
+    class_names : tuple of str
+        The token classes (coloured nets; empty for the plain net).
+    n_cells : int, optional
+        The cells of the decomposition (coloured nets).
     """
 
     n_places: int
@@ -55,6 +66,39 @@ class TeamModel:
     robot_places: np.ndarray  # (N,) start place of each robot, in robot order
     V: sp.csr_matrix  # (|Pi|, P)
     region_names: tuple[str, ...]
+    place_cell: np.ndarray | None = None
+    place_class: np.ndarray | None = None
+    class_names: tuple[str, ...] = ()
+    n_cells: int | None = None
+
+    @property
+    def coloured(self) -> bool:
+        """Whether the places are copies of cells (a coloured net) rather than the cells."""
+        return self.place_cell is not None
+
+    @property
+    def cells(self) -> int:
+        """The cells the places stand for (``n_places`` for the plain net)."""
+        return self.n_places if self.n_cells is None else self.n_cells
+
+    def cell_of(self, places: np.ndarray) -> np.ndarray:
+        """The cell of every place in ``places`` (any shape)."""
+        places = np.asarray(places)
+        return places if self.place_cell is None else self.place_cell[places]
+
+    @cached_property
+    def cell_map(self) -> sp.csr_matrix:
+        """``cells x P`` 0/1: which places stand for each cell (the identity for a plain net);
+        ``cell_map @ m`` counts the robots of every class in each cell."""
+        if self.place_cell is None:
+            return sp.identity(self.n_places, format="csr")
+        P = self.n_places
+        return sp.csr_matrix((np.ones(P), (self.place_cell, np.arange(P))), shape=(self.cells, P))
+
+    @cached_property
+    def cell_post(self) -> sp.csr_matrix:
+        """``cells x T``: the transitions entering each cell, whatever the class."""
+        return self.post if self.place_cell is None else (self.cell_map @ self.post).tocsr()
 
     @property
     def n_transitions(self) -> int:
@@ -104,9 +148,7 @@ class TeamModel:
         """The same net with another team (the net does not change, only the tokens)."""
         rp = np.asarray(robot_places, dtype=np.int64)
         m0 = np.bincount(rp, minlength=self.n_places).astype(np.int64)
-        return TeamModel(
-            self.n_places, self.src, self.dst, self.edge, self.w, m0, rp, self.V, self.region_names
-        )
+        return dataclasses.replace(self, m0=m0, robot_places=rp)
 
 
 def net_from_graph(

@@ -276,10 +276,12 @@ class _Builder:
         return rows
 
     def congestion_rows(self) -> Rows:
-        """(6) congestion: ``Post sum_i sigma_i - b <= 0``."""
-        L, P, post = self.L, self.L.n_places, self.model.post
-        A_cg = self.cols([(L.sigma, sp.kron(np.ones((1, L.k)), post)), (L.b, -np.ones((P, 1)))], P)
-        return A_cg, np.full(P, -np.inf), np.zeros(P)
+        """(6) congestion: ``Post sum_i sigma_i - b <= 0``, one row per cell (a coloured net
+        counts the entries of every class into the cell)."""
+        L, post = self.L, self.model.cell_post
+        n = post.shape[0]
+        A_cg = self.cols([(L.sigma, sp.kron(np.ones((1, L.k)), post)), (L.b, -np.ones((n, 1)))], n)
+        return A_cg, np.full(n, -np.inf), np.zeros(n)
 
     def col_upper(self, walk_bound: bool, forbidden: np.ndarray | None) -> np.ndarray:
         """The columns' upper bounds."""
@@ -452,7 +454,7 @@ def completion(
         final = V @ m
         y[L.x_traj : L.x_final] = total > 0.5
         y[L.x_final : L.b] = final > 0.5
-        y[L.b] = 0.0 if hard else (model.post @ s.sum(axis=0)).max(initial=0.0)
+        y[L.b] = 0.0 if hard else (model.cell_post @ s.sum(axis=0)).max(initial=0.0)
         if cf.n_aux:
             names = model.region_names
             visited = {names[g] for g in np.flatnonzero(total > 0.5)}

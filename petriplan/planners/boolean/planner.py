@@ -199,7 +199,7 @@ def _walks_cost(
     counts them (objective = lambda distance + mu congestion)."""
     total = firings.sum(axis=0)
     distance = float(model.w @ total)
-    congestion = int((model.post @ total).max(initial=0))
+    congestion = int((model.cell_post @ total).max(initial=0))
     return options.lam * distance + options.mu * congestion, distance, congestion
 
 
