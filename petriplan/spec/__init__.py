@@ -7,6 +7,7 @@ regular expressions (:mod:`~petriplan.spec.regex`) and Büchi automata
 from petriplan.spec.boolean import (
     And,
     Const,
+    Count,
     Final,
     Formula,
     Iff,
@@ -15,10 +16,13 @@ from petriplan.spec.boolean import (
     Or,
     Visit,
     atoms,
+    canonical_counts,
     evaluate,
+    evaluate_team,
     format_formula,
     parse,
     regions_used,
+    selectors_used,
 )
 from petriplan.spec.clauses import ClauseForm, to_clauses
 
@@ -26,6 +30,7 @@ __all__ = [
     "And",
     "ClauseForm",
     "Const",
+    "Count",
     "Final",
     "Formula",
     "Iff",
@@ -34,9 +39,12 @@ __all__ = [
     "Or",
     "Visit",
     "atoms",
+    "canonical_counts",
     "evaluate",
+    "evaluate_team",
     "format_formula",
     "parse",
     "regions_used",
+    "selectors_used",
     "to_clauses",
 ]

@@ -7,9 +7,12 @@ below the top-level clauses gets an auxiliary Boolean variable defined by a pola
 Tseitin (Plaisted-Greenbaum) encoding, so the clause count is linear in the formula size and the
 encoding is satisfiable exactly when the formula is.
 
-Variables are numbered from 1: first the atoms (``Visit``/``Final``) in :attr:`ClauseForm.atoms`
-order, then ``n_aux`` auxiliaries.  A clause is a tuple of non-zero ints, ``+v`` for the variable
-and ``-v`` for its negation (DIMACS style).  An empty clause means "unsatisfiable".
+Counts are first rewritten with ``>=`` only (:func:`~petriplan.spec.boolean.canonical_counts`);
+a count is then an atom like ``Visit``/``Final``, never split.  Variables are numbered from 1:
+first the atoms (``Visit``/``Final``/``Count``) in :attr:`ClauseForm.atoms` order (by region,
+selector, kind, bound), then ``n_aux`` auxiliaries.  A clause is a tuple of non-zero ints,
+``+v`` for the variable and ``-v`` for its negation (DIMACS style).  An empty clause means
+"unsatisfiable".
 """
 
 from __future__ import annotations
@@ -19,7 +22,9 @@ from dataclasses import dataclass
 from petriplan.errors import InternalError
 from petriplan.spec.boolean import (
     And,
+    Atom,
     Const,
+    Count,
     Final,
     Formula,
     Iff,
@@ -28,9 +33,10 @@ from petriplan.spec.boolean import (
     Or,
     Visit,
     atoms,
+    canonical_counts,
 )
 
-__all__ = ["ClauseForm", "to_clauses", "simplify", "to_nnf", "is_literal"]
+__all__ = ["ClauseForm", "to_clauses", "simplify", "to_nnf", "is_literal", "atom_key"]
 
 
 @dataclass(frozen=True)
@@ -40,7 +46,8 @@ class ClauseForm:
     Parameters
     ----------
     atoms : tuple of Formula
-        The atoms (``Visit`` / ``Final``); atom ``i`` is variable ``i + 1``.
+        The atoms (``Visit`` / ``Final`` / ``Count``, the counts all ``>=``); atom ``i`` is
+        variable ``i + 1``.
     n_aux : int
         Auxiliary variables, numbered after the atoms.
     clauses : tuple of tuple of int
@@ -74,7 +81,7 @@ class ClauseForm:
 
 def simplify(f: Formula) -> Formula:
     """Fold ``true``/``false`` constants and flatten nested ``&``/``|``."""
-    if isinstance(f, Const | Visit | Final):
+    if isinstance(f, Const | Visit | Final | Count):
         return f
     if isinstance(f, Not):
         a = simplify(f.arg)
@@ -120,7 +127,7 @@ def to_nnf(f: Formula, negate: bool = False) -> Formula:
     """Negation normal form of a simplified formula; ``<->`` is kept (its NNF would duplicate)."""
     if isinstance(f, Const):
         return Const(f.value != negate)
-    if isinstance(f, Visit | Final):
+    if isinstance(f, Visit | Final | Count):
         return Not(f) if negate else f
     if isinstance(f, Not):
         return to_nnf(f.arg, not negate)
@@ -145,14 +152,22 @@ def to_nnf(f: Formula, negate: bool = False) -> Formula:
 
 
 def is_literal(f: Formula) -> bool:
-    return isinstance(f, Visit | Final) or (isinstance(f, Not) and isinstance(f.arg, Visit | Final))
+    """An atom (``Visit``, ``Final``, ``Count``) or the negation of one."""
+    leaf = f.arg if isinstance(f, Not) else f
+    return isinstance(leaf, Visit | Final | Count)
 
 
-def _atom_order(f: Formula) -> tuple[Formula, ...]:
-    def key(a: Formula) -> tuple[str, int]:
-        return (a.region, 0 if isinstance(a, Visit) else 1)  # type: ignore[attr-defined]
+def atom_key(a: Atom) -> tuple[str, str, int, int, str]:
+    """Sort key of an atom: region, selector (none first), kind (visit, final, count of a
+    visit, count of a final), bound, operator."""
+    base = a.atom if isinstance(a, Count) else a
+    kind = (0 if isinstance(base, Visit) else 1) + (2 if isinstance(a, Count) else 0)
+    n, op = (a.n, a.op) if isinstance(a, Count) else (0, "")
+    return (base.region, base.who or "", kind, n, op)
 
-    return tuple(sorted(atoms(f), key=key))
+
+def _atom_order(f: Formula) -> tuple[Atom, ...]:
+    return tuple(sorted(atoms(f), key=atom_key))
 
 
 def to_clauses(f: Formula) -> ClauseForm:
@@ -161,7 +176,8 @@ def to_clauses(f: Formula) -> ClauseForm:
     Parameters
     ----------
     f : Formula
-        A parsed Boolean mission.
+        A parsed Boolean mission; its counts are rewritten with ``>=`` first
+        (:func:`~petriplan.spec.boolean.canonical_counts`).
 
     Returns
     -------
@@ -169,12 +185,12 @@ def to_clauses(f: Formula) -> ClauseForm:
         Equisatisfiable clauses: the CNF itself when ``f`` is CNF, else a polarity-aware
         Tseitin encoding with auxiliary variables.
     """
-    g = simplify(f)
+    g = simplify(canonical_counts(f))
     if isinstance(g, Const):
         return ClauseForm(atoms=(), n_aux=0, clauses=() if g.value else ((),), is_cnf=True)
     g = to_nnf(g)
     atom_list = _atom_order(g)
-    index = {a: i + 1 for i, a in enumerate(atom_list)}
+    index: dict[Formula, int] = {a: i + 1 for i, a in enumerate(atom_list)}
     encoder = _Encoder(index)
 
     conjuncts = g.args if isinstance(g, And) else (g,)
@@ -217,7 +233,7 @@ class _Encoder:
 
     def literal(self, f: Formula, polarity: int) -> int:
         """A literal equivalent (in the needed direction) to ``f``; define it if needed."""
-        if isinstance(f, Visit | Final):
+        if isinstance(f, Visit | Final | Count):
             return self.index[f]
         if isinstance(f, Not):
             return -self.index[f.arg]
