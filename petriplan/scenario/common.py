@@ -11,7 +11,7 @@ import difflib
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Literal, get_args
+from typing import TYPE_CHECKING, Any, Literal, get_args
 
 import numpy as np
 import shapely
@@ -20,6 +20,9 @@ from shapely.geometry import LinearRing, Polygon, box
 from petriplan.errors import ScenarioError, SpecError
 from petriplan.files.documents import Lines
 from petriplan.spec.boolean import KEYWORDS, NAME_PATTERN, Formula, parse
+
+if TYPE_CHECKING:
+    from petriplan.scenario.team import RobotType
 
 __all__ = [
     "Checker",
@@ -32,6 +35,7 @@ __all__ = [
     "TOP_KEYS",
     "describe",
     "is_flat_numbers",
+    "parse_mission",
     "on_boundary",
 ]
 
@@ -48,6 +52,7 @@ TOP_KEYS = (
     "spec",
     "decomposition",
     "robot_radius",
+    "types",
 )
 DECOMPOSITION_KEYS = ("method", "cell_size")
 #: the largest magnitude of a number in a scenario (coordinates, sizes, radii).  Geometry is in
@@ -100,28 +105,56 @@ class DecompositionOptions:
 
 
 class ScenarioBase:
-    """What 2D and 3D scenarios share: the team size and parsing missions against the
-    scenario's region names."""
+    """What 2D and 3D scenarios share: the team (its size, names and types) and parsing
+    missions against the scenario's region, robot and type names."""
 
     robots: np.ndarray
     spec: str | None
     source: str
     region_names: tuple[str, ...]
+    robot_names: tuple[str, ...]
+    robot_types: tuple[str, ...]
+    types: Mapping[str, RobotType]
+    robot_radius: float
 
     @property
     def n_robots(self) -> int:
         """The number of robots (one start each)."""
         return int(self.robots.shape[0])
 
+    @property
+    def type_names(self) -> tuple[str, ...]:
+        """The declared types, the default type ``robot`` among them."""
+        return tuple(self.types)
+
+    def robot_type(self, i: int) -> RobotType:
+        """The type of robot ``i``."""
+        return self.types[self.robot_types[i]]
+
+    def type_radius(self, type_name: str) -> float:
+        """The radius of the robots of type ``type_name`` (the scenario's ``robot_radius``
+        unless the type sets one)."""
+        radius = self.types[type_name].radius
+        return self.robot_radius if radius is None else radius
+
+    def radius_of(self, i: int) -> float:
+        """The radius of robot ``i``."""
+        return self.type_radius(self.robot_types[i])
+
+    def robots_of_type(self, type_name: str) -> tuple[int, ...]:
+        """The indices of the robots of type ``type_name``."""
+        return tuple(i for i, t in enumerate(self.robot_types) if t == type_name)
+
     def parse_spec(self, text: str | None = None, *, source: str | None = None) -> Formula:
-        """Parse ``text`` (default: the scenario's own spec) against this scenario's regions.
+        """Parse ``text`` (default: the scenario's own spec) against this scenario's regions,
+        robot names and type names.
 
         Raises
         ------
         ScenarioError
             When ``text`` is None and the scenario has no spec.
         SpecError
-            For a formula with a syntax error or an unknown region.
+            For a formula with a syntax error or an unknown name.
         """
         if text is None:
             if self.spec is None:
@@ -130,8 +163,31 @@ class ScenarioBase:
                     source=self.source,
                     field="spec",
                 )
-            return parse(self.spec, self.region_names, source=self.source, field="spec")
-        return parse(text, self.region_names, source=source or "spec")
+            text, source, field = self.spec, self.source, "spec"
+        else:
+            source, field = source or "spec", None
+        return parse_mission(
+            text, self.region_names, self.robot_names, self.type_names, source=source, field=field
+        )
+
+
+def parse_mission(
+    text: str,
+    regions: Sequence[str],
+    robots: Sequence[str],
+    types: Sequence[str],
+    *,
+    source: str | None = None,
+    field: str | None = None,
+) -> Formula:
+    """Parse a Boolean mission against a scenario's region, robot and type names.
+
+    Raises
+    ------
+    SpecError
+        For a syntax error or an unknown name.
+    """
+    return parse(text, regions, robots=robots, types=types, source=source, field=field)
 
 
 class Checker:
@@ -263,13 +319,20 @@ class Checker:
                 )
         return DecompositionOptions(method=method, cell_size=cell)
 
-    def spec(self, spec: Any, names: Sequence[str]) -> str | None:
+    def spec(
+        self,
+        spec: Any,
+        names: Sequence[str],
+        robots: Sequence[str] = (),
+        types: Sequence[str] = (),
+    ) -> str | None:
+        """The ``spec`` text, checked against the region, robot and type names."""
         if spec is None:
             return None
         if not isinstance(spec, str):
             raise self.error("spec", f"expected a formula as text, found {describe(spec)}")
         try:
-            parse(spec, names, source=self.source, field="spec")
+            parse_mission(spec, names, robots, types, source=self.source, field="spec")
         except SpecError as exc:
             exc.line = self.lines.get("spec")
             raise

@@ -6,10 +6,13 @@ A scenario file is YAML or JSON with one structure (2D form)::
     workspace: [0, 0, 10, 10]     # [xmin, ymin, xmax, ymax], or a polygon [[x, y], ...]
     obstacles:                    # optional: polygons, or {box: [xmin, ymin, xmax, ymax]}
       - [[4, 4], [6, 4], [6, 6], [4, 6]]
+      - {box: [7, 1, 8, 2], blocks: [ground]}   # a low obstacle: blocks ground robots only
     regions:                      # named regions of interest; they may overlap each other
       Y1: [[1, 7], [3, 7], [3, 9], [1, 9]]
-    robots:                       # start positions, one per robot
-      - [0.5, 0.5]
+    robots:                       # start positions, one per robot (r0, r1, ...), or entries
+      - [0.5, 0.5]                #   {name: r1, at: [x, y], type: ground}
+    types:                        # optional robot types (``robot`` is always declared)
+      ground: {radius: 0.2, speed: 1.0, avoid: [Y2]}
     spec: "Y1 & !Y2 & final(Y3)"  # optional Boolean mission
     decomposition:                # optional default decomposition
       method: triangular          # triangular | rectangular | trapezoidal | polytopal | grid
@@ -34,7 +37,7 @@ import numpy as np
 import shapely
 from shapely.geometry import Polygon
 
-from petriplan.errors import ScenarioError
+from petriplan.errors import InputError, ScenarioError
 from petriplan.scenario.common import (
     START_EDGE_BAND,
     TOP_KEYS,
@@ -44,6 +47,18 @@ from petriplan.scenario.common import (
     describe,
     is_flat_numbers,
     on_boundary,
+)
+from petriplan.scenario.team import (
+    ZONE_PREFIX,
+    LowObstacle,
+    RobotType,
+    check_team,
+    default_types,
+    normalise_team,
+    parse_blocks,
+    parse_robots,
+    parse_types,
+    split_blocks,
 )
 
 __all__ = ["Scenario", "planar_scenario_from_dict"]
@@ -71,6 +86,13 @@ class Scenario(ScenarioBase):
         Problems that do not stop planning (a region no robot can reach).
     robot_radius
         Planning keeps the robots' centres this far from obstacles and walls.
+    robot_names, robot_types
+        Each robot's name (default ``r0, r1, ...``) and type (default ``robot``).
+    types
+        Type name -> :class:`~petriplan.scenario.team.RobotType`, ``robot`` among them.
+    low_obstacles
+        The obstacles that block some types only; they are not in ``obstacles`` nor cut out
+        of ``free_space`` (see :meth:`zones`).
     """
 
     name: str
@@ -84,8 +106,20 @@ class Scenario(ScenarioBase):
     source: str = "<scenario>"
     warnings: tuple[str, ...] = field(default=())
     robot_radius: float = 0.0
+    robot_names: tuple[str, ...] = ()
+    robot_types: tuple[str, ...] = ()
+    types: Mapping[str, RobotType] = field(default_factory=default_types)
+    low_obstacles: tuple[LowObstacle, ...] = ()
 
     dim: ClassVar[Literal[2]] = 2
+
+    def __post_init__(self) -> None:
+        names, types, tmap = normalise_team(
+            self.n_robots, self.robot_names, self.robot_types, self.types
+        )
+        object.__setattr__(self, "robot_names", names)
+        object.__setattr__(self, "robot_types", types)
+        object.__setattr__(self, "types", tmap)
 
     @property
     def regions(self) -> dict[str, Polygon]:
@@ -129,11 +163,65 @@ class Scenario(ScenarioBase):
             shapely.normalize(p) for p in parts if p.geom_type == "Polygon" and p.area > 0
         )
 
+    def zones(self, type_name: str) -> Any:
+        """Where a robot of type ``type_name`` may not be besides the obstacles, or None.
+
+        The regions the type avoids and the low obstacles that block it, each grown (mitred)
+        by the type's radius; and when that radius exceeds ``robot_radius``, what lies within
+        it of the walls and the obstacles; clipped to the workspace.  Computed on the
+        scenario as loaded (not on :meth:`for_planning`'s, whose obstacles are grown already).
+
+        Raises
+        ------
+        InputError
+            For an undeclared type.
+        """
+        if type_name not in self.types:
+            raise InputError(
+                f"unknown robot type {type_name!r} (declared types: {', '.join(self.types)})",
+                field="type",
+            )
+        rtype = self.types[type_name]
+        radius = self.type_radius(type_name)
+        regions = self.regions
+        parts = [grow(regions[rname], radius) for rname in rtype.avoid]
+        parts += [grow(o.polygon, radius) for o in self.low_obstacles if type_name in o.blocks]
+        if radius > self.robot_radius:
+            parts.append(self.band(radius))
+        if not parts:
+            return None
+        zone = shapely.intersection(shapely.union_all(parts), self.workspace)
+        polys = [p for p in shapely.get_parts(zone) if p.geom_type == "Polygon" and p.area > 0]
+        area = sum(p.area for p in polys)
+        if area <= 1e-12 * self.scale**2:
+            return None
+        return shapely.normalize(shapely.union_all(polys))
+
+    def band(self, radius: float) -> Any:
+        """What lies within ``radius`` of the walls or the obstacles (obstacles included)."""
+        if radius >= self.scale:
+            return self.workspace
+        ws, obstacles = self.inflated(radius)
+        free = ws.difference(shapely.union_all(obstacles)) if obstacles else ws
+        return self.workspace.difference(free)
+
+    def zone_regions(self) -> dict[str, Any]:
+        """``"~zone:<type>"`` -> :meth:`zones` for every type with a zone: hidden regions for
+        the decomposition, so that every cell is wholly inside or outside each zone."""
+        out = {}
+        for t in self.types:
+            zone = self.zones(t)
+            if zone is not None:
+                out[f"{ZONE_PREFIX}{t}"] = zone
+        return out
+
     def for_planning(self, radius: float | None = None) -> Scenario:
         """The scenario that planning decomposes: obstacles grown and the workspace shrunk by
         ``radius`` (default: ``robot_radius``), with ``robot_radius`` 0.  Radius 0 gives the
         scenario itself.  Raises :class:`ScenarioError` when a start is closer than the radius
-        to an obstacle or a wall, or nothing is left of the free space."""
+        to an obstacle or a wall, or nothing is left of the free space.  The team (names,
+        types, low obstacles) is kept as it is: take :meth:`zones` from the scenario as
+        loaded."""
         r = self.robot_radius if radius is None else float(radius)
         if not (math.isfinite(r) and r >= 0):
             raise ScenarioError(f"the robot radius must be >= 0, not {r}", field="robot_radius")
@@ -162,19 +250,14 @@ class Scenario(ScenarioBase):
                 source=self.source,
                 field=f"robots[{i}]",
             )
-        return Scenario(
-            name=self.name,
-            workspace=ws,
-            obstacles=obstacles,
-            region_names=self.region_names,
-            region_polygons=self.region_polygons,
-            robots=self.robots,
-            spec=self.spec,
-            decomposition=self.decomposition,
-            source=self.source,
-            warnings=self.warnings,
-            robot_radius=0.0,
-        )
+        return dataclasses.replace(self, workspace=ws, obstacles=obstacles, robot_radius=0.0)
+
+
+def grow(poly: Any, radius: float) -> Any:
+    """``poly`` grown by ``radius`` (mitred, so boxes stay boxes); itself for radius 0."""
+    if radius <= 0:
+        return poly
+    return poly.buffer(radius, join_style="mitre", mitre_limit=10.0)
 
 
 # --------------------------------------------------------------------------------------------
@@ -201,8 +284,10 @@ def planar_scenario_from_dict(data: Mapping[str, Any], chk: Checker, name: str) 
     """
     chk.keys(data, TOP_KEYS, "")
     frame = _workspace(chk, data["workspace"])
-    obstacles = _obstacles(chk, data.get("obstacles") or [], frame)
+    entries = _obstacles(chk, data.get("obstacles") or [], frame)
     names, polys = _regions(chk, data.get("regions") or {}, frame)
+    types = parse_types(chk, data.get("types"), names)
+    obstacles, low, low_index = _split_obstacles(chk, entries, types)
     free = (
         frame.workspace.difference(shapely.union_all(obstacles)) if obstacles else frame.workspace
     )
@@ -213,12 +298,14 @@ def planar_scenario_from_dict(data: Mapping[str, Any], chk: Checker, name: str) 
         for rname, poly in zip(names, polys, strict=True)
         if poly.intersection(free).area <= 1e-12 * frame.scale**2
     ]
-    robots = _robots(chk, data["robots"], free, frame)
+    team = parse_robots(chk, data["robots"], 2)
+    check_team(chk, team, types, names)
+    robots = _robots(chk, team.starts, free, frame)
     _refuse_starts_on_region_edges(chk, robots, names, polys, frame.scale)
     robots.setflags(write=False)
     radius = chk.optional_nonnegative(data, "robot_radius", 0.0)
     decomposition = chk.decomposition_options(data.get("decomposition"))
-    spec = chk.spec(data.get("spec"), names)
+    spec = chk.spec(data.get("spec"), names, team.names, tuple(types))
     scenario = Scenario(
         name=name,
         workspace=frame.workspace,
@@ -231,9 +318,14 @@ def planar_scenario_from_dict(data: Mapping[str, Any], chk: Checker, name: str) 
         source=chk.source,
         warnings=tuple(warnings),
         robot_radius=radius,
+        robot_names=team.names,
+        robot_types=team.types,
+        types=types,
+        low_obstacles=tuple(low),
     )
     if radius > 0:
         scenario = _with_radius_warnings(chk, scenario, frame.scale)
+    _refuse_starts_in_zones(chk, scenario, low_index)
     return scenario
 
 
@@ -246,16 +338,39 @@ def _workspace(chk: Checker, raw: Any) -> _Frame:
     return _Frame(workspace, scale, tol, workspace.buffer(tol, join_style="mitre"))
 
 
-def _obstacles(chk: Checker, raw: Any, frame: _Frame) -> list[Polygon]:
+def _obstacles(chk: Checker, raw: Any, frame: _Frame) -> list[tuple[Polygon, Any]]:
+    """The obstacles as (polygon, the raw ``blocks`` list or None), each in the workspace."""
     if not isinstance(raw, list | tuple):
         raise chk.error("obstacles", f"expected a list of polygons, found {describe(raw)}")
     obstacles = []
     for i, o in enumerate(raw):
-        poly = chk.polygon(o, f"obstacles[{i}]")
+        shape, blocks = split_blocks(chk, o, f"obstacles[{i}]")
+        poly = chk.polygon(shape, f"obstacles[{i}]")
         if not frame.grown.covers(poly):
             raise chk.error(f"obstacles[{i}]", "the obstacle is not inside the workspace")
-        obstacles.append(poly)
+        obstacles.append((poly, blocks))
     return obstacles
+
+
+def _split_obstacles(
+    chk: Checker, entries: list[tuple[Polygon, Any]], types: Mapping[str, RobotType]
+) -> tuple[list[Polygon], list[LowObstacle], list[int]]:
+    """(the obstacles that block every type, the low ones, the low ones' indices in the file)."""
+    obstacles: list[Polygon] = []
+    low: list[LowObstacle] = []
+    index: list[int] = []
+    for i, (poly, raw_blocks) in enumerate(entries):
+        blocks = (
+            None
+            if raw_blocks is None
+            else parse_blocks(chk, raw_blocks, f"obstacles[{i}].blocks", types)
+        )
+        if blocks is None:
+            obstacles.append(poly)
+        else:
+            low.append(LowObstacle(poly, blocks))
+            index.append(i)
+    return obstacles, low, index
 
 
 def _regions(chk: Checker, raw: Any, frame: _Frame) -> tuple[list[str], list[Polygon]]:
@@ -276,13 +391,8 @@ def _regions(chk: Checker, raw: Any, frame: _Frame) -> tuple[list[str], list[Pol
     return names, polys
 
 
-def _robots(chk: Checker, raw: Any, free: Any, frame: _Frame) -> np.ndarray:
-    """The starts ``(N, 2)``, each in the free space (up to the tolerance)."""
-    if not isinstance(raw, list | tuple):
-        raise chk.error("robots", f"expected a list of start points [x, y], found {describe(raw)}")
-    if len(raw) == 0:
-        raise chk.error("robots", "the team is empty: give at least one robot start [x, y]")
-    robots = np.array([chk.point(r, f"robots[{i}]") for i, r in enumerate(raw)], dtype=float)
+def _robots(chk: Checker, robots: np.ndarray, free: Any, frame: _Frame) -> np.ndarray:
+    """The starts ``(N, 2)``, each checked to lie in the free space (up to the tolerance)."""
     free_grown = free.buffer(frame.tol, join_style="mitre")
     inside = shapely.covers(free_grown, shapely.points(robots))
     for i in np.flatnonzero(~inside):
@@ -294,6 +404,35 @@ def _robots(chk: Checker, raw: Any, free: Any, frame: _Frame) -> np.ndarray:
         )
         raise chk.error(f"robots[{i}]", f"the start ({x:g}, {y:g}) is {what}")
     return robots
+
+
+def _refuse_starts_in_zones(chk: Checker, scenario: Scenario, low_index: list[int]) -> None:
+    """Every start lies outside its type's zone (:meth:`Scenario.zones`), off its boundary."""
+    eps = START_EDGE_BAND * scenario.scale
+    regions = scenario.regions
+    for i, t in enumerate(scenario.robot_types):
+        rtype = scenario.types[t]
+        radius = scenario.type_radius(t)
+        pt = shapely.Point(scenario.robots[i])
+        at = f"the start ({pt.x:g}, {pt.y:g})"
+        shapes = [
+            (o.polygon, f"an obstacle that blocks type {t} (obstacles[{k}])")
+            for o, k in zip(scenario.low_obstacles, low_index, strict=True)
+            if t in o.blocks
+        ]
+        shapes += [(regions[r], f"region {r}, which type {t} avoids") for r in rtype.avoid]
+        for shape, what in shapes:
+            if shape.distance(pt) <= eps:
+                where = "on" if what.startswith("an obstacle") else "in"
+                raise chk.error(f"robots[{i}]", f"{at} is {where} {what}")
+            if radius > 0 and grow(shape, radius).distance(pt) <= eps:
+                raise chk.error(f"robots[{i}]", f"{at} is within radius {radius:g} of {what}")
+        if radius > scenario.robot_radius and scenario.band(radius).distance(pt) <= eps:
+            raise chk.error(
+                f"robots[{i}]",
+                f"{at} is within radius {radius:g} (type {t}'s) of an obstacle or the "
+                "workspace boundary",
+            )
 
 
 def _refuse_starts_on_region_edges(
