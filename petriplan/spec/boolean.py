@@ -407,6 +407,12 @@ class _Parser:
         self.take()
         return name, self.selector(self.expect("name", "a robot or type name after '@'"))
 
+    def selector_outside(self, keyword: str) -> SpecError:
+        return self.error(
+            f"a selector goes inside {keyword}(...): write final(Y1@r1), count(Y1@ground) >= 2",
+            self.tok,
+        )
+
     def parse_final(self) -> Final:
         self.take()  # "final"
         self.expect("(", "'(' after 'final'")
@@ -437,6 +443,8 @@ class _Parser:
                 self.tok,
             )
         self.take()
+        if self.tok.kind == "@":
+            raise self.selector_outside("count")
         op = self.expect("cmp", "a comparison (>= <= == != > <) after count(...)")
         number = self.expect("int", f"a non-negative integer after '{op.text}'")
         digits = number.text.lstrip("0") or "0"
@@ -472,11 +480,7 @@ class _Parser:
             if tok.text in ("final", "count"):
                 f: Formula = self.parse_final() if tok.text == "final" else self.parse_count()
                 if self.tok.kind == "@":
-                    raise self.error(
-                        f"a selector goes inside {tok.text}(...): write final(Y1@r1), "
-                        "count(Y1@ground) >= 2",
-                        self.tok,
-                    )
+                    raise self.selector_outside(tok.text)
                 return f
             return Visit(*self.place("a region name"))
         if tok.kind == "end":
