@@ -2,7 +2,8 @@
 
 2D scenarios (:class:`Scenario`, :mod:`~petriplan.scenario.planar`) and 3D ones
 (:class:`Scenario3D`, prisms of :mod:`~petriplan.scenario.shapes3d`,
-:mod:`~petriplan.scenario.spatial`) share :mod:`~petriplan.scenario.common` and are read by one
+:mod:`~petriplan.scenario.spatial`) share :mod:`~petriplan.scenario.common` and the team's
+names and types (:mod:`~petriplan.scenario.team`) and are read by one
 :func:`load_scenario` (:mod:`~petriplan.scenario.load`), validated field by field;
 :func:`random_scenario` draws random 2D ones for tests and benchmarks.
 """
@@ -20,17 +21,22 @@ from petriplan.scenario.load import AnyScenario, load_scenario, scenario_from_di
 from petriplan.scenario.planar import Scenario
 from petriplan.scenario.shapes3d import Prism, prism_box
 from petriplan.scenario.spatial import CRAZYFLIE_RADIUS_M, DEFAULT_MARGIN_M, Scenario3D
+from petriplan.scenario.team import DEFAULT_TYPE, ZONE_PREFIX, LowObstacle, RobotType
 
 __all__ = [
     "CRAZYFLIE_RADIUS_M",
     "DECOMPOSITION_METHODS",
     "DEFAULT_MARGIN_M",
+    "DEFAULT_TYPE",
     "MAX_COORDINATE",
     "START_EDGE_BAND",
+    "ZONE_PREFIX",
     "AnyScenario",
     "DecompositionMethod",
     "DecompositionOptions",
+    "LowObstacle",
     "Prism",
+    "RobotType",
     "Scenario",
     "Scenario3D",
     "ScenarioBase",
