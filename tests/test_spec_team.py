@@ -193,6 +193,7 @@ ERRORS = [
     ("Y1 >= 2", 4, "a comparison '>=' can only follow count(...)"),
     ("Y1 & >= 2", 6, "can only follow count(...)"),
     ("Y1 < Y2", 4, "did you mean '<->'?"),
+    ("Y1 <=> Y2", 4, "did you mean '<->'?"),
     ("Y1 != Y2", 4, "can only follow count(...)"),
     ("count(Y1) >= 2 3", 16, "expected an operator"),
     ("2 & Y1", 1, "expected a region, 'final(...)', 'count(...)'"),

@@ -289,7 +289,7 @@ class _Parser:
     def misplaced(self, tok: _Tok) -> SpecError | None:
         """The error for a comparison or a selector where neither can stand, else None."""
         if tok.kind == "cmp":
-            hint = " (did you mean '<->'?)" if tok.text == "<" else ""
+            hint = " (did you mean '<->'?)" if tok.text in ("<", "<=") else ""
             return self.error(f"a comparison '{tok.text}' can only follow count(...){hint}", tok)
         if tok.kind == "@":
             return self.error(
