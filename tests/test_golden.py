@@ -31,6 +31,9 @@ except ImportError:  # pragma: no cover - Spot is in the dev extra on Linux x86-
     HAVE_SPOT = False
 
 VOLATILE = ("seconds", "peak_memory_mb", "memory_mb_estimated")
+#: keys added to plan files after the recording, on purpose: every robot's name and type
+#: (issue 12); a recorded plan's robots are the defaults r0, r1, ... of type robot
+ADDED = {"name", "type"}
 
 
 def differences(recorded, now, path="") -> list[str]:
@@ -82,5 +85,11 @@ def test_plan_is_the_recorded_one(name, tmp_path, monkeypatch):
     with contextlib.redirect_stderr(io.StringIO()):
         code = main([*CASES[name], "--out", str(out), "--quiet"])
     assert code == (3 if recorded["status"] == "infeasible" else 0)
-    diff = differences(recorded, json.loads(out.read_text()))
+    now = json.loads(out.read_text())
+    for r, entry in enumerate(now.get("robots", [])):
+        if "name" not in entry:  # routes and MovingAI plans name no robots
+            continue
+        assert entry.pop("name") == f"r{r}" and entry.pop("type") == "robot", entry.keys()
+        assert not ADDED & set(recorded["robots"][r])
+    diff = differences(recorded, now)
     assert not diff, "\n".join(diff[:20])

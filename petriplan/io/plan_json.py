@@ -152,10 +152,14 @@ def plan_document(result: Any, *, speed: float = 1.0) -> dict[str, Any]:
                 timed = timed_waypoints(trajs, speed)
             timed_rows: Any = timed
             timing = {"law": "synchronised", "speed": float(speed)}
+        model = getattr(result, "model", None)
+        cells = plan.runs if model is None else model.cell_of(plan.runs)
         for r in range(scenario.n_robots):
             entry = {
+                "name": scenario.robot_names[r],
+                "type": scenario.robot_types[r],
                 "start": [float(v) for v in scenario.robots[r]],
-                "cells": [int(c) for c in plan.runs[r]],
+                "cells": [int(c) for c in cells[r]],
                 "path": [[float(v) for v in p] for p in paths[r]],
             }
             if trajs is not None:

@@ -20,16 +20,42 @@ counted visit (``#visited:j``); :attr:`TeamModel.place_cell` maps the places bac
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
 
 from petriplan.errors import InputError, InternalError
-from petriplan.petri.team import TeamModel
+from petriplan.geometry.cells import CellComplex
+from petriplan.petri.team import TeamModel, team_model
+from petriplan.scenario.team import ZONE_PREFIX
+from petriplan.spec.boolean import (
+    And,
+    Const,
+    Count,
+    Final,
+    Formula,
+    Iff,
+    Implies,
+    Not,
+    Or,
+    Visit,
+    atoms,
+    canonical_counts,
+    format_formula,
+    selectors_used,
+)
 
-__all__ = ["Memory", "TokenClass", "colour_net", "visited_region"]
+__all__ = [
+    "ColouredTeam",
+    "Memory",
+    "TokenClass",
+    "colour_net",
+    "coloured_team",
+    "place_runs",
+    "visited_region",
+]
 
 
 def visited_region(j: int) -> str:
@@ -290,3 +316,199 @@ def colour_net(
         class_names=tuple(c.name for c in classes),
         n_cells=base.n_places,
     )
+
+
+# --------------------------------------------------------------------------------------------
+# A team and its mission on the coloured net
+
+
+@dataclass(frozen=True, eq=False)
+class ColouredTeam:
+    """A team's net for a mission, and the mission as the planners read it on that net.
+
+    Attributes
+    ----------
+    model : TeamModel
+        The plain net when the team is one type and the mission names no robot, type or
+        count; else the coloured net (:func:`colour_net`).
+    formula : Formula
+        The mission on the model's regions: ``Y1@ground`` atoms read the selector's row,
+        counts are ``>=`` counts of final places (a counted visit reads ``#visited:j``).
+    """
+
+    model: TeamModel
+    formula: Formula
+
+
+def _is_plain(formula: Formula, types: Sequence[str], decomposition: CellComplex) -> bool:
+    zones = [n for n in decomposition.region_names if n.startswith(ZONE_PREFIX)]
+    if zones or len(set(types)) > 1:
+        return False
+    return not selectors_used(formula) and not any(isinstance(a, Count) for a in atoms(formula))
+
+
+def _zone_columns(region_names: Sequence[str], type_name: str) -> list[int]:
+    """The hidden regions of the cells a type may not enter (``~zone:<type>``, in 3D one per
+    prism: ``~zone:<type>:<k>``)."""
+    mine = ZONE_PREFIX + type_name
+    return [g for g, n in enumerate(region_names) if n == mine or n.startswith(mine + ":")]
+
+
+def _counted_visits(formula: Formula) -> list[Visit]:
+    """The visits the mission counts, each once, in a fixed order."""
+    found = {a.atom for a in atoms(formula) if isinstance(a, Count) and isinstance(a.atom, Visit)}
+    return sorted(found, key=lambda v: (v.region, v.who or ""))
+
+
+def _classes(
+    decomposition: CellComplex,
+    names: Sequence[str],
+    types: Sequence[str],
+    named: set[str],
+    counted: Sequence[Visit],
+) -> list[TokenClass]:
+    """One class a type (its robots the mission does not name) and one a named robot."""
+    d = decomposition
+    region = {n: g for g, n in enumerate(d.region_names)}
+    groups: dict[tuple[str, str], list[int]] = {}
+    for r, (name, t) in enumerate(zip(names, types, strict=True)):
+        groups.setdefault((name, t) if name in named else (t, t), []).append(r)
+    out = []
+    for (cname, t), robots in groups.items():
+        allowed = np.asarray(~d.labels[:, _zone_columns(d.region_names, t)].any(axis=1))
+        mine = [j for j, v in enumerate(counted) if v.who is None or v.who == t or v.who == cname]
+        memory = None
+        if mine:
+            inside = d.labels[:, [region[counted[j].region] for j in mine]]
+            memory = Memory.visits(inside)
+        out.append(TokenClass(cname, t, tuple(robots), allowed, memory, tuple(mine)))
+    return out
+
+
+def _on_net(f: Formula, counted: Sequence[Visit]) -> Formula:
+    """The mission on the coloured net's rows (see :class:`ColouredTeam`)."""
+
+    def key(region: str, who: str | None) -> str:
+        return region if who is None else f"{region}@{who}"
+
+    def atom(a: Formula) -> Formula:
+        if isinstance(a, Count):
+            inner = a.atom
+            if isinstance(inner, Visit):
+                return Count(Final(visited_region(list(counted).index(inner))), a.op, a.n)
+            if isinstance(inner, Final):
+                return Count(Final(key(inner.region, inner.who)), a.op, a.n)
+            raise InternalError(f"a count of {inner!r}")
+        if isinstance(a, Visit):
+            return Visit(key(a.region, a.who))
+        if isinstance(a, Final):
+            return Final(key(a.region, a.who))
+        return a
+
+    return _map_atoms(f, atom)
+
+
+def _map_atoms(f: Formula, fn: Callable[[Formula], Formula]) -> Formula:
+    """``f`` with every atom (a visit, an end, a count) replaced by ``fn(atom)``."""
+    if isinstance(f, Not):
+        return Not(_map_atoms(f.arg, fn))
+    if isinstance(f, And | Or):
+        return type(f)(tuple(_map_atoms(a, fn) for a in f.args))
+    if isinstance(f, Implies | Iff):
+        return type(f)(_map_atoms(f.left, fn), _map_atoms(f.right, fn))
+    if isinstance(f, Const):
+        return f
+    return fn(f)
+
+
+def coloured_team(
+    decomposition: CellComplex,
+    robots: np.ndarray,
+    formula: Formula,
+    *,
+    names: Sequence[str],
+    types: Sequence[str],
+    source: str | None = None,
+) -> ColouredTeam:
+    """The team's net for ``formula``: the plain net when nothing tells robots apart, else the
+    coloured net, with the formula rewritten onto its rows.
+
+    Parameters
+    ----------
+    decomposition : CellComplex
+        The cells; hidden regions ``~zone:<type>`` mark the cells a type may not enter.
+    robots : (N, d) float array
+        The starts.
+    formula : Formula
+        The mission (selectors and counts allowed).
+    names, types : sequence of str
+        Every robot's name and type.
+    source : str, optional
+        The scenario file, for messages.
+
+    Raises
+    ------
+    InputError
+        When a count asks for more robots than the selector covers.
+    """
+    base = team_model(decomposition, robots, source=source)
+    _check_counts(formula, names, types)
+    formula = canonical_counts(formula)
+    if _is_plain(formula, types, decomposition):
+        return ColouredTeam(base, formula)
+    named = set(selectors_used(formula)) & set(names)
+    counted = _counted_visits(formula)
+    classes = _classes(decomposition, names, types, named, counted)
+    selectors = {
+        sel: [k for k, c in enumerate(classes) if c.name == sel or c.type == sel]
+        for sel in sorted(selectors_used(formula))
+    }
+    model = colour_net(base, classes, selectors, len(counted))
+    return ColouredTeam(model, _on_net(formula, counted))
+
+
+def _check_counts(formula: Formula, names: Sequence[str], types: Sequence[str]) -> None:
+    for a in atoms(formula):
+        if not isinstance(a, Count):
+            continue
+        who = getattr(a.atom, "who", None)
+        size = sum(1 for n, t in zip(names, types, strict=True) if who in (None, n, t))
+        if a.n > size:
+            whom = "robot(s)" if who is None else f"robot(s) named or of type {who}"
+            raise InputError(
+                f"'{format_formula(a)}' counts up to {a.n} robots, but the team has {size} {whom}",
+                field="spec",
+            )
+
+
+def place_runs(model: TeamModel, cell_runs: np.ndarray) -> np.ndarray:
+    """The runs over ``model``'s places that follow ``cell_runs`` (N, k+1) cell by cell (every
+    robot from its start place, each change of cell by the transition of its class into that
+    cell; the memory is deterministic, so the place is unique).  The plain net's runs are the
+    cell runs.
+
+    Raises
+    ------
+    InternalError
+        When a run changes to a cell its class cannot enter from where it is.
+    """
+    cell_runs = np.asarray(cell_runs, dtype=np.int64)
+    if not model.coloured:
+        return cell_runs
+    into = {
+        (int(p), int(c)): int(q)
+        for p, q, c in zip(model.src, model.dst, model.cell_of(model.dst), strict=True)
+    }
+    runs = np.empty_like(cell_runs)
+    runs[:, 0] = model.robot_places
+    for r in range(cell_runs.shape[0]):
+        for i in range(1, cell_runs.shape[1]):
+            here, cell = int(runs[r, i - 1]), int(cell_runs[r, i])
+            if cell == cell_runs[r, i - 1]:
+                runs[r, i] = here
+                continue
+            nxt = into.get((here, cell))
+            if nxt is None:
+                raise InternalError(f"robot {r} cannot move from place {here} into cell {cell}")
+            runs[r, i] = nxt
+    return runs

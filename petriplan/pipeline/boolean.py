@@ -19,7 +19,8 @@ from petriplan.geometry import CellComplex, decompose
 from petriplan.paths.ends import clear_sets, end_points, is_idle
 from petriplan.paths.optimize import check_objective, smooth_trajectories
 from petriplan.paths.trajectories import Trajectory
-from petriplan.petri.team import TeamModel, team_model
+from petriplan.petri.colours import coloured_team
+from petriplan.petri.team import TeamModel
 from petriplan.planners.boolean import (
     BooleanOptions,
     HardOptions,
@@ -30,6 +31,7 @@ from petriplan.planners.result import COLLISIONS, Collisions, Plan
 from petriplan.scenario import AnyScenario, Scenario, Scenario3D
 from petriplan.spec.boolean import (
     And,
+    Count,
     Final,
     Formula,
     Iff,
@@ -214,7 +216,7 @@ def _polar(f: Formula, negated: set[str], positive: bool = True) -> Formula:
     (``Y`` -> ``Y~body``) when ``Y`` is in ``negated``; ``->`` and ``<->`` are expanded."""
     if isinstance(f, Visit | Final):
         if not positive and f.region in negated:
-            return type(f)(f.region + _BODY)
+            return dataclasses.replace(f, region=f.region + _BODY)
         return f
     if isinstance(f, Not):
         return Not(_polar(f.arg, negated, not positive))
@@ -229,6 +231,8 @@ def _polar(f: Formula, negated: set[str], positive: bool = True) -> Formula:
 
 
 def _negated_regions(f: Formula, positive: bool = True) -> set[str]:
+    if isinstance(f, Count):
+        return set()  # a count reads the centres (the bodies' reading is the verifier's)
     if isinstance(f, Visit | Final):
         return set() if positive else {f.region}
     if isinstance(f, Not):
@@ -282,13 +286,38 @@ def body_planning(
 
 
 def _region(atom: Formula) -> str:
+    if isinstance(atom, Count):
+        return atom.atom.region
     if isinstance(atom, Visit | Final):
         return atom.region
     raise InternalError(f"{atom!r} is not an atom")
 
 
+def with_zones(scenario: AnyScenario, planning: AnyScenario) -> AnyScenario:
+    """``planning`` with the scenario's zones (:meth:`~petriplan.scenario.Scenario.zone_regions`:
+    where each type may not be) as hidden regions, so that every cell of the decomposition is
+    wholly inside or outside each zone."""
+    if isinstance(scenario, Scenario) and isinstance(planning, Scenario):
+        zones = scenario.zone_regions()
+        if not zones:
+            return planning
+        ws = planning.workspace
+        polys = (*planning.region_polygons, *(z.intersection(ws) for z in zones.values()))
+        names = (*planning.region_names, *zones)
+        return dataclasses.replace(planning, region_names=names, region_polygons=polys)
+    if isinstance(scenario, Scenario3D) and isinstance(planning, Scenario3D):
+        prisms3 = scenario.zone_regions()
+        if not prisms3:
+            return planning
+        names = (*planning.region_names, *prisms3)
+        prisms = (*planning.region_prisms, *prisms3.values())
+        return dataclasses.replace(planning, region_names=names, region_prisms=prisms)
+    raise InternalError("a planning scenario of another dimension than its scenario")
+
+
 def _plan_on_net(
     model: TeamModel,
+    net_formula: Formula,
     plan_formula: Formula,
     formula: Formula,
     margin: float,
@@ -296,20 +325,22 @@ def _plan_on_net(
     options: BooleanOptions | None,
     hard_options: HardOptions | None,
 ) -> Plan:
-    """The planner's plan for ``plan_formula``, its message saying the user's ``formula``."""
+    """The planner's plan for ``net_formula`` (``plan_formula``, the mission with the bodies'
+    regions, on the team's net), its message saying the user's ``formula``."""
     if collisions == "hard":
         if hard_options is None:
             solver = options.solver if options is not None else None
             hard_options = HardOptions() if solver is None else HardOptions(solver=solver)
-        plan = plan_boolean_hard(model, plan_formula, hard_options)
+        plan = plan_boolean_hard(model, net_formula, hard_options)
     else:
-        plan = plan_boolean(model, plan_formula, options)
-    if plan_formula is not formula:  # say the user's mission, and what the radius did to it
+        plan = plan_boolean(model, net_formula, options)
+    message = plan.message.replace(format_formula(net_formula), format_formula(formula))
+    if plan_formula is not formula:  # say what the radius did to the mission
         grown = sorted(
             {_region(a)[: -len(_BODY)] for a in atoms(plan_formula) if _region(a).endswith(_BODY)}
         )
-        message = plan.message.replace(format_formula(plan_formula), format_formula(formula))
         message += f"; bodies of radius {margin:g} kept off {', '.join(grown)} where forbidden"
+    if message != plan.message:
         plan = dataclasses.replace(plan, message=message)
     return plan
 
@@ -415,17 +446,29 @@ def plan_mission(
     t0 = time.perf_counter()
     scenario, planning, margin = planning_scenario(scenario, radius)
     planning, plan_formula = body_planning(scenario, planning, formula, margin)
+    planning = with_zones(scenario, planning)
     dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
     if margin > 0 and isinstance(scenario, Scenario):
         dec = dataclasses.replace(dec, parameters={**dec.parameters, "robot_radius": margin})
     t1 = time.perf_counter()
-    model = team_model(dec, scenario.robots, source=scenario.source)
+    team = coloured_team(
+        dec,
+        scenario.robots,
+        plan_formula,
+        names=scenario.robot_names,
+        types=scenario.robot_types,
+        source=scenario.source,
+    )
+    model = team.model
     t2 = time.perf_counter()
-    plan = _plan_on_net(model, plan_formula, formula, margin, mode, options, hard_options)
+    plan = _plan_on_net(
+        model, team.formula, plan_formula, formula, margin, mode, options, hard_options
+    )
     t3 = time.perf_counter()
     made = None
     if plan.has_plan and plan.runs is not None:
-        made = _verified_paths(scenario, dec, formula, plan.runs, smooth, margin)
+        cells = model.cell_of(plan.runs)
+        made = _verified_paths(scenario, dec, formula, cells, smooth, margin)
     t4 = time.perf_counter()
     smooth_seconds = 0.0 if made is None else made.smooth_seconds
     timings = {

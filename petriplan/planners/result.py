@@ -150,12 +150,15 @@ def renamed(key: str) -> Any:
 @dataclass(frozen=True)
 class NetSize:
     """The team net a plan was made on: places (cells), transitions (moves), robots (tokens)
-    and, for missions over regions, the regions."""
+    and, for missions over regions, the regions; for a coloured net (robots told apart) also
+    the cells its places copy and its token classes."""
 
     places: int
     transitions: int
     robots: int
     regions: int | None = None
+    cells: int | None = None
+    token_classes: tuple[str, ...] | None = None
 
 
 @dataclass(frozen=True)

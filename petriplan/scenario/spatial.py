@@ -123,6 +123,11 @@ class Scenario3D(ScenarioBase):
         return self.robot_radius + self.margin
 
     @property
+    def low_obstacles(self) -> tuple[()]:
+        """None in 3D (obstacles take no ``blocks``): as :attr:`Scenario.low_obstacles`."""
+        return ()
+
+    @property
     def regions(self) -> dict[str, Prism]:
         """Region name -> prism."""
         return dict(zip(self.region_names, self.region_prisms, strict=True))

@@ -25,6 +25,7 @@ end inside.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -50,7 +51,9 @@ from petriplan.verify.regions import (
     RegionGeometry3D,
     format_point,
     region_geometry,
+    zone_entry,
 )
+from petriplan.verify.team import needs_team_reading, team_problems, team_value
 
 if TYPE_CHECKING:
     from petriplan.scenario import Scenario, Scenario3D
@@ -177,20 +180,32 @@ def verify_paths(
     robots: list[RobotVerdict] = []
     for r, raw in enumerate(paths):
         verdict, shape_problem = _judge_robot(scenario, geo, r, raw, allowed)
+        if shape_problem is None:
+            verdict = _judge_zone(scenario, verdict, np.asarray(raw, dtype=float), tol)
         problems.extend([shape_problem] if shape_problem else verdict.problems)
         robots.append(verdict)
     team = _Team.of(names, robots)
     visited, final = team.anyone(team.visits), team.anyone(team.ends)
     touched, touched_end = team.anyone(team.touches), team.anyone(team.touches_end)
-    satisfied = evaluate(spec, visited, final)
-    robust = satisfied and robustly_true(spec, visited, touched, final, touched_end)
-    if not satisfied:
-        problems.extend(_explain(spec, team.visits, team.ends))
-    elif not robust:
-        problems.extend(
-            _explain_bodies(spec, team.visits, team.ends, team.touches, team.touches_end)
-        )
-        satisfied = False
+    if needs_team_reading(spec) and len(robots) == scenario.n_robots:
+        who, kinds = scenario.robot_names, scenario.robot_types
+        satisfied = team_value(spec, robots, who, kinds, bodies=False) is True
+        robust = satisfied and team_value(spec, robots, who, kinds, bodies=True) is True
+        if not robust:
+            problems.extend(team_problems(spec, robots, who, kinds))
+            satisfied = False
+    elif needs_team_reading(spec):
+        satisfied = False  # the paths' count is wrong (said above): no robot can be named
+    else:
+        satisfied = evaluate(spec, visited, final)
+        robust = satisfied and robustly_true(spec, visited, touched, final, touched_end)
+        if not satisfied:
+            problems.extend(_explain(spec, team.visits, team.ends))
+        elif not robust:
+            problems.extend(
+                _explain_bodies(spec, team.visits, team.ends, team.touches, team.touches_end)
+            )
+            satisfied = False
     return Verdict(
         ok=not problems,
         spec=format_formula(spec),
@@ -246,6 +261,26 @@ def _judge_robot(
     )
     length = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum()) if len(path) > 1 else 0.0
     return RobotVerdict(r, visited, final, tuple(mine), length, touched, touched_end), None
+
+
+def _judge_zone(
+    scenario: Scenario | Scenario3D, verdict: RobotVerdict, path: np.ndarray, tol: float
+) -> RobotVerdict:
+    """``verdict`` with a problem when the robot's path enters where its type may not be."""
+    r = verdict.index
+    if r >= scenario.n_robots:
+        return verdict
+    kind = scenario.robot_types[r]
+    i = zone_entry(scenario, kind, path, tol)
+    if i is None:
+        return verdict
+    b = path[min(i + 1, len(path) - 1)]
+    problem = (
+        f"robot {scenario.robot_names[r]} ({kind}): segment {i} from {format_point(path[i])} "
+        f"to {format_point(b)} enters where type {kind} may not be (a region it avoids or an "
+        "obstacle that blocks it, with its radius)"
+    )
+    return dataclasses.replace(verdict, problems=(*verdict.problems, problem))
 
 
 def robustly_true(spec: Formula, visited, touched, final, touched_final) -> bool:

@@ -18,7 +18,14 @@ from shapely.geometry import LineString, Point
 if TYPE_CHECKING:
     from petriplan.scenario import Scenario, Scenario3D
 
-__all__ = ["REL_TOL", "RegionGeometry2D", "RegionGeometry3D", "format_point", "region_geometry"]
+__all__ = [
+    "REL_TOL",
+    "RegionGeometry2D",
+    "RegionGeometry3D",
+    "format_point",
+    "region_geometry",
+    "zone_entry",
+]
 
 #: the tolerance of "interior", relative to the workspace diameter
 REL_TOL = 1e-9
@@ -204,3 +211,26 @@ def region_geometry(
     if scenario.dim == 3:
         return RegionGeometry3D(scenario, tol, radius)
     return RegionGeometry2D(scenario, tol, radius)
+
+
+def zone_entry(scenario: Scenario | Scenario3D, type_name: str, path: np.ndarray, tol: float):
+    """The first segment of ``path`` that enters the interior of the zone a robot of type
+    ``type_name`` may not be in (its avoided regions, the low obstacles that block it, grown by
+    its radius: :meth:`~petriplan.scenario.Scenario.zones`), or None."""
+    zone = scenario.zones(type_name)
+    if zone is None or (isinstance(zone, tuple) and not zone):
+        return None
+    if isinstance(zone, tuple):  # 3D: prisms
+        prisms = [_Prisms(p, tol) for p in zone]
+        a, b = (path, path) if len(path) == 1 else (path[:-1], path[1:])
+        hit = np.zeros(len(a), dtype=bool)
+        for p in prisms:
+            hit |= p.enters(a, b) | p.inside(a)
+        return int(np.argmax(hit)) if hit.any() else None
+    inner = zone.buffer(-tol, join_style="mitre")
+    if inner.is_empty or not inner.intersects(_geom(path)):
+        return None
+    for i in range(max(len(path) - 1, 1)):
+        if inner.intersects(_geom(path[i : i + 2])):
+            return i
+    return None  # pragma: no cover - the path meets the zone, so one of its segments does

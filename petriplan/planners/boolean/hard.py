@@ -44,6 +44,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from petriplan.errors import InputError, InternalError
+from petriplan.petri.colours import place_runs
 from petriplan.petri.conflicts import check_runs
 from petriplan.petri.runs import check_firings, firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
@@ -54,6 +55,7 @@ from petriplan.planners.boolean.milp import (
     clause_rows,
     close_forbidden,
     completion,
+    mission_holds,
     place_columns,
     stack_rows,
 )
@@ -74,7 +76,7 @@ from petriplan.planners.result import (
     PlanStatus,
 )
 from petriplan.solve import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
-from petriplan.spec.boolean import Formula, evaluate
+from petriplan.spec.boolean import Formula
 from petriplan.spec.clauses import ClauseForm
 
 __all__ = [
@@ -289,10 +291,14 @@ def _stage_rows(model: TeamModel, L: BooleanLayout) -> list[Rows]:
     first = np.zeros(s * P)
     first[:P] = m0
     state = place_columns([(L.m, sp.kron(Is - Ss, IP)), (L.sigma, -sp.kron(Is, model.C))], s * P, n)
-    cap = np.ones(s * P)
-    cap[:P] -= m0
-    capacity = place_columns([(L.m, sp.kron(Ss, IP)), (L.sigma, sp.kron(Is, model.post))], s * P, n)
-    return [(state, first, first), (capacity, np.full(s * P, -np.inf), cap)]
+    # one robot a cell, whatever its class: the cells' sums of the places' markings
+    cells, cell_map = model.cells, model.cell_map
+    cap = np.ones(s * cells)
+    cap[:cells] -= cell_map @ m0
+    capacity = place_columns(
+        [(L.m, sp.kron(Ss, cell_map)), (L.sigma, sp.kron(Is, model.cell_post))], s * cells, n
+    )
+    return [(state, first, first), (capacity, np.full(s * cells, -np.inf), cap)]
 
 
 def _region_rows(model: TeamModel, L: BooleanLayout) -> list[Rows]:
@@ -557,12 +563,18 @@ def _realise(run: _HardRun, best: StageAttempt) -> _HardRuns:
     fired = [np.flatnonzero(sig[i] > 0.5) for i in range(s)]
     staged = expand_stages(model.src, model.dst, P, model.robot_places, fired)
     runs = staged.runs
-    if options.compress:
-        runs = retime(runs, following=options.following)
+    if options.compress:  # retimed cell by cell: robots of every class share the cells
+        runs = place_runs(model, retime(model.cell_of(runs), following=options.following))
     markings = markings_of_runs(runs, P)
     firings = firings_of_runs(model, runs)
     check_firings(model, markings, firings)
-    verdict = check_runs(runs, n_cells=P, src=model.src, dst=model.dst, starts=model.robot_places)
+    verdict = check_runs(
+        model.cell_of(runs),
+        n_cells=model.cells,
+        src=model.cell_of(model.src),
+        dst=model.cell_of(model.dst),
+        starts=model.cell_of(model.robot_places),
+    )
     if not verdict.ok:
         raise InternalError(f"the hard plan has conflicts: {verdict.summary()}")
     names = model.region_names
@@ -570,7 +582,7 @@ def _realise(run: _HardRun, best: StageAttempt) -> _HardRuns:
     touched[runs.ravel()] = True
     visited = {names[g] for g in np.flatnonzero(model.V @ touched > 0)}
     ended = {names[g] for g in np.flatnonzero(model.V @ markings[-1] > 0)}
-    if not evaluate(run.mission.spec, visited, ended):
+    if not mission_holds(model, run.mission.spec, visited, ended, markings[-1]):
         raise InternalError("the hard plan's runs do not satisfy the mission")
     return _HardRuns(staged, runs, markings, firings)
 

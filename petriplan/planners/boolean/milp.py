@@ -27,7 +27,7 @@ of :mod:`petriplan.planners.boolean.hard`.  Choosing the horizon k is
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -38,7 +38,20 @@ from petriplan.errors import InternalError
 from petriplan.petri.team import TeamModel
 from petriplan.planners.boolean.options import BooleanOptions, Formulation, check_formulation
 from petriplan.solve import MilpProblem
-from petriplan.spec.boolean import Final, Formula, Visit, evaluate
+from petriplan.spec.boolean import (
+    And,
+    Const,
+    Count,
+    Final,
+    Formula,
+    Iff,
+    Implies,
+    Not,
+    Or,
+    Visit,
+    atoms,
+    evaluate,
+)
 from petriplan.spec.clauses import ClauseForm
 
 __all__ = [
@@ -50,10 +63,15 @@ __all__ = [
     "clause_rows",
     "close_forbidden",
     "completion",
+    "count_atoms",
+    "count_rows",
+    "count_values",
     "extract_plan",
+    "mission_holds",
     "place_columns",
     "stack_rows",
     "symmetric_costs",
+    "with_counts",
 ]
 
 #: a block of rows: (matrix, lower bounds, upper bounds)
@@ -69,6 +87,7 @@ class BooleanLayout:
     n_transitions: int
     n_regions: int
     n_aux: int
+    n_counts: int = 0
 
     @property
     def m(self) -> int:
@@ -95,8 +114,12 @@ class BooleanLayout:
         return self.b + 1
 
     @property
-    def n_vars(self) -> int:
+    def counts(self) -> int:
         return self.aux + self.n_aux
+
+    @property
+    def n_vars(self) -> int:
+        return self.counts + self.n_counts
 
     def blocks(self) -> dict[str, tuple[int, int]]:
         """The named column ranges of a problem with this layout."""
@@ -106,22 +129,37 @@ class BooleanLayout:
             "x_traj": (self.x_traj, self.x_final),
             "x_final": (self.x_final, self.b),
             "b": (self.b, self.b + 1),
-            "aux": (self.aux, self.n_vars),
+            "aux": (self.aux, self.counts),
+            "counts": (self.counts, self.n_vars),
         }
 
 
 def atom_region(atom: Formula) -> str:
-    """The region of a :class:`Visit` or :class:`Final` atom."""
+    """The region of a :class:`Visit` or :class:`Final` atom (of a :class:`Count`, its
+    atom's)."""
+    if isinstance(atom, Count):
+        return atom.atom.region
     if isinstance(atom, Visit | Final):
         return atom.region
     raise InternalError(f"{atom!r} is not an atom")
+
+
+def count_atoms(cf: ClauseForm) -> list[Count]:
+    """The mission's counts (``>=`` counts of final places), in the clause form's order: count
+    ``j`` has the indicator column ``BooleanLayout.counts + j``."""
+    return [a for a in cf.atoms if isinstance(a, Count)]
 
 
 def clause_columns(model: TeamModel, cf: ClauseForm, layout: BooleanLayout) -> np.ndarray:
     """Column of every clause variable (index 1.. of ``cf``; entry 0 unused)."""
     cols = np.zeros(cf.n_vars + 1, dtype=np.int64)
     gidx = {g: i for i, g in enumerate(model.region_names)}
+    n_count = 0
     for v, atom in enumerate(cf.atoms, start=1):
+        if isinstance(atom, Count):
+            cols[v] = layout.counts + n_count
+            n_count += 1
+            continue
         g = gidx[atom_region(atom)]
         cols[v] = (layout.x_traj if isinstance(atom, Visit) else layout.x_final) + g
     for a in range(cf.n_aux):
@@ -181,6 +219,74 @@ def clause_rows(model: TeamModel, clauses: ClauseForm, L: BooleanLayout) -> Rows
     nc = len(clauses.clauses)
     A = sp.csr_matrix((cd, (cr, cc)), shape=(nc, L.n_vars))
     return A, np.asarray(clo, dtype=float), np.full(nc, np.inf)
+
+
+def count_rows(model: TeamModel, cf: ClauseForm, L: BooleanLayout) -> Rows:
+    """Two rows a count ``count(final(key)) >= n`` with indicator ``z``: the robots in ``key``
+    at the last marking, ``c = V_key m_k``, satisfy ``c - n z >= 0`` (z = 1 needs n of them)
+    and ``c - (N - n + 1) z <= n - 1`` (n of them force z = 1)."""
+    counts = count_atoms(cf)
+    gidx = {g: i for i, g in enumerate(model.region_names)}
+    N, n_vars = model.n_robots, L.n_vars
+    if not counts:
+        return sp.csr_matrix((0, n_vars)), np.zeros(0), np.zeros(0)
+    rows = []
+    for j, c in enumerate(counts):
+        if c.op != ">=" or not isinstance(c.atom, Final):
+            raise InternalError(f"the planner reads only counts of ends with >=, not {c!r}")
+        row = model.V[gidx[c.atom.region]]
+        rows.append((row, j, float(c.n)))
+    last = L.m + (L.k - 1) * L.n_places
+    blocks_lo, blocks_hi = [], []
+    lo, hi = [], []
+    for row, j, n in rows:
+        z = sp.csr_matrix(([1.0], ([0], [j])), shape=(1, len(counts)))
+        blocks_lo.append(place_columns([(last, row), (L.counts, -n * z)], 1, n_vars))
+        blocks_hi.append(place_columns([(last, row), (L.counts, -(N - n + 1) * z)], 1, n_vars))
+        lo.append(0.0)
+        hi.append(n - 1)
+    m = len(rows)
+    A = sp.vstack([*blocks_lo, *blocks_hi], format="csr")
+    row_lower = np.concatenate([np.asarray(lo), np.full(m, -np.inf)])
+    row_upper = np.concatenate([np.full(m, np.inf), np.asarray(hi)])
+    return A, row_lower, row_upper
+
+
+def count_values(model: TeamModel, cf: ClauseForm, final: np.ndarray) -> list[bool]:
+    """The truth of every count (:func:`count_atoms`) at the final marking ``final``."""
+    gidx = {g: i for i, g in enumerate(model.region_names)}
+    out = []
+    for c in count_atoms(cf):
+        robots = float((model.V[gidx[c.atom.region]] @ final).sum())
+        out.append(robots >= c.n - 0.5)
+    return out
+
+
+def with_counts(f: Formula, truth: Mapping[Count, bool]) -> Formula:
+    """``f`` with every count replaced by its truth value (to evaluate it on regions)."""
+    if isinstance(f, Count):
+        return Const(truth[f])
+    if isinstance(f, Not):
+        return Not(with_counts(f.arg, truth))
+    if isinstance(f, And | Or):
+        return type(f)(tuple(with_counts(a, truth) for a in f.args))
+    if isinstance(f, Implies | Iff):
+        return type(f)(with_counts(f.left, truth), with_counts(f.right, truth))
+    return f
+
+
+def mission_holds(
+    model: TeamModel, spec: Formula, visited: set[str], ended: set[str], final: np.ndarray
+) -> bool:
+    """Whether ``spec`` holds for a plan that visits ``visited``, ends in ``ended`` and whose
+    final marking is ``final`` (which decides the counts)."""
+    gidx = {g: i for i, g in enumerate(model.region_names)}
+    truth = {}
+    for c in atoms(spec):
+        if isinstance(c, Count):
+            region = c.atom.region
+            truth[c] = float((model.V[gidx[region]] @ final).sum()) >= c.n - 0.5
+    return evaluate(with_counts(spec, truth), visited, ended)
 
 
 def stack_rows(rows: Sequence[Rows]) -> Rows:
@@ -300,7 +406,7 @@ class _Builder:
         col_upper[L.sigma : L.x_traj] = N if bounded else np.inf
         col_upper[L.x_traj : L.b] = 1
         col_upper[L.b] = np.inf
-        col_upper[L.aux :] = 1
+        col_upper[L.aux :] = 1  # the auxiliaries and the counts' indicators
         close_forbidden(col_upper, self.model, L, forbidden)
         return col_upper
 
@@ -369,7 +475,14 @@ def build_boolean_milp(
     if aggregate and k != 1:
         raise InternalError("the aggregate relaxation has one step")
     form = check_formulation(formulation)
-    L = BooleanLayout(k, model.n_places, model.n_transitions, model.n_regions, clauses.n_aux)
+    L = BooleanLayout(
+        k,
+        model.n_places,
+        model.n_transitions,
+        model.n_regions,
+        clauses.n_aux,
+        len(count_atoms(clauses)),
+    )
     n = L.n_vars
     build = _Builder(model, L, aggregate)
     rows = [
@@ -378,6 +491,7 @@ def build_boolean_milp(
         *build.final_rows(),
         *build.trajectory_rows(form),
         build.congestion_rows(),
+        count_rows(model, clauses, L),
     ]
     A, row_lower, row_upper = stack_rows(rows)
     col_upper = build.col_upper(walk_bound, forbidden_places)
@@ -455,12 +569,14 @@ def completion(
         y[L.x_traj : L.x_final] = total > 0.5
         y[L.x_final : L.b] = final > 0.5
         y[L.b] = 0.0 if hard else (model.cell_post @ s.sum(axis=0)).max(initial=0.0)
+        truth = dict(zip(count_atoms(cf), count_values(model, cf, m), strict=True))
+        y[L.counts : L.n_vars] = [truth[c] for c in count_atoms(cf)]
         if cf.n_aux:
             names = model.region_names
             visited = {names[g] for g in np.flatnonzero(total > 0.5)}
             ended = {names[g] for g in np.flatnonzero(final > 0.5)}
             for a, f in enumerate(cf.aux_formulas):
-                y[cols[len(cf.atoms) + 1 + a]] = evaluate(f, visited, ended)
+                y[cols[len(cf.atoms) + 1 + a]] = evaluate(with_counts(f, truth), visited, ended)
         return y
 
     return complete

@@ -13,6 +13,7 @@ forbids visiting.
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 import time
 from dataclasses import dataclass
@@ -27,7 +28,15 @@ from petriplan.petri.team import TeamModel
 from petriplan.planners.boolean.milp import atom_region
 from petriplan.planners.boolean.stats import MissionSize
 from petriplan.planners.result import NetSize
-from petriplan.spec.boolean import Const, Final, Formula, Visit, format_formula, regions_used
+from petriplan.spec.boolean import (
+    Const,
+    Count,
+    Final,
+    Formula,
+    Visit,
+    format_formula,
+    regions_used,
+)
 from petriplan.spec.clauses import ClauseForm, simplify, to_clauses
 
 __all__ = [
@@ -111,6 +120,9 @@ def horizon_bounds(model: TeamModel, cf: ClauseForm) -> HorizonBounds:
         that is infeasible for structural reasons (then non-empty).
     """
     pos, neg = _unit_literals(cf)
+    # counts bound nothing here (the MILP reads them); visits and ends do
+    pos = [a for a in pos if not isinstance(a, Count)]
+    neg = [a for a in neg if not isinstance(a, Count)]
     gidx = {g: i for i, g in enumerate(model.region_names)}
     V = model.V.toarray().astype(bool)
     forbidden = np.zeros(model.n_places, dtype=bool)
@@ -215,9 +227,10 @@ class InfeasibleMission:
 
 
 def _check_shared_starts(model: TeamModel) -> None:
-    if (model.m0 > 1).any():
-        p = int(np.flatnonzero(model.m0 > 1)[0])
-        who = np.flatnonzero(model.robot_places == p)
+    per_cell = model.cell_map @ model.m0
+    if (per_cell > 1).any():
+        p = int(np.flatnonzero(per_cell > 1)[0])
+        who = np.flatnonzero(model.cell_of(model.robot_places) == p)
         raise InputError(
             f"robots {who[0]} and {who[1]} start in the same cell {p}: hard collision avoidance "
             "needs one robot a cell: use smaller cells, e.g. `decomposition` rectangular or "
@@ -263,6 +276,8 @@ def prepare_mission(
         _check_shared_starts(model)
     cf = to_clauses(spec)
     net = NetSize(model.n_places, model.n_transitions, model.n_robots, model.n_regions)
+    if model.coloured:
+        net = dataclasses.replace(net, cells=model.cells, token_classes=model.class_names)
     if hard:
         size = MissionSize(len(cf.clauses), collisions="hard")
     else:

@@ -27,9 +27,9 @@ from petriplan.errors import InternalError
 from petriplan.petri.flows import robot_walks, runs_from_walks
 from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.boolean.milp import BooleanLayout
+from petriplan.planners.boolean.milp import BooleanLayout, mission_holds
 from petriplan.solve import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
-from petriplan.spec.boolean import Formula, evaluate
+from petriplan.spec.boolean import Formula
 
 __all__ = [
     "Walks",
@@ -78,7 +78,7 @@ def walk_plan(
     visited = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
     ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
     faked: list[int] = []
-    if not evaluate(spec, visited, ended):
+    if not mission_holds(model, spec, visited, ended, markings[-1]):
         touched = np.zeros(model.n_places, dtype=bool)
         for comp in empty:
             touched[comp] = True
@@ -141,7 +141,7 @@ def detour_plan(
     names = model.region_names
     visited = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
     ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
-    if not evaluate(spec, visited, ended):
+    if not mission_holds(model, spec, visited, ended, markings[-1]):
         return None
     return Walks(runs, markings, firings_of_runs(model, runs))
 
