@@ -14,6 +14,7 @@ from petriplan.scenario.common import (
     START_EDGE_BAND,
     DecompositionMethod,
     DecompositionOptions,
+    RobotType,
     ScenarioBase,
 )
 from petriplan.scenario.generate import random_free_points, random_scenario
@@ -21,7 +22,7 @@ from petriplan.scenario.load import AnyScenario, load_scenario, scenario_from_di
 from petriplan.scenario.planar import Scenario
 from petriplan.scenario.shapes3d import Prism, prism_box
 from petriplan.scenario.spatial import CRAZYFLIE_RADIUS_M, DEFAULT_MARGIN_M, Scenario3D
-from petriplan.scenario.team import DEFAULT_TYPE, ZONE_PREFIX, LowObstacle, RobotType
+from petriplan.scenario.team import DEFAULT_TYPE, ZONE_PREFIX, LowObstacle
 
 __all__ = [
     "CRAZYFLIE_RADIUS_M",

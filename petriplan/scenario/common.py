@@ -11,7 +11,7 @@ import difflib
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Literal, get_args
+from typing import Any, Literal, get_args
 
 import numpy as np
 import shapely
@@ -21,15 +21,13 @@ from petriplan.errors import ScenarioError, SpecError
 from petriplan.files.documents import Lines
 from petriplan.spec.boolean import KEYWORDS, NAME_PATTERN, Formula, parse
 
-if TYPE_CHECKING:
-    from petriplan.scenario.team import RobotType
-
 __all__ = [
     "Checker",
     "DECOMPOSITION_METHODS",
     "DecompositionMethod",
     "DecompositionOptions",
     "MAX_COORDINATE",
+    "RobotType",
     "START_EDGE_BAND",
     "ScenarioBase",
     "TOP_KEYS",
@@ -102,6 +100,29 @@ class DecompositionOptions:
                 f"cell_size must be a positive number, not {self.cell_size}",
                 field="decomposition.cell_size",
             )
+
+
+@dataclass(frozen=True)
+class RobotType:
+    """A kind of robot: its size, its speed and the regions it stays out of (a scenario's
+    ``types``; see :mod:`~petriplan.scenario.team`).
+
+    Parameters
+    ----------
+    name
+        The type's name (``robot`` for the default type).
+    radius
+        The robots' radius; ``None``: the scenario's ``robot_radius``.
+    speed
+        The robots' speed; ``None``: the plan's speed.
+    avoid
+        The names of the regions these robots never enter.
+    """
+
+    name: str
+    radius: float | None = None
+    speed: float | None = None
+    avoid: tuple[str, ...] = ()
 
 
 class ScenarioBase:

@@ -43,6 +43,7 @@ from petriplan.scenario.common import (
     TOP_KEYS,
     Checker,
     DecompositionOptions,
+    RobotType,
     ScenarioBase,
     describe,
     is_flat_numbers,
@@ -51,7 +52,6 @@ from petriplan.scenario.common import (
 from petriplan.scenario.team import (
     ZONE_PREFIX,
     LowObstacle,
-    RobotType,
     check_team,
     default_types,
     normalise_team,
@@ -89,7 +89,7 @@ class Scenario(ScenarioBase):
     robot_names, robot_types
         Each robot's name (default ``r0, r1, ...``) and type (default ``robot``).
     types
-        Type name -> :class:`~petriplan.scenario.team.RobotType`, ``robot`` among them.
+        Type name -> :class:`~petriplan.scenario.RobotType`, ``robot`` among them.
     low_obstacles
         The obstacles that block some types only; they are not in ``obstacles`` nor cut out
         of ``free_space`` (see :meth:`zones`).

@@ -39,6 +39,7 @@ from petriplan.scenario.common import (
     TOP_KEYS,
     Checker,
     DecompositionOptions,
+    RobotType,
     ScenarioBase,
     describe,
     on_boundary,
@@ -46,7 +47,6 @@ from petriplan.scenario.common import (
 from petriplan.scenario.shapes3d import Prism, diameter, prism_box
 from petriplan.scenario.team import (
     ZONE_PREFIX,
-    RobotType,
     check_team,
     default_types,
     normalise_team,

@@ -23,7 +23,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from petriplan.errors import InternalError
-from petriplan.scenario.common import Checker, describe
+from petriplan.scenario.common import Checker, RobotType, describe
 from petriplan.spec.boolean import KEYWORDS, NAME_PATTERN
 
 __all__ = [
@@ -31,7 +31,6 @@ __all__ = [
     "LowObstacle",
     "RESERVED_NAMES",
     "ROBOT_KEYS",
-    "RobotType",
     "TYPE_KEYS",
     "Team",
     "ZONE_PREFIX",
@@ -54,28 +53,6 @@ ROBOT_KEYS = ("name", "at", "type")
 ZONE_PREFIX = "~zone:"
 #: words of the mission language that no robot or type may be called
 RESERVED_NAMES = KEYWORDS | {"count"}
-
-
-@dataclass(frozen=True)
-class RobotType:
-    """A kind of robot: its size, its speed and the regions it stays out of.
-
-    Parameters
-    ----------
-    name
-        The type's name (``robot`` for the default type).
-    radius
-        The robots' radius; ``None``: the scenario's ``robot_radius``.
-    speed
-        The robots' speed; ``None``: the plan's speed.
-    avoid
-        The names of the regions these robots never enter.
-    """
-
-    name: str
-    radius: float | None = None
-    speed: float | None = None
-    avoid: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
