@@ -3,7 +3,10 @@
 Three views side by side: the 3D axes, a top view (x-y) and a side view (x-z), each with the
 obstacles (grey), the regions (coloured, named), the planned paths (start ``o``, end ``x``; a
 lasso's cycle dashed from its start ``D``), the flown trajectories (thin) and, without paths,
-the robots' starts.  One legend beneath the views names the robots and the markers.
+the robots' starts.  One legend beneath the views names the robots and the markers.  A team
+with names or types is coloured by type (one colour family a type), its starts labelled with
+the robots' names, and the legend has one entry a type (see
+:func:`~petriplan.viz.plot2d.team_style`).
 """
 
 from __future__ import annotations
@@ -17,14 +20,19 @@ import numpy as np
 
 from petriplan.errors import InputError
 from petriplan.viz.plot2d import (
+    LABEL_ROBOTS,
     LEGEND_ROBOTS,
     REGION_COLOURS,
+    TeamStyle,
     data_per_point,
     draw_markers,
     halo,
+    name_labels,
     place_labels,
     robot_colours,
     save_figure,
+    team_handles,
+    team_style,
 )
 
 __all__ = ["plot_plan_3d", "figure_plan_3d", "draw_prism"]
@@ -48,8 +56,11 @@ def draw_prism(ax, prism, colour, alpha, edge=None, lw=0.5):
     )
 
 
-def _flat(ax, scenario, axes: tuple[int, int], paths, cycles, flown, starts, colours) -> None:
-    """A projection of the scene on coordinates ``axes`` ((0, 1): top view, (0, 2): side)."""
+def _flat(
+    ax, scenario, axes: tuple[int, int], paths, cycles, flown, starts, colours, style=None
+) -> None:
+    """A projection of the scene on coordinates ``axes`` ((0, 1): top view, (0, 2): side);
+    a named team's ``style`` labels the starts with the names."""
     from matplotlib.patches import Polygon as MplPolygon
     from matplotlib.patches import Rectangle
 
@@ -73,6 +84,7 @@ def _flat(ax, scenario, axes: tuple[int, int], paths, cycles, flown, starts, col
         c = REGION_COLOURS[r % len(REGION_COLOURS)]
         shape(reg, facecolor=c, alpha=0.22, edgecolor=c, lw=1.0, zorder=1)
     marks, lines = [], []
+    first = None
     tol = 0.012 * float(np.max(hi - lo))
     if paths is not None:
         for r, p in enumerate(paths):
@@ -102,6 +114,12 @@ def _flat(ax, scenario, axes: tuple[int, int], paths, cycles, flown, starts, col
     ax.set_xlim(lo[i] - pad, hi[i] + pad)
     ax.set_ylim(lo[j] - pad, hi[j] + pad)
     ax.set_aspect("equal")
+    if style is not None and first is not None and len(first) <= LABEL_ROBOTS:
+        unit = data_per_point(ax)
+        for _, box in name_labels(ax, style, first, tol, marks, lines, fontsize=7):
+            x0, y0, x1, y1 = box.bounds
+            g = np.meshgrid(np.arange(x0, x1 + 4 * unit, 4 * unit), np.arange(y0, y1, 4 * unit))
+            marks.extend(np.c_[g[0].ravel(), g[1].ravel()])
     if top:
         import shapely
 
@@ -186,17 +204,31 @@ def figure_plan_3d(
         cycles = None
         starts = np.asarray(scenario.robots, dtype=float).reshape(-1, 3)
         n = len(starts)
-    colours = robot_colours(max(n, len(flown or ())))
+    team = team_style(scenario, n)
+    style = team if team.named and len(flown or ()) <= n else None
+    colours = team.colours if style is not None else robot_colours(max(n, len(flown or ())))
     fig = Figure(figsize=(14.0, 7.2))
     gs = GridSpec(2, 2, figure=fig, width_ratios=(1.45, 1.0), height_ratios=(1.0, 1.0))
-    _draw_3d(
-        fig.add_subplot(gs[:, 0], projection="3d"), scenario, paths, cycles, flown, starts, colours
-    )
-    _flat(fig.add_subplot(gs[0, 1]), scenario, (0, 1), paths, cycles, flown, starts, colours)
-    _flat(fig.add_subplot(gs[1, 1]), scenario, (0, 2), paths, cycles, flown, starts, colours)
-    handles = _legend_handles(n, colours, paths is not None, cycles is not None, bool(flown))
+    ax3 = fig.add_subplot(gs[:, 0], projection="3d")
+    _draw_3d(ax3, scenario, paths, cycles, flown, starts, colours)
+    if style is not None:
+        first = starts if paths is None else np.array([p[0] for p in paths])
+        _names_3d(ax3, scenario, style, np.asarray(first, dtype=float).reshape(-1, 3))
+    views = ((0, 1), gs[0, 1]), ((0, 2), gs[1, 1])
+    for axes, spot in views:
+        ax = fig.add_subplot(spot)
+        _flat(ax, scenario, axes, paths, cycles, flown, starts, colours, style)
+    handles = _legend_handles(n, colours, paths is not None, cycles is not None, bool(flown), style)
+    from matplotlib.legend_handler import HandlerTuple
+
     fig.legend(
-        handles=handles, loc="lower center", ncol=min(len(handles), 8), fontsize=8, frameon=False
+        handles=handles,
+        labels=[h.get_label() for h in handles],
+        loc="lower center",
+        ncol=min(len(handles), 8),
+        fontsize=8,
+        frameon=False,
+        handler_map={tuple: HandlerTuple(ndivide=None, pad=0.0)},
     )
     if title:
         fig.suptitle(textwrap.fill(title, 150), fontsize=10)
@@ -265,15 +297,54 @@ def _draw_3d(
     ax.view_init(elev=28, azim=-60)
 
 
+def _names_3d(ax: Any, scenario: Any, style: TeamStyle, first: np.ndarray) -> None:
+    """The robots' names a little above their starts in the 3D view (robots starting
+    together: one label of their names; up to :data:`LABEL_ROBOTS` robots)."""
+    from petriplan.viz.plot2d import RING_MAX
+
+    if len(first) > LABEL_ROBOTS:
+        return
+    lo, hi = np.array(scenario.workspace.bounds[:3]), np.array(scenario.workspace.bounds[3:])
+    tol = 0.012 * float(np.max(hi - lo))
+    lift = 0.04 * float(hi[2] - lo[2])
+    done = np.zeros(len(first), dtype=bool)
+    for r in range(len(first)):
+        if done[r]:
+            continue
+        group = np.flatnonzero(~done & (np.linalg.norm(first - first[r], axis=1) <= tol))
+        done[group] = True
+        if len(group) > RING_MAX:
+            continue
+        colour = style.colours[r] if len(group) == 1 else "#222222"
+        ax.text(
+            first[r, 0],
+            first[r, 1],
+            first[r, 2] + lift,
+            ", ".join(style.names[i] for i in group),
+            color=tuple(0.8 * c for c in colour[:3]) if len(group) == 1 else colour,
+            fontsize=8,
+            fontweight="bold",
+            path_effects=halo(2.5),
+        )
+
+
 def _legend_handles(
-    n: int, colours: list[Any], planned: bool, cycles: bool, flown: bool
+    n: int,
+    colours: list[Any],
+    planned: bool,
+    cycles: bool,
+    flown: bool,
+    style: TeamStyle | None = None,
 ) -> list[Any]:
-    """The legend beneath the views: the drones (up to :data:`LEGEND_ROBOTS`), the markers."""
+    """The legend beneath the views: the drones (up to :data:`LEGEND_ROBOTS`; a named team's
+    types), the markers."""
     from matplotlib.lines import Line2D
 
     grey = "#333333"
     handles = []
-    if n <= LEGEND_ROBOTS:
+    if style is not None:
+        handles = team_handles(style, lw=1.8) if planned else team_handles(style, marker="o")
+    elif n <= LEGEND_ROBOTS:
         handles = [Line2D([], [], color=colours[r], lw=1.8, label=f"drone {r}") for r in range(n)]
     handles.append(
         Line2D([], [], ls="none", marker="o", mfc="none", mew=1.6, color=grey, label="start")
