@@ -164,7 +164,10 @@ def _verify(scenario: Scenario, result: Route, start: np.ndarray) -> bool:
 
     if result.trajectory is None:
         return False
-    one = dataclasses.replace(scenario, robots=start[None, :])
+    # one robot of the default type (a route ignores the scenario's team and its types)
+    one = dataclasses.replace(
+        scenario, robots=start[None, :], robot_names=("r0",), robot_types=("robot",)
+    )
     verdict = verify_paths(one, Const(True), [result.trajectory.points])
     if not verdict.ok:
         raise InternalError("the route fails verification: " + "; ".join(verdict.problems))

@@ -468,15 +468,12 @@ def coloured_team(
 
 
 def _check_counts(formula: Formula, names: Sequence[str], types: Sequence[str]) -> None:
+    """A count beyond the whole team is a mistake in the mission (one beyond the robots its
+    selector covers is a mission no plan meets: the planner says so)."""
     for a in atoms(formula):
-        if not isinstance(a, Count):
-            continue
-        who = getattr(a.atom, "who", None)
-        size = sum(1 for n, t in zip(names, types, strict=True) if who in (None, n, t))
-        if a.n > size:
-            whom = "robot(s)" if who is None else f"robot(s) named or of type {who}"
+        if isinstance(a, Count) and a.n > len(names):
             raise InputError(
-                f"'{format_formula(a)}' counts up to {a.n} robots, but the team has {size} {whom}",
+                f"'{format_formula(a)}' counts up to {a.n} robots, but the team has {len(names)}",
                 field="spec",
             )
 

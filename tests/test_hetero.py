@@ -1,0 +1,208 @@
+"""Heterogeneous teams planned end to end (issue 12): types restrict moves, selectors force
+robots, counts hold exactly, bad missions are refused, the coloured net does not grow with the
+robots of a type."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapely
+from shapely.geometry import LineString, Point, box
+
+from petriplan.cli import main
+from petriplan.errors import InputError, SpecError
+from petriplan.geometry import decompose
+from petriplan.petri.colours import coloured_team
+from petriplan.pipeline import plan_mission
+from petriplan.planners.result import PlanStatus
+from petriplan.scenario import load_scenario, scenario_from_dict
+
+ROOT = Path(__file__).resolve().parent.parent
+HETERO = ROOT / "examples" / "hetero.yaml"
+
+# A corridor world: a low wall across the middle that only ground robots must go around (by
+# the gap at its top), and a pond at the bottom right that ground robots avoid.
+WALL = [9.8, 0, 10.2, 8]
+POND = [[14, 0], [20, 0], [20, 3], [14, 3]]
+
+
+def world(robots, spec, **extra):
+    data = {
+        "name": "corridor",
+        "workspace": [0, 0, 20, 10],
+        "obstacles": [{"box": WALL, "blocks": ["ground"]}],
+        "types": {"ground": {"avoid": ["Pond"]}, "drone": {}},
+        "regions": {
+            "Pond": POND,
+            "Goal": [[16, 4], [19, 4], [19, 6], [16, 6]],
+            "Pad": [[1, 4], [3, 4], [3, 6], [1, 6]],
+        },
+        "robots": robots,
+        "spec": spec,
+        **extra,
+    }
+    return scenario_from_dict(data)
+
+
+def ground(name, x, y):
+    return {"name": name, "at": [x, y], "type": "ground"}
+
+
+def drone(name, x, y):
+    return {"name": name, "at": [x, y], "type": "drone"}
+
+
+def cells_of(result):
+    return result.model.cell_of(result.plan.runs)
+
+
+def test_a_drone_crosses_the_low_wall_that_a_ground_robot_goes_around():
+    sc = world([ground("g1", 8, 2), drone("d1", 8, 3)], "final(Goal@g1) & final(Goal@d1)")
+    res = plan_mission(sc, decomposition="rectangular", cell_size=0.5)
+    assert res.plan.has_plan and res.verdict.ok
+    wall = box(*WALL)
+    g_path, d_path = (LineString(p) for p in res.paths)
+    assert not g_path.intersects(wall.buffer(-1e-9)), "the ground robot crossed the low wall"
+    assert d_path.intersects(wall.buffer(-1e-6)), "the drone went round: the wall is no shortcut"
+    # the ground robot goes round the wall's top end (y > 8), the drone does not need to
+    assert max(p[1] for p in res.paths[0]) > 8 > max(p[1] for p in res.paths[1])
+    assert g_path.length > d_path.length + 4
+
+
+def test_ground_robots_never_enter_the_pond():
+    # the pond is the short way to the goal for a robot starting below it
+    sc = world([ground("g1", 12, 1), drone("d1", 12, 2)], "final(Goal@ground) & final(Goal@d1)")
+    res = plan_mission(sc, decomposition="rectangular", cell_size=0.5)
+    assert res.plan.has_plan and res.verdict.ok
+    pond = shapely.Polygon(POND).buffer(-1e-9)
+    assert not LineString(res.paths[0]).intersects(pond)
+    d = res.decomposition
+    pond_cells = d.cells_in_region("Pond")
+    assert not np.isin(cells_of(res)[0], pond_cells).any()
+
+
+def test_the_verifier_refuses_a_ground_path_through_the_pond():
+    from petriplan.verify import verify_paths
+
+    sc = world([ground("g1", 12, 1)], "final(Goal)")
+    straight = np.array([[12, 1], [17, 1], [17.5, 5]])  # through the pond
+    verdict = verify_paths(sc, sc.parse_spec(), [straight])
+    assert not verdict.ok
+    assert any("g1 (ground)" in p and "may not be" in p for p in verdict.problems)
+    around = np.array([[12, 1], [12, 5], [17.5, 5]])
+    assert verify_paths(sc, sc.parse_spec(), [around]).ok
+
+
+def test_a_named_robot_is_the_one_that_goes():
+    # g2 is far from Pad, g1 right next to it: final(Pad@g2) must send g2 all the same
+    sc = world([ground("g1", 2.5, 3), ground("g2", 8, 9)], "final(Pad@g2)")
+    res = plan_mission(sc, decomposition="rectangular", cell_size=1.0)
+    assert res.plan.has_plan and res.verdict.ok
+    pad = shapely.Polygon([[1, 4], [3, 4], [3, 6], [1, 6]]).buffer(-1e-9)
+    assert pad.contains(Point(res.paths[1][-1]))
+    assert not pad.contains(Point(res.paths[0][-1]))
+    # "some robot" lets the nearest go
+    anyone = plan_mission(sc, "final(Pad)", decomposition="rectangular", cell_size=1.0)
+    assert pad.contains(Point(anyone.paths[0][-1]))
+
+
+@pytest.mark.parametrize(("op", "n", "expect"), [(">=", 2, 2), ("==", 1, 1), ("<=", 0, 0)])
+def test_counts_hold_exactly(op, n, expect):
+    robots = [ground("g1", 1, 1), ground("g2", 1, 2), ground("g3", 1, 3)]
+    sc = world(robots, f"count(final(Pad@ground)) {op} {n} & final(Goal)")
+    res = plan_mission(sc, decomposition="rectangular", cell_size=1.0)
+    assert res.plan.has_plan and res.verdict.ok
+    pad = shapely.Polygon([[1, 4], [3, 4], [3, 6], [1, 6]]).buffer(-1e-9)
+    ends = sum(pad.contains(Point(p[-1])) for p in res.paths)
+    assert ends == expect
+    assert any(
+        shapely.Polygon([[16, 4], [19, 4], [19, 6], [16, 6]]).contains(Point(p[-1]))
+        for p in res.paths
+    )
+
+
+def test_a_count_of_distinct_visitors():
+    robots = [ground("g1", 1, 1), ground("g2", 1, 2), drone("d1", 1, 9)]
+    sc = world(robots, "count(Pad@ground) >= 2")
+    res = plan_mission(sc, decomposition="rectangular", cell_size=1.0)
+    assert res.plan.has_plan and res.verdict.ok
+    pad = shapely.Polygon([[1, 4], [3, 4], [3, 6], [1, 6]]).buffer(-1e-9)
+    assert sum(LineString(p).intersects(pad) for p in res.paths[:2]) == 2
+
+
+def test_more_robots_of_a_type_than_it_has_is_infeasible_exit_3(capsys):
+    robots = [ground("g1", 1, 1), ground("g2", 1, 2), drone("d1", 1, 9)]
+    sc = world(robots, "count(final(Pad@ground)) >= 3")
+    res = plan_mission(sc, decomposition="rectangular", cell_size=1.0)
+    assert res.plan.status == PlanStatus.INFEASIBLE
+    # the shipped example: 4 robots, 3 of them ground robots
+    assert main(["plan", str(HETERO), "--spec", "count(final(Depot@ground)) >= 4"]) == 3
+    assert "status    infeasible" in capsys.readouterr().out
+
+
+def test_bad_missions_are_input_errors(tmp_path, capsys):
+    path = tmp_path / "s.yaml"
+    path.write_text(HETERO.read_text())
+    cases = [
+        ("final(Dock@boat)", "unknown robot or type 'boat'"),
+        ("final(Dock@g9)", "unknown robot or type 'g9'"),
+        ("count(final(Depot)) >= 5", "counts up to 5 robots, but the team has 4"),
+        ("count(final(Depot)) >=", "integer"),
+    ]
+    for spec, fragment in cases:
+        assert main(["plan", str(path), "--spec", spec, "-q"]) == 2, spec
+        err = capsys.readouterr().err
+        assert fragment in err and "Traceback" not in err, (spec, err)
+
+
+def test_the_shipped_example_plans_and_its_file_names_robots(tmp_path):
+    out = tmp_path / "plan.json"
+    assert main(["plan", str(HETERO), "--out", str(out), "-q"]) == 0
+    doc = json.loads(out.read_text())
+    names = [(r["name"], r["type"]) for r in doc["robots"]]
+    assert names == [("g1", "ground"), ("g2", "ground"), ("g3", "ground"), ("d1", "drone")]
+    res = plan_mission(load_scenario(HETERO))
+    assert [list(c) for c in cells_of(res)] == [r["cells"] for r in doc["robots"]]
+    water = set(res.decomposition.cells_in_region("Water").tolist())
+    for r in doc["robots"]:
+        assert max(r["cells"]) < doc["decomposition"]["cells"]  # cells, not the net's places
+        if r["type"] == "ground":
+            assert not water & set(r["cells"])
+    assert doc["stats"]["token_classes"] == ["ground", "drone"]
+    assert main(["verify", str(HETERO), str(out)]) == 0
+
+
+def test_the_coloured_net_does_not_grow_with_the_robots_of_a_type():
+    def size(n_ground):
+        robots = [ground(f"g{i}", 1 + 0.5 * i, 1) for i in range(n_ground)]
+        sc = world([*robots, drone("d1", 1, 9)], "final(Goal@drone) & final(Pad@ground)")
+        dec = decompose(sc, "rectangular", cell_size=1.0)
+        team = coloured_team(
+            dec, sc.robots, sc.parse_spec(), names=sc.robot_names, types=sc.robot_types
+        )
+        return team.model.n_places, team.model.n_transitions, team.model.n_robots
+
+    small, large = size(2), size(12)
+    assert small[:2] == large[:2] and (small[2], large[2]) == (3, 13)
+
+
+def test_a_plain_team_keeps_the_plain_net():
+    sc = load_scenario(ROOT / "examples" / "seed.yaml")
+    dec = decompose(sc)
+    team = coloured_team(
+        dec, sc.robots, sc.parse_spec(), names=sc.robot_names, types=sc.robot_types
+    )
+    assert not team.model.coloured and team.model.n_places == dec.n_cells
+    with pytest.raises(SpecError):
+        sc.parse_spec("final(Y1@nobody)")
+    with pytest.raises(InputError):
+        coloured_team(
+            dec,
+            sc.robots,
+            sc.parse_spec("count(final(Y3)) >= 4"),
+            names=sc.robot_names,
+            types=sc.robot_types,
+        )
