@@ -206,3 +206,26 @@ def test_a_plain_team_keeps_the_plain_net():
             names=sc.robot_names,
             types=sc.robot_types,
         )
+
+
+def test_hard_collisions_count_every_class_in_a_cell():
+    from petriplan.petri.conflicts import check_runs
+
+    # two types whose robots must pass each other in the corridor above the wall
+    robots = [ground("g1", 8, 9), drone("d1", 12, 9), ground("g2", 13.5, 8.5)]
+    sc = world(robots, "final(Pad@d1) & final(Goal@g1) & final(Goal@g2)")
+    res = plan_mission(sc, decomposition="rectangular", cell_size=1.0, collisions="hard")
+    assert res.plan.has_plan and res.verdict.ok
+    m = res.model
+    assert m.coloured and set(m.class_names) == {"g1", "d1", "g2"}  # all three named
+    cells = cells_of(res)
+    for step in range(cells.shape[1]):
+        assert len(set(cells[:, step])) == cells.shape[0], f"two robots share a cell at {step}"
+    verdict = check_runs(
+        cells,
+        n_cells=m.cells,
+        src=m.cell_of(m.src),
+        dst=m.cell_of(m.dst),
+        starts=m.cell_of(m.robot_places),
+    )
+    assert verdict.ok, verdict.summary()

@@ -55,6 +55,8 @@ from petriplan.planners.boolean.milp import (
     clause_rows,
     close_forbidden,
     completion,
+    count_atoms,
+    count_rows,
     mission_holds,
     place_columns,
     stack_rows,
@@ -357,9 +359,17 @@ def build_hard_milp(
     (MilpProblem, BooleanLayout)
         The problem and its column offsets.
     """
-    L = BooleanLayout(s, model.n_places, model.n_transitions, model.n_regions, clauses.n_aux)
+    n_counts = len(count_atoms(clauses))
+    L = BooleanLayout(
+        s, model.n_places, model.n_transitions, model.n_regions, clauses.n_aux, n_counts
+    )
     n = L.n_vars
-    rows = [*_stage_rows(model, L), clause_rows(model, clauses, L), *_region_rows(model, L)]
+    rows = [
+        *_stage_rows(model, L),
+        clause_rows(model, clauses, L),
+        *_region_rows(model, L),
+        count_rows(model, clauses, L),
+    ]
     A, row_lower, row_upper = stack_rows(rows)
     col_upper = np.ones(n)
     col_upper[L.b] = 0
