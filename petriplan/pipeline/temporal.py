@@ -305,6 +305,26 @@ def _check_starts(scenario, model: TeamModel, aut: Automaton) -> None:
             )
 
 
+def _refuse_typed_team(scenario: Any) -> None:
+    """Temporal missions plan identical robots only, so far: a team whose types restrict
+    where robots may go is refused rather than planned as if they could go anywhere."""
+    kinds = set(scenario.robot_types)
+    restricted = [t for t in kinds if scenario.zone_regions() and _has_zone(scenario, t)]
+    if len(kinds) > 1 or restricted:
+        raise InputError(
+            "temporal missions (`ltl`, `regex`, `buchi`) do not plan teams of several robot "
+            f"types yet (this scenario has {', '.join(sorted(kinds))}"
+            + (f"; {', '.join(sorted(restricted))} may not go everywhere" if restricted else "")
+            + "): plan a Boolean mission (`spec`), or one type",
+            field="robots",
+        )
+
+
+def _has_zone(scenario: Any, type_name: str) -> bool:
+    zone = scenario.zones(type_name)
+    return zone is not None and not (isinstance(zone, tuple) and not zone)
+
+
 class _Motion(NamedTuple):
     """The continuous motion of a plan: per robot, waypoints, trajectories and timed rows of
     the prefix and (a lasso) of one period of the cycle."""
@@ -434,6 +454,7 @@ def plan_ltl_mission(
     t0 = time.perf_counter()
     mission, aut = parse_mission(scenario, spec, kind, source=source)
     t1 = time.perf_counter()
+    _refuse_typed_team(scenario)
     scenario, planning, margin = planning_scenario(scenario, radius)
     dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
     model = team_model(dec, scenario.robots, source=getattr(scenario, "source", None))
