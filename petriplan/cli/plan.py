@@ -313,7 +313,7 @@ def _boolean_lines(result) -> list[str]:
     ]
     if result.path_stats is not None:
         lines.append(_paths_line(result.path_stats))
-    return [*lines, *_robot_lines(verdict.robots)]
+    return [*lines, *_robot_lines(verdict.robots, result.scenario)]
 
 
 def _size_cap(args: argparse.Namespace) -> dict:
@@ -350,11 +350,13 @@ def _paths_line(ps: dict) -> str:
     )
 
 
-def _robot_lines(robots) -> list[str]:
-    """One line per robot for small teams; counts by final region for large ones."""
+def _robot_lines(robots, scenario=None) -> list[str]:
+    """One line per robot for small teams; counts by final region for large ones.  A team with
+    names or types of its own (``scenario``'s) names every robot: ``robot g1 (ground)``."""
+    team = _team(scenario, len(robots))
     if len(robots) <= ROBOT_LINES:
         return [
-            f"  robot {rv.index}: length {rv.length:.3g}, visits "
+            f"  robot {_robot_name(rv.index, team)}: length {rv.length:.3g}, visits "
             f"{', '.join(rv.visited) or '-'}; ends in {', '.join(rv.final) or '-'}"
             for rv in robots
         ]
@@ -363,10 +365,38 @@ def _robot_lines(robots) -> list[str]:
     ends = Counter(", ".join(rv.final) or "no region" for rv in robots)
     lengths = [rv.length for rv in robots]
     where = "; ".join(f"{n} in {name}" for name, n in sorted(ends.items()))
+    kinds = "" if team is None else f" ({_type_counts(team[1])})"
     return [
-        f"  {len(robots)} robots: length {min(lengths):.3g} to {max(lengths):.3g} "
+        f"  {len(robots)} robots{kinds}: length {min(lengths):.3g} to {max(lengths):.3g} "
         f"(total {sum(lengths):.4g}); they end {where} (the plan file has every robot)"
     ]
+
+
+def _team(scenario, n: int) -> tuple[tuple[str, ...], tuple[str, ...]] | None:
+    """The names and types of ``scenario``'s ``n`` robots, None for a team of the defaults
+    (``r0, r1, ...`` of type ``robot``) or when the scenario does not say."""
+    from petriplan.scenario import DEFAULT_TYPE
+
+    names = tuple(getattr(scenario, "robot_names", ()))
+    types = tuple(getattr(scenario, "robot_types", ()))
+    if len(names) != n or len(types) != n:
+        return None
+    default = all(nm == f"r{i}" for i, nm in enumerate(names)) and set(types) <= {DEFAULT_TYPE}
+    return None if default else (names, types)
+
+
+def _robot_name(index: int, team: tuple[tuple[str, ...], tuple[str, ...]] | None) -> str:
+    """``0`` for a team of the defaults, else ``g1 (ground)``."""
+    if team is None:
+        return str(index)
+    return f"{team[0][index]} ({team[1][index]})"
+
+
+def _type_counts(types: tuple[str, ...]) -> str:
+    """``3 ground, 1 drone``: the robots of every type, in the team's order."""
+    from collections import Counter
+
+    return ", ".join(f"{n} {t}" for t, n in Counter(types).items())
 
 
 def _plot_title(result, plan) -> str:
@@ -377,12 +407,24 @@ def _plot_title(result, plan) -> str:
 
 
 def _model_lines(scenario, result) -> tuple[str, str]:
-    """The summary's first lines: the scenario and its cells."""
+    """The summary's first lines: the scenario (a named team: its types) and its cells (a
+    coloured net: its token classes, places and transitions)."""
     d = result.decomposition
+    model = result.model
+    team = _team(scenario, scenario.n_robots)
+    kinds = "" if team is None else f": {_type_counts(team[1])};"
+    cells = f"cells     {d.n_cells} {d.method} cells, {model.n_transitions} transitions"
+    if getattr(model, "coloured", False):
+        classes = model.class_names
+        cells = (
+            f"cells     {d.n_cells} {d.method} cells; coloured net of {len(classes)} token "
+            f"class{'es' if len(classes) != 1 else ''} ({', '.join(classes)}): "
+            f"{model.n_places} places, {model.n_transitions} transitions"
+        )
     return (
-        f"scenario  {scenario.name} ({scenario.n_robots} robots, "
+        f"scenario  {scenario.name} ({scenario.n_robots} robots{kinds or ','} "
         f"{len(scenario.region_names)} regions)",
-        f"cells     {d.n_cells} {d.method} cells, {result.model.n_transitions} transitions",
+        cells,
     )
 
 

@@ -52,6 +52,7 @@ __all__ = [
     "name_labels",
     "low_obstacle_handles",
     "LABEL_ROBOTS",
+    "darker",
 ]
 
 REGION_COLOURS = [
@@ -133,7 +134,9 @@ class TeamStyle:
     type_colours: dict[str, tuple[float, float, float, float]]
 
 
-def _shades(base: tuple[float, float, float, float], m: int) -> list[tuple[float, ...]]:
+def _shades(
+    base: tuple[float, float, float, float], m: int
+) -> list[tuple[float, float, float, float]]:
     """``m`` shades of ``base``, dark to light (``base`` itself for one)."""
     if m == 1:
         return [base]
@@ -198,6 +201,8 @@ def team_handles(style: TeamStyle, *, lw: float = 1.8, marker: str | None = None
 
 class _Entry(tuple):
     """A tuple of handles with a label (a legend entry that shows several colours)."""
+
+    label: str
 
     def __new__(cls, parts: tuple[Any, ...], label: str) -> _Entry:
         obj = super().__new__(cls, parts)
@@ -265,12 +270,10 @@ def name_labels(
         w = 0.6 * fontsize * len(text) * unit
         h = 1.2 * fontsize * unit
         reach = 7.0 * unit if len(g) > 1 else 0.0  # past the ring of coincident markers
-        best = None
+        spots = []
         for k, (dx, dy) in enumerate(_NAME_SPOTS):
-            ox = (dx * unit + np.sign(dx) * reach) if dx else 0.0
-            oy = (dy * unit + np.sign(dy) * reach) if dy else 0.0
-            cx = pts[g[0], 0] + ox + np.sign(dx) * w / 2
-            cy = pts[g[0], 1] + oy + np.sign(dy) * h / 2
+            cx = pts[g[0], 0] + (dx * unit + np.sign(dx) * (reach + w / 2) if dx else 0.0)
+            cy = pts[g[0], 1] + (dy * unit + np.sign(dy) * (reach + h / 2) if dy else 0.0)
             box = shapely.box(cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
             cost = 0.01 * k + 5.0 * (1 - box.intersection(frame).area / box.area)
             cost += sum(3.0 * box.intersection(b).area / box.area for b in placed)
@@ -278,10 +281,8 @@ def name_labels(
             cost += 2.0 * float(np.count_nonzero(near))
             if mls is not None and box.intersects(mls):
                 cost += 0.5
-            if best is None or cost < best[0]:
-                best = (cost, cx, cy, box)
-        assert best is not None
-        _, cx, cy, box = best
+            spots.append((cost, cx, cy, box))
+        _, cx, cy, box = min(spots, key=lambda spot: spot[0])
         t = ax.text(
             cx,
             cy,
@@ -290,7 +291,7 @@ def name_labels(
             va="center",
             fontsize=fontsize,
             fontweight="bold",
-            color=_darker(colour),
+            color=darker(colour),
             zorder=4.9,
             path_effects=halo(2.5),
         )
@@ -299,7 +300,7 @@ def name_labels(
     return out
 
 
-def _darker(colour: Any) -> Any:
+def darker(colour: Any) -> tuple[float, float, float, float]:
     """A colour a little darker, so light shades still read as text on white."""
     from matplotlib.colors import to_rgba
 
