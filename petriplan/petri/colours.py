@@ -20,7 +20,7 @@ counted visit (``#visited:j``); :attr:`TeamModel.place_cell` maps the places bac
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -54,6 +54,7 @@ __all__ = [
     "colour_net",
     "coloured_team",
     "place_runs",
+    "selector_net",
     "visited_region",
 ]
 
@@ -456,15 +457,44 @@ def coloured_team(
     formula = canonical_counts(formula)
     if _is_plain(formula, types, decomposition):
         return ColouredTeam(base, formula)
-    named = set(selectors_used(formula)) & set(names)
     counted = _counted_visits(formula)
-    classes = _classes(decomposition, names, types, named, counted)
-    selectors = {
-        sel: [k for k, c in enumerate(classes) if c.name == sel or c.type == sel]
-        for sel in sorted(selectors_used(formula))
-    }
-    model = colour_net(base, classes, selectors, len(counted))
+    model = selector_net(base, decomposition, selectors_used(formula), names, types, counted)
     return ColouredTeam(model, _on_net(formula, counted))
+
+
+def selector_net(
+    base: TeamModel,
+    decomposition: CellComplex,
+    selectors: Collection[str],
+    names: Sequence[str],
+    types: Sequence[str],
+    counted: Sequence[Visit] = (),
+) -> TeamModel:
+    """The coloured net of a team for missions that name ``selectors`` (robot or type names):
+    one class a type, one a named robot; rows ``Y@sel`` for every region and selector, and
+    ``#visited:j`` for the ``counted`` visits.  For missions of any kind (temporal ones read
+    ``Y@sel`` as an atomic proposition).
+
+    Parameters
+    ----------
+    base : TeamModel
+        The plain net of ``decomposition`` with the team's starts.
+    decomposition : CellComplex
+        The cells, with the hidden regions ``~zone:<type>``.
+    selectors : collection of str
+        The robot and type names the mission uses.
+    names, types : sequence of str
+        Every robot's name and type.
+    counted : sequence of Visit
+        The visits the mission counts (distinct robots), if any.
+    """
+    named = set(selectors) & set(names)
+    classes = _classes(decomposition, names, types, named, counted)
+    rows = {
+        sel: [k for k, c in enumerate(classes) if c.name == sel or c.type == sel]
+        for sel in sorted(selectors)
+    }
+    return colour_net(base, classes, rows, len(counted))
 
 
 def _check_counts(formula: Formula, names: Sequence[str], types: Sequence[str]) -> None:
