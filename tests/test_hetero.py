@@ -236,3 +236,34 @@ def test_temporal_missions_refuse_a_typed_team_for_now(capsys):
     assert main(["plan", str(HETERO), "--ltl", "F Survey"]) == 2
     err = capsys.readouterr().err
     assert "several robot types" in err and "--spec" in err
+
+
+def test_a_3d_type_keeps_out_of_the_region_it_avoids():
+    import yaml
+
+    data = {
+        "name": "h3d",
+        "workspace": [0, 0, 0, 2.4, 2.0, 1.6],
+        "obstacles": [{"box": [1.0, 0.0, 0.0, 1.3, 1.1, 1.6]}],
+        "types": {"small": {}, "big": {"radius": 0.12, "avoid": ["C"]}},
+        "regions": {
+            "A": {"box": [0.2, 1.3, 0.4, 0.8, 1.8, 1.0]},
+            "B": {"box": [1.6, 0.2, 0.4, 2.2, 0.8, 1.0]},
+            "C": {"box": [1.6, 1.3, 0.4, 2.2, 1.8, 1.0]},
+        },
+        "robots": [
+            {"name": "s1", "at": [0.3, 0.3, 0.5], "type": "small"},
+            {"name": "b1", "at": [0.6, 0.3, 0.5], "type": "big"},
+            {"name": "s2", "at": [0.3, 0.8, 0.5], "type": "small"},
+        ],
+        # b1 must reach B, and C lies on its shortest way from the start to B
+        "spec": "final(C) & final(B@big) & final(A@s2)",
+    }
+    sc = scenario_from_dict(yaml.safe_load(yaml.safe_dump(data)))
+    res = plan_mission(sc)
+    assert res.plan.has_plan and res.verdict.ok
+    lo, hi = np.array([1.6, 1.3, 0.4]) - 0.12, np.array([2.2, 1.8, 1.0]) + 0.12
+    path = res.paths[1]
+    samples = np.concatenate([np.linspace(a, b, 50) for a, b in zip(path[:-1], path[1:])])
+    inside = np.all((samples > lo + 1e-9) & (samples < hi - 1e-9), axis=1)
+    assert not inside.any(), "the big drone entered C, which its type avoids"
