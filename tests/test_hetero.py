@@ -264,6 +264,8 @@ def test_a_3d_type_keeps_out_of_the_region_it_avoids():
     assert res.plan.has_plan and res.verdict.ok
     lo, hi = np.array([1.6, 1.3, 0.4]) - 0.12, np.array([2.2, 1.8, 1.0]) + 0.12
     path = res.paths[1]
-    samples = np.concatenate([np.linspace(a, b, 50) for a, b in zip(path[:-1], path[1:])])
+    samples = np.concatenate(
+        [np.linspace(a, b, 50) for a, b in zip(path[:-1], path[1:], strict=True)]
+    )
     inside = np.all((samples > lo + 1e-9) & (samples < hi - 1e-9), axis=1)
     assert not inside.any(), "the big drone entered C, which its type avoids"
