@@ -430,6 +430,7 @@ def coloured_team(
     names: Sequence[str],
     types: Sequence[str],
     source: str | None = None,
+    per_robot: bool = False,
 ) -> ColouredTeam:
     """The team's net for ``formula``: the plain net when nothing tells robots apart, else the
     coloured net, with the formula rewritten onto its rows.
@@ -446,6 +447,9 @@ def coloured_team(
         Every robot's name and type.
     source : str, optional
         The scenario file, for messages.
+    per_robot : bool
+        One class a robot (every robot labelled, as a product of robots' transition systems
+        would have it): the net grows with the team.  For comparison (``bench/hetero.py``).
 
     Raises
     ------
@@ -455,10 +459,11 @@ def coloured_team(
     base = team_model(decomposition, robots, source=source)
     _check_counts(formula, names, types)
     formula = canonical_counts(formula)
-    if _is_plain(formula, types, decomposition):
+    if _is_plain(formula, types, decomposition) and not per_robot:
         return ColouredTeam(base, formula)
     counted = _counted_visits(formula)
-    model = selector_net(base, decomposition, selectors_used(formula), names, types, counted)
+    selectors = set(selectors_used(formula)) | (set(names) if per_robot else set())
+    model = selector_net(base, decomposition, selectors, names, types, counted)
     return ColouredTeam(model, _on_net(formula, counted))
 
 
