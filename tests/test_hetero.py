@@ -231,13 +231,6 @@ def test_hard_collisions_count_every_class_in_a_cell():
     assert verdict.ok, verdict.summary()
 
 
-def test_temporal_missions_refuse_a_typed_team_for_now(capsys):
-    # planned as identical robots, ground robots would cross the water: refused, not wrong
-    assert main(["plan", str(HETERO), "--ltl", "F Survey"]) == 2
-    err = capsys.readouterr().err
-    assert "several robot types" in err and "--spec" in err
-
-
 def test_a_3d_type_keeps_out_of_the_region_it_avoids():
     import yaml
 

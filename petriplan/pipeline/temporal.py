@@ -28,17 +28,25 @@ from petriplan.errors import InputError, InternalError, ScenarioError, SpecError
 from petriplan.geometry import CellComplex, decompose
 from petriplan.paths.timing import timed_waypoints
 from petriplan.paths.trajectories import Trajectory
+from petriplan.petri.colours import selector_net
 from petriplan.petri.team import TeamModel, team_model
-from petriplan.pipeline.boolean import planning_scenario
+from petriplan.pipeline.boolean import planning_scenario, with_zones
 from petriplan.planners.temporal.common import SUFFIXES, LtlPlan, Suffix, suffix_lasso, team_letters
 from petriplan.planners.temporal.options import COLLISIONS, Collisions, LtlPetriOptions, Method
 from petriplan.planners.temporal.petri import plan_ltl_petri
 from petriplan.planners.temporal.product import ProductCollisions, ProductOptions, plan_product
 from petriplan.planners.temporal.stats import ProductStats, TemporalStats
+from petriplan.scenario.team import ZONE_PREFIX
 from petriplan.solve import SolveOptions
-from petriplan.spec.automata import Automaton, letter_names
+from petriplan.spec.automata import Automaton, letter_names, proposition_problem
 from petriplan.spec.hoa import read_hoa, to_hoa
-from petriplan.verify.temporal import TemporalVerdict, observed_regions, verify_timed
+from petriplan.verify.temporal import (
+    TemporalVerdict,
+    observed_regions,
+    robot_propositions,
+    selectors_of,
+    verify_timed,
+)
 
 __all__ = [
     "KINDS",
@@ -51,6 +59,7 @@ __all__ = [
     "plan_temporal",
     "summary_lines",
     "centroid_trajectories",
+    "temporal_net",
     "ltl_plan_document",
     "verify_plan_document",
 ]
@@ -162,7 +171,8 @@ def parse_mission(
     Parameters
     ----------
     scenario
-        Its region names are the mission's propositions.
+        Its region names are the mission's propositions, and ``Y1@NAME`` for a region ``Y1``
+        and a robot or type ``NAME`` of its team.
     spec : str or Automaton
         The mission's text (an :class:`Automaton` too for ``kind="hoa"``).
     kind : {"ltl", "regex", "hoa"}
@@ -179,35 +189,55 @@ def parse_mission(
     Raises
     ------
     SpecError
-        For a text that does not parse or names a region the scenario does not have.
+        For a text that does not parse or names a region, robot or type the scenario does
+        not have.
     InputError
         For an unknown ``kind``.
     OptionalDependencyError
         When LTL needs Spot and it is missing.
     """
     names = scenario.region_names
+    team = {"robots": scenario.robot_names, "types": scenario.type_names}
     if kind == "ltl":
         from petriplan.spec.ltl import ltl_automaton, parse_ltl
 
-        f = parse_ltl(_text(spec, kind), names, source=source or "ltl")
+        f = parse_ltl(_text(spec, kind), names, source=source or "ltl", **team)
         return f, ltl_automaton(f)
     if kind == "regex":
         from petriplan.spec.regex import parse_regex, regex_automaton
 
-        r = parse_regex(_text(spec, kind), names, source=source or "regex")
+        r = parse_regex(_text(spec, kind), names, source=source or "regex", **team)
         return r, regex_automaton(r)
     if kind == "hoa":
         aut = spec if isinstance(spec, Automaton) else read_hoa(spec, source=source or "<hoa>")
-        unknown = [p for p in aut.propositions if p not in names]
-        if unknown:
-            raise SpecError(
-                f"the automaton's proposition(s) {', '.join(repr(u) for u in unknown)} are not "
-                f"regions of the scenario (its regions: {', '.join(names) or 'none'})",
-                source=source,
-                field="AP",
-            )
+        _check_hoa(aut, scenario, source)
         return aut, aut
     raise InputError(f"unknown mission kind '{kind}' (choose ltl, regex or hoa)", field="kind")
+
+
+def _check_hoa(aut: Automaton, scenario: Any, source: str | None) -> None:
+    """The automaton's propositions are the scenario's regions (or ``Y1@NAME``)."""
+    names = scenario.region_names
+    problems = [
+        (p, proposition_problem(p, names, scenario.robot_names, scenario.type_names))
+        for p in aut.propositions
+    ]
+    unknown = [p for p, problem in problems if problem is not None]
+    if not unknown:
+        return
+    selectors = [p for p in unknown if "@" in p and p.partition("@")[0] in names]
+    if selectors:
+        problem = dict(problems)[selectors[0]]
+        message = problem[0] if problem is not None else ""
+        raise SpecError(
+            f"the automaton's proposition {selectors[0]!r}: {message}", source=source, field="AP"
+        )
+    raise SpecError(
+        f"the automaton's proposition(s) {', '.join(repr(u) for u in unknown)} are not "
+        f"regions of the scenario (its regions: {', '.join(names) or 'none'})",
+        source=source,
+        field="AP",
+    )
 
 
 def _text(spec: str | Automaton, kind: str) -> str:
@@ -292,37 +322,46 @@ def _check_starts(scenario, model: TeamModel, aut: Automaton) -> None:
     tl = team_letters(model, aut)
     obs = observed_regions(scenario, np.asarray(scenario.robots, dtype=float))
     names = list(scenario.region_names)
+    props = set(tl.propositions)
+    selectors = selectors_of(tl.propositions)
     for r, p in enumerate(model.robot_places):
         cell_regions = set(letter_names(int(tl.cell[p]), tl.propositions))
-        here = {names[g] for g in np.flatnonzero(obs[r]) if names[g] in tl.propositions}
+        inside = [names[g] for g in np.flatnonzero(obs[r])]
+        here = robot_propositions(scenario, r, inside, selectors) & props
         if here != cell_regions:
             bad = sorted(here ^ cell_regions)
             raise ScenarioError(
-                f"robot {r} starts on the boundary of region {bad[0]}, which the mission names; "
+                f"robot {r} starts on the boundary of region {bad[0].partition('@')[0]}, which "
+                "the mission names; "
                 "move the start inside the region or away from it",
                 source=getattr(scenario, "source", None),
                 field=f"robots[{r}]",
             )
 
 
-def _refuse_typed_team(scenario: Any) -> None:
-    """Temporal missions plan identical robots only, so far: a team whose types restrict
-    where robots may go is refused rather than planned as if they could go anywhere."""
-    kinds = set(scenario.robot_types)
-    restricted = [t for t in kinds if scenario.zone_regions() and _has_zone(scenario, t)]
-    if len(kinds) > 1 or restricted:
-        raise InputError(
-            "temporal missions (`ltl`, `regex`, `buchi`) do not plan teams of several robot "
-            f"types yet (this scenario has {', '.join(sorted(kinds))}"
-            + (f"; {', '.join(sorted(restricted))} may not go everywhere" if restricted else "")
-            + "): plan a Boolean mission (`spec`), or one type",
-            field="robots",
-        )
+def temporal_net(scenario: Any, decomposition: CellComplex, aut: Automaton) -> TeamModel:
+    """The team's net for a temporal mission: the plain net when the team is one type that may
+    go everywhere and the mission names no robot or type, else the coloured net
+    (:func:`~petriplan.petri.colours.selector_net`) with rows ``Y1@NAME`` for the selectors
+    the automaton's propositions name.
 
-
-def _has_zone(scenario: Any, type_name: str) -> bool:
-    zone = scenario.zones(type_name)
-    return zone is not None and not (isinstance(zone, tuple) and not zone)
+    Parameters
+    ----------
+    scenario
+        The team (names, types, starts).
+    decomposition : CellComplex
+        The cells, with the hidden regions of the types' zones
+        (:func:`~petriplan.pipeline.boolean.with_zones`).
+    aut : Automaton
+        The mission's automaton.
+    """
+    source = getattr(scenario, "source", None)
+    base = team_model(decomposition, scenario.robots, source=source)
+    selectors = selectors_of(aut.propositions)
+    zones = any(n.startswith(ZONE_PREFIX) for n in decomposition.region_names)
+    if not selectors and not zones and len(set(scenario.robot_types)) <= 1:
+        return base
+    return selector_net(base, decomposition, selectors, scenario.robot_names, scenario.robot_types)
 
 
 class _Motion(NamedTuple):
@@ -338,18 +377,19 @@ class _Motion(NamedTuple):
 
 def _motion(
     dec: CellComplex,
+    model: TeamModel,
     plan: LtlPlan,
     scenario: Any,
     speed: float,
     margin: float,
 ) -> _Motion:
     """Centroid-to-centroid trajectories of ``plan`` (see the module docstring), timed."""
-    runs = plan.runs
-    if runs is None:
+    if plan.runs is None:
         raise InternalError("a plan without robot runs")
+    runs = model.cell_of(plan.runs)  # places of a coloured net stand for cells
     starts = np.asarray(scenario.robots, dtype=float)
     # a lasso's cycle starts at the centroids, so its prefix must end there
-    cycle_runs = plan.cycle_runs
+    cycle_runs = None if plan.cycle_runs is None else model.cell_of(plan.cycle_runs)
     trajs = centroid_trajectories(dec, runs, starts, direct_start=cycle_runs is None)
     if cycle_runs is None:  # robots that end in one cell end at distinct points of it
         from petriplan.paths.ends import end_points
@@ -454,10 +494,10 @@ def plan_ltl_mission(
     t0 = time.perf_counter()
     mission, aut = parse_mission(scenario, spec, kind, source=source)
     t1 = time.perf_counter()
-    _refuse_typed_team(scenario)
     scenario, planning, margin = planning_scenario(scenario, radius)
+    planning = with_zones(scenario, planning)
     dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
-    model = team_model(dec, scenario.robots, source=getattr(scenario, "source", None))
+    model = temporal_net(scenario, dec, aut)
     _check_starts(scenario, model, aut)
     t2 = time.perf_counter()
     if planner == "petri":
@@ -465,7 +505,7 @@ def plan_ltl_mission(
     else:
         plan = plan_product(model, aut, product)
     t3 = time.perf_counter()
-    motion = _motion(dec, plan, scenario, speed, margin) if plan.has_plan else None
+    motion = _motion(dec, model, plan, scenario, speed, margin) if plan.has_plan else None
     verdict = _verified(scenario, mission, motion) if motion is not None else None
     t4 = time.perf_counter()
     timings = {
@@ -512,7 +552,7 @@ def ltl_plan_document(result: LtlMissionResult) -> dict:
         if cycle_paths is None or timed_cycle is None:
             raise InternalError("a lasso plan without the trajectories of its cycle")
         for r, entry in enumerate(doc["robots"]):
-            entry["cycle_cells"] = [int(c) for c in cycle_runs[r]]
+            entry["cycle_cells"] = [int(c) for c in result.model.cell_of(cycle_runs[r])]
             entry["cycle_path"] = _rows(cycle_paths[r])
             entry["timed_cycle"] = _rows(timed_cycle[r])
     temporal = {

@@ -48,6 +48,7 @@ __all__ = [
     "stay_guards",
     "from_spot",
     "MAX_CUBES",
+    "proposition_problem",
 ]
 
 #: a guard whose DNF would need more cubes than this is refused (it would swamp a MILP)
@@ -257,6 +258,41 @@ def suggest(name: str, names: Sequence[str]) -> str:
     same = [n for n in names if n.lower() == name.lower()]
     close = same or difflib.get_close_matches(name, list(names), n=1)
     return f" (did you mean '{close[0]}'?)" if close else ""
+
+
+def proposition_problem(
+    name: str,
+    region_names: Sequence[str],
+    robots: Sequence[str] | None = None,
+    types: Sequence[str] | None = None,
+) -> tuple[str, int] | None:
+    """What is wrong with a temporal mission's proposition ``name``: a region, or
+    ``REGION@NAME`` (some robot of type NAME, or robot NAME, in REGION) when ``robots`` and
+    ``types`` are given.
+
+    Returns
+    -------
+    tuple or None
+        ``(message, offset)``: the problem and where in ``name`` it begins; None when ``name``
+        is a proposition of the scenario.
+    """
+    if name in region_names:
+        return None
+    region, at, who = name.partition("@")
+    if not at or region not in region_names:
+        hint = suggest(region, region_names)
+        listing = ", ".join(region_names) or "none"
+        return f"unknown region '{region}'{hint}; the scenario's regions are: {listing}", 0
+    offset = len(region) + 1
+    if robots is None or types is None:
+        return f"'{name}' names a robot or type, which this mission cannot tell apart", offset
+    is_robot, is_type = who in robots, who in types
+    if is_robot and is_type:
+        return f"'{who}' names both a robot and a type", offset
+    if not (is_robot or is_type):
+        listing = f"robots: {', '.join(robots) or 'none'}; types: {', '.join(types) or 'none'}"
+        return f"unknown robot or type '{who}' ({listing})", offset
+    return None
 
 
 def letter_mask(regions: Iterable[str], props: Sequence[str]) -> int:

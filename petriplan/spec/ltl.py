@@ -6,8 +6,9 @@ Syntax: Spot's (``F``, ``G``, ``X``, ``U``, ``R``, ``W``, ``M``, ``!``, ``&``, `
 holds at a letter when some robot is in region A.  A region whose name Spot reads as operators
 is written in double quotes: ``"G"``, ``"U"``, ``"TRUE"``, and every name that begins with F, G
 or X not followed by a digit (Spot reads ``Goal`` as ``G oal``; ``G1`` is fine), see
-:func:`needs_quotes`.  Formulas nest at most :data:`MAX_DEPTH` levels.
-PSL/SERE operators are refused
+:func:`needs_quotes`.  ``A@r1`` holds when robot r1 is in A, ``A@ground`` when some robot of
+type ground is (Spot's ``"A@r1"``; the quotes may be left out).  Formulas nest at most
+:data:`MAX_DEPTH` levels.  PSL/SERE operators are refused
 (regular missions have their own syntax, :mod:`petriplan.spec.regex`).
 
 Words are the team's words (:mod:`petriplan.verify.temporal`): the sequence of observed region sets,
@@ -28,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from petriplan.errors import InputError, InternalError, OptionalDependencyError, SpecError
-from petriplan.spec.automata import Automaton, suggest
+from petriplan.spec.automata import Automaton, proposition_problem
 
 __all__ = [
     "Ltl",
@@ -57,6 +58,13 @@ _SPOT_WORDS = frozenset(
     {"U", "R", "W", "M", "V", "xor", "true", "false", "TRUE", "True", "first_match"}
 )
 _IDENT = re.compile(r"[a-zA-Z_][A-Za-z0-9_]*")
+#: a selector written bare, ``Y1@r1``, which Spot reads only in double quotes; quoted text and
+#: the word ``count(`` (counts are Boolean missions only)
+_SELECTOR = re.compile(
+    r'(?P<q>"(?:[^"\\]|\\.)*")'
+    r"|(?<![A-Za-z0-9_])(?P<sel>[A-Za-z_][A-Za-z0-9_]*@[A-Za-z_][A-Za-z0-9_]*)(?![A-Za-z0-9_])"
+    r"|(?<![A-Za-z0-9_])(?P<count>count\s*\()"
+)
 _LEX = re.compile(
     r'(?P<q>"(?:[^"\\]|\\.)*")|(?P<id>[A-Za-z_][A-Za-z0-9_]*)|(?P<open>[(\[{])'
     r"|(?P<close>[)\]}])|(?P<bin><->|<=>|->|=>|\^)|(?P<nary>&&|\|\||[&|])|(?P<un>[!~])|\S",
@@ -109,8 +117,15 @@ def require_spot() -> Any:
     return spot
 
 
-def _spot_error(text: str, message: str, source: str | None, fld: str | None) -> SpecError:
-    """The first error of Spot's report, with its column."""
+def _spot_error(
+    text: str,
+    message: str,
+    source: str | None,
+    fld: str | None,
+    where: Sequence[int] | None = None,
+) -> SpecError:
+    """The first error of Spot's report, with its column (``where``: the index in ``text`` of
+    every character of the text Spot read, when selectors were quoted for it)."""
     lines = message.split("\n")
     column, what = None, "syntax error"
     for i, line in enumerate(lines):
@@ -120,6 +135,8 @@ def _spot_error(text: str, message: str, source: str | None, fld: str | None) ->
             if rest:
                 what = rest[0].strip()
             break
+    if column is not None and where is not None:
+        column = where[min(max(column - 1, 0), len(where) - 1)] + 1
     if column is not None:
         column = max(1, min(column, len(text) + 1))
     return SpecError(
@@ -259,7 +276,7 @@ def _quote_hint(text: str, region_names: Sequence[str] | None) -> str:
         n
         for n in region_names
         if needs_quotes(n)
-        and re.search(rf'(?<![A-Za-z0-9_"]){re.escape(n)}(?![A-Za-z0-9_"])', text)
+        and re.search(rf'(?<![A-Za-z0-9_"@]){re.escape(n)}(?![A-Za-z0-9_"@])', text)
     ]
     if not found:
         return ""
@@ -276,24 +293,91 @@ def _quote_hint(text: str, region_names: Sequence[str] | None) -> str:
     )
 
 
+def _quote_selectors(
+    text: str, source: str | None, fld: str | None
+) -> tuple[str, list[int] | None]:
+    """``text`` with every bare selector ``Y1@r1`` in double quotes (Spot's syntax for such a
+    proposition), and the index in ``text`` of every character of the result (None when
+    nothing changed).  Refuses counts, which temporal missions do not have."""
+    parts: list[str] = []
+    where: list[int] = []
+    pos = 0
+    for m in _SELECTOR.finditer(text):
+        if m.lastgroup == "count":
+            raise SpecError(
+                "counts (count(...)) are not part of temporal missions; write them in a "
+                "Boolean mission (`spec`), or name the robots (Y1@r1 & Y1@r2)",
+                text=text,
+                column=m.start() + 1,
+                source=source,
+                field=fld,
+            )
+        if m.lastgroup != "sel":
+            continue
+        a, b = m.span()
+        parts += [text[pos:a], '"', text[a:b], '"']
+        where += [*range(pos, a), a, *range(a, b), b - 1]
+        pos = b
+    if not parts:
+        return text, None
+    parts.append(text[pos:])
+    where += [*range(pos, len(text)), len(text)]
+    return "".join(parts), where
+
+
+def _check_propositions(
+    text: str,
+    props: Sequence[str],
+    region_names: Sequence[str],
+    robots: Sequence[str] | None,
+    types: Sequence[str] | None,
+    source: str | None,
+    fld: str | None,
+) -> None:
+    """Every proposition is a region, or a region and a robot or type (``Y1@r1``)."""
+    for p in props:
+        problem = proposition_problem(p, region_names, robots, types)
+        if problem is None:
+            continue
+        message, offset = problem
+        column = _column_of(text, p)
+        if column is not None:
+            column += offset + (1 if text[column - 1] == '"' else 0)
+        raise SpecError(
+            message + _quote_hint(text, region_names),
+            text=text,
+            column=column,
+            source=source,
+            field=fld,
+        )
+
+
 def parse_ltl(
     text: str,
     region_names: Sequence[str] | None = None,
     *,
+    robots: Sequence[str] | None = None,
+    types: Sequence[str] | None = None,
     source: str | None = "ltl",
     field: str | None = None,
 ) -> LtlFormula:
     """Parse ``text`` with Spot, check its propositions against ``region_names`` (when given)
-    and classify it.  Raises :class:`SpecError` (with the column) for a syntax error or an
-    unknown region, :class:`OptionalDependencyError` when Spot is missing."""
+    and classify it.
+
+    A proposition ``Y1@NAME`` (Spot's ``"Y1@NAME"``; the quotes may be left out) holds when
+    robot NAME, or some robot of type NAME, is in region Y1; the names are checked against
+    ``robots`` and ``types`` (without them such a proposition is refused).  Raises
+    :class:`SpecError` (with the column) for a syntax error, an unknown region, robot or type,
+    or a count; :class:`OptionalDependencyError` when Spot is missing."""
     if not isinstance(text, str) or not text.strip():
         raise SpecError("the LTL formula is empty", text=text or "", source=source, field=field)
     _check_brackets(text, source, field)
+    spot_text, where = _quote_selectors(text, source, field)
     spot = require_spot()
-    parsed = spot.parse_infix_psl(text)
+    parsed = spot.parse_infix_psl(spot_text)
     os = spot.ostringstream()
     if parsed.format_errors(os):
-        exc = _spot_error(text, os.str(), source, field)
+        exc = _spot_error(text, os.str(), source, field, where)
         exc.message += _quote_hint(text, region_names)
         raise exc
     f = parsed.f
@@ -321,19 +405,7 @@ def parse_ltl(
     props: list[str] = []
     _walk_aps(tree, props)
     if region_names is not None:
-        known = set(region_names)
-        for p in props:
-            if p not in known:
-                hint = suggest(p, region_names)
-                listing = ", ".join(region_names) or "none"
-                raise SpecError(
-                    f"unknown region '{p}'{hint}; the scenario's regions are: {listing}"
-                    + _quote_hint(text, region_names),
-                    text=text,
-                    column=_column_of(text, p),
-                    source=source,
-                    field=field,
-                )
+        _check_propositions(text, props, region_names, robots, types, source, field)
     cls = str(spot.mp_class(f, "v"))
     cosafe = "guarantee" in cls.split()
     stutter = bool(f.is_syntactic_stutter_invariant() or spot.is_stutter_invariant(f))

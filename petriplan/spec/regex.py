@@ -21,6 +21,9 @@ the expression; the first letter is the team's observation at its start.  So:
   (with ``[!y3 & ...]`` in the first star if y3 must not come before y2)
 * "reach A and B at the same time, never passing C": ``[!C]* ; [A & B & !C]``
 
+In a team of named robots and types, ``A@r1`` (robot r1 is in A) and ``A@ground`` (some
+robot of type ground is in A) are propositions too.  Counts are Boolean missions only.
+
 Regular missions are co-safe by construction: the planners look for a finite plan.
 """
 
@@ -39,7 +42,7 @@ from petriplan.spec.automata import (
     Guard,
     expr_dnf,
     letter_mask,
-    suggest,
+    proposition_problem,
     trim,
 )
 from petriplan.spec.measure import TreeMeasure
@@ -65,7 +68,7 @@ MAX_DEPTH = 100
 MAX_TREE_NODES = 250_000
 
 _TOKEN = re.compile(
-    r"\s*(?:(?P<iff><->)|(?P<imp>->)|(?P<num>\d+)|(?P<name>[A-Za-z_][A-Za-z0-9_]*)"
+    r"\s*(?:(?P<iff><->)|(?P<imp>->)|(?P<num>\d+)|(?P<name>[A-Za-z_][A-Za-z0-9_]*(?:@[A-Za-z_][A-Za-z0-9_]*)?)"
     r"|(?P<op>[!&|()\[\];*+?.{},]))"
 )
 
@@ -127,11 +130,13 @@ class _Parser:
         source: str | None,
         fld: str | None,
         names: tuple[str, ...] | None,
+        team: tuple[Sequence[str], Sequence[str]] | None = None,
     ) -> None:
         self.text, self.source, self.fld = text, source, fld
         self.toks = _tokens(text, source, fld)
         self.i = 0
         self.names = names
+        self.team = team  # (robot names, type names)
         self.used: list[str] = []
         self.brackets = 0
         self.measure = TreeMeasure()
@@ -327,13 +332,18 @@ class _Parser:
         if t.kind == "name":
             if t.text in ("true", "false"):
                 return ("const", t.text == "true")
-            if self.names is not None and t.text not in self.names:
-                hint = suggest(t.text, self.names)
+            if t.text == "count" and self.peek().text == "(":
                 raise self.error(
-                    f"unknown region '{t.text}'{hint}; the scenario's regions are: "
-                    f"{', '.join(self.names) or 'none'}",
+                    "counts (count(...)) are not part of temporal missions; write them in a "
+                    "Boolean mission (`spec`), or name the robots ([Y1@r1 & Y1@r2])",
                     t,
                 )
+            if self.names is not None:
+                robots, types = self.team if self.team is not None else (None, None)
+                problem = proposition_problem(t.text, self.names, robots, types)
+                if problem is not None:
+                    message, offset = problem
+                    raise self.error(message, _Tok(t.kind, t.text, t.col + offset))
             if t.text not in self.used:
                 self.used.append(t.text)
             return ("name", t.text)
@@ -345,14 +355,21 @@ def parse_regex(
     text: str,
     region_names: Sequence[str] | None = None,
     *,
+    robots: Sequence[str] | None = None,
+    types: Sequence[str] | None = None,
     source: str | None = "regex",
     field: str | None = None,
 ) -> RegularMission:
     """Parse a regular mission (grammar in the module docstring); raises :class:`SpecError`
-    with the column of a syntax error or an unknown region."""
+    with the column of a syntax error, an unknown region, robot or type, or a count.
+
+    ``Y1@NAME`` is a proposition: robot NAME, or some robot of type NAME, is in region Y1 (the
+    names checked against ``robots`` and ``types``; without them it is refused)."""
     if not isinstance(text, str):
         raise SpecError("the regular expression must be text", source=source, field=field)
-    p = _Parser(text, source, field, None if region_names is None else tuple(region_names))
+    team = None if robots is None or types is None else (tuple(robots), tuple(types))
+    names = None if region_names is None else tuple(region_names)
+    p = _Parser(text, source, field, names, team)
     tree = p.parse()
     return RegularMission(text, tree, tuple(p.used))
 

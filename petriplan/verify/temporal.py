@@ -18,13 +18,18 @@ letters.  The mission reads this word restricted to the regions it names (repeti
 again, :func:`mission_word`), as the planners do: ``X`` is therefore "at the next change of
 the observed set of the mission's regions"; the verdict's ``word`` keeps every region.
 
+**Selectors.**  A mission of a heterogeneous team may name ``Y1@r1`` (robot r1 is in Y1) and
+``Y1@ground`` (some robot of type ground is in Y1); the letters then hold these too, for the
+selectors the mission names (:func:`selectors_of`).
+
 The checks: every trajectory starts at its robot's start, its times never decrease, it stays
-in free space; a cycle starts and ends where the prefix ends; the word satisfies the mission.
+in free space and out of where its robot's type may not be (:func:`~petriplan.verify.regions.
+zone_entry`); a cycle starts and ends where the prefix ends; the word satisfies the mission.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -33,12 +38,26 @@ import shapely
 from shapely.geometry import LineString
 
 from petriplan.paths.timing import sample
-from petriplan.verify.regions import REL_TOL, RegionGeometry2D, RegionGeometry3D, region_geometry
+from petriplan.verify.regions import (
+    REL_TOL,
+    RegionGeometry2D,
+    RegionGeometry3D,
+    region_geometry,
+    zone_entry,
+)
 
 if TYPE_CHECKING:
     from petriplan.scenario import Scenario, Scenario3D
 
-__all__ = ["TemporalVerdict", "team_word", "verify_timed", "mission_holds", "observed_regions"]
+__all__ = [
+    "TemporalVerdict",
+    "team_word",
+    "verify_timed",
+    "mission_holds",
+    "observed_regions",
+    "selectors_of",
+    "robot_propositions",
+]
 
 
 @dataclass(frozen=True)
@@ -167,6 +186,32 @@ def observed_regions(scenario: Scenario | Scenario3D, points: np.ndarray) -> np.
     return _regions(scenario).observed(np.asarray(points, dtype=float))
 
 
+def selectors_of(propositions: Iterable[str]) -> tuple[str, ...]:
+    """The robot and type names that propositions ``Y1@NAME`` name, sorted."""
+    return tuple(sorted({p.partition("@")[2] for p in propositions if "@" in p}))
+
+
+def _members(scenario: Scenario | Scenario3D, selector: str) -> list[int]:
+    """The robots a selector covers: the robot of that name, or the robots of that type."""
+    return [
+        r
+        for r, (name, kind) in enumerate(
+            zip(scenario.robot_names, scenario.robot_types, strict=True)
+        )
+        if selector in (name, kind)
+    ]
+
+
+def robot_propositions(
+    scenario: Scenario | Scenario3D, r: int, regions: Iterable[str], selectors: Sequence[str]
+) -> set[str]:
+    """What robot ``r`` in ``regions`` shows: the regions, and ``Y@s`` for every region ``Y``
+    and every selector ``s`` of ``selectors`` that covers the robot (its name or type)."""
+    inside = list(regions)
+    mine = [s for s in selectors if s in (scenario.robot_names[r], scenario.robot_types[r])]
+    return set(inside) | {f"{y}@{s}" for s in mine for y in inside}
+
+
 def _event_times(reg: _Regions2D | _Regions3D, timed: Sequence[np.ndarray]) -> np.ndarray:
     ev = []
     for tr in timed:
@@ -186,10 +231,12 @@ def team_word(
     timed: Sequence[np.ndarray],
     *,
     t_begin: float | None = None,
+    selectors: Sequence[str] = (),
 ) -> tuple[list[tuple[str, ...]], list[float]]:
     """The reduced word of timed trajectories (one ``[[t, x, y(, z)], ...]`` array per robot)
     and the time each letter begins.  ``t_begin`` (default: the earliest time) is where the
-    word starts."""
+    word starts; letters also hold ``Y@s`` for the ``selectors`` s (robot or type names) that
+    cover a robot in region ``Y``."""
     reg = _regions(scenario)
     arrs = [np.asarray(t, dtype=float) for t in timed]
     events = _event_times(reg, arrs)
@@ -209,10 +256,17 @@ def team_word(
     samples.append(t_end + 1.0)
     starts.append(t_end)
     ts = np.asarray(samples)
-    obs = np.zeros((len(ts), len(scenario.region_names)), dtype=bool)
-    for a in arrs:
-        obs |= reg.observed(sample(a, ts))
-    names = scenario.region_names
+    G = len(scenario.region_names)
+    obs = np.zeros((len(ts), G * (1 + len(selectors))), dtype=bool)
+    groups = [_members(scenario, s) for s in selectors] if selectors else []
+    for r, a in enumerate(arrs):
+        here = reg.observed(sample(a, ts))
+        obs[:, :G] |= here
+        for k, members in enumerate(groups, start=1):
+            if r in members:
+                obs[:, k * G : (k + 1) * G] |= here
+    names = [*scenario.region_names]
+    names += [f"{y}@{s}" for s in selectors for y in scenario.region_names]
     word: list[tuple[str, ...]] = []
     times: list[float] = []
     for row, s in zip(obs, starts, strict=True):
@@ -293,8 +347,8 @@ def _checked(
     what: str,
     problems: list[str],
 ) -> list[np.ndarray] | None:
-    """The trajectories as arrays, their problems added to ``problems``; None when they are
-    too broken to read a word from."""
+    """The trajectories as arrays, their problems added to ``problems`` (a robot where its type
+    may not be among them); None when they are too broken to read a word from."""
     dim = scenario.dim
     if len(trs) != scenario.n_robots:
         problems.append(
@@ -317,6 +371,13 @@ def _checked(
         if hit is not None:
             i, why = hit
             problems.append(f"robot {r}: {what} segment {i} {why}")
+        kind = scenario.robot_types[r]
+        entry = zone_entry(scenario, kind, a[:, 1:], geo.tol)
+        if entry is not None:
+            problems.append(
+                f"robot {scenario.robot_names[r]} ({kind}): {what} segment {entry} enters where "
+                f"type {kind} may not be (a region it avoids or an obstacle that blocks it)"
+            )
         out.append(a)
     return out
 
@@ -328,6 +389,7 @@ def _cycle_word(
     word: list[tuple[str, ...]],
     allowed: float,
     problems: list[str],
+    selectors: Sequence[str] = (),
 ) -> list[tuple[str, ...]]:
     """The cycle's letters (repetitions removed, also against the prefix's last letter), its
     problems added to ``problems``."""
@@ -340,7 +402,7 @@ def _cycle_word(
             problems.append(f"robot {r}: the cycle does not start and end where the prefix ends")
         if c[0, 0] < t_end - 1e-9 * max(1.0, t_end):
             problems.append(f"robot {r}: the cycle begins before the prefix ends")
-    letters, _ = team_word(scenario, cyc)
+    letters, _ = team_word(scenario, cyc, selectors=selectors)
     cyc_word: list[tuple[str, ...]] = []
     for x in letters:
         if (cyc_word[-1] if cyc_word else word[-1]) != x:
@@ -395,8 +457,13 @@ def verify_timed(
     for r, a in enumerate(pre):
         if np.linalg.norm(a[0, 1:] - scenario.robots[r]) > allowed:
             problems.append(f"robot {r}: the trajectory does not start at the robot's start")
-    word, times = team_word(scenario, pre)
-    cyc_word = _cycle_word(scenario, pre, cyc, word, allowed, problems) if cyc is not None else []
+    selectors = selectors_of(getattr(spec, "propositions", ()))
+    word, times = team_word(scenario, pre, selectors=selectors)
+    cyc_word = (
+        _cycle_word(scenario, pre, cyc, word, allowed, problems, selectors)
+        if cyc is not None
+        else []
+    )
     seen, seen_cycle = mission_word(spec, word, cyc_word)
     satisfied = mission_holds(spec, seen, seen_cycle)
     if not satisfied:

@@ -208,6 +208,10 @@ class _Net(NamedTuple):
     #: the transitions that change their robot's letter
     chg: np.ndarray
     N: int
+    #: (cells, T) the transitions entering each cell, and (cells, P) the places of each cell
+    #: (a coloured net's collisions and congestion count every class in a cell)
+    cell_post: sp.csr_matrix
+    cell_map: sp.csr_matrix
 
 
 def _net(model: TeamModel, tl: TeamLetters) -> _Net:
@@ -221,7 +225,18 @@ def _net(model: TeamModel, tl: TeamLetters) -> _Net:
     )
     m0 = model.m0.astype(float)
     chg = np.flatnonzero(tl.changes)
-    return _Net(model.C, model.pre, model.post, m0, sp.csr_matrix(bits), out_g, chg, model.n_robots)
+    return _Net(
+        model.C,
+        model.pre,
+        model.post,
+        m0,
+        sp.csr_matrix(bits),
+        out_g,
+        chg,
+        model.n_robots,
+        model.cell_post,
+        model.cell_map,
+    )
 
 
 def _step_rows(rows: _Rows, L: LtlLayout, net: _Net, i: int, hard: bool) -> None:
@@ -241,11 +256,11 @@ def _step_rows(rows: _Rows, L: LtlLayout, net: _Net, i: int, hard: bool) -> None
         rows.add_block(net.pre, s, -np.inf, prev)
     if len(net.chg):  # at most one robot changes its letter
         rows.add(L.sigma + (i - 1) * L.T + net.chg, 1.0, -np.inf, 1.0)
-    if hard:
+    if hard:  # a robot enters only an empty cell (whatever the classes in it)
         if prev is None:
-            rows.add_block(sp.hstack([net.post, IP]), np.r_[s, m_prev], -np.inf, 1.0)
+            rows.add_block(sp.hstack([net.cell_post, net.cell_map]), np.r_[s, m_prev], -np.inf, 1.0)
         else:
-            rows.add_block(net.post, s, -np.inf, 1.0 - prev)
+            rows.add_block(net.cell_post, s, -np.inf, 1.0 - net.cell_map @ prev)
     # arrival letter y_i
     rows.add_block(sp.hstack([IG, -Vg]), np.r_[y, m], -np.inf, 0.0)
     rows.add_block(sp.hstack([Vg, -N * IG]), np.r_[m, y], -np.inf, 0.0)
@@ -274,8 +289,9 @@ def _net_rows(rows: _Rows, L: LtlLayout, net: _Net, hard: bool) -> None:
             -np.inf,
             0.0,
         )
-    if not hard:
-        A = sp.hstack([sp.kron(np.ones((1, K)), net.post), -np.ones((P, 1))])
+    if not hard:  # congestion: the robots entering each cell, every class counted
+        cells = net.cell_post.shape[0]
+        A = sp.hstack([sp.kron(np.ones((1, K)), net.cell_post), -np.ones((cells, 1))])
         rows.add_block(A, np.r_[L.sigma + np.arange(K * T), L.b], -np.inf, 0.0)
     if L.lasso:  # the cycle returns to the prefix's last marking
         IP = sp.identity(P, format="csr")
@@ -682,7 +698,7 @@ def _plan_of(
         metrics=PlanMetrics(
             objective=best.objective,
             distance=float(model.w @ pf.sum(axis=0)),
-            congestion=int((model.post @ total).max(initial=0)),
+            congestion=int((model.cell_post @ total).max(initial=0)),
             moves=int(pf.sum()),
         ),
         mip_gap=res.mip_gap,

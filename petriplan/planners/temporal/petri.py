@@ -143,7 +143,7 @@ class _Run:
 
 
 def _check_input(model: TeamModel, aut: Automaton, options: LtlPetriOptions) -> None:
-    if options.collisions == "hard" and (model.m0 > 1).any():
+    if options.collisions == "hard" and (model.cell_map @ model.m0 > 1).any():
         raise InputError(
             "hard collision avoidance needs the robots to start in distinct cells",
             field="robots",
@@ -361,7 +361,7 @@ def _realised(
         kw, cycle = cycle_fields(model, cycle_runs)
         total = total + kw["cycle_firings"].sum(axis=0)
     distance = float(model.w @ firings.sum(axis=0))
-    congestion = int((model.post @ total).max(initial=0))
+    congestion = int((model.cell_post @ total).max(initial=0))
     objective = options.lam * float(model.w @ total) + options.mu * congestion
     k = runs.shape[1] - 1
     qsize = product_stats(qplan).size

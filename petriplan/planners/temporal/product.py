@@ -187,6 +187,8 @@ class _Options:
     same_cost: np.ndarray
     chg: np.ndarray  # (P, Dc) cells, -1 padded
     chg_cost: np.ndarray
+    #: (P,) the cell of every place (a coloured net's places are copies of cells)
+    cell: np.ndarray
 
 
 def _move_options(model: TeamModel, tl: TeamLetters) -> _Options:
@@ -212,7 +214,7 @@ def _move_options(model: TeamModel, tl: TeamLetters) -> _Options:
     if dc == 0:
         c = c[:, :0]
         cc = cc[:, :0]
-    return _Options(s, sc, c, cc)
+    return _Options(s, sc, c, cc, np.asarray(model.cell_of(np.arange(P)), dtype=np.int64))
 
 
 def _combos(n: int, ds: int, dc: int) -> list[tuple[np.ndarray, int]]:
@@ -263,13 +265,14 @@ def _successors(states, opts: _Options, tl: TeamLetters, combos, symmetric, avoi
             cells[:, :, j] = table[cur][:, grid[:, j]]
             cost += tcost[cur][:, grid[:, j]]
         ok = (cells >= 0).all(axis=2)
-        if avoid:
+        if avoid:  # in cells, whatever the robots' classes
             moving = cells != states[:, None, :]
+            at, was = opts.cell[cells], opts.cell[states]
             # a moving robot's target must be empty at the step's start ...
-            hit = (cells[:, :, :, None] == states[:, None, None, :]).any(axis=3) & moving
+            hit = (at[:, :, :, None] == was[:, None, None, :]).any(axis=3) & moving
             ok &= ~hit.any(axis=2)
             # ... and the robots' cells distinct afterwards
-            srt = np.sort(cells, axis=2)
+            srt = np.sort(at, axis=2)
             ok &= (np.diff(srt, axis=2) != 0).all(axis=2)
         b_idx, c_idx = np.nonzero(ok)
         if not len(b_idx):
@@ -595,7 +598,8 @@ def plan_product(
     tl = team_letters(model, aut)
     lasso = (not aut.cosafe) if options.lasso is None else bool(options.lasso)
     budget = _Budget(options, aut.n_states)
-    if options.collisions == "avoid" and len(set(model.robot_places.tolist())) < model.n_robots:
+    starts = model.cell_of(model.robot_places).tolist()
+    if options.collisions == "avoid" and len(set(starts)) < model.n_robots:
         raise InputError(
             "collision avoidance needs the robots to start in distinct cells", field="robots"
         )

@@ -165,8 +165,9 @@ class _StageNet:
         self.P, self.T, self.N = P, T, model.n_robots
         a = sp.hstack([sp.identity(P), -model.C], format="coo")
         self.eq_r, self.eq_c, self.eq_v = a.row, a.col, a.data.astype(float)
-        post = model.post.tocoo()
+        post = model.cell_post.tocoo()  # congestion per cell, every class counted
         self.post_r, self.post_c = post.row, post.col
+        self.cells = model.cells
         self.cell = tl.cell
         self.G = len(tl.propositions)
         self.region = [np.flatnonzero((tl.cell >> g) & 1) for g in range(self.G)]
@@ -401,10 +402,11 @@ def _stage_milp(
             _change_rows(rows, net, L, j)
     _end_rows(rows, net, L, end, lasso)
     # congestion: Post sum_j sigma_j - b <= 0
-    r = np.concatenate([net.post_r for _ in range(J)] + [np.arange(P)])
-    c = np.concatenate([j * T + net.post_c for j in range(J)] + [np.full(P, OB)])
-    v = np.r_[np.ones(J * len(net.post_r)), -np.ones(P)]
-    rows.block(r, c, v, -np.inf, 0.0, P)
+    nc = net.cells
+    r = np.concatenate([net.post_r for _ in range(J)] + [np.arange(nc)])
+    c = np.concatenate([j * T + net.post_c for j in range(J)] + [np.full(nc, OB)])
+    v = np.r_[np.ones(J * len(net.post_r)), -np.ones(nc)]
+    rows.block(r, c, v, -np.inf, 0.0, nc)
     A, lo, hi = rows.matrix(n)
     cost = np.zeros(n)
     cost[: L.n_sig] = lam * np.tile(net.w, J)
@@ -656,7 +658,7 @@ def plan_stages(
         metrics=PlanMetrics(
             objective=best.objective,
             distance=float(model.w @ firings.sum(axis=0)),
-            congestion=int((model.post @ total).max(initial=0)),
+            congestion=int((model.cell_post @ total).max(initial=0)),
             moves=int(firings.sum()),
         ),
         solved_by="stage MILPs along automaton runs",
