@@ -46,6 +46,7 @@ FLAGS: dict[str, str] = {
     "spec": "--spec",
     "speed": "--speed",
     "stages": "--stages",
+    "task": "--task",
     "start": "--from",
     "goal": "--to",
     "threads": "--threads",

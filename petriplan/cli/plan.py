@@ -76,6 +76,13 @@ def _add_mission_arguments(p: argparse.ArgumentParser) -> None:
     )
     mission.add_argument("--buchi", metavar="FILE.hoa", help="Büchi automaton in HOA format")
     p.add_argument(
+        "--task",
+        action="append",
+        metavar="ROBOT:LTL",
+        help="a robot's own task, e.g. g1:'F (Pick & F Drop)' (repeatable; with a Boolean "
+        "mission; overrides the scenario's task for that robot; needs petriplan[ltl])",
+    )
+    p.add_argument(
         "--planner",
         choices=PLANNERS,
         help="temporal missions: the Petri-net planner (default) or the transition-system "
@@ -253,6 +260,7 @@ def _run_boolean(args: argparse.Namespace, scenario, solver, say) -> int:
     result = plan_mission(
         scenario,
         args.spec,
+        tasks=_tasks(args, scenario),
         decomposition=args.decomposition,
         cell_size=args.cell_size,
         max_cells=args.max_cells,
@@ -455,6 +463,21 @@ def _plot(target, scenario, decomposition, paths, mission: str, cycles=None) -> 
         plot_plan(target, scenario, decomposition, paths, title=title, cycles=cycles)
 
 
+def _tasks(args: argparse.Namespace, scenario) -> dict[str, str]:
+    """The robots' own tasks: the scenario's, then ``--task ROBOT:LTL`` (which wins)."""
+    from petriplan.errors import InputError
+
+    tasks = dict(getattr(scenario, "tasks", {}) or {})
+    for given in args.task or ():
+        name, sep, text = given.partition(":")
+        if not sep or not name.strip() or not text.strip():
+            raise InputError(
+                f"expected ROBOT:LTL, e.g. g1:'F (Pick & F Drop)', not {given!r}", field="task"
+            )
+        tasks[name.strip()] = text
+    return tasks
+
+
 def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
     """``--ltl``, ``--regex`` or ``--buchi``: plan, verify on the timed trajectories, write."""
     from petriplan.errors import InputError
@@ -462,8 +485,16 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
     from petriplan.pipeline.temporal import ltl_plan_document, plan_temporal, summary_lines
 
     refuse(
-        args, {"stages": "--stages", "formulation": "--formulation"}, "applies to Boolean missions"
+        args,
+        {"stages": "--stages", "formulation": "--formulation", "task": "--task"},
+        "applies to Boolean missions",
     )
+    if getattr(scenario, "tasks", None):
+        raise InputError(
+            "the scenario's robots have tasks of their own (`tasks`), which temporal missions "
+            "do not plan yet: plan a Boolean mission (`spec`) with them",
+            field="tasks",
+        )
     if args.planner == "product":
         refuse(args, {"max_variables": "--max-variables"}, "applies to the Petri-net planner")
     else:

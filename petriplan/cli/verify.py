@@ -74,7 +74,13 @@ def _judge(
     from petriplan.verify import verify_paths
 
     if isinstance(doc, PlanDocument):
-        return verify_paths(scenario, spec, [r.path for r in doc.robots])
+        tasks = {r.name: r.task for r in doc.robots if r.name is not None and r.task is not None}
+        automata = None
+        if tasks:
+            from petriplan.pipeline.boolean import task_automata
+
+            automata = task_automata(scenario, tasks)
+        return verify_paths(scenario, spec, [r.path for r in doc.robots], tasks=automata)
     if isinstance(doc, FlightDocument):
         from petriplan.pipeline.flight import judge_flown
 

@@ -153,11 +153,17 @@ def plan_document(result: Any, *, speed: float = 1.0) -> dict[str, Any]:
             timed_rows: Any = timed
             timing = {"law": "synchronised", "speed": float(speed)}
         model = getattr(result, "model", None)
+        tasks = dict(getattr(result, "tasks", {}) or {})
         cells = plan.runs if model is None else model.cell_of(plan.runs)
         for r in range(scenario.n_robots):
             entry = {
                 "name": scenario.robot_names[r],
                 "type": scenario.robot_types[r],
+                **(
+                    {"task": tasks[scenario.robot_names[r]]}
+                    if scenario.robot_names[r] in tasks
+                    else {}
+                ),
                 "start": [float(v) for v in scenario.robots[r]],
                 "cells": [int(c) for c in cells[r]],
                 "path": [[float(v) for v in p] for p in paths[r]],
@@ -221,6 +227,9 @@ class RobotEntry:
     steps: tuple[int, ...] | None = None
     #: rows [t, x, y(, z)] on the team's clock, times non-decreasing
     timed: np.ndarray | None = None
+    #: the robot's name and its own task (LTL), when the file gives them
+    name: str | None = None
+    task: str | None = None
 
 
 @dataclass(frozen=True)
@@ -301,7 +310,13 @@ def _robot_entry(r: Any, source: str, fld: str) -> RobotEntry:
                 source=source,
                 field=f"{fld}.timed",
             )
-    return RobotEntry(start, cells, pts, steps, timed)
+    name, task = r.get("name"), r.get("task")
+    for key, value in (("name", name), ("task", task)):
+        if value is not None and (not isinstance(value, str) or not value.strip()):
+            raise PlanFileError("expected text", source=source, field=f"{fld}.{key}")
+    if task is not None and name is None:
+        raise PlanFileError("a task needs the robot's 'name'", source=source, field=f"{fld}.task")
+    return RobotEntry(start, cells, pts, steps, timed, name, task)
 
 
 def read_json_document(path: str | os.PathLike[str]) -> dict[str, Any]:

@@ -30,6 +30,7 @@ from petriplan.errors import InputError, InternalError
 from petriplan.geometry.cells import CellComplex
 from petriplan.petri.team import TeamModel, team_model
 from petriplan.scenario.team import ZONE_PREFIX
+from petriplan.spec.automata import Automaton, stay_states, step
 from petriplan.spec.boolean import (
     And,
     Const,
@@ -53,7 +54,9 @@ __all__ = [
     "TokenClass",
     "colour_net",
     "coloured_team",
+    "cell_letters",
     "place_runs",
+    "task_region",
     "selector_net",
     "visited_region",
 ]
@@ -86,6 +89,22 @@ class Memory:
     def n_states(self) -> int:
         return int(self.step.shape[0])
 
+    def first(self, cell: int) -> int | None:
+        """The state of a token that starts in ``cell``."""
+        return int(self.start[cell])
+
+    def next(self, state: int, cell: int) -> int | None:
+        """The state after entering ``cell``."""
+        return int(self.step[state, cell])
+
+    def seen(self, state: int) -> np.ndarray:
+        """Which counted visits ``state`` has seen."""
+        return np.asarray(self.bits[state])
+
+    def done(self, state: int, cell: int) -> bool:
+        """Whether the token's task is done if it stays in ``cell`` (no task: False)."""
+        return False
+
     @classmethod
     def visits(cls, inside: np.ndarray) -> Memory:
         """One bit per column of ``inside`` ((cells, counted) bool: the cell lies in the j-th
@@ -100,6 +119,94 @@ class Memory:
         step = states[:, None] | cell_bits[None, :]
         bits = (states[:, None] & weights[None, :]) > 0
         return cls(cell_bits, step, bits)
+
+
+class TaskMemory:
+    """A robot's own task as the memory of its token: the states of the task's automaton it
+    may be in after the letters it read (a subset construction, built as the net is unfolded).
+
+    A plan is finite and the robot stays in its last cell afterwards, so its task is done when
+    the automaton accepts its word followed by its last cell's letter forever
+    (:func:`~petriplan.spec.automata.stay_states`).  A token whose set of states is empty has
+    failed its task: :meth:`next` says None and the move is not in the net.
+
+    Parameters
+    ----------
+    automaton : Automaton
+        The task's automaton, over the robot's own observations.
+    letters : (cells,) int array
+        The letter (a bit mask over the automaton's propositions) of every cell.
+    """
+
+    def __init__(self, automaton: Automaton, letters: np.ndarray):
+        self.automaton = automaton
+        self.letters = np.asarray(letters, dtype=np.int64)
+        self._ids: dict[frozenset[int], int] = {}
+        self._sets: list[frozenset[int]] = []
+        self._stay: dict[int, np.ndarray] = {}
+
+    def _id(self, states: frozenset[int]) -> int | None:
+        if not states:
+            return None
+        if states not in self._ids:
+            self._ids[states] = len(self._sets)
+            self._sets.append(states)
+        return self._ids[states]
+
+    def first(self, cell: int) -> int | None:
+        aut = self.automaton
+        return self._id(step(aut, [aut.initial], int(self.letters[cell])))
+
+    def next(self, state: int, cell: int) -> int | None:
+        return self._id(step(self.automaton, self._sets[state], int(self.letters[cell])))
+
+    def seen(self, state: int) -> np.ndarray:
+        return np.zeros(0, dtype=bool)
+
+    def done(self, state: int, cell: int) -> bool:
+        letter = int(self.letters[cell])
+        if letter not in self._stay:
+            self._stay[letter] = stay_states(self.automaton, letter)
+        stay = self._stay[letter]
+        return any(bool(stay[q]) for q in self._sets[state])
+
+
+class BothMemory:
+    """Counted visits and a task, remembered together (pairs of the two memories' states)."""
+
+    def __init__(self, visits: Memory, task: TaskMemory):
+        self.visits, self.task = visits, task
+        self._ids: dict[tuple[int, int], int] = {}
+        self._pairs: list[tuple[int, int]] = []
+
+    def _id(self, v: int | None, t: int | None) -> int | None:
+        if v is None or t is None:
+            return None
+        if (v, t) not in self._ids:
+            self._ids[(v, t)] = len(self._pairs)
+            self._pairs.append((v, t))
+        return self._ids[(v, t)]
+
+    def first(self, cell: int) -> int | None:
+        return self._id(self.visits.first(cell), self.task.first(cell))
+
+    def next(self, state: int, cell: int) -> int | None:
+        v, t = self._pairs[state]
+        return self._id(self.visits.next(v, cell), self.task.next(t, cell))
+
+    def seen(self, state: int) -> np.ndarray:
+        return self.visits.seen(self._pairs[state][0])
+
+    def done(self, state: int, cell: int) -> bool:
+        return self.task.done(self._pairs[state][1], cell)
+
+
+AnyMemory = Memory | TaskMemory | BothMemory
+
+
+def task_region(robot: str) -> str:
+    """The output row of robot ``robot``'s task: its places where the task is done."""
+    return f"#task:{robot}"
 
 
 @dataclass(frozen=True, eq=False)
@@ -120,14 +227,17 @@ class TokenClass:
         What its tokens remember of the cells they enter.
     counted : tuple of int
         The counted visits (indices into the mission's) that the memory's bits stand for.
+    task : bool
+        Whether the memory carries the (one) robot's own task (row ``#task:<name>``).
     """
 
     name: str
     type: str
     robots: tuple[int, ...]
     allowed: np.ndarray
-    memory: Memory | None = None
+    memory: AnyMemory | None = None
     counted: tuple[int, ...] = ()
+    task: bool = False
 
 
 @dataclass(frozen=True)
@@ -158,7 +268,15 @@ def _copies(base: TeamModel, cls_: TokenClass) -> _Copies:
             out_edges.setdefault(s_, []).append(d_)
     seen: dict[tuple[int, int], int] = {}
     order: list[tuple[int, int]] = []
-    frontier = [(c, int(mem.start[c])) for c in starts_cell.values()]
+    first: dict[int, tuple[int, int]] = {}
+    for r, c in starts_cell.items():
+        q0 = mem.first(c)
+        if q0 is None:
+            raise InputError(
+                f"the task of robot {cls_.name} fails where it starts (cell {c})", field="tasks"
+            )
+        first[r] = (c, q0)
+    frontier = list(first.values())
     while frontier:
         node = frontier.pop()
         if node in seen:
@@ -167,16 +285,16 @@ def _copies(base: TeamModel, cls_: TokenClass) -> _Copies:
         order.append(node)
         c, q = node
         for d in out_edges.get(c, ()):
-            nxt = (d, int(mem.step[q, d]))
-            if nxt not in seen:
-                frontier.append(nxt)
+            q2 = mem.next(q, d)
+            if q2 is not None and (d, q2) not in seen:
+                frontier.append((d, q2))
     arr = np.array(order, dtype=np.int64).reshape(-1, 2)
-    starts = {r: seen[(c, int(mem.start[c]))] for r, c in starts_cell.items()}
+    starts = {r: seen[node] for r, node in first.items()}
     return _Copies(arr[:, 0], arr[:, 1], starts)
 
 
 def _transitions(
-    base: TeamModel, copies: _Copies, mem: Memory | None, offset: int
+    base: TeamModel, copies: _Copies, mem: AnyMemory | None, offset: int
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``(src, dst, base transition)`` of one class's copy (global place numbers)."""
     index = {
@@ -189,8 +307,8 @@ def _transitions(
     src, dst, tr = [], [], []
     for t, (a, b) in enumerate(zip(base.src.tolist(), base.dst.tolist(), strict=True)):
         for c, q in by_cell.get(a, ()):
-            q2 = q if mem is None else int(mem.step[q, b])
-            target = index.get((b, q2))
+            q2 = q if mem is None else mem.next(q, b)
+            target = None if q2 is None else index.get((b, q2))
             if target is not None:
                 src.append(index[(c, q)])
                 dst.append(target)
@@ -221,15 +339,27 @@ def _output_rows(
         blocks.append(labels & mask[:, None])
         names += [f"{g}@{sel}" for g in base.region_names]
     visited = np.zeros((len(place_cell), n_counted), dtype=bool)
+    tasks = []
     for k, cls_ in enumerate(classes):
-        if cls_.memory is None:
+        mem = cls_.memory
+        if mem is None:
             continue
-        here = place_class == k
-        bits = cls_.memory.bits[place_state[here]]  # (places of k, local counted)
-        for local, j in enumerate(cls_.counted):
-            visited[here, j] = bits[:, local]
+        here = np.flatnonzero(place_class == k)
+        if cls_.counted:
+            bits = np.array([mem.seen(int(q)) for q in place_state[here]], dtype=bool)
+            for local, j in enumerate(cls_.counted):
+                visited[here, j] = bits[:, local]
+        if cls_.task:
+            done = np.zeros(len(place_cell), dtype=bool)
+            done[here] = [
+                mem.done(int(q), int(c))
+                for q, c in zip(place_state[here], place_cell[here], strict=True)
+            ]
+            tasks.append(done[:, None])
     blocks.append(visited)
     names += [visited_region(j) for j in range(n_counted)]
+    blocks += tasks
+    names += [task_region(c.name) for c in classes if c.task and c.memory is not None]
     full = np.concatenate(blocks, axis=1)
     g, p = np.nonzero(full.T)
     V = sp.csr_matrix((np.ones(len(g)), (g, p)), shape=(full.shape[1], len(place_cell)))
@@ -361,28 +491,50 @@ def _counted_visits(formula: Formula) -> list[Visit]:
     return sorted(found, key=lambda v: (v.region, v.who or ""))
 
 
+def cell_letters(decomposition: CellComplex, automaton: Automaton) -> np.ndarray:
+    """(cells,) the letter of every cell over ``automaton``'s propositions (the regions the
+    cell lies in, as a bit mask)."""
+    d = decomposition
+    region = {n: g for g, n in enumerate(d.region_names)}
+    letters = np.zeros(d.n_cells, dtype=np.int64)
+    for bit, prop in enumerate(automaton.propositions):
+        if prop not in region:
+            raise InputError(f"a task names the unknown region {prop!r}", field="tasks")
+        letters |= d.labels[:, region[prop]].astype(np.int64) << bit
+    return letters
+
+
 def _classes(
     decomposition: CellComplex,
     names: Sequence[str],
     types: Sequence[str],
     named: set[str],
     counted: Sequence[Visit],
+    tasks: Mapping[str, Automaton] | None = None,
 ) -> list[TokenClass]:
-    """One class a type (its robots the mission does not name) and one a named robot."""
+    """One class a type (its robots the mission does not name) and one a named robot (or a
+    robot with a task of its own)."""
     d = decomposition
+    tasks = tasks or {}
     region = {n: g for g, n in enumerate(d.region_names)}
     groups: dict[tuple[str, str], list[int]] = {}
     for r, (name, t) in enumerate(zip(names, types, strict=True)):
-        groups.setdefault((name, t) if name in named else (t, t), []).append(r)
+        own = name in named or name in tasks
+        groups.setdefault((name, t) if own else (t, t), []).append(r)
     out = []
     for (cname, t), robots in groups.items():
         allowed = np.asarray(~d.labels[:, _zone_columns(d.region_names, t)].any(axis=1))
         mine = [j for j, v in enumerate(counted) if v.who is None or v.who == t or v.who == cname]
-        memory = None
+        visits = None
         if mine:
-            inside = d.labels[:, [region[counted[j].region] for j in mine]]
-            memory = Memory.visits(inside)
-        out.append(TokenClass(cname, t, tuple(robots), allowed, memory, tuple(mine)))
+            visits = Memory.visits(d.labels[:, [region[counted[j].region] for j in mine]])
+        memory: AnyMemory | None = visits
+        task = tasks.get(cname) if len(robots) == 1 and names[robots[0]] == cname else None
+        if task is not None:
+            own_task = TaskMemory(task, cell_letters(d, task))
+            memory = own_task if visits is None else BothMemory(visits, own_task)
+        cls_ = TokenClass(cname, t, tuple(robots), allowed, memory, tuple(mine), task is not None)
+        out.append(cls_)
     return out
 
 
@@ -431,6 +583,7 @@ def coloured_team(
     types: Sequence[str],
     source: str | None = None,
     per_robot: bool = False,
+    tasks: Mapping[str, Automaton] | None = None,
 ) -> ColouredTeam:
     """The team's net for ``formula``: the plain net when nothing tells robots apart, else the
     coloured net, with the formula rewritten onto its rows.
@@ -450,6 +603,11 @@ def coloured_team(
     per_robot : bool
         One class a robot (every robot labelled, as a product of robots' transition systems
         would have it): the net grows with the team.  For comparison (``bench/hetero.py``).
+    tasks : mapping, optional
+        Robot name -> the automaton of its own task, over its own observations (a plan is
+        finite: the task must be accepted with the robot staying in its last cell).  Each such
+        robot is a class of its own whose places remember the task's states; the mission gets
+        ``final(#task:<name>)`` for each.
 
     Raises
     ------
@@ -459,12 +617,27 @@ def coloured_team(
     base = team_model(decomposition, robots, source=source)
     _check_counts(formula, names, types)
     formula = canonical_counts(formula)
-    if _is_plain(formula, types, decomposition) and not per_robot:
+    tasks = dict(tasks or {})
+    unknown = sorted(set(tasks) - set(names))
+    if unknown:
+        raise InputError(
+            f"a task for {unknown[0]!r}, which is no robot (robots: {', '.join(names)})",
+            field="tasks",
+        )
+    if _is_plain(formula, types, decomposition) and not per_robot and not tasks:
         return ColouredTeam(base, formula)
     counted = _counted_visits(formula)
     selectors = set(selectors_used(formula)) | (set(names) if per_robot else set())
-    model = selector_net(base, decomposition, selectors, names, types, counted)
-    return ColouredTeam(model, _on_net(formula, counted))
+    model = selector_net(base, decomposition, selectors, names, types, counted, tasks)
+    on_net = _on_net(formula, counted)
+    if tasks:
+        done = tuple(Final(task_region(n)) for n in names if n in tasks)
+        on_net = (
+            And((on_net, *done))
+            if not (isinstance(on_net, Const) and on_net.value)
+            else (And(done) if len(done) > 1 else done[0])
+        )
+    return ColouredTeam(model, on_net)
 
 
 def selector_net(
@@ -474,6 +647,7 @@ def selector_net(
     names: Sequence[str],
     types: Sequence[str],
     counted: Sequence[Visit] = (),
+    tasks: Mapping[str, Automaton] | None = None,
 ) -> TeamModel:
     """The coloured net of a team for missions that name ``selectors`` (robot or type names):
     one class a type, one a named robot; rows ``Y@sel`` for every region and selector, and
@@ -492,9 +666,11 @@ def selector_net(
         Every robot's name and type.
     counted : sequence of Visit
         The visits the mission counts (distinct robots), if any.
+    tasks : mapping, optional
+        Robot name -> its own task's automaton (see :func:`coloured_team`).
     """
     named = set(selectors) & set(names)
-    classes = _classes(decomposition, names, types, named, counted)
+    classes = _classes(decomposition, names, types, named, counted, tasks)
     rows = {
         sel: [k for k, c in enumerate(classes) if c.name == sel or c.type == sel]
         for sel in sorted(selectors)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -29,6 +30,7 @@ from petriplan.planners.boolean import (
 )
 from petriplan.planners.result import COLLISIONS, Collisions, Plan
 from petriplan.scenario import AnyScenario, Scenario, Scenario3D
+from petriplan.spec.automata import Automaton
 from petriplan.spec.boolean import (
     And,
     Count,
@@ -81,6 +83,8 @@ class MissionResult:
         The paths with the plan step of every waypoint (for time laws).
     path_stats : dict, optional
         The paths' lengths against the plan's distance (:func:`path_statistics`).
+    tasks : mapping
+        The robots' own tasks (robot name -> the task as given), planned with the mission.
     """
 
     scenario: AnyScenario
@@ -93,6 +97,7 @@ class MissionResult:
     timings: dict[str, float]
     trajectories: tuple[Trajectory, ...] | None = None
     path_stats: dict[str, Any] | None = None
+    tasks: Mapping[str, str] = dataclasses.field(default_factory=dict)
 
     @property
     def spec_text(self) -> str:
@@ -293,6 +298,31 @@ def _region(atom: Formula) -> str:
     raise InternalError(f"{atom!r} is not an atom")
 
 
+def task_automata(
+    scenario: AnyScenario, tasks: Mapping[str, str | Automaton] | None
+) -> dict[str, Automaton]:
+    """Every robot's own task as an automaton: ``tasks`` (default: the scenario's ``tasks``),
+    LTL text parsed against the scenario's regions (Spot) and translated."""
+    if tasks is None:
+        tasks = getattr(scenario, "tasks", None) or {}
+    out = {}
+    for name, task in tasks.items():
+        if name not in scenario.robot_names:
+            raise InputError(
+                f"a task for {name!r}, which is no robot of the scenario (robots: "
+                f"{', '.join(scenario.robot_names)})",
+                field="tasks",
+            )
+        if isinstance(task, Automaton):
+            out[name] = task
+            continue
+        from petriplan.spec.ltl import ltl_automaton, parse_ltl
+
+        aut = ltl_automaton(parse_ltl(task, scenario.region_names, source=f"tasks.{name}"))
+        out[name] = dataclasses.replace(aut, source=task.strip())  # messages quote the user
+    return out
+
+
 def with_zones(scenario: AnyScenario, planning: AnyScenario) -> AnyScenario:
     """``planning`` with the scenario's zones (:meth:`~petriplan.scenario.Scenario.zone_regions`:
     where each type may not be) as hidden regions, so that every cell of the decomposition is
@@ -363,6 +393,7 @@ def _verified_paths(
     runs: np.ndarray,
     smooth: str,
     margin: float,
+    tasks: Mapping[str, Automaton] | None = None,
 ) -> _Paths:
     """The plan's runs as smoothed paths, accepted by the independent verifier (else an
     :class:`InternalError`)."""
@@ -374,7 +405,7 @@ def _verified_paths(
     smooth_seconds = time.perf_counter() - ts
     paths = tuple(t.points for t in trajectories)
     stats = path_statistics(dec, runs, trajectories)
-    verdict = verify_paths(scenario, formula, paths, radius=margin)
+    verdict = verify_paths(scenario, formula, paths, radius=margin, tasks=tasks)
     if not verdict.ok:
         raise InternalError(
             "the planner produced a plan that fails verification: " + "; ".join(verdict.problems)
@@ -394,6 +425,7 @@ def plan_mission(
     radius: float | None = None,
     collisions: str = "soft",
     hard_options: HardOptions | None = None,
+    tasks: Mapping[str, str | Automaton] | None = None,
 ) -> MissionResult:
     """Plan ``scenario`` for ``spec`` and verify the plan on the geometry.
 
@@ -422,6 +454,10 @@ def plan_mission(
         ``"soft"`` is the seed's congestion term (``options``).
     hard_options : HardOptions, optional
         Options of the hard-collision planner.
+    tasks : mapping, optional
+        Robot name -> its own task (LTL text, or an automaton), over its own observations,
+        planned jointly with the mission (default: the scenario's ``tasks``; see
+        docs/teams.md).
 
     Returns
     -------
@@ -451,6 +487,7 @@ def plan_mission(
     if margin > 0 and isinstance(scenario, Scenario):
         dec = dataclasses.replace(dec, parameters={**dec.parameters, "robot_radius": margin})
     t1 = time.perf_counter()
+    automata = task_automata(scenario, tasks)
     team = coloured_team(
         dec,
         scenario.robots,
@@ -458,17 +495,21 @@ def plan_mission(
         names=scenario.robot_names,
         types=scenario.robot_types,
         source=scenario.source,
+        tasks=automata,
     )
     model = team.model
     t2 = time.perf_counter()
     plan = _plan_on_net(
         model, team.formula, plan_formula, formula, margin, mode, options, hard_options
     )
+    if automata:  # say the robots' own tasks too
+        own = "; ".join(f"{name}: {aut.source}" for name, aut in automata.items())
+        plan = dataclasses.replace(plan, message=f"{plan.message}; the robots' own tasks: {own}")
     t3 = time.perf_counter()
     made = None
     if plan.has_plan and plan.runs is not None:
         cells = model.cell_of(plan.runs)
-        made = _verified_paths(scenario, dec, formula, cells, smooth, margin)
+        made = _verified_paths(scenario, dec, formula, cells, smooth, margin, automata)
     t4 = time.perf_counter()
     smooth_seconds = 0.0 if made is None else made.smooth_seconds
     timings = {
@@ -478,7 +519,8 @@ def plan_mission(
         "smooth_seconds": smooth_seconds,
         "verify_seconds": t4 - t3 - smooth_seconds,
     }
+    texts = {name: aut.source for name, aut in automata.items()}
     if made is None:
-        return MissionResult(scenario, dec, model, formula, plan, None, None, timings)
+        return MissionResult(scenario, dec, model, formula, plan, None, None, timings, tasks=texts)
     paths = (made.paths, made.verdict, timings, made.trajectories, made.stats)
-    return MissionResult(scenario, dec, model, formula, plan, *paths)
+    return MissionResult(scenario, dec, model, formula, plan, *paths, tasks=texts)

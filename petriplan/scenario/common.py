@@ -51,6 +51,7 @@ TOP_KEYS = (
     "decomposition",
     "robot_radius",
     "types",
+    "tasks",
 )
 DECOMPOSITION_KEYS = ("method", "cell_size")
 #: the largest magnitude of a number in a scenario (coordinates, sizes, radii).  Geometry is in
@@ -339,6 +340,27 @@ class Checker:
                     f"the {method} decomposition takes no cell size (rectangular and grid do)",
                 )
         return DecompositionOptions(method=method, cell_size=cell)
+
+    def tasks(self, raw: Any, robot_names: Sequence[str]) -> dict[str, str]:
+        """The ``tasks`` section: robot name -> its own LTL task (text; checked when planned,
+        since parsing LTL needs Spot)."""
+        if raw is None:
+            return {}
+        if not isinstance(raw, Mapping):
+            raise self.error(
+                "tasks", f"expected a mapping of robot names to LTL tasks, found {describe(raw)}"
+            )
+        out = {}
+        for key, text in raw.items():
+            fld = f"tasks.{key}"
+            if key not in robot_names:
+                raise self.error(
+                    fld, f"no robot is called {key!r} (robots: {', '.join(robot_names)})"
+                )
+            if not isinstance(text, str) or not text.strip():
+                raise self.error(fld, f"expected an LTL formula (text), found {describe(text)}")
+            out[str(key)] = text
+        return out
 
     def spec(
         self,

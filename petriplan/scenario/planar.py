@@ -110,6 +110,7 @@ class Scenario(ScenarioBase):
     robot_types: tuple[str, ...] = ()
     types: Mapping[str, RobotType] = field(default_factory=default_types)
     low_obstacles: tuple[LowObstacle, ...] = ()
+    tasks: Mapping[str, str] = field(default_factory=dict)
 
     dim: ClassVar[Literal[2]] = 2
 
@@ -322,6 +323,7 @@ def planar_scenario_from_dict(data: Mapping[str, Any], chk: Checker, name: str) 
         robot_types=team.types,
         types=types,
         low_obstacles=tuple(low),
+        tasks=chk.tasks(data.get("tasks"), team.names),
     )
     if radius > 0:
         scenario = _with_radius_warnings(chk, scenario, frame.scale)

@@ -101,6 +101,7 @@ class Scenario3D(ScenarioBase):
     robot_names: tuple[str, ...] = ()
     robot_types: tuple[str, ...] = ()
     types: Mapping[str, RobotType] = field(default_factory=default_types)
+    tasks: Mapping[str, str] = field(default_factory=dict)
 
     dim: ClassVar[Literal[3]] = 3
 
@@ -295,6 +296,7 @@ def scenario3d_from_dict(data: Mapping[str, Any], chk: Checker, name: str) -> Sc
         robot_names=team.names,
         robot_types=team.types,
         types=types,
+        tasks=chk.tasks(data.get("tasks"), team.names),
     )
     _check_starts(chk, scen, tol)
     _check_type_starts(chk, scen, tol)

@@ -26,12 +26,13 @@ end inside.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from petriplan.spec.automata import Automaton
 from petriplan.spec.boolean import (
     And,
     Const,
@@ -53,7 +54,12 @@ from petriplan.verify.regions import (
     region_geometry,
     zone_entry,
 )
-from petriplan.verify.team import needs_team_reading, team_problems, team_value
+from petriplan.verify.team import (
+    needs_team_reading,
+    task_problems,
+    team_problems,
+    team_value,
+)
 
 if TYPE_CHECKING:
     from petriplan.scenario import Scenario, Scenario3D
@@ -145,6 +151,7 @@ def verify_paths(
     *,
     start_tolerance: float | None = None,
     radius: float | None = None,
+    tasks: Mapping[str, Automaton] | None = None,
 ) -> Verdict:
     """Judge the robots' paths against a Boolean mission on the scenario's geometry alone.
 
@@ -162,6 +169,9 @@ def verify_paths(
     radius
         The robots' radius (default: the scenario's ``robot_radius``; see the module for what a
         body touching a region means).
+    tasks
+        Robot name -> the automaton of its own task: its path must do it (its word, then its
+        last letter forever, accepted; :func:`petriplan.verify.team.robot_word`).
 
     Returns
     -------
@@ -206,6 +216,8 @@ def verify_paths(
                 _explain_bodies(spec, team.visits, team.ends, team.touches, team.touches_end)
             )
             satisfied = False
+    if tasks and len(paths) == scenario.n_robots:
+        problems.extend(task_problems(scenario, [np.asarray(p, dtype=float) for p in paths], tasks))
     return Verdict(
         ok=not problems,
         spec=format_formula(spec),

@@ -10,9 +10,13 @@ centres count and those whose bodies might.  The mission must be true in Kleene'
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from typing import Protocol
+from collections.abc import Mapping, Sequence
+from typing import Any, Protocol
 
+import numpy as np
+from shapely.geometry import LineString
+
+from petriplan.spec.automata import Automaton, accepts_lasso, letter_names
 from petriplan.spec.boolean import (
     And,
     Const,
@@ -28,8 +32,15 @@ from petriplan.spec.boolean import (
     format_formula,
     selectors_used,
 )
+from petriplan.verify.temporal import observed_regions
 
-__all__ = ["needs_team_reading", "team_problems", "team_value"]
+__all__ = [
+    "needs_team_reading",
+    "robot_word",
+    "task_problems",
+    "team_problems",
+    "team_value",
+]
 
 
 class Reading(Protocol):
@@ -159,4 +170,80 @@ def team_problems(
             facts.append(f"{verb} {inner.region}: {', '.join(who) or 'no robot'}")
         how = "false" if centres is not True else "undecided for the robots' bodies"
         out.append(f"'{format_formula(c)}' is {how} ({'; '.join(sorted(set(facts)))})")
+    return out
+
+
+def _crossings_2d(scenario: Any, a: np.ndarray, b: np.ndarray, regions: Sequence[str]) -> list:
+    """Where the segment a-b meets the boundaries of ``regions`` (fractions of its length)."""
+    seg = LineString([a, b])
+    polys = dict(zip(scenario.region_names, scenario.region_polygons, strict=True))
+    ts = []
+    length = float(np.linalg.norm(b - a))
+    for name in regions:
+        hit = seg.intersection(polys[name].boundary)
+        for g in getattr(hit, "geoms", [hit]):
+            if g.is_empty:
+                continue
+            for x, y in np.asarray(g.coords if hasattr(g, "coords") else [], dtype=float):
+                ts.append(float(np.linalg.norm(np.array([x, y]) - a)) / max(length, 1e-300))
+    return ts
+
+
+def _crossings_3d(scenario: Any, a: np.ndarray, b: np.ndarray, regions: Sequence[str]) -> list:
+    prisms = dict(zip(scenario.region_names, scenario.region_prisms, strict=True))
+    ts = []
+    d = b - a
+    for name in regions:
+        pr = prisms[name]
+        for z in (pr.zmin, pr.zmax):
+            if abs(d[2]) > 1e-15:
+                ts.append((z - a[2]) / d[2])
+        flat = LineString([a[:2], b[:2]])
+        hit = flat.intersection(pr.footprint.boundary)
+        length = float(np.linalg.norm(d[:2]))
+        for g in getattr(hit, "geoms", [hit]):
+            if g.is_empty or not hasattr(g, "coords"):
+                continue
+            for x, y in np.asarray(g.coords, dtype=float):
+                ts.append(float(np.linalg.norm(np.array([x, y]) - a[:2])) / max(length, 1e-300))
+    return ts
+
+
+def robot_word(scenario: Any, path: np.ndarray, automaton: Automaton) -> list[int]:
+    """The letters one robot reads along its path: the sets of ``automaton``'s regions whose
+    interiors hold it, as the path runs (each change once; exact: every segment is cut where
+    it meets a region's boundary)."""
+    path = np.asarray(path, dtype=float)
+    props = list(automaton.propositions)
+    cross = _crossings_3d if scenario.dim == 3 else _crossings_2d
+    points = [path[0]]
+    for a, b in zip(path[:-1], path[1:], strict=True):
+        ts = sorted({0.0, 1.0, *(t for t in cross(scenario, a, b, props) if 0.0 < t < 1.0)})
+        for t0, t1 in zip(ts[:-1], ts[1:], strict=True):
+            points.append(a + 0.5 * (t0 + t1) * (b - a))
+            points.append(a + t1 * (b - a))
+    seen = observed_regions(scenario, np.asarray(points))
+    cols = [list(scenario.region_names).index(p) for p in props]
+    letters: list[int] = []
+    for row in seen[:, cols]:
+        letter = int(sum(1 << g for g, inside in enumerate(row) if inside))
+        if not letters or letters[-1] != letter:
+            letters.append(letter)
+    return letters
+
+
+def task_problems(
+    scenario: Any, paths: Sequence[np.ndarray], tasks: Mapping[str, Automaton]
+) -> list[str]:
+    """A line for every robot whose path does not do its own task (its word, then its last
+    letter forever, is not accepted)."""
+    out = []
+    for name, aut in tasks.items():
+        r = list(scenario.robot_names).index(name)
+        word = robot_word(scenario, paths[r], aut)
+        if not accepts_lasso(aut, word):
+            shown = " ".join(
+                "{" + ",".join(letter_names(x, aut.propositions)) + "}" for x in word[:12]
+            )
+            out.append(f"robot {name} does not do its task '{aut.source}' (it reads {shown})")
     return out
