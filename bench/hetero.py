@@ -26,16 +26,25 @@ from _results import machine, table, update_section
 from petriplan.geometry import decompose
 from petriplan.petri.colours import coloured_team
 from petriplan.pipeline import plan_mission
-from petriplan.pipeline.boolean import with_zones
+from petriplan.pipeline.boolean import task_automata, with_zones
 from petriplan.planners.boolean import BooleanOptions, plan_boolean
 from petriplan.scenario import scenario_from_dict
 from petriplan.solve import SolveOptions
 
-SIZES = [(200, 2, 1), (200, 6, 2), (1000, 10, 2), (1000, 20, 3), (2000, 30, 3), (5000, 50, 4)]
+#: (cells, robots, types, robots with a task of their own)
+SIZES = [
+    (200, 2, 1, 0),
+    (200, 6, 2, 1),
+    (1000, 10, 2, 2),
+    (1000, 20, 3, 5),
+    (2000, 30, 3, 5),
+    (5000, 50, 4, 10),
+]
 
 
-def world(cells: int, robots: int, types: int, seed: int) -> tuple[dict, str]:
-    """A scenario dict and its mission (see the module)."""
+def world(cells: int, robots: int, types: int, seed: int, tasks: int = 0) -> tuple[dict, str]:
+    """A scenario dict and its mission (see the module); robots r1..r<tasks> get a task of
+    their own, ``F (R<a> & F R<b>)`` over two regions their type may enter."""
     rng = np.random.default_rng(seed)
     h = max(8, int(round(np.sqrt(cells / 2))))
     w = int(round(cells / h))
@@ -59,6 +68,9 @@ def world(cells: int, robots: int, types: int, seed: int) -> tuple[dict, str]:
     for r in range(robots):
         x, y = free_box(0)[:2]
         robot_entries.append({"name": f"r{r}", "at": [x + 0.5, y + 0.5], "type": kinds[r % types]})
+    own = {}
+    for r in range(1, min(tasks, robots - 1) + 1):  # r0 is named by the mission
+        own[f"r{r}"] = f"F (R{r % types} & F R{(r + 1) % types})"
     data = {
         "name": f"hetero-{cells}-{robots}-{types}",
         "workspace": [0, 0, w, h],
@@ -66,6 +78,7 @@ def world(cells: int, robots: int, types: int, seed: int) -> tuple[dict, str]:
         "regions": regions,
         "robots": robot_entries,
         "decomposition": {"method": "rectangular", "cell_size": 1.0},
+        **({"tasks": own} if own else {}),
     }
     parts = [f"final(R{t}@{k})" for t, k in enumerate(kinds)]
     if sum(1 for e in robot_entries if e["type"] == kinds[0]) >= 2:
@@ -86,6 +99,7 @@ def labelled(scenario, spec: str, time_limit: float):
         names=scenario.robot_names,
         types=scenario.robot_types,
         per_robot=True,
+        tasks=task_automata(scenario, None),
     )
     opts = BooleanOptions(solver=SolveOptions(time_limit_s=time_limit))
     plan = plan_boolean(team.model, team.formula, opts)
@@ -93,8 +107,8 @@ def labelled(scenario, spec: str, time_limit: float):
     return m.n_places, m.n_transitions, time.perf_counter() - t0, plan
 
 
-def row(cells: int, robots: int, types: int, time_limit: float) -> list:
-    data, spec = world(cells, robots, types, seed=cells + robots + types)
+def row(cells: int, robots: int, types: int, tasks: int, time_limit: float) -> list:
+    data, spec = world(cells, robots, types, seed=cells + robots + types, tasks=tasks)
     sc = scenario_from_dict(data)
     t0 = time.perf_counter()
     opts = BooleanOptions(solver=SolveOptions(time_limit_s=time_limit))
@@ -110,7 +124,7 @@ def row(cells: int, robots: int, types: int, time_limit: float) -> list:
         else "-"
     )
     return [
-        f"{res.decomposition.n_cells} cells, {robots} robots, {types} type(s)",
+        f"{res.decomposition.n_cells} cells, {robots} robots, {types} type(s), {tasks} task(s)",
         len(m.class_names),
         f"{m.n_places} / {m.n_transitions}",
         res.plan.stats.milp.variables if res.plan.stats.milp else "-",
@@ -144,8 +158,8 @@ def main() -> None:
         "same objective",
     ]
     rows = []
-    for cells, robots, types in sizes:
-        r = row(cells, robots, types, args.time_limit)
+    for cells, robots, types, tasks in sizes:
+        r = row(cells, robots, types, tasks, args.time_limit)
         rows.append(r)
         print(" | ".join(str(c) for c in r), flush=True)
     body = "\n".join(
@@ -158,7 +172,8 @@ def main() -> None:
             "(and one for the named robot r0); *labelled*: the same mission with one class a "
             "robot, the formulation of per-robot models.  Mission: some robot of every type "
             "ends in its region, two robots of the first type end in R0, r0 visits a region; "
-            "types after the first avoid a region of their own.",
+            "types after the first avoid a region of their own; robots r1.. have their own "
+            "tasks F (Ra & F Rb).",
             "",
             table(headers, rows),
         ]
