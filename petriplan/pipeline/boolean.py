@@ -20,7 +20,7 @@ from petriplan.geometry import CellComplex, decompose
 from petriplan.paths.ends import clear_sets, end_points, is_idle
 from petriplan.paths.optimize import check_objective, smooth_trajectories
 from petriplan.paths.trajectories import Trajectory
-from petriplan.petri.colours import coloured_team
+from petriplan.petri.colours import ColouredTeam, coloured_team
 from petriplan.petri.team import TeamModel
 from petriplan.planners.boolean import (
     BooleanOptions,
@@ -298,6 +298,39 @@ def _region(atom: Formula) -> str:
     raise InternalError(f"{atom!r} is not an atom")
 
 
+def _checked_options(smooth: str, collisions: str) -> Collisions:
+    """The collision mode, once ``smooth`` and ``collisions`` are known values."""
+    check_objective(smooth)
+    if collisions not in COLLISIONS:
+        raise InputError(
+            f"`collisions` must be 'soft' or 'hard', not {collisions!r}", field="collisions"
+        )
+    return "hard" if collisions == "hard" else "soft"
+
+
+def _team(
+    scenario: AnyScenario, dec: CellComplex, formula: Formula, automata: Mapping[str, Automaton]
+) -> ColouredTeam:
+    """The team's net for the mission (plain, or coloured when robots are told apart)."""
+    return coloured_team(
+        dec,
+        scenario.robots,
+        formula,
+        names=scenario.robot_names,
+        types=scenario.robot_types,
+        source=scenario.source,
+        tasks=automata,
+    )
+
+
+def _with_tasks_said(plan: Plan, automata: Mapping[str, Automaton]) -> Plan:
+    """``plan`` whose message also says the robots' own tasks."""
+    if not automata:
+        return plan
+    own = "; ".join(f"{name}: {aut.source}" for name, aut in automata.items())
+    return dataclasses.replace(plan, message=f"{plan.message}; the robots' own tasks: {own}")
+
+
 def task_automata(
     scenario: AnyScenario, tasks: Mapping[str, str | Automaton] | None
 ) -> dict[str, Automaton]:
@@ -472,12 +505,7 @@ def plan_mission(
     InternalError
         When the verifier rejects the plan's paths.
     """
-    check_objective(smooth)
-    if collisions not in COLLISIONS:
-        raise InputError(
-            f"`collisions` must be 'soft' or 'hard', not {collisions!r}", field="collisions"
-        )
-    mode: Collisions = "hard" if collisions == "hard" else "soft"
+    mode = _checked_options(smooth, collisions)
     formula = resolve_spec(scenario, spec)
     t0 = time.perf_counter()
     scenario, planning, margin = planning_scenario(scenario, radius)
@@ -488,23 +516,13 @@ def plan_mission(
         dec = dataclasses.replace(dec, parameters={**dec.parameters, "robot_radius": margin})
     t1 = time.perf_counter()
     automata = task_automata(scenario, tasks)
-    team = coloured_team(
-        dec,
-        scenario.robots,
-        plan_formula,
-        names=scenario.robot_names,
-        types=scenario.robot_types,
-        source=scenario.source,
-        tasks=automata,
-    )
+    team = _team(scenario, dec, plan_formula, automata)
     model = team.model
     t2 = time.perf_counter()
     plan = _plan_on_net(
         model, team.formula, plan_formula, formula, margin, mode, options, hard_options
     )
-    if automata:  # say the robots' own tasks too
-        own = "; ".join(f"{name}: {aut.source}" for name, aut in automata.items())
-        plan = dataclasses.replace(plan, message=f"{plan.message}; the robots' own tasks: {own}")
+    plan = _with_tasks_said(plan, automata)
     t3 = time.perf_counter()
     made = None
     if plan.has_plan and plan.runs is not None:
