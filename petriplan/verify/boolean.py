@@ -38,10 +38,7 @@ from petriplan.spec.boolean import (
     Const,
     Final,
     Formula,
-    Iff,
-    Implies,
     Not,
-    Or,
     Visit,
     evaluate,
     format_formula,
@@ -55,6 +52,7 @@ from petriplan.verify.regions import (
     zone_entry,
 )
 from petriplan.verify.team import (
+    kleene,
     needs_team_reading,
     task_problems,
     team_problems,
@@ -301,30 +299,14 @@ def robustly_true(spec: Formula, visited, touched, final, touched_final) -> bool
     vis, tch, fin, tfin = set(visited), set(touched) | set(visited), set(final), set(touched_final)
     tfin |= fin
 
-    def ev(g: Formula):
-        if isinstance(g, Const):
-            return g.value
+    def leaf(g: Formula) -> bool | None:
         if isinstance(g, Visit):
             return True if g.region in vis else (None if g.region in tch else False)
         if isinstance(g, Final):
             return True if g.region in fin else (None if g.region in tfin else False)
-        if isinstance(g, Not):
-            v = ev(g.arg)
-            return None if v is None else not v
-        if isinstance(g, And | Or):
-            vals = [ev(a) for a in g.args]
-            stop = isinstance(g, Or)  # Or: any True wins; And: any False wins
-            if any(v is stop for v in vals):
-                return stop
-            return None if any(v is None for v in vals) else not stop
-        if isinstance(g, Implies):
-            return ev(Or((Not(g.left), g.right)))
-        if isinstance(g, Iff):
-            a, b = ev(g.left), ev(g.right)
-            return None if a is None or b is None else a == b
         raise TypeError(f"not a formula node: {g!r}")
 
-    return ev(spec) is True
+    return kleene(spec, leaf) is True
 
 
 def _explain_bodies(spec: Formula, who_visits, who_ends, who_touches, who_touches_end):

@@ -10,7 +10,7 @@ centres count and those whose bodies might.  The mission must be true in Kleene'
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any, Protocol
 
 import numpy as np
@@ -35,6 +35,7 @@ from petriplan.spec.boolean import (
 from petriplan.verify.temporal import observed_regions
 
 __all__ = [
+    "kleene",
     "needs_team_reading",
     "robot_word",
     "task_problems",
@@ -122,19 +123,28 @@ def team_value(
         hi = sum(1 for x, b in seen if x or b) if bodies else lo
         return _compare(lo, hi, c.op, c.n)
 
-    def ev(g: Formula) -> bool | None:
-        if isinstance(g, Const):
-            return g.value
+    def leaf(g: Formula) -> bool | None:
         if isinstance(g, Count):
             return count(g)
         if isinstance(g, Visit | Final):
             return atom(g)
+        raise TypeError(f"not a formula node: {g!r}")
+
+    return kleene(spec, leaf)
+
+
+def kleene(spec: Formula, leaf: Callable[[Formula], bool | None]) -> bool | None:
+    """Kleene's three-valued value of ``spec`` (None: unknown), its atoms valued by ``leaf``."""
+
+    def ev(g: Formula) -> bool | None:
+        if isinstance(g, Const):
+            return g.value
         if isinstance(g, Not):
             v = ev(g.arg)
             return None if v is None else not v
         if isinstance(g, And | Or):
             vals = [ev(a) for a in g.args]
-            stop = isinstance(g, Or)
+            stop = isinstance(g, Or)  # Or: any True wins; And: any False wins
             if any(v is stop for v in vals):
                 return stop
             return None if any(v is None for v in vals) else not stop
@@ -143,7 +153,7 @@ def team_value(
         if isinstance(g, Iff):
             a, b = ev(g.left), ev(g.right)
             return None if a is None or b is None else a == b
-        raise TypeError(f"not a formula node: {g!r}")
+        return leaf(g)
 
     return ev(spec)
 
