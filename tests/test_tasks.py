@@ -143,3 +143,11 @@ def test_plan_files_carry_the_task_and_verify_checks_it(tmp_path):
     doc["robots"][0]["task"] = "F Drop & G !Pick"
     out.write_text(json.dumps(doc))
     assert main(["verify", str(path), str(out)]) == 3
+
+
+def test_temporal_missions_refuse_tasks_in_the_library_too():
+    from petriplan.pipeline.temporal import plan_temporal
+
+    sc = scenario_from_dict(data(tasks={"a": "F Pick"}))
+    with pytest.raises(InputError, match="tasks of their own"):
+        plan_temporal(sc, ltl="F Drop")

@@ -434,6 +434,16 @@ def _verified(scenario: Any, mission: Any, motion: _Motion) -> TemporalVerdict:
     return verdict
 
 
+def _refuse_tasks(scenario: Any) -> None:
+    """Robots' own tasks are planned with Boolean missions only, so far: refused, not dropped."""
+    if getattr(scenario, "tasks", None):
+        raise InputError(
+            "the scenario's robots have tasks of their own (`tasks`), which temporal missions "
+            "do not plan yet: plan a Boolean mission (`spec`) with them",
+            field="tasks",
+        )
+
+
 def plan_ltl_mission(
     scenario: Any,
     spec: str | Automaton,
@@ -492,6 +502,7 @@ def plan_ltl_mission(
     if not (np.isfinite(speed) and speed > 0):
         raise InputError(f"the speed must be a positive number, not {speed}", field="speed")
     t0 = time.perf_counter()
+    _refuse_tasks(scenario)
     mission, aut = parse_mission(scenario, spec, kind, source=source)
     t1 = time.perf_counter()
     scenario, planning, margin = planning_scenario(scenario, radius)
