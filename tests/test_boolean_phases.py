@@ -104,3 +104,22 @@ def test_fixed_horizon_too_short_names_the_option(seed_model):
     plan = plan_boolean(m, parse(SEED_SPEC), BooleanOptions(k=1, flow_first=False))
     assert plan.status == PlanStatus.INFEASIBLE
     assert "(try a larger `k`)" in plan.message
+
+
+def test_the_relaxation_gets_the_time_when_no_k_step_milp_fits(seed_model):
+    from petriplan.planners.result import AttemptKind
+    from petriplan.solve import SolveOptions
+
+    _, m = seed_model
+    spec = parse("(Y1 | Y2) & final(Y3)")  # no greedy walks: not a conjunction of literals
+    # a budget far too short for the relaxation; the k-step MILPs fit: the search plans
+    fits = BooleanOptions(relaxation_budget_s=1e-6)
+    assert plan_boolean(m, spec, fits).has_plan
+    # nothing fits the size cap: the relaxation is the only way, and gets the planner's time
+    capped = BooleanOptions(
+        relaxation_budget_s=1e-6, max_variables=1, solver=SolveOptions(time_limit_s=60)
+    )
+    plan = plan_boolean(m, spec, capped)
+    assert plan.has_plan and plan.stats.solved_by.startswith("horizon-free relaxation")
+    first = plan.attempts[0]
+    assert first.kind is AttemptKind.RELAXATION and first.status.value == "optimal"

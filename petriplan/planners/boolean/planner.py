@@ -211,16 +211,27 @@ def _grow(k: int) -> int:
 # The horizon-free relaxation
 
 
-def _relaxation_options(options: BooleanOptions) -> SolveOptions:
-    """The relaxation never gets more than a few seconds; its plan is claimed optimal for
-    every horizon, so it is solved to a tight gap."""
+#: how many times its budget the relaxation gets when no k-step MILP fits the size cap and the
+#: planner has no time limit of its own
+ONLY_WAY_FACTOR = 10
+
+
+def _relaxation_options(run: _Run) -> SolveOptions:
+    """The relaxation gets a few seconds (``relaxation_budget_s``); its plan is claimed optimal
+    for every horizon, so it is solved to a tight gap.  When even the first k-step MILP would
+    exceed the size cap, the relaxation is the only way to a plan: it gets the planner's whole
+    time (without a time limit, ``ONLY_WAY_FACTOR`` times its budget)."""
+    options, h = run.options, run.horizons
     solver = options.solver
+    budget = options.relaxation_budget_s
+    per_step = run.model.n_places + run.model.n_transitions
+    if not h.fixed and h.first * per_step > options.max_variables:
+        left = run.mission.left()
+        budget = max(budget, left) if left is not None else ONLY_WAY_FACTOR * budget
     return replace(
         solver,
         label="horizon-free relaxation",
-        time_limit_s=min(
-            options.relaxation_budget_s, solver.time_limit_s or options.relaxation_budget_s
-        ),
+        time_limit_s=min(budget, solver.time_limit_s or budget),
         mip_rel_gap=AGGREGATE_GAP if solver.mip_rel_gap is None else solver.mip_rel_gap,
     )
 
@@ -255,7 +266,7 @@ def _solve_relaxation(
 def _relax(run: _Run) -> RelaxationOutcome:
     """The relaxation: a bound, an infeasibility proof and, often, the plan itself."""
     options, attempts = run.options, run.attempts
-    agg_opts = _relaxation_options(options)
+    agg_opts = _relaxation_options(run)
     agg_res, agg, fast = _solve_relaxation(run, options.walk_bound, agg_opts)
     attempts.append(
         Attempt(
