@@ -262,3 +262,16 @@ def test_a_3d_type_keeps_out_of_the_region_it_avoids():
     )
     inside = np.all((samples > lo + 1e-9) & (samples < hi - 1e-9), axis=1)
     assert not inside.any(), "the big drone entered C, which its type avoids"
+
+
+def test_every_type_moves_at_its_own_speed(tmp_path):
+    out = tmp_path / "plan.json"
+    assert main(["plan", str(HETERO), "--out", str(out), "--speed", "1", "-q"]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["timing"]["speeds"] == [0.5, 0.5, 0.5, 1.5]  # ground 0.5, drone 1.5 (types)
+    for r, v in zip(doc["robots"], doc["timing"]["speeds"], strict=True):
+        rows = np.asarray(r["timed"])
+        step = np.linalg.norm(np.diff(rows[:, 1:], axis=0), axis=1)
+        dt = np.diff(rows[:, 0])
+        moving = step > 1e-9
+        assert np.allclose(step[moving] / dt[moving], v), r["name"]

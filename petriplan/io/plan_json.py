@@ -149,9 +149,12 @@ def plan_document(result: Any, *, speed: float = 1.0) -> dict[str, Any]:
             if timed is None:
                 from petriplan.paths.timing import timed_waypoints
 
-                timed = timed_waypoints(trajs, speed)
+                timed = timed_waypoints(trajs, scenario.robot_speeds(speed))
             timed_rows: Any = timed
             timing = {"law": "synchronised", "speed": float(speed)}
+            speeds = scenario.robot_speeds(speed)
+            if any(v != float(speed) for v in speeds):  # a type that moves at its own speed
+                timing["speeds"] = list(speeds)
         model = getattr(result, "model", None)
         tasks = dict(getattr(result, "tasks", {}) or {})
         cells = plan.runs if model is None else model.cell_of(plan.runs)

@@ -1,6 +1,7 @@
 """Time laws: when each robot is where along its trajectory, on one clock shared by the team.
 
-:func:`synchronised_times` moves every robot at constant speed and synchronises the team at
+:func:`synchronised_times` moves every robot at constant speed (one for the team, or one a
+robot: a type's ``speed``) and synchronises the team at
 every marking of the plan: phase i (the points a robot reaches during the plan's step i) starts
 when the slowest robot has finished phase i - 1; a robot that is done early waits at its last
 point.  The last phase takes every robot from its last crossed edge to the centroid of its final
@@ -19,7 +20,18 @@ import numpy as np
 from petriplan.errors import InputError
 from petriplan.paths.trajectories import Trajectory
 
-__all__ = ["synchronised_times", "timed_waypoints", "sample", "phase_boundaries"]
+__all__ = [
+    "Speeds",
+    "phase_boundaries",
+    "robot_speeds",
+    "sample",
+    "synchronised_times",
+    "timed_waypoints",
+]
+
+
+#: one speed for the team, or one a robot (a heterogeneous team's types move at their own)
+Speeds = float | Sequence[float] | np.ndarray
 
 
 def _check_speed(speed: float) -> float:
@@ -28,37 +40,48 @@ def _check_speed(speed: float) -> float:
     return float(speed)
 
 
-def phase_boundaries(trajectories: Sequence[Trajectory], speed: float) -> np.ndarray:
+def robot_speeds(speed: Speeds, n: int) -> np.ndarray:
+    """(n,) every robot's speed: ``speed`` for all, or one a robot (each checked)."""
+    if np.ndim(speed) == 0:
+        return np.full(n, _check_speed(float(speed)))  # type: ignore[arg-type]  # a scalar
+    speeds = [_check_speed(float(v)) for v in speed]  # type: ignore[union-attr]  # a sequence
+    if len(speeds) != n:
+        raise InputError(f"{len(speeds)} speeds for {n} robots", field="speed")
+    return np.asarray(speeds)
+
+
+def phase_boundaries(trajectories: Sequence[Trajectory], speed: Speeds) -> np.ndarray:
     """Start times T_0 = 0 <= T_1 <= ... of the phases (one per plan step, plus the last)."""
-    speed = _check_speed(speed)
+    speeds = robot_speeds(speed, len(trajectories))
     n_phases = max((int(t.steps.max()) for t in trajectories), default=0)
     dur = np.zeros(n_phases + 1)
-    for t in trajectories:
+    for t, v in zip(trajectories, speeds, strict=True):
         seg = np.linalg.norm(np.diff(t.points, axis=0), axis=1)
         phase = t.steps[1:]
         per = np.bincount(phase, weights=seg, minlength=n_phases + 1)
-        dur = np.maximum(dur, per / speed)
+        dur = np.maximum(dur, per / v)
     return np.concatenate([[0.0], np.cumsum(dur[1:])])
 
 
-def synchronised_times(trajectories: Sequence[Trajectory], speed: float) -> list[np.ndarray]:
+def synchronised_times(trajectories: Sequence[Trajectory], speed: Speeds) -> list[np.ndarray]:
     """Arrival time of every waypoint of every robot (the time law described above)."""
     bounds = phase_boundaries(trajectories, speed)
+    speeds = robot_speeds(speed, len(trajectories))
     out = []
-    for t in trajectories:
+    for t, v in zip(trajectories, speeds, strict=True):
         times = np.zeros(len(t.points))
         seg = np.linalg.norm(np.diff(t.points, axis=0), axis=1)
         clock = 0.0
         for j in range(1, len(t.points)):
             phase = int(t.steps[j])
             clock = max(clock, bounds[phase - 1])  # wait for the team before a new phase
-            clock += seg[j - 1] / speed
+            clock += seg[j - 1] / v
             times[j] = clock
         out.append(times)
     return out
 
 
-def timed_waypoints(trajectories: Sequence[Trajectory], speed: float) -> list[np.ndarray]:
+def timed_waypoints(trajectories: Sequence[Trajectory], speed: Speeds) -> list[np.ndarray]:
     """The team's timed trajectories under the synchronised time law (see the module).
 
     Parameters
@@ -66,7 +89,7 @@ def timed_waypoints(trajectories: Sequence[Trajectory], speed: float) -> list[np
     trajectories
         One per robot, 2D or 3D.
     speed
-        Every robot's constant speed (> 0).
+        Every robot's constant speed (> 0), or one speed a robot.
 
     Returns
     -------
@@ -81,11 +104,12 @@ def timed_waypoints(trajectories: Sequence[Trajectory], speed: float) -> list[np
     """
     times = synchronised_times(trajectories, speed)
     bounds = phase_boundaries(trajectories, speed)
+    speeds = robot_speeds(speed, len(trajectories))
     rows_all = []
-    for t, tt in zip(trajectories, times, strict=True):
+    for t, tt, v in zip(trajectories, times, speeds, strict=True):
         rows: list[list[float]] = [[0.0, *t.points[0]]]
         for j in range(1, len(t.points)):
-            depart = tt[j] - np.linalg.norm(t.points[j] - t.points[j - 1]) / speed
+            depart = tt[j] - np.linalg.norm(t.points[j] - t.points[j - 1]) / v
             if depart > rows[-1][0] + 1e-12:  # waited at the previous point
                 rows.append([depart, *t.points[j - 1]])
             rows.append([tt[j], *t.points[j]])

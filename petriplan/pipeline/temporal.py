@@ -396,7 +396,7 @@ def _motion(
 
         ends = end_points(dec, runs, starts, radius=margin)
         trajs = _ending_at(trajs, ends)
-        timed = tuple(timed_waypoints(trajs, speed))
+        timed = tuple(timed_waypoints(trajs, scenario.robot_speeds(speed)))
         return _Motion(tuple(t.points for t in trajs), trajs, timed, None, None)
     ctr = centroid_trajectories(dec, cycle_runs, starts, from_centroids=True)
     # a robot that moves neither in the prefix nor in the cycle stays at its start
@@ -407,10 +407,11 @@ def _motion(
     ]
     trajs = _stay_at_starts(trajs, idle, starts)
     ctr = _stay_at_starts(ctr, idle, starts)
-    timed = tuple(timed_waypoints(trajs, speed))
+    speeds = scenario.robot_speeds(speed)
+    timed = tuple(timed_waypoints(trajs, speeds))
     t_end = max(float(t[-1, 0]) for t in timed)
     shifted = []
-    for t in timed_waypoints(ctr, speed):
+    for t in timed_waypoints(ctr, speeds):
         t = t.copy()
         t[:, 0] += t_end
         shifted.append(t)

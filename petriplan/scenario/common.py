@@ -163,6 +163,14 @@ class ScenarioBase:
         """The radius of robot ``i``."""
         return self.type_radius(self.robot_types[i])
 
+    def robot_speeds(self, speed: float) -> tuple[float, ...]:
+        """Every robot's speed under the time law: its type's ``speed``, else ``speed``."""
+        out = []
+        for t in self.robot_types:
+            own = self.types[t].speed
+            out.append(float(speed) if own is None else float(own))
+        return tuple(out)
+
     def robots_of_type(self, type_name: str) -> tuple[int, ...]:
         """The indices of the robots of type ``type_name``."""
         return tuple(i for i, t in enumerate(self.robot_types) if t == type_name)
