@@ -20,7 +20,7 @@ import numpy as np
 
 from petriplan.errors import InputError
 from petriplan.files.atomic import atomic_path
-from petriplan.viz.plot2d import draw_plan, halo, robot_colours
+from petriplan.viz.plot2d import draw_plan, halo, team_style
 
 __all__ = ["animate_plan", "frame_times", "GifFrames"]
 
@@ -80,7 +80,8 @@ class GifFrames:
         self.fps = fps
         self.positions = self._positions(self.times)  # (N, F, 2)
         n = law.n_robots
-        colours = robot_colours(n)
+        style = team_style(scenario, n)  # a named team: colours by type, labels by name
+        colours = style.colours
         xmin, ymin, xmax, ymax = scenario.workspace.bounds
         self._bounds = (xmin, ymin, xmax, ymax)
         aspect = (ymax - ymin) / max(xmax - xmin, 1e-12)
@@ -110,7 +111,7 @@ class GifFrames:
             label = ax.text(
                 0,
                 0,
-                str(r),
+                style.names[r] if style.named else str(r),
                 fontsize=9 if n <= 20 else 7,
                 fontweight="bold",
                 color=c,
