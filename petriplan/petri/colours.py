@@ -20,7 +20,7 @@ counted visit (``#visited:j``); :attr:`TeamModel.place_cell` maps the places bac
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection, Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -37,14 +37,11 @@ from petriplan.spec.boolean import (
     Count,
     Final,
     Formula,
-    Iff,
-    Implies,
-    Not,
-    Or,
     Visit,
     atoms,
     canonical_counts,
     format_formula,
+    map_atoms,
     selectors_used,
 )
 
@@ -339,7 +336,7 @@ def _output_rows(
         blocks.append(labels & mask[:, None])
         names += [f"{g}@{sel}" for g in base.region_names]
     visited = np.zeros((len(place_cell), n_counted), dtype=bool)
-    tasks = []
+    tasks, task_names = [], []
     for k, cls_ in enumerate(classes):
         mem = cls_.memory
         if mem is None:
@@ -356,10 +353,9 @@ def _output_rows(
                 for q, c in zip(place_state[here], place_cell[here], strict=True)
             ]
             tasks.append(done[:, None])
-    blocks.append(visited)
-    names += [visited_region(j) for j in range(n_counted)]
-    blocks += tasks
-    names += [task_region(c.name) for c in classes if c.task and c.memory is not None]
+            task_names.append(task_region(cls_.name))
+    blocks += [visited, *tasks]
+    names += [visited_region(j) for j in range(n_counted)] + task_names
     full = np.concatenate(blocks, axis=1)
     g, p = np.nonzero(full.T)
     V = sp.csr_matrix((np.ones(len(g)), (g, p)), shape=(full.shape[1], len(place_cell)))
@@ -558,20 +554,7 @@ def _on_net(f: Formula, counted: Sequence[Visit]) -> Formula:
             return Final(key(a.region, a.who))
         return a
 
-    return _map_atoms(f, atom)
-
-
-def _map_atoms(f: Formula, fn: Callable[[Formula], Formula]) -> Formula:
-    """``f`` with every atom (a visit, an end, a count) replaced by ``fn(atom)``."""
-    if isinstance(f, Not):
-        return Not(_map_atoms(f.arg, fn))
-    if isinstance(f, And | Or):
-        return type(f)(tuple(_map_atoms(a, fn) for a in f.args))
-    if isinstance(f, Implies | Iff):
-        return type(f)(_map_atoms(f.left, fn), _map_atoms(f.right, fn))
-    if isinstance(f, Const):
-        return f
-    return fn(f)
+    return map_atoms(f, atom)
 
 
 def coloured_team(

@@ -54,6 +54,8 @@ __all__ = [
     "parse",
     "evaluate",
     "evaluate_team",
+    "evaluate_with",
+    "map_atoms",
     "atoms",
     "regions_used",
     "selectors_used",
@@ -535,7 +537,7 @@ def parse(
 # Semantics
 
 
-def _truth(f: Formula, atom_value: Callable[[Atom], bool]) -> bool:
+def evaluate_with(f: Formula, atom_value: Callable[[Atom], bool]) -> bool:
     """Truth value of ``f`` with each atom's value given by ``atom_value``."""
 
     def ev(g: Formula) -> bool:
@@ -585,7 +587,7 @@ def evaluate(f: Formula, visited: Iterable[str], final: Iterable[str]) -> bool:
             raise InternalError(f"a count reached evaluate: {a!r}")
         return a.region in (vis if isinstance(a, Visit) else fin)
 
-    return _truth(f, value)
+    return evaluate_with(f, value)
 
 
 def _compare(k: int, op: str, n: int) -> bool:
@@ -647,7 +649,7 @@ def evaluate_team(
             )
         return cache[a]
 
-    return _truth(f, value)
+    return evaluate_with(f, value)
 
 
 def atoms(f: Formula) -> frozenset[Atom]:
@@ -722,20 +724,20 @@ def format_formula(f: Formula) -> str:
     return fmt(f)
 
 
-def _map_atoms(f: Formula, fn: Callable[[Atom], Formula]) -> Formula:
+def map_atoms(f: Formula, fn: Callable[[Atom], Formula]) -> Formula:
     """``f`` with every atom ``a`` replaced by ``fn(a)`` (the rest rebuilt as it was)."""
     if isinstance(f, Visit | Final | Count):
         return fn(f)
     if isinstance(f, Not):
-        return Not(_map_atoms(f.arg, fn))
+        return Not(map_atoms(f.arg, fn))
     if isinstance(f, And):
-        return And(tuple(_map_atoms(a, fn) for a in f.args))
+        return And(tuple(map_atoms(a, fn) for a in f.args))
     if isinstance(f, Or):
-        return Or(tuple(_map_atoms(a, fn) for a in f.args))
+        return Or(tuple(map_atoms(a, fn) for a in f.args))
     if isinstance(f, Implies):
-        return Implies(_map_atoms(f.left, fn), _map_atoms(f.right, fn))
+        return Implies(map_atoms(f.left, fn), map_atoms(f.right, fn))
     if isinstance(f, Iff):
-        return Iff(_map_atoms(f.left, fn), _map_atoms(f.right, fn))
+        return Iff(map_atoms(f.left, fn), map_atoms(f.right, fn))
     return f
 
 
@@ -749,7 +751,7 @@ def rename_regions(f: Formula, mapping: Mapping[str, str]) -> Formula:
     def rename(a: Atom) -> Formula:
         return Count(place(a.atom), a.op, a.n) if isinstance(a, Count) else place(a)
 
-    return _map_atoms(f, rename)
+    return map_atoms(f, rename)
 
 
 def _canonical_count(c: Count) -> Formula:
@@ -784,4 +786,4 @@ def canonical_counts(f: Formula) -> Formula:
     ``c >= 0`` is ``true`` and ``c >= 1`` the counted atom itself.  So every count left is
     ``count(...) >= n`` with ``n >= 2``, and a formula without counts comes back equal.
     """
-    return _map_atoms(f, lambda a: _canonical_count(a) if isinstance(a, Count) else a)
+    return map_atoms(f, lambda a: _canonical_count(a) if isinstance(a, Count) else a)

@@ -27,7 +27,7 @@ of :mod:`petriplan.planners.boolean.hard`.  Choosing the horizon k is
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -38,20 +38,7 @@ from petriplan.errors import InternalError
 from petriplan.petri.team import TeamModel
 from petriplan.planners.boolean.options import BooleanOptions, Formulation, check_formulation
 from petriplan.solve import MilpProblem
-from petriplan.spec.boolean import (
-    And,
-    Const,
-    Count,
-    Final,
-    Formula,
-    Iff,
-    Implies,
-    Not,
-    Or,
-    Visit,
-    atoms,
-    evaluate,
-)
+from petriplan.spec.boolean import Count, Final, Formula, Visit, evaluate_with
 from petriplan.spec.clauses import ClauseForm
 
 __all__ = [
@@ -71,7 +58,6 @@ __all__ = [
     "place_columns",
     "stack_rows",
     "symmetric_costs",
-    "with_counts",
 ]
 
 #: a block of rows: (matrix, lower bounds, upper bounds)
@@ -252,27 +238,15 @@ def count_rows(model: TeamModel, cf: ClauseForm, L: BooleanLayout) -> Rows:
     return A, row_lower, row_upper
 
 
+def _count_holds(model: TeamModel, c: Count, final: np.ndarray) -> bool:
+    """Whether the ``>=`` count ``c`` of final places holds at the final marking ``final``."""
+    row = model.V[model.region_names.index(c.atom.region)]
+    return float((row @ final).sum()) >= c.n - 0.5
+
+
 def count_values(model: TeamModel, cf: ClauseForm, final: np.ndarray) -> list[bool]:
     """The truth of every count (:func:`count_atoms`) at the final marking ``final``."""
-    gidx = {g: i for i, g in enumerate(model.region_names)}
-    out = []
-    for c in count_atoms(cf):
-        robots = float((model.V[gidx[c.atom.region]] @ final).sum())
-        out.append(robots >= c.n - 0.5)
-    return out
-
-
-def with_counts(f: Formula, truth: Mapping[Count, bool]) -> Formula:
-    """``f`` with every count replaced by its truth value (to evaluate it on regions)."""
-    if isinstance(f, Count):
-        return Const(truth[f])
-    if isinstance(f, Not):
-        return Not(with_counts(f.arg, truth))
-    if isinstance(f, And | Or):
-        return type(f)(tuple(with_counts(a, truth) for a in f.args))
-    if isinstance(f, Implies | Iff):
-        return type(f)(with_counts(f.left, truth), with_counts(f.right, truth))
-    return f
+    return [_count_holds(model, c, final) for c in count_atoms(cf)]
 
 
 def mission_holds(
@@ -280,13 +254,13 @@ def mission_holds(
 ) -> bool:
     """Whether ``spec`` holds for a plan that visits ``visited``, ends in ``ended`` and whose
     final marking is ``final`` (which decides the counts)."""
-    gidx = {g: i for i, g in enumerate(model.region_names)}
-    truth = {}
-    for c in atoms(spec):
-        if isinstance(c, Count):
-            region = c.atom.region
-            truth[c] = float((model.V[gidx[region]] @ final).sum()) >= c.n - 0.5
-    return evaluate(with_counts(spec, truth), visited, ended)
+
+    def value(a: Formula) -> bool:
+        if isinstance(a, Count):
+            return _count_holds(model, a, final)
+        return atom_region(a) in (visited if isinstance(a, Visit) else ended)
+
+    return evaluate_with(spec, value)
 
 
 def stack_rows(rows: Sequence[Rows]) -> Rows:
@@ -569,14 +543,13 @@ def completion(
         y[L.x_traj : L.x_final] = total > 0.5
         y[L.x_final : L.b] = final > 0.5
         y[L.b] = 0.0 if hard else (model.cell_post @ s.sum(axis=0)).max(initial=0.0)
-        truth = dict(zip(count_atoms(cf), count_values(model, cf, m), strict=True))
-        y[L.counts : L.n_vars] = [truth[c] for c in count_atoms(cf)]
+        y[L.counts : L.n_vars] = count_values(model, cf, m)
         if cf.n_aux:
             names = model.region_names
             visited = {names[g] for g in np.flatnonzero(total > 0.5)}
             ended = {names[g] for g in np.flatnonzero(final > 0.5)}
             for a, f in enumerate(cf.aux_formulas):
-                y[cols[len(cf.atoms) + 1 + a]] = evaluate(with_counts(f, truth), visited, ended)
+                y[cols[len(cf.atoms) + 1 + a]] = mission_holds(model, f, visited, ended, m)
         return y
 
     return complete
