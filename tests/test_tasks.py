@@ -112,8 +112,8 @@ def test_tasks_from_the_scenario_and_the_command_line(tmp_path, capsys):
         ({}, ["--task", "aF Pick"], "expected ROBOT:LTL"),
         ({}, ["--task", "z:F Pick"], "a task for 'z', which is no robot"),
         ({}, ["--task", "a:F Nowhere"], "Nowhere"),
-        ({}, ["--task", "a:F Pick", "--ltl", "F Drop"], "--task applies to Boolean missions"),
-        ({"tasks": {"a": "F Pick"}}, ["--ltl", "F Drop"], "tasks of their own"),
+        ({}, ["--task", "a:G Pick", "--ltl", "F Drop"], "is not co-safe"),
+        ({"tasks": {"a": "G F Pick"}}, ["--ltl", "F Drop"], "is not co-safe"),
     ],
 )
 def test_bad_tasks_are_input_errors(tmp_path, capsys, extra, args, fragment):
@@ -145,9 +145,10 @@ def test_plan_files_carry_the_task_and_verify_checks_it(tmp_path):
     assert main(["verify", str(path), str(out)]) == 3
 
 
-def test_temporal_missions_refuse_tasks_in_the_library_too():
+def test_temporal_missions_refuse_tasks_that_are_not_cosafe_in_the_library_too():
     from petriplan.pipeline.temporal import plan_temporal
 
-    sc = scenario_from_dict(data(tasks={"a": "F Pick"}))
-    with pytest.raises(InputError, match="tasks of their own"):
+    sc = scenario_from_dict(data(tasks={"a": "G F Pick"}))
+    with pytest.raises(InputError, match="not co-safe") as err:
         plan_temporal(sc, ltl="F Drop")
+    assert err.value.field == "tasks"

@@ -486,15 +486,9 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
 
     refuse(
         args,
-        {"stages": "--stages", "formulation": "--formulation", "task": "--task"},
+        {"stages": "--stages", "formulation": "--formulation"},
         "applies to Boolean missions",
     )
-    if getattr(scenario, "tasks", None):
-        raise InputError(
-            "the scenario's robots have tasks of their own (`tasks`), which temporal missions "
-            "do not plan yet: plan a Boolean mission (`spec`) with them",
-            field="tasks",
-        )
     if args.planner == "product":
         refuse(args, {"max_variables": "--max-variables"}, "applies to the Petri-net planner")
     else:
@@ -533,6 +527,7 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
         max_states=args.max_states,
         radius=args.radius,
         speed=args.speed,
+        tasks=_tasks(args, scenario),
         **_given(planner=args.planner),
     )
     plan = result.plan

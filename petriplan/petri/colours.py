@@ -30,7 +30,7 @@ from petriplan.errors import InputError, InternalError
 from petriplan.geometry.cells import CellComplex
 from petriplan.petri.team import TeamModel, team_model
 from petriplan.scenario.team import ZONE_PREFIX
-from petriplan.spec.automata import Automaton, stay_states, step
+from petriplan.spec.automata import Automaton, good_prefix_states, stay_states, step
 from petriplan.spec.boolean import (
     And,
     Const,
@@ -133,14 +133,20 @@ class TaskMemory:
         The task's automaton, over the robot's own observations.
     letters : (cells,) int array
         The letter (a bit mask over the automaton's propositions) of every cell.
+    good_prefix : bool
+        The task is done once the robot's word is a good prefix (some state of the set accepts
+        every continuation, :func:`~petriplan.spec.automata.good_prefix_states`), whatever the
+        robot does afterwards: for a temporal plan, whose robots may go on moving (a co-safe
+        task).
     """
 
-    def __init__(self, automaton: Automaton, letters: np.ndarray):
+    def __init__(self, automaton: Automaton, letters: np.ndarray, good_prefix: bool = False):
         self.automaton = automaton
         self.letters = np.asarray(letters, dtype=np.int64)
         self._ids: dict[frozenset[int], int] = {}
         self._sets: list[frozenset[int]] = []
         self._stay: dict[int, np.ndarray] = {}
+        self._good = good_prefix_states(automaton) if good_prefix else None
 
     def _id(self, states: frozenset[int]) -> int | None:
         if not states:
@@ -161,6 +167,9 @@ class TaskMemory:
         return np.zeros(0, dtype=bool)
 
     def done(self, state: int, cell: int) -> bool:
+        if self._good is not None:
+            good = self._good
+            return any(bool(good[q]) for q in self._sets[state])
         letter = int(self.letters[cell])
         if letter not in self._stay:
             self._stay[letter] = stay_states(self.automaton, letter)
@@ -507,9 +516,10 @@ def _classes(
     named: set[str],
     counted: Sequence[Visit],
     tasks: Mapping[str, Automaton] | None = None,
+    good_prefix: bool = False,
 ) -> list[TokenClass]:
     """One class a type (its robots the mission does not name) and one a named robot (or a
-    robot with a task of its own)."""
+    robot with a task of its own; ``good_prefix``: see :class:`TaskMemory`)."""
     d = decomposition
     tasks = tasks or {}
     region = {n: g for g, n in enumerate(d.region_names)}
@@ -527,7 +537,7 @@ def _classes(
         memory: AnyMemory | None = visits
         task = tasks.get(cname) if len(robots) == 1 and names[robots[0]] == cname else None
         if task is not None:
-            own_task = TaskMemory(task, cell_letters(d, task))
+            own_task = TaskMemory(task, cell_letters(d, task), good_prefix)
             memory = own_task if visits is None else BothMemory(visits, own_task)
         cls_ = TokenClass(cname, t, tuple(robots), allowed, memory, tuple(mine), task is not None)
         out.append(cls_)
@@ -631,6 +641,7 @@ def selector_net(
     types: Sequence[str],
     counted: Sequence[Visit] = (),
     tasks: Mapping[str, Automaton] | None = None,
+    good_prefix: bool = False,
 ) -> TeamModel:
     """The coloured net of a team for missions that name ``selectors`` (robot or type names):
     one class a type, one a named robot; rows ``Y@sel`` for every region and selector, and
@@ -651,9 +662,13 @@ def selector_net(
         The visits the mission counts (distinct robots), if any.
     tasks : mapping, optional
         Robot name -> its own task's automaton (see :func:`coloured_team`).
+    good_prefix : bool
+        A task's row ``#task:<name>`` holds once the robot has read a good prefix of it
+        (temporal missions), not where it is done if the robot stays (Boolean missions); see
+        :class:`TaskMemory`.
     """
     named = set(selectors) & set(names)
-    classes = _classes(decomposition, names, types, named, counted, tasks)
+    classes = _classes(decomposition, names, types, named, counted, tasks, good_prefix)
     rows = {
         sel: [k for k, c in enumerate(classes) if c.name == sel or c.type == sel]
         for sel in sorted(selectors)

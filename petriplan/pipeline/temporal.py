@@ -18,7 +18,9 @@ first, since its cycle starts and ends at the centroids.
 
 from __future__ import annotations
 
+import dataclasses
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, Literal, NamedTuple, get_args
 
@@ -28,9 +30,9 @@ from petriplan.errors import InputError, InternalError, ScenarioError, SpecError
 from petriplan.geometry import CellComplex, decompose
 from petriplan.paths.timing import timed_waypoints
 from petriplan.paths.trajectories import Trajectory
-from petriplan.petri.colours import selector_net
+from petriplan.petri.colours import selector_net, task_region
 from petriplan.petri.team import TeamModel, team_model
-from petriplan.pipeline.boolean import planning_scenario, with_zones
+from petriplan.pipeline.boolean import planning_scenario, task_automata, with_zones
 from petriplan.planners.temporal.common import SUFFIXES, LtlPlan, Suffix, suffix_lasso, team_letters
 from petriplan.planners.temporal.options import COLLISIONS, Collisions, LtlPetriOptions, Method
 from petriplan.planners.temporal.petri import plan_ltl_petri
@@ -38,7 +40,13 @@ from petriplan.planners.temporal.product import ProductCollisions, ProductOption
 from petriplan.planners.temporal.stats import ProductStats, TemporalStats
 from petriplan.scenario.team import ZONE_PREFIX
 from petriplan.solve import SolveOptions
-from petriplan.spec.automata import Automaton, letter_names, proposition_problem
+from petriplan.spec.automata import (
+    Automaton,
+    accepts_lasso,
+    letter_names,
+    proposition_problem,
+    with_eventually,
+)
 from petriplan.spec.hoa import read_hoa, to_hoa
 from petriplan.verify.temporal import (
     TemporalVerdict,
@@ -62,6 +70,8 @@ __all__ = [
     "temporal_net",
     "ltl_plan_document",
     "verify_plan_document",
+    "task_problems_lasso",
+    "with_tasks_checked",
 ]
 
 #: how a temporal mission is written: LTL (Spot syntax), a regular expression, a HOA automaton
@@ -106,6 +116,8 @@ class LtlMissionResult:
         Seconds of each stage (automaton, decomposition, planning, verification).
     speed : float
         The robots' speed of the time law (units per second).
+    tasks : mapping
+        The robots' own tasks (robot name -> the task as given), planned with the mission.
     """
 
     scenario: Any
@@ -124,6 +136,7 @@ class LtlMissionResult:
     verdict: TemporalVerdict | None
     timings: dict
     speed: float
+    tasks: Mapping[str, str] = dataclasses.field(default_factory=dict)
 
     @property
     def spec_text(self) -> str:
@@ -339,11 +352,17 @@ def _check_starts(scenario, model: TeamModel, aut: Automaton) -> None:
             )
 
 
-def temporal_net(scenario: Any, decomposition: CellComplex, aut: Automaton) -> TeamModel:
+def temporal_net(
+    scenario: Any,
+    decomposition: CellComplex,
+    aut: Automaton,
+    tasks: Mapping[str, Automaton] | None = None,
+) -> TeamModel:
     """The team's net for a temporal mission: the plain net when the team is one type that may
-    go everywhere and the mission names no robot or type, else the coloured net
-    (:func:`~petriplan.petri.colours.selector_net`) with rows ``Y1@NAME`` for the selectors
-    the automaton's propositions name.
+    go everywhere and neither the mission names a robot or type nor a robot has a task of its
+    own, else the coloured net (:func:`~petriplan.petri.colours.selector_net`) with rows
+    ``Y1@NAME`` for the selectors the automaton's propositions name, and ``#task:NAME`` (the
+    places of robot NAME where it has read a good prefix of its task) for every task.
 
     Parameters
     ----------
@@ -354,14 +373,17 @@ def temporal_net(scenario: Any, decomposition: CellComplex, aut: Automaton) -> T
         (:func:`~petriplan.pipeline.boolean.with_zones`).
     aut : Automaton
         The mission's automaton.
+    tasks : mapping, optional
+        Robot name -> its own (co-safe) task's automaton.
     """
     source = getattr(scenario, "source", None)
     base = team_model(decomposition, scenario.robots, source=source)
     selectors = selectors_of(aut.propositions)
     zones = any(n.startswith(ZONE_PREFIX) for n in decomposition.region_names)
-    if not selectors and not zones and len(set(scenario.robot_types)) <= 1:
+    if not selectors and not zones and not tasks and len(set(scenario.robot_types)) <= 1:
         return base
-    return selector_net(base, decomposition, selectors, scenario.robot_names, scenario.robot_types)
+    names, types = scenario.robot_names, scenario.robot_types
+    return selector_net(base, decomposition, selectors, names, types, tasks=tasks, good_prefix=True)
 
 
 class _Motion(NamedTuple):
@@ -424,9 +446,13 @@ def _motion(
     )
 
 
-def _verified(scenario: Any, mission: Any, motion: _Motion) -> TemporalVerdict:
-    """The verifier's verdict on the timed trajectories; a plan it rejects is a bug."""
+def _verified(
+    scenario: Any, mission: Any, motion: _Motion, tasks: Mapping[str, Automaton]
+) -> TemporalVerdict:
+    """The verifier's verdict on the timed trajectories (and every robot's own task on its
+    path); a plan it rejects is a bug."""
     verdict = verify_timed(scenario, mission, motion.timed, cycle=motion.timed_cycle)
+    verdict = with_tasks_checked(verdict, scenario, motion.timed, motion.timed_cycle, tasks)
     if not verdict.ok:
         raise InternalError(
             "the planner produced a plan that fails temporal verification: "
@@ -435,14 +461,103 @@ def _verified(scenario: Any, mission: Any, motion: _Motion) -> TemporalVerdict:
     return verdict
 
 
-def _refuse_tasks(scenario: Any) -> None:
-    """Robots' own tasks are planned with Boolean missions only, so far: refused, not dropped."""
-    if getattr(scenario, "tasks", None):
-        raise InputError(
-            "the scenario's robots have tasks of their own (`tasks`), which temporal missions "
-            "do not plan yet: plan a Boolean mission (`spec`) with them",
-            field="tasks",
-        )
+def task_problems_lasso(
+    scenario: Any,
+    paths: Any,
+    cycles: Any,
+    tasks: Mapping[str, Automaton],
+) -> list[str]:
+    """A line for every robot whose path (then its cycle forever, or its last point) does not
+    do its own task: its word read off the path (:func:`~petriplan.verify.team.robot_word`)
+    is not accepted by the task's automaton.
+
+    Parameters
+    ----------
+    scenario
+        The team.
+    paths : sequence of (n, d) arrays
+        Every robot's prefix (waypoints, or timed rows whose first column is dropped).
+    cycles : sequence of arrays or None
+        One period of every robot's cycle (None: the robots stay at their last points).
+    tasks : mapping
+        Robot name -> its task's automaton.
+    """
+    from petriplan.verify.team import robot_word, task_problems
+
+    if cycles is None:
+        return task_problems(scenario, list(paths), tasks)
+    out = []
+    for name, aut in tasks.items():
+        r = list(scenario.robot_names).index(name)
+        word = robot_word(scenario, np.asarray(paths[r], dtype=float), aut)
+        cycle = robot_word(scenario, np.asarray(cycles[r], dtype=float), aut)[1:]
+        if not accepts_lasso(aut, word, cycle):
+            shown = " ".join(
+                "{" + ",".join(letter_names(x, aut.propositions)) + "}" for x in word[:12]
+            )
+            out.append(
+                f"robot {name} does not do its task '{aut.source}' (it reads {shown}, then its "
+                "cycle forever)"
+            )
+    return out
+
+
+def with_tasks_checked(
+    verdict: TemporalVerdict,
+    scenario: Any,
+    timed: Any,
+    timed_cycle: Any,
+    tasks: Mapping[str, Automaton],
+) -> TemporalVerdict:
+    """``verdict`` with the robots' own tasks checked on their timed trajectories (rows
+    ``[t, x, y(, z)]``; a failed task is a problem of the verdict)."""
+    if not tasks:
+        return verdict
+    paths = [np.asarray(t, dtype=float)[:, 1:] for t in timed]
+    cycles = (
+        None if timed_cycle is None else [np.asarray(t, dtype=float)[:, 1:] for t in timed_cycle]
+    )
+    problems = task_problems_lasso(scenario, paths, cycles, tasks)
+    if not problems:
+        return verdict
+    return dataclasses.replace(verdict, ok=False, problems=(*verdict.problems, *problems))
+
+
+def _cosafe_tasks(
+    scenario: Any, tasks: Mapping[str, str | Automaton] | None
+) -> dict[str, Automaton]:
+    """The robots' own tasks as automata; a temporal plan may go on forever, so only co-safe
+    tasks (done once a good prefix is read) are planned."""
+    automata = task_automata(scenario, tasks)
+    for name, aut in automata.items():
+        if not aut.cosafe:
+            raise InputError(
+                f"the task of robot {name}, '{aut.source}', is not co-safe: with a temporal "
+                "mission a robot's task must be done after finitely many steps (a guarantee "
+                "formula such as F (Pick & F Drop)); plan it with a Boolean mission (`spec`), "
+                "where the robots stop, or make it part of the temporal mission",
+                field="tasks",
+            )
+    return automata
+
+
+def _plan(
+    model: TeamModel,
+    aut: Automaton,
+    planner: Planner,
+    petri: LtlPetriOptions | None,
+    product: ProductOptions | None,
+    tasks: Mapping[str, Automaton],
+) -> LtlPlan:
+    """The chosen planner's plan for ``aut``, its message saying the robots' own tasks."""
+    if planner == "petri":
+        plan = plan_ltl_petri(model, aut, petri)
+    else:
+        plan = plan_product(model, aut, product)
+    if tasks:
+        own = "; ".join(f"{n}: {a.source}" for n, a in tasks.items())
+        plan = dataclasses.replace(plan, message=f"{plan.message}; the robots' own tasks: {own}")
+    return plan
 
 
 def plan_ltl_mission(
@@ -459,6 +574,7 @@ def plan_ltl_mission(
     speed: float = 1.0,
     radius: float | None = None,
     source: str | None = None,
+    tasks: Mapping[str, str | Automaton] | None = None,
 ) -> LtlMissionResult:
     """Plan ``scenario`` for a temporal mission and verify the plan on the timed trajectories.
 
@@ -487,6 +603,9 @@ def plan_ltl_mission(
         (default: the scenario's ``robot_radius``).
     source : str, optional
         Where ``spec`` came from, for error messages.
+    tasks : mapping, optional
+        Robot name -> its own co-safe task (LTL or an automaton), planned with the mission
+        (default: the scenario's ``tasks``; see docs/teams.md).
 
     Returns
     -------
@@ -503,29 +622,23 @@ def plan_ltl_mission(
     if not (np.isfinite(speed) and speed > 0):
         raise InputError(f"the speed must be a positive number, not {speed}", field="speed")
     t0 = time.perf_counter()
-    _refuse_tasks(scenario)
     mission, aut = parse_mission(scenario, spec, kind, source=source)
+    automata = _cosafe_tasks(scenario, tasks)
+    planned = with_eventually(aut, [task_region(n) for n in automata])
     t1 = time.perf_counter()
     scenario, planning, margin = planning_scenario(scenario, radius)
     planning = with_zones(scenario, planning)
     dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
-    model = temporal_net(scenario, dec, aut)
+    model = temporal_net(scenario, dec, aut, automata)
     _check_starts(scenario, model, aut)
     t2 = time.perf_counter()
-    if planner == "petri":
-        plan = plan_ltl_petri(model, aut, petri)
-    else:
-        plan = plan_product(model, aut, product)
+    plan = _plan(model, planned, planner, petri, product, automata)
     t3 = time.perf_counter()
     motion = _motion(dec, model, plan, scenario, speed, margin) if plan.has_plan else None
-    verdict = _verified(scenario, mission, motion) if motion is not None else None
-    t4 = time.perf_counter()
-    timings = {
-        "automaton_seconds": t1 - t0,
-        "decompose_seconds": t2 - t1,
-        "plan_seconds": t3 - t2,
-        "verify_seconds": t4 - t3,
-    }
+    verdict = _verified(scenario, mission, motion, automata) if motion is not None else None
+    stages = ("automaton", "decompose", "plan", "verify")
+    ts = (t0, t1, t2, t3, time.perf_counter())
+    timings = {f"{n}_seconds": b - a for n, a, b in zip(stages, ts[:-1], ts[1:], strict=True)}
     return LtlMissionResult(
         scenario,
         dec,
@@ -543,6 +656,7 @@ def plan_ltl_mission(
         verdict,
         timings,
         float(speed),
+        {n: a.source for n, a in automata.items()},
     )
 
 
@@ -608,6 +722,7 @@ def plan_temporal(
     max_states: int | None = None,
     radius: float | None = None,
     speed: float = 1.0,
+    tasks: Mapping[str, str | Automaton] | None = None,
 ) -> LtlMissionResult:
     """The command line's entry point: a temporal mission planned with the options of
     ``petriplan plan``.
@@ -629,7 +744,7 @@ def plan_temporal(
         Wall-clock cap of the whole planner.
     max_states : int, optional
         The product's cap on its states.
-    decomposition, cell_size, max_cells, radius, speed
+    decomposition, cell_size, max_cells, radius, speed, tasks
         As in :func:`plan_ltl_mission`.
 
     The options left None are the planners' defaults.
@@ -680,6 +795,7 @@ def plan_temporal(
         speed=speed,
         radius=radius,
         source=source,
+        tasks=tasks,
     )
 
 
@@ -816,4 +932,18 @@ def verify_plan_document(scenario, raw: dict) -> TemporalVerdict:
         ) from None
     if not timed:
         raise PlanFileError("the plan has no robots (no plan was found)", field="robots")
-    return verify_timed(scenario, spec, timed, cycle=cycle)
+    verdict = verify_timed(scenario, spec, timed, cycle=cycle)
+    given = [(r.get("name"), r.get("task")) for r in robots if r.get("task") is not None]
+    if not given:
+        return verdict
+    own: dict[str, str | Automaton] = {}
+    for name, task in given:
+        if not (isinstance(name, str) and isinstance(task, str)):
+            raise PlanFileError(
+                "a robot's 'task' is LTL text, with the robot's 'name'", field="robots"
+            )
+        own[name] = task
+    tasks = task_automata(scenario, own)
+    if verdict.problems and not verdict.word:  # trajectories too broken to read
+        return verdict
+    return with_tasks_checked(verdict, scenario, timed, cycle, tasks)

@@ -49,6 +49,8 @@ __all__ = [
     "from_spot",
     "MAX_CUBES",
     "proposition_problem",
+    "good_prefix_states",
+    "with_eventually",
 ]
 
 #: a guard whose DNF would need more cubes than this is refused (it would swamp a MILP)
@@ -596,3 +598,179 @@ def trim(aut: Automaton) -> Automaton:
         aut.stutter_invariant,
         aut.cosafe,
     )
+
+
+# --------------------------------------------------------------------------------------------
+# Good prefixes, and "eventually" conjuncts
+
+
+def good_prefix_states(aut: Automaton) -> np.ndarray:
+    """(S,) bool: states from which every word is accepted (so a run that reaches one has read a
+    good prefix): the greatest set of accepting states in which every letter has an edge to a
+    state of the set.  Over at most ``MAX_TABLE_PROPS`` propositions every letter is tried;
+    with more, only accepting states with a ``true`` self-loop count (a sound subset)."""
+    S, G = aut.n_states, len(aut.propositions)
+    good: np.ndarray = np.array(aut.accepting_mask, dtype=bool)
+    if G > MAX_TABLE_PROPS:
+        loops = {e.src for e in aut.edges if e.src == e.dst and e.guard.is_true}
+        good &= np.array([s in loops for s in range(S)], dtype=bool)
+        return good
+    en = aut.enabled(np.arange(1 << G, dtype=np.int64))  # (2^G, E)
+    src = np.array([e.src for e in aut.edges], dtype=np.int64)
+    dst = np.array([e.dst for e in aut.edges], dtype=np.int64)
+    while True:
+        into = good[dst] if len(dst) else np.zeros(0, dtype=bool)
+        ok = np.zeros((en.shape[0], S), dtype=bool)  # letter x state: an edge into the set
+        for i in np.flatnonzero(into):
+            ok[en[:, i], src[i]] = True
+        new = good & ok.all(axis=0)
+        if np.array_equal(new, good):
+            return good
+        good = new
+
+
+#: :func:`with_eventually` of an automaton that is not stutter invariant remembers a letter
+#: over at most this many propositions
+MAX_EXACT_PROPS = 8
+_Key = tuple[int, int, int, int]
+
+
+def _subsets(mask: int) -> list[int]:
+    """Every sub-mask of ``mask`` (the empty one first)."""
+    out, sub = [0], mask
+    while sub:
+        out.append(sub)
+        sub = (sub - 1) & mask
+    return sorted(out)
+
+
+def _and_cubes(a: tuple[Cube, ...], b: tuple[Cube, ...]) -> tuple[Cube, ...]:
+    return _simplify_cubes((p | q, n | m) for p, n in a for q, m in b if not (p | q) & (n | m))
+
+
+def with_eventually(aut: Automaton, props: Sequence[str]) -> Automaton:
+    """``aut`` AND "eventually p" for every proposition ``p`` of ``props``: the product with a
+    flag set (a state is ``(q, the props seen so far)``; accepting when ``q`` is accepting and
+    every flag is set).  Propositions of ``props`` that ``aut`` does not have are added.
+
+    When ``aut`` is not stutter invariant, the new propositions add no letters to its reading:
+    a letter that differs from the one before only on the new propositions is not read by
+    ``aut`` (the state then also remembers the last letter), so ``X`` keeps meaning "at the
+    next change of the mission's regions"; the last letter repeated forever is read.
+
+    Parameters
+    ----------
+    aut : Automaton
+        The mission's automaton.
+    props : sequence of str
+        The propositions that must each hold at some letter.
+
+    Returns
+    -------
+    Automaton
+        Over ``aut.propositions`` followed by the new ones; co-safety and stutter invariance
+        are ``aut``'s.
+
+    Raises
+    ------
+    SpecError
+        When ``aut`` is not stutter invariant and has, with ``props``, more than
+        ``MAX_EXACT_PROPS`` propositions.
+    """
+    wanted = list(dict.fromkeys(props))
+    if not wanted:
+        return aut
+    names = list(aut.propositions) + [p for p in wanted if p not in aut.propositions]
+    base = aut.restricted_to(names)
+    full = sum(1 << names.index(p) for p in wanted)
+    if aut.stutter_invariant:
+        order, edges = _flag_product(base, full)
+    else:
+        if len(names) > MAX_EXACT_PROPS:
+            raise SpecError(
+                "a mission that is not stutter invariant (a regular expression, or LTL with X) "
+                f"planned with robots' own tasks may name at most {MAX_EXACT_PROPS} regions "
+                "and tasks"
+            )
+        order, edges = _exact_flag_product(base, full, (1 << len(aut.propositions)) - 1)
+    accepting = frozenset(
+        s
+        for s, (q, flags, _x, read) in enumerate(order)
+        if flags == full and q in aut.accepting and read
+    )
+    return Automaton(
+        tuple(names),
+        len(order),
+        0,
+        accepting,
+        tuple(edges),
+        aut.kind,
+        aut.source,
+        aut.stutter_invariant,
+        aut.cosafe,
+    )
+
+
+class _States:
+    """States of a product, numbered as they are found (the first is the initial one)."""
+
+    def __init__(self, first: _Key):
+        self.ids: dict[_Key, int] = {}
+        self.order: list[_Key] = []
+        self.id(first)
+
+    def id(self, k: _Key) -> int:
+        if k not in self.ids:
+            self.ids[k] = len(self.order)
+            self.order.append(k)
+        return self.ids[k]
+
+
+def _flag_product(aut: Automaton, full: int) -> tuple[list[_Key], list[Edge]]:
+    """States ``(q, flags, -1, 1)`` and edges of :func:`with_eventually` for a stutter-invariant
+    ``aut`` (over every proposition already)."""
+    st = _States((aut.initial, 0, -1, 1))
+    edges: list[Edge] = []
+    i = 0
+    while i < len(st.order):
+        q, flags, _x, _read = st.order[i]
+        for new in _subsets(full & ~flags):
+            seen = (new, full & ~flags & ~new)  # the newly seen flags hold, the others not
+            for j in aut.out_edges[q]:
+                e = aut.edges[j]
+                guard = _and_cubes(e.guard.cubes, (seen,))
+                if guard:
+                    edges.append(Edge(i, st.id((e.dst, flags | new, -1, 1)), Guard(guard)))
+        i += 1
+    return st.order, edges
+
+
+def _exact_flag_product(aut: Automaton, full: int, own: int) -> tuple[list[_Key], list[Edge]]:
+    """States ``(q, flags, last letter, read)`` and edges of :func:`with_eventually` for an
+    ``aut`` that is not stutter invariant: a state before the first letter is
+    ``(-1, 0, -1, 0)``; a letter equal to the last one on ``own`` but not on the flags is not
+    read by ``aut`` (``read`` 0: the state is not accepting, so a cycle in which only flags
+    change is never accepted; flags that only ever turn on, as a task's, lose nothing)."""
+    G = len(aut.propositions)
+    letters = np.arange(1 << G, dtype=np.int64)
+    en = aut.enabled(letters)  # (2^G, E)
+    st = _States((-1, 0, -1, 0))
+    edges: list[Edge] = []
+    i = 0
+    while i < len(st.order):
+        q, flags, last, _read = st.order[i]
+        table: dict[int, np.ndarray] = {}  # destination -> the letters that lead there
+        for x in range(1 << G):
+            read = not (q >= 0 and x != last and (x & own) == (last & own))
+            if not read:
+                nexts = [q]  # only a flag changed: aut does not read the letter
+            else:
+                src = aut.initial if q < 0 else q
+                nexts = sorted({aut.edges[j].dst for j in aut.out_edges[src] if en[x, j]})
+            for d in nexts:
+                k = st.id((d, flags | (x & full), x, int(read)))
+                table.setdefault(k, np.zeros(1 << G, dtype=bool))[x] = True
+        for k, tab in table.items():
+            edges.append(Edge(i, k, Guard(_table_dnf(tab, np.ones(1 << G, dtype=bool), G))))
+        i += 1
+    return st.order, edges
