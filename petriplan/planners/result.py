@@ -56,8 +56,8 @@ class AttemptKind(enum.Enum):
 
     ``HORIZON`` is a k-step MILP (an s-stage one for the hard planners); the others are the
     horizon-free relaxation (bounded by the walks' lengths or not), the LTL planner's quotient
-    (one token) product, the stage search over automaton paths, and walks built on the cell
-    graph without a solver.
+    (one token) product, the stage search over automaton paths, walks built on the cell
+    graph without a solver, and the relaxation restricted to those walks' corridor.
     """
 
     HORIZON = "horizon"
@@ -66,6 +66,8 @@ class AttemptKind(enum.Enum):
     QUOTIENT = "quotient"
     STAGES = "stages"
     GREEDY = "greedy"
+    #: the horizon-free relaxation restricted to the corridor of built walks
+    CORRIDOR = "corridor"
 
 
 class AttemptStatus(enum.Enum):

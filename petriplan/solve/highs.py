@@ -29,6 +29,10 @@ __all__ = ["solve_highs", "new_highs", "run_interruptible"]
 
 #: how long a cancelled solve may take to stop before the interrupt is raised anyway
 CANCEL_WAIT_S = 0.5
+#: a solve still running this long after its time limit (seconds, plus 10 % of the limit) is
+#: cancelled: HiGHS checks its limit only between phases, and a large LP or presolve can run
+#: over by seconds
+OVERRUN_S = 0.2
 
 _banner_lock = threading.Lock()
 _banner_done = False
@@ -82,6 +86,7 @@ def run_interruptible(
     progress: Callable[[SolveProgress], None] | None = None,
     interval_s: float = 2.0,
     label: str = "",
+    time_limit_s: float | None = None,
 ) -> None:
     """``h.run()``, interruptible: HiGHS solves in its own thread while the main thread waits
     in short slices, so Ctrl-C (or SIGTERM, which the command line turns into a
@@ -89,7 +94,9 @@ def run_interruptible(
     of a second and is then raised.  ``progress`` is called with a
     :class:`~petriplan.solve.problem.SolveProgress` after ``interval_s`` of a solve, then at
     intervals growing by half each time (30 s at most): branch and bound reports its incumbent,
-    bound and gap, an LP its time.
+    bound and gap, an LP its time.  A solve that runs ``OVERRUN_S`` (and a tenth of
+    ``time_limit_s``) past ``time_limit_s`` is cancelled the same way; HiGHS then reports an
+    interrupt, which is a limit.
     Outside the main thread (no signals arrive there) the solve simply runs."""
     if threading.current_thread() is not threading.main_thread():
         h.run()
@@ -130,9 +137,12 @@ def run_interruptible(
             cb += report_lp
     try:
         h.startSolve()
+        overrun = None if time_limit_s is None else start + 1.1 * time_limit_s + OVERRUN_S
         try:
             while not h.wait(0.05)[0]:
-                pass
+                if overrun is not None and time.perf_counter() > overrun:
+                    h.cancelSolve()
+                    overrun = None
         except BaseException:  # Ctrl-C, SIGTERM, or anything raised while waiting (a test's
             # timeout): never leave HiGHS solving in the background
             h.cancelSolve()
@@ -216,7 +226,9 @@ def solve_highs(problem: MilpProblem, options: SolveOptions) -> MilpResult:
         ]
     t0 = time.perf_counter()
     h.passModel(lp)
-    run_interruptible(h, options.progress, options.progress_interval_s, options.label)
+    run_interruptible(
+        h, options.progress, options.progress_interval_s, options.label, options.time_limit_s
+    )
     seconds = time.perf_counter() - t0
 
     model_status = h.getModelStatus()

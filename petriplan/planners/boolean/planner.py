@@ -35,10 +35,13 @@ import time
 from dataclasses import dataclass, replace
 from typing import Any
 
+import numpy as np
+import scipy.sparse as sp
+
 from petriplan.errors import InternalError
 from petriplan.petri.runs import token_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.boolean.greedy import greedy_walks
+from petriplan.planners.boolean.greedy import greedy_walks, mission_goals
 from petriplan.planners.boolean.milp import (
     BooleanLayout,
     build_boolean_milp,
@@ -54,7 +57,7 @@ from petriplan.planners.boolean.prepare import (
     SearchEnd,
     prepare_mission,
 )
-from petriplan.planners.boolean.relax import Walks, solve_relaxation
+from petriplan.planners.boolean.relax import Walks, solve_relaxation, with_reachability
 from petriplan.planners.boolean.stats import BooleanSearch, BooleanStats, Weights
 from petriplan.planners.result import (
     Attempt,
@@ -82,6 +85,22 @@ AGGREGATE_GAP = 1e-6
 GREEDY_ORIGIN = (
     "walks built on the cell graph (robots assigned to the final regions, detours for the visits)"
 )
+#: how a plan of the relaxation restricted to the built walks' corridor says where it comes from
+CORRIDOR_ORIGIN = (
+    "the horizon-free relaxation restricted to the cells near walks built on the cell graph, "
+    "realised as robot walks"
+)
+#: nets with at least this many transitions get walks built (and improved in their corridor)
+#: before any MILP on the whole net: there, HiGHS's first LP alone can take seconds
+LARGE_NET = 20_000
+#: the corridor: the cells within this many moves of a class's built walks
+CORRIDOR_MOVES = 1
+#: the share of the time left that building walks and their corridor's relaxation may take
+FIRST_SHARE = 0.7
+#: the corridor's relaxation gets this many times the relaxation's budget (or the share above)
+CORRIDOR_FACTOR = 3
+#: a walks plan reports the size of its horizon's MILP only when that is at most this large
+SIZE_REPORT_MAX = 1_000_000
 
 
 # --------------------------------------------------------------------------------------------
@@ -228,6 +247,9 @@ def _relaxation_options(run: _Run) -> SolveOptions:
     if not h.fixed and h.first * per_step > options.max_variables:
         left = run.mission.left()
         budget = max(budget, left) if left is not None else ONLY_WAY_FACTOR * budget
+    left = run.mission.left()
+    if left is not None:  # never past the planner's deadline
+        budget = min(budget, max(left, 1e-3))
     return replace(
         solver,
         label="horizon-free relaxation",
@@ -325,17 +347,156 @@ def _relax(run: _Run) -> RelaxationOutcome:
     return RelaxationOutcome(agg, agg_res, fast, incumbent, lower_bound)
 
 
-def _greedy_incumbent(run: _Run) -> Walks | None:
-    """Walks built directly, kept in case HiGHS finds nothing in time."""
-    mission = run.mission
+def _greedy_incumbent(run: _Run, budget_s: float = 1.0) -> Walks | None:
+    """Walks built directly (congestion negotiated for ``budget_s``), kept in case HiGHS finds
+    nothing better in time."""
+    mission, options = run.mission, run.options
+    left = mission.left()
     built = greedy_walks(
-        run.model, mission.spec, mission.clauses, run.bounds.forbidden, run.horizons.k_fixed
+        run.model,
+        mission.spec,
+        mission.clauses,
+        run.bounds.forbidden,
+        run.horizons.k_fixed,
+        lam=options.lam,
+        mu=options.mu,
+        budget_s=budget_s if left is None else max(0.0, min(budget_s, 0.2 * left)),
     )
     if built is None or built.runs.shape[1] - 1 > run.horizons.cap:
         return None
     objective = _walks_cost(run.model, run.options, built.firings)[0]
     run.attempts.append(Attempt(0, AttemptStatus.WALKS, 0.0, objective, AttemptKind.GREEDY))
     return built
+
+
+def _corridor_forbidden(model: TeamModel, walks: Walks, forbidden: Any) -> np.ndarray:
+    """The places outside the corridor of ``walks`` (the cells within ``CORRIDOR_MOVES`` moves
+    of the cells the walks of a token class use, in every memory copy of that class), with
+    the mission's ``forbidden`` places."""
+    classes = (
+        model.place_class
+        if model.place_class is not None
+        else np.zeros(model.n_places, dtype=np.int64)
+    )
+    cell = model.cell_of(np.arange(model.n_places))
+    n_cells, n_classes = model.cells, int(classes.max(initial=0)) + 1
+    step = sp.csr_matrix(
+        (np.ones(len(model.src)), (cell[model.dst], cell[model.src])), shape=(n_cells, n_cells)
+    )
+    near = np.zeros((n_cells, n_classes), dtype=bool)
+    runs = walks.runs
+    for r in range(runs.shape[0]):
+        near[cell[runs[r]], classes[runs[r, 0]]] = True
+    for _ in range(CORRIDOR_MOVES):
+        near |= (step @ near.astype(np.float64)) > 0
+    out = ~near[cell, classes]
+    if forbidden is not None:
+        out[np.asarray(forbidden, dtype=np.int64)] = True
+    return np.flatnonzero(out)
+
+
+def _corridor_walks(run: _Run, built: Walks, budget_s: float) -> Walks | None:
+    """The horizon-free relaxation restricted to the corridor of the ``built`` walks, with the
+    congestion fixed: first one below the built walks' (a better plan if feasible), then theirs
+    (the shortest walks as congested); realised as walks when they cost less than ``built``
+    (else ``None``).  Fixing the congestion makes the relaxation a capacitated flow problem,
+    whose LP is nearly integral: seconds instead of minutes for the min-max term."""
+    model, options = run.model, run.options
+    forbidden = _corridor_forbidden(model, built, run.bounds.forbidden)
+    problem, layout = build_boolean_milp(
+        model,
+        run.mission.clauses,
+        1,
+        lam=options.lam,
+        mu=options.mu,
+        forbidden_places=forbidden,
+        aggregate=True,
+        walk_bound=options.walk_bound,
+    )
+    goals = mission_goals(model, run.mission.clauses)
+    if goals is not None and goals.visit:
+        # cycles no robot reaches are cheap fakes of a visit when the congestion is fixed:
+        # tie the visits to the robots' starts from the first solve
+        problem = with_reachability(model, problem, layout, goals.visit)
+    best_cost = _walks_cost(model, options, built.firings)
+    deadline = time.perf_counter() + budget_s
+    for b in (best_cost[2] - 1, best_cost[2]):
+        left = deadline - time.perf_counter()
+        if b < 1 or left <= 0.05:
+            continue
+        # below the built walks' congestion the LP often proves infeasibility alone
+        fixed = _with_congestion(problem, layout.b, b)
+        walks = _corridor_at(run, fixed, layout, forbidden, left, b < best_cost[2])
+        if walks is None:
+            continue
+        cost = _walks_cost(model, options, walks.firings)[0]
+        if walks.runs.shape[1] - 1 <= run.horizons.cap and cost < best_cost[0] - 1e-9:
+            return walks
+    return None
+
+
+def _with_congestion(problem: MilpProblem, column: int, b: int) -> MilpProblem:
+    """``problem`` with its congestion column fixed at ``b``."""
+    lower, upper = problem.col_lower.copy(), problem.col_upper.copy()
+    lower[column] = upper[column] = float(b)
+    return replace(problem, col_lower=lower, col_upper=upper)
+
+
+def _corridor_at(
+    run: _Run,
+    problem: MilpProblem,
+    layout: BooleanLayout,
+    forbidden: Any,
+    budget_s: float,
+    lp_first: bool,
+) -> Walks | None:
+    """One solve of the corridor's relaxation (an attempt of the search), realised as walks."""
+    options = run.options
+    opts = replace(
+        options.solver,
+        label="relaxation in the built walks' corridor",
+        time_limit_s=max(budget_s, 1e-3),
+        lp_first=lp_first,
+        mip_rel_gap=AGGREGATE_GAP
+        if options.solver.mip_rel_gap is None
+        else options.solver.mip_rel_gap,
+    )
+    res, _, walks = solve_relaxation(
+        run.model, run.mission.spec, problem, layout, opts, True, run.horizons.k_fixed, forbidden
+    )
+    objective = None if walks is None else _walks_cost(run.model, options, walks.firings)[0]
+    run.attempts.append(
+        Attempt(0, AttemptStatus.of(res.status), res.solve_seconds, objective, AttemptKind.CORRIDOR)
+    )
+    return walks
+
+
+def _built_first(run: _Run) -> tuple[Walks | None, str | None]:
+    """On a large net, walks built on the cell graph and improved in their corridor, before any
+    MILP on the whole net: ``(walks, origin)``, or ``(None, None)``."""
+    if run.model.n_transitions < LARGE_NET:
+        return None, None
+    left = run.mission.left()
+    share = None if left is None else FIRST_SHARE * left
+    built = _greedy_incumbent(run, 1.0 if share is None else min(1.0, 0.3 * share))
+    if built is None:
+        return None, None
+    left = run.mission.left()
+    budget = CORRIDOR_FACTOR * run.options.relaxation_budget_s
+    if left is not None:
+        budget = min(budget, max(0.0, FIRST_SHARE * left))
+    better = _corridor_walks(run, built, budget) if budget > 0.05 else None
+    if better is not None:
+        return better, CORRIDOR_ORIGIN
+    return built, GREEDY_ORIGIN
+
+
+def _solved_by(origin: str | None) -> str:
+    if origin is None:
+        return "horizon-free relaxation + flow decomposition"
+    if origin == CORRIDOR_ORIGIN:
+        return "horizon-free relaxation in a corridor + flow decomposition"
+    return "walks built on the cell graph"
 
 
 # --------------------------------------------------------------------------------------------
@@ -376,6 +537,8 @@ def _search(run: _Run, lower_bound: float | None) -> HorizonSearch:
         if not h.fixed and k * per_step > options.max_variables and best is None:
             size_capped = True
             break
+        if run.mission.out_of_time():
+            break  # even building the MILP would overrun the deadline
         last = _solve_at(run, k, _refine_budget(options, best))
         status = last.result.status
         if best is not None and status != MilpStatus.OPTIMAL:
@@ -410,7 +573,9 @@ def _search(run: _Run, lower_bound: float | None) -> HorizonSearch:
         end = SearchEnd.FOUND
     elif size_capped:
         end = SearchEnd.SIZE_CAPPED
-    elif last is not None and last.result.status == MilpStatus.INFEASIBLE:
+    elif last is None:
+        end = SearchEnd.NO_TIME
+    elif last.result.status == MilpStatus.INFEASIBLE:
         end = SearchEnd.INFEASIBLE
     else:
         end = SearchEnd.STOPPED
@@ -462,7 +627,8 @@ def _walks_plan(
     objective, distance, congestion = _walks_cost(model, options, walks.firings)
     proven = origin is None and agg_res.status == MilpStatus.OPTIMAL
     bound = agg_res.bound if proven else relaxation.lower_bound
-    sized, _ = run.milp(k)
+    per_step = model.n_places + model.n_transitions
+    sized = run.milp(k)[0].size() if k * per_step <= SIZE_REPORT_MAX else None
     trace = run.search_trace(
         k_cap=None if search is None else run.horizons.cap,
         lower_bound=bound,
@@ -473,15 +639,13 @@ def _walks_plan(
     )
     gap = None if bound is None else max(0.0, objective - bound) / max(1.0, abs(objective))
     stats = run.stats(
-        milp=sized.size(),
+        milp=sized,
         k=k,
         solve_seconds=agg_res.solve_seconds,
         metrics=PlanMetrics(objective, distance, int(walks.firings.sum()), congestion),
         mip_gap=gap,
         nodes=agg_res.nodes,
-        solved_by="horizon-free relaxation + flow decomposition"
-        if origin is None
-        else "walks built on the cell graph",
+        solved_by=_solved_by(origin),
         lp_seconds=agg_res.lp_seconds,
         weights=_weights(options),
         search=trace,
@@ -526,6 +690,12 @@ def _no_plan(run: _Run, lower_bound: float | None, search: HorizonSearch) -> Pla
     """The Plan of a search that found nothing: size cap, infeasible or a limit."""
     trace = _search_trace(run, lower_bound, search)
     k_star, k_cap, attempts = run.bounds.k_star, run.horizons.cap, tuple(run.attempts)
+    if search.end == SearchEnd.NO_TIME:
+        msg = (
+            "the time limit ran out before the first k-step MILP (the horizon-free relaxation "
+            "found no plan in time); raise `time_limit` or fix `k`"
+        )
+        return Plan(PlanStatus.LIMIT, msg, METHOD, stats=run.stats(search=trace), attempts=attempts)
     if search.end == SearchEnd.SIZE_CAPPED or search.last is None:
         tried = [a.k for a in attempts if a.k > 0]
         what = f"no plan up to k = {tried[-1]}; a larger" if tried else "the first"
@@ -648,12 +818,19 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         stats = BooleanStats(net=mission.net, mission=mission.size)
         return Plan(PlanStatus.INFEASIBLE, mission.message, METHOD, stats=stats)
     run = _Run(model, mission, options, _horizons(mission.bounds, options), [])
+    built, built_origin = _built_first(run)
     relaxation = _relax(run)
     if relaxation.result.status == MilpStatus.INFEASIBLE:
         return _infeasible_at_every_horizon(run)
     if relaxation.walks is not None:
         return _walks_plan(run, relaxation, relaxation.walks)
     incumbent, origin = relaxation.incumbent, None
+    if built is not None and (
+        incumbent is None
+        or _walks_cost(model, options, built.firings)[0]
+        < _walks_cost(model, options, incumbent.firings)[0] - 1e-9
+    ):
+        incumbent, origin = built, built_origin
     if incumbent is None:
         incumbent = _greedy_incumbent(run)
         origin = None if incumbent is None else GREEDY_ORIGIN
