@@ -243,9 +243,11 @@ def test_selector_letters_in_the_verifiers_word():
     [
         ("ltl", "F Pad@g9", 7),
         ("ltl", "F Pad@ground & G !Pod@d1", 19),
-        ("ltl", "F count(Pad) ", 3),
+        ("ltl", "F count(Pad) ", 3),  # a count needs a comparison
         ("regex", ".* ; Pad@g9", 10),
-        ("regex", "count(Pad)", 1),
+        ("regex", "count(Pad)", 11),
+        ("ltl", "F count(Pad@g9) >= 1", 13),
+        ("regex", "count(Pad) >= 3", 1),  # beyond the team of two
     ],
 )
 def test_bad_selectors_are_spec_errors(option, text, column):

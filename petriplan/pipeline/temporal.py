@@ -43,6 +43,7 @@ from petriplan.solve import SolveOptions
 from petriplan.spec.automata import (
     Automaton,
     accepts_lasso,
+    count_proposition,
     letter_names,
     proposition_problem,
     with_eventually,
@@ -335,10 +336,10 @@ def _check_starts(scenario, model: TeamModel, aut: Automaton) -> None:
     tl = team_letters(model, aut)
     obs = observed_regions(scenario, np.asarray(scenario.robots, dtype=float))
     names = list(scenario.region_names)
-    props = set(tl.propositions)
+    props = {p for p in tl.propositions if count_proposition(p) is None}  # a count reads Y
     selectors = selectors_of(tl.propositions)
     for r, p in enumerate(model.robot_places):
-        cell_regions = set(letter_names(int(tl.cell[p]), tl.propositions))
+        cell_regions = set(letter_names(int(tl.cell[p]), tl.propositions)) & props
         inside = [names[g] for g in np.flatnonzero(obs[r])]
         here = robot_propositions(scenario, r, inside, selectors) & props
         if here != cell_regions:

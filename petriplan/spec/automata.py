@@ -25,6 +25,7 @@ Boolean expression tree into a guard's cubes.  The HOA reader and writer live in
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
@@ -51,6 +52,9 @@ __all__ = [
     "proposition_problem",
     "good_prefix_states",
     "with_eventually",
+    "count_name",
+    "count_proposition",
+    "count_expression",
 ]
 
 #: a guard whose DNF would need more cubes than this is refused (it would swamp a MILP)
@@ -276,9 +280,19 @@ def proposition_problem(
     -------
     tuple or None
         ``(message, offset)``: the problem and where in ``name`` it begins; None when ``name``
-        is a proposition of the scenario.
+        is a proposition of the scenario.  A count ``count(Y@NAME)>=n`` (:func:`count_name`) is
+        checked for its region, robot or type, and against the team's size.
     """
     if name in region_names:
+        return None
+    counted = count_proposition(name)
+    if counted is not None:
+        atom, n = counted
+        problem = proposition_problem(atom, region_names, robots, types)
+        if problem is not None:
+            return problem[0], problem[1] + len("count(")
+        if robots is not None and n > len(robots):
+            return f"'{name}' counts up to {n} robots, but the team has {len(robots)}", 0
         return None
     region, at, who = name.partition("@")
     if not at or region not in region_names:
@@ -774,3 +788,105 @@ def _exact_flag_product(aut: Automaton, full: int, own: int) -> tuple[list[_Key]
             edges.append(Edge(i, k, Guard(_table_dnf(tab, np.ones(1 << G, dtype=bool), G))))
         i += 1
     return st.order, edges
+
+
+# --------------------------------------------------------------------------------------------
+# Counts in temporal missions: "at this instant, at least n robots (of a selector) are in Y"
+
+_COUNT_PROP = re.compile(
+    r"count\((?P<atom>[A-Za-z_][A-Za-z0-9_]*(?:@[A-Za-z_][A-Za-z0-9_]*)?)\)>=(?P<n>[0-9]+)\Z"
+)
+
+
+def count_name(atom: str, n: int) -> str:
+    """The proposition "at least ``n`` robots are in ``atom``" (``Y`` or ``Y@NAME``):
+    ``count(Y@NAME)>=n``."""
+    return f"count({atom})>={n}"
+
+
+def count_proposition(name: str) -> tuple[str, int] | None:
+    """``(atom, n)`` of a count proposition ``count(Y@NAME)>=n`` (see :func:`count_name`);
+    None for any other proposition."""
+    m = _COUNT_PROP.match(name)
+    return None if m is None else (m.group("atom"), int(m.group("n")))
+
+
+#: a Boolean expression over proposition names: ("name", p), ("const", b), ("not", e),
+#: ("and", e, ...), ("or", e, ...)
+NameExpr = tuple[Any, ...]
+
+
+def count_expression(
+    text: str,
+    region_names: Sequence[str] | None,
+    robots: Sequence[str] | None,
+    types: Sequence[str] | None,
+    *,
+    whole: str,
+    offset: int,
+    source: str | None,
+    field: str | None,
+) -> NameExpr:
+    """A count of a temporal mission, ``count(Y) >= 2`` or ``count(Y@ground) == 3`` (the
+    Boolean missions' grammar, :mod:`petriplan.spec.boolean`, without ``final``), as a
+    Boolean expression over propositions ``Y``, ``Y@NAME`` and ``count(...)>=n``: comparisons
+    are rewritten with ``>=`` (:func:`~petriplan.spec.boolean.canonical_counts`).
+
+    Parameters
+    ----------
+    text : str
+        The count alone.
+    region_names, robots, types : sequence of str, optional
+        The scenario's names (None: not checked; without ``robots`` the team's size is not
+        checked either).
+    whole : str
+        The mission the count is part of, and ``offset`` where in it the count begins (errors
+        point into it).
+    source, field : str, optional
+        Where the mission came from.
+
+    Raises
+    ------
+    SpecError
+        For a count that does not parse, names an unknown region, robot or type, counts
+        ``final(...)`` or more robots than the team has.
+    """
+    from petriplan.spec import boolean as b
+
+    def error(message: str, column: int | None) -> SpecError:
+        col = offset + 1 if column is None else offset + column
+        return SpecError(message, text=whole, column=col, source=source, field=field)
+
+    try:
+        f = b.parse(text, region_names, robots=robots or (), types=types or ())
+    except SpecError as exc:
+        raise error(exc.message, exc.column) from None
+    if not isinstance(f, b.Count):
+        raise error("expected count(REGION) OP N, e.g. count(Depot@ground) >= 2", None)
+    if isinstance(f.atom, b.Final):
+        raise error(
+            "final(...) is not part of temporal missions: a count there holds at an instant, "
+            "count(Y) >= 2 (at least 2 robots in Y now); write F G count(Y) >= 2 for the end",
+            None,
+        )
+    most = f.n + (1 if f.op == ">" else 0)  # the robots the comparison may need
+    if robots is not None and most > len(robots):
+        raise error(
+            f"'{text.strip()}' counts up to {most} robots, but the team has {len(robots)}", None
+        )
+
+    def tree(g: b.Formula) -> NameExpr:
+        if isinstance(g, b.Const):
+            return ("const", g.value)
+        if isinstance(g, b.Visit):
+            return ("name", g.region if g.who is None else f"{g.region}@{g.who}")
+        if isinstance(g, b.Count) and isinstance(g.atom, b.Visit):
+            v = g.atom
+            return ("name", count_name(v.region if v.who is None else f"{v.region}@{v.who}", g.n))
+        if isinstance(g, b.Not):
+            return ("not", tree(g.arg))
+        if isinstance(g, b.And | b.Or):
+            return ("and" if isinstance(g, b.And) else "or", *[tree(a) for a in g.args])
+        raise InternalError(f"a count rewritten to {g!r}")  # pragma: no cover
+
+    return tree(b.canonical_counts(f))

@@ -7,7 +7,11 @@ holds at a letter when some robot is in region A.  A region whose name Spot read
 is written in double quotes: ``"G"``, ``"U"``, ``"TRUE"``, and every name that begins with F, G
 or X not followed by a digit (Spot reads ``Goal`` as ``G oal``; ``G1`` is fine), see
 :func:`needs_quotes`.  ``A@r1`` holds when robot r1 is in A, ``A@ground`` when some robot of
-type ground is (Spot's ``"A@r1"``; the quotes may be left out).  Formulas nest at most
+type ground is (Spot's ``"A@r1"``; the quotes may be left out).  ``count(A) >= 2`` holds
+when at least two robots are in A at once (``count(A@ground) == 3``: exactly three ground
+robots; comparisons ``>= <= == != > <`` with a non-negative integer, as in Boolean missions, but
+no ``final``): it is rewritten with ``>=`` over propositions ``"count(A)>=n"``
+(:func:`~petriplan.spec.automata.count_expression`).  Formulas nest at most
 :data:`MAX_DEPTH` levels.  PSL/SERE operators are refused
 (regular missions have their own syntax, :mod:`petriplan.spec.regex`).
 
@@ -59,7 +63,7 @@ _SPOT_WORDS = frozenset(
 )
 _IDENT = re.compile(r"[a-zA-Z_][A-Za-z0-9_]*")
 #: a selector written bare, ``Y1@r1``, which Spot reads only in double quotes; quoted text and
-#: the word ``count(`` (counts are Boolean missions only)
+#: the word ``count(`` (a count, rewritten over count propositions)
 _SELECTOR = re.compile(
     r'(?P<q>"(?:[^"\\]|\\.)*")'
     r"|(?<![A-Za-z0-9_])(?P<sel>[A-Za-z_][A-Za-z0-9_]*@[A-Za-z_][A-Za-z0-9_]*)(?![A-Za-z0-9_])"
@@ -293,25 +297,68 @@ def _quote_hint(text: str, region_names: Sequence[str] | None) -> str:
     )
 
 
+#: a count's text: ``count(Y@NAME) OP N`` (and ``count(final(...)) OP N``, refused later)
+_COUNT_TEXT = re.compile(
+    r"count\s*\(\s*(?:final\s*\([^()]*\)|[^()]*)\s*\)\s*(?:>=|<=|==|!=|>|<)\s*[0-9]+"
+)
+
+
+def _ltl_of(e: tuple[Any, ...]) -> str:
+    """Spot's text of a Boolean expression over proposition names (every name quoted)."""
+    op = e[0]
+    if op == "name":
+        return '"' + str(e[1]) + '"'
+    if op == "const":
+        return "true" if e[1] else "false"
+    if op == "not":
+        return f"!{_ltl_of(e[1])}"
+    sym = " & " if op == "and" else " | "
+    return "(" + sym.join(_ltl_of(a) for a in e[1:]) + ")"
+
+
 def _quote_selectors(
-    text: str, source: str | None, fld: str | None
+    text: str,
+    source: str | None,
+    fld: str | None,
+    team: tuple[Sequence[str] | None, Sequence[str] | None, Sequence[str] | None] = (
+        None,
+        None,
+        None,
+    ),
 ) -> tuple[str, list[int] | None]:
     """``text`` with every bare selector ``Y1@r1`` in double quotes (Spot's syntax for such a
-    proposition), and the index in ``text`` of every character of the result (None when
-    nothing changed).  Refuses counts, which temporal missions do not have."""
+    proposition) and every count ``count(Y) >= 2`` rewritten over propositions
+    ``"count(Y)>=n"`` (:func:`~petriplan.spec.automata.count_expression`; ``team``: the
+    region, robot and type names it is checked against), and the index in ``text`` of every
+    character of the result (None when nothing changed)."""
+    from petriplan.spec.automata import count_expression
+
     parts: list[str] = []
     where: list[int] = []
-    pos = 0
-    for m in _SELECTOR.finditer(text):
+    pos = scan = 0
+    while (m := _SELECTOR.search(text, scan)) is not None:
+        scan = m.end()
         if m.lastgroup == "count":
-            raise SpecError(
-                "counts (count(...)) are not part of temporal missions; write them in a "
-                "Boolean mission (`spec`), or name the robots (Y1@r1 & Y1@r2)",
-                text=text,
-                column=m.start() + 1,
-                source=source,
-                field=fld,
+            a = m.start()
+            c = _COUNT_TEXT.match(text, a)
+            if c is None:
+                raise SpecError(
+                    "expected count(REGION) OP N in a temporal mission, e.g. "
+                    "count(Depot@ground) >= 2 (at least 2 ground robots in Depot at once)",
+                    text=text,
+                    column=a + 1,
+                    source=source,
+                    field=fld,
+                )
+            regions, robots, types = team
+            expr = count_expression(
+                c.group(), regions, robots, types, whole=text, offset=a, source=source, field=fld
             )
+            spot_text = _ltl_of(expr)
+            parts += [text[pos:a], spot_text]
+            where += [*range(pos, a), *([a] * len(spot_text))]
+            pos = scan = c.end()
+            continue
         if m.lastgroup != "sel":
             continue
         a, b = m.span()
@@ -372,7 +419,7 @@ def parse_ltl(
     if not isinstance(text, str) or not text.strip():
         raise SpecError("the LTL formula is empty", text=text or "", source=source, field=field)
     _check_brackets(text, source, field)
-    spot_text, where = _quote_selectors(text, source, field)
+    spot_text, where = _quote_selectors(text, source, field, (region_names, robots, types))
     spot = require_spot()
     parsed = spot.parse_infix_psl(spot_text)
     os = spot.ostringstream()

@@ -22,7 +22,9 @@ the expression; the first letter is the team's observation at its start.  So:
 * "reach A and B at the same time, never passing C": ``[!C]* ; [A & B & !C]``
 
 In a team of named robots and types, ``A@r1`` (robot r1 is in A) and ``A@ground`` (some
-robot of type ground is in A) are propositions too.  Counts are Boolean missions only.
+robot of type ground is in A) are propositions too, and so are counts:
+``[count(Depot) >= 2]`` holds at a letter when at least two robots are in Depot at once
+(``count(Y@ground) == 3``: exactly three ground robots; comparisons ``>= <= == != > <``).
 
 Regular missions are co-safe by construction: the planners look for a finite plan.
 """
@@ -40,6 +42,7 @@ from petriplan.spec.automata import (
     Cube,
     Edge,
     Guard,
+    count_expression,
     expr_dnf,
     letter_mask,
     proposition_problem,
@@ -68,7 +71,7 @@ MAX_DEPTH = 100
 MAX_TREE_NODES = 250_000
 
 _TOKEN = re.compile(
-    r"\s*(?:(?P<iff><->)|(?P<imp>->)|(?P<num>\d+)|(?P<name>[A-Za-z_][A-Za-z0-9_]*(?:@[A-Za-z_][A-Za-z0-9_]*)?)"
+    r"\s*(?:(?P<iff><->)|(?P<imp>->)|(?P<cmp>>=|<=|==|!=|>|<)|(?P<num>\d+)|(?P<name>[A-Za-z_][A-Za-z0-9_]*(?:@[A-Za-z_][A-Za-z0-9_]*)?)"
     r"|(?P<op>[!&|()\[\];*+?.{},]))"
 )
 
@@ -333,11 +336,7 @@ class _Parser:
             if t.text in ("true", "false"):
                 return ("const", t.text == "true")
             if t.text == "count" and self.peek().text == "(":
-                raise self.error(
-                    "counts (count(...)) are not part of temporal missions; write them in a "
-                    "Boolean mission (`spec`), or name the robots ([Y1@r1 & Y1@r2])",
-                    t,
-                )
+                return self.count(t)
             if self.names is not None:
                 robots, types = self.team if self.team is not None else (None, None)
                 problem = proposition_problem(t.text, self.names, robots, types)
@@ -349,6 +348,48 @@ class _Parser:
             return ("name", t.text)
         found = "the end" if t.kind == "end" else repr(t.text)
         raise self.error(f"expected a region, '!', 'true', 'false' or '(', found {found}", t)
+
+    def count(self, t: _Tok) -> Tree:
+        """``count(Y@NAME) OP N``, read as propositions ``count(Y@NAME)>=n``
+        (:func:`~petriplan.spec.automata.count_expression`)."""
+        open_tok = self.take()
+        depth = 1
+        while depth:
+            tok = self.take()
+            if tok.kind == "end":
+                raise self.error(f"expected ')' to close the '(' at column {open_tok.col}", tok)
+            depth += {"(": 1, ")": -1}.get(tok.text, 0)
+        op = self.take()
+        if op.kind != "cmp":
+            raise self.error("expected a comparison (>= <= == != > <) after count(...)", op)
+        n = self.take()
+        if n.kind != "num":
+            raise self.error("expected a non-negative integer after the comparison", n)
+        robots, types = self.team if self.team is not None else (None, None)
+        span = self.text[t.col - 1 : n.col - 1 + len(n.text)]
+        expr = count_expression(
+            span,
+            self.names,
+            robots,
+            types,
+            whole=self.text,
+            offset=t.col - 1,
+            source=self.source,
+            field=self.fld,
+        )
+        for name in _names_of(expr):
+            if name not in self.used:
+                self.used.append(name)
+        return expr
+
+
+def _names_of(e: Tree) -> list[str]:
+    """The proposition names of a Boolean expression, in order."""
+    if e[0] == "name":
+        return [e[1]]
+    if e[0] == "const":
+        return []
+    return [n for a in e[1:] for n in _names_of(a)]
 
 
 def parse_regex(

@@ -22,6 +22,10 @@ the observed set of the mission's regions"; the verdict's ``word`` keeps every r
 ``Y1@ground`` (some robot of type ground is in Y1); the letters then hold these too, for the
 selectors the mission names (:func:`selectors_of`).
 
+**Counts.**  A proposition ``count(Y@NAME)>=n`` holds while at least n robots (of the
+selector) have their centres in Y; with a ``radius`` (2D) a count that bodies partly in Y
+could decide either way is undecided, a problem (:func:`verify_timed`).
+
 The checks: every trajectory starts at its robot's start, its times never decrease, it stays
 in free space and out of where its robot's type may not be (:func:`~petriplan.verify.regions.
 zone_entry`); a cycle starts and ends where the prefix ends; the word satisfies the mission.
@@ -38,6 +42,7 @@ import shapely
 from shapely.geometry import LineString
 
 from petriplan.paths.timing import sample
+from petriplan.spec.automata import count_proposition
 from petriplan.verify.regions import (
     REL_TOL,
     RegionGeometry2D,
@@ -57,6 +62,8 @@ __all__ = [
     "observed_regions",
     "selectors_of",
     "robot_propositions",
+    "CountAtom",
+    "counts_of",
 ]
 
 
@@ -187,8 +194,60 @@ def observed_regions(scenario: Scenario | Scenario3D, points: np.ndarray) -> np.
 
 
 def selectors_of(propositions: Iterable[str]) -> tuple[str, ...]:
-    """The robot and type names that propositions ``Y1@NAME`` name, sorted."""
-    return tuple(sorted({p.partition("@")[2] for p in propositions if "@" in p}))
+    """The robot and type names that propositions ``Y1@NAME`` (and counts
+    ``count(Y1@NAME)>=n``) name, sorted."""
+    atoms = [c[0] if (c := count_proposition(p)) is not None else p for p in propositions]
+    return tuple(sorted({p.partition("@")[2] for p in atoms if "@" in p}))
+
+
+@dataclass(frozen=True)
+class CountAtom:
+    """A count proposition ``count(Y@NAME)>=n`` of a temporal mission: at least ``n`` robots
+    (covered by the selector NAME, or any) are in region ``Y`` at once."""
+
+    name: str
+    region: str
+    selector: str | None
+    n: int
+
+
+def counts_of(propositions: Iterable[str]) -> tuple[CountAtom, ...]:
+    """The count propositions among ``propositions``
+    (:func:`~petriplan.spec.automata.count_name`)."""
+    out = []
+    for p in propositions:
+        c = count_proposition(p)
+        if c is not None:
+            region, at, who = c[0].partition("@")
+            out.append(CountAtom(p, region, who if at else None, c[1]))
+    return tuple(out)
+
+
+class _Bodies2D:
+    """Where a robot's body (a disk of the radius) meets a counted region's interior: the
+    region grown by the radius (less the tolerance), for the counts' third value."""
+
+    def __init__(self, scenario: Scenario, counts: Sequence[CountAtom], radius: float, tol: float):
+        polys = dict(zip(scenario.region_names, scenario.region_polygons, strict=True))
+        self.grown = [polys[c.region].buffer(max(radius - tol, 0.0)) for c in counts]
+        self.bounds = [g.boundary for g in self.grown]
+
+    def crossings(self, a: np.ndarray, b: np.ndarray) -> list[float]:
+        d = b - a
+        dd = float(d @ d)
+        if dd <= 0:
+            return []
+        seg = LineString([a, b])
+        out: list[float] = []
+        for bd in self.bounds:
+            hit = shapely.intersection(seg, bd)
+            if not hit.is_empty:
+                out.extend(float(((p - a) @ d) / dd) for p in shapely.get_coordinates(hit))
+        return out
+
+    def observed(self, pts: np.ndarray) -> np.ndarray:
+        cols = [shapely.intersects_xy(g, pts[:, 0], pts[:, 1]) for g in self.grown]
+        return np.stack(cols, axis=1) if cols else np.zeros((len(pts), 0), dtype=bool)
 
 
 def _members(scenario: Scenario | Scenario3D, selector: str) -> list[int]:
@@ -212,7 +271,9 @@ def robot_propositions(
     return set(inside) | {f"{y}@{s}" for s in mine for y in inside}
 
 
-def _event_times(reg: _Regions2D | _Regions3D, timed: Sequence[np.ndarray]) -> np.ndarray:
+def _event_times(
+    reg: _Regions2D | _Regions3D | _Bodies2D, timed: Sequence[np.ndarray]
+) -> np.ndarray:
     ev = []
     for tr in timed:
         t, p = tr[:, 0], tr[:, 1:]
@@ -232,14 +293,26 @@ def team_word(
     *,
     t_begin: float | None = None,
     selectors: Sequence[str] = (),
+    counts: Sequence[CountAtom] = (),
+    radius: float = 0.0,
+    undecided: list[str] | None = None,
 ) -> tuple[list[tuple[str, ...]], list[float]]:
     """The reduced word of timed trajectories (one ``[[t, x, y(, z)], ...]`` array per robot)
     and the time each letter begins.  ``t_begin`` (default: the earliest time) is where the
     word starts; letters also hold ``Y@s`` for the ``selectors`` s (robot or type names) that
-    cover a robot in region ``Y``."""
+    cover a robot in region ``Y``, and the ``counts`` that hold: at least ``n`` robots' centres
+    in the region at once.  With a ``radius`` (2D), a count that the robots' bodies partly in
+    its region could decide either way is undecided: a line for ``undecided``."""
     reg = _regions(scenario)
     arrs = [np.asarray(t, dtype=float) for t in timed]
+    from petriplan.scenario import Scenario as Planar
+
+    bodies = None
+    if counts and radius > 0 and isinstance(scenario, Planar):
+        bodies = _Bodies2D(scenario, counts, radius, REL_TOL * scenario.scale)
     events = _event_times(reg, arrs)
+    if bodies is not None:
+        events = np.unique(np.r_[events, _event_times(bodies, arrs)])
     t0 = float(min(a[0, 0] for a in arrs)) if t_begin is None else float(t_begin)
     events = events[events >= t0]
     t_end = float(max(a[-1, 0] for a in arrs))
@@ -259,14 +332,20 @@ def team_word(
     G = len(scenario.region_names)
     obs = np.zeros((len(ts), G * (1 + len(selectors))), dtype=bool)
     groups = [_members(scenario, s) for s in selectors] if selectors else []
+    seen = []
     for r, a in enumerate(arrs):
-        here = reg.observed(sample(a, ts))
+        pts = sample(a, ts)
+        here = reg.observed(pts)
+        seen.append((here, None if bodies is None else bodies.observed(pts)))
         obs[:, :G] |= here
         for k, members in enumerate(groups, start=1):
             if r in members:
                 obs[:, k * G : (k + 1) * G] |= here
+    counted = _count_columns(scenario, counts, seen, starts, undecided)
+    obs = np.concatenate([obs, counted], axis=1)
     names = [*scenario.region_names]
     names += [f"{y}@{s}" for s in selectors for y in scenario.region_names]
+    names += [c.name for c in counts]
     word: list[tuple[str, ...]] = []
     times: list[float] = []
     for row, s in zip(obs, starts, strict=True):
@@ -275,6 +354,38 @@ def team_word(
             word.append(letter)
             times.append(float(s))
     return word, times
+
+
+def _count_columns(
+    scenario: Scenario | Scenario3D,
+    counts: Sequence[CountAtom],
+    seen: Sequence[tuple[np.ndarray, np.ndarray | None]],
+    starts: Sequence[float],
+    undecided: list[str] | None,
+) -> np.ndarray:
+    """(samples, counts) bool: whether each count holds at each sample, read on the robots'
+    centres (``seen``: per robot, its centre's regions and, with bodies, where its body meets
+    each counted region); a count the bodies leave open is reported to ``undecided``."""
+    out = np.zeros((len(starts), len(counts)), dtype=bool)
+    names = list(scenario.region_names)
+    for k, c in enumerate(counts):
+        g = names.index(c.region)
+        members = range(len(seen)) if c.selector is None else _members(scenario, c.selector)
+        lo = np.zeros(len(starts), dtype=np.int64)
+        hi = np.zeros(len(starts), dtype=np.int64)
+        for r in members:
+            centre, body = seen[r]
+            lo += centre[:, g]
+            hi += centre[:, g] if body is None else centre[:, g] | body[:, k]
+        out[:, k] = lo >= c.n
+        open_ = (lo < c.n) & (hi >= c.n)
+        if undecided is not None and open_.any():
+            i = int(np.flatnonzero(open_)[0])
+            undecided.append(
+                f"'{c.name}' is undecided from t = {starts[i]:.4g}: {int(lo[i])} robot(s) in "
+                f"{c.region}, {int(hi[i])} with the bodies partly in it"
+            )
+    return out
 
 
 def mission_word(
@@ -390,6 +501,8 @@ def _cycle_word(
     allowed: float,
     problems: list[str],
     selectors: Sequence[str] = (),
+    counts: Sequence[CountAtom] = (),
+    radius: float = 0.0,
 ) -> list[tuple[str, ...]]:
     """The cycle's letters (repetitions removed, also against the prefix's last letter), its
     problems added to ``problems``."""
@@ -402,7 +515,9 @@ def _cycle_word(
             problems.append(f"robot {r}: the cycle does not start and end where the prefix ends")
         if c[0, 0] < t_end - 1e-9 * max(1.0, t_end):
             problems.append(f"robot {r}: the cycle begins before the prefix ends")
-    letters, _ = team_word(scenario, cyc, selectors=selectors)
+    letters, _ = team_word(
+        scenario, cyc, selectors=selectors, counts=counts, radius=radius, undecided=problems
+    )
     cyc_word: list[tuple[str, ...]] = []
     for x in letters:
         if (cyc_word[-1] if cyc_word else word[-1]) != x:
@@ -419,6 +534,7 @@ def verify_timed(
     *,
     cycle: Sequence[Sequence[Sequence[float]] | np.ndarray] | None = None,
     start_tolerance: float | None = None,
+    radius: float = 0.0,
 ) -> TemporalVerdict:
     """Judge timed trajectories against a temporal mission on the scenario's geometry alone.
 
@@ -436,6 +552,10 @@ def verify_timed(
     start_tolerance
         How far a trajectory may start from its robot's start (default: a millionth of the
         workspace diameter).
+    radius
+        The robots' radius for the mission's counts (2D): a count that robots whose bodies are
+        partly in its region could decide either way is undecided, a problem (0: the centres
+        alone, as every other proposition is read).
 
     Returns
     -------
@@ -457,10 +577,13 @@ def verify_timed(
     for r, a in enumerate(pre):
         if np.linalg.norm(a[0, 1:] - scenario.robots[r]) > allowed:
             problems.append(f"robot {r}: the trajectory does not start at the robot's start")
-    selectors = selectors_of(getattr(spec, "propositions", ()))
-    word, times = team_word(scenario, pre, selectors=selectors)
+    props = getattr(spec, "propositions", ())
+    selectors, counts = selectors_of(props), counts_of(props)
+    word, times = team_word(
+        scenario, pre, selectors=selectors, counts=counts, radius=radius, undecided=problems
+    )
     cyc_word = (
-        _cycle_word(scenario, pre, cyc, word, allowed, problems, selectors)
+        _cycle_word(scenario, pre, cyc, word, allowed, problems, selectors, counts, radius)
         if cyc is not None
         else []
     )

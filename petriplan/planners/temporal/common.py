@@ -30,7 +30,7 @@ from petriplan.petri.runs import firings_of_runs
 from petriplan.petri.team import TeamModel
 from petriplan.planners.result import Plan
 from petriplan.planners.temporal.stats import Cycle
-from petriplan.spec.automata import Automaton, accepts_lasso
+from petriplan.spec.automata import Automaton, accepts_lasso, count_proposition
 
 __all__ = [
     "Suffix",
@@ -107,27 +107,46 @@ class TeamLetters:
         The letter of each cell (the regions containing it).
     changes : (T,) bool array
         Whether firing the transition changes its robot's letter.
+    counts : tuple of (int, int)
+        The count propositions ``count(Y)>=n`` (:func:`~petriplan.spec.automata.count_name`):
+        ``(bit, n)``.  A cell's bit is set when it lies in Y; the team's bit when at least
+        ``n`` robots are in such cells (the other bits: when some robot is).
     """
 
     propositions: tuple[str, ...]
     cell: np.ndarray
     changes: np.ndarray
+    counts: tuple[tuple[int, int], ...] = ()
+
+    def team(self, letters: np.ndarray) -> Any:
+        """The team's letter(s) of the robots' ``letters`` (the last axis: the robots)."""
+        letters = np.asarray(letters, dtype=np.int64)
+        out = np.bitwise_or.reduce(letters, axis=-1, initial=0)
+        for bit, n in self.counts:
+            mask = np.int64(1) << bit
+            many = ((letters & mask) != 0).sum(axis=-1) >= n
+            out = np.where(many, out | mask, out & ~mask)
+        return out
 
     def marking(self, m: np.ndarray) -> int:
-        """The team's letter at marking ``m``: the union of its occupied cells' letters."""
-        occupied = np.flatnonzero(np.asarray(m) > 0)
-        return int(np.bitwise_or.reduce(self.cell[occupied], initial=0))
+        """The team's letter at marking ``m``: the union of its occupied cells' letters (and
+        the counts of its tokens)."""
+        m = np.asarray(m)
+        occupied = np.flatnonzero(m > 0)
+        return int(self.team(np.repeat(self.cell[occupied], m[occupied].astype(np.int64))))
 
     def of_cells(self, cells: np.ndarray) -> int:
         """The team's letter with robots in ``cells``."""
-        return int(np.bitwise_or.reduce(self.cell[np.asarray(cells, dtype=np.int64)], initial=0))
+        return int(self.team(self.cell[np.asarray(cells, dtype=np.int64)]))
 
 
 def team_letters(model: TeamModel, aut: Automaton) -> TeamLetters:
     """Cell letters of ``model`` for ``aut``; raises :class:`InputError` when the automaton
-    names a region the model does not have."""
+    names a region the model does not have.  A count ``count(Y)>=n`` reads row ``Y``."""
     names = model.region_names
-    missing = [p for p in aut.propositions if p not in names]
+    counted = {g: count_proposition(p) for g, p in enumerate(aut.propositions)}
+    rows = [p if (c := counted[g]) is None else c[0] for g, p in enumerate(aut.propositions)]
+    missing = [p for p, row in zip(aut.propositions, rows, strict=True) if row not in names]
     if missing:
         raise InputError(
             f"the mission names region(s) {', '.join(missing)} that the scenario does not have "
@@ -137,13 +156,14 @@ def team_letters(model: TeamModel, aut: Automaton) -> TeamLetters:
         raise InputError("a temporal mission may name at most 62 regions")
     V = model.V.tocsr()
     cell = np.zeros(model.n_places, dtype=np.int64)
-    for g, p in enumerate(aut.propositions):
+    for g, p in enumerate(rows):
         row = V.getrow(names.index(p))
         cell[row.indices[row.data > 0]] |= np.int64(1) << g
     changes = cell[model.src] != cell[model.dst]
     for arr in (cell, changes):
         arr.setflags(write=False)
-    return TeamLetters(tuple(aut.propositions), cell, changes)
+    counts = tuple((g, c[1]) for g, c in counted.items() if c is not None)
+    return TeamLetters(tuple(aut.propositions), cell, changes, counts)
 
 
 def _step_letters(tl: TeamLetters, before: np.ndarray, after: np.ndarray) -> tuple[int, int, int]:
@@ -151,11 +171,7 @@ def _step_letters(tl: TeamLetters, before: np.ndarray, after: np.ndarray) -> tup
     lb, la = tl.cell[before], tl.cell[after]
     changed = lb != la
     cross = np.where(changed, lb & la, lb)
-    return (
-        int(np.bitwise_or.reduce(cross, initial=0)),
-        int(np.bitwise_or.reduce(la, initial=0)),
-        int(changed.sum()),
-    )
+    return int(tl.team(cross)), int(tl.team(la)), int(changed.sum())
 
 
 def _extend(word: list[int], letters: tuple[int, ...]) -> None:

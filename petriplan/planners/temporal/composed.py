@@ -14,6 +14,10 @@ arrival letter ``y_i`` (position 2i-1 and 2i; position 0 is the initial marking'
     sum_{e: g in pos(e)} u_{p,e} <= l_pg,  sum_{e: g in neg(e)} u_{p,e} <= 1 - l_pg     guards
     skip_p = sum_s v_{p,s} <= 1 - |l_pg - l_(p-1)g|         a skip only repeats a letter
 
+A count proposition ``count(Y)>=n`` (at least n robots in Y) replaces its letter rows by
+``c - n z >= 0`` and ``c - (N - n + 1) z <= n - 1`` with ``c = V_Y m_i`` (arrival) or
+``c = V_Y m_{i-1} - Out_Y sigma_i`` (crossing): its bit z is 1 exactly when ``c >= n``.
+
 ``u_{p,e}`` takes automaton edge-cube e at position p (``Out_g[t] = 1`` when t leaves region
 g; ``l_p`` is the letter read at p).  A repeated letter is skipped (the word has no
 repetitions); for a formula that is not stutter-invariant the skip is also *forced*
@@ -212,6 +216,11 @@ class _Net(NamedTuple):
     #: (a coloured net's collisions and congestion count every class in a cell)
     cell_post: sp.csr_matrix
     cell_map: sp.csr_matrix
+    #: the letter bits that hold when some robot is in their region, and the counts' bits
+    #: with their thresholds (``count(Y)>=n``: at least n robots in Y)
+    ors: np.ndarray
+    counted: np.ndarray
+    thresholds: np.ndarray
 
 
 def _net(model: TeamModel, tl: TeamLetters) -> _Net:
@@ -225,6 +234,8 @@ def _net(model: TeamModel, tl: TeamLetters) -> _Net:
     )
     m0 = model.m0.astype(float)
     chg = np.flatnonzero(tl.changes)
+    counted = np.array([bit for bit, _n in tl.counts], dtype=np.int64)
+    thresholds = np.array([n for _bit, n in tl.counts], dtype=float)
     return _Net(
         model.C,
         model.pre,
@@ -236,6 +247,9 @@ def _net(model: TeamModel, tl: TeamLetters) -> _Net:
         model.n_robots,
         model.cell_post,
         model.cell_map,
+        np.setdiff1d(np.arange(G), counted),
+        counted,
+        thresholds,
     )
 
 
@@ -261,6 +275,10 @@ def _step_rows(rows: _Rows, L: LtlLayout, net: _Net, i: int, hard: bool) -> None
             rows.add_block(sp.hstack([net.cell_post, net.cell_map]), np.r_[s, m_prev], -np.inf, 1.0)
         else:
             rows.add_block(net.cell_post, s, -np.inf, 1.0 - net.cell_map @ prev)
+    if len(net.counted):  # the counts' bits have rows of their own (_count_rows)
+        _count_rows(rows, L, net, i, prev)
+        keep = net.ors
+        IG, Vg, out_g = IG[keep], Vg[keep], out_g[keep]
     # arrival letter y_i
     rows.add_block(sp.hstack([IG, -Vg]), np.r_[y, m], -np.inf, 0.0)
     rows.add_block(sp.hstack([Vg, -N * IG]), np.r_[m, y], -np.inf, 0.0)
@@ -272,6 +290,28 @@ def _step_rows(rows: _Rows, L: LtlLayout, net: _Net, i: int, hard: bool) -> None
         vm0 = Vg @ prev
         rows.add_block(sp.hstack([IG, out_g]), np.r_[x, s], -np.inf, vm0)
         rows.add_block(sp.hstack([-out_g, -N * IG]), np.r_[s, x], -np.inf, -vm0)
+
+
+def _count_rows(rows: _Rows, L: LtlLayout, net: _Net, i: int, prev: np.ndarray | None) -> None:
+    """Step i's count bits: with c the robots in the count's region (``V_Y m_i`` on arrival,
+    ``V_Y m_{i-1} - Out_Y sigma_i`` on the crossing, the robot on the shared edge left out
+    when it leaves Y) and n the threshold, ``c - n z >= 0`` and ``c - (N - n + 1) z <= n - 1``:
+    the bit z is 1 exactly when ``c >= n`` (the Boolean planner's count rows)."""
+    cb, n, N = net.counted, net.thresholds, float(net.N)
+    sel = sp.csr_matrix((np.ones(len(cb)), (np.arange(len(cb)), cb)), shape=(len(cb), L.G))
+    lo_z, hi_z = sp.diags(n) @ sel, sp.diags(N - n + 1.0) @ sel
+    Vc, out_c = net.Vg[cb], net.out_g[cb]
+    m, s, y, x = L.m_cols(i), L.s_cols(i), L.y_cols(i), L.x_cols(i)
+    rows.add_block(sp.hstack([Vc, -lo_z]), np.r_[m, y], 0.0, np.inf)
+    rows.add_block(sp.hstack([Vc, -hi_z]), np.r_[m, y], -np.inf, n - 1.0)
+    if prev is None:
+        m_prev = L.m_cols(i - 1)
+        rows.add_block(sp.hstack([Vc, -out_c, -lo_z]), np.r_[m_prev, s, x], 0.0, np.inf)
+        rows.add_block(sp.hstack([Vc, -out_c, -hi_z]), np.r_[m_prev, s, x], -np.inf, n - 1.0)
+    else:
+        c0 = Vc @ prev
+        rows.add_block(sp.hstack([-out_c, -lo_z]), np.r_[s, x], -c0, np.inf)
+        rows.add_block(sp.hstack([-out_c, -hi_z]), np.r_[s, x], -np.inf, n - 1.0 - c0)
 
 
 def _net_rows(rows: _Rows, L: LtlLayout, net: _Net, hard: bool) -> None:

@@ -77,7 +77,7 @@ from petriplan.planners.temporal.stats import (
     QuotientSize,
     product_stats,
 )
-from petriplan.spec.automata import MAX_TABLE_PROPS, Automaton
+from petriplan.spec.automata import MAX_TABLE_PROPS, Automaton, count_proposition
 
 __all__ = [
     "LtlPetriOptions",
@@ -175,7 +175,9 @@ def plan_ltl_petri(
     quotient check: the product search on the quotient net (cells of one letter merged), which
     decides feasibility exactly: "infeasible" there is a proof, and with soft collisions its
     plan is realised in the full net; (3) the composed k-step MILP (hard collisions, or when
-    the quotient is too large).  ``"stages"`` and ``"composed"`` run one method alone.
+    the quotient is too large).  ``"stages"`` and ``"composed"`` run one method alone.  A
+    mission with counts (``count(Y)>=n``, at least n robots in Y at once) goes to the composed
+    MILP at once: the stages and the quotient read letters place by place.
 
     Parameters
     ----------
@@ -199,11 +201,19 @@ def plan_ltl_petri(
     """
     options = options or LtlPetriOptions()
     _check_input(model, aut, options)
+    if options.method == "stages" and any(count_proposition(p) for p in aut.propositions):
+        raise InputError(
+            "a mission with counts (count(...)) is planned by the composed MILP alone: the "
+            "stage method reads letters place by place; use `method` 'auto' or 'composed'",
+            field="method",
+        )
     modes = _endings(options, aut)
     run = _Run(model, aut, options, modes[0])
     any_prep = run.first
     if all(run.prep(m).proof is not None for m in modes):
         return run.infeasible(f"no plan satisfies the mission: {any_prep.proof}", "structural")
+    if any_prep.tl.counts:  # the stages and the quotient read letters place by place
+        return _by_composed(run, modes)
     if options.method != "composed" and not run.hard:
         staged = _by_stages(run, modes)
         if staged is not None:

@@ -85,7 +85,20 @@ def _achievable_letters(model: TeamModel, tl: TeamLetters, reach: np.ndarray) ->
         cur = nxt
     care = np.zeros(1 << G, dtype=bool)
     care[cur] = True
+    if tl.counts:  # a count may fail while its robots are in its region: either value
+        mask = sum(1 << bit for bit, _n in tl.counts)
+        for sub in _sub_masks(mask):
+            care[cur & ~np.int64(sub)] = True
     return care
+
+
+def _sub_masks(mask: int) -> list[int]:
+    """Every sub-mask of ``mask``."""
+    out, sub = [0], mask
+    while sub:
+        out.append(sub)
+        sub = (sub - 1) & mask
+    return out
 
 
 def _prune(model: TeamModel, tl: TeamLetters, aut: Automaton):
@@ -109,7 +122,8 @@ def _prune(model: TeamModel, tl: TeamLetters, aut: Automaton):
                 edges.append(Edge(e.src, e.dst, Guard(tuple(cubes))))
         nxt = trim(replace_edges(cur, edges))
         negs = np.array([n for e in nxt.edges for _, n in e.guard.cubes], dtype=np.int64)
-        ok = (np.bitwise_and.outer(tl.cell, negs) == 0).any(axis=1) if len(negs) else live & False
+        plain = tl.cell & ~np.int64(sum(1 << bit for bit, _n in tl.counts))  # a count may fail
+        ok = (np.bitwise_and.outer(plain, negs) == 0).any(axis=1) if len(negs) else live & False
         new_live = live & ok
         same = nxt.n_edges == cur.n_edges and nxt.n_states == cur.n_states
         cur = nxt

@@ -10,6 +10,8 @@ scipy.sparse graph algorithms (RMTool's ``rmt_path_planning_ltl_trsys``, LOMAP, 
    permuted, so with ``symmetric=True`` (default) team states are *multisets* of cells
    (sorted tuples).  This reduction is sound and complete for identical robots, which is every
    team petriplan plans for; ``symmetric=False`` builds the labelled product for comparison.
+   A team state's letter holds a count ``count(Y)>=n`` when at least n of its robots are in Y
+   (:meth:`~petriplan.planners.temporal.common.TeamLetters.team`).
    With ``collisions="avoid"``, team states hold distinct cells and a robot may only enter a
    cell that was empty at the step's start (the Petri net's ``m_{i-1} + Post sigma_i <= 1``).
 3. **The product with the automaton** pairs a team state with an automaton state; a team move
@@ -281,7 +283,7 @@ def _successors(states, opts: _Options, tl: TeamLetters, combos, symmetric, avoi
         lb = tl.cell[states[b_idx]]
         la = tl.cell[succ]
         cross = np.where(lb != la, lb & la, lb)
-        x = np.bitwise_or.reduce(cross, axis=1)
+        x = tl.team(cross)
         if symmetric:
             succ = np.sort(succ, axis=1)
         out_src.append(rows[b_idx, 0])
@@ -463,7 +465,7 @@ def _search(
         n_team = len(states)
         size = ProductSize(team_states=n_team, team_moves=len(e_src))
         budget.memory(len(e_src) * 40)
-        y = np.bitwise_or.reduce(tl.cell[states], axis=1)
+        y = tl.team(tl.cell[states])
         G, edge_tid, edge_read = _product_graph(aut, y, e_src, e_dst, e_cost, e_x, budget)
         size = replace(size, product_states=n_team * S, product_edges=int(G.nnz))
         t_prod = time.perf_counter()
