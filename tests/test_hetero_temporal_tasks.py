@@ -240,3 +240,25 @@ def test_the_cli_plans_a_task_with_ltl_and_verify_checks_it(spot, tmp_path):
     doc = json.loads(out.read_text())
     b = [r for r in doc["robots"] if r["name"] == "b"][0]
     assert b["task"] == "F Pick" and enters([p[1:] for p in b["timed"]], PICK) is not None
+
+
+def test_a_task_reads_the_crossing_between_two_cells(spot):
+    # A and B touch but share no region: on the edge between them the robot is in neither, so
+    # "(A | B) U C" cannot be done by walking A -> B -> C (the verifier reads that instant)
+    sc = scenario_from_dict(
+        {
+            "name": "abc",
+            "workspace": [0, 0, 6, 1],
+            "regions": {
+                "A": [[1, 0], [3, 0], [3, 1], [1, 1]],
+                "B": [[3, 0], [5, 0], [5, 1], [3, 1]],
+                "C": [[5, 0], [6, 0], [6, 1], [5, 1]],
+            },
+            "robots": [{"name": "a", "at": [1.5, 0.5]}, {"name": "b", "at": [0.5, 0.5]}],
+        }
+    )
+    grid = {"decomposition": "rectangular", "cell_size": 1.0}
+    res = plan_ltl_mission(sc, "F B", tasks={"a": "(A | B) U C"}, **grid)
+    assert res.plan.status.value == "infeasible"
+    res = plan_ltl_mission(sc, "F B", tasks={"a": "A U (!A & F C)"}, **grid)  # {} on the edge
+    assert res.plan.has_plan and res.verdict.ok

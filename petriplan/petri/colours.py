@@ -138,15 +138,40 @@ class TaskMemory:
         every continuation, :func:`~petriplan.spec.automata.good_prefix_states`), whatever the
         robot does afterwards: for a temporal plan, whose robots may go on moving (a co-safe
         task).
+    crossings : bool
+        Read the robot's word exactly as the verifier does
+        (:func:`~petriplan.verify.team.robot_word`): a move from cell a to cell b reads the
+        crossing letter ``a & b`` (the robot on the shared edge), then b's letter, each only when
+        it changes the letter; a state then also remembers the robot's cell.
     """
 
-    def __init__(self, automaton: Automaton, letters: np.ndarray, good_prefix: bool = False):
+    def __init__(
+        self,
+        automaton: Automaton,
+        letters: np.ndarray,
+        good_prefix: bool = False,
+        crossings: bool = False,
+    ):
         self.automaton = automaton
         self.letters = np.asarray(letters, dtype=np.int64)
         self._ids: dict[frozenset[int], int] = {}
         self._sets: list[frozenset[int]] = []
         self._stay: dict[int, np.ndarray] = {}
         self._good = good_prefix_states(automaton) if good_prefix else None
+        self._crossings = crossings
+        self._cell_ids: dict[tuple[frozenset[int], int], int] = {}
+        self._cells: list[int] = []
+
+    def _at(self, states: frozenset[int], cell: int) -> int | None:
+        """The state of a token in ``cell`` with the automaton in ``states`` (crossings)."""
+        if not states:
+            return None
+        key = (states, cell)
+        if key not in self._cell_ids:
+            self._cell_ids[key] = len(self._sets)
+            self._sets.append(states)
+            self._cells.append(cell)
+        return self._cell_ids[key]
 
     def _id(self, states: frozenset[int]) -> int | None:
         if not states:
@@ -158,10 +183,19 @@ class TaskMemory:
 
     def first(self, cell: int) -> int | None:
         aut = self.automaton
-        return self._id(step(aut, [aut.initial], int(self.letters[cell])))
+        states = step(aut, [aut.initial], int(self.letters[cell]))
+        return self._at(states, cell) if self._crossings else self._id(states)
 
     def next(self, state: int, cell: int) -> int | None:
-        return self._id(step(self.automaton, self._sets[state], int(self.letters[cell])))
+        if not self._crossings:
+            return self._id(step(self.automaton, self._sets[state], int(self.letters[cell])))
+        a, b = int(self.letters[self._cells[state]]), int(self.letters[cell])
+        states, x = self._sets[state], a & b
+        if x != a:
+            states = step(self.automaton, states, x)
+        if b != x:
+            states = step(self.automaton, states, b)
+        return self._at(states, cell)
 
     def seen(self, state: int) -> np.ndarray:
         return np.zeros(0, dtype=bool)
@@ -519,7 +553,8 @@ def _classes(
     good_prefix: bool = False,
 ) -> list[TokenClass]:
     """One class a type (its robots the mission does not name) and one a named robot (or a
-    robot with a task of its own; ``good_prefix``: see :class:`TaskMemory`)."""
+    robot with a task of its own; ``good_prefix``: see :class:`TaskMemory`, whose memory then
+    also reads the crossings)."""
     d = decomposition
     tasks = tasks or {}
     region = {n: g for g, n in enumerate(d.region_names)}
@@ -537,7 +572,7 @@ def _classes(
         memory: AnyMemory | None = visits
         task = tasks.get(cname) if len(robots) == 1 and names[robots[0]] == cname else None
         if task is not None:
-            own_task = TaskMemory(task, cell_letters(d, task), good_prefix)
+            own_task = TaskMemory(task, cell_letters(d, task), good_prefix, good_prefix)
             memory = own_task if visits is None else BothMemory(visits, own_task)
         cls_ = TokenClass(cname, t, tuple(robots), allowed, memory, tuple(mine), task is not None)
         out.append(cls_)
@@ -664,8 +699,8 @@ def selector_net(
         Robot name -> its own task's automaton (see :func:`coloured_team`).
     good_prefix : bool
         A task's row ``#task:<name>`` holds once the robot has read a good prefix of it
-        (temporal missions), not where it is done if the robot stays (Boolean missions); see
-        :class:`TaskMemory`.
+        (temporal missions), not where it is done if the robot stays (Boolean missions), and
+        the task reads the crossing letters too; see :class:`TaskMemory`.
     """
     named = set(selectors) & set(names)
     classes = _classes(decomposition, names, types, named, counted, tasks, good_prefix)
