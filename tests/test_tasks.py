@@ -152,3 +152,42 @@ def test_temporal_missions_refuse_tasks_that_are_not_cosafe_in_the_library_too()
     with pytest.raises(InputError, match="not co-safe") as err:
         plan_temporal(sc, ltl="F Drop")
     assert err.value.field == "tasks"
+
+
+def test_a_task_reads_the_shared_edge_between_two_regions_as_the_verifier_does():
+    """``(A | B) U C`` with A and B side by side: on their shared edge the robot is in neither
+    (the verifier's crossing letter), so the task cannot go A -> B -> C; the Boolean planner's
+    task memory reads that letter too, so a plan exists only when C can be entered from inside A
+    or B and the
+    mission is infeasible when it cannot -- never a plan the verifier rejects (regions are read
+    by their interiors)."""
+    regions = {
+        "A": {"box": [0, 0, 4, 2]},
+        "B": {"box": [4, 0, 8, 2]},
+        "C": {"box": [8, 0, 10, 2]},
+    }
+    sc = scenario_from_dict(
+        {
+            "name": "edge",
+            "workspace": [0, 0, 10, 2],
+            "regions": regions,
+            "robots": [{"name": "r", "at": [1, 1]}],
+            "decomposition": {"method": "rectangular", "cell_size": 1.0},
+            "tasks": {"r": "(A | B) U C"},
+        }
+    )
+    res = plan_mission(sc, "true")
+    assert res.plan.status.value == "infeasible"
+    ok = scenario_from_dict(
+        {
+            "name": "edge-ok",
+            "workspace": [0, 0, 10, 2],
+            # A overlaps C: the robot enters C while still in A
+            "regions": {"A": {"box": [0, 0, 8.5, 2]}, "C": {"box": [8, 0, 10, 2]}},
+            "robots": [{"name": "r", "at": [1, 1]}],
+            "decomposition": {"method": "rectangular", "cell_size": 1.0},
+            "tasks": {"r": "A U C"},
+        }
+    )
+    done = plan_mission(ok, "true")
+    assert done.plan.has_plan and done.verdict is not None and done.verdict.ok

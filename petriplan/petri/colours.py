@@ -572,7 +572,8 @@ def _classes(
         memory: AnyMemory | None = visits
         task = tasks.get(cname) if len(robots) == 1 and names[robots[0]] == cname else None
         if task is not None:
-            own_task = TaskMemory(task, cell_letters(d, task), good_prefix, good_prefix)
+            # the memory reads the crossings as the verifiers read a robot's word
+            own_task = TaskMemory(task, cell_letters(d, task), good_prefix, crossings=True)
             memory = own_task if visits is None else BothMemory(visits, own_task)
         cls_ = TokenClass(cname, t, tuple(robots), allowed, memory, tuple(mine), task is not None)
         out.append(cls_)

@@ -57,7 +57,8 @@ class AttemptKind(enum.Enum):
     ``HORIZON`` is a k-step MILP (an s-stage one for the hard planners); the others are the
     horizon-free relaxation (bounded by the walks' lengths or not), the LTL planner's quotient
     (one token) product, the stage search over automaton paths, walks built on the cell
-    graph without a solver, and the relaxation restricted to those walks' corridor.
+    graph without a solver, the relaxation restricted to those walks' corridor, and the
+    relaxation at one fixed congestion.
     """
 
     HORIZON = "horizon"
@@ -68,6 +69,8 @@ class AttemptKind(enum.Enum):
     GREEDY = "greedy"
     #: the horizon-free relaxation restricted to the corridor of built walks
     CORRIDOR = "corridor"
+    #: the horizon-free relaxation with its congestion fixed at one level
+    LEVEL = "level"
 
 
 class AttemptStatus(enum.Enum):

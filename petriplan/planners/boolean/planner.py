@@ -42,6 +42,7 @@ from petriplan.errors import InternalError
 from petriplan.petri.runs import token_runs
 from petriplan.petri.team import TeamModel
 from petriplan.planners.boolean.greedy import greedy_walks, mission_goals
+from petriplan.planners.boolean.levels import solve_by_levels, with_congestion
 from petriplan.planners.boolean.milp import (
     BooleanLayout,
     build_boolean_milp,
@@ -235,16 +236,17 @@ def _grow(k: int) -> int:
 ONLY_WAY_FACTOR = 10
 
 
-def _relaxation_options(run: _Run) -> SolveOptions:
+def _relaxation_options(run: _Run, only_way: bool = True) -> SolveOptions:
     """The relaxation gets a few seconds (``relaxation_budget_s``); its plan is claimed optimal
     for every horizon, so it is solved to a tight gap.  When even the first k-step MILP would
     exceed the size cap, the relaxation is the only way to a plan: it gets the planner's whole
-    time (without a time limit, ``ONLY_WAY_FACTOR`` times its budget)."""
+    time (without a time limit, ``ONLY_WAY_FACTOR`` times its budget), unless ``only_way`` is
+    False (walks built on the cell graph are a plan already)."""
     options, h = run.options, run.horizons
     solver = options.solver
     budget = options.relaxation_budget_s
     per_step = run.model.n_places + run.model.n_transitions
-    if not h.fixed and h.first * per_step > options.max_variables:
+    if only_way and not h.fixed and h.first * per_step > options.max_variables:
         left = run.mission.left()
         budget = max(budget, left) if left is not None else ONLY_WAY_FACTOR * budget
     left = run.mission.left()
@@ -285,10 +287,10 @@ def _solve_relaxation(
     )
 
 
-def _relax(run: _Run) -> RelaxationOutcome:
+def _relax(run: _Run, only_way: bool = True) -> RelaxationOutcome:
     """The relaxation: a bound, an infeasibility proof and, often, the plan itself."""
     options, attempts = run.options, run.attempts
-    agg_opts = _relaxation_options(run)
+    agg_opts = _relaxation_options(run, only_way)
     agg_res, agg, fast = _solve_relaxation(run, options.walk_bound, agg_opts)
     attempts.append(
         Attempt(
@@ -345,6 +347,72 @@ def _relax(run: _Run) -> RelaxationOutcome:
         # search may do better, and this one is kept if it does not
         incumbent, fast = fast, None
     return RelaxationOutcome(agg, agg_res, fast, incumbent, lower_bound)
+
+
+def _relax_by_levels(run: _Run, built: Walks) -> RelaxationOutcome:
+    """The relaxation solved level by level of congestion from the ``built`` walks
+    (:mod:`petriplan.planners.boolean.levels`), with the time the relaxation would get."""
+    model, mission, options = run.model, run.mission, run.options
+    problem, layout = build_boolean_milp(
+        model,
+        mission.clauses,
+        1,
+        lam=options.lam,
+        mu=options.mu,
+        forbidden_places=run.bounds.forbidden,
+        aggregate=True,
+        walk_bound=options.walk_bound,
+    )
+    goals = mission_goals(model, mission.clauses)
+    if goals is not None and goals.visit:  # as in the corridor: no visit faked by a cycle
+        problem = with_reachability(model, problem, layout, goals.visit)
+    outcome = solve_by_levels(
+        model,
+        mission.spec,
+        problem,
+        layout,
+        _relaxation_options(run),
+        start=_walks_cost(model, options, built.firings)[2],
+        mu=options.mu,
+        k_fixed=run.horizons.k_fixed,
+        forbidden=run.bounds.forbidden,
+    )
+    for level in outcome.levels:
+        res = level.result
+        run.attempts.append(
+            Attempt(
+                0, AttemptStatus.of(res.status), res.solve_seconds, res.objective, AttemptKind.LEVEL
+            )
+        )
+    result = outcome.result
+    best = outcome.best
+    walks = best.walks if best is not None else None
+    if walks is not None and walks.runs.shape[1] - 1 > run.horizons.cap:
+        walks = None
+    proven = (
+        outcome.proven
+        and walks is not None
+        and best is not None
+        and best.result.status == MilpStatus.OPTIMAL
+    )
+    bound = outcome.lower_bound
+    if proven:
+        return RelaxationOutcome(outcome.problem, result, walks, None, bound)
+    return RelaxationOutcome(outcome.problem, result, None, walks, bound)
+
+
+def _levels_after(run: _Run, built: Walks, plain: RelaxationOutcome) -> RelaxationOutcome:
+    """The relaxation by congestion levels, after the ``plain`` one proved nothing: its plan
+    when it proves one, else the better incumbent and the better lower bound of the two."""
+    levels = _relax_by_levels(run, built)
+    if levels.walks is not None:
+        return levels
+    bounds = [b for b in (plain.lower_bound, levels.lower_bound) if b is not None]
+    incumbents = [w for w in (plain.incumbent, levels.incumbent) if w is not None]
+    incumbent = min(
+        incumbents, key=lambda w: _walks_cost(run.model, run.options, w.firings)[0], default=None
+    )
+    return replace(plain, incumbent=incumbent, lower_bound=max(bounds) if bounds else None)
 
 
 def _greedy_incumbent(run: _Run, budget_s: float = 1.0) -> Walks | None:
@@ -425,7 +493,7 @@ def _corridor_walks(run: _Run, built: Walks, budget_s: float) -> Walks | None:
         if b < 1 or left <= 0.05:
             continue
         # below the built walks' congestion the LP often proves infeasibility alone
-        fixed = _with_congestion(problem, layout.b, b)
+        fixed = with_congestion(problem, layout.b, b)
         walks = _corridor_at(run, fixed, layout, forbidden, left, b < best_cost[2])
         if walks is None:
             continue
@@ -433,13 +501,6 @@ def _corridor_walks(run: _Run, built: Walks, budget_s: float) -> Walks | None:
         if walks.runs.shape[1] - 1 <= run.horizons.cap and cost < best_cost[0] - 1e-9:
             return walks
     return None
-
-
-def _with_congestion(problem: MilpProblem, column: int, b: int) -> MilpProblem:
-    """``problem`` with its congestion column fixed at ``b``."""
-    lower, upper = problem.col_lower.copy(), problem.col_upper.copy()
-    lower[column] = upper[column] = float(b)
-    return replace(problem, col_lower=lower, col_upper=upper)
 
 
 def _corridor_at(
@@ -819,7 +880,14 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         return Plan(PlanStatus.INFEASIBLE, mission.message, METHOD, stats=stats)
     run = _Run(model, mission, options, _horizons(mission.bounds, options), [])
     built, built_origin = _built_first(run)
-    relaxation = _relax(run)
+    relaxation = _relax(run, only_way=built is None)
+    if (
+        built is not None
+        and relaxation.walks is None
+        and relaxation.result.status != MilpStatus.INFEASIBLE
+        and not run.mission.out_of_time()
+    ):
+        relaxation = _levels_after(run, built, relaxation)
     if relaxation.result.status == MilpStatus.INFEASIBLE:
         return _infeasible_at_every_horizon(run)
     if relaxation.walks is not None:
