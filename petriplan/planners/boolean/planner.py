@@ -91,8 +91,9 @@ CORRIDOR_ORIGIN = (
     "the horizon-free relaxation restricted to the cells near walks built on the cell graph, "
     "realised as robot walks"
 )
-#: nets with at least this many transitions get walks built (and improved in their corridor)
-#: before any MILP on the whole net: there, HiGHS's first LP alone can take seconds
+#: nets with at least this many transitions (and every coloured net: counts, named robots and
+#: tasks make its relaxation hard) get walks built, and improved in their corridor, before any
+#: MILP on the whole net: there, HiGHS's first LP alone can take seconds
 LARGE_NET = 20_000
 #: the corridor: the cells within this many moves of a class's built walks
 CORRIDOR_MOVES = 1
@@ -533,9 +534,9 @@ def _corridor_at(
 
 
 def _built_first(run: _Run) -> tuple[Walks | None, str | None]:
-    """On a large net, walks built on the cell graph and improved in their corridor, before any
-    MILP on the whole net: ``(walks, origin)``, or ``(None, None)``."""
-    if run.model.n_transitions < LARGE_NET:
+    """On a large or coloured net, walks built on the cell graph and improved in their corridor,
+    before any MILP on the whole net: ``(walks, origin)``, or ``(None, None)``."""
+    if run.model.n_transitions < LARGE_NET and not run.model.coloured:
         return None, None
     left = run.mission.left()
     share = None if left is None else FIRST_SHARE * left
