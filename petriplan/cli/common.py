@@ -17,6 +17,31 @@ from petriplan.errors import InputError
 __all__ = ["positive_float", "positive_int", "nonnegative_float", "check_output_path", "Printer"]
 
 
+#: the help of ``--task`` (plan, fly, mission)
+TASK_HELP = (
+    "a robot's own task, e.g. g1:'F (Pick & F Drop)' (repeatable; planned with the mission, "
+    "Boolean or temporal; overrides the scenario's task for that robot; needs petriplan[ltl])"
+)
+
+
+def add_task_option(p) -> None:
+    """``--task ROBOT:LTL`` (repeatable)."""
+    p.add_argument("--task", action="append", metavar="ROBOT:LTL", help=TASK_HELP)
+
+
+def robot_tasks(args: argparse.Namespace, scenario) -> dict[str, str]:
+    """The robots' own tasks: the scenario's, then ``--task ROBOT:LTL`` (which wins)."""
+    tasks = dict(getattr(scenario, "tasks", {}) or {})
+    for given in getattr(args, "task", None) or ():
+        name, sep, text = given.partition(":")
+        if not sep or not name.strip() or not text.strip():
+            raise InputError(
+                f"expected ROBOT:LTL, e.g. g1:'F (Pick & F Drop)', not {given!r}", field="task"
+            )
+        tasks[name.strip()] = text
+    return tasks
+
+
 def positive_float(text: str) -> float:
     try:
         v = float(text)

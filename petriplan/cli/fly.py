@@ -8,10 +8,12 @@ from typing import Any
 
 from petriplan.cli.common import (
     Printer,
+    add_task_option,
     check_output_path,
     nonnegative_float,
     positive_float,
     positive_int,
+    robot_tasks,
 )
 
 
@@ -27,6 +29,7 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("scenario", help="3D scenario file")
     p.add_argument("--spec", help="Boolean mission, overriding the scenario's")
+    add_task_option(p)
     p.add_argument(
         "--speed",
         type=positive_float,
@@ -131,6 +134,7 @@ def run(args: argparse.Namespace) -> int:
         options=options,
         plan_options=plan_options,
         decomposition=args.decomposition,
+        tasks=robot_tasks(args, scenario),
     )
     if not isinstance(result, FlightResult):
         say(f"status    {result.plan.status.value}: {result.plan.message}")

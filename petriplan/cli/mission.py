@@ -5,7 +5,14 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from petriplan.cli.common import Printer, check_output_path, positive_float, positive_int
+from petriplan.cli.common import (
+    Printer,
+    add_task_option,
+    check_output_path,
+    positive_float,
+    positive_int,
+    robot_tasks,
+)
 
 
 def add_parser(sub: Any) -> None:
@@ -22,6 +29,7 @@ def add_parser(sub: Any) -> None:
     )
     p.add_argument("scenario", help="3D scenario file")
     p.add_argument("--spec", help="Boolean mission, overriding the scenario's")
+    add_task_option(p)
     p.add_argument(
         "--speed",
         type=positive_float,
@@ -97,6 +105,7 @@ def run(args: argparse.Namespace) -> int:
         base_port=args.port,
         plan_options=BooleanOptions(k=args.k),
         log_period_ms=args.log_period,
+        tasks=robot_tasks(args, scenario),
     )
     if not isinstance(result, CrtpMission):
         say(f"status    {result.plan.status.value}: {result.plan.message}")

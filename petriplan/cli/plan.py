@@ -20,10 +20,12 @@ from petriplan.cli.choices import (
 from petriplan.cli.common import (
     Printer,
     add_decomposition_options,
+    add_task_option,
     check_output_path,
     nonnegative_float,
     positive_float,
     positive_int,
+    robot_tasks,
 )
 from petriplan.cli.flags import flag_document
 
@@ -75,13 +77,7 @@ def _add_mission_arguments(p: argparse.ArgumentParser) -> None:
         help="regular expression over regions, e.g. '.* ; A ; [!C]* ; B' (docs/ltl.md)",
     )
     mission.add_argument("--buchi", metavar="FILE.hoa", help="Büchi automaton in HOA format")
-    p.add_argument(
-        "--task",
-        action="append",
-        metavar="ROBOT:LTL",
-        help="a robot's own task, e.g. g1:'F (Pick & F Drop)' (repeatable; with a Boolean "
-        "mission; overrides the scenario's task for that robot; needs petriplan[ltl])",
-    )
+    add_task_option(p)
     p.add_argument(
         "--planner",
         choices=PLANNERS,
@@ -260,7 +256,7 @@ def _run_boolean(args: argparse.Namespace, scenario, solver, say) -> int:
     result = plan_mission(
         scenario,
         args.spec,
-        tasks=_tasks(args, scenario),
+        tasks=robot_tasks(args, scenario),
         decomposition=args.decomposition,
         cell_size=args.cell_size,
         max_cells=args.max_cells,
@@ -463,21 +459,6 @@ def _plot(target, scenario, decomposition, paths, mission: str, cycles=None) -> 
         plot_plan(target, scenario, decomposition, paths, title=title, cycles=cycles)
 
 
-def _tasks(args: argparse.Namespace, scenario) -> dict[str, str]:
-    """The robots' own tasks: the scenario's, then ``--task ROBOT:LTL`` (which wins)."""
-    from petriplan.errors import InputError
-
-    tasks = dict(getattr(scenario, "tasks", {}) or {})
-    for given in args.task or ():
-        name, sep, text = given.partition(":")
-        if not sep or not name.strip() or not text.strip():
-            raise InputError(
-                f"expected ROBOT:LTL, e.g. g1:'F (Pick & F Drop)', not {given!r}", field="task"
-            )
-        tasks[name.strip()] = text
-    return tasks
-
-
 def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
     """``--ltl``, ``--regex`` or ``--buchi``: plan, verify on the timed trajectories, write."""
     from petriplan.errors import InputError
@@ -527,7 +508,7 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
         max_states=args.max_states,
         radius=args.radius,
         speed=args.speed,
-        tasks=_tasks(args, scenario),
+        tasks=robot_tasks(args, scenario),
         **_given(planner=args.planner),
     )
     plan = result.plan

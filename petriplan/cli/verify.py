@@ -63,6 +63,16 @@ def run(args: argparse.Namespace) -> int:
     return EXIT_OK if verdict.ok else EXIT_INFEASIBLE
 
 
+def _automata(scenario: Any, named: list[tuple[str | None, str | None]]) -> Any:
+    """The automata of the tasks a document gives its robots (``None`` without any)."""
+    tasks = {name: task for name, task in named if name is not None and task is not None}
+    if not tasks:
+        return None
+    from petriplan.pipeline.boolean import task_automata
+
+    return task_automata(scenario, tasks)
+
+
 def _judge(
     scenario: Any, spec: Any, doc: PlanDocument | FlightDocument | CrtpMissionDocument
 ) -> Verdict:
@@ -74,17 +84,13 @@ def _judge(
     from petriplan.verify import verify_paths
 
     if isinstance(doc, PlanDocument):
-        tasks = {r.name: r.task for r in doc.robots if r.name is not None and r.task is not None}
-        automata = None
-        if tasks:
-            from petriplan.pipeline.boolean import task_automata
-
-            automata = task_automata(scenario, tasks)
+        automata = _automata(scenario, [(r.name, r.task) for r in doc.robots])
         return verify_paths(scenario, spec, [r.path for r in doc.robots], tasks=automata)
     if isinstance(doc, FlightDocument):
         from petriplan.pipeline.flight import judge_flown
 
-        return judge_flown(scenario, spec, [d.xyz for d in doc.drones])
+        automata = _automata(scenario, [(d.name, d.task) for d in doc.drones])
+        return judge_flown(scenario, spec, [d.xyz for d in doc.drones], tasks=automata)
     from petriplan.pipeline.mission import judge_logged
 
     return judge_logged(
@@ -93,6 +99,7 @@ def _judge(
         [d.judged_xyz for d in doc.drones],
         [d.start for d in doc.drones],
         doc.tolerance_m,
+        _automata(scenario, [(d.name, d.task) for d in doc.drones]),
     )
 
 

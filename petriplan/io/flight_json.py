@@ -30,11 +30,13 @@ from petriplan.io.plan_json import (
     jsonable,
     read_json_document,
     read_points,
+    read_robot_fields,
     stats_document,
     write_plan,
 )
 
 __all__ = [
+    "robot_fields",
     "FORMAT",
     "FlightDocument",
     "FlownDrone",
@@ -72,6 +74,7 @@ def flight_document(result: Any) -> dict[str, Any]:
     for i in range(result.flown.shape[0]):
         drones.append(
             {
+                **robot_fields(result.mission, i),
                 "t": t,
                 "xyz": _round(result.flown[i]),
                 "reference": _round(result.reference[i]),
@@ -109,6 +112,9 @@ class FlownDrone:
     t: np.ndarray
     xyz: np.ndarray
     reference: np.ndarray | None = None
+    #: the robot's name and its own task, when the file has them
+    name: str | None = None
+    task: str | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -121,6 +127,18 @@ class FlightDocument:
     verified: bool
     drones: tuple[FlownDrone, ...]
     raw: dict[str, Any]
+
+
+def robot_fields(mission: Any, i: int) -> dict[str, str]:
+    """``name``, ``type`` and (when it has one) ``task`` of robot ``i`` of a planned mission,
+    as flight and CRTP mission files write them for each drone."""
+    scenario = mission.scenario
+    tasks = dict(getattr(mission, "tasks", {}) or {})
+    name = scenario.robot_names[i]
+    out = {"name": name, "type": scenario.robot_types[i]}
+    if name in tasks:
+        out["task"] = tasks[name]
+    return out
 
 
 def read_text_field(data: Mapping[str, Any], key: str, source: str) -> str | None:
@@ -198,5 +216,6 @@ def parse_flight(data: dict[str, Any], source: str) -> FlightDocument:
                     source=source,
                     field=f"drones[{i}].reference",
                 )
-        drones.append(FlownDrone(t, xyz, reference))
+        name, task = read_robot_fields(entry, source, f"drones[{i}]")
+        drones.append(FlownDrone(t, xyz, reference, name, task))
     return FlightDocument(spec, scenario, verified, tuple(drones), data)

@@ -27,12 +27,17 @@ from typing import Any
 import numpy as np
 
 from petriplan.errors import PlanFileError
-from petriplan.io.flight_json import read_text_field, read_track
+from petriplan.io.flight_json import (
+    read_text_field,
+    read_track,
+    robot_fields,
+)
 from petriplan.io.plan_json import (
     check_format,
     jsonable,
     read_json_document,
     read_points,
+    read_robot_fields,
     write_plan,
 )
 
@@ -69,6 +74,7 @@ def mission_document(result: Any) -> dict[str, Any]:
         a, b = result.spans[i] if result.spans else (0, len(lg))
         drones.append(
             {
+                **robot_fields(result.mission, i),
                 "t": [round(float(v), 4) for v in lg[:, 0]],
                 "xyz": [[round(float(v), 4) for v in row] for row in lg[:, 1:]],
                 "start": [float(v) for v in trajs[i].points[0]],
@@ -106,6 +112,9 @@ class LoggedDrone:
     xyz: np.ndarray
     start: np.ndarray
     judged: tuple[int, int]
+    #: the robot's name and its own task, when the file has them
+    name: str | None = None
+    task: str | None = None
 
     @property
     def judged_xyz(self) -> np.ndarray:
@@ -181,4 +190,5 @@ def _logged_drone(entry: Any, source: str, field: str) -> LoggedDrone:
             source=source,
             field=f"{field}.judged",
         )
-    return LoggedDrone(t, xyz, start, (span[0], span[1]))
+    name, task = read_robot_fields(entry, source, field)
+    return LoggedDrone(t, xyz, start, (span[0], span[1]), name, task)

@@ -34,6 +34,7 @@ from petriplan.files.documents import read_document
 from petriplan.planners.result import FLATTEN, KEY, Attempt
 
 __all__ = [
+    "read_robot_fields",
     "FORMAT",
     "PlanDocument",
     "RobotEntry",
@@ -313,13 +314,22 @@ def _robot_entry(r: Any, source: str, fld: str) -> RobotEntry:
                 source=source,
                 field=f"{fld}.timed",
             )
-    name, task = r.get("name"), r.get("task")
+    name, task = read_robot_fields(r, source, fld)
+    return RobotEntry(start, cells, pts, steps, timed, name, task)
+
+
+def read_robot_fields(
+    entry: Mapping[str, Any], source: str, field: str
+) -> tuple[str | None, str | None]:
+    """``(name, task)`` of a robot (or drone) entry (absent: None); :class:`PlanFileError`
+    for a value that is not text, or a task without a name."""
+    name, task = entry.get("name"), entry.get("task")
     for key, value in (("name", name), ("task", task)):
         if value is not None and (not isinstance(value, str) or not value.strip()):
-            raise PlanFileError("expected text", source=source, field=f"{fld}.{key}")
+            raise PlanFileError("expected text", source=source, field=f"{field}.{key}")
     if task is not None and name is None:
-        raise PlanFileError("a task needs the robot's 'name'", source=source, field=f"{fld}.task")
-    return RobotEntry(start, cells, pts, steps, timed, name, task)
+        raise PlanFileError("a task needs the robot's 'name'", source=source, field=f"{field}.task")
+    return name, task
 
 
 def read_json_document(path: str | os.PathLike[str]) -> dict[str, Any]:

@@ -48,7 +48,9 @@ from petriplan.verify import Verdict, verify_paths
 
 __all__ = [
     "MissionResult",
+    "mission_task_automata",
     "plan_mission",
+    "task_automata",
     "planning_scenario",
     "resolve_spec",
     "path_statistics",
@@ -329,6 +331,14 @@ def _with_tasks_said(plan: Plan, automata: Mapping[str, Automaton]) -> Plan:
         return plan
     own = "; ".join(f"{name}: {aut.source}" for name, aut in automata.items())
     return dataclasses.replace(plan, message=f"{plan.message}; the robots' own tasks: {own}")
+
+
+def mission_task_automata(mission: MissionResult) -> dict[str, Automaton] | None:
+    """The automata of the tasks a planned mission did (``None`` without tasks), to judge
+    them again on flown or logged trajectories."""
+    if not mission.tasks:
+        return None
+    return task_automata(mission.scenario, mission.tasks)
 
 
 def task_automata(

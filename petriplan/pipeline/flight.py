@@ -17,7 +17,7 @@ reference by ``v_ref / Kp`` on each axis.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -26,8 +26,9 @@ import shapely
 
 from petriplan.errors import InputError
 from petriplan.paths.trajectories import Trajectory
-from petriplan.pipeline.boolean import MissionResult, plan_mission
+from petriplan.pipeline.boolean import MissionResult, mission_task_automata, plan_mission
 from petriplan.planners.boolean import BooleanOptions
+from petriplan.spec.automata import Automaton
 from petriplan.verify import Verdict, verify_paths
 
 __all__ = [
@@ -246,6 +247,7 @@ def fly_mission(
     options: FlightOptions | None = None,
     plan_options: BooleanOptions | None = None,
     decomposition: str | None = None,
+    tasks: Mapping[str, str] | None = None,
 ) -> FlightResult | MissionResult:
     """Plan ``scenario`` (3D) and fly the plan on simulated drones, then judge the flight.
 
@@ -259,6 +261,9 @@ def fly_mission(
         The flight's reference, simulation and bounds (:class:`FlightOptions`).
     plan_options, decomposition
         For the planner (:func:`~petriplan.pipeline.boolean.plan_mission`).
+    tasks
+        The robots' own tasks (default: the scenario's), planned with the mission and judged
+        on the flown trajectories.
 
     Returns
     -------
@@ -280,7 +285,9 @@ def fly_mission(
             source=scenario.source,
             field="workspace",
         )
-    mission = plan_mission(scenario, spec, decomposition=decomposition, options=plan_options)
+    mission = plan_mission(
+        scenario, spec, decomposition=decomposition, options=plan_options, tasks=tasks
+    )
     if not mission.plan.has_plan or mission.trajectories is None:
         return mission
     trajs = list(mission.trajectories)
@@ -289,16 +296,26 @@ def fly_mission(
     t = np.arange(n_samples) * options.sample_period_s
     ref, vref, _, ends = reference_trajectories(trajs, options.speed_mps, t)
     flown = _simulate(scenario, ref, vref, options, total_s)
-    verdict = judge_flown(scenario, mission.spec, flown)
+    verdict = judge_flown(scenario, mission.spec, flown, tasks=mission_task_automata(mission))
     drone_stats, stats = _flight_stats(scenario, flown, ref, ends, t_end, options)
     return FlightResult(mission, options, t, flown, ref, verdict, drone_stats, stats)
 
 
-def judge_flown(scenario: Any, spec: Any, flown: Sequence[np.ndarray] | np.ndarray) -> Verdict:
+def judge_flown(
+    scenario: Any,
+    spec: Any,
+    flown: Sequence[np.ndarray] | np.ndarray,
+    tasks: Mapping[str, Automaton] | None = None,
+) -> Verdict:
     """The verifier's verdict on flown trajectories (every drone's (T, 3) positions), the
-    starts judged within the scenario's ``margin``."""
+    starts judged within the scenario's ``margin``, and every robot's own task (``tasks``) on
+    its drone's trajectory."""
     return verify_paths(
-        scenario, spec, [np.asarray(f) for f in flown], start_tolerance=scenario.margin
+        scenario,
+        spec,
+        [np.asarray(f) for f in flown],
+        start_tolerance=scenario.margin,
+        tasks=tasks,
     )
 
 

@@ -16,7 +16,7 @@ waypoints are grouped by the step of the plan they belong to and padded with wai
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -24,8 +24,9 @@ import numpy as np
 
 from petriplan.errors import InputError
 from petriplan.paths.trajectories import Trajectory
-from petriplan.pipeline.boolean import MissionResult, plan_mission
+from petriplan.pipeline.boolean import MissionResult, mission_task_automata, plan_mission
 from petriplan.planners.boolean import BooleanOptions
+from petriplan.spec.automata import Automaton
 from petriplan.verify import Verdict, verify_paths
 
 if TYPE_CHECKING:
@@ -164,10 +165,11 @@ def judge_logged(
     judged: Sequence[np.ndarray],
     starts: Sequence[np.ndarray],
     tolerance_m: float,
+    tasks: Mapping[str, Automaton] | None = None,
 ) -> Verdict:
     """The verifier's verdict on the judged parts of logged flights (a drone whose part is
     empty never came within ``tolerance_m`` of its start: a problem, and its start stands in
-    for its path)."""
+    for its path), with every robot's own task (``tasks``) judged on its drone's part."""
     problems_extra = [
         f"drone {i}: the log never came within {tolerance_m} m of its start"
         for i, j in enumerate(judged)
@@ -177,7 +179,7 @@ def judge_logged(
         j if len(j) else np.asarray(s, dtype=float).reshape(1, -1)
         for j, s in zip(judged, starts, strict=True)
     ]
-    verdict = verify_paths(scenario, spec, paths, start_tolerance=tolerance_m)
+    verdict = verify_paths(scenario, spec, paths, start_tolerance=tolerance_m, tasks=tasks)
     if problems_extra:
         verdict = Verdict(
             False,
@@ -222,6 +224,18 @@ def check_link_uri(uri: str, field: str = "uri") -> str:
     return uri
 
 
+def _check_input(scenario: Any, uris: list[str] | None) -> None:
+    """A 3D scenario, and one cflib link URI a drone (when given), before anything connects."""
+    if getattr(scenario, "dim", 2) != 3:
+        raise InputError(
+            "a CRTP mission needs a 3D scenario", source=scenario.source, field="workspace"
+        )
+    if uris is not None and len(uris) != scenario.n_robots:
+        raise InputError(f"{len(uris)} URI(s) for {scenario.n_robots} drones", field="uri")
+    for uri in uris or ():
+        check_link_uri(uri)
+
+
 def run_mission(
     scenario: Any,
     spec: Any = None,
@@ -233,6 +247,7 @@ def run_mission(
     decomposition: str | None = None,
     log_period_ms: int = 20,
     tolerance_m: float = 0.1,
+    tasks: Mapping[str, str] | None = None,
 ) -> CrtpMission | MissionResult:
     """Plan and fly ``scenario`` through CRTP, and judge the logged flight.
 
@@ -255,6 +270,8 @@ def run_mission(
         The position log period.
     tolerance_m
         A waypoint counts as reached within this distance.
+    tasks
+        The robots' own tasks (default: the scenario's), also judged on the logs.
 
     Returns
     -------
@@ -268,15 +285,10 @@ def run_mission(
         For a 2D scenario, or ``uris`` of the wrong number or form (field ``uri``), before
         anything connects.
     """
-    if getattr(scenario, "dim", 2) != 3:
-        raise InputError(
-            "a CRTP mission needs a 3D scenario", source=scenario.source, field="workspace"
-        )
-    if uris is not None and len(uris) != scenario.n_robots:
-        raise InputError(f"{len(uris)} URI(s) for {scenario.n_robots} drones", field="uri")
-    for uri in uris or ():
-        check_link_uri(uri)
-    mission = plan_mission(scenario, spec, decomposition=decomposition, options=plan_options)
+    _check_input(scenario, uris)
+    mission = plan_mission(
+        scenario, spec, decomposition=decomposition, options=plan_options, tasks=tasks
+    )
     if not mission.plan.has_plan or mission.trajectories is None:
         return mission
     trajs = list(mission.trajectories)
@@ -296,7 +308,9 @@ def run_mission(
         for dt, (a, b) in zip(flight.trajectories, spans, strict=True)
     ]
     starts = [tr.points[0] for tr in trajs]
-    verdict = judge_logged(scenario, mission.spec, judged, starts, tolerance_m)
+    verdict = judge_logged(
+        scenario, mission.spec, judged, starts, tolerance_m, mission_task_automata(mission)
+    )
     stats = CrtpFlightStats(
         reached_all_waypoints=bool(all(all(r) for r in flight.reached)),
         final_error_m=tuple(float(e) for e in flight.final_error_m),

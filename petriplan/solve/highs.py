@@ -29,9 +29,9 @@ __all__ = ["solve_highs", "new_highs", "run_interruptible"]
 
 #: how long a cancelled solve may take to stop before the interrupt is raised anyway
 CANCEL_WAIT_S = 0.5
-#: a solve still running this long after its time limit (seconds, plus 10 % of the limit) is
-#: cancelled: HiGHS checks its limit only between phases, and a large LP or presolve can run
-#: over by seconds
+#: a solve still running this long after its time limit (seconds, plus 2 % of the limit) is
+#: cancelled: HiGHS checks its limit only between phases, and a large MILP can run over by
+#: seconds
 OVERRUN_S = 0.2
 
 _banner_lock = threading.Lock()
@@ -94,7 +94,7 @@ def run_interruptible(
     of a second and is then raised.  ``progress`` is called with a
     :class:`~petriplan.solve.problem.SolveProgress` after ``interval_s`` of a solve, then at
     intervals growing by half each time (30 s at most): branch and bound reports its incumbent,
-    bound and gap, an LP its time.  A solve that runs ``OVERRUN_S`` (and a tenth of
+    bound and gap, an LP its time.  A solve that runs ``OVERRUN_S`` (and 2 % of
     ``time_limit_s``) past ``time_limit_s`` is cancelled the same way; HiGHS then reports an
     interrupt, which is a limit.
     Outside the main thread (no signals arrive there) the solve simply runs."""
@@ -137,7 +137,7 @@ def run_interruptible(
             cb += report_lp
     try:
         h.startSolve()
-        overrun = None if time_limit_s is None else start + 1.1 * time_limit_s + OVERRUN_S
+        overrun = None if time_limit_s is None else start + 1.02 * time_limit_s + OVERRUN_S
         try:
             while not h.wait(0.05)[0]:
                 if overrun is not None and time.perf_counter() > overrun:

@@ -23,6 +23,10 @@ Runner = Callable[[MilpProblem, SolveOptions], MilpResult]
 Completion = Callable[[FloatArray], "FloatArray | None"]
 
 
+#: a MILP after its LP relaxation is started only with at least this much of its time left
+MIN_MILP_S = 0.05
+
+
 def _backend(options: SolveOptions) -> Runner:
     if options.backend == "highs":
         from petriplan.solve.highs import solve_highs
@@ -142,7 +146,13 @@ def solve(
         return settled
     remaining = options
     if options.time_limit_s is not None:
-        left = max(options.time_limit_s - lp.solve_seconds, 1e-3)
+        left = options.time_limit_s - lp.solve_seconds
+        if lp.status == MilpStatus.LIMIT or left <= MIN_MILP_S:
+            # the LP used the time: a MILP started now would only overrun it (HiGHS presolves
+            # for seconds before it looks at its limit)
+            return replace(
+                lp, x=None, objective=None, status=MilpStatus.LIMIT, lp_seconds=lp.solve_seconds
+            )
         remaining = replace(options, time_limit_s=left)
     res = run(problem, remaining)
     return replace(

@@ -85,6 +85,11 @@ class BooleanOptions:
         ``False`` leaves them unbounded (for comparison, ``bench/relaxation.py``).
     relaxation_budget_s : float
         Time for each solve of the horizon-free relaxation, seconds.
+    build_first : bool
+        On large or coloured nets, build walks on the place graph (and improve them in their
+        corridor) before any MILP on the whole net, and solve the relaxation by congestion
+        levels (:mod:`~petriplan.planners.boolean.levels`); ``False`` goes straight to the
+        relaxation (the planner before walks were built first; ``bench/hetero.py``).
 
     Raises
     ------
@@ -104,6 +109,7 @@ class BooleanOptions:
     flow_first: bool = True
     walk_bound: bool = True
     relaxation_budget_s: float = AGGREGATE_BUDGET_S
+    build_first: bool = True
 
     def __post_init__(self) -> None:
         for name in ("k", "k_max"):

@@ -536,7 +536,9 @@ def _corridor_at(
 def _built_first(run: _Run) -> tuple[Walks | None, str | None]:
     """On a large or coloured net, walks built on the cell graph and improved in their corridor,
     before any MILP on the whole net: ``(walks, origin)``, or ``(None, None)``."""
-    if run.model.n_transitions < LARGE_NET and not run.model.coloured:
+    if not run.options.build_first or (
+        run.model.n_transitions < LARGE_NET and not run.model.coloured
+    ):
         return None, None
     left = run.mission.left()
     share = None if left is None else FIRST_SHARE * left
