@@ -4,13 +4,16 @@ a robot), side by side on the same Boolean missions with selectors and counts.
 Random worlds on a unit grid (200 to 5000 cells, rectangular cells of side 1), 2 to 50 robots of
 1 to 4 types; type ``t`` avoids region ``W<t>`` (types after the first); the mission sends some
 robot of every type to its own region at the end, asks for at least two robots of the first
-type in ``R0`` at the end, and names one robot.  Both formulations are the same MILP family
-(petriplan's Boolean planner: horizon-free relaxation, then k-step MILPs); the labelled one has
-a class per robot, so its net grows with the team, which is what a product of the robots'
-transition systems (P_MAS_TG) or a per-robot MILP does.  Every plan of the coloured net is
-checked by the verifier (``plan_mission``).
+type in ``R0`` at the end, and names one robot.  petriplan's Boolean planner builds walks on
+the place graph first (negotiated congestion), improves them with the relaxation restricted to
+their corridor, then solves the relaxation on the whole net (and by congestion levels); it runs
+with a short and a long time limit, and with ``build_first=False`` (the relaxation on the whole
+net, then k-step MILPs: the planner before).  The labelled formulation has a class per robot,
+so its net grows with the team, which is what a product of the robots' transition systems
+(P_MAS_TG) or a per-robot MILP does.  Every plan of the coloured net is checked by the verifier
+(``plan_mission``).
 
-    python bench/hetero.py [--quick] [--time-limit S] [--no-write]
+    python bench/hetero.py [--quick] [--time-limit S] [--fast-limit S] [--no-write]
 
 Prints a table and replaces the ``hetero`` section of ``bench/RESULTS.md``.
 """
@@ -18,7 +21,9 @@ Prints a table and replaces the ``hetero`` section of ``bench/RESULTS.md``.
 from __future__ import annotations
 
 import argparse
+import multiprocessing
 import time
+from typing import NamedTuple
 
 import numpy as np
 from _results import machine, table, update_section
@@ -88,7 +93,7 @@ def world(cells: int, robots: int, types: int, seed: int, tasks: int = 0) -> tup
 
 
 def labelled(scenario, spec: str, time_limit: float):
-    """The same mission with one class a robot: (places, transitions, seconds, status)."""
+    """The same mission with one class a robot: (places, transitions, seconds, plan)."""
     t0 = time.perf_counter()
     planning = with_zones(scenario, scenario.for_planning())
     dec = decompose(planning, "rectangular", cell_size=1.0)
@@ -107,41 +112,109 @@ def labelled(scenario, spec: str, time_limit: float):
     return m.n_places, m.n_transitions, time.perf_counter() - t0, plan
 
 
-def row(cells: int, robots: int, types: int, tasks: int, time_limit: float) -> list:
+def ours(sc, spec: str, time_limit: float, build_first: bool = True):
+    """petriplan's pipeline: (seconds, result)."""
+    t0 = time.perf_counter()
+    opts = BooleanOptions(solver=SolveOptions(time_limit_s=time_limit), build_first=build_first)
+    res = plan_mission(sc, spec, options=opts)
+    return time.perf_counter() - t0, res
+
+
+class Run(NamedTuple):
+    """One measurement, as a fresh process reports it."""
+
+    seconds: float
+    outcome: str
+    objective: float | None
+    bound: float | None
+    cells: int
+    classes: int
+    places: int
+    transitions: int
+
+
+def outcome(plan, verdict=None) -> str:
+    """``status objective (verified)``."""
+    obj = "" if plan.objective is None else f" {plan.objective:g}"
+    ok = " (verified)" if verdict is not None and verdict.ok else ""
+    return f"{plan.status.value}{obj}{ok}"
+
+
+def bound_of(plan) -> float | None:
+    """The lower bound the plan's search proved (an optimum for one horizon is none)."""
+    search = plan.stats.search
+    if search is None:
+        return None
+    found = [] if search.lower_bound is None else [search.lower_bound]
+    if search.optimal_for_every_k and plan.objective is not None:
+        found.append(plan.objective)
+    return max(found) if found else None
+
+
+def measure(size: tuple[int, int, int, int], kind: str, limit: float) -> Run:
+    """One run (``ours``, ``before`` or ``labelled``) of an instance, in this process."""
+    cells, robots, types, tasks = size
     data, spec = world(cells, robots, types, seed=cells + robots + types, tasks=tasks)
     sc = scenario_from_dict(data)
-    t0 = time.perf_counter()
-    opts = BooleanOptions(solver=SolveOptions(time_limit_s=time_limit))
-    res = plan_mission(sc, spec, options=opts)
-    ours = time.perf_counter() - t0
+    if kind == "labelled":
+        places, transitions, seconds, plan = labelled(sc, spec, limit)
+        found = bound_of(plan)
+        return Run(seconds, outcome(plan), plan.objective, found, 0, 0, places, transitions)
+    seconds, res = ours(sc, spec, limit, build_first=kind == "ours")
     m = res.model
-    lp, lt, theirs, lplan = labelled(sc, spec, time_limit)
-    same = (
-        "yes"
-        if res.plan.objective is not None
-        and lplan.objective is not None
-        and abs(res.plan.objective - lplan.objective) <= 1e-6 * max(1.0, abs(lplan.objective))
-        else "-"
-    )
-    return [
-        f"{res.decomposition.n_cells} cells, {robots} robots, {types} type(s), {tasks} task(s)",
+    return Run(
+        seconds,
+        outcome(res.plan, res.verdict),
+        res.plan.objective,
+        bound_of(res.plan),
+        res.decomposition.n_cells,
         len(m.class_names),
-        f"{m.n_places} / {m.n_transitions}",
-        res.plan.stats.milp.variables if res.plan.stats.milp else "-",
-        f"{ours:.2f}",
-        res.plan.status.value
-        + (" (verified)" if res.verdict is not None and res.verdict.ok else ""),
-        f"{lp} / {lt}",
-        f"{theirs:.2f}",
-        lplan.status.value,
-        same,
+        m.n_places,
+        m.n_transitions,
+    )
+
+
+def fresh(size: tuple[int, int, int, int], kind: str, limit: float) -> Run:
+    """:func:`measure` in a fresh process: no run inherits another's memory or solver
+    threads (in one long process later runs were measured up to 3x slower)."""
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Pool(1) as pool:
+        return pool.apply(measure, (size, kind, limit))
+
+
+def row(cells: int, robots: int, types: int, tasks: int, quick_limit: float, limit: float):
+    size = (cells, robots, types, tasks)
+    fast = fresh(size, "ours", quick_limit)
+    long = fresh(size, "ours", limit)
+    before = fresh(size, "before", limit)
+    lab = fresh(size, "labelled", limit)
+    bounds = [r.bound for r in (fast, long, before, lab) if r.bound is not None]
+    bound = max(bounds) if bounds else None
+    best = long.objective
+    gap = "-" if bound is None or best is None else f"{100 * max(0.0, best - bound) / best:.2f} %"
+    return [
+        f"{long.cells} cells, {robots} robots, {types} type(s), {tasks} task(s)",
+        long.classes,
+        f"{long.places} / {long.transitions}",
+        f"{fast.seconds:.2f}",
+        fast.outcome,
+        f"{long.seconds:.2f}",
+        long.outcome,
+        "-" if bound is None else f"{bound:g}",
+        gap,
+        f"{before.seconds:.2f}",
+        before.outcome,
+        f"{lab.places} / {lab.transitions}",
+        f"{lab.seconds:.2f}",
+        lab.outcome,
     ]
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="the three smallest instances")
-    ap.add_argument("--time-limit", type=float, default=120.0, help="per planner (120 s)")
+    ap.add_argument("--time-limit", type=float, default=30.0, help="per long run (30 s)")
+    ap.add_argument("--fast-limit", type=float, default=3.0, help="the fast run's limit (3 s)")
     ap.add_argument("--no-write", action="store_true", help="do not update bench/RESULTS.md")
     args = ap.parse_args()
     sizes = SIZES[:3] if args.quick else SIZES
@@ -149,31 +222,41 @@ def main() -> None:
         "instance",
         "classes",
         "coloured places / transitions",
-        "variables (plan's MILP)",
-        "coloured s",
-        "coloured status",
+        f"{args.fast_limit:g} s limit: whole s",
+        "plan",
+        f"{args.time_limit:g} s limit: whole s",
+        "plan",
+        "lower bound",
+        "gap",
+        "relaxation first: whole s",
+        "plan",
         "labelled places / transitions",
         "labelled s",
-        "labelled status",
-        "same objective",
+        "labelled plan",
     ]
     rows = []
     for cells, robots, types, tasks in sizes:
-        r = row(cells, robots, types, tasks, args.time_limit)
+        t0 = time.perf_counter()
+        r = row(cells, robots, types, tasks, args.fast_limit, args.time_limit)
         rows.append(r)
+        print(f"({time.perf_counter() - t0:.0f} s for the row)", flush=True)
         print(" | ".join(str(c) for c in r), flush=True)
     body = "\n".join(
         [
             "## Heterogeneous teams (`bench/hetero.py`)",
             "",
-            f"Machine: {machine()}.  Whole planner times (decomposition, net, MILPs; the "
-            "coloured one also smooths and verifies its paths); time limit "
-            f"{args.time_limit:g} s each.  *coloured*: petriplan's net, one token class a type "
-            "(and one for the named robot r0); *labelled*: the same mission with one class a "
-            "robot, the formulation of per-robot models.  Mission: some robot of every type "
-            "ends in its region, two robots of the first type end in R0, r0 visits a region; "
-            "types after the first avoid a region of their own; robots r1.. have their own "
-            "tasks F (Ra & F Rb).",
+            f"Machine: {machine()}.  Each run in a fresh process.  Whole pipeline times "
+            "(decomposition, net, planner, paths, verification) of petriplan on its coloured "
+            "net (one token class a type, one for each named robot or robot with a task) "
+            "with a short and a long time limit; the "
+            "same with `build_first=False` (the planner before walks were built first: the "
+            "relaxation on the whole net, then k-step MILPs); and the *labelled* formulation "
+            "(one class a robot, the per-robot models' formulation) with the long limit.  "
+            "Mission: some robot of every type ends in its region, two robots of the first "
+            "type end in R0, r0 visits a region; types after the first avoid a region of their "
+            "own; robots r1.. have their own tasks F (Ra & F Rb).  Objective: lambda x "
+            "distance + mu x congestion (1, 1000).  *lower bound*: the best any run proved "
+            "(relaxation, congestion levels); *gap*: of the long run's plan to it.",
             "",
             table(headers, rows),
         ]
