@@ -10,8 +10,9 @@ their corridor, then solves the relaxation on the whole net (and by congestion l
 with a short and a long time limit, and with ``build_first=False`` (the relaxation on the whole
 net, then k-step MILPs: the planner before).  The labelled formulation has a class per robot,
 so its net grows with the team, which is what a product of the robots' transition systems
-(P_MAS_TG) or a per-robot MILP does.  Every plan of the coloured net is checked by the verifier
-(``plan_mission``).
+(P_MAS_TG) or a per-robot MILP does.  The product baseline (team transition system x Büchi
+automaton, ``planner="product"``) runs the same mission in LTL until its caps.  Every plan of
+the coloured net is checked by the verifier (``plan_mission``).
 
     python bench/hetero.py [--quick] [--time-limit S] [--fast-limit S] [--no-write]
 
@@ -156,6 +157,8 @@ def measure(size: tuple[int, int, int, int], kind: str, limit: float) -> Run:
     cells, robots, types, tasks = size
     data, spec = world(cells, robots, types, seed=cells + robots + types, tasks=tasks)
     sc = scenario_from_dict(data)
+    if kind == "product":
+        return product_run(sc, spec, limit)
     if kind == "labelled":
         places, transitions, seconds, plan = labelled(sc, spec, limit)
         found = bound_of(plan)
@@ -174,6 +177,35 @@ def measure(size: tuple[int, int, int, int], kind: str, limit: float) -> Run:
     )
 
 
+def temporal_of(spec: str) -> str:
+    """The Boolean mission as LTL for the product baseline: a plan ends and its robots stay, so
+    ``final(X)`` is ``F G X`` (a count of ends an instant's count, forever) and a visit ``F X``."""
+    ends, visits = [], []
+    for part in spec.split(" & "):
+        if part.startswith("count(final("):
+            inner, _, rest = part[len("count(final(") :].partition("))")
+            ends.append(f"count({inner}){rest}")
+        elif part.startswith("final("):
+            ends.append(part[len("final(") : -1])
+        else:
+            visits.append(f"F {part}")
+    return " & ".join([f"F G ({' & '.join(ends)})", *visits] if ends else visits)
+
+
+def product_run(sc, spec: str, limit: float) -> Run:
+    """The product baseline (team transition system x Buchi automaton, exact shortest plans,
+    robots' tasks by the same flags), within ``limit`` and its state and memory caps."""
+    from petriplan.pipeline.temporal import plan_temporal
+
+    t0 = time.perf_counter()
+    res = plan_temporal(sc, ltl=temporal_of(spec), planner="product", time_limit_s=limit)
+    plan = res.plan
+    metrics = plan.stats.metrics
+    dist = None if metrics is None else metrics.distance
+    text = plan.status.value + ("" if dist is None else f", distance {dist:g}")
+    return Run(time.perf_counter() - t0, text, dist, None, 0, 0, 0, 0)
+
+
 def fresh(size: tuple[int, int, int, int], kind: str, limit: float) -> Run:
     """:func:`measure` in a fresh process: no run inherits another's memory or solver
     threads (in one long process later runs were measured up to 3x slower)."""
@@ -188,6 +220,7 @@ def row(cells: int, robots: int, types: int, tasks: int, quick_limit: float, lim
     long = fresh(size, "ours", limit)
     before = fresh(size, "before", limit)
     lab = fresh(size, "labelled", limit)
+    prod = fresh(size, "product", limit)
     bounds = [r.bound for r in (fast, long, before, lab) if r.bound is not None]
     bound = max(bounds) if bounds else None
     best = long.objective
@@ -207,6 +240,8 @@ def row(cells: int, robots: int, types: int, tasks: int, quick_limit: float, lim
         f"{lab.places} / {lab.transitions}",
         f"{lab.seconds:.2f}",
         lab.outcome,
+        f"{prod.seconds:.2f}",
+        prod.outcome,
     ]
 
 
@@ -233,6 +268,8 @@ def main() -> None:
         "labelled places / transitions",
         "labelled s",
         "labelled plan",
+        "product baseline s",
+        "product plan",
     ]
     rows = []
     for cells, robots, types, tasks in sizes:
@@ -256,7 +293,10 @@ def main() -> None:
             "type end in R0, r0 visits a region; types after the first avoid a region of their "
             "own; robots r1.. have their own tasks F (Ra & F Rb).  Objective: lambda x "
             "distance + mu x congestion (1, 1000).  *lower bound*: the best any run proved "
-            "(relaxation, congestion levels); *gap*: of the long run's plan to it.",
+            "(relaxation, congestion levels); *gap*: of the long run's plan to it.  *product "
+            "baseline*: the team's transition system x the mission's Buchi automaton "
+            "(`planner=product`, exact shortest distance, no congestion term; finals as "
+            "`F G`, visits as `F`), with the long limit and its state and memory caps.",
             "",
             table(headers, rows),
         ]
