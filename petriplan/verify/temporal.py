@@ -112,25 +112,28 @@ def format_letter(letter: Sequence[str]) -> str:
     return "{" + ", ".join(letter) + "}"
 
 
+def _segment_crossings(bounds: Sequence[Any], a: np.ndarray, b: np.ndarray) -> list[float]:
+    """The fractions of the segment a -> b at which it meets each of ``bounds`` (boundaries)."""
+    d = b - a
+    dd = float(d @ d)
+    if dd <= 0:
+        return []
+    seg = LineString([a, b])
+    out: list[float] = []
+    for bd in bounds:
+        hit = shapely.intersection(seg, bd)
+        if not hit.is_empty:
+            out.extend(float(((p - a) @ d) / dd) for p in shapely.get_coordinates(hit))
+    return out
+
+
 class _Regions2D:
     def __init__(self, scenario: Scenario, tol: float):
         self.geo = RegionGeometry2D(scenario, tol)
         self.bounds = [inner.boundary for inner in self.geo.interiors]
 
     def crossings(self, a: np.ndarray, b: np.ndarray) -> list[float]:
-        d = b - a
-        dd = float(d @ d)
-        if dd <= 0:
-            return []
-        seg = LineString([a, b])
-        out: list[float] = []
-        for bd in self.bounds:
-            hit = shapely.intersection(seg, bd)
-            if hit.is_empty:
-                continue
-            pts = shapely.get_coordinates(hit)
-            out.extend(float(((p - a) @ d) / dd) for p in pts)
-        return out
+        return _segment_crossings(self.bounds, a, b)
 
     def observed(self, pts: np.ndarray) -> np.ndarray:
         """(len(pts), n_regions) bool."""
@@ -233,17 +236,7 @@ class _Bodies2D:
         self.bounds = [g.boundary for g in self.grown]
 
     def crossings(self, a: np.ndarray, b: np.ndarray) -> list[float]:
-        d = b - a
-        dd = float(d @ d)
-        if dd <= 0:
-            return []
-        seg = LineString([a, b])
-        out: list[float] = []
-        for bd in self.bounds:
-            hit = shapely.intersection(seg, bd)
-            if not hit.is_empty:
-                out.extend(float(((p - a) @ d) / dd) for p in shapely.get_coordinates(hit))
-        return out
+        return _segment_crossings(self.bounds, a, b)
 
     def observed(self, pts: np.ndarray) -> np.ndarray:
         cols = [shapely.intersects_xy(g, pts[:, 0], pts[:, 1]) for g in self.grown]

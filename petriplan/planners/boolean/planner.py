@@ -195,6 +195,28 @@ class _Run:
             formulation=self.options.formulation,
         )
 
+    def relaxation(
+        self, walk_bound: bool, forbidden: Any = None, tied_visits: bool = False
+    ) -> tuple[MilpProblem, BooleanLayout]:
+        """The horizon-free relaxation with the options' weights; ``forbidden`` places (default:
+        the mission's); ``tied_visits``: with reachability flows for the mission's visits from
+        the first solve (a fixed congestion makes cycles no robot reaches cheap fakes of a
+        visit)."""
+        problem, layout = build_boolean_milp(
+            self.model,
+            self.mission.clauses,
+            1,
+            lam=self.options.lam,
+            mu=self.options.mu,
+            forbidden_places=self.bounds.forbidden if forbidden is None else forbidden,
+            aggregate=True,
+            walk_bound=walk_bound,
+        )
+        goals = mission_goals(self.model, self.mission.clauses) if tied_visits else None
+        if goals is not None and goals.visit:
+            problem = with_reachability(self.model, problem, layout, goals.visit)
+        return problem, layout
+
     def stats(self, **fields: Any) -> BooleanStats:
         """The plan's statistics: the model's and the mission's sizes, then ``fields``."""
         return BooleanStats(net=self.mission.net, mission=self.mission.size, **fields)
@@ -266,16 +288,7 @@ def _solve_relaxation(
 ) -> tuple[MilpResult, MilpProblem, Walks | None]:
     """Build and solve the horizon-free relaxation: ``(result, problem, walks or None)``."""
     model, mission, options = run.model, run.mission, run.options
-    problem, layout = build_boolean_milp(
-        model,
-        mission.clauses,
-        1,
-        lam=options.lam,
-        mu=options.mu,
-        forbidden_places=run.bounds.forbidden,
-        aggregate=True,
-        walk_bound=walk_bound,
-    )
+    problem, layout = run.relaxation(walk_bound)
     return solve_relaxation(
         model,
         mission.spec,
@@ -354,19 +367,7 @@ def _relax_by_levels(run: _Run, built: Walks) -> RelaxationOutcome:
     """The relaxation solved level by level of congestion from the ``built`` walks
     (:mod:`petriplan.planners.boolean.levels`), with the time the relaxation would get."""
     model, mission, options = run.model, run.mission, run.options
-    problem, layout = build_boolean_milp(
-        model,
-        mission.clauses,
-        1,
-        lam=options.lam,
-        mu=options.mu,
-        forbidden_places=run.bounds.forbidden,
-        aggregate=True,
-        walk_bound=options.walk_bound,
-    )
-    goals = mission_goals(model, mission.clauses)
-    if goals is not None and goals.visit:  # as in the corridor: no visit faked by a cycle
-        problem = with_reachability(model, problem, layout, goals.visit)
+    problem, layout = run.relaxation(options.walk_bound, tied_visits=True)
     outcome = solve_by_levels(
         model,
         mission.spec,
@@ -472,21 +473,7 @@ def _corridor_walks(run: _Run, built: Walks, budget_s: float) -> Walks | None:
     whose LP is nearly integral: seconds instead of minutes for the min-max term."""
     model, options = run.model, run.options
     forbidden = _corridor_forbidden(model, built, run.bounds.forbidden)
-    problem, layout = build_boolean_milp(
-        model,
-        run.mission.clauses,
-        1,
-        lam=options.lam,
-        mu=options.mu,
-        forbidden_places=forbidden,
-        aggregate=True,
-        walk_bound=options.walk_bound,
-    )
-    goals = mission_goals(model, run.mission.clauses)
-    if goals is not None and goals.visit:
-        # cycles no robot reaches are cheap fakes of a visit when the congestion is fixed:
-        # tie the visits to the robots' starts from the first solve
-        problem = with_reachability(model, problem, layout, goals.visit)
+    problem, layout = run.relaxation(options.walk_bound, forbidden, tied_visits=True)
     best_cost = _walks_cost(model, options, built.firings)
     deadline = time.perf_counter() + budget_s
     for b in (best_cost[2] - 1, best_cost[2]):
