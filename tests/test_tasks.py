@@ -89,12 +89,19 @@ def test_the_verifier_refuses_a_path_that_skips_the_task():
     assert verify_paths(sc, sc.parse_spec(), right, tasks=auts).ok
 
 
-def test_tasks_from_the_scenario_and_the_command_line(tmp_path, capsys):
+def planned_with_task(tmp_path):
+    """The scenario with a's task ``F (Pick & F Drop)`` written to a file and planned by the
+    CLI: ``(scenario path, plan path, the plan command)``."""
     path = tmp_path / "pick.yaml"
     path.write_text(yaml.safe_dump(data(tasks={"a": "F (Pick & F Drop)"})))
     out = tmp_path / "plan.json"
     argv = ["plan", str(path), "--decomposition", "rectangular", "--cell-size", "1"]
     assert main([*argv, "--out", str(out), "-q"]) == 0
+    return path, out, argv
+
+
+def test_tasks_from_the_scenario_and_the_command_line(tmp_path, capsys):
+    _, out, argv = planned_with_task(tmp_path)
     doc = json.loads(out.read_text())
     a = [r for r in doc["robots"] if r["name"] == "a"][0]["path"]
     assert enters(a, PICK) is not None and enters(a, DROP) is not None
@@ -131,11 +138,7 @@ def test_a_task_that_fails_where_its_robot_starts():
 
 
 def test_plan_files_carry_the_task_and_verify_checks_it(tmp_path):
-    path = tmp_path / "pick.yaml"
-    path.write_text(yaml.safe_dump(data(tasks={"a": "F (Pick & F Drop)"})))
-    out = tmp_path / "plan.json"
-    argv = ["plan", str(path), "--decomposition", "rectangular", "--cell-size", "1"]
-    assert main([*argv, "--out", str(out), "-q"]) == 0
+    path, out, _ = planned_with_task(tmp_path)
     doc = json.loads(out.read_text())
     assert [r.get("task") for r in doc["robots"]] == ["F (Pick & F Drop)", None]
     assert main(["verify", str(path), str(out)]) == 0

@@ -10,7 +10,7 @@ import dataclasses
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 import shapely
@@ -51,12 +51,17 @@ __all__ = [
     "mission_task_automata",
     "plan_mission",
     "task_automata",
+    "with_tasks_said",
     "planning_scenario",
     "resolve_spec",
     "path_statistics",
     "body_constraints",
     "body_planning",
 ]
+
+
+#: a plan of any planner (its message is extended the same way)
+AnyPlan = TypeVar("AnyPlan", bound=Plan)
 
 
 @dataclass(frozen=True, eq=False)
@@ -85,8 +90,9 @@ class MissionResult:
         The paths with the plan step of every waypoint (for time laws).
     path_stats : dict, optional
         The paths' lengths against the plan's distance (:func:`path_statistics`).
-    tasks : mapping
-        The robots' own tasks (robot name -> the task as given), planned with the mission.
+    automata : mapping
+        The robots' own tasks (robot name -> its automaton), planned with the mission;
+        ``tasks`` gives them as written.
     """
 
     scenario: AnyScenario
@@ -99,7 +105,12 @@ class MissionResult:
     timings: dict[str, float]
     trajectories: tuple[Trajectory, ...] | None = None
     path_stats: dict[str, Any] | None = None
-    tasks: Mapping[str, str] = dataclasses.field(default_factory=dict)
+    automata: Mapping[str, Automaton] = dataclasses.field(default_factory=dict)
+
+    @property
+    def tasks(self) -> dict[str, str]:
+        """The robots' own tasks as written (robot name -> task)."""
+        return {name: aut.source for name, aut in self.automata.items()}
 
     @property
     def spec_text(self) -> str:
@@ -325,20 +336,18 @@ def _team(
     )
 
 
-def _with_tasks_said(plan: Plan, automata: Mapping[str, Automaton]) -> Plan:
-    """``plan`` whose message also says the robots' own tasks."""
+def with_tasks_said(plan: AnyPlan, automata: Mapping[str, Automaton]) -> AnyPlan:
+    """``plan`` (Boolean or temporal) whose message also says the robots' own tasks."""
     if not automata:
         return plan
     own = "; ".join(f"{name}: {aut.source}" for name, aut in automata.items())
     return dataclasses.replace(plan, message=f"{plan.message}; the robots' own tasks: {own}")
 
 
-def mission_task_automata(mission: MissionResult) -> dict[str, Automaton] | None:
+def mission_task_automata(mission: MissionResult) -> Mapping[str, Automaton] | None:
     """The automata of the tasks a planned mission did (``None`` without tasks), to judge
     them again on flown or logged trajectories."""
-    if not mission.tasks:
-        return None
-    return task_automata(mission.scenario, mission.tasks)
+    return mission.automata or None
 
 
 def task_automata(
@@ -532,7 +541,7 @@ def plan_mission(
     plan = _plan_on_net(
         model, team.formula, plan_formula, formula, margin, mode, options, hard_options
     )
-    plan = _with_tasks_said(plan, automata)
+    plan = with_tasks_said(plan, automata)
     t3 = time.perf_counter()
     made = None
     if plan.has_plan and plan.runs is not None:
@@ -547,8 +556,9 @@ def plan_mission(
         "smooth_seconds": smooth_seconds,
         "verify_seconds": t4 - t3 - smooth_seconds,
     }
-    texts = {name: aut.source for name, aut in automata.items()}
     if made is None:
-        return MissionResult(scenario, dec, model, formula, plan, None, None, timings, tasks=texts)
+        return MissionResult(
+            scenario, dec, model, formula, plan, None, None, timings, automata=automata
+        )
     paths = (made.paths, made.verdict, timings, made.trajectories, made.stats)
-    return MissionResult(scenario, dec, model, formula, plan, *paths, tasks=texts)
+    return MissionResult(scenario, dec, model, formula, plan, *paths, automata=automata)

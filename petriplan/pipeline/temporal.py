@@ -32,7 +32,12 @@ from petriplan.paths.timing import timed_waypoints
 from petriplan.paths.trajectories import Trajectory
 from petriplan.petri.colours import selector_net, task_region
 from petriplan.petri.team import TeamModel, team_model
-from petriplan.pipeline.boolean import planning_scenario, task_automata, with_zones
+from petriplan.pipeline.boolean import (
+    planning_scenario,
+    task_automata,
+    with_tasks_said,
+    with_zones,
+)
 from petriplan.planners.temporal.common import SUFFIXES, LtlPlan, Suffix, suffix_lasso, team_letters
 from petriplan.planners.temporal.options import COLLISIONS, Collisions, LtlPetriOptions, Method
 from petriplan.planners.temporal.petri import plan_ltl_petri
@@ -555,10 +560,7 @@ def _plan(
         plan = plan_ltl_petri(model, aut, petri)
     else:
         plan = plan_product(model, aut, product)
-    if tasks:
-        own = "; ".join(f"{n}: {a.source}" for n, a in tasks.items())
-        plan = dataclasses.replace(plan, message=f"{plan.message}; the robots' own tasks: {own}")
-    return plan
+    return with_tasks_said(plan, tasks)
 
 
 def plan_ltl_mission(

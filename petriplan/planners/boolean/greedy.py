@@ -40,7 +40,7 @@ from petriplan.errors import InternalError
 from petriplan.petri.flows import runs_from_walks
 from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.boolean.milp import mission_holds
+from petriplan.planners.boolean.milp import markings_hold
 from petriplan.planners.boolean.relax import Walks, detour_plan
 from petriplan.spec.boolean import Count, Final, Formula, Visit
 from petriplan.spec.clauses import ClauseForm
@@ -105,6 +105,7 @@ class _Graph:
     base: np.ndarray = field(init=False)
     indptr: np.ndarray = field(init=False)
     graph: sp.csr_matrix = field(init=False)
+    masks: dict[int, np.ndarray] = field(init=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         m = self.model
@@ -123,9 +124,15 @@ class _Graph:
         data = self.base + price[self.cell_of_dst]
         return sp.csr_matrix((data, m.dst[self.keep], self.indptr), shape=(P, P))
 
+    def region(self, row: int) -> np.ndarray:
+        """(P,) bool: the places of the net's region ``row`` (computed once)."""
+        if row not in self.masks:
+            self.masks[row] = np.asarray(self.model.V[row].todense()).ravel() > 0
+        return self.masks[row]
+
     def leg(self, graph: sp.csr_matrix, source: int, targets: np.ndarray) -> list[int] | None:
         """The cheapest walk from ``source`` to one of ``targets`` (places), or ``None``."""
-        if source in set(targets.tolist()):
+        if (targets == source).any():
             return [source]
         dist, pred = dijkstra(graph, indices=source, return_predecessors=True)
         reach = targets[np.isfinite(dist[targets])]
@@ -150,12 +157,9 @@ class _Robot:
 
 def _targets(g: _Graph, row: int | None, final: bool) -> np.ndarray:
     """The places of region ``row`` (every allowed end place when ``row`` is None)."""
-    V = g.model.V
     if row is None:
-        ok = g.end_ok
-    else:
-        ok = (np.asarray(V[row].todense()).ravel() > 0) & (g.end_ok if final else g.allowed)
-    return np.flatnonzero(ok)
+        return np.flatnonzero(g.end_ok)
+    return np.flatnonzero(g.region(row) & (g.end_ok if final else g.allowed))
 
 
 def _walk(g: _Graph, graph: sp.csr_matrix, robot: _Robot) -> list[int] | None:
@@ -223,6 +227,10 @@ class _Walked(NamedTuple):
     entries: np.ndarray  # (cells,) entries into every cell
     distance: float
 
+    def cost(self, lam: float, mu: float) -> float:
+        """``lam * distance + mu * congestion``, as the planner's MILPs count them."""
+        return lam * self.distance + mu * int(self.entries.max(initial=0))
+
 
 def _entries(g: _Graph, walk: Sequence[int]) -> np.ndarray:
     return np.bincount(
@@ -231,8 +239,11 @@ def _entries(g: _Graph, walk: Sequence[int]) -> np.ndarray:
 
 
 def _length(g: _Graph, walk: Sequence[int]) -> float:
-    m = g.model
-    return float(sum(m.w[m.transition(a, b)] for a, b in zip(walk[:-1], walk[1:], strict=True)))
+    m, w = g.model, np.asarray(walk, dtype=np.int64)
+    if len(w) < 2:
+        return 0.0  # a robot that stays
+    moves = np.asarray(m.adjacency[w[:-1], w[1:]]).ravel().astype(np.int64) - 1
+    return float(m.w[moves].sum())
 
 
 def _all_walks(g: _Graph, robots: Sequence[_Robot]) -> _Walked | None:
@@ -269,9 +280,7 @@ def _negotiate(
             entries += _entries(g, w)
         cur = _Walked(walks, entries, sum(_length(g, w) for w in walks))
         peak = int(entries.max(initial=0))
-        if mu * peak + g.lam * cur.distance < mu * int(best.entries.max(initial=0)) + (
-            g.lam * best.distance
-        ):
+        if cur.cost(g.lam, mu) < best.cost(g.lam, mu):
             best = cur
         if peak <= target:
             target, failed, present = peak - 1, 0, 0.5
@@ -319,13 +328,12 @@ def greedy_walks(
     allowed = np.ones(model.n_places, dtype=bool)
     if forbidden is not None:
         allowed[np.asarray(forbidden, dtype=np.int64)] = False
-    end_ok = allowed.copy()
-    for row in goals.no_final:
-        end_ok &= ~(np.asarray(model.V[row].todense()).ravel() > 0)
     starts = [int(p) for p in model.robot_places]
     if not all(allowed[p] for p in starts):
         return None
-    g = _Graph(model, allowed, end_ok, lam)
+    g = _Graph(model, allowed, allowed.copy(), lam)
+    for row in goals.no_final:
+        g.end_ok &= ~g.region(row)
     robots = _assign(g, starts, goals)
     if robots is None:
         return None
@@ -351,11 +359,8 @@ def _checked(
         return None
     runs = runs_from_walks(walks, k_fixed)
     markings = markings_of_runs(runs, model.n_places)
-    V = model.V.toarray().astype(bool)
-    names = model.region_names
-    seen = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
-    ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
-    if mission_holds(model, spec, seen, ended, markings[-1]):
+    holds, seen = markings_hold(model, spec, markings)
+    if holds:
         return Walks(runs, markings, firings_of_runs(model, runs))
-    missing = [g for g in visit if names[g] not in seen]
+    missing = [g for g in visit if model.region_names[g] not in seen]
     return detour_plan(model, spec, walks, missing, forbidden, k_fixed)

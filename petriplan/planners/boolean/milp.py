@@ -54,6 +54,7 @@ __all__ = [
     "count_rows",
     "count_values",
     "extract_plan",
+    "markings_hold",
     "mission_holds",
     "place_columns",
     "stack_rows",
@@ -261,6 +262,15 @@ def mission_holds(
         return atom_region(a) in (visited if isinstance(a, Visit) else ended)
 
     return evaluate_with(spec, value)
+
+
+def markings_hold(model: TeamModel, spec: Formula, markings: np.ndarray) -> tuple[bool, set[str]]:
+    """Whether a plan whose markings are ``markings`` ((k+1, P), the start first) satisfies
+    ``spec``, and the regions it visits."""
+    names, V = model.region_names, model.V
+    visited = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
+    ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
+    return mission_holds(model, spec, visited, ended, markings[-1]), visited
 
 
 def stack_rows(rows: Sequence[Rows]) -> Rows:

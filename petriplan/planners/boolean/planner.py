@@ -246,6 +246,11 @@ def _walks_cost(
     return options.lam * distance + options.mu * congestion, distance, congestion
 
 
+def _objective(run: _Run, walks: Walks) -> float:
+    """The walks' objective (``lambda * distance + mu * congestion``)."""
+    return _walks_cost(run.model, run.options, walks.firings)[0]
+
+
 def _grow(k: int) -> int:
     return max(k + 1, math.ceil(1.5 * k))
 
@@ -269,10 +274,9 @@ def _relaxation_options(run: _Run, only_way: bool = True) -> SolveOptions:
     solver = options.solver
     budget = options.relaxation_budget_s
     per_step = run.model.n_places + run.model.n_transitions
-    if only_way and not h.fixed and h.first * per_step > options.max_variables:
-        left = run.mission.left()
-        budget = max(budget, left) if left is not None else ONLY_WAY_FACTOR * budget
     left = run.mission.left()
+    if only_way and not h.fixed and h.first * per_step > options.max_variables:
+        budget = max(budget, left) if left is not None else ONLY_WAY_FACTOR * budget
     if left is not None:  # never past the planner's deadline
         budget = min(budget, max(left, 1e-3))
     return replace(
@@ -391,14 +395,8 @@ def _relax_by_levels(run: _Run, built: Walks) -> RelaxationOutcome:
     walks = best.walks if best is not None else None
     if walks is not None and walks.runs.shape[1] - 1 > run.horizons.cap:
         walks = None
-    proven = (
-        outcome.proven
-        and walks is not None
-        and best is not None
-        and best.result.status == MilpStatus.OPTIMAL
-    )
     bound = outcome.lower_bound
-    if proven:
+    if outcome.proven and walks is not None:  # every level settled: the best one is optimal
         return RelaxationOutcome(outcome.problem, result, walks, None, bound)
     return RelaxationOutcome(outcome.problem, result, None, walks, bound)
 
@@ -411,9 +409,7 @@ def _levels_after(run: _Run, built: Walks, plain: RelaxationOutcome) -> Relaxati
         return levels
     bounds = [b for b in (plain.lower_bound, levels.lower_bound) if b is not None]
     incumbents = [w for w in (plain.incumbent, levels.incumbent) if w is not None]
-    incumbent = min(
-        incumbents, key=lambda w: _walks_cost(run.model, run.options, w.firings)[0], default=None
-    )
+    incumbent = min(incumbents, key=lambda w: _objective(run, w), default=None)
     return replace(plain, incumbent=incumbent, lower_bound=max(bounds) if bounds else None)
 
 
@@ -434,8 +430,9 @@ def _greedy_incumbent(run: _Run, budget_s: float = 1.0) -> Walks | None:
     )
     if built is None or built.runs.shape[1] - 1 > run.horizons.cap:
         return None
-    objective = _walks_cost(run.model, run.options, built.firings)[0]
-    run.attempts.append(Attempt(0, AttemptStatus.WALKS, 0.0, objective, AttemptKind.GREEDY))
+    run.attempts.append(
+        Attempt(0, AttemptStatus.WALKS, 0.0, _objective(run, built), AttemptKind.GREEDY)
+    )
     return built
 
 
@@ -485,8 +482,10 @@ def _corridor_walks(run: _Run, built: Walks, budget_s: float) -> Walks | None:
         walks = _corridor_at(run, fixed, layout, forbidden, left, b < best_cost[2])
         if walks is None:
             continue
-        cost = _walks_cost(model, options, walks.firings)[0]
-        if walks.runs.shape[1] - 1 <= run.horizons.cap and cost < best_cost[0] - 1e-9:
+        if (
+            walks.runs.shape[1] - 1 <= run.horizons.cap
+            and _objective(run, walks) < best_cost[0] - 1e-9
+        ):
             return walks
     return None
 
@@ -513,7 +512,7 @@ def _corridor_at(
     res, _, walks = solve_relaxation(
         run.model, run.mission.spec, problem, layout, opts, True, run.horizons.k_fixed, forbidden
     )
-    objective = None if walks is None else _walks_cost(run.model, options, walks.firings)[0]
+    objective = None if walks is None else _objective(run, walks)
     run.attempts.append(
         Attempt(0, AttemptStatus.of(res.status), res.solve_seconds, objective, AttemptKind.CORRIDOR)
     )
@@ -884,9 +883,7 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         return _walks_plan(run, relaxation, relaxation.walks)
     incumbent, origin = relaxation.incumbent, None
     if built is not None and (
-        incumbent is None
-        or _walks_cost(model, options, built.firings)[0]
-        < _walks_cost(model, options, incumbent.firings)[0] - 1e-9
+        incumbent is None or _objective(run, built) < _objective(run, incumbent) - 1e-9
     ):
         incumbent, origin = built, built_origin
     if incumbent is None:
@@ -894,8 +891,7 @@ def plan_boolean(model: TeamModel, spec: Formula, options: BooleanOptions | None
         origin = None if incumbent is None else GREEDY_ORIGIN
     search = _search(run, relaxation.lower_bound)
     if incumbent is not None and (
-        search.best is None
-        or search.best.objective > _walks_cost(model, options, incumbent.firings)[0] + 1e-9
+        search.best is None or search.best.objective > _objective(run, incumbent) + 1e-9
     ):
         return _walks_plan(run, relaxation, incumbent, search, origin)
     if search.best is None:

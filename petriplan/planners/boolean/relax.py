@@ -27,7 +27,7 @@ from petriplan.errors import InternalError
 from petriplan.petri.flows import robot_walks, runs_from_walks
 from petriplan.petri.runs import firings_of_runs, markings_of_runs
 from petriplan.petri.team import TeamModel
-from petriplan.planners.boolean.milp import BooleanLayout, mission_holds
+from petriplan.planners.boolean.milp import BooleanLayout, markings_hold
 from petriplan.solve import MilpProblem, MilpResult, MilpStatus, SolveOptions, solve
 from petriplan.spec.boolean import Formula
 
@@ -73,12 +73,11 @@ def walk_plan(
     runs = runs_from_walks(walks, k_fixed)
     markings = markings_of_runs(runs, model.n_places)
     firings = firings_of_runs(model, runs)
-    V = model.V.toarray().astype(bool)
-    names = model.region_names
-    visited = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
-    ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
+    holds, visited = markings_hold(model, spec, markings)
     faked: list[int] = []
-    if not mission_holds(model, spec, visited, ended, markings[-1]):
+    if not holds:
+        V = model.V.toarray().astype(bool)
+        names = model.region_names
         touched = np.zeros(model.n_places, dtype=bool)
         for comp in empty:
             touched[comp] = True
@@ -138,10 +137,7 @@ def detour_plan(
         return None
     runs = runs_from_walks(paths, k_fixed)
     markings = markings_of_runs(runs, model.n_places)
-    names = model.region_names
-    visited = {names[g] for g in np.flatnonzero(V @ markings.sum(axis=0) > 0)}
-    ended = {names[g] for g in np.flatnonzero(V @ markings[-1] > 0)}
-    if not mission_holds(model, spec, visited, ended, markings[-1]):
+    if not markings_hold(model, spec, markings)[0]:
         return None
     return Walks(runs, markings, firings_of_runs(model, runs))
 
