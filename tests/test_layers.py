@@ -35,6 +35,8 @@ LAYERS = [
     "petriplan.planners.boolean",
     "petriplan.planners.teams",
     "petriplan.planners.temporal",
+    "petriplan.planners.timed",
+    "petriplan.planners.branching",
     "petriplan.paths",
     "petriplan.verify",
     "petriplan.io",

@@ -24,7 +24,10 @@ FLAGS: dict[str, str] = {
     "cell_size": "--cell-size",
     "clauses": "--clauses",
     "collisions": "--collisions",
+    "ctl": "--ctl",
+    "ctlstar": "--ctlstar",
     "decomposition": "--decomposition",
+    "dt": "--dt",
     "formulation": "--formulation",
     "k": "--k",
     "k_max": "--k-max",
@@ -36,7 +39,9 @@ FLAGS: dict[str, str] = {
     "max_variables": "--max-variables",
     "method": "--method",
     "mip_gap": "--mip-gap",
+    "mitl": "--mitl",
     "mu": "--mu",
+    "omega_regex": "--omega-regex",
     "planner": "--planner",
     "radius": "--radius",
     "regex": "--regex",
@@ -56,7 +61,7 @@ FLAGS: dict[str, str] = {
 
 #: the options whose text is a formula: the error in a formula given there names the option as
 #: its source (only a formula in a file named exactly ``spec``, ``ltl`` or ``regex`` reads alike)
-FORMULA_OPTIONS = ("spec", "ltl", "regex")
+FORMULA_OPTIONS = ("spec", "ltl", "regex", "omega_regex", "mitl", "ctl", "ctlstar")
 
 #: the options whose value is a file's path: an error in reading that file names the option as
 #: its field (no scenario file has a field of these names)
