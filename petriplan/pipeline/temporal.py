@@ -1,10 +1,10 @@
 """The whole road for a temporal mission: scenario -> cells -> net -> automaton -> planner ->
 runs -> timed trajectories -> temporal verification.
 
-:func:`plan_ltl_mission` is what the command line calls for ``--ltl``, ``--regex`` and
-``--buchi``.  Like :func:`petriplan.pipeline.plan_mission`, a plan is reported only after the
-independent verifier (:mod:`petriplan.verify.temporal`) has accepted the team's word read off the
-continuous, timed trajectories.
+:func:`plan_ltl_mission` is what the command line calls for ``--ltl``, ``--regex``,
+``--buchi`` and ``--omega-regex``.  Like :func:`petriplan.pipeline.plan_mission`, a plan is
+reported only after the independent verifier (:mod:`petriplan.verify.temporal`) has accepted the
+team's word read off the continuous, timed trajectories.
 
 Trajectories of temporal plans go from cell centroid to cell centroid through the midpoint of
 the shared edge (face, in 3D), on the synchronised time law of :mod:`petriplan.paths.timing`:
@@ -80,8 +80,9 @@ __all__ = [
     "with_tasks_checked",
 ]
 
-#: how a temporal mission is written: LTL (Spot syntax), a regular expression, a HOA automaton
-MissionKind = Literal["ltl", "regex", "hoa"]
+#: how a temporal mission is written: LTL (Spot syntax), a regular expression, a HOA automaton,
+#: an omega-regular expression
+MissionKind = Literal["ltl", "regex", "hoa", "omega"]
 KINDS: tuple[MissionKind, ...] = get_args(MissionKind)
 #: the Petri-net planner or the transition-system x Büchi product baseline
 Planner = Literal["petri", "product"]
@@ -100,11 +101,11 @@ class LtlMissionResult:
         Its cells.
     model : TeamModel
         The team's Petri net.
-    kind : {"ltl", "regex", "hoa"}
+    kind : {"ltl", "regex", "hoa", "omega"}
         How the mission was written.
     spec
-        The parsed mission: an ``LtlFormula``, a ``RegularMission`` or (hoa) an
-        :class:`Automaton`.
+        The parsed mission: an ``LtlFormula``, a ``RegularMission``, (hoa) an
+        :class:`Automaton` or an ``OmegaRegularMission``.
     automaton : Automaton
         The mission's Büchi automaton.
     planner : {"petri", "product"}
@@ -163,7 +164,10 @@ class LtlMissionResult:
                 "guarantee": guarantee_text(self.spec),
             }
         cosafe = self.automaton.cosafe
-        what = "a regular expression" if self.kind == "regex" else "a Büchi automaton"
+        what = {
+            "regex": "a regular expression",
+            "omega": "an omega-regular expression",
+        }.get(self.kind, "a Büchi automaton")
         if cosafe:
             text = (
                 f"{what} with a co-safe language: a finite plan; the robots stop at its end and "
@@ -194,8 +198,9 @@ def parse_mission(
         and a robot or type ``NAME`` of its team.
     spec : str or Automaton
         The mission's text (an :class:`Automaton` too for ``kind="hoa"``).
-    kind : {"ltl", "regex", "hoa"}
-        LTL (Spot syntax, needs Spot), a regular expression or a HOA automaton.
+    kind : {"ltl", "regex", "hoa", "omega"}
+        LTL (Spot syntax, needs Spot), a regular expression, a HOA automaton or an
+        omega-regular expression (:mod:`petriplan.spec.omega`).
     source : str, optional
         Where the text came from, for error messages.
 
@@ -203,7 +208,8 @@ def parse_mission(
     -------
     tuple
         ``(mission, automaton)``: the parsed mission (an ``LtlFormula``, a
-        ``RegularMission`` or the automaton itself) and its :class:`Automaton`.
+        ``RegularMission``, the automaton itself or an ``OmegaRegularMission``) and its
+        :class:`Automaton`.
 
     Raises
     ------
@@ -227,11 +233,18 @@ def parse_mission(
 
         r = parse_regex(_text(spec, kind), names, source=source or "regex", **team)
         return r, regex_automaton(r)
+    if kind == "omega":
+        from petriplan.spec.omega import parse_omega_regex
+
+        w = parse_omega_regex(_text(spec, kind), names, source=source or "omega_regex", **team)
+        return w, w.automaton
     if kind == "hoa":
         aut = spec if isinstance(spec, Automaton) else read_hoa(spec, source=source or "<hoa>")
         _check_hoa(aut, scenario, source)
         return aut, aut
-    raise InputError(f"unknown mission kind '{kind}' (choose ltl, regex or hoa)", field="kind")
+    raise InputError(
+        f"unknown mission kind '{kind}' (choose ltl, regex, hoa or omega)", field="kind"
+    )
 
 
 def _check_hoa(aut: Automaton, scenario: Any, source: str | None) -> None:
@@ -587,9 +600,10 @@ def plan_ltl_mission(
         A 2D or 3D scenario.
     spec : str or Automaton
         LTL (``kind="ltl"``, Spot syntax, needs Spot), a regular expression (``"regex"``,
-        :mod:`petriplan.spec.regex`) or a Büchi automaton in HOA format (``"hoa"``: its text,
-        or an :class:`Automaton`).
-    kind : {"ltl", "regex", "hoa"}
+        :mod:`petriplan.spec.regex`), a Büchi automaton in HOA format (``"hoa"``: its text,
+        or an :class:`Automaton`) or an omega-regular expression (``"omega"``,
+        :mod:`petriplan.spec.omega`).
+    kind : {"ltl", "regex", "hoa", "omega"}
         How ``spec`` is written.
     planner : {"petri", "product"}
         The Petri-net planner (:mod:`petriplan.planners.temporal.petri`, options ``petri``) or
@@ -708,6 +722,7 @@ def plan_temporal(
     ltl: str | None = None,
     regex: str | None = None,
     buchi: str | None = None,
+    omega_regex: str | None = None,
     planner: Planner = "petri",
     collisions: Collisions | None = None,
     k: int | None = None,
@@ -734,8 +749,9 @@ def plan_temporal(
     ----------
     scenario
         A 2D or 3D scenario.
-    ltl, regex, buchi : str, optional
-        Exactly one: an LTL formula, a regular expression or the path of a HOA file.
+    ltl, regex, buchi, omega_regex : str, optional
+        Exactly one: an LTL formula, a regular expression, the path of a HOA file or an
+        omega-regular expression.
     planner : {"petri", "product"}
         The Petri-net planner or the product baseline.
     collisions : {"soft", "hard"}, optional
@@ -761,15 +777,24 @@ def plan_temporal(
     InputError
         For bad input (an option of the other planner included).
     """
-    given = [(n, v) for n, v in (("ltl", ltl), ("regex", regex), ("buchi", buchi)) if v is not None]
+    options = (("ltl", ltl), ("regex", regex), ("buchi", buchi), ("omega_regex", omega_regex))
+    given = [(n, v) for n, v in options if v is not None]
     if len(given) != 1:
-        raise InputError("give exactly one of `ltl`, `regex` and `buchi`", field="mission")
+        raise InputError(
+            "give exactly one of `ltl`, `regex`, `buchi` and `omega_regex`", field="mission"
+        )
     option, value = given[0]
     if collisions is not None and collisions not in COLLISIONS:
         raise InputError(
             f"unknown collision mode '{collisions}' (choose soft or hard)", field="collisions"
         )
-    kind: MissionKind = "hoa" if option == "buchi" else "ltl" if option == "ltl" else "regex"
+    kinds: dict[str, MissionKind] = {
+        "ltl": "ltl",
+        "regex": "regex",
+        "buchi": "hoa",
+        "omega_regex": "omega",
+    }
+    kind = kinds[option]
     source = option  # errors in the text cite the option that gave it
     if kind == "hoa":
         if not str(value).strip():

@@ -5,7 +5,7 @@ Grammar (``;`` is concatenation, ``|`` union; postfix operators bind tightest)::
 
     regex   := union
     union   := concat ( "|" concat )*
-    concat  := repeat ( ";" repeat )*
+    concat  := repeat ( ";"? repeat )*       (juxtaposition concatenates too: "A B" = "A ; B")
     repeat  := primary ( "*" | "+" | "?" | "{" n "}" | "{" n "," "}" | "{" n "," m "}" )*
     primary := "(" regex ")" | "[" pred "]" | "." | "true" | "false" | "!"? REGION
     pred    := a Boolean formula over regions: ! & | -> <-> ( ) true false
@@ -52,6 +52,13 @@ from petriplan.spec.measure import TreeMeasure
 
 __all__ = [
     "RegularMission",
+    "RegexParser",
+    "Token",
+    "TOKEN_PARTS",
+    "tokens",
+    "LetterNfa",
+    "letter_nfa",
+    "merge_edges",
     "parse_regex",
     "regex_automaton",
     "regex_matches",
@@ -61,7 +68,7 @@ __all__ = [
 ]
 
 #: bounded repetitions are unrolled; the NFA may not grow beyond this
-#: a regex tree or a Boolean expression over region names: nested tuples (see _Parser)
+#: a regex tree or a Boolean expression over region names: nested tuples (see RegexParser)
 Tree = tuple[Any, ...]
 
 MAX_NFA_STATES = 5000
@@ -70,14 +77,19 @@ MAX_DEPTH = 100
 #: nodes of a syntax tree once '<->' is expanded (it repeats both of its sides)
 MAX_TREE_NODES = 250_000
 
-_TOKEN = re.compile(
-    r"\s*(?:(?P<iff><->)|(?P<imp>->)|(?P<cmp>>=|<=|==|!=|>|<)|(?P<num>\d+)|(?P<name>[A-Za-z_][A-Za-z0-9_]*(?:@[A-Za-z_][A-Za-z0-9_]*)?)"
-    r"|(?P<op>[!&|()\[\];*+?.{},]))"
+#: the tokens of a regular expression; ``extra`` (``(?P<kind>...)|``) adds more kinds in front
+TOKEN_PARTS = (
+    r"(?P<iff><->)|(?P<imp>->)|(?P<cmp>>=|<=|==|!=|>|<)|(?P<num>\d+)"
+    r"|(?P<name>[A-Za-z_][A-Za-z0-9_]*(?:@[A-Za-z_][A-Za-z0-9_]*)?)"
+    r"|(?P<op>[!&|()\[\];*+?.{},])"
 )
+_TOKEN = re.compile(rf"\s*(?:{TOKEN_PARTS})")
 
 
 @dataclass(frozen=True)
-class _Tok:
+class Token:
+    """A token of a regular expression: its kind, its text and its column (from 1)."""
+
     kind: str
     text: str
     col: int
@@ -95,14 +107,19 @@ class RegularMission:
         return self.text
 
 
-def _tokens(text: str, source: str | None, fld: str | None) -> list[_Tok]:
-    toks: list[_Tok] = []
+def tokens(
+    text: str, source: str | None, fld: str | None, pattern: re.Pattern[str] = _TOKEN
+) -> list[Token]:
+    """The tokens of ``text`` (``pattern``: the regular expression's, or one with more kinds of
+    :data:`TOKEN_PARTS`), then an ``end`` token; :class:`SpecError` at a character that starts
+    none."""
+    toks: list[Token] = []
     pos = 0
     while pos < len(text):
         if text[pos].isspace():
             pos += 1
             continue
-        m = _TOKEN.match(text, pos)
+        m = pattern.match(text, pos)
         if not m or m.end() == pos:
             raise SpecError(
                 f"unexpected character {text[pos]!r} in the regular expression",
@@ -116,13 +133,13 @@ def _tokens(text: str, source: str | None, fld: str | None) -> list[_Tok]:
             raise InternalError(f"a token without a kind at column {pos + 1}")
         tok = m.group(kind)
         col = m.start(kind) + 1
-        toks.append(_Tok("op" if kind in ("iff", "imp") else kind, tok, col))
+        toks.append(Token("op" if kind in ("iff", "imp") else kind, tok, col))
         pos = m.end()
-    toks.append(_Tok("end", "", len(text) + 1))
+    toks.append(Token("end", "", len(text) + 1))
     return toks
 
 
-class _Parser:
+class RegexParser:
     """Regex trees: ("pred", boolexpr), ("cat", a, b, ...), ("alt", a, b, ...), ("star", a),
     ("plus", a), ("opt", a), ("rep", a, n, m|None).  Boolean expressions over names:
     ("name", str, col), ("const", bool), ("not", e), ("and", ...), ("or", ...)."""
@@ -134,9 +151,10 @@ class _Parser:
         fld: str | None,
         names: tuple[str, ...] | None,
         team: tuple[Sequence[str], Sequence[str]] | None = None,
+        pattern: re.Pattern[str] = _TOKEN,
     ) -> None:
         self.text, self.source, self.fld = text, source, fld
-        self.toks = _tokens(text, source, fld)
+        self.toks = tokens(text, source, fld, pattern)
         self.i = 0
         self.names = names
         self.team = team  # (robot names, type names)
@@ -144,19 +162,19 @@ class _Parser:
         self.brackets = 0
         self.measure = TreeMeasure()
 
-    def peek(self) -> _Tok:
+    def peek(self) -> Token:
         return self.toks[self.i]
 
-    def take(self) -> _Tok:
+    def take(self) -> Token:
         t = self.toks[self.i]
         self.i += 1
         return t
 
-    def error(self, msg: str, tok: _Tok | None = None) -> SpecError:
+    def error(self, msg: str, tok: Token | None = None) -> SpecError:
         tok = tok or self.peek()
         return SpecError(msg, text=self.text, column=tok.col, source=self.source, field=self.fld)
 
-    def expect(self, text: str, what: str) -> _Tok:
+    def expect(self, text: str, what: str) -> Token:
         t = self.take()
         if t.text != text:
             found = "the end" if t.kind == "end" else repr(t.text)
@@ -184,10 +202,10 @@ class _Parser:
 
     # bounds: the parser recurses once per open bracket; every tree keeps within MAX_DEPTH
     # levels and MAX_TREE_NODES nodes (a '<->' repeats both its sides)
-    def too_big(self, tok: _Tok, what: str) -> SpecError:
+    def too_big(self, tok: Token, what: str) -> SpecError:
         return self.error(f"the regular expression {what}; write it flatter or split it", tok)
 
-    def mk(self, tok: _Tok, node: Tree, children: Iterable[object]) -> Tree:
+    def mk(self, tok: Token, node: Tree, children: Iterable[object]) -> Tree:
         height, size = self.measure.add(node, children)
         if height > MAX_DEPTH:
             raise self.too_big(tok, f"nests more than {MAX_DEPTH} levels deep")
@@ -195,36 +213,56 @@ class _Parser:
             raise self.too_big(tok, f"has more than {MAX_TREE_NODES:,} parts once expanded")
         return node
 
-    def open(self, tok: _Tok) -> None:
+    def open(self, tok: Token) -> None:
         self.brackets += 1
         if self.brackets > MAX_DEPTH:
             raise self.too_big(tok, f"nests more than {MAX_DEPTH} brackets deep")
 
-    def close(self, text: str, what: str) -> _Tok:
+    def close(self, text: str, what: str) -> Token:
         self.brackets -= 1
         return self.expect(text, what)
 
     def union(self) -> Tree:
-        tok = self.peek()
+        starts = [self.peek()]
         parts = [self.concat()]
         while self.peek().text == "|":
             self.take()
+            starts.append(self.peek())
             parts.append(self.concat())
-        return parts[0] if len(parts) == 1 else self.mk(tok, ("alt", *parts), parts)
+        return self.joined("alt", parts, starts)
+
+    def starts_letter(self, t: Token) -> bool:
+        """Can ``t`` begin a letter (a primary)?  Then it continues a concatenation without
+        ``;``: no expression that parses with ``;`` alone has such a token there."""
+        return t.kind == "name" or t.text in ("(", "[", ".", "!")
 
     def concat(self) -> Tree:
-        tok = self.peek()
+        starts = [self.peek()]
         parts = [self.repeat()]
-        while self.peek().text == ";":
-            self.take()
+        while self.peek().text == ";" or self.starts_letter(self.peek()):
+            if self.peek().text == ";":
+                self.take()
+            starts.append(self.peek())
             parts.append(self.repeat())
-        return parts[0] if len(parts) == 1 else self.mk(tok, ("cat", *parts), parts)
+        return self.joined("cat", parts, starts)
+
+    def joined(self, op: str, parts: list[Tree], starts: list[Token]) -> Tree:
+        """``(op, *parts)`` (``"alt"`` or ``"cat"``), or the one part; ``starts``: the first
+        token of each part (a subclass checks the parts there)."""
+        return parts[0] if len(parts) == 1 else self.mk(starts[0], (op, *parts), parts)
+
+    def postfix(self, t: Token, node: Tree) -> Tree | None:
+        """A postfix operator that a subclass adds at ``t`` after ``node`` (None: none here)."""
+        return None
 
     def repeat(self) -> Tree:
         node = self.primary()
         while True:
             t = self.peek()
-            if t.text == "*":
+            extended = self.postfix(t, node)
+            if extended is not None:
+                node = extended
+            elif t.text == "*":
                 self.take()
                 node = self.mk(t, ("star", node), (node,))
             elif t.text == "+":
@@ -342,14 +380,14 @@ class _Parser:
                 problem = proposition_problem(t.text, self.names, robots, types)
                 if problem is not None:
                     message, offset = problem
-                    raise self.error(message, _Tok(t.kind, t.text, t.col + offset))
+                    raise self.error(message, Token(t.kind, t.text, t.col + offset))
             if t.text not in self.used:
                 self.used.append(t.text)
             return ("name", t.text)
         found = "the end" if t.kind == "end" else repr(t.text)
         raise self.error(f"expected a region, '!', 'true', 'false' or '(', found {found}", t)
 
-    def count(self, t: _Tok) -> Tree:
+    def count(self, t: Token) -> Tree:
         """``count(Y@NAME) OP N``, read as propositions ``count(Y@NAME)>=n``
         (:func:`~petriplan.spec.automata.count_expression`)."""
         open_tok = self.take()
@@ -410,7 +448,7 @@ def parse_regex(
         raise SpecError("the regular expression must be text", source=source, field=field)
     team = None if robots is None or types is None else (tuple(robots), tuple(types))
     names = None if region_names is None else tuple(region_names)
-    p = _Parser(text, source, field, names, team)
+    p = RegexParser(text, source, field, names, team)
     tree = p.parse()
     return RegularMission(text, tree, tuple(p.used))
 
@@ -521,44 +559,65 @@ def _holds(e: Tree, letter: frozenset[str]) -> bool:
     return any(_holds(a, letter) for a in e[1:])
 
 
-def regex_automaton(mission: RegularMission) -> Automaton:
-    """The Büchi automaton of "some prefix of the word matches": the expression's NFA (Thompson,
-    then epsilon-closure) whose final states are accepting with a ``true`` self-loop."""
-    nfa = _Nfa(mission.text)
-    start, end = nfa.build(mission.tree)
-    props = mission.propositions
-    index = {p: g for g, p in enumerate(props)}
-    # states of the epsilon-free automaton: the start and every target of a letter edge
+@dataclass(frozen=True)
+class LetterNfa:
+    """An NFA without epsilon moves over letters (bit masks over the expression's
+    propositions): states ``0 .. n_states - 1``, state 0 initial, ``finals`` the states where a
+    match ends (0 among them when the empty word matches).  ``edges`` hold one cube of a
+    letter's predicate each, in the order of the construction (:func:`merge_edges` joins
+    them)."""
+
+    n_states: int
+    finals: frozenset[int]
+    edges: tuple[Edge, ...]
+
+
+def letter_nfa(tree: Tree, propositions: Sequence[str], text: str) -> LetterNfa:
+    """The NFA of a regular-expression ``tree`` over ``propositions`` (Thompson's construction,
+    then epsilon-closure: its states are the start and every target of a letter edge).
+    ``text`` is the expression, for the error about its size."""
+    nfa = _Nfa(text)
+    start, end = nfa.build(tree)
+    index = {p: g for g, p in enumerate(propositions)}
     keep = [start] + sorted({d for lst in nfa.sym for _, d in lst} - {start})
     new_id = {s: i for i, s in enumerate(keep)}
     edges: list[Edge] = []
-    accepting: set[int] = set()
+    finals: set[int] = set()
     cache: dict[int, tuple[Cube, ...]] = {}
     for q in keep:
         cl = nfa.closure([q])
         if end in cl:
-            accepting.add(new_id[q])
+            finals.add(new_id[q])
         for r in sorted(cl):
             for expr, dst in nfa.sym[r]:
                 key = id(expr)
                 if key not in cache:
-                    cache[key] = expr_dnf(_index_expr(expr, index), mission.text)
+                    cache[key] = expr_dnf(_index_expr(expr, index), text)
                 cubes = cache[key]
                 if cubes:
                     edges.append(Edge(new_id[q], new_id[dst], Guard(cubes)))
-    for a in sorted(accepting):
-        edges.append(Edge(a, a, Guard(((0, 0),))))
-    # merge parallel edges (same src, dst) into one guard
+    return LetterNfa(len(keep), frozenset(finals), tuple(edges))
+
+
+def merge_edges(edges: Iterable[Edge]) -> tuple[Edge, ...]:
+    """Parallel edges (same source and target) merged into one guard, sorted by (src, dst)."""
     merged: dict[tuple[int, int], list[Cube]] = {}
     for e in edges:
         merged.setdefault((e.src, e.dst), []).extend(e.guard.cubes)
-    edges = [Edge(s, d, Guard.of(c)) for (s, d), c in sorted(merged.items())]
+    return tuple(Edge(s, d, Guard.of(c)) for (s, d), c in sorted(merged.items()))
+
+
+def regex_automaton(mission: RegularMission) -> Automaton:
+    """The Büchi automaton of "some prefix of the word matches": the expression's NFA
+    (:func:`letter_nfa`) whose final states are accepting with a ``true`` self-loop."""
+    nfa = letter_nfa(mission.tree, mission.propositions, mission.text)
+    loops = [Edge(a, a, Guard(((0, 0),))) for a in sorted(nfa.finals)]
     aut = Automaton(
-        props,
-        len(keep),
+        mission.propositions,
+        nfa.n_states,
         0,
-        frozenset(accepting),
-        tuple(edges),
+        nfa.finals,
+        merge_edges([*nfa.edges, *loops]),
         "regex",
         mission.text,
         stutter_invariant=False,

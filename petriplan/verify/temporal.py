@@ -407,8 +407,9 @@ def mission_word(
 
 def mission_holds(spec, prefix, cycle=()) -> bool:
     """Evaluate a mission (an :class:`~petriplan.spec.ltl.LtlFormula`, a
-    :class:`~petriplan.spec.regex.RegularMission` or an
-    :class:`~petriplan.spec.automata.Automaton`) on ``prefix . cycle^omega`` (letters are
+    :class:`~petriplan.spec.regex.RegularMission`, an
+    :class:`~petriplan.spec.automata.Automaton` or any mission that carries its automaton as
+    ``automaton``, e.g. an omega-regular one) on ``prefix . cycle^omega`` (letters are
     region-name sets)."""
     from petriplan.spec.automata import Automaton, accepts_lasso, letter_mask
     from petriplan.spec.ltl import LtlFormula, evaluate_lasso
@@ -418,10 +419,11 @@ def mission_holds(spec, prefix, cycle=()) -> bool:
         return evaluate_lasso(spec.tree, prefix, cycle)
     if isinstance(spec, RegularMission):
         return regex_matches(spec, prefix, cycle)
-    if isinstance(spec, Automaton):
-        props = spec.propositions
+    aut = spec if isinstance(spec, Automaton) else getattr(spec, "automaton", None)
+    if isinstance(aut, Automaton):
+        props = aut.propositions
         return accepts_lasso(
-            spec, [letter_mask(x, props) for x in prefix], [letter_mask(x, props) for x in cycle]
+            aut, [letter_mask(x, props) for x in prefix], [letter_mask(x, props) for x in cycle]
         )
     raise TypeError(f"not a temporal mission: {type(spec).__name__}")
 
