@@ -64,6 +64,9 @@ __all__ = [
     "robot_propositions",
     "CountAtom",
     "counts_of",
+    "segment_crossings",
+    "checked_trajectories",
+    "selector_members",
 ]
 
 
@@ -112,7 +115,7 @@ def format_letter(letter: Sequence[str]) -> str:
     return "{" + ", ".join(letter) + "}"
 
 
-def _segment_crossings(bounds: Sequence[Any], a: np.ndarray, b: np.ndarray) -> list[float]:
+def segment_crossings(bounds: Sequence[Any], a: np.ndarray, b: np.ndarray) -> list[float]:
     """The fractions of the segment a -> b at which it meets each of ``bounds`` (boundaries)."""
     d = b - a
     dd = float(d @ d)
@@ -133,7 +136,7 @@ class _Regions2D:
         self.bounds = [inner.boundary for inner in self.geo.interiors]
 
     def crossings(self, a: np.ndarray, b: np.ndarray) -> list[float]:
-        return _segment_crossings(self.bounds, a, b)
+        return segment_crossings(self.bounds, a, b)
 
     def observed(self, pts: np.ndarray) -> np.ndarray:
         """(len(pts), n_regions) bool."""
@@ -236,14 +239,14 @@ class _Bodies2D:
         self.bounds = [g.boundary for g in self.grown]
 
     def crossings(self, a: np.ndarray, b: np.ndarray) -> list[float]:
-        return _segment_crossings(self.bounds, a, b)
+        return segment_crossings(self.bounds, a, b)
 
     def observed(self, pts: np.ndarray) -> np.ndarray:
         cols = [shapely.intersects_xy(g, pts[:, 0], pts[:, 1]) for g in self.grown]
         return np.stack(cols, axis=1) if cols else np.zeros((len(pts), 0), dtype=bool)
 
 
-def _members(scenario: Scenario | Scenario3D, selector: str) -> list[int]:
+def selector_members(scenario: Scenario | Scenario3D, selector: str) -> list[int]:
     """The robots a selector covers: the robot of that name, or the robots of that type."""
     return [
         r
@@ -324,7 +327,7 @@ def team_word(
     ts = np.asarray(samples)
     G = len(scenario.region_names)
     obs = np.zeros((len(ts), G * (1 + len(selectors))), dtype=bool)
-    groups = [_members(scenario, s) for s in selectors] if selectors else []
+    groups = [selector_members(scenario, s) for s in selectors] if selectors else []
     seen = []
     for r, a in enumerate(arrs):
         pts = sample(a, ts)
@@ -363,7 +366,7 @@ def _count_columns(
     names = list(scenario.region_names)
     for k, c in enumerate(counts):
         g = names.index(c.region)
-        members = range(len(seen)) if c.selector is None else _members(scenario, c.selector)
+        members = range(len(seen)) if c.selector is None else selector_members(scenario, c.selector)
         lo = np.zeros(len(starts), dtype=np.int64)
         hi = np.zeros(len(starts), dtype=np.int64)
         for r in members:
@@ -446,7 +449,7 @@ def _explain(spec, prefix, cycle) -> list[str]:
     return out
 
 
-def _checked(
+def checked_trajectories(
     scenario: Scenario | Scenario3D,
     geo: RegionGeometry2D | RegionGeometry3D,
     trs: Sequence[Sequence[Sequence[float]] | np.ndarray],
@@ -564,8 +567,10 @@ def verify_timed(
     if hasattr(spec, "normalized") and spec.normalized:
         text = spec.normalized
 
-    pre = _checked(scenario, geo, timed, "trajectory", problems)
-    cyc = _checked(scenario, geo, cycle, "cycle", problems) if cycle is not None else None
+    pre = checked_trajectories(scenario, geo, timed, "trajectory", problems)
+    cyc = (
+        checked_trajectories(scenario, geo, cycle, "cycle", problems) if cycle is not None else None
+    )
     if pre is None or (cycle is not None and cyc is None):
         return TemporalVerdict(False, text, False, (), (), (), tuple(problems))
     allowed = 1e3 * tol if start_tolerance is None else start_tolerance
