@@ -502,9 +502,16 @@ class _Parser:
         if t.kind == "word" and t.text not in KEYWORDS:
             return self.atom(t, t.text, 0)
         message = f"expected a formula (a region, true, false, '!', F, G or '('), found {_found(t)}"
-        if self.names is not None and t.text in self.names:
-            message += f'; a region named {t.text} is written in double quotes, "{t.text}"'
-        raise self.error(message, t)
+        raise self.error(message + self.quote_hint(), t)
+
+    def quote_hint(self) -> str:
+        """A hint for a region whose name the parser read as an operator (``G``)."""
+        if self.names is None:
+            return ""
+        for t in self.toks[: self.i]:
+            if t.kind == "word" and t.text in KEYWORDS and t.text in self.names:
+                return f'; the region {t.text} is written in double quotes, "{t.text}"'
+        return ""
 
     def atom(self, t: _Tok, name: str, offset: int) -> Mitl:
         if not name:
