@@ -62,7 +62,17 @@ from petriplan.planners.temporal.stats import (
 )
 from petriplan.spec.automata import Automaton, stay_states, step
 
-__all__ = ["ProductOptions", "plan_product", "METHOD", "ProductCollisions", "PRODUCT_COLLISIONS"]
+__all__ = [
+    "ProductOptions",
+    "plan_product",
+    "METHOD",
+    "ProductCollisions",
+    "PRODUCT_COLLISIONS",
+    "TeamSystem",
+    "TeamSystemCap",
+    "team_system",
+    "team_move",
+]
 
 METHOD = "product-baseline"
 #: "ignore": robots may share cells; "avoid": at most one robot per cell, no swaps
@@ -388,6 +398,87 @@ def _team_system(model, tl, options, budget):
     x = cat(e_x, np.int64)
     budget.memory(0)
     return all_states, src, dst, cost, x, opts
+
+
+class TeamSystem(NamedTuple):
+    """The team's transition system (:func:`team_system`): reachable team states and moves.
+
+    ``states`` (S, n) holds every team state's cells (places), sorted for a symmetric system;
+    state 0 is the robots' start.  A move ``src[i] -> dst[i]`` costs ``cost[i]`` and shows the
+    team letter ``crossing[i]`` while its one letter-changing robot is on the shared edge (the
+    start's letter when nobody changes).  Staying is not a move.  ``letters`` (S,) is every
+    state's team letter.
+    """
+
+    states: np.ndarray
+    src: np.ndarray
+    dst: np.ndarray
+    cost: np.ndarray
+    crossing: np.ndarray
+    letters: np.ndarray
+
+
+class TeamSystemCap(Exception):
+    """A cap (:class:`ProductOptions`: states, memory, time) stopped :func:`team_system`; the
+    message says which."""
+
+
+def team_system(
+    model: TeamModel, tl: TeamLetters, options: ProductOptions | None = None
+) -> TeamSystem:
+    """The team's transition system of the product baseline (the module docstring, step 2).
+
+    Parameters
+    ----------
+    model : TeamModel
+        The team's net.
+    tl : TeamLetters
+        The letters of its cells for the propositions that matter (a move changes a robot's
+        letter over these only).
+    options : ProductOptions, optional
+        ``symmetric``, ``collisions`` and the caps; ``max_states`` caps the team states.
+
+    Raises
+    ------
+    TeamSystemCap
+        When a cap stops the construction.
+    """
+    options = options or ProductOptions()
+    budget = _Budget(options, 1)
+    try:
+        states, src, dst, cost, x, _ = _team_system(model, tl, options, budget)
+    except _Cap as cap:
+        raise TeamSystemCap(cap.what) from None
+    return TeamSystem(states, src, dst, cost, x, np.asarray(tl.team(tl.cell[states])))
+
+
+def team_move(
+    model: TeamModel,
+    tl: TeamLetters,
+    options: ProductOptions,
+    here: np.ndarray,
+    target: np.ndarray,
+    crossing: int,
+) -> np.ndarray:
+    """The robots' places after a team move from ``here`` (N,) (each robot's place) to the team
+    state ``target`` that shows ``crossing`` (the cheapest such move).
+
+    Raises
+    ------
+    InternalError
+        When no team move leads there.
+    """
+    n = model.n_robots
+    here = np.asarray(here, dtype=np.int64)
+    opts = _move_options(model, tl)
+    combos = _combos(n, opts.same.shape[1], opts.chg.shape[1])
+    avoid = options.collisions == "avoid"
+    _, succ, cost, xs = _successors(here[None, :], opts, tl, combos, False, avoid)
+    got = np.sort(succ, axis=1) if options.symmetric else succ
+    match = np.flatnonzero((got == np.asarray(target)).all(axis=1) & (xs == int(crossing)))
+    if not len(match):
+        raise InternalError("no team move leads to the team state asked for")
+    return np.asarray(succ[match[np.argmin(cost[match])]], dtype=np.int64)
 
 
 def _relation(aut: Automaton, tmat: dict, seq: tuple[int, ...]) -> np.ndarray:
