@@ -70,6 +70,7 @@ def _sigterm_as_interrupt() -> Iterator[None]:
 COMMAND_MODULES = (
     "petriplan.cli.plan",
     "petriplan.cli.verify",
+    "petriplan.cli.check",
     "petriplan.cli.fly",
     "petriplan.cli.drone",
     "petriplan.cli.crazyflie",

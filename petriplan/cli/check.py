@@ -58,6 +58,16 @@ def add_parser(sub: Any) -> None:
     p.set_defaults(func=run)
 
 
+def _refuse(args: argparse.Namespace, flags: dict[str, str], reason: str) -> None:
+    """Exit 2 (InputError) when one of ``flags`` (attribute -> flag) was given (as
+    ``petriplan plan`` refuses options that would do nothing)."""
+    from petriplan.errors import InputError
+
+    for attr, flag in flags.items():
+        if getattr(args, attr, None) is not None:
+            raise InputError(f"{flag} {reason}", field=flag)
+
+
 def _lines(result: Any) -> list[str]:
     """The answer, the structure's size, the times and the run."""
     from petriplan.spec.ctl import format_ctl
@@ -133,11 +143,10 @@ def run(args: argparse.Namespace) -> int:
 
 def run_plan(args: argparse.Namespace, scenario: Any, solver: Any, say: Printer) -> int:
     """``petriplan plan --ctl/--ctlstar``: plan an existential formula's witness."""
-    from petriplan.cli.plan import refuse
     from petriplan.io.plan_json import write_plan
     from petriplan.pipeline.branching import ctl_document, plan_ctl
 
-    refuse(
+    _refuse(
         args,
         {
             "spec": "--spec",

@@ -197,6 +197,17 @@ def _motion(dec: CellComplex, model: TeamModel, runs, cycle_runs, scenario, spee
     )
 
 
+def _setup(scenario, parsed, r_index, radius, decomposition, cell_size, max_cells):
+    """The scenario to report, the cells, the team's net and the net checked (one robot's)."""
+    report, planning, margin = planning_scenario(scenario, radius)
+    planning = with_zones(report, planning)
+    dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
+    dummy = Automaton(parsed.propositions, 1, 0, frozenset({0}), (), kind="ctl", source="ctl")
+    full = temporal_net(report, dec, dummy)
+    model = full if r_index is None else one_robot(full, r_index)
+    return report, dec, full, model, margin
+
+
 def _judge(scenario, team, lab, ev, runs, cycle_runs, timed, timed_cycle, robot):
     """The run's check (:mod:`petriplan.verify.ctl`) and the temporal verifier's verdict."""
     ref = ReferenceLabelling(team.kripke)
@@ -276,12 +287,9 @@ def check_ctl(
     t0 = time.perf_counter()
     parsed = _parsed(scenario, formula, star)
     r_index = _robot_index(scenario, robot)
-    report, planning, margin = planning_scenario(scenario, radius)
-    planning = with_zones(report, planning)
-    dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
-    dummy = Automaton(parsed.propositions, 1, 0, frozenset({0}), (), kind="ctl", source="ctl")
-    full = temporal_net(report, dec, dummy)
-    model = full if r_index is None else one_robot(full, r_index)
+    report, dec, full, model, margin = _setup(
+        scenario, parsed, r_index, radius, decomposition, cell_size, max_cells
+    )
     caps: dict[str, Any] = {"max_states": max_states, "time_limit_s": time_limit_s}
     opts = ProductOptions(**{n: v for n, v in caps.items() if v is not None})
     options = {
@@ -326,6 +334,14 @@ def check_ctl(
             timed_verdict=None,
             timings=times,
         )
+    geo = (report, dec, full, margin, speed, r_index)
+    return _with_run(base, team, holds, ev, lab, geo, times, t3 - t0)
+
+
+def _with_run(base, team, holds, ev, lab, geo, times, seconds) -> CtlResult:
+    """The result of a check with evidence: the run as robot runs, timed and checked."""
+    t3 = time.perf_counter()
+    report, dec, full, margin, speed, r_index = geo
     own_runs, own_cycle = team.robot_runs(ev.lasso)
     runs = _full_runs(team, own_runs, full, r_index)
     cycle_runs = None if own_cycle is None else _full_runs(team, own_cycle, full, r_index)
@@ -338,12 +354,12 @@ def check_ctl(
     times["verify_seconds"] = time.perf_counter() - t3
     plan = LtlPlan(
         PlanStatus.FEASIBLE,  # there is a run (a witness, or a counterexample)
-        _answer(parsed, holds, ev),
+        _answer(base["formula"], holds, ev),
         METHOD,
         k=runs.shape[1] - 1,
         runs=runs,
         cycle_runs=cycle_runs,
-        stats=_stats(full, team, runs, t3 - t0),
+        stats=_stats(full, team, runs, seconds),
     )
     return CtlResult(
         **base | {"verdict": verdict},
