@@ -25,9 +25,10 @@ missions): ``.* ; (Y4)^w`` is "from some point on, always Y4" (``F G Y4``) and
 
 :func:`omega_automaton` builds the Büchi automaton: each term ``U ; (V)^w`` from the
 epsilon-free NFAs of U and V (:func:`~petriplan.spec.regex.letter_nfa`) and one fresh accepting
-state f that ends every V block (the standard construction of ``V^omega``), one fresh initial
-state for the union; then trimmed.  States: ``1 + sum(|U| + |V| + 1)`` over the terms (before
-trimming), linear in the expression except for bounded repetitions, which are unrolled.
+state f that ends every V block (the standard construction of ``V^omega``; a term without U
+begins at f), one fresh initial state for a union of terms; then trimmed.  States: at most
+``1 + sum(|U| + |V| + 1)`` over the terms, linear in the expression except for bounded
+repetitions, which are unrolled.
 """
 
 from __future__ import annotations
@@ -38,7 +39,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from petriplan.errors import InternalError, SpecError
-from petriplan.spec.automata import Automaton, Edge, trim
+from petriplan.spec.automata import Automaton, Cube, Edge, Guard, trim
 from petriplan.spec.regex import (
     MAX_NFA_STATES,
     TOKEN_PARTS,
@@ -223,22 +224,18 @@ def omega_terms(tree: Tree) -> list[tuple[Tree | None, Tree]]:
     raise InternalError(f"not an omega-regular tree: {op!r}")
 
 
-#: the NFA of the empty word (a term without a prefix)
-_EMPTY_WORD = LetterNfa(1, frozenset({0}), ())
-
-
-def _term_edges(u: LetterNfa, v: LetterNfa, ou: int, ov: int, f: int) -> list[Edge]:
-    """The edges of ``U ; V^omega``: U's states from ``ou``, V's from ``ov``, the accepting
-    state ``f`` that ends a V block.  From every final state of U and from f a V block begins
-    (V's first letters); a letter that ends a V block also leads to f."""
+def _term_edges(u: LetterNfa | None, v: LetterNfa, ou: int, ov: int, f: int) -> list[Edge]:
+    """The edges of ``U ; V^omega``: U's states from ``ou`` (no U: the term begins at f), V's
+    from ``ov``, the accepting state ``f`` that ends a V block.  From every final state of U and
+    from f a V block begins (V's first letters); a letter that ends a V block also leads to f."""
     first = [e for e in v.edges if e.src == 0]
 
     def begin(src: int) -> list[Edge]:
         out = [Edge(src, ov + e.dst, e.guard) for e in first]
         return out + [Edge(src, f, e.guard) for e in first if e.dst in v.finals]
 
-    edges = [Edge(ou + e.src, ou + e.dst, e.guard) for e in u.edges]
-    for q in sorted(u.finals):
+    edges = [] if u is None else [Edge(ou + e.src, ou + e.dst, e.guard) for e in u.edges]
+    for q in [] if u is None else sorted(u.finals):
         edges += begin(ou + q)
     for e in v.edges:
         edges.append(Edge(ov + e.src, ov + e.dst, e.guard))
@@ -247,17 +244,55 @@ def _term_edges(u: LetterNfa, v: LetterNfa, ou: int, ov: int, f: int) -> list[Ed
     return edges + begin(f)
 
 
+def _merged(aut: Automaton) -> Automaton:
+    """``aut`` with bisimilar states merged: the coarsest partition, refined from accepting /
+    not accepting, in which the states of a block have, block by block, the same guards into
+    the same blocks (the same language from each; the construction leaves copies of V's
+    states, e.g. one per ``.*``)."""
+    block = [int(s in aut.accepting) for s in range(aut.n_states)]
+    while True:
+        signatures = []
+        for s in range(aut.n_states):
+            into: dict[int, list[Cube]] = {}
+            for i in aut.out_edges[s]:
+                e = aut.edges[i]
+                into.setdefault(block[e.dst], []).extend(e.guard.cubes)
+            out = frozenset((b, Guard.of(c).cubes) for b, c in into.items())
+            signatures.append((block[s], out))
+        ids: dict[tuple[int, frozenset[tuple[int, tuple[Cube, ...]]]], int] = {}
+        refined = [ids.setdefault(sig, len(ids)) for sig in signatures]
+        if len(ids) == len(set(block)):
+            break
+        block = refined
+    if len(set(block)) == aut.n_states:
+        return aut
+    # renumber the blocks in order of their first state (the initial state's block first)
+    order = {b: i for i, b in enumerate(dict.fromkeys([block[aut.initial], *block]))}
+    edges = merge_edges(Edge(order[block[e.src]], order[block[e.dst]], e.guard) for e in aut.edges)
+    return Automaton(
+        aut.propositions,
+        len(order),
+        0,
+        frozenset(order[block[s]] for s in aut.accepting),
+        edges,
+        aut.kind,
+        aut.source,
+    )
+
+
 def omega_automaton(mission: OmegaRegularMission) -> Automaton:
     """The Büchi automaton of the mission (construction in the module docstring), trimmed;
     co-safe when every accepting state has a ``true`` self-loop (a finite plan suffices)."""
     props = mission.propositions
+    terms = omega_terms(mission.tree)
     edges: list[Edge] = []
     accepting: set[int] = set()
-    n = 1  # state 0: the initial state, with the first edges of every term
-    for u_tree, v_tree in omega_terms(mission.tree):
-        u = _EMPTY_WORD if u_tree is None else letter_nfa(u_tree, props, mission.text)
+    entries: list[int] = []
+    n = 0 if len(terms) == 1 else 1  # a union begins in state 0, with every term's first edges
+    for u_tree, v_tree in terms:
+        u = None if u_tree is None else letter_nfa(u_tree, props, mission.text)
         v = letter_nfa(v_tree, props, mission.text)
-        ou, ov = n, n + u.n_states
+        ou, ov = n, n + (0 if u is None else u.n_states)
         f = ov + v.n_states
         n = f + 1
         if n > MAX_NFA_STATES:
@@ -267,12 +302,16 @@ def omega_automaton(mission: OmegaRegularMission) -> Automaton:
                 text=mission.text,
             )
         accepting.add(f)
-        term = _term_edges(u, v, ou, ov, f)
-        edges += term
-        edges += [Edge(0, e.dst, e.guard) for e in term if e.src == ou]
-    aut = trim(
-        Automaton(
-            props, n, 0, frozenset(accepting), merge_edges(edges), "omega", mission.text, False
+        entries.append(f if u is None else ou)
+        edges += _term_edges(u, v, ou, ov, f)
+    if len(terms) > 1:
+        edges += [Edge(0, e.dst, e.guard) for e in list(edges) if e.src in entries]
+    initial = entries[0] if len(terms) == 1 else 0
+    aut = _merged(
+        trim(
+            Automaton(
+                props, n, initial, frozenset(accepting), merge_edges(edges), "omega", mission.text
+            )
         )
     )
     if not aut.is_terminal:
