@@ -376,3 +376,11 @@ def test_equivalent_ltl_missions_cost_the_same(omega, ltl, planner):
     cycles = [getattr(r.plan.stats, "cycle", None) for r in (a, b)]
     if a.plan.is_lasso:
         assert cycles[0].distance == pytest.approx(cycles[1].distance, rel=1e-9)
+
+
+def test_one_mission_at_a_time(seed_scenario):
+    from petriplan.errors import InputError
+    from petriplan.pipeline.temporal import plan_temporal
+
+    with pytest.raises(InputError, match="exactly one of"):
+        plan_temporal(seed_scenario, regex="Y1", omega_regex="Y1^w")

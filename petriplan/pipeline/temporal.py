@@ -777,32 +777,10 @@ def plan_temporal(
     InputError
         For bad input (an option of the other planner included).
     """
-    options = (("ltl", ltl), ("regex", regex), ("buchi", buchi), ("omega_regex", omega_regex))
-    given = [(n, v) for n, v in options if v is not None]
-    if len(given) != 1:
-        raise InputError(
-            "give exactly one of `ltl`, `regex`, `buchi` and `omega_regex`", field="mission"
-        )
-    option, value = given[0]
-    if collisions is not None and collisions not in COLLISIONS:
-        raise InputError(
-            f"unknown collision mode '{collisions}' (choose soft or hard)", field="collisions"
-        )
-    kinds: dict[str, MissionKind] = {
-        "ltl": "ltl",
-        "regex": "regex",
-        "buchi": "hoa",
-        "omega_regex": "omega",
-    }
-    kind = kinds[option]
-    source = option  # errors in the text cite the option that gave it
-    if kind == "hoa":
-        if not str(value).strip():
-            raise InputError("give the path of a HOA file", field="buchi")
-        from petriplan.files.text import read_text
-
-        source = str(value)
-        value = read_text(value, field="buchi")
+    kind, value, source = _mission_text(
+        (("ltl", ltl), ("regex", regex), ("buchi", buchi), ("omega_regex", omega_regex)),
+        collisions,
+    )
     petri = product = None
     if planner == "petri":
         petri = _petri_options(
@@ -825,6 +803,42 @@ def plan_temporal(
         source=source,
         tasks=tasks,
     )
+
+
+#: the mission kind of each option of :func:`plan_temporal`
+_OPTION_KINDS: dict[str, MissionKind] = {
+    "ltl": "ltl",
+    "regex": "regex",
+    "buchi": "hoa",
+    "omega_regex": "omega",
+}
+
+
+def _mission_text(
+    options: tuple[tuple[str, str | None], ...], collisions: Collisions | None
+) -> tuple[MissionKind, str, str]:
+    """``(kind, text, source)`` of the one mission option given (a HOA file read), the
+    collision mode checked on the way."""
+    given = [(n, v) for n, v in options if v is not None]
+    if len(given) != 1:
+        raise InputError(
+            "give exactly one of `ltl`, `regex` and `buchi`, or `omega_regex`", field="mission"
+        )
+    option, value = given[0]
+    if collisions is not None and collisions not in COLLISIONS:
+        raise InputError(
+            f"unknown collision mode '{collisions}' (choose soft or hard)", field="collisions"
+        )
+    kind = _OPTION_KINDS[option]
+    source = option  # errors in the text cite the option that gave it
+    if kind == "hoa":
+        if not str(value).strip():
+            raise InputError("give the path of a HOA file", field="buchi")
+        from petriplan.files.text import read_text
+
+        source = str(value)
+        value = read_text(value, field="buchi")
+    return kind, str(value), source
 
 
 def _given(**options: Any) -> dict[str, Any]:
