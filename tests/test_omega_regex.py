@@ -296,7 +296,13 @@ def _plan(tmp_path, *args):
 
 
 @pytest.mark.parametrize(
-    "text", ["(!Y2)* Y1 ((Y3 | Y4) (!Y2)*)^w", ".* ; (Y1 ; !Y1)^w", ".* ; Y1 ; (!Y2)^w"]
+    "text",
+    [
+        "(!Y2)* Y1 ((Y3 | Y4) (!Y2)*)^w",
+        ".* ; (Y1 ; !Y1)^w",
+        ".* ; Y1 ; (!Y2)^w",
+        ".* ; Y1 ; [count(Y3) >= 2]^w",  # then two robots in Y3 for ever
+    ],
 )
 def test_plans_are_verified_and_verify_again(tmp_path, capsys, text):
     code, out = _plan(tmp_path, "--omega-regex", text)

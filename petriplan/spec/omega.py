@@ -172,8 +172,8 @@ def parse_omega_regex(
     region_names: Sequence[str] | None,
     *,
     source: str | None = None,
-    robots: Sequence[str] | None = (),
-    types: Sequence[str] | None = (),
+    robots: Sequence[str] | None = None,
+    types: Sequence[str] | None = None,
     field: str | None = None,
 ) -> OmegaRegularMission:
     """Parse an omega-regular mission (grammar in the module docstring).
@@ -186,8 +186,10 @@ def parse_omega_regex(
         The scenario's regions (None: any name is a region).
     source, field : str, optional
         Where the text came from, for error messages (default source ``omega_regex``).
-    robots, types : sequence of str
-        The team's robot and type names, for propositions ``Y1@NAME``.
+    robots, types : sequence of str, optional
+        The team's robot and type names, for propositions ``Y1@NAME`` and counts (without
+        them, as in :func:`~petriplan.spec.regex.parse_regex`, ``Y1@NAME`` is refused and a
+        count is not checked against the team's size).
 
     Raises
     ------
