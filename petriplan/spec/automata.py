@@ -559,17 +559,55 @@ def from_spot(
             if cubes:
                 edges.append(Edge(s, int(e.dst), Guard(cubes)))
     accepting = frozenset(s for s in range(aut.num_states()) if aut.state_is_accepting(s))
+    order = _canonical_order(aut.num_states(), int(aut.get_init_state_number()), edges, len(props))
+    new = {old: i for i, old in enumerate(order)}
+    renamed = sorted(
+        (Edge(new[e.src], new[e.dst], e.guard) for e in edges),
+        key=lambda e: (e.src, e.dst, e.guard.cubes),
+    )
     return Automaton(
         tuple(props),
         aut.num_states(),
-        int(aut.get_init_state_number()),
-        accepting,
-        tuple(edges),
+        new[int(aut.get_init_state_number())],
+        frozenset(new[q] for q in accepting),
+        tuple(renamed),
         kind,
         source,
         stutter_invariant,
         cosafe,
     )
+
+
+#: guards over at most this many propositions are compared by their truth tables
+TRUTH_TABLE_PROPS = 12
+
+
+def _guard_key(guard: Guard, n_props: int) -> tuple[Any, ...]:
+    """A key that equal Boolean functions share: the truth table (small alphabets), else the
+    sorted cubes."""
+    if n_props <= TRUTH_TABLE_PROPS:
+        letters = np.arange(1 << n_props, dtype=np.int64)
+        return (np.packbits(guard.holds_many(letters)).tobytes(),)
+    return tuple(sorted(guard.cubes))
+
+
+def _canonical_order(n_states: int, initial: int, edges: list[Edge], n_props: int) -> list[int]:
+    """The states in breadth-first order from ``initial``, each state's successors taken in the
+    order of their guards' keys (then unreachable states in their order).  Spot numbers states
+    by the order it meets subformulas, which depends on what the process translated before
+    (operands of ``&`` are sorted by creation), so the planners' search order, and their
+    plans' statistics, would too."""
+    out: dict[int, list[tuple[tuple[Any, ...], int]]] = {}
+    for e in edges:
+        out.setdefault(e.src, []).append((_guard_key(e.guard, n_props), e.dst))
+    seen = {initial}
+    order = [initial]
+    for q in order:  # grows while it is read
+        for _, dst in sorted(out.get(q, ()), key=lambda kd: kd[0]):
+            if dst not in seen:
+                seen.add(dst)
+                order.append(dst)
+    return order + [q for q in range(n_states) if q not in seen]
 
 
 # --------------------------------------------------------------------------------------------

@@ -466,7 +466,10 @@ def ltl_automaton(formula: LtlFormula) -> Automaton:
 
     spot = require_spot()
     f = spot.formula(formula.normalized or formula.text)
-    aut = spot.translate(f, "BA", "sbacc")
+    # a fresh BDD dictionary: Spot's shared one numbers the propositions in the order the
+    # process first met them, and the automaton's state numbers (hence the planners' search
+    # order) would depend on which formulas were translated before
+    aut = spot.translate(f, "BA", "sbacc", dict=spot.make_bdd_dict())
     return from_spot(
         aut,
         formula.propositions,
