@@ -58,6 +58,7 @@ from petriplan.spec.mitl import (
     Atom,
     Const,
     Eventually,
+    Interval,
     Mitl,
     Not,
     Or,
@@ -339,14 +340,15 @@ def _build(
         _hard_rows(b, nets, offsets, occ, legs, T)
     rest: list[Mitl] = []
     for c in conjuncts(tree):
-        if not isinstance(c, Eventually):
+        if not isinstance(c, (Eventually, Until)):
             rest.append(c)
             continue
-        if not isinstance(c.child, Atom):
+        target = c.child if isinstance(c, Eventually) else c.right
+        if not isinstance(c, Eventually) or not isinstance(target, Atom):
             rest.append(c)  # its rows, and the visits it implies as cuts
-        for name in necessary_atoms(c.child):
+        for name in necessary_atoms(target):
             mask, who = _atom_parts(d, name)
-            _visit_rows(b, nets, offsets, occ, legs, mask, team.selected(who), grid, c)
+            _visit_rows(b, nets, offsets, occ, legs, mask, team.selected(who), grid, c.interval)
     encode_formula(b, And(tuple(rest)), T, grid.dt, _atoms(d, team, nets, offsets, occ, legs, T, b))
     return _Built(
         b.problem({"flows": (0, offsets[-1] + nets[-1].n_columns)}), tuple(nets), tuple(offsets)
@@ -374,17 +376,17 @@ def _visit_rows(
     mask: np.ndarray,
     robots: tuple[int, ...],
     grid: _Grid,
-    f: Eventually,
+    iv: Interval,
 ) -> None:
-    """A top-level ``F[a,b] R``: a unit of visit flow ``v <= x`` leaves the robots' starts and
-    ends where a robot is in ``R`` in the window's first unit interval ``L`` or enters it in
-    ``(L, U]``; at least one unit must end so.  Each unit of ``v`` ends once, so a fraction of
-    a robot entering ``R`` again and again does not count for a whole robot (the relaxation
-    of counting entries is weak)."""
+    """A top-level ``F[a,b] R`` (or the one ``p U[a,b] R`` implies): a unit of visit flow
+    ``v <= x`` leaves the robots' starts and ends where a robot is in ``R`` in the window's
+    first unit interval ``L`` or enters it in ``(L, U]``; at least one unit must end so.  Each
+    unit of ``v`` ends once, so a fraction of a robot entering ``R`` again and again does not
+    count for a whole robot (the relaxation of counting entries is weak)."""
     T = grid.steps
-    A, B = f.interval.lo / grid.dt, f.interval.hi / grid.dt
+    A, B = iv.lo / grid.dt, iv.hi / grid.dt
     L = min(ceil_steps(A), T)
-    U = T if not f.interval.bounded else min(floor_steps(B), T)
+    U = T if not iv.bounded else min(floor_steps(B), T)
     if ceil_steps(A) > U and ceil_steps(A) <= T:  # an empty window: never
         b.rows(np.zeros(0), np.zeros(0), 1.0, 1.0, np.inf, 1)
         return
