@@ -99,6 +99,21 @@ def _given(**options: Any) -> dict[str, Any]:
     return {n: v for n, v in options.items() if v is not None}
 
 
+def _check_input(scenario: Any, speed: float, collisions: str | None) -> None:
+    if not (isinstance(speed, int | float) and math.isfinite(speed) and speed > 0):
+        raise InputError(f"the speed must be a positive number, not {speed}", field="speed")
+    if collisions is not None and collisions not in COLLISIONS:
+        raise InputError(
+            f"unknown collision mode '{collisions}' (choose soft or hard)", field="collisions"
+        )
+    if getattr(scenario, "tasks", None):
+        raise InputError(
+            "the scenario's robots have tasks of their own, which a MITL mission does not plan: "
+            "make them part of the formula (Y1@NAME) or plan them with `spec` or `ltl`",
+            field="tasks",
+        )
+
+
 def plan_mitl(
     scenario: Any,
     formula_text: str,
@@ -142,18 +157,7 @@ def plan_mitl(
     InputError
         For bad input; :class:`InternalError` when a plan fails the verifier.
     """
-    if not (isinstance(speed, int | float) and math.isfinite(speed) and speed > 0):
-        raise InputError(f"the speed must be a positive number, not {speed}", field="speed")
-    if collisions is not None and collisions not in COLLISIONS:
-        raise InputError(
-            f"unknown collision mode '{collisions}' (choose soft or hard)", field="collisions"
-        )
-    if getattr(scenario, "tasks", None):
-        raise InputError(
-            "the scenario's robots have tasks of their own, which a MITL mission does not plan: "
-            "make them part of the formula (Y1@NAME) or plan them with `spec` or `ltl`",
-            field="tasks",
-        )
+    _check_input(scenario, speed, collisions)
     t0 = time.perf_counter()
     formula = parse_mission_mitl(scenario, formula_text)
     t1 = time.perf_counter()
