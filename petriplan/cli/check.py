@@ -13,6 +13,7 @@ from petriplan.cli.common import (
     nonnegative_float,
     positive_float,
     positive_int,
+    refuse,
 )
 from petriplan.cli.flags import flag_document
 
@@ -56,16 +57,6 @@ def add_parser(sub: Any) -> None:
     add_decomposition_options(p)
     p.add_argument("--quiet", "-q", action="store_true")
     p.set_defaults(func=run)
-
-
-def _refuse(args: argparse.Namespace, flags: dict[str, str], reason: str) -> None:
-    """Exit 2 (InputError) when one of ``flags`` (attribute -> flag) was given (as
-    ``petriplan plan`` refuses options that would do nothing)."""
-    from petriplan.errors import InputError
-
-    for attr, flag in flags.items():
-        if getattr(args, attr, None) is not None:
-            raise InputError(f"{flag} {reason}", field=flag)
 
 
 def _lines(result: Any) -> list[str]:
@@ -146,7 +137,7 @@ def run_plan(args: argparse.Namespace, scenario: Any, solver: Any, say: Printer)
     from petriplan.io.plan_json import write_plan
     from petriplan.pipeline.branching import ctl_document, plan_ctl
 
-    _refuse(
+    refuse(
         args,
         {
             "spec": "--spec",

@@ -14,7 +14,14 @@ from pathlib import Path
 from petriplan.cli.flags import flag_wording
 from petriplan.errors import InputError
 
-__all__ = ["positive_float", "positive_int", "nonnegative_float", "check_output_path", "Printer"]
+__all__ = [
+    "refuse",
+    "positive_float",
+    "positive_int",
+    "nonnegative_float",
+    "check_output_path",
+    "Printer",
+]
 
 
 #: the help of ``--task`` (plan, fly, mission)
@@ -22,6 +29,14 @@ TASK_HELP = (
     "a robot's own task, e.g. g1:'F (Pick & F Drop)' (repeatable; planned with the mission, "
     "Boolean or temporal; overrides the scenario's task for that robot; needs petriplan[ltl])"
 )
+
+
+def refuse(args: argparse.Namespace, flags: dict[str, str], reason: str) -> None:
+    """Exit 2 (InputError) when one of ``flags`` (attribute -> flag) was given: ``reason`` says
+    where it applies.  An option that would be ignored is refused, never dropped silently."""
+    for attr, flag in flags.items():
+        if getattr(args, attr, None) is not None:
+            raise InputError(f"{flag} {reason}", field=flag)
 
 
 def add_task_option(p) -> None:

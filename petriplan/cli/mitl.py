@@ -5,15 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-
-def refuse(args: argparse.Namespace, flags: dict[str, str], reason: str) -> None:
-    """Exit 2 (InputError) when one of ``flags`` (attribute -> flag) was given (as
-    :func:`petriplan.cli.plan.refuse`, which this module cannot import: ``plan`` imports it)."""
-    from petriplan.errors import InputError
-
-    for attr, flag in flags.items():
-        if getattr(args, attr, None) is not None:
-            raise InputError(f"{flag} {reason}", field=flag)
+from petriplan.cli.common import refuse
 
 
 def _refuse_flags(args: argparse.Namespace) -> None:

@@ -25,6 +25,7 @@ from petriplan.cli.common import (
     nonnegative_float,
     positive_float,
     positive_int,
+    refuse,
     robot_tasks,
 )
 from petriplan.cli.flags import flag_document
@@ -34,22 +35,14 @@ PLOT_SUFFIXES = (".png", ".svg", ".pdf")
 ROBOT_LINES = 20
 
 
-def refuse(args: argparse.Namespace, flags: dict[str, str], reason: str) -> None:
-    """Exit 2 (InputError) when one of ``flags`` (attribute -> flag) was given: ``reason`` says
-    where it applies.  An option that would be ignored is refused, never dropped silently."""
-    from petriplan.errors import InputError
-
-    for attr, flag in flags.items():
-        if getattr(args, attr, None) is not None:
-            raise InputError(f"{flag} {reason}", field=flag)
-
-
 def add_parser(sub) -> None:
     p = sub.add_parser(
         "plan",
         help="plan a mission for a robot team",
         description="Plan a Boolean mission (--spec, or the scenario's) or a temporal one "
-        "(--ltl, --regex, --buchi; see docs/ltl.md) on the team's Petri net (MILP on HiGHS), "
+        "(--ltl, --regex, --omega-regex, --buchi; docs/ltl.md), a time-bounded one (--mitl; "
+        "docs/mitl.md) or an existential CTL / CTL* one (--ctl, --ctlstar; docs/ctl.md) on the "
+        "team's Petri net (MILP on HiGHS), "
         "verify the plan on the geometry, and write it.  Exit codes: 0 plan found, 2 invalid "
         "input, 3 mission infeasible, 4 solver limit reached without a plan, 1 internal error.",
     )
@@ -77,12 +70,41 @@ def _add_mission_arguments(p: argparse.ArgumentParser) -> None:
         help="regular expression over regions, e.g. '.* ; A ; [!C]* ; B' (docs/ltl.md)",
     )
     mission.add_argument("--buchi", metavar="FILE.hoa", help="Büchi automaton in HOA format")
+    mission.add_argument(
+        "--omega-regex",
+        metavar="EXPR",
+        help="omega-regular expression over regions, e.g. '[!Y2]* ; Y1 ; ([Y3 | Y4] ; [!Y2]*)^w' "
+        "(docs/ltl.md)",
+    )
+    mission.add_argument(
+        "--mitl",
+        metavar="FORMULA",
+        help="time-bounded mission (MITL, seconds), e.g. 'F[0,60] Depot & G[0,300] !Y2' "
+        "(docs/mitl.md)",
+    )
+    mission.add_argument(
+        "--ctl",
+        metavar="FORMULA",
+        help="existential CTL mission, e.g. 'E[!Y2 U Y1]': plan a witness run (docs/ctl.md; "
+        "petriplan check model-checks any CTL formula)",
+    )
+    mission.add_argument(
+        "--ctlstar",
+        metavar="FORMULA",
+        help="existential CTL* mission, e.g. 'E (F G Y1)': plan a witness run (docs/ctl.md)",
+    )
     add_task_option(p)
     p.add_argument(
         "--planner",
         choices=PLANNERS,
         help="temporal missions: the Petri-net planner (default) or the transition-system "
         "x Büchi product baseline",
+    )
+    p.add_argument(
+        "--dt",
+        type=positive_float,
+        metavar="S",
+        help="--mitl: the planner's time step in seconds (default: docs/mitl.md)",
     )
     p.add_argument(
         "--speed",
@@ -202,7 +224,17 @@ def run(args: argparse.Namespace) -> int:
         progress=None if args.quiet else _progress_printer(),
         **_given(backend=args.solver),
     )
-    if args.ltl is not None or args.regex is not None or args.buchi is not None:
+    if args.mitl is not None:
+        from petriplan.cli.mitl import run_mitl
+
+        return run_mitl(args, scenario, solver, say)
+    refuse(args, {"dt": "--dt"}, "applies to --mitl")
+    if args.ctl is not None or args.ctlstar is not None:
+        from petriplan.cli.check import run_plan
+
+        return run_plan(args, scenario, solver, say)
+    temporal = (args.ltl, args.regex, args.buchi, args.omega_regex)
+    if any(x is not None for x in temporal):
         return _run_temporal(args, scenario, solver, say)
     return _run_boolean(args, scenario, solver, say)
 
@@ -494,6 +526,7 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
         ltl=args.ltl,
         regex=args.regex,
         buchi=args.buchi,
+        **_given(omega_regex=args.omega_regex),
         collisions=args.collisions,
         k=args.k,
         k_max=args.k_max,

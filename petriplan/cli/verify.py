@@ -45,6 +45,14 @@ def run(args: argparse.Namespace) -> int:
     say = Printer(quiet=args.quiet)
     scenario = load_scenario(args.scenario)
     doc = read_judged(args.plan)
+    if isinstance(doc, PlanDocument) and "mitl" in doc.raw:
+        from petriplan.cli.mitl import verify_mitl
+
+        return verify_mitl(args, say, scenario, doc)
+    if isinstance(doc, PlanDocument) and "ctl" in doc.raw:
+        from petriplan.cli.check import verify_witness
+
+        return verify_witness(args, say, scenario, doc)
     if isinstance(doc, PlanDocument) and "temporal" in doc.raw:
         return _verify_temporal(args, say, scenario, doc)
     if args.spec is not None:
