@@ -249,3 +249,17 @@ def test_a_small_size_cap_is_a_limit(strip, capsys):
     rc, text, _ = plan(capsys, strip, "F[0,20] Goal", None, "--max-variables", "100")
     assert rc == 4
     assert "--max-variables" in text
+
+
+def test_a_robot_that_never_moves_stays_at_its_start(tmp_path, capsys):
+    starts = [[0.5, 1.5], [0.7, 3.2]]  # off their cells' centroids
+    scenario = tmp_path / "off.yaml"
+    scenario.write_text(STRIP.replace("[1, 1]", str(starts[0])).replace("[1, 3]", str(starts[1])))
+    out = tmp_path / "plan.json"
+    rc, _, _ = plan(capsys, scenario, "F[0,30] Goal", out)
+    assert rc == 0
+    robots = json.loads(out.read_text())["robots"]
+    idle = [r for r, doc in enumerate(robots) if len({tuple(x[1:]) for x in doc["timed"]}) == 1]
+    assert len(idle) == 1  # one robot reaches Goal, the other has nothing to do
+    assert [row[1:] for row in robots[idle[0]]["timed"]] == [starts[idle[0]]]
+    assert verify(capsys, scenario, out) == 0

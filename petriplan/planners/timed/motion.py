@@ -110,6 +110,8 @@ def _rows(
     c = np.asarray(d.centroids, dtype=float)
     mids = np.asarray(d.edge_midpoints, dtype=float)
     rows = [(0, team.starts[r])]
+    if not moves:  # a robot that never moves stays at its start (it is in its cell all along)
+        return np.array([[0.0, *team.starts[r]]]), np.zeros(1, dtype=np.int64)
     if s_r > 0:
         rows.append((s_r, c[team.start_cells[r]]))
     for mv in moves:
