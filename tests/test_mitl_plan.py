@@ -224,7 +224,7 @@ def test_bad_formulas_exit_2(strip, capsys, formula, expected):
         ["--k", "3"],
         ["--k-max", "3"],
         ["--mu", "1"],
-        ["--planner", "product"],
+        ["--planner", "product", "--mip-gap", "0.1"],
         ["--stages", "2"],
         ["--formulation", "seed"],
         ["--max-states", "10"],
@@ -235,7 +235,7 @@ def test_bad_formulas_exit_2(strip, capsys, formula, expected):
 def test_flags_that_do_nothing_exit_2(strip, capsys, flags):
     rc, _, err = plan(capsys, strip, "F[0,20] Goal", None, *flags)
     assert rc == 2
-    assert flags[0] in err
+    assert flags[-2] in err
 
 
 def test_hard_collisions_need_distinct_start_cells(tmp_path, capsys):

@@ -19,13 +19,26 @@ def _refuse_flags(args: argparse.Namespace) -> None:
             "k_max": "--k-max",
             "stages": "--stages",
             "formulation": "--formulation",
-            "planner": "--planner",
-            "max_states": "--max-states",
             "mu": "--mu",
         },
         "does not apply to --mitl (the MITL planner solves one MILP on the --dt grid; "
         "docs/mitl.md)",
     )
+    if getattr(args, "planner", None) == "product":
+        refuse(
+            args,
+            {
+                "lam": "--lambda",
+                "mip_gap": "--mip-gap",
+                "threads": "--threads",
+                "solver": "--solver",
+                "max_variables": "--max-variables",
+            },
+            "applies to the MITL MILP (--planner product is an exhaustive search on the "
+            "travelled distance)",
+        )
+    else:
+        refuse(args, {"max_states": "--max-states"}, "applies to --planner product")
     if getattr(args, "task", None):
         raise InputError(
             "--task does not apply to --mitl: make the robot's task part of the formula (Y1@NAME)",
@@ -63,6 +76,8 @@ def run_mitl(args: argparse.Namespace, scenario: Any, solver: Any, say: Any) -> 
         cell_size=args.cell_size,
         max_cells=getattr(args, "max_cells", None),
         radius=args.radius,
+        planner=args.planner or "petri",
+        max_states=args.max_states,
     )
     plan = result.plan
     if args.out:

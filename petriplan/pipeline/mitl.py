@@ -99,7 +99,13 @@ def _given(**options: Any) -> dict[str, Any]:
     return {n: v for n, v in options.items() if v is not None}
 
 
-def _check_input(scenario: Any, speed: float, collisions: str | None) -> None:
+def _check_input(
+    scenario: Any, speed: float, collisions: str | None, planner: str, max_states: int | None
+) -> None:
+    if planner not in ("petri", "product"):
+        raise InputError(f"unknown planner '{planner}' (choose petri or product)", field="planner")
+    if planner == "petri" and max_states is not None:
+        raise InputError("`max_states` applies to `planner` product", field="max_states")
     if not (isinstance(speed, int | float) and math.isfinite(speed) and speed > 0):
         raise InputError(f"the speed must be a positive number, not {speed}", field="speed")
     if collisions is not None and collisions not in COLLISIONS:
@@ -112,6 +118,23 @@ def _check_input(scenario: Any, speed: float, collisions: str | None) -> None:
             "make them part of the formula (Y1@NAME) or plan them with `spec` or `ltl`",
             field="tasks",
         )
+
+
+def _planned(
+    dec: Any,
+    team: Any,
+    formula: MitlFormula,
+    options: TimedOptions,
+    planner: str,
+    max_states: int | None,
+) -> TimedPlan:
+    """The MILP's plan, or the product search's (``planner`` product)."""
+    if planner == "product":
+        from petriplan.planners.timed.product import DEFAULT_MAX_STATES, plan_timed_product
+
+        cap = DEFAULT_MAX_STATES if max_states is None else max_states
+        return plan_timed_product(dec, team, formula.tree, options, max_states=cap)
+    return plan_timed(dec, team, formula.tree, options)
 
 
 def plan_mitl(
@@ -129,6 +152,8 @@ def plan_mitl(
     cell_size: float | None = None,
     max_cells: int | None = None,
     radius: float | None = None,
+    planner: str = "petri",
+    max_states: int | None = None,
 ) -> MitlMissionResult:
     """Plan ``scenario`` for the MITL mission ``formula_text`` and verify the plan.
 
@@ -146,6 +171,12 @@ def plan_mitl(
         The planner's options (:class:`~petriplan.planners.timed.TimedOptions`).
     decomposition, cell_size, max_cells, radius
         The cells, as for the other missions.
+    planner : {"petri", "product"}
+        The MILP on the time-expanded network (default), or the baseline: the exhaustive
+        product search on the same grid (:mod:`petriplan.planners.timed.product`; its fragment
+        only, soft collisions).
+    max_states : int, optional
+        ``planner="product"``: the cap on its states.
 
     Returns
     -------
@@ -157,7 +188,7 @@ def plan_mitl(
     InputError
         For bad input; :class:`InternalError` when a plan fails the verifier.
     """
-    _check_input(scenario, speed, collisions)
+    _check_input(scenario, speed, collisions, planner, max_states)
     t0 = time.perf_counter()
     formula = parse_mission_mitl(scenario, formula_text)
     t1 = time.perf_counter()
@@ -176,7 +207,7 @@ def plan_mitl(
             solver=solver,
         ),
     )
-    plan = plan_timed(dec, team, formula.tree, options)
+    plan = _planned(dec, team, formula, options, planner, max_states)
     t3 = time.perf_counter()
     verdict = None
     trajs = None

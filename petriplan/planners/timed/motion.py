@@ -16,7 +16,7 @@ from petriplan.errors import InternalError
 from petriplan.planners.timed.model import ClassNetwork, TimedTeam
 from petriplan.planners.timed.options import TimedMove
 
-__all__ = ["Motion", "robot_motion", "walk_flows"]
+__all__ = ["Motion", "motion_of", "robot_motion", "walk_flows"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -89,6 +89,26 @@ def robot_motion(
                 if net.src[j] != net.dst[j]:
                     mine.append(TimedMove(s, int(net.src[j]), int(net.dst[j]), n1, int(net.n2[j])))
             moves[r] = tuple(mine)
+    return motion_of(d, team, dt, steps, start_steps, tuple(moves), runs)
+
+
+def motion_of(
+    d: Any,
+    team: TimedTeam,
+    dt: float,
+    steps: int,
+    start_steps: np.ndarray,
+    moves: tuple[tuple[TimedMove, ...], ...],
+    runs: np.ndarray | None = None,
+) -> Motion:
+    """Every robot's timed rows, waypoints and cells from its ``moves`` (``runs``, the cell of
+    every robot in every unit interval, derived from them when not given)."""
+    n = team.n_robots
+    if runs is None:
+        runs = np.repeat(np.asarray(team.start_cells, dtype=np.int64)[:, None], steps + 1, axis=1)
+        for r in range(n):
+            for mv in moves[r]:
+                runs[r, mv.start + mv.n1 :] = mv.dst
     timed, points, point_steps = [], [], []
     for r in range(n):
         rows, st = _rows(d, team, r, dt, int(start_steps[r]), moves[r])

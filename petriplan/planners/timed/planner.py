@@ -68,7 +68,18 @@ from petriplan.spec.mitl import (
     nnf,
 )
 
-__all__ = ["METHOD", "default_dt", "finite_horizon", "plan_timed"]
+__all__ = [
+    "METHOD",
+    "Grid",
+    "GridStats",
+    "Prepared",
+    "atom_parts",
+    "default_dt",
+    "finite_horizon",
+    "plan_timed",
+    "prepare",
+    "status_plan",
+]
 
 METHOD = "mitl-grid-milp"
 
@@ -122,7 +133,9 @@ def default_dt(tree: Mitl, crossing_s: float) -> float:
 
 
 @dataclass(frozen=True, eq=False)
-class _Grid:
+class Grid:
+    """The grid's step (seconds), its number of steps, and every robot's start-leg steps."""
+
     dt: float
     steps: int
     start_steps: np.ndarray
@@ -130,7 +143,7 @@ class _Grid:
 
 def _grid(
     d: Any, arcs: Arcs, team: TimedTeam, tree: Mitl, options: TimedOptions, crossing_s: float
-) -> _Grid:
+) -> Grid:
     """The step (given or :func:`default_dt`) and the number of steps (the given horizon, or
     the formula's finite horizon plus the longest grid time of any robot to any cell)."""
     dt = options.dt_s if options.dt_s is not None else default_dt(tree, crossing_s)
@@ -144,10 +157,10 @@ def _grid(
             fin = at[np.isfinite(at)]
             reach = max(reach, float(fin.max()) if len(fin) else 0.0)
         steps = math.ceil(finite_horizon(tree) / dt - 1e-9) + int(reach) + 1
-    return _Grid(dt, max(steps, int(s_r.max(initial=0)) + 1, 1), s_r)
+    return Grid(dt, max(steps, int(s_r.max(initial=0)) + 1, 1), s_r)
 
 
-def _atom_parts(d: Any, name: str) -> tuple[np.ndarray, str | None]:
+def atom_parts(d: Any, name: str) -> tuple[np.ndarray, str | None]:
     region, _, who = name.partition("@")
     if region not in d.region_names:
         raise InputError(
@@ -168,7 +181,7 @@ def _deadlines(
         if not (isinstance(c, Eventually) and isinstance(c.child, Atom) and c.interval.bounded):
             continue
         name = c.child.name
-        mask, who = _atom_parts(d, name)
+        mask, who = atom_parts(d, name)
         robots = team.selected(who)
         best = min((float(entered[r][mask].min(initial=INF)) for r in robots), default=INF)
         fastest[name] = best
@@ -204,22 +217,13 @@ def plan_timed(
     t0 = time.perf_counter()
     options = options or TimedOptions()
     d = decomposition
-    tree = grid_form(nnf(formula))
-    for name in atoms(tree):
-        _atom_parts(d, name)
-    arcs = directed_arcs(d)
-    times = [arrival_times(d, arcs, team, r) for r in range(team.n_robots)]
-    crossing = max((float(a[np.isfinite(a)].max(initial=0.0)) for a, _ in times), default=0.0)
-    fastest, late = _deadlines(d, team, nnf(formula), [e for _, e in times])
-    grid = _grid(d, arcs, team, tree, options, crossing)
-    selectors = {a.partition("@")[2] for a in atoms(tree) if "@" in a}
-    classes = robot_classes(team, selectors)
-    stats = _Stats(d, team, grid, classes, arcs, tree)
-    if late is not None:
-        return _plan(PlanStatus.INFEASIBLE, late, grid, stats.done(t0), fastest)
+    pre = prepare(d, team, formula, options)
+    grid, tree, stats, fastest = pre.grid, pre.tree, pre.stats, pre.fastest
+    if pre.late is not None:
+        return status_plan(PlanStatus.INFEASIBLE, pre.late, grid, stats.done(t0), fastest)
     if options.collisions == "hard":
         _distinct_starts(team)
-    nets = _networks(d, team, arcs, classes, grid)
+    nets = _networks(d, team, pre.arcs, pre.classes, grid)
     estimate = sum(n.n_columns for n in nets) + subformulas(tree) * (grid.steps + 1)
     try:
         if estimate > options.max_variables:
@@ -231,8 +235,46 @@ def plan_timed(
             f"{exc.needed:,} variables, more than `max_variables` = {options.max_variables:,}: "
             "raise it, or give a larger `dt`"
         )
-        return _plan(PlanStatus.LIMIT, msg, grid, stats.done(t0), fastest)
+        return status_plan(PlanStatus.LIMIT, msg, grid, stats.done(t0), fastest)
     return _solved(d, team, grid, built, options, stats, fastest, t0)
+
+
+@dataclass(frozen=True, eq=False)
+class Prepared:
+    """What every planner on the grid starts from: the formula for the grid, the moves, the
+    grid, the robot classes, the fastest arrivals (and the deadline they miss, if any) and
+    the statistics known before planning."""
+
+    tree: Mitl
+    arcs: Arcs
+    grid: Grid
+    classes: tuple[RobotClass, ...]
+    fastest: dict[str, float]
+    late: str | None
+    stats: GridStats
+
+
+def prepare(decomposition: Any, team: TimedTeam, formula: Mitl, options: TimedOptions) -> Prepared:
+    """The grid and the checks before planning (shared by the MILP and the product search).
+
+    Raises
+    ------
+    InputError
+        For a region the decomposition does not have, or a negated until.
+    """
+    d = decomposition
+    tree = grid_form(nnf(formula))
+    for name in atoms(tree):
+        atom_parts(d, name)
+    arcs = directed_arcs(d)
+    times = [arrival_times(d, arcs, team, r) for r in range(team.n_robots)]
+    crossing = max((float(a[np.isfinite(a)].max(initial=0.0)) for a, _ in times), default=0.0)
+    fastest, late = _deadlines(d, team, nnf(formula), [e for _, e in times])
+    grid = _grid(d, arcs, team, tree, options, crossing)
+    selectors = {a.partition("@")[2] for a in atoms(tree) if "@" in a}
+    classes = robot_classes(team, selectors)
+    stats = GridStats(d, team, grid, classes, arcs, tree)
+    return Prepared(tree, arcs, grid, classes, fastest, late, stats)
 
 
 def _distinct_starts(team: TimedTeam) -> None:
@@ -247,7 +289,7 @@ def _distinct_starts(team: TimedTeam) -> None:
         seen[int(c)] = r
 
 
-class _Stats:
+class GridStats:
     """The statistics known before the solve."""
 
     def __init__(self, d, team, grid, classes, arcs, tree) -> None:
@@ -277,9 +319,10 @@ class _Stats:
         )
 
 
-def _plan(
-    status: PlanStatus, message: str, grid: _Grid, stats: TimedStats, fastest: dict[str, float]
+def status_plan(
+    status: PlanStatus, message: str, grid: Grid, stats: TimedStats, fastest: dict[str, float]
 ) -> TimedPlan:
+    """A plan without motion: ``status`` (infeasible, a limit) and why."""
     return TimedPlan(
         status,
         message,
@@ -300,7 +343,7 @@ class _Built:
 
 
 def _networks(
-    d: Any, team: TimedTeam, arcs: Arcs, classes: tuple[RobotClass, ...], grid: _Grid
+    d: Any, team: TimedTeam, arcs: Arcs, classes: tuple[RobotClass, ...], grid: Grid
 ) -> list[ClassNetwork]:
     """Every class's network, from the first step its robots can reach each cell."""
     out = []
@@ -317,7 +360,7 @@ def _build(
     d: Any,
     team: TimedTeam,
     nets: list[ClassNetwork],
-    grid: _Grid,
+    grid: Grid,
     tree: Mitl,
     options: TimedOptions,
 ) -> _Built:
@@ -347,7 +390,7 @@ def _build(
         if not isinstance(c, Eventually) or not isinstance(target, Atom):
             rest.append(c)  # its rows, and the visits it implies as cuts
         for name in necessary_atoms(target):
-            mask, who = _atom_parts(d, name)
+            mask, who = atom_parts(d, name)
             _visit_rows(b, nets, offsets, occ, legs, mask, team.selected(who), grid, c.interval)
     encode_formula(b, And(tuple(rest)), T, grid.dt, _atoms(d, team, nets, offsets, occ, legs, T, b))
     return _Built(
@@ -375,7 +418,7 @@ def _visit_rows(
     legs: _Legs,
     mask: np.ndarray,
     robots: tuple[int, ...],
-    grid: _Grid,
+    grid: Grid,
     iv: Interval,
 ) -> None:
     """A top-level ``F[a,b] R`` (or the one ``p U[a,b] R`` implies): a unit of visit flow
@@ -455,7 +498,7 @@ class _Legs:
         return out
 
 
-def _start_legs(team: TimedTeam, grid: _Grid) -> _Legs:
+def _start_legs(team: TimedTeam, grid: Grid) -> _Legs:
     return _Legs(np.asarray(team.start_cells), np.asarray(grid.start_steps))
 
 
@@ -464,7 +507,7 @@ def _atoms(d, team, nets, offsets, occ, legs, T, b):
     selector surely (possibly) in its region."""
 
     def atom(name: str, negated: bool) -> AtomRows:
-        mask, who = _atom_parts(d, name)
+        mask, who = atom_parts(d, name)
         robots = team.selected(who)
         chosen = set(robots)
         cols, taus, e_cols, e_taus = [], [], [], []
@@ -532,14 +575,14 @@ def _solved(d, team, grid, built, options, stats, fastest, t0) -> TimedPlan:
             "grid is conservative by up to one step per half-move: try a smaller `dt`)"
         )
         st = stats.done(t0, milp=size, solve_seconds=res.solve_seconds)
-        return _plan(PlanStatus.INFEASIBLE, msg, grid, st, fastest)
+        return status_plan(PlanStatus.INFEASIBLE, msg, grid, st, fastest)
     if not res.status.has_solution or res.x is None:
         msg = (
             f"the solver stopped ({res.status.value}: {res.message}) before finding a plan "
             "(raise `time_limit`, or give a larger `dt`)"
         )
         st = stats.done(t0, milp=size, solve_seconds=res.solve_seconds)
-        return _plan(PlanStatus.LIMIT, msg, grid, st, fastest)
+        return status_plan(PlanStatus.LIMIT, msg, grid, st, fastest)
     motion = robot_motion(d, team, grid.dt, grid.steps, grid.start_steps, built, res.x)
     status = PlanStatus.OPTIMAL if res.status == MilpStatus.OPTIMAL else PlanStatus.FEASIBLE
     metrics = PlanMetrics(
