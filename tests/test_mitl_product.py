@@ -84,3 +84,16 @@ def test_the_command_line_plans_and_verifies_with_the_product(strip, tmp_path, c
     assert main(["verify", str(path), str(out)]) == 0
     assert main([*args, "--lambda", "2"]) == 2  # a MILP option
     assert "--lambda applies to the MITL MILP" in capsys.readouterr().err
+
+
+def test_a_plan_entering_a_region_at_its_deadline_meets_it():
+    """The baseline's plan on the seed enters Y1 exactly at 40 s, at an edge's midpoint: the
+    verifier reads the crossing at that row's instant (it read 40.000000001 s, and the plan
+    failed its own check)."""
+    import dataclasses
+    from pathlib import Path
+
+    sc = load_scenario(str(Path(__file__).resolve().parent.parent / "examples" / "seed.yaml"))
+    one = dataclasses.replace(sc, robots=sc.robots[:1])
+    result = plan_mitl(one, "F[0,40] Y1 & G[0,60] !Y2", planner="product")
+    assert result.verdict is not None and result.verdict.ok

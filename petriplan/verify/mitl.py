@@ -242,9 +242,13 @@ def _crossing(scenario: Scenario | Scenario3D) -> Crossing:
     return lambda p, q: segment_crossings(bounds, p, q)
 
 
-def _pieces(cross: Crossing, a: np.ndarray) -> tuple[list[tuple[float, float]], np.ndarray]:
+def _pieces(
+    cross: Crossing, a: np.ndarray, tol: float
+) -> tuple[list[tuple[float, float]], np.ndarray]:
     """One robot's pieces ``(t0, t1)`` (seconds; ``t1`` may be inf) on which it is inside or
-    outside each region throughout, and a point of each (its midpoint)."""
+    outside each region throughout, and a point of each (its midpoint).  A boundary crossed
+    within ``tol`` of a row's point is crossed at that row's instant (a plan that reaches an
+    edge's midpoint at a deadline meets it, whatever the rounding of the intersection)."""
     t, pos = a[:, 0], a[:, 1:]
     spans: list[tuple[float, float]] = []
     points: list[np.ndarray] = []
@@ -258,7 +262,8 @@ def _pieces(cross: Crossing, a: np.ndarray) -> tuple[list[tuple[float, float]], 
         d = pos[j + 1] - pos[j]
         cuts = [0.0, 1.0]
         if np.any(d != 0):
-            cuts += [u for u in cross(pos[j], pos[j + 1]) if 0.0 < u < 1.0]
+            near = tol / float(np.linalg.norm(d))
+            cuts += [u for u in cross(pos[j], pos[j + 1]) if near < u < 1.0 - near]
         cuts = sorted(set(cuts))
         for u0, u1 in zip(cuts[:-1], cuts[1:], strict=True):
             spans.append((float(t[j] + u0 * dt), float(t[j] + u1 * dt)))
@@ -274,9 +279,10 @@ def robot_signals(
     """Per robot and region (in ``scenario.region_names`` order), when the robot is in the
     region: the closure of the instants its position is in the region's interior."""
     cross = _crossing(scenario)
+    tol = REL_TOL * scenario.scale
     out = []
     for a in timed:
-        spans, points = _pieces(cross, np.asarray(a, dtype=float))
+        spans, points = _pieces(cross, np.asarray(a, dtype=float), tol)
         inside = observed_regions(scenario, points)
         per_region = []
         for g in range(len(scenario.region_names)):
