@@ -18,7 +18,7 @@ def test_check_holds_and_fails_and_verify(tmp_path, capsys):
     assert main(["check", SEED, "--ctl", "AG !Y2", "--out", bad, "-q"]) == 3
     doc = json.loads(Path(bad).read_text())
     assert doc["ctl"]["holds"] is False and doc["ctl"]["evidence"] == "counterexample"
-    assert doc["ctl"]["shows"] == "E F Y2"
+    assert doc["ctl"]["shows"] == "EF Y2"
     assert all("timed" in r for r in doc["robots"])
     assert main(["verify", SEED, good, "-q"]) == 0
     assert main(["verify", SEED, bad, "-q"]) == 0

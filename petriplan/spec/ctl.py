@@ -412,7 +412,8 @@ def format_ctl(t: Ctl, parent: int = 0) -> str:
     if op in ("not", "E", "A", "X", "F", "G"):
         sym = "!" if op == "not" else op
         inner = format_ctl(t.args[0], 6)
-        return f"{sym}{inner}" if op == "not" else f"{sym} {inner}"
+        glued = op == "not" or (op in ("E", "A") and t.args[0].op in ("X", "F", "G"))
+        return f"{sym}{inner}" if glued else f"{sym} {inner}"  # AG EF home
     prec = _PREC[op]
     sym = {"and": " & ", "or": " | "}.get(op, f" {op} ")
     right = 1 if op in ("U", "R", "->") else 0  # right-associative: the left side binds tighter
