@@ -432,7 +432,8 @@ def plan_ctl(
     parsed = _parsed(scenario, formula, star)
     if _universal(parsed):
         raise InputError(
-            "a universal formula is a property: check it with `check`",
+            "a universal formula is a property of the team, not a mission to plan: model-check "
+            "it (petriplan check)",
             field="ctlstar" if star else "ctl",
         )
     if parsed.quantifier == "E" and robot is None and parsed.path is not None:
