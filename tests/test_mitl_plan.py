@@ -203,6 +203,21 @@ def test_a_verified_file_fails_when_its_rows_are_changed(strip, tmp_path, capsys
     assert verify(capsys, strip, tmp_path / "bad.json") == 3
 
 
+def test_a_file_whose_robots_go_faster_than_their_speed_fails(strip, tmp_path, capsys):
+    out = tmp_path / "p.json"
+    rc, _, _ = plan(capsys, strip, "F[0,30] Goal", out, "--dt", "1")
+    assert rc == 0
+    doc = json.loads(out.read_text())
+    for robot in doc["robots"]:  # the same paths in half the time: twice the speed
+        robot["timed"] = [[row[0] / 2, *row[1:]] for row in robot["timed"]]
+    (tmp_path / "fast.json").write_text(json.dumps(doc))
+    assert main(["verify", str(strip), str(tmp_path / "fast.json")]) == 3
+    assert "faster than its speed 1" in capsys.readouterr().out
+    doc["mitl"]["speed"] = 2.0  # planned for robots twice as fast: it holds
+    (tmp_path / "fast2.json").write_text(json.dumps(doc))
+    assert verify(capsys, strip, tmp_path / "fast2.json") == 0
+
+
 @pytest.mark.parametrize(
     ("formula", "expected"),
     [

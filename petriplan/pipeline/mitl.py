@@ -212,7 +212,7 @@ def plan_mitl(
     verdict = None
     trajs = None
     if plan.has_plan:
-        verdict = verify_mitl(scenario, formula, plan.timed)
+        verdict = verify_mitl(scenario, formula, plan.timed, speeds=team.speeds)
         if not verdict.ok:
             raise InternalError(
                 "the MITL planner produced a plan that fails verification: "
@@ -330,4 +330,7 @@ def verify_plan_document(scenario: Any, raw: dict[str, Any]) -> MitlVerdict:
         raise PlanFileError(
             f"robots need 'timed' rows [t, x, y(, z)]: {exc}", field="robots"
         ) from None
-    return verify_mitl(scenario, formula, timed)
+    speed = mitl.get("speed", 1.0)
+    if not (isinstance(speed, int | float) and math.isfinite(speed) and speed > 0):
+        raise PlanFileError(f"'mitl.speed' must be a positive number, not {speed!r}", field="mitl")
+    return verify_mitl(scenario, formula, timed, speeds=scenario.robot_speeds(float(speed)))

@@ -587,12 +587,37 @@ def _motion_problems(
     return out
 
 
+#: relative slack on a robot's speed (the rows' times are rounded to the nanosecond)
+SPEED_SLACK = 1e-6
+
+
+def speed_problems(
+    scenario: Scenario | Scenario3D, arrs: Sequence[np.ndarray], speeds: Sequence[float]
+) -> list[str]:
+    """Each robot whose trajectory goes faster than its speed somewhere (the first place)."""
+    out = []
+    tol = REL_TOL * scenario.scale
+    for r, a in enumerate(arrs):
+        dt = np.diff(a[:, 0])
+        step = np.linalg.norm(np.diff(a[:, 1:], axis=0), axis=1)
+        v = float(speeds[r])
+        fast = np.flatnonzero((dt > 0) & (step > v * dt * (1 + SPEED_SLACK) + tol))
+        if len(fast):
+            j = int(fast[0])
+            out.append(
+                f"robot {scenario.robot_names[r]} moves at {step[j] / dt[j]:.4g} per second "
+                f"during [{a[j, 0]:g}, {a[j + 1, 0]:g}] s, faster than its speed {v:g}"
+            )
+    return out
+
+
 def verify_mitl(
     scenario: Scenario | Scenario3D,
     formula: MitlFormula,
     timed: Sequence[Sequence[Sequence[float]] | np.ndarray],
     *,
     start_tolerance: float | None = None,
+    speeds: Sequence[float] | None = None,
 ) -> MitlVerdict:
     """Judge timed trajectories against a MITL mission on the scenario's geometry alone.
 
@@ -608,6 +633,9 @@ def verify_mitl(
     start_tolerance
         How far a trajectory may start from its robot's start (default: a millionth of the
         workspace diameter).
+    speeds
+        Every robot's speed (units per second): a trajectory faster somewhere is a problem
+        (None: not checked).
 
     Returns
     -------
@@ -625,6 +653,8 @@ def verify_mitl(
         return MitlVerdict(False, False, formula.text, tuple(problems))
     allowed = 1e3 * tol if start_tolerance is None else start_tolerance
     problems += _motion_problems(scenario, arrs, allowed)
+    if speeds is not None:
+        problems += speed_problems(scenario, arrs, speeds)
     per_robot = robot_signals(scenario, arrs)
     judge = _Judge(scenario, per_robot, atom_signals(scenario, formula.propositions, per_robot), {})
     satisfied = holds_at_zero(judge.sig(formula.tree))
