@@ -278,3 +278,17 @@ def test_a_robot_that_never_moves_stays_at_its_start(tmp_path, capsys):
     assert len(idle) == 1  # one robot reaches Goal, the other has nothing to do
     assert [row[1:] for row in robots[idle[0]]["timed"]] == [starts[idle[0]]]
     assert verify(capsys, scenario, out) == 0
+
+
+def test_a_mitl_plan_is_animated_on_its_own_clock(strip, tmp_path, capsys):
+    out = tmp_path / "p.json"
+    rc, _, _ = plan(capsys, strip, "F[0,30] Goal", out, "--dt", "1")
+    assert rc == 0
+    doc = json.loads(out.read_text())
+    end = max(row[0] for r in doc["robots"] for row in r["timed"])
+    gif = tmp_path / "p.gif"
+    assert main(["animate", str(strip), str(out), "--out", str(gif), "--frames", "5"]) == 0
+    said = capsys.readouterr().out
+    assert f"recorded time law, {end:.2f} s of motion on the plan's own clock" in said
+    assert gif.stat().st_size > 0
+    assert main(["animate", str(strip), str(out), "--out", str(gif), "--law", "auto"]) == 2

@@ -25,15 +25,14 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--speed",
         type=positive_float,
-        default=1.0,
         metavar="V",
-        help="robot speed, length units a second (default 1)",
+        help="robot speed, length units a second (default 1; a MITL plan keeps its own clock)",
     )
     p.add_argument(
         "--law",
         choices=TIME_LAWS,
-        default="synchronised",
-        help="time law (default synchronised; auto: unsynchronised when safe)",
+        help="time law (default synchronised; auto: unsynchronised when safe; a MITL plan "
+        "keeps its own clock)",
     )
     p.add_argument("--fps", type=positive_float, default=10.0, help="frames a second (10)")
     p.add_argument(
@@ -230,11 +229,20 @@ def run(args: argparse.Namespace) -> int:
         runs = np.array(all_cells)
     first_cells = robots[0].cells
     k = len(first_cells) - 1 if first_cells else None
-    law = time_law(trajectories, args.speed, args.law, runs=runs)
+    speed = 1.0 if args.speed is None else args.speed
+    if "mitl" in doc.raw:  # its deadlines and windows live on its own clock: play its rows
+        from petriplan.cli.common import refuse
+        from petriplan.paths.robots import recorded_law
+
+        refuse(args, {"speed": "--speed", "law": "--law"}, "does not apply to a MITL plan")
+        timed = [np.asarray(r.get("timed"), dtype=float) for r in doc.raw["robots"]]
+        law = recorded_law(timed, steps, float(doc.raw["mitl"]["dt"]))
+    else:
+        law = time_law(trajectories, speed, args.law or "synchronised", runs=runs)
     cycle = _cycles(doc, robots, args.plan)
     cycle_law = cycle_k = None
     if cycle is not None:
-        cycle_law = time_law(cycle[0], args.speed, "synchronised")
+        cycle_law = time_law(cycle[0], speed, "synchronised")
         cycle_k = cycle[1].shape[1] - 1
     radius = float((doc.raw.get("decomposition") or {}).get("robot_radius") or 0.0)
     frames = animate_plan(
@@ -256,9 +264,9 @@ def run(args: argparse.Namespace) -> int:
             f"{law.duration:.2f} s of prefix and {args.periods} x {cycle_law.duration:.2f} s "
             "of cycle"
         )
+    pace = "on the plan's own clock" if law.law == "recorded" else f"at speed {speed:g}"
     say(
-        f"animated  {len(robots)} robot(s), {law.law} time law, {motion} "
-        f"at speed {args.speed:g} in {frames} frames",
+        f"animated  {len(robots)} robot(s), {law.law} time law, {motion} {pace} in {frames} frames",
         f"wrote     {args.out}",
     )
     return EXIT_OK

@@ -125,6 +125,20 @@ class TimeLaw:
         return int(self.robot_steps(t).min())
 
 
+def recorded_law(timed: Sequence[np.ndarray], steps: Sequence[np.ndarray], dt: float) -> TimeLaw:
+    """The time law a plan carries itself (a MITL plan's clock): every robot's rows
+    ``[t, x, y(, z)]`` as they are, its waypoints at ``steps`` x ``dt`` seconds."""
+    rows = tuple(np.asarray(r, dtype=float) for r in timed)
+    st = tuple(np.asarray(s, dtype=np.int64) for s in steps)
+    if not rows:
+        raise InputError("no trajectories", field="trajectories")
+    times = tuple(s.astype(float) * dt for s in st)
+    duration = max(float(r[-1, 0]) for r in rows)
+    last = max(int(s.max(initial=0)) for s in st)
+    # the grid's instants as the phases: the team is at the grid step of the clock
+    return TimeLaw("recorded", rows, times, st, np.arange(last + 1) * dt, duration)
+
+
 def time_law(
     trajectories: Sequence[Trajectory],
     speed=1.0,
