@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import json
 import os
 import platform
 import re
+import subprocess
 import sys
+import time
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
@@ -53,3 +57,44 @@ def table(headers: list[str], rows: list[list]) -> str:
     out = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
     out += ["| " + " | ".join(r) + " |" for r in cells]
     return "\n".join(out)
+
+
+def run_worker(script: str, spec: dict, timeout: float) -> dict:
+    """Run ``script --worker SPEC`` in a fresh process (its peak memory and imports are its
+    own) and read the JSON object it prints last; a timeout or a crash is a status."""
+    t0 = time.perf_counter()
+    try:
+        out = subprocess.run(
+            [sys.executable, script, "--worker", json.dumps(spec)],
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+            cwd=Path(__file__).resolve().parent.parent,
+        )
+    except subprocess.TimeoutExpired:
+        return {"status": "timeout", "seconds": time.perf_counter() - t0}
+    if out.returncode != 0:
+        last = out.stderr.strip().splitlines()[-1:] or ["?"]
+        return {"status": f"error: {last[0][:100]}"}
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def bench_parser(baseline_time_s: float) -> Any:
+    """The options every side-by-side benchmark has: ``--worker`` (one measurement, run by
+    :func:`run_worker`), ``--quick``, ``--no-write`` and ``--baseline-time``."""
+    import argparse
+
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--worker", help=argparse.SUPPRESS)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--no-write", action="store_true")
+    ap.add_argument("--baseline-time", type=float, default=baseline_time_s)
+    return ap
+
+
+def served_worker(args: Any, worker: Any) -> bool:
+    """Run the measurement ``--worker`` asks for and print its JSON (True), or do nothing."""
+    if not args.worker:
+        return False
+    print(json.dumps(worker(json.loads(args.worker))))
+    return True

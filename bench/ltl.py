@@ -11,15 +11,12 @@ the time is the planner's alone, the memory the growth of the process's peak RSS
 
 from __future__ import annotations
 
-import argparse
-import json
 import resource
-import subprocess
 import sys
 import time
 from pathlib import Path
 
-from _results import machine, table, update_section
+from _results import bench_parser, machine, run_worker, served_worker, table, update_section
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -188,20 +185,7 @@ def worker(spec: dict) -> dict:
 
 
 def measure(spec: dict, timeout: float) -> dict:
-    try:
-        out = subprocess.run(
-            [sys.executable, __file__, "--worker", json.dumps(spec)],
-            capture_output=True,
-            text=True,
-            timeout=timeout,
-            cwd=ROOT,
-        )
-    except subprocess.TimeoutExpired:
-        return {"status": "timeout", "seconds": timeout}
-    if out.returncode != 0:
-        last = out.stderr.strip().splitlines()[-1:] or ["?"]
-        return {"status": f"error: {last[0][:80]}"}
-    return json.loads(out.stdout.strip().splitlines()[-1])
+    return run_worker(__file__, spec, timeout)
 
 
 # --------------------------------------------------------------------------------------------
@@ -288,16 +272,11 @@ HEADERS = [
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--worker", help=argparse.SUPPRESS)
-    ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--no-write", action="store_true")
-    ap.add_argument("--baseline-time", type=float, default=300.0)
+    ap = bench_parser(300.0)
     ap.add_argument("--baseline-memory", type=float, default=4096.0)
     ap.add_argument("--baseline-states", type=int, default=20_000_000)
     args = ap.parse_args()
-    if args.worker:
-        print(json.dumps(worker(json.loads(args.worker))))
+    if served_worker(args, worker):
         return
     caps = {
         "time_limit": args.baseline_time,
