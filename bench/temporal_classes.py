@@ -33,10 +33,10 @@ FAMILY = [(10, 10), (20, 10)]
 
 #: (class, label, option, text on the seed, text on the random maps)
 MISSIONS = [
-    ("LTL", "visit Y1 then Y3, never Y2", "ltl", "F (Y1 & F Y3) & G !Y2", "F (R1 & F R2) & G !R3"),
+    ("LTL", "visit A then B, never C", "ltl", "F (Y1 & F Y3) & G !Y2", "F (R1 & F R2) & G !R3"),
     (
         "regex",
-        "visit Y1 then Y3, never Y2",
+        "visit A then B, never C",
         "regex",
         "[!Y2]* ; Y1 ; [!Y2]* ; Y3",
         "[!R3]* ; R1 ; [!R3]* ; R2",
@@ -50,7 +50,7 @@ MISSIONS = [
     ),
     (
         "omega-regex",
-        "Y1 and Y3 again and again",
+        "A and B again and again",
         "omega_regex",
         "(.* ; Y1 ; .* ; Y3)^w",
         "(.* ; R1 ; .* ; R2)^w",
@@ -65,11 +65,11 @@ CTL_CHECKS = [("CTL", "AG EF Y1", False), ("CTL*", "AG E (F G Y3)", True)]
 MITL_MISSIONS = [
     (
         "MITL",
-        "reach Y1 within 40 s, avoid Y2 for 60 s",
+        "reach A by a deadline, avoid C meanwhile",
         "F[0,40] Y1 & G[0,60] !Y2",
         "F[0,30] R1 & G[0,40] !R3",
     ),
-    ("MITL", "stay 5 s in Y3 within 60 s", "F[0,60] (Y3 & G[0,5] Y3)", "F[0,40] (R2 & G[0,5] R2)"),
+    ("MITL", "stay 5 s in B by a deadline", "F[0,60] (Y3 & G[0,5] Y3)", "F[0,40] (R2 & G[0,5] R2)"),
 ]
 
 
@@ -339,6 +339,17 @@ HEADERS = [
 ]
 
 
+def _code(text: str | None) -> str:
+    return "-" if text is None else "`" + text.replace("|", "\\|") + "`"
+
+
+def _legend() -> list[list[str]]:
+    rows = [[c, label, _code(t), _code(ft)] for c, label, _, t, ft in MISSIONS]
+    rows += [[c, _code(t), _code(t), _code(ft)] for c, t, _, ft in CTL_MISSIONS]
+    rows += [[c, label, _code(t), _code(ft)] for c, label, t, ft in MITL_MISSIONS]
+    return rows
+
+
 def main() -> None:
     p = bench_parser(60.0)
     p.add_argument("--max-states", type=int, default=5_000_000)
@@ -358,6 +369,10 @@ def main() -> None:
         "Kripke structure):\n\n"
         + table(["class", "formula", "robots", "Kripke states", "status", "answer", "s"], checks)
         + "\n"
+    )
+    body += (
+        "\nThe missions (A, B, C are Y1, Y3, Y2 on the seed and R1, R2, R3 on the random "
+        "maps):\n\n" + table(["class", "mission", "on the seed", "on the random maps"], _legend())
     )
     print(body)
     if not args.no_write:
