@@ -200,6 +200,11 @@ def _cost(r: dict) -> str:
     return f"{d:.2f}" if not c else f"{d:.2f} + {c:.2f}"
 
 
+def _ratio(r: float) -> str:
+    """A speed-up: two digits below 10 (0.25x: the baseline was 4 times faster)."""
+    return f"{r:.2g}x" if r < 10 else f"{r:,.0f}x"
+
+
 def _row(cls, label, inst, robots, base, mine) -> list:
     agree, speed = "-", "-"
     ok_b, ok_m = base.get("status") in DONE, mine.get("status") in DONE
@@ -208,9 +213,9 @@ def _row(cls, label, inst, robots, base, mine) -> list:
         agree = "yes" if same else "NO"
     if ok_m and mine.get("seconds"):
         if ok_b and base.get("seconds") is not None:
-            speed = f"{base['seconds'] / mine['seconds']:,.0f}x"
+            speed = _ratio(base["seconds"] / mine["seconds"])
         elif base.get("status", "").startswith(("limit", "timeout")) and base.get("seconds"):
-            speed = f"> {base['seconds'] / mine['seconds']:,.0f}x (cap)"
+            speed = f"> {_ratio(base['seconds'] / mine['seconds'])} (cap)"
     return [
         cls,
         label,
