@@ -55,6 +55,8 @@ __all__ = [
     "Mitl",
     "MitlFormula",
     "atoms",
+    "children",
+    "subterms",
     "conjuncts",
     "horizon",
     "nnf",
@@ -163,27 +165,36 @@ class MitlFormula:
     propositions: tuple[str, ...]
 
 
+def children(t: Mitl) -> tuple[Mitl, ...]:
+    """The operands of ``t`` (none for an atom or a constant)."""
+    if isinstance(t, (Not, Eventually, Always)):
+        return (t.child,)
+    if isinstance(t, (And, Or)):
+        return t.children
+    if isinstance(t, Until):
+        return (t.left, t.right)
+    return ()
+
+
+def subterms(t: Mitl) -> list[Mitl]:
+    """``t`` and every subformula, each distinct one once, parents before their operands
+    (depth first, left to right)."""
+    out: list[Mitl] = []
+    seen: set[Mitl] = set()
+    stack = [t]
+    while stack:
+        x = stack.pop()
+        if x in seen:
+            continue
+        seen.add(x)
+        out.append(x)
+        stack.extend(reversed(children(x)))
+    return out
+
+
 def atoms(t: Mitl) -> tuple[str, ...]:
     """The atoms of ``t``, each once, in the order they first appear."""
-    out: list[str] = []
-
-    def walk(x: Mitl) -> None:
-        if isinstance(x, Atom):
-            if x.name not in out:
-                out.append(x.name)
-        elif isinstance(x, Not):
-            walk(x.child)
-        elif isinstance(x, (And, Or)):
-            for c in x.children:
-                walk(c)
-        elif isinstance(x, (Eventually, Always)):
-            walk(x.child)
-        elif isinstance(x, Until):
-            walk(x.left)
-            walk(x.right)
-
-    walk(t)
-    return tuple(out)
+    return tuple(dict.fromkeys(x.name for x in subterms(t) if isinstance(x, Atom)))
 
 
 def conjuncts(t: Mitl) -> tuple[Mitl, ...]:

@@ -49,6 +49,7 @@ from petriplan.spec.mitl import (
     Or,
     Until,
     format_mitl,
+    subterms,
 )
 
 __all__ = ["AtomRows", "MilpBuilder", "TooLarge", "encode_formula", "subformulas"]
@@ -203,25 +204,7 @@ def grid_form(t: Mitl) -> Mitl:
 
 def subformulas(t: Mitl) -> int:
     """The number of distinct subformulas of ``t``."""
-    seen: set[Mitl] = set()
-
-    def walk(x: Mitl) -> None:
-        if x in seen:
-            return
-        seen.add(x)
-        if isinstance(x, Not):
-            walk(x.child)
-        elif isinstance(x, (And, Or)):
-            for c in x.children:
-                walk(c)
-        elif isinstance(x, (Eventually, Always)):
-            walk(x.child)
-        elif isinstance(x, Until):
-            walk(x.left)
-            walk(x.right)
-
-    walk(t)
-    return len(seen)
+    return len(subterms(t))
 
 
 class _Encoder:

@@ -66,6 +66,7 @@ from petriplan.spec.mitl import (
     atoms,
     conjuncts,
     nnf,
+    subterms,
 )
 
 __all__ = [
@@ -101,27 +102,12 @@ def finite_horizon(t: Mitl) -> float:
 
 def shortest_interval(t: Mitl) -> float:
     """The shortest ``b - a > 0`` of the formula's bounded intervals (``inf`` without)."""
-    out = INF
-
-    def walk(x: Mitl) -> None:
-        nonlocal out
-        if isinstance(x, (Eventually, Always, Until)):
-            iv = x.interval
-            if iv.bounded and iv.hi > iv.lo:
-                out = min(out, iv.hi - iv.lo)
-        if isinstance(x, Not):
-            walk(x.child)
-        elif isinstance(x, (And, Or)):
-            for c in x.children:
-                walk(c)
-        elif isinstance(x, (Eventually, Always)):
-            walk(x.child)
-        elif isinstance(x, Until):
-            walk(x.left)
-            walk(x.right)
-
-    walk(t)
-    return out
+    spans = [
+        x.interval.hi - x.interval.lo
+        for x in subterms(t)
+        if isinstance(x, (Eventually, Always, Until)) and x.interval.bounded
+    ]
+    return min((w for w in spans if w > 0), default=INF)
 
 
 def default_dt(tree: Mitl, crossing_s: float) -> float:

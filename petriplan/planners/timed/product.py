@@ -397,7 +397,7 @@ def plan_timed_product(
     T = grid.steps
     deadlines, windows, stays = _obligations(pre.tree, grid.dt, T)
     masks = {}
-    for name in {a for c in conjuncts(pre.tree) for a in _names(c)}:
+    for name in {a for c in conjuncts(pre.tree) for a in atoms(c)}:
         mask, who = atom_parts(d, name)
         masks[name] = (mask, frozenset(team.selected(who)))
     monitor = _Monitor(tuple(deadlines), tuple(windows), tuple(stays), _Letters(masks), T)
@@ -419,10 +419,6 @@ def plan_timed_product(
         return status_plan(PlanStatus.INFEASIBLE, msg, grid, stats.done(t0), pre.fastest)
     searched = time.perf_counter() - t1
     return _found(d, team, grid, layers, best, robots, pre, stats, (total, searched), t0)
-
-
-def _names(t: Mitl) -> list[str]:
-    return list(atoms(t))
 
 
 def _found(d, team, grid: Grid, layers, best, robots, pre, stats, size, t0) -> TimedPlan:
