@@ -97,3 +97,12 @@ def test_a_plan_entering_a_region_at_its_deadline_meets_it():
     one = dataclasses.replace(sc, robots=sc.robots[:1])
     result = plan_mitl(one, "F[0,40] Y1 & G[0,60] !Y2", planner="product")
     assert result.verdict is not None and result.verdict.ok
+
+
+def test_the_product_names_itself_in_its_statuses(strip):
+    sc, _ = strip
+    capped = plan_mitl(sc, "F[0,30] Goal", planner="product", max_states=50, **GRID)
+    assert capped.plan.status.value == "limit"
+    assert capped.plan.method == "mitl-grid-product"
+    late = plan_mitl(sc, "F[0,3] Goal", planner="product", **GRID)
+    assert late.plan.status.value == "infeasible" and late.plan.method == "mitl-grid-product"

@@ -25,6 +25,7 @@ from petriplan.pipeline.boolean import planning_scenario, with_zones
 from petriplan.pipeline.temporal import (
     LtlMissionResult,
     centroid_trajectories,
+    lasso_timed,
     ltl_plan_document,
     plan_temporal,
     temporal_net,
@@ -181,20 +182,8 @@ def _motion(dec: CellComplex, model: TeamModel, runs, cycle_runs, scenario, spee
             still = Trajectory(starts[r].reshape(1, -1), np.zeros(1, dtype=np.int64))
             prefix_trajs[r] = ctr[r] = still
     trajs = tuple(prefix_trajs)
-    timed = tuple(timed_waypoints(trajs, speeds))
-    t_end = max(float(t[-1, 0]) for t in timed)
-    shifted = []
-    for t in timed_waypoints(ctr, speeds):
-        t = t.copy()
-        t[:, 0] += t_end
-        shifted.append(t)
-    return (
-        tuple(t.points for t in trajs),
-        tuple(trajs),
-        timed,
-        tuple(t.points for t in ctr),
-        tuple(shifted),
-    )
+    timed, shifted = lasso_timed(trajs, ctr, speeds)
+    return (tuple(t.points for t in trajs), trajs, timed, tuple(t.points for t in ctr), shifted)
 
 
 def _setup(scenario, parsed, r_index, radius, decomposition, cell_size, max_cells):

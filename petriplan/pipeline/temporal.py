@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Literal, NamedTuple, get_args
 
@@ -448,21 +448,24 @@ def _motion(
     ]
     trajs = _stay_at_starts(trajs, idle, starts)
     ctr = _stay_at_starts(ctr, idle, starts)
-    speeds = scenario.robot_speeds(speed)
-    timed = tuple(timed_waypoints(trajs, speeds))
+    timed, shifted = lasso_timed(trajs, ctr, scenario.robot_speeds(speed))
+    cycle_paths = tuple(t.points for t in ctr)
+    return _Motion(tuple(t.points for t in trajs), trajs, timed, cycle_paths, shifted)
+
+
+def lasso_timed(
+    prefix: Sequence[Trajectory], cycle: Sequence[Trajectory], speeds: Sequence[float]
+) -> tuple[tuple[np.ndarray, ...], tuple[np.ndarray, ...]]:
+    """A lasso's timed rows: the prefix's, and one period of the cycle's, which starts when
+    the last robot ends its prefix (the team enters the cycle together)."""
+    timed = tuple(timed_waypoints(prefix, speeds))
     t_end = max(float(t[-1, 0]) for t in timed)
     shifted = []
-    for t in timed_waypoints(ctr, speeds):
+    for t in timed_waypoints(cycle, speeds):
         t = t.copy()
         t[:, 0] += t_end
         shifted.append(t)
-    return _Motion(
-        tuple(t.points for t in trajs),
-        trajs,
-        timed,
-        tuple(t.points for t in ctr),
-        tuple(shifted),
-    )
+    return timed, tuple(shifted)
 
 
 def _verified(

@@ -42,7 +42,7 @@ from petriplan.planners.timed.model import (
     robot_classes,
     start_steps,
 )
-from petriplan.planners.timed.motion import robot_motion
+from petriplan.planners.timed.motion import Motion, robot_motion
 from petriplan.planners.timed.options import (
     DEFAULT_MAX_STEPS,
     TimedOptions,
@@ -79,6 +79,7 @@ __all__ = [
     "finite_horizon",
     "plan_timed",
     "prepare",
+    "motion_plan",
     "status_plan",
 ]
 
@@ -306,13 +307,18 @@ class GridStats:
 
 
 def status_plan(
-    status: PlanStatus, message: str, grid: Grid, stats: TimedStats, fastest: dict[str, float]
+    status: PlanStatus,
+    message: str,
+    grid: Grid,
+    stats: TimedStats,
+    fastest: dict[str, float],
+    method: str = METHOD,
 ) -> TimedPlan:
     """A plan without motion: ``status`` (infeasible, a limit) and why."""
     return TimedPlan(
         status,
         message,
-        METHOD,
+        method,
         k=grid.steps,
         stats=stats,
         dt_s=grid.dt,
@@ -582,16 +588,30 @@ def _solved(d, team, grid, built, options, stats, fastest, t0) -> TimedPlan:
     msg = f"a plan on the `dt` = {dt:g} s grid ({T} steps, {T * dt:g} s)" + (
         "" if status == PlanStatus.OPTIMAL else ": a limit stopped the proof of optimality"
     )
+    return motion_plan(status, msg, METHOD, grid, motion, res.objective, st, fastest)
+
+
+def motion_plan(
+    status: PlanStatus,
+    message: str,
+    method: str,
+    grid: Grid,
+    motion: Motion,
+    objective: float | None,
+    stats: TimedStats,
+    fastest: dict[str, float],
+) -> TimedPlan:
+    """A plan with its robots' motion on the grid."""
     return TimedPlan(
         status,
-        msg,
-        METHOD,
-        k=T,
+        message,
+        method,
+        k=grid.steps,
         runs=motion.runs,
-        objective=res.objective,
-        stats=st,
-        dt_s=dt,
-        horizon_s=T * dt,
+        objective=objective,
+        stats=stats,
+        dt_s=grid.dt,
+        horizon_s=grid.steps * grid.dt,
         moves=motion.moves,
         start_steps=tuple(int(s) for s in grid.start_steps),
         timed=motion.timed,

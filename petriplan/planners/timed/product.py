@@ -31,7 +31,7 @@ from petriplan.planners.timed.encode import ceil_steps, floor_steps
 from petriplan.planners.timed.model import Arcs, TimedTeam, grid_steps
 from petriplan.planners.timed.motion import motion_of
 from petriplan.planners.timed.options import TimedMove, TimedOptions, TimedPlan
-from petriplan.planners.timed.planner import Grid, atom_parts, prepare, status_plan
+from petriplan.planners.timed.planner import Grid, atom_parts, motion_plan, prepare, status_plan
 from petriplan.spec.mitl import (
     INF,
     Always,
@@ -393,7 +393,9 @@ def plan_timed_product(
     pre = prepare(d, team, formula, options)
     grid, stats = pre.grid, pre.stats
     if pre.late is not None:
-        return status_plan(PlanStatus.INFEASIBLE, pre.late, grid, stats.done(t0), pre.fastest)
+        return status_plan(
+            PlanStatus.INFEASIBLE, pre.late, grid, stats.done(t0), pre.fastest, METHOD
+        )
     T = grid.steps
     deadlines, windows, stays = _obligations(pre.tree, grid.dt, T)
     masks = {}
@@ -410,13 +412,13 @@ def plan_timed_product(
         layers, best, total = _search(robots, monitor, T, max_states, t0 + limit)
     except _Cap as cap:
         msg = f"the product search stopped at {cap}"
-        return status_plan(PlanStatus.LIMIT, msg, grid, stats.done(t0), pre.fastest)
+        return status_plan(PlanStatus.LIMIT, msg, grid, stats.done(t0), pre.fastest, METHOD)
     if best is None:
         msg = (
             f"no plan meets the mission on the `dt` = {grid.dt:g} s grid within "
             f"{T * grid.dt:g} s: an exact search of {total:,} product states"
         )
-        return status_plan(PlanStatus.INFEASIBLE, msg, grid, stats.done(t0), pre.fastest)
+        return status_plan(PlanStatus.INFEASIBLE, msg, grid, stats.done(t0), pre.fastest, METHOD)
     searched = time.perf_counter() - t1
     return _found(d, team, grid, layers, best, robots, pre, stats, (total, searched), t0)
 
@@ -438,20 +440,4 @@ def _found(d, team, grid: Grid, layers, best, robots, pre, stats, size, t0) -> T
         f"{cost:.4g} over all plans: an exact search of {total:,} product states"
     )
     st = stats.done(t0, metrics=metrics, solved_by="product search", solve_seconds=searched)
-    return TimedPlan(
-        PlanStatus.OPTIMAL,
-        msg,
-        METHOD,
-        k=T,
-        runs=motion.runs,
-        objective=cost,
-        stats=st,
-        dt_s=dt,
-        horizon_s=T * dt,
-        moves=motion.moves,
-        start_steps=tuple(int(s) for s in grid.start_steps),
-        timed=motion.timed,
-        waypoints=motion.waypoints,
-        waypoint_steps=motion.waypoint_steps,
-        fastest=pre.fastest,
-    )
+    return motion_plan(PlanStatus.OPTIMAL, msg, METHOD, grid, motion, cost, st, pre.fastest)
