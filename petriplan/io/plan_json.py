@@ -35,6 +35,7 @@ from petriplan.planners.result import FLATTEN, KEY, Attempt
 
 __all__ = [
     "read_robot_fields",
+    "read_timed_rows",
     "FORMAT",
     "PlanDocument",
     "RobotEntry",
@@ -330,6 +331,30 @@ def read_robot_fields(
     if task is not None and name is None:
         raise PlanFileError("a task needs the robot's 'name'", source=source, field=f"{field}.task")
     return name, task
+
+
+def read_timed_rows(
+    raw: Mapping[str, Any],
+) -> tuple[list[np.ndarray], list[np.ndarray] | None]:
+    """A plan file's robots' ``timed`` rows ``[t, x, y(, z)]`` and, when every robot has
+    them, their ``timed_cycle`` rows (None otherwise).
+
+    Raises
+    ------
+    PlanFileError
+        For a robot without rows, or rows that are not numbers.
+    """
+    robots = raw.get("robots") or []
+    try:
+        timed = [np.asarray(r["timed"], dtype=float) for r in robots]
+        cycle = None
+        if robots and all("timed_cycle" in r for r in robots):
+            cycle = [np.asarray(r["timed_cycle"], dtype=float) for r in robots]
+    except (KeyError, TypeError, ValueError) as exc:
+        raise PlanFileError(
+            f"robots need 'timed' rows [t, x, y(, z)]: {exc}", field="robots"
+        ) from None
+    return timed, cycle
 
 
 def read_json_document(path: str | os.PathLike[str]) -> dict[str, Any]:

@@ -17,6 +17,7 @@ import numpy as np
 
 from petriplan.errors import InputError, InternalError, PlanFileError
 from petriplan.geometry import CellComplex, decompose
+from petriplan.io.plan_json import read_timed_rows
 from petriplan.paths.ends import end_points
 from petriplan.paths.timing import timed_waypoints
 from petriplan.paths.trajectories import Trajectory
@@ -648,7 +649,7 @@ def _verify_run(scenario, raw, ctl, again: CtlResult, checks, problems) -> CtlVe
     if not quantified and ctl.get("robot") is None:
         ltl = _ltl_of(scenario, path)
         if ltl.stutter_invariant:
-            timed, cycle = _timed_of(raw)
+            timed, cycle = read_timed_rows(raw)
             tv = verify_timed(scenario, ltl, timed, cycle=cycle)
             checks.append(f"the file's timed trajectories satisfy {ltl} (temporal verifier)")
             if not tv.ok:
@@ -671,18 +672,6 @@ def _implies(shows, formula, kind) -> bool:
     if kind == "witness":
         return format_ctl(shows) in texts
     return any(n.op == "A" and format_ctl(dual(n)) == format_ctl(shows) for n in _nodes(formula))
-
-
-def _timed_of(raw: dict):
-    robots = raw.get("robots") or []
-    try:
-        timed = [np.asarray(r["timed"], dtype=float) for r in robots]
-        cycle = None
-        if robots and all("timed_cycle" in r for r in robots):
-            cycle = [np.asarray(r["timed_cycle"], dtype=float) for r in robots]
-    except (KeyError, TypeError, ValueError) as exc:
-        raise PlanFileError(f"robots need 'timed' rows: {exc}", field="robots") from None
-    return timed, cycle
 
 
 def _verify_ltl_witness(scenario: Any, raw: dict, parsed: CtlFormula) -> CtlVerdict:

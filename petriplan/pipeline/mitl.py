@@ -18,6 +18,7 @@ import numpy as np
 
 from petriplan.errors import InputError, InternalError, PlanFileError
 from petriplan.geometry import CellComplex, decompose
+from petriplan.io.plan_json import read_timed_rows
 from petriplan.paths.trajectories import Trajectory
 from petriplan.pipeline.boolean import planning_scenario, with_zones
 from petriplan.planners.result import COLLISIONS, Collisions
@@ -324,12 +325,7 @@ def verify_plan_document(scenario: Any, raw: dict[str, Any]) -> MitlVerdict:
     robots = raw.get("robots") or []
     if not robots:
         raise PlanFileError("the plan has no robots (no plan was found)", field="robots")
-    try:
-        timed = [np.asarray(r["timed"], dtype=float) for r in robots]
-    except (KeyError, TypeError, ValueError) as exc:
-        raise PlanFileError(
-            f"robots need 'timed' rows [t, x, y(, z)]: {exc}", field="robots"
-        ) from None
+    timed, _cycle = read_timed_rows(raw)
     speed = mitl.get("speed", 1.0)
     if not (isinstance(speed, int | float) and math.isfinite(speed) and speed > 0):
         raise PlanFileError(f"'mitl.speed' must be a positive number, not {speed!r}", field="mitl")

@@ -28,6 +28,7 @@ import numpy as np
 
 from petriplan.errors import InputError, InternalError, ScenarioError, SpecError
 from petriplan.geometry import CellComplex, decompose
+from petriplan.io.plan_json import read_timed_rows
 from petriplan.paths.timing import timed_waypoints
 from petriplan.paths.trajectories import Trajectory
 from petriplan.petri.colours import selector_net, task_region
@@ -966,15 +967,7 @@ def verify_plan_document(scenario, raw: dict) -> TemporalVerdict:
         raise PlanFileError("missing the mission text", field="temporal.mission")
     spec, _aut = parse_mission(scenario, mission, temporal["kind"], source="plan file")
     robots = raw.get("robots") or []
-    try:
-        timed = [np.asarray(r["timed"], dtype=float) for r in robots]
-        cycle = None
-        if robots and all("timed_cycle" in r for r in robots):
-            cycle = [np.asarray(r["timed_cycle"], dtype=float) for r in robots]
-    except (KeyError, TypeError, ValueError) as exc:
-        raise PlanFileError(
-            f"robots need 'timed' rows [t, x, y(, z)]: {exc}", field="robots"
-        ) from None
+    timed, cycle = read_timed_rows(raw)
     if not timed:
         raise PlanFileError("the plan has no robots (no plan was found)", field="robots")
     verdict = verify_timed(scenario, spec, timed, cycle=cycle)
