@@ -6,6 +6,7 @@ from __future__ import annotations
 import heapq
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,17 +16,7 @@ from petriplan.cli import main
 from petriplan.geometry import decompose
 from petriplan.scenario import load_scenario
 
-STRIP = """\
-name: strip
-workspace: [0, 0, 10, 4]
-regions:
-  Goal: [[8, 0], [10, 0], [10, 2], [8, 2]]
-  Y2: [[4, 0], [6, 0], [6, 2], [4, 2]]
-  Home: [[0, 2], [2, 2], [2, 4], [0, 4]]
-robots:
-  - [1, 1]
-  - [1, 3]
-"""
+STRIP = (Path(__file__).resolve().parent / "data" / "mitl_strip.yaml").read_text()
 GRID = ["--decomposition", "grid", "--cell-size", "2"]
 
 

@@ -4,6 +4,7 @@ MILP on the same grid: the same answers and the same optimal distance on its fra
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -12,17 +13,7 @@ from petriplan.errors import InputError
 from petriplan.pipeline.mitl import plan_mitl
 from petriplan.scenario import load_scenario
 
-STRIP = """\
-name: strip
-workspace: [0, 0, 10, 4]
-regions:
-  Goal: [[8, 0], [10, 0], [10, 2], [8, 2]]
-  Y2: [[4, 0], [6, 0], [6, 2], [4, 2]]
-  Home: [[0, 2], [2, 2], [2, 4], [0, 4]]
-robots:
-  - [1, 1]
-  - [1, 3]
-"""
+STRIP = (Path(__file__).resolve().parent / "data" / "mitl_strip.yaml").read_text()
 GRID = {"decomposition": "grid", "cell_size": 2.0}
 
 
@@ -91,7 +82,6 @@ def test_a_plan_entering_a_region_at_its_deadline_meets_it():
     verifier reads the crossing at that row's instant (it read 40.000000001 s, and the plan
     failed its own check)."""
     import dataclasses
-    from pathlib import Path
 
     sc = load_scenario(str(Path(__file__).resolve().parent.parent / "examples" / "seed.yaml"))
     one = dataclasses.replace(sc, robots=sc.robots[:1])
