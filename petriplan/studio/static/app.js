@@ -1,0 +1,1 @@
+var e=class{container;constructor(n){this.container=n}setScenario(n){}setPlan(n){}setFlight(n){}setTime(n){}resize(){this.container}dispose(){this.container.replaceChildren()}};function t(o,n){o.replaceChildren()}document.getElementById("app")?.append("petriplan studio");export{e as View3D,t as mountFly};
