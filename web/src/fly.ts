@@ -1,4 +1,5 @@
-// Stub: the "3D" helper replaces this module (the Fly panel: POST /api/fly, poll, show the flight).
+// The Fly panel: fly the planned mission on the simulated Crazyflies (`petriplan fly`) through
+// POST /api/fly, follow the job, and show the verdict, the tracking errors and the flight.
 import type { View3D } from "./view3d";
 
 export interface FlyContext {
@@ -12,7 +13,243 @@ export interface FlyContext {
   onResult(result: unknown | null): void;
 }
 
+const POLL_MS = 150;
+const FLY_DECOMPOSITIONS = ["triangular", "rectangular"];
+
+type Json = Record<string, unknown>;
+
+function isObj(v: unknown): v is Json {
+  return typeof v === "object" && v !== null && !Array.isArray(v);
+}
+
+function finite(v: unknown): number | null {
+  return typeof v === "number" && Number.isFinite(v) ? v : null;
+}
+
+function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  props: Partial<HTMLElementTagNameMap[K]> = {},
+  ...children: (Node | string)[]
+): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  Object.assign(e, props);
+  e.append(...children);
+  return e;
+}
+
+function testid<T extends HTMLElement>(e: T, id: string): T {
+  e.dataset.testid = id;
+  return e;
+}
+
+/** The message of an error answer or a failed job ({"error", "field", ...}). */
+function errorText(v: unknown, fallback: string): string {
+  if (!isObj(v)) return fallback;
+  const msg = typeof v.error === "string" ? v.error : fallback;
+  return typeof v.field === "string" && !msg.includes(v.field) ? `${msg} (field ${v.field})` : msg;
+}
+
+function cm(v: number | null): string {
+  return v === null ? "—" : (100 * v).toFixed(1);
+}
+
+function seconds(v: unknown): string {
+  const s = finite(v);
+  return s === null ? "" : `${s.toFixed(1)} s`;
+}
+
+/** "stage fly · simulated 12.0 of 30.5 s · 1.3 s" from a job's state (the simulated time if
+ * the server reports one). */
+function progressText(job: Json): string {
+  const parts: string[] = [String(job.state ?? "queued")];
+  if (typeof job.stage === "string") parts.push(`stage ${job.stage}`);
+  const prog = isObj(job.progress) ? job.progress : null;
+  const sim = finite(prog?.simulated ?? prog?.simulated_s ?? job.simulated);
+  const total = finite(prog?.total ?? prog?.total_s ?? job.total);
+  if (sim !== null) parts.push(total !== null ? `simulated ${sim.toFixed(1)} of ${total.toFixed(1)} s` : `simulated ${sim.toFixed(1)} s`);
+  const solver = isObj(job.solver) ? job.solver : null;
+  if (solver !== null && job.stage === "solve") {
+    const inc = finite(solver.incumbent);
+    const gap = finite(solver.gap);
+    if (inc !== null) parts.push(`incumbent ${inc.toPrecision(5)}${gap !== null ? `, gap ${(100 * gap).toFixed(1)} %` : ""}`);
+  }
+  const t = seconds(job.elapsed);
+  if (t) parts.push(`elapsed ${t}`);
+  return parts.join(" · ");
+}
+
+function verdictBlock(result: Json): HTMLElement {
+  const v = isObj(result.verdict) ? result.verdict : null;
+  const ok = v !== null && v.ok === true;
+  const box = testid(el("div", { className: `fly-verdict ${ok ? "ok" : "bad"}` }), "fly-verdict");
+  box.dataset.ok = String(ok);
+  const head = ok ? "✓ flown and verified" : result.has_plan === false ? "✗ no plan" : "✗ the flight does not meet the mission";
+  box.append(el("strong", {}, head));
+  const summary = v !== null && typeof v.summary === "string" ? v.summary : typeof result.message === "string" ? result.message : "";
+  if (summary) box.append(el("div", {}, summary));
+  const problems = v !== null && Array.isArray(v.problems) ? v.problems : [];
+  if (problems.length > 0) box.append(el("ul", {}, ...problems.map((p) => el("li", {}, String(p)))));
+  return box;
+}
+
+function errorTable(result: Json): HTMLTableElement {
+  const drones = Array.isArray(result.drones) ? result.drones : [];
+  const table = testid(el("table", { className: "fly-errors" }), "fly-errors");
+  table.append(
+    el("caption", {}, "Tracking error (flown vs planned)"),
+    el("thead", {}, el("tr", {}, el("th", {}, "drone"), el("th", {}, "RMS (cm)"), el("th", {}, "max (cm)"))),
+  );
+  const body = el("tbody");
+  drones.forEach((d: unknown, i: number) => {
+    const o = isObj(d) ? d : {};
+    const name = typeof o.name === "string" ? o.name : `d${i}`;
+    const tr = el("tr", {}, el("td", {}, name), el("td", {}, cm(finite(o.rms_error))), el("td", {}, cm(finite(o.max_error))));
+    tr.dataset.rms = String(finite(o.rms_error) ?? "");
+    tr.dataset.max = String(finite(o.max_error) ?? "");
+    body.append(tr);
+  });
+  table.append(body);
+  const stats = isObj(result.stats) ? result.stats : null;
+  if (stats !== null) {
+    table.append(
+      el("tfoot", {}, el("tr", {}, el("th", {}, "all"), el("th", {}, cm(finite(stats.rms_error))), el("th", {}, cm(finite(stats.max_error))))),
+    );
+  }
+  return table;
+}
+
+function statsLine(result: Json): HTMLElement {
+  const s = isObj(result.stats) ? result.stats : {};
+  const parts: string[] = [];
+  const dur = finite(s.duration);
+  if (dur !== null) parts.push(`flight ${dur.toFixed(1)} s`);
+  const sep = finite(s.min_separation);
+  if (sep !== null) parts.push(`min separation ${sep.toFixed(3)} m`);
+  const obs = finite(s.min_obstacle_distance);
+  if (obs !== null) parts.push(`min distance to an obstacle ${obs.toFixed(3)} m`);
+  return testid(el("div", { className: "fly-stats" }, parts.join(" · ")), "fly-stats");
+}
+
+function numberField(labelText: string, value: number, min: number, step: number, id: string): [HTMLLabelElement, HTMLInputElement] {
+  const input = testid(el("input", { type: "number", value: String(value), min: String(min), step: String(step) }), id);
+  input.style.width = "5em";
+  return [el("label", { className: "fly-field" }, labelText, " ", input), input];
+}
+
 export function mountFly(panel: HTMLElement, ctx: FlyContext): void {
-  void ctx;
-  panel.replaceChildren();
+  const [speedLabel, speed] = numberField("speed (m/s)", 0.3, 0.01, 0.05, "fly-speed");
+  const [settleLabel, settle] = numberField("settle (s)", 3, 0, 0.5, "fly-settle");
+  const fly = testid(el("button", { type: "button", className: "primary", textContent: "Fly" }), "fly-button");
+  const cancel = testid(el("button", { type: "button", textContent: "Cancel", disabled: true }), "fly-cancel");
+  const progress = testid(el("div", { className: "fly-progress" }), "fly-progress");
+  const out = testid(el("div", { className: "fly-result" }), "fly-result");
+  const intro = el(
+    "p",
+    { className: "fly-intro" },
+    "Plan the Boolean mission and fly it on simulated Crazyflie 2.0 drones (the firmware's ",
+    "cascaded PID controller at 100 Hz), as petriplan fly does.",
+  );
+  panel.replaceChildren(intro, el("div", { className: "fly-controls" }, speedLabel, settleLabel, fly, cancel), progress, out);
+
+  let job: string | null = null;
+  let timer = 0;
+
+  const finish = (): void => {
+    if (timer !== 0) clearTimeout(timer);
+    timer = 0;
+    job = null;
+    fly.disabled = false;
+    cancel.disabled = true;
+  };
+
+  const showError = (msg: string): void => {
+    out.replaceChildren(testid(el("div", { className: "fly-error error" }, msg), "fly-error"));
+  };
+
+  const showResult = (id: string, result: Json): void => {
+    const summary = Array.isArray(result.summary) ? result.summary.map(String) : [];
+    const link = testid(el("a", { href: `/api/jobs/${encodeURIComponent(id)}/flight.json`, textContent: "flight.json" }), "fly-download");
+    link.setAttribute("download", "flight.json");
+    out.replaceChildren(
+      verdictBlock(result),
+      errorTable(result),
+      statsLine(result),
+      testid(el("pre", { className: "fly-summary" }, summary.join("\n")), "fly-summary"),
+      el("div", { className: "fly-downloads" }, "Download ", link),
+    );
+    ctx.view()?.setFlight(result);
+    ctx.onResult(result);
+  };
+
+  const poll = async (id: string): Promise<void> => {
+    if (job !== id) return;
+    let state: unknown;
+    try {
+      const res = await fetch(`/api/jobs/${encodeURIComponent(id)}`);
+      state = await res.json();
+      if (!res.ok) throw new Error(errorText(state, `HTTP ${res.status}`));
+    } catch (err) {
+      if (job !== id) return;
+      finish();
+      progress.textContent = "";
+      showError(`lost the fly job: ${err instanceof Error ? err.message : String(err)}`);
+      return;
+    }
+    if (job !== id || !isObj(state)) return;
+    progress.textContent = progressText(state);
+    if (state.state === "done" && isObj(state.result)) {
+      finish();
+      showResult(id, state.result);
+    } else if (state.state === "failed") {
+      finish();
+      showError(errorText(state.error, "the flight failed"));
+    } else if (state.state === "cancelled") {
+      finish();
+      showError("cancelled");
+    } else {
+      timer = window.setTimeout(() => void poll(id), POLL_MS);
+    }
+  };
+
+  fly.addEventListener("click", async () => {
+    if (job !== null) return;
+    const req = ctx.request();
+    const options: Json = { speed: Number(speed.value), settle: Number(settle.value) };
+    const dec = req.options.decomposition;
+    if (typeof dec === "string" && FLY_DECOMPOSITIONS.includes(dec)) options.decomposition = dec;
+    fly.disabled = true;
+    out.replaceChildren();
+    progress.textContent = "starting…";
+    ctx.view()?.setFlight(null);
+    ctx.onResult(null);
+    try {
+      const res = await fetch("/api/fly", {
+        method: "POST",
+        headers: { "Content-Type": "application/json" },
+        body: JSON.stringify({ name: req.name, document: req.document, mission: req.mission, options }),
+      });
+      const body: unknown = await res.json();
+      if (!res.ok || !isObj(body) || typeof body.job !== "string") throw new Error(errorText(body, `HTTP ${res.status}`));
+      job = body.job;
+      cancel.disabled = false;
+      void poll(body.job);
+    } catch (err) {
+      finish();
+      progress.textContent = "";
+      showError(err instanceof Error ? err.message : String(err));
+    }
+  });
+
+  cancel.addEventListener("click", async () => {
+    const id = job;
+    if (id === null) return;
+    finish();
+    progress.textContent = "cancelling…";
+    try {
+      await fetch(`/api/jobs/${encodeURIComponent(id)}/cancel`, { method: "POST" });
+      progress.textContent = "cancelled";
+    } catch (err) {
+      progress.textContent = `cancel failed: ${String(err)}`;
+    }
+  });
 }
