@@ -130,6 +130,12 @@ function statsLine(result: Json): HTMLElement {
   return testid(el("div", { className: "fly-stats" }, parts.join(" · ")), "fly-stats");
 }
 
+function summaryBlock(lines: string[]): HTMLPreElement {
+  const pre = testid(el("pre", { className: "fly-summary" }, lines.join("\n")), "fly-summary");
+  Object.assign(pre.style, { whiteSpace: "pre-wrap", overflowWrap: "anywhere" });
+  return pre;
+}
+
 function numberField(labelText: string, value: number, min: number, step: number, id: string): [HTMLLabelElement, HTMLInputElement] {
   const input = testid(el("input", { type: "number", value: String(value), min: String(min), step: String(step) }), id);
   input.style.width = "5em";
@@ -149,7 +155,9 @@ export function mountFly(panel: HTMLElement, ctx: FlyContext): void {
     "Plan the Boolean mission and fly it on simulated Crazyflie 2.0 drones (the firmware's ",
     "cascaded PID controller at 100 Hz), as petriplan fly does.",
   );
-  panel.replaceChildren(intro, el("div", { className: "fly-controls" }, speedLabel, settleLabel, fly, cancel), progress, out);
+  const controls = el("div", { className: "fly-controls" }, speedLabel, settleLabel, fly, cancel);
+  Object.assign(controls.style, { display: "flex", flexWrap: "wrap", alignItems: "center", gap: "6px 12px" });
+  panel.replaceChildren(intro, controls, progress, out);
 
   let job: string | null = null;
   let timer = 0;
@@ -174,7 +182,7 @@ export function mountFly(panel: HTMLElement, ctx: FlyContext): void {
       verdictBlock(result),
       errorTable(result),
       statsLine(result),
-      testid(el("pre", { className: "fly-summary" }, summary.join("\n")), "fly-summary"),
+      summaryBlock(summary),
       el("div", { className: "fly-downloads" }, "Download ", link),
     );
     ctx.view()?.setFlight(result);

@@ -47,6 +47,9 @@ function label(text: string, style: Partial<CSSStyleDeclaration>): CSS2DObject {
 /** Dispose of every geometry and material under ``root`` and empty it. */
 function clearGroup(root: THREE.Object3D): void {
   root.traverse((o) => {
+    // CSS2DObject takes its element out of the page only when it is removed itself, not
+    // when a parent is
+    if (o instanceof CSS2DObject) o.element.remove();
     const mesh = o as Partial<THREE.Mesh>;
     mesh.geometry?.dispose();
     const m = mesh.material;
@@ -221,10 +224,11 @@ export class View3D {
   }
 
   private updateDataset(): void {
-    const ds = this.container.dataset;
+    const ds = this.renderer?.domElement.dataset;
+    if (ds === undefined) return;
     ds.regions = String(this.data?.regions.length ?? 0);
     ds.obstacles = String(this.data?.obstacles.length ?? 0);
-    ds.planned = String(this.planTracks.filter((t) => t.path.length > 1).length);
+    ds.planned = String(this.tracks.filter((t) => t.path.length > 1).length);
     ds.flown = String(this.flightTracks.filter((t) => (t.flown?.length ?? 0) > 1).length);
   }
 
@@ -304,7 +308,8 @@ export class View3D {
       this.world.add(t);
     };
     for (const x of ticks(x0, x1, step)) tick(formatMetres(x, step), [x, y0 - off, z0]);
-    for (const y of ticks(y0, y1, step)) tick(formatMetres(y, step), [x1 + off, y, z0]);
+    // (not at y0, where the x axis' last tick is)
+    for (const y of ticks(y0, y1, step)) if (y > y0) tick(formatMetres(y, step), [x1 + off, y, z0]);
     const title = { font: "italic 12px system-ui, sans-serif", color: "#2d333b" };
     const xt = label("x (m)", title);
     xt.position.set((x0 + x1) / 2, y0 - 3 * off, z0);

@@ -1,0 +1,160 @@
+"""The studio's 3D view and Fly panel in a real browser: Playwright drives Debian's chromium
+(headless, SwiftShader's WebGL) against the real server started as a subprocess on a copy of
+examples/small3d.yaml.  Plan, Fly, then the tracking-error table, the downloaded flight file
+and the 3D view's trajectories are checked; with ``PETRIPLAN_SCREENSHOTS=1`` the 3D view is
+saved as docs/images/studio-fly3d.png."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+import selectors
+import shutil
+import subprocess
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+sync_api = pytest.importorskip("playwright.sync_api")
+
+ROOT = Path(__file__).resolve().parent.parent
+CHROMIUM = Path("/usr/bin/chromium")
+SCREENSHOT = ROOT / "docs" / "images" / "studio-fly3d.png"
+#: headless chromium has no GPU: WebGL through SwiftShader
+BROWSER_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist"]
+START_TIMEOUT_S = 30.0
+FLY_TIMEOUT_MS = 90_000
+CANVAS = "document.querySelector('[data-testid=view3d-canvas]')"
+
+pytestmark = pytest.mark.skipif(not CHROMIUM.exists(), reason="Debian's chromium is not installed")
+
+
+def _first_line(proc: subprocess.Popen[str], timeout_s: float) -> str:
+    """The server's first stdout line, waited for at most ``timeout_s``."""
+    assert proc.stdout is not None
+    sel = selectors.DefaultSelector()
+    sel.register(proc.stdout, selectors.EVENT_READ)
+    try:
+        if not sel.select(timeout_s):
+            raise AssertionError(f"the studio printed nothing in {timeout_s:g} s")
+    finally:
+        sel.close()
+    return proc.stdout.readline()
+
+
+@pytest.fixture
+def studio(tmp_path: Path) -> Iterator[str]:
+    """The studio serving a folder with small3d.yaml, opened on it; yields its URL."""
+    shutil.copy(ROOT / "examples" / "small3d.yaml", tmp_path / "small3d.yaml")
+    exe = Path(sys.executable).with_name("petriplan")
+    proc = subprocess.Popen(
+        [
+            str(exe),
+            "studio",
+            "--no-browser",
+            "--port",
+            "0",
+            "--folder",
+            str(tmp_path),
+            str(tmp_path / "small3d.yaml"),
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        line = _first_line(proc, START_TIMEOUT_S)
+        found = re.search(r"http://127\.0\.0\.1:\d+/?", line)
+        assert found, f"no loopback URL in the studio's first line: {line!r}"
+        yield found.group(0)
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait(timeout=10)
+
+
+def _canvas_colours(page) -> int:
+    """How many distinct colours the 3D view's WebGL canvas shows (sampled on a 64 x 40
+    grid): 1 for a blank canvas."""
+    return page.eval_on_selector(
+        "[data-testid=view3d-canvas]",
+        """c => {
+            const w = 64, h = 40, t = document.createElement('canvas');
+            t.width = w; t.height = h;
+            const g = t.getContext('2d');
+            g.drawImage(c, 0, 0, w, h);
+            const px = g.getImageData(0, 0, w, h).data, seen = new Set();
+            for (let i = 0; i < px.length; i += 4)
+                seen.add((px[i] >> 3) << 10 | (px[i + 1] >> 3) << 5 | px[i + 2] >> 3);
+            return seen.size;
+        }""",
+    )
+
+
+@pytest.mark.slow
+def test_fly_small3d_in_the_browser(studio: str, tmp_path: Path) -> None:
+    with sync_api.sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=BROWSER_ARGS)
+        try:
+            page = browser.new_page(viewport={"width": 1400, "height": 900}, accept_downloads=True)
+            errors: list[str] = []
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.set_default_timeout(20_000)
+            page.goto(studio)
+            _open_3d(page)
+            canvas = page.locator("[data-testid=view3d-canvas]")
+            canvas.wait_for(state="visible")
+            page.wait_for_function(f"() => {CANVAS}?.dataset.regions === '3'")
+            assert canvas.get_attribute("data-obstacles") == "1"
+            assert _canvas_colours(page) > 8, "the WebGL canvas is blank"
+            labels = page.locator("[data-testid=view3d-region-label]").all_inner_texts()
+            assert sorted(labels) == ["A", "B", "C"]
+
+            page.click("[data-testid=plan-button]")
+            page.wait_for_function(f"() => {CANVAS}?.dataset.planned === '3'")
+
+            page.click("[data-testid=fly-button]")
+            rows = page.locator("[data-testid=fly-errors] tbody tr")
+            rows.nth(2).wait_for(timeout=FLY_TIMEOUT_MS)
+            assert rows.count() == 3
+            for i in range(3):
+                rms = float(rows.nth(i).get_attribute("data-rms") or "nan")
+                peak = float(rows.nth(i).get_attribute("data-max") or "nan")
+                assert math.isfinite(rms) and math.isfinite(peak), (i, rms, peak)
+                assert 0 < rms < 0.10 and rms <= peak, (i, rms, peak)
+                cells = rows.nth(i).locator("td").all_inner_texts()
+                assert cells[1] == f"{100 * rms:.1f}", cells
+            assert page.get_attribute("[data-testid=fly-verdict]", "data-ok") == "true"
+            assert "RMS" in page.inner_text("[data-testid=fly-summary]")
+            assert canvas.get_attribute("data-flown") == "3"
+
+            with page.expect_download() as info:
+                page.click("[data-testid=fly-download]")
+            target = tmp_path / "flight.json"
+            info.value.save_as(target)
+            flight = json.loads(target.read_text(encoding="utf-8"))
+            assert flight["format"] == "petriplan-flight/1"
+            assert flight["verified"] is True
+            assert len(flight["drones"]) == 3
+            for drone in flight["drones"]:
+                assert len(drone["t"]) == len(drone["xyz"]) > 100
+                assert drone["stats"]["rms_error"] < 0.10
+
+            if os.environ.get("PETRIPLAN_SCREENSHOTS") == "1":
+                SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
+                canvas.locator("xpath=..").screenshot(path=str(SCREENSHOT))
+            assert errors == []
+        finally:
+            browser.close()
+
+
+def _open_3d(page) -> None:
+    """Show the 3D view (the studio's 3D tab)."""
+    page.click("[data-testid=tab-3d]")
