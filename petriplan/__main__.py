@@ -2,4 +2,5 @@
 
 from petriplan.cli import run
 
-run()
+if __name__ == "__main__":  # not when a studio worker process (spawned) imports it
+    run()

@@ -45,6 +45,7 @@ LAYERS = [
     "petriplan.pipeline",
     "petriplan.viz",
     "petriplan.cli",
+    "petriplan.studio",
 ]
 
 

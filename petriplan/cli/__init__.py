@@ -78,6 +78,7 @@ COMMAND_MODULES = (
     "petriplan.cli.route",
     "petriplan.cli.animate",
     "petriplan.cli.movingai",
+    "petriplan.studio.command",  # the studio sits above the command line (it calls its parser)
 )
 
 

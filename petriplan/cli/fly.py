@@ -99,43 +99,17 @@ def _m(value: float | None) -> str:
 
 def run(args: argparse.Namespace) -> int:
     from petriplan.cli import EXIT_INFEASIBLE, EXIT_LIMIT, EXIT_OK
-    from petriplan.errors import InputError
     from petriplan.io.flight_json import flight_document, write_flight
-    from petriplan.pipeline.flight import FlightOptions, FlightResult, fly_mission
-    from petriplan.planners.boolean import BooleanOptions
+    from petriplan.pipeline.flight import FlightResult
     from petriplan.planners.result import PlanStatus
     from petriplan.scenario import load_scenario
-    from petriplan.solve import SolveOptions
 
-    if args.settle > args.max_duration:  # refused before planning: no flight can fit
-        raise InputError(
-            f"{args.settle:g} s of hovering exceeds the {args.max_duration:g} s simulation bound "
-            "(raise it with --max-duration)",
-            field="--settle",
-        )
+    check_flight_options(args)
     check_output_path(args.out, "--out", (".json",))
     check_output_path(args.plot, "--plot", (".png", ".svg", ".pdf"))
     say = Printer(to_stderr=args.out == "-", quiet=args.quiet)
     scenario = load_scenario(args.scenario)
-    options = FlightOptions(
-        speed_mps=args.speed,
-        settle_s=args.settle,
-        feedback_delay_s=args.delay,
-        position_noise_std_m=args.noise,
-        seed=args.seed,
-        lead=not args.no_lead,
-        max_duration_s=args.max_duration,
-        progress=_LazyProgress(say),
-    )
-    plan_options = BooleanOptions(k=args.k, solver=SolveOptions(time_limit_s=args.time_limit))
-    result = fly_mission(
-        scenario,
-        args.spec,
-        options=options,
-        plan_options=plan_options,
-        decomposition=args.decomposition,
-        tasks=robot_tasks(args, scenario),
-    )
+    result = flight_result(args, scenario, _LazyProgress(say))
     if not isinstance(result, FlightResult):
         say(f"status    {result.plan.status.value}: {result.plan.message}")
         return EXIT_INFEASIBLE if result.plan.status == PlanStatus.INFEASIBLE else EXIT_LIMIT
@@ -151,22 +125,68 @@ def run(args: argparse.Namespace) -> int:
             title=f"{scenario.name}: {result.mission.spec_text} (flown)",
             flown=list(result.flown),
         )
-    st = result.stats
-    say(
-        f"plan      {result.mission.plan.message}",
-        f"flight    {st.duration:.1f} s at {args.speed:g} m/s peak; tracking error RMS "
-        f"{100 * st.rms_error:.1f} cm, max {100 * st.max_error:.1f} cm",
-        f"clearance min separation {_m(st.min_separation)}, "
-        f"min distance to an obstacle {_m(st.min_obstacle_distance)}",
-    )
-    for i, ds in enumerate(result.drone_stats):
-        say(
-            f"  drone {i}: RMS {100 * ds.rms_error:.1f} cm, max {100 * ds.max_error:.1f} cm, "
-            f"flight time {ds.flight_time:.1f} s"
-        )
-    say(f"verified  {result.verdict.summary()}")
+    say(*flight_summary(args, result))
     if args.out and args.out != "-":
         say(f"wrote     {args.out}")
     if args.plot:
         say(f"wrote     {args.plot}")
     return EXIT_OK if result.verified else EXIT_INFEASIBLE
+
+
+def check_flight_options(args: argparse.Namespace) -> None:
+    """Refuse what no flight can do, before planning."""
+    from petriplan.errors import InputError
+
+    if args.settle > args.max_duration:  # refused before planning: no flight can fit
+        raise InputError(
+            f"{args.settle:g} s of hovering exceeds the {args.max_duration:g} s simulation bound "
+            "(raise it with --max-duration)",
+            field="--settle",
+        )
+
+
+def flight_result(args: argparse.Namespace, scenario: Any, progress: Any = None) -> Any:
+    """``fly``'s flight of ``scenario`` with the flags' options, reporting ``progress(done_s,
+    total_s)``: a ``FlightResult``, or the ``MissionResult`` of a mission with no plan."""
+    from petriplan.pipeline.flight import FlightOptions, fly_mission
+    from petriplan.planners.boolean import BooleanOptions
+    from petriplan.solve import SolveOptions
+
+    check_flight_options(args)
+    options = FlightOptions(
+        speed_mps=args.speed,
+        settle_s=args.settle,
+        feedback_delay_s=args.delay,
+        position_noise_std_m=args.noise,
+        seed=args.seed,
+        lead=not args.no_lead,
+        max_duration_s=args.max_duration,
+        progress=progress,
+    )
+    plan_options = BooleanOptions(k=args.k, solver=SolveOptions(time_limit_s=args.time_limit))
+    return fly_mission(
+        scenario,
+        args.spec,
+        options=options,
+        plan_options=plan_options,
+        decomposition=args.decomposition,
+        tasks=robot_tasks(args, scenario),
+    )
+
+
+def flight_summary(args: argparse.Namespace, result: Any) -> list[str]:
+    """The lines ``fly`` prints for a flight (:func:`flight_result`'s), the files aside."""
+    st = result.stats
+    lines = [
+        f"plan      {result.mission.plan.message}",
+        f"flight    {st.duration:.1f} s at {args.speed:g} m/s peak; tracking error RMS "
+        f"{100 * st.rms_error:.1f} cm, max {100 * st.max_error:.1f} cm",
+        f"clearance min separation {_m(st.min_separation)}, "
+        f"min distance to an obstacle {_m(st.min_obstacle_distance)}",
+    ]
+    for i, ds in enumerate(result.drone_stats):
+        lines.append(
+            f"  drone {i}: RMS {100 * ds.rms_error:.1f} cm, max {100 * ds.max_error:.1f} cm, "
+            f"flight time {ds.flight_time:.1f} s"
+        )
+    return [*lines, f"verified  {result.verdict.summary()}"]

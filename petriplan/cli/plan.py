@@ -202,7 +202,6 @@ def run(args: argparse.Namespace) -> int:
     """``petriplan plan``: check the outputs, load the scenario, plan the mission."""
     from petriplan.errors import InputError
     from petriplan.scenario import load_scenario
-    from petriplan.solve import SolveOptions
 
     check_output_path(args.out, "--out", (".json",))
     if args.plot == "-":
@@ -217,26 +216,77 @@ def run(args: argparse.Namespace) -> int:
         say.warn(w)
     if args.solver == "scipy":
         refuse(args, {"threads": "--threads"}, "applies to --solver highs (scipy's milp is serial)")
-    solver = SolveOptions(
-        time_limit_s=args.time_limit,
-        mip_rel_gap=args.mip_gap,
-        threads=args.threads,
-        progress=None if args.quiet else _progress_printer(),
-        **_given(backend=args.solver),
-    )
+    solver = solver_options(args, None if args.quiet else _progress_printer())
     if args.mitl is not None:
         from petriplan.cli.mitl import run_mitl
 
         return run_mitl(args, scenario, solver, say)
-    refuse(args, {"dt": "--dt"}, "applies to --mitl")
     if args.ctl is not None or args.ctlstar is not None:
+        refuse(args, {"dt": "--dt"}, "applies to --mitl")
         from petriplan.cli.check import run_plan
 
         return run_plan(args, scenario, solver, say)
+    refuse(args, {"dt": "--dt"}, "applies to --mitl")
     temporal = (args.ltl, args.regex, args.buchi, args.omega_regex)
     if any(x is not None for x in temporal):
         return _run_temporal(args, scenario, solver, say)
     return _run_boolean(args, scenario, solver, say)
+
+
+def solver_options(args: argparse.Namespace, progress: Any = None, **extra: Any) -> Any:
+    """The :class:`~petriplan.solve.SolveOptions` of ``plan``'s flags (``--time-limit``,
+    ``--mip-gap``, ``--threads``, ``--solver``), reporting to ``progress``; ``extra`` are more
+    fields (the studio's ``progress_interval_s``)."""
+    from petriplan.solve import SolveOptions
+
+    return SolveOptions(
+        time_limit_s=args.time_limit,
+        mip_rel_gap=args.mip_gap,
+        threads=args.threads,
+        progress=progress,
+        **_given(backend=args.solver),
+        **extra,
+    )
+
+
+def plan_result(args: argparse.Namespace, scenario: Any, solver: Any) -> Any:
+    """The verified result of ``plan``'s Boolean or temporal mission (``--spec``, ``--ltl``,
+    ``--regex``, ``--omega-regex``, ``--buchi``) with the flags' options and refusals: a
+    ``MissionResult`` or an ``LtlMissionResult``, written and printed by nobody (the studio
+    calls this; the command line's own run does the same, then writes and prints)."""
+    refuse(args, {"dt": "--dt"}, "applies to --mitl")
+    temporal = (args.ltl, args.regex, args.buchi, args.omega_regex)
+    if any(x is not None for x in temporal):
+        return _temporal_result(args, scenario, solver)
+    return _boolean_result(args, scenario, solver)
+
+
+def plan_file_document(args: argparse.Namespace, result: Any) -> dict:
+    """The plan file ``--out`` writes for ``result`` (:func:`plan_result`'s)."""
+    from petriplan.pipeline.boolean import MissionResult
+
+    if isinstance(result, MissionResult):
+        from petriplan.io.plan_json import plan_document
+
+        return flag_document(plan_document(result, speed=args.speed))
+    from petriplan.pipeline.temporal import ltl_plan_document
+
+    return flag_document(ltl_plan_document(result))
+
+
+def summary_of(scenario: Any, result: Any) -> list[str]:
+    """The lines ``plan`` prints for ``result`` (:func:`plan_result`'s), the files aside."""
+    from petriplan.pipeline.boolean import MissionResult
+
+    if isinstance(result, MissionResult):
+        return [
+            *_model_lines(scenario, result),
+            f"mission   {result.spec_text}",
+            *_boolean_lines(result),
+        ]
+    from petriplan.pipeline.temporal import summary_lines
+
+    return [*_model_lines(scenario, result), *summary_lines(result)]
 
 
 def _given(**options: Any) -> dict[str, Any]:
@@ -281,11 +331,24 @@ def _boolean_options(args: argparse.Namespace, solver: Any) -> tuple[Any, Any]:
 
 def _run_boolean(args: argparse.Namespace, scenario, solver, say) -> int:
     """A Boolean mission (``--spec`` or the scenario's): plan, verify, write, summarise."""
-    from petriplan.io.plan_json import plan_document, write_plan
+    from petriplan.io.plan_json import write_plan
+
+    result = _boolean_result(args, scenario, solver)
+    plan = result.plan
+    if args.out:
+        write_plan(args.out, plan_file_document(args, result))
+    if args.plot:
+        _plot(args.plot, scenario, result.decomposition, result.paths, _plot_title(result, plan))
+    say(*summary_of(scenario, result))
+    return _finish(args, plan, say)
+
+
+def _boolean_result(args: argparse.Namespace, scenario, solver):
+    """A Boolean mission planned and verified with the flags' options."""
     from petriplan.pipeline import plan_mission
 
     options, hard = _boolean_options(args, solver)
-    result = plan_mission(
+    return plan_mission(
         scenario,
         args.spec,
         tasks=robot_tasks(args, scenario),
@@ -297,14 +360,6 @@ def _run_boolean(args: argparse.Namespace, scenario, solver, say) -> int:
         hard_options=hard,
         **_given(smooth=args.smooth, collisions=args.collisions),
     )
-    plan = result.plan
-    if args.out:
-        write_plan(args.out, flag_document(plan_document(result, speed=args.speed)))
-    if args.plot:
-        _plot(args.plot, scenario, result.decomposition, result.paths, _plot_title(result, plan))
-    say(*_model_lines(scenario, result), f"mission   {result.spec_text}")
-    say(*_boolean_lines(result))
-    return _finish(args, plan, say)
 
 
 def _boolean_lines(result) -> list[str]:
@@ -478,6 +533,18 @@ def _finish(args: argparse.Namespace, plan, say) -> int:
     return EXIT_INFEASIBLE if plan.status == PlanStatus.INFEASIBLE else EXIT_LIMIT
 
 
+def plot_result(target: Any, scenario: Any, result: Any) -> None:
+    """Write ``--plot``'s picture of ``result`` (:func:`plan_result`'s) to ``target``."""
+    _plot(
+        target,
+        scenario,
+        result.decomposition,
+        result.paths,
+        _plot_title(result, result.plan),
+        cycles=getattr(result, "cycle_paths", None),
+    )
+
+
 def _plot(target, scenario, decomposition, paths, mission: str, cycles=None) -> None:
     """Draw the plan (``paths`` ``None``: the starts only; ``cycles``: a lasso's suffix)."""
     title = f"{scenario.name}: {mission}"
@@ -493,9 +560,29 @@ def _plot(target, scenario, decomposition, paths, mission: str, cycles=None) -> 
 
 def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
     """``--ltl``, ``--regex`` or ``--buchi``: plan, verify on the timed trajectories, write."""
-    from petriplan.errors import InputError
     from petriplan.io.plan_json import write_plan
-    from petriplan.pipeline.temporal import ltl_plan_document, plan_temporal, summary_lines
+
+    result = _temporal_result(args, scenario, solver)
+    plan = result.plan
+    if args.out:
+        write_plan(args.out, plan_file_document(args, result))
+    if args.plot:
+        _plot(
+            args.plot,
+            scenario,
+            result.decomposition,
+            result.paths,
+            _plot_title(result, plan),
+            cycles=result.cycle_paths,
+        )
+    say(*summary_of(scenario, result))
+    return _finish(args, plan, say)
+
+
+def _temporal_result(args: argparse.Namespace, scenario, solver):
+    """A temporal mission planned and verified with the flags' options and refusals."""
+    from petriplan.errors import InputError
+    from petriplan.pipeline.temporal import plan_temporal
 
     refuse(
         args,
@@ -521,7 +608,7 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
         )
         if args.solver not in (None, "highs"):
             raise InputError("--solver applies to the Petri-net planner", field="--solver")
-    result = plan_temporal(
+    return plan_temporal(
         scenario,
         ltl=args.ltl,
         regex=args.regex,
@@ -544,17 +631,3 @@ def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
         tasks=robot_tasks(args, scenario),
         **_given(planner=args.planner),
     )
-    plan = result.plan
-    if args.out:
-        write_plan(args.out, flag_document(ltl_plan_document(result)))
-    if args.plot:
-        _plot(
-            args.plot,
-            scenario,
-            result.decomposition,
-            result.paths,
-            _plot_title(result, plan),
-            cycles=result.cycle_paths,
-        )
-    say(*_model_lines(scenario, result), *summary_lines(result))
-    return _finish(args, plan, say)

@@ -22,6 +22,7 @@ from petriplan.paths.optimize import check_objective, smooth_trajectories
 from petriplan.paths.trajectories import Trajectory
 from petriplan.petri.colours import ColouredTeam, coloured_team
 from petriplan.petri.team import TeamModel
+from petriplan.pipeline.stages import stage
 from petriplan.planners.boolean import (
     BooleanOptions,
     HardOptions,
@@ -451,12 +452,14 @@ def _verified_paths(
     :class:`InternalError`)."""
     ts = time.perf_counter()
     ends, clear = body_constraints(scenario, dec, runs, margin)
+    stage("paths")
     trajectories = smooth_trajectories(
         dec, runs, scenario.robots, smooth, margin=margin, ends=ends, clear=clear
     )
     smooth_seconds = time.perf_counter() - ts
     paths = tuple(t.points for t in trajectories)
     stats = path_statistics(dec, runs, trajectories)
+    stage("verify")
     verdict = verify_paths(scenario, formula, paths, radius=margin, tasks=tasks)
     if not verdict.ok:
         raise InternalError(
@@ -527,6 +530,7 @@ def plan_mission(
     mode = _checked_options(smooth, collisions)
     formula = resolve_spec(scenario, spec)
     t0 = time.perf_counter()
+    stage("decompose")
     scenario, planning, margin = planning_scenario(scenario, radius)
     planning, plan_formula = body_planning(scenario, planning, formula, margin)
     planning = with_zones(scenario, planning)
@@ -534,10 +538,12 @@ def plan_mission(
     if margin > 0 and isinstance(scenario, Scenario):
         dec = dataclasses.replace(dec, parameters={**dec.parameters, "robot_radius": margin})
     t1 = time.perf_counter()
+    stage("net")
     automata = task_automata(scenario, tasks)
     team = _team(scenario, dec, plan_formula, automata)
     model = team.model
     t2 = time.perf_counter()
+    stage("solve")
     plan = _plan_on_net(
         model, team.formula, plan_formula, formula, margin, mode, options, hard_options
     )

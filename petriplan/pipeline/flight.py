@@ -27,6 +27,7 @@ import shapely
 from petriplan.errors import InputError
 from petriplan.paths.trajectories import Trajectory
 from petriplan.pipeline.boolean import MissionResult, mission_task_automata, plan_mission
+from petriplan.pipeline.stages import stage
 from petriplan.planners.boolean import BooleanOptions
 from petriplan.spec.automata import Automaton
 from petriplan.verify import Verdict, verify_paths
@@ -295,6 +296,7 @@ def fly_mission(
     n_samples = int(math.ceil(total_s / options.sample_period_s)) + 1
     t = np.arange(n_samples) * options.sample_period_s
     ref, vref, _, ends = reference_trajectories(trajs, options.speed_mps, t)
+    stage("fly")
     flown = _simulate(scenario, ref, vref, options, total_s)
     verdict = judge_flown(scenario, mission.spec, flown, tasks=mission_task_automata(mission))
     drone_stats, stats = _flight_stats(scenario, flown, ref, ends, t_end, options)

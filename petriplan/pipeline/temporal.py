@@ -39,6 +39,7 @@ from petriplan.pipeline.boolean import (
     with_tasks_said,
     with_zones,
 )
+from petriplan.pipeline.stages import stage
 from petriplan.planners.temporal.common import SUFFIXES, LtlPlan, Suffix, suffix_lasso, team_letters
 from petriplan.planners.temporal.options import COLLISIONS, Collisions, LtlPetriOptions, Method
 from petriplan.planners.temporal.petri import plan_ltl_petri
@@ -426,6 +427,7 @@ def _motion(
     margin: float,
 ) -> _Motion:
     """Centroid-to-centroid trajectories of ``plan`` (see the module docstring), timed."""
+    stage("paths")
     if plan.runs is None:
         raise InternalError("a plan without robot runs")
     runs = model.cell_of(plan.runs)  # places of a coloured net stand for cells
@@ -474,6 +476,7 @@ def _verified(
 ) -> TemporalVerdict:
     """The verifier's verdict on the timed trajectories (and every robot's own task on its
     path); a plan it rejects is a bug."""
+    stage("verify")
     verdict = verify_timed(scenario, mission, motion.timed, cycle=motion.timed_cycle)
     verdict = with_tasks_checked(verdict, scenario, motion.timed, motion.timed_cycle, tasks)
     if not verdict.ok:
@@ -580,6 +583,13 @@ def _plan(
     return with_tasks_said(plan, tasks)
 
 
+def _check_arguments(planner: str, speed: float) -> None:
+    if planner not in PLANNERS:
+        raise InputError(f"unknown planner '{planner}' (choose petri or product)", field="planner")
+    if not (np.isfinite(speed) and speed > 0):
+        raise InputError(f"the speed must be a positive number, not {speed}", field="speed")
+
+
 def plan_ltl_mission(
     scenario: Any,
     spec: str | Automaton,
@@ -638,21 +648,22 @@ def plan_ltl_mission(
     InputError
         For bad input (:class:`InternalError` when a plan fails the temporal verification).
     """
-    if planner not in PLANNERS:
-        raise InputError(f"unknown planner '{planner}' (choose petri or product)", field="planner")
-    if not (np.isfinite(speed) and speed > 0):
-        raise InputError(f"the speed must be a positive number, not {speed}", field="speed")
+    _check_arguments(planner, speed)
     t0 = time.perf_counter()
+    stage("automaton")
     mission, aut = parse_mission(scenario, spec, kind, source=source)
     automata = _cosafe_tasks(scenario, tasks)
     planned = with_eventually(aut, [task_region(n) for n in automata])
     t1 = time.perf_counter()
+    stage("decompose")
     scenario, planning, margin = planning_scenario(scenario, radius)
     planning = with_zones(scenario, planning)
     dec = decompose(planning, decomposition, cell_size=cell_size, max_cells=max_cells)
+    stage("net")
     model = temporal_net(scenario, dec, aut, automata)
     _check_starts(scenario, model, aut)
     t2 = time.perf_counter()
+    stage("solve")
     plan = _plan(model, planned, planner, petri, product, automata)
     t3 = time.perf_counter()
     motion = _motion(dec, model, plan, scenario, speed, margin) if plan.has_plan else None
