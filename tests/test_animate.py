@@ -128,6 +128,22 @@ def test_gif_for_the_shipped_example(tmp_path, capsys):
     assert (first != last).any()  # the robots moved
 
 
+def test_mp4_for_the_shipped_example(tmp_path, capsys):
+    imageio_ffmpeg = pytest.importorskip("imageio_ffmpeg")
+    plan = tmp_path / "plan.json"
+    video = tmp_path / "plan.mp4"
+    assert main(["plan", SEED, "--out", str(plan), "-q"]) == 0
+    assert main(["animate", SEED, str(plan), "--out", str(video), "--frames", "12"]) == 0
+    assert "in 12 frames" in capsys.readouterr().out
+    reader = imageio_ffmpeg.read_frames(str(video))
+    meta = next(reader)
+    frames = [np.frombuffer(f, dtype=np.uint8) for f in reader]
+    assert meta["codec"] == "h264" and len(frames) == 12
+    assert all(v % 2 == 0 for v in meta["size"])  # yuv420p needs even sides
+    assert (frames[0] != frames[-1]).any()  # the robots moved
+    assert set(tmp_path.iterdir()) == {plan, video}  # no temporary file left behind
+
+
 def test_animate_refuses_bad_input(tmp_path, capsys):
     plan = tmp_path / "plan.json"
     assert main(["plan", SEED, "--out", str(plan), "-q"]) == 0

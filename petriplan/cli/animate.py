@@ -11,7 +11,7 @@ from petriplan.cli.common import Printer, check_output_path, positive_float, pos
 def add_parser(sub) -> None:
     p = sub.add_parser(
         "animate",
-        help="draw a plan's team moving (GIF)",
+        help="draw a plan's team moving (GIF or MP4)",
         description="Animate a plan file on its scenario: every robot at constant speed, the "
         "team synchronised at every marking of the plan (or unsynchronised where the plan "
         "proves it safe: no two robots share a cell), with a step counter.  A temporal "
@@ -21,7 +21,12 @@ def add_parser(sub) -> None:
     )
     p.add_argument("scenario", help="scenario file (2D)")
     p.add_argument("plan", help="plan file (petriplan-plan/1 JSON)")
-    p.add_argument("--out", metavar="FILE.gif", required=True, help="the animation to write")
+    p.add_argument(
+        "--out",
+        metavar="FILE.gif",
+        required=True,
+        help="the animation to write: .gif, or .mp4 (H.264; needs petriplan[video])",
+    )
     p.add_argument(
         "--speed",
         type=positive_float,
@@ -196,7 +201,7 @@ def run(args: argparse.Namespace) -> int:
     from petriplan.scenario import load_scenario
     from petriplan.viz.animate import animate_plan
 
-    check_output_path(args.out, "--out", (".gif",))
+    check_output_path(args.out, "--out", (".gif", ".mp4"))
     say = Printer(quiet=args.quiet)
     scenario = load_scenario(args.scenario)
     if scenario.dim != 2:

@@ -18,7 +18,7 @@ import textwrap
 
 import numpy as np
 
-from petriplan.errors import InputError
+from petriplan.errors import InputError, OptionalDependencyError
 from petriplan.files.atomic import atomic_path
 from petriplan.viz.plot2d import draw_plan, halo, team_style
 
@@ -248,7 +248,10 @@ class GifFrames:
             yield img.quantize(palette=palette, dither=Image.Dither.NONE)
 
     def save(self, target: str | os.PathLike[str]) -> int:
-        """Write the GIF atomically; returns the number of frames."""
+        """Write the GIF (or, for a ``.mp4`` target, an H.264 video) atomically; returns the
+        number of frames."""
+        if str(target).lower().endswith(".mp4"):
+            return self.save_mp4(target)
         frames = list(self.frames())
         with atomic_path(target) as tmp:
             frames[0].save(
@@ -261,6 +264,36 @@ class GifFrames:
                 optimize=False,
             )
         return len(frames)
+
+    def save_mp4(self, target: str | os.PathLike[str]) -> int:
+        """Write an MP4 (H.264, yuv420p, plays in browsers) through the ``ffmpeg`` that
+        ``imageio-ffmpeg`` ships (``petriplan[video]``); returns the number of frames."""
+        try:
+            import imageio_ffmpeg
+        except ImportError:
+            raise OptionalDependencyError("imageio-ffmpeg", "MP4 animations", "video") from None
+        import numpy as np
+
+        first = self.render(0)
+        width, height = first.width + first.width % 2, first.height + first.height % 2
+        with atomic_path(target) as tmp:
+            writer = imageio_ffmpeg.write_frames(
+                str(tmp),
+                (width, height),
+                fps=self.fps,
+                codec="libx264",
+                pix_fmt_out="yuv420p",
+                macro_block_size=1,
+                output_params=["-f", "mp4"],
+            )
+            writer.send(None)
+            for f in range(len(self.times)):
+                img = first if f == 0 else self.render(f)
+                frame = np.full((height, width, 3), 255, dtype=np.uint8)
+                frame[: img.height, : img.width] = np.asarray(img.convert("RGB"))
+                writer.send(np.ascontiguousarray(frame))
+            writer.close()
+        return len(self.times)
 
 
 def _fit_inside(fig, ax, bottom: float, pad_px: float = 4.0, rounds: int = 4) -> None:
