@@ -26,7 +26,7 @@ from starlette.staticfiles import StaticFiles
 from starlette.types import ASGIApp, Receive, Scope, Send
 
 from petriplan.errors import InputError
-from petriplan.studio import documents
+from petriplan.studio import documents, worker
 from petriplan.studio.folder import Folder, NameRefused
 from petriplan.studio.jobs import Job, Jobs
 
@@ -288,6 +288,12 @@ class Studio:
             "mission": _scalars(data, "mission"),
             "options": _scalars(data, "options"),
         }
+        allowed = worker.PLAN_FLAGS if kind == "plan" else worker.FLY_FLAGS
+        for key in spec["options"]:
+            if key not in allowed:
+                raise ApiError(
+                    422, f"unknown option '{key}' (choose {', '.join(allowed)})", f"options.{key}"
+                )
         job = self.jobs.submit(kind, spec)
         return JSONResponse({"job": job.id}, status_code=202)
 

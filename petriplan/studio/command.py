@@ -110,6 +110,8 @@ def run(args: argparse.Namespace) -> int:
         threading.Timer(0.5, _open, args=(url,)).start()
     try:
         server.run(sockets=[sock])
+    except KeyboardInterrupt:  # uvicorn shut down cleanly, then passed Ctrl-C on
+        pass
     finally:
         studio.jobs.close()
         with contextlib.suppress(OSError):

@@ -67,6 +67,7 @@ class Job:
             "error": self.error,
             "result": self.result if self.state == "done" else None,
             "files": sorted(self.files),
+            "worker": None if self.process is None else self.process.pid,
         }
 
 
