@@ -5,7 +5,11 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.petriplan-installed
 
-.PHONY: env demo test test-fast lint bench clean
+# the studio's browser tests drive Debian's chromium (Playwright's own download is not used)
+CHROMIUM ?= /usr/bin/chromium
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: env browser demo test test-fast lint bench web clean
 
 env: $(STAMP)
 
@@ -18,7 +22,12 @@ $(STAMP): pyproject.toml
 demo: $(STAMP)
 	$(BIN)/petriplan plan examples/seed.yaml --out plan.json --plot plan.png
 
-test: $(STAMP)
+browser:
+	@test -x $(CHROMIUM) || { echo "installing Debian's chromium for the studio's browser tests"; \
+	  $(SUDO) apt-get update -qq && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; }
+
+test: $(STAMP) browser
 	$(BIN)/python -m pytest -q
 
 test-fast: $(STAMP)
@@ -31,6 +40,10 @@ lint: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python bench/boolean.py
+
+# the studio's front end (web/ -> petriplan/studio/static/, committed): developers only
+web:
+	cd web && npm ci && npm run check && npm run build
 
 clean:
 	rm -rf $(VENV) plan.json plan.png .pytest_cache
