@@ -113,11 +113,12 @@ def test_fly_small3d_in_the_browser(studio: str, tmp_path: Path) -> None:
             canvas.wait_for(state="visible")
             page.wait_for_function(f"() => {CANVAS}?.dataset.regions === '3'")
             assert canvas.get_attribute("data-obstacles") == "1"
+            page.wait_for_function(f"() => {CANVAS}.width > 100 && {CANVAS}.dataset.frames > 0")
             assert _canvas_colours(page) > 8, "the WebGL canvas is blank"
             labels = page.locator("[data-testid=view3d-region-label]").all_inner_texts()
             assert sorted(labels) == ["A", "B", "C"]
 
-            page.click("[data-testid=plan-button]")
+            page.click("[data-testid=plan]")
             page.wait_for_function(f"() => {CANVAS}?.dataset.planned === '3'")
 
             page.click("[data-testid=fly-button]")
@@ -148,8 +149,7 @@ def test_fly_small3d_in_the_browser(studio: str, tmp_path: Path) -> None:
                 assert drone["stats"]["rms_error"] < 0.10
 
             if os.environ.get("PETRIPLAN_SCREENSHOTS") == "1":
-                SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
-                canvas.locator("xpath=..").screenshot(path=str(SCREENSHOT))
+                _screenshot(page)
             assert errors == []
         finally:
             browser.close()
@@ -157,4 +157,17 @@ def test_fly_small3d_in_the_browser(studio: str, tmp_path: Path) -> None:
 
 def _open_3d(page) -> None:
     """Show the 3D view (the studio's 3D tab)."""
-    page.click("[data-testid=tab-3d]")
+    page.click("[data-testid=view-3d]")
+
+
+def _screenshot(page) -> None:
+    """The studio with the drones a third into the replayed flight, the Fly panel's results
+    in sight."""
+    slider = page.locator("[data-testid=fly-slider]")
+    t = round(float(slider.get_attribute("max") or "0") / 3, 1)
+    frames = int(page.get_attribute("[data-testid=view3d-canvas]", "data-frames") or "0")
+    slider.fill(str(t))
+    page.wait_for_function(f"() => {CANVAS}.dataset.frames > {frames}")
+    page.eval_on_selector("[data-testid=fly-panel] h3", "h => h.scrollIntoView({block: 'start'})")
+    SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(SCREENSHOT))

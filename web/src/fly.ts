@@ -81,29 +81,34 @@ function progressText(job: Json): string {
 function verdictBlock(result: Json): HTMLElement {
   const v = isObj(result.verdict) ? result.verdict : null;
   const ok = v !== null && v.ok === true;
-  const box = testid(el("div", { className: `fly-verdict ${ok ? "ok" : "bad"}` }), "fly-verdict");
-  box.dataset.ok = String(ok);
   const head = ok ? "✓ flown and verified" : result.has_plan === false ? "✗ no plan" : "✗ the flight does not meet the mission";
-  box.append(el("strong", {}, head));
+  const badge = el("span", { className: `verdict ${ok ? "ok" : "bad"}` }, head);
+  const box = testid(el("div", { className: "fly-verdict" }, badge), "fly-verdict");
+  box.dataset.ok = String(ok);
   const summary = v !== null && typeof v.summary === "string" ? v.summary : typeof result.message === "string" ? result.message : "";
-  if (summary) box.append(el("div", {}, summary));
+  if (summary) box.append(el("div", { className: "verdict-summary" }, summary));
   const problems = v !== null && Array.isArray(v.problems) ? v.problems : [];
-  if (problems.length > 0) box.append(el("ul", {}, ...problems.map((p) => el("li", {}, String(p)))));
+  if (problems.length > 0) box.append(el("ul", { className: "verdict-reasons" }, ...problems.map((p) => el("li", {}, String(p)))));
   return box;
+}
+
+function cell(tag: "td" | "th", text: string, numeric: boolean): HTMLTableCellElement {
+  const c = el(tag, {}, text);
+  Object.assign(c.style, { textAlign: numeric ? "right" : "left", padding: "2px 8px", borderBottom: "1px solid #e3e6ea" });
+  if (numeric) c.style.fontVariantNumeric = "tabular-nums";
+  return c;
 }
 
 function errorTable(result: Json): HTMLTableElement {
   const drones = Array.isArray(result.drones) ? result.drones : [];
   const table = testid(el("table", { className: "fly-errors" }), "fly-errors");
-  table.append(
-    el("caption", {}, "Tracking error (flown vs planned)"),
-    el("thead", {}, el("tr", {}, el("th", {}, "drone"), el("th", {}, "RMS (cm)"), el("th", {}, "max (cm)"))),
-  );
+  Object.assign(table.style, { borderCollapse: "collapse", width: "100%" });
+  table.append(el("thead", {}, el("tr", {}, cell("th", "drone", false), cell("th", "RMS (cm)", true), cell("th", "max (cm)", true))));
   const body = el("tbody");
   drones.forEach((d: unknown, i: number) => {
     const o = isObj(d) ? d : {};
     const name = typeof o.name === "string" ? o.name : `d${i}`;
-    const tr = el("tr", {}, el("td", {}, name), el("td", {}, cm(finite(o.rms_error))), el("td", {}, cm(finite(o.max_error))));
+    const tr = el("tr", {}, cell("td", name, false), cell("td", cm(finite(o.rms_error)), true), cell("td", cm(finite(o.max_error)), true));
     tr.dataset.rms = String(finite(o.rms_error) ?? "");
     tr.dataset.max = String(finite(o.max_error) ?? "");
     body.append(tr);
@@ -112,7 +117,7 @@ function errorTable(result: Json): HTMLTableElement {
   const stats = isObj(result.stats) ? result.stats : null;
   if (stats !== null) {
     table.append(
-      el("tfoot", {}, el("tr", {}, el("th", {}, "all"), el("th", {}, cm(finite(stats.rms_error))), el("th", {}, cm(finite(stats.max_error))))),
+      el("tfoot", {}, el("tr", {}, cell("th", "all drones", false), cell("th", cm(finite(stats.rms_error)), true), cell("th", cm(finite(stats.max_error)), true))),
     );
   }
   return table;
@@ -127,37 +132,89 @@ function statsLine(result: Json): HTMLElement {
   if (sep !== null) parts.push(`min separation ${sep.toFixed(3)} m`);
   const obs = finite(s.min_obstacle_distance);
   if (obs !== null) parts.push(`min distance to an obstacle ${obs.toFixed(3)} m`);
-  return testid(el("div", { className: "fly-stats" }, parts.join(" · ")), "fly-stats");
+  return testid(el("p", { className: "fly-stats hint" }, parts.join(" · ")), "fly-stats");
 }
 
 function summaryBlock(lines: string[]): HTMLPreElement {
-  const pre = testid(el("pre", { className: "fly-summary" }, lines.join("\n")), "fly-summary");
-  Object.assign(pre.style, { whiteSpace: "pre-wrap", overflowWrap: "anywhere" });
-  return pre;
+  return testid(el("pre", { className: "fly-summary summary" }, lines.join("\n")), "fly-summary");
+}
+
+/** The flight's last sample time (s): the replay's length. */
+function flightEnd(result: Json): number {
+  let end = 0;
+  for (const d of Array.isArray(result.drones) ? result.drones : []) {
+    const rows = isObj(d) && Array.isArray(d.flown) ? d.flown : [];
+    const last: unknown = rows[rows.length - 1];
+    const t = Array.isArray(last) ? finite(last[0]) : null;
+    if (t !== null) end = Math.max(end, t);
+  }
+  return end;
+}
+
+/** Replay of the flight in the 3D view on the flight's own clock: play/pause, a time slider
+ * (frames only while playing). */
+function replay(duration: number, view: () => View3D | null): HTMLElement {
+  const play = testid(el("button", { type: "button", className: "btn icon", textContent: "▶", title: "Replay the flight" }), "fly-play");
+  const slider = testid(el("input", { type: "range", min: "0", max: String(duration), step: "0.05", value: "0" }), "fly-slider");
+  const time = testid(el("span", { className: "fly-time muted" }), "fly-time");
+  time.style.fontVariantNumeric = "tabular-nums";
+  slider.style.flex = "1";
+  let playing = false;
+  let last = 0;
+  const show = (t: number): void => {
+    slider.value = String(t);
+    time.textContent = `${t.toFixed(1)} s / ${duration.toFixed(1)} s`;
+    view()?.setTime(t);
+  };
+  const stop = (): void => {
+    playing = false;
+    play.textContent = "▶";
+  };
+  const tick = (now: number): void => {
+    if (!playing || !slider.isConnected) return stop();
+    const t = Math.min(Number(slider.value) + (now - last) / 1000, duration);
+    last = now;
+    show(t);
+    if (t >= duration) stop();
+    else requestAnimationFrame(tick);
+  };
+  play.addEventListener("click", () => {
+    if (playing) return stop();
+    if (Number(slider.value) >= duration) slider.value = "0";
+    playing = true;
+    play.textContent = "❚❚";
+    last = performance.now();
+    requestAnimationFrame(tick);
+  });
+  slider.addEventListener("input", () => show(Number(slider.value)));
+  show(0);
+  const box = el("div", { className: "fly-replay" }, play, slider, time);
+  Object.assign(box.style, { display: "flex", alignItems: "center", gap: "8px" });
+  return box;
 }
 
 function numberField(labelText: string, value: number, min: number, step: number, id: string): [HTMLLabelElement, HTMLInputElement] {
-  const input = testid(el("input", { type: "number", value: String(value), min: String(min), step: String(step) }), id);
-  input.style.width = "5em";
+  const input = testid(el("input", { type: "number", className: "num", value: String(value), min: String(min), step: String(step) }), id);
   return [el("label", { className: "fly-field" }, labelText, " ", input), input];
 }
 
 export function mountFly(panel: HTMLElement, ctx: FlyContext): void {
   const [speedLabel, speed] = numberField("speed (m/s)", 0.3, 0.01, 0.05, "fly-speed");
   const [settleLabel, settle] = numberField("settle (s)", 3, 0, 0.5, "fly-settle");
-  const fly = testid(el("button", { type: "button", className: "primary", textContent: "Fly" }), "fly-button");
-  const cancel = testid(el("button", { type: "button", textContent: "Cancel", disabled: true }), "fly-cancel");
+  const fly = testid(el("button", { type: "button", className: "btn primary", textContent: "Fly" }), "fly-button");
+  const cancel = testid(el("button", { type: "button", className: "btn", textContent: "Cancel", disabled: true }), "fly-cancel");
   const progress = testid(el("div", { className: "fly-progress" }), "fly-progress");
   const out = testid(el("div", { className: "fly-result" }), "fly-result");
   const intro = el(
     "p",
-    { className: "fly-intro" },
+    { className: "fly-intro hint" },
     "Plan the Boolean mission and fly it on simulated Crazyflie 2.0 drones (the firmware's ",
     "cascaded PID controller at 100 Hz), as petriplan fly does.",
   );
   const controls = el("div", { className: "fly-controls" }, speedLabel, settleLabel, fly, cancel);
   Object.assign(controls.style, { display: "flex", flexWrap: "wrap", alignItems: "center", gap: "6px 12px" });
-  panel.replaceChildren(intro, controls, progress, out);
+  progress.classList.add("hint");
+  panel.replaceChildren(el("h3", {}, "Fly (simulated Crazyflies)"), intro, controls, progress, out);
 
   let job: string | null = null;
   let timer = 0;
@@ -171,21 +228,27 @@ export function mountFly(panel: HTMLElement, ctx: FlyContext): void {
   };
 
   const showError = (msg: string): void => {
-    out.replaceChildren(testid(el("div", { className: "fly-error error" }, msg), "fly-error"));
+    out.replaceChildren(testid(el("div", { className: "fly-error status-box bad" }, msg), "fly-error"));
   };
 
   const showResult = (id: string, result: Json): void => {
+    ctx.view()?.setFlight(result);
     const summary = Array.isArray(result.summary) ? result.summary.map(String) : [];
-    const link = testid(el("a", { href: `/api/jobs/${encodeURIComponent(id)}/flight.json`, textContent: "flight.json" }), "fly-download");
+    const link = testid(el("a", { href: `/api/jobs/${encodeURIComponent(id)}/flight.json`, textContent: "Flight JSON" }), "fly-download");
     link.setAttribute("download", "flight.json");
+    link.className = "btn small";
     out.replaceChildren(
       verdictBlock(result),
+      el("h3", {}, "Replay"),
+      replay(flightEnd(result), () => ctx.view()),
+      el("h3", {}, "Tracking error (flown vs planned)"),
       errorTable(result),
       statsLine(result),
+      el("h3", {}, "Downloads"),
+      el("div", { className: "fly-downloads" }, link),
+      el("h3", {}, "Summary"),
       summaryBlock(summary),
-      el("div", { className: "fly-downloads" }, "Download ", link),
     );
-    ctx.view()?.setFlight(result);
     ctx.onResult(result);
   };
 

@@ -2,6 +2,8 @@
 // shapes the 3D view draws.  Every reader is defensive: the document is being edited in the
 // page, so a malformed shape is skipped, never thrown on.
 
+import { regionColor, robotColor } from "./colors";
+
 export type Vec3 = [number, number, number];
 /** A row of a timed trajectory: [t, x, y, z]. */
 export type TimedRow = [number, number, number, number];
@@ -36,22 +38,11 @@ export interface DroneTrack {
   max: number | null;
 }
 
-/** Matplotlib's tab10, as the CLI's pictures colour robots. */
-const TAB10 = [
-  "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-  "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
-];
-/** The CLI's region colours (viz.plot2d.REGION_COLOURS). */
-export const REGION_COLOURS = [
-  "#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#b07aa1",
-  "#76b7b2", "#edc948", "#ff9da7", "#9c755f", "#bab0ac",
-];
-
-export function droneColour(i: number, n: number): string {
-  if (n <= TAB10.length) return TAB10[i % TAB10.length];
-  const hue = (i * 137.508) % 360; // golden angle: neighbours differ
-  return `hsl(${hue.toFixed(1)}, 70%, 45%)`;
-}
+// the 2D editor's colours (colors.ts), so that a drone or a region looks the same in both views
+// (three.js reads hsl() with commas only)
+const commas = (css: string): string => css.replace(/^hsl\((\S+) (\S+) (\S+)\)$/, "hsl($1, $2, $3)");
+export const droneColour = (i: number): string => commas(robotColor(i));
+export const regionColour = (i: number): string => commas(regionColor(i));
 
 function isObj(v: unknown): v is Record<string, unknown> {
   return typeof v === "object" && v !== null && !Array.isArray(v);

@@ -73,7 +73,7 @@ export function buildLegend(data: SceneData | null, tracks: DroneTrack[], flying
   names.slice(0, MAX_NAMED).forEach((name, i) => {
     const tr = tracks[i];
     const err = tr?.rms != null ? ` — RMS ${(100 * tr.rms).toFixed(1)} cm` : "";
-    out.push(row(dot(droneColour(i, n)), `${name}${err}`));
+    out.push(row(dot(droneColour(i)), `${name}${err}`));
   });
   if (n > MAX_NAMED) {
     const more = document.createElement("div");

@@ -13,7 +13,7 @@ import {
   type PrismShape,
   type SceneData,
   type Vec3,
-  REGION_COLOURS,
+  regionColour,
   droneColour,
   formatMetres,
   niceStep,
@@ -86,6 +86,7 @@ export class View3D {
   private flightTracks: DroneTrack[] = [];
   private time = 0;
   private frame = 0;
+  private frames = 0;
   /** the user moved the camera since the last fit (a resize then keeps the view) */
   private moved = false;
   private readonly resetView = (): void => this.fitCamera();
@@ -214,8 +215,12 @@ export class View3D {
     if (this.frame !== 0 || this.renderer === null) return;
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
-      this.renderer?.render(this.scene, this.camera);
+      const r = this.renderer;
+      if (r === null) return;
+      r.render(this.scene, this.camera);
       this.labels?.render(this.scene, this.camera);
+      this.frames += 1;
+      r.domElement.dataset.frames = String(this.frames);
     });
   }
 
@@ -283,7 +288,7 @@ export class View3D {
     this.buildAxes(d, step);
     for (const o of d.obstacles) this.addPrism(o, OBSTACLE_COLOUR, 0.72, 0x4a5059);
     d.regions.forEach((reg, i) => {
-      const colour = new THREE.Color(REGION_COLOURS[i % REGION_COLOURS.length]);
+      const colour = new THREE.Color(regionColour(i));
       this.addPrism(reg.prism, colour.getHex(), 0.2, colour.getHex());
       const fp = reg.prism.footprint;
       const cx = fp.reduce((s, p) => s + p[0], 0) / fp.length;
@@ -371,7 +376,7 @@ export class View3D {
     const tracks = this.tracks;
     const n = tracks.length > 0 ? tracks.length : (this.data?.robots.length ?? 0);
     tracks.forEach((tr, i) => {
-      const colour = droneColour(i, n);
+      const colour = droneColour(i);
       if (tr.flown !== null) {
         const flown = this.fatLine(tr.flown.map((r) => [r[1], r[2], r[3]] as Vec3), colour, 3.2, false, 0.7);
         if (flown !== null) this.paths.add(flown);
@@ -426,7 +431,7 @@ export class View3D {
     const names = this.tracks.length > 0 ? this.tracks.map((t) => t.name) : (this.data?.robots.map((r) => r.name) ?? []);
     const floorZ = this.data?.bounds[2] ?? 0;
     for (let i = 0; i < n; i++) {
-      const colour = droneColour(i, n);
+      const colour = droneColour(i);
       const drone = new THREE.Group();
       drone.name = names[i] ?? `r${i}`;
       const body = new THREE.Mesh(
