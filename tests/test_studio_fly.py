@@ -113,10 +113,13 @@ def test_fly_small3d_in_the_browser(studio: str, tmp_path: Path) -> None:
             canvas.wait_for(state="visible")
             page.wait_for_function(f"() => {CANVAS}?.dataset.regions === '3'")
             assert canvas.get_attribute("data-obstacles") == "1"
-            page.wait_for_function(f"() => {CANVAS}.width > 100 && {CANVAS}.dataset.frames > 0")
+            page.wait_for_function(f"() => {CANVAS}.dataset.frames > 0")
+            size = canvas.bounding_box()
+            assert size is not None and min(size["width"], size["height"]) > 200, size
             assert _canvas_colours(page) > 8, "the WebGL canvas is blank"
             labels = page.locator("[data-testid=view3d-region-label]").all_inner_texts()
             assert sorted(labels) == ["A", "B", "C"]
+            _orbit(page)
 
             page.click("[data-testid=plan]")
             page.wait_for_function(f"() => {CANVAS}?.dataset.planned === '3'")
@@ -151,6 +154,47 @@ def test_fly_small3d_in_the_browser(studio: str, tmp_path: Path) -> None:
             if os.environ.get("PETRIPLAN_SCREENSHOTS") == "1":
                 _screenshot(page)
             assert errors == []
+        finally:
+            browser.close()
+
+
+def _orbit(page) -> None:
+    """A drag on the canvas orbits the camera: the view is drawn again and the region
+    labels move."""
+    frames = int(page.get_attribute("[data-testid=view3d-canvas]", "data-frames") or "0")
+    label = page.locator("[data-testid=view3d-region-label]").first
+    before = label.bounding_box()
+    box = page.locator("[data-testid=view3d-canvas]").bounding_box()
+    assert before is not None and box is not None
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 120, y + 30, steps=6)
+    page.mouse.up()
+    page.wait_for_function(f"() => {CANVAS}.dataset.frames > {frames}")
+    after = label.bounding_box()
+    assert after is not None and (after["x"], after["y"]) != (before["x"], before["y"])
+    page.dblclick("[data-testid=view3d-canvas]")  # back to the fitted view
+
+
+@pytest.mark.slow
+def test_fly_shows_the_cli_message_for_a_refused_speed(studio: str) -> None:
+    with sync_api.sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=BROWSER_ARGS)
+        try:
+            page = browser.new_page(viewport={"width": 1400, "height": 900})
+            page.set_default_timeout(20_000)
+            page.goto(studio)
+            _open_3d(page)
+            page.locator("[data-testid=tab-results]").click()
+            page.fill("[data-testid=fly-speed]", "0")
+            page.click("[data-testid=fly-button]")
+            error = page.locator("[data-testid=fly-error]")
+            error.wait_for(timeout=FLY_TIMEOUT_MS)
+            assert "--speed: expected a positive number, found '0'" in error.inner_text()
+            assert page.locator("[data-testid=fly-errors]").count() == 0
+            assert page.is_enabled("[data-testid=fly-button]")
+            assert page.is_disabled("[data-testid=fly-cancel]")
         finally:
             browser.close()
 
