@@ -14,7 +14,6 @@ export interface FlyContext {
 }
 
 const POLL_MS = 150;
-const FLY_DECOMPOSITIONS = ["triangular", "rectangular"];
 
 type Json = Record<string, unknown>;
 
@@ -198,6 +197,36 @@ function numberField(labelText: string, value: number, min: number, step: number
   return [el("label", { className: "fly-field" }, labelText, " ", input), input];
 }
 
+/** What the Fly panel shows for a flown job ``id``. */
+function resultBlock(id: string, result: Json, view: () => View3D | null): HTMLElement[] {
+  const summary = Array.isArray(result.summary) ? result.summary.map(String) : [];
+  const link = testid(el("a", { href: `/api/jobs/${encodeURIComponent(id)}/flight.json`, textContent: "Flight JSON" }), "fly-download");
+  link.setAttribute("download", "flight.json");
+  link.className = "btn small";
+  return [
+    verdictBlock(result),
+    el("h3", {}, "Replay"),
+    replay(flightEnd(result), view),
+    el("h3", {}, "Tracking error (flown vs planned)"),
+    errorTable(result),
+    statsLine(result),
+    el("h3", {}, "Downloads"),
+    el("div", { className: "fly-downloads" }, link),
+    el("h3", {}, "Summary"),
+    summaryBlock(summary),
+  ];
+}
+
+/** The body of POST /api/fly: the page's scenario and mission, the panel's speed and settle,
+ * the page's decomposition (the CLI refuses the ones it cannot fly, with its message). */
+function flyBody(ctx: FlyContext, speed: number, settle: number): string {
+  const req = ctx.request();
+  const options: Json = { speed, settle };
+  const dec = req.options.decomposition;
+  if (typeof dec === "string" && dec) options.decomposition = dec;
+  return JSON.stringify({ name: req.name, document: req.document, mission: req.mission, options });
+}
+
 export function mountFly(panel: HTMLElement, ctx: FlyContext): void {
   const [speedLabel, speed] = numberField("speed (m/s)", 0.3, 0.01, 0.05, "fly-speed");
   const [settleLabel, settle] = numberField("settle (s)", 3, 0, 0.5, "fly-settle");
@@ -233,22 +262,7 @@ export function mountFly(panel: HTMLElement, ctx: FlyContext): void {
 
   const showResult = (id: string, result: Json): void => {
     ctx.view()?.setFlight(result);
-    const summary = Array.isArray(result.summary) ? result.summary.map(String) : [];
-    const link = testid(el("a", { href: `/api/jobs/${encodeURIComponent(id)}/flight.json`, textContent: "Flight JSON" }), "fly-download");
-    link.setAttribute("download", "flight.json");
-    link.className = "btn small";
-    out.replaceChildren(
-      verdictBlock(result),
-      el("h3", {}, "Replay"),
-      replay(flightEnd(result), () => ctx.view()),
-      el("h3", {}, "Tracking error (flown vs planned)"),
-      errorTable(result),
-      statsLine(result),
-      el("h3", {}, "Downloads"),
-      el("div", { className: "fly-downloads" }, link),
-      el("h3", {}, "Summary"),
-      summaryBlock(summary),
-    );
+    out.replaceChildren(...resultBlock(id, result, () => ctx.view()));
     ctx.onResult(result);
   };
 
@@ -284,10 +298,7 @@ export function mountFly(panel: HTMLElement, ctx: FlyContext): void {
 
   fly.addEventListener("click", async () => {
     if (job !== null) return;
-    const req = ctx.request();
-    const options: Json = { speed: Number(speed.value), settle: Number(settle.value) };
-    const dec = req.options.decomposition;
-    if (typeof dec === "string" && FLY_DECOMPOSITIONS.includes(dec)) options.decomposition = dec;
+    const body = flyBody(ctx, Number(speed.value), Number(settle.value));
     fly.disabled = true;
     out.replaceChildren();
     progress.textContent = "starting…";
@@ -297,13 +308,13 @@ export function mountFly(panel: HTMLElement, ctx: FlyContext): void {
       const res = await fetch("/api/fly", {
         method: "POST",
         headers: { "Content-Type": "application/json" },
-        body: JSON.stringify({ name: req.name, document: req.document, mission: req.mission, options }),
+        body,
       });
-      const body: unknown = await res.json();
-      if (!res.ok || !isObj(body) || typeof body.job !== "string") throw new Error(errorText(body, `HTTP ${res.status}`));
-      job = body.job;
+      const answer: unknown = await res.json();
+      if (!res.ok || !isObj(answer) || typeof answer.job !== "string") throw new Error(errorText(answer, `HTTP ${res.status}`));
+      job = answer.job;
       cancel.disabled = false;
-      void poll(body.job);
+      void poll(answer.job);
     } catch (err) {
       finish();
       progress.textContent = "";

@@ -82,6 +82,7 @@ export class View3D {
   private lineMaterials: LineMaterial[] = [];
   private data: SceneData | null = null;
   private boundsKey = "";
+  private planResult: unknown = null;
   private planTracks: DroneTrack[] = [];
   private flightTracks: DroneTrack[] = [];
   private time = 0;
@@ -157,8 +158,12 @@ export class View3D {
     this.rebuildTracks();
   }
 
-  /** Show a plan job's result: the planned paths (null: none). */
+  /** Show a plan job's result: the planned paths (null: none).  A different result than the
+   * last one also takes the flight away (it flew the old plan). */
   setPlan(result: unknown | null): void {
+    // a new plan replaces the flight of the previous one (the same plan shown again keeps it)
+    if (result !== this.planResult) this.flightTracks = [];
+    this.planResult = result;
     this.planTracks = result === null ? [] : readPlanTracks(result);
     this.rebuildTracks();
   }
