@@ -98,10 +98,15 @@ def command_line(
     argv = [command, name]
     kind = mission.get("kind") or "boolean"
     text = mission.get("text") or ""
-    if kind not in MISSION_KINDS or (command == "fly" and kind != "boolean"):
-        allowed = ["boolean"] if command == "fly" else list(MISSION_KINDS)
+    if command == "fly" and kind != "boolean":
         raise InputError(
-            f"unknown mission kind '{kind}' (choose {', '.join(allowed)})", field="mission.kind"
+            f"a flight plans a Boolean mission (petriplan fly --spec), not a '{kind}' one",
+            field="mission.kind",
+        )
+    if kind not in MISSION_KINDS:
+        raise InputError(
+            f"unknown mission kind '{kind}' (choose {', '.join(MISSION_KINDS)})",
+            field="mission.kind",
         )
     if text.strip():
         argv += [MISSION_KINDS[kind], text]
