@@ -420,3 +420,35 @@ def test_a_movingai_map_imports_and_plans(client):
     assert view["state"] == "done" and view["result"]["verdict"]["ok"], view["error"]
     bad = client.post("/api/import/movingai", json={"map": "type octile\nheight x\n", "agents": 1})
     _is_error(bad, 422, "m")
+
+
+def test_animation_downloads_are_the_animate_commands(client):
+    view = wait_job(client, _plan(client, _seed(client)))
+    gif = client.get(f"/api/jobs/{view['job']}/animation.gif", timeout=180)
+    assert gif.status_code == 200 and gif.content[:6] in (b"GIF89a", b"GIF87a")
+    mp4 = client.get(f"/api/jobs/{view['job']}/animation.mp4", timeout=180)
+    assert mp4.status_code == 200 and mp4.content[4:8] == b"ftyp"
+    assert client.get(f"/api/jobs/{view['job']}").json()["files"] == sorted(
+        ["animation.gif", "animation.mp4", "figure.png", "figure.svg", "plan.json"]
+    )
+
+
+def test_a_flight_of_a_3d_scenario(client):
+    document = client.get("/api/scenario", params={"name": "small3d.yaml"}).json()["document"]
+    body = {"name": "small3d.yaml", "document": document, "options": {"settle": 1}}
+    r = client.post("/api/fly", json=body)
+    assert r.status_code == 202
+    view = wait_job(client, r.json()["job"], timeout_s=300)
+    assert view["state"] == "done", view["error"]
+    result = view["result"]
+    assert result["verdict"]["ok"] is True and len(result["drones"]) == 3
+    for drone in result["drones"]:
+        assert 0 < drone["rms_error"] <= drone["max_error"] < 0.2
+        t = [row[0] for row in drone["flown"]]
+        assert t == sorted(t) and len(drone["flown"][0]) == 4
+    assert view["progress"]["simulated"] == view["progress"]["total"] > 0
+    flight = client.get(f"/api/jobs/{view['job']}/flight.json").json()
+    assert flight == result["flight"] and flight["verified"] is True
+    bad = {**body, "mission": {"kind": "ltl", "text": "F A"}}
+    failed = wait_job(client, client.post("/api/fly", json=bad).json()["job"])
+    assert "a flight plans a Boolean mission" in failed["error"]["error"]
