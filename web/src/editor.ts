@@ -19,7 +19,7 @@ type Drag =
   | { kind: "rect"; start: Pt; cur: Pt };
 
 const CLOSE_PX = 10;
-const MARKER_R = 6;
+const MARKER_R = 7;
 
 function pathD(pts: Pt[], close = true): string {
   if (!pts.length) return "";
@@ -54,6 +54,9 @@ export class Editor {
   onTool: (t: Tool) => void = () => {};
   onCursor: (p: Pt | null) => void = () => {};
   private view = { s: 40, tx: 40, ty: 440 };
+  /** Fit the drawing on resizes until the user pans or zooms. */
+  autoFit = true;
+  private size = "";
   private draft: Pt[] | null = null;
   private cursor: Pt | null = null;
   private drag: Drag | null = null;
@@ -63,6 +66,7 @@ export class Editor {
   private markerPos: (number[] | null)[] = [];
   private conflictKey = "";
   private readonly gGrid = s("g", { class: "grid" });
+  private readonly gBack = s("g", { class: "world" });
   private readonly gWorld = s("g", { class: "world" });
   private readonly gWs = s("g");
   private readonly gCells = s("g", { class: "cells" });
@@ -81,8 +85,9 @@ export class Editor {
     host: HTMLElement,
   ) {
     this.svg = s("svg", { class: "canvas", testid: "canvas" });
-    this.gWorld.append(this.gWs, this.gCells, this.gRegions, this.gObstacles, this.gPaths, this.gConflict);
-    this.svg.append(this.gGrid, this.gWorld, this.gLabels, this.gRobots, this.gMarkers, this.gHandles, this.gDraft);
+    this.gBack.append(this.gWs);
+    this.gWorld.append(this.gCells, this.gRegions, this.gObstacles, this.gPaths, this.gConflict);
+    this.svg.append(this.gBack, this.gGrid, this.gWorld, this.gLabels, this.gRobots, this.gMarkers, this.gHandles, this.gDraft);
     host.append(this.svg);
     this.svg.addEventListener("pointerdown", (e) => this.down(e));
     this.svg.addEventListener("pointermove", (e) => this.move(e));
@@ -96,7 +101,13 @@ export class Editor {
       this.onCursor(null);
       this.renderDraft();
     });
-    new ResizeObserver(() => this.renderScreen()).observe(this.svg);
+    new ResizeObserver(() => {
+      const size = `${this.svg.clientWidth}x${this.svg.clientHeight}`;
+      if (size === this.size) return;
+      this.size = size;
+      if (this.autoFit) this.fit();
+      else this.renderScreen();
+    }).observe(this.svg);
     store.on("doc", () => this.render());
     store.on("live", () => this.render());
     store.on("select", () => this.renderScreen());
@@ -127,6 +138,7 @@ export class Editor {
   }
 
   fit(): void {
+    this.autoFit = true;
     const [x0, y0, x1, y1] = D.bounds(this.store.doc);
     const w = this.svg.clientWidth || 800;
     const h = this.svg.clientHeight || 500;
@@ -139,6 +151,7 @@ export class Editor {
   }
 
   zoomBy(f: number, mx?: number, my?: number): void {
+    this.autoFit = false;
     const cx = mx ?? (this.svg.clientWidth || 800) / 2;
     const cy = my ?? (this.svg.clientHeight || 500) / 2;
     const next = Math.min(1e5, Math.max(1e-3, this.view.s * f));
@@ -149,7 +162,9 @@ export class Editor {
 
   private applyView(): void {
     const { s: sc, tx, ty } = this.view;
-    this.gWorld.setAttribute("transform", `matrix(${sc} 0 0 ${-sc} ${tx} ${ty})`);
+    const m = `matrix(${sc} 0 0 ${-sc} ${tx} ${ty})`;
+    this.gBack.setAttribute("transform", m);
+    this.gWorld.setAttribute("transform", m);
     this.renderScreen();
   }
 
@@ -493,6 +508,7 @@ export class Editor {
     const target = e.target as Element;
     if (e.button === 1 || (e.button === 0 && (this.tool === "hand" || this.spaceDown))) {
       e.preventDefault();
+      this.autoFit = false;
       this.drag = { kind: "pan", x0: e.clientX, y0: e.clientY, tx0: this.view.tx, ty0: this.view.ty };
       this.svg.setPointerCapture(e.pointerId);
       this.svg.classList.add("grabbing");

@@ -12,13 +12,13 @@
 //   progress     progress progress-stage stage-NAME progress-solver progress-elapsed
 //   side tabs    tab-scenario tab-mission tab-options tab-results
 //   scenario     scenario-status scenario-error entry-workspace entry-obstacle-N
-//                entry-region-NAME entry-robot-N entry-error doc-name region-name-N
+//                entry-region-NAME entry-robot-N entry-error load-error doc-name region-name-N
 //                robot-name-N robot-type-N robot-z-N workspace-z0/-z1 obstacle-N-z0/-z1
 //                region-N-z0/-z1
 //   mission      mission-kind mission-input mission-error mission-error-span
 //                mission-complete complete-NAME
 //   options      opt-decomposition opt-cell_size opt-smooth opt-collisions opt-planner opt-k
-//                opt-time_limit opt-speed opt-radius
+//                opt-time_limit opt-speed opt-radius opt-reset
 //   results      verdict verdict-reasons result-message result-stale stats stat-cells
 //                stat-places stat-transitions stat-variables stat-solve stat-conflicts
 //                show-cells show-paths download-plan download-scenario download-png
@@ -30,7 +30,6 @@ import { Animation, type Frame } from "./anim";
 import {
   errorText,
   getJson,
-  HttpError,
   postForText,
   postJson,
   type Doc,
@@ -88,7 +87,13 @@ interface StudioState {
 
 declare global {
   interface Window {
-    studio: { frames: number; state(): StudioState; timings: Record<string, number> };
+    studio: {
+      frames: number;
+      state(): StudioState;
+      timings: Record<string, number>;
+      /** The page (client) coordinates of the world point (x, y) in the 2D editor. */
+      screen(x: number, y: number): [number, number];
+    };
   }
 }
 
@@ -123,6 +128,8 @@ class App {
   private mode: "2d" | "3d" = "2d";
   private lastFrame: Frame | null = null;
   private checkSeq = 0;
+  /** The message of the last file that failed to open, load or save (until the next success). */
+  private loadError: string | null = null;
   readonly timings: Record<string, number> = {};
   private readonly optionEls = new Map<string, HTMLInputElement | HTMLSelectElement>();
   private readonly el = {
@@ -178,7 +185,16 @@ class App {
     this.keys();
     this.renderResults();
     this.renderProgress();
-    window.studio = { frames: 0, state: () => this.state(), timings: this.timings };
+    window.studio = {
+      frames: 0,
+      state: () => this.state(),
+      timings: this.timings,
+      screen: (x, y) => {
+        const r = this.editor.svg.getBoundingClientRect();
+        const [sx, sy] = this.editor.toScreen(x, y);
+        return [r.left + sx, r.top + sy];
+      },
+    };
     Object.defineProperty(window.studio, "frames", { get: () => this.anim.frames });
   }
 
@@ -187,21 +203,6 @@ class App {
   private topBar(): HTMLElement {
     const load = h("input", { type: "file", accept: ".yaml,.yml,.json", testid: "file-input", hidden: true });
     load.addEventListener("change", () => void this.loadFile(load));
-    const tools = h("div", { class: "group tools", role: "toolbar" });
-    for (const t of TOOLS) {
-      const b = button(t.label, `tool-${t.tool}`, () => this.editor.setTool(t.tool), t.title, "btn tool");
-      this.el.toolBtns.set(t.tool, b);
-      tools.append(b);
-    }
-    this.el.snap.addEventListener("change", () => {
-      this.editor.snap = this.el.snap.checked;
-      this.editor.renderScreen();
-    });
-    this.el.step.addEventListener("change", () => {
-      const v = Number(this.el.step.value);
-      if (v > 0) this.editor.step = v;
-      this.editor.renderScreen();
-    });
     return h(
       "header",
       { class: "topbar" },
@@ -223,6 +224,32 @@ class App {
         button("Save", "save", () => void this.save(), "Save into the studio's folder (Ctrl+S)"),
         button("YAML ↓", "download-yaml", () => void this.downloadYaml(), "Download the scenario as YAML"),
       ),
+      h("div", { class: "spacer" }),
+      this.el.status,
+      this.el.cancel,
+      this.el.plan,
+    );
+  }
+
+  private toolbar(): HTMLElement {
+    const tools = h("div", { class: "group tools", role: "toolbar" });
+    for (const t of TOOLS) {
+      const b = button(t.label, `tool-${t.tool}`, () => this.editor.setTool(t.tool), t.title, "btn tool");
+      this.el.toolBtns.set(t.tool, b);
+      tools.append(b);
+    }
+    this.el.snap.addEventListener("change", () => {
+      this.editor.snap = this.el.snap.checked;
+      this.editor.renderScreen();
+    });
+    this.el.step.addEventListener("change", () => {
+      const v = Number(this.el.step.value);
+      if (v > 0) this.editor.step = v;
+      this.editor.renderScreen();
+    });
+    return h(
+      "div",
+      { class: "toolbar" },
       tools,
       h("div", { class: "group" }, this.el.undo, this.el.redo, this.el.del),
       h(
@@ -232,11 +259,11 @@ class App {
         button("Fit", "zoom-fit", () => this.editor.fit(), "Zoom to fit (F)"),
       ),
       h("div", { class: "spacer" }),
-      this.el.status,
-      this.el.cancel,
-      this.el.plan,
+      this.viewTabs,
     );
   }
+
+  private readonly viewTabs = h("div", { class: "viewtabs", hidden: true });
 
   private body(): HTMLElement {
     for (const sp of [0.5, 1, 2, 4, 8]) this.el.speed.append(h("option", { value: sp, selected: sp === 1 }, `${sp}×`));
@@ -255,9 +282,8 @@ class App {
       h("span", { class: "spacer" }),
       this.el.cursor,
     );
-    const viewTabs = h("div", { class: "viewtabs", hidden: true }, this.el.view2d, this.el.view3dBtn);
-    viewTabs.dataset.role = "viewtabs";
-    const centre = h("main", { class: "centre" }, h("div", { class: "overbar" }, viewTabs, this.el.progress), this.el.stage, animBar);
+    this.viewTabs.append(this.el.view2d, this.el.view3dBtn);
+    const centre = h("main", { class: "centre" }, this.toolbar(), this.el.progress, this.el.stage, animBar);
     const tabs = h("nav", { class: "tabs", role: "tablist" });
     for (const [key, label] of [
       ["scenario", "Scenario"],
@@ -293,7 +319,10 @@ class App {
       this.optionEls.set(o.key, input);
       box.append(h("label", { class: "field" }, h("span", {}, o.label), input));
     }
-    box.append(h("p", { class: "hint" }, "Empty fields take the CLI's defaults (petriplan plan --help)."));
+    box.append(
+      h("p", { class: "hint" }, "Empty fields take the CLI's defaults (petriplan plan --help)."),
+      button("Reset to defaults", "opt-reset", () => this.optionEls.forEach((el) => (el.value = ""))),
+    );
   }
 
   private options(): Record<string, unknown> {
@@ -315,13 +344,14 @@ class App {
 
   load(doc: Doc, name: string, warnings: string[] = []): void {
     this.warnings = warnings;
+    this.loadError = null;
     this.el.fileName.value = name;
     this.setResult(null, null);
     this.store.load(doc, name);
     const spec = typeof doc.spec === "string" ? doc.spec : "";
     this.mission.set("boolean", spec);
     const dim = D.is3D(doc) ? 3 : 2;
-    (document.querySelector("[data-role=viewtabs]") as HTMLElement).hidden = dim !== 3;
+    this.viewTabs.hidden = dim !== 3;
     this.el.fly.hidden = dim !== 3;
     if (dim !== 3 && this.mode === "3d") this.setMode("2d");
     if (dim === 3) this.ensure3d()?.setScenario(this.store.doc);
@@ -330,6 +360,7 @@ class App {
 
   private docChanged(): void {
     this.check = null;
+    this.checkSeq++; // an answer about the previous document is stale
     if (this.result) this.stale = true;
     this.renderScenario();
     this.validate();
@@ -357,7 +388,7 @@ class App {
 
   private renderScenario(): void {
     const scroll = this.el.scenario.scrollTop;
-    this.el.scenario.replaceChildren(scenarioPanel(this.store, { check: this.check, warnings: this.warnings }));
+    this.el.scenario.replaceChildren(scenarioPanel(this.store, { check: this.check, warnings: this.warnings, loadError: this.loadError }));
     this.el.scenario.scrollTop = scroll;
     const sel = this.store.selected;
     if (sel) this.el.scenario.querySelector(`[data-testid="entry-${D.refKey(sel)}"]`)?.scrollIntoView({ block: "nearest" });
@@ -412,7 +443,7 @@ class App {
 
   private loadFailed(e: unknown): void {
     this.showTab("scenario");
-    this.check = { ok: false, error: errorText(e), field: e instanceof HttpError ? e.body.field : null, line: e instanceof HttpError ? e.body.line : null };
+    this.loadError = errorText(e);
     this.renderScenario();
     this.toast(errorText(e), true);
   }
@@ -433,6 +464,8 @@ class App {
     try {
       const ans = await postJson<{ saved: string }>("/api/scenario/save", { name, document: this.withSpec() });
       this.el.fileName.value = ans.saved;
+      this.loadError = null;
+      this.renderScenario();
       this.toast(`saved ${ans.saved}`);
       void this.refreshFiles();
     } catch (e) {

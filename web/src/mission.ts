@@ -108,7 +108,8 @@ export class MissionBox {
         this.setMessage("", true);
       } else {
         this.paint({ column: ans.column, length: ans.length });
-        this.setMessage(`column ${ans.column}: ${ans.error}`, false);
+        const first = ans.error.split("\n")[0].replace(/\s*\(column \d+\)\s*$/, "");
+        this.setMessage(`column ${ans.column}: ${first}`, false);
       }
     } catch (e) {
       if (seq === this.seq) this.setMessage(e instanceof Error ? e.message : String(e), false);

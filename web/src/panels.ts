@@ -38,6 +38,7 @@ function zInputs(store: Store, ref: D.Ref, key: string): HTMLElement | null {
 export interface ScenarioView {
   check: ScenarioCheck | null;
   warnings: string[];
+  loadError: string | null;
 }
 
 export function scenarioPanel(store: Store, view: ScenarioView): HTMLElement {
@@ -60,6 +61,7 @@ export function scenarioPanel(store: Store, view: ScenarioView): HTMLElement {
     return el;
   };
 
+  if (view.loadError) root.append(h("div", { class: "status-box bad load-error", testid: "load-error" }, view.loadError));
   // validation status
   const status = h("div", { class: "status-box", testid: "scenario-status" });
   if (!view.check) status.append(h("span", { class: "muted" }, "checking…"));
