@@ -31,11 +31,15 @@ IMAGES = ROOT / "docs" / "images"
 VIEWPORT = {"width": 1400, "height": 820}
 WAIT_MS = 30_000
 #: a mission the MILP cannot settle quickly on the large map (k fixed, visits and counts)
+#: the measured-performance test's bound: generous (the issue asks for 30+ fps, bench/studio.py
+#: reports the figure); below it the page is not interactive
+MIN_FPS = 15.0
 HARD_MISSION = "A & B & C & D & !final(A) & !final(B) & count(final(C)) >= 5 & count(final(D)) >= 5"
 
 
 def large_map(size: int = 30, n_robots: int = 24) -> dict:
-    """A 30 x 30 room with a checkerboard of pillars, four corner regions and 24 robots."""
+    """A 30 x 30 room with a checkerboard of pillars, four regions and robots packed in six
+    columns in the lower left corner."""
     obstacles = [
         {"box": [4 * i - 0.8, 4 * j - 0.8, 4 * i + 0.8, 4 * j + 0.8]}
         for i in range(1, size // 4)
@@ -48,8 +52,8 @@ def large_map(size: int = 30, n_robots: int = 24) -> dict:
         "C": {"box": [size - 3, 0.5, size - 0.5, 3]},
         "D": {"box": [size / 2 - 1.2, size / 2 + 0.8, size / 2 + 1.2, size / 2 + 3.2]},
     }
-    robots = [[0.6 + 0.5 * (k % 8), 0.6 + 0.5 * (k // 8)] for k in range(n_robots)]
-    return {"name": "large", "workspace": [0, 0, size, size], "obstacles": obstacles,
+    robots = [[0.6 + 0.5 * (k % 6), 0.6 + 0.5 * (k // 6)] for k in range(n_robots)]
+    return {"name": f"large{n_robots}", "workspace": [0, 0, size, size], "obstacles": obstacles,
             "regions": regions, "robots": robots}  # fmt: skip
 
 
@@ -59,6 +63,9 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[StudioServer]:
     for name in ("seed.yaml", "hetero.yaml"):
         shutil.copy(EXAMPLES / name, folder / name)
     (folder / "large.json").write_text(json.dumps(large_map()), encoding="utf-8")
+    crowd = large_map(n_robots=200)
+    crowd["spec"] = "count(final(A)) >= 50 & count(final(C)) >= 50 & count(final(D)) >= 50"
+    (folder / "crowd.json").write_text(json.dumps(crowd), encoding="utf-8")
     with StudioServer(folder) as srv:
         yield srv
 
@@ -291,3 +298,22 @@ def test_two_pages_plan_at_once_and_get_their_own_results(page, browser, server)
         assert other.inner_text(tid("summary")).startswith("scenario  hetero")
     finally:
         other_ctx.close()
+
+
+def test_animation_of_200_robots_stays_interactive(page) -> None:
+    """The measured-performance test: frames per second of the animation of 200 robots (each
+    frame moves every marker), reported and held to a generous bound."""
+    open_file(page, "crowd.json")
+    plan_and_wait(page)
+    assert page.locator("[data-testid^=marker-]").count() == 200
+    page.click(tid("anim-play"))
+    fps = page.evaluate(
+        """async () => {
+            const f0 = studio.frames, t0 = performance.now();
+            await new Promise((done) => setTimeout(done, 2000));
+            return (studio.frames - f0) / ((performance.now() - t0) / 1000);
+        }"""
+    )
+    print(f"animation of 200 robots: {fps:.1f} fps")
+    assert fps >= MIN_FPS
+    assert page.evaluate("studio.state().time") > 1.0

@@ -46,6 +46,7 @@ function centroid(pts: Pt[]): Pt {
 
 export class Editor {
   readonly svg: SVGSVGElement;
+  readonly overlay = s("svg", { class: "overlay", "aria-hidden": "true" });
   tool: Tool = "select";
   snap = true;
   step = 0.5;
@@ -87,8 +88,11 @@ export class Editor {
     this.svg = s("svg", { class: "canvas", testid: "canvas" });
     this.gBack.append(this.gWs);
     this.gWorld.append(this.gCells, this.gRegions, this.gObstacles, this.gPaths, this.gConflict);
-    this.svg.append(this.gBack, this.gGrid, this.gWorld, this.gLabels, this.gRobots, this.gMarkers, this.gHandles, this.gDraft);
-    host.append(this.svg);
+    this.svg.append(this.gBack, this.gGrid, this.gWorld, this.gLabels, this.gRobots, this.gHandles, this.gDraft);
+    // the markers move every frame: a layer of their own, so the drawing under them is not
+    // painted again at each frame
+    this.overlay.append(this.gMarkers);
+    host.append(this.svg, this.overlay);
     this.svg.addEventListener("pointerdown", (e) => this.down(e));
     this.svg.addEventListener("pointermove", (e) => this.move(e));
     this.svg.addEventListener("pointerup", (e) => this.up(e));
@@ -369,7 +373,7 @@ export class Editor {
       const rows = [...(r.timed ?? []), ...(r.timed_cycle ?? [])];
       if (rows.length) for (const row of rows) pts.push([row[1], row[2]]);
       else for (const p of r.path ?? []) pts.push([p[0], p[1]]);
-      if (pts.length > 1) {
+      if (pts.some((q) => q[0] !== pts[0][0] || q[1] !== pts[0][1])) {
         this.gPaths.append(
           s("path", { d: pathD(pts, false), class: "path", style: `stroke:${robotColor(i)}`, testid: `path-${i}` }),
         );

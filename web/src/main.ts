@@ -722,6 +722,7 @@ class App {
     this.el.view2d.classList.toggle("active", mode === "2d");
     this.el.view3dBtn.classList.toggle("active", mode === "3d");
     this.editor.svg.style.display = mode === "3d" ? "none" : "";
+    this.editor.overlay.style.display = mode === "3d" ? "none" : "";
     this.el.view3dBox.hidden = mode !== "3d";
     if (mode === "3d") {
       const v = this.ensure3d();
