@@ -26,6 +26,8 @@ __all__ = ["Job", "Jobs"]
 STATES = ("queued", "running", "done", "failed", "cancelled")
 #: jobs remembered (the oldest finished ones are forgotten first)
 MAX_JOBS = 64
+#: a worker retires after this many jobs (a fresh process takes its place)
+JOBS_PER_WORKER = 50
 #: seconds a new worker may take to import the planners
 WARM_TIMEOUT_S = 120.0
 
@@ -87,6 +89,8 @@ class _Spares:
         self.count = count
         self.lock = threading.Lock()
         self.ready: list[tuple[Any, Any]] = []
+        self.warming = count
+        self.uses: dict[int, int] = {}  # worker pid -> jobs it ran
         self.closed = False
         for _ in range(count):
             self._start_one()
@@ -105,32 +109,53 @@ class _Spares:
         try:
             process, conn = self._spawn()
         except OSError:
+            with self.lock:
+                self.warming -= 1
             return
-        if not _ready(conn):
-            process.kill()
-            return
+        ok = _ready(conn)
         with self.lock:
-            if self.closed:
+            self.warming -= 1
+            if self.closed or not ok:
                 process.kill()
                 return
             self.ready.append((process, conn))
 
     def take(self) -> tuple[Any, Any]:
-        """A warm worker (a new one if none is ready); a replacement starts warming."""
+        """A warm worker (a new one if none is ready); a replacement starts warming when no
+        other one waits."""
         with self.lock:
+            process = conn = None
             while self.ready:
                 process, conn = self.ready.pop(0)
                 if process.is_alive():
                     break
-            else:
                 process = conn = None
-        self._start_one()
+            low = len(self.ready) + self.warming < self.count
+            if low:
+                self.warming += 1
+        if low:
+            self._start_one()
         if process is None:
             process, conn = self._spawn()
             if not _ready(conn):
                 process.kill()
                 raise RuntimeError("a worker process did not start")
         return process, conn
+
+    def give_back(self, process: Any, conn: Any) -> None:
+        """A worker done with its job waits for the next one (or, when enough do, exits)."""
+        with self.lock:
+            uses = self.uses[process.pid] = self.uses.get(process.pid, 0) + 1
+            fresh = uses < JOBS_PER_WORKER and process.is_alive()
+            if not self.closed and fresh and len(self.ready) <= self.count:
+                self.ready.append((process, conn))
+                return
+            self.uses.pop(process.pid, None)
+        with contextlib.suppress(OSError, ValueError):
+            conn.send(None)  # the worker exits
+        process.join(5)
+        if process.is_alive():
+            process.kill()
 
     def close(self) -> None:
         with self.lock:
@@ -229,13 +254,19 @@ class Jobs:
             self._listen(job, process, conn)
 
     def _listen(self, job: Job, process: Any, conn: Any) -> None:
-        """Take the worker's messages until it ends or dies."""
+        """Take the worker's messages until it ends its job (it then waits for another) or
+        dies (killed by Cancel, or a crash)."""
         while True:
             try:
                 if conn.poll(0.05):
                     kind, value = conn.recv()
                     if kind == "end":
-                        break
+                        self._ended(job, None)
+                        if job.cancel_requested:
+                            process.kill()
+                        else:
+                            self.spares.give_back(process, conn)
+                        return
                     self._take(job, kind, value)
                     continue
             except (EOFError, OSError):
@@ -245,11 +276,17 @@ class Jobs:
         process.join(5)
         if process.is_alive():
             process.kill()
+        self._ended(job, process.exitcode)
+        with contextlib.suppress(OSError):
+            conn.close()
+
+    def _ended(self, job: Job, exitcode: int | None) -> None:
+        """The worker said its last word on ``job`` (or died with ``exitcode``)."""
         with self.lock:
             if job.state == "running":
                 job.state = "failed"
                 job.error = {
-                    "error": f"the worker process stopped (exit code {process.exitcode})",
+                    "error": f"the worker process stopped (exit code {exitcode})",
                     "field": None,
                     "line": None,
                     "column": None,
@@ -257,8 +294,6 @@ class Jobs:
                 job.finished = time.monotonic()
             job.ended = True
             self.changed.notify_all()
-        with contextlib.suppress(OSError):
-            conn.close()
 
     def _take(self, job: Job, kind: str, value: Any) -> None:
         now = time.monotonic()

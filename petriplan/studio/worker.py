@@ -1,11 +1,12 @@
 """What a studio worker process runs: one job (a plan, a flight or an animation), then exit.
 
 A worker is started ahead of time (:mod:`~petriplan.studio.jobs`) and imports the planners
-while it waits, so a job starts warm.  It receives one job on its pipe and sends back
-messages ``(kind, value)``: ``("ready", None)`` once warm, ``("stage", name)`` as the run
+while it waits, so a job starts warm.  It receives jobs on its pipe, one at a time, and sends
+back messages ``(kind, value)``: ``("ready", None)`` once warm, ``("stage", name)`` as the run
 enters a stage (:mod:`petriplan.pipeline.stages`), ``("solver", {...})`` for HiGHS's reports,
 ``("progress", {...})`` for a flight's simulated time, ``("result", payload)``,
-``("file", (name, bytes))`` for each download, ``("error", info)`` and last ``("end", None)``.
+``("file", (name, bytes))`` for each download, ``("error", info)`` and last ``("end", None)``;
+then it waits for the next job (None: exit).
 
 The job's options become ``petriplan plan`` / ``fly`` / ``animate`` flags and go through the
 command line's own parser, option checks and refusals: the studio adds no rule of its own.
@@ -255,7 +256,8 @@ def _warm() -> Any:
 
 
 def main(conn: Any) -> None:
-    """The worker process: warm up, say ready, run one job, say end."""
+    """The worker process: warm up, say ready, then run the jobs it is given, one at a time,
+    each ended by ``("end", None)``, until it is given None."""
     send = _Reporter(conn)
     parser = _warm()
     logger = logging.getLogger("petriplan.stage")
@@ -263,10 +265,21 @@ def main(conn: Any) -> None:
     logger.propagate = False
     logger.addHandler(_StageHandler(send))
     send("ready")
-    try:
-        job = conn.recv()
-    except (EOFError, OSError):
-        return
+    while True:
+        try:
+            job = conn.recv()
+        except (EOFError, OSError):
+            return
+        if job is None:
+            return
+        _run(job, send, parser)
+        try:
+            send("end")
+        except (OSError, ValueError):
+            return
+
+
+def _run(job: Mapping[str, Any], send: _Reporter, parser: Any) -> None:
     try:
         with tempfile.TemporaryDirectory(prefix="petriplan-studio-") as tmp:
             _RUNNERS[job["kind"]](job, send, Path(tmp), parser)
@@ -284,7 +297,3 @@ def main(conn: Any) -> None:
                 "column": None,
             },
         )
-    finally:
-        with contextlib.suppress(OSError, ValueError):
-            send("end")
-            conn.close()
