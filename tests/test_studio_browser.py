@@ -317,3 +317,81 @@ def test_animation_of_200_robots_stays_interactive(page) -> None:
     print(f"animation of 200 robots: {fps:.1f} fps")
     assert fps >= MIN_FPS
     assert page.evaluate("studio.state().time") > 1.0
+
+
+def drag(page, a: tuple[float, float], b: tuple[float, float]) -> None:
+    """Press at the world point a, move to b in a few steps, release."""
+    ax, ay = page.evaluate("([x, y]) => studio.screen(x, y)", list(a))
+    bx, by = page.evaluate("([x, y]) => studio.screen(x, y)", list(b))
+    page.mouse.move(ax, ay)
+    page.mouse.down()
+    page.mouse.move(bx, by, steps=6)
+    page.mouse.up()
+
+
+def obstacles(page) -> list:
+    return page.evaluate("studio.doc().obstacles")
+
+
+def test_edit_drag_undo_delete_zoom_save_and_download(page, server: StudioServer) -> None:
+    draw_polygon(page, "obstacle", [(2, 2), (4, 2), (4, 4)], close="first")
+    page.wait_for_selector(tid("vertex-2"))  # the new shape is selected: its vertices show
+    page.click(tid("tool-select"))
+    drag(page, (4, 4), (3, 6))  # a vertex
+    assert obstacles(page) == [[[2, 2], [4, 2], [3, 6]]]
+    drag(page, (3, 3), (5, 4))  # the whole shape, by (2, 1)
+    assert obstacles(page) == [[[4, 3], [6, 3], [5, 7]]]
+    page.click(tid("undo"))
+    assert obstacles(page) == [[[2, 2], [4, 2], [3, 6]]]
+    page.click(tid("redo"))
+    assert obstacles(page) == [[[4, 3], [6, 3], [5, 7]]]
+    page.keyboard.press("Control+z")
+    page.keyboard.press("Control+z")
+    assert obstacles(page) == [[[2, 2], [4, 2], [4, 4]]]
+    page.keyboard.press("Control+y")
+    assert obstacles(page) == [[[2, 2], [4, 2], [3, 6]]]
+
+    # Esc abandons a polygon half drawn
+    page.click(tid("tool-region"))
+    click_world(page, 10, 2)
+    click_world(page, 12, 2)
+    page.wait_for_selector(tid("draft"), state="attached")
+    page.keyboard.press("Escape")
+    assert page.locator(tid("draft")).count() == 0
+    assert page.evaluate("studio.doc().regions") == {}
+
+    # the wheel zooms about the cursor: the point under it stays put, the others move
+    before = page.evaluate("[studio.screen(10, 5), studio.screen(14, 5)]")
+    page.mouse.move(*before[0])
+    page.mouse.wheel(0, -300)
+    page.wait_for_function(f"studio.screen(14, 5)[0] !== {before[1][0]}")
+    after = page.evaluate("[studio.screen(10, 5), studio.screen(14, 5)]")
+    assert abs(after[0][0] - before[0][0]) < 1 and abs(after[0][1] - before[0][1]) < 1
+    assert after[1][0] - after[0][0] > before[1][0] - before[0][0]
+
+    # delete the selected obstacle with the Del key, bring it back
+    page.click(tid("zoom-fit"))
+    page.click(tid("tool-select"))
+    click_world(page, 3, 3)
+    assert "selected" in page.get_attribute(tid("entry-obstacle-0"), "class")
+    page.keyboard.press("Delete")
+    assert obstacles(page) == []
+    page.keyboard.press("Control+z")
+    assert obstacles(page) == [[[2, 2], [4, 2], [3, 6]]]
+
+    # save into the folder, download the YAML: both the drawn document
+    page.click(tid("tool-robot"))
+    click_world(page, 1, 1)
+    page.wait_for_function("studio.state().valid === true")
+    page.fill(tid("scenario-file"), "mine.yaml")
+    page.click(tid("save"))
+    page.wait_for_selector(f"{tid('toast')}:has-text('saved mine.yaml')")
+    yaml = pytest.importorskip("yaml")
+    saved = yaml.safe_load((server.folder / "mine.yaml").read_text(encoding="utf-8"))
+    assert saved["obstacles"] == [[[2, 2], [4, 2], [3, 6]]]
+    with page.expect_download() as info:
+        page.click(tid("download-yaml"))
+    assert info.value.suggested_filename == "mine.yaml"
+    got = yaml.safe_load(Path(info.value.path()).read_text(encoding="utf-8"))
+    assert got["obstacles"] == saved["obstacles"] and got["workspace"] == [0, 0, 20, 10]
+    assert got["robots"] == saved["robots"] == [[1, 1]]

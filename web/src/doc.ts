@@ -339,3 +339,13 @@ export function bounds(doc: Doc): [number, number, number, number] {
   }
   return [x0, y0, x1, y1];
 }
+
+/** A grid step for the drawing: about a fortieth of its extent, rounded to 1, 2 or 5 x 10^k. */
+export function niceStep(doc: Doc): number {
+  const [x0, y0, x1, y1] = bounds(doc);
+  const raw = Math.max(x1 - x0, y1 - y0, 1e-9) / 40;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  const m = raw / p;
+  const nice = m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10;
+  return Number((nice * p).toPrecision(3));
+}

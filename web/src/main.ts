@@ -24,7 +24,7 @@
 //                show-cells show-paths download-plan download-scenario download-png
 //                download-svg download-gif download-mp4 summary job-error fly-panel
 //   animation    anim-play anim-slider anim-time anim-speed
-// window.studio = {frames, state(), timings} for the tests and the fps measurement.
+// window.studio = {frames, state(), timings, doc(), screen(x, y)} for the tests and the fps measurement.
 
 import { Animation, type Frame } from "./anim";
 import {
@@ -91,6 +91,8 @@ declare global {
       frames: number;
       state(): StudioState;
       timings: Record<string, number>;
+      /** A copy of the edited scenario document. */
+      doc(): Doc;
       /** The page (client) coordinates of the world point (x, y) in the 2D editor. */
       screen(x: number, y: number): [number, number];
     };
@@ -189,6 +191,7 @@ class App {
       frames: 0,
       state: () => this.state(),
       timings: this.timings,
+      doc: () => D.clone(this.store.doc),
       screen: (x, y) => {
         const r = this.editor.svg.getBoundingClientRect();
         const [sx, sy] = this.editor.toScreen(x, y);
@@ -355,7 +358,14 @@ class App {
     this.el.fly.hidden = dim !== 3;
     if (dim !== 3 && this.mode === "3d") this.setMode("2d");
     if (dim === 3) this.ensure3d()?.setScenario(this.store.doc);
+    this.setStep(D.niceStep(this.store.doc));
     requestAnimationFrame(() => this.editor.fit());
+  }
+
+  private setStep(step: number): void {
+    this.editor.step = step;
+    this.el.step.value = String(step);
+    this.editor.renderScreen();
   }
 
   private docChanged(): void {
@@ -503,7 +513,7 @@ class App {
         });
         this.el.importDlg.close();
         error.textContent = "";
-        this.load(ans.document, `${ans.name}.yaml`, ans.warnings);
+        this.load(ans.document, /\.(ya?ml|json)$/i.test(ans.name) ? ans.name : `${ans.name}.yaml`, ans.warnings);
       } catch (e) {
         error.textContent = errorText(e);
       }
@@ -578,7 +588,9 @@ class App {
         } else if (job.state === "failed") {
           this.jobId = null;
           const e = job.error;
-          this.jobFailed(e ? (e.field ? `${e.error}` : e.error) : "the job failed");
+          this.jobFailed(e ? e.error : "the job failed");
+          const ref = D.refOfField(e?.field ?? null);
+          if (ref) this.store.setInvalid(ref);
         } else if (job.state === "cancelled") {
           this.jobId = null;
         } else {

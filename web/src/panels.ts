@@ -168,7 +168,12 @@ function robotsSection(store: Store, entry: (ref: D.Ref, ...c: (Node | string | 
     type.addEventListener("change", () => store.edit((d) => D.setItem(d, ref, D.editRobot(D.getItem(d, ref), { type: type.value }))));
     const z =
       v.at.length === 3
-        ? num(v.at[2], `robot-z-${index}`, (val) => store.edit((d) => D.setItem(d, ref, D.editRobot(D.getItem(d, ref), { z: val }))), "z")
+        ? h(
+            "span",
+            { class: "zrange" },
+            "z ",
+            num(v.at[2], `robot-z-${index}`, (val) => store.edit((d) => D.setItem(d, ref, D.editRobot(D.getItem(d, ref), { z: val }))), "z"),
+          )
         : null;
     box.append(
       entry(
