@@ -11,6 +11,7 @@ docs/images/studio-draw.png and docs/images/studio-plan.png."""
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import shutil
@@ -35,6 +36,27 @@ WAIT_MS = 30_000
 #: reports the figure); below it the page is not interactive
 MIN_FPS = 15.0
 HARD_MISSION = "A & B & C & D & !final(A) & !final(B) & count(final(C)) >= 5 & count(final(D)) >= 5"
+
+
+def sources_sha256(web: Path) -> str:
+    """web/build.mjs's hash: each of web/src/**, web/public/** and package-lock.json, in sorted
+    path order, as its path, NUL, its bytes, NUL."""
+    files = [p for d in ("src", "public") for p in (web / d).rglob("*") if p.is_file()]
+    files.append(web / "package-lock.json")
+    digest = hashlib.sha256()
+    for name in sorted(p.relative_to(web).as_posix() for p in files):
+        digest.update(name.encode() + b"\0" + (web / name).read_bytes() + b"\0")
+    return digest.hexdigest()
+
+
+def test_the_shipped_bundle_is_built_from_the_sources() -> None:
+    """petriplan/studio/static/ is committed: it must be the build of web/ as it is (rebuild
+    with `cd web && npm ci && npm run build`)."""
+    web = ROOT / "web"
+    if not (web / "src").is_dir():
+        pytest.skip("no web/ sources (an installed package)")
+    built = json.loads((ROOT / "petriplan" / "studio" / "static" / "build.json").read_text())
+    assert built["sources_sha256"] == sources_sha256(web), "stale bundle: run npm run build in web/"
 
 
 def large_map(size: int = 30, n_robots: int = 24) -> dict:

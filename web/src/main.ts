@@ -24,6 +24,7 @@
 //                show-cells show-paths download-plan download-scenario download-png
 //                download-svg download-gif download-mp4 summary job-error fly-panel
 //   animation    anim-play anim-slider anim-time anim-speed
+//   messages     toast
 // window.studio = {frames, state(), timings, doc(), screen(x, y)} for the tests and the fps measurement.
 
 import { Animation, type Frame } from "./anim";
