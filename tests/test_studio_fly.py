@@ -9,75 +9,33 @@ from __future__ import annotations
 import json
 import math
 import os
-import re
-import selectors
 import shutil
-import subprocess
-import sys
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 
 sync_api = pytest.importorskip("playwright.sync_api")
+from studio_server import StudioServer  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 CHROMIUM = Path("/usr/bin/chromium")
 SCREENSHOT = ROOT / "docs" / "images" / "studio-fly3d.png"
 #: headless chromium has no GPU: WebGL through SwiftShader
 BROWSER_ARGS = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist"]
-START_TIMEOUT_S = 30.0
 FLY_TIMEOUT_MS = 90_000
 CANVAS = "document.querySelector('[data-testid=view3d-canvas]')"
 
 pytestmark = pytest.mark.skipif(not CHROMIUM.exists(), reason="Debian's chromium is not installed")
 
 
-def _first_line(proc: subprocess.Popen[str], timeout_s: float) -> str:
-    """The server's first stdout line, waited for at most ``timeout_s``."""
-    assert proc.stdout is not None
-    sel = selectors.DefaultSelector()
-    sel.register(proc.stdout, selectors.EVENT_READ)
-    try:
-        if not sel.select(timeout_s):
-            raise AssertionError(f"the studio printed nothing in {timeout_s:g} s")
-    finally:
-        sel.close()
-    return proc.stdout.readline()
-
-
 @pytest.fixture
 def studio(tmp_path: Path) -> Iterator[str]:
     """The studio serving a folder with small3d.yaml, opened on it; yields its URL."""
     shutil.copy(ROOT / "examples" / "small3d.yaml", tmp_path / "small3d.yaml")
-    exe = Path(sys.executable).with_name("petriplan")
-    proc = subprocess.Popen(
-        [
-            str(exe),
-            "studio",
-            "--no-browser",
-            "--port",
-            "0",
-            "--folder",
-            str(tmp_path),
-            str(tmp_path / "small3d.yaml"),
-        ],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    try:
-        line = _first_line(proc, START_TIMEOUT_S)
-        found = re.search(r"http://127\.0\.0\.1:\d+/?", line)
-        assert found, f"no loopback URL in the studio's first line: {line!r}"
-        yield found.group(0)
-    finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait(timeout=10)
+    with StudioServer(tmp_path, "small3d.yaml") as server:
+        assert server.url.startswith("http://127.0.0.1:")
+        yield server.url + "/"
 
 
 def _canvas_colours(page) -> int:
@@ -114,6 +72,10 @@ def test_fly_small3d_in_the_browser(studio: str, tmp_path: Path) -> None:
             page.wait_for_function(f"() => {CANVAS}?.dataset.regions === '3'")
             assert canvas.get_attribute("data-obstacles") == "1"
             page.wait_for_function(f"() => {CANVAS}.dataset.frames > 0")
+            # the view follows its box (a ResizeObserver): room within a few frames
+            page.wait_for_function(
+                f"() => Math.min({CANVAS}.clientWidth, {CANVAS}.clientHeight) > 200"
+            )
             size = canvas.bounding_box()
             assert size is not None and min(size["width"], size["height"]) > 200, size
             assert _canvas_colours(page) > 8, "the WebGL canvas is blank"
@@ -145,6 +107,10 @@ def test_fly_small3d_in_the_browser(studio: str, tmp_path: Path) -> None:
             info.value.save_as(target)
             flight = json.loads(target.read_text(encoding="utf-8"))
             assert flight["format"] == "petriplan-flight/1"
+            # the animation bar now runs on the flight's clock (the drones as flown)
+            ends = [d["t"][-1] for d in flight["drones"]]
+            duration = page.evaluate("studio.state().duration")
+            assert duration == pytest.approx(max(ends), abs=0.1)
             assert flight["verified"] is True
             assert len(flight["drones"]) == 3
             for drone in flight["drones"]:

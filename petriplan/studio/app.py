@@ -156,7 +156,7 @@ def _names(data: dict[str, Any], key: str) -> list[str]:
 class Studio:
     """The state behind the API: the folder, the jobs, the scenario given at start."""
 
-    def __init__(self, folder: Folder, scenario: str | None = None, spares: int = 1) -> None:
+    def __init__(self, folder: Folder, scenario: str | None = None, spares: int = 2) -> None:
         self.folder = folder
         self.opened = scenario
         self.jobs = Jobs(spares=spares)

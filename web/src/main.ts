@@ -720,7 +720,10 @@ class App {
         mountFly(this.el.fly, {
           request: () => this.request(),
           view: () => this.view3d,
-          onResult: (r) => this.view3d?.setFlight(r),
+          onResult: (r) => {
+            this.view3d?.setFlight(r);
+            this.playFlight(r);
+          },
         });
       } catch (e) {
         this.toast(`3D view: ${errorText(e)}`, true);
@@ -728,6 +731,16 @@ class App {
       }
     }
     return this.view3d;
+  }
+
+  /** A flight takes the animation bar: its clock is the flight's (longer than the plan's, with
+   * take-off, the legs at the flight's speed and the settling), so the drones move as flown. */
+  private playFlight(r: unknown): void {
+    const drones = (r as { drones?: { flown?: number[][] }[] } | null)?.drones ?? [];
+    if (!drones.length) return;
+    const robots = drones.map((d) => ({ timed: d.flown ?? [] }));
+    this.anim.setResult({ plan: { robots }, cells: [], conflicts: [] } as unknown as PlanResult);
+    this.el.slider.max = String(this.anim.duration);
   }
 
   private setMode(mode: "2d" | "3d"): void {
