@@ -452,3 +452,14 @@ def test_a_flight_of_a_3d_scenario(client):
     bad = {**body, "mission": {"kind": "ltl", "text": "F A"}}
     failed = wait_job(client, client.post("/api/fly", json=bad).json()["job"])
     assert "a flight plans a Boolean mission" in failed["error"]["error"]
+
+
+def test_a_3d_plan_has_its_3d_picture(client):
+    document = client.get("/api/scenario", params={"name": "small3d.yaml"}).json()["document"]
+    view = wait_job(client, _plan(client, document, name="small3d.yaml"))
+    assert view["state"] == "done" and view["result"]["dim"] == 3
+    cells = view["result"]["cells"]
+    assert cells and all(c["z"] is not None and c["z"][0] < c["z"][1] for c in cells)
+    png = client.get(f"/api/jobs/{view['job']}/figure.png")
+    assert png.status_code == 200 and png.content[:4] == b"\x89PNG"
+    _is_error(client.get(f"/api/jobs/{view['job']}/animation.gif"), 409, "2D")
