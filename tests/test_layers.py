@@ -44,6 +44,7 @@ LAYERS = [
     "petriplan.crtp",
     "petriplan.pipeline",
     "petriplan.viz",
+    "petriplan.sweep",
     "petriplan.cli",
     "petriplan.studio",
 ]
