@@ -6,8 +6,11 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
+import time
+from typing import Any
 
-from petriplan.cli.common import positive_int
+from petriplan.cli.common import Printer, check_output_path, positive_int
 
 
 def add_parser(sub) -> None:
@@ -57,13 +60,98 @@ def add_parser(sub) -> None:
     q.set_defaults(func=run_plot)
 
 
-def run(args: argparse.Namespace) -> int:
-    from petriplan.sweep.command import run_sweep_command
+class _Bar:
+    """A progress bar with ETA on stderr: tqdm when it is installed, else a line of text every
+    few seconds."""
 
-    return run_sweep_command(args)
+    def __init__(self, total: int, done: int, enabled: bool):
+        self.total, self.done, self.enabled = total, done, enabled
+        self.started = time.monotonic()
+        self.ran = 0
+        self.next_at = self.started + 2.0
+        self.tqdm: Any = None
+        if not enabled:
+            return
+        try:
+            from tqdm import tqdm
+        except ImportError:
+            return
+        self.tqdm = tqdm(total=total, initial=done, unit="run", file=sys.stderr, dynamic_ncols=True)
+
+    def update(self, row: dict[str, Any]) -> None:
+        self.done += 1
+        self.ran += 1
+        if not self.enabled:
+            return
+        if self.tqdm is not None:
+            self.tqdm.set_postfix_str(str(row.get("status")), refresh=False)
+            self.tqdm.update(1)
+            return
+        now = time.monotonic()
+        if now < self.next_at and self.done < self.total:
+            return
+        self.next_at = now + 2.0
+        elapsed = now - self.started
+        eta = elapsed / self.ran * (self.total - self.done)
+        print(
+            f"petriplan: sweep {self.done} of {self.total} runs, {elapsed:.0f} s elapsed, "
+            f"ETA {eta:.0f} s",
+            file=sys.stderr,
+            flush=True,
+        )
+
+    def close(self) -> None:
+        if self.tqdm is not None:
+            self.tqdm.close()
+
+
+def run(args: argparse.Namespace) -> int:
+    """``petriplan sweep``: run the sweep file's runs not done yet, write the table."""
+    from petriplan.sweep.config import load_sweep
+    from petriplan.sweep.driver import run_sweep
+
+    suffix = (".csv",) if args.csv else (".parquet",)
+    check_output_path(args.out, "--out", suffix)
+    say = Printer(quiet=args.quiet)
+    sweep = load_sweep(args.sweep)
+    where = args.scheduler or f"{args.workers or os.cpu_count() or 1} local workers"
+    bar: _Bar | None = None
+
+    def start(total: int, done: int) -> None:
+        nonlocal bar
+        say(
+            f"sweep     {sweep.name}: {sweep.n_points} points x {sweep.repeat} repeats = "
+            f"{total} runs ({', '.join(sweep.axes) or 'no axis'})",
+            f"runs      {done} finished before, {total - done} to run on {where}",
+        )
+        sys.stdout.flush()
+        bar = _Bar(total, done, enabled=not args.quiet)
+
+    try:
+        outcome = run_sweep(
+            sweep,
+            args.out,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            as_csv=args.csv,
+            on_start=start,
+            on_row=lambda row: bar.update(row) if bar is not None else None,
+        )
+    finally:
+        if bar is not None:
+            bar.close()
+    counts = ", ".join(f"{n} {s}" for s, n in sorted(outcome.statuses.items()))
+    say(f"status    {counts or 'no run'}", f"wrote     {args.out}")
+    return 0
 
 
 def run_plot(args: argparse.Namespace) -> int:
-    from petriplan.sweep.command import run_plot_command
+    """``petriplan sweep-plot``: the standard plots of a results table."""
+    from petriplan.sweep.plots import plot_results
+    from petriplan.sweep.results import read_table
 
-    return run_plot_command(args)
+    rows = read_table(args.results)
+    written = plot_results(rows, args.out)
+    say = Printer(quiet=args.quiet)
+    say(*(f"wrote     {p}" for p in written))
+    return 0
