@@ -71,10 +71,11 @@ def add_parser(sub) -> None:
     )
     p.add_argument(
         "--method",
-        choices=TAPF_METHODS,
+        choices=(*TAPF_METHODS, "tswap"),
         default="stages",
-        help="hard mode: stage-expanded flow (default; fewest synchronisations) or "
-        "time-expanded flow (shortest makespan, larger)",
+        help="hard mode: stage-expanded flow (default; fewest synchronisations), "
+        "time-expanded flow (shortest makespan, larger) or tswap (target swapping: fastest, "
+        "anonymous goals only; docs/scale.md)",
     )
     p.add_argument(
         "--solver",
@@ -186,6 +187,8 @@ def _plan(args: argparse.Namespace, inp: _Inputs) -> Plan:
     if args.collisions == "soft":
         plan = _soft_plan(inp.grid, inp.starts, inp.goals, args.time_limit)
         return _with_totals(plan, time.perf_counter() - t0, peak_memory_mb())
+    if args.method == "tswap":
+        return _swap_plan(args, inp)
     options = TapfOptions(
         method=args.method,
         solver=args.solver,
@@ -196,6 +199,28 @@ def _plan(args: argparse.Namespace, inp: _Inputs) -> Plan:
     if inp.clauses is None:
         return plan_tapf(model, inp.goals, options=options)
     return plan_tapf(model, clauses=inp.clauses, options=options)
+
+
+def _swap_plan(args: argparse.Namespace, inp: _Inputs) -> Plan:
+    """``--method tswap``, after refusing the flags it has no use for."""
+    from petriplan.errors import InputError
+    from petriplan.planners.teams.swap import plan_swap
+
+    unused = {
+        "--clauses": args.clauses is not None,
+        "--solver": args.solver != "network",
+        "--no-retime": args.no_retime,
+        "--time-limit": args.time_limit is not None,
+    }
+    for flag, given in unused.items():
+        if given:
+            raise InputError(
+                f"{flag} does not apply to --method tswap (anonymous goals, no solver, no "
+                "limit: it always finishes)",
+                field=flag,
+            )
+    model = inp.grid.team_model(inp.starts)
+    return plan_swap(model, inp.goals, coords=inp.grid.rows_cols)
 
 
 def _with_totals(plan: Plan, seconds: float, peak_mb: float) -> Plan:
