@@ -78,6 +78,8 @@ COMMAND_MODULES = (
     "petriplan.cli.route",
     "petriplan.cli.animate",
     "petriplan.cli.movingai",
+    "petriplan.cli.sweep",
+    "petriplan.cli.rmtool",
     "petriplan.studio.command",  # the studio sits above the command line (it calls its parser)
 )
 
