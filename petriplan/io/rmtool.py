@@ -491,13 +491,15 @@ def translate_ltl(text: str, names: Sequence[str], false_names: Iterable[str] = 
 
 
 def _fold(node: tuple) -> tuple:
-    """``node`` with the constants of obstacles folded away under ``!``, ``&`` and ``|``."""
+    """``node`` with the constants (of obstacles) folded under ``!``, ``&``, ``|``, F, G, X."""
     if node[0] in ("atom", "const"):
         return node
     kids = [_fold(k) for k in node[1:]]
     consts = [k[1] if k[0] == "const" else None for k in kids]
     if node[0] == "!" and consts[0] is not None:
         return ("const", "false" if consts[0] == "true" else "true")
+    if node[0] in ("F", "G", "X") and consts[0] is not None:
+        return kids[0]  # on infinite words F c = G c = X c = c
     if node[0] in ("&", "|"):
         absorbing, neutral = ("false", "true") if node[0] == "&" else ("true", "false")
         if absorbing in consts:
