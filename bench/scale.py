@@ -368,6 +368,10 @@ def main(argv=None) -> int:
     ap.add_argument("--time-limit", type=float, default=300.0, help="per instance (s)")
     ap.add_argument("--no-write", action="store_true", help="do not update bench/RESULTS.md")
     ap.add_argument("--one", metavar="JOB.json", help=argparse.SUPPRESS)  # a child process
+    ap.add_argument("--tswap", action="store_true", help="only the side-by-side with TSWAP")
+    ap.add_argument("--tswap-app", metavar="PATH", help="TSWAP's app (or PETRIPLAN_TSWAP_APP)")
+    ap.add_argument("--seeds", type=int, default=3, help="--tswap: generator seeds (default 3)")
+    ap.add_argument("--no-before", action="store_true", help="--tswap: skip --method stages")
     args = ap.parse_args(argv)
     if args.one:
         print(json.dumps(run_here(json.loads(Path(args.one).read_text()))), flush=True)
@@ -375,6 +379,19 @@ def main(argv=None) -> int:
     if not DATA.is_dir():
         print(f"the MovingAI data is not at {DATA}", file=sys.stderr)
         return 2
+    if args.tswap:
+        import _tswap
+
+        body = _tswap.section(
+            _tswap.tswap_app(args.tswap_app),
+            list(range(1, args.seeds + 1)),
+            not args.no_before,
+            machine(),
+        )
+        print(body)
+        if not args.no_write:
+            update_section("scale_tswap", body)
+        return 0
     if args.ns:
         ns = [int(x) for x in args.ns.split(",")]
     elif args.quick:

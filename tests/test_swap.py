@@ -147,7 +147,7 @@ def test_plan_swap_checks_and_reports():
     assert plan.status.value == "feasible" and plan.method == "tswap"
     st = plan.stats
     assert st.verified and st.metrics.makespan == plan.k >= st.assigned_bottleneck
-    assert st.sum_of_costs >= st.assigned_sum
+    assert st.sum_of_costs >= st.assigned_sum and st.kernels_seconds >= 0
     _check(grid, starts, goals, plan.runs)
 
 

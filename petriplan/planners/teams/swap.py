@@ -672,6 +672,9 @@ class SwapStats(PlanStats):
         The neighbour orders the moves were tried with.
     assignment_seconds, moves_seconds, check_seconds : float
         The phases' times.
+    kernels_seconds : float
+        Loading (or, the first time, compiling) the numba kernels, before the planner's clock
+        starts (``seconds`` leaves it out, as a compiled program's start-up).
     verified : bool
         The conflict checker accepted the runs.
     """
@@ -685,7 +688,27 @@ class SwapStats(PlanStats):
     assignment_seconds: float
     moves_seconds: float
     check_seconds: float
+    kernels_seconds: float
     verified: bool
+
+
+_KERNELS_LOADED: list[bool] = []
+
+
+def load_kernels() -> float:
+    """Load the compiled kernels (numba's cache; compiled the first time) by planning two
+    robots on a tiny grid; the seconds it took (0 once loaded in this process)."""
+    if _KERNELS_LOADED:
+        return 0.0
+    from petriplan.petri.grid import Grid
+
+    t0 = time.perf_counter()
+    grid = Grid(np.ones((3, 3), dtype=bool))
+    starts = np.array([0, 1])
+    indptr, indices = csr_of(grid.team_model(starts))
+    tswap(indptr, indices, starts, np.array([8, 7]), coords=grid.rows_cols, orders=2)
+    _KERNELS_LOADED.append(True)
+    return time.perf_counter() - t0
 
 
 def plan_swap(
@@ -715,6 +738,7 @@ def plan_swap(
     from petriplan.planners.boolean.hard import peak_memory_mb
     from petriplan.planners.result import NetSize
 
+    kernels_seconds = load_kernels()
     t0 = time.perf_counter()
     starts = np.asarray(model.robot_places, dtype=np.int64)
     goals = np.asarray(goals, dtype=np.int64)
@@ -745,6 +769,7 @@ def plan_swap(
         assignment_seconds=res.seconds["assignment_seconds"],
         moves_seconds=res.seconds["moves_seconds"],
         check_seconds=time.perf_counter() - t1,
+        kernels_seconds=kernels_seconds,
         verified=True,
     )
     if not res.solved:
