@@ -399,3 +399,35 @@ def test_truncated_file_in_a_real_process(tmp_path):
 def test_output_path_is_checked_before_reading(tmp_path, capsys):
     code = main(["import-rmtool", str(DATA / "env_test.env"), "--out", str(tmp_path / "s.json")])
     assert code == 2 and "unsupported file type" in capsys.readouterr().err
+
+
+def test_cli_mission_choices_are_the_library_ones():
+    from petriplan.cli.rmtool import MISSIONS
+    from petriplan.io.rmtool import MISSION_CHOICES
+
+    assert MISSIONS == MISSION_CHOICES
+
+
+def test_no_regions_and_odd_radio_values(tmp_path, capsys):
+    """An empty cell of regions imports (a formula naming a region is left out); a radio button
+    whose Value is not a number is not taken as selected."""
+    src = _write_env(tmp_path / "e.env", obstacles=np.zeros(0), formula="F y1")
+    out = tmp_path / "e.yaml"
+    assert main(["import-rmtool", src, "--out", str(out), "-q"]) == 0
+    assert "names no region (the file has no regions)" in capsys.readouterr().err
+    assert _doc(out)["regions"] == {}
+    data = {
+        "frame_limits": np.array([0, 10, 0, 10]),
+        "obstacles": np.array([[1, 2, 2, 1], [1, 1, 2, 2]]),
+        "initial": np.array([5.0, 5.0]),
+        "formula": "F y1",
+        "Bool_formula": "y1",
+    }
+    children = np.empty(1, dtype=object)
+    children[0] = {"properties": {"Tag": "ltl", "Value": np.array([1, 1])}}
+    fig = {"properties": {"UserData": data}, "children": children}
+    sio.savemat(tmp_path / "f.rmt", {"hgS_070000": fig})
+    env = read_rmtool(tmp_path / "f.rmt")
+    assert env.kind == "rmt" and env.mission_type is None
+    assert main(["import-rmtool", str(tmp_path / "f.rmt"), "--out", str(out), "-q"]) == 0
+    assert _doc(out)["spec"] == "final(y1)" and _ltl_line(out) == "F y1"

@@ -1,34 +1,18 @@
 """RMTool environments (the MATLAB toolbox RMTool, Mahulea & Kloetzer): ``.env`` and ``.rmt``.
 
 Both are MATLAB MAT files (version 5/7, read with :func:`scipy.io.loadmat`).  An ``.env`` file
-holds one struct ``data``; an ``.rmt`` file is the toolbox's figure saved by MATLAB, whose
-``UserData`` is the same struct (``hgS_070000.properties.UserData``), and whose radio buttons
-say which mission type and cell decomposition the user had chosen.  The fields read:
+holds one struct ``data``; an ``.rmt`` file is the toolbox's saved figure, whose ``UserData`` is
+the same struct and whose radio buttons say which mission type and decomposition were chosen.
+Fields read: ``frame_limits`` (the workspace), ``obstacles`` (the regions ``y1 .. yn``: RMTool
+calls every region an obstacle and marks none as a real one), ``initial`` (the starts),
+``formula`` (LTL, as ltl2ba reads it), ``Bool_formula`` (CNF over ``Yi``: region i on the
+trajectory, ``yi``: in the final state) and ``T.Vert`` (the cells).  docs/rmtool.md has the
+details.
 
-``frame_limits``
-    the workspace ``[xmin xmax ymin ymax]``;
-``obstacles``
-    the regions of interest ``y1 .. yn``, each a 2 x k matrix of vertices (RMTool calls every
-    region an "obstacle"; nothing in the file marks one as a real obstacle: missions avoid a
-    region with ``!Yi`` or ``G !yi``);
-``initial``
-    the robots' starts, one 2-vector each;
-``formula``
-    the LTL mission (ltl2ba's reading: ``&``, ``|``, ``->``, ``<->`` share one precedence,
-    left to right; ``U`` and ``R`` bind tighter; ``!``, ``F``, ``G``, ``X`` apply to the next
-    operand);
-``Bool_formula``
-    the Boolean mission in conjunctive normal form, ``Yi`` for "region i visited along the
-    trajectory" and ``yi`` for "region i in the final state";
-``T.Vert``
-    the cells of RMTool's decomposition (a grid of equal squares becomes petriplan's
-    rectangular decomposition of that side).
-
-:func:`read_rmtool` returns the plain data (:class:`RMToolEnvironment`); :func:`translate_ltl`
-and :func:`translate_boolean` turn RMTool's formulas into petriplan's syntax (Spot's LTL,
-petriplan's Boolean formulas); :func:`scenario_document` builds the scenario document and
-:func:`scenario_yaml` its text.  Every problem with the file raises :class:`InputError` naming
-the file and the field.
+:func:`read_rmtool` returns plain data (:class:`RMToolEnvironment`); :func:`translate_ltl` and
+:func:`translate_boolean` turn the formulas into Spot's LTL and petriplan's Boolean syntax;
+:func:`scenario_document` builds the scenario document and :func:`scenario_yaml` its text.
+Every problem with the file raises :class:`InputError` naming the file and the field.
 """
 
 from __future__ import annotations
@@ -179,7 +163,9 @@ def _gui_choice(figure: Any, tags: dict[str, Any]) -> Any:
     for child in np.atleast_1d(getattr(figure, "children", np.empty(0))):
         props = getattr(child, "properties", None)
         tag = getattr(props, "Tag", None)
-        if isinstance(tag, str) and tag in tags and getattr(props, "Value", 0) == 1:
+        value = getattr(props, "Value", 0)
+        selected = isinstance(value, (int, float, np.number)) and value == 1
+        if isinstance(tag, str) and tag in tags and selected:
             found = tags[tag]
     return found
 
@@ -396,6 +382,12 @@ def _ltl_tokens(text: str) -> list[tuple[str, str, int]]:
     return out
 
 
+def _has(n: int, letter: str) -> str:
+    if n == 0:
+        return "the file has no regions"
+    return f"the file has {letter}1" if n == 1 else f"the file has {letter}1 .. {letter}{n}"
+
+
 class _LtlParser:
     """ltl2ba's grammar: formula = level0 {(& | -> <->) level0}; level0 = factor {(U R) factor};
     factor = ( formula ) | unary factor | atom.  Nodes are tuples ``(op, *children)``."""
@@ -444,8 +436,7 @@ class _LtlParser:
             index = int(text[1:])
             if not 1 <= index <= len(self.names):
                 raise UntranslatableMission(
-                    f"'{text}' at column {col} names no region (the file has y1 .. "
-                    f"y{len(self.names)})"
+                    f"'{text}' at column {col} names no region ({_has(len(self.names), 'y')})"
                 )
             name = self.names[index - 1]
             return ("const", "false") if name is None else ("atom", name)
@@ -543,8 +534,7 @@ def translate_boolean(text: str, names: Sequence[str], false_names: Iterable[str
             neg, letter, index = m.group(1), m.group(2), int(m.group(3))
             if not 1 <= index <= len(names):
                 raise UntranslatableMission(
-                    f"'{letter}{index}' names no region (the file has {letter}1 .. "
-                    f"{letter}{len(names)})"
+                    f"'{letter}{index}' names no region ({_has(len(names), letter)})"
                 )
             name = names[index - 1]
             if name in gone:  # never occupied: the literal is false, its negation true
