@@ -101,7 +101,9 @@ def _pair(v: Any, field: str) -> list[float]:
     return vals
 
 
-def _path(v: Any, field: str) -> str:
+def _path(v: Any, field: str) -> str | None:
+    if v is None and field.endswith("scen"):
+        return None
     if not isinstance(v, str) or not v.strip():
         raise _fail("expected a file path", field, v)
     if not Path(v).expanduser().is_file():
@@ -132,7 +134,7 @@ RANDOM_KEYS: dict[str, tuple[Check, Any]] = {
 }
 MOVINGAI_KEYS: dict[str, tuple[Check, Any]] = {
     "map": (_path, MISSING),
-    "scen": (_path, MISSING),
+    "scen": (_path, None),
     "agents": (AT_LEAST_ONE, MISSING),
     "select": (_choice(("seeded", "first")), "seeded"),
 }
@@ -199,7 +201,7 @@ class RunTask:
     axes : tuple of str
         The columns that vary.
     files : dict
-        The absolute paths of the generator's files (``map``, ``scen``), for the workers.
+        The absolute paths of the run's files (``map``, ``scen`` when given), for the workers.
     """
 
     key: str
@@ -254,15 +256,15 @@ class Sweep:
     def runs(self) -> list[RunTask]:
         """Every run, point by point (the last axis fastest), repetitions innermost."""
         names = list(self.values)
-        files: dict[str, str] = {
-            k: str(Path(self.values[k][0]).expanduser().resolve())
-            for k in ("map", "scen")
-            if k in self.values
-        }
         out = []
         combos = itertools.product(*(self.values[n] for n in names))
         for point, combo in enumerate(combos):
             params = dict(zip(names, combo, strict=True))
+            files = {
+                k: str(Path(params[k]).expanduser().resolve())
+                for k in ("map", "scen")
+                if params.get(k) is not None
+            }
             for rep in range(self.repeat):
                 seed = self.seed + rep
                 key = run_key(self.kind, params, seed)
@@ -366,6 +368,20 @@ def _whole(data: Mapping[str, Any], name: str, default: int, lo: int) -> int:
     return v
 
 
+def _refuse_mixed(values: Mapping[str, tuple[Any, ...]]) -> None:
+    """Options that a collision mode of the sweep would ignore are refused (as ``petriplan
+    plan`` refuses them)."""
+    modes = values["collisions"]
+    soft_only = [n for n in ("k", "k_max", "formulation") if any(v is not None for v in values[n])]
+    if "hard" in modes and soft_only:
+        raise SweepError(
+            "applies to collisions: soft only (hard-collision plans are made of stages)",
+            field=f"planner.{soft_only[0]}",
+        )
+    if "soft" in modes and any(v is not None for v in values["stages"]):
+        raise SweepError("applies to collisions: hard only", field="planner.stages")
+
+
 def parse_sweep(data: Any, source: str) -> Sweep:
     """Check a parsed sweep document.
 
@@ -389,7 +405,11 @@ def parse_sweep(data: Any, source: str) -> Sweep:
         raise SweepError("a sweep file is a mapping (generator, mission, planner, ...)")
     for name in data:
         if name not in TOP_KEYS:
-            raise SweepError(f"unknown key '{name}'; known: {', '.join(TOP_KEYS)}", field=name)
+            near = difflib.get_close_matches(str(name), TOP_KEYS, n=1)
+            hint = f" (did you mean '{near[0]}'?)" if near else ""
+            raise SweepError(
+                f"unknown key '{name}'{hint}; known: {', '.join(TOP_KEYS)}", field=name
+            )
     gen = data.get("generator")
     if not isinstance(gen, dict) or "kind" not in gen:
         raise SweepError("expected a mapping with a 'kind' (random or movingai)", field="generator")
@@ -400,11 +420,8 @@ def parse_sweep(data: Any, source: str) -> Sweep:
     values.update(_section(data.get("planner"), "planner", _planner_keys(kind)))
     limits = _section(data.get("limits"), "limits", LIMIT_KEYS)
     values.update({LIMIT_COLUMNS[k]: v for k, v in limits.items()})
-    for name in ("map", "scen"):
-        if name in values and len(values[name]) > 1:
-            raise SweepError(
-                "one file a sweep (use one sweep file a map)", field=f"generator.{name}"
-            )
+    if kind == "random":
+        _refuse_mixed(values)
     repeat = _whole(data, "repeat", 1, 1)
     seed = _whole(data, "seed", 0, 0)
     name = data.get("name", Path(source).stem)
@@ -428,11 +445,11 @@ def load_sweep(path: str | os.PathLike[str]) -> Sweep:
     data, lines = read_document(path, error=SweepError)
     try:
         return parse_sweep(data, str(path))
-    except SweepError as exc:
+    except InputError as exc:
         raise _located(exc, str(path), lines) from None
 
 
-def _located(exc: SweepError, source: str, lines: Lines) -> SweepError:
+def _located(exc: InputError, source: str, lines: Lines) -> SweepError:
     field = exc.field or ""
     line = lines.get(field) if field else None
     return SweepError(exc.message, source=source, field=exc.field, line=line)

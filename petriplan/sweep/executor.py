@@ -50,7 +50,7 @@ SINGLE_THREADED = {
     "VECLIB_MAXIMUM_THREADS": "1",
 }
 #: how the last lines of a dead run's stderr tell that it ran out of memory
-OUT_OF_MEMORY = ("MemoryError", "bad_alloc", "Cannot allocate memory", "out of memory")
+OUT_OF_MEMORY = ("memoryerror", "bad_alloc", "cannot allocate memory", "out of memory")
 
 
 @functools.cache
@@ -88,7 +88,7 @@ def _died(returncode: int, stderr: str) -> dict[str, Any]:
             how = f"killed by signal {-returncode}"
     else:
         how = f"exit code {returncode}"
-    status = "memory" if any(word in tail for word in OUT_OF_MEMORY) else "error"
+    status = "memory" if any(word in tail.lower() for word in OUT_OF_MEMORY) else "error"
     return {"status": status, "error": f"the run's process died ({how}): {tail}".strip()}
 
 

@@ -21,7 +21,14 @@ if TYPE_CHECKING:
     from petriplan.planners.result import Plan
     from petriplan.sweep.config import RunTask
 
-__all__ = ["RESULT_COLUMNS", "plan_run", "plan_fields", "peak_memory_mb", "preload"]
+__all__ = [
+    "RESULT_COLUMNS",
+    "free_cell_agents",
+    "plan_run",
+    "plan_fields",
+    "peak_memory_mb",
+    "preload",
+]
 
 #: the columns of a run's results (after the key, the point, the seed and the parameters)
 RESULT_COLUMNS = (
@@ -181,6 +188,33 @@ def _movingai_plan(task: RunTask, grid: Any, starts: Any, goals: Any) -> Plan:
     return plan_tapf(grid.team_model(starts), goals, options=options)
 
 
+def free_cell_agents(grid: Any, n: int, seed: int) -> tuple[Any, Any]:
+    """``n`` distinct start cells and, independently, ``n`` distinct goal cells drawn (seeded)
+    among the free cells of the grid's largest connected part (the agents of a MovingAI sweep
+    without a ``.scen`` file).
+
+    Raises
+    ------
+    InputError
+        When the part has fewer than ``n`` cells.
+    """
+    import numpy as np
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    p = grid.pairs
+    g = coo_matrix((np.ones(len(p)), (p[:, 0], p[:, 1])), shape=(grid.n_cells,) * 2)
+    _, comp = connected_components(g, directed=False)
+    part = np.flatnonzero(comp == np.bincount(comp).argmax())
+    if n > len(part):
+        raise InputError(
+            f"{n} agents do not fit in the {len(part)} free cells of the map's largest part",
+            field="agents",
+        )
+    rng = np.random.default_rng(seed)
+    return rng.choice(part, n, replace=False), rng.choice(part, n, replace=False)
+
+
 def _plan_movingai(task: RunTask) -> dict[str, Any]:
     import numpy as np
 
@@ -191,11 +225,14 @@ def _plan_movingai(task: RunTask) -> dict[str, Any]:
     p = task.params
     t0 = time.perf_counter()
     gmap = read_map(task.files["map"])
-    scen = read_scen(task.files["scen"], gmap)
-    seed = task.seed if p["select"] == "seeded" else None
-    starts, goals = select_agents(scen, gmap, p["agents"], seed=seed)
+    if "scen" in task.files:
+        scen = read_scen(task.files["scen"], gmap)
+        seed = task.seed if p["select"] == "seeded" else None
+        starts, goals = select_agents(scen, gmap, p["agents"], seed=seed)
     t1 = time.perf_counter()
     grid = Grid(gmap.free)
+    if "scen" not in task.files:
+        starts, goals = free_cell_agents(grid, p["agents"], task.seed)
     t2 = time.perf_counter()
     plan = _movingai_plan(task, grid, starts, goals)
     t3 = time.perf_counter()
