@@ -92,9 +92,18 @@ def test_help_of_every_command_imports_no_heavy_package(command):
 
 
 def test_every_command_module_registers_a_command():
+    import argparse
+    import importlib
+
     from petriplan.cli import COMMAND_MODULES
 
-    assert len(_subparsers(_parser())) == len(COMMAND_MODULES)
+    total = 0
+    for name in COMMAND_MODULES:
+        sub = argparse.ArgumentParser().add_subparsers()
+        importlib.import_module(name).add_parser(sub)
+        assert sub.choices, f"{name} registers no command"
+        total += len(sub.choices)
+    assert len(_subparsers(_parser())) == total
 
 
 def test_cli_choices_equal_the_library_constants():
@@ -145,7 +154,7 @@ def test_cli_plan_choices_and_defaults_equal_the_library_ones():
         ("route", "--cost", "petriplan.paths.route:ROUTE_COSTS"),
         ("route", "--decomposition", "petriplan.geometry:METHODS"),
         ("animate", "--law", "petriplan.paths.robots:TIME_LAWS"),
-        ("movingai", "--method", "petriplan.planners.teams.tapf:METHODS"),
+        ("movingai", "--method", "petriplan.planners.teams.swap:GRID_METHODS"),
         ("movingai", "--solver", "petriplan.planners.teams.tapf:SOLVERS"),
         ("movingai", "--collisions", "petriplan.planners.result:COLLISIONS"),
         ("fly", "--decomposition", "petriplan.geometry:METHODS_3D"),

@@ -176,7 +176,7 @@ def test_the_command_line_plans_with_tswap_and_refuses_flags(tmp_path: Path, cap
     assert "TSWAP plan" in said and "no conflict" in said
     doc = json.loads(out.read_text())
     assert doc["status"] == "feasible" and len(doc["robots"]) == 4
-    assert doc["stats"]["verified"] is True and doc["stats"]["assignment"] == "greedy-swap"
+    assert doc["stats"]["verified"] is True and doc["stats"]["assignment"] == "bottleneck"
     for flag in (["--time-limit", "3"], ["--no-retime"], ["--solver", "highs"]):
         assert main([*base, "--method", "tswap", *flag]) == 2
         assert "does not apply to --method tswap" in capsys.readouterr().err

@@ -27,6 +27,8 @@ COLLISIONS = ("soft", "hard")
 #: petriplan.pipeline.temporal.PLANNERS: the temporal planners
 #: petriplan.planners.teams.tapf.METHODS / SOLVERS: the large-team planner's flows
 TAPF_METHODS = ("stages", "time-expanded")
+#: petriplan.planners.teams.swap.GRID_METHODS: movingai's --method (the flows, then TSWAP)
+GRID_METHODS = (*TAPF_METHODS, "tswap")
 TAPF_SOLVERS = ("network", "highs")
 PLANNERS = ("petri", "product")
 #: the defaults of BooleanOptions and LtlPetriOptions that the help names

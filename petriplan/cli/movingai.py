@@ -6,7 +6,7 @@ import argparse
 import time
 from typing import TYPE_CHECKING, Any, NamedTuple
 
-from petriplan.cli.choices import COLLISIONS, TAPF_METHODS, TAPF_SOLVERS
+from petriplan.cli.choices import COLLISIONS, GRID_METHODS, TAPF_SOLVERS
 from petriplan.cli.common import Printer, check_output_path, positive_float, positive_int
 
 if TYPE_CHECKING:  # the parser must not import numpy
@@ -71,7 +71,7 @@ def add_parser(sub) -> None:
     )
     p.add_argument(
         "--method",
-        choices=(*TAPF_METHODS, "tswap"),
+        choices=GRID_METHODS,
         default="stages",
         help="hard mode: stage-expanded flow (default; fewest synchronisations), "
         "time-expanded flow (shortest makespan, larger) or tswap (target swapping: fastest, "

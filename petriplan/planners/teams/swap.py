@@ -28,6 +28,7 @@ from petriplan.petri.conflicts import check_runs
 from petriplan.planners.result import Collisions, Plan, PlanMetrics, PlanStats, PlanStatus
 
 __all__ = [
+    "GRID_METHODS",
     "SwapResult",
     "SwapStats",
     "assign_bottleneck",
@@ -37,6 +38,8 @@ __all__ = [
     "tswap",
 ]
 
+#: every method that plans anonymous goals on a grid: the flows of plan_tapf, then TSWAP
+GRID_METHODS = ("stages", "time-expanded", "tswap")
 #: a distance that means "unreachable"
 UNREACHABLE = np.iinfo(np.int32).max // 2
 
@@ -78,6 +81,8 @@ def distance_fields(indptr: np.ndarray, indices: np.ndarray, goals: np.ndarray) 
     return out
 
 
+#: the bottleneck assignment's augmenting paths look at most this many pairs a robot
+PAIRS_PER_ROBOT = 2000
 #: one goal's search keeps at most this many cells in its queue before it is finished by a
 #: plain breadth-first search (its distances are then all known)
 QUEUE_CELLS = 4096
@@ -268,6 +273,97 @@ def _refine(field, queue, head, tail, done, starts, start_of, rows, cols, indptr
             break
         if not updated:
             return start_of
+
+
+@nb.njit(cache=True)
+def _grow(field, queue, head, tail, done, g, radius, indptr, indices, goals):  # pragma: no cover
+    """Discover every cell within ``radius`` moves of goal ``g`` (its queue then lists them in
+    order of distance, unless the search was finished wholesale)."""
+    while not done[g] and head[g] < tail[g] and field[g, queue[g, head[g]]] - 1 < radius:
+        _expand(field, queue, head, tail, done, g, indptr, indices, goals)
+
+
+@nb.njit(cache=True)
+def _candidate(field, queue, tail, done, g, k, c, starts, index_of):  # pragma: no cover
+    """The next start (index) from position ``k`` that goal ``g`` reaches in fewer than ``c``
+    moves, and the position after it; (-1, k) when there is none."""
+    if not done[g]:
+        while k < tail[g]:
+            v = queue[g, k]
+            k += 1
+            if field[g, v] - 1 >= c:
+                return -1, k
+            if index_of[v] >= 0:
+                return index_of[v], k
+        return -1, k
+    while k < starts.shape[0]:  # a search finished wholesale: every start, in index order
+        s = k
+        k += 1
+        if 0 < field[g, starts[s]] <= c:
+            return s, k
+    return -1, k
+
+
+@nb.njit(cache=True)
+def _augment(field, queue, head, tail, done, starts, start_of, cost, indptr, indices, goals,
+             budget):  # fmt: skip  # pragma: no cover - compiled
+    """Lower the assignment's bottleneck to the optimum: for each goal at the bottleneck c, an
+    alternating path of goal -> start pairs nearer than c that ends at the start it leaves (a
+    matching's augmenting path in the graph of pairs nearer than c); none for some goal means
+    no assignment has a bottleneck below c (Berge).  ``budget`` bounds the pairs looked at."""
+    n = goals.shape[0]
+    index_of = -np.ones(field.shape[1], dtype=np.int64)
+    for i in range(starts.shape[0]):
+        index_of[starts[i]] = i
+    owner = np.empty(n, dtype=np.int64)
+    for g in range(n):
+        owner[start_of[g]] = g
+    seen = np.zeros(n, dtype=np.int64)
+    stamp = 0
+    sg = np.empty(n + 1, dtype=np.int64)  # the path: goals, their scan positions and starts
+    sk = np.empty(n + 1, dtype=np.int64)
+    ss = np.empty(n + 1, dtype=np.int64)
+    looked = 0
+    while looked < budget:
+        c = cost.max()
+        i = np.argmax(cost)
+        if c <= 0:
+            break
+        freed = start_of[i]
+        owner[freed] = -1
+        stamp += 1
+        seen[i] = stamp
+        _grow(field, queue, head, tail, done, i, c - 1, indptr, indices, goals)
+        top, sg[0], sk[0] = 0, i, 0
+        found = False
+        while top >= 0 and looked < budget:
+            g = sg[top]
+            s, sk[top] = _candidate(field, queue, tail, done, g, sk[top], c, starts, index_of)
+            looked += 1
+            if s < 0:
+                top -= 1
+                continue
+            h = owner[s]
+            ss[top] = s
+            if h == -1:
+                found = True
+                break
+            if seen[h] == stamp:
+                continue
+            seen[h] = stamp
+            _grow(field, queue, head, tail, done, h, c - 1, indptr, indices, goals)
+            top += 1
+            sg[top], sk[top] = h, 0
+        if not found:
+            owner[freed] = i
+            break
+        for lvl in range(top + 1):
+            g, s = sg[lvl], ss[lvl]
+            start_of[g] = s
+            owner[s] = g
+            cost[g] = _dist(field, queue, head, tail, done, g, starts[s], c, indptr, indices,
+                            goals)  # fmt: skip
+    return start_of
 
 
 @nb.njit(cache=True)
@@ -538,9 +634,11 @@ def tswap(
     *,
     coords: np.ndarray | None = None,
     assignment: str = "greedy-swap",
-    orders: int = 4,
+    orders: int = 3,
     max_steps: int | None = None,
     queue_cells: int = QUEUE_CELLS,
+    budget: int | None = None,
+    field_type: Any = None,
 ) -> SwapResult:
     """Plan anonymous robots from ``starts`` to ``goals`` (cells of the graph in CSR form).
 
@@ -554,14 +652,18 @@ def tswap(
         (V, 2) integer grid coordinates (row, column) of the cells: their Manhattan distances
         skip most swaps the assignment's refinement tries (default: no such bound).
     assignment : {"greedy-swap", "bottleneck"}
-        TSWAP's greedy assignment with its bottleneck refinement (``-m 5``), or the
-        bottleneck-optimal one from it (binary search and matchings; never a longer bottleneck).
+        TSWAP's greedy assignment with its bottleneck refinement (``-m 5``), or that followed by
+        augmenting paths among the pairs nearer than the bottleneck until none exists: the
+        bottleneck-optimal assignment, unless ``budget`` pairs were looked at first (default
+        :data:`PAIRS_PER_ROBOT` a robot); never a longer bottleneck than greedy-swap's.
     orders
         Move the team this many times, each time with the cells' neighbours in another order
         (which decides among equally short next cells), and keep the shortest makespan (then
         the smallest sum of costs): the moves are cheap next to the assignment.
     max_steps
         Give up after this many steps (default: 4 x the cells).
+    field_type
+        The distances' integer type (default: int16 when they fit, else int32).
     queue_cells
         The cells a goal's lazy search may hold before it is finished as a plain search (a
         memory bound: N x this many cells).
@@ -589,14 +691,17 @@ def tswap(
     rows, cols = (np.ascontiguousarray(coords[:, k], dtype=np.int64) for k in (0, 1))
     times: dict[str, float] = {}
     t0 = time.perf_counter()
-    lazy = _lazy_state(n_cells, goals, _field_type(ip, ix, goals), queue_cells)
+    dtype = _field_type(ip, ix, goals) if field_type is None else field_type
+    lazy = _lazy_state(n_cells, goals, dtype, queue_cells)
     fd, qu, hd, tl, dn = lazy
     start_of = _greedy_swap(fd, qu, hd, tl, dn, starts, ip, ix, goals)
     if (start_of < 0).any():
         raise InputError("some goal can reach no robot (the grid is not connected)")
     start_of = _refine(fd, qu, hd, tl, dn, starts, start_of, rows, cols, ip, ix, goals)
     if assignment == "bottleneck":
-        start_of = assign_bottleneck(distance_fields(indptr, indices, goals)[:, starts], start_of)
+        cost = _assigned(fd, qu, hd, tl, dn, starts, start_of, ip, ix, goals)
+        looks = PAIRS_PER_ROBOT * len(goals) if budget is None else int(budget)
+        start_of = _augment(fd, qu, hd, tl, dn, starts, start_of, cost, ip, ix, goals, looks)
     t1 = time.perf_counter()
     times["assignment_seconds"] = t1 - t0
     assigned = _assigned(fd, qu, hd, tl, dn, starts, start_of, ip, ix, goals)
@@ -610,6 +715,8 @@ def tswap(
         key = (0 if ok else 1, int(r.shape[1]), _sum_of_costs(r))
         if best_key is None or key < best_key:
             best_key, runs, solved = key, np.asarray(r), bool(ok)
+        if solved and runs.shape[1] - 1 <= int(assigned.max(initial=0)):
+            break  # as short as the assignment allows: no order can do better
     times["moves_seconds"] = time.perf_counter() - t1
     return SwapResult(
         runs=runs,
@@ -706,7 +813,10 @@ def load_kernels() -> float:
     grid = Grid(np.ones((3, 3), dtype=bool))
     starts = np.array([0, 1])
     indptr, indices = csr_of(grid.team_model(starts))
-    tswap(indptr, indices, starts, np.array([8, 7]), coords=grid.rows_cols, orders=2)
+    for dtype in (np.int16, np.int32):  # every specialisation a plan may need
+        for how in ("greedy-swap", "bottleneck"):
+            tswap(indptr, indices, starts, np.array([8, 7]), coords=grid.rows_cols, orders=2,
+                  assignment=how, field_type=dtype)  # fmt: skip
     _KERNELS_LOADED.append(True)
     return time.perf_counter() - t0
 
@@ -716,8 +826,8 @@ def plan_swap(
     goals: np.ndarray,
     *,
     coords: np.ndarray | None = None,
-    assignment: str = "greedy-swap",
-    orders: int = 4,
+    assignment: str = "bottleneck",
+    orders: int = 3,
 ) -> Plan:
     """Plan a team model's robots (its ``robot_places``) to anonymous ``goals`` (cells) with
     :func:`tswap`, and check the runs (:func:`~petriplan.petri.conflicts.check_runs`).
