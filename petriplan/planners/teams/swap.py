@@ -326,7 +326,7 @@ def _augment(field, queue, head, tail, done, starts, start_of, cost, indptr, ind
     looked = 0
     while looked < budget:
         c = cost.max()
-        i = np.argmax(cost)
+        i = int(np.argmax(cost))
         if c <= 0:
             break
         freed = start_of[i]
