@@ -101,9 +101,11 @@ def _pair(v: Any, field: str) -> list[float]:
     return vals
 
 
-def _path(v: Any, field: str) -> str | None:
-    if v is None and field.endswith("scen"):
-        return None
+def _optional_path(v: Any, field: str) -> str | None:
+    return None if v is None else _path(v, field)
+
+
+def _path(v: Any, field: str) -> str:
     if not isinstance(v, str) or not v.strip():
         raise _fail("expected a file path", field, v)
     if not Path(v).expanduser().is_file():
@@ -134,7 +136,7 @@ RANDOM_KEYS: dict[str, tuple[Check, Any]] = {
 }
 MOVINGAI_KEYS: dict[str, tuple[Check, Any]] = {
     "map": (_path, MISSING),
-    "scen": (_path, None),
+    "scen": (_optional_path, None),
     "agents": (AT_LEAST_ONE, MISSING),
     "select": (_choice(("seeded", "first")), "seeded"),
 }
