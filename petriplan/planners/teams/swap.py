@@ -83,6 +83,8 @@ def distance_fields(indptr: np.ndarray, indices: np.ndarray, goals: np.ndarray) 
 
 #: the bottleneck assignment's augmenting paths look at most this many pairs a robot
 PAIRS_PER_ROBOT = 2000
+#: one augmenting-path search looks at most this many pairs a robot
+SEARCH_PAIRS_PER_ROBOT = 50
 #: one goal's search keeps at most this many cells in its queue before it is finished by a
 #: plain breadth-first search (its distances are then all known)
 QUEUE_CELLS = 4096
@@ -306,11 +308,13 @@ def _candidate(field, queue, tail, done, g, k, c, starts, index_of):  # pragma: 
 
 @nb.njit(cache=True)
 def _augment(field, queue, head, tail, done, starts, start_of, cost, indptr, indices, goals,
-             budget):  # fmt: skip  # pragma: no cover - compiled
+             budget, per_search):  # fmt: skip  # pragma: no cover - compiled
     """Lower the assignment's bottleneck to the optimum: for each goal at the bottleneck c, an
     alternating path of goal -> start pairs nearer than c that ends at the start it leaves (a
     matching's augmenting path in the graph of pairs nearer than c); none for some goal means
-    no assignment has a bottleneck below c (Berge).  ``budget`` bounds the pairs looked at."""
+    no assignment has a bottleneck below c (Berge).  ``budget`` bounds the pairs looked at,
+    ``per_search`` those of one search (a search that fails proves the bottleneck optimal, but
+    may look at every pair: capping it trades that proof for time)."""
     n = goals.shape[0]
     index_of = -np.ones(field.shape[1], dtype=np.int64)
     for i in range(starts.shape[0]):
@@ -336,7 +340,8 @@ def _augment(field, queue, head, tail, done, starts, start_of, cost, indptr, ind
         _grow(field, queue, head, tail, done, i, c - 1, indptr, indices, goals)
         top, sg[0], sk[0] = 0, i, 0
         found = False
-        while top >= 0 and looked < budget:
+        stop = min(budget, looked + per_search)
+        while top >= 0 and looked < stop:
             g = sg[top]
             s, sk[top] = _candidate(field, queue, tail, done, g, sk[top], c, starts, index_of)
             looked += 1
@@ -701,7 +706,8 @@ def tswap(
     if assignment == "bottleneck":
         cost = _assigned(fd, qu, hd, tl, dn, starts, start_of, ip, ix, goals)
         looks = PAIRS_PER_ROBOT * len(goals) if budget is None else int(budget)
-        start_of = _augment(fd, qu, hd, tl, dn, starts, start_of, cost, ip, ix, goals, looks)
+        per = SEARCH_PAIRS_PER_ROBOT * len(goals)
+        start_of = _augment(fd, qu, hd, tl, dn, starts, start_of, cost, ip, ix, goals, looks, per)
     t1 = time.perf_counter()
     times["assignment_seconds"] = t1 - t0
     assigned = _assigned(fd, qu, hd, tl, dn, starts, start_of, ip, ix, goals)
