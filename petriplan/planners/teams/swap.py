@@ -82,7 +82,7 @@ def distance_fields(indptr: np.ndarray, indices: np.ndarray, goals: np.ndarray) 
 
 
 #: the bottleneck assignment's augmenting paths look at most this many pairs a robot
-PAIRS_PER_ROBOT = 2000
+PAIRS_PER_ROBOT = 500
 #: one augmenting-path search looks at most this many pairs a robot
 SEARCH_PAIRS_PER_ROBOT = 50
 #: one goal's search keeps at most this many cells in its queue before it is finished by a
