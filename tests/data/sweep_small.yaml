@@ -12,7 +12,7 @@ generator:
   region_radius: 0.6
 mission: [visit-all, end-each]
 planner:
-  decomposition: [triangular, rectangular]
+  decomposition: [triangular, trapezoidal]
 limits:
   time: 60
   memory_mb: 2000
