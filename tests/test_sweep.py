@@ -87,6 +87,11 @@ def test_axes_seeds_and_keys():
     assert a.params["decomposition"] != b.params["decomposition"] and a.seed == b.seed
 
 
+def test_the_random_example_loads():
+    sweep = load_sweep(ROOT / "examples" / "sweep_random.yaml")
+    assert sweep.n_runs == 140 and sweep.values["n_robots"][-1] == 50
+
+
 BAD_FILES = {
     "width": ("generator:\n  kind: random\n  width: [8, -1]\n", "generator.width[1]", 3),
     "kind": ("generator:\n  kind: lattice\n", "generator.kind", 2),

@@ -25,7 +25,7 @@ import time
 from collections.abc import Callable, Iterable
 from typing import Any
 
-from petriplan.errors import OptionalDependencyError
+from petriplan.errors import InputError, OptionalDependencyError
 from petriplan.sweep.config import RunTask
 
 __all__ = [
@@ -196,9 +196,11 @@ def _run_dask(
     from petriplan.errors import EnvironmentFault
 
     try:
-        client = Client(scheduler, timeout=30)
+        client = Client(scheduler, timeout=10)
     except (OSError, TimeoutError) as exc:
         raise EnvironmentFault(f"cannot reach the Dask scheduler {scheduler}: {exc}") from None
+    except ValueError as exc:
+        raise InputError(f"not a scheduler address: {exc}", field="--scheduler") from None
     futures: list[Any] = []
     try:
         futures = [client.submit(execute_run, t, pure=False, retries=0) for t in tasks]
