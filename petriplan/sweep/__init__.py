@@ -29,7 +29,18 @@ _EXPORTS = {
     "run_sweep": "petriplan.sweep.driver",
 }
 
-__all__ = sorted(_EXPORTS)
+__all__ = [
+    "RunTask",
+    "Sweep",
+    "SweepOutcome",
+    "execute_run",
+    "expand_mission",
+    "load_sweep",
+    "plan_run",
+    "plot_results",
+    "read_table",
+    "run_sweep",
+]
 
 if TYPE_CHECKING:
     from petriplan.sweep.config import RunTask, Sweep, load_sweep
