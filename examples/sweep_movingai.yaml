@@ -3,7 +3,8 @@
 # map's largest part.  Map paths are relative to the directory the command runs in (the
 # repository's root here):
 #   petriplan sweep examples/sweep_movingai.yaml --out movingai.parquet
-# 4 maps x 4 team sizes = 16 points, x 3 seeds = 48 runs.
+# 4 maps x 4 team sizes x 2 planners = 32 points, x 3 seeds = 96 runs; sweep-plot draws the
+# cost (distance) ratios of TSWAP over the stage flow.
 name: movingai-scale
 generator:
   kind: movingai
@@ -15,8 +16,7 @@ generator:
   agents: [100, 500, 1000, 2000]
 planner:
   collisions: hard
-  method: stages
-  solver: network
+  method: [stages, tswap]
 limits:
   time: 300
   memory_mb: 8192

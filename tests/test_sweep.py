@@ -169,18 +169,22 @@ def test_movingai_sweep_with_and_without_a_scen_file(tmp_path):
     (tmp_path / "tiny.scen").write_text(scen)
     (tmp_path / "s.yaml").write_text(
         "generator:\n  kind: movingai\n  map: tiny.map\n  scen: [tiny.scen, null]\n"
-        "  agents: 3\n  select: first\nplanner:\n  method: [stages, time-expanded]\n"
+        "  agents: 3\n  select: first\nplanner:\n  method: [stages, time-expanded, tswap]\n"
     )
     res = _sweep("sweep", "s.yaml", "--out", "r.parquet", "-q", cwd=tmp_path)
     assert res.returncode == 0, res.stderr
     table = read_table(tmp_path / "r.parquet")
-    assert len(table) == 4
+    assert len(table) == 6
     for r in table:
-        assert r["status"] == "optimal" and r["verified"] is True, r
+        # TSWAP proves no optimality: feasible; the flows are optimal for their model
+        assert r["status"] == ("feasible" if r["method"] == "tswap" else "optimal"), r
+        assert r["verified"] is True
         assert r["robots"] == r["agents"] and r["cells"] == 34  # 40 cells, 6 blocked
-    # with the file's first agents, the time-expanded makespan is never longer
-    by = {(r["scen"], r["agents"], r["method"]): r["makespan"] for r in table}
-    assert by[("tiny.scen", 3, "time-expanded")] <= by[("tiny.scen", 3, "stages")]
+    # the time-expanded flow's makespan is the shortest, on the same agents
+    by = {(r["scen"], r["method"]): r["makespan"] for r in table}
+    for scen in ("tiny.scen", None):
+        for other in ("stages", "tswap"):
+            assert by[(scen, "time-expanded")] <= by[(scen, other)]
 
 
 # --- the process pool, Ctrl-C and restart, and Dask ---------------------------------------

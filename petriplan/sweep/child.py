@@ -65,7 +65,7 @@ def _run(doc: dict[str, Any]) -> dict[str, Any]:
         from petriplan.errors import InputError
         from petriplan.sweep.runs import plan_run, preload
 
-        preload(doc["kind"])
+        preload(doc["kind"], doc["params"].get("method"))
         return plan_run(task_from_document(doc))
     except MemoryError as exc:
         return {"status": "memory", "error": f"MemoryError: {exc}".rstrip(": ")}

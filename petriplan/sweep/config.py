@@ -157,11 +157,12 @@ def _planner_keys(kind: str) -> dict[str, tuple[Check, Any]]:
         "time_limit": (POSITIVE_OR_NONE, None),
     }
     if kind == "movingai":
-        from petriplan.planners.teams.tapf import METHODS, SOLVERS
+        from petriplan.planners.teams.swap import GRID_METHODS
+        from petriplan.planners.teams.tapf import SOLVERS
 
         return {
             **common,
-            "method": (_choice(METHODS), "stages"),
+            "method": (_choice(GRID_METHODS), "stages"),
             "solver": (_choice(SOLVERS), "network"),
             "retime": (_flag, True),
         }
@@ -424,6 +425,11 @@ def parse_sweep(data: Any, source: str) -> Sweep:
     values.update({LIMIT_COLUMNS[k]: v for k, v in limits.items()})
     if kind == "random":
         _refuse_mixed(values)
+    elif "tswap" in values["method"] and ("highs" in values["solver"] or False in values["retime"]):
+        field = "solver" if "highs" in values["solver"] else "retime"
+        raise SweepError(
+            "does not apply to method: tswap (no solver, no retiming)", field=f"planner.{field}"
+        )
     repeat = _whole(data, "repeat", 1, 1)
     seed = _whole(data, "seed", 0, 0)
     name = data.get("name", Path(source).stem)

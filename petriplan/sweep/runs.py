@@ -176,6 +176,10 @@ def _movingai_plan(task: RunTask, grid: Any, starts: Any, goals: Any) -> Plan:
         model = grid.team_model(starts, regions)
         spec = And(tuple(Final(name) for name in regions)) if len(regions) > 1 else Final("G0")
         return plan_boolean(model, spec, BooleanOptions(solver=solver))
+    if p["method"] == "tswap":
+        from petriplan.planners.teams.swap import plan_swap
+
+        return plan_swap(grid.team_model(starts), goals, coords=grid.rows_cols)
     from petriplan.planners.teams.tapf import TapfOptions, plan_tapf
 
     options = TapfOptions(
@@ -262,11 +266,16 @@ def _plan_movingai(task: RunTask) -> dict[str, Any]:
     }
 
 
-def preload(kind: str) -> None:
-    """Import the modules a run of ``kind`` plans with, so that the run's times leave out the
-    imports (as ``petriplan plan``'s statistics do)."""
+def preload(kind: str, method: str | None = None) -> None:
+    """Import the modules a run of ``kind`` plans with (and load TSWAP's compiled kernels for
+    ``method: tswap``), so that the run's times leave out the imports (as ``petriplan plan``'s
+    statistics do)."""
     import importlib
 
+    if method == "tswap":
+        from petriplan.planners.teams.swap import load_kernels
+
+        load_kernels()
     names = (
         ("petriplan.pipeline.boolean", "petriplan.scenario.generate", "petriplan.planners.boolean")
         if kind == "random"
