@@ -182,7 +182,8 @@ def test_movingai_sweep_with_and_without_a_scen_file(tmp_path):
         assert r["robots"] == r["agents"] and r["cells"] == 34  # 40 cells, 6 blocked
     # the time-expanded flow's makespan is the shortest, on the same agents
     by = {(r["scen"], r["method"]): r["makespan"] for r in table}
-    for scen in ("tiny.scen", None):
+    scens: tuple[str | None, ...] = ("tiny.scen", None)
+    for scen in scens:
         for other in ("stages", "tswap"):
             assert by[(scen, "time-expanded")] <= by[(scen, other)]
 
