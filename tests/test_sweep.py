@@ -182,10 +182,10 @@ def test_movingai_sweep_with_and_without_a_scen_file(tmp_path):
         assert r["robots"] == r["agents"] and r["cells"] == 34  # 40 cells, 6 blocked
     # the time-expanded flow's makespan is the shortest, on the same agents
     by = {(r["scen"], r["method"]): r["makespan"] for r in table}
-    scens: tuple[str | None, ...] = ("tiny.scen", None)
-    for scen in scens:
+    scen_files: tuple[str | None, ...] = ("tiny.scen", None)
+    for scen_file in scen_files:
         for other in ("stages", "tswap"):
-            assert by[(scen, "time-expanded")] <= by[(scen, other)]
+            assert by[(scen_file, "time-expanded")] <= by[(scen_file, other)]
 
 
 # --- the process pool, Ctrl-C and restart, and Dask ---------------------------------------
