@@ -631,6 +631,21 @@ def _lazy_state(
     return field, queue, head, tail, done
 
 
+def _checked(starts: Any, goals: Any, assignment: str) -> tuple[np.ndarray, np.ndarray]:
+    starts = np.asarray(starts, dtype=np.int64)
+    goals = np.asarray(goals, dtype=np.int64)
+    if len(np.unique(starts)) != len(starts) or len(np.unique(goals)) != len(goals):
+        raise InputError("starts and goals must be distinct cells")
+    if len(starts) != len(goals):
+        raise InputError(f"{len(starts)} starts but {len(goals)} goals")
+    if assignment not in ("greedy-swap", "bottleneck"):
+        raise InputError(
+            f"unknown assignment '{assignment}' (choose greedy-swap or bottleneck)",
+            field="assignment",
+        )
+    return starts, goals
+
+
 def tswap(
     indptr: np.ndarray,
     indices: np.ndarray,
@@ -678,18 +693,8 @@ def tswap(
     InputError
         For starts or goals that are not distinct, or a robot that can reach no goal.
     """
-    starts = np.asarray(starts, dtype=np.int64)
-    goals = np.asarray(goals, dtype=np.int64)
+    starts, goals = _checked(starts, goals, assignment)
     n_cells = int(indptr.shape[0] - 1)
-    if len(np.unique(starts)) != len(starts) or len(np.unique(goals)) != len(goals):
-        raise InputError("starts and goals must be distinct cells")
-    if len(starts) != len(goals):
-        raise InputError(f"{len(starts)} starts but {len(goals)} goals")
-    if assignment not in ("greedy-swap", "bottleneck"):
-        raise InputError(
-            f"unknown assignment '{assignment}' (choose greedy-swap or bottleneck)",
-            field="assignment",
-        )
     ip, ix = indptr.astype(np.int64), indices.astype(np.int64)
     if coords is None:
         coords = np.zeros((n_cells, 2), dtype=np.int64)
