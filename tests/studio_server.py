@@ -76,3 +76,17 @@ def wait_job(client, job: str, timeout_s: float = 120.0, states=("done", "failed
             return view
         time.sleep(0.05)
     raise AssertionError(f"job {job} still {view['state']} after {timeout_s} s")
+
+
+def cli_error(cwd: Path, *args: str) -> str:
+    """What ``petriplan ARGS`` (run in ``cwd``) says after ``petriplan: error:``; it must exit
+    2, the exit code of invalid input."""
+    run = subprocess.run(
+        [sys.executable, "-m", "petriplan", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=60,
+    )
+    assert run.returncode == 2, (run.returncode, run.stderr)
+    return run.stderr.strip().splitlines()[-1].removeprefix("petriplan: error: ")

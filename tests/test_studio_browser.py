@@ -14,8 +14,6 @@ from __future__ import annotations
 import json
 import os
 import shutil
-import subprocess
-import sys
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -23,7 +21,7 @@ import pytest
 import yaml
 
 sync_api = pytest.importorskip("playwright.sync_api")
-from studio_server import CHROMIUM, EXAMPLES, ROOT, StudioServer  # noqa: E402
+from studio_server import CHROMIUM, EXAMPLES, ROOT, StudioServer, cli_error  # noqa: E402
 
 pytestmark = pytest.mark.skipif(not Path(CHROMIUM).exists(), reason="Debian's chromium is absent")
 
@@ -261,15 +259,7 @@ def test_a_lasso_plays_its_cycle_forever(page) -> None:
 def test_bad_scenario_file_shows_the_cli_message(page, tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
     bad.write_text("workspace: [0, 0, 10, 10]\nrobots:\n  - [1, 1]\n  - [12, 3]\n", "utf-8")
-    cli = subprocess.run(
-        [sys.executable, "-m", "petriplan", "plan", "bad.yaml"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=60,
-    )
-    assert cli.returncode == 2
-    message = cli.stderr.strip().splitlines()[-1].removeprefix("petriplan: error: ")
+    message = cli_error(tmp_path, "plan", "bad.yaml")
     page.set_input_files(tid("file-input"), str(bad))
     page.wait_for_selector(tid("load-error"))
     assert page.inner_text(tid("load-error")).strip() == message

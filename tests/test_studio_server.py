@@ -19,7 +19,7 @@ pytest.importorskip("starlette")
 pytest.importorskip("uvicorn")
 httpx = pytest.importorskip("httpx")
 
-from studio_server import EXAMPLES, StudioServer, wait_job  # noqa: E402
+from studio_server import EXAMPLES, StudioServer, cli_error, wait_job  # noqa: E402
 
 BAD = "workspace: [0, 0, 10, 10]\nrobots:\n  - [1, 1]\n  - [20, 1]\n"
 
@@ -234,15 +234,7 @@ def test_save_validates_then_writes_atomically(client, folder):
 
 # -- the command line's messages ----------------------------------------------------------------
 def test_a_bad_scenario_gives_the_command_lines_message(client, folder):
-    cli = subprocess.run(
-        [sys.executable, "-m", "petriplan", "plan", "bad.yaml"],
-        capture_output=True,
-        text=True,
-        cwd=folder,
-        timeout=60,
-    )
-    assert cli.returncode == 2
-    expected = cli.stderr.strip().removeprefix("petriplan: error: ")
+    expected = cli_error(folder, "plan", "bad.yaml")
     body = _is_error(client.get("/api/scenario", params={"name": "bad.yaml"}), 422)
     assert body["error"] == expected and body["field"] == "robots[1]" and body["line"] == 4
     parsed = client.post("/api/scenario/parse", json={"name": "bad.yaml", "text": BAD})
@@ -255,17 +247,10 @@ def test_a_bad_scenario_gives_the_command_lines_message(client, folder):
 
 
 def test_a_plan_option_the_command_line_refuses_fails_the_job_with_its_message(client, folder):
-    cli = subprocess.run(
-        [sys.executable, "-m", "petriplan", "plan", "seed.yaml", "--stages", "3"],
-        capture_output=True,
-        text=True,
-        cwd=folder,
-        timeout=60,
-    )
-    assert cli.returncode == 2
+    expected = cli_error(folder, "plan", "seed.yaml", "--stages", "3")
     view = wait_job(client, _plan(client, _seed(client), stages=3))
     assert view["state"] == "failed"
-    assert view["error"]["error"] == cli.stderr.strip().removeprefix("petriplan: error: ")
+    assert view["error"]["error"] == expected
     view = wait_job(client, _plan(client, _seed(client), k=0))
     assert view["state"] == "failed" and "argument --k" in view["error"]["error"]
 
