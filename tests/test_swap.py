@@ -17,15 +17,29 @@ from petriplan.cli import main
 from petriplan.errors import InputError
 from petriplan.petri.conflicts import check_runs
 from petriplan.petri.grid import Grid
-from petriplan.planners.teams.swap import (
-    UNREACHABLE,
-    assign_bottleneck,
-    csr_of,
-    distance_fields,
-    plan_swap,
-    tswap,
-)
+from petriplan.planners.teams.swap import csr_of, plan_swap, tswap
 from petriplan.planners.teams.tapf import TapfOptions, plan_tapf
+
+UNREACHABLE = 10**9
+
+
+def distance_fields(indptr, indices, goals) -> np.ndarray:
+    """(G, V): every cell's moves to every goal, by a plain breadth-first search here (the
+    planner's own searches are lazy: this is their reference)."""
+    n = len(indptr) - 1
+    out = np.full((len(goals), n), UNREACHABLE, dtype=np.int64)
+    for row, goal in zip(out, goals, strict=True):
+        row[goal] = 0
+        frontier = [int(goal)]
+        while frontier:
+            nxt = []
+            for v in frontier:
+                for m in indices[indptr[v] : indptr[v + 1]]:
+                    if row[m] > row[v] + 1:
+                        row[m] = row[v] + 1
+                        nxt.append(int(m))
+            frontier = nxt
+    return out
 
 
 def _room(rng: np.random.Generator, h: int, w: int, blocked: float) -> np.ndarray:
@@ -51,6 +65,38 @@ def _instance(seed: int, n: int, h: int = 12, w: int = 14, blocked: float = 0.2)
     starts = rng.permutation(grid.n_cells)[:n]
     goals = rng.permutation(grid.n_cells)[:n]
     return grid, starts, goals
+
+
+def _perfect(cost: np.ndarray, limit: int) -> np.ndarray | None:
+    """A goal -> start matching using pairs of cost <= limit (Kuhn's augmenting paths), or
+    None: the reference for the planner's sparse bottleneck search."""
+    n = len(cost)
+    owner = [-1] * n
+
+    def reach(g: int, seen: set[int]) -> bool:
+        for s in range(n):
+            if cost[g, s] <= limit and s not in seen:
+                seen.add(s)
+                if owner[s] == -1 or reach(owner[s], seen):
+                    owner[s] = g
+                    return True
+        return False
+
+    if not all(reach(g, set()) for g in range(n)):
+        return None
+    start_of = np.empty(n, dtype=int)
+    start_of[owner] = np.arange(n)
+    return start_of
+
+
+def assign_bottleneck(cost: np.ndarray) -> np.ndarray:
+    """The bottleneck-optimal goal -> start assignment: the least limit with a perfect
+    matching."""
+    for limit in np.unique(cost):
+        found = _perfect(cost, int(limit))
+        if found is not None:
+            return found
+    raise AssertionError("no perfect matching at all")
 
 
 def _check(grid: Grid, starts, goals, runs) -> None:
@@ -104,7 +150,7 @@ def test_a_tiny_queue_finishes_searches_wholesale_with_the_same_plans():
 
 
 @pytest.mark.parametrize("seed", range(20))
-def test_the_bottleneck_assignment_is_optimal(seed):
+def test_the_reference_bottleneck_assignment_is_optimal(seed):
     rng = np.random.default_rng(seed)
     n = int(rng.integers(1, 7))
     cost = rng.integers(0, 12, size=(n, n)).astype(np.int32)

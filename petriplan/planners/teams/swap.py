@@ -1,9 +1,11 @@
 """Target swapping for anonymous teams on grids (TSWAP, Okumura & Défago, ICAPS-22 / AIJ-23).
 
 Robots that may take any goal (unlabeled MAPF) on a graph of unit-capacity cells: every goal
-gets a distance field (one breadth-first search from it over the cells), the goals are assigned
-to the robots (greedy by distance with stealing, then swaps that lower the longest distance,
-as TSWAP's ``greedy-swap`` mode; or the bottleneck-optimal assignment), and the robots move
+has a breadth-first search over the cells that goes only as far as the questions asked of it
+(lazy, resumable), the goals are assigned to the robots (greedy by distance with stealing,
+then swaps that lower the longest distance, as TSWAP's ``greedy-swap`` mode; then augmenting
+paths among the pairs nearer than the bottleneck: the bottleneck-optimal assignment), and the
+robots move
 one step at a time towards their goals, a robot blocked by another that already sits at its
 goal taking that robot's goal (the swap), a cycle of robots waiting on each other rotating
 their goals (the deadlock rule).  The moves avoid vertex and swap conflicts (following is
@@ -31,9 +33,7 @@ __all__ = [
     "GRID_METHODS",
     "SwapResult",
     "SwapStats",
-    "assign_bottleneck",
     "csr_of",
-    "distance_fields",
     "plan_swap",
     "tswap",
 ]
@@ -64,21 +64,6 @@ def _bfs(indptr, indices, source, out):  # pragma: no cover - compiled
                 out[m] = d
                 queue[tail] = m
                 tail += 1
-
-
-@nb.njit(cache=True)
-def _fields(indptr, indices, goals, out):  # pragma: no cover - compiled
-    for i in range(goals.shape[0]):
-        _bfs(indptr, indices, goals[i], out[i])
-
-
-def distance_fields(indptr: np.ndarray, indices: np.ndarray, goals: np.ndarray) -> np.ndarray:
-    """(G, V) int32: the number of moves from every cell to every goal (a BFS from each goal
-    over the graph in CSR form ``indptr``/``indices``; :data:`UNREACHABLE` where none)."""
-    n = int(indptr.shape[0] - 1)
-    out = np.empty((len(goals), n), dtype=np.int32)
-    _fields(indptr.astype(np.int64), indices.astype(np.int32), goals.astype(np.int32), out)
-    return out
 
 
 #: the bottleneck assignment's augmenting paths look at most this many pairs a robot
@@ -369,97 +354,6 @@ def _augment(field, queue, head, tail, done, starts, start_of, cost, indptr, ind
             cost[g] = _dist(field, queue, head, tail, done, g, starts[s], c, indptr, indices,
                             goals)  # fmt: skip
     return start_of
-
-
-@nb.njit(cache=True)
-def _matching(cost, limit, match_start):  # pragma: no cover - compiled
-    """A perfect matching goal -> start with cost <= limit (augmenting paths, warm-started
-    from ``match_start``: start -> goal, -1 free); the number of goals matched."""
-    n = cost.shape[0]
-    match_goal = -np.ones(n, dtype=np.int64)
-    for s in range(n):
-        g = match_start[s]
-        if g >= 0 and cost[g, s] <= limit and match_goal[g] == -1:
-            match_goal[g] = s
-        else:
-            match_start[s] = -1
-    seen = np.zeros(n, dtype=np.int64)
-    stamp = 0
-    stack_g = np.empty(n + 1, dtype=np.int64)
-    stack_k = np.empty(n + 1, dtype=np.int64)
-    parent = np.empty(n, dtype=np.int64)  # start -> the goal that reached it
-    matched = 0
-    for g in range(n):
-        if match_goal[g] != -1:
-            matched += 1
-    for root in range(n):
-        if match_goal[root] != -1:
-            continue
-        stamp += 1
-        top = 0
-        stack_g[0] = root
-        stack_k[0] = 0
-        found = -1
-        while top >= 0 and found == -1:
-            g = stack_g[top]
-            s = stack_k[top]
-            if s >= n:
-                top -= 1
-                continue
-            stack_k[top] = s + 1
-            if cost[g, s] > limit or seen[s] == stamp:
-                continue
-            seen[s] = stamp
-            parent[s] = g
-            nxt = match_start[s]
-            if nxt == -1:
-                found = s
-            else:
-                top += 1
-                stack_g[top] = nxt
-                stack_k[top] = 0
-        if found == -1:
-            continue
-        s = found
-        while True:  # flip the augmenting path back to the root
-            g = parent[s]
-            prev = match_goal[g]
-            match_goal[g] = s
-            match_start[s] = g
-            if g == root:
-                break
-            s = prev
-        matched += 1
-    return matched
-
-
-def assign_bottleneck(cost: np.ndarray, first: np.ndarray | None = None) -> np.ndarray:
-    """Goal -> start index minimising the longest distance (a binary search over the distinct
-    costs, each a perfect-matching test warm-started from the last success); ``first`` is an
-    assignment to start from (its bottleneck is the search's upper end)."""
-    cost = np.ascontiguousarray(cost, dtype=np.int32)
-    n = cost.shape[0]
-    if first is None:
-        first = np.argmin(cost, axis=1)  # not a matching: the search's upper end only
-        first = np.arange(n) if len(np.unique(first)) < n else first
-    best = np.asarray(first, dtype=np.int64)
-    hi = int(cost[np.arange(n), best].max())
-    lo = int(cost.min(axis=1).max())
-    values = np.unique(cost[(cost >= lo) & (cost <= hi)])
-    warm = -np.ones(n, dtype=np.int64)
-    warm[best] = np.arange(n)
-    a, b = 0, len(values) - 1
-    while a < b:
-        mid = (a + b) // 2
-        trial = warm.copy()
-        if _matching(cost, int(values[mid]), trial) == n:
-            warm = trial
-            best = np.empty(n, dtype=np.int64)
-            best[trial] = np.arange(n)
-            b = mid
-        else:
-            a = mid + 1
-    return best
 
 
 @nb.njit(cache=True)
