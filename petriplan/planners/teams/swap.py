@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from heapq import heapify, heappop, heappush
 from typing import Any
 
 import numba as nb
@@ -398,6 +397,55 @@ def _deadlock(a, v_now, v_next, goal, goal_cell, occ_now, lazy, indptr, indices,
     return True
 
 
+#: a robot's priority as one integer: times called (bits 40+), at its goal (bit 39), then the
+#: higher index first (TSWAP's queue order); the low bits hold n - 1 - index
+_ID_MASK = (1 << 39) - 1
+
+
+@nb.njit(cache=True, inline="always")
+def _key(called, at_goal, a, n):  # pragma: no cover - compiled
+    return (called << 40) | (np.int64(1) << 39 if at_goal else 0) | (n - 1 - a)
+
+
+@nb.njit(cache=True)
+def _push(heap, size, key):  # pragma: no cover - compiled
+    """Add ``key`` to the binary min-heap ``heap[:size]`` (grown when full)."""
+    if size == heap.shape[0]:
+        bigger = np.empty(2 * heap.shape[0], dtype=heap.dtype)
+        bigger[:size] = heap[:size]
+        heap = bigger
+    i = size
+    heap[i] = key
+    while i > 0:
+        parent = (i - 1) // 2
+        if heap[parent] <= heap[i]:
+            break
+        heap[parent], heap[i] = heap[i], heap[parent]
+        i = parent
+    return heap, size + 1
+
+
+@nb.njit(cache=True)
+def _pop(heap, size):  # pragma: no cover - compiled
+    """The smallest key of ``heap[:size]``, removed."""
+    top = heap[0]
+    size -= 1
+    heap[0] = heap[size]
+    i = 0
+    while True:
+        left = 2 * i + 1
+        if left >= size:
+            break
+        child = left
+        if left + 1 < size and heap[left + 1] < heap[left]:
+            child = left + 1
+        if heap[i] <= heap[child]:
+            break
+        heap[i], heap[child] = heap[child], heap[i]
+        i = child
+    return top, size
+
+
 @nb.njit(cache=True)
 def _tswap(lazy, goal_cell, starts, goal, indptr, indices, max_steps):  # pragma: no cover
     """The moves (TSWAP with its priority queue of robots): runs (N, T+1) and whether every
@@ -414,17 +462,19 @@ def _tswap(lazy, goal_cell, starts, goal, indptr, indices, max_steps):  # pragma
         occ_now[v_now[i]] = i
     chain = np.empty(n, dtype=np.int64)
     mark = np.zeros(n, dtype=np.int64)
+    heap = np.empty(2 * n + 8, dtype=np.int64)
     stamp = 0
     steps = [starts.copy()]
     solved = True
     for i in range(n):
         solved = solved and v_now[i] == goal_cell[goal[i]]
     for _ in range(0 if solved else max_steps):
-        heap = [(0, 1 if v_now[i] == goal_cell[goal[i]] else 0, -i) for i in range(n)]
-        heapify(heap)
-        while len(heap) > 0:
-            entry = heappop(heap)
-            a = -entry[2]
+        size = 0
+        for i in range(n):
+            heap, size = _push(heap, size, _key(0, v_now[i] == goal_cell[goal[i]], i, n))
+        while size > 0:
+            entry, size = _pop(heap, size)
+            a = n - 1 - (entry & _ID_MASK)
             if v_next[a] != -1:
                 continue
             called[a] += 1
@@ -450,7 +500,7 @@ def _tswap(lazy, goal_cell, starts, goal, indptr, indices, max_steps):  # pragma
                 v_next[a] = v_now[a]
                 occ_next[v_now[a]] = a
                 continue
-            heappush(heap, (called[a], 1 if v_now[a] == goal_cell[goal[a]] else 0, -a))
+            heap, size = _push(heap, size, _key(called[a], v_now[a] == goal_cell[goal[a]], a, n))
             if b != -1 and v_now[b] == goal_cell[goal[b]]:
                 goal[a], goal[b] = goal[b], goal[a]
             stamp += 1
