@@ -272,3 +272,46 @@ def test_full_state_feed_forward_is_ignored_like_the_firmware_pid():
     sim.step(2.0)
     np.testing.assert_array_equal(sim.state[0], sim.state[1])
     assert sim.state[0, 0] > 0.5
+
+
+def _firmware_cap_angle(angle: float) -> float:
+    """controller_pid.c's capAngle, loop for loop."""
+    while angle > 180.0:
+        angle -= 360.0
+    while angle < -180.0:
+        angle += 360.0
+    return angle
+
+
+@pytest.mark.parametrize(
+    "angle", [0.0, 179.9, 180.0, -180.0, 180.5, -180.5, 360.0, 540.0, 541.0, -541.0, 1e4, -725.0]
+)
+def test_cap_angle_is_the_firmwares(angle):
+    assert ctl.cap_angle(angle) == pytest.approx(_firmware_cap_angle(angle), abs=1e-9)
+    many = np.array([angle, -angle])
+    assert ctl.cap_angle(many) == pytest.approx([_firmware_cap_angle(a) for a in many], abs=1e-9)
+
+
+def test_a_yaw_setpoint_of_180_turns_the_positive_way():
+    """capAngle leaves +180 as it is: from yaw 0 the attitude error is +180 and the drone turns
+    counter-clockwise (positive yaw), as the firmware does; a wrap to -180 would turn it the
+    other way."""
+    sim = _hovering(settle_s=6.0)
+    assert abs(math.degrees(sim.state[0, 8])) < 0.5
+    sim.set_setpoint(0, PositionSetpoint(0.0, 0.0, 1.0, 180.0))
+    sim.step(0.4)
+    assert math.degrees(sim.state[0, 8]) > 5.0
+
+
+def test_only_a_change_of_the_axis_modes_resets_the_pids():
+    """setpointModeChanged compares setpoint_t.mode: velocity_body is not part of it."""
+    from petriplan.drone import setpoints as sps
+
+    modes = {sps.S_MODE_X: 2, sps.S_MODE_Y: 2, sps.S_MODE_Z: 1, sps.S_MODE_YAW: 2}
+    body = sps._encode(modes, {sps.S_VEL_BODY: 1.0, sps.S_VEL_X: 0.2})
+    world = sps._encode(modes, {sps.S_VEL_BODY: 0.0, sps.S_VEL_X: 0.2})
+    assert body[sps.S_VEL_BODY] != world[sps.S_VEL_BODY]
+    assert body[sps.S_SIGNATURE] == world[sps.S_SIGNATURE]
+    assert HoverSetpoint(0.2, 0.0, 0.0, 1.0).encode()[sps.S_SIGNATURE] == body[sps.S_SIGNATURE]
+    position = PositionSetpoint(0.0, 0.0, 1.0).encode()
+    assert position[sps.S_SIGNATURE] != body[sps.S_SIGNATURE]

@@ -387,8 +387,12 @@ def initial_control_memory(n_drones: int) -> np.ndarray:
 
 @jitable
 def cap_angle(a):
-    """Wrap degrees to [-180, 180)."""
-    return a - 360.0 * np.floor((a + 180.0) / 360.0)
+    """Wrap degrees into [-180, 180] as the firmware's ``capAngle`` does (its while loops:
+    subtract 360 while above 180, add 360 while below -180), so +180 and -180 stay as they
+    are: a yaw setpoint of exactly 180 deg turns the drone the positive way."""
+    over = a - 360.0 * np.ceil((a - 180.0) / 360.0)
+    under = a + 360.0 * np.ceil((-180.0 - a) / 360.0)
+    return select(a > 180.0, over, select(a < -180.0, under, a))
 
 
 @jitable

@@ -7,7 +7,8 @@ counter-clockwise positive, roll/pitch in the firmware's legacy frame (positive 
 up), raw thrust in PWM units.  :meth:`encode` gives the float vector the controller kernel
 reads: the axis modes (``modeDisable`` 0, ``modeAbs`` 1, ``modeVelocity`` 2), the values,
 and a signature of the mode set (a change of it re-initialises the PIDs, as the firmware's
-``setpointModeChanged``).
+``setpointModeChanged``, which compares ``setpoint_t.mode`` only: a change of
+``velocity_body`` alone resets nothing).
 """
 
 from __future__ import annotations
@@ -87,7 +88,7 @@ def _encode(modes: dict[int, int], values: dict[int, float]) -> np.ndarray:
     sig = 0.0
     for i, idx in enumerate(range(S_MODE_X, S_MODE_QUAT + 1)):
         sig += vec[idx] * 3.0**i
-    vec[S_SIGNATURE] = sig + 2187.0 * vec[S_VEL_BODY]
+    vec[S_SIGNATURE] = sig  # the axis modes only: velocity_body is not in setpoint_t.mode
     return vec
 
 
