@@ -315,3 +315,34 @@ def test_only_a_change_of_the_axis_modes_resets_the_pids():
     assert HoverSetpoint(0.2, 0.0, 0.0, 1.0).encode()[sps.S_SIGNATURE] == body[sps.S_SIGNATURE]
     position = PositionSetpoint(0.0, 0.0, 1.0).encode()
     assert position[sps.S_SIGNATURE] != body[sps.S_SIGNATURE]
+
+
+def test_sensor_and_target_log_variables():
+    """acc, gyro, baro, kalman.state*, ctrltarget.* (names and meaning of the firmware's log
+    groups) from the simulated drone: 1 g at rest and in a level hover, rates when it turns."""
+    from petriplan.drone import LOG_VARIABLES
+
+    names = {n for n, _ in LOG_VARIABLES}
+    wanted = {f"acc.{a}" for a in "xyz"} | {f"gyro.{a}" for a in "xyz"}
+    wanted |= {f"kalman.state{a}" for a in "XYZ"} | {"baro.asl", "baro.pressure", "baro.temp"}
+    wanted |= {f"ctrltarget.{n}" for n in ("x", "y", "z", "vx", "vy", "vz", "roll", "yaw")}
+    assert wanted <= names
+    rest = Simulator(1, initial_positions=np.zeros((1, 3)))
+    rest.step(0.1)
+    on_floor = rest.log_variables(0)
+    assert on_floor["acc.z"] == pytest.approx(1.0) and on_floor["baro.asl"] == 0.0
+    assert on_floor["baro.pressure"] == pytest.approx(1013.25)
+    sim = _hovering(settle_s=6.0)
+    hover = sim.log_variables(0)
+    assert set(hover) == names
+    assert hover["acc.z"] == pytest.approx(1.0, abs=0.03)
+    assert abs(hover["gyro.z"]) < 1.0
+    assert hover["baro.asl"] == pytest.approx(sim.state[0, 2]) and hover["baro.asl"] > 0.8
+    assert hover["baro.pressure"] < on_floor["baro.pressure"]  # higher up, lower pressure
+    assert hover["ctrltarget.z"] == 1.0 and hover["ctrltarget.yaw"] == 0.0
+    assert hover["kalman.stateZ"] == pytest.approx(hover["stateEstimate.z"])
+    sim.set_setpoint(0, VelocityWorldSetpoint(0.0, 0.0, 0.0, 45.0))
+    sim.step(1.0)
+    turning = sim.log_variables(0)
+    assert turning["ctrltarget.yaw"] == 45.0  # the firmware logs the yaw rate as ctrltarget.yaw
+    assert turning["gyro.z"] == pytest.approx(45.0, abs=8.0)

@@ -49,6 +49,8 @@ from petriplan.drone.control import (
 )
 from petriplan.drone.model import (
     HAVE_NUMBA,
+    K_G,
+    K_MASS,
     any_true,
     derivative_kernel,
     inputs_kernel,
@@ -64,7 +66,22 @@ from petriplan.drone.params import (
     ControllerGains,
     CrazyflieParams,
 )
-from petriplan.drone.setpoints import Setpoint, StopSetpoint
+from petriplan.drone.setpoints import (
+    S_ACC_X,
+    S_ACC_Y,
+    S_ACC_Z,
+    S_PITCH,
+    S_POS_X,
+    S_POS_Y,
+    S_POS_Z,
+    S_RATE_YAW,
+    S_ROLL,
+    S_VEL_X,
+    S_VEL_Y,
+    S_VEL_Z,
+    Setpoint,
+    StopSetpoint,
+)
 from petriplan.errors import InputError, InternalError, OptionalDependencyError
 
 __all__ = [
@@ -116,7 +133,34 @@ LOG_VARIABLES: tuple[tuple[str, str], ...] = (
     *((f"motor.m{i}", "uint16") for i in range(1, 5)),
     ("pm.vbat", "float"),
     *((f"kalman.varP{a}", "float") for a in ("X", "Y", "Z")),
+    *((f"kalman.state{a}", "float") for a in ("X", "Y", "Z")),
+    *(
+        (f"ctrltarget.{n}", "float")
+        for n in ("x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az", "roll", "pitch", "yaw")
+    ),
+    *((f"acc.{a}", "float") for a in ("x", "y", "z")),
+    *((f"gyro.{a}", "float") for a in ("x", "y", "z")),
+    *((f"baro.{n}", "float") for n in ("asl", "temp", "pressure")),
 )
+#: the setpoint fields the firmware's ``ctrltarget`` log group shows (stabilizer.c: position,
+#: velocity, acceleration, attitude roll and pitch, and the yaw *rate* as ``yaw``)
+_CTRLTARGET = (
+    ("x", S_POS_X),
+    ("y", S_POS_Y),
+    ("z", S_POS_Z),
+    ("vx", S_VEL_X),
+    ("vy", S_VEL_Y),
+    ("vz", S_VEL_Z),
+    ("ax", S_ACC_X),
+    ("ay", S_ACC_Y),
+    ("az", S_ACC_Z),
+    ("roll", S_ROLL),
+    ("pitch", S_PITCH),
+    ("yaw", S_RATE_YAW),
+)
+#: the simulated barometer's temperature [deg C] and the standard atmosphere's sea level [mbar]
+BARO_TEMPERATURE_C = 25.0
+SEA_LEVEL_MBAR = 1013.25
 
 # Simulation-constant vector indices.
 SK_DT, SK_EUP_H, SK_EUP_F, SK_EDN_H, SK_EDN_F, SK_SIG_POS, SK_SIG_VEL, SK_SIG_GYRO = range(8)
@@ -759,7 +803,9 @@ class Simulator:
         Angles in degrees with the firmware's legacy pitch (positive = nose up);
         ``stateEstimate`` position/velocity are the (delayed, noisy) estimate the controller
         last used; ``pm.vbat`` is ``battery_full_v`` minus a sag linear in mean PWM;
-        ``kalman.varP*`` is the position-noise variance plus 1e-6 m^2.
+        ``kalman.varP*`` is the position-noise variance plus 1e-6 m^2, ``kalman.state*`` the
+        estimated position; ``ctrltarget.*`` the setpoint as the firmware's log group shows it
+        (``yaw`` is the yaw *rate*); ``acc``, ``gyro``, ``baro`` as :meth:`_sensors` says.
         """
         i = int(self._indices(drone)[0])
         x = self._x[:, i]
@@ -808,4 +854,34 @@ class Simulator:
         var = self._sk[SK_SIG_POS] ** 2 + 1e-6
         for a in ("X", "Y", "Z"):
             out[f"kalman.varP{a}"] = var
+        for j, a in enumerate(("X", "Y", "Z")):
+            out[f"kalman.state{a}"] = m[C_EST + j]
+        for name, idx in _CTRLTARGET:
+            out[f"ctrltarget.{name}"] = self._sp[idx, i]
+        out.update(self._sensors(i))
         return {key: (v if isinstance(v, int) else float(v)) for key, v in out.items()}
+
+    def _sensors(self, i: int) -> dict[str, float]:
+        """The IMU and barometer of drone ``i`` as the firmware logs them: ``acc`` the specific
+        force in the body frame [g] (the thrust over the weight in flight; at least 1 g on the
+        floor, which carries the rest), ``gyro`` the body rates [deg/s], ``baro`` the height
+        above the floor as ``asl`` [m], a constant temperature and the standard atmosphere's
+        pressure there [mbar]; noiseless."""
+        x = self._x[:, i]
+        thrust = float(inputs_kernel(*self._rpm[:, i], self._k)[0])
+        weight = float(self._k[K_MASS] * self._k[K_G])
+        acc_z = thrust / weight
+        if x[2] <= 0.0:
+            acc_z = max(acc_z, 1.0)
+        z = float(x[2])
+        return {
+            "acc.x": 0.0,
+            "acc.y": 0.0,
+            "acc.z": acc_z,
+            "gyro.x": math.degrees(x[9]),
+            "gyro.y": math.degrees(x[10]),
+            "gyro.z": math.degrees(x[11]),
+            "baro.asl": z,
+            "baro.temp": BARO_TEMPERATURE_C,
+            "baro.pressure": SEA_LEVEL_MBAR * (1.0 - 2.25577e-5 * z) ** 5.25588,
+        }
