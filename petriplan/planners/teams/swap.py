@@ -754,13 +754,15 @@ class SwapStats(PlanStats):
     verified: bool
 
 
-_KERNELS_LOADED: list[bool] = []
+_KERNELS_LOADED: set[tuple[str, str]] = set()
 
 
-def load_kernels() -> float:
-    """Load the compiled kernels (numba's cache; compiled the first time) by planning two
-    robots on a tiny grid; the seconds it took (0 once loaded in this process)."""
-    if _KERNELS_LOADED:
+def load_kernels(field_type: Any = np.int16, assignment: str = "bottleneck") -> float:
+    """Load the compiled kernels a plan with ``field_type`` distances and ``assignment`` runs
+    (numba's cache; compiled the first time) by planning two robots on a tiny grid; the seconds
+    it took (0 once loaded in this process)."""
+    key = (np.dtype(field_type).name, assignment)
+    if key in _KERNELS_LOADED:
         return 0.0
     from petriplan.petri.grid import Grid
 
@@ -768,11 +770,9 @@ def load_kernels() -> float:
     grid = Grid(np.ones((3, 3), dtype=bool))
     starts = np.array([0, 1])
     indptr, indices = csr_of(grid.team_model(starts))
-    for dtype in (np.int16, np.int32):  # every specialisation a plan may need
-        for how in ("greedy-swap", "bottleneck"):
-            tswap(indptr, indices, starts, np.array([8, 7]), coords=grid.rows_cols, orders=2,
-                  assignment=how, field_type=dtype)  # fmt: skip
-    _KERNELS_LOADED.append(True)
+    tswap(indptr, indices, starts, np.array([8, 7]), coords=grid.rows_cols, orders=2,
+          assignment=assignment, field_type=field_type)  # fmt: skip
+    _KERNELS_LOADED.add(key)
     return time.perf_counter() - t0
 
 
@@ -803,12 +803,16 @@ def plan_swap(
     from petriplan.planners.boolean.hard import peak_memory_mb
     from petriplan.planners.result import NetSize
 
-    kernels_seconds = load_kernels()
-    t0 = time.perf_counter()
     starts = np.asarray(model.robot_places, dtype=np.int64)
     goals = np.asarray(goals, dtype=np.int64)
     indptr, indices = csr_of(model)
-    res = tswap(indptr, indices, starts, goals, coords=coords, assignment=assignment, orders=orders)
+    dtype = _field_type(indptr, indices, goals)
+    kernels_seconds = load_kernels(dtype, assignment)
+    t0 = time.perf_counter()
+    res = tswap(
+        indptr, indices, starts, goals, coords=coords, assignment=assignment, orders=orders,
+        field_type=dtype,
+    )  # fmt: skip
     t1 = time.perf_counter()
     verdict = check_runs(
         res.runs, n_cells=model.n_places, src=model.src, dst=model.dst, starts=starts,
