@@ -226,11 +226,7 @@ def run(args: argparse.Namespace) -> int:
         from petriplan.cli.check import run_plan
 
         return run_plan(args, scenario, solver, say)
-    refuse(args, {"dt": "--dt"}, "applies to --mitl")
-    temporal = (args.ltl, args.regex, args.buchi, args.omega_regex)
-    if any(x is not None for x in temporal):
-        return _run_temporal(args, scenario, solver, say)
-    return _run_boolean(args, scenario, solver, say)
+    return _run_planned(args, scenario, solver, say)
 
 
 def solver_options(args: argparse.Namespace, progress: Any = None, **extra: Any) -> Any:
@@ -329,18 +325,17 @@ def _boolean_options(args: argparse.Namespace, solver: Any) -> tuple[Any, Any]:
     return options, hard
 
 
-def _run_boolean(args: argparse.Namespace, scenario, solver, say) -> int:
-    """A Boolean mission (``--spec`` or the scenario's): plan, verify, write, summarise."""
+def _run_planned(args: argparse.Namespace, scenario, solver, say) -> int:
+    """A Boolean or temporal mission (:func:`plan_result`): plan, verify, write, summarise."""
     from petriplan.io.plan_json import write_plan
 
-    result = _boolean_result(args, scenario, solver)
-    plan = result.plan
+    result = plan_result(args, scenario, solver)
     if args.out:
         write_plan(args.out, plan_file_document(args, result))
     if args.plot:
-        _plot(args.plot, scenario, result.decomposition, result.paths, _plot_title(result, plan))
+        plot_result(args.plot, scenario, result)
     say(*summary_of(scenario, result))
-    return _finish(args, plan, say)
+    return _finish(args, result.plan, say)
 
 
 def _boolean_result(args: argparse.Namespace, scenario, solver):
@@ -556,27 +551,6 @@ def _plot(target, scenario, decomposition, paths, mission: str, cycles=None) -> 
         from petriplan.viz.plot2d import plot_plan
 
         plot_plan(target, scenario, decomposition, paths, title=title, cycles=cycles)
-
-
-def _run_temporal(args: argparse.Namespace, scenario, solver, say) -> int:
-    """``--ltl``, ``--regex`` or ``--buchi``: plan, verify on the timed trajectories, write."""
-    from petriplan.io.plan_json import write_plan
-
-    result = _temporal_result(args, scenario, solver)
-    plan = result.plan
-    if args.out:
-        write_plan(args.out, plan_file_document(args, result))
-    if args.plot:
-        _plot(
-            args.plot,
-            scenario,
-            result.decomposition,
-            result.paths,
-            _plot_title(result, plan),
-            cycles=result.cycle_paths,
-        )
-    say(*summary_of(scenario, result))
-    return _finish(args, plan, say)
 
 
 def _temporal_result(args: argparse.Namespace, scenario, solver):
