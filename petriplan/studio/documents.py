@@ -162,6 +162,8 @@ def check_mission(
 def _parse(
     kind: str, text: str, regions: list[str], robots: list[str], types: list[str], source: str
 ) -> set[str]:
+    """The regions a mission names, parsed by its own parser (``Y1@NAME`` counts as Y1)."""
+    mission: Any
     if kind == "boolean":
         from petriplan.spec.boolean import parse, regions_used
 
@@ -169,17 +171,16 @@ def _parse(
     if kind == "ltl":
         from petriplan.spec.ltl import parse_ltl
 
-        f = parse_ltl(text, regions, source=source, robots=robots, types=types)
-        return {p.split("@")[0] for p in getattr(f, "propositions", ())}
-    if kind == "regex":
+        mission = parse_ltl(text, regions, source=source, robots=robots, types=types)
+    elif kind == "regex":
         from petriplan.spec.regex import parse_regex
 
-        r = parse_regex(text, regions, source=source, robots=robots, types=types)
-        return {p.split("@")[0] for p in getattr(r, "propositions", ())}
-    from petriplan.spec.omega import parse_omega_regex
+        mission = parse_regex(text, regions, source=source, robots=robots, types=types)
+    else:
+        from petriplan.spec.omega import parse_omega_regex
 
-    w = parse_omega_regex(text, regions, source=source, robots=robots, types=types)
-    return {p.split("@")[0] for p in getattr(w, "propositions", ())}
+        mission = parse_omega_regex(text, regions, source=source, robots=robots, types=types)
+    return {p.split("@")[0] for p in mission.propositions}
 
 
 def _blocked_boxes(free: np.ndarray) -> list[list[float]]:
