@@ -108,10 +108,11 @@ def run_petriplan(name: str, starts: np.ndarray, goals: np.ndarray, tmp: Path,
     run = subprocess.run(cmd, capture_output=True, text=True, timeout=3600)
     if run.returncode != 0:
         return {"seconds": float("nan"), "makespan": -1, "soc": -1, "error": run.stderr[-300:]}
-    st = json.loads(out.read_text())["stats"]
+    doc = json.loads(out.read_text())
+    st = doc["stats"]
     soc = st.get("sum_of_costs")
     if soc is None:  # the flow methods do not write it: from the runs
-        runs = np.array([r["cells"] for r in json.loads(out.read_text())["robots"]])
+        runs = np.array([r["cells"] for r in doc["robots"]])
         moved = runs != runs[:, -1:]
         soc = int(np.where(moved.any(1), runs.shape[1] - np.argmax(moved[:, ::-1], 1), 0).sum())
     return {"seconds": st["seconds"], "makespan": st["makespan"], "soc": soc,

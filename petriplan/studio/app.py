@@ -360,7 +360,8 @@ class Studio:
         if data is None:
             error = render.error or {"error": f"{name} was not made in time"}
             raise ApiError(422, str(error.get("error")), "file")
-        job.files[name] = data
+        with self.jobs.lock:  # the job's files are the listener threads' too
+            job.files[name] = data
         return data
 
     # -- pages -----------------------------------------------------------------------------------
