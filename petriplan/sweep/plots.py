@@ -74,9 +74,13 @@ def _label(row: dict[str, Any], cols: Sequence[str]) -> str:
     return ", ".join(f"{c}={row.get(c)}" for c in cols) or "all runs"
 
 
-def _save(fig: Any, target: Path) -> None:
+def _save(plt: Any, fig: Any, target: Path) -> Path:
+    """Lay ``fig`` out, write it to ``target`` atomically and close it."""
+    fig.tight_layout()
     with atomic_path(target) as tmp:
         fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    return target
 
 
 def _time_vs_cells(plt: Any, rows: Sequence[dict[str, Any]], out: Path) -> Path:
@@ -94,11 +98,7 @@ def _time_vs_cells(plt: Any, rows: Sequence[dict[str, Any]], out: Path) -> Path:
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.legend(fontsize=8)
-    fig.tight_layout()
-    target = out / "time_vs_cells.png"
-    _save(fig, target)
-    plt.close(fig)
-    return target
+    return _save(plt, fig, out / "time_vs_cells.png")
 
 
 def _time_vs_robots(plt: Any, rows: Sequence[dict[str, Any]], out: Path) -> Path:
@@ -115,11 +115,7 @@ def _time_vs_robots(plt: Any, rows: Sequence[dict[str, Any]], out: Path) -> Path
     if lines:
         ax.set_yscale("log")
         ax.legend(fontsize=8)
-    fig.tight_layout()
-    target = out / "time_vs_robots.png"
-    _save(fig, target)
-    plt.close(fig)
-    return target
+    return _save(plt, fig, out / "time_vs_robots.png")
 
 
 def _success(plt: Any, rows: Sequence[dict[str, Any]], out: Path) -> Path:
@@ -134,11 +130,7 @@ def _success(plt: Any, rows: Sequence[dict[str, Any]], out: Path) -> Path:
     ax.set_yticks(range(len(labels)), labels, fontsize=7)
     ax.invert_yaxis()
     ax.set(xlim=(0, 100), xlabel="runs with a plan (%)", title="success rate by point")
-    fig.tight_layout()
-    target = out / "success_by_point.png"
-    _save(fig, target)
-    plt.close(fig)
-    return target
+    return _save(plt, fig, out / "success_by_point.png")
 
 
 def _cost_ratios(plt: Any, rows: Sequence[dict[str, Any]], out: Path) -> Path | None:
@@ -170,11 +162,7 @@ def _cost_ratios(plt: Any, rows: Sequence[dict[str, Any]], out: Path) -> Path | 
         ax.set_yticks(range(1, len(shown) + 1), shown, fontsize=7)
     ax.axvline(1.0, color="grey", lw=0.8)
     ax.set(xlabel=f"{cost} / {cost} of {base}", title="cost ratios between planners")
-    fig.tight_layout()
-    target = out / "cost_ratios.png"
-    _save(fig, target)
-    plt.close(fig)
-    return target
+    return _save(plt, fig, out / "cost_ratios.png")
 
 
 def plot_results(rows: Sequence[dict[str, Any]], out: str | os.PathLike[str]) -> list[Path]:
