@@ -184,7 +184,11 @@ class Jobs:
         return job
 
     def _forget_old(self) -> None:
-        for jid in [j for j, job in self.jobs.items() if job.ended][: len(self.jobs) - MAX_JOBS]:
+        """Forget the oldest ended jobs beyond :data:`MAX_JOBS` (never one still running)."""
+        excess = len(self.jobs) - MAX_JOBS
+        if excess <= 0:
+            return
+        for jid in [j for j, job in self.jobs.items() if job.ended][:excess]:
             del self.jobs[jid]
 
     def get(self, job_id: str) -> Job | None:
