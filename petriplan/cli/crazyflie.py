@@ -92,6 +92,14 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         metavar="S",
         help="stop after S seconds (default: run until Ctrl-C)",
     )
+    serve.add_argument(
+        "--deck",
+        action="append",
+        default=None,
+        metavar="NAME",
+        help="a deck every drone carries, as its deck.NAME parameter names it (repeat; "
+        "e.g. bcFlow2, bcLighthouse4; default none)",
+    )
     serve.add_argument("--quiet", action="store_true", help="no status lines")
     serve.set_defaults(func=run_serve)
     return parser
@@ -172,9 +180,12 @@ def run_serve(args) -> int:
             host=args.host,
             base_port=args.port,
             initial_positions_m=None if starts is None else starts,
+            decks=tuple(args.deck or ()),
         )
     except InputError as exc:
-        field = {"host": "--host", "n_drones": "--drones"}.get(exc.field or "", exc.field)
+        field = {"host": "--host", "n_drones": "--drones", "decks": "--deck"}.get(
+            exc.field or "", exc.field
+        )
         raise InputError(exc.message, field=field) from None
 
     server = CrazyflieServer(config)

@@ -36,7 +36,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from petriplan.crtp.errors import TransportError
-from petriplan.crtp.firmware import CONTROL_STEP_MS, Poly4D, VirtualCrazyflie, encode_poly4d
+from petriplan.crtp.firmware import (
+    CONTROL_STEP_MS,
+    DECKS,
+    Poly4D,
+    VirtualCrazyflie,
+    encode_poly4d,
+)
 from petriplan.crtp.firmware.supervisor import WatchdogTimeouts
 from petriplan.crtp.services import Router, default_services
 from petriplan.crtp.services.log import LogService
@@ -93,6 +99,7 @@ class ServerConfig:
     position_noise_std_m: float = 0.0
     seed: int = 0
     watchdog: WatchdogTimeouts = WatchdogTimeouts()
+    decks: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         n = self.n_drones
@@ -123,6 +130,11 @@ class ServerConfig:
         _positive(self.max_lag_s, "max_lag_s")
         _positive(self.feedback_delay_s, "feedback_delay_s", allow_zero=True)
         _positive(self.position_noise_std_m, "position_noise_std_m", allow_zero=True)
+        if isinstance(self.decks, str) or not all(d in DECKS for d in self.decks):
+            raise InputError(
+                f"must be deck names among {', '.join(DECKS)}, got {self.decks!r}", field="decks"
+            )
+        object.__setattr__(self, "decks", tuple(self.decks))
         m = self.max_packets_per_wakeup
         if isinstance(m, bool) or not isinstance(m, int) or m < 1:
             raise InputError(
@@ -150,10 +162,15 @@ class _Endpoint:
     """One drone: its transport, firmware and services."""
 
     def __init__(
-        self, sim: Simulator, index: int, transport: UdpTransport, timeouts: WatchdogTimeouts
+        self,
+        sim: Simulator,
+        index: int,
+        transport: UdpTransport,
+        timeouts: WatchdogTimeouts,
+        decks: tuple[str, ...] = (),
     ) -> None:
         self.transport = transport
-        self.vehicle = VirtualCrazyflie(sim, index, timeouts=timeouts)
+        self.vehicle = VirtualCrazyflie(sim, index, timeouts=timeouts, decks=decks)
         self.build_services()
 
     def build_services(self) -> None:
@@ -257,7 +274,8 @@ class CrazyflieServer:
                 t.close()
             raise
         self._endpoints = [
-            _Endpoint(self.simulator, i, t, cfg.watchdog) for i, t in enumerate(transports)
+            _Endpoint(self.simulator, i, t, cfg.watchdog, cfg.decks)
+            for i, t in enumerate(transports)
         ]
         for ep in self._endpoints:
             ep.vehicle.boot()

@@ -32,16 +32,17 @@ supervisor, the thrust lock and watchdogs of the commander (the CRTP layer's job
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
+from petriplan.drone import controllers
 from petriplan.drone.model import any_true, jitable, select
 from petriplan.drone.params import (
     ATTITUDE_RATE_HZ,
     POSITION_RATE_HZ,
     PWM_MAX,
     ControllerGains,
+    ParamSpec,
     UnknownParamError,
 )
 from petriplan.drone.setpoints import (
@@ -71,7 +72,7 @@ from petriplan.drone.setpoints import (
     S_VEL_Z,
     S_YAW,
 )
-from petriplan.errors import InputError, InternalError
+from petriplan.errors import InputError
 
 __all__ = [
     "ParamSpec",
@@ -84,53 +85,6 @@ __all__ = [
 
 # ---------------------------------------------------------------------------------------
 # Parameter registry (firmware param TOC subset).
-
-_C_TYPE_RANGES = {
-    "uint8": (0, 2**8 - 1),
-    "uint16": (0, 2**16 - 1),
-    "uint32": (0, 2**32 - 1),
-    "int8": (-(2**7), 2**7 - 1),
-    "int16": (-(2**15), 2**15 - 1),
-    "int32": (-(2**31), 2**31 - 1),
-}
-
-
-@dataclass(frozen=True)
-class ParamSpec:
-    """One run-time parameter: firmware group and name, C storage type, access, meaning."""
-
-    group: str
-    name: str
-    c_type: str
-    read_only: bool
-    doc: str
-
-    def __post_init__(self) -> None:
-        if self.c_type not in (*_C_TYPE_RANGES, "float"):
-            raise InternalError(f"parameter {self.full_name}: unknown c_type {self.c_type!r}")
-
-    @property
-    def full_name(self) -> str:
-        return f"{self.group}.{self.name}"
-
-    def coerce(self, value: float) -> float:
-        """``value`` as the firmware would store it (float32 or an in-range integer).
-
-        Raises :class:`InputError` (field = the full name) if it does not fit the type.
-        """
-        if isinstance(value, (bool, np.bool_)):
-            value = int(value)
-        if not isinstance(value, (int, float, np.integer, np.floating)) or not math.isfinite(value):
-            raise InputError(f"must be a finite number, got {value!r}", field=self.full_name)
-        if self.c_type == "float":
-            return float(np.float32(value))
-        lo, hi = _C_TYPE_RANGES[self.c_type]
-        if value != int(value) or not lo <= value <= hi:
-            raise InputError(
-                f"must be an integer in {lo}..{hi} ({self.c_type}), got {value!r}",
-                field=self.full_name,
-            )
-        return float(int(value))
 
 
 class ReadOnlyParamError(InputError):
@@ -242,7 +196,8 @@ _OTHER_SPECS = [
         "controller",
         "uint8",
         False,
-        "controller: 0 auto, 1 PID, 2 Mellinger... (no effect: always PID)",
+        "controller: 0 auto (PID), 1 PID, 2 Mellinger, 3 INDI, 4 Brescianini, 5 Lee "
+        "(see petriplan.drone.controllers for those simulated)",
     ),
     ParamSpec(
         "kalman",
@@ -257,11 +212,10 @@ _OTHER_SPECS = [
     ParamSpec("firmware", "revision0", "uint32", True, "bytes 0-7 of the firmware revision"),
     ParamSpec("firmware", "revision1", "uint16", True, "bytes 8-11 of the firmware revision"),
     ParamSpec("firmware", "modified", "uint8", True, "nonzero: firmware has local changes"),
-    ParamSpec("deck", "bcFlow2", "uint8", True, "Flow deck v2 attached (0: none simulated)"),
 ]
 
 #: Ordered registry of every run-time parameter (a firmware param-TOC subset).
-PARAMETERS: tuple[ParamSpec, ...] = tuple(_gain_specs() + _OTHER_SPECS)
+PARAMETERS: tuple[ParamSpec, ...] = (*_gain_specs(), *_OTHER_SPECS, *controllers.PARAM_SPECS)
 PARAM_INDEX: dict[str, int] = {s.full_name: i for i, s in enumerate(PARAMETERS)}
 
 _OTHER_DEFAULTS = {
@@ -273,7 +227,7 @@ _OTHER_DEFAULTS = {
     "firmware.revision0": 0x2A18FC29,
     "firmware.revision1": 0x9D7B,
     "firmware.modified": 1,
-    "deck.bcFlow2": 0,
+    **controllers.DEFAULTS,
 }
 
 # Hidden per-drone columns after the registry: the build-time integration limits.
@@ -334,6 +288,9 @@ P_VEL = _p("velCtlPid.vxKp")
 P_ATT_ILIM = _p("pid_attitude.roll_ilimit")
 P_RATE_ILIM = _p("pid_rate.roll_ilimit")
 P_RESET_ESTIMATION = _p("kalman.resetEstimation")
+P_CONTROLLER = _p("stabilizer.controller")
+#: first row of :mod:`petriplan.drone.controllers`' parameters
+P_OTHER = len(_gain_specs()) + len(_OTHER_SPECS)
 
 # ---------------------------------------------------------------------------------------
 # Controller memory: one column per drone.  Position-stage PIDs (x, y, z, vx, vy, vz) keep
@@ -350,7 +307,9 @@ C_OUT_ROLL, C_OUT_PITCH, C_OUT_YAW = 43, 44, 45
 C_CTRL_THRUST = 46
 C_PREV_SIGNATURE = 47
 C_EST = 48  # last estimate fed to the position stage: x, y, z, vx, vy, vz (for logging)
-N_CONTROL = 54
+C_PREV_CONTROLLER = 54  # stabilizer.controller at the previous tick
+C_OTHER = 55  # first row of the other controllers' state (petriplan.drone.controllers)
+N_CONTROL = C_OTHER + controllers.N_MEM
 
 POS_DT_S = 1.0 / POSITION_RATE_HZ
 ATT_DT_S = 1.0 / ATTITUDE_RATE_HZ
@@ -382,6 +341,7 @@ def lowpass_coefficients(
 def initial_control_memory(n_drones: int) -> np.ndarray:
     mem = np.zeros((N_CONTROL, n_drones))
     mem[C_PREV_SIGNATURE] = -1.0  # forces a PID reset on the first tick
+    mem[C_PREV_CONTROLLER] = -1.0  # and the other controllers' init
     return mem
 
 
@@ -646,8 +606,13 @@ def controller_kernel(tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz
     in body axes.  Updates ``mem`` (controller memory) in place.
     """
     sig = sp[S_SIGNATURE]
-    _reinitialize(sig != mem[C_PREV_SIGNATURE], mem, px, py, pz, roll, pitch, yaw)
+    ctrl = prm[P_CONTROLLER]
+    switched = ctrl != mem[C_PREV_CONTROLLER]
+    _reinitialize((sig != mem[C_PREV_SIGNATURE]) | switched, mem, px, py, pz, roll, pitch, yaw)
+    if any_true(switched):
+        controllers.reset_controllers(switched, mem, C_OTHER, roll, pitch, yaw)
     mem[C_PREV_SIGNATURE] = sig
+    mem[C_PREV_CONTROLLER] = ctrl
     att_tick = tick % 2 == 0
     if att_tick:
         _yaw_setpoint(yaw, mem, prm, sp)
@@ -656,6 +621,32 @@ def controller_kernel(tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz
     if att_tick:
         _attitude_stage(roll, pitch, yaw, gx, gy, gz, mem, prm, sp)
     _output_thrust(px, py, pz, roll, pitch, yaw, mem)
+    use, thrust, r, p, y = controllers.other_controllers(
+        tick,
+        px,
+        py,
+        pz,
+        vx,
+        vy,
+        vz,
+        roll,
+        pitch,
+        yaw,
+        gx,
+        gy,
+        gz,
+        mem,
+        prm,
+        sp,
+        ctrl,
+        P_OTHER,
+        C_OTHER,
+    )
+    if any_true(use):
+        mem[C_CTRL_THRUST] = select(use, thrust, mem[C_CTRL_THRUST])
+        mem[C_OUT_ROLL] = select(use, r, mem[C_OUT_ROLL])
+        mem[C_OUT_PITCH] = select(use, p, mem[C_OUT_PITCH])
+        mem[C_OUT_YAW] = select(use, y, mem[C_OUT_YAW])
 
 
 @jitable

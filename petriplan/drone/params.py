@@ -31,9 +31,12 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 
-from petriplan.errors import InputError
+import numpy as np
+
+from petriplan.errors import InputError, InternalError
 
 __all__ = [
+    "ParamSpec",
     "CrazyflieParams",
     "AttitudePidGains",
     "RatePidGains",
@@ -340,3 +343,51 @@ def _split(full_name: str) -> tuple[str, str]:
     if name not in {f.name for f in dataclasses.fields(sub)}:
         raise UnknownParamError(f"unknown parameter {full_name!r}", field=str(full_name))
     return group, name
+
+
+_C_TYPE_RANGES = {
+    "uint8": (0, 2**8 - 1),
+    "uint16": (0, 2**16 - 1),
+    "uint32": (0, 2**32 - 1),
+    "int8": (-(2**7), 2**7 - 1),
+    "int16": (-(2**15), 2**15 - 1),
+    "int32": (-(2**31), 2**31 - 1),
+}
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """One run-time parameter: firmware group and name, C storage type, access, meaning."""
+
+    group: str
+    name: str
+    c_type: str
+    read_only: bool
+    doc: str
+
+    def __post_init__(self) -> None:
+        if self.c_type not in (*_C_TYPE_RANGES, "float"):
+            raise InternalError(f"parameter {self.full_name}: unknown c_type {self.c_type!r}")
+
+    @property
+    def full_name(self) -> str:
+        return f"{self.group}.{self.name}"
+
+    def coerce(self, value: float) -> float:
+        """``value`` as the firmware would store it (float32 or an in-range integer).
+
+        Raises :class:`InputError` (field = the full name) if it does not fit the type.
+        """
+        if isinstance(value, (bool, np.bool_)):
+            value = int(value)
+        if not isinstance(value, (int, float, np.integer, np.floating)) or not math.isfinite(value):
+            raise InputError(f"must be a finite number, got {value!r}", field=self.full_name)
+        if self.c_type == "float":
+            return float(np.float32(value))
+        lo, hi = _C_TYPE_RANGES[self.c_type]
+        if value != int(value) or not lo <= value <= hi:
+            raise InputError(
+                f"must be an integer in {lo}..{hi} ({self.c_type}), got {value!r}",
+                field=self.full_name,
+            )
+        return float(int(value))

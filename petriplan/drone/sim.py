@@ -327,10 +327,10 @@ def _kernel_digest() -> int:
     """A hash of the kernel's source files.  numba's on-disk cache only watches the file
     of the compiled function; closing over this digest puts the other files into the cache
     key, so an edited ``control.py`` or ``model.py`` is never served from a stale cache."""
-    from petriplan.drone import control, model, params, setpoints
+    from petriplan.drone import control, controllers, model, params, setpoints
 
     h = hashlib.sha256()
-    for mod in (params, model, setpoints, control, sys.modules[__name__]):
+    for mod in (params, model, setpoints, controllers, control, sys.modules[__name__]):
         try:
             h.update(Path(mod.__file__ or mod.__name__).read_bytes())
         except OSError:  # pragma: no cover - sources not on disk

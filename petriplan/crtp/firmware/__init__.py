@@ -17,7 +17,7 @@ from petriplan.crtp.firmware.supervisor import (
     SupervisorState,
     WatchdogTimeouts,
 )
-from petriplan.crtp.firmware.vehicle import CONTROL_STEP_MS, LogEntry, VirtualCrazyflie
+from petriplan.crtp.firmware.vehicle import CONTROL_STEP_MS, DECKS, LogEntry, VirtualCrazyflie
 
 __all__ = [
     "Commander",
@@ -35,4 +35,5 @@ __all__ = [
     "VirtualCrazyflie",
     "LogEntry",
     "CONTROL_STEP_MS",
+    "DECKS",
 ]

@@ -41,10 +41,27 @@ from petriplan.drone import (
     StopSetpoint,
 )
 
-__all__ = ["VirtualCrazyflie", "LogEntry", "CONTROL_STEP_MS"]
+__all__ = ["VirtualCrazyflie", "LogEntry", "CONTROL_STEP_MS", "DECKS"]
 
 #: Length of one control step (the high-level commander's and logging's 100 Hz) [ms].
 CONTROL_STEP_MS = 10
+
+#: The decks a default firmware build has drivers for, as their ``deck.<name>`` parameters
+#: name them (read-only, 1 when the deck is attached); ``ServerConfig.decks`` picks some.
+DECKS: tuple[str, ...] = (
+    "bcAI",
+    "bcActiveMarker",
+    "bcBuzzer",
+    "bcDWM1000",
+    "bcFlow",
+    "bcFlow2",
+    "bcLedRing",
+    "bcLighthouse4",
+    "bcMultiranger",
+    "bcUSD",
+    "bcZRanger",
+    "bcZRanger2",
+)
 
 
 @dataclass(frozen=True)
@@ -91,11 +108,21 @@ class VirtualCrazyflie:
     """The firmware state of drone ``index`` of ``sim`` (not thread-safe: one owner)."""
 
     def __init__(
-        self, sim: Simulator, index: int, *, timeouts: WatchdogTimeouts | None = None
+        self,
+        sim: Simulator,
+        index: int,
+        *,
+        timeouts: WatchdogTimeouts | None = None,
+        decks: tuple[str, ...] = (),
     ) -> None:
         self.sim = sim
         self.index = int(index)
         self._timeouts = timeouts
+        #: the decks attached (names of :data:`DECKS`)
+        self.decks = tuple(decks)
+        #: state that survives :meth:`reset` (a power cycle): EEPROM, persistent parameters;
+        #: each user keeps its own key
+        self.persistent: dict[str, object] = {}
         self._defaults = {s.full_name: sim.get_param(self.index, s.full_name) for s in PARAMETERS}
         self.log_entries: tuple[LogEntry, ...] = (
             *(_log_entry(name, c_type) for name, c_type in LOG_VARIABLES),
@@ -117,7 +144,7 @@ class VirtualCrazyflie:
         self._last = (np.zeros(3), np.zeros(3), 0.0)
         self._log_cache = None
         hl, sup = self.high_level, self.supervisor
-        self._local = (
+        self._local: tuple[_LocalParam, ...] = (
             _LocalParam(
                 ParamSpec(
                     "hlCommander", "vtoff", "float", False, "default take-off velocity [m/s]"
@@ -153,7 +180,16 @@ class VirtualCrazyflie:
                 lambda v: setattr(sup, "emergency_stop_param", int(v)),
             ),
         )
+        self._local += tuple(self._deck_param(name) for name in DECKS)
         self._local_defaults = tuple(p.get() for p in self._local)
+
+    def _deck_param(self, name: str) -> _LocalParam:
+        attached = int(name in self.decks)
+        return _LocalParam(
+            ParamSpec("deck", name, "uint8", True, f"1: the {name[2:]} deck is attached"),
+            lambda: attached,
+            lambda v: None,
+        )
 
     def restore_default_params(self) -> None:
         """Put every writable simulator parameter of this drone back to its boot value."""
