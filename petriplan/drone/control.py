@@ -179,9 +179,10 @@ def _gain_specs() -> list[ParamSpec]:
     return specs
 
 
-#: Other parameters the CRTP layer needs.  Values are stored; they have no effect on the
-#: simulation (the simulator has one estimator and one controller), except that
-#: ``kalman.resetEstimation`` reads back 0 after the next step, like the firmware's flag.
+#: Other parameters: the estimator's and controller's selectors (stored; the controller is
+#: read by :mod:`petriplan.drone.controllers`), the external-position estimator's
+#: (:mod:`petriplan.drone.estimator`; ``kalman.resetEstimation`` reads back 0 after the next
+#: step, like the firmware's flag) and the firmware's identification.
 _OTHER_SPECS = [
     ParamSpec(
         "stabilizer",
@@ -204,10 +205,24 @@ _OTHER_SPECS = [
         "resetEstimation",
         "uint8",
         False,
-        "write 1 to reset the estimator; self-clears (no other effect)",
+        "write 1 to reset the estimator (the external-position estimate restarts at "
+        "initialX/Y/Z); self-clears",
     ),
     ParamSpec(
         "commander", "enHighLevel", "uint8", False, "legacy switch, no effect (as in the firmware)"
+    ),
+    ParamSpec("kalman", "initialX", "float", False, "x the estimate restarts at on a reset [m]"),
+    ParamSpec("kalman", "initialY", "float", False, "y the estimate restarts at on a reset [m]"),
+    ParamSpec("kalman", "initialZ", "float", False, "z the estimate restarts at on a reset [m]"),
+    ParamSpec(
+        "kalman", "pNAcc_xy", "float", False, "process noise of the x/y acceleration [m/s^2]"
+    ),
+    ParamSpec("kalman", "pNAcc_z", "float", False, "process noise of the z acceleration [m/s^2]"),
+    ParamSpec(
+        "locSrv", "extPosStdDev", "float", False, "std dev of external positions (extpos) [m]"
+    ),
+    ParamSpec(
+        "locSrv", "extQuatStdDev", "float", False, "std dev of external quaternions (extpose)"
     ),
     ParamSpec("firmware", "revision0", "uint32", True, "bytes 0-7 of the firmware revision"),
     ParamSpec("firmware", "revision1", "uint16", True, "bytes 8-11 of the firmware revision"),
@@ -223,6 +238,14 @@ _OTHER_DEFAULTS = {
     "stabilizer.controller": 0,
     "kalman.resetEstimation": 0,
     "commander.enHighLevel": 0,
+    "kalman.initialX": 0.0,
+    "kalman.initialY": 0.0,
+    "kalman.initialZ": 0.0,
+    # kalman_core_params_defaults.h (the quadrotor build) and crtp_localization_service.c
+    "kalman.pNAcc_xy": 0.5,
+    "kalman.pNAcc_z": 1.0,
+    "locSrv.extPosStdDev": 0.01,
+    "locSrv.extQuatStdDev": 4.5e-3,
     # The revision of the firmware tree this controller was written from (2a18fc299d7b).
     "firmware.revision0": 0x2A18FC29,
     "firmware.revision1": 0x9D7B,
@@ -289,6 +312,11 @@ P_ATT_ILIM = _p("pid_attitude.roll_ilimit")
 P_RATE_ILIM = _p("pid_rate.roll_ilimit")
 P_RESET_ESTIMATION = _p("kalman.resetEstimation")
 P_CONTROLLER = _p("stabilizer.controller")
+P_INITIAL_X = _p("kalman.initialX")  # then initialY, initialZ
+P_PN_ACC_XY = _p("kalman.pNAcc_xy")
+P_PN_ACC_Z = _p("kalman.pNAcc_z")
+P_EXT_POS_STD = _p("locSrv.extPosStdDev")
+P_EXT_QUAT_STD = _p("locSrv.extQuatStdDev")
 #: first row of :mod:`petriplan.drone.controllers`' parameters
 P_OTHER = len(_gain_specs()) + len(_OTHER_SPECS)
 

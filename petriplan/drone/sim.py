@@ -5,8 +5,10 @@ every drone at once:
 
 1. the true position and world velocity enter a delay line (``feedback_delay_s``, rounded
    to whole ticks); the estimate fed to the position and velocity loops is the delayed value
-   plus optional Gaussian noise.  Attitude is taken undelayed (an on-board IMU estimate);
-   the gyro gets optional noise;
+   plus optional Gaussian noise.  A drone that has received external positions
+   (:meth:`Simulator.set_external_position`) uses the estimator of
+   :mod:`petriplan.drone.estimator` instead.  Attitude is taken undelayed (an on-board IMU
+   estimate); the gyro gets optional noise;
 2. the controller of :mod:`petriplan.drone.control` runs (position/velocity at 100 Hz,
    attitude/rate at 500 Hz) and the legacy mixer sets four PWM ratios;
 3. the physics advances ``1 ms / dt_physics_s`` RK4 steps of :mod:`petriplan.drone.model`
@@ -24,17 +26,14 @@ Both give the same numbers to rounding (see the tests).  Randomness comes only f
 
 from __future__ import annotations
 
-import hashlib
 import math
-import sys
-from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Literal, get_args
 
 import numpy as np
 
 from petriplan.drone import control as ctl
+from petriplan.drone import estimator as est_mod
 from petriplan.drone.control import (
     C_CTRL_THRUST,
     C_EST,
@@ -43,29 +42,26 @@ from petriplan.drone.control import (
     C_OUT_YAW,
     ReadOnlyParamError,
     cap_angle,
-    controller_kernel,
-    mixer_kernel,
     param_spec,
+)
+from petriplan.drone.kernel import (
+    N_NOISE,
+    SK_SIG_POS,
+    TICK_S,
+    advance_numba,
+    advance_python,
+    rk4_step,
+    simulation_constants,
+    world_velocity_kernel,
 )
 from petriplan.drone.model import (
     HAVE_NUMBA,
     K_G,
     K_MASS,
-    any_true,
-    derivative_kernel,
     inputs_kernel,
-    jitable,
-    numba,
     physics_constants,
-    pwm_rpm_kernel,
-    select,
-    state_derivative,
 )
-from petriplan.drone.params import (
-    MAIN_LOOP_RATE_HZ,
-    ControllerGains,
-    CrazyflieParams,
-)
+from petriplan.drone.params import ControllerGains, CrazyflieParams
 from petriplan.drone.setpoints import (
     S_ACC_X,
     S_ACC_Y,
@@ -99,9 +95,6 @@ BackendChoice = Literal["auto", "numba", "numpy"]
 BACKENDS: tuple[str, ...] = get_args(BackendChoice)
 #: The kernel a simulator runs.
 Backend = Literal["numba", "numpy"]
-
-#: Length of one firmware tick (the main loop runs at 1 kHz).
-TICK_S = 1.0 / MAIN_LOOP_RATE_HZ
 
 #: Longest run of ticks inside one compiled call (1 s simulated): :meth:`Simulator.advance`
 #: returns to the interpreter between runs, where signal handlers (Ctrl-C) get their turn.
@@ -161,225 +154,6 @@ _CTRLTARGET = (
 #: the simulated barometer's temperature [deg C] and the standard atmosphere's sea level [mbar]
 BARO_TEMPERATURE_C = 25.0
 SEA_LEVEL_MBAR = 1013.25
-
-# Simulation-constant vector indices.
-SK_DT, SK_EUP_H, SK_EUP_F, SK_EDN_H, SK_EDN_F, SK_SIG_POS, SK_SIG_VEL, SK_SIG_GYRO = range(8)
-
-
-@jitable
-def _motor_stage(cmd, rpm, sk):
-    """Rotor speed at half and full substep for a constant command (exact first order)."""
-    up = cmd > rpm
-    eh = select(up, sk[SK_EUP_H], sk[SK_EDN_H])
-    ef = select(up, sk[SK_EUP_F], sk[SK_EDN_F])
-    return cmd + (rpm - cmd) * eh, cmd + (rpm - cmd) * ef
-
-
-@jitable
-def _eval(b, d, h, ua, k):
-    return derivative_kernel(
-        b[3] + h * d[3],
-        b[4] + h * d[4],
-        b[5] + h * d[5],
-        b[6] + h * d[6],
-        b[7] + h * d[7],
-        b[8] + h * d[8],
-        b[9] + h * d[9],
-        b[10] + h * d[10],
-        b[11] + h * d[11],
-        ua[0],
-        ua[1],
-        ua[2],
-        ua[3],
-        k,
-    )
-
-
-@jitable
-def _physics_substep(x, rpm, c1, c2, c3, c4, k, sk):
-    """One RK4 step of the rigid body with the motors, then ground contact (in place)."""
-    h = sk[SK_DT]
-    a1, e1 = _motor_stage(c1, rpm[0], sk)
-    a2, e2 = _motor_stage(c2, rpm[1], sk)
-    a3, e3 = _motor_stage(c3, rpm[2], sk)
-    a4, e4 = _motor_stage(c4, rpm[3], sk)
-    u0 = inputs_kernel(rpm[0], rpm[1], rpm[2], rpm[3], k)
-    uh = inputs_kernel(a1, a2, a3, a4, k)
-    ue = inputs_kernel(e1, e2, e3, e4, k)
-    b = (x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9], x[10], x[11])
-    d1 = derivative_kernel(
-        b[3], b[4], b[5], b[6], b[7], b[8], b[9], b[10], b[11], u0[0], u0[1], u0[2], u0[3], k
-    )
-    d2 = _eval(b, d1, 0.5 * h, uh, k)
-    d3 = _eval(b, d2, 0.5 * h, uh, k)
-    d4 = _eval(b, d3, h, ue, k)
-    new = (
-        b[0] + h / 6.0 * (d1[0] + 2.0 * d2[0] + 2.0 * d3[0] + d4[0]),
-        b[1] + h / 6.0 * (d1[1] + 2.0 * d2[1] + 2.0 * d3[1] + d4[1]),
-        b[2] + h / 6.0 * (d1[2] + 2.0 * d2[2] + 2.0 * d3[2] + d4[2]),
-        b[3] + h / 6.0 * (d1[3] + 2.0 * d2[3] + 2.0 * d3[3] + d4[3]),
-        b[4] + h / 6.0 * (d1[4] + 2.0 * d2[4] + 2.0 * d3[4] + d4[4]),
-        b[5] + h / 6.0 * (d1[5] + 2.0 * d2[5] + 2.0 * d3[5] + d4[5]),
-        b[6] + h / 6.0 * (d1[6] + 2.0 * d2[6] + 2.0 * d3[6] + d4[6]),
-        b[7] + h / 6.0 * (d1[7] + 2.0 * d2[7] + 2.0 * d3[7] + d4[7]),
-        b[8] + h / 6.0 * (d1[8] + 2.0 * d2[8] + 2.0 * d3[8] + d4[8]),
-        b[9] + h / 6.0 * (d1[9] + 2.0 * d2[9] + 2.0 * d3[9] + d4[9]),
-        b[10] + h / 6.0 * (d1[10] + 2.0 * d2[10] + 2.0 * d3[10] + d4[10]),
-        b[11] + h / 6.0 * (d1[11] + 2.0 * d2[11] + 2.0 * d3[11] + d4[11]),
-    )
-    for i in range(12):
-        x[i] = new[i]
-    grounded = new[2] < 0.0
-    if any_true(grounded):
-        x[2] = select(grounded, 0.0, new[2])
-        for i in range(3, 12):
-            if i != 8:
-                x[i] = select(grounded, 0.0, new[i])
-    rpm[0] = e1
-    rpm[1] = e2
-    rpm[2] = e3
-    rpm[3] = e4
-
-
-@jitable
-def _world_velocity(x):
-    sf, cf = np.sin(x[6]), np.cos(x[6])
-    st, ct = np.sin(x[7]), np.cos(x[7])
-    sp, cp = np.sin(x[8]), np.cos(x[8])
-    u, v, w = x[3], x[4], x[5]
-    return (
-        cp * ct * u + (cp * st * sf - sp * cf) * v + (cp * st * cf + sp * sf) * w,
-        sp * ct * u + (sp * st * sf + cp * cf) * v + (sp * st * cf - cp * sf) * w,
-        -st * u + ct * sf * v + ct * cf * w,
-    )
-
-
-@jitable
-def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, delay, nsub, k, sk, fc):
-    """One 1 ms firmware tick for one drone (scalars) or all drones (numpy rows)."""
-    vwx, vwy, vwz = _world_velocity(x)
-    slots = delay + 1
-    ws = tick % slots
-    hist[ws, 0] = x[0]
-    hist[ws, 1] = x[1]
-    hist[ws, 2] = x[2]
-    hist[ws, 3] = vwx
-    hist[ws, 4] = vwy
-    hist[ws, 5] = vwz
-    rs = (tick + 1) % slots
-    ex = hist[rs, 0] + sk[SK_SIG_POS] * nz[0]
-    ey = hist[rs, 1] + sk[SK_SIG_POS] * nz[1]
-    ez = hist[rs, 2] + sk[SK_SIG_POS] * nz[2]
-    evx = hist[rs, 3] + sk[SK_SIG_VEL] * nz[3]
-    evy = hist[rs, 4] + sk[SK_SIG_VEL] * nz[4]
-    evz = hist[rs, 5] + sk[SK_SIG_VEL] * nz[5]
-    mem[C_EST] = ex
-    mem[C_EST + 1] = ey
-    mem[C_EST + 2] = ez
-    mem[C_EST + 3] = evx
-    mem[C_EST + 4] = evy
-    mem[C_EST + 5] = evz
-    gx = np.degrees(x[9]) + sk[SK_SIG_GYRO] * nz[6]
-    gy = np.degrees(x[10]) + sk[SK_SIG_GYRO] * nz[7]
-    gz = np.degrees(x[11]) + sk[SK_SIG_GYRO] * nz[8]
-    controller_kernel(
-        tick,
-        ex,
-        ey,
-        ez,
-        evx,
-        evy,
-        evz,
-        np.degrees(x[6]),
-        -np.degrees(x[7]),
-        cap_angle(np.degrees(x[8])),
-        gx,
-        gy,
-        gz,
-        mem,
-        prm,
-        sp,
-        fc,
-    )
-    m1, m2, m3, m4 = mixer_kernel(mem)
-    pwm[0] = m1
-    pwm[1] = m2
-    pwm[2] = m3
-    pwm[3] = m4
-    c1 = pwm_rpm_kernel(m1, k)
-    c2 = pwm_rpm_kernel(m2, k)
-    c3 = pwm_rpm_kernel(m3, k)
-    c4 = pwm_rpm_kernel(m4, k)
-    for _ in range(nsub):
-        _physics_substep(x, rpm, c1, c2, c3, c4, k, sk)
-
-
-def _advance_python(
-    n, tick0, x, rpm, pwm, mem, prm, sp, hist, noise, use_noise, delay, nsub, k, sk, fc
-):
-    for j in range(n):
-        tick_kernel(
-            tick0 + j, x, rpm, pwm, mem, prm, sp, hist, noise[j * use_noise], delay, nsub, k, sk, fc
-        )
-
-
-def _kernel_digest() -> int:
-    """A hash of the kernel's source files.  numba's on-disk cache only watches the file
-    of the compiled function; closing over this digest puts the other files into the cache
-    key, so an edited ``control.py`` or ``model.py`` is never served from a stale cache."""
-    from petriplan.drone import control, controllers, model, params, setpoints
-
-    h = hashlib.sha256()
-    for mod in (params, model, setpoints, controllers, control, sys.modules[__name__]):
-        try:
-            h.update(Path(mod.__file__ or mod.__name__).read_bytes())
-        except OSError:  # pragma: no cover - sources not on disk
-            h.update(mod.__name__.encode())
-    return int(h.hexdigest()[:15], 16)
-
-
-def _compile_numba(digest: int):  # pragma: no cover - compiled
-    def advance(
-        n, tick0, x, rpm, pwm, mem, prm, sp, hist, noise, use_noise, delay, nsub, k, sk, fc
-    ):
-        if digest < 0:  # never true; makes the digest part of numba's cache key
-            return
-        for j in range(n):
-            for i in range(x.shape[1]):
-                tick_kernel(
-                    tick0 + j,
-                    x[:, i],
-                    rpm[:, i],
-                    pwm[:, i],
-                    mem[:, i],
-                    prm[:, i],
-                    sp[:, i],
-                    hist[:, :, i],
-                    noise[j * use_noise, :, i],
-                    delay,
-                    nsub,
-                    k,
-                    sk,
-                    fc,
-                )
-
-    return numba.njit(cache=True)(advance)
-
-
-_advance_numba: Callable[..., None] | None = (
-    _compile_numba(_kernel_digest()) if HAVE_NUMBA else None
-)
-
-
-def rk4_step(state, motor_rpm, params: CrazyflieParams | None = None, dt_s: float = TICK_S):
-    """One open-loop RK4 step of ``(N, 12)`` states at constant ``(N, 4)`` rotor speeds
-    (no motor dynamics, no ground); a pure function for model checks."""
-    s = np.asarray(state, dtype=float)
-    k1 = state_derivative(s, motor_rpm, params)
-    k2 = state_derivative(s + 0.5 * dt_s * k1, motor_rpm, params)
-    k3 = state_derivative(s + 0.5 * dt_s * k2, motor_rpm, params)
-    k4 = state_derivative(s + dt_s * k3, motor_rpm, params)
-    return s + dt_s / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
 
 @dataclass(frozen=True)
@@ -452,24 +226,6 @@ def _initial_pose(n: int, initial_positions, initial_yaw_deg) -> tuple[np.ndarra
     if yaw.shape != (n,) or not np.all(np.isfinite(yaw)):
         raise InputError(f"must be a finite ({n},) array", field="initial_yaw_deg")
     return pos, yaw
-
-
-def _simulation_constants(
-    p: CrazyflieParams, dt: float, sig_p: float, sig_v: float, sig_g: float
-) -> np.ndarray:
-    """The kernel's constant vector (indices ``SK_*``): step, motor decay factors, noise."""
-    return np.array(
-        [
-            dt,
-            math.exp(-0.5 * dt / p.motor_tau_up_s),
-            math.exp(-dt / p.motor_tau_up_s),
-            math.exp(-0.5 * dt / p.motor_tau_down_s),
-            math.exp(-dt / p.motor_tau_down_s),
-            sig_p,
-            sig_v,
-            sig_g,
-        ]
-    )
 
 
 def _record_interval(record_every_s: float) -> int:
@@ -565,9 +321,10 @@ class Simulator:
         self._hist = np.zeros((self._delay_ticks + 1, 6, n))
         self._hist[:, 0:3, :] = pos.T[None]
         self._k = physics_constants(self._params)
-        self._sk = _simulation_constants(self._params, dt, sig_p, sig_v, sig_g)
+        self._sk = simulation_constants(self._params, dt, sig_p, sig_v, sig_g, 0.0)
         self._fc = ctl.lowpass_coefficients()
-        self._zero_noise = np.zeros((1, 9, n))
+        self._zero_noise = np.zeros((1, N_NOISE, n))
+        self._est = est_mod.initial_estimator_state(n)
         self._tick = 0
         self._pending_reset_clear = np.zeros(n, dtype=bool)
 
@@ -673,7 +430,7 @@ class Simulator:
         if not np.all(np.isfinite(s)):
             raise InputError("state must be finite", field="state")
         self._x[:, idx] = s.T
-        vel = np.asarray(_world_velocity(self._x[:, idx]))
+        vel = np.asarray(world_velocity_kernel(self._x[:, idx]))
         self._hist[:, 0:3, idx] = s[:, 0:3].T[None]
         self._hist[:, 3:6, idx] = vel[None]
 
@@ -711,7 +468,67 @@ class Simulator:
         self._prm[row, idx] = stored
         if row == ctl.P_RESET_ESTIMATION:
             self._pending_reset_clear[idx] = stored != 0
+            if stored != 0:
+                act = idx[self._est[est_mod.E_ACTIVE, idx] != 0.0]
+                est_mod.reset_estimator(self._est, act, self._prm)
         return stored if spec.c_type == "float" else int(stored)
+
+    # -- external positions -----------------------------------------------------------
+    def set_external_position(
+        self, drones, position_m, *, std_m: float | None = None, quaternion=None
+    ) -> None:
+        """Fuse an external position (mocap, cflib's ``send_extpos`` / ``send_extpose``) into
+        the estimate of the selected drones, now (between ticks: as it arrives).
+
+        From its first external position on, a drone's controller uses the estimator of
+        :mod:`petriplan.drone.estimator` (IMU prediction, one update per measurement) instead
+        of the true state; a late measurement makes the estimate lag as on the drone.
+
+        Parameters
+        ----------
+        drones : int, slice, sequence, boolean mask or None
+            The drones (``None``: all).
+        position_m : array_like
+            ``(3,)`` or ``(len(drones), 3)`` measured world positions [m].
+        std_m : float, optional
+            Standard deviation of the measurement [m]; default each drone's
+            ``locSrv.extPosStdDev`` (the firmware's, since extpos packets carry none).
+        quaternion : array_like, optional
+            ``(4,)`` or ``(len(drones), 4)`` measured attitude ``(qx, qy, qz, qw)``; its yaw
+            corrects the yaw estimate (std ``locSrv.extQuatStdDev``).
+
+        Raises
+        ------
+        InputError
+            For a bad selection, a non-finite position or quaternion, a negative std, or a
+            drone selected twice.
+        """
+        idx = self._indices(drones)
+        if len(np.unique(idx)) != len(idx):
+            raise InputError("a drone is selected twice", field="drone")
+        pos = est_mod.check_positions(position_m, len(idx))
+        std = np.full(len(idx), np.nan)
+        if std_m is not None:
+            std[:] = _check_number(std_m, "std_m", strict=True)
+        yaw = None
+        if quaternion is not None:
+            yaw = est_mod.quaternion_yaw_deg(quaternion, len(idx))
+        est_mod.update_position(self._est, idx, pos, std, self._prm)
+        if yaw is not None:
+            true_yaw = np.degrees(self._x[8, idx])
+            est_mod.update_yaw(self._est, idx, yaw, true_yaw, self._prm)
+
+    @property
+    def external_position_active(self) -> np.ndarray:
+        """``(N,)`` booleans: the drones whose estimate comes from external positions."""
+        return self._est[est_mod.E_ACTIVE] != 0.0
+
+    def clear_external_position(self, drones) -> None:
+        """Return the selected drones to the simulator's own (true-state) estimate, as after a
+        power cycle; their estimator restarts from its reset state at the next external
+        position."""
+        idx = self._indices(drones)
+        self._est[:, idx] = est_mod.initial_estimator_state(len(idx))
 
     # -- time -------------------------------------------------------------------------
     def step(self, duration_s: float) -> None:
@@ -745,15 +562,15 @@ class Simulator:
 
     def _run(self, n: int) -> None:
         if self._noisy:
-            noise = self._rng.standard_normal((n, 9, self._n))
+            noise = self._rng.standard_normal((n, N_NOISE, self._n))
             use = 1
         else:
             noise, use = self._zero_noise, 0
-        run = _advance_python
+        run = advance_python
         if self._backend == "numba":
-            if _advance_numba is None:
+            if advance_numba is None:
                 raise InternalError("the numba backend was chosen without numba")
-            run = _advance_numba
+            run = advance_numba
         run(
             n,
             self._tick,
@@ -766,6 +583,7 @@ class Simulator:
             self._hist,
             noise,
             use,
+            self._est,
             self._delay_ticks,
             self._nsub,
             self._k,
@@ -780,7 +598,7 @@ class Simulator:
             raise InternalError("_record_sample called on a simulator that does not record")
         self._rec["t"].append(np.array(self.time_s))
         self._rec["pos"].append(self._x[0:3].T.copy())
-        self._rec["vel"].append(np.stack(_world_velocity(self._x), axis=1))
+        self._rec["vel"].append(np.stack(world_velocity_kernel(self._x), axis=1))
         self._rec["eul"].append(np.degrees(self._x[6:9].T))
         self._rec["pwm"].append(self._pwm.T.copy())
 
@@ -810,11 +628,13 @@ class Simulator:
         i = int(self._indices(drone)[0])
         x = self._x[:, i]
         m = self._mem[:, i]
-        roll, pitch = math.degrees(x[6]), -math.degrees(x[7])
-        yaw = float(cap_angle(math.degrees(x[8])))
-        cr, sr = math.cos(x[6] / 2), math.sin(x[6] / 2)
-        cp, sp = math.cos(x[7] / 2), math.sin(x[7] / 2)
-        cy, sy = math.cos(x[8] / 2), math.sin(x[8] / 2)
+        err = self._est[est_mod.E_ATT : est_mod.E_ATT + 3, i]
+        roll, pitch = math.degrees(x[6]) + err[0], -math.degrees(x[7]) + err[1]
+        yaw = float(cap_angle(math.degrees(x[8]) + err[2]))
+        r2, p2, y2 = math.radians(roll) / 2, -math.radians(pitch) / 2, math.radians(yaw) / 2
+        cr, sr = math.cos(r2), math.sin(r2)
+        cp, sp = math.cos(p2), math.sin(p2)
+        cy, sy = math.cos(y2), math.sin(y2)
         out = {
             "stateEstimate.x": m[C_EST],
             "stateEstimate.y": m[C_EST + 1],
@@ -852,8 +672,9 @@ class Simulator:
             p.battery_full_v - p.battery_sag_v_at_full_pwm * float(self._pwm[:, i].mean()) / 65535.0
         )
         var = self._sk[SK_SIG_POS] ** 2 + 1e-6
-        for a in ("X", "Y", "Z"):
-            out[f"kalman.varP{a}"] = var
+        active = self._est[est_mod.E_ACTIVE, i] != 0.0
+        for j, a in enumerate(("X", "Y", "Z")):
+            out[f"kalman.varP{a}"] = self._est[est_mod.E_PPP + j, i] if active else var
         for j, a in enumerate(("X", "Y", "Z")):
             out[f"kalman.state{a}"] = m[C_EST + j]
         for name, idx in _CTRLTARGET:
