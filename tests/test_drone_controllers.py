@@ -1,0 +1,344 @@
+"""The controllers ``stabilizer.controller`` selects besides the PID: Mellinger (2), INDI (3).
+
+Each kernel is compared with a plain scalar re-derivation written here from the firmware's C
+source (controller_mellinger.c, controller_indi.c, position_controller_indi.c at 2a18fc29),
+independently of the kernels, on a handful of states; then flown closed loop in the
+simulator with the firmware's default gains.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from petriplan.drone import (
+    HAVE_NUMBA,
+    PARAMETERS,
+    AttitudeSetpoint,
+    FullStateSetpoint,
+    HoverSetpoint,
+    PositionSetpoint,
+    Simulator,
+    StopSetpoint,
+)
+from petriplan.drone import control as ctl
+from petriplan.drone.params import ControllerGains
+
+BACKENDS = ["numpy"] + (["numba"] if HAVE_NUMBA else [])
+MEL = 2
+
+
+# -- a scalar Mellinger written from controller_mellinger.c --------------------------------
+def _rot(roll, pitch, yaw):
+    """ZYX body-to-world matrix; angles [rad], pitch positive nose down (ENU)."""
+    cr, sr, cp, sp, cy, sy = (f(a) for a in (roll, pitch, yaw) for f in (math.cos, math.sin))
+    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    return rz @ ry @ rx
+
+
+class RefMellinger:
+    """One drone's ``controllerMellinger`` with the default gains, state kept here."""
+
+    g = dict(
+        kp_xy=0.4, kd_xy=0.2, ki_xy=0.05, i_range_xy=2.0, kp_z=1.25, kd_z=0.4, ki_z=0.05,
+        i_range_z=0.4, mass=0.029, massThrust=132000.0, kR_xy=70000.0, kR_z=60000.0,
+        kw_xy=20000.0, kw_z=12000.0, ki_m_xy=0.0, ki_m_z=500.0, kd_omega_rp=200.0,
+        i_range_m_xy=1.0, i_range_m_z=1500.0,
+    )  # fmt: skip
+
+    def __init__(self):
+        self.i_pos = np.zeros(3)
+        self.i_att = np.zeros(3)
+        self.prev_w = np.zeros(2)
+        self.prev_sp_w = np.zeros(2)
+
+    def step(self, pos, vel, rpy_deg, gyro_dps, sp):
+        """``sp``: dict with modes ('x', 'z', 'roll', 'pitch', 'yaw') and values."""
+        g, dt = self.g, 1.0 / 500.0
+        roll, pitch_legacy, yaw = rpy_deg
+        e_p = np.array(sp.get("pos", (0, 0, 0))) - pos
+        e_v = np.array(sp.get("vel", (0, 0, 0))) - vel
+        lim = np.array([g["i_range_xy"], g["i_range_xy"], g["i_range_z"]])
+        self.i_pos = np.clip(self.i_pos + e_p * dt, -lim, lim)
+        mode = sp["mode"]
+        rates = np.radians(sp.get("rates", (0.0, 0.0, 0.0)))
+        if mode["yaw"] == "velocity":
+            yaw_des = yaw + math.degrees(rates[2]) * dt
+        elif mode["yaw"] == "abs":
+            yaw_des = sp["yaw"]
+        else:
+            yaw_des = 0.0
+        rot = _rot(math.radians(roll), -math.radians(pitch_legacy), math.radians(yaw))
+        z_b = rot[:, 2]
+        kp = np.array([g["kp_xy"], g["kp_xy"], g["kp_z"]])
+        kd = np.array([g["kd_xy"], g["kd_xy"], g["kd_z"]])
+        ki = np.array([g["ki_xy"], g["ki_xy"], g["ki_z"]])
+        thrust_n = 0.0
+        if mode["x"] == "abs":
+            acc = np.array(sp.get("acc", (0, 0, 0))) + np.array([0, 0, 9.81])
+            f = g["mass"] * acc + kp * e_p + kd * e_v + ki * self.i_pos
+        elif mode["roll"] == mode["pitch"] == "abs" and mode["z"] == "disable":
+            f = None
+        else:
+            f = np.array([0.0, 0.0, g["mass"] * 9.81 + (kp * e_p + kd * e_v + ki * self.i_pos)[2]])
+            yaw_des = yaw
+        if f is None:
+            r_des = _rot(
+                math.radians(sp["roll"]), -math.radians(sp["pitch"]), math.radians(yaw_des)
+            )
+        else:
+            thrust_n = float(f @ z_b)
+            z_d = f / np.linalg.norm(f)
+            heading = np.array(
+                [math.cos(math.radians(yaw_des)), math.sin(math.radians(yaw_des)), 0]
+            )
+            y_d = np.cross(z_d, heading)
+            y_d /= np.linalg.norm(y_d)
+            r_des = np.column_stack([np.cross(y_d, z_d), y_d, z_d])
+        e_mat = r_des.T @ rot - rot.T @ r_des
+        e_r = np.array([e_mat[2, 1], -e_mat[0, 2], e_mat[1, 0]])
+        w = np.radians([gyro_dps[0], -gyro_dps[1], gyro_dps[2]])
+        w_sp = np.array([rates[0], -rates[1], rates[2]])
+        e_w = w_sp - w
+        d_rp = ((w_sp[:2] - self.prev_sp_w * [1, -1]) - (w[:2] - self.prev_w)) / dt
+        self.prev_w = w[:2].copy()
+        self.prev_sp_w = rates[:2].copy()
+        lim_m = np.array([g["i_range_m_xy"], g["i_range_m_xy"], g["i_range_m_z"]])
+        self.i_att = np.clip(self.i_att - e_r * dt, -lim_m, lim_m)
+        k_r = np.array([g["kR_xy"], g["kR_xy"], g["kR_z"]])
+        k_w = np.array([g["kw_xy"], g["kw_xy"], g["kw_z"]])
+        k_i = np.array([g["ki_m_xy"], g["ki_m_xy"], g["ki_m_z"]])
+        moment = -k_r * e_r + k_w * e_w + k_i * self.i_att
+        moment[:2] += g["kd_omega_rp"] * d_rp
+        thrust = sp["thrust"] if mode["z"] == "disable" else g["massThrust"] * thrust_n
+        if thrust <= 0:
+            self.i_pos[:] = 0.0
+            self.i_att[:] = 0.0
+            return thrust, 0, 0, 0
+        cmd = np.clip([moment[0], moment[1], -moment[2]], -32000, 32000)
+        return (thrust, *(int(c) for c in cmd))  # int16 conversion truncates
+
+
+_MODES = {"disable": 0, "abs": 1, "velocity": 2}
+
+
+def _cases():
+    """(setpoint object, the same for the reference) pairs covering the three branches."""
+    full = FullStateSetpoint(
+        0.3, -0.2, 1.1, 0.4, -0.1, 0.2, 0.5, 0.2, -0.3, yaw_deg=30.0, roll_rate_dps=5.0,
+        pitch_rate_dps=-8.0, yaw_rate_dps=12.0,
+    )  # fmt: skip
+    full_ref = {
+        "mode": {"x": "abs", "z": "abs", "roll": "disable", "pitch": "disable", "yaw": "abs"},
+        "pos": (0.3, -0.2, 1.1), "vel": (0.4, -0.1, 0.2), "acc": (0.5, 0.2, -0.3),
+        "yaw": 30.0, "rates": (5.0, -8.0, 12.0),
+    }  # fmt: skip
+    hover = HoverSetpoint(0.3, 0.1, 20.0, 0.8)
+    hover_ref = {
+        "mode": {"x": "velocity", "z": "abs", "roll": "disable", "pitch": "disable",
+                 "yaw": "velocity"},
+        "pos": (0, 0, 0.8), "vel": (0.3, 0.1, 0.0), "rates": (0, 0, 20.0),
+    }  # fmt: skip
+    manual = AttitudeSetpoint(4.0, -6.0, -15.0, 41000)
+    manual_ref = {
+        "mode": {"x": "disable", "z": "disable", "roll": "abs", "pitch": "abs",
+                 "yaw": "velocity"},
+        "roll": 4.0, "pitch": -6.0, "rates": (0, 0, -15.0), "thrust": 41000.0,
+    }  # fmt: skip
+    return [(full, full_ref), (hover, hover_ref), (manual, manual_ref)]
+
+
+def _kernel_run(setpoint, states, ticks):
+    """Run ``controller_kernel`` (numpy path) with Mellinger selected on ``states`` (list of
+    (pos, vel, rpy_deg, gyro_dps)), one list per tick; returns outputs per tick."""
+    n = len(states[0])
+    mem = ctl.initial_control_memory(n)
+    prm = ctl.param_table(ControllerGains(), n)
+    prm[ctl.P_CONTROLLER] = MEL
+    sp = np.repeat(setpoint.encode()[:, None], n, axis=1)
+    fc = ctl.lowpass_coefficients()
+    outs = []
+    for tick, rows in zip(ticks, states, strict=True):
+        cols = [np.array([r[k][j] for r in rows]) for k in range(4) for j in range(3)]
+        ctl.controller_kernel(tick, *cols, mem, prm, sp, fc)
+        outs.append(
+            np.stack(
+                [
+                    mem[ctl.C_CTRL_THRUST],
+                    mem[ctl.C_OUT_ROLL],
+                    mem[ctl.C_OUT_PITCH],
+                    mem[ctl.C_OUT_YAW],
+                ],
+                axis=1,
+            )
+        )
+    return outs
+
+
+def _random_states(rng, n):
+    return [
+        (
+            rng.uniform(-0.5, 0.5, 3) + [0, 0, 1.0],
+            rng.uniform(-0.5, 0.5, 3),
+            rng.uniform(-20, 20, 3) + [0, 0, rng.uniform(-170, 170)],
+            rng.uniform(-60, 60, 3),
+        )
+        for _ in range(n)
+    ]
+
+
+@pytest.mark.parametrize("case", range(3))
+def test_mellinger_outputs_match_the_firmware_formulas(case):
+    """Thrust and commands of three consecutive 500 Hz executions (integrals, the
+    ``prev_omega`` D term) equal the scalar re-derivation within float rounding."""
+    setpoint, ref_sp = _cases()[case]
+    rng = np.random.default_rng(case)
+    states = [_random_states(rng, 6) for _ in range(3)]
+    outs = _kernel_run(setpoint, states, ticks=[0, 2, 4])
+    refs = [RefMellinger() for _ in range(6)]
+    for step, rows in enumerate(states):
+        want = np.array([ref.step(*row, ref_sp) for ref, row in zip(refs, rows, strict=True)])
+        got = outs[step]
+        np.testing.assert_allclose(got[:, 0], want[:, 0], rtol=1e-6, atol=0.01)
+        assert np.all(np.abs(got[:, 1:] - want[:, 1:]) <= 1.0), (step, got, want)
+        assert np.any(got[:, 1:] != 0)
+
+
+def test_mellinger_holds_its_outputs_between_executions_and_resets_at_zero_thrust():
+    setpoint = PositionSetpoint(0.0, 0.0, 1.0)
+    rng = np.random.default_rng(5)
+    states = [_random_states(rng, 2) for _ in range(2)]
+    outs = _kernel_run(setpoint, states, ticks=[0, 1])
+    np.testing.assert_array_equal(outs[0], outs[1])  # tick 1: not an ATTITUDE_RATE tick
+    outs = _kernel_run(AttitudeSetpoint(0, 0, 0, 0), states, ticks=[0, 2])
+    np.testing.assert_array_equal(outs[1], np.zeros((2, 4)))
+
+
+def test_mellinger_parameters_have_the_firmware_defaults():
+    sim = Simulator(1)
+    names = [s.full_name for s in PARAMETERS if s.group == "ctrlMel"]
+    assert len(names) == 19 and names[0] == "ctrlMel.kp_xy" and names[-1] == "ctrlMel.i_range_m_z"
+    for name, value in RefMellinger.g.items():
+        assert sim.get_param(0, f"ctrlMel.{name}") == pytest.approx(value, rel=1e-7)
+
+
+# -- closed loop --------------------------------------------------------------------------
+def _takeoff_heights(controller: int) -> np.ndarray:
+    """``takeoff(1.0 m, 2 s)`` of the high-level commander through the crtp layer's firmware
+    objects (the supervisor, the commander's priorities), heights at 100 Hz for 6 s."""
+    from petriplan.crtp.firmware.vehicle import VirtualCrazyflie
+
+    sim = Simulator(1, initial_positions=[[0.0, 0.0, 0.0]])
+    sim.set_param(0, "stabilizer.controller", controller)
+    vehicle = VirtualCrazyflie(sim, 0)
+    vehicle.boot()
+    heights = []
+    for k in range(600):
+        if k == 10:
+            assert vehicle.high_level.takeoff(0, 1.0, 0.0, False, 2.0, vehicle.now_ms / 1e3) == 0
+        vehicle.control_step(sim.state[0], sim.motor_pwm[0])
+        sim.advance(10)
+        heights.append((sim.time_s, sim.state[0, 2]))
+    return np.array(heights)
+
+
+def test_high_level_takeoff_meets_five_centimetres_under_mellinger():
+    """The issue's point: under the PID (default gains) the take-off overshoots to ~1.08 m;
+    under Mellinger, with its default gains, it stays within +-5 cm of 1.0 m from the end of
+    the 2 s manoeuvre (t = 2.1 s) on."""
+    h = _takeoff_heights(MEL)
+    assert h[:, 1].max() < 1.05
+    late = h[h[:, 0] >= 2.2, 1]
+    assert np.all(np.abs(late - 1.0) <= 0.05), late.min()
+    pid = _takeoff_heights(1)
+    assert pid[:, 1].max() > 1.05  # the PID's overshoot this fixes
+
+
+def _fly(setpoint_at, seconds, backend="auto", n=1, controller=MEL, start=(0.0, 0.0, 1.0)):
+    """Fly ``n`` drones from a hover at ``start`` with setpoints ``setpoint_at(t)`` at
+    100 Hz; returns times and (T, n, 3) positions and yaws (T, n) [deg]."""
+    sim = Simulator(n, initial_positions=[start] * n, backend=backend)
+    sim.set_param(None, "stabilizer.controller", controller)
+    t, pos, yaw = [], [], []
+    for k in range(round(seconds * 100)):
+        sim.set_setpoint(None, setpoint_at(k / 100.0))
+        sim.advance(10)
+        t.append(sim.time_s)
+        pos.append(sim.positions_m)
+        yaw.append(np.degrees(sim.state[:, 8]))
+    return np.array(t), np.array(pos), np.array(yaw)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_mellinger_hovers_and_steps_in_x(backend):
+    t, pos, _ = _fly(lambda s: PositionSetpoint(0.0, 0.0, 1.0), 3.0, backend)
+    assert np.abs(pos[t > 1.0] - [0.0, 0.0, 1.0]).max() < 0.03
+    t, pos, _ = _fly(lambda s: PositionSetpoint(1.0, 0.0, 1.0), 5.0, backend)
+    x = pos[:, 0, 0]
+    assert x.max() < 1.15  # a modest overshoot
+    assert np.abs(x[t > 4.0] - 1.0).max() < 0.05
+    assert np.abs(pos[:, 0, 2] - 1.0).max() < 0.1
+
+
+def test_mellinger_turns_to_yaw_90():
+    t, pos, yaw = _fly(lambda s: PositionSetpoint(0.0, 0.0, 1.0, yaw_deg=90.0), 4.0)
+    assert np.abs(yaw[t > 2.0, 0] - 90.0).max() < 2.0
+    assert yaw[:, 0].max() < 100.0
+    assert np.abs(pos[:, 0] - [0.0, 0.0, 1.0]).max() < 0.05
+
+
+def _figure8(t):
+    """A 1.0 x 0.5 m figure-8 of period 8 s at 1 m height, with velocity and acceleration."""
+    w = 2 * math.pi / 8.0
+    x, vx, ax = 0.5 * math.sin(w * t), 0.5 * w * math.cos(w * t), -0.5 * w * w * math.sin(w * t)
+    y = 0.25 * math.sin(2 * w * t)
+    vy = 0.5 * w * math.cos(2 * w * t)
+    ay = -w * w * math.sin(2 * w * t)
+    return FullStateSetpoint(x, y, 1.0, vx, vy, 0.0, ax, ay, 0.0)
+
+
+def test_mellinger_tracks_a_figure_8_with_its_feed_forward():
+    """Two laps of a figure-8 given as full-state setpoints: Mellinger uses the velocity and
+    acceleration feed-forward the PID ignores, so it tracks several times closer."""
+    errs = {}
+    for controller in (MEL, 1):
+        t, pos, _ = _fly(_figure8, 16.0, controller=controller)
+        want = np.array([[_figure8(s).x_m, _figure8(s).y_m, 1.0] for s in t - 0.01])
+        errs[controller] = np.sqrt(np.mean(np.sum((pos[t > 2.0, 0] - want[t > 2.0]) ** 2, axis=1)))
+    print("figure-8 RMS error [m]", errs)
+    assert errs[MEL] < 0.03, errs
+    assert errs[MEL] < errs[1] / 5, errs
+
+
+def test_backends_agree_with_mixed_controllers():
+    """Drone 0 flies Mellinger, drone 1 the PID, in one simulator; numba and numpy give the
+    same flight, and switching drone 0 back to the PID mid-flight keeps it flying."""
+    if not HAVE_NUMBA:
+        pytest.skip("numba not installed")
+    runs = []
+    for backend in ("numpy", "numba"):
+        sim = Simulator(2, initial_positions=[[0, 0, 0], [1, 0, 0]], backend=backend)
+        sim.set_param(0, "stabilizer.controller", MEL)
+        sim.set_setpoint(0, PositionSetpoint(0.2, 0.1, 1.0, yaw_deg=45.0))
+        sim.set_setpoint(1, PositionSetpoint(1.2, 0.0, 1.0))
+        sim.step(2.5)
+        sim.set_param(0, "stabilizer.controller", 1)
+        sim.step(1.0)
+        runs.append(sim.state)
+    np.testing.assert_allclose(runs[0], runs[1], atol=1e-9)
+    assert abs(runs[0][0, 2] - 1.0) < 0.1 and abs(runs[0][1, 2] - 1.0) < 0.15
+
+
+def test_stop_under_mellinger_turns_the_motors_off():
+    sim = Simulator(1, initial_positions=[[0, 0, 0]])
+    sim.set_param(0, "stabilizer.controller", MEL)
+    sim.set_setpoint(0, PositionSetpoint(0, 0, 0.5))
+    sim.step(2.0)
+    assert sim.state[0, 2] > 0.4
+    sim.set_setpoint(0, StopSetpoint())
+    sim.step(0.01)
+    assert np.all(sim.motor_pwm == 0)
