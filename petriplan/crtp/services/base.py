@@ -12,11 +12,14 @@ from petriplan.crtp.firmware import VirtualCrazyflie
 from petriplan.crtp.packet import CRTPPacket, Port
 from petriplan.errors import InternalError
 
-__all__ = ["Service", "Router", "SendFn"]
+__all__ = ["Service", "Router", "SendFn", "POWER_COMMAND"]
 
 logger = logging.getLogger("petriplan.crtp.services")
 
 SendFn = Callable[[CRTPPacket], object]
+
+#: First payload byte of the null packets that carry power-switch commands to the nRF51.
+POWER_COMMAND = b"\xfe"
 
 
 class Service(ABC):
@@ -56,7 +59,9 @@ class Router:
         return self._services.get(int(port))
 
     def dispatch(self, packet: CRTPPacket) -> None:
-        if packet.is_null:
+        # a null packet is ignored, except the nRF51's power commands ``[0xFE, cmd, ...]``
+        # (cflib's PowerSwitch), which the link service answers
+        if packet.is_null and packet.data[:1] != POWER_COMMAND:
             return
         service = self._services.get(packet.port)
         if service is None:
