@@ -122,12 +122,31 @@ class CRTPPacket:
                 field="datagram",
             )
         h = datagram[0]
-        return cls((h >> 4) & 0x0F, h & 0x03, bytes(datagram[1:]), (h >> 2) & 0x03)
+        return _trusted(cls, (h >> 4) & 0x0F, h & 0x03, bytes(datagram[1:]), (h >> 2) & 0x03)
 
     def reply(self, data: bytes | bytearray = b"", *, channel: int | None = None) -> CRTPPacket:
         """A packet to the same port (and channel unless given), header reserved bits as the
         firmware's ``CRTP_HEADER`` sets them (0)."""
-        return CRTPPacket(self.port, self.channel if channel is None else channel, bytes(data))
+        if channel is not None or not isinstance(data, (bytes, bytearray)):
+            return CRTPPacket(self.port, self.channel if channel is None else channel, bytes(data))
+        if len(data) > MAX_DATA_SIZE:
+            raise PacketError(
+                f"payload of {len(data)} bytes exceeds the CRTP limit of {MAX_DATA_SIZE}",
+                field="data",
+            )
+        # port and channel are this packet's, already checked: skip the field validation
+        # (the server builds one reply per request; this is its hot path)
+        return _trusted(CRTPPacket, self.port, self.channel, bytes(data), 0)
 
     def __repr__(self) -> str:
         return f"CRTPPacket(port={self.port}, channel={self.channel}, data={self.data.hex(' ')!r})"
+
+
+def _trusted(cls: type[CRTPPacket], port: int, channel: int, data: bytes, reserved: int):
+    """A packet from fields known to be valid (no ``__post_init__`` checks)."""
+    packet = object.__new__(cls)
+    object.__setattr__(packet, "port", port)
+    object.__setattr__(packet, "channel", channel)
+    object.__setattr__(packet, "data", data)
+    object.__setattr__(packet, "reserved", reserved)
+    return packet

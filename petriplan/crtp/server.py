@@ -25,6 +25,7 @@ them through the thread-safe methods here or inside ``with server.lock:``.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import logging
 import math
 import selectors
@@ -47,7 +48,7 @@ from petriplan.crtp.firmware.supervisor import WatchdogTimeouts
 from petriplan.crtp.services import Router, default_services
 from petriplan.crtp.services.log import LogService
 from petriplan.crtp.services.param import ParamService
-from petriplan.crtp.transport import UdpTransport
+from petriplan.crtp.transport import DEFAULT_SOCKET_BUFFER_BYTES, TransportStats, UdpTransport
 from petriplan.drone import Simulator
 from petriplan.errors import InputError, InternalError
 
@@ -79,6 +80,10 @@ class ServerConfig:
     client silent this long counts as gone (cflib pings every 0.1 s).  ``max_lag_s``: how far
     the simulation may trail the wall clock before it slips.  The noise and delay fields go to
     the :class:`~petriplan.drone.Simulator` (``seed`` seeds its noise).
+    ``max_packets_per_wakeup``: datagrams read from one drone's socket before the loop steps
+    the simulation if it is due (the rest wait in the socket).  ``socket_buffer_bytes``: the
+    ``SO_RCVBUF`` / ``SO_SNDBUF`` request of every socket (0: the system default, which holds
+    only 256 small datagrams on Linux).
 
     Raises
     ------
@@ -100,6 +105,7 @@ class ServerConfig:
     seed: int = 0
     watchdog: WatchdogTimeouts = WatchdogTimeouts()
     decks: tuple[str, ...] = ()
+    socket_buffer_bytes: int = DEFAULT_SOCKET_BUFFER_BYTES
 
     def __post_init__(self) -> None:
         n = self.n_drones
@@ -135,11 +141,11 @@ class ServerConfig:
                 f"must be deck names among {', '.join(DECKS)}, got {self.decks!r}", field="decks"
             )
         object.__setattr__(self, "decks", tuple(self.decks))
-        m = self.max_packets_per_wakeup
-        if isinstance(m, bool) or not isinstance(m, int) or m < 1:
-            raise InputError(
-                f"must be a whole number >= 1, got {m!r}", field="max_packets_per_wakeup"
-            )
+        for name in ("max_packets_per_wakeup", "socket_buffer_bytes"):
+            m = getattr(self, name)
+            low = 1 if name == "max_packets_per_wakeup" else 0
+            if isinstance(m, bool) or not isinstance(m, int) or m < low:
+                raise InputError(f"must be a whole number >= {low}, got {m!r}", field=name)
 
 
 @dataclass(frozen=True)
@@ -260,7 +266,9 @@ class CrazyflieServer:
         try:
             for i in range(cfg.n_drones):
                 port = 0 if cfg.base_port == 0 else cfg.base_port + i
-                transports.append(UdpTransport(cfg.host, port).open())
+                transports.append(
+                    UdpTransport(cfg.host, port, buffer_bytes=cfg.socket_buffer_bytes).open()
+                )
         except TransportError:
             for t in transports:
                 t.close()
@@ -362,6 +370,12 @@ class CrazyflieServer:
                 )
             return out
 
+    def link_stats(self) -> list[TransportStats]:
+        """A copy of every drone's transport counters (received, sent, dropped, probes,
+        connections, send errors, the socket's receive buffer)."""
+        with self.lock:
+            return [dataclasses.replace(ep.transport.stats) for ep in self._endpoints]
+
     def get_param(self, drone: int, full_name: str) -> float | int:
         with self.lock:
             return self.simulator.get_param(drone, full_name)
@@ -440,10 +454,7 @@ class CrazyflieServer:
         self.steps += 1
 
     def _drain(self, ep: _Endpoint) -> None:
-        for _ in range(self.config.max_packets_per_wakeup):
-            incoming = ep.transport.receive_packet(0.0)
-            if incoming is None:
-                return
+        for incoming in ep.transport.receive_batch(self.config.max_packets_per_wakeup):
             try:
                 if incoming.new_connection:
                     ep.router.new_connection()

@@ -16,6 +16,12 @@ IPv4 UDP socket per drone, bound to ``host:port`` (127.0.0.1 by default), speaki
 * A lone ``0xFF`` byte (cflib's scan probe) is answered with ``0xFF`` to whoever sent it and
   changes nothing else; other null packets (``header & 0xF3 == 0xF3``) are dropped.
 * Empty or over-long datagrams are dropped and counted.
+* The socket's receive and send buffers are enlarged (``SO_RCVBUF`` / ``SO_SNDBUF``, default
+  request 4 MiB: Linux doubles a request and caps it at ``net.core.rmem_max``, 4 MiB here, so
+  the socket holds 8 MiB, about 10,000 small datagrams, against 212,992 bytes = 256 datagrams
+  by default).  cflib's sys_test bandwidth test sends 1,000 echo requests before it reads a
+  reply; a default-sized buffer dropped everything past the 256th while the server was busy.
+  :attr:`UdpTransport.receive_buffer_bytes` is what the kernel reports (``getsockopt``).
 
 This module never imports the services: it moves packets, nothing more.
 """
@@ -29,20 +35,28 @@ import socket
 import time
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from petriplan.crtp.errors import PacketError, TransportError
 from petriplan.crtp.packet import NULL_HEADER, CRTPPacket, is_null_header
 
-__all__ = ["Transport", "UdpTransport", "Incoming", "TransportStats"]
+__all__ = [
+    "Transport",
+    "UdpTransport",
+    "Incoming",
+    "TransportStats",
+    "DEFAULT_SOCKET_BUFFER_BYTES",
+]
 
 logger = logging.getLogger(__name__)
 
 _RECV_BUFFER = 2048  # larger than any CRTP datagram, so over-long ones are seen whole
 _MAX_SKIPPED = 64  # datagrams dropped or answered in place per receive_packet call
+#: ``SO_RCVBUF`` / ``SO_SNDBUF`` requested for every drone's socket [bytes].
+DEFAULT_SOCKET_BUFFER_BYTES = 4 << 20
 
 
-@dataclass(frozen=True)
-class Incoming:
+class Incoming(NamedTuple):
     """A received packet, and whether it opened a new connection (a new client address)."""
 
     packet: CRTPPacket
@@ -60,6 +74,8 @@ class TransportStats:
     probes: int = 0
     connections: int = 0
     send_errors: int = 0
+    #: the socket's receive buffer as the kernel reports it (0 before ``open``)
+    receive_buffer_bytes: int = 0
 
 
 class Transport(ABC):
@@ -84,14 +100,22 @@ class UdpTransport(Transport):
     ``open()`` binds (raising :class:`~petriplan.crtp.errors.TransportError` if the address is
     taken or invalid); ``port=0`` lets the system pick a free port (read :attr:`port` after
     ``open()``).  The socket is non-blocking: ``receive_packet`` waits with ``select`` and a
-    timeout, never indefinitely.
+    timeout, never indefinitely.  ``buffer_bytes`` is the ``SO_RCVBUF`` / ``SO_SNDBUF``
+    request (0: the system's defaults).
     """
 
-    def __init__(self, host: str = "127.0.0.1", port: int = 19850) -> None:
+    def __init__(
+        self,
+        host: str = "127.0.0.1",
+        port: int = 19850,
+        *,
+        buffer_bytes: int = DEFAULT_SOCKET_BUFFER_BYTES,
+    ) -> None:
         if isinstance(port, bool) or not isinstance(port, int) or not 0 <= port <= 65535:
             raise TransportError(f"UDP port must be in 0..65535, got {port!r}")
         self._host = host
         self._port = port
+        self._buffer_bytes = int(buffer_bytes)
         self._sock: socket.socket | None = None
         self._client: tuple[str, int] | None = None
         self._last_rx_s = -float("inf")
@@ -113,7 +137,22 @@ class UdpTransport(Transport):
             ) from exc
         self._sock = sock
         self._port = sock.getsockname()[1]
+        self._enlarge_buffers(sock)
         return self
+
+    def _enlarge_buffers(self, sock: socket.socket) -> None:
+        if self._buffer_bytes > 0:
+            for option in (socket.SO_RCVBUF, socket.SO_SNDBUF):
+                try:
+                    sock.setsockopt(socket.SOL_SOCKET, option, self._buffer_bytes)
+                except OSError as exc:  # a system that refuses: keep its default
+                    logger.debug("UDP %s: cannot set buffer option %d: %s", self.uri, option, exc)
+        self.stats.receive_buffer_bytes = sock.getsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF)
+
+    @property
+    def receive_buffer_bytes(self) -> int:
+        """``SO_RCVBUF`` as the kernel reports it (Linux: twice the granted request)."""
+        return self.stats.receive_buffer_bytes
 
     def close(self) -> None:
         sock, self._sock = self._sock, None
@@ -176,6 +215,27 @@ class UdpTransport(Transport):
             if incoming is not None:
                 return incoming
         return None
+
+    def receive_batch(self, limit: int) -> list[Incoming]:
+        """Every packet waiting in the socket, at most ``limit`` datagrams read (probes and
+        junk count), without waiting."""
+        sock = self._sock
+        out: list[Incoming] = []
+        if sock is None:
+            return out
+        recv = sock.recvfrom
+        for _ in range(limit):
+            try:
+                datagram, addr = recv(_RECV_BUFFER)
+            except (BlockingIOError, InterruptedError):
+                break
+            except OSError as exc:  # e.g. an ICMP error reported on the socket
+                logger.debug("UDP %s: receive error %s", self.uri, exc)
+                break
+            incoming = self._accept(datagram, addr)
+            if incoming is not None:
+                out.append(incoming)
+        return out
 
     def _accept(self, datagram: bytes, addr: tuple[str, int]) -> Incoming | None:
         if datagram == bytes((NULL_HEADER,)):
