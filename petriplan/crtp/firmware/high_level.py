@@ -10,14 +10,19 @@ state estimate, so the next manoeuvre starts where the drone is.
 
 Commands return the firmware's codes: 0 done, 1 refused by the planner (take-off when not
 idle, land while landing), ``EBUSY`` while blocked (the supervisor forbids flight),
-``ENOEXEC`` for an unknown trajectory id.  Deviation: non-finite numbers or a duration that is
-not positive give ``EINVAL`` (the firmware would plan with them).
+``ENOEXEC`` for a trajectory id past the table (define) or a compressed trajectory with a
+time scale or reversed (start); starting an undefined trajectory does nothing and answers 0.
+Deviation: non-finite numbers or a duration that is not positive give ``EINVAL`` (the
+firmware would plan with them).
 
-Trajectories: ``define_trajectory`` records a description (location 1 = trajectory memory,
-type 0 = poly4d, byte offset, number of pieces) as the firmware does.  The simulated drone
-lists no memories on the memory port, so cflib cannot upload pieces; they are written with
-:meth:`HighLevelCommander.write_trajectory_memory` (server-side API).  Compressed
-trajectories (type 1) are not supported (``ENOEXEC``).
+Trajectories: cflib's ``TrajectoryMemory`` writes them into the 4 KiB trajectory memory
+through the memory port (:mod:`petriplan.crtp.firmware.memory`; the server's
+:meth:`HighLevelCommander.write_trajectory_memory` does the same directly);
+``define_trajectory`` records a description (location 1 = trajectory memory, type 0 =
+poly4d or 1 = compressed, byte offset, number of pieces) as the firmware does, and
+``start_trajectory`` reads the memory then: poly4d pieces (:mod:`.planner`) or a compressed
+trajectory (:mod:`.compressed`).  Deviation: the pieces are read once at the start (the
+firmware reads the memory as it flies, so overwriting a trajectory in flight changes it).
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from petriplan.crtp.firmware.compressed import decode_compressed
 from petriplan.crtp.firmware.planner import (
     POLY4D_STRUCT,
     PiecewiseTrajectory,
@@ -35,6 +41,8 @@ from petriplan.crtp.firmware.planner import (
     PlannerState,
     TrajectoryEval,
     decode_poly4d,
+    normalize_rad,
+    shortest_angle_rad,
 )
 from petriplan.drone import FullStateSetpoint, Setpoint, StopSetpoint
 
@@ -49,6 +57,7 @@ TRAJECTORY_MEMORY_SIZE = 4096
 NUM_TRAJECTORY_DEFINITIONS = 10
 TRAJECTORY_LOCATION_MEM = 1
 TRAJECTORY_TYPE_POLY4D = 0
+TRAJECTORY_TYPE_POLY4D_COMPRESSED = 1
 
 
 @dataclass(frozen=True)
@@ -279,17 +288,47 @@ class HighLevelCommander:
         timescale: float,
         t_s: float,
     ) -> int:
+        """``start_trajectory2``: fly trajectory ``trajectory_id`` from now.
+
+        As the firmware: an undefined id (or one not in memory) starts nothing and answers 0;
+        a compressed trajectory refuses a time scale other than 1 and reversed (``ENOEXEC``)
+        and ignores ``relative_yaw``; relative position shifts the trajectory so that it
+        starts at the last setpoint, relative yaw (with relative position) rotates it about the
+        world z axis by the shortest angle from its start yaw to the current yaw.
+        """
         if self.blocked:
             return errno.EBUSY
         if not self.in_group(group_mask):
             return 0
         desc = self.descriptions.get(trajectory_id)
-        if (
-            desc is None
-            or desc.location != TRAJECTORY_LOCATION_MEM
-            or desc.trajectory_type != TRAJECTORY_TYPE_POLY4D
-        ):
-            return errno.ENOEXEC
+        if desc is None or desc.location != TRAJECTORY_LOCATION_MEM:
+            return 0
+        if desc.trajectory_type == TRAJECTORY_TYPE_POLY4D:
+            pieces = self._poly4d_pieces(desc, timescale)
+        elif desc.trajectory_type == TRAJECTORY_TYPE_POLY4D_COMPRESSED:
+            if timescale != 1.0 or reversed_:
+                return errno.ENOEXEC
+            decoded = decode_compressed(bytes(self.memory), desc.offset_bytes)
+            pieces = errno.EINVAL if decoded is None else decoded.flyable_pieces()
+            relative_yaw = False
+        else:
+            return 0
+        if isinstance(pieces, int):
+            return pieces
+        shift, shift_yaw = np.zeros(3), 0.0
+        if relative_position:
+            start = PiecewiseTrajectory(pieces, t_s, timescale, reversed_).evaluate(t_s)
+            shift = self._pos - start.position_m
+            if relative_yaw:
+                traj_yaw = normalize_rad(start.yaw_rad)
+                shift_yaw = shortest_angle_rad(traj_yaw, normalize_rad(self._yaw))
+        traj = PiecewiseTrajectory(pieces, t_s, timescale, reversed_, shift, shift_yaw)
+        return self.planner.start_trajectory(traj)
+
+    def _poly4d_pieces(self, desc: TrajectoryDescription, timescale: float) -> tuple | int:
+        """The pieces ``desc`` names in memory, or ``EINVAL`` (deviation: the firmware would
+        fly whatever the memory holds) for none, pieces past the memory's end, non-finite
+        numbers, a duration or a time scale that is not positive."""
         end = desc.offset_bytes + desc.n_pieces * POLY4D_STRUCT.size
         if (
             desc.n_pieces < 1
@@ -301,11 +340,4 @@ class HighLevelCommander:
         pieces = tuple(decode_poly4d(bytes(self.memory[desc.offset_bytes : end]), desc.n_pieces))
         if not all(np.all(np.isfinite(p.coeffs)) and p.duration_s > 0 for p in pieces):
             return errno.EINVAL
-        traj = PiecewiseTrajectory(pieces, t_s, timescale, reversed_)
-        start = traj.evaluate(t_s)
-        shift = self._pos - start.position_m if relative_position else np.zeros(3)
-        yaw_offset = self._yaw - start.yaw_rad if relative_yaw else 0.0
-        traj = PiecewiseTrajectory(
-            pieces, t_s, timescale, reversed_, shift, yaw_offset, start.position_m
-        )
-        return self.planner.start_trajectory(traj)
+        return pieces

@@ -10,8 +10,9 @@ taken from it):
 * :class:`PolySegment` evaluates position, velocity and acceleration, holding the end point
   (with zero derivatives) after its duration;
 * :class:`PiecewiseTrajectory` evaluates uploaded ``poly4d`` pieces (the firmware format:
-  per piece ``float p[4][8]`` coefficients in seconds plus ``float duration``), with a time
-  scale, reversed, and shifted/rotated to start at the current setpoint;
+  per piece ``float p[4][8]`` coefficients in seconds plus ``float duration``; compressed
+  trajectories are decoded to the same pieces by :mod:`.compressed`) as ``pptraj.c`` does:
+  time scale, reversed, shifted (relative position) and rotated (relative yaw);
 * :class:`Planner` is the state machine (idle, flying, landing, disabled) of take-off, landing,
   go-to and trajectories.
 
@@ -170,19 +171,37 @@ def encode_poly4d(pieces: list[Poly4D]) -> bytes:
     )
 
 
+_GRAVITY = 9.81
+
+
+def _yaw_rate(acc: np.ndarray, dyaw: float) -> float:
+    """``omega.z`` of ``poly4d_eval``: the yaw rate times the body z axis' vertical
+    component (the thrust direction ``acc + g``)."""
+    thrust = np.array([acc[0], acc[1], acc[2] + _GRAVITY])
+    norm = float(np.linalg.norm(thrust))
+    return float(thrust[2] / norm * dyaw) if norm > 0 else 0.0
+
+
+def _rot_z(angle_rad: float) -> np.ndarray:
+    c, s = math.cos(angle_rad), math.sin(angle_rad)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
 @dataclass(frozen=True)
 class PiecewiseTrajectory:
-    """Uploaded ``poly4d`` pieces played from ``t_begin_s``, ``timescale`` (> 1 slower),
-    optionally ``reversed``, translated by ``shift_m`` and rotated about the start by
-    ``yaw_offset_rad`` (relative position / relative yaw)."""
+    """Uploaded ``poly4d`` pieces played from ``t_begin_s`` as the firmware's ``pptraj.c``:
+    ``timescale`` stretches time (> 1 slower); forwards, the evaluated point is rotated about
+    the world z axis by ``shift_yaw_rad`` and then translated by ``shift_m``
+    (``traj_eval_transform``); ``reversed`` plays the pieces backwards, translated by
+    ``shift_m`` only (the firmware applies no yaw shift in reverse).  After the end the
+    drone holds the end point (the first piece's start when reversed)."""
 
     pieces: tuple[Poly4D, ...]
     t_begin_s: float
     timescale: float = 1.0
     reversed: bool = False
     shift_m: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    yaw_offset_rad: float = 0.0
-    origin_m: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    shift_yaw_rad: float = 0.0
 
     @property
     def duration_s(self) -> float:
@@ -191,36 +210,45 @@ class PiecewiseTrajectory:
     def end_time_s(self) -> float:
         return self.t_begin_s + self.duration_s
 
-    def raw(self, t_traj_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Unscaled value/derivatives at trajectory time ``t_traj_s`` (clamped)."""
-        t = t_traj_s
-        last = len(self.pieces) - 1
-        for i, piece in enumerate(self.pieces):
-            if t <= piece.duration_s or i == last:
-                t = min(max(t, 0.0), piece.duration_s)
-                return _poly_eval(piece.coeffs, t)
-            t -= piece.duration_s
-        raise InternalError("a trajectory without pieces")  # pragma: no cover
-
     def evaluate(self, t_s: float) -> TrajectoryEval:
-        total = sum(p.duration_s for p in self.pieces)
-        t = (t_s - self.t_begin_s) / self.timescale
-        finished = t >= total
-        t = min(max(t, 0.0), total)
-        if self.reversed:
-            t = total - t
-        p, d1, d2 = self.raw(t)
-        sign = -1.0 if self.reversed else 1.0
-        v = sign * d1 / self.timescale
-        a = d2 / (self.timescale * self.timescale)
-        if finished:
-            v, a = np.zeros(4), np.zeros(4)
-        c, s = math.cos(self.yaw_offset_rad), math.sin(self.yaw_offset_rad)
-        rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-        pos = rot @ (p[:3] - self.origin_m) + self.origin_m + self.shift_m
+        t = t_s - self.t_begin_s
+        return self._backward(t) if self.reversed else self._forward(t)
+
+    def _forward(self, t: float) -> TrajectoryEval:
+        ts = self.timescale
+        rotation = normalize_rad(self.shift_yaw_rad)
+        rot = _rot_z(rotation)
+        for piece in self.pieces:
+            if t <= piece.duration_s * ts:
+                p, d1, d2 = _poly_eval(piece.coeffs, t / ts)
+                v, a = d1 / ts, d2 / (ts * ts)
+                return TrajectoryEval(
+                    rot @ p[:3] + self.shift_m,
+                    rot @ v[:3],
+                    rot @ a[:3],
+                    float(p[3] + rotation),
+                    _yaw_rate(a[:3], float(v[3])),
+                )
+            t -= piece.duration_s * ts
+        last = self.pieces[-1]
+        p, _, _ = _poly_eval(last.coeffs, last.duration_s)
         return TrajectoryEval(
-            pos, rot @ v[:3], rot @ a[:3], float(p[3] + self.yaw_offset_rad), float(v[3])
+            rot @ p[:3] + self.shift_m, np.zeros(3), np.zeros(3), float(p[3] + rotation)
         )
+
+    def _backward(self, t: float) -> TrajectoryEval:
+        ts = self.timescale
+        for piece in reversed(self.pieces):
+            if t <= piece.duration_s * ts:
+                # the reflected, stretched piece at t - duration: the piece at duration - t
+                p, d1, d2 = _poly_eval(piece.coeffs, piece.duration_s - t / ts)
+                v, a = -d1 / ts, d2 / (ts * ts)
+                return TrajectoryEval(
+                    p[:3] + self.shift_m, v[:3], a[:3], float(p[3]), _yaw_rate(a[:3], float(v[3]))
+                )
+            t -= piece.duration_s * ts
+        p, _, _ = _poly_eval(self.pieces[0].coeffs, 0.0)
+        return TrajectoryEval(p[:3] + self.shift_m, np.zeros(3), np.zeros(3), float(p[3]))
 
 
 class PlannerState(IntEnum):
