@@ -13,7 +13,9 @@ import socket
 import struct
 import subprocess
 import sys
+import time
 
+import numpy as np
 import pytest
 
 from petriplan.crtp import CrazyflieServer, ServerConfig
@@ -131,3 +133,172 @@ def test_cflib_link_burst_with_a_large_client_buffer(server):
     """With a client socket that can hold the answer, cflib gets all 1,000 echoes in order."""
     pytest.importorskip("cflib")
     assert _cflib_burst(server.uris[0], 4, 4 << 20) == list(range(BURST))
+
+
+# -- broadcast ------------------------------------------------------------------------------
+HL, SUPERVISOR, LOGGING = 8, 9, 5
+
+
+@pytest.fixture
+def swarm():
+    """Three drones, stepped by the test (``advance``), 1 m apart."""
+    cfg = ServerConfig(
+        n_drones=3,
+        base_port=0,
+        realtime=False,
+        initial_positions_m=((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (2.0, 0.0, 0.0)),
+    )
+    srv = CrazyflieServer(cfg).start()
+    # one control step first: before it the high-level commander knows no position and
+    # would take off from (0, 0, 0) (reported; firmware/vehicle.py is not this file's)
+    srv.advance(0.01)
+    yield srv
+    srv.stop()
+
+
+def _wait_broadcasts(server, received: int, dropped: int = 0) -> None:
+    """Until the server has read that many broadcast datagrams (bounded; no timing)."""
+    for _ in range(400):
+        st = server.broadcast_stats()
+        if (st.received, st.dropped) == (received, dropped):
+            return
+        time.sleep(0.005)
+    pytest.fail(f"broadcast counters {server.broadcast_stats()} != {received}, {dropped}")
+
+
+def _z(server) -> list[float]:
+    return [st.position_m[2] for st in server.status()]
+
+
+def test_broadcast_takeoff_reaches_every_drone_and_is_not_answered(swarm):
+    from petriplan.crtp.broadcast import Broadcaster
+
+    assert swarm.broadcast_uri is not None and swarm.broadcast_port not in swarm.ports
+    sock = _client_socket(swarm.ports[0])  # a unicast client of drone 0 sees no reply
+    with Broadcaster(swarm.broadcast_uri) as bc:
+        bc.takeoff(1.0, 2.0)
+    _wait_broadcasts(swarm, 1)
+    sock.send(bytes((ECHO_HEADER,)) + struct.pack("<I", 77))
+    first = sock.recv(64)  # the next thing drone 0 says is the echo, not a take-off reply
+    sock.close()
+    assert first[0] & 0xF3 == 0xF0 and struct.unpack_from("<I", first, 1)[0] == 77
+    swarm.advance(6.0)
+    assert all(abs(z - 1.0) < 0.05 for z in _z(swarm))
+    assert [st.supervisor_state for st in swarm.status()] == ["FLYING"] * 3
+
+
+def test_broadcast_group_mask_selects_drones(swarm):
+    from petriplan.crtp.broadcast import Broadcaster
+
+    sock = _client_socket(swarm.ports[1])
+    sock.send(bytes((0x80,)) + struct.pack("<BB", 0, 0b10))  # drone 1: set group mask (unicast)
+    assert sock.recv(64)[1:] == b"\x00\x02\x00\x00"
+    sock.close()
+    with Broadcaster(swarm.broadcast_uri) as bc:
+        bc.takeoff(0.8, 1.5, group_mask=0b10)
+        bc.takeoff(0.5, 1.5, group_mask=0b01)  # nobody is in group 1
+    _wait_broadcasts(swarm, 2)
+    swarm.advance(5.0)
+    z = _z(swarm)
+    assert z[0] == 0.0 and z[2] == 0.0 and abs(z[1] - 0.8) < 0.05
+
+
+def test_broadcast_start_trajectory_flies_each_drones_own_upload(swarm):
+    from petriplan.crtp import Poly4D
+    from petriplan.crtp.broadcast import Broadcaster
+
+    T = 3.0
+    for i in range(3):  # drone i: dy = 0.2 (i + 1) m along y, zero end velocities
+        coeffs = np.zeros((4, 8))
+        d = 0.2 * (i + 1)
+        coeffs[1, 2], coeffs[1, 3] = 3 * d / T**2, -2 * d / T**3
+        swarm.upload_trajectory(i, [Poly4D(coeffs, T)], trajectory_id=1)
+    with Broadcaster(swarm.broadcast_uri) as bc:
+        bc.takeoff(0.6, 1.5)
+        _wait_broadcasts(swarm, 1)
+        swarm.advance(3.0)
+        bc.start_trajectory(1, relative_position=True)
+        _wait_broadcasts(swarm, 2)
+    swarm.advance(T + 2.0)
+    for i, st in enumerate(swarm.status()):
+        np.testing.assert_allclose(st.position_m, (float(i), 0.2 * (i + 1), 0.6), atol=0.06)
+
+
+def test_broadcast_emergency_stop_locks_every_drone(swarm):
+    from petriplan.crtp.broadcast import Broadcaster
+
+    with Broadcaster(swarm.broadcast_uri) as bc:
+        bc.takeoff(0.5, 1.0)
+        _wait_broadcasts(swarm, 1)
+        swarm.advance(2.0)
+        bc.emergency_stop()
+        _wait_broadcasts(swarm, 2)
+    swarm.advance(0.05)
+    assert [st.supervisor_state for st in swarm.status()] == ["LOCKED"] * 3
+    assert all(max(st.motor_pwm) == 0 for st in swarm.status())
+
+
+def test_broadcast_refuses_what_needs_an_answer(swarm):
+    from petriplan.crtp import CRTPPacket
+    from petriplan.crtp.broadcast import Broadcaster, accepts_broadcast
+    from petriplan.errors import InputError
+
+    toc_info = CRTPPacket(LOGGING, 0, b"\x03")
+    assert not accepts_broadcast(toc_info)
+    with Broadcaster(swarm.broadcast_uri) as bc, pytest.raises(InputError):
+        bc.send(toc_info)
+    raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    raw.connect(("127.0.0.1", swarm.broadcast_port))
+    raw.settimeout(0.3)
+    for datagram in (toc_info.encode(), b"\xff", b"", bytes(40)):  # TOC, probe, junk
+        raw.send(datagram)
+    _wait_broadcasts(swarm, 0, 4)
+    with pytest.raises(TimeoutError):  # the firmware answers no broadcast, not even a probe
+        raw.recv(64)
+    raw.close()
+    assert [link.received for link in swarm.link_stats()] == [0, 0, 0]
+
+
+def test_broadcasts_keep_the_simulation_running_without_unicast_clients():
+    from petriplan.crtp.broadcast import Broadcaster
+
+    with CrazyflieServer(ServerConfig(n_drones=2, base_port=0)) as srv:
+        assert not srv.simulating
+        with Broadcaster(srv.broadcast_uri) as bc:
+            for _ in range(400):  # bounded: until the loop has stepped with no unicast client
+                bc.notify_setpoint_stop()
+                if srv.simulating and srv.time_s > 0.05:
+                    break
+                time.sleep(0.01)
+        assert srv.simulating and srv.time_s > 0.05
+        assert [link.connections for link in srv.link_stats()] == [0, 0]
+
+
+def test_broadcast_port_choice():
+    from petriplan.errors import InputError
+
+    with pytest.raises(InputError, match="outside"):
+        ServerConfig(n_drones=3, base_port=20000, broadcast_port=20001)
+    with CrazyflieServer(ServerConfig(base_port=0, realtime=False, broadcast=False)) as srv:
+        assert srv.broadcast_uri is None and srv.broadcast_stats() is None
+    taken = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    taken.bind(("127.0.0.1", 0))
+    port = taken.getsockname()[1]
+    try:
+        free = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        free.bind(("127.0.0.1", port + 1))
+        free.close()
+    except (OSError, OverflowError):
+        taken.close()
+        pytest.skip("the port after a system-picked one is taken")
+    try:
+        # the default (base_port - 1) is taken: the server falls back to a system-picked one
+        with CrazyflieServer(ServerConfig(base_port=port + 1, realtime=False)) as srv:
+            assert srv.broadcast_port not in (None, port)
+        # an explicit broadcast port that is taken is an error
+        from petriplan.crtp import TransportError
+
+        with pytest.raises(TransportError, match="cannot bind"):
+            CrazyflieServer(ServerConfig(base_port=0, broadcast_port=port)).start()
+    finally:
+        taken.close()

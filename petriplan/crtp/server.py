@@ -36,6 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from petriplan.crtp.broadcast import BroadcastListener, BroadcastStats
 from petriplan.crtp.errors import TransportError
 from petriplan.crtp.firmware import (
     CONTROL_STEP_MS,
@@ -45,6 +46,7 @@ from petriplan.crtp.firmware import (
     encode_poly4d,
 )
 from petriplan.crtp.firmware.supervisor import WatchdogTimeouts
+from petriplan.crtp.packet import CRTPPacket
 from petriplan.crtp.services import Router, default_services
 from petriplan.crtp.services.log import LogService
 from petriplan.crtp.services.param import ParamService
@@ -83,7 +85,10 @@ class ServerConfig:
     ``max_packets_per_wakeup``: datagrams read from one drone's socket before the loop steps
     the simulation if it is due (the rest wait in the socket).  ``socket_buffer_bytes``: the
     ``SO_RCVBUF`` / ``SO_SNDBUF`` request of every socket (0: the system default, which holds
-    only 256 small datagrams on Linux).
+    only 256 small datagrams on Linux).  ``broadcast``: also listen on a broadcast port
+    (:mod:`petriplan.crtp.broadcast`), ``broadcast_port`` (default None: ``base_port - 1``,
+    19849, or a system-picked port if that one is taken or ``base_port`` is 0; 0: always
+    system-picked).
 
     Raises
     ------
@@ -106,6 +111,8 @@ class ServerConfig:
     watchdog: WatchdogTimeouts = WatchdogTimeouts()
     decks: tuple[str, ...] = ()
     socket_buffer_bytes: int = DEFAULT_SOCKET_BUFFER_BYTES
+    broadcast: bool = True
+    broadcast_port: int | None = None
 
     def __post_init__(self) -> None:
         n = self.n_drones
@@ -141,6 +148,17 @@ class ServerConfig:
                 f"must be deck names among {', '.join(DECKS)}, got {self.decks!r}", field="decks"
             )
         object.__setattr__(self, "decks", tuple(self.decks))
+        b = self.broadcast_port
+        if b is not None and (
+            isinstance(b, bool)
+            or not isinstance(b, int)
+            or not 0 <= b <= 65535
+            or (p != 0 and p <= b < p + n)
+        ):
+            raise InputError(
+                f"must be 0 or a UDP port outside the drones' {p}..{p + n - 1}, got {b!r}",
+                field="broadcast_port",
+            )
         for name in ("max_packets_per_wakeup", "socket_buffer_bytes"):
             m = getattr(self, name)
             low = 1 if name == "max_packets_per_wakeup" else 0
@@ -177,10 +195,15 @@ class _Endpoint:
     ) -> None:
         self.transport = transport
         self.vehicle = VirtualCrazyflie(sim, index, timeouts=timeouts, decks=decks)
+        #: True while a broadcast is dispatched: its replies go nowhere
+        self.muted = False
         self.build_services()
 
+    def send(self, packet: CRTPPacket) -> bool:
+        return not self.muted and self.transport.send_packet(packet)
+
     def build_services(self) -> None:
-        self.services = default_services(self.vehicle, self.transport.send_packet)
+        self.services = default_services(self.vehicle, self.send)
         self.router = Router(self.services)
         self.log = next(s for s in self.services if isinstance(s, LogService))
         self.param = next(s for s in self.services if isinstance(s, ParamService))
@@ -240,6 +263,7 @@ class CrazyflieServer:
         self._stop = threading.Event()
         self._wake_r: socket.socket | None = None
         self._wake_w: socket.socket | None = None
+        self._broadcast: BroadcastListener | None = None
         self._anchor_s = 0.0
         self._running = False
         self.slips = 0
@@ -276,10 +300,14 @@ class CrazyflieServer:
         # compile the physics kernel before the first client can ask anything: a first
         # compilation inside the serving thread would stall every answer for seconds
         try:
+            self._broadcast = self._open_broadcast() if cfg.broadcast else None
             self.simulator.warm_up()
-        except BaseException:  # Ctrl-C while compiling: leave no socket open
+        except BaseException:  # a taken port, or Ctrl-C while compiling: leave no socket open
             for t in transports:
                 t.close()
+            if self._broadcast is not None:
+                self._broadcast.close()
+                self._broadcast = None
             raise
         self._endpoints = [
             _Endpoint(self.simulator, i, t, cfg.watchdog, cfg.decks)
@@ -295,6 +323,20 @@ class CrazyflieServer:
         logger.info("serving %d simulated Crazyflie(s) on %s", cfg.n_drones, ", ".join(self.uris))
         return self
 
+    def _open_broadcast(self) -> BroadcastListener:
+        cfg = self.config
+        port = cfg.broadcast_port
+        if port is None:
+            port = cfg.base_port - 1 if cfg.base_port > 1 else 0
+        listener = BroadcastListener(cfg.host, port, buffer_bytes=cfg.socket_buffer_bytes)
+        try:
+            return listener.open()
+        except TransportError as exc:
+            if cfg.broadcast_port is not None or port == 0:
+                raise
+            logger.warning("broadcast port %d: %s; using a system-picked port", port, exc)
+            return BroadcastListener(cfg.host, 0, buffer_bytes=cfg.socket_buffer_bytes).open()
+
     def stop(self, timeout_s: float = 5.0) -> None:
         """Stop the thread (joined within ``timeout_s``) and close every socket."""
         thread, self._thread = self._thread, None
@@ -306,6 +348,8 @@ class CrazyflieServer:
                 logger.warning("CRTP server thread did not stop within %.1f s", timeout_s)
         for ep in self._endpoints:
             ep.transport.close()
+        if self._broadcast is not None:
+            self._broadcast.close()
         for s in (self._wake_r, self._wake_w):
             if s is not None:
                 s.close()
@@ -329,6 +373,16 @@ class CrazyflieServer:
     @property
     def ports(self) -> list[int]:
         return [ep.transport.port for ep in self._endpoints]
+
+    @property
+    def broadcast_uri(self) -> str | None:
+        """``udp://host:port`` of the broadcast port (after :meth:`start`; None without one):
+        give it to :class:`~petriplan.crtp.broadcast.Broadcaster`."""
+        return None if self._broadcast is None else self._broadcast.uri
+
+    @property
+    def broadcast_port(self) -> int | None:
+        return None if self._broadcast is None else self._broadcast.port
 
     @property
     def time_s(self) -> float:
@@ -375,6 +429,12 @@ class CrazyflieServer:
         connections, send errors, the socket's receive buffer)."""
         with self.lock:
             return [dataclasses.replace(ep.transport.stats) for ep in self._endpoints]
+
+    def broadcast_stats(self) -> BroadcastStats | None:
+        """A copy of the broadcast port's counters (None without a broadcast port)."""
+        with self.lock:
+            b = self._broadcast
+            return None if b is None else dataclasses.replace(b.stats)
 
     def get_param(self, drone: int, full_name: str) -> float | int:
         with self.lock:
@@ -462,6 +522,19 @@ class CrazyflieServer:
             except Exception:  # a service bug must not take every drone down
                 logger.exception("drone %d: error handling %r", ep.vehicle.index, incoming.packet)
 
+    def _drain_broadcast(self, listener: BroadcastListener) -> None:
+        for packet in listener.receive_batch(self.config.max_packets_per_wakeup):
+            for ep in self._endpoints:
+                ep.muted = True
+                try:
+                    ep.router.dispatch(packet)
+                except Exception:
+                    logger.exception(
+                        "drone %d: error handling broadcast %r", ep.vehicle.index, packet
+                    )
+                finally:
+                    ep.muted = False
+
     def _serve(self) -> None:
         cfg = self.config
         sel = selectors.DefaultSelector()
@@ -471,13 +544,12 @@ class CrazyflieServer:
             if self._wake_r is None:
                 raise InternalError("the server loop runs without its wake-up socket")
             sel.register(self._wake_r, selectors.EVENT_READ, None)
+            if self._broadcast is not None:
+                sel.register(self._broadcast.fileno(), selectors.EVENT_READ, self._broadcast)
             step_s = CONTROL_STEP_MS / 1000.0
             while not self._stop.is_set():
                 now = time.monotonic()
-                running = cfg.realtime and (
-                    cfg.run_when_idle
-                    or any(ep.active(now, cfg.idle_timeout_s) for ep in self._endpoints)
-                )
+                running = cfg.realtime and (cfg.run_when_idle or self._link_active(now))
                 if running and not self._running:
                     self._anchor_s = now - self.simulator.time_s
                 self._running = running
@@ -491,12 +563,21 @@ class CrazyflieServer:
                     for key, _ in events:
                         if key.data is None:
                             self._drain_wake()
+                        elif isinstance(key.data, BroadcastListener):
+                            self._drain_broadcast(key.data)
                         else:
                             self._drain(key.data)
                     if running:
                         self._catch_up(step_s)
         finally:
             sel.close()
+
+    def _link_active(self, now_s: float) -> bool:
+        timeout = self.config.idle_timeout_s
+        b = self._broadcast
+        if b is not None and b.seconds_since_rx(now_s) < timeout:
+            return True
+        return any(ep.active(now_s, timeout) for ep in self._endpoints)
 
     def _catch_up(self, step_s: float) -> None:
         for _ in range(_MAX_STEPS_PER_WAKEUP):
