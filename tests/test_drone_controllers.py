@@ -273,7 +273,9 @@ def _fly(setpoint_at, seconds, backend="auto", n=1, controller=MEL, start=(0.0, 
     return np.array(t), np.array(pos), np.array(yaw)
 
 
-@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize(
+    "backend", [pytest.param(b, marks=[pytest.mark.slow] if b == "numpy" else []) for b in BACKENDS]
+)
 def test_mellinger_hovers_and_steps_in_x(backend):
     t, pos, _ = _fly(lambda s: PositionSetpoint(0.0, 0.0, 1.0), 3.0, backend)
     assert np.abs(pos[t > 1.0] - [0.0, 0.0, 1.0]).max() < 0.03
@@ -342,3 +344,171 @@ def test_stop_under_mellinger_turns_the_motors_off():
     sim.set_setpoint(0, StopSetpoint())
     sim.step(0.01)
     assert np.all(sim.motor_pwm == 0)
+
+
+# -- a scalar INDI written from controller_indi.c and position_controller_indi.c ------------
+INDI = 3
+
+
+class _Lpf2:
+    """filter.h's second-order low-pass (Q 0.7071), initial value 0."""
+
+    def __init__(self, cutoff_hz, fs=500.0):
+        k = math.tan((1.0 / fs) / (2.0 / (2 * math.pi * cutoff_hz)))
+        poly = k * k + k / 0.7071 + 1.0
+        self.a = (2 * (k * k - 1) / poly, (k * k - k / 0.7071 + 1) / poly)
+        self.b = (k * k / poly, 2 * k * k / poly)
+        self.i = [0.0, 0.0]
+        self.o = [0.0, 0.0]
+
+    def __call__(self, v):
+        out = self.b[0] * v + self.b[1] * self.i[0] + self.b[0] * self.i[1]
+        out -= self.a[0] * self.o[0] + self.a[1] * self.o[1]
+        self.i = [v, self.i[0]]
+        self.o = [out, self.o[0]]
+        return out
+
+
+class RefINDI:
+    g1 = np.array([0.0066146, 0.0052125, 0.001497])
+    g2 = 0.000043475
+
+    def __init__(self):
+        self.rate_f = [_Lpf2(8.0) for _ in range(3)]
+        self.u_f = [_Lpf2(8.0) for _ in range(3)]
+        self.acc_f = [_Lpf2(8.0) for _ in range(3)]
+        self.ang_f = [_Lpf2(8.0) for _ in range(3)]
+        self.thr_f = _Lpf2(8.0)
+        self.u_act = np.zeros(3)
+        self.u_in = np.zeros(3)
+        self.du_r = 0.0
+        self.t_inner = 0.0
+        self.t_incr = 0.0
+
+    def outer(self, pos, vel, rpy, acc, sp_pos):
+        """Position setpoint (all axes absolute); returns roll, pitch [rad], thrust."""
+        p_ned = np.array([pos[0], -pos[1], -pos[2]])
+        v_ned = np.array([vel[0], -vel[1], -vel[2]])
+        ref_ned = np.array([sp_pos[0], -sp_pos[1], -sp_pos[2]])
+        a_ref = 5.0 * (1.0 * (ref_ned - p_ned) - v_ned)
+        a_s = np.array([acc[0], -acc[1], -acc[2]]) * 9.81
+        a_f = np.array([f(v) for f, v in zip(self.acc_f, a_s, strict=True)])
+        att_s = [math.radians(rpy[0]), math.radians(rpy[1]), -math.radians(rpy[2])]
+        phi, theta, psi = (f(v) for f, v in zip(self.ang_f, att_s, strict=True))
+        a_ft = _rot(phi, theta, psi) @ a_f + [0, 0, 9.81]
+        err = a_ref - a_ft
+        cf, sf, ct, st, cp, sp = (math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta),
+                                  math.cos(psi), math.sin(psi))  # fmt: skip
+        g = np.array([
+            [(cf * sp - sf * st * cp) * -9.81, cf * ct * cp * -9.81, sf * sp + cf * st * cp],
+            [(-cf * cp - sf * st * sp) * -9.81, cf * ct * sp * -9.81, -sf * cp + cf * st * sp],
+            [-sf * ct * -9.81, -cf * st * -9.81, cf * ct],
+        ])  # fmt: skip
+        inc = np.linalg.pinv(g) @ err
+        t_f = self.thr_f(self.t_incr)
+        self.t_inner += 0.03149 * (t_f - self.t_inner)
+        self.t_incr = min(max(-inc[2] / 0.00024730 + self.t_inner, 0.0), 60000.0)
+        lim = math.radians(10.0)
+        return (min(max(phi + inc[0], -lim), lim), min(max(theta + inc[1], -lim), lim),
+                self.t_incr)  # fmt: skip
+
+    def step(self, pos, vel, rpy, gyro, acc, sp_pos, sp_yaw):
+        roll_c, pitch_c, thrust = self.outer(pos, vel, rpy, acc, sp_pos)
+        yaw_c = -math.radians(sp_yaw)
+        att = np.array([roll_c, pitch_c, yaw_c])
+        meas = np.array([math.radians(rpy[0]), math.radians(rpy[1]), -math.radians(rpy[2])])
+        rate_ref = 5.0 * (att - meas)
+        body = np.radians([gyro[0], -gyro[1], -gyro[2]])
+        for j in range(3):
+            self.rate_f[j](body[j])
+        rate_d = np.array([(f.o[0] - f.o[1]) * 500.0 for f in self.rate_f])
+        u_f = np.array([f(u) for f, u in zip(self.u_f, self.u_act, strict=True)])
+        acc_ref = 24.0 * (rate_ref - body)
+        du = (acc_ref - rate_d) / self.g1
+        du[2] = (acc_ref[2] - rate_d[2] + self.g2 * self.du_r) / (self.g1[2] + self.g2)
+        self.du_r = du[2]
+        self.u_in = np.clip(u_f + du, -32000, 32000)
+        self.u_act += 0.03149 * (self.u_in - self.u_act)
+        if thrust < 300:
+            self.u_in[:] = 0.0
+            self.u_act[:] = 0.0
+        return (thrust, *(int(u) for u in self.u_in))
+
+
+def test_indi_outputs_match_the_firmware_formulas():
+    """Four executions of INDI (outer position loop on, its default) with the accelerometer
+    given in the memory rows the tick kernel fills: thrust and commands equal the scalar
+    re-derivation (filters, increments, actuator model) within float rounding."""
+    from petriplan.drone import controllers
+
+    n = 5
+    rng = np.random.default_rng(11)
+    sp_pos, sp_yaw = (0.2, -0.1, 1.0), 25.0
+    setpoint = PositionSetpoint(*sp_pos, yaw_deg=sp_yaw)
+    mem = ctl.initial_control_memory(n)
+    prm = ctl.param_table(ControllerGains(), n)
+    prm[ctl.P_CONTROLLER] = INDI
+    sp = np.repeat(setpoint.encode()[:, None], n, axis=1)
+    fc = ctl.lowpass_coefficients()
+    refs = [RefINDI() for _ in range(n)]
+    base = ctl.C_OTHER + controllers.M_ACC
+    for tick in (0, 2, 4, 6):
+        rows = _random_states(rng, n)
+        acc = rng.normal([0, 0, 1.0], 0.1, (n, 3))
+        mem[base : base + 3] = acc.T
+        mem[ctl.C_OTHER + controllers.M_ACC_VALID] = 1.0
+        cols = [np.array([r[k][j] for r in rows]) for k in range(4) for j in range(3)]
+        ctl.controller_kernel(tick, *cols, mem, prm, sp, fc)
+        got = np.stack(
+            [mem[ctl.C_CTRL_THRUST], mem[ctl.C_OUT_ROLL], mem[ctl.C_OUT_PITCH], mem[ctl.C_OUT_YAW]],
+            axis=1,
+        )
+        want = np.array(
+            [ref.step(*row, a, sp_pos, sp_yaw) for ref, row, a in zip(refs, rows, acc, strict=True)]
+        )
+        np.testing.assert_allclose(got[:, 0], want[:, 0], rtol=1e-6, atol=0.01)
+        assert np.all(np.abs(got[:, 1:] - want[:, 1:]) <= 1.0), (tick, got, want)
+        assert np.any(got[:, 1:] != 0)
+
+
+def test_indi_parameters_have_the_firmware_defaults():
+    sim = Simulator(1)
+    assert sim.get_param(0, "ctrlINDI.outerLoopActive") == 1  # on in controller_indi.c
+    assert sim.get_param(0, "ctrlINDI.g1_p") == pytest.approx(0.0066146, rel=1e-7)
+    assert sim.get_param(0, "ctrlINDI.bound_ctrl_input") == 32000.0
+    assert sim.get_param(0, "posCtrlIndi.K_dxi_z") == 5.0
+    assert sim.get_param(0, "posCtrlIndi.pq_clamping") == 10.0
+    assert len([s for s in PARAMETERS if s.group in ("ctrlINDI", "posCtrlIndi")]) == 25
+
+
+@pytest.mark.parametrize(
+    "backend", [pytest.param(b, marks=[pytest.mark.slow] if b == "numpy" else []) for b in BACKENDS]
+)
+def test_indi_takes_off_hovers_and_steps_in_x(backend):
+    sim = Simulator(1, initial_positions=[[0.0, 0.0, 0.0]], backend=backend, record=True)
+    sim.set_param(0, "stabilizer.controller", INDI)
+    sim.set_setpoint(0, PositionSetpoint(0.0, 0.0, 1.0))
+    sim.step(5.0)
+    z = sim.recording().position_m[:, 0, 2]
+    assert z.max() < 1.05 and abs(z[-1] - 1.0) < 0.03
+    sim.set_setpoint(0, PositionSetpoint(1.0, 0.0, 1.0))
+    sim.step(4.0)
+    pos = sim.recording().position_m[500:, 0]
+    assert pos[:, 0].max() < 1.1 and abs(pos[-1, 0] - 1.0) < 0.03
+    assert np.abs(pos[:, 2] - 1.0).max() < 0.05 and np.abs(pos[:, 1]).max() < 0.01
+
+
+def test_indi_and_mellinger_and_pid_fly_together_on_both_backends():
+    if not HAVE_NUMBA:
+        pytest.skip("numba not installed")
+    runs = []
+    for backend in ("numpy", "numba"):
+        sim = Simulator(3, initial_positions=[[0, 0, 0], [1, 0, 0], [2, 0, 0]], backend=backend)
+        sim.set_param(0, "stabilizer.controller", INDI)
+        sim.set_param(1, "stabilizer.controller", MEL)
+        for i in range(3):
+            sim.set_setpoint(i, PositionSetpoint(float(i), 0.3, 0.8))
+        sim.step(3.0)
+        runs.append(sim.state)
+    np.testing.assert_allclose(runs[0], runs[1], atol=1e-9)
+    np.testing.assert_allclose(runs[0][:, 2], 0.8, atol=0.1)

@@ -9,8 +9,13 @@ control mode the mixer takes).  The registry of run-time parameters includes
 rows ``pbase + i`` of the parameter table, in the order of :data:`PARAM_SPECS`, and keep their
 state in rows ``cbase .. cbase + N_MEM - 1`` of the controller memory.
 
-Simulated: 2 Mellinger (:mod:`petriplan.drone.mellinger`).  Every other value (0 auto, 1
-PID, and the not simulated 4 Brescianini and 5 Lee) runs the PID.
+Simulated: 2 Mellinger (:mod:`petriplan.drone.mellinger`), 3 INDI (:mod:`petriplan.drone.indi`).
+Every other value (0 auto, 1 PID, and the not simulated 4 Brescianini and 5 Lee) runs the
+PID.
+
+INDI's outer loop reads the accelerometer: the tick kernel writes it (body axes [g], as the
+firmware's ``sensors->acc``) into rows ``M_ACC`` with ``M_ACC_VALID`` = 1; where it does not,
+the specific force is derived from the velocity estimate's change over the 2 ms step.
 
 Like the firmware, which keeps the last ``control_t`` between executions, a newly selected
 controller's outputs take over at its first execution (the next 500 Hz tick); until then
@@ -19,6 +24,19 @@ the PID's held outputs stand.
 
 from __future__ import annotations
 
+import numpy as np
+
+from petriplan.drone.indi import (
+    INDI_DEFAULTS,
+    INDI_SPECS,
+    M_PID_POS,
+    M_PID_POS_VALID,
+    M_PREV_V,
+    N_INDI_MEM,
+    indi_outputs,
+    indi_reset,
+    indi_step,
+)
 from petriplan.drone.mellinger import (
     M_OUT_PITCH,
     M_OUT_ROLL,
@@ -39,20 +57,27 @@ __all__ = [
     "N_MEM",
     "M_ACC",
     "M_ACC_VALID",
+    "M_PID_ROWS",
+    "M_PID_ROWS_VALID",
     "CONTROLLER_MELLINGER",
+    "CONTROLLER_INDI",
     "other_controllers",
     "reset_controllers",
 ]
 
 CONTROLLER_MELLINGER = 2
+CONTROLLER_INDI = 3
+GRAVITY = 9.81
+ATT_DT_S = 0.002  # 1 / ATTITUDE_RATE
 
 #: Run-time parameters of these controllers, in the order the kernels read them.
-PARAM_SPECS: tuple[ParamSpec, ...] = (*MELLINGER_SPECS,)
+PARAM_SPECS: tuple[ParamSpec, ...] = (*MELLINGER_SPECS, *INDI_SPECS)
 #: Their boot values, by full name.
-DEFAULTS: dict[str, float] = {**MELLINGER_DEFAULTS}
+DEFAULTS: dict[str, float] = {**MELLINGER_DEFAULTS, **INDI_DEFAULTS}
 
 #: First parameter row (offset from ``pbase``) of each controller.
 P_MEL = 0
+P_INDI = len(MELLINGER_SPECS)
 
 #: Memory rows (offsets from ``cbase``): the accelerometer [g] body axes, written by the
 #: tick kernel when it has one (with ``M_ACC_VALID`` set to 1), then per-controller blocks.
@@ -61,19 +86,68 @@ M_ACC_VALID = 3
 #: 1 once the selected controller has executed since it was selected.
 M_STARTED = 4
 M_MEL = 8
+M_INDI = M_MEL + N_MELLINGER_MEM
+#: Rows where the tick kernel may put the PID's position-stage outputs (roll [deg], pitch
+#: [deg], thrust [PWM]) for INDI with ``ctrlINDI.outerLoopActive`` = 0, and their flag.
+M_PID_ROWS = M_INDI + M_PID_POS
+M_PID_ROWS_VALID = M_INDI + M_PID_POS_VALID
 #: Rows of controller memory reserved for these controllers.
-N_MEM = 64
+N_MEM = 104
 
-if M_MEL + N_MELLINGER_MEM > N_MEM:  # pragma: no cover - layout check at import
+if M_INDI + N_INDI_MEM > N_MEM:  # pragma: no cover - layout check at import
     raise ImportError("controllers.N_MEM is too small for the controllers' state")
 
 
 @jitable
 def reset_controllers(mask, mem, cbase, roll, pitch, yaw):
     """Re-initialise the state of every controller here where ``mask`` holds (the firmware
-    calls the selected controller's init when ``stabilizer.controller`` changes)."""
+    calls the selected controller's init when ``stabilizer.controller`` changes).  INDI's
+    init, which reads its filter cut-off parameters, runs at its first execution."""
     mellinger_reset(mask, mem, cbase + M_MEL)
     mem[cbase + M_STARTED] = select(mask, 0.0, mem[cbase + M_STARTED])
+
+
+@jitable
+def _accelerometer(roll, pitch, yaw, vx, vy, vz, mem, cbase, active):
+    """The accelerometer [g] body axes: the tick kernel's where it wrote one, else the
+    specific force from the change of the velocity estimate since the last execution."""
+    pv = cbase + M_INDI + M_PREV_V
+    awx = (vx - mem[pv]) / ATT_DT_S
+    awy = (vy - mem[pv + 1]) / ATT_DT_S
+    awz = (vz - mem[pv + 2]) / ATT_DT_S + GRAVITY
+    mem[pv] = select(active, vx, mem[pv])
+    mem[pv + 1] = select(active, vy, mem[pv + 1])
+    mem[pv + 2] = select(active, vz, mem[pv + 2])
+    cr, sr = np.cos(np.radians(roll)), np.sin(np.radians(roll))
+    cp, sp = np.cos(np.radians(-pitch)), np.sin(np.radians(-pitch))
+    cy, sy = np.cos(np.radians(yaw)), np.sin(np.radians(yaw))
+    # R^T a for R = Rz(yaw) Ry(pitch) Rx(roll)
+    bx = cy * cp * awx + sy * cp * awy - sp * awz
+    by = (cy * sp * sr - sy * cr) * awx + (sy * sp * sr + cy * cr) * awy + cp * sr * awz
+    bz = (cy * sp * cr + sy * sr) * awx + (sy * sp * cr - cy * sr) * awy + cp * cr * awz
+    valid = mem[cbase + M_ACC_VALID] != 0.0
+    return (
+        select(valid, mem[cbase + M_ACC], bx / GRAVITY),
+        select(valid, mem[cbase + M_ACC + 1], by / GRAVITY),
+        select(valid, mem[cbase + M_ACC + 2], bz / GRAVITY),
+    )
+
+
+@jitable
+def _run_indi(
+    tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz, mem, prm, sp, pb, cbase, on
+):
+    """INDI where ``on``: its init at its first execution, the 500 Hz step, then the
+    every-tick tail; returns its outputs ``(thrust, roll, pitch, yaw)``."""
+    ib = cbase + M_INDI
+    if tick % 2 == 0 and any_true(on):
+        indi_reset(on & (mem[cbase + M_STARTED] == 0.0), mem, ib, prm, pb)
+        acc = _accelerometer(roll, pitch, yaw, vx, vy, vz, mem, cbase, on)
+        indi_step(
+            on, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz, acc, mem, ib, prm, pb, sp
+        )
+        mem[cbase + M_STARTED] = select(on, 1.0, mem[cbase + M_STARTED])
+    return indi_outputs(on, yaw, mem, ib, prm, pb)
 
 
 @jitable
@@ -86,34 +160,27 @@ def other_controllers(
     (the PID's outputs stand) where ``ctrl`` is not a controller of this module or it has
     not executed yet since it was selected.
     """
-    att_tick = tick % 2 == 0
     mel = ctrl == CONTROLLER_MELLINGER
-    if att_tick and any_true(mel):
+    indi = ctrl == CONTROLLER_INDI
+    mb = cbase + M_MEL
+    if tick % 2 == 0 and any_true(mel):
         mellinger_step(
-            mel,
-            px,
-            py,
-            pz,
-            vx,
-            vy,
-            vz,
-            roll,
-            pitch,
-            yaw,
-            gx,
-            gy,
-            gz,
-            mem,
-            cbase + M_MEL,
-            prm,
-            pbase + P_MEL,
-            sp,
+            mel, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz, mem, mb, prm, pbase, sp
         )
         mem[cbase + M_STARTED] = select(mel, 1.0, mem[cbase + M_STARTED])
-    mb = cbase + M_MEL
-    selected = mel & (mem[cbase + M_STARTED] != 0.0)
-    thrust = select(mel, mem[mb + M_OUT_THRUST], 0.0 * px)
-    roll_cmd = select(mel, mem[mb + M_OUT_ROLL], 0.0 * px)
-    pitch_cmd = select(mel, mem[mb + M_OUT_PITCH], 0.0 * px)
-    yaw_cmd = select(mel, mem[mb + M_OUT_YAW], 0.0 * px)
+    zero = 0.0 * px
+    thrust = select(mel, mem[mb + M_OUT_THRUST], zero)
+    roll_cmd = select(mel, mem[mb + M_OUT_ROLL], zero)
+    pitch_cmd = select(mel, mem[mb + M_OUT_PITCH], zero)
+    yaw_cmd = select(mel, mem[mb + M_OUT_YAW], zero)
+    if any_true(indi):
+        out = _run_indi(
+            tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz, mem, prm, sp,
+            pbase + P_INDI, cbase, indi,
+        )  # fmt: skip
+        thrust = select(indi, out[0], thrust)
+        roll_cmd = select(indi, out[1], roll_cmd)
+        pitch_cmd = select(indi, out[2], pitch_cmd)
+        yaw_cmd = select(indi, out[3], yaw_cmd)
+    selected = (mel | indi) & (mem[cbase + M_STARTED] != 0.0)
     return selected, thrust, roll_cmd, pitch_cmd, yaw_cmd
