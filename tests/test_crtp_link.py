@@ -302,3 +302,24 @@ def test_broadcast_port_choice():
             CrazyflieServer(ServerConfig(base_port=0, broadcast_port=port)).start()
     finally:
         taken.close()
+
+
+def test_power_switch_datagrams_reach_the_link_port():
+    """cflib's PowerSwitch sends ``FF FE cmd``: delivered as port 15 channel 3 (other null
+    packets stay dropped, the lone probe is answered)."""
+    from petriplan.crtp.transport import UdpTransport
+
+    t = UdpTransport("127.0.0.1", 0).open()
+    sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    sock.connect(("127.0.0.1", t.port))
+    try:
+        for datagram in (b"\xf3\x00", b"\xff\x00", b"\xff\xfe\x02", b"\xff"):
+            sock.send(datagram)
+        got = t.receive_packet(2.0)
+        assert got is not None
+        assert (got.packet.port, got.packet.channel, got.packet.data) == (15, 3, b"\xfe\x02")
+        assert t.receive_packet(2.0) is None and t.stats.probes == 1  # the probe, answered
+        assert t.stats.dropped == 2
+    finally:
+        sock.close()
+        t.close()

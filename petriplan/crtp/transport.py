@@ -14,7 +14,9 @@ IPv4 UDP socket per drone, bound to ``host:port`` (127.0.0.1 by default), speaki
   to it and reports ``new_connection=True`` so the services can reset (cflib opens a fresh
   socket, hence a fresh source port, for every ``open_link``).
 * A lone ``0xFF`` byte (cflib's scan probe) is answered with ``0xFF`` to whoever sent it and
-  changes nothing else; other null packets (``header & 0xF3 == 0xF3``) are dropped.
+  changes nothing else; other null packets (``header & 0xF3 == 0xF3``) are dropped, except
+  cflib's power-switch commands ``FF FE cmd ...`` (``cflib/utils/power_switch.py``: the
+  Crazyradio's nRF answers them), delivered as port 15 channel 3 packets.
 * Empty or over-long datagrams are dropped and counted.
 * The socket's receive and send buffers are enlarged (``SO_RCVBUF`` / ``SO_SNDBUF``, default
   request 4 MiB: Linux doubles a request and caps it at ``net.core.rmem_max``, 4 MiB here, so
@@ -46,6 +48,7 @@ __all__ = [
     "Incoming",
     "TransportStats",
     "DEFAULT_SOCKET_BUFFER_BYTES",
+    "POWER_SWITCH_MARK",
 ]
 
 logger = logging.getLogger(__name__)
@@ -54,6 +57,8 @@ _RECV_BUFFER = 2048  # larger than any CRTP datagram, so over-long ones are seen
 _MAX_SKIPPED = 64  # datagrams dropped or answered in place per receive_packet call
 #: ``SO_RCVBUF`` / ``SO_SNDBUF`` requested for every drone's socket [bytes].
 DEFAULT_SOCKET_BUFFER_BYTES = 4 << 20
+#: Second byte of a null-header datagram that carries a power-switch command.
+POWER_SWITCH_MARK = b"\xfe"
 
 
 class Incoming(NamedTuple):
@@ -242,7 +247,7 @@ class UdpTransport(Transport):
             self.stats.probes += 1
             self._send_raw(datagram, addr)
             return None
-        if not datagram or is_null_header(datagram[0]):
+        if not datagram or (is_null_header(datagram[0]) and datagram[1:2] != POWER_SWITCH_MARK):
             self.stats.dropped += 1
             return None
         try:
