@@ -341,7 +341,7 @@ def run_example(root: Path, example: Example, base_port: int) -> Outcome:
             outcome.uri_mode, mapping = "env", {}
         else:
             outcome.uri_mode = "text" if literals else "none"
-            mapping = dict(zip(literals, uris))
+            mapping = dict(zip(literals, uris, strict=True))
         # a copy even when unchanged: caches and outputs stay out of the export
         tree = prepare_copy(root, Path(tmp), example, mapping)
         script = tree / example.path

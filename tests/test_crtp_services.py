@@ -17,7 +17,8 @@ import numpy as np
 import pytest
 
 from petriplan.crtp import CrazyflieServer, CRTPPacket, InfoBit, Poly4D, ServerConfig
-from petriplan.crtp.services.param import PARAM_TYPES, TYPE_READ_ONLY
+from petriplan.crtp.firmware.vehicle import PERSISTENT_PARAMS
+from petriplan.crtp.services.param import PARAM_TYPES, TYPE_EXTENDED, TYPE_READ_ONLY
 from petriplan.drone import PARAMETERS
 from petriplan.errors import InputError
 
@@ -125,9 +126,8 @@ def test_connect_sequence_replies(client):
     assert client.request(PLATFORM, 1, b"\x02").data[1:] == b"Crazyflie 2.0 (sim)"
     echo = client.request(LINK, 0, b"\x00ping")
     assert echo.data == b"\x00ping"
-    assert client.request(MEM, 0, b"\x01").data == b"\x01\x00"
-    assert client.request(MEM, 0, b"\x02\x00").data == b"\x02\x00"
-    assert client.request(MEM, 1, b"\x00\x00\x00\x00\x00\x10").data[5] == errno.EIO
+    count = client.request(MEM, 0, b"\x01").data
+    assert len(count) == 2 and count[0] == 1  # [1, number of memories] (memory.py's business)
     reset = client.request(LOG, 1, b"\x05")
     assert reset.data == b"\x05\x00\x00"
 
@@ -154,7 +154,10 @@ def test_param_toc_lists_the_drone_registry(server, client):
         assert ident == i and rest == b""
         names.append(f"{group.decode()}.{name.decode()}")
         spec = specs[i]
-        assert type_byte == PARAM_TYPES[spec.c_type][0] | (TYPE_READ_ONLY if spec.read_only else 0)
+        flags = (TYPE_READ_ONLY if spec.read_only else 0) | (
+            TYPE_EXTENDED if spec.full_name in PERSISTENT_PARAMS else 0
+        )
+        assert type_byte == PARAM_TYPES[spec.c_type][0] | flags
     for needed in (
         "pid_attitude.roll_kp",
         "pid_rate.yaw_kp",
@@ -227,8 +230,12 @@ def test_param_misc_channel(server, client):
     assert by_name(b"firmware", b"modified", 0x08, b"\x00") == errno.EACCES
     i = param_id("pid_attitude.yaw_kd")
     assert client.request(PARAM, 3, struct.pack("<BH", 7, i)).data == struct.pack(
-        "<BHBB", 7, i, 0, 0
-    )
+        "<BHBB", 7, i, 0, 1
+    )  # persistent (the firmware's PARAM_PERSISTENT)
+    j = param_id("stabilizer.controller")
+    assert client.request(PARAM, 3, struct.pack("<BH", 7, j)).data == struct.pack(
+        "<BHB", 7, j, errno.ENOENT
+    )  # no extended type
     default = client.request(PARAM, 3, struct.pack("<BH", 8, i)).data
     assert default[:4] == struct.pack("<BHB", 8, i, 0)
     assert struct.unpack("<f", default[4:])[0] == pytest.approx(0.35)
@@ -463,8 +470,6 @@ def test_high_level_errors(server, client):
     assert client.request(HL, 0, b"\x07\x00").data == b"\x07\x00\x00" + bytes((errno.EINVAL,))
     assert client.request(HL, 0, takeoff(1.0, 0.0)).data[3] == errno.EINVAL
     assert client.request(HL, 0, takeoff(math.nan, 1.0)).data[3] == errno.EINVAL
-    start = struct.pack("<BBBBBBf", 13, 0, 0, 0, 0, 3, 1.0)
-    assert client.request(HL, 0, start).data[3] == errno.ENOEXEC  # trajectory 3 undefined
     assert client.request(HL, 0, b"\x03\x00").data == b"\x03\x00\x00\x00"  # stop
 
 

@@ -39,6 +39,7 @@ tumble timer.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from enum import IntEnum, IntFlag
 
@@ -195,6 +196,13 @@ _RULES: dict[SupervisorState, tuple[_Rule, ...]] = {
     ),
 }
 
+#: supervisor.c ``postTransitionActions`` prints these on entering the state
+_MESSAGES = {
+    S.EXCEPT_FREE_FALL: "free falling!\n",
+    S.LOCKED: "Locked, reboot required\n",
+    S.CRASHED: "Crashed, recovery required\n",
+}
+
 _ARMED_STATES = frozenset((S.ARMING, S.READY_TO_FLY, S.FLYING, S.WARNING_LEVEL_OUT, S.LANDED))
 _CAN_FLY_STATES = frozenset((S.READY_TO_FLY, S.FLYING, S.WARNING_LEVEL_OUT, S.LANDED))
 
@@ -202,8 +210,15 @@ _CAN_FLY_STATES = frozenset((S.READY_TO_FLY, S.FLYING, S.WARNING_LEVEL_OUT, S.LA
 class Supervisor:
     """Supervisor of one drone; :meth:`update` once per control step."""
 
-    def __init__(self, timeouts: WatchdogTimeouts | None = None) -> None:
+    def __init__(
+        self,
+        timeouts: WatchdogTimeouts | None = None,
+        *,
+        printer: Callable[[str, str], None] | None = None,
+    ) -> None:
         self.timeouts = timeouts or WatchdogTimeouts()
+        #: ``printer(module, text)`` gets the firmware's console messages
+        self._print = printer
         self.state = SupervisorState.NOT_INITIALIZED
         self.conditions = Condition.NONE
         self.armed = False
@@ -349,6 +364,9 @@ class Supervisor:
 
     def _enter(self, new: SupervisorState, now_ms: int) -> None:
         self.state = new
+        message = _MESSAGES.get(new)
+        if message is not None and self._print is not None:
+            self._print("SUP", message)
         self._arming_ms = now_ms if new == S.ARMING else None
         if new == S.READY_TO_FLY:
             self._ready_ms = now_ms

@@ -40,8 +40,19 @@ from petriplan.drone import (
     Simulator,
     StopSetpoint,
 )
+from petriplan.errors import InputError
 
-__all__ = ["VirtualCrazyflie", "LogEntry", "CONTROL_STEP_MS", "DECKS"]
+__all__ = [
+    "VirtualCrazyflie",
+    "LogEntry",
+    "CONTROL_STEP_MS",
+    "DECKS",
+    "PERSISTENT_PARAMS",
+    "CONTROLLER_NAMES",
+    "ESTIMATOR_NAMES",
+    "FIRMWARE_VERSION",
+    "DEVICE_TYPE",
+]
 
 #: Length of one control step (the high-level commander's and logging's 100 Hz) [ms].
 CONTROL_STEP_MS = 10
@@ -63,6 +74,40 @@ DECKS: tuple[str, ...] = (
     "bcZRanger2",
 )
 
+#: Parameters the firmware flags ``PARAM_PERSISTENT`` (the ``PARAM_ADD`` lines of
+#: attitude_pid_controller.c, position_controller_pid.c, controller_mellinger.c,
+#: estimator_kalman.c, ledring12.c, supervisor.c, power_distribution_quadrotor.c, pm_stm32f4.c
+#: at 2a18fc29) that this simulated drone has: their TOC type byte carries the extended flag
+#: (0x10), their extended type is 1 (persistent), and ``persistent_store`` keeps them over a
+#: reboot.
+PERSISTENT_PARAMS: frozenset[str] = frozenset(
+    [f"pid_attitude.{a}_{k}" for a in ("roll", "pitch", "yaw") for k in ("kp", "ki", "kd", "kff")]
+    + [f"pid_rate.{a}_{k}" for a in ("roll", "pitch", "yaw") for k in ("kp", "ki", "kd", "kff")]
+    + ["pid_attitude.yawMaxDelta", "pid_attitude.attFiltEn", "pid_attitude.attFiltCut"]
+    + ["pid_rate.rateFiltEn", "pid_rate.omxFiltCut", "pid_rate.omyFiltCut", "pid_rate.omzFiltCut"]
+    + [f"posCtlPid.{a}{k}" for a in "xyz" for k in ("Kp", "Ki", "Kd", "Kff")]
+    + [f"posCtlPid.{n}" for n in ("thrustBase", "thrustMin", "rLimit", "pLimit")]
+    + [f"posCtlPid.{a}VelMax" for a in "xyz"]
+    + [f"velCtlPid.v{a}{k}" for a in "xyz" for k in ("Kp", "Ki", "Kd", "KFF")]
+    + [f"ctrlMel.{n}" for n in ("kp_xy", "kd_xy", "ki_xy", "i_range_xy", "kp_z", "kd_z")]
+    + [f"ctrlMel.{n}" for n in ("ki_z", "i_range_z", "mass", "massThrust", "kR_xy", "kR_z")]
+    + [f"ctrlMel.{n}" for n in ("kw_xy", "kw_z", "ki_m_xy", "ki_m_z", "kd_omega_rp")]
+    + ["ctrlMel.i_range_m_xy", "ctrlMel.i_range_m_z", "kalman.pNAcc_xy", "kalman.pNAcc_z"]
+    + ["kalman.pNVel", "kalman.pNPos", "kalman.pNAtt", "kalman.mNBaro", "ring.effect"]
+    + ["powerDist.idleThrust", "pm.lowVoltage", "pm.criticalLowVoltage"]
+)
+
+#: What the platform service reports (and the boot banner prints).
+FIRMWARE_VERSION = b"2026.08+sim"
+DEVICE_TYPE = b"Crazyflie 2.0 (sim)"
+
+#: ``stabilizer.controller`` / ``stabilizer.estimator`` values and their firmware names
+#: (controller.c ``controllerFunctions``, estimator.c ``estimatorFunctions``); 0 selects the
+#: default (PID; the complementary estimator).
+CONTROLLER_NAMES = {1: "PID", 2: "Mellinger", 3: "INDI", 4: "Brescianini", 5: "Lee"}
+ESTIMATOR_NAMES = {1: "Complementary", 2: "Kalman", 3: "Error State UKF"}
+_PERSISTENT_KEY = "params"  # this module's key in VirtualCrazyflie.persistent
+
 
 @dataclass(frozen=True)
 class LogEntry:
@@ -82,6 +127,19 @@ class _LocalParam:
     spec: ParamSpec
     get: Callable[[], float]
     set: Callable[[float], None]
+
+
+def _stored_param(spec: ParamSpec, default: float) -> _LocalParam:
+    """A parameter that only keeps the value written to it."""
+    cell = [spec.coerce(default)]
+
+    def get() -> float:
+        return cell[0]
+
+    def put(value: float) -> None:
+        cell[0] = value
+
+    return _LocalParam(spec, get, put)
 
 
 def _world_velocity(state_row: np.ndarray) -> np.ndarray:
@@ -138,7 +196,7 @@ class VirtualCrazyflie:
     def reset(self) -> None:
         """Power-on state of the firmware objects (the simulated body is not touched)."""
         self.high_level = HighLevelCommander()
-        self.supervisor = Supervisor(self._timeouts)
+        self.supervisor = Supervisor(self._timeouts, printer=self.debug_print)
         self.commander = Commander(on_preempt=self._stop_high_level, on_relax=self._tell_high_level)
         self._applied: Setpoint | None = None
         self._last = (np.zeros(3), np.zeros(3), 0.0)
@@ -181,7 +239,74 @@ class VirtualCrazyflie:
             ),
         )
         self._local += tuple(self._deck_param(name) for name in DECKS)
+        self._local += self._board_params()
         self._local_defaults = tuple(p.get() for p in self._local)
+        self._console: list[str] = []
+
+    def _board_params(self) -> tuple[_LocalParam, ...]:
+        """Parameters of a default build that only store a value here: the LED bitmask
+        (led.c), the LED ring's effect settings (ledring12.c: there is no ring to light),
+        the MCU's flash size and id and the self-test flag (system.c)."""
+        mcu_id = (0x00420000 + self.index, 0x34385130, 0x20375743)
+        table: tuple[tuple[str, str, str, bool, float], ...] = (
+            ("led", "bitmask", "uint8", False, 0),
+            ("ring", "effect", "uint8", False, 6),
+            ("ring", "solidRed", "uint8", False, 20),
+            ("ring", "solidGreen", "uint8", False, 20),
+            ("ring", "solidBlue", "uint8", False, 20),
+            ("ring", "headlightEnable", "uint8", False, 0),
+            ("ring", "emptyCharge", "float", False, 3.1),
+            ("ring", "fullCharge", "float", False, 4.2),
+            ("ring", "fadeColor", "uint32", False, 0),
+            ("ring", "fadeTime", "float", False, 0.5),
+            ("cpu", "flash", "uint16", True, 1024),
+            ("cpu", "id0", "uint32", True, mcu_id[0]),
+            ("cpu", "id1", "uint32", True, mcu_id[1]),
+            ("cpu", "id2", "uint32", True, mcu_id[2]),
+            ("system", "selftestPassed", "int8", True, 1),
+        )
+        out = []
+        for group, name, c_type, read_only, default in table:
+            spec = ParamSpec(group, name, c_type, read_only, f"{group}.{name} (stored only)")
+            out.append(_stored_param(spec, default))
+        return tuple(out)
+
+    # -- console ----------------------------------------------------------------------
+    def debug_print(self, module: str, text: str) -> None:
+        """Print ``"<module>: <text>"`` on the console (the firmware's ``DEBUG_PRINT``)."""
+        self._console.append(f"{module}: {text}")
+
+    def take_console_text(self) -> str:
+        """The console text printed since the last call (the console service sends it)."""
+        text = "".join(self._console)
+        self._console.clear()
+        return text
+
+    def _print_banner(self) -> None:
+        """The boot messages of system.c, controller.c and estimator.c (abridged)."""
+        fw = FIRMWARE_VERSION.decode()
+        ids = [int(self.get_param(self._param_index(f"cpu.id{k}"))) for k in (2, 1, 0)]
+        self.debug_print("SYS", "----------------------------\n")
+        self.debug_print("SYS", f"{DEVICE_TYPE.decode()} is up and running!\n")
+        self.debug_print("SYS", f"Build 0:{fw} ({fw}) CLEAN\n")
+        self.debug_print(
+            "SYS", "I am 0x{:08X}{:08X}{:08X} and I have 1024KB of flash!\n".format(*ids)
+        )
+        self.debug_print("CFGBLK", "v1, verification [OK]\n")
+        self.debug_print("DECK_CORE", f"{len(self.decks)} deck(s) found\n")
+        self._print_choice("estimator")
+        self._print_choice("controller")
+        self.debug_print("SYS", "Self test passed!\n")
+        self.debug_print("SYS", "Free heap: 17440 bytes\n")
+
+    def _print_choice(self, which: str) -> None:
+        value = int(self.sim.get_param(self.index, f"stabilizer.{which}"))
+        if which == "controller":
+            n = value if value in CONTROLLER_NAMES else 1
+            self.debug_print("CONTROLLER", f"Using {CONTROLLER_NAMES[n]} ({n}) controller\n")
+        else:
+            n = value if value in ESTIMATOR_NAMES else 1
+            self.debug_print("ESTIMATOR", f"Using {ESTIMATOR_NAMES[n]} ({n}) estimator\n")
 
     def _deck_param(self, name: str) -> _LocalParam:
         attached = int(name in self.decks)
@@ -221,7 +346,14 @@ class VirtualCrazyflie:
         """Set parameter ``param_id``; raises ``ReadOnlyParamError`` or ``InputError``."""
         n = len(PARAMETERS)
         if param_id < n:
-            return self.sim.set_param(self.index, PARAMETERS[param_id].full_name, value)
+            name = PARAMETERS[param_id].full_name
+            before = self.sim.get_param(self.index, name)
+            stored = self.sim.set_param(self.index, name, value)
+            if name in ("stabilizer.controller", "stabilizer.estimator") and stored != before:
+                # stabilizer.c re-initialises the controller (estimator) on a change, and
+                # controllerInit / stateEstimatorSwitchTo print which one runs
+                self._print_choice(name.partition(".")[2])
+            return stored
         p = self._local[param_id - n]
         if p.spec.read_only:  # pragma: no cover - all local parameters are writable
             raise ReadOnlyParamError("parameter is read-only", field=p.spec.full_name)
@@ -229,11 +361,53 @@ class VirtualCrazyflie:
         p.set(stored)
         return stored if p.spec.c_type == "float" else int(stored)
 
+    def _param_index(self, full_name: str) -> int:
+        for i, spec in enumerate(self.param_specs):
+            if spec.full_name == full_name:
+                return i
+        raise KeyError(full_name)
+
+    # -- persistent parameters (param_logic.c paramPersistent*) -----------------------
+    def is_persistent(self, param_id: int) -> bool:
+        """True if the firmware can store parameter ``param_id`` persistently."""
+        return self.param_specs[param_id].full_name in PERSISTENT_PARAMS
+
+    def _stored(self) -> dict[str, float | int]:
+        store = self.persistent.get(_PERSISTENT_KEY)
+        if not isinstance(store, dict):
+            store = self.persistent[_PERSISTENT_KEY] = {}
+        return store
+
+    def persistent_store(self, param_id: int) -> bool:
+        """Keep the current value of ``param_id`` over reboots; False if not persistent."""
+        if not self.is_persistent(param_id):
+            return False
+        self._stored()[self.param_specs[param_id].full_name] = self.get_param(param_id)
+        return True
+
+    def persistent_state(self, param_id: int) -> float | int | None:
+        """The stored value of ``param_id``, or None if nothing is stored."""
+        return self._stored().get(self.param_specs[param_id].full_name)
+
+    def persistent_clear(self, param_id: int) -> bool:
+        """Forget the stored value (the firmware's ``storageDelete`` succeeds either way)."""
+        self._stored().pop(self.param_specs[param_id].full_name, None)
+        return True
+
+    def _apply_persistent(self) -> None:
+        """At boot, stored values replace the defaults (``paramLogicStorageInit``)."""
+        for name, value in self._stored().items():
+            try:
+                self.set_param(self._param_index(name), value)
+            except (KeyError, InputError):  # a parameter that no longer exists
+                continue
+
     def default_param(self, param_id: int) -> float | int:
         n = len(PARAMETERS)
         if param_id < n:
             return self._defaults[PARAMETERS[param_id].full_name]
-        return self._local_defaults[param_id - n]
+        value = self._local_defaults[param_id - n]
+        return float(value) if self._local[param_id - n].spec.c_type == "float" else int(value)
 
     # -- logging ----------------------------------------------------------------------
     def log_values(self) -> dict[str, float | int]:
@@ -312,3 +486,6 @@ class VirtualCrazyflie:
             )
         self.sim.set_setpoint(self.index, StopSetpoint())
         self._applied = StopSetpoint()
+        self._apply_persistent()
+        self._console.clear()
+        self._print_banner()

@@ -8,7 +8,7 @@ dispatches packets by port and forwards the per-connection reset and the 100 Hz 
 =====  ======================================  ===========================================
 port   module                                  what
 =====  ======================================  ===========================================
-0      (none)                                  console: nothing is printed, input dropped
+0      :mod:`.console`                         debug prints (boot banner, messages)
 2      :mod:`.param`                           parameter TOC v2, read, write, misc
 3      :mod:`.commander`                       roll/pitch/yaw-rate/thrust setpoints
 4      :mod:`.memory`                          memory list (empty)
@@ -33,6 +33,7 @@ __all__ = ["Service", "Router", "SendFn", "default_services"]
 def default_services(vehicle: VirtualCrazyflie, send: SendFn) -> list[Service]:
     """Every service of the simulated Crazyflie, for ``vehicle``, answering through ``send``."""
     from petriplan.crtp.services.commander import CommanderService
+    from petriplan.crtp.services.console import ConsoleService
     from petriplan.crtp.services.generic_commander import GenericCommanderService
     from petriplan.crtp.services.high_level import HighLevelService
     from petriplan.crtp.services.link import LinkService
@@ -44,6 +45,7 @@ def default_services(vehicle: VirtualCrazyflie, send: SendFn) -> list[Service]:
     from petriplan.crtp.services.supervisor import SupervisorService
 
     classes = (
+        ConsoleService,
         LinkService,
         PlatformService,
         MemoryService,

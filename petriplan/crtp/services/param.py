@@ -18,14 +18,19 @@ channel    request                              reply
                                                  ``[id u16, EINVAL]``
 3 misc     ``[0, group\\0, name\\0, type, value]``  ``[0, group\\0, name\\0, errno]`` (0,
            set by name                           ENOENT, EINVAL type mismatch, EACCES)
-           ``[7, id u16]`` extended type v2       ``[7, id u16, 0, 0]`` (nothing persistent)
+           ``[7, id u16]`` extended type v2       ``[7, id u16, 0, 1]`` (persistent ones), else
+                                                 ``[7, id u16, ENOENT]``
            ``[8, id u16]`` default value v2       ``[8, id u16, 0, value]``
            ``[2, id]``, ``[6, id]`` (v1 forms)    ``[2, id, 0]``, ``[6, id, value]``
-           ``[3|4|5, id]`` persistent storage     ``[cmd, id u16, ENOENT]`` (none)
+           ``[3, id]`` / ``[5, id]`` store / clear ``[cmd, id u16, 0]`` (not persistent: ENOENT)
+           ``[4, id]`` persistent state          ``[4, id u16, stored, default, stored value]``
 =========  ===================================  ============================================
 
-Type byte: bits 0-1 size (1, 2, 4, 8 bytes), 0x04 float, 0x08 unsigned, 0x40 read-only
-(0x10 "extended" is never set, so cflib never asks for extended types).  Unknown ids and the
+Type byte: bits 0-1 size (1, 2, 4, 8 bytes), 0x04 float, 0x08 unsigned, 0x40 read-only, 0x10
+extended: set on the parameters the firmware marks persistent
+(:data:`~petriplan.crtp.firmware.vehicle.PERSISTENT_PARAMS`), whose extended type is 1;
+cflib asks for it after each TOC download.  Stored values live in the vehicle's
+``persistent`` store and replace the defaults at the next boot.  Unknown ids and the
 errors above always get exactly one reply.  Deviation: the firmware does not answer a write
 to a read-only parameter at all (cflib refuses those client-side); here it answers
 ``EACCES`` so that a raw client never waits forever.  Unknown TOC or misc commands, and
@@ -57,6 +62,9 @@ MISC_SET_BY_NAME, MISC_GET_EXTENDED_TYPE, MISC_PERSISTENT_STORE = 0, 2, 3
 MISC_PERSISTENT_GET_STATE, MISC_PERSISTENT_CLEAR, MISC_GET_DEFAULT = 4, 5, 6
 MISC_GET_EXTENDED_TYPE_V2, MISC_GET_DEFAULT_V2 = 7, 8
 TYPE_READ_ONLY = 0x40
+TYPE_EXTENDED = 0x10
+EXTENDED_PERSISTENT = 1
+PERSISTENT_NOT_STORED, PERSISTENT_STORED = 0, 1
 
 #: C type -> (type byte without flags, struct format).
 PARAM_TYPES: dict[str, tuple[int, str]] = {
@@ -81,7 +89,11 @@ class ParamService(Service):
     def __init__(self, vehicle, send) -> None:
         super().__init__(vehicle, send)
         self._specs = vehicle.param_specs
-        entries = [(param_type_byte(s), s.group, s.name) for s in self._specs]
+        self._persistent = [vehicle.is_persistent(i) for i in range(len(self._specs))]
+        entries = [
+            (param_type_byte(s) | (TYPE_EXTENDED if p else 0), s.group, s.name)
+            for s, p in zip(self._specs, self._persistent, strict=True)
+        ]
         check_names(entries)
         self._entries = entries
         self._by_name = {(s.group, s.name): i for i, s in enumerate(self._specs)}
@@ -157,10 +169,14 @@ class ParamService(Service):
         (ident,) = struct.unpack_from("<H", data, 1)
         head = data[:3]
         known = ident < len(self._specs)
+        extended = known and self._persistent[ident]
         if cmd == MISC_GET_EXTENDED_TYPE_V2:
-            self.send(packet.reply(head + (b"\0\0" if known else bytes((errno.ENOENT,)))))
+            # param_logic.c paramGetExtendedTypeV2: only parameters with the extended flag
+            reply = bytes((0, EXTENDED_PERSISTENT)) if extended else bytes((errno.ENOENT,))
+            self.send(packet.reply(head + reply))
         elif cmd == MISC_GET_EXTENDED_TYPE:
-            self.send(packet.reply(head + (b"\0" if known else bytes((errno.ENOENT,)))))
+            reply = bytes((EXTENDED_PERSISTENT if extended else errno.ENOENT,))
+            self.send(packet.reply(head + reply))
         elif cmd == MISC_GET_DEFAULT_V2:
             if known:
                 value = self._format(ident).pack(self.vehicle.default_param(ident))
@@ -174,7 +190,30 @@ class ParamService(Service):
             else:
                 self.send(packet.reply(head + bytes((errno.ENOENT,))))
         elif cmd in (MISC_PERSISTENT_STORE, MISC_PERSISTENT_GET_STATE, MISC_PERSISTENT_CLEAR):
+            self._persistence(packet, cmd, ident if known else None)
+
+    def _persistence(self, packet: CRTPPacket, cmd: int, ident: int | None) -> None:
+        """param_logic.c ``paramPersistentStore`` / ``GetState`` / ``Clear``."""
+        head = packet.data[:3]
+        if ident is None:
             self.send(packet.reply(head + bytes((errno.ENOENT,))))
+            return
+        v = self.vehicle
+        if cmd in (MISC_PERSISTENT_STORE, MISC_PERSISTENT_CLEAR):
+            done = (
+                v.persistent_store(ident)
+                if cmd == MISC_PERSISTENT_STORE
+                else v.persistent_clear(ident)
+            )
+            self.send(packet.reply(head + bytes((0 if done else errno.ENOENT,))))
+        else:  # [cmd, id, state, default value, stored value if stored]
+            fmt = self._format(ident)
+            stored = v.persistent_state(ident)
+            state = PERSISTENT_NOT_STORED if stored is None else PERSISTENT_STORED
+            body = head + bytes((state,)) + fmt.pack(v.default_param(ident))
+            if stored is not None:
+                body += fmt.pack(stored)
+            self.send(packet.reply(body))
 
     def _set_by_name(self, packet: CRTPPacket) -> None:
         data = packet.data

@@ -15,22 +15,24 @@ else  anything                  unchanged
 Channel 1, versions: ``[0]`` gives ``[0, version int32 LE]`` (CRTP protocol version 12, as
 the firmware 2026.04 and 2026.08); ``[1]`` gives ``[1] + b"2026.08+sim"``; ``[2]`` gives
 ``[2] + b"Crazyflie 2.0 (sim)"``; other commands get no reply (as the firmware).
-Channel 2 (app channel) is dropped: no application runs on the simulated drone.
+Channel 2, the app channel: the simulated drone runs the firmware's app-channel example
+(examples/app_appchannel_test, ``appchannel_test.c``): a packet is read as three float32
+``x, y, z`` (bytes beyond 12 ignored, missing ones zero) and answered on channel 2 with their
+sum as one float32; the console prints ``HELLOWORLD: App channel received x: ...``.
 """
 
 from __future__ import annotations
 
 import struct
 
+from petriplan.crtp.firmware.vehicle import DEVICE_TYPE, FIRMWARE_VERSION
 from petriplan.crtp.packet import CRTPPacket, Port
 from petriplan.crtp.services.base import Service
 
 __all__ = ["PlatformService", "PROTOCOL_VERSION", "FIRMWARE_VERSION", "DEVICE_TYPE"]
 
 PROTOCOL_VERSION = 12
-FIRMWARE_VERSION = b"2026.08+sim"
-DEVICE_TYPE = b"Crazyflie 2.0 (sim)"
-CH_COMMAND, CH_VERSION = 0, 1
+CH_COMMAND, CH_VERSION, CH_APP = 0, 1, 2
 CMD_CONT_WAVE, CMD_ARM, CMD_RECOVER, CMD_NOTIFY = 0, 1, 2, 3
 VER_PROTOCOL, VER_FIRMWARE, VER_DEVICE = 0, 1, 2
 
@@ -50,6 +52,15 @@ class PlatformService(Service):
                 self.send(packet.reply(bytes((VER_FIRMWARE,)) + FIRMWARE_VERSION))
             elif cmd == VER_DEVICE:
                 self.send(packet.reply(bytes((VER_DEVICE,)) + DEVICE_TYPE))
+        elif packet.channel == CH_APP:
+            x, y, z = struct.unpack("<fff", data[:12].ljust(12, b"\0"))
+            self.vehicle.debug_print(
+                "HELLOWORLD", f"App channel received x: {x:f}, y: {y:f}, z: {z:f}\n"
+            )
+            total = struct.unpack("<f", struct.pack("<f", x))[0]  # float32 sums, as in C
+            for v in (y, z):
+                total = struct.unpack("<f", struct.pack("<f", total + v))[0]
+            self.send(packet.reply(struct.pack("<f", total)))
 
     def _command(self, data: bytes) -> bytes:
         if not data:
