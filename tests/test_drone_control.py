@@ -158,7 +158,10 @@ def test_steady_hover_pwm_matches_the_analytic_hover_point():
     sim = _hovering(settle_s=25.0)
     pwm = sim.motor_pwm[0]
     assert np.ptp(pwm) <= 2  # level hover: equal motors up to the int16 rounding
-    assert pwm.mean() == pytest.approx(sim.params.hover_pwm(), abs=2.0)
+    # the motors see the PWM at the battery's voltage (the fit holds at pwm_law_voltage_v)
+    vbat = sim.log_variables(0)["pm.vbat"]
+    effective = pwm.mean() * vbat / sim.params.pwm_law_voltage_v
+    assert effective == pytest.approx(sim.params.hover_pwm(), abs=2.0)
     assert sim.log_variables(0)["stabilizer.thrust"] > sim.get_param(0, "posCtlPid.thrustBase")
 
 
@@ -197,7 +200,8 @@ def test_attitude_setpoint_thrust_limits_and_stop():
     assert AttitudeSetpoint(0, 0, 0, 65535).commanded_thrust == 60000.0
     with pytest.raises(InputError):
         AttitudeSetpoint(0, 0, 0, 70000)
-    sim = Simulator(3, initial_positions=np.zeros((3, 3)))
+    # without the battery compensation the PWM is the commanded thrust
+    sim = Simulator(3, initial_positions=np.zeros((3, 3)), thrust_compensation=False)
     sim.set_setpoint(0, AttitudeSetpoint(0, 0, 0, 500))
     sim.set_setpoint(1, AttitudeSetpoint(0, 0, 0, 50000))
     sim.set_setpoint(2, StopSetpoint())

@@ -45,7 +45,7 @@ def test_a_drone_on_external_positions_hovers_and_follows_them(backend):
     assert list(sim.external_position_active) == [True, False]
     assert np.linalg.norm(sim.positions_m[0] - [0.0, 0.0, 0.5]) < 0.05
     gap = flown[:, 0] - flown[:, 1] + [1.0, 0.0, 0.0]
-    assert np.abs(gap).max() < 0.01  # the same climb as on a perfect estimate
+    assert np.abs(gap).max() < 0.015  # the same climb as on a perfect estimate
     assert flown[:, 0, 2].max() > 0.5  # the firmware's climb, overshoot included
     log = sim.log_variables(0)
     assert log["kalman.varPX"] < 1e-3

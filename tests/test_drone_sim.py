@@ -272,7 +272,10 @@ def test_climb_reaches_and_holds_the_height():
     assert 0.3 < m.rise_time_s < 3.0
     assert math.isfinite(m.settling_time_s) and m.settling_time_s < 20.0
     assert abs(m.final_error) < 0.02
-    assert res.hover_pwm_measured == pytest.approx(res.recording.motor_pwm[-1, 0].mean(), abs=5)
+    # the mean of the last second: the PWM still rises as the battery drains (some 20-40 a
+    # second), so the last sample is a little higher
+    last = res.recording.motor_pwm[-1, 0].mean()
+    assert last - 40 < res.hover_pwm_measured < last
 
 
 def test_set_state_teleports_and_refills_the_delay_line():

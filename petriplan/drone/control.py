@@ -224,6 +224,10 @@ _OTHER_SPECS = [
     ParamSpec(
         "locSrv", "extQuatStdDev", "float", False, "std dev of external quaternions (extpose)"
     ),
+    ParamSpec("pm", "lowVoltage", "float", False, "battery low below this for 5 s [V]"),
+    ParamSpec(
+        "pm", "criticalLowVoltage", "float", False, "shut down below this for 5 s when low [V]"
+    ),
     ParamSpec("firmware", "revision0", "uint32", True, "bytes 0-7 of the firmware revision"),
     ParamSpec("firmware", "revision1", "uint16", True, "bytes 8-11 of the firmware revision"),
     ParamSpec("firmware", "modified", "uint8", True, "nonzero: firmware has local changes"),
@@ -246,6 +250,9 @@ _OTHER_DEFAULTS = {
     "kalman.pNAcc_z": 1.0,
     "locSrv.extPosStdDev": 0.01,
     "locSrv.extQuatStdDev": 4.5e-3,
+    # platform_defaults_cf2.h DEFAULT_BAT_LOW_VOLTAGE / DEFAULT_BAT_CRITICAL_LOW_VOLTAGE
+    "pm.lowVoltage": 3.2,
+    "pm.criticalLowVoltage": 3.0,
     # The revision of the firmware tree this controller was written from (2a18fc299d7b).
     "firmware.revision0": 0x2A18FC29,
     "firmware.revision1": 0x9D7B,
@@ -317,6 +324,8 @@ P_PN_ACC_XY = _p("kalman.pNAcc_xy")
 P_PN_ACC_Z = _p("kalman.pNAcc_z")
 P_EXT_POS_STD = _p("locSrv.extPosStdDev")
 P_EXT_QUAT_STD = _p("locSrv.extQuatStdDev")
+P_PM_LOW_V = _p("pm.lowVoltage")
+P_PM_CRIT_V = _p("pm.criticalLowVoltage")
 #: first row of :mod:`petriplan.drone.controllers`' parameters
 P_OTHER = len(_gain_specs()) + len(_OTHER_SPECS)
 
@@ -678,16 +687,25 @@ def controller_kernel(tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz
 
 
 @jitable
-def mixer_kernel(mem):
-    """Legacy quadrotor mixer and the PWM cap; returns the four PWM ratios (m1..m4)."""
+def mixer_uncapped(mem):
+    """Legacy quadrotor mixer (``powerDistributionLegacy``): the four uncapped motor
+    thrusts m1..m4, before battery compensation and the cap."""
     t = mem[C_CTRL_THRUST]
     r = np.trunc(mem[C_OUT_ROLL] / 2.0)
     p = np.trunc(mem[C_OUT_PITCH] / 2.0)
     y = mem[C_OUT_YAW]
-    m1 = np.trunc(t - r + p + y)
-    m2 = np.trunc(t - r - p - y)
-    m3 = np.trunc(t + r - p + y)
-    m4 = np.trunc(t + r + p - y)
+    return (
+        np.trunc(t - r + p + y),
+        np.trunc(t - r - p - y),
+        np.trunc(t + r - p + y),
+        np.trunc(t + r + p - y),
+    )
+
+
+@jitable
+def power_cap(m1, m2, m3, m4):
+    """``powerDistributionCap``: if a motor exceeds 65535 all four are lowered by the
+    excess; none goes below 0."""
     top = np.maximum(np.maximum(np.maximum(m1, m2), np.maximum(m3, m4)), 0.0)
     cut = np.maximum(top - PWM_MAX, 0.0)
     return (
@@ -696,3 +714,10 @@ def mixer_kernel(mem):
         np.maximum(m3 - cut, 0.0),
         np.maximum(m4 - cut, 0.0),
     )
+
+
+@jitable
+def mixer_kernel(mem):
+    """Legacy mixer and the PWM cap without battery compensation; the four PWM ratios."""
+    m1, m2, m3, m4 = mixer_uncapped(mem)
+    return power_cap(m1, m2, m3, m4)

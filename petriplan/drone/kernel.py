@@ -14,7 +14,16 @@ from pathlib import Path
 
 import numpy as np
 
-from petriplan.drone.control import C_EST, cap_angle, controller_kernel, mixer_kernel
+from petriplan.drone.battery import (
+    B_STATE,
+    B_SUPPLY,
+    B_VBAT,
+    BK_LAW_V,
+    PM_SHUTDOWN,
+    battery_tick,
+    compensate_kernel,
+)
+from petriplan.drone.control import C_EST, cap_angle, controller_kernel, mixer_uncapped, power_cap
 from petriplan.drone.estimator import E_ACTIVE, E_ATT, E_POS, E_VEL, estimator_tick
 from petriplan.drone.model import (
     HAVE_NUMBA,
@@ -217,7 +226,7 @@ def _estimate(tick, x, rpm, hist, nz, est, delay, k, sk, prm):
 
 
 @jitable
-def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, est, delay, nsub, k, sk, fc):
+def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, est, bat, delay, nsub, k, sk, fc, bk):
     """One 1 ms firmware tick for one drone (scalars) or all drones (numpy rows)."""
     ex, ey, ez, evx, evy, evz = _estimate(tick, x, rpm, hist, nz, est, delay, k, sk, prm)
     mem[C_EST] = ex
@@ -248,21 +257,56 @@ def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, est, delay, nsub, k, 
         sp,
         fc,
     )
-    m1, m2, m3, m4 = mixer_kernel(mem)
-    pwm[0] = m1
-    pwm[1] = m2
-    pwm[2] = m3
-    pwm[3] = m4
-    c1 = pwm_rpm_kernel(m1, k)
-    c2 = pwm_rpm_kernel(m2, k)
-    c3 = pwm_rpm_kernel(m3, k)
-    c4 = pwm_rpm_kernel(m4, k)
+    _motors(tick, x, rpm, pwm, mem, prm, bat, nsub, k, sk, bk)
+
+
+@jitable
+def _motors(tick, x, rpm, pwm, mem, prm, bat, nsub, k, sk, bk):
+    """Mixer, battery compensation, cap, then the motors at the battery's voltage through
+    the physics substeps, and the battery's tick."""
+    u1, u2, u3, u4 = mixer_uncapped(mem)
+    supply = bat[B_SUPPLY]
+    m1, m2, m3, m4 = power_cap(
+        compensate_kernel(u1, supply, bk),
+        compensate_kernel(u2, supply, bk),
+        compensate_kernel(u3, supply, bk),
+        compensate_kernel(u4, supply, bk),
+    )
+    off = bat[B_STATE] == PM_SHUTDOWN
+    pwm[0] = select(off, 0.0, m1)
+    pwm[1] = select(off, 0.0, m2)
+    pwm[2] = select(off, 0.0, m3)
+    pwm[3] = select(off, 0.0, m4)
+    volts = bat[B_VBAT] / bk[BK_LAW_V]
+    c1 = pwm_rpm_kernel(pwm[0] * volts, k)
+    c2 = pwm_rpm_kernel(pwm[1] * volts, k)
+    c3 = pwm_rpm_kernel(pwm[2] * volts, k)
+    c4 = pwm_rpm_kernel(pwm[3] * volts, k)
     for _ in range(nsub):
         _physics_substep(x, rpm, c1, c2, c3, c4, k, sk)
+    battery_tick(tick, bat, rpm, k, bk, prm, TICK_S)
 
 
 def advance_python(
-    n, tick0, x, rpm, pwm, mem, prm, sp, hist, noise, use_noise, est, delay, nsub, k, sk, fc
+    n,
+    tick0,
+    x,
+    rpm,
+    pwm,
+    mem,
+    prm,
+    sp,
+    hist,
+    noise,
+    use_noise,
+    est,
+    bat,
+    delay,
+    nsub,
+    k,
+    sk,
+    fc,
+    bk,
 ):
     """``n`` ticks from ``tick0`` on numpy arrays (all drones per operation)."""
     for j in range(n):
@@ -277,11 +321,13 @@ def advance_python(
             hist,
             noise[j * use_noise],
             est,
+            bat,
             delay,
             nsub,
             k,
             sk,
             fc,
+            bk,
         )
 
 
@@ -301,7 +347,25 @@ def _kernel_digest() -> int:
 
 def _compile_numba(digest: int):  # pragma: no cover - compiled
     def advance(
-        n, tick0, x, rpm, pwm, mem, prm, sp, hist, noise, use_noise, est, delay, nsub, k, sk, fc
+        n,
+        tick0,
+        x,
+        rpm,
+        pwm,
+        mem,
+        prm,
+        sp,
+        hist,
+        noise,
+        use_noise,
+        est,
+        bat,
+        delay,
+        nsub,
+        k,
+        sk,
+        fc,
+        bk,
     ):
         if digest < 0:  # never true; makes the digest part of numba's cache key
             return
@@ -318,11 +382,13 @@ def _compile_numba(digest: int):  # pragma: no cover - compiled
                     hist[:, :, i],
                     noise[j * use_noise, :, i],
                     est[:, i],
+                    bat[:, i],
                     delay,
                     nsub,
                     k,
                     sk,
                     fc,
+                    bk,
                 )
 
     return numba.njit(cache=True)(advance)

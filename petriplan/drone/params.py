@@ -77,7 +77,7 @@ class CrazyflieParams:
     Raises
     ------
     InputError
-        For a field that is not a finite number, or not positive (the battery sag may be 0).
+        For a field that is not a finite number, or not positive.
     """
 
     mass_kg: float = 0.027
@@ -129,13 +129,32 @@ class CrazyflieParams:
     gravity_mps2: float = 9.81
     """Gravitational acceleration (firmware ``GRAVITY_MAGNITUDE``)."""
 
-    battery_full_v: float = 4.1
-    """Resting battery voltage reported as ``pm.vbat`` with motors off (a plausible value for
-    a charged 1S LiPo; the simulator has no battery model beyond this and the sag below)."""
+    pwm_law_voltage_v: float = 3.897
+    """Supply voltage at which the PWM->RPM fit above holds: a motor at PWM ``P`` on a battery
+    at ``V`` turns as the fit's ``P V / pwm_law_voltage_v``.  3.897 V makes the fit and the
+    firmware's 2.1+ thrust curve (``VMOTOR2THRUST*``, ``platform_defaults_cf2.h``) give the
+    same motor voltage (2.304 V) for the hover thrust of 66.2 mN; the seed's fit does not say
+    at which voltage it was measured."""
 
-    battery_sag_v_at_full_pwm: float = 0.6
-    """Voltage drop at mean motor PWM 65535; the sag is linear in mean PWM (about 0.35 V at
-    hover).  A display model only: thrust does not depend on it."""
+    battery_capacity_mah: float = 250.0
+    """The Crazyflie 2.x's 1-cell LiPo (Bitcraze: 250 mAh)."""
+
+    battery_r0_ohm: float = 0.12
+    """Ohmic internal resistance (cell and connector) of the simulated battery: the
+    immediate sag with current.  An assumed, typical value for a 250 mAh cell."""
+
+    battery_r1_ohm: float = 0.06
+    """Polarisation resistance of the simulated battery's RC branch (slow sag, recovery)."""
+
+    battery_tau1_s: float = 10.0
+    """Time constant of that RC branch."""
+
+    battery_idle_current_a: float = 0.06
+    """Current of the electronics with the motors off (assumed)."""
+
+    motor_power_w_per_n15: float = 108.8
+    """Electrical power of one motor per thrust^1.5 [W / N^1.5]: 108.8 draws 1.95 A from a
+    3.8 V battery for a 27 g hover, about 7 minutes on 250 mAh (Bitcraze quotes 7 min)."""
 
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
@@ -144,7 +163,7 @@ class CrazyflieParams:
                 raise InputError(
                     f"must be a finite number, got {value!r}", field=f"CrazyflieParams.{f.name}"
                 )
-            if value <= 0 and f.name != "battery_sag_v_at_full_pwm":
+            if value <= 0:
                 raise InputError(
                     f"must be positive, got {value}", field=f"CrazyflieParams.{f.name}"
                 )

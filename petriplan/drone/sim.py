@@ -32,6 +32,7 @@ from typing import Literal, get_args
 
 import numpy as np
 
+from petriplan.drone import battery as bat_mod
 from petriplan.drone import control as ctl
 from petriplan.drone import estimator as est_mod
 from petriplan.drone.control import (
@@ -125,6 +126,8 @@ LOG_VARIABLES: tuple[tuple[str, str], ...] = (
     ),
     *((f"motor.m{i}", "uint16") for i in range(1, 5)),
     ("pm.vbat", "float"),
+    ("pm.state", "int8"),
+    ("pm.batteryLevel", "uint8"),
     *((f"kalman.varP{a}", "float") for a in ("X", "Y", "Z")),
     *((f"kalman.state{a}", "float") for a in ("X", "Y", "Z")),
     *(
@@ -228,6 +231,17 @@ def _initial_pose(n: int, initial_positions, initial_yaw_deg) -> tuple[np.ndarra
     return pos, yaw
 
 
+def _battery_charge(charge, n: int) -> np.ndarray:
+    """Checked ``(n,)`` initial states of charge in (0, 1]."""
+    try:
+        c = np.broadcast_to(np.asarray(charge, dtype=float), (n,)).copy()
+    except (TypeError, ValueError):
+        raise InputError(f"must be a number or ({n},) numbers", field="battery_charge") from None
+    if not np.all(np.isfinite(c)) or np.any(c <= 0.0) or np.any(c > 1.0):
+        raise InputError("must be in (0, 1]", field="battery_charge")
+    return c
+
+
 def _record_interval(record_every_s: float) -> int:
     """The recording interval in whole ticks."""
     every = _check_number(record_every_s, "record_every_s", strict=True)
@@ -267,6 +281,13 @@ class Simulator:
         Keep a :class:`Recording` sampled every ``record_every_s`` (whole ms).
     record_every_s : float
         Sampling interval of the recording.
+    battery_charge : float or array_like
+        Initial state of charge of each drone's battery, in (0, 1] (default full); the
+        capacity and the rest of the battery model are in ``params``
+        (:mod:`petriplan.drone.battery`).
+    thrust_compensation : bool
+        The firmware's battery-voltage thrust compensation (on by default, as in the
+        firmware built for 2.1+ propellers).
 
     Raises
     ------
@@ -293,6 +314,8 @@ class Simulator:
         backend: BackendChoice = "auto",
         record: bool = False,
         record_every_s: float = 0.01,
+        battery_charge=1.0,
+        thrust_compensation: bool = True,
     ) -> None:
         self._n = _check_n_drones(n_drones)
         self._params = params or CrazyflieParams()
@@ -325,6 +348,8 @@ class Simulator:
         self._fc = ctl.lowpass_coefficients()
         self._zero_noise = np.zeros((1, N_NOISE, n))
         self._est = est_mod.initial_estimator_state(n)
+        self._bk = bat_mod.battery_constants(self._params, thrust_compensation)
+        self._bat = bat_mod.initial_battery_state(n, _battery_charge(battery_charge, n), self._bk)
         self._tick = 0
         self._pending_reset_clear = np.zeros(n, dtype=bool)
 
@@ -584,11 +609,13 @@ class Simulator:
             noise,
             use,
             self._est,
+            self._bat,
             self._delay_ticks,
             self._nsub,
             self._k,
             self._sk,
             self._fc,
+            self._bk,
         )
         self._tick += n
 
@@ -620,7 +647,8 @@ class Simulator:
 
         Angles in degrees with the firmware's legacy pitch (positive = nose up);
         ``stateEstimate`` position/velocity are the (delayed, noisy) estimate the controller
-        last used; ``pm.vbat`` is ``battery_full_v`` minus a sag linear in mean PWM;
+        last used; ``pm.vbat``, ``pm.state`` and ``pm.batteryLevel`` come from the battery of
+        :mod:`petriplan.drone.battery`;
         ``kalman.varP*`` is the position-noise variance plus 1e-6 m^2, ``kalman.state*`` the
         estimated position; ``ctrltarget.*`` the setpoint as the firmware's log group shows it
         (``yaw`` is the yaw *rate*); ``acc``, ``gyro``, ``baro`` as :meth:`_sensors` says.
@@ -667,10 +695,10 @@ class Simulator:
         }
         for j in range(4):
             out[f"motor.m{j + 1}"] = int(self._pwm[j, i])
-        p = self._params
-        out["pm.vbat"] = (
-            p.battery_full_v - p.battery_sag_v_at_full_pwm * float(self._pwm[:, i].mean()) / 65535.0
-        )
+        b = self._bat[:, i]
+        out["pm.vbat"] = b[bat_mod.B_VBAT]
+        out["pm.state"] = int(b[bat_mod.B_STATE])
+        out["pm.batteryLevel"] = int(b[bat_mod.B_LEVEL])
         var = self._sk[SK_SIG_POS] ** 2 + 1e-6
         active = self._est[est_mod.E_ACTIVE, i] != 0.0
         for j, a in enumerate(("X", "Y", "Z")):
