@@ -98,7 +98,7 @@ def test_pm_state_goes_low_after_the_timeout_then_shuts_down():
     sim = Simulator(1, initial_positions=[[0.0, 0.0, 0.0]], battery_charge=0.06)
     sim.set_setpoint(0, PositionSetpoint(0.0, 0.0, 0.5))
     below_low = low_at = shut_at = None
-    for step in range(6000):  # at most 60 s in 10 ms pieces
+    for _ in range(6000):  # at most 60 s in 10 ms pieces
         sim.advance(10)
         log = sim.log_variables(0)
         if below_low is None and log["pm.vbat"] < 3.2:
