@@ -181,6 +181,9 @@ class VirtualCrazyflie:
         #: state that survives :meth:`reset` (a power cycle): EEPROM, persistent parameters;
         #: each user keeps its own key
         self.persistent: dict[str, object] = {}
+        #: False while the STM32 is switched off by the nRF51 (cflib's PowerSwitch): the
+        #: firmware neither controls the motors nor answers
+        self.powered = True
         self._defaults = {s.full_name: sim.get_param(self.index, s.full_name) for s in PARAMETERS}
         self.log_entries: tuple[LogEntry, ...] = (
             *(_log_entry(name, c_type) for name, c_type in LOG_VARIABLES),
@@ -195,6 +198,7 @@ class VirtualCrazyflie:
     # -- life cycle -------------------------------------------------------------------
     def reset(self) -> None:
         """Power-on state of the firmware objects (the simulated body is not touched)."""
+        self.sim.clear_external_position(self.index)  # a power cycle forgets external positions
         self.high_level = HighLevelCommander()
         self.supervisor = Supervisor(self._timeouts, printer=self.debug_print)
         self.commander = Commander(on_preempt=self._stop_high_level, on_relax=self._tell_high_level)
@@ -443,11 +447,28 @@ class VirtualCrazyflie:
     def _tell_high_level(self) -> None:
         self.high_level.tell_state(*self._last)
 
+    def power_off(self) -> None:
+        """The nRF51 cuts the STM32's power (``SYSOFF``): motors off, nothing answers."""
+        self.powered = False
+        self.sim.set_setpoint(self.index, StopSetpoint())
+        self._applied = StopSetpoint()
+
+    def power_on(self) -> None:
+        """The STM32 boots again (``SYSON``, or a reset): parameters back to their defaults
+        (then the persistent ones), firmware state reset, the boot banner printed; the body
+        stays where it is."""
+        self.restore_default_params()
+        self.reset()
+        self.powered = True
+        self.boot()
+
     def control_step(self, state_row: np.ndarray, pwm_row: np.ndarray) -> Setpoint:
         """One 100 Hz step before the physics runs; returns the setpoint given to the drone.
 
         ``state_row`` is the drone's ``(12,)`` state and ``pwm_row`` its ``(4,)`` motor PWM.
         """
+        if not self.powered:
+            return StopSetpoint()
         now = self.now_ms
         pos = np.array(state_row[0:3], float)
         vel = _world_velocity(state_row)
@@ -476,6 +497,8 @@ class VirtualCrazyflie:
     def boot(self, steps: int = 5) -> None:
         """Run the supervisor through its start-up states (no time passes)."""
         state = self.sim.state[self.index]
+        # the high-level commander plans from where the body is, even before the first step
+        self._last = (np.array(state[0:3], float), _world_velocity(state), float(state[8]))
         for _ in range(steps):
             self.supervisor.update(
                 self.now_ms,

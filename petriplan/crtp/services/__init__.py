@@ -18,13 +18,14 @@ port   module                                  what
 8      :mod:`.high_level`                      high-level commander
 9      :mod:`.supervisor`                      state bitfield, arming, emergency stop
 13     :mod:`.platform`                        protocol/firmware version, platform commands
-15     :mod:`.link`                            echo, source string, sink
+15     :mod:`.link`                            echo, source string, sink, power switch
 =====  ======================================  ===========================================
 """
 
 from __future__ import annotations
 
 from petriplan.crtp.firmware import VirtualCrazyflie
+from petriplan.crtp.packet import CRTPPacket
 from petriplan.crtp.services.base import Router, SendFn, Service
 
 __all__ = ["Service", "Router", "SendFn", "default_services"]
@@ -46,7 +47,6 @@ def default_services(vehicle: VirtualCrazyflie, send: SendFn) -> list[Service]:
 
     classes = (
         ConsoleService,
-        LinkService,
         PlatformService,
         MemoryService,
         ParamService,
@@ -57,4 +57,31 @@ def default_services(vehicle: VirtualCrazyflie, send: SendFn) -> list[Service]:
         SupervisorService,
         LocalizationService,
     )
-    return [cls(vehicle, send) for cls in classes]
+
+    def powered_send(packet: CRTPPacket) -> object:
+        # with the STM32 switched off only the nRF51 (the link's power commands) answers
+        return send(packet) if vehicle.powered else None
+
+    link = LinkService(vehicle, powered_send, radio_send=send)
+    services: list[Service] = [link, *(cls(vehicle, powered_send) for cls in classes)]
+    for service in services:
+        if service is not link:
+            _ignore_while_off(service, vehicle)
+
+    def forget_connection() -> None:
+        for service in services:
+            service.on_new_connection()
+
+    link.on_boot = forget_connection
+    return services
+
+
+def _ignore_while_off(service: Service, vehicle: VirtualCrazyflie) -> None:
+    """Packets reach ``service`` only while the STM32 is powered."""
+    handle = service.handle
+
+    def gated(packet: CRTPPacket) -> None:
+        if vehicle.powered:
+            handle(packet)
+
+    setattr(service, "handle", gated)  # noqa: B010 - an instance attribute shadows the method
