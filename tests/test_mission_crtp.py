@@ -74,3 +74,47 @@ def test_mission_needs_a_3d_scenario(capsys):
     seed = Path(__file__).resolve().parent.parent / "examples" / "seed.yaml"
     assert main(["mission", str(seed)]) == 2
     assert "3D scenario" in capsys.readouterr().err
+
+
+SWARM20 = Path(__file__).resolve().parent / "data" / "swarm20_3d.yaml"
+
+
+def test_rest_to_rest_pieces_reach_each_waypoint_at_its_time_on_the_segment():
+    from petriplan.pipeline.mission import rest_to_rest_pieces
+
+    timed = np.array([[0.0, 0, 0, 1], [2.0, 1, 0, 1], [3.0, 1, 0, 1], [5.0, 1, 2, 0.5]])
+    pieces = rest_to_rest_pieces(timed)
+    assert [d for d, _ in pieces] == [2.0, 1.0, 2.0]  # move, hold, move
+    for (d, c), a, b in zip(pieces, timed[:-1], timed[1:], strict=True):
+        t = np.linspace(0.0, d, 41)
+        p = np.array([[np.polyval(c[k][::-1], tt) for k in range(3)] for tt in t])
+        v = np.array([[np.polyval(np.polyder(c[k][::-1]), tt) for k in range(3)] for tt in t])
+        assert np.allclose(p[0], a[1:]) and np.allclose(p[-1], b[1:])
+        assert np.allclose(v[0], 0) and np.allclose(v[-1], 0)
+        s = (p - a[1:]) @ (b[1:] - a[1:]) / max(np.dot(b[1:] - a[1:], b[1:] - a[1:]), 1e-12)
+        assert np.allclose(p, a[1:] + np.outer(s, b[1:] - a[1:]))  # on the straight segment
+
+
+def _fly_uploaded(scenario: Path, out: Path, capsys) -> dict:
+    code = main(["mission", str(scenario), "--trajectories", "--out", str(out)])
+    printed = capsys.readouterr()
+    assert code == 0, printed.out + printed.err
+    assert "uploaded trajectories" in printed.out and "meets the mission" in printed.out
+    doc = json.loads(out.read_text())
+    assert doc["verified"] is True and doc["problems"] == []
+    assert doc["stats"]["reached_all_waypoints"] is True
+    assert main(["verify", str(scenario), str(out)]) == 0  # judged again from the file
+    return doc
+
+
+def test_three_drones_fly_uploaded_trajectories(tmp_path, capsys):
+    doc = _fly_uploaded(SMALL, tmp_path / "m.json", capsys)
+    assert len(doc["drones"]) == 3 and doc["stats"]["min_separation_m"] > 0.14
+
+
+@pytest.mark.slow
+def test_twenty_drones_fly_uploaded_trajectories(tmp_path, capsys):
+    doc = _fly_uploaded(SWARM20, tmp_path / "m.json", capsys)
+    assert len(doc["drones"]) == 20
+    moved = [np.ptp(np.array(d["xyz"]), axis=0) for d in doc["drones"]]
+    assert sum(float(np.linalg.norm(m[:2])) > 1.0 for m in moved) >= 4  # the four goals

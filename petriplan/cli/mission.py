@@ -51,6 +51,12 @@ def add_parser(sub: Any) -> None:
         default=0,
         help="first UDP port when serving here (default 0: free ports)",
     )
+    p.add_argument(
+        "--trajectories",
+        action="store_true",
+        help="upload each drone's timed path as a poly4d trajectory through cflib's memory "
+        "API and start them all at once (instead of synchronised go-tos)",
+    )
     p.add_argument("--k", type=positive_int, help="fix the number of plan steps")
     p.add_argument(
         "--log-period",
@@ -106,6 +112,7 @@ def run(args: argparse.Namespace) -> int:
         plan_options=BooleanOptions(k=args.k),
         log_period_ms=args.log_period,
         tasks=robot_tasks(args, scenario),
+        trajectories=args.trajectories,
     )
     if not isinstance(result, CrtpMission):
         say(f"status    {result.plan.status.value}: {result.plan.message}")
@@ -123,10 +130,15 @@ def run(args: argparse.Namespace) -> int:
             flown=[lg[:, 1:] for lg in result.logged],
         )
     st = result.stats
+    flown = (
+        f"{len(result.uris)} uploaded trajectories"
+        if args.trajectories
+        else f"{st.segments} synchronised go-tos"
+    )
     say(
         f"plan      {result.mission.plan.message}",
         f"drones    {', '.join(result.uris)}",
-        f"flight    {st.segments} synchronised go-tos, {st.flight_seconds:.1f} s; "
+        f"flight    {flown}, {st.flight_seconds:.1f} s; "
         f"min separation {st.min_separation_m:.3f} m; final errors "
         + ", ".join(f"{100 * e:.1f} cm" for e in st.final_error_m),
         f"verified  {result.verdict.summary()}",

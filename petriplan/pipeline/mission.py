@@ -41,6 +41,7 @@ __all__ = [
     "judged_segment",
     "judged_span",
     "check_link_uri",
+    "rest_to_rest_pieces",
 ]
 
 
@@ -248,6 +249,7 @@ def run_mission(
     log_period_ms: int = 20,
     tolerance_m: float = 0.1,
     tasks: Mapping[str, str] | None = None,
+    trajectories: bool = False,
 ) -> CrtpMission | MissionResult:
     """Plan and fly ``scenario`` through CRTP, and judge the logged flight.
 
@@ -272,6 +274,10 @@ def run_mission(
         A waypoint counts as reached within this distance.
     tasks
         The robots' own tasks (default: the scenario's), also judged on the logs.
+    trajectories
+        Upload each drone's timed path as one poly4d trajectory (:func:`rest_to_rest_pieces`
+        of the synchronised time law at ``speed_mps``) through cflib's memory API and start
+        them all at once, instead of flying synchronised go-tos.
 
     Returns
     -------
@@ -293,10 +299,9 @@ def run_mission(
         return mission
     trajs = list(mission.trajectories)
     waypoints = step_aligned_waypoints(trajs)
-    # take off to each start, then fly the step-aligned waypoints
-    legs = [np.vstack([tr.points[:1], w]) for tr, w in zip(trajs, waypoints, strict=True)]
+    plan = _flight_plan(trajs, waypoints, speed_mps, trajectories)
     flown_uris, flight = _fly(
-        scenario, legs, uris, base_port, speed_mps, log_period_ms, tolerance_m
+        scenario, plan, uris, base_port, speed_mps, log_period_ms, tolerance_m, trajectories
     )
     logged = [np.c_[dt.t_s, dt.position_m] for dt in flight.trajectories]
     spans = [
@@ -332,20 +337,57 @@ def run_mission(
     )
 
 
+def _flight_plan(trajs: list[Trajectory], waypoints, speed_mps: float, uploaded: bool) -> list:
+    """Per drone: its poly4d pieces (``uploaded``), else its start then its step-aligned
+    waypoints (take off to the start, then the go-tos)."""
+    if uploaded:
+        from petriplan.paths.timing import timed_waypoints
+
+        return [rest_to_rest_pieces(t) for t in timed_waypoints(trajs, speed_mps)]
+    return [np.vstack([tr.points[:1], w]) for tr, w in zip(trajs, waypoints, strict=True)]
+
+
+def rest_to_rest_pieces(timed: np.ndarray) -> list[tuple[float, np.ndarray]]:
+    """Poly4d pieces ``(duration, coeffs (4, 8))`` of one timed trajectory (rows ``t, x, y,
+    z``, e.g. :func:`~petriplan.paths.timing.timed_waypoints`): between consecutive rows a
+    7th-order rest-to-rest move along the straight segment (zero velocity, acceleration and
+    jerk at both ends: ``p0 + (p1 - p0) s(t / T)``, ``s = 35 u^4 - 84 u^5 + 70 u^6 - 20 u^7``),
+    a hold where the point repeats; yaw 0.  The drone stays on the planned segments and
+    reaches every waypoint at its time."""
+    rows = np.asarray(timed, dtype=float)
+    shape = np.array([0.0, 0.0, 0.0, 0.0, 35.0, -84.0, 70.0, -20.0])
+    pieces = []
+    for a, b in zip(rows[:-1], rows[1:], strict=True):
+        duration = float(b[0] - a[0])
+        if duration <= 1e-6:
+            continue
+        coeffs = np.zeros((4, 8))
+        coeffs[:3, 0] = a[1:4]
+        coeffs[:3] += np.outer(b[1:4] - a[1:4], shape / duration ** np.arange(8))
+        pieces.append((duration, coeffs))
+    if not pieces:  # a drone that never moves: hold its start for a moment
+        hold = np.zeros((4, 8))
+        hold[:3, 0] = rows[0, 1:4]
+        pieces.append((1.0, hold))
+    return pieces
+
+
 def _fly(
     scenario: Any,
-    legs: list[np.ndarray],
+    legs: list[Any],
     uris: list[str] | None,
     base_port: int,
     speed_mps: float,
     log_period_ms: int,
     tolerance_m: float,
+    uploaded: bool = False,
 ) -> tuple[list[str], FlightResult]:
-    """Fly every drone through its legs with cflib: the drones at ``uris``, or simulated ones
-    served here for the flight (on the floor below their starts).  Returns the links flown."""
+    """Fly every drone through its legs with cflib (or, ``uploaded``, its poly4d pieces): the
+    drones at ``uris``, or simulated ones served here for the flight (on the floor below
+    their starts).  Returns the links flown."""
     import tempfile
 
-    from petriplan.crtp.client import FlightOptions, fly_waypoints
+    from petriplan.crtp.client import FlightOptions, fly_trajectories, fly_waypoints
 
     cache = tempfile.TemporaryDirectory(prefix="petriplan-toc-")  # cflib's TOC cache
     # drones served here are simulated and stop with the servers: Ctrl-C need not land them
@@ -373,6 +415,8 @@ def _fly(
             raise
         uris = list(server.uris)
     try:
+        if uploaded:
+            return uris, fly_trajectories(uris, legs, options=options)
         return uris, fly_waypoints(uris, legs, speed_mps, options=options)
     finally:
         if server is not None:
