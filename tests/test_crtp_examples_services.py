@@ -226,3 +226,52 @@ def test_default_build_parameters_are_in_the_toc(server):
         wait_for(lambda: int(p.get_value("ring.fadeColor")) == 0xFF8000, 5.0, "the write")
         assert int(p.get_value("led.bitmask")) == 0x81
         assert float(p.get_value("ring.fadeTime")) == 2.0
+
+
+def log_once(cf, names: list[str], seconds: float) -> list[dict]:
+    from cflib.crazyflie.log import LogConfig
+
+    rows: list[dict] = []
+    lc = LogConfig(name="extpos", period_in_ms=20)
+    for name in names:
+        lc.add_variable(name, "float")
+    cf.log.add_config(lc)
+    lc.data_received_cb.add_callback(lambda ts, data, block: rows.append(dict(data)))
+    lc.start()
+    time.sleep(seconds)
+    lc.stop()
+    return rows
+
+
+def test_send_extpos_and_extpose_feed_the_estimate(server):
+    """cflib's send_extpos / send_extpose move the logged estimate (not the body)."""
+    names = ["stateEstimate.x", "stateEstimate.y", "stateEstimate.yaw"]
+    with connected(server.uris[0]) as scf:
+        cf = scf.cf
+        assert abs(log_once(cf, names, 0.3)[-1]["stateEstimate.x"]) < 0.01
+
+        def stream(pos, quat=None, seconds=1.5):
+            end = time.monotonic() + seconds
+            while time.monotonic() < end:
+                if quat is None:
+                    cf.extpos.send_extpos(*pos)
+                else:
+                    cf.extpos.send_extpose(*pos, *quat)
+                time.sleep(1 / 30)
+
+        t = threading.Thread(target=stream, args=((0.5, -0.25, 0.0),), daemon=True)
+        t.start()
+        rows = log_once(cf, names, 1.2)
+        t.join(5.0)
+        assert abs(rows[-1]["stateEstimate.x"] - 0.5) < 0.05
+        assert abs(rows[-1]["stateEstimate.y"] + 0.25) < 0.05
+        half = 0.5**0.5  # a 90 degree yaw about z: (qx, qy, qz, qw)
+        t = threading.Thread(
+            target=stream, args=((0.5, -0.25, 0.0), (0.0, 0.0, half, half)), daemon=True
+        )
+        t.start()
+        rows = log_once(cf, names, 1.2)
+        t.join(5.0)
+        assert abs(rows[-1]["stateEstimate.yaw"] - 90.0) < 10.0
+    x, y, _ = server.status()[0].position_m
+    assert abs(x) < 0.01 and abs(y) < 0.01  # the body never moved (motors off)
