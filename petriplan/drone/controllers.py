@@ -9,9 +9,9 @@ control mode the mixer takes).  The registry of run-time parameters includes
 rows ``pbase + i`` of the parameter table, in the order of :data:`PARAM_SPECS`, and keep their
 state in rows ``cbase .. cbase + N_MEM - 1`` of the controller memory.
 
-Simulated: 2 Mellinger (:mod:`petriplan.drone.mellinger`), 3 INDI (:mod:`petriplan.drone.indi`).
-Every other value (0 auto, 1 PID, and the not simulated 4 Brescianini and 5 Lee) runs the
-PID.
+Simulated: 2 Mellinger (:mod:`petriplan.drone.mellinger`), 3 INDI (:mod:`petriplan.drone.indi`),
+4 Brescianini (:mod:`petriplan.drone.brescianini`, its force/torque output expressed in the
+legacy mode).  Every other value (0 auto, 1 PID, and the not simulated 5 Lee) runs the PID.
 
 INDI's outer loop reads the accelerometer: the tick kernel writes it (body axes [g], as the
 firmware's ``sensors->acc``) into rows ``M_ACC`` with ``M_ACC_VALID`` = 1; where it does not,
@@ -26,6 +26,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from petriplan.drone.brescianini import (
+    BRESCIANINI_DEFAULTS,
+    BRESCIANINI_SPECS,
+    N_BRESCIANINI_MEM,
+    brescianini_outputs,
+    brescianini_rates,
+    force_torque_to_legacy,
+)
 from petriplan.drone.indi import (
     INDI_DEFAULTS,
     INDI_SPECS,
@@ -61,23 +69,26 @@ __all__ = [
     "M_PID_ROWS_VALID",
     "CONTROLLER_MELLINGER",
     "CONTROLLER_INDI",
+    "CONTROLLER_BRESCIANINI",
     "other_controllers",
     "reset_controllers",
 ]
 
 CONTROLLER_MELLINGER = 2
 CONTROLLER_INDI = 3
+CONTROLLER_BRESCIANINI = 4
 GRAVITY = 9.81
 ATT_DT_S = 0.002  # 1 / ATTITUDE_RATE
 
 #: Run-time parameters of these controllers, in the order the kernels read them.
-PARAM_SPECS: tuple[ParamSpec, ...] = (*MELLINGER_SPECS, *INDI_SPECS)
+PARAM_SPECS: tuple[ParamSpec, ...] = (*MELLINGER_SPECS, *INDI_SPECS, *BRESCIANINI_SPECS)
 #: Their boot values, by full name.
-DEFAULTS: dict[str, float] = {**MELLINGER_DEFAULTS, **INDI_DEFAULTS}
+DEFAULTS: dict[str, float] = {**MELLINGER_DEFAULTS, **INDI_DEFAULTS, **BRESCIANINI_DEFAULTS}
 
 #: First parameter row (offset from ``pbase``) of each controller.
 P_MEL = 0
 P_INDI = len(MELLINGER_SPECS)
+P_BRES = P_INDI + len(INDI_SPECS)
 
 #: Memory rows (offsets from ``cbase``): the accelerometer [g] body axes, written by the
 #: tick kernel when it has one (with ``M_ACC_VALID`` set to 1), then per-controller blocks.
@@ -91,10 +102,11 @@ M_INDI = M_MEL + N_MELLINGER_MEM
 #: [deg], thrust [PWM]) for INDI with ``ctrlINDI.outerLoopActive`` = 0, and their flag.
 M_PID_ROWS = M_INDI + M_PID_POS
 M_PID_ROWS_VALID = M_INDI + M_PID_POS_VALID
+M_BRES = M_INDI + N_INDI_MEM
 #: Rows of controller memory reserved for these controllers.
-N_MEM = 104
+N_MEM = 112
 
-if M_INDI + N_INDI_MEM > N_MEM:  # pragma: no cover - layout check at import
+if M_BRES + N_BRESCIANINI_MEM > N_MEM:  # pragma: no cover - layout check at import
     raise ImportError("controllers.N_MEM is too small for the controllers' state")
 
 
@@ -151,6 +163,20 @@ def _run_indi(
 
 
 @jitable
+def _run_brescianini(
+    tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz, mem, prm, sp, pb, bb, on
+):
+    """Brescianini where ``on``: the 100 Hz rate commands, then the every-tick torques as
+    legacy-mode commands (its init does nothing, so it takes over at once)."""
+    if tick % 10 == 0:
+        brescianini_rates(
+            on, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz, mem, bb, prm, pb, sp
+        )
+    thrust_n, tx, ty, tz = brescianini_outputs(gx, gy, gz, mem, bb, sp)
+    return force_torque_to_legacy(thrust_n, tx, ty, tz)
+
+
+@jitable
 def other_controllers(
     tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz, mem, prm, sp, ctrl, pbase, cbase
 ):
@@ -182,5 +208,15 @@ def other_controllers(
         roll_cmd = select(indi, out[1], roll_cmd)
         pitch_cmd = select(indi, out[2], pitch_cmd)
         yaw_cmd = select(indi, out[3], yaw_cmd)
-    selected = (mel | indi) & (mem[cbase + M_STARTED] != 0.0)
+    bres = ctrl == CONTROLLER_BRESCIANINI
+    if any_true(bres):
+        out = _run_brescianini(
+            tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz, mem, prm, sp,
+            pbase + P_BRES, cbase + M_BRES, bres,
+        )  # fmt: skip
+        thrust = select(bres, out[0], thrust)
+        roll_cmd = select(bres, out[1], roll_cmd)
+        pitch_cmd = select(bres, out[2], pitch_cmd)
+        yaw_cmd = select(bres, out[3], yaw_cmd)
+    selected = ((mel | indi) & (mem[cbase + M_STARTED] != 0.0)) | bres
     return selected, thrust, roll_cmd, pitch_cmd, yaw_cmd
