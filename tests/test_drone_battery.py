@@ -46,11 +46,11 @@ def test_compensated_pwm_equals_the_firmware_formula():
 def test_the_motors_get_the_compensated_pwm(backend):
     sim = Simulator(2, initial_positions=np.zeros((2, 3)), backend=backend)
     sim.set_setpoint(None, AttitudeSetpoint(0, 0, 0, 50000))
-    sim.advance(1)  # on the floor, level: the mixer gives 50000 to every motor
+    sim.advance(2)  # step 2 (the first attitude update), on the floor: 50000 to every motor
     assert np.all(sim.motor_pwm == _firmware_pwm(50000.0, bm.SUPPLY_START_V))
     raw = Simulator(1, initial_positions=np.zeros((1, 3)), thrust_compensation=False)
     raw.set_setpoint(0, AttitudeSetpoint(0, 0, 0, 50000))
-    raw.advance(1)
+    raw.advance(2)
     assert np.all(raw.motor_pwm == 50000)
 
 

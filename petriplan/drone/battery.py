@@ -184,3 +184,12 @@ def _pm_update(tick, bat, prm):
     crit = (state == PM_LOW_POWER) & (tick - bat[B_CRIT_TICK] > PM_LOW_TIMEOUT_TICKS)
     state = select(crit | off, 0.0 * v + PM_SHUTDOWN, state)
     bat[B_STATE] = state
+
+
+def restart_power_management(bat: np.ndarray, idx: np.ndarray, tick: int) -> None:
+    """A power cycle of drones ``idx`` at ``tick``: state battery, timers restarted, the
+    supply filter back at its start value (the charge and the polarisation stay)."""
+    bat[B_STATE, idx] = PM_BATTERY
+    bat[B_LOW_TICK, idx] = tick
+    bat[B_CRIT_TICK, idx] = tick
+    bat[B_SUPPLY, idx] = SUPPLY_START_V

@@ -118,6 +118,16 @@ def _gain_specs() -> list[ParamSpec]:
             "max lead of the yaw setpoint over the measured yaw in yaw-rate modes [deg], 0 = off",
         )
     )
+    specs += [
+        ParamSpec(
+            "pid_attitude",
+            "attFiltEn",
+            "int8",
+            False,
+            "low-pass the attitude PIDs' D term (read at boot, as the firmware's pidInit)",
+        ),
+        ParamSpec("pid_attitude", "attFiltCut", "float", False, "its cut-off [Hz] (read at boot)"),
+    ]
     for axis in ("roll", "pitch", "yaw"):
         for term, what in (
             ("kp", "proportional"),
@@ -134,6 +144,21 @@ def _gain_specs() -> list[ParamSpec]:
                     f"{what} gain of the {axis} rate PID (deg/s -> int16 units)",
                 )
             )
+    specs.append(
+        ParamSpec(
+            "pid_rate",
+            "rateFiltEn",
+            "int8",
+            False,
+            "low-pass the rate PIDs' D term (read at boot, as the firmware's pidInit)",
+        )
+    )
+    for axis in ("x", "y", "z"):
+        specs.append(
+            ParamSpec(
+                "pid_rate", f"om{axis}FiltCut", "float", False, f"its {axis} cut-off [Hz] (boot)"
+            )
+        )
     for axis in ("x", "y", "z"):
         for term, what in (
             ("Kp", "proportional"),
@@ -242,6 +267,13 @@ _OTHER_DEFAULTS = {
     "stabilizer.controller": 0,
     "kalman.resetEstimation": 0,
     "commander.enHighLevel": 0,
+    # platform_defaults.h ATTITUDE_LPF_* / ATTITUDE_*_RATE_LPF_*
+    "pid_attitude.attFiltEn": 0,
+    "pid_attitude.attFiltCut": 15.0,
+    "pid_rate.rateFiltEn": 0,
+    "pid_rate.omxFiltCut": 30.0,
+    "pid_rate.omyFiltCut": 30.0,
+    "pid_rate.omzFiltCut": 30.0,
     "kalman.initialX": 0.0,
     "kalman.initialY": 0.0,
     "kalman.initialZ": 0.0,
@@ -269,7 +301,11 @@ _HIDDEN = (
     "pid_rate.pitch_ilimit",
     "pid_rate.yaw_ilimit",
 )
-N_PARAM_ROWS = len(PARAMETERS) + len(_HIDDEN)
+#: Then the values the firmware reads once at boot (``attitudeControllerInit``): the two
+#: filter switches and the four low-pass coefficient sets ``[b0, b1, b2, a1, a2]``
+#: (attitude, rate x, rate y, rate z), written by :func:`latch_boot_parameters`.
+N_BOOT = 2 + 4 * 5
+N_PARAM_ROWS = len(PARAMETERS) + len(_HIDDEN) + N_BOOT
 
 
 def param_spec(full_name: str) -> ParamSpec:
@@ -295,7 +331,23 @@ def param_table(gains: ControllerGains, n_drones: int) -> np.ndarray:
         col[i] = spec.coerce(value)
     for j, name in enumerate(_HIDDEN):
         col[len(PARAMETERS) + j] = gains.value(name)
-    return np.repeat(col[:, None], n_drones, axis=1)
+    prm = np.repeat(col[:, None], n_drones, axis=1)
+    latch_boot_parameters(prm, np.arange(n_drones))
+    return prm
+
+
+def latch_boot_parameters(prm: np.ndarray, idx: np.ndarray) -> None:
+    """Copy what the firmware reads at boot into the hidden rows of drones ``idx``: the
+    attitude/rate filter switches and their low-pass coefficients (``pidInit`` /
+    ``lpf2pInit`` at 500 Hz; a cut-off <= 0 leaves the coefficients 0, as ``lpf2pInit``)."""
+    prm[P_FILT_ON, idx] = prm[_p("pid_attitude.attFiltEn"), idx] != 0
+    prm[P_FILT_ON + 1, idx] = prm[_p("pid_rate.rateFiltEn"), idx] != 0
+    cuts = ("pid_attitude.attFiltCut", "pid_rate.omxFiltCut", "pid_rate.omyFiltCut")
+    for j, name in enumerate((*cuts, "pid_rate.omzFiltCut")):
+        for i in np.atleast_1d(idx):
+            cut = float(prm[_p(name), i])
+            coef = lowpass_coefficients(ATTITUDE_RATE_HZ, cut) if cut > 0 else np.zeros(5)
+            prm[P_FILT_COEF + 5 * j : P_FILT_COEF + 5 * j + 5, i] = coef
 
 
 def _p(name: str) -> int:
@@ -317,6 +369,8 @@ P_Z_VEL_MAX = _p("posCtlPid.zVelMax")
 P_VEL = _p("velCtlPid.vxKp")
 P_ATT_ILIM = _p("pid_attitude.roll_ilimit")
 P_RATE_ILIM = _p("pid_rate.roll_ilimit")
+P_FILT_ON = len(PARAMETERS) + len(_HIDDEN)  # attitude, rate (latched at boot)
+P_FILT_COEF = P_FILT_ON + 2  # 4 sets of 5 low-pass coefficients
 P_RESET_ESTIMATION = _p("kalman.resetEstimation")
 P_CONTROLLER = _p("stabilizer.controller")
 P_INITIAL_X = _p("kalman.initialX")  # then initialY, initialZ
@@ -346,7 +400,8 @@ C_PREV_SIGNATURE = 47
 C_EST = 48  # last estimate fed to the position stage: x, y, z, vx, vy, vz (for logging)
 C_PREV_CONTROLLER = 54  # stabilizer.controller at the previous tick
 C_OTHER = 55  # first row of the other controllers' state (petriplan.drone.controllers)
-N_CONTROL = C_OTHER + controllers.N_MEM
+C_ATT_FILT = C_OTHER + controllers.N_MEM  # 2 low-pass delays for each attitude/rate PID
+N_CONTROL = C_ATT_FILT + 12
 
 POS_DT_S = 1.0 / POSITION_RATE_HZ
 ATT_DT_S = 1.0 / ATTITUDE_RATE_HZ
@@ -417,16 +472,28 @@ def _pid_pos(desired, measured, mem, base, prm, pbase, olimit, active, fc):
 
 
 @jitable
-def _pid_att(desired, measured, mem, base, prm, pbase, ilimit, dt, is_yaw):
-    """One ``pidUpdate`` without filter (attitude and rate PIDs) and no output limit."""
+def _pid_att(desired, measured, mem, base, prm, pbase, ilimit, dt, is_yaw, fi):
+    """One ``pidUpdate`` of an attitude (``fi`` 0-2) or rate (3-5) PID, without output limit;
+    its D term passes the low-pass where the boot-time switch is on (the delays in
+    ``mem[C_ATT_FILT + 2 fi ...]`` advance only then, and a PID reset keeps them)."""
     error = desired - measured
     delta = mem[base + 1] - measured
     if is_yaw:
         error = select(error > 180.0, error - 360.0, select(error < -180.0, error + 360.0, error))
         delta = select(delta > 180.0, delta - 360.0, select(delta < -180.0, delta + 360.0, delta))
+    raw = delta / dt
+    on = prm[P_FILT_ON + (0 if fi < 3 else 1)] != 0.0
+    fb = C_ATT_FILT + 2 * fi
+    if any_true(on):
+        c = P_FILT_COEF + 5 * (0 if fi < 3 else fi - 2)
+        d0 = raw - mem[fb] * prm[c + 3] - mem[fb + 1] * prm[c + 4]
+        filtered = d0 * prm[c] + mem[fb] * prm[c + 1] + mem[fb + 1] * prm[c + 2]
+        mem[fb + 1] = select(on, mem[fb], mem[fb + 1])
+        mem[fb] = select(on, d0, mem[fb])
+        raw = select(on, filtered, raw)
     integ = mem[base] + error * dt
     integ = select(ilimit != 0.0, _clip(integ, ilimit), integ)
-    out = prm[pbase] * error + prm[pbase + 2] * delta / dt + prm[pbase + 1] * integ
+    out = prm[pbase] * error + prm[pbase + 2] * raw + prm[pbase + 1] * integ
     out = out + prm[pbase + 3] * desired
     mem[base] = integ
     mem[base + 1] = measured
@@ -579,7 +646,7 @@ def _attitude_stage(roll, pitch, yaw, gx, gy, gz, mem, prm, sp):
     mem[C_ATT_DES_ROLL] = select(manual_xy, sp[S_ROLL], mem[C_ATT_DES_ROLL])
     mem[C_ATT_DES_PITCH] = select(manual_xy, sp[S_PITCH], mem[C_ATT_DES_PITCH])
     rr = _pid_att(
-        mem[C_ATT_DES_ROLL], roll, mem, C_ATTPID, prm, P_ATT, prm[P_ATT_ILIM], ATT_DT_S, False
+        mem[C_ATT_DES_ROLL], roll, mem, C_ATTPID, prm, P_ATT, prm[P_ATT_ILIM], ATT_DT_S, False, 0
     )
     pr = _pid_att(
         mem[C_ATT_DES_PITCH],
@@ -591,6 +658,7 @@ def _attitude_stage(roll, pitch, yaw, gx, gy, gz, mem, prm, sp):
         prm[P_ATT_ILIM + 1],
         ATT_DT_S,
         False,
+        1,
     )
     yr = _pid_att(
         mem[C_ATT_DES_YAW],
@@ -602,6 +670,7 @@ def _attitude_stage(roll, pitch, yaw, gx, gy, gz, mem, prm, sp):
         prm[P_ATT_ILIM + 2],
         ATT_DT_S,
         True,
+        2,
     )
     rr = select(sp[S_MODE_ROLL] == MODE_VELOCITY, sp[S_RATE_ROLL], rr)
     pr = select(sp[S_MODE_PITCH] == MODE_VELOCITY, sp[S_RATE_PITCH], pr)
@@ -609,15 +678,17 @@ def _attitude_stage(roll, pitch, yaw, gx, gy, gz, mem, prm, sp):
     mem[C_RATE_DES_PITCH] = pr
     mem[C_RATE_DES_YAW] = yr
     mem[C_OUT_ROLL] = _saturate_int16(
-        _pid_att(rr, gx, mem, C_RATEPID, prm, P_RATE, prm[P_RATE_ILIM], ATT_DT_S, False)
+        _pid_att(rr, gx, mem, C_RATEPID, prm, P_RATE, prm[P_RATE_ILIM], ATT_DT_S, False, 3)
     )
     mem[C_OUT_PITCH] = _saturate_int16(
         _pid_att(
-            pr, -gy, mem, C_RATEPID + 2, prm, P_RATE + 4, prm[P_RATE_ILIM + 1], ATT_DT_S, False
+            pr, -gy, mem, C_RATEPID + 2, prm, P_RATE + 4, prm[P_RATE_ILIM + 1], ATT_DT_S, False, 4
         )
     )
     mem[C_OUT_YAW] = -_saturate_int16(
-        _pid_att(yr, gz, mem, C_RATEPID + 4, prm, P_RATE + 8, prm[P_RATE_ILIM + 2], ATT_DT_S, False)
+        _pid_att(
+            yr, gz, mem, C_RATEPID + 4, prm, P_RATE + 8, prm[P_RATE_ILIM + 2], ATT_DT_S, False, 5
+        )
     )
 
 

@@ -239,7 +239,7 @@ def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, est, bat, delay, nsub
     gy = np.degrees(x[10]) + sk[SK_SIG_GYRO] * nz[7]
     gz = np.degrees(x[11]) + sk[SK_SIG_GYRO] * nz[8]
     controller_kernel(
-        tick,
+        tick + 1,  # stabilizerStep: the firmware's loop counts from 1
         ex,
         ey,
         ez,

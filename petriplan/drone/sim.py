@@ -498,6 +498,20 @@ class Simulator:
                 est_mod.reset_estimator(self._est, act, self._prm)
         return stored if spec.c_type == "float" else int(stored)
 
+    def reboot(self, drones) -> None:
+        """A power cycle of the selected drones where they are: motors off (stop setpoint),
+        controller and estimator re-initialised, external positions forgotten, the
+        boot-time parameters (the attitude/rate filter switches and cut-offs) read anew, the
+        power management restarted (a shut-down drone is back on, with the charge it had).
+        Parameters keep their values: a CRTP layer restores the firmware defaults first."""
+        idx = self._indices(drones)
+        self.set_setpoint(idx, StopSetpoint())
+        self._mem[:, idx] = ctl.initial_control_memory(len(idx))
+        ctl.latch_boot_parameters(self._prm, idx)
+        self._est[:, idx] = est_mod.initial_estimator_state(len(idx))
+        bat_mod.restart_power_management(self._bat, idx, self._tick)
+        self._pwm[:, idx] = 0.0
+
     # -- external positions -----------------------------------------------------------
     def set_external_position(
         self, drones, position_m, *, std_m: float | None = None, quaternion=None
