@@ -9,6 +9,7 @@ bounded; nothing is timed.
 from __future__ import annotations
 
 import json
+import math
 import socket
 import struct
 import subprocess
@@ -179,7 +180,9 @@ def test_broadcast_takeoff_reaches_every_drone_and_is_not_answered(swarm):
         bc.takeoff(1.0, 2.0)
     _wait_broadcasts(swarm, 1)
     sock.send(bytes((ECHO_HEADER,)) + struct.pack("<I", 77))
-    first = sock.recv(64)  # the next thing drone 0 says is the echo, not a take-off reply
+    # the next thing drone 0 says on a port other than the console is the echo, not a
+    # take-off reply
+    first = next(d for d in iter(lambda: sock.recv(64), b"") if d[0] >> 4 != 0)
     sock.close()
     assert first[0] & 0xF3 == 0xF0 and struct.unpack_from("<I", first, 1)[0] == 77
     swarm.advance(6.0)
@@ -192,7 +195,7 @@ def test_broadcast_group_mask_selects_drones(swarm):
 
     sock = _client_socket(swarm.ports[1])
     sock.send(bytes((0x80,)) + struct.pack("<BB", 0, 0b10))  # drone 1: set group mask (unicast)
-    assert sock.recv(64)[1:] == b"\x00\x02\x00\x00"
+    assert _recv_on(sock, 8, 0) == b"\x00\x02\x00\x00"
     sock.close()
     with Broadcaster(swarm.broadcast_uri) as bc:
         bc.takeoff(0.8, 1.5, group_mask=0b10)
@@ -323,3 +326,105 @@ def test_power_switch_datagrams_reach_the_link_port():
     finally:
         sock.close()
         t.close()
+
+
+# -- log packets (the precompiled fast path and the per-value conversions) -------------------
+def _recv_on(sock: socket.socket, port: int, channel: int) -> bytes:
+    """The payload of the next packet on ``port``/``channel`` (others, e.g. the console's
+    boot messages, are skipped; bounded)."""
+    for _ in range(64):
+        data = sock.recv(64)
+        if data[0] & 0xF3 == (port << 4 | channel):
+            return data[1:]
+    pytest.fail(f"no packet on port {port} channel {channel}")
+
+
+def _log_sample(sock: socket.socket, block_id: int) -> bytes:
+    sock.send(bytes((0x51, 3, block_id, 0)))  # start with period 0: one sample now
+    return _recv_on(sock, 5, 2)
+
+
+def _firmware_conversion(x: float | int, code: int) -> float | int:
+    """What the firmware's log sends for value ``x`` fetched as log type ``code``."""
+    import math
+
+    if code == 7:
+        return struct.unpack("<f", struct.pack("<f", x))[0]
+    if code == 8:
+        return struct.unpack("<e", struct.pack("<e", max(min(x, 65504.0), -65504.0)))[0]
+    fmt = {1: "<B", 2: "<H", 4: "<b", 5: "<h"}[code]
+    size = struct.calcsize(fmt)
+    raw = (math.trunc(x) & ((1 << (8 * size)) - 1)).to_bytes(size, "little")
+    return struct.unpack(fmt, raw)[0]
+
+
+def test_log_data_packets_convert_like_the_firmware():
+    """One block packed whole (floats), one that needs conversions (float to int16 wraps,
+    float to uint8 truncates, uint16 to int8 wraps, FP16): both as the firmware sends them."""
+    with CrazyflieServer(ServerConfig(base_port=0, realtime=False)) as srv:
+        srv.advance(0.01)
+        with srv.lock:
+            names = [e.full_name for e in srv.vehicle(0).log_entries]
+        sock = _client_socket(srv.ports[0])
+        sock.send(bytes((0x80,)) + struct.pack("<BBff?f", 7, 0, 1.0, 0.0, False, 1.0))
+        _recv_on(sock, 8, 0)
+        srv.advance(1.5)  # flying: motors and thrust near 38,000
+        blocks = {
+            1: [("stateEstimate.z", 7), ("stabilizer.roll", 7), ("pm.vbat", 7)],
+            2: [("stabilizer.thrust", 5), ("pm.vbat", 1), ("motor.m1", 4), ("motor.m2", 8)],
+            3: [("stabilizer.thrust", 4), ("stabilizer.roll", 5)],
+        }
+        for bid, ops in blocks.items():
+            body = b"".join(struct.pack("<BH", code, names.index(n)) for n, code in ops)
+            sock.send(bytes((0x51, 6, bid)) + body)
+            assert _recv_on(sock, 5, 1) == bytes((6, bid, 0))
+        with srv.lock:
+            values = dict(srv.vehicle(0).log_values())
+            now = srv.vehicle(0).now_ms
+        for bid, ops in blocks.items():
+            payload = _log_sample(sock, bid)
+            assert payload[0] == bid and int.from_bytes(payload[1:4], "little") == now
+            fmt = "<" + "".join({7: "f", 5: "h", 1: "B", 4: "b", 8: "e"}[c] for _, c in ops)
+            got = struct.unpack(fmt, payload[4:])
+            assert list(got) == [_firmware_conversion(values[n], c) for n, c in ops]
+        sock.close()
+    assert values["stabilizer.thrust"] > 127 and values["motor.m1"] > 127  # they do wrap
+
+
+# -- real-time accounting -------------------------------------------------------------------
+def test_realtime_meter_factors_from_its_totals():
+    from petriplan.crtp.realtime import RealtimeMeter
+
+    meter = RealtimeMeter()
+    for k in range(1, 41):  # 10 s of loop time, 0.25 s apart: the sim ran at 0.5x, busy 20 %
+        meter.add(k * 0.25, wall_s=0.25, sim_s=0.125 if k > 20 else 0.25, busy_s=0.05)
+    st = meter.stats(10.0, running=True, lag_s=0.0, window_s=2.0)
+    assert st.factor == pytest.approx(0.5) and st.window_s == pytest.approx(2.0)
+    assert st.overall_factor == pytest.approx(7.5 / 10.0) and st.load == pytest.approx(0.2)
+    assert math.isnan(RealtimeMeter().stats(0.0, running=False, lag_s=0, window_s=1).factor)
+
+
+def test_server_reports_its_realtime_factor_and_the_cli_prints_it(capsys):
+    import argparse
+
+    from petriplan.cli import crazyflie
+
+    with CrazyflieServer(ServerConfig(base_port=0)) as srv:
+        idle = srv.realtime_stats()
+        assert not idle.running and math.isnan(idle.factor) and idle.steps == 0
+    with CrazyflieServer(ServerConfig(base_port=0, run_when_idle=True)) as srv:
+        for _ in range(400):  # bounded: until the clock has driven some steps
+            if srv.steps > 20 and srv.realtime_stats().window_s > 0.2:
+                break
+            time.sleep(0.01)
+        st = srv.realtime_stats()
+        assert st.running and st.factor > 0 and st.steps > 20 and 0 <= st.load <= 1
+        assert srv.realtime_factor() > 0
+    parser = argparse.ArgumentParser(prog="petriplan")
+    crazyflie.add_parser(parser.add_subparsers(dest="command"))
+    argv = ["crazyflie", "serve", "--port", "0", "--duration", "0.35", "--status-period", "0.1"]
+    args = parser.parse_args(argv)
+    assert args.func(args) == 0
+    out = capsys.readouterr().out
+    assert "broadcast to every drone: udp://127.0.0.1:" in out
+    assert "paused (no client) slips 0" in out

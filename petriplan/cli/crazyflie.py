@@ -3,23 +3,30 @@
 Sub-commands:
 
 ``petriplan crazyflie serve [--drones N] [--port 19850] [--host 127.0.0.1]
-[--scenario FILE | --start X,Y,Z ...] [--status-period S] [--duration S] [--quiet]``
+[--scenario FILE | --start X,Y,Z ...] [--deck NAME ...] [--broadcast-port P | --no-broadcast]
+[--status-period S] [--duration S] [--quiet]``
     Serve N simulated Crazyflie 2.0s over CRTP/UDP, drone i on ``--port + i`` (cflib URI
     ``udp://HOST:PORT``; ``cflib.crtp.scan_interfaces()`` finds ports 19850-19859;
     ``--port 0`` lets the system pick free ports, printed at start).  The
     drones start at the scenario's robot positions (2-D starts get z = 0) or at the
     ``--start`` points (one option per drone), else on a 0.5 m line along x.  The simulation
     runs in real time while a client is connected.  For ``--duration`` seconds (exit 0), or
-    until Ctrl-C (exit 130) or SIGTERM (exit 143), which close every socket at once, a status
-    line per drone is printed to **stdout** every ``--status-period`` seconds (default 1),
-    for example (one line)::
+    until Ctrl-C (exit 130) or SIGTERM (exit 143), which close every socket at once, status
+    lines are printed to **stdout** every ``--status-period`` seconds (default 1): the
+    server's real-time factor over the last period (and since the start), its slips, lag and
+    load, then one line per drone, for example (two lines, the second wrapped)::
 
+        [  12.3 s] real time x1.000 (x0.999 overall) slips 0 lag 0.002 s load 41 %
         [  12.3 s] cf0 udp://127.0.0.1:19850 client 127.0.0.1:53211 FLYING
         x=+0.00 y=+0.00 z=+1.00 m pwm 38754
 
+    The server also listens on a broadcast port (``--broadcast-port``, default ``--port`` - 1,
+    printed at start; :mod:`petriplan.crtp.broadcast`): one datagram there reaches every drone.
+
 Bad option values raise :class:`~petriplan.errors.InputError` naming the option (exit code 2
 and one line from the top-level ``main``); a port already in use (or an address that cannot be
-bound) is an :class:`~petriplan.errors.EnvironmentFault` naming ``--port`` (exit code 5).
+bound) is an :class:`~petriplan.errors.EnvironmentFault` naming ``--port`` (or
+``--broadcast-port``; exit code 5).
 """
 
 from __future__ import annotations
@@ -100,6 +107,17 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
         help="a deck every drone carries, as its deck.NAME parameter names it (repeat; "
         "e.g. bcFlow2, bcLighthouse4; default none)",
     )
+    serve.add_argument(
+        "--broadcast-port",
+        type=int,
+        default=None,
+        metavar="P",
+        help="UDP port whose packets every drone receives (default PORT-1, or system-picked "
+        "if that is taken; 0: system-picked)",
+    )
+    serve.add_argument(
+        "--no-broadcast", action="store_true", help="do not listen on a broadcast port"
+    )
     serve.add_argument("--quiet", action="store_true", help="no status lines")
     serve.set_defaults(func=run_serve)
     return parser
@@ -153,6 +171,15 @@ def _status_line(t_s: float, st) -> str:
     )
 
 
+def _realtime_line(t_s: float, rt) -> str:
+    if not rt.running:
+        return f"[{t_s:7.1f} s] paused (no client) slips {rt.slips}"
+    return (
+        f"[{t_s:7.1f} s] real time x{rt.factor:.3f} (x{rt.overall_factor:.3f} overall) "
+        f"slips {rt.slips} lag {rt.lag_s:.3f} s load {100 * rt.load:.0f} %"
+    )
+
+
 def run_serve(args) -> int:
     from petriplan.crtp import CrazyflieServer, ServerConfig, TransportError
 
@@ -181,18 +208,27 @@ def run_serve(args) -> int:
             base_port=args.port,
             initial_positions_m=None if starts is None else starts,
             decks=tuple(args.deck or ()),
+            broadcast=not args.no_broadcast,
+            broadcast_port=args.broadcast_port,
         )
     except InputError as exc:
-        field = {"host": "--host", "n_drones": "--drones", "decks": "--deck"}.get(
-            exc.field or "", exc.field
-        )
+        field = {
+            "host": "--host",
+            "n_drones": "--drones",
+            "decks": "--deck",
+            "broadcast_port": "--broadcast-port",
+        }.get(exc.field or "", exc.field)
         raise InputError(exc.message, field=field) from None
 
     server = CrazyflieServer(config)
     try:
         server.start()
     except TransportError as exc:
-        raise EnvironmentFault(f"--port {args.port}: {exc} (is another server running?)") from None
+        option = "--port"
+        if args.broadcast_port is not None and f":{args.broadcast_port}:" in str(exc):
+            option = "--broadcast-port"
+        value = args.port if option == "--port" else args.broadcast_port
+        raise EnvironmentFault(f"{option} {value}: {exc} (is another server running?)") from None
     out = sys.stdout
     try:
         print(
@@ -201,6 +237,8 @@ def run_serve(args) -> int:
             file=out,
             flush=True,
         )
+        if server.broadcast_uri is not None:
+            print(f"broadcast to every drone: {server.broadcast_uri}", file=out, flush=True)
         t0 = time.monotonic()
         while True:
             left = None if args.duration is None else args.duration - (time.monotonic() - t0)
@@ -208,6 +246,8 @@ def run_serve(args) -> int:
                 break
             time.sleep(args.status_period if left is None else min(args.status_period, left))
             if not args.quiet:
+                rt = server.realtime_stats(window_s=args.status_period)
+                print(_realtime_line(server.time_s, rt), file=out)
                 for st in server.status():
                     print(_status_line(server.time_s, st), file=out)
                 out.flush()

@@ -124,6 +124,12 @@ class CRTPPacket:
         h = datagram[0]
         return _trusted(cls, (h >> 4) & 0x0F, h & 0x03, bytes(datagram[1:]), (h >> 2) & 0x03)
 
+    @classmethod
+    def unchecked(cls, port: int, channel: int, data: bytes, reserved: int = 0) -> CRTPPacket:
+        """A packet built without validation, for hot paths whose fields are valid by
+        construction (``port`` 0-15, ``channel`` 0-3, ``data`` bytes of at most 30)."""
+        return _trusted(cls, int(port), channel, data, reserved)
+
     def reply(self, data: bytes | bytearray = b"", *, channel: int | None = None) -> CRTPPacket:
         """A packet to the same port (and channel unless given), header reserved bits as the
         firmware's ``CRTP_HEADER`` sets them (0)."""

@@ -47,6 +47,7 @@ from petriplan.crtp.firmware import (
 )
 from petriplan.crtp.firmware.supervisor import WatchdogTimeouts
 from petriplan.crtp.packet import CRTPPacket
+from petriplan.crtp.realtime import RealtimeMeter, RealtimeStats
 from petriplan.crtp.services import Router, default_services
 from petriplan.crtp.services.log import LogService
 from petriplan.crtp.services.param import ParamService
@@ -266,8 +267,7 @@ class CrazyflieServer:
         self._broadcast: BroadcastListener | None = None
         self._anchor_s = 0.0
         self._running = False
-        self.slips = 0
-        self.steps = 0
+        self._meter = RealtimeMeter()
 
     # -- life cycle -------------------------------------------------------------------
     def start(self) -> CrazyflieServer:
@@ -388,6 +388,30 @@ class CrazyflieServer:
     def time_s(self) -> float:
         """Simulation time [s]."""
         return self.simulator.time_s
+
+    @property
+    def slips(self) -> int:
+        """How often the loop fell more than ``max_lag_s`` behind and slipped."""
+        return self._meter.slips
+
+    @property
+    def steps(self) -> int:
+        """10 ms control steps run so far (real-time and :meth:`advance` ones)."""
+        return self._meter.steps
+
+    def realtime_stats(self, window_s: float = 2.0) -> RealtimeStats:
+        """The real-time factor over the last ``window_s`` seconds and since the start,
+        slips, lag and the server thread's load (see
+        :class:`~petriplan.crtp.realtime.RealtimeStats`)."""
+        window_s = _positive(window_s, "window_s")
+        with self.lock:
+            now = time.monotonic()
+            lag = max(0.0, now - (self._anchor_s + self.simulator.time_s)) if self._running else 0.0
+            return self._meter.stats(now, running=self._running, lag_s=lag, window_s=window_s)
+
+    def realtime_factor(self, window_s: float = 2.0) -> float:
+        """Simulated seconds per wall second over the last ``window_s`` of running time."""
+        return self.realtime_stats(window_s).factor
 
     @property
     def simulating(self) -> bool:
@@ -511,7 +535,7 @@ class CrazyflieServer:
                     ep.router.step()
                 except Exception:
                     logger.exception("drone %d: periodic service output failed", ep.vehicle.index)
-        self.steps += 1
+        self._meter.steps += 1
 
     def _drain(self, ep: _Endpoint) -> None:
         for incoming in ep.transport.receive_batch(self.config.max_packets_per_wakeup):
@@ -547,11 +571,20 @@ class CrazyflieServer:
             if self._broadcast is not None:
                 sel.register(self._broadcast.fileno(), selectors.EVENT_READ, self._broadcast)
             step_s = CONTROL_STEP_MS / 1000.0
+            last = woke = time.monotonic()
             while not self._stop.is_set():
                 now = time.monotonic()
                 running = cfg.realtime and (cfg.run_when_idle or self._link_active(now))
                 if running and not self._running:
                     self._anchor_s = now - self.simulator.time_s
+                with self.lock:
+                    self._meter.add(
+                        now,
+                        wall_s=now - last if self._running else 0.0,
+                        sim_s=0.0,
+                        busy_s=now - woke,
+                    )
+                last = now
                 self._running = running
                 if running:
                     due = self._anchor_s + self.simulator.time_s + step_s
@@ -559,6 +592,7 @@ class CrazyflieServer:
                 else:
                     timeout = _IDLE_WAIT_S
                 events = sel.select(timeout)
+                woke = time.monotonic()
                 with self.lock:
                     for key, _ in events:
                         if key.data is None:
@@ -584,10 +618,11 @@ class CrazyflieServer:
             if time.monotonic() < self._anchor_s + self.simulator.time_s + step_s:
                 break
             self._step()
+            self._meter.run_sim_s += step_s
         lag = time.monotonic() - (self._anchor_s + self.simulator.time_s)
         if lag > self.config.max_lag_s:
             self._anchor_s += lag
-            self.slips += 1
+            self._meter.slips += 1
 
     def _drain_wake(self) -> None:
         if self._wake_r is None:

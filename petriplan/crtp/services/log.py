@@ -30,8 +30,10 @@ Channel 2, data (sent while a block is started, every period)::
     [block_id, t0, t1, t2, values...]    t = 24-bit little-endian firmware tick [ms]
 
 Values are converted like the firmware: float to an integer type truncates and wraps; FP16
-saturates.  Periods are served at the 10 ms control-step resolution.  A new client (address)
-resets all blocks.  Deviation: raw-memory variables (id 0xFFFF) are refused with ENOENT.
+saturates.  A block's payload is packed with one precompiled ``struct`` format; only when that
+fails (a value an integer type or FP16 must convert) is it packed value by value.  Periods
+are served at the 10 ms control-step resolution.  A new client (address) resets all blocks.
+Deviation: raw-memory variables (id 0xFFFF) are refused with ENOENT.
 """
 
 from __future__ import annotations
@@ -103,6 +105,8 @@ class _Block:
     period_ms: int = 0
     started: bool = False
     next_due_ms: int = 0
+    #: the data packet's format and the variables' full names, cached (None: recompute)
+    layout: tuple[struct.Struct, tuple[str, ...]] | None = None
 
     def length(self) -> int:
         return sum(_SIZES[code] for _, code in self.ops)
@@ -213,17 +217,30 @@ class LogService(Service):
             if var_id == MEMORY_VARIABLE or var_id >= len(self._vars):
                 return errno.ENOENT
             block.ops.append((var_id, code))
+            block.layout = None
             used += 1
         return 0
 
     # -- data -------------------------------------------------------------------------
+    def _layout(self, block: _Block) -> tuple[struct.Struct, tuple[str, ...]]:
+        if block.layout is None:
+            fmt = "<BHB" + "".join(LOG_TYPES[code][1][1:] for _, code in block.ops)
+            names = tuple(self._vars[var_id].full_name for var_id, _ in block.ops)
+            block.layout = (struct.Struct(fmt), names)
+        return block.layout
+
     def _emit(self, block_id: int, block: _Block) -> None:
         values = self.vehicle.log_values()
         ts = self.vehicle.now_ms & 0xFFFFFF
-        payload = bytearray((block_id, ts & 0xFF, (ts >> 8) & 0xFF, (ts >> 16) & 0xFF))
-        for var_id, code in block.ops:
-            payload += _pack(values[self._vars[var_id].full_name], code)
-        self.send(CRTPPacket(Port.LOGGING, CH_DATA, bytes(payload)))
+        packer, names = self._layout(block)
+        row = [values[name] for name in names]
+        try:  # the usual case: floats to float, integers in range
+            payload = packer.pack(block_id, ts & 0xFFFF, ts >> 16, *row)
+        except (struct.error, OverflowError):  # convert value by value, as the firmware does
+            payload = bytes((block_id, ts & 0xFF, (ts >> 8) & 0xFF, ts >> 16)) + b"".join(
+                _pack(v, code) for v, (_, code) in zip(row, block.ops, strict=True)
+            )
+        self.send(CRTPPacket.unchecked(Port.LOGGING, CH_DATA, payload))
 
     def on_step(self) -> None:
         now = self.vehicle.now_ms
