@@ -77,8 +77,17 @@ class Example:
     repeat: int = 1
     pytest: bool = False
     note: str = ""
+    #: files written next to the script before it runs (its input, e.g. a parameter file)
+    files: dict[str, str] = field(default_factory=dict)
 
 
+#: the parameter file given to persistent_params_from_file.py (cflib's ParamFileManager format)
+PARAM_FILE = """type: persistent_param_state
+version: '1'
+params:
+  ring.effect: {is_stored: true, default_value: 6, stored_value: 10}
+  pid_rate.roll_kp: {is_stored: true, default_value: 250.0, stored_value: 240.0}
+"""
 FLOW = ("bcFlow2",)
 RIG = ("sys_test/swarm_test_rig/rig_support.py",)
 GROUNDED = ("sys_test/single_cf_grounded/single_cf_grounded.py",)
@@ -173,10 +182,13 @@ EXAMPLES: tuple[Example, ...] = (
         hardware="Multi-ranger distances to a room's walls",
     ),
     Example("examples/parameters/basicparam.py"),
-    Example("examples/parameters/persistent_params.py"),
+    Example("examples/parameters/persistent_params.py", expect=r"Persisted ring\.effect!"),
     Example(
         "examples/parameters/persistent_params_from_file.py",
-        note="no --file given (as its usage)",
+        args=("--file", "params.yaml"),
+        files={"params.yaml": PARAM_FILE},
+        expect=r"Persistent params: stored ring\.effect!",
+        note="-f params.yaml",
     ),
     Example("examples/positioning/flowsequence_sync.py", flies=True, decks=FLOW),
     Example("examples/positioning/initial_position.py", flies=True),
@@ -224,11 +236,16 @@ class Outcome:
     tests: str = ""
 
 
+def code_lines(text: str) -> str:
+    """``text`` without its comment lines (a commented-out URI is no URI of the script)."""
+    return "\n".join(ln for ln in text.splitlines() if not ln.lstrip().startswith("#"))
+
+
 def uri_literals(root: Path, example: Example) -> list[str]:
     """The distinct radio/usb URI literals of the script and its helpers, in order."""
     seen: list[str] = []
     for rel in (example.path, *example.helpers):
-        for m in URI_RE.finditer((root / rel).read_text()):
+        for m in URI_RE.finditer(code_lines((root / rel).read_text())):
             if m.group(2) not in seen:
                 seen.append(m.group(2))
     return seen
@@ -238,7 +255,7 @@ def env_only(root: Path, example: Example, literals: Sequence[str]) -> bool:
     """True when the script's only URI is the default of ``uri_helper.uri_from_env``."""
     if example.helpers or len(literals) != 1:
         return False
-    text = (root / example.path).read_text()
+    text = code_lines((root / example.path).read_text())
     return len(re.findall(r"uri_from_env\(\s*default\s*=\s*" + URI_RE.pattern, text)) == 1 and (
         len(URI_RE.findall(text)) == 1
     )
@@ -248,10 +265,16 @@ def prepare_copy(root: Path, work: Path, example: Example, mapping: dict[str, st
     """Copy the export into ``work`` and replace the URI literals of the script and helpers."""
     dest = work / "tree"
     shutil.copytree(root, dest)
+
+    def swap(line: str) -> str:
+        return URI_RE.sub(lambda m: m.group(1) + mapping[m.group(2)] + m.group(1), line)
+
     for rel in (example.path, *example.helpers) if mapping else ():
         f = dest / rel
-        text = f.read_text()
-        f.write_text(URI_RE.sub(lambda m: m.group(1) + mapping[m.group(2)] + m.group(1), text))
+        lines = f.read_text().splitlines(keepends=True)
+        f.write_text("".join(ln if ln.lstrip().startswith("#") else swap(ln) for ln in lines))
+    for name, content in example.files.items():  # input files the script is given
+        (dest / example.path).parent.joinpath(name).write_text(content)
     return dest
 
 
@@ -322,7 +345,7 @@ def pytest_summary(out: str) -> tuple[str, list[str]]:
     return f"{len(passed)}/{total} passed", failed
 
 
-def run_example(root: Path, example: Example, base_port: int) -> Outcome:
+def run_example(root: Path, example: Example, base_port: int, *, show: bool = False) -> Outcome:
     """Start a server, run the script (``repeat`` times), judge it."""
     if example.hardware is not None:
         return Outcome(example, "hardware")
@@ -356,6 +379,8 @@ def run_example(root: Path, example: Example, base_port: int) -> Outcome:
             with LiftMonitor(server) as lift:
                 code, out = run_process(cmd, cwd, env, example)
             outcome.max_lift_m.append(lift.best)
+            if show:
+                print(out)
             outcome.tail = tail(out)
             result = judge(example, code, out, lift.best)
             if example.pytest:
@@ -423,6 +448,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--port", type=int, default=19850, help="first UDP port (scan: 19850)")
     ap.add_argument("--no-write", action="store_true", help="do not update docs/crtp.md")
     ap.add_argument("--label", default="crazyflie-lib-python 6e366ee^", help="for the table")
+    ap.add_argument("--show", action="store_true", help="print each script's whole output")
     args = ap.parse_args(argv)
     root = args.root.resolve()
     if not (root / "examples").is_dir():
@@ -430,7 +456,7 @@ def main(argv: list[str] | None = None) -> int:
     chosen = [e for e in EXAMPLES if args.k is None or args.k in e.path]
     outcomes = []
     for e in chosen:
-        o = run_example(root, e, args.port)
+        o = run_example(root, e, args.port, show=args.show)
         outcomes.append(o)
         lift = " ".join(f"{v:.2f}" for v in o.max_lift_m)
         print(f"{o.result:8s} {e.path} {e.note} {lift} {o.tests} {o.tail[:150]}", flush=True)
