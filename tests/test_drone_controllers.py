@@ -637,3 +637,24 @@ def test_brescianini_flies_a_position_step():
     sim = Simulator(1)
     assert sim.get_param(0, "ctrlAtt.tau_xy") == pytest.approx(0.3)
     assert sim.get_param(0, "ctrlAtt.coll_fairness") == pytest.approx(0.25)
+
+
+def test_mellinger_manual_mode_follows_roll_and_yaw_rate():
+    """Roll/pitch absolute with z disabled is Mellinger's attitude-only mode: the setpoint's
+    thrust, the commanded roll, and the yaw rate (integrated one step ahead plus the rate
+    error term)."""
+    sim = Simulator(1, initial_positions=[[0.0, 0.0, 1.0]])
+    sim.set_param(0, "stabilizer.controller", MEL)
+    sim.set_setpoint(0, PositionSetpoint(0.0, 0.0, 1.0))
+    sim.step(1.0)
+    sim.set_setpoint(0, AttitudeSetpoint(5.0, 0.0, 60.0, 38000))
+    sim.step(0.5)
+    yaw0 = sim.state[0, 8]
+    rolls = []
+    for _ in range(30):
+        sim.step(0.01)
+        rolls.append(math.degrees(sim.state[0, 6]))
+    assert abs(np.mean(rolls) - 5.0) < 1.0
+    rate = math.degrees(sim.state[0, 8] - yaw0) / 0.3
+    assert 45.0 < rate < 65.0, rate
+    assert np.all(sim.motor_pwm > 30000)
