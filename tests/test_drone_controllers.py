@@ -412,8 +412,13 @@ class RefINDI:
         return (min(max(phi + inc[0], -lim), lim), min(max(theta + inc[1], -lim), lim),
                 self.t_incr)  # fmt: skip
 
-    def step(self, pos, vel, rpy, gyro, acc, sp_pos, sp_yaw):
-        roll_c, pitch_c, thrust = self.outer(pos, vel, rpy, acc, sp_pos)
+    def step(self, pos, vel, rpy, gyro, acc, sp_pos, sp_yaw, pid_ref=None):
+        """``pid_ref``: (roll, pitch, thrust) of the PID's position controller, used in place
+        of the outer loop (outerLoopActive = 0; its degrees are taken as radians)."""
+        if pid_ref is None:
+            roll_c, pitch_c, thrust = self.outer(pos, vel, rpy, acc, sp_pos)
+        else:
+            roll_c, pitch_c, thrust = pid_ref
         yaw_c = -math.radians(sp_yaw)
         att = np.array([roll_c, pitch_c, yaw_c])
         meas = np.array([math.radians(rpy[0]), math.radians(rpy[1]), -math.radians(rpy[2])])
@@ -435,10 +440,12 @@ class RefINDI:
         return (thrust, *(int(u) for u in self.u_in))
 
 
-def test_indi_outputs_match_the_firmware_formulas():
-    """Four executions of INDI (outer position loop on, its default) with the accelerometer
-    given in the memory rows the tick kernel fills: thrust and commands equal the scalar
-    re-derivation (filters, increments, actuator model) within float rounding."""
+@pytest.mark.parametrize("outer", [True, False])
+def test_indi_outputs_match_the_firmware_formulas(outer):
+    """Four executions of INDI with the accelerometer given in the memory rows the tick
+    kernel fills: thrust and commands equal the scalar re-derivation (filters, increments,
+    actuator model) within float rounding.  Outer INDI position loop on (the default), or
+    off with the PID position controller's outputs in their rows."""
     from petriplan.drone import controllers
 
     n = 5
@@ -448,15 +455,21 @@ def test_indi_outputs_match_the_firmware_formulas():
     mem = ctl.initial_control_memory(n)
     prm = ctl.param_table(ControllerGains(), n)
     prm[ctl.P_CONTROLLER] = INDI
+    prm[ctl.PARAM_INDEX["ctrlINDI.outerLoopActive"]] = float(outer)
     sp = np.repeat(setpoint.encode()[:, None], n, axis=1)
     fc = ctl.lowpass_coefficients()
     refs = [RefINDI() for _ in range(n)]
     base = ctl.C_OTHER + controllers.M_ACC
+    pid_rows = ctl.C_OTHER + controllers.M_PID_ROWS
     for tick in (0, 2, 4, 6):
         rows = _random_states(rng, n)
         acc = rng.normal([0, 0, 1.0], 0.1, (n, 3))
         mem[base : base + 3] = acc.T
         mem[ctl.C_OTHER + controllers.M_ACC_VALID] = 1.0
+        pid = np.column_stack([rng.uniform(-0.2, 0.2, (n, 2)), rng.uniform(30000, 45000, n)])
+        if not outer:
+            mem[pid_rows : pid_rows + 3] = pid.T
+            mem[ctl.C_OTHER + controllers.M_PID_ROWS_VALID] = 1.0
         cols = [np.array([r[k][j] for r in rows]) for k in range(4) for j in range(3)]
         ctl.controller_kernel(tick, *cols, mem, prm, sp, fc)
         got = np.stack(
@@ -464,7 +477,10 @@ def test_indi_outputs_match_the_firmware_formulas():
             axis=1,
         )
         want = np.array(
-            [ref.step(*row, a, sp_pos, sp_yaw) for ref, row, a in zip(refs, rows, acc, strict=True)]
+            [
+                ref.step(*row, a, sp_pos, sp_yaw, None if outer else tuple(r))
+                for ref, row, a, r in zip(refs, rows, acc, pid, strict=True)
+            ]
         )
         np.testing.assert_allclose(got[:, 0], want[:, 0], rtol=1e-6, atol=0.01)
         assert np.all(np.abs(got[:, 1:] - want[:, 1:]) <= 1.0), (tick, got, want)
