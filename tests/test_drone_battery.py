@@ -44,11 +44,14 @@ def test_compensated_pwm_equals_the_firmware_formula():
 
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_the_motors_get_the_compensated_pwm(backend):
-    sim = Simulator(2, initial_positions=np.zeros((2, 3)), backend=backend)
+    quiet = {"gyro_noise_std_dps": 0.0, "accel_noise_std_g": 0.0}  # equal motors
+    sim = Simulator(2, initial_positions=np.zeros((2, 3)), backend=backend, **quiet)
     sim.set_setpoint(None, AttitudeSetpoint(0, 0, 0, 50000))
-    sim.advance(2)  # step 2 (the first attitude update), on the floor: 50000 to every motor
-    assert np.all(sim.motor_pwm == _firmware_pwm(50000.0, bm.SUPPLY_START_V))
-    raw = Simulator(1, initial_positions=np.zeros((1, 3)), thrust_compensation=False)
+    sim.advance(1)  # step 1: motors still off; the supply filter takes one sample
+    supply = bm.SUPPLY_START_V + 0.01 * (sim.log_variables(0)["pm.vbat"] - bm.SUPPLY_START_V)
+    sim.advance(1)  # step 2 (the first attitude update), on the floor: 50000 to every motor
+    assert np.all(sim.motor_pwm == _firmware_pwm(50000.0, supply))
+    raw = Simulator(1, initial_positions=np.zeros((1, 3)), thrust_compensation=False, **quiet)
     raw.set_setpoint(0, AttitudeSetpoint(0, 0, 0, 50000))
     raw.advance(2)
     assert np.all(raw.motor_pwm == 50000)

@@ -85,7 +85,10 @@ def test_hover_options_change_the_run(tmp_path, capsys):
     capsys.readouterr()
     ya = [row.split(",")[2] for row in a.read_text().splitlines()[1:]]
     yb = [row.split(",")[2] for row in b.read_text().splitlines()[1:]]
-    assert set(ya) == {"0.000000"} and len(set(yb)) > 1  # noise excites y
+    # the IMU's noise alone moves y by micrometres; 1 cm position noise and a delay, by more
+    drift_a = max(abs(float(y)) for y in ya)
+    drift_b = max(abs(float(y)) for y in yb)
+    assert drift_a < 1e-3 and drift_b > 10 * drift_a
 
 
 @pytest.mark.parametrize(

@@ -25,6 +25,9 @@ from petriplan.drone import (
 from petriplan.drone import control as ctl
 from petriplan.errors import InputError
 
+#: no IMU noise: for the checks of exact, noise-free properties
+QUIET = {"gyro_noise_std_dps": 0.0, "accel_noise_std_g": 0.0}
+
 
 def _hovering(n=1, height=1.0, settle_s=12.0, **kw) -> Simulator:
     sim = Simulator(n, initial_positions=np.zeros((n, 3)), record=True, **kw)
@@ -155,7 +158,7 @@ def test_reset_estimation_self_clears():
 
 
 def test_steady_hover_pwm_matches_the_analytic_hover_point():
-    sim = _hovering(settle_s=25.0)
+    sim = _hovering(settle_s=25.0, **QUIET)
     pwm = sim.motor_pwm[0]
     assert np.ptp(pwm) <= 2  # level hover: equal motors up to the int16 rounding
     # the motors see the PWM at the battery's voltage (the fit holds at pwm_law_voltage_v)
@@ -201,7 +204,7 @@ def test_attitude_setpoint_thrust_limits_and_stop():
     with pytest.raises(InputError):
         AttitudeSetpoint(0, 0, 0, 70000)
     # without the battery compensation the PWM is the commanded thrust
-    sim = Simulator(3, initial_positions=np.zeros((3, 3)), thrust_compensation=False)
+    sim = Simulator(3, initial_positions=np.zeros((3, 3)), thrust_compensation=False, **QUIET)
     sim.set_setpoint(0, AttitudeSetpoint(0, 0, 0, 500))
     sim.set_setpoint(1, AttitudeSetpoint(0, 0, 0, 50000))
     sim.set_setpoint(2, StopSetpoint())
@@ -255,7 +258,8 @@ def test_logged_pitch_uses_the_legacy_sign():
     sim.set_setpoint(0, ZDistanceSetpoint(0.0, -8.0, 0.0, 1.0))
     sim.step(0.5)
     logs = sim.log_variables(0)
-    assert logs["stabilizer.pitch"] == pytest.approx(-math.degrees(sim.state[0, 7]))
+    # the logged attitude is the estimate: the truth plus the IMU noise's small error
+    assert logs["stabilizer.pitch"] == pytest.approx(-math.degrees(sim.state[0, 7]), abs=0.05)
     assert logs["stabilizer.pitch"] == pytest.approx(-8.0, abs=1.0)
     assert math.degrees(sim.state[0, 7]) > 5.0  # ENU pitch positive: nose down
 
@@ -270,7 +274,7 @@ def test_setpoints_reject_non_finite_values():
 def test_full_state_feed_forward_is_ignored_like_the_firmware_pid():
     from petriplan.drone import FullStateSetpoint
 
-    sim = _hovering(2, settle_s=4.0)
+    sim = _hovering(2, settle_s=4.0, **QUIET)
     sim.set_setpoint(0, FullStateSetpoint(1.0, 0.0, 1.0))
     sim.set_setpoint(1, FullStateSetpoint(1.0, 0.0, 1.0, vx_mps=1.0, ax_mps2=2.0))
     sim.step(2.0)
@@ -300,7 +304,7 @@ def test_a_yaw_setpoint_of_180_turns_the_positive_way():
     """capAngle leaves +180 as it is: from yaw 0 the attitude error is +180 and the drone turns
     counter-clockwise (positive yaw), as the firmware does; a wrap to -180 would turn it the
     other way."""
-    sim = _hovering(settle_s=6.0)
+    sim = _hovering(settle_s=6.0, **QUIET)  # an exact 180 deg error: no noise to tip it
     assert abs(math.degrees(sim.state[0, 8])) < 0.5
     sim.set_setpoint(0, PositionSetpoint(0.0, 0.0, 1.0, 180.0))
     sim.step(0.4)
@@ -334,7 +338,7 @@ def test_sensor_and_target_log_variables():
     rest = Simulator(1, initial_positions=np.zeros((1, 3)))
     rest.step(0.1)
     on_floor = rest.log_variables(0)
-    assert on_floor["acc.z"] == pytest.approx(1.0) and on_floor["baro.asl"] == 0.0
+    assert on_floor["acc.z"] == pytest.approx(1.0, abs=0.01) and on_floor["baro.asl"] == 0.0
     assert on_floor["baro.pressure"] == pytest.approx(1013.25)
     sim = _hovering(settle_s=6.0)
     hover = sim.log_variables(0)

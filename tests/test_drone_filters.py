@@ -40,7 +40,9 @@ def test_filter_parameters_are_registered_with_the_firmware_defaults():
 def _spinning(**params) -> Simulator:
     """A drone in the air at 30000 thrust with a yaw and a roll rate to damp, its yaw
     attitude PID and roll rate PID reduced to their D terms, params set, then rebooted."""
-    sim = Simulator(1, initial_positions=[[0.0, 0.0, 5.0]])
+    sim = Simulator(  # no IMU noise: the test reads what was fed from the logs of a tick before
+        1, initial_positions=[[0.0, 0.0, 5.0]], gyro_noise_std_dps=0.0, accel_noise_std_g=0.0
+    )
     for name, value in {
         "pid_attitude.yaw_kp": 0.0,
         "pid_attitude.yaw_ki": 0.0,
@@ -66,13 +68,14 @@ def _run(sim, ticks=120):
     yaw_before_first = None
     for _ in range(ticks):
         before = sim.log_variables(0)
+        sim_state_p = sim.state[0, 9]  # the roll rate the gyro reads in the coming tick
         sim.advance(1)
         if sim.tick == 1:
             yaw_before_first = before["stabilizer.yaw"]
         if sim.tick % 2 == 0:  # stabilizerStep = tick + 1 even: an attitude update
             after = sim.log_variables(0)
             fed_yaw.append(before["stabilizer.yaw"])
-            fed_p.append(before["gyro.x"])
+            fed_p.append(math.degrees(float(sim_state_p)))
             yaw_rate.append(after["controller.yawRate"])
             cmd_roll.append(after["controller.cmd_roll"])
     yaw = np.array([yaw_before_first, *fed_yaw])

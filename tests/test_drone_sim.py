@@ -21,6 +21,8 @@ from petriplan.drone import (
 )
 from petriplan.errors import InputError
 
+#: no IMU noise: for the checks of exact, noise-free properties
+QUIET = {"gyro_noise_std_dps": 0.0, "accel_noise_std_g": 0.0}
 BACKENDS = ["numpy"] + (["numba"] if HAVE_NUMBA else [])
 
 
@@ -93,8 +95,8 @@ def test_stepping_in_pieces_equals_stepping_at_once():
 
 
 def test_noise_changes_the_flight_and_the_reported_variance():
-    quiet = Simulator(1)
-    noisy = Simulator(1, position_noise_std_m=0.02, rng=1)
+    quiet = Simulator(1, **QUIET)
+    noisy = Simulator(1, position_noise_std_m=0.02, rng=1, **QUIET)
     for s in (quiet, noisy):
         s.set_setpoint(0, PositionSetpoint(0, 0, 1))
         s.step(3.0)
@@ -143,8 +145,14 @@ def test_drones_stepped_together_equal_each_stepped_alone(backend):
         HoverSetpoint(0.3, -0.1, 15.0, 0.8),
         VelocityWorldSetpoint(0.2, 0.1, 0.3, -10.0),
     ]
+    # noise-free: the noise of N drones is drawn together, so it differs from one drone's
     together = Simulator(
-        3, initial_positions=starts, initial_yaw_deg=yaws, backend=backend, feedback_delay_s=0.02
+        3,
+        initial_positions=starts,
+        initial_yaw_deg=yaws,
+        backend=backend,
+        feedback_delay_s=0.02,
+        **QUIET,
     )
     for i, sp in enumerate(sps):
         together.set_setpoint(i, sp)
@@ -157,6 +165,7 @@ def test_drones_stepped_together_equal_each_stepped_alone(backend):
             initial_yaw_deg=yaws[i : i + 1],
             backend=backend,
             feedback_delay_s=0.02,
+            **QUIET,
         )
         alone.set_setpoint(0, sp)
         if i == 2:

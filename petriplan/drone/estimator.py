@@ -67,7 +67,9 @@ E_ACC = 16  # sum of world accelerations since the last prediction [m/s^2]
 E_NACC = 19  # number of samples in that sum
 E_ATT = 20  # attitude estimate error: roll, pitch, yaw [deg] (estimate minus truth)
 E_PYAW = 23  # yaw error variance [deg^2]
-N_EST = 24
+E_GYRO = 24  # the last gyro sample x, y, z [deg/s] (noise included)
+E_ACCM = 27  # the last accelerometer sample x, y, z [g] (noise included)
+N_EST = 30
 
 #: ``PREDICT_RATE`` 100 Hz: a prediction every 10 ticks
 PREDICT_EVERY = MAIN_LOOP_RATE_HZ // 100
@@ -88,6 +90,7 @@ def initial_estimator_state(n_drones: int) -> np.ndarray:
     """The estimator state of ``n_drones`` drones that have received no external position."""
     est = np.zeros((N_EST, n_drones))
     est[E_PYAW] = STD_INITIAL_YAW_DEG**2
+    est[E_ACCM + 2] = 1.0  # at rest: 1 g
     return est
 
 

@@ -24,7 +24,15 @@ from petriplan.drone.battery import (
     compensate_kernel,
 )
 from petriplan.drone.control import C_EST, cap_angle, controller_kernel, mixer_uncapped, power_cap
-from petriplan.drone.estimator import E_ACTIVE, E_ATT, E_POS, E_VEL, estimator_tick
+from petriplan.drone.estimator import (
+    E_ACCM,
+    E_ACTIVE,
+    E_ATT,
+    E_GYRO,
+    E_POS,
+    E_VEL,
+    estimator_tick,
+)
 from petriplan.drone.model import (
     HAVE_NUMBA,
     K_G,
@@ -60,6 +68,15 @@ SK_SIG_POS, SK_SIG_VEL, SK_SIG_GYRO, SK_SIG_ACC = range(5, 9)
 N_SK = 9
 #: Gaussian samples per drone and tick: position 3, velocity 3, gyro 3, accelerometer 3.
 N_NOISE = 12
+#: BMI088 datasheet noise densities (typical): gyro 0.014 deg/s/sqrt(Hz), accelerometer
+#: 175 ug/sqrt(Hz); over the firmware's second-order low-passes (sensors_bmi088_bmi388.c:
+#: gyro 80 Hz, accelerometer 30 Hz; noise bandwidth about 1.11 times the cut-off) they leave
+#: the standard deviations below, drawn white every tick.
+GYRO_NOISE_STD_DPS = 0.014 * math.sqrt(1.11 * 80.0)
+ACCEL_NOISE_STD_G = 175e-6 * math.sqrt(1.11 * 30.0)
+#: Rate [1/s] at which the estimator's gravity reference pulls a roll/pitch error back
+#: (sensfusion6.c's proportional gain 2 * 0.4 on half the error); yaw has no reference.
+ATTITUDE_CORRECTION_PER_S = 0.4
 
 
 def simulation_constants(
@@ -206,9 +223,12 @@ def _estimate(tick, x, rpm, hist, nz, est, delay, k, sk, prm):
     evx = hist[rs, 3] + sk[SK_SIG_VEL] * nz[3]
     evy = hist[rs, 4] + sk[SK_SIG_VEL] * nz[4]
     evz = hist[rs, 5] + sk[SK_SIG_VEL] * nz[5]
+    fz = specific_force_kernel(x, rpm, k) + sk[SK_SIG_ACC] * nz[11]
+    est[E_ACCM] = sk[SK_SIG_ACC] * nz[9] / k[K_G]
+    est[E_ACCM + 1] = sk[SK_SIG_ACC] * nz[10] / k[K_G]
+    est[E_ACCM + 2] = fz / k[K_G]
     act = est[E_ACTIVE] != 0.0
     if any_true(act):
-        fz = specific_force_kernel(x, rpm, k) + sk[SK_SIG_ACC] * nz[11]
         ax, ay, az = body_z_to_world(
             x[6] + np.radians(est[E_ATT]),
             x[7] - np.radians(est[E_ATT + 1]),
@@ -226,6 +246,20 @@ def _estimate(tick, x, rpm, hist, nz, est, delay, k, sk, prm):
 
 
 @jitable
+def _attitude_error(est, nz, k, sk):
+    """The attitude estimate's error [deg] after one tick: the gyro noise integrates into it
+    and, for roll and pitch, the gravity reference (itself noisy: the accelerometer's x/y
+    noise tilts it) pulls it back; yaw only drifts (external quaternions correct it)."""
+    g_noise = sk[SK_SIG_GYRO] * TICK_S
+    pull = ATTITUDE_CORRECTION_PER_S * TICK_S
+    tilt_y = np.degrees(sk[SK_SIG_ACC] * nz[10] / k[K_G])  # about body x
+    tilt_x = np.degrees(sk[SK_SIG_ACC] * nz[9] / k[K_G])  # about body y (legacy pitch)
+    est[E_ATT] += g_noise * nz[6] - pull * (est[E_ATT] - tilt_y)
+    est[E_ATT + 1] += -g_noise * nz[7] - pull * (est[E_ATT + 1] - tilt_x)
+    est[E_ATT + 2] += g_noise * nz[8]
+
+
+@jitable
 def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, est, bat, delay, nsub, k, sk, fc, bk):
     """One 1 ms firmware tick for one drone (scalars) or all drones (numpy rows)."""
     ex, ey, ez, evx, evy, evz = _estimate(tick, x, rpm, hist, nz, est, delay, k, sk, prm)
@@ -238,6 +272,10 @@ def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, est, bat, delay, nsub
     gx = np.degrees(x[9]) + sk[SK_SIG_GYRO] * nz[6]
     gy = np.degrees(x[10]) + sk[SK_SIG_GYRO] * nz[7]
     gz = np.degrees(x[11]) + sk[SK_SIG_GYRO] * nz[8]
+    est[E_GYRO] = gx
+    est[E_GYRO + 1] = gy
+    est[E_GYRO + 2] = gz
+    _attitude_error(est, nz, k, sk)
     controller_kernel(
         tick + 1,  # stabilizerStep: the firmware's loop counts from 1
         ex,

@@ -46,6 +46,8 @@ from petriplan.drone.control import (
     param_spec,
 )
 from petriplan.drone.kernel import (
+    ACCEL_NOISE_STD_G,
+    GYRO_NOISE_STD_DPS,
     N_NOISE,
     SK_SIG_POS,
     TICK_S,
@@ -57,9 +59,6 @@ from petriplan.drone.kernel import (
 )
 from petriplan.drone.model import (
     HAVE_NUMBA,
-    K_G,
-    K_MASS,
-    inputs_kernel,
     physics_constants,
 )
 from petriplan.drone.params import ControllerGains, CrazyflieParams
@@ -267,8 +266,14 @@ class Simulator:
         RK4 step; must divide the 1 ms tick (0.001, 0.0005, ...).
     feedback_delay_s : float
         Delay of the position/velocity estimate (rounded to whole ms).
-    position_noise_std_m, velocity_noise_std_mps, gyro_noise_std_dps : float
-        White Gaussian noise added to the estimate fed to the controller (drawn every tick).
+    position_noise_std_m, velocity_noise_std_mps : float
+        White Gaussian noise added to the position/velocity estimate fed to the controller
+        (drawn every tick; default 0).
+    gyro_noise_std_dps, accel_noise_std_g : float, optional
+        The IMU's white noise per tick (gyro [deg/s], accelerometer [g]); default the
+        BMI088's (:data:`petriplan.drone.kernel.GYRO_NOISE_STD_DPS`, 0.13 deg/s, and
+        ``ACCEL_NOISE_STD_G``, 1.0 mg); 0 disables.  The gyro feeds the rate loop, both drive
+        the error of the attitude estimate the controller and the logs see.
     rng : numpy.random.Generator or int, optional
         Generator or seed for the noise (default: seed 0).
     initial_positions : array_like, optional
@@ -307,7 +312,8 @@ class Simulator:
         feedback_delay_s: float = 0.0,
         position_noise_std_m: float = 0.0,
         velocity_noise_std_mps: float = 0.0,
-        gyro_noise_std_dps: float = 0.0,
+        gyro_noise_std_dps: float | None = None,
+        accel_noise_std_g: float | None = None,
         rng: np.random.Generator | int | None = None,
         initial_positions=None,
         initial_yaw_deg=None,
@@ -325,8 +331,13 @@ class Simulator:
         self._delay_ticks = round(self._delay_s / TICK_S)
         sig_p = _check_number(position_noise_std_m, "position_noise_std_m")
         sig_v = _check_number(velocity_noise_std_mps, "velocity_noise_std_mps")
+        if gyro_noise_std_dps is None:
+            gyro_noise_std_dps = GYRO_NOISE_STD_DPS
+        if accel_noise_std_g is None:
+            accel_noise_std_g = ACCEL_NOISE_STD_G
         sig_g = _check_number(gyro_noise_std_dps, "gyro_noise_std_dps")
-        self._noisy = (sig_p + sig_v + sig_g) > 0.0
+        sig_a = _check_number(accel_noise_std_g, "accel_noise_std_g") * self._params.gravity_mps2
+        self._noisy = (sig_p + sig_v + sig_g + sig_a) > 0.0
         self._rng = _make_rng(rng)
         self._backend = _choose_backend(backend)
 
@@ -344,7 +355,7 @@ class Simulator:
         self._hist = np.zeros((self._delay_ticks + 1, 6, n))
         self._hist[:, 0:3, :] = pos.T[None]
         self._k = physics_constants(self._params)
-        self._sk = simulation_constants(self._params, dt, sig_p, sig_v, sig_g, 0.0)
+        self._sk = simulation_constants(self._params, dt, sig_p, sig_v, sig_g, sig_a)
         self._fc = ctl.lowpass_coefficients()
         self._zero_noise = np.zeros((1, N_NOISE, n))
         self._est = est_mod.initial_estimator_state(n)
@@ -567,7 +578,8 @@ class Simulator:
         power cycle; their estimator restarts from its reset state at the next external
         position."""
         idx = self._indices(drones)
-        self._est[:, idx] = est_mod.initial_estimator_state(len(idx))
+        fresh = est_mod.initial_estimator_state(len(idx))
+        self._est[: est_mod.E_ATT, idx] = fresh[: est_mod.E_ATT]
 
     # -- time -------------------------------------------------------------------------
     def step(self, duration_s: float) -> None:
@@ -725,25 +737,21 @@ class Simulator:
         return {key: (v if isinstance(v, int) else float(v)) for key, v in out.items()}
 
     def _sensors(self, i: int) -> dict[str, float]:
-        """The IMU and barometer of drone ``i`` as the firmware logs them: ``acc`` the specific
-        force in the body frame [g] (the thrust over the weight in flight; at least 1 g on the
-        floor, which carries the rest), ``gyro`` the body rates [deg/s], ``baro`` the height
-        above the floor as ``asl`` [m], a constant temperature and the standard atmosphere's
-        pressure there [mbar]; noiseless."""
+        """The IMU and barometer of drone ``i`` as the firmware logs them: ``acc`` the last
+        accelerometer sample in the body frame [g] (noise included; along z the thrust over
+        the weight in flight, at least 1 g on the floor, which carries the rest), ``gyro``
+        the last gyro sample [deg/s], ``baro`` the height above the floor as ``asl`` [m], a
+        constant temperature and the standard atmosphere's pressure there [mbar]."""
         x = self._x[:, i]
-        thrust = float(inputs_kernel(*self._rpm[:, i], self._k)[0])
-        weight = float(self._k[K_MASS] * self._k[K_G])
-        acc_z = thrust / weight
-        if x[2] <= 0.0:
-            acc_z = max(acc_z, 1.0)
+        e = self._est[:, i]
         z = float(x[2])
         return {
-            "acc.x": 0.0,
-            "acc.y": 0.0,
-            "acc.z": acc_z,
-            "gyro.x": math.degrees(x[9]),
-            "gyro.y": math.degrees(x[10]),
-            "gyro.z": math.degrees(x[11]),
+            "acc.x": e[est_mod.E_ACCM],
+            "acc.y": e[est_mod.E_ACCM + 1],
+            "acc.z": e[est_mod.E_ACCM + 2],
+            "gyro.x": e[est_mod.E_GYRO],
+            "gyro.y": e[est_mod.E_GYRO + 1],
+            "gyro.z": e[est_mod.E_GYRO + 2],
             "baro.asl": z,
             "baro.temp": BARO_TEMPERATURE_C,
             "baro.pressure": SEA_LEVEL_MBAR * (1.0 - 2.25577e-5 * z) ** 5.25588,
