@@ -3,6 +3,8 @@ firmware's battery-voltage thrust compensation (motors.c motorsCompensateBattery
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pytest
 
@@ -44,7 +46,7 @@ def test_compensated_pwm_equals_the_firmware_formula():
 
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_the_motors_get_the_compensated_pwm(backend):
-    quiet = {"gyro_noise_std_dps": 0.0, "accel_noise_std_g": 0.0}  # equal motors
+    quiet: dict[str, Any] = {"gyro_noise_std_dps": 0.0, "accel_noise_std_g": 0.0}  # equal
     sim = Simulator(2, initial_positions=np.zeros((2, 3)), backend=backend, **quiet)
     sim.set_setpoint(None, AttitudeSetpoint(0, 0, 0, 50000))
     sim.advance(1)  # step 1: motors still off; the supply filter takes one sample

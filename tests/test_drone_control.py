@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import pytest
@@ -26,7 +27,7 @@ from petriplan.drone import control as ctl
 from petriplan.errors import InputError
 
 #: no IMU noise: for the checks of exact, noise-free properties
-QUIET = {"gyro_noise_std_dps": 0.0, "accel_noise_std_g": 0.0}
+QUIET: dict[str, Any] = {"gyro_noise_std_dps": 0.0, "accel_noise_std_g": 0.0}
 
 
 def _hovering(n=1, height=1.0, settle_s=12.0, **kw) -> Simulator:

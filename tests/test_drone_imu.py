@@ -5,6 +5,7 @@ controller gets is an estimate with the error the noise leaves, and 0 disables i
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import pytest
@@ -16,7 +17,7 @@ NAMES = ("stabilizer.roll", "stabilizer.pitch", "gyro.x", "gyro.y", "gyro.z", "a
 
 
 def _samples(sim, n=400, every=5):
-    out = {name: [] for name in NAMES}
+    out: dict[str, list[float]] = {name: [] for name in NAMES}
     for _ in range(n):
         sim.advance(every)
         log = sim.log_variables(0)
@@ -56,10 +57,8 @@ def test_the_noise_is_seeded_and_configurable():
 
 
 def test_the_controller_flies_on_the_noisy_attitude_estimate():
-    sims = [
-        Simulator(1, initial_positions=[[0.0, 0.0, 0.0]], **kw)
-        for kw in ({}, {"gyro_noise_std_dps": 0.0, "accel_noise_std_g": 0.0})
-    ]
+    off: dict[str, Any] = {"gyro_noise_std_dps": 0.0, "accel_noise_std_g": 0.0}
+    sims = [Simulator(1, initial_positions=[[0.0, 0.0, 0.0]], **kw) for kw in ({}, off)]
     for sim in sims:
         sim.set_setpoint(0, PositionSetpoint(0.0, 0.0, 1.0))
         sim.step(12.0)

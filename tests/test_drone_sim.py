@@ -4,6 +4,7 @@ and the validation experiments' metrics."""
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import pytest
@@ -22,7 +23,7 @@ from petriplan.drone import (
 from petriplan.errors import InputError
 
 #: no IMU noise: for the checks of exact, noise-free properties
-QUIET = {"gyro_noise_std_dps": 0.0, "accel_noise_std_g": 0.0}
+QUIET: dict[str, Any] = {"gyro_noise_std_dps": 0.0, "accel_noise_std_g": 0.0}
 BACKENDS = ["numpy"] + (["numba"] if HAVE_NUMBA else [])
 
 
