@@ -674,3 +674,33 @@ def test_mellinger_manual_mode_follows_roll_and_yaw_rate():
     rate = math.degrees(sim.state[0, 8] - yaw0) / 0.3
     assert 45.0 < rate < 65.0, rate
     assert np.all(sim.motor_pwm > 30000)
+
+
+def test_ctrlmel_and_ctrlindi_log_groups():
+    """The firmware's ``ctrlMel`` and ``ctrlINDI`` log groups from the controller memory:
+    names in TOC order, the values of each controller's last execution."""
+    from petriplan.drone import controllers
+
+    names = [n for n, _ in controllers.LOG_VARIABLES]
+    assert names[0] == "ctrlMel.cmd_thrust" and names[13] == "ctrlMel.i_err_z"
+    assert names[14] == "ctrlINDI.cmd_thrust" and names[-1] == "ctrlINDI.n_r"
+    assert len(names) == len(set(names)) == 14 + 28
+    setpoint = PositionSetpoint(0.0, 0.0, 1.0)
+    rng = np.random.default_rng(2)
+    states = [_random_states(rng, 1) for _ in range(2)]
+    outs = _kernel_run(setpoint, states, ticks=[0, 2])
+    # _kernel_run keeps its memory to itself: run the same two executions here
+    mem = ctl.initial_control_memory(1)
+    prm = ctl.param_table(ControllerGains(), 1)
+    prm[ctl.P_CONTROLLER] = MEL
+    sp = setpoint.encode()[:, None]
+    for tick, rows in zip((0, 2), states, strict=True):
+        cols = [np.array([r[k][j] for r in rows]) for k in range(4) for j in range(3)]
+        ctl.controller_kernel(tick, *cols, mem, prm, sp, ctl.lowpass_coefficients())
+    log = controllers.log_values(mem[:, 0], ctl.C_OTHER)
+    assert log["ctrlMel.cmd_thrust"] == pytest.approx(outs[1][0, 0])
+    assert log["ctrlMel.cmd_yaw"] == outs[1][0, 3]
+    assert log["ctrlMel.r_pitch"] == pytest.approx(-math.radians(states[1][0][3][1]))
+    zd = [log[f"ctrlMel.zd{a}"] for a in "xyz"]
+    assert math.isclose(math.hypot(*zd), 1.0, rel_tol=1e-9)
+    assert log["ctrlINDI.cmd_thrust"] == 0.0  # INDI never ran

@@ -26,6 +26,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from petriplan.drone import indi as indi_mod
+from petriplan.drone import mellinger as mel_mod
 from petriplan.drone.brescianini import (
     BRESCIANINI_DEFAULTS,
     BRESCIANINI_SPECS,
@@ -70,6 +72,8 @@ __all__ = [
     "CONTROLLER_MELLINGER",
     "CONTROLLER_INDI",
     "CONTROLLER_BRESCIANINI",
+    "LOG_VARIABLES",
+    "log_values",
     "other_controllers",
     "reset_controllers",
 ]
@@ -104,10 +108,68 @@ M_PID_ROWS = M_INDI + M_PID_POS
 M_PID_ROWS_VALID = M_INDI + M_PID_POS_VALID
 M_BRES = M_INDI + N_INDI_MEM
 #: Rows of controller memory reserved for these controllers.
-N_MEM = 112
+N_MEM = 120
 
 if M_BRES + N_BRESCIANINI_MEM > N_MEM:  # pragma: no cover - layout check at import
     raise ImportError("controllers.N_MEM is too small for the controllers' state")
+
+_MEL_LOG = (
+    ("cmd_thrust", mel_mod.M_OUT_THRUST),
+    ("cmd_roll", mel_mod.M_OUT_ROLL),
+    ("cmd_pitch", mel_mod.M_OUT_PITCH),
+    ("cmd_yaw", mel_mod.M_OUT_YAW),
+    ("r_roll", mel_mod.M_PREV_W_ROLL),
+    ("r_pitch", mel_mod.M_PREV_W_PITCH),
+    ("r_yaw", mel_mod.M_R_YAW),
+    ("accelz", None),
+    ("zdx", mel_mod.M_ZD),
+    ("zdy", mel_mod.M_ZD + 1),
+    ("zdz", mel_mod.M_ZD + 2),
+    ("i_err_x", mel_mod.M_IX),
+    ("i_err_y", mel_mod.M_IY),
+    ("i_err_z", mel_mod.M_IZ),
+)
+_INDI_LOG = (
+    ("cmd_thrust", indi_mod.M_THRUST),
+    ("cmd_roll", indi_mod.M_U_IN),
+    ("cmd_pitch", indi_mod.M_U_IN + 1),
+    ("cmd_yaw", indi_mod.M_U_IN + 2),
+    # the firmware logs body_rates.p under all three names
+    ("r_roll", indi_mod.M_RATE_F),
+    ("r_pitch", indi_mod.M_RATE_F),
+    ("r_yaw", indi_mod.M_RATE_F),
+    *((f"u_act_dyn_{a}", indi_mod.M_U_ACT + j) for j, a in enumerate("pqr")),
+    *((f"du_{a}", indi_mod.M_DU_LOG + j) for j, a in enumerate("pqr")),
+    *((f"ang_accel_ref_{a}", indi_mod.M_ACC_REF + j) for j, a in enumerate("pqr")),
+    *((f"rate_d[{j}]", indi_mod.M_RATE_D + j) for j in range(3)),
+    *((f"uf_{a}", indi_mod.M_U_F + 4 * j + 2) for j, a in enumerate("pqr")),
+    *((f"Omega_f_{a}", indi_mod.M_RATE_F + 4 * j + 2) for j, a in enumerate("pqr")),
+    ("n_p", indi_mod.M_ATT_ROLL),
+    ("n_q", indi_mod.M_ATT_PITCH),
+    ("n_r", indi_mod.M_ATT_YAW),
+)
+#: The ``ctrlMel`` and ``ctrlINDI`` log groups of the firmware (all float), in TOC order.
+LOG_VARIABLES: tuple[tuple[str, str], ...] = (
+    *((f"ctrlMel.{name}", "float") for name, _ in _MEL_LOG),
+    *((f"ctrlINDI.{name}", "float") for name, _ in _INDI_LOG),
+)
+
+
+def log_values(column, cbase: int) -> dict[str, float]:
+    """The :data:`LOG_VARIABLES` of one drone from its controller memory ``column`` (1-D,
+    this module's rows from ``cbase``).  Like the firmware's statics they keep the values of
+    the controller's last execution (0 before its first); ``ctrlMel.accelz`` is the
+    accelerometer's z [g] where the tick kernel provides it, else 0."""
+    out: dict[str, float] = {}
+    for name, row in _MEL_LOG:
+        if row is None:
+            valid = column[cbase + M_ACC_VALID] != 0.0
+            out[f"ctrlMel.{name}"] = float(column[cbase + M_ACC + 2]) if valid else 0.0
+        else:
+            out[f"ctrlMel.{name}"] = float(column[cbase + M_MEL + row])
+    for name, row in _INDI_LOG:
+        out[f"ctrlINDI.{name}"] = float(column[cbase + M_INDI + row])
+    return out
 
 
 @jitable

@@ -139,8 +139,11 @@ M_T_INNER, M_T_INCR = 71, 72
 M_PREV_V = 73  # fallback accelerometer: the previous velocity estimate (3)
 #: Rows of the PID's position-stage outputs (roll [deg], pitch [deg], thrust) and their flag.
 M_PID_POS, M_PID_POS_VALID = 76, 79
+#: For the ``ctrlINDI`` log group: du (p, q, r), the angular acceleration reference and the
+#: measured angular acceleration (``rate_d``), 3 each.
+M_DU_LOG, M_ACC_REF, M_RATE_D = 80, 83, 86
 #: Rows of controller memory INDI uses.
-N_INDI_MEM = 80
+N_INDI_MEM = 89
 
 
 def butterworth2(cutoff_hz: float, sample_hz: float = ATTITUDE_RATE_HZ) -> tuple[float, ...]:
@@ -330,11 +333,14 @@ def _inner_loop(roll, pitch, yaw, gx, gy, gz, mem, ib, prm, pb, sp, active):
         fu = ib + M_U_F + 4 * j
         u_f = _filter(mem, fu, a0, a1, b0, b1, mem[ib + M_U_ACT + j], active)
         acc_ref = prm[pb + P_REF_RATE + j] * (rate_ref[j] - body[j])
+        _upd(active, mem, ib + M_ACC_REF + j, acc_ref)
+        _upd(active, mem, ib + M_RATE_D + j, acc_meas)
         if j < 2:
             du = (acc_ref - acc_meas) / prm[pb + P_G1 + j]
         else:
             du = (acc_ref - acc_meas + g2 * du_r_prev) / (prm[pb + P_G1 + 2] + g2)
             _upd(active, mem, ib + M_DU_R, du)
+        _upd(active, mem, ib + M_DU_LOG + j, du)
         bound = prm[pb + P_BOUND]
         u_in = np.minimum(np.maximum(u_f + du, -bound), bound)
         u_act = mem[ib + M_U_ACT + j]
@@ -367,6 +373,7 @@ def indi_outputs(active, yaw, mem, ib, prm, pb):
         for j in range(3):
             mem[ib + M_U_ACT + j] = select(low, 0.0, mem[ib + M_U_ACT + j])
             mem[ib + M_U_IN + j] = select(low, 0.0, mem[ib + M_U_IN + j])
+            mem[ib + M_ACC_REF + j] = select(low, 0.0, mem[ib + M_ACC_REF + j])
         mem[ib + M_ATT_YAW] = select(low & (thrust == 0.0), -yaw, mem[ib + M_ATT_YAW])
     return (
         thrust,

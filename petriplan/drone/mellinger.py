@@ -125,8 +125,10 @@ MELLINGER_DEFAULTS: dict[str, float] = {f"ctrlMel.{name}": v for name, _, v in _
 M_IX, M_IY, M_IZ, M_IMX, M_IMY, M_IMZ = range(6)
 M_PREV_W_ROLL, M_PREV_W_PITCH, M_PREV_SP_ROLL, M_PREV_SP_PITCH = range(6, 10)
 M_OUT_THRUST, M_OUT_ROLL, M_OUT_PITCH, M_OUT_YAW = range(10, 14)
+#: For the ``ctrlMel`` log group: the yaw rate [rad/s] and the desired z axis.
+M_R_YAW, M_ZD = 14, 15
 #: Rows of controller memory the Mellinger controller uses.
-N_MELLINGER_MEM = 14
+N_MELLINGER_MEM = 18
 
 
 @jitable
@@ -246,6 +248,9 @@ def _force_and_axes(px, py, pz, vx, vy, vz, roll_r, pitch_r, yaw, mem, mb, prm, 
     zy = select(use, cmd[5], axes[7])
     zz = select(use, cmd[8], axes[8])
     force = select(use, 0.0 * force, force)
+    _upd(active, mem, mb + M_ZD, zx)
+    _upd(active, mem, mb + M_ZD + 1, zy)
+    _upd(active, mem, mb + M_ZD + 2, zz)
     return force, r, xx, xy, xz, yx, yy, yz, zx, zy, zz
 
 
@@ -268,6 +273,7 @@ def _moments(gx, gy, gz, e_r, mem, mb, prm, pb, sp, active):
     _upd(active, mem, mb + M_PREV_W_PITCH, w_pitch)
     _upd(active, mem, mb + M_PREV_SP_ROLL, sp_roll)
     _upd(active, mem, mb + M_PREV_SP_PITCH, sp_pitch)
+    _upd(active, mem, mb + M_R_YAW, w_yaw)
     imx = _clip(mem[mb + M_IMX] - e_r[0] * DT_S, prm[pb + I_RANGE_M_XY])
     imy = _clip(mem[mb + M_IMY] - e_r[1] * DT_S, prm[pb + I_RANGE_M_XY])
     imz = _clip(mem[mb + M_IMZ] - e_r[2] * DT_S, prm[pb + I_RANGE_M_Z])
