@@ -184,6 +184,9 @@ class VirtualCrazyflie:
         #: False while the STM32 is switched off by the nRF51 (cflib's PowerSwitch): the
         #: firmware neither controls the motors nor answers
         self.powered = True
+        #: packets the services received (the RPYT service uses it to tell whether a link
+        #: is still sending)
+        self.packets_seen = 0
         self._defaults = {s.full_name: sim.get_param(self.index, s.full_name) for s in PARAMETERS}
         self.log_entries: tuple[LogEntry, ...] = (
             *(_log_entry(name, c_type) for name, c_type in LOG_VARIABLES),

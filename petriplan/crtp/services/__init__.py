@@ -65,8 +65,7 @@ def default_services(vehicle: VirtualCrazyflie, send: SendFn) -> list[Service]:
     link = LinkService(vehicle, powered_send, radio_send=send)
     services: list[Service] = [link, *(cls(vehicle, powered_send) for cls in classes)]
     for service in services:
-        if service is not link:
-            _ignore_while_off(service, vehicle)
+        _count_and_gate(service, vehicle, gate=service is not link)
 
     def forget_connection() -> None:
         for service in services:
@@ -76,12 +75,14 @@ def default_services(vehicle: VirtualCrazyflie, send: SendFn) -> list[Service]:
     return services
 
 
-def _ignore_while_off(service: Service, vehicle: VirtualCrazyflie) -> None:
-    """Packets reach ``service`` only while the STM32 is powered."""
+def _count_and_gate(service: Service, vehicle: VirtualCrazyflie, *, gate: bool) -> None:
+    """Every packet ``service`` gets counts in ``vehicle.packets_seen``; with ``gate`` it
+    reaches the service only while the STM32 is powered."""
     handle = service.handle
 
     def gated(packet: CRTPPacket) -> None:
-        if vehicle.powered:
+        vehicle.packets_seen += 1
+        if vehicle.powered or not gate:
             handle(packet)
 
     setattr(service, "handle", gated)  # noqa: B010 - an instance attribute shadows the method

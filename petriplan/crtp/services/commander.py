@@ -16,6 +16,21 @@ modes (roll and pitch angle, yaw rate):
   planner).
 
 Malformed packets (shorter than 14 bytes, non-finite numbers) are dropped.
+
+**cflib's closing setpoint.**  ``Crazyflie.close_link`` sends ``send_setpoint(0, 0, 0, 0)`` and
+closes the link at once.  Over the Crazyradio that packet practically never leaves the PC: the
+radio thread takes it from its queue, then sees the stop flag ``close`` has just set and quits
+(cflib/crtp/radiodriver.py ``_RadioDriverThread.run``; ``close`` also empties the queue).
+Over UDP it would arrive, take the priority back from the high-level commander (which
+``notify_setpoint_stop`` had handed it, as ``MotionCommander.land`` does) and, with the
+supervisor still "flying" for 2 s after the motors stopped, let the setpoint watchdog lock
+the drone (supervisor_state_machine.c: level-out, then locked), so the next session could
+not fly.  To behave like the radio, a zero RPYT packet that would take the priority from the
+high-level commander is held until two more packets of the same connection have arrived
+(cflib's link pings every 0.1 s while it is open; after ``close_link`` at most one ping still
+gets out, while the UDP driver's receive thread waits for a reply to stop): then it is
+applied; a new connection drops it.  Zero packets while the commander is disabled (cflib's
+thrust-unlock idiom) or while RPYT setpoints already have the priority are applied at once.
 """
 
 from __future__ import annotations
@@ -45,9 +60,32 @@ class CommanderService(Service):
         #: True until a zero-thrust packet arrives (``thrustLocked`` in the firmware).
         self.thrust_locked = True
 
+        #: a closing-looking zero packet and the vehicle's packet count when it came
+        self._held: tuple[CRTPPacket, int] | None = None
+
+    def on_new_connection(self) -> None:
+        self._held = None  # the old link is gone: its last packet never "arrived"
+
+    def on_step(self) -> None:
+        if self._held is not None and self.vehicle.packets_seen > self._held[1] + 1:
+            packet, self._held = self._held[0], None
+            self._apply(packet)
+
     def handle(self, packet: CRTPPacket) -> None:
         if packet.channel != 0 or len(packet.data) < RPYT.size:
             return
+        if self._held is not None:  # a later packet: the held one was not a closing one
+            held, self._held = self._held[0], None
+            self._apply(held)
+        priority = self.vehicle.commander.priority
+        if RPYT.unpack_from(packet.data) == (0, 0, 0, 0) and Priority.DISABLE < priority < (
+            Priority.CRTP
+        ):
+            self._held = (packet, self.vehicle.packets_seen)
+            return
+        self._apply(packet)
+
+    def _apply(self, packet: CRTPPacket) -> None:
         roll, pitch, yaw, thrust = RPYT.unpack_from(packet.data)
         commander = self.vehicle.commander
         if commander.priority == Priority.DISABLE:
