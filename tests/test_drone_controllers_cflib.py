@@ -60,12 +60,15 @@ def test_cflib_selects_mellinger_and_the_takeoff_meets_five_centimetres():
             cf.param.set_value("stabilizer.controller", 2)
             _wait(lambda: srv.get_param(0, "stabilizer.controller") == 2, 3.0, "controller set")
             assert srv.get_param(0, "ctrlMel.kR_xy") == 70000.0  # in the TOC, default gain
-            t0 = time.monotonic()
+            sim = srv.simulator
+            t0 = sim.time_s  # simulated time: the check does not depend on the host's speed
             cf.high_level_commander.takeoff(1.0, 2.0)
             heights = []
-            while time.monotonic() - t0 < 4.5:
-                heights.append((time.monotonic() - t0, srv.status()[0].position_m[2]))
+            deadline = time.monotonic() + 20.0
+            while sim.time_s - t0 < 4.5 and time.monotonic() < deadline:
+                heights.append((sim.time_s - t0, srv.status()[0].position_m[2]))
                 time.sleep(0.02)
+            assert heights[-1][0] >= 4.0, "the server fell far behind real time"
             late = [z for t, z in heights if t > 2.6]
             assert late and all(abs(z - 1.0) <= 0.05 for z in late), min(late)
             assert max(z for _, z in heights) < 1.05
