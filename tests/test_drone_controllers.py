@@ -514,15 +514,17 @@ def test_indi_takes_off_hovers_and_steps_in_x(backend):
     assert np.abs(pos[:, 2] - 1.0).max() < 0.05 and np.abs(pos[:, 1]).max() < 0.01
 
 
-def test_indi_and_mellinger_and_pid_fly_together_on_both_backends():
+def test_every_controller_flies_in_one_simulator_on_both_backends():
+    """INDI, Mellinger, the PID and Brescianini on four drones of one simulator (the numpy
+    path masks each controller's state updates to its own drones); numba and numpy agree."""
     if not HAVE_NUMBA:
         pytest.skip("numba not installed")
     runs = []
     for backend in ("numpy", "numba"):
-        sim = Simulator(3, initial_positions=[[0, 0, 0], [1, 0, 0], [2, 0, 0]], backend=backend)
-        sim.set_param(0, "stabilizer.controller", INDI)
-        sim.set_param(1, "stabilizer.controller", MEL)
-        for i in range(3):
+        start = [[float(i), 0.0, 0.0] for i in range(4)]
+        sim = Simulator(4, initial_positions=start, backend=backend)
+        for i, controller in enumerate((3, 2, 1, 4)):
+            sim.set_param(i, "stabilizer.controller", controller)
             sim.set_setpoint(i, PositionSetpoint(float(i), 0.3, 0.8))
         sim.step(3.0)
         runs.append(sim.state)
