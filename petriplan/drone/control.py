@@ -249,6 +249,17 @@ _OTHER_SPECS = [
     ParamSpec(
         "locSrv", "extQuatStdDev", "float", False, "std dev of external quaternions (extpose)"
     ),
+    ParamSpec(
+        "motorPowerSet",
+        "enable",
+        "uint8",
+        False,
+        "override the controller: 1 each motor its mN, 2 all m1, 3 m1 battery-compensated",
+    ),
+    *(
+        ParamSpec("motorPowerSet", f"m{i}", "uint16", False, f"motor power for m{i} [PWM]")
+        for i in range(1, 5)
+    ),
     ParamSpec("pm", "lowVoltage", "float", False, "battery low below this for 5 s [V]"),
     ParamSpec(
         "pm", "criticalLowVoltage", "float", False, "shut down below this for 5 s when low [V]"
@@ -283,6 +294,8 @@ _OTHER_DEFAULTS = {
     "locSrv.extPosStdDev": 0.01,
     "locSrv.extQuatStdDev": 4.5e-3,
     # platform_defaults_cf2.h DEFAULT_BAT_LOW_VOLTAGE / DEFAULT_BAT_CRITICAL_LOW_VOLTAGE
+    "motorPowerSet.enable": 0,
+    **{f"motorPowerSet.m{i}": 0 for i in range(1, 5)},
     "pm.lowVoltage": 3.2,
     "pm.criticalLowVoltage": 3.0,
     # The revision of the firmware tree this controller was written from (2a18fc299d7b).
@@ -378,6 +391,8 @@ P_PN_ACC_XY = _p("kalman.pNAcc_xy")
 P_PN_ACC_Z = _p("kalman.pNAcc_z")
 P_EXT_POS_STD = _p("locSrv.extPosStdDev")
 P_EXT_QUAT_STD = _p("locSrv.extQuatStdDev")
+P_MOTOR_SET_ENABLE = _p("motorPowerSet.enable")
+P_MOTOR_SET = _p("motorPowerSet.m1")  # then m2, m3, m4
 P_PM_LOW_V = _p("pm.lowVoltage")
 P_PM_CRIT_V = _p("pm.criticalLowVoltage")
 #: first row of :mod:`petriplan.drone.controllers`' parameters

@@ -23,7 +23,15 @@ from petriplan.drone.battery import (
     battery_tick,
     compensate_kernel,
 )
-from petriplan.drone.control import C_EST, cap_angle, controller_kernel, mixer_uncapped, power_cap
+from petriplan.drone.control import (
+    C_EST,
+    P_MOTOR_SET,
+    P_MOTOR_SET_ENABLE,
+    cap_angle,
+    controller_kernel,
+    mixer_uncapped,
+    power_cap,
+)
 from petriplan.drone.estimator import (
     E_ACCM,
     E_ACTIVE,
@@ -299,6 +307,20 @@ def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, est, bat, delay, nsub
 
 
 @jitable
+def _motor_power_set(m, j, prm, supply, bk):
+    """``motorsSetRatio``'s override of motor ``j`` (0..3) by ``motorPowerSet``: enable 1 sets
+    each motor to its own ``mN``, 2 all to ``m1``, 3 all to ``m1`` battery-compensated
+    (capped at 65535; the supply filter is the stabilizer's, the same low-pass as motors.c's
+    own); other values leave the controller's PWM."""
+    en = prm[P_MOTOR_SET_ENABLE]
+    m1 = prm[P_MOTOR_SET]
+    comp = np.minimum(compensate_kernel(m1, supply, bk), 65535.0)
+    out = select(en == 1.0, prm[P_MOTOR_SET + j], m)
+    out = select(en == 2.0, m1, out)
+    return select(en == 3.0, comp, out)
+
+
+@jitable
 def _motors(tick, x, rpm, pwm, mem, prm, bat, nsub, k, sk, bk):
     """Mixer, battery compensation, cap, then the motors at the battery's voltage through
     the physics substeps, and the battery's tick."""
@@ -311,10 +333,10 @@ def _motors(tick, x, rpm, pwm, mem, prm, bat, nsub, k, sk, bk):
         compensate_kernel(u4, supply, bk),
     )
     off = bat[B_STATE] == PM_SHUTDOWN
-    pwm[0] = select(off, 0.0, m1)
-    pwm[1] = select(off, 0.0, m2)
-    pwm[2] = select(off, 0.0, m3)
-    pwm[3] = select(off, 0.0, m4)
+    pwm[0] = select(off, 0.0, _motor_power_set(m1, 0, prm, supply, bk))
+    pwm[1] = select(off, 0.0, _motor_power_set(m2, 1, prm, supply, bk))
+    pwm[2] = select(off, 0.0, _motor_power_set(m3, 2, prm, supply, bk))
+    pwm[3] = select(off, 0.0, _motor_power_set(m4, 3, prm, supply, bk))
     volts = bat[B_VBAT] / bk[BK_LAW_V]
     c1 = pwm_rpm_kernel(pwm[0] * volts, k)
     c2 = pwm_rpm_kernel(pwm[1] * volts, k)
