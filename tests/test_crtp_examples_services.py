@@ -275,3 +275,26 @@ def test_send_extpos_and_extpose_feed_the_estimate(server):
         assert abs(rows[-1]["stateEstimate.yaw"] - 90.0) < 10.0
     x, y, _ = server.status()[0].position_m
     assert abs(x) < 0.01 and abs(y) < 0.01  # the body never moved (motors off)
+
+
+def test_zrange_and_rssi_logged(server):
+    """range.zrange follows the height with a Flow deck (0 without one); radio.rssi is set."""
+    names = ["range.zrange", "radio.rssi"]
+    with connected(server.uris[0]) as scf:
+        row = log_once(scf.cf, names, 0.3)[-1]
+        assert row["range.zrange"] == 0 and row["radio.rssi"] > 0
+    flow = CrazyflieServer(ServerConfig(base_port=0, decks=("bcFlow2",))).start()
+    try:
+        with connected(flow.uris[0]) as scf:
+            cf = scf.cf
+            assert log_once(cf, names, 0.3)[-1]["range.zrange"] == 0  # on the floor
+            cf.commander.send_notify_setpoint_stop()
+            cf.high_level_commander.takeoff(0.5, 1.5)
+            time.sleep(3.0)
+            z_mm = flow.status()[0].position_m[2] * 1000.0
+            row = log_once(cf, names, 0.3)[-1]
+            assert z_mm > 300 and abs(row["range.zrange"] - z_mm) < 30
+            cf.high_level_commander.land(0.0, 1.5)
+            time.sleep(2.0)
+    finally:
+        flow.stop()

@@ -106,6 +106,12 @@ DEVICE_TYPE = b"Crazyflie 2.0 (sim)"
 #: default (PID; the complementary estimator).
 CONTROLLER_NAMES = {1: "PID", 2: "Mellinger", 3: "INDI", 4: "Brescianini", 5: "Lee"}
 ESTIMATOR_NAMES = {1: "Complementary", 2: "Kalman", 3: "Error State UKF"}
+#: decks with the down-facing VL53L1x range sensor (``range.zrange``) and its range [mm]
+ZRANGER_DECKS = frozenset(("bcFlow", "bcFlow2", "bcZRanger", "bcZRanger2"))
+ZRANGE_MAX_MM = 4000
+#: ``radio.rssi`` (-dBm) of the simulated link: a strong one (the firmware logs what the
+#: nRF51 measures; 35 is a drone a metre from the Crazyradio)
+RADIO_RSSI = 35
 _PERSISTENT_KEY = "params"  # this module's key in VirtualCrazyflie.persistent
 
 
@@ -194,6 +200,9 @@ class VirtualCrazyflie:
             LogEntry("sys", "canfly", "uint8"),
             LogEntry("sys", "isFlying", "uint8"),
             LogEntry("sys", "isTumbled", "uint8"),
+            LogEntry("radio", "rssi", "uint8"),
+            LogEntry("radio", "isConnected", "uint8"),
+            LogEntry("range", "zrange", "uint16"),
         )
         self._log_cache: tuple[int, dict[str, float | int]] | None = None
         self.reset()
@@ -427,8 +436,22 @@ class VirtualCrazyflie:
         values["sys.canfly"] = int(self.supervisor.can_fly)
         values["sys.isFlying"] = int(self.supervisor.is_flying)
         values["sys.isTumbled"] = int(bool(self.supervisor.conditions & Condition.IS_TUMBLED))
+        values["radio.rssi"] = RADIO_RSSI
+        values["radio.isConnected"] = 1
+        values["range.zrange"] = self._zrange_mm()
         self._log_cache = (now, values)
         return values
+
+    def _zrange_mm(self) -> int:
+        """``range.zrange``: the down-facing VL53L1x of a Flow or Z-ranger deck, the distance
+        along the body's z axis to the floor (z = 0) in mm, 0..4000 (0 without such a deck)."""
+        if not any(d in ZRANGER_DECKS for d in self.decks):
+            return 0
+        state = self.sim.state[self.index]
+        tilt = math.cos(float(state[6])) * math.cos(float(state[7]))
+        if tilt <= 0.1:
+            return ZRANGE_MAX_MM
+        return int(min(max(float(state[2]) / tilt * 1000.0, 0.0), ZRANGE_MAX_MM))
 
     def info_bits(self) -> int:
         t = self.now_ms / 1000.0
