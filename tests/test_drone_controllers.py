@@ -706,3 +706,18 @@ def test_ctrlmel_and_ctrlindi_log_groups():
     zd = [log[f"ctrlMel.zd{a}"] for a in "xyz"]
     assert math.isclose(math.hypot(*zd), 1.0, rel_tol=1e-9)
     assert log["ctrlINDI.cmd_thrust"] == 0.0  # INDI never ran
+
+
+def test_indi_yaw_absolute_and_the_firmware_yaw_rate_quirk():
+    """INDI turns to an absolute yaw setpoint (ENU, counter-clockwise positive); under a
+    yaw-rate setpoint it holds yaw near 0 instead of turning, because controller_indi.c
+    converts its stored desired yaw to radians again at every execution (reproduced)."""
+    sim = Simulator(2, initial_positions=[[0, 0, 0], [1, 0, 0]], initial_yaw_deg=[0.0, 40.0])
+    sim.set_param(None, "stabilizer.controller", INDI)
+    sim.set_setpoint(0, PositionSetpoint(0.0, 0.0, 0.5, yaw_deg=40.0))
+    sim.set_setpoint(1, HoverSetpoint(0.0, 0.0, 30.0, 0.5))
+    sim.step(4.0)
+    yaw = np.degrees(sim.state[:, 8])
+    assert abs(yaw[0] - 40.0) < 2.0, yaw
+    assert abs(yaw[1]) < 2.0, yaw  # the PID would be at 40 + 30 * 4 = 160 deg
+    assert np.all(np.abs(sim.state[:, 2] - 0.5) < 0.05)
