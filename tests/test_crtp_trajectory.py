@@ -287,3 +287,180 @@ def test_compressed_figure_uploaded_by_cflib_is_flown():
             t = fl.srv.vehicle(0).now_ms / 1000.0
             assert commander.start_trajectory(0, False, False, False, 1, 2.0, t) == errno.ENOEXEC
             assert commander.start_trajectory(0, False, False, True, 1, 1.0, t) == errno.ENOEXEC
+
+
+# -- fly_trajectories: every drone started by one broadcast ---------------------------------
+class StartWatch:
+    """Polls the served drones' high-level planners (under the server's lock) and records
+    the start time of every uploaded trajectory each drone flies."""
+
+    def __init__(self, srv: CrazyflieServer) -> None:
+        from petriplan.crtp.firmware.planner import PiecewiseTrajectory
+
+        self.srv, self.kind = srv, PiecewiseTrajectory
+        self.starts: list[set[float]] = [set() for _ in srv.uris]
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True, name="start-watch")
+
+    def _run(self) -> None:
+        while not self._stop.wait(0.005):
+            with self.srv.lock:
+                for i, seen in enumerate(self.starts):
+                    traj = self.srv.vehicle(i).high_level.planner.trajectory
+                    if isinstance(traj, self.kind):
+                        seen.add(traj.t_begin_s)
+
+    def __enter__(self) -> StartWatch:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._stop.set()
+        self._thread.join(5.0)
+
+
+def square_pieces(floor: np.ndarray, side: float, height: float, step_s: float = 0.6) -> list:
+    """Rest-to-rest pieces of a square flown at ``height`` from above ``floor``."""
+    from petriplan.pipeline.mission import rest_to_rest_pieces
+
+    corners = np.array([[0, 0], [side, 0], [side, side], [0, side], [0, 0]], dtype=float)
+    rows = [[step_s * k, floor[0] + c[0], floor[1] + c[1], height] for k, c in enumerate(corners)]
+    return rest_to_rest_pieces(np.array(rows))
+
+
+def test_fly_trajectories_starts_every_drone_in_the_same_tick_with_one_broadcast(tmp_path):
+    from petriplan.crtp.client import fly_trajectories
+
+    floor = np.array([[0.0, 0, 0], [0.8, 0, 0], [0, 0.8, 0], [0.8, 0.8, 0], [1.6, 0, 0]])
+    config = ServerConfig(
+        n_drones=len(floor), base_port=0, initial_positions_m=tuple(map(tuple, floor))
+    )
+    srv = CrazyflieServer(config).start()
+    try:
+        pieces = [square_pieces(f, 0.3, 0.6) for f in floor]
+        with StartWatch(srv) as watch:
+            result = fly_trajectories(
+                srv.uris,
+                pieces,
+                broadcast_uri=srv.broadcast_uri,
+                cache_dir=str(tmp_path),
+                land_on_interrupt=False,
+                settle_s=0.2,
+                land_duration_s=1.0,
+            )
+        stats = srv.broadcast_stats()
+    finally:
+        srv.stop()
+    assert result.started_by_broadcast
+    assert stats is not None and stats.received == 1  # the one start_trajectory
+    assert all(len(s) == 1 for s in watch.starts), watch.starts  # each drone started once
+    assert len(set.union(*watch.starts)) == 1, watch.starts  # ... in the same control step
+    assert all(r == (True,) for r in result.reached), result.final_error_m
+
+
+# -- more pieces than the memory holds as poly4d: uploaded compressed -----------------------
+def staircase(start: np.ndarray, steps: int, step_m: float, move_s: float, hold_s: float):
+    """Rows ``t, x, y, z``: ``steps`` rest-to-rest moves alternating +x / +y, a hold after
+    each but the last (2 * steps - 1 pieces)."""
+    rows, p, t = [[0.0, *start]], np.array(start, dtype=float), 0.0
+    for k in range(steps):
+        p = p + step_m * np.array([1.0, 0.0, 0.0] if k % 2 == 0 else [0.0, 1.0, 0.0])
+        t += move_s
+        rows.append([t, *p])
+        if k < steps - 1:
+            t += hold_s
+            rows.append([t, *p])
+    return np.array(rows)
+
+
+def evaluate(pieces, t: float) -> np.ndarray:
+    """(3,) position of ``(duration, coeffs (4, 8))`` pieces at ``t`` (held after the end)."""
+    ends = np.cumsum([d for d, _ in pieces])
+    k = min(int(np.searchsorted(ends, t, side="right")), len(pieces) - 1)
+    u = min(t - (ends[k] - pieces[k][0]), pieces[k][0])
+    return np.array([np.polyval(pieces[k][1][axis][::-1], u) for axis in range(3)])
+
+
+def test_compressed_encoding_decodes_to_the_same_trajectory():
+    from petriplan.crtp.firmware.compressed import decode_compressed
+    from petriplan.crtp.trajectory_codec import encode_compressed
+    from petriplan.pipeline.mission import rest_to_rest_pieces
+
+    rng = np.random.default_rng(7)
+    rows = [[0.0, 0.3, -0.2, 0.8]]
+    for k in range(60):
+        t, p = rows[-1][0], np.array(rows[-1][1:])
+        if k % 5 == 4:
+            rows.append([t + rng.uniform(0.1, 2.0), *p])  # a hold
+        elif k % 5 == 2:
+            rows.append([t + rng.uniform(1.0, 3.0), *(p + [0.0, 0.0, rng.uniform(-0.3, 0.3)])])
+        else:
+            step = rng.uniform(-1.0, 1.0, 3) * [1.0, 1.0, 0.2]
+            rows.append([t + rng.uniform(1.0, 3.0), *(p + step)])
+    rows.append([rows[-1][0] + 100.0, *rows[-1][1:]])  # longer than a uint16 of ms
+    rows = np.array(rows)
+    pieces = rest_to_rest_pieces(rows)
+    assert len(pieces) == 61
+    data = encode_compressed(pieces)
+    moving_axes = [
+        int(np.sum(np.abs(b[1:] - a[1:]) > 1e-9)) for a, b in zip(rows[:-1], rows[1:], strict=True)
+    ]
+    # start, headers (the 100 s hold split in two), 7 control points per moving axis, the end
+    assert len(data) == 8 + 3 * 62 + sum(14 * n for n in moving_axes) + 3
+    assert len(data) < 4096 < 132 * len(pieces)
+    decoded = decode_compressed(data)
+    assert decoded is not None and len(decoded.pieces) == 62
+    assert math.isclose(decoded.duration_s, sum(d for d, _ in pieces), abs_tol=5e-4)
+    flown = [(p.duration_s, p.coeffs) for p in decoded.pieces]
+    v_max = max(2.19 * np.linalg.norm(c[:3, 1:] @ (d ** np.arange(1, 8))) / d for d, c in pieces)
+    bound = 0.001 + v_max * 0.0005  # millimetres, and piece ends moved by < 0.5 ms
+    for t in np.linspace(0.0, decoded.duration_s, 4001):
+        assert np.linalg.norm(evaluate(flown, t) - evaluate(pieces, t)) < bound, t
+
+
+def test_more_pieces_than_poly4d_holds_are_uploaded_compressed_and_flown(tmp_path):
+    from petriplan.crtp.client import fly_trajectories
+    from petriplan.crtp.firmware.high_level import TRAJECTORY_TYPE_POLY4D_COMPRESSED
+    from petriplan.pipeline.mission import rest_to_rest_pieces
+
+    rows = staircase(np.array([0.0, 0.0, 0.6]), 17, 0.12, 0.3, 0.05)
+    pieces = rest_to_rest_pieces(rows)
+    assert len(pieces) == 33 > 4096 // 132
+    srv = CrazyflieServer(ServerConfig(base_port=0)).start()
+    try:
+        with StartWatch(srv) as watch:
+            result = fly_trajectories(
+                srv.uris,
+                [pieces],
+                cache_dir=str(tmp_path),
+                land_on_interrupt=False,
+                settle_s=0.2,
+                land_duration_s=1.0,
+            )
+        with srv.lock:
+            description = srv.vehicle(0).high_level.descriptions[1]
+    finally:
+        srv.stop()
+    assert description.trajectory_type == TRAJECTORY_TYPE_POLY4D_COMPRESSED
+    assert len(watch.starts[0]) == 1
+    assert result.reached == ((True,),), result.final_error_m
+    path = result.trajectories[0].position_m[:, :2]  # z still settles from the take-off
+    for corner in rows[::4, 1:3]:  # it flew the staircase, not only to its end
+        assert np.min(np.linalg.norm(path - corner, axis=1)) < 0.05, corner
+
+
+def test_a_trajectory_that_fits_in_no_format_is_refused_naming_the_drone():
+    from petriplan.crtp.client import fly_trajectories
+    from petriplan.errors import InputError
+    from petriplan.pipeline.mission import rest_to_rest_pieces
+
+    small = rest_to_rest_pieces(np.array([[0.0, 0, 0, 0.5], [1.0, 0.5, 0, 0.5]]))
+    rows = np.c_[np.arange(121.0), np.cos(np.arange(121.0)), np.sin(np.arange(121.0))]
+    big = rest_to_rest_pieces(np.c_[rows, 1.0 + 0.1 * np.cos(np.arange(121.0))])
+    uris = ["udp://127.0.0.1:9", "udp://127.0.0.1:10"]  # nothing connects: refused before
+    with pytest.raises(InputError) as err:
+        fly_trajectories(uris, [small, big])
+    message = str(err.value)
+    assert "drone 1 (udp://127.0.0.1:10)" in message and "120 pieces" in message
+    assert "4096" in message and "31" in message and "compressed" in message
+    assert err.value.field == "pieces[1]"

@@ -162,13 +162,15 @@ class FlightResult:
     waypoint k after segment k; ``final_error_m[i]``: distance from drone i's last logged
     position (before landing) to its last waypoint; ``segment_durations_s``: the go-to
     durations; ``min_separation_m``: the smallest distance between two drones over the
-    flight (host clock, 50 ms grid; ``inf`` for one drone)."""
+    flight (host clock, 50 ms grid; ``inf`` for one drone); ``started_by_broadcast``: the
+    uploaded trajectories were started by one broadcast packet (not one per link)."""
 
     trajectories: tuple[DroneTrajectory, ...]
     reached: tuple[tuple[bool, ...], ...]
     final_error_m: tuple[float, ...]
     segment_durations_s: tuple[float, ...]
     min_separation_m: float
+    started_by_broadcast: bool = False
 
 
 def minimum_separation_m(trajectories: Sequence[DroneTrajectory], step_s: float = 0.05) -> float:
