@@ -595,23 +595,27 @@ def _legacy_motors(out):
     return np.stack([t - r + p + y, t - r - p - y, t + r - p + y, t + r + p - y], axis=1)
 
 
-def test_brescianini_motor_values_match_the_firmware_formulas():
-    """Brescianini's 100 Hz rate commands (limits, heuristic, scaling) and 1 kHz torques,
-    distributed as the firmware's force/torque mode: the legacy commands given to the mixer
-    yield the same motor values within 2 counts, on states with ordinary and with fast
-    rotations (the heuristic) and with a saturating collective."""
+@pytest.mark.parametrize("sp_yaw", [0.0, 30.0])
+def test_brescianini_motor_values_match_the_firmware_formulas(sp_yaw):
+    """Brescianini's 100 Hz rate commands (limits, heuristic, scaling, the quaternion order)
+    and 1 kHz torques, distributed as the firmware's force/torque mode: the legacy commands
+    given to the mixer yield the same motor values within 2 counts, on states with ordinary
+    and with fast rotations (the heuristic) and with a saturating collective.  With a yaw
+    setpoint of 30 deg (and yaws of +-20 deg) only the rate commands are compared: its yaw
+    torque saturates the motors."""
     from petriplan.drone import controllers
 
     n = 6
     rng = np.random.default_rng(3)
-    sp_pos, sp_vel, sp_acc, sp_yaw, sp_rate = (0.3, -0.2, 1.2), (0.2, 0.1, 0), (1, 0, 0), 0, 10
+    sp_pos, sp_vel, sp_acc, sp_rate = (0.3, -0.2, 1.2), (0.2, 0.1, 0), (1, 0, 0), 10
     setpoint = FullStateSetpoint(*sp_pos, *sp_vel, *sp_acc, yaw_deg=sp_yaw, yaw_rate_dps=sp_rate)
     mem = ctl.initial_control_memory(n)
     prm = ctl.param_table(ControllerGains(), n)
     prm[ctl.P_CONTROLLER] = BRES
     sp = np.repeat(setpoint.encode()[:, None], n, axis=1)
     fc = ctl.lowpass_coefficients()
-    rows = [(p, v, a * [1, 1, 0.01], g * 0.3) for p, v, a, g in _random_states(rng, n)]
+    yaw_scale = 0.01 if sp_yaw == 0.0 else 0.12
+    rows = [(p, v, a * [1, 1, yaw_scale], g * 0.3) for p, v, a, g in _random_states(rng, n)]
     rows[0] = (rows[0][0], rows[0][1], rows[0][2], np.array([900.0, -800.0, 400.0]))
     rows[1] = (rows[1][0] - [0, 0, 2.0], rows[1][1], rows[1][2], rows[1][3])  # 2 m low
     for tick, gyro_step in ((0, False), (1, True)):
@@ -641,9 +645,10 @@ def test_brescianini_motor_values_match_the_firmware_formulas():
         want = np.array(
             [ref_force_torque_motors(c, k, r[3]) for (c, k), r in zip(refs, rows, strict=True)]
         )
-        ok = want.min(axis=1) > 0  # the firmware clips a negative motor before the cap
-        assert ok.sum() >= 3
-        np.testing.assert_allclose(got[ok], want[ok], atol=2.0)
+        if sp_yaw == 0.0:
+            ok = want.min(axis=1) > 0  # the firmware clips a negative motor before the cap
+            assert ok.sum() >= 3
+            np.testing.assert_allclose(got[ok], want[ok], atol=2.0)
 
 
 def test_brescianini_flies_a_position_step():
