@@ -8,26 +8,39 @@ Measures:
 * log throughput: samples per second received by cflib with 1, 4 and 16 log blocks of 6
   floats at 10 ms;
 * round-trip latency of a parameter read: raw UDP request/reply (no cflib), and through
-  cflib (``request_param_update`` to the update callback).
+  cflib (``request_param_update`` to the update callback);
+* swarms in real time (section ``crtp-swarm``): a server process with N drones and a cflib
+  ``Swarm`` client process, every drone streaming two log blocks of six variables at 100 Hz:
+  the server's real-time factor while they stream, log packets per block and second, lost
+  or reordered packets (timestamp gaps), CPU of both processes, a parameter write round trip
+  on drone 0 while the others stream, and the parallel connect time of 10 and 50 drones
+  (cold and warm TOC cache); for this checkout and, side by side, an older one
+  (``--baseline-root``, a ``git worktree`` of the commit before the swarm work).
 
 Usage::
 
-    python bench/crtp.py [--repeat 3] [--no-write]
+    git worktree add /tmp/link-base 81b8ec2      # the baseline, once
+    python bench/crtp.py [--repeat 3] [--no-write] [--swarm-only | --no-swarm]
+                         [--sizes 10,20,30,40,50] [--seconds 5] [--baseline-root DIR]
 
-Prints a table and replaces the section between ``<!-- BEGIN crtp -->`` and
-``<!-- END crtp -->`` of ``bench/RESULTS.md`` (through ``bench/_results.py``).
+Prints tables and replaces the sections ``crtp`` and ``crtp-swarm`` of ``bench/RESULTS.md``
+(through ``bench/_results.py``).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import os
 import socket
 import statistics
 import struct
+import subprocess
 import sys
 import tempfile
 import threading
 import time
+from pathlib import Path
 
 from _results import RESULTS, machine, table, update_section
 
@@ -167,11 +180,227 @@ def bench_param_rtt(n_raw: int = 2000, n_cflib: int = 200) -> tuple[float, float
     return raw_med, raw_p99, statistics.median(cf_times)
 
 
+# -- swarms in real time (server and cflib clients in separate processes) --------------------
+#: The server process: ``python -c SERVER_CODE ROOT SPEC`` serves the petriplan found at ROOT
+#: (this checkout or an older one, side by side) and runs the client process against it.
+SERVER_CODE = r"""
+import json, subprocess, sys, time
+root, spec = sys.argv[1], json.loads(sys.argv[2])
+sys.path.insert(0, root)
+from petriplan.crtp import CrazyflieServer, ServerConfig
+with CrazyflieServer(ServerConfig(n_drones=spec["n"], base_port=0)) as srv:
+    assert srv.simulator.__module__.startswith("petriplan"), "wrong package"
+    client = subprocess.Popen(
+        [sys.executable, "-c", spec["client_code"], json.dumps(srv.uris), json.dumps(spec)],
+        stdout=subprocess.PIPE, text=True,
+    )
+    marks = {}
+    for line in client.stdout:
+        line = line.strip()
+        if line in ("streaming", "done"):
+            marks[line] = (time.monotonic(), srv.time_s, srv.slips, time.process_time())
+        elif line.startswith("{"):
+            result = json.loads(line)
+    client.wait(120)
+if "streaming" in marks and "done" in marks:
+    (w0, s0, k0, c0), (w1, s1, k1, c1) = marks["streaming"], marks["done"]
+    result.update(factor=(s1 - s0) / (w1 - w0), slips=k1 - k0, server_cpu=(c1 - c0) / (w1 - w0))
+print(json.dumps(result))
+"""
+
+#: The cflib client process: a ``Swarm`` of every URI (mode "stream": two log blocks of six
+#: variables at 100 Hz on every drone, then parameter round trips on drone 0 while they
+#: stream; mode "connect": parallel connect with a cold, then a warm TOC cache).
+CLIENT_CODE = r"""
+import json, statistics, sys, tempfile, threading, time
+import cflib.crtp
+from cflib.crazyflie.log import LogConfig
+from cflib.crazyflie.swarm import CachedCfFactory, Swarm
+uris, spec = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+cflib.crtp.init_drivers()
+BLOCKS = [["stateEstimate.x", "stateEstimate.y", "stateEstimate.z",
+           "stateEstimate.vx", "stateEstimate.vy", "stateEstimate.vz"],
+          ["stabilizer.roll", "stabilizer.pitch", "stabilizer.yaw",
+           "stabilizer.thrust", "pm.vbat", "controller.cmd_thrust"]]
+cache = tempfile.mkdtemp()
+
+def connect():
+    t0 = time.perf_counter()
+    swarm = Swarm(uris, factory=CachedCfFactory(rw_cache=cache))
+    swarm.open_links()
+    swarm.parallel_safe(lambda scf: scf.wait_for_params())
+    return swarm, time.perf_counter() - t0
+
+if spec["mode"] == "connect":
+    swarm, cold = connect(); swarm.close_links()
+    swarm, warm = connect(); swarm.close_links()
+    print(json.dumps({"cold_s": cold, "warm_s": warm}))
+    sys.exit()
+stamps, lock, scfs = {}, threading.Lock(), {}
+def start(scf):
+    scfs[scf.cf.link_uri] = scf
+    for b, names in enumerate(BLOCKS):
+        lc = LogConfig(name=f"b{b}", period_in_ms=10)
+        for name in names:
+            lc.add_variable(name)
+        scf.cf.log.add_config(lc)
+        key = f"{scf.cf.link_uri} {b}"
+        stamps[key] = []
+        def cb(ts, data, conf, key=key):
+            with lock:
+                stamps[key].append(ts)
+        lc.data_received_cb.add_callback(cb)
+        lc.start()
+swarm, _ = connect()
+swarm.parallel_safe(start)
+time.sleep(1.0)  # let every block start
+with lock:
+    n0 = {k: len(v) for k, v in stamps.items()}
+t0, cpu0 = time.perf_counter(), time.process_time()
+print("streaming", flush=True)
+time.sleep(spec["seconds"])
+with lock:
+    n1 = {k: len(v) for k, v in stamps.items()}
+t1, cpu = time.perf_counter(), time.process_time() - cpu0
+print("done", flush=True)
+cf = scfs[uris[0]].cf
+got = threading.Event()
+cf.param.add_update_callback(group="pid_attitude", name="roll_kp", cb=lambda n, v: got.set())
+rtts = []
+for k in range(spec["round_trips"]):
+    got.clear()
+    ts = time.perf_counter()
+    cf.param.set_value("pid_attitude.roll_kp", 6.0 + (k % 2))
+    if got.wait(2.0):
+        rtts.append((time.perf_counter() - ts) * 1000.0)
+swarm.close_links()
+gaps = sum(1 for v in stamps.values() for a, b in zip(v, v[1:]) if b - a != 10)
+rate = sum(n1[k] - n0[k] for k in stamps) / (t1 - t0) / max(1, len(stamps))
+print(json.dumps({"per_block_hz": rate, "gaps": gaps, "blocks": len(stamps),
+                  "rtt_ms": statistics.median(rtts) if rtts else None,
+                  "rtt_p90_ms": sorted(rtts)[int(0.9 * len(rtts))] if rtts else None,
+                  "client_cpu": cpu / (t1 - t0 + 1e-9)}))
+"""
+
+
+def run_swarm(root: str, spec: dict, timeout_s: float = 300.0) -> dict:
+    """One measurement in a fresh server process (petriplan from ``root``) and client process."""
+    spec = dict(spec, client_code=CLIENT_CODE)
+    try:
+        out = subprocess.run(
+            [sys.executable, "-c", SERVER_CODE, root, json.dumps(spec)],
+            capture_output=True,
+            text=True,
+            timeout=timeout_s,
+            cwd=root,
+        )
+    except subprocess.TimeoutExpired:
+        return {"error": "timeout"}
+    lines = [ln for ln in out.stdout.splitlines() if ln.startswith("{")]
+    if out.returncode != 0 or not lines:
+        return {"error": (out.stderr.strip().splitlines() or ["?"])[-1][:120]}
+    return json.loads(lines[-1])
+
+
+def holds_realtime(r: dict) -> bool:
+    """Real time within 2 % and every log packet delivered at 100 Hz (98 % of it or more)."""
+    return (
+        "factor" in r
+        and abs(r["factor"] - 1.0) <= 0.02
+        and r["gaps"] == 0
+        and r["per_block_hz"] >= 98.0
+    )
+
+
+def _fmt(r: dict, key: str, pattern: str) -> str:
+    v = r.get(key)
+    return "-" if v is None else pattern.format(v)
+
+
+def bench_swarm(roots: dict[str, str], sizes: list[int], seconds: float) -> tuple[str, dict]:
+    """Real-time factor, log delivery and CPU per swarm size, and the connect times, for each
+    server version; returns the markdown body and the raw results."""
+    results: dict = {}
+    for label, root in roots.items():
+        for n in sizes:
+            r = run_swarm(root, {"mode": "stream", "n": n, "seconds": seconds, "round_trips": 50})
+            results[(label, "stream", n)] = r
+            print(f"{label} {n} drones: {r}", file=sys.stderr)
+        for n in (10, 50):
+            r = run_swarm(root, {"mode": "connect", "n": n})
+            results[(label, "connect", n)] = r
+            print(f"{label} connect {n}: {r}", file=sys.stderr)
+    labels = list(roots)
+    rows = []
+    for n in sizes:
+        row = [str(n)]
+        for label in labels:
+            r = results[(label, "stream", n)]
+            if "error" in r:
+                row += [r["error"], "-", "-", "-"]
+                continue
+            row += [
+                f"x{r['factor']:.3f}" + (" (holds)" if holds_realtime(r) else ""),
+                f"{r['per_block_hz']:.1f} Hz, {r['gaps']} gaps",
+                f"{r['server_cpu']:.2f} / {r['client_cpu']:.2f}",
+                _fmt(r, "rtt_ms", "{:.2f} ms") + " / " + _fmt(r, "rtt_p90_ms", "{:.2f} ms"),
+            ]
+        rows.append(row)
+    headers = ["drones"]
+    for label in labels:
+        headers += [
+            f"{label}: real-time factor",
+            f"{label}: log per block",
+            f"{label}: CPU server / cflib [cores]",
+            f"{label}: param round trip median / p90",
+        ]
+    largest = {
+        label: max(
+            (n for n in sizes if holds_realtime(results[(label, "stream", n)])), default=None
+        )
+        for label in labels
+    }
+    conn_rows = []
+    for n in (10, 50):
+        row = [f"{n} drones"]
+        for label in labels:
+            r = results[(label, "connect", n)]
+            row.append(
+                r.get("error") or f"{r['cold_s']:.2f} s cold / {r['warm_s']:.2f} s warm TOC cache"
+            )
+        conn_rows.append(row)
+    body = [
+        table(headers, rows),
+        "",
+        "Largest swarm that holds real time (factor 1.00 +- 0.02, every log packet at 100 Hz): "
+        + ", ".join(f"{label} **{largest[label] or 'none'}**" for label in labels)
+        + ".",
+        "",
+        table(
+            ["parallel connect (cflib `Swarm.open_links` + `wait_for_params`)", *labels], conn_rows
+        ),
+    ]
+    return "\n".join(body), results
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--repeat", type=int, default=3, help="connect repetitions (median)")
     ap.add_argument("--no-write", action="store_true", help=f"do not update {RESULTS.name}")
+    ap.add_argument("--swarm-only", action="store_true", help="only the crtp-swarm section")
+    ap.add_argument("--no-swarm", action="store_true", help="no crtp-swarm section")
+    ap.add_argument("--sizes", default="10,20,30,40,50", help="swarm sizes (10,20,30,40,50)")
+    ap.add_argument("--seconds", type=float, default=5.0, help="streaming seconds per size (5)")
+    ap.add_argument(
+        "--baseline-root",
+        default="/tmp/link-base",
+        help="checkout of the server to compare with (/tmp/link-base; skipped if absent)",
+    )
     args = ap.parse_args(argv)
+    if not args.no_swarm:
+        main_swarm(args)
+    if args.swarm_only:
+        return 0
     import logging
     from importlib.metadata import version
 
@@ -221,6 +450,43 @@ def main(argv: list[str] | None = None) -> int:
     if not args.no_write:
         update_section("crtp", body)
     return 0
+
+
+def main_swarm(args) -> None:
+    """The ``crtp-swarm`` section."""
+    from importlib.metadata import version
+
+    here = str(Path(__file__).resolve().parent.parent)
+    roots = {"this checkout": here}
+    base = args.baseline_root
+    if base and Path(base, "petriplan").is_dir():
+        rev = subprocess.run(
+            ["git", "-C", base, "log", "-1", "--format=%h"], capture_output=True, text=True
+        ).stdout.strip()
+        roots = {f"baseline {rev or base}": base, **roots}
+    sizes = [int(v) for v in args.sizes.split(",")]
+    load = os.getloadavg()[0]
+    table_md, _ = bench_swarm(roots, sizes, args.seconds)
+    body = "\n".join(
+        [
+            "## Swarms in real time over CRTP/UDP (`python bench/crtp.py --swarm-only`)",
+            "",
+            f"{machine()}, cflib {version('cflib')}; load average {load:.1f} at the start (the "
+            "machine is shared). Each size: a fresh server process (`CrazyflieServer`, paced, "
+            "real time) and one cflib `Swarm` client process on loopback; every drone streams "
+            "two log blocks of six variables at 100 Hz for "
+            f"{args.seconds:g} s. Real-time factor = simulated / wall seconds while they stream; "
+            "log per block = packets received per block and second, gaps = timestamp steps other "
+            "than 10 ms (lost or reordered packets); CPU in cores of each process; the "
+            "parameter round trip is cflib's `param.set_value` to its update callback on drone 0 "
+            "while the others stream.",
+            "",
+            table_md,
+        ]
+    )
+    print(body)
+    if not args.no_write:
+        update_section("crtp-swarm", body)
 
 
 if __name__ == "__main__":

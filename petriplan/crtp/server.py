@@ -594,17 +594,20 @@ class CrazyflieServer:
                 events = sel.select(timeout)
                 woke = time.monotonic()
                 with self.lock:
-                    for key, _ in events:
-                        if key.data is None:
-                            self._drain_wake()
-                        elif isinstance(key.data, BroadcastListener):
-                            self._drain_broadcast(key.data)
-                        else:
-                            self._drain(key.data)
+                    self._handle(events)
                     if running:
-                        self._catch_up(step_s)
+                        self._catch_up(step_s, sel)
         finally:
             sel.close()
+
+    def _handle(self, events: list) -> None:
+        for key, _ in events:
+            if key.data is None:
+                self._drain_wake()
+            elif isinstance(key.data, BroadcastListener):
+                self._drain_broadcast(key.data)
+            else:
+                self._drain(key.data)
 
     def _link_active(self, now_s: float) -> bool:
         timeout = self.config.idle_timeout_s
@@ -613,10 +616,12 @@ class CrazyflieServer:
             return True
         return any(ep.active(now_s, timeout) for ep in self._endpoints)
 
-    def _catch_up(self, step_s: float) -> None:
-        for _ in range(_MAX_STEPS_PER_WAKEUP):
+    def _catch_up(self, step_s: float, sel: selectors.BaseSelector) -> None:
+        for k in range(_MAX_STEPS_PER_WAKEUP):
             if time.monotonic() < self._anchor_s + self.simulator.time_s + step_s:
                 break
+            if k:  # behind: answer what arrived during the previous step before the next one
+                self._handle(sel.select(0))
             self._step()
             self._meter.run_sim_s += step_s
         lag = time.monotonic() - (self._anchor_s + self.simulator.time_s)
