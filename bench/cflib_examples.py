@@ -192,7 +192,7 @@ EXAMPLES: tuple[Example, ...] = (
     ),
     Example("examples/positioning/flowsequence_sync.py", flies=True, decks=FLOW),
     Example("examples/positioning/initial_position.py", flies=True),
-    Example("examples/positioning/matrix_light_printer.py", flies=True),
+    Example("examples/positioning/matrix_light_printer.py", flies=True, timeout_s=300),
     Example("examples/radio/radio_test.py", hardware="drives a Crazyradio directly (no URI)"),
     Example("examples/radio/scan.py", expect=r"udp://127\.0\.0\.1:1985\d"),
     Example("examples/step-by-step/sbs_connect_log_param.py"),
@@ -364,7 +364,7 @@ def run_example(root: Path, example: Example, base_port: int, *, show: bool = Fa
             outcome.uri_mode, mapping = "env", {}
         else:
             outcome.uri_mode = "text" if literals else "none"
-            mapping = dict(zip(literals, uris, strict=True))
+            mapping = dict(zip(literals, uris[: len(literals)], strict=True))
         # a copy even when unchanged: caches and outputs stay out of the export
         tree = prepare_copy(root, Path(tmp), example, mapping)
         script = tree / example.path
