@@ -1,4 +1,5 @@
-"""The controllers ``stabilizer.controller`` selects besides the PID: Mellinger (2), INDI (3).
+"""The controllers ``stabilizer.controller`` selects besides the PID: Mellinger (2), INDI (3),
+and all of them together (Brescianini, 4, in test_drone_brescianini.py).
 
 Each kernel is compared with a plain scalar re-derivation written here from the firmware's C
 source (controller_mellinger.c, controller_indi.c, position_controller_indi.c at 2a18fc29),
@@ -12,6 +13,7 @@ import math
 
 import numpy as np
 import pytest
+from controller_refs import fly, random_states, rotation_matrix
 
 from petriplan.drone import (
     HAVE_NUMBA,
@@ -31,15 +33,6 @@ MEL = 2
 
 
 # -- a scalar Mellinger written from controller_mellinger.c --------------------------------
-def _rot(roll, pitch, yaw):
-    """ZYX body-to-world matrix; angles [rad], pitch positive nose down (ENU)."""
-    cr, sr, cp, sp, cy, sy = (f(a) for a in (roll, pitch, yaw) for f in (math.cos, math.sin))
-    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
-    return rz @ ry @ rx
-
-
 class RefMellinger:
     """One drone's ``controllerMellinger`` with the default gains, state kept here."""
 
@@ -72,7 +65,7 @@ class RefMellinger:
             yaw_des = sp["yaw"]
         else:
             yaw_des = 0.0
-        rot = _rot(math.radians(roll), -math.radians(pitch_legacy), math.radians(yaw))
+        rot = rotation_matrix(math.radians(roll), -math.radians(pitch_legacy), math.radians(yaw))
         z_b = rot[:, 2]
         kp = np.array([g["kp_xy"], g["kp_xy"], g["kp_z"]])
         kd = np.array([g["kd_xy"], g["kd_xy"], g["kd_z"]])
@@ -87,7 +80,7 @@ class RefMellinger:
             f = np.array([0.0, 0.0, g["mass"] * 9.81 + (kp * e_p + kd * e_v + ki * self.i_pos)[2]])
             yaw_des = yaw
         if f is None:
-            r_des = _rot(
+            r_des = rotation_matrix(
                 math.radians(sp["roll"]), -math.radians(sp["pitch"]), math.radians(yaw_des)
             )
         else:
@@ -121,9 +114,6 @@ class RefMellinger:
             return thrust, 0, 0, 0
         cmd = np.clip([moment[0], moment[1], -moment[2]], -32000, 32000)
         return (thrust, *(int(c) for c in cmd))  # int16 conversion truncates
-
-
-_MODES = {"disable": 0, "abs": 1, "velocity": 2}
 
 
 def _cases():
@@ -179,25 +169,13 @@ def _kernel_run(setpoint, states, ticks):
     return outs
 
 
-def _random_states(rng, n):
-    return [
-        (
-            rng.uniform(-0.5, 0.5, 3) + [0, 0, 1.0],
-            rng.uniform(-0.5, 0.5, 3),
-            rng.uniform(-20, 20, 3) + [0, 0, rng.uniform(-170, 170)],
-            rng.uniform(-60, 60, 3),
-        )
-        for _ in range(n)
-    ]
-
-
 @pytest.mark.parametrize("case", range(3))
 def test_mellinger_outputs_match_the_firmware_formulas(case):
     """Thrust and commands of three consecutive 500 Hz executions (integrals, the
     ``prev_omega`` D term) equal the scalar re-derivation within float rounding."""
     setpoint, ref_sp = _cases()[case]
     rng = np.random.default_rng(case)
-    states = [_random_states(rng, 6) for _ in range(3)]
+    states = [random_states(rng, 6) for _ in range(3)]
     outs = _kernel_run(setpoint, states, ticks=[0, 2, 4])
     refs = [RefMellinger() for _ in range(6)]
     for step, rows in enumerate(states):
@@ -211,7 +189,7 @@ def test_mellinger_outputs_match_the_firmware_formulas(case):
 def test_mellinger_holds_its_outputs_between_executions_and_resets_at_zero_thrust():
     setpoint = PositionSetpoint(0.0, 0.0, 1.0)
     rng = np.random.default_rng(5)
-    states = [_random_states(rng, 2) for _ in range(2)]
+    states = [random_states(rng, 2) for _ in range(2)]
     outs = _kernel_run(setpoint, states, ticks=[0, 1])
     np.testing.assert_array_equal(outs[0], outs[1])  # tick 1: not an ATTITUDE_RATE tick
     outs = _kernel_run(AttitudeSetpoint(0, 0, 0, 0), states, ticks=[0, 2])
@@ -258,28 +236,13 @@ def test_high_level_takeoff_meets_five_centimetres_under_mellinger():
     assert pid[:, 1].max() > 1.05  # the PID's overshoot this fixes
 
 
-def _fly(setpoint_at, seconds, backend="auto", n=1, controller=MEL, start=(0.0, 0.0, 1.0)):
-    """Fly ``n`` drones from a hover at ``start`` with setpoints ``setpoint_at(t)`` at
-    100 Hz; returns times and (T, n, 3) positions and yaws (T, n) [deg]."""
-    sim = Simulator(n, initial_positions=[start] * n, backend=backend)
-    sim.set_param(None, "stabilizer.controller", controller)
-    t, pos, yaw = [], [], []
-    for k in range(round(seconds * 100)):
-        sim.set_setpoint(None, setpoint_at(k / 100.0))
-        sim.advance(10)
-        t.append(sim.time_s)
-        pos.append(sim.positions_m)
-        yaw.append(np.degrees(sim.state[:, 8]))
-    return np.array(t), np.array(pos), np.array(yaw)
-
-
 @pytest.mark.parametrize(
     "backend", [pytest.param(b, marks=[pytest.mark.slow] if b == "numpy" else []) for b in BACKENDS]
 )
 def test_mellinger_hovers_and_steps_in_x(backend):
-    t, pos, _ = _fly(lambda s: PositionSetpoint(0.0, 0.0, 1.0), 3.0, backend)
+    t, pos, _ = fly(lambda s: PositionSetpoint(0.0, 0.0, 1.0), 3.0, backend)
     assert np.abs(pos[t > 1.0] - [0.0, 0.0, 1.0]).max() < 0.03
-    t, pos, _ = _fly(lambda s: PositionSetpoint(1.0, 0.0, 1.0), 5.0, backend)
+    t, pos, _ = fly(lambda s: PositionSetpoint(1.0, 0.0, 1.0), 5.0, backend)
     x = pos[:, 0, 0]
     assert x.max() < 1.15  # a modest overshoot
     assert np.abs(x[t > 4.0] - 1.0).max() < 0.05
@@ -287,7 +250,7 @@ def test_mellinger_hovers_and_steps_in_x(backend):
 
 
 def test_mellinger_turns_to_yaw_90():
-    t, pos, yaw = _fly(lambda s: PositionSetpoint(0.0, 0.0, 1.0, yaw_deg=90.0), 4.0)
+    t, pos, yaw = fly(lambda s: PositionSetpoint(0.0, 0.0, 1.0, yaw_deg=90.0), 4.0)
     assert np.abs(yaw[t > 2.0, 0] - 90.0).max() < 2.0
     assert yaw[:, 0].max() < 100.0
     assert np.abs(pos[:, 0] - [0.0, 0.0, 1.0]).max() < 0.05
@@ -308,7 +271,7 @@ def test_mellinger_tracks_a_figure_8_with_its_feed_forward():
     acceleration feed-forward the PID ignores, so it tracks several times closer."""
     errs = {}
     for controller in (MEL, 1):
-        t, pos, _ = _fly(_figure8, 16.0, controller=controller)
+        t, pos, _ = fly(_figure8, 16.0, controller=controller)
         want = np.array([[_figure8(s).x_m, _figure8(s).y_m, 1.0] for s in t - 0.01])
         errs[controller] = np.sqrt(np.mean(np.sum((pos[t > 2.0, 0] - want[t > 2.0]) ** 2, axis=1)))
     print("figure-8 RMS error [m]", errs)
@@ -395,7 +358,7 @@ class RefINDI:
         a_f = np.array([f(v) for f, v in zip(self.acc_f, a_s, strict=True)])
         att_s = [math.radians(rpy[0]), math.radians(rpy[1]), -math.radians(rpy[2])]
         phi, theta, psi = (f(v) for f, v in zip(self.ang_f, att_s, strict=True))
-        a_ft = _rot(phi, theta, psi) @ a_f + [0, 0, 9.81]
+        a_ft = rotation_matrix(phi, theta, psi) @ a_f + [0, 0, 9.81]
         err = a_ref - a_ft
         cf, sf, ct, st, cp, sp = (math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta),
                                   math.cos(psi), math.sin(psi))  # fmt: skip
@@ -462,7 +425,7 @@ def test_indi_outputs_match_the_firmware_formulas(outer):
     base = ctl.C_OTHER + controllers.M_ACC
     pid_rows = ctl.C_OTHER + controllers.M_PID_ROWS
     for tick in (0, 2, 4, 6):
-        rows = _random_states(rng, n)
+        rows = random_states(rng, n)
         acc = rng.normal([0, 0, 1.0], 0.1, (n, 3))
         mem[base : base + 3] = acc.T
         mem[ctl.C_OTHER + controllers.M_ACC_VALID] = 1.0
@@ -532,136 +495,6 @@ def test_every_controller_flies_in_one_simulator_on_both_backends():
     np.testing.assert_allclose(runs[0][:, 2], 0.8, atol=0.1)
 
 
-# -- a matrix-based Brescianini written from controller_brescianini.c -----------------------
-BRES = 4
-
-
-def _rodrigues(axis, angle):
-    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * k @ k
-
-
-def ref_brescianini_rates(pos, vel, rpy, gyro, sp_pos, sp_vel, sp_acc, sp_yaw, sp_yaw_rate):
-    """Commanded body rates [rad/s] and collective [m/s^2] of one 100 Hz execution (default
-    ctrlAtt parameters, mixing 1): the error rotation is ``R_d R^T`` with ``R_d = Rz(yaw_sp)
-    R_tilt`` (math3d's qqmul composes right-to-left), as a quaternion with w >= 0."""
-    rot = _rot(math.radians(rpy[0]), -math.radians(rpy[1]), math.radians(rpy[2]))
-    e_p = np.subtract(sp_pos, pos)
-    e_v = np.subtract(sp_vel, vel)
-    acc = e_p / 0.3**2 + 2 * 0.85 / 0.3 * e_v + np.array(sp_acc) + [0, 0, 9.81]
-    acc = np.clip(acc, -18.0, 18.0)
-    coll = acc[2] / rot[2, 2]
-    if abs(coll) > 18.0:
-        f, g = 0.25, 9.81
-        x, y, z = acc[0], acc[1], acc[2] - g
-        a = x * x + y * y + (z * f) ** 2
-        b = 2 * z * f * ((1 - f) * z + g)
-        c = max(18.0**2 - ((1 - f) * z + g) ** 2, 0.0)
-        r = 0.0 if a < 1e-6 else min(max((-b + math.sqrt(b * b + 4 * a * c)) / (2 * a), 0), 1)
-        acc = np.array([r * x, r * y, (r * f + 1 - f) * z + g])
-    coll = min(max(acc[2] / rot[2, 2], 1.0), 18.0)
-    z_d = acc / np.linalg.norm(acc)
-    alpha = math.acos(min(max(z_d[2], -1.0), 1.0))
-    n = np.cross([0, 0, 1.0], z_d)
-    r_tilt = _rodrigues(n / np.linalg.norm(n), alpha)
-    r_err = _rot(0, 0, math.radians(sp_yaw)) @ r_tilt @ rot.T
-    w = math.sqrt(1 + np.trace(r_err)) / 2
-    v = np.array([r_err[2, 1] - r_err[1, 2], r_err[0, 2] - r_err[2, 0], r_err[1, 0] - r_err[0, 1]])
-    cmd = 8.0 * v / (4 * w)
-    cmd[2] += math.radians(sp_yaw_rate)
-    omega = np.radians(gyro)
-    for i, (thr, top) in enumerate(((12, 30), (12, 30), (5, 10))):
-        if cmd[i] * omega[i] < 0 and abs(omega[i]) > thr:
-            cmd[i] = top if omega[i] >= 0 else -top
-    scale = max(1.0, abs(cmd[0]) / 30, abs(cmd[1]) / 30, abs(cmd[2]) / 10)
-    return cmd / scale, coll
-
-
-def ref_force_torque_motors(cmd, coll, gyro):
-    """Torques of the 1 kHz rate loop and ``powerDistributionForceTorque``: motor values."""
-    inertia = np.array([[16.6e-6, 0.83e-6, 0.72e-6], [0.83e-6, 16.6e-6, 1.8e-6],
-                        [0.72e-6, 1.8e-6, 29.3e-6]])  # fmt: skip
-    torque = inertia @ ((cmd - np.radians(gyro)) / np.array([0.015, 0.015, 0.0075]))
-    arm = 0.046 / math.sqrt(2)
-    t, r, p = coll * 0.029 / 4, torque[0] / (4 * arm), torque[1] / (4 * arm)
-    y = torque[2] / (4 * 0.0069928948992470565)
-    forces = np.array([t - r - p - y, t - r + p + y, t + r + p - y, t + r - p + y])
-    return np.maximum(forces, 0.0) / 0.12 * 65535
-
-
-def _legacy_motors(out):
-    """The legacy mixer's four uncapped motor values for (thrust, roll, pitch, yaw)."""
-    t, r, p, y = out[:, 0], np.trunc(out[:, 1] / 2), np.trunc(out[:, 2] / 2), out[:, 3]
-    return np.stack([t - r + p + y, t - r - p - y, t + r - p + y, t + r + p - y], axis=1)
-
-
-@pytest.mark.parametrize("sp_yaw", [0.0, 30.0])
-def test_brescianini_motor_values_match_the_firmware_formulas(sp_yaw):
-    """Brescianini's 100 Hz rate commands (limits, heuristic, scaling, the quaternion order)
-    and 1 kHz torques, distributed as the firmware's force/torque mode: the legacy commands
-    given to the mixer yield the same motor values within 2 counts, on states with ordinary
-    and with fast rotations (the heuristic) and with a saturating collective.  With a yaw
-    setpoint of 30 deg (and yaws of +-20 deg) only the rate commands are compared: its yaw
-    torque saturates the motors."""
-    from petriplan.drone import controllers
-
-    n = 6
-    rng = np.random.default_rng(3)
-    sp_pos, sp_vel, sp_acc, sp_rate = (0.3, -0.2, 1.2), (0.2, 0.1, 0), (1, 0, 0), 10
-    setpoint = FullStateSetpoint(*sp_pos, *sp_vel, *sp_acc, yaw_deg=sp_yaw, yaw_rate_dps=sp_rate)
-    mem = ctl.initial_control_memory(n)
-    prm = ctl.param_table(ControllerGains(), n)
-    prm[ctl.P_CONTROLLER] = BRES
-    sp = np.repeat(setpoint.encode()[:, None], n, axis=1)
-    fc = ctl.lowpass_coefficients()
-    yaw_scale = 0.01 if sp_yaw == 0.0 else 0.12
-    rows = [(p, v, a * [1, 1, yaw_scale], g * 0.3) for p, v, a, g in _random_states(rng, n)]
-    rows[0] = (rows[0][0], rows[0][1], rows[0][2], np.array([900.0, -800.0, 400.0]))
-    rows[1] = (rows[1][0] - [0, 0, 2.0], rows[1][1], rows[1][2], rows[1][3])  # 2 m low
-    for tick, gyro_step in ((0, False), (1, True)):
-        if gyro_step:  # the torque loop runs every tick with the new gyro
-            rows = [(p, v, a, g + rng.uniform(-30, 30, 3)) for p, v, a, g in rows]
-        cols = [np.array([r[k][j] for r in rows]) for k in range(4) for j in range(3)]
-        ctl.controller_kernel(tick, *cols, mem, prm, sp, fc)
-        got = _legacy_motors(
-            np.stack(
-                [
-                    mem[ctl.C_CTRL_THRUST],
-                    mem[ctl.C_OUT_ROLL],
-                    mem[ctl.C_OUT_PITCH],
-                    mem[ctl.C_OUT_YAW],
-                ],
-                axis=1,
-            )  # fmt: skip
-        )
-        if tick == 0:
-            refs = [
-                ref_brescianini_rates(p, v, a, g, sp_pos, sp_vel, sp_acc, sp_yaw, sp_rate)
-                for p, v, a, g in rows
-            ]
-            base = ctl.C_OTHER + controllers.M_BRES
-            np.testing.assert_allclose(mem[base : base + 3].T, [c for c, _ in refs], atol=1e-6)
-            np.testing.assert_allclose(mem[base + 3], [k for _, k in refs], rtol=1e-6)
-        want = np.array(
-            [ref_force_torque_motors(c, k, r[3]) for (c, k), r in zip(refs, rows, strict=True)]
-        )
-        if sp_yaw == 0.0:
-            ok = want.min(axis=1) > 0  # the firmware clips a negative motor before the cap
-            assert ok.sum() >= 3
-            np.testing.assert_allclose(got[ok], want[ok], atol=2.0)
-
-
-def test_brescianini_flies_a_position_step():
-    t, pos, _ = _fly(lambda s: PositionSetpoint(0.2, 0.0, 1.0), 4.0, controller=BRES)
-    assert pos[:, 0, 0].max() < 0.26 and abs(pos[-1, 0, 0] - 0.2) < 0.02
-    # no integral: P-D on the position with the firmware's CF_MASS (0.029 kg) over a 0.027 kg
-    # airframe holds the height a few centimetres high
-    assert np.abs(pos[t > 2.0, 0, 2] - 1.0).max() < 0.1
-    sim = Simulator(1)
-    assert sim.get_param(0, "ctrlAtt.tau_xy") == pytest.approx(0.3)
-    assert sim.get_param(0, "ctrlAtt.coll_fairness") == pytest.approx(0.25)
-
-
 def test_mellinger_manual_mode_follows_roll_and_yaw_rate():
     """Roll/pitch absolute with z disabled is Mellinger's attitude-only mode: the setpoint's
     thrust, the commanded roll, and the yaw rate (integrated one step ahead plus the rate
@@ -694,7 +527,7 @@ def test_ctrlmel_and_ctrlindi_log_groups():
     assert len(names) == len(set(names)) == 14 + 28
     setpoint = PositionSetpoint(0.0, 0.0, 1.0)
     rng = np.random.default_rng(2)
-    states = [_random_states(rng, 1) for _ in range(2)]
+    states = [random_states(rng, 1) for _ in range(2)]
     outs = _kernel_run(setpoint, states, ticks=[0, 2])
     # _kernel_run keeps its memory to itself: run the same two executions here
     mem = ctl.initial_control_memory(1)
