@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -95,14 +96,16 @@ def test_rest_to_rest_pieces_reach_each_waypoint_at_its_time_on_the_segment():
         assert np.allclose(p, a[1:] + np.outer(s, b[1:] - a[1:]))  # on the straight segment
 
 
-def _fly_uploaded(scenario: Path, out: Path, capsys) -> dict:
-    code = main(["mission", str(scenario), "--trajectories", "--out", str(out)])
+def _fly_uploaded(scenario: Path, out: Path, capsys, *extra: str) -> dict:
+    code = main(["mission", str(scenario), "--trajectories", "--out", str(out), *extra])
     printed = capsys.readouterr()
     assert code == 0, printed.out + printed.err
-    assert "uploaded trajectories" in printed.out and "meets the mission" in printed.out
+    assert "uploaded trajectories (started by one broadcast)" in printed.out
+    assert "meets the mission" in printed.out
     doc = json.loads(out.read_text())
     assert doc["verified"] is True and doc["problems"] == []
     assert doc["stats"]["reached_all_waypoints"] is True
+    assert doc["stats"]["started_by_broadcast"] is True
     assert main(["verify", str(scenario), str(out)]) == 0  # judged again from the file
     return doc
 
@@ -112,9 +115,77 @@ def test_three_drones_fly_uploaded_trajectories(tmp_path, capsys):
     assert len(doc["drones"]) == 3 and doc["stats"]["min_separation_m"] > 0.14
 
 
+class StartWatch:
+    """Records, from the served drones' high-level planners (polled under the server's
+    lock), the start time of every uploaded trajectory each drone flies."""
+
+    def __init__(self, srv) -> None:
+        from petriplan.crtp.firmware.planner import PiecewiseTrajectory
+
+        self.srv, self.kind = srv, PiecewiseTrajectory
+        self.starts: list[set[float]] = [set() for _ in srv.uris]
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True, name="start-watch")
+
+    def _run(self) -> None:
+        while not self._stop.wait(0.01):
+            with self.srv.lock:
+                for i, seen in enumerate(self.starts):
+                    traj = self.srv.vehicle(i).high_level.planner.trajectory
+                    if isinstance(traj, self.kind):
+                        seen.add(traj.t_begin_s)
+
+    def __enter__(self) -> StartWatch:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._stop.set()
+        self._thread.join(5.0)
+
+
 @pytest.mark.slow
-def test_twenty_drones_fly_uploaded_trajectories(tmp_path, capsys):
-    doc = _fly_uploaded(SWARM20, tmp_path / "m.json", capsys)
+def test_twenty_drones_fly_uploaded_trajectories_started_in_one_tick(tmp_path, capsys):
+    from petriplan.crtp import CrazyflieServer, ServerConfig
+    from petriplan.scenario import load_scenario
+
+    floor = np.array(load_scenario(SWARM20).robots, dtype=float)
+    floor[:, 2] = 0.0
+    config = ServerConfig(
+        n_drones=len(floor), base_port=0, initial_positions_m=tuple(map(tuple, floor))
+    )
+    srv = CrazyflieServer(config).start()
+    try:
+        links = [a for uri in srv.uris for a in ("--uri", uri)]
+        with StartWatch(srv) as watch:
+            doc = _fly_uploaded(
+                SWARM20, tmp_path / "m.json", capsys, *links, "--broadcast-uri", srv.broadcast_uri
+            )
+        stats = srv.broadcast_stats()
+    finally:
+        srv.stop()
     assert len(doc["drones"]) == 20
     moved = [np.ptp(np.array(d["xyz"]), axis=0) for d in doc["drones"]]
     assert sum(float(np.linalg.norm(m[:2])) > 1.0 for m in moved) >= 4  # the four goals
+    assert stats is not None and stats.received == 1
+    assert all(len(s) == 1 for s in watch.starts), watch.starts
+    assert len(set.union(*watch.starts)) == 1, watch.starts  # all in the same control step
+
+
+@pytest.mark.parametrize(
+    ("extra", "says"),
+    [
+        (["--broadcast-uri", "udp://127.0.0.1:19849"], "trajectories"),
+        (["--trajectories", "--broadcast-uri", "udp://127.0.0.1:19849"], "drones' URIs"),
+        (
+            ["--trajectories", "--uri", "udp://127.0.0.1:9", "--broadcast-uri", "tcp://a:1"],
+            "UDP",
+        ),
+    ],
+)
+def test_broadcast_uri_is_checked_before_anything_connects(extra, says, capsys):
+    args = ["mission", str(SMALL), *extra]
+    if "--uri" in extra:  # one URI per robot
+        args += ["--uri", "udp://127.0.0.1:10", "--uri", "udp://127.0.0.1:11"]
+    assert main(args) == 2
+    assert says in capsys.readouterr().err

@@ -54,8 +54,18 @@ def add_parser(sub: Any) -> None:
     p.add_argument(
         "--trajectories",
         action="store_true",
-        help="upload each drone's timed path as a poly4d trajectory through cflib's memory "
-        "API and start them all at once (instead of synchronised go-tos)",
+        help="upload each drone's timed path as a trajectory through cflib's memory API "
+        "(poly4d, or the firmware's compressed format past 31 pieces) and start them all at "
+        "once (instead of synchronised go-tos): drones served here with one broadcast "
+        "start_trajectory (every drone in the same control step); --uri drones with one "
+        "broadcast to --broadcast-uri, or without it one packet per link in a tight loop",
+    )
+    p.add_argument(
+        "--broadcast-uri",
+        default=None,
+        metavar="URI",
+        help="with --uri and --trajectories: the broadcast port of the drones' server "
+        "(udp://HOST:PORT; petriplan crazyflie serve listens on its first port - 1, 19849)",
     )
     p.add_argument("--k", type=positive_int, help="fix the number of plan steps")
     p.add_argument(
@@ -113,6 +123,7 @@ def run(args: argparse.Namespace) -> int:
         log_period_ms=args.log_period,
         tasks=robot_tasks(args, scenario),
         trajectories=args.trajectories,
+        broadcast_uri=args.broadcast_uri,
     )
     if not isinstance(result, CrtpMission):
         say(f"status    {result.plan.status.value}: {result.plan.message}")
@@ -130,8 +141,9 @@ def run(args: argparse.Namespace) -> int:
             flown=[lg[:, 1:] for lg in result.logged],
         )
     st = result.stats
+    started = "one broadcast" if st.started_by_broadcast else "one packet per link"
     flown = (
-        f"{len(result.uris)} uploaded trajectories"
+        f"{len(result.uris)} uploaded trajectories (started by {started})"
         if args.trajectories
         else f"{st.segments} synchronised go-tos"
     )

@@ -63,6 +63,9 @@ class CrtpFlightStats:
         Their total duration.
     samples : tuple of int
         Logged position samples of every drone.
+    started_by_broadcast : bool
+        Uploaded trajectories started by one broadcast packet (every drone in the same
+        control step), not one packet per link.
     """
 
     reached_all_waypoints: bool
@@ -71,6 +74,7 @@ class CrtpFlightStats:
     segments: int
     flight_seconds: float
     samples: tuple[int, ...]
+    started_by_broadcast: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -225,8 +229,11 @@ def check_link_uri(uri: str, field: str = "uri") -> str:
     return uri
 
 
-def _check_input(scenario: Any, uris: list[str] | None) -> None:
-    """A 3D scenario, and one cflib link URI a drone (when given), before anything connects."""
+def _check_input(
+    scenario: Any, uris: list[str] | None, broadcast_uri: str | None, trajectories: bool
+) -> None:
+    """A 3D scenario, one cflib link URI a drone (when given) and a UDP broadcast URI (when
+    given, for uploaded trajectories), before anything connects."""
     if getattr(scenario, "dim", 2) != 3:
         raise InputError(
             "a CRTP mission needs a 3D scenario", source=scenario.source, field="workspace"
@@ -235,6 +242,23 @@ def _check_input(scenario: Any, uris: list[str] | None) -> None:
         raise InputError(f"{len(uris)} URI(s) for {scenario.n_robots} drones", field="uri")
     for uri in uris or ():
         check_link_uri(uri)
+    if broadcast_uri is not None:
+        if not trajectories:
+            raise InputError(
+                "a broadcast URI starts uploaded trajectories: fly with trajectories",
+                field="broadcast_uri",
+            )
+        if uris is None:
+            raise InputError(
+                "drones served here are started by their server's broadcast port: give a "
+                "broadcast URI only with the drones' URIs",
+                field="broadcast_uri",
+            )
+        if not check_link_uri(broadcast_uri, "broadcast_uri").startswith("udp://"):
+            raise InputError(
+                f"broadcasts go over UDP: udp://HOST:PORT, got {broadcast_uri}",
+                field="broadcast_uri",
+            )
 
 
 def run_mission(
@@ -250,6 +274,7 @@ def run_mission(
     tolerance_m: float = 0.1,
     tasks: Mapping[str, str] | None = None,
     trajectories: bool = False,
+    broadcast_uri: str | None = None,
 ) -> CrtpMission | MissionResult:
     """Plan and fly ``scenario`` through CRTP, and judge the logged flight.
 
@@ -275,9 +300,15 @@ def run_mission(
     tasks
         The robots' own tasks (default: the scenario's), also judged on the logs.
     trajectories
-        Upload each drone's timed path as one poly4d trajectory (:func:`rest_to_rest_pieces`
-        of the synchronised time law at ``speed_mps``) through cflib's memory API and start
-        them all at once, instead of flying synchronised go-tos.
+        Upload each drone's timed path as one trajectory (:func:`rest_to_rest_pieces` of the
+        synchronised time law at ``speed_mps``; poly4d, or compressed when it has more
+        pieces than the memory holds as poly4d) through cflib's memory API and start them
+        all at once, instead of flying synchronised go-tos: drones served here by one
+        broadcast ``start_trajectory`` (the server's broadcast port), drones at ``uris`` by
+        one broadcast to ``broadcast_uri`` when given, else one packet per link.
+    broadcast_uri
+        The broadcast port of the server of the drones at ``uris``
+        (``udp://HOST:PORT``, see :mod:`petriplan.crtp.broadcast`).
 
     Returns
     -------
@@ -288,10 +319,11 @@ def run_mission(
     Raises
     ------
     InputError
-        For a 2D scenario, or ``uris`` of the wrong number or form (field ``uri``), before
-        anything connects.
+        For a 2D scenario, ``uris`` of the wrong number or form (field ``uri``), a malformed
+        ``broadcast_uri`` or a trajectory that fits no memory format, before anything
+        connects.
     """
-    _check_input(scenario, uris)
+    _check_input(scenario, uris, broadcast_uri, trajectories)
     mission = plan_mission(
         scenario, spec, decomposition=decomposition, options=plan_options, tasks=tasks
     )
@@ -301,7 +333,13 @@ def run_mission(
     waypoints = step_aligned_waypoints(trajs)
     plan = _flight_plan(trajs, waypoints, speed_mps, trajectories)
     flown_uris, flight = _fly(
-        scenario, plan, uris, base_port, speed_mps, log_period_ms, tolerance_m, trajectories
+        scenario,
+        plan,
+        _Links(uris, broadcast_uri, base_port),
+        speed_mps,
+        log_period_ms,
+        tolerance_m,
+        trajectories,
     )
     logged = [np.c_[dt.t_s, dt.position_m] for dt in flight.trajectories]
     spans = [
@@ -323,6 +361,7 @@ def run_mission(
         segments=len(flight.segment_durations_s),
         flight_seconds=float(sum(flight.segment_durations_s)),
         samples=tuple(int(len(lg)) for lg in logged),
+        started_by_broadcast=bool(flight.started_by_broadcast),
     )
     return CrtpMission(
         mission,
@@ -372,19 +411,28 @@ def rest_to_rest_pieces(timed: np.ndarray) -> list[tuple[float, np.ndarray]]:
     return pieces
 
 
+@dataclass(frozen=True)
+class _Links:
+    """Where the drones are: ``uris`` (None: served here from ``base_port``) and the
+    broadcast port of their server (found by itself when served here)."""
+
+    uris: list[str] | None
+    broadcast_uri: str | None
+    base_port: int
+
+
 def _fly(
     scenario: Any,
     legs: list[Any],
-    uris: list[str] | None,
-    base_port: int,
+    links: _Links,
     speed_mps: float,
     log_period_ms: int,
     tolerance_m: float,
     uploaded: bool = False,
 ) -> tuple[list[str], FlightResult]:
     """Fly every drone through its legs with cflib (or, ``uploaded``, its poly4d pieces): the
-    drones at ``uris``, or simulated ones served here for the flight (on the floor below
-    their starts).  Returns the links flown."""
+    drones at ``links.uris``, or simulated ones served here for the flight (on the floor
+    below their starts).  Returns the links flown."""
     import tempfile
 
     from petriplan.crtp.client import FlightOptions, fly_trajectories, fly_waypoints
@@ -395,9 +443,10 @@ def _fly(
         log_period_ms=log_period_ms,
         tolerance_m=tolerance_m,
         cache_dir=cache.name,
-        land_on_interrupt=uris is not None,
+        land_on_interrupt=links.uris is not None,
     )
     server = None
+    uris, broadcast_uri = links.uris, links.broadcast_uri
     if uris is None:
         from petriplan.crtp.server import CrazyflieServer, ServerConfig
 
@@ -405,7 +454,7 @@ def _fly(
         floor[:, 2] = 0.0
         config = ServerConfig(
             n_drones=scenario.n_robots,
-            base_port=base_port,
+            base_port=links.base_port,
             initial_positions_m=tuple(map(tuple, floor)),
         )
         try:
@@ -413,10 +462,11 @@ def _fly(
         except BaseException:
             cache.cleanup()
             raise
-        uris = list(server.uris)
+        uris, broadcast_uri = list(server.uris), server.broadcast_uri
     try:
         if uploaded:
-            return uris, fly_trajectories(uris, legs, options=options)
+            flight = fly_trajectories(uris, legs, broadcast_uri=broadcast_uri, options=options)
+            return uris, flight
         return uris, fly_waypoints(uris, legs, speed_mps, options=options)
     finally:
         if server is not None:
