@@ -20,8 +20,10 @@ Measures:
 Usage::
 
     git worktree add /tmp/link-base 81b8ec2      # the baseline, once
+    git worktree add /tmp/link-head HEAD         # optional: the committed state only
     python bench/crtp.py [--repeat 3] [--no-write] [--swarm-only | --no-swarm]
-                         [--sizes 10,20,30,40,50] [--seconds 5] [--baseline-root DIR]
+                         [--sizes 10,20,30,40,50] [--seconds 5] [--root DIR]
+                         [--baseline-root DIR]
 
 Prints tables and replaces the sections ``crtp`` and ``crtp-swarm`` of ``bench/RESULTS.md``
 (through ``bench/_results.py``).
@@ -392,6 +394,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sizes", default="10,20,30,40,50", help="swarm sizes (10,20,30,40,50)")
     ap.add_argument("--seconds", type=float, default=5.0, help="streaming seconds per size (5)")
     ap.add_argument(
+        "--root",
+        default=None,
+        help="checkout of the server to measure (default: this script's; a worktree of HEAD "
+        "keeps others' uncommitted edits out of the run)",
+    )
+    ap.add_argument(
         "--baseline-root",
         default="/tmp/link-base",
         help="checkout of the server to compare with (/tmp/link-base; skipped if absent)",
@@ -456,8 +464,11 @@ def main_swarm(args) -> None:
     """The ``crtp-swarm`` section."""
     from importlib.metadata import version
 
-    here = str(Path(__file__).resolve().parent.parent)
-    roots = {"this checkout": here}
+    here = args.root or str(Path(__file__).resolve().parent.parent)
+    rev_here = subprocess.run(
+        ["git", "-C", here, "log", "-1", "--format=%h"], capture_output=True, text=True
+    ).stdout.strip()
+    roots = {f"this work {rev_here}" if args.root else "this checkout": here}
     base = args.baseline_root
     if base and Path(base, "petriplan").is_dir():
         rev = subprocess.run(
