@@ -33,9 +33,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from petriplan.drone.control import P_PM_CRIT_V, P_PM_LOW_V
 from petriplan.drone.model import K_CT, jitable, select
 from petriplan.drone.params import CrazyflieParams
+from petriplan.drone.registry import P_PM_CRIT_V, P_PM_LOW_V
 
 __all__ = [
     "N_BAT",

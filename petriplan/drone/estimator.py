@@ -37,15 +37,15 @@ import math
 
 import numpy as np
 
-from petriplan.drone.control import (
+from petriplan.drone.model import any_true, jitable
+from petriplan.drone.params import MAIN_LOOP_RATE_HZ
+from petriplan.drone.registry import (
     P_EXT_POS_STD,
     P_EXT_QUAT_STD,
     P_INITIAL_X,
     P_PN_ACC_XY,
     P_PN_ACC_Z,
 )
-from petriplan.drone.model import any_true, jitable
-from petriplan.drone.params import MAIN_LOOP_RATE_HZ
 from petriplan.errors import InputError
 
 __all__ = [

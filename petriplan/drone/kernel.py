@@ -25,8 +25,6 @@ from petriplan.drone.battery import (
 )
 from petriplan.drone.control import (
     C_EST,
-    P_MOTOR_SET,
-    P_MOTOR_SET_ENABLE,
     cap_angle,
     controller_kernel,
     mixer_uncapped,
@@ -55,6 +53,7 @@ from petriplan.drone.model import (
     state_derivative,
 )
 from petriplan.drone.params import MAIN_LOOP_RATE_HZ, CrazyflieParams
+from petriplan.drone.registry import P_MOTOR_SET, P_MOTOR_SET_ENABLE
 
 __all__ = [
     "TICK_S",
