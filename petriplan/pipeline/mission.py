@@ -332,14 +332,9 @@ def run_mission(
     trajs = list(mission.trajectories)
     waypoints = step_aligned_waypoints(trajs)
     plan = _flight_plan(trajs, waypoints, speed_mps, trajectories)
+    links = _Links(uris, broadcast_uri, base_port)
     flown_uris, flight = _fly(
-        scenario,
-        plan,
-        _Links(uris, broadcast_uri, base_port),
-        speed_mps,
-        log_period_ms,
-        tolerance_m,
-        trajectories,
+        scenario, plan, links, speed_mps, log_period_ms, tolerance_m, trajectories
     )
     logged = [np.c_[dt.t_s, dt.position_m] for dt in flight.trajectories]
     spans = [
@@ -354,15 +349,6 @@ def run_mission(
     verdict = judge_logged(
         scenario, mission.spec, judged, starts, tolerance_m, mission_task_automata(mission)
     )
-    stats = CrtpFlightStats(
-        reached_all_waypoints=bool(all(all(r) for r in flight.reached)),
-        final_error_m=tuple(float(e) for e in flight.final_error_m),
-        min_separation_m=float(flight.min_separation_m),
-        segments=len(flight.segment_durations_s),
-        flight_seconds=float(sum(flight.segment_durations_s)),
-        samples=tuple(int(len(lg)) for lg in logged),
-        started_by_broadcast=bool(flight.started_by_broadcast),
-    )
     return CrtpMission(
         mission,
         tuple(flown_uris),
@@ -370,9 +356,21 @@ def run_mission(
         tuple(logged),
         tuple(judged),
         verdict,
-        stats,
+        _flight_stats(flight, logged),
         tuple(spans),
         tolerance_m,
+    )
+
+
+def _flight_stats(flight: FlightResult, logged: list[np.ndarray]) -> CrtpFlightStats:
+    return CrtpFlightStats(
+        reached_all_waypoints=bool(all(all(r) for r in flight.reached)),
+        final_error_m=tuple(float(e) for e in flight.final_error_m),
+        min_separation_m=float(flight.min_separation_m),
+        segments=len(flight.segment_durations_s),
+        flight_seconds=float(sum(flight.segment_durations_s)),
+        samples=tuple(int(len(lg)) for lg in logged),
+        started_by_broadcast=bool(flight.started_by_broadcast),
     )
 
 
