@@ -69,6 +69,8 @@ class Example:
     run_for_s: float | None = None
     #: a regular expression the output must match
     expect: str | None = None
+    #: a regular expression the output must not match (the script's own "cannot" message)
+    reject: str | None = None
     #: not run: the hardware it needs, which the simulator cannot have
     hardware: str | None = None
     #: files (relative to the export) whose URIs are replaced too (helpers it imports)
@@ -89,6 +91,7 @@ params:
   pid_rate.roll_kp: {is_stored: true, default_value: 250.0, stored_value: 240.0}
 """
 FLOW = ("bcFlow2",)
+RING = ("bcLedRing",)
 RIG = ("sys_test/swarm_test_rig/rig_support.py",)
 GROUNDED = ("sys_test/single_cf_grounded/single_cf_grounded.py",)
 _GUI = "a Qt GUI"
@@ -112,13 +115,27 @@ EXAMPLES: tuple[Example, ...] = (
         "examples/cfbridge.py",
         hardware="bridges a Crazyradio channel to MAVLink (builds radio://0/<channel>/2M itself)",
     ),
-    Example("examples/color_led_deck/color_led_cycle.py", run_for_s=8.0),
-    Example("examples/color_led_deck/color_led_set.py"),
+    Example(
+        "examples/color_led_deck/color_led_cycle.py",
+        decks=("bcColorLedBot",),
+        run_for_s=8.0,
+        expect="Detected bottom-facing",
+    ),
+    Example(
+        "examples/color_led_deck/color_led_set.py",
+        decks=("bcColorLedBot",),
+        run_for_s=5.0,
+        expect="Setting LED to",
+    ),
     Example("examples/console/console.py", run_for_s=5.0, expect=r"SYS: "),
     Example("examples/generic_led_deck/led_cycle.py", run_for_s=8.0),
-    Example("examples/led-ring/led_mem_set.py"),
-    Example("examples/led-ring/led_param_set.py"),
-    Example("examples/led-ring/led_timing.py"),
+    Example(
+        "examples/led-ring/led_mem_set.py",
+        decks=RING,
+        note="writes only if the ring's LED memory is listed",
+    ),
+    Example("examples/led-ring/led_param_set.py", decks=RING),
+    Example("examples/led-ring/led_timing.py", decks=RING, reject="No LED ring present"),
     Example(
         "examples/lighthouse/lighthouse_config_visualization.py",
         hardware="no Crazyflie: plots a user's Lighthouse system configuration file",
@@ -399,6 +416,8 @@ def judge(example: Example, code: int | None, out: str, lift_m: float) -> str:
     if code != 0:
         return "fail"
     if example.expect is not None and re.search(example.expect, out) is None:
+        return "fail"
+    if example.reject is not None and re.search(example.reject, out) is not None:
         return "fail"
     if example.flies and lift_m < FLEW_M:
         return "fail"

@@ -298,3 +298,23 @@ def test_zrange_and_rssi_logged(server):
             time.sleep(2.0)
     finally:
         flow.stop()
+
+
+def test_color_led_deck_parameters_and_log():
+    """What Bitcraze's color_led_deck examples use: deck flag, colour, temperature log."""
+    srv = CrazyflieServer(ServerConfig(base_port=0, decks=("bcColorLedBot",))).start()
+    try:
+        with connected(srv.uris[0]) as scf:
+            p = scf.cf.param
+            assert int(p.get_value("deck.bcColorLedBot")) == 1
+            assert int(p.get_value("deck.bcColorLedTop")) == 0
+            p.set_value("colorLedBot.wrgb8888", 0x00FF0064)
+            p.set_value("led_deck_ctrl.rgb888", 0x123456)
+            wait_for(
+                lambda: int(p.get_value("colorLedBot.wrgb8888")) == 0x00FF0064, 5.0, "the write"
+            )
+            assert int(p.get_value("led_deck_ctrl.rgb888")) == 0x123456
+            row = log_once(scf.cf, ["colorLedBot.deckTemp", "colorLedBot.throttlePct"], 0.3)[-1]
+            assert row["colorLedBot.throttlePct"] == 0 and 0 < row["colorLedBot.deckTemp"] < 60
+    finally:
+        srv.stop()

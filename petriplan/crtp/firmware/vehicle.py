@@ -63,6 +63,8 @@ DECKS: tuple[str, ...] = (
     "bcAI",
     "bcActiveMarker",
     "bcBuzzer",
+    "bcColorLedBot",
+    "bcColorLedTop",
     "bcDWM1000",
     "bcFlow",
     "bcFlow2",
@@ -112,6 +114,9 @@ ZRANGE_MAX_MM = 4000
 #: ``radio.rssi`` (-dBm) of the simulated link: a strong one (the firmware logs what the
 #: nRF51 measures; 35 is a drone a metre from the Crazyradio)
 RADIO_RSSI = 35
+#: the Color LED decks' logged temperature [deg C] (color_led_deck.c ``deckTemp``)
+LED_DECK_TEMP_C = 25
+_LED_LOG = ("deckTemp", "throttlePct")
 _PERSISTENT_KEY = "params"  # this module's key in VirtualCrazyflie.persistent
 
 
@@ -203,6 +208,7 @@ class VirtualCrazyflie:
             LogEntry("radio", "rssi", "uint8"),
             LogEntry("radio", "isConnected", "uint8"),
             LogEntry("range", "zrange", "uint16"),
+            *(LogEntry(f"colorLed{side}", n, "uint8") for side in ("Bot", "Top") for n in _LED_LOG),
         )
         self._log_cache: tuple[int, dict[str, float | int]] | None = None
         self.reset()
@@ -280,6 +286,11 @@ class VirtualCrazyflie:
             ("cpu", "id1", "uint32", True, mcu_id[1]),
             ("cpu", "id2", "uint32", True, mcu_id[2]),
             ("system", "selftestPassed", "int8", True, 1),
+            ("led_deck_ctrl", "rgb888", "uint32", False, 0),  # led_deck_controller.c
+            ("colorLedBot", "wrgb8888", "uint32", False, 0),  # color_led_deck.c
+            ("colorLedBot", "brightCorr", "uint8", False, 1),
+            ("colorLedTop", "wrgb8888", "uint32", False, 0),
+            ("colorLedTop", "brightCorr", "uint8", False, 1),
         )
         out = []
         for group, name, c_type, read_only, default in table:
@@ -439,6 +450,9 @@ class VirtualCrazyflie:
         values["radio.rssi"] = RADIO_RSSI
         values["radio.isConnected"] = 1
         values["range.zrange"] = self._zrange_mm()
+        for side in ("Bot", "Top"):  # a cool deck that never throttles
+            values[f"colorLed{side}.deckTemp"] = LED_DECK_TEMP_C
+            values[f"colorLed{side}.throttlePct"] = 0
         self._log_cache = (now, values)
         return values
 
