@@ -172,6 +172,30 @@ def test_twenty_drones_fly_uploaded_trajectories_started_in_one_tick(tmp_path, c
     assert len(set.union(*watch.starts)) == 1, watch.starts  # all in the same control step
 
 
+@pytest.mark.slow
+def test_a_mission_path_past_31_pieces_is_uploaded_compressed(tmp_path, capsys):
+    from petriplan.paths.timing import timed_waypoints
+    from petriplan.pipeline.boolean import plan_mission
+    from petriplan.pipeline.mission import rest_to_rest_pieces
+    from petriplan.scenario import load_scenario
+
+    serpent = Path(__file__).resolve().parent / "data" / "serpent3d.yaml"
+    mission = plan_mission(load_scenario(serpent), None)
+    assert mission.trajectories is not None
+    (timed,) = timed_waypoints(list(mission.trajectories), 1.0)
+    assert len(rest_to_rest_pieces(timed)) > 4096 // 132  # 31 poly4d pieces fit
+    out = tmp_path / "m.json"
+    code = main(["mission", str(serpent), "--trajectories", "--speed", "1.0", "--out", str(out)])
+    printed = capsys.readouterr()
+    assert code == 0, printed.out + printed.err
+    assert "(started by one broadcast, 1 compressed)" in printed.out
+    doc = json.loads(out.read_text())
+    assert doc["verified"] is True and doc["stats"]["compressed_trajectories"] == 1
+    assert doc["stats"]["reached_all_waypoints"] is True
+    xy = np.array(doc["drones"][0]["xyz"])[:, :2]
+    assert np.ptp(xy[:, 0]) > 4.0 and np.ptp(xy[:, 1]) > 1.0  # through the serpentine
+
+
 @pytest.mark.parametrize(
     ("extra", "says"),
     [

@@ -142,8 +142,9 @@ def run(args: argparse.Namespace) -> int:
         )
     st = result.stats
     started = "one broadcast" if st.started_by_broadcast else "one packet per link"
+    packed = f", {st.compressed_trajectories} compressed" if st.compressed_trajectories else ""
     flown = (
-        f"{len(result.uris)} uploaded trajectories (started by {started})"
+        f"{len(result.uris)} uploaded trajectories (started by {started}{packed})"
         if args.trajectories
         else f"{st.segments} synchronised go-tos"
     )

@@ -163,7 +163,9 @@ class FlightResult:
     position (before landing) to its last waypoint; ``segment_durations_s``: the go-to
     durations; ``min_separation_m``: the smallest distance between two drones over the
     flight (host clock, 50 ms grid; ``inf`` for one drone); ``started_by_broadcast``: the
-    uploaded trajectories were started by one broadcast packet (not one per link)."""
+    uploaded trajectories were started by one broadcast packet (not one per link);
+    ``compressed[i]``: drone i's trajectory was uploaded in the compressed format (empty for
+    go-tos)."""
 
     trajectories: tuple[DroneTrajectory, ...]
     reached: tuple[tuple[bool, ...], ...]
@@ -171,6 +173,7 @@ class FlightResult:
     segment_durations_s: tuple[float, ...]
     min_separation_m: float
     started_by_broadcast: bool = False
+    compressed: tuple[bool, ...] = ()
 
 
 def minimum_separation_m(trajectories: Sequence[DroneTrajectory], step_s: float = 0.05) -> float:

@@ -238,7 +238,8 @@ def fly_trajectories(
     FlightResult
         ``reached[i]``: one flag, drone i within ``tolerance_m`` of its end;
         ``segment_durations_s``: the longest trajectory's duration;
-        ``started_by_broadcast``: whether one broadcast started them.
+        ``started_by_broadcast``: whether one broadcast started them; ``compressed``: which
+        trajectories were uploaded compressed.
 
     Raises
     ------
@@ -275,6 +276,7 @@ def fly_trajectories(
         (duration_s,),
         minimum_separation_m(trajectories),
         started_by_broadcast=broadcast_uri is not None,
+        compressed=tuple(u.compressed is not None for u in uploads),
     )
 
 

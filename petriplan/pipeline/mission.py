@@ -66,6 +66,9 @@ class CrtpFlightStats:
     started_by_broadcast : bool
         Uploaded trajectories started by one broadcast packet (every drone in the same
         control step), not one packet per link.
+    compressed_trajectories : int
+        Uploaded trajectories that needed the compressed format (more pieces than the
+        memory holds as poly4d).
     """
 
     reached_all_waypoints: bool
@@ -75,6 +78,7 @@ class CrtpFlightStats:
     flight_seconds: float
     samples: tuple[int, ...]
     started_by_broadcast: bool = False
+    compressed_trajectories: int = 0
 
 
 @dataclass(frozen=True, eq=False)
@@ -371,6 +375,7 @@ def _flight_stats(flight: FlightResult, logged: list[np.ndarray]) -> CrtpFlightS
         flight_seconds=float(sum(flight.segment_durations_s)),
         samples=tuple(int(len(lg)) for lg in logged),
         started_by_broadcast=bool(flight.started_by_broadcast),
+        compressed_trajectories=sum(bool(c) for c in flight.compressed),
     )
 
 
