@@ -33,7 +33,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from petriplan.drone.model import K_CT, jitable, select
+from petriplan.drone.model import K_CT, any_true, jitable, select
 from petriplan.drone.params import CrazyflieParams
 from petriplan.drone.registry import P_PM_CRIT_V, P_PM_LOW_V
 
@@ -82,7 +82,8 @@ B_LOW_TICK = 5  # last pm tick with vbat above pm.lowVoltage
 B_CRIT_TICK = 6  # last pm tick with vbat above pm.criticalLowVoltage
 B_STATE = 7  # pm.state
 B_LEVEL = 8  # pm.batteryLevel [%]
-N_BAT = 9
+B_OCV = 9  # open-circuit voltage [V], updated with the power management (it changes slowly)
+N_BAT = 10
 
 BK_CAPACITY, BK_R0, BK_R1, BK_TAU1, BK_IDLE, BK_POWER, BK_LAW_V, BK_COMP = range(8)
 N_BK = 8
@@ -115,6 +116,7 @@ def initial_battery_state(n_drones: int, charge: np.ndarray, bk: np.ndarray) -> 
     bat[B_VBAT] = open_circuit_voltage(charge) - bk[BK_IDLE] * bk[BK_R0]
     bat[B_SUPPLY] = SUPPLY_START_V
     bat[B_LEVEL] = charge_level_pct(bat[B_VBAT])
+    bat[B_OCV] = open_circuit_voltage(charge)
     return bat
 
 
@@ -133,6 +135,8 @@ def compensate_kernel(m, supply, bk):
     """``motorsCompensateBatteryVoltage`` of one uncapped mixer output ``m`` at the filtered
     supply voltage (the input unchanged with compensation off); truncated as the firmware's
     int32 list stores it."""
+    if not any_true(bk[BK_COMP] != 0.0):
+        return m
     c0, c1, c2, c3 = VMOTOR2THRUST
     thrust = m / 65535.0 * THRUST_MAX_N
     # v^3 + b v^2 + c v + d = 0 with d carrying the thrust; Cardano with v = t - b/3
@@ -143,8 +147,7 @@ def compensate_kernel(m, supply, bk):
     disc = np.sqrt(qq * qq / 4.0 + pp * pp * pp / 27.0)
     volt = np.cbrt(-qq / 2.0 + disc) + np.cbrt(-qq / 2.0 - disc) + shift
     pwm = np.trunc(65535.0 * volt / supply)
-    pwm = select((thrust < THRUST_MIN_N) | (supply < SUPPLY_MIN_V), 0.0 * m, pwm)
-    return select(bk[BK_COMP] != 0.0, pwm, m)
+    return select((thrust < THRUST_MIN_N) | (supply < SUPPLY_MIN_V), 0.0 * m, pwm)
 
 
 @jitable
@@ -160,8 +163,9 @@ def battery_tick(tick, bat, rpm, k, bk, prm, dt):
     current = bk[BK_IDLE] + bk[BK_POWER] * load / vbat
     charge = np.maximum(bat[B_CHARGE] - current * dt / 3600.0, 0.0)
     v1 = bat[B_V1] + (current * bk[BK_R1] - bat[B_V1]) * (dt / bk[BK_TAU1])
-    ocv = np.interp(charge / bk[BK_CAPACITY], _SOC_GRID, LIPO_CURVE_V)
-    vbat = np.maximum(ocv - current * bk[BK_R0] - v1, 0.0)
+    if tick % PM_PERIOD_TICKS == 0:  # 0.06 mAh per 100 ms at hover: below 0.1 mV
+        bat[B_OCV] = np.interp(charge / bk[BK_CAPACITY], _SOC_GRID, LIPO_CURVE_V)
+    vbat = np.maximum(bat[B_OCV] - current * bk[BK_R0] - v1, 0.0)
     bat[B_CHARGE] = charge
     bat[B_V1] = v1
     bat[B_VBAT] = vbat

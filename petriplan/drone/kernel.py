@@ -306,14 +306,13 @@ def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, est, bat, delay, nsub
 
 
 @jitable
-def _motor_power_set(m, j, prm, supply, bk):
+def _motor_power_set(m, j, prm, comp):
     """``motorsSetRatio``'s override of motor ``j`` (0..3) by ``motorPowerSet``: enable 1 sets
     each motor to its own ``mN``, 2 all to ``m1``, 3 all to ``m1`` battery-compensated
     (capped at 65535; the supply filter is the stabilizer's, the same low-pass as motors.c's
-    own); other values leave the controller's PWM."""
+    own; ``comp`` is ``m1`` so compensated); other values leave the controller's PWM."""
     en = prm[P_MOTOR_SET_ENABLE]
     m1 = prm[P_MOTOR_SET]
-    comp = np.minimum(compensate_kernel(m1, supply, bk), 65535.0)
     out = select(en == 1.0, prm[P_MOTOR_SET + j], m)
     out = select(en == 2.0, m1, out)
     return select(en == 3.0, comp, out)
@@ -331,11 +330,17 @@ def _motors(tick, x, rpm, pwm, mem, prm, bat, nsub, k, sk, bk):
         compensate_kernel(u3, supply, bk),
         compensate_kernel(u4, supply, bk),
     )
+    if any_true(prm[P_MOTOR_SET_ENABLE] != 0.0):
+        comp = np.minimum(compensate_kernel(prm[P_MOTOR_SET], supply, bk), 65535.0)
+        m1 = _motor_power_set(m1, 0, prm, comp)
+        m2 = _motor_power_set(m2, 1, prm, comp)
+        m3 = _motor_power_set(m3, 2, prm, comp)
+        m4 = _motor_power_set(m4, 3, prm, comp)
     off = bat[B_STATE] == PM_SHUTDOWN
-    pwm[0] = select(off, 0.0, _motor_power_set(m1, 0, prm, supply, bk))
-    pwm[1] = select(off, 0.0, _motor_power_set(m2, 1, prm, supply, bk))
-    pwm[2] = select(off, 0.0, _motor_power_set(m3, 2, prm, supply, bk))
-    pwm[3] = select(off, 0.0, _motor_power_set(m4, 3, prm, supply, bk))
+    pwm[0] = select(off, 0.0, m1)
+    pwm[1] = select(off, 0.0, m2)
+    pwm[2] = select(off, 0.0, m3)
+    pwm[3] = select(off, 0.0, m4)
     volts = bat[B_VBAT] / bk[BK_LAW_V]
     c1 = pwm_rpm_kernel(pwm[0] * volts, k)
     c2 = pwm_rpm_kernel(pwm[1] * volts, k)

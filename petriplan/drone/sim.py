@@ -264,6 +264,7 @@ class Simulator:
         sig_g = _check_number(gyro_noise_std_dps, "gyro_noise_std_dps")
         sig_a = _check_number(accel_noise_std_g, "accel_noise_std_g") * self._params.gravity_mps2
         self._noisy = (sig_p + sig_v + sig_g + sig_a) > 0.0
+        self._estimate_noisy = (sig_p + sig_v) > 0.0
         self._rng = _make_rng(rng)
         self._backend = _choose_backend(backend)
 
@@ -538,8 +539,12 @@ class Simulator:
             self._run(0)
 
     def _run(self, n: int) -> None:
-        if self._noisy:
+        if self._noisy and self._estimate_noisy:
             noise = self._rng.standard_normal((n, N_NOISE, self._n))
+            use = 1
+        elif self._noisy:  # IMU noise only (the default): draw its 6 channels, half the cost
+            noise = np.zeros((n, N_NOISE, self._n))
+            noise[:, 6:] = self._rng.standard_normal((n, N_NOISE - 6, self._n))
             use = 1
         else:
             noise, use = self._zero_noise, 0
