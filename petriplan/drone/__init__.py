@@ -3,11 +3,15 @@ and a vectorised multi-drone simulator.
 
 Modules: :mod:`~petriplan.drone.params` (constants with sources), :mod:`~petriplan.drone.model`
 (equations of motion), :mod:`~petriplan.drone.setpoints` (commander setpoint modes),
-:mod:`~petriplan.drone.control` (controller kernels and the parameter registry),
-:mod:`~petriplan.drone.sim` (:class:`Simulator`), :mod:`~petriplan.drone.experiments`
-(validation runs).  This package knows nothing of planning or of CRTP; a CRTP layer drives a
-:class:`Simulator` through setpoints, :meth:`Simulator.set_param` and
-:meth:`Simulator.log_variables`.
+:mod:`~petriplan.drone.registry` (the parameter registry), :mod:`~petriplan.drone.control`
+(controller kernels), :mod:`~petriplan.drone.battery` (battery, power management, thrust
+compensation), :mod:`~petriplan.drone.estimator` (external positions),
+:mod:`~petriplan.drone.kernel` (the per-tick kernel), :mod:`~petriplan.drone.logs` (log
+variables), :mod:`~petriplan.drone.sim` (:class:`Simulator`),
+:mod:`~petriplan.drone.experiments` (validation runs).  This package knows nothing of planning
+or of CRTP; a CRTP layer drives a :class:`Simulator` through setpoints,
+:meth:`Simulator.set_param`, :meth:`Simulator.set_external_position`,
+:meth:`Simulator.reboot` and :meth:`Simulator.log_variables`.
 
 Minimal use::
 

@@ -24,8 +24,11 @@ setpoint's mode set also re-initialises the PIDs ("to prevent control bump").
 
 Every tunable number is a per-drone run-time parameter keyed by its firmware name (see
 :data:`PARAMETERS`); the kernels read them from an array of shape ``(n_params, N)`` so the
-step stays vectorised.  Not modelled: the firmware's battery-voltage thrust compensation
-(off by default), the optional attitude/rate low-pass filters (off by default), the
+step stays vectorised (the registry is :mod:`petriplan.drone.registry`).  The attitude and
+rate PIDs' optional D-term low-passes (``attFiltEn``, ``rateFiltEn``; off by default) are
+honoured as the firmware reads them, at boot.  The battery-voltage thrust compensation (on
+by default) and ``motorPowerSet`` sit between :func:`mixer_uncapped` and the motors
+(:mod:`petriplan.drone.battery`, :mod:`petriplan.drone.kernel`).  Not modelled: the
 supervisor, the thrust lock and watchdogs of the commander (the CRTP layer's job).
 """
 

@@ -9,14 +9,21 @@ every drone at once:
    (:meth:`Simulator.set_external_position`) uses the estimator of
    :mod:`petriplan.drone.estimator` instead.  Attitude is taken undelayed (an on-board IMU
    estimate); the gyro gets optional noise;
-2. the controller of :mod:`petriplan.drone.control` runs (position/velocity at 100 Hz,
-   attitude/rate at 500 Hz) and the legacy mixer sets four PWM ratios;
+2. the IMU: gyro and accelerometer samples with the BMI088's noise (on by default), and the
+   attitude estimate's error; the controller of :mod:`petriplan.drone.control` runs
+   (position/velocity at 100 Hz, attitude/rate at 500 Hz, from ``stabilizerStep`` 1) and the
+   legacy mixer, the battery compensation and the cap set four PWM ratios
+   (:mod:`petriplan.drone.battery`); the motors turn at the battery's voltage;
 3. the physics advances ``1 ms / dt_physics_s`` RK4 steps of :mod:`petriplan.drone.model`
    with first-order motors (``tau_up`` speeding up, ``tau_down`` slowing down; the motor
    speed is integrated exactly at the RK4 stage times);
 4. ground contact: a drone that would go below z = 0 is put on the floor, levelled and
    stopped (no bounce, no sliding), so a drone with motors off rests on the floor and lifts
-   off as soon as its thrust exceeds its weight.
+   off as soon as its thrust exceeds its weight;
+5. the battery discharges, and every 100 ms the power management updates ``pm.*``.
+
+The tick itself is :func:`petriplan.drone.kernel.tick_kernel`; the log variables are
+:mod:`petriplan.drone.logs`.
 
 The per-tick kernel is written once; it runs on numpy arrays (all drones per operation) or,
 when numba is installed, compiled and looped per drone (``backend="auto"``/``"numba"``).
