@@ -12,7 +12,6 @@ import pytest
 from petriplan.drone import HAVE_NUMBA, PositionSetpoint, Simulator
 from petriplan.errors import InputError
 
-BACKENDS = ["numpy"] + (["numba"] if HAVE_NUMBA else [])
 STEP_TICKS = 10  # the CRTP server's control step
 
 
@@ -35,10 +34,21 @@ def _fly_with_mocap(sim, seconds, rate_hz, delay_s, offset=(0.0, 0.0, 0.0), hist
     return np.array(out)
 
 
-@pytest.mark.parametrize("backend", BACKENDS)
-def test_a_drone_on_external_positions_hovers_and_follows_them(backend):
+@pytest.mark.skipif(not HAVE_NUMBA, reason="numba not installed")
+def test_the_estimator_gives_the_same_flight_on_both_backends():
+    runs = []
+    for backend in ("numpy", "numba"):
+        sim = Simulator(2, initial_positions=[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], backend=backend)
+        sim.set_setpoint(None, PositionSetpoint(0.0, 0.0, 0.5))
+        _fly_with_mocap(sim, 1.5, 30.0, 0.05)
+        runs.append((sim.state, sim.log_variables(0)))
+    np.testing.assert_array_equal(runs[0][0], runs[1][0])
+    assert runs[0][1] == runs[1][1]
+
+
+def test_a_drone_on_external_positions_hovers_and_follows_them():
     # drone 0 flies on mocap, drone 1 (1 m away) on the simulator's true-state estimate
-    sim = Simulator(2, initial_positions=[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], backend=backend)
+    sim = Simulator(2, initial_positions=[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
     sim.set_setpoint(0, PositionSetpoint(0.0, 0.0, 0.5))
     sim.set_setpoint(1, PositionSetpoint(1.0, 0.0, 0.5))
     flown = _fly_with_mocap(sim, 6.0, 100.0, 0.0)

@@ -69,3 +69,14 @@ def test_the_controller_flies_on_the_noisy_attitude_estimate():
     error = log["stabilizer.roll"] - math.degrees(noisy.state[0, 6])
     assert 0.0 < abs(error) < 0.1  # the estimate is not the truth, but close
     assert log["stateEstimate.roll"] == log["stabilizer.roll"]
+
+
+def test_with_the_imu_noise_stepping_in_pieces_equals_stepping_at_once():
+    runs = []
+    for chunks in ((1.0,), (0.25, 0.5, 0.25)):
+        sim = Simulator(2, rng=11)
+        sim.set_setpoint(None, PositionSetpoint(0.0, 0.0, 1.0))
+        for c in chunks:
+            sim.step(c)
+        runs.append(sim.state)
+    np.testing.assert_array_equal(runs[0], runs[1])
