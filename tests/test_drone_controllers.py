@@ -24,6 +24,7 @@ from petriplan.drone import (
     PositionSetpoint,
     Simulator,
     StopSetpoint,
+    controllers,
 )
 from petriplan.drone import control as ctl
 from petriplan.drone.params import ControllerGains
@@ -424,7 +425,9 @@ def test_indi_outputs_match_the_firmware_formulas(outer):
     refs = [RefINDI() for _ in range(n)]
     base = ctl.C_OTHER + controllers.M_ACC
     pid_rows = ctl.C_OTHER + controllers.M_PID_ROWS
-    for tick in (0, 2, 4, 6):
+    # attitude ticks between the PID's 100 Hz position ticks: the kernel itself copies the
+    # PID's position-stage outputs into the rows on position ticks (tested below)
+    for tick in (2, 4, 6, 8):
         rows = random_states(rng, n)
         acc = rng.normal([0, 0, 1.0], 0.1, (n, 3))
         mem[base : base + 3] = acc.T
@@ -559,3 +562,23 @@ def test_indi_yaw_absolute_and_the_firmware_yaw_rate_quirk():
     assert abs(yaw[0] - 40.0) < 2.0, yaw
     assert abs(yaw[1]) < 2.0, yaw  # the PID would be at 40 + 30 * 4 = 160 deg
     assert np.all(np.abs(sim.state[:, 2] - 0.5) < 0.05)
+
+
+def test_the_pid_position_outputs_reach_indi_rows_on_position_ticks():
+    """With ``ctrlINDI.outerLoopActive`` = 0 INDI reads the PID position controller's roll,
+    pitch and thrust: the kernel copies them at every 100 Hz position tick."""
+    n = 3
+    rng = np.random.default_rng(7)
+    mem = ctl.initial_control_memory(n)
+    prm = ctl.param_table(ControllerGains(), n)
+    sp = np.repeat(PositionSetpoint(0.3, -0.2, 1.0).encode()[:, None], n, axis=1)
+    rows = ctl.C_OTHER + controllers.M_PID_ROWS
+    fc = ctl.lowpass_coefficients()
+    for tick in (10, 20):
+        cols = [rng.normal(0.0, 0.3, n) for _ in range(12)]
+        ctl.controller_kernel(tick, *cols, mem, prm, sp, fc)
+        assert np.all(mem[ctl.C_OTHER + controllers.M_PID_ROWS_VALID] == 1.0)
+        np.testing.assert_array_equal(mem[rows], mem[ctl.C_ATT_DES_ROLL])
+        np.testing.assert_array_equal(mem[rows + 1], mem[ctl.C_ATT_DES_PITCH])
+        np.testing.assert_array_equal(mem[rows + 2], mem[ctl.C_ACT_THRUST])
+        assert np.all(mem[rows + 2] > 0.0)

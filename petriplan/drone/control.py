@@ -446,6 +446,11 @@ def controller_kernel(tick, px, py, pz, vx, vy, vz, roll, pitch, yaw, gx, gy, gz
         _yaw_setpoint(yaw, mem, prm, sp)
     if tick % 10 == 0:
         _position_stage(px, py, pz, vx, vy, vz, yaw, mem, prm, sp, fc)
+        # the PID position controller's outputs, for INDI with its outer loop off
+        mem[C_OTHER + controllers.M_PID_ROWS] = mem[C_ATT_DES_ROLL]
+        mem[C_OTHER + controllers.M_PID_ROWS + 1] = mem[C_ATT_DES_PITCH]
+        mem[C_OTHER + controllers.M_PID_ROWS + 2] = mem[C_ACT_THRUST]
+        mem[C_OTHER + controllers.M_PID_ROWS_VALID] = 1.0
     if att_tick:
         _attitude_stage(roll, pitch, yaw, gx, gy, gz, mem, prm, sp)
     _output_thrust(px, py, pz, roll, pitch, yaw, mem)

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from petriplan.drone import controllers
 from petriplan.drone.battery import (
     B_STATE,
     B_SUPPLY,
@@ -25,6 +26,7 @@ from petriplan.drone.battery import (
 )
 from petriplan.drone.control import (
     C_EST,
+    C_OTHER,
     cap_angle,
     controller_kernel,
     mixer_uncapped,
@@ -283,6 +285,11 @@ def tick_kernel(tick, x, rpm, pwm, mem, prm, sp, hist, nz, est, bat, delay, nsub
     est[E_GYRO + 1] = gy
     est[E_GYRO + 2] = gz
     _attitude_error(est, nz, k, sk)
+    # the accelerometer [g] where the controllers read sensors->acc
+    mem[C_OTHER + controllers.M_ACC] = est[E_ACCM]
+    mem[C_OTHER + controllers.M_ACC + 1] = est[E_ACCM + 1]
+    mem[C_OTHER + controllers.M_ACC + 2] = est[E_ACCM + 2]
+    mem[C_OTHER + controllers.M_ACC_VALID] = 1.0
     controller_kernel(
         tick + 1,  # stabilizerStep: the firmware's loop counts from 1
         ex,

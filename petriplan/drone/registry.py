@@ -206,8 +206,8 @@ _OTHER_SPECS = [
         "controller",
         "uint8",
         False,
-        "controller: 0 auto (PID), 1 PID, 2 Mellinger, 3 INDI, 4 Brescianini, 5 Lee "
-        "(see petriplan.drone.controllers for those simulated)",
+        "controller: 0 auto (PID), 1 PID, 2 Mellinger, 3 INDI, 4 Brescianini; 5 Lee is "
+        "accepted but runs the PID (not simulated)",
     ),
     ParamSpec(
         "kalman",
