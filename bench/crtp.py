@@ -207,6 +207,7 @@ with CrazyflieServer(ServerConfig(n_drones=spec["n"], base_port=0)) as srv:
 if "streaming" in marks and "done" in marks:
     (w0, s0, k0, c0), (w1, s1, k1, c1) = marks["streaming"], marks["done"]
     result.update(factor=(s1 - s0) / (w1 - w0), slips=k1 - k0, server_cpu=(c1 - c0) / (w1 - w0))
+result["params"] = len(srv.vehicle(0).param_specs)
 print(json.dumps(result))
 """
 
@@ -323,39 +324,46 @@ def bench_swarm(roots: dict[str, str], sizes: list[int], seconds: float) -> tupl
     """Real-time factor, log delivery and CPU per swarm size, and the connect times, for each
     server version; returns the markdown body and the raw results."""
     results: dict = {}
-    for label, root in roots.items():
-        for n in sizes:
+    # size by size, every version in turn: the versions of one size see the same machine load
+    for n in sizes:
+        for label, root in roots.items():
             r = run_swarm(root, {"mode": "stream", "n": n, "seconds": seconds, "round_trips": 50})
             results[(label, "stream", n)] = r
             print(f"{label} {n} drones: {r}", file=sys.stderr)
-        for n in (10, 50):
+    for n in (10, 50):
+        for label, root in roots.items():
             r = run_swarm(root, {"mode": "connect", "n": n})
             results[(label, "connect", n)] = r
             print(f"{label} connect {n}: {r}", file=sys.stderr)
     labels = list(roots)
     rows = []
     for n in sizes:
-        row = [str(n)]
         for label in labels:
             r = results[(label, "stream", n)]
             if "error" in r:
-                row += [r["error"], "-", "-", "-"]
+                rows.append([str(n), label, r["error"], "-", "-", "-", "-"])
                 continue
-            row += [
-                f"x{r['factor']:.3f}" + (" (holds)" if holds_realtime(r) else ""),
-                f"{r['per_block_hz']:.1f} Hz, {r['gaps']} gaps",
-                f"{r['server_cpu']:.2f} / {r['client_cpu']:.2f}",
-                _fmt(r, "rtt_ms", "{:.2f} ms") + " / " + _fmt(r, "rtt_p90_ms", "{:.2f} ms"),
-            ]
-        rows.append(row)
-    headers = ["drones"]
-    for label in labels:
-        headers += [
-            f"{label}: real-time factor",
-            f"{label}: log per block",
-            f"{label}: CPU server / cflib [cores]",
-            f"{label}: param round trip median / p90",
-        ]
+            need = r["server_cpu"] / r["factor"] if r["factor"] > 0 else float("nan")
+            rows.append(
+                [
+                    str(n),
+                    label,
+                    f"x{r['factor']:.3f}" + (" (holds)" if holds_realtime(r) else ""),
+                    f"{need:.2f}",
+                    f"{r['client_cpu']:.2f}",
+                    f"{r['per_block_hz']:.1f} Hz, {r['gaps']} gaps",
+                    _fmt(r, "rtt_ms", "{:.2f}") + " / " + _fmt(r, "rtt_p90_ms", "{:.2f}"),
+                ]
+            )
+    headers = [
+        "drones",
+        "server",
+        "real-time factor",
+        "server CPU per simulated s [core-s]",
+        "cflib CPU [cores]",
+        "log per block",
+        "param round trip median / p90 [ms]",
+    ]
     largest = {
         label: max(
             (n for n in sizes if holds_realtime(results[(label, "stream", n)])), default=None
@@ -368,13 +376,15 @@ def bench_swarm(roots: dict[str, str], sizes: list[int], seconds: float) -> tupl
         for label in labels:
             r = results[(label, "connect", n)]
             row.append(
-                r.get("error") or f"{r['cold_s']:.2f} s cold / {r['warm_s']:.2f} s warm TOC cache"
+                r.get("error")
+                or f"{r['cold_s']:.2f} s cold / {r['warm_s']:.2f} s warm TOC cache "
+                f"({r['params']} parameters)"
             )
         conn_rows.append(row)
     body = [
         table(headers, rows),
         "",
-        "Largest swarm that holds real time (factor 1.00 +- 0.02, every log packet at 100 Hz): "
+        "Largest swarm that held real time (factor 1.00 +- 0.02, every log packet at 100 Hz): "
         + ", ".join(f"{label} **{largest[label] or 'none'}**" for label in labels)
         + ".",
         "",
@@ -403,6 +413,13 @@ def main(argv: list[str] | None = None) -> int:
         "--baseline-root",
         default="/tmp/link-base",
         help="checkout of the server to compare with (/tmp/link-base; skipped if absent)",
+    )
+    ap.add_argument(
+        "--also",
+        action="append",
+        default=[],
+        metavar="LABEL=DIR",
+        help="another checkout to measure side by side (repeat)",
     )
     args = ap.parse_args(argv)
     if not args.no_swarm:
@@ -475,6 +492,13 @@ def main_swarm(args) -> None:
             ["git", "-C", base, "log", "-1", "--format=%h"], capture_output=True, text=True
         ).stdout.strip()
         roots = {f"baseline {rev or base}": base, **roots}
+    for item in args.also:
+        label, _, path = item.partition("=")
+        roots = {
+            **{k: v for k, v in roots.items() if k.startswith("baseline")},
+            label: path,
+            **{k: v for k, v in roots.items() if not k.startswith("baseline")},
+        }
     sizes = [int(v) for v in args.sizes.split(",")]
     load = os.getloadavg()[0]
     table_md, _ = bench_swarm(roots, sizes, args.seconds)
@@ -490,7 +514,10 @@ def main_swarm(args) -> None:
             "log per block = packets received per block and second, gaps = timestamp steps other "
             "than 10 ms (lost or reordered packets); CPU in cores of each process; the "
             "parameter round trip is cflib's `param.set_value` to its update callback on drone 0 "
-            "while the others stream.",
+            "while the others stream. *Server CPU per simulated s* = the server process's CPU "
+            "seconds per simulated second: the cost of the swarm whatever the machine's load "
+            "(the factor depends on the load); one server thread can keep real time only while "
+            "it is below 1.0, and only if it gets that core.",
             "",
             table_md,
         ]
