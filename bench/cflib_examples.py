@@ -79,6 +79,8 @@ class Example:
     repeat: int = 1
     pytest: bool = False
     note: str = ""
+    #: what the script reads on its standard input (its interactive answers)
+    stdin: str = ""
     #: files written next to the script before it runs (its input, e.g. a parameter file)
     files: dict[str, str] = field(default_factory=dict)
 
@@ -166,20 +168,26 @@ EXAMPLES: tuple[Example, ...] = (
     ),
     Example("examples/logging/basiclog.py"),
     Example("examples/logging/basiclog_sync.py"),
-    Example("examples/memory/flash_memory.py"),
-    Example("examples/memory/read_deck_mem.py"),
+    Example(
+        "examples/memory/flash_memory.py",
+        decks=FLOW,
+        stdin="1\n0xBC\n0x12\ny\n",
+        expect="Data has been written to memory!",
+        note="answers: memory 1, vid 0xBC, pid 0x12, y",
+    ),
+    Example("examples/memory/read_deck_mem.py", decks=FLOW),
     Example("examples/memory/read_eeprom.py"),
     Example(
         "examples/memory/read_l5.py",
         hardware="images of a VL53L5 multizone ToF sensor (a deck's sensor memory)",
     ),
-    Example("examples/memory/read_ow.py"),
+    Example("examples/memory/read_ow.py", decks=FLOW),
     Example(
         "examples/memory/read_paa3905.py",
         hardware="images of the Flow deck's PAA3905 camera (a deck's sensor memory)",
     ),
     Example("examples/memory/write_eeprom.py"),
-    Example("examples/memory/write_ow.py"),
+    Example("examples/memory/write_ow.py", decks=FLOW),
     Example("examples/mocap/mocap_hl_commander.py", hardware="a motion-capture system"),
     Example("examples/mocap/mocap_swarm.py", hardware="a motion-capture system"),
     Example("examples/mocap/mocap_swarm_multi_commander.py", hardware="a motion-capture system"),
@@ -327,7 +335,7 @@ def run_process(cmd: list[str], cwd: Path, env: dict[str, str], example: Example
         cmd,
         cwd=cwd,
         env=env,
-        stdin=subprocess.DEVNULL,
+        stdin=subprocess.PIPE if example.stdin else subprocess.DEVNULL,
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
@@ -336,7 +344,7 @@ def run_process(cmd: list[str], cwd: Path, env: dict[str, str], example: Example
     )
     limit = example.run_for_s if example.run_for_s is not None else example.timeout_s
     try:
-        out, _ = proc.communicate(timeout=limit)
+        out, _ = proc.communicate(example.stdin or None, timeout=limit)
         return proc.returncode, out
     except subprocess.TimeoutExpired:
         sig = signal.SIGINT if example.run_for_s is not None else signal.SIGKILL
@@ -424,31 +432,58 @@ def judge(example: Example, code: int | None, out: str, lift_m: float) -> str:
     return "pass"
 
 
+HEAD_ROWS = (
+    "| script | URI | drones | result | lift [m] | s | last output / reason |",
+    "|---|---|---|---|---|---|---|",
+)
+
+
+def row(o: Outcome) -> str:
+    """One table row."""
+    e = o.example
+    name = e.path.removeprefix("examples/") + (f" ({e.note})" if e.note else "")
+    lift = " ".join(f"{v:.2f}" for v in o.max_lift_m) if e.flies else ""
+    if o.result == "hardware":
+        info = f"needs {e.hardware}"
+    else:
+        info = "; ".join(s for s in (o.tests, o.tail) if s)
+    info = info.replace("|", "\\|").replace("`", "'")
+    secs = f"{o.seconds:.0f}" if o.seconds else ""
+    return (
+        f"| `{name}` | {o.uri_mode} | {o.drones or ''} | **{o.result}** | {lift} | {secs} "
+        f"| {info} |"
+    )
+
+
+def summary_line(results: Sequence[str], root_label: str) -> str:
+    counts: dict[str, int] = {}
+    for r in results:
+        counts[r] = counts.get(r, 0) + 1
+    summary = ", ".join(f"{v} {k}" for k, v in sorted(counts.items()))
+    return f"{len(results)} runs from {root_label}: {summary}."
+
+
+def merged_table(old: str, outcomes: Sequence[Outcome], root_label: str) -> str:
+    """The table in ``old`` (the doc's section) with the rows of ``outcomes`` replaced."""
+    new_rows = {row(o).split(" | ", 1)[0]: row(o) for o in outcomes}
+    lines = [ln for ln in old.splitlines() if ln.startswith("| `")]
+    lines = [new_rows.get(ln.split(" | ", 1)[0], ln) for ln in lines]
+    found = [re.search(r"\*\*(\w+)\*\*", ln) for ln in lines]
+    results = [m.group(1) if m else "?" for m in found]
+    text = summary_line(results, root_label) + "\n\n" + "\n".join((*HEAD_ROWS, *lines))
+    return text + "\n"
+
+
 def table(outcomes: Sequence[Outcome], root_label: str) -> str:
     """The markdown table of ``outcomes``."""
-    rows = [
-        "| script | URI | drones | result | lift [m] | s | last output / reason |",
-        "|---|---|---|---|---|---|---|",
-    ]
-    for o in outcomes:
-        e = o.example
-        name = e.path.removeprefix("examples/") + (f" ({e.note})" if e.note else "")
-        lift = " ".join(f"{v:.2f}" for v in o.max_lift_m) if e.flies else ""
-        if o.result == "hardware":
-            info = f"needs {e.hardware}"
-        else:
-            info = "; ".join(s for s in (o.tests, o.tail) if s)
-        info = info.replace("|", "\\|").replace("`", "'")
-        secs = f"{o.seconds:.0f}" if o.seconds else ""
-        rows.append(
-            f"| `{name}` | {o.uri_mode} | {o.drones or ''} | **{o.result}** | {lift} | {secs} "
-            f"| {info} |"
-        )
-    counts: dict[str, int] = {}
-    for o in outcomes:
-        counts[o.result] = counts.get(o.result, 0) + 1
-    summary = ", ".join(f"{v} {k}" for k, v in sorted(counts.items()))
-    return f"{len(outcomes)} runs from {root_label}: {summary}.\n\n" + "\n".join(rows) + "\n"
+    lines = [row(o) for o in outcomes]
+    text = summary_line([o.result for o in outcomes], root_label) + "\n\n"
+    return text + "\n".join((*HEAD_ROWS, *lines)) + "\n"
+
+
+def doc_section() -> str:
+    doc = DOC.read_text()
+    return doc.split(BEGIN, 1)[1].split(END, 1)[0]
 
 
 def write_doc(text: str) -> None:
@@ -468,6 +503,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-write", action="store_true", help="do not update docs/crtp.md")
     ap.add_argument("--label", default="crazyflie-lib-python 6e366ee^", help="for the table")
     ap.add_argument("--show", action="store_true", help="print each script's whole output")
+    ap.add_argument(
+        "--merge", action="store_true", help="with -k: replace only those rows in docs/crtp.md"
+    )
     args = ap.parse_args(argv)
     root = args.root.resolve()
     if not (root / "examples").is_dir():
@@ -481,7 +519,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{o.result:8s} {e.path} {e.note} {lift} {o.tests} {o.tail[:150]}", flush=True)
     text = table(outcomes, args.label)
     print(text)
-    if not args.no_write and args.k is None:
+    if args.merge:  # re-ran some: replace their rows in the committed table
+        write_doc(merged_table(doc_section(), outcomes, args.label))
+    elif not args.no_write and args.k is None:
         write_doc(text)
     return 0
 
