@@ -465,9 +465,18 @@ def summary_line(results: Sequence[str], root_label: str) -> str:
 
 def merged_table(old: str, outcomes: Sequence[Outcome], root_label: str) -> str:
     """The table in ``old`` (the doc's section) with the rows of ``outcomes`` replaced."""
-    new_rows = {row(o).split(" | ", 1)[0]: row(o) for o in outcomes}
     lines = [ln for ln in old.splitlines() if ln.startswith("| `")]
-    lines = [new_rows.get(ln.split(" | ", 1)[0], ln) for ln in lines]
+    keys = [ln.split(" | ", 1)[0] for ln in lines]
+    paths = [k.split("`")[1].split(" ")[0] for k in keys]
+    for o in outcomes:
+        new, key = row(o), row(o).split(" | ", 1)[0]
+        path = key.split("`")[1].split(" ")[0]
+        if key in keys:
+            lines[keys.index(key)] = new
+        elif paths.count(path) == 1:  # the same script under a changed note
+            lines[paths.index(path)] = new
+        else:
+            lines.append(new)
     found = [re.search(r"\*\*(\w+)\*\*", ln) for ln in lines]
     results = [m.group(1) if m else "?" for m in found]
     text = summary_line(results, root_label) + "\n\n" + "\n".join((*HEAD_ROWS, *lines))
