@@ -230,6 +230,34 @@ def test_memory_tester_read_and_write_patterns_through_cflib(servers):
         wait_for(wrote, 5.0, "the tester write")
 
 
+def test_memory_tester_error_count_through_the_param_and_log_tocs(servers, raw):
+    """cflib's sys_test test_memory_map: ``memTst.resetW`` is a parameter and
+    ``memTst.errCntW`` a log variable of the drone (mem.c), wired to its memory tester."""
+    from cflib.crazyflie.log import LogConfig
+    from cflib.crazyflie.syncLogger import SyncLogger
+
+    srv, client = raw
+    client.write(2, 100, b"\x00\x00")  # breaks the tester's pattern: one error counted
+    with connected(srv.uris[0]) as scf:
+
+        def err_count() -> int:
+            conf = LogConfig(name="memtester", period_in_ms=100)
+            conf.add_variable("memTst.errCntW", "uint32_t")
+            with SyncLogger(scf, conf) as logger:
+                for entry in logger:
+                    return int(entry[1]["memTst.errCntW"])
+            raise AssertionError("no log entry")
+
+        assert run_bounded(err_count, 10.0, "the errCntW log") == 1
+        scf.cf.param.set_value("memTst.resetW", "1")
+        run_bounded(lambda: scf.wait_for_params() or time.sleep(0.2), 5.0, "the param write")
+        tester = scf.cf.mem.get_mems(MemoryElement.TYPE_MEMORY_TESTER)[0]
+        wrote: list = []
+        tester.write_data(5, 1000, lambda mem, addr: wrote.append(addr))
+        wait_for(wrote, 5.0, "the tester write")
+        assert run_bounded(err_count, 10.0, "the errCntW log") == 0
+
+
 def test_memory_tester_counts_writes_that_break_the_pattern():
     hl = HighLevelCommander()
     mem = MemorySubsystem(lambda: hl)

@@ -25,6 +25,7 @@ import numpy as np
 
 from petriplan.crtp.firmware.commander import Commander, Priority
 from petriplan.crtp.firmware.high_level import HighLevelCommander
+from petriplan.crtp.firmware.memory import MemorySubsystem
 from petriplan.crtp.firmware.supervisor import (
     Condition,
     Supervisor,
@@ -208,6 +209,7 @@ class VirtualCrazyflie:
             LogEntry("radio", "rssi", "uint8"),
             LogEntry("radio", "isConnected", "uint8"),
             LogEntry("range", "zrange", "uint16"),
+            LogEntry("memTst", "errCntW", "uint32"),
             *(LogEntry(f"colorLed{side}", n, "uint8") for side in ("Bot", "Top") for n in _LED_LOG),
         )
         self._log_cache: tuple[int, dict[str, float | int]] | None = None
@@ -218,6 +220,8 @@ class VirtualCrazyflie:
         """Power-on state of the firmware objects (the simulated body is not touched)."""
         self.sim.clear_external_position(self.index)  # a power cycle forgets external positions
         self.high_level = HighLevelCommander()
+        #: the memories (port 4); the EEPROM's contents live in :attr:`persistent`
+        self.memory = MemorySubsystem(lambda: self.high_level, self.decks, self.persistent)
         self.supervisor = Supervisor(self._timeouts, printer=self.debug_print)
         self.commander = Commander(on_preempt=self._stop_high_level, on_relax=self._tell_high_level)
         self._applied: Setpoint | None = None
@@ -262,6 +266,20 @@ class VirtualCrazyflie:
         )
         self._local += tuple(self._deck_param(name) for name in DECKS)
         self._local += self._board_params()
+        tester = self.memory.tester
+        self._local += (
+            _LocalParam(
+                ParamSpec(
+                    "memTst",
+                    "resetW",
+                    "uint8",
+                    False,
+                    "nonzero: the memory tester's write-error count restarts at the next write",
+                ),
+                lambda: tester.write_reset,
+                lambda v: setattr(tester, "write_reset", int(v)),
+            ),
+        )
         self._local_defaults = tuple(p.get() for p in self._local)
         self._console: list[str] = []
 
@@ -450,6 +468,7 @@ class VirtualCrazyflie:
         values["radio.rssi"] = RADIO_RSSI
         values["radio.isConnected"] = 1
         values["range.zrange"] = self._zrange_mm()
+        values["memTst.errCntW"] = self.memory.tester.write_error_count
         for side in ("Bot", "Top"):  # a cool deck that never throttles
             values[f"colorLed{side}.deckTemp"] = LED_DECK_TEMP_C
             values[f"colorLed{side}.throttlePct"] = 0

@@ -23,12 +23,11 @@ from __future__ import annotations
 import errno
 import struct
 
-from petriplan.crtp.firmware import VirtualCrazyflie
 from petriplan.crtp.firmware.memory import MemorySubsystem
 from petriplan.crtp.packet import CRTPPacket, Port
-from petriplan.crtp.services.base import SendFn, Service
+from petriplan.crtp.services.base import Service
 
-__all__ = ["MemoryService", "memory_of"]
+__all__ = ["MemoryService"]
 
 CH_INFO, CH_READ, CH_WRITE = 0, 1, 2
 CMD_INFO_NBR, CMD_INFO_DETAILS = 1, 2
@@ -36,30 +35,13 @@ MAX_READ = 24  # 30-byte payload minus the 6-byte reply header
 SERIAL_MIN, SERIAL_MAX = 8, 12
 
 
-def memory_of(vehicle: VirtualCrazyflie) -> MemorySubsystem:
-    """The drone's memory subsystem: ``vehicle.memory`` when the vehicle keeps one, else one
-    made for it (kept on the service that asks, which is rebuilt at every reboot)."""
-    mem = getattr(vehicle, "memory", None)
-    if isinstance(mem, MemorySubsystem):
-        return mem
-    return MemorySubsystem(lambda: vehicle.high_level, vehicle.decks, vehicle.persistent)
-
-
 class MemoryService(Service):
     port = Port.MEM
 
-    def __init__(self, vehicle: VirtualCrazyflie, send: SendFn) -> None:
-        super().__init__(vehicle, send)
-        self._own: MemorySubsystem | None = None
-
     @property
     def memory(self) -> MemorySubsystem:
-        mem = getattr(self.vehicle, "memory", None)
-        if isinstance(mem, MemorySubsystem):
-            return mem
-        if self._own is None:
-            self._own = memory_of(self.vehicle)
-        return self._own
+        """The drone's memory subsystem (rebuilt with the firmware objects at every boot)."""
+        return self.vehicle.memory
 
     def handle(self, packet: CRTPPacket) -> None:
         data = packet.data
