@@ -105,6 +105,27 @@ def test_reset_estimation_restarts_the_estimate_at_initial_xyz():
     assert log["stateEstimate.x"] == pytest.approx(sim.positions_m[0, 0], abs=0.02)
 
 
+def test_reset_estimation_restarts_the_yaw_estimate_at_initial_yaw():
+    """cflib's initial_position.py: ``kalman.initialYaw`` [rad] then ``resetEstimation``; the
+    estimated yaw restarts there (the body does not turn), and a mocap quaternion pulls it
+    back to the truth."""
+    sim = Simulator(1, initial_positions=[[0.0, 0.0, 0.0]], gyro_noise_std_dps=0.0)
+    sim.set_external_position(0, [0.0, 0.0, 0.0])
+    sim.advance(10)
+    assert sim.log_variables(0)["stateEstimate.yaw"] == pytest.approx(0.0, abs=0.1)
+    assert sim.set_param(0, "kalman.initialYaw", math.radians(90.0)) == pytest.approx(
+        math.radians(90.0)
+    )
+    sim.set_param(0, "kalman.resetEstimation", 1)
+    sim.advance(1)
+    assert sim.log_variables(0)["stateEstimate.yaw"] == pytest.approx(90.0, abs=0.1)
+    assert math.degrees(sim.state[0, 8]) == pytest.approx(0.0, abs=1e-6)
+    for _ in range(50):
+        sim.set_external_position(0, [0.0, 0.0, 0.0], quaternion=[0.0, 0.0, 0.0, 1.0])
+        sim.advance(10)
+    assert sim.log_variables(0)["stateEstimate.yaw"] == pytest.approx(0.0, abs=1.0)
+
+
 def test_the_measurement_std_sets_the_gain():
     sims = [Simulator(1, initial_positions=[[0.0, 0.0, 0.0]]) for _ in range(2)]
     sims[1].set_param(0, "locSrv.extPosStdDev", 0.5)

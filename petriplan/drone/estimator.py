@@ -17,7 +17,8 @@ the translational states, one independent ``[position, velocity]`` filter per wo
   per axis with the measurement's standard deviation, by default ``locSrv.extPosStdDev``
   0.01 m): gain ``K = P H^T / (H P H^T + std^2)``;
 * **reset** (``kalman.resetEstimation``, and the first external position) restarts at
-  ``kalman.initialX/Y/Z`` with zero velocity and the initial standard deviations of
+  ``kalman.initialX/Y/Z`` (and, on ``resetEstimation``, the yaw at ``kalman.initialYaw``) with
+  zero velocity and the initial standard deviations of
   ``kalmanCoreInit`` (100 m in x/y, 1 m in z, 0.01 m/s);
 * variances are kept within the firmware's ``MIN_COVARIANCE`` 1e-6 and ``MAX_COVARIANCE`` 100.
 
@@ -43,6 +44,7 @@ from petriplan.drone.registry import (
     P_EXT_POS_STD,
     P_EXT_QUAT_STD,
     P_INITIAL_X,
+    P_INITIAL_YAW,
     P_PN_ACC_XY,
     P_PN_ACC_Z,
 )
@@ -53,6 +55,7 @@ __all__ = [
     "initial_estimator_state",
     "estimator_tick",
     "reset_estimator",
+    "reset_yaw",
     "update_position",
     "update_yaw",
 ]
@@ -106,6 +109,15 @@ def reset_estimator(est: np.ndarray, idx: np.ndarray, prm: np.ndarray) -> None:
         est[E_PVV + j, idx] = STD_INITIAL_VEL_MPS**2
         est[E_ACC + j, idx] = 0.0
     est[E_NACC, idx] = 0.0
+
+
+def reset_yaw(est: np.ndarray, idx: np.ndarray, true_yaw_deg: np.ndarray, prm) -> None:
+    """``kalmanCoreInit``'s attitude for the drones ``idx``: the yaw estimate restarts at
+    ``kalman.initialYaw`` [rad] (its error against the true yaw kept in degrees), with the
+    initial yaw variance; roll and pitch keep their (gravity-referenced) estimate."""
+    yaw = np.degrees(prm[P_INITIAL_YAW, idx])
+    est[E_ATT + 2, idx] = (yaw - true_yaw_deg + 180.0) % 360.0 - 180.0
+    est[E_PYAW, idx] = STD_INITIAL_YAW_DEG**2
 
 
 def update_position(

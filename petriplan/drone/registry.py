@@ -224,6 +224,13 @@ _OTHER_SPECS = [
     ParamSpec("kalman", "initialY", "float", False, "y the estimate restarts at on a reset [m]"),
     ParamSpec("kalman", "initialZ", "float", False, "z the estimate restarts at on a reset [m]"),
     ParamSpec(
+        "kalman",
+        "initialYaw",
+        "float",
+        False,
+        "yaw the estimate of a drone on external positions restarts at on a reset [rad]",
+    ),
+    ParamSpec(
         "kalman", "pNAcc_xy", "float", False, "process noise of the x/y acceleration [m/s^2]"
     ),
     ParamSpec("kalman", "pNAcc_z", "float", False, "process noise of the z acceleration [m/s^2]"),
@@ -272,6 +279,7 @@ _OTHER_DEFAULTS = {
     "kalman.initialX": 0.0,
     "kalman.initialY": 0.0,
     "kalman.initialZ": 0.0,
+    "kalman.initialYaw": 0.0,
     # kalman_core_params_defaults.h (the quadrotor build) and crtp_localization_service.c
     "kalman.pNAcc_xy": 0.5,
     "kalman.pNAcc_z": 1.0,
@@ -371,6 +379,7 @@ P_FILT_COEF = P_FILT_ON + 2  # 4 sets of 5 low-pass coefficients
 P_RESET_ESTIMATION = _p("kalman.resetEstimation")
 P_CONTROLLER = _p("stabilizer.controller")
 P_INITIAL_X = _p("kalman.initialX")  # then initialY, initialZ
+P_INITIAL_YAW = _p("kalman.initialYaw")
 P_PN_ACC_XY = _p("kalman.pNAcc_xy")
 P_PN_ACC_Z = _p("kalman.pNAcc_z")
 P_EXT_POS_STD = _p("locSrv.extPosStdDev")

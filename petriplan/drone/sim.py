@@ -441,6 +441,7 @@ class Simulator:
             if stored != 0:
                 act = idx[self._est[est_mod.E_ACTIVE, idx] != 0.0]
                 est_mod.reset_estimator(self._est, act, self._prm)
+                est_mod.reset_yaw(self._est, act, np.degrees(self._x[8, act]), self._prm)
         return stored if spec.c_type == "float" else int(stored)
 
     def reboot(self, drones) -> None:
