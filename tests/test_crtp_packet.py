@@ -235,6 +235,9 @@ def _loaded_after_import(module: str) -> list[str]:
             [
                 "cflib",
                 "petriplan.crtp.client",
+                "petriplan.crtp.cflib_link",
+                "petriplan.crtp.flight",
+                "petriplan.crtp.trajectories",
                 "petriplan.geometry",
                 "petriplan.petri",
                 "petriplan.spec",
@@ -248,6 +251,10 @@ def _loaded_after_import(module: str) -> list[str]:
         ),
         ("petriplan.crtp", ["cflib", "petriplan.crtp.client"]),
         ("petriplan.crtp.client", ["cflib"]),  # imported lazily, inside the functions
+        ("petriplan.crtp.cflib_link", ["cflib"]),
+        ("petriplan.crtp.flight", ["cflib"]),
+        ("petriplan.crtp.trajectories", ["cflib"]),
+        ("petriplan.crtp.broadcast", ["cflib", "petriplan.crtp.server"]),
     ],
 )
 def test_crtp_layers(module, forbidden):
