@@ -13,6 +13,10 @@ id     type                  size    what
 3..    0x01 1-wire           112     ``deck_backend_onewire.c``: one per attached deck
 then   0x19 deck memory      5*2^28  ``deck_memory.c``: version 3, no deck memory simulated
 then   0x20 deck-ctrl DFU    0x18000 ``deckctrl_dfu_memory.c``: no deck-ctrl deck attached
+then   deck drivers'         ...     each attached deck's driver init, in deck order: the LED
+                                     ring's 0x10 LED colours and 0x17 LED timings, the
+                                     Lighthouse deck's 0x14 geometry/calibration
+                                     (:mod:`petriplan.crtp.firmware.deck_memories`)
 =====  ====================  ======  ===========================================================
 
 A read or write outside a memory, or through the parts with nothing behind them, fails (the
@@ -29,8 +33,14 @@ import struct
 import zlib
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Protocol, TypeVar
 
+from petriplan.crtp.firmware.deck_memories import (
+    LedRingMemory,
+    LedTimingMemory,
+    LighthouseState,
+    deck_driver_memories,
+)
 from petriplan.crtp.firmware.high_level import TRAJECTORY_MEMORY_SIZE, HighLevelCommander
 
 __all__ = [
@@ -343,6 +353,9 @@ class DeckCtrlDfuMemory:
         return all(not (addr + i == 3 and v & 0x03 == 0x03) for i, v in enumerate(data))
 
 
+_H = TypeVar("_H")
+
+
 class MemorySubsystem:
     """Every memory of one drone, in the firmware's registration order (see the module
     docstring).
@@ -354,7 +367,16 @@ class MemorySubsystem:
     decks
         The attached decks (``deck.*`` parameter names): one 1-wire memory each.
     persistent
-        The drone's store that survives a reboot (EEPROM and 1-wire contents).
+        The drone's store that survives a reboot (EEPROM, 1-wire contents, Lighthouse
+        storage).
+
+    Attributes
+    ----------
+    lighthouse
+        The Lighthouse blocks and their storage (present whether or not the deck is: the
+        firmware builds them in; only the deck lists the memory).
+    led_ring, led_timing
+        The LED ring's memories when ``bcLedRing`` is attached, else None.
     """
 
     def __init__(
@@ -373,6 +395,15 @@ class MemorySubsystem:
         ]
         self.handlers += [OneWireMemory(d, i, store) for i, d in enumerate(decks)]
         self.handlers += [DeckMemory(len(decks)), DeckCtrlDfuMemory()]
+        # deck.c deckInit: the drivers' init runs after deck memory and DFU registered theirs
+        self.lighthouse = LighthouseState(store)
+        for deck in decks:
+            self.handlers += deck_driver_memories(deck, self.lighthouse)
+        self.led_ring: LedRingMemory | None = self._first(LedRingMemory)
+        self.led_timing: LedTimingMemory | None = self._first(LedTimingMemory)
+
+    def _first(self, kind: type[_H]) -> _H | None:
+        return next((h for h in self.handlers if isinstance(h, kind)), None)
 
     def __len__(self) -> int:
         return len(self.handlers)
