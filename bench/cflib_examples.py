@@ -83,6 +83,9 @@ class Example:
     stdin: str = ""
     #: files written next to the script before it runs (its input, e.g. a parameter file)
     files: dict[str, str] = field(default_factory=dict)
+    #: ``text`` scripts: also set ``CFLIB_URI`` (the first drone); False when the script passes
+    #: each of its literals through ``uri_from_env`` and every one must reach its own drone
+    uri_env: bool = True
 
 
 #: the parameter file given to persistent_params_from_file.py (cflib's ParamFileManager format)
@@ -92,8 +95,12 @@ params:
   ring.effect: {is_stored: true, default_value: 6, stored_value: 10}
   pid_rate.roll_kp: {is_stored: true, default_value: 250.0, stored_value: 240.0}
 """
+#: the Lighthouse system configuration given to lighthouse_mass_upload.py (two base stations'
+#: geometry and calibration, written by cflib's own LighthouseConfigFileManager)
+LIGHTHOUSE_FILE = (DOC.parent.parent / "tests" / "data" / "lighthouse.yaml").read_text()
 FLOW = ("bcFlow2",)
 RING = ("bcLedRing",)
+LIGHTHOUSE = ("bcLighthouse4",)
 RIG = ("sys_test/swarm_test_rig/rig_support.py",)
 GROUNDED = ("sys_test/single_cf_grounded/single_cf_grounded.py",)
 _GUI = "a Qt GUI"
@@ -131,18 +138,22 @@ EXAMPLES: tuple[Example, ...] = (
     ),
     Example("examples/console/console.py", run_for_s=5.0, expect=r"SYS: "),
     Example("examples/generic_led_deck/led_cycle.py", run_for_s=8.0),
-    Example(
-        "examples/led-ring/led_mem_set.py",
-        decks=RING,
-        note="writes only if the ring's LED memory is listed",
-    ),
+    Example("examples/led-ring/led_mem_set.py", decks=RING),
     Example("examples/led-ring/led_param_set.py", decks=RING),
     Example("examples/led-ring/led_timing.py", decks=RING, reject="No LED ring present"),
     Example(
         "examples/lighthouse/lighthouse_config_visualization.py",
         hardware="no Crazyflie: plots a user's Lighthouse system configuration file",
     ),
-    Example("examples/lighthouse/lighthouse_mass_upload.py", decks=("bcLighthouse4",)),
+    Example(
+        "examples/lighthouse/lighthouse_mass_upload.py",
+        decks=LIGHTHOUSE,
+        files={"lighthouse.yaml": LIGHTHOUSE_FILE},
+        uri_env=False,
+        expect=r"(?s)(Success!.*){6}",
+        reject="Couldnt connect",
+        note="given lighthouse.yaml; each URI its own drone",
+    ),
     Example(
         "examples/lighthouse/lighthouse_openvr_grab.py",
         hardware="SteamVR (openvr) controllers and Lighthouse base stations",
@@ -159,8 +170,13 @@ EXAMPLES: tuple[Example, ...] = (
         "examples/lighthouse/multi_bs_geometry_estimation.py",
         hardware="Lighthouse base-station sweep angles sampled by the deck's sensors",
     ),
-    Example("examples/lighthouse/read_lighthouse_mem.py", decks=("bcLighthouse4",)),
-    Example("examples/lighthouse/write_lighthouse_mem.py", decks=("bcLighthouse4",)),
+    Example("examples/lighthouse/read_lighthouse_mem.py", decks=LIGHTHOUSE),
+    Example(
+        "examples/lighthouse/write_lighthouse_mem.py",
+        decks=LIGHTHOUSE,
+        expect=r"(?s)Data written.*Data written",
+        reject="Write failed",
+    ),
     Example("examples/link_quality/latency.py", run_for_s=5.0, expect=r"Latency: \d"),
     Example(
         "examples/loco_nodes/lps_reboot_to_bootloader.py",
@@ -384,7 +400,10 @@ def run_example(root: Path, example: Example, base_port: int, *, show: bool = Fa
     t0 = time.monotonic()
     with CrazyflieServer(cfg) as server, tempfile.TemporaryDirectory() as tmp:
         uris = server.uris
-        env["CFLIB_URI"] = uris[0]
+        if example.uri_env or not literals:
+            env["CFLIB_URI"] = uris[0]
+        else:
+            env.pop("CFLIB_URI", None)
         if env_only(root, example, literals):  # byte for byte, only CFLIB_URI set
             outcome.uri_mode, mapping = "env", {}
         else:
