@@ -15,6 +15,7 @@ import struct
 import threading
 import time
 from contextlib import contextmanager
+from pathlib import Path
 
 import pytest
 
@@ -340,3 +341,28 @@ def test_lighthouse_bounds_and_partial_writes(raw):
     assert client.read(lh, LH_CALIB_START + 3 * LH_PAGE_SIZE + 57, 4)[5] == 0
     assert client.read(lh, LH_CALIB_START + 3 * LH_PAGE_SIZE + 58, 4)[5] == errno.EIO
     assert client.write(lh, LH_CALIB_START + LH_MAX_BS * LH_PAGE_SIZE, b"\0")[5] == errno.EIO
+
+
+def test_lighthouse_config_writer_persists_over_a_reboot(servers):
+    """cflib's LighthouseConfigWriter (lighthouse_mass_upload.py) sets lighthouse.systemType,
+    writes the blocks and asks the drone to persist them (localization LH_PERSIST_DATA), then
+    waits for the drone's answer; what it stored survives a power cycle."""
+    from cflib.localization import LighthouseConfigFileManager, LighthouseConfigWriter
+
+    path = str(Path(__file__).parent / "data" / "lighthouse.yaml")
+    geos, calibs, system_type = LighthouseConfigFileManager.read(path)
+    srv = servers(decks=("bcLighthouse4",))
+    with connected(srv.uris[0]) as scf:
+        done: list = []
+        LighthouseConfigWriter(scf.cf).write_and_store_config_from_file(done.append, path)
+        wait_for(done, 10.0, "the persist reply")
+        assert int(scf.cf.param.get_value("lighthouse.systemType")) == system_type
+    srv.reboot(0)
+    lh = srv.vehicle(0).memory.lighthouse
+    assert lh.system_type == system_type
+    for bs in geos:
+        if bs < 4:
+            assert lh.geometry_valid(bs)
+    for bs in calibs:
+        if bs < 4:
+            assert lh.calibration_valid(bs)

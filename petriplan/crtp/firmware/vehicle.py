@@ -270,6 +270,18 @@ class VirtualCrazyflie:
         self._local += (
             _LocalParam(
                 ParamSpec(
+                    "lighthouse",
+                    "systemType",
+                    "uint8",
+                    False,
+                    "Lighthouse system type: 1 = LH1, 2 = LH2 (a change clears the geometry "
+                    "and calibration, stored for the next boot)",
+                ),
+                lambda: self.memory.lighthouse.system_type,
+                lambda v: self.memory.lighthouse.set_system_type(int(v)),
+            ),
+            _LocalParam(
+                ParamSpec(
                     "memTst",
                     "resetW",
                     "uint8",

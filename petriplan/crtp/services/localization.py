@@ -11,6 +11,8 @@ channel    request                                      effect (no reply)
            (cflib ``send_extpose``)                     (std ``locSrv.extQuatStdDev``)
 1 generic  ``[3]`` emergency stop, ``[4]`` e-stop        what cflib's ``supervisor`` sends to
            watchdog ping                                firmware older than protocol 12
+1 generic  ``[11] <HH`` Lighthouse persist: geometry,   the blocks stored (they survive a
+           calibration base-station masks               reboot); **reply** ``[11, ok]``
 =========  ===========================================  ====================================
 
 The measurement goes to :meth:`petriplan.drone.Simulator.set_external_position` as it
@@ -31,7 +33,8 @@ from petriplan.crtp.services.base import Service
 __all__ = ["LocalizationService"]
 
 CH_POSITION, CH_GENERIC = 0, 1
-EMERGENCY_STOP, EMERGENCY_STOP_WATCHDOG, EXT_POSE = 3, 4, 8
+EMERGENCY_STOP, EMERGENCY_STOP_WATCHDOG, EXT_POSE, LH_PERSIST_DATA = 3, 4, 8, 11
+_MASKS = struct.Struct("<HH")
 _POSITION = struct.Struct("<fff")
 _POSE = struct.Struct("<7f")
 
@@ -57,3 +60,8 @@ class LocalizationService(Service):
             pose = _POSE.unpack_from(data, 1)
             if all(math.isfinite(c) for c in pose) and any(pose[3:]):
                 v.sim.set_external_position(v.index, pose[:3], quaternion=pose[3:])
+        elif data[0] == LH_PERSIST_DATA and len(data) >= 1 + _MASKS.size:
+            # lhPersistDataWorker: store the blocks named by the masks, answer whether all were
+            geo, calib = _MASKS.unpack_from(data, 1)
+            ok = v.memory.lighthouse.persist(geo, calib)
+            self.send(CRTPPacket(Port.LOCALIZATION, CH_GENERIC, bytes((LH_PERSIST_DATA, int(ok)))))
