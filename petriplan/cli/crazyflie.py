@@ -141,7 +141,9 @@ def parse_point(text: str, option: str) -> tuple[float, float, float]:
     return values[0], values[1], values[2]
 
 
-def _start_positions(args) -> np.ndarray | None:
+def _start_positions(args) -> tuple[np.ndarray | None, tuple[tuple[str, ...], ...] | None]:
+    """The drones' start positions, and the decks each carries (its robot type's ``decks``)
+    when they come from a scenario."""
     import numpy as np
 
     if args.scenario and args.start:
@@ -149,17 +151,19 @@ def _start_positions(args) -> np.ndarray | None:
     if args.scenario:
         from petriplan.scenario import load_scenario
 
-        robots = np.asarray(load_scenario(args.scenario).robots, dtype=float)
+        scenario = load_scenario(args.scenario)
+        robots = np.asarray(scenario.robots, dtype=float)
         if robots.ndim != 2 or robots.shape[1] not in (2, 3) or len(robots) == 0:
             raise InputError(
                 f"robot starts of shape {robots.shape} are not (N, 2) or (N, 3)", field="--scenario"
             )
         if robots.shape[1] == 2:
             robots = np.column_stack([robots, np.zeros(len(robots))])
-        return robots
+        decks = tuple(scenario.robot_type(i).decks for i in range(len(robots)))
+        return robots, decks
     if args.start:
-        return np.array([parse_point(s, "--start") for s in args.start])
-    return None
+        return np.array([parse_point(s, "--start") for s in args.start]), None
+    return None, None
 
 
 def _status_line(t_s: float, st) -> str:
@@ -183,7 +187,7 @@ def _realtime_line(t_s: float, rt) -> str:
 def run_serve(args) -> int:
     from petriplan.crtp import CrazyflieServer, ServerConfig, TransportError
 
-    starts = _start_positions(args)
+    starts, drone_decks = _start_positions(args)
     n = args.drones
     if n is None:
         n = 1 if starts is None else len(starts)
@@ -208,6 +212,7 @@ def run_serve(args) -> int:
             base_port=args.port,
             initial_positions_m=None if starts is None else starts,
             decks=tuple(args.deck or ()),
+            drone_decks=drone_decks if drone_decks is not None and any(drone_decks) else None,
             broadcast=not args.no_broadcast,
             broadcast_port=args.broadcast_port,
         )
@@ -216,6 +221,7 @@ def run_serve(args) -> int:
             "host": "--host",
             "n_drones": "--drones",
             "decks": "--deck",
+            "drone_decks": "--scenario",
             "broadcast_port": "--broadcast-port",
         }.get(exc.field or "", exc.field)
         raise InputError(exc.message, field=field) from None

@@ -89,7 +89,9 @@ class ServerConfig:
     only 256 small datagrams on Linux).  ``broadcast``: also listen on a broadcast port
     (:mod:`petriplan.crtp.broadcast`), ``broadcast_port`` (default None: ``base_port - 1``,
     19849, or a system-picked port if that one is taken or ``base_port`` is 0; 0: always
-    system-picked).
+    system-picked).  ``decks``: the decks every drone carries (``deck.<name>`` parameter
+    names, :data:`~petriplan.crtp.firmware.DECKS`); ``drone_decks``: one tuple per drone of
+    further decks (a scenario's robot types say which).
 
     Raises
     ------
@@ -111,6 +113,7 @@ class ServerConfig:
     seed: int = 0
     watchdog: WatchdogTimeouts = WatchdogTimeouts()
     decks: tuple[str, ...] = ()
+    drone_decks: tuple[tuple[str, ...], ...] | None = None
     socket_buffer_bytes: int = DEFAULT_SOCKET_BUFFER_BYTES
     broadcast: bool = True
     broadcast_port: int | None = None
@@ -149,6 +152,15 @@ class ServerConfig:
                 f"must be deck names among {', '.join(DECKS)}, got {self.decks!r}", field="decks"
             )
         object.__setattr__(self, "decks", tuple(self.decks))
+        if self.drone_decks is not None:
+            per = tuple(tuple(d) for d in self.drone_decks)
+            if len(per) != n or any(x not in DECKS for d in per for x in d):
+                raise InputError(
+                    f"must be {n} lists of deck names among {', '.join(DECKS)}, got "
+                    f"{self.drone_decks!r}",
+                    field="drone_decks",
+                )
+            object.__setattr__(self, "drone_decks", per)
         b = self.broadcast_port
         if b is not None and (
             isinstance(b, bool)
@@ -165,6 +177,11 @@ class ServerConfig:
             low = 1 if name == "max_packets_per_wakeup" else 0
             if isinstance(m, bool) or not isinstance(m, int) or m < low:
                 raise InputError(f"must be a whole number >= {low}, got {m!r}", field=name)
+
+    def decks_of(self, drone: int) -> tuple[str, ...]:
+        """The decks drone ``drone`` carries: :attr:`decks`, then its :attr:`drone_decks`."""
+        own = () if self.drone_decks is None else self.drone_decks[drone]
+        return self.decks + tuple(d for d in own if d not in self.decks)
 
 
 @dataclass(frozen=True)
@@ -310,7 +327,7 @@ class CrazyflieServer:
                 self._broadcast = None
             raise
         self._endpoints = [
-            _Endpoint(self.simulator, i, t, cfg.watchdog, cfg.decks)
+            _Endpoint(self.simulator, i, t, cfg.watchdog, cfg.decks_of(i))
             for i, t in enumerate(transports)
         ]
         for ep in self._endpoints:

@@ -459,6 +459,7 @@ def _fly(
             n_drones=scenario.n_robots,
             base_port=links.base_port,
             initial_positions_m=tuple(map(tuple, floor)),
+            drone_decks=tuple(scenario.robot_type(i).decks for i in range(scenario.n_robots)),
         )
         try:
             server = CrazyflieServer(config).start()

@@ -118,12 +118,17 @@ class RobotType:
         The robots' speed; ``None``: the plan's speed.
     avoid
         The names of the regions these robots never enter.
+    decks
+        The Crazyflie decks these robots carry, as the firmware's ``deck.<name>`` parameters
+        name them (``bcFlow2``, ``bcLighthouse4``...): a simulated Crazyflie of this type
+        reports them (``petriplan crazyflie serve --scenario``, ``petriplan mission``).
     """
 
     name: str
     radius: float | None = None
     speed: float | None = None
     avoid: tuple[str, ...] = ()
+    decks: tuple[str, ...] = ()
 
 
 class ScenarioBase:

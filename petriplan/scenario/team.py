@@ -16,6 +16,7 @@ obstacle* (:class:`LowObstacle`) that the other types pass over.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, NamedTuple
@@ -46,7 +47,9 @@ __all__ = [
 #: the type of a robot whose entry names none; always declared
 DEFAULT_TYPE = "robot"
 #: the keys of a type's entry under ``types``
-TYPE_KEYS = ("radius", "speed", "avoid")
+TYPE_KEYS = ("radius", "speed", "avoid", "decks")
+#: the form of a deck name (the firmware's ``deck.<name>`` parameters)
+DECK_NAME = re.compile(r"bc[A-Za-z0-9]+")
 #: the keys of a robot's entry under ``robots``
 ROBOT_KEYS = ("name", "at", "type")
 #: the prefix of the hidden regions :meth:`zone_regions` gives (``~`` keeps them out of missions)
@@ -167,8 +170,26 @@ def parse_types(chk: Checker, raw: Any, region_names: Sequence[str]) -> dict[str
             if speed <= 0:
                 raise chk.error(f"{fld}.speed", f"must be positive, found {speed:g}")
         avoid = _avoid(chk, value.get("avoid", []), f"{fld}.avoid", region_names)
-        types[key] = RobotType(key, radius, speed, avoid)
+        decks = _decks(chk, value.get("decks", []), f"{fld}.decks")
+        types[key] = RobotType(key, radius, speed, avoid, decks)
     return types
+
+
+def _decks(chk: Checker, raw: Any, fld: str) -> tuple[str, ...]:
+    """Deck names as the firmware's ``deck.<name>`` parameters spell them (``bc`` then letters
+    and digits); which ones a simulated Crazyflie knows is checked where drones are served."""
+    if not isinstance(raw, list | tuple):
+        raise chk.error(fld, f"expected a list of deck names (bcFlow2...), found {describe(raw)}")
+    out: list[str] = []
+    for j, name in enumerate(raw):
+        if not isinstance(name, str) or not DECK_NAME.fullmatch(name):
+            shown = repr(name) if isinstance(name, str) else describe(name)
+            raise chk.error(
+                f"{fld}[{j}]", f"not a deck name {shown}: expected bc then letters, e.g. bcFlow2"
+            )
+        if name not in out:
+            out.append(name)
+    return tuple(out)
 
 
 def _avoid(chk: Checker, raw: Any, fld: str, region_names: Sequence[str]) -> tuple[str, ...]:
