@@ -570,6 +570,7 @@ class VirtualCrazyflie:
         state = self.sim.state[self.index]
         # the high-level commander plans from where the body is, even before the first step
         self._last = (np.array(state[0:3], float), _world_velocity(state), float(state[8]))
+        self.high_level.tell_state(*self._last)
         for _ in range(steps):
             self.supervisor.update(
                 self.now_ms,
