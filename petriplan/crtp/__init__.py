@@ -8,10 +8,13 @@ Layers, lowest first (each imports only the layers listed before it):
 * :mod:`~petriplan.crtp.firmware` -- commander, supervisor (watchdog), high-level commander
   and the parameter/log tables of one drone, around :mod:`petriplan.drone`'s simulator;
 * :mod:`~petriplan.crtp.services` -- one packet handler per CRTP port;
-* :mod:`~petriplan.crtp.server` -- :class:`CrazyflieServer`, N drones in real time.
+* :mod:`~petriplan.crtp.server` -- :class:`CrazyflieServer`, N drones in real time, and its
+  broadcast port; :mod:`~petriplan.crtp.broadcast` -- :class:`Broadcaster`, packets to every
+  drone of a server at once.
 
-:mod:`~petriplan.crtp.client` (flying planned waypoints through cflib) is the only module that
-imports cflib, lazily; nothing here imports the planning packages.  Connect cflib with
+:mod:`~petriplan.crtp.client` (flying planned waypoints and uploaded trajectories through cflib,
+from :mod:`~petriplan.crtp.cflib_link`, :mod:`~petriplan.crtp.flight` and
+:mod:`~petriplan.crtp.trajectories`) is the only part that imports cflib, lazily; nothing here imports the planning packages.  Connect cflib with
 ``udp://127.0.0.1:19850`` (drone 0; drone i on port 19850 + i).  See ``docs/crtp.md``.
 """
 
@@ -31,6 +34,8 @@ _EXPORTS = {
     "ServerConfig": "server",
     "DroneStatus": "server",
     "DEFAULT_BASE_PORT": "server",
+    "Broadcaster": "broadcast",
+    "DECKS": "firmware",
     "SupervisorState": "firmware",
     "InfoBit": "firmware",
     "Poly4D": "firmware",
