@@ -28,3 +28,20 @@ def test_a_take_off_before_the_first_step_starts_where_each_drone_is():
             x, y, z = srv.status()[i].position_m
             assert (x, y) == pytest.approx((x0, y0), abs=0.03)
             assert z == pytest.approx(0.5, abs=0.1)
+
+
+def test_a_persistent_filter_setting_takes_effect_at_the_next_boot():
+    """The firmware reads the attitude filter switch at boot (pidInit): a stored
+    ``pid_attitude.attFiltEn`` = 1 is on after a power cycle, not before."""
+    from petriplan.drone.registry import P_FILT_ON
+
+    cfg = ServerConfig(n_drones=1, base_port=0, realtime=False)
+    with CrazyflieServer(cfg) as srv:
+        v = srv.vehicle(0)
+        pid = [s.full_name for s in v.param_specs].index("pid_attitude.attFiltEn")
+        v.set_param(pid, 1)
+        assert v.persistent_store(pid)
+        assert srv.simulator._prm[P_FILT_ON, 0] == 0.0  # set, but not read until a boot
+        srv.reboot(0)
+        assert v.get_param(pid) == 1
+        assert srv.simulator._prm[P_FILT_ON, 0] == 1.0

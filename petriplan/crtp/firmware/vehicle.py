@@ -582,5 +582,8 @@ class VirtualCrazyflie:
         self.sim.set_setpoint(self.index, StopSetpoint())
         self._applied = StopSetpoint()
         self._apply_persistent()
+        # the simulator's power cycle: controller and estimator re-initialised, the boot-time
+        # parameters (filters) latched with the values just set, power management restarted
+        self.sim.reboot(self.index)
         self._console.clear()
         self._print_banner()
