@@ -373,7 +373,11 @@ def run_process(cmd: list[str], cwd: Path, env: dict[str, str], example: Example
         return (0 if example.run_for_s is not None else None), out
 
 
+ANSI = re.compile(r"\x1b\[[0-9;]*[A-Za-z]")  # terminal colours (lighthouse_mass_upload's)
+
+
 def tail(text: str, n: int = TAIL_LINES) -> str:
+    text = ANSI.sub("", text)
     lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
     return " / ".join(ln[:110] for ln in lines[-n:])
 
