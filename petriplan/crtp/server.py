@@ -46,6 +46,7 @@ from petriplan.crtp.firmware import (
     encode_poly4d,
 )
 from petriplan.crtp.firmware.supervisor import WatchdogTimeouts
+from petriplan.crtp.firmware.vehicle import SwarmLog
 from petriplan.crtp.packet import CRTPPacket
 from petriplan.crtp.realtime import RealtimeMeter, RealtimeStats
 from petriplan.crtp.services import Router, default_services
@@ -210,9 +211,12 @@ class _Endpoint:
         transport: UdpTransport,
         timeouts: WatchdogTimeouts,
         decks: tuple[str, ...] = (),
+        swarm_log: SwarmLog | None = None,
     ) -> None:
         self.transport = transport
-        self.vehicle = VirtualCrazyflie(sim, index, timeouts=timeouts, decks=decks)
+        self.vehicle = VirtualCrazyflie(
+            sim, index, timeouts=timeouts, decks=decks, swarm_log=swarm_log
+        )
         #: True while a broadcast is dispatched: its replies go nowhere
         self.muted = False
         self.build_services()
@@ -326,8 +330,9 @@ class CrazyflieServer:
                 self._broadcast.close()
                 self._broadcast = None
             raise
+        swarm_log = SwarmLog(self.simulator)  # one per-tick log snapshot for all drones
         self._endpoints = [
-            _Endpoint(self.simulator, i, t, cfg.watchdog, cfg.decks_of(i))
+            _Endpoint(self.simulator, i, t, cfg.watchdog, cfg.decks_of(i), swarm_log)
             for i, t in enumerate(transports)
         ]
         for ep in self._endpoints:

@@ -34,6 +34,7 @@ Both give the same numbers to rounding (see the tests).  Randomness comes only f
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Literal, get_args
 
@@ -58,7 +59,7 @@ from petriplan.drone.kernel import (
     simulation_constants,
     world_velocity_kernel,
 )
-from petriplan.drone.logs import LOG_VARIABLES, drone_log
+from petriplan.drone.logs import LOG_NAMES, LOG_VARIABLES, drone_log, swarm_log
 from petriplan.drone.model import (
     HAVE_NUMBA,
     physics_constants,
@@ -619,4 +620,30 @@ class Simulator:
             self._pwm[:, i],
             self._sp[:, i],
             float(self._sk[SK_SIG_POS]),
+        )
+
+    def log_snapshot(self, names: Iterable[str] | None = None) -> dict[str, np.ndarray]:
+        """Firmware log variables of every drone now, ``name -> (N,)`` array (drone ``i`` at
+        ``[i]``, equal to ``log_variables(i)[name]``), for ``names`` only (default: all of
+        :data:`~petriplan.drone.logs.LOG_VARIABLES`); one numpy pass per variable.
+
+        Raises
+        ------
+        InputError
+            A name that is not a log variable of the simulator.
+        """
+        wanted = None if names is None else tuple(names)
+        if wanted is not None:
+            unknown = [n for n in wanted if n not in LOG_NAMES]
+            if unknown:
+                raise InputError(f"no log variable {unknown[0]!r}", field="names")
+        return swarm_log(
+            self._x,
+            self._mem,
+            self._est,
+            self._bat,
+            self._pwm,
+            self._sp,
+            float(self._sk[SK_SIG_POS]),
+            wanted,
         )

@@ -207,6 +207,30 @@ _ARMED_STATES = frozenset((S.ARMING, S.READY_TO_FLY, S.FLYING, S.WARNING_LEVEL_O
 _CAN_FLY_STATES = frozenset((S.READY_TO_FLY, S.FLYING, S.WARNING_LEVEL_OUT, S.LANDED))
 
 
+_RPM_VALID, _ARMED, _FLYING = int(C.RPM_AT_ARMING_VALID), int(C.ARMED), int(C.IS_FLYING)
+_TUMBLED, _WD_WARNING, _WD_TIMEOUT = (
+    int(C.IS_TUMBLED),
+    int(C.WATCHDOG_WARNING),
+    int(C.WATCHDOG_TIMEOUT),
+)
+_ESTOP_BIT, _CRASHED, _SPINUP_TIMEOUT = int(C.EMERGENCY_STOP), int(C.CRASHED), int(C.SPINUP_TIMEOUT)
+_PREFLIGHT_TIMEOUT, _LANDING_TIMEOUT = int(C.PREFLIGHT_TIMEOUT), int(C.LANDING_TIMEOUT)
+#: (state, condition bits) -> (the conditions as flags, the state to enter or None): the
+#: rules are fixed, so each combination is worked out once
+_STEPS: dict[tuple[SupervisorState, int], tuple[Condition, SupervisorState | None]] = {}
+
+
+def _transition(
+    state: SupervisorState, conds: Condition
+) -> tuple[Condition, SupervisorState | None]:
+    """The first rule of ``state`` that fires on ``conds``: its target, None if none fires or
+    it keeps the state."""
+    for rule in _RULES[state]:
+        if rule.fires(conds):
+            return conds, (rule.target if rule.target != state else None)
+    return conds, None
+
+
 class Supervisor:
     """Supervisor of one drone; :meth:`update` once per control step."""
 
@@ -319,47 +343,48 @@ class Supervisor:
     ) -> SupervisorState:
         """Advance the state machine; returns the new state."""
         t = self.timeouts
-        conds = C.RPM_AT_ARMING_VALID
+        conds = _RPM_VALID  # plain int flags: the enum's operators cost more than the update
         if self.armed:
-            conds |= C.ARMED
+            conds |= _ARMED
         if motor_pwm_max > 0.0:
             self._last_thrust_ms = now_ms
         if (
             self._last_thrust_ms is not None
             and now_ms - self._last_thrust_ms < t.flying_hysteresis_ms
         ):
-            conds |= C.IS_FLYING
+            conds |= _FLYING
         if self._tumbled(now_ms, roll_rad, pitch_rad):
-            conds |= C.IS_TUMBLED
+            conds |= _TUMBLED
         if setpoint_age_ms > t.level_out_ms:
-            conds |= C.WATCHDOG_WARNING
+            conds |= _WD_WARNING
         if setpoint_age_ms > t.shutdown_ms:
-            conds |= C.WATCHDOG_TIMEOUT
+            conds |= _WD_TIMEOUT
         if (
             self._estop_watchdog_ms is not None
             and now_ms >= self._estop_watchdog_ms + t.emergency_stop_watchdog_ms
         ):
-            conds |= C.EMERGENCY_STOP
+            conds |= _ESTOP_BIT
         if self.emergency_stop_requested or self.emergency_stop_param:
-            conds |= C.EMERGENCY_STOP
+            conds |= _ESTOP_BIT
         if self.crashed:
-            conds |= C.CRASHED
+            conds |= _CRASHED
         if self.state == S.READY_TO_FLY and now_ms - self._ready_ms > t.preflight_ms:
-            conds |= C.PREFLIGHT_TIMEOUT
+            conds |= _PREFLIGHT_TIMEOUT
         if self._landed_ms is not None and now_ms - self._landed_ms > t.landing_ms:
-            conds |= C.LANDING_TIMEOUT
+            conds |= _LANDING_TIMEOUT
         if (
             self.state == S.ARMING
             and self._arming_ms is not None
             and now_ms - self._arming_ms > t.spinup_ms
         ):
-            conds |= C.SPINUP_TIMEOUT
-        self.conditions = conds
-        for rule in _RULES[self.state]:
-            if rule.fires(conds):
-                if rule.target != self.state:
-                    self._enter(rule.target, now_ms)
-                break
+            conds |= _SPINUP_TIMEOUT
+        key = (self.state, conds)
+        step = _STEPS.get(key)
+        if step is None:
+            step = _STEPS[key] = _transition(self.state, Condition(conds))
+        self.conditions, target = step
+        if target is not None:
+            self._enter(target, now_ms)
         return self.state
 
     def _enter(self, new: SupervisorState, now_ms: int) -> None:

@@ -18,7 +18,7 @@ simulator's (:data:`petriplan.drone.LOG_VARIABLES`), then ``supervisor.info`` an
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,6 +45,7 @@ from petriplan.errors import InputError
 
 __all__ = [
     "VirtualCrazyflie",
+    "SwarmLog",
     "LogEntry",
     "CONTROL_STEP_MS",
     "DECKS",
@@ -154,7 +155,7 @@ def _stored_param(spec: ParamSpec, default: float) -> _LocalParam:
     return _LocalParam(spec, get, put)
 
 
-def _world_velocity(state_row: np.ndarray) -> np.ndarray:
+def _world_velocity(state_row: np.ndarray | list[float]) -> np.ndarray:
     roll, pitch, yaw = state_row[6], state_row[7], state_row[8]
     sf, cf = math.sin(roll), math.cos(roll)
     st, ct = math.sin(pitch), math.cos(pitch)
@@ -174,8 +175,42 @@ def _log_entry(full_name: str, c_type: str) -> LogEntry:
     return LogEntry(group, name, c_type)
 
 
+class SwarmLog:
+    """The simulator's log variables of every drone for the current tick, shared by the
+    vehicles of one simulator: the first log block to ask for a variable in a tick computes
+    it for all drones in one numpy pass (:meth:`Simulator.log_snapshot`); the others take
+    their column.  Only variables some block asks for are computed."""
+
+    def __init__(self, sim: Simulator) -> None:
+        self.sim = sim
+        self._tick = -1
+        self._columns: dict[str, list] = {}
+
+    def invalidate(self) -> None:
+        """Forget this tick's values (the simulator changed without a tick passing)."""
+        self._tick = -1
+
+    def columns(self, names: Iterable[str]) -> dict[str, list]:
+        """``name -> [value of drone 0, 1, ...]`` (Python numbers), at least for ``names``
+        (simulator log variables only)."""
+        tick = self.sim.tick
+        if tick != self._tick:
+            self._columns = {}
+            self._tick = tick
+        cols = self._columns
+        missing = [n for n in names if n not in cols]
+        if missing:
+            for name, values in self.sim.log_snapshot(missing).items():
+                cols[name] = values.tolist()
+        return cols
+
+
 class VirtualCrazyflie:
-    """The firmware state of drone ``index`` of ``sim`` (not thread-safe: one owner)."""
+    """The firmware state of drone ``index`` of ``sim`` (not thread-safe: one owner).
+
+    ``swarm_log``: the :class:`SwarmLog` shared with the other vehicles of ``sim`` (a server
+    gives one to all its drones); default: one of its own.
+    """
 
     def __init__(
         self,
@@ -184,9 +219,11 @@ class VirtualCrazyflie:
         *,
         timeouts: WatchdogTimeouts | None = None,
         decks: tuple[str, ...] = (),
+        swarm_log: SwarmLog | None = None,
     ) -> None:
         self.sim = sim
         self.index = int(index)
+        self.swarm_log = SwarmLog(sim) if swarm_log is None else swarm_log
         self._timeouts = timeouts
         #: the decks attached (names of :data:`DECKS`)
         self.decks = tuple(decks)
@@ -213,6 +250,22 @@ class VirtualCrazyflie:
             *(LogEntry(f"colorLed{side}", n, "uint8") for side in ("Bot", "Top") for n in _LED_LOG),
         )
         self._log_cache: tuple[int, dict[str, float | int]] | None = None
+        #: the simulator's names among a block's names (log_row's plans)
+        self._log_plans: dict[tuple[str, ...], tuple[str, ...]] = {}
+        #: the log variables the firmware objects (not the simulator) answer
+        self._firmware_log: dict[str, Callable[[], float | int]] = {
+            "supervisor.info": self.info_bits,
+            "sys.canfly": lambda: int(self.supervisor.can_fly),
+            "sys.isFlying": lambda: int(self.supervisor.is_flying),
+            "sys.isTumbled": lambda: int(bool(self.supervisor.conditions & Condition.IS_TUMBLED)),
+            "radio.rssi": lambda: RADIO_RSSI,
+            "radio.isConnected": lambda: 1,
+            "range.zrange": self._zrange_mm,
+            "memTst.errCntW": lambda: self.memory.tester.write_error_count,
+        }
+        for side in ("Bot", "Top"):  # a cool deck that never throttles
+            self._firmware_log[f"colorLed{side}.deckTemp"] = lambda: LED_DECK_TEMP_C
+            self._firmware_log[f"colorLed{side}.throttlePct"] = lambda: 0
         self.reset()
 
     # -- life cycle -------------------------------------------------------------------
@@ -227,6 +280,7 @@ class VirtualCrazyflie:
         self._applied: Setpoint | None = None
         self._last = (np.zeros(3), np.zeros(3), 0.0)
         self._log_cache = None
+        self.swarm_log.invalidate()
         hl, sup = self.high_level, self.supervisor
         self._local: tuple[_LocalParam, ...] = (
             _LocalParam(
@@ -473,19 +527,30 @@ class VirtualCrazyflie:
         if self._log_cache is not None and self._log_cache[0] == now:
             return self._log_cache[1]
         values: dict[str, float | int] = dict(self.sim.log_variables(self.index))
-        values["supervisor.info"] = self.info_bits()
-        values["sys.canfly"] = int(self.supervisor.can_fly)
-        values["sys.isFlying"] = int(self.supervisor.is_flying)
-        values["sys.isTumbled"] = int(bool(self.supervisor.conditions & Condition.IS_TUMBLED))
-        values["radio.rssi"] = RADIO_RSSI
-        values["radio.isConnected"] = 1
-        values["range.zrange"] = self._zrange_mm()
-        values["memTst.errCntW"] = self.memory.tester.write_error_count
-        for side in ("Bot", "Top"):  # a cool deck that never throttles
-            values[f"colorLed{side}.deckTemp"] = LED_DECK_TEMP_C
-            values[f"colorLed{side}.throttlePct"] = 0
+        for name, get in self._firmware_log.items():
+            values[name] = get()
         self._log_cache = (now, values)
         return values
+
+    def log_row(self, names: tuple[str, ...], *, fresh: bool = False) -> list[float | int]:
+        """The values of the log variables ``names`` now, in order (equal to
+        ``[log_values()[n] for n in names]``): the simulator's from the tick's shared
+        :class:`SwarmLog` columns, or with ``fresh`` from this drone's state as it is now
+        (a one-shot sample may follow a command in the same tick)."""
+        if fresh:
+            sim_values: dict = self.sim.log_variables(self.index)
+            return [self._log_value(n, sim_values) for n in names]
+        firmware = self._firmware_log
+        simulated = self._log_plans.get(names)
+        if simulated is None:
+            simulated = self._log_plans[names] = tuple(n for n in names if n not in firmware)
+        cols = self.swarm_log.columns(simulated)
+        i = self.index
+        return [firmware[n]() if n in firmware else cols[n][i] for n in names]
+
+    def _log_value(self, name: str, sim_values: dict) -> float | int:
+        get = self._firmware_log.get(name)
+        return sim_values[name] if get is None else get()
 
     def _zrange_mm(self) -> int:
         """``range.zrange``: the down-facing VL53L1x of a Flow or Z-ranger deck, the distance
@@ -541,9 +606,10 @@ class VirtualCrazyflie:
         if not self.powered:
             return StopSetpoint()
         now = self.now_ms
-        pos = np.array(state_row[0:3], float)
-        vel = _world_velocity(state_row)
-        yaw = float(state_row[8])
+        row = state_row.tolist()  # Python floats: cheaper to index and compute with
+        pos = np.array(row[0:3], float)
+        vel = _world_velocity(row)
+        yaw = row[8]
         self._last = (pos, vel, yaw)
         sup = self.supervisor
         self.high_level.block(not sup.can_fly)
@@ -555,11 +621,11 @@ class VirtualCrazyflie:
         sup.update(
             now,
             setpoint_age_ms=now - active.timestamp_ms,
-            motor_pwm_max=float(np.max(pwm_row)),
-            roll_rad=float(state_row[6]),
-            pitch_rad=float(state_row[7]),
+            motor_pwm_max=float(pwm_row.max()),
+            roll_rad=row[6],
+            pitch_rad=row[7],
         )
-        final = sup.override(active.setpoint, float(pos[2]))
+        final = sup.override(active.setpoint, row[2])
         if final != self._applied:
             self.sim.set_setpoint(self.index, final)
             self._applied = final

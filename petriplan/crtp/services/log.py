@@ -31,7 +31,10 @@ Channel 2, data (sent while a block is started, every period)::
 
 Values are converted like the firmware: float to an integer type truncates and wraps; FP16
 saturates.  A block's payload is packed with one precompiled ``struct`` format; only when that
-fails (a value an integer type or FP16 must convert) is it packed value by value.  Periods
+fails (a value an integer type or FP16 must convert) is it packed value by value.  The values
+come from the vehicle's :meth:`~petriplan.crtp.firmware.vehicle.VirtualCrazyflie.log_row`:
+periodic samples from the tick's columns shared by all drones, a one-shot sample (period 0)
+from the drone as it is at that moment.  Periods
 are served at the 10 ms control-step resolution.  A new client (address) resets all blocks.
 Deviation: raw-memory variables (id 0xFFFF) are refused with ENOENT.
 """
@@ -193,7 +196,7 @@ class LogService(Service):
             else:
                 return errno.EINVAL
             if period == 0:
-                self._emit(block_id, block)
+                self._emit(block_id, block, fresh=True)
             else:
                 block.period_ms = period
                 block.started = True
@@ -229,11 +232,10 @@ class LogService(Service):
             block.layout = (struct.Struct(fmt), names)
         return block.layout
 
-    def _emit(self, block_id: int, block: _Block) -> None:
-        values = self.vehicle.log_values()
+    def _emit(self, block_id: int, block: _Block, *, fresh: bool = False) -> None:
         ts = self.vehicle.now_ms & 0xFFFFFF
         packer, names = self._layout(block)
-        row = [values[name] for name in names]
+        row = self.vehicle.log_row(names, fresh=fresh)
         try:  # the usual case: floats to float, integers in range
             payload = packer.pack(block_id, ts & 0xFFFF, ts >> 16, *row)
         except (struct.error, OverflowError):  # convert value by value, as the firmware does
