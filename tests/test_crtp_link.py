@@ -127,7 +127,29 @@ def test_cflib_link_bandwidth_burst(server, size):
     stats = server.link_stats()[0]
     assert (stats.received, stats.dropped, stats.send_errors) == (BURST, 0, 0)
     assert stats.sent >= BURST  # the echoes, and whatever the drone says unasked (console)
-    assert got == sorted(set(got)) and got[:256] == list(range(256))
+    assert got == list(range(BURST))  # echoes at a link's rate: cflib's thread keeps up
+
+
+def test_echoes_are_answered_at_a_link_rate_in_order():
+    """A burst of echo requests is answered 25 per 10 ms control step (2,500 a second, a USB
+    link's rate), in order, none lost (an unpaced burst overflowed cflib's own socket)."""
+    from petriplan.crtp.firmware import VirtualCrazyflie
+    from petriplan.crtp.packet import CRTPPacket, Port
+    from petriplan.crtp.services.link import ECHOES_PER_STEP, LinkService
+    from petriplan.drone import Simulator
+
+    sent: list[CRTPPacket] = []
+    service = LinkService(VirtualCrazyflie(Simulator(1), 0), sent.append)
+    for i in range(100):
+        service.handle(CRTPPacket(Port.LINK, 0, struct.pack("<I", i)))
+    assert len(sent) == ECHOES_PER_STEP
+    steps = 0
+    while len(sent) < 100:
+        service.on_step()
+        steps += 1
+        assert steps < 10
+    assert steps == -(-(100 - ECHOES_PER_STEP) // ECHOES_PER_STEP)
+    assert [struct.unpack("<I", p.data)[0] for p in sent] == list(range(100))
 
 
 def test_cflib_link_burst_with_a_large_client_buffer(server):

@@ -530,8 +530,8 @@ def test_garbage_never_stops_the_server(server, client):
     for _ in range(3000):
         n = int(rng.integers(0, 41))
         client.sock.send(bytes(rng.integers(0, 256, n, dtype=np.uint8)))
+    server.advance(0.5)  # echoes are answered at the link's rate: the garbage's, by now
     client.drain()
-    server.advance(0.5)
     assert server.is_running
     assert client.request(LINK, 0, b"alive").data == b"alive"
 

@@ -3,7 +3,8 @@
 =======  ==================  ===============================================================
 channel  request             reply
 =======  ==================  ===============================================================
-0 echo   any payload         the same payload (cflib's link statistics ping ``[0x00, f64]``)
+0 echo   any payload         the same payload (cflib's link statistics ping ``[0x00, f64]``),
+                             at most 25 per 10 ms step (a USB link's rate), the rest in order
 1 source any                 ``"Bitcraze Crazyflie"`` padded with NULs to 30 bytes (cflib
                              checks the first 18 bytes to enable protocol versioning)
 2 sink   any                 none
@@ -24,6 +25,7 @@ is (a drone switched off in the air falls).
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Callable
 
 from petriplan.crtp.packet import MAX_DATA_SIZE, CRTPPacket, Port
@@ -36,6 +38,11 @@ CH_ECHO, CH_SOURCE, CH_SINK, CH_NULL = 0, 1, 2, 3
 POWER_PREFIX = 0xFE
 POWER_ALL_OFF, POWER_STM_OFF, POWER_STM_ON = 0x01, 0x02, 0x03
 POWER_RESET_INIT, POWER_RESET = 0xFF, 0xF0
+#: echoes answered per 10 ms control step (2,500 a second: about what a Crazyflie's USB link
+#: carries; cflib's sys_test asks for more than 1,500); the rest wait their turn, in order
+ECHOES_PER_STEP = 25
+#: echo requests kept waiting at most (the firmware's queues are finite: more are dropped)
+MAX_WAITING_ECHOES = 8192
 
 
 class LinkService(Service):
@@ -47,13 +54,30 @@ class LinkService(Service):
         self._radio_send = radio_send or send
         #: called after a simulated power-on (the services forget the old connection's state)
         self.on_boot: Callable[[], None] | None = None
+        self._echo_budget = ECHOES_PER_STEP
+        self._waiting: deque[CRTPPacket] = deque()
+
+    def on_new_connection(self) -> None:
+        self._waiting.clear()
+
+    def on_step(self) -> None:
+        self._echo_budget = ECHOES_PER_STEP
+        while self._waiting and self._echo_budget > 0:
+            self._echo(self._waiting.popleft())
+
+    def _echo(self, packet: CRTPPacket) -> None:
+        self._echo_budget -= 1
+        self.send(packet.reply(packet.data))
 
     def handle(self, packet: CRTPPacket) -> None:
         if packet.channel == CH_NULL:
             if packet.data[:1] == bytes((POWER_PREFIX,)) and len(packet.data) >= 2:
                 self._power(packet)
         elif packet.channel == CH_ECHO:
-            self.send(packet.reply(packet.data))
+            if self._echo_budget > 0 and not self._waiting:
+                self._echo(packet)
+            elif len(self._waiting) < MAX_WAITING_ECHOES:
+                self._waiting.append(packet)
         elif packet.channel == CH_SOURCE:
             self.send(packet.reply(SOURCE_STRING.ljust(MAX_DATA_SIZE, b"\0")))
 
