@@ -378,8 +378,12 @@ def test_mission_with_a_silent_link_times_out_with_exit_5(capsys):
 def test_serve_stops_on_a_signal_and_frees_its_ports(command, sig, code):
     c = command(["crazyflie", "serve", "--port", "0", "--drones", "2", "--quiet"])
     c.wait_for(lambda: "serving 2 simulated" in c.stdout, 60, "serving line")
-    ports = [int(p) for p in re.findall(r"udp://127\.0\.0\.1:(\d+)", c.stdout)]
+    c.wait_for(lambda: "broadcast to every drone" in c.stdout, 60, "broadcast line")
+    serving, broadcast = c.stdout.splitlines()[:2]
+    ports = [int(p) for p in re.findall(r"udp://127\.0\.0\.1:(\d+)", serving)]
     assert len(ports) == 2
+    ports += [int(p) for p in re.findall(r"udp://127\.0\.0\.1:(\d+)", broadcast)]
+    assert len(ports) == 3
     assert c.signal_and_wait(sig) == code
     assert "Traceback" not in c.stderr and c.stdout.rstrip().endswith("stopping")
     for port in ports:  # closed: the port can be bound again
