@@ -186,28 +186,53 @@ def bench_param_rtt(n_raw: int = 2000, n_cflib: int = 200) -> tuple[float, float
 #: The server process: ``python -c SERVER_CODE ROOT SPEC`` serves the petriplan found at ROOT
 #: (this checkout or an older one, side by side) and runs the client process against it.
 SERVER_CODE = r"""
-import json, subprocess, sys, time
+import json, queue, subprocess, sys, threading, time
 root, spec = sys.argv[1], json.loads(sys.argv[2])
 sys.path.insert(0, root)
 from petriplan.crtp import CrazyflieServer, ServerConfig
+k = spec.get("clients", 1) if spec["mode"] == "stream" else 1
 with CrazyflieServer(ServerConfig(n_drones=spec["n"], base_port=0)) as srv:
     assert srv.simulator.__module__.startswith("petriplan"), "wrong package"
-    client = subprocess.Popen(
-        [sys.executable, "-c", spec["client_code"], json.dumps(srv.uris), json.dumps(spec)],
-        stdout=subprocess.PIPE, text=True,
-    )
-    marks = {}
-    for line in client.stdout:
-        line = line.strip()
-        if line in ("streaming", "done"):
-            marks[line] = (time.monotonic(), srv.time_s, srv.slips, time.process_time())
+    events, procs = queue.Queue(), []
+    for j in range(k):  # client j gets drones j, j + k, ...; client 0 also times parameters
+        part, own = srv.uris[j::k], dict(spec, first=j == 0)
+        proc = subprocess.Popen(
+            [sys.executable, "-c", spec["client_code"], json.dumps(part), json.dumps(own)],
+            stdout=subprocess.PIPE, text=True,
+        )
+        procs.append(proc)
+        def pump(proc=proc):
+            for line in proc.stdout:
+                now = (time.monotonic(), srv.time_s, srv.slips, time.process_time())
+                events.put((line.strip(), now))
+            events.put((None, None))
+        threading.Thread(target=pump, daemon=True).start()
+    marks, results, ended = {"streaming": [], "done": []}, [], 0
+    while ended < k:
+        line, now = events.get(timeout=240)
+        if line is None:
+            ended += 1
+        elif line in marks:
+            marks[line].append(now)
         elif line.startswith("{"):
-            result = json.loads(line)
-    client.wait(120)
-if "streaming" in marks and "done" in marks:
-    (w0, s0, k0, c0), (w1, s1, k1, c1) = marks["streaming"], marks["done"]
+            results.append(json.loads(line))
+    for proc in procs:
+        proc.wait(120)
+results.sort(key=lambda r: r.get("rtt_ms") is None)  # client 0's (the round trips) first
+result = dict(results[0]) if results else {}
+if len(results) > 1:  # every client's blocks together; CPU summed over the client processes
+    blocks = sum(r["blocks"] for r in results)
+    result.update(
+        blocks=blocks,
+        gaps=sum(r["gaps"] for r in results),
+        per_block_hz=sum(r["per_block_hz"] * r["blocks"] for r in results) / max(1, blocks),
+        client_cpu=sum(r["client_cpu"] for r in results),
+    )
+if len(marks["streaming"]) == k and len(marks["done"]) == k:  # while every client streams
+    (w0, s0, k0, c0), (w1, s1, k1, c1) = max(marks["streaming"]), min(marks["done"])
     result.update(factor=(s1 - s0) / (w1 - w0), slips=k1 - k0, server_cpu=(c1 - c0) / (w1 - w0))
 result["params"] = len(srv.vehicle(0).param_specs)
+result["clients"] = k
 print(json.dumps(result))
 """
 
@@ -266,6 +291,8 @@ with lock:
     n1 = {k: len(v) for k, v in stamps.items()}
 t1, cpu = time.perf_counter(), time.process_time() - cpu0
 print("done", flush=True)
+if not spec.get("first", True):
+    spec["round_trips"] = 0
 cf = scfs[uris[0]].cf
 got = threading.Event()
 cf.param.add_update_callback(group="pid_attitude", name="roll_kp", cb=lambda n, v: got.set())
@@ -320,14 +347,17 @@ def _fmt(r: dict, key: str, pattern: str) -> str:
     return "-" if v is None else pattern.format(v)
 
 
-def bench_swarm(roots: dict[str, str], sizes: list[int], seconds: float) -> tuple[str, dict]:
+def bench_swarm(
+    roots: dict[str, str], sizes: list[int], seconds: float, clients: int = 1
+) -> tuple[str, dict]:
     """Real-time factor, log delivery and CPU per swarm size, and the connect times, for each
     server version; returns the markdown body and the raw results."""
     results: dict = {}
     # size by size, every version in turn: the versions of one size see the same machine load
     for n in sizes:
         for label, root in roots.items():
-            r = run_swarm(root, {"mode": "stream", "n": n, "seconds": seconds, "round_trips": 50})
+            spec = {"mode": "stream", "n": n, "seconds": seconds, "round_trips": 50}
+            r = run_swarm(root, dict(spec, clients=clients))
             results[(label, "stream", n)] = r
             print(f"{label} {n} drones: {r}", file=sys.stderr)
     for n in (10, 50):
@@ -403,6 +433,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-swarm", action="store_true", help="no crtp-swarm section")
     ap.add_argument("--sizes", default="10,20,30,40,50", help="swarm sizes (10,20,30,40,50)")
     ap.add_argument("--seconds", type=float, default=5.0, help="streaming seconds per size (5)")
+    ap.add_argument(
+        "--clients",
+        type=int,
+        default=1,
+        help="cflib client processes sharing the swarm (1; cflib's Swarm is one GIL-bound "
+        "process: past ~40 drones it needs more than one core)",
+    )
     ap.add_argument(
         "--root",
         default=None,
@@ -501,14 +538,15 @@ def main_swarm(args) -> None:
         }
     sizes = [int(v) for v in args.sizes.split(",")]
     load = os.getloadavg()[0]
-    table_md, _ = bench_swarm(roots, sizes, args.seconds)
+    table_md, _ = bench_swarm(roots, sizes, args.seconds, args.clients)
     body = "\n".join(
         [
             "## Swarms in real time over CRTP/UDP (`python bench/crtp.py --swarm-only`)",
             "",
             f"{machine()}, cflib {version('cflib')}; load average {load:.1f} at the start (the "
             "machine is shared). Each size: a fresh server process (`CrazyflieServer`, paced, "
-            "real time) and one cflib `Swarm` client process on loopback; every drone streams "
+            f"real time) and {args.clients} cflib `Swarm` client process(es) on loopback "
+            "(the drones dealt out among them); every drone streams "
             "two log blocks of six variables at 100 Hz for "
             f"{args.seconds:g} s. Real-time factor = simulated / wall seconds while they stream; "
             "log per block = packets received per block and second, gaps = timestamp steps other "
@@ -524,7 +562,9 @@ def main_swarm(args) -> None:
     )
     print(body)
     if not args.no_write:
-        update_section("crtp-swarm", body)
+        update_section(
+            "crtp-swarm" if args.clients == 1 else f"crtp-swarm-{args.clients}clients", body
+        )
 
 
 if __name__ == "__main__":
