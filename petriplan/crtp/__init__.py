@@ -14,8 +14,9 @@ Layers, lowest first (each imports only the layers listed before it):
 
 :mod:`~petriplan.crtp.client` (flying planned waypoints and uploaded trajectories through cflib,
 from :mod:`~petriplan.crtp.cflib_link`, :mod:`~petriplan.crtp.flight` and
-:mod:`~petriplan.crtp.trajectories`) is the only part that imports cflib, lazily; nothing here imports the planning packages.  Connect cflib with
-``udp://127.0.0.1:19850`` (drone 0; drone i on port 19850 + i).  See ``docs/crtp.md``.
+:mod:`~petriplan.crtp.trajectories`) is the only part that imports cflib, lazily; nothing
+here imports the planning packages.  Connect cflib with ``udp://127.0.0.1:19850`` (drone 0;
+drone i on port 19850 + i).  See ``docs/crtp.md``.
 """
 
 from __future__ import annotations
