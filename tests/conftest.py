@@ -31,6 +31,25 @@ def seed_model(seed_scenario):
     return d, team_model(d, seed_scenario.robots)
 
 
+@pytest.fixture
+def servers():
+    """Factory of started simulated-Crazyflie servers (``ServerConfig`` keywords, system-picked
+    ports by default), all stopped at the end of the test."""
+    from petriplan.crtp import CrazyflieServer, ServerConfig
+
+    made: list = []
+
+    def make(**kwargs):
+        kwargs.setdefault("base_port", 0)
+        srv = CrazyflieServer(ServerConfig(**kwargs)).start()
+        made.append(srv)
+        return srv
+
+    yield make
+    for srv in made:
+        srv.stop()
+
+
 def pytest_configure(config):
     """Register the ``slow`` marker (tests of more than about 5 s) unless a config file does."""
     registered = config.getini("markers")

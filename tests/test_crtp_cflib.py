@@ -25,8 +25,9 @@ pytest.importorskip("cflib", reason="cflib (pip install 'petriplan[crazyflie]') 
 from cflib.crazyflie import Crazyflie  # noqa: E402
 from cflib.crazyflie.log import LogConfig  # noqa: E402
 from cflib.crazyflie.syncCrazyflie import SyncCrazyflie  # noqa: E402
+from cflib_support import run_bounded  # noqa: E402
 
-from petriplan.crtp import CrazyflieServer, InfoBit, ServerConfig  # noqa: E402
+from petriplan.crtp import CrazyflieServer, InfoBit  # noqa: E402
 from petriplan.crtp.client import fly_waypoints, sync_crazyflie  # noqa: E402
 
 pytestmark = pytest.mark.timeout(120)
@@ -43,42 +44,6 @@ def drivers():
     import cflib.crtp
 
     cflib.crtp.init_drivers()
-
-
-@pytest.fixture
-def servers():
-    """Factory of started servers, all stopped at the end of the test."""
-    made: list[CrazyflieServer] = []
-
-    def make(**kwargs) -> CrazyflieServer:
-        kwargs.setdefault("base_port", 0)
-        srv = CrazyflieServer(ServerConfig(**kwargs)).start()
-        made.append(srv)
-        return srv
-
-    yield make
-    for srv in made:
-        srv.stop()
-
-
-def run_bounded(fn, timeout_s: float, what: str):
-    """Run ``fn`` in a helper thread; fail the test if it does not return in time."""
-    box: dict = {}
-
-    def target():
-        try:
-            box["value"] = fn()
-        except BaseException as exc:  # handed to the test thread
-            box["error"] = exc
-
-    t = threading.Thread(target=target, daemon=True, name=f"bounded-{what}")
-    t.start()
-    t.join(timeout_s)
-    if t.is_alive():
-        pytest.fail(f"{what} did not return within {timeout_s} s")
-    if "error" in box:
-        raise box["error"]
-    return box.get("value")
 
 
 @contextmanager

@@ -10,27 +10,21 @@ reboot only once persisted (LH_PERSIST_DATA), as the firmware's storage does.
 from __future__ import annotations
 
 import errno
-import socket
 import struct
-import threading
-import time
-from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
 
 pytest.importorskip("cflib", reason="cflib (pip install 'petriplan[crazyflie]') is not installed")
 
-from cflib.crazyflie import Crazyflie  # noqa: E402
 from cflib.crazyflie.mem import (  # noqa: E402
     LighthouseBsCalibration,
     LighthouseBsGeometry,
     LighthouseMemHelper,
     MemoryElement,
 )
-from cflib.crazyflie.syncCrazyflie import SyncCrazyflie  # noqa: E402
+from cflib_support import MemoryClient, connected, wait_for  # noqa: E402
 
-from petriplan.crtp import CrazyflieServer, ServerConfig  # noqa: E402
 from petriplan.crtp.firmware.deck_memories import (  # noqa: E402
     LH_CALIB_START,
     LH_MAX_BS,
@@ -51,59 +45,6 @@ def drivers():
     cflib.crtp.init_drivers()
 
 
-@pytest.fixture
-def servers():
-    made: list[CrazyflieServer] = []
-
-    def make(**kwargs) -> CrazyflieServer:
-        kwargs.setdefault("base_port", 0)
-        srv = CrazyflieServer(ServerConfig(**kwargs)).start()
-        made.append(srv)
-        return srv
-
-    yield make
-    for srv in made:
-        srv.stop()
-
-
-def run_bounded(fn, timeout_s: float, what: str):
-    box: dict = {}
-
-    def target():
-        try:
-            box["value"] = fn()
-        except BaseException as exc:  # handed to the test thread
-            box["error"] = exc
-
-    t = threading.Thread(target=target, daemon=True, name=f"bounded-{what}")
-    t.start()
-    t.join(timeout_s)
-    if t.is_alive():
-        pytest.fail(f"{what} did not return within {timeout_s} s")
-    if "error" in box:
-        raise box["error"]
-    return box.get("value")
-
-
-@contextmanager
-def connected(uri: str):
-    scf = SyncCrazyflie(uri, cf=Crazyflie(rw_cache=None))
-    run_bounded(scf.open_link, 10.0, "open_link")
-    try:
-        yield scf
-    finally:
-        run_bounded(scf.close_link, 10.0, "close_link")
-
-
-def wait_for(box: list, timeout_s: float, what: str):
-    end = time.monotonic() + timeout_s
-    while not box:
-        if time.monotonic() > end:
-            pytest.fail(f"timed out after {timeout_s} s waiting for {what}")
-        time.sleep(0.01)
-    return box[0]
-
-
 def call_and_wait(start, what: str, timeout_s: float = 5.0):
     """Call ``start(callback)`` and return the first value the callback gets."""
     box: list = []
@@ -111,35 +52,10 @@ def call_and_wait(start, what: str, timeout_s: float = 5.0):
     return wait_for(box, timeout_s, what)
 
 
-class Raw:
-    """A bare UDP client speaking CRTP port 4 to one drone."""
-
-    def __init__(self, port: int) -> None:
-        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.sock.settimeout(1.0)
-        self.addr = ("127.0.0.1", port)
-
-    def request(self, channel: int, data: bytes) -> bytes:
-        self.sock.sendto(bytes(((MEM << 4) | channel,)) + data, self.addr)
-        while True:
-            reply = self.sock.recv(64)
-            if reply[0] >> 4 == MEM:
-                return reply[1:]
-
-    def read(self, mem_id: int, addr: int, length: int) -> bytes:
-        return self.request(1, struct.pack("<BIB", mem_id, addr, length))
-
-    def write(self, mem_id: int, addr: int, data: bytes) -> bytes:
-        return self.request(2, struct.pack("<BI", mem_id, addr) + data)
-
-    def close(self) -> None:
-        self.sock.close()
-
-
 @pytest.fixture
 def raw(servers):
     srv = servers(decks=(RING, LH))
-    client = Raw(srv.ports[0])
+    client = MemoryClient(srv.ports[0])
     yield srv, client
     client.close()
 
@@ -183,7 +99,7 @@ def test_led_ring_colours_written_by_cflib_are_kept_and_cleared_at_boot(servers)
     colors = srv.vehicle(0).memory.led_ring.colors()
     for i in range(12):
         assert near(colors[i], want.get(i, (0, 0, 0))), (i, colors[i])
-    client = Raw(srv.ports[0])
+    client = MemoryClient(srv.ports[0])
     try:
         ring_id = [h.mem_type for h in srv.vehicle(0).memory.handlers].index(0x10)
         reply = client.read(ring_id, 0, 24)

@@ -34,6 +34,7 @@ from cflib.crazyflie.mem import (  # noqa: E402
     Poly4D,
 )
 from cflib.crazyflie.syncCrazyflie import SyncCrazyflie  # noqa: E402
+from cflib_support import run_bounded  # noqa: E402
 
 from petriplan.crtp import CrazyflieServer, ServerConfig  # noqa: E402
 
@@ -58,25 +59,6 @@ def drivers():
     import cflib.crtp
 
     cflib.crtp.init_drivers()
-
-
-def run_bounded(fn, timeout_s: float, what: str):
-    box: dict = {}
-
-    def target():
-        try:
-            box["value"] = fn()
-        except BaseException as exc:  # handed to the test thread
-            box["error"] = exc
-
-    t = threading.Thread(target=target, daemon=True, name=f"bounded-{what}")
-    t.start()
-    t.join(timeout_s)
-    if t.is_alive():
-        pytest.fail(f"{what} did not return within {timeout_s} s")
-    if "error" in box:
-        raise box["error"]
-    return box.get("value")
 
 
 class Flight:
